@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's VTK 9.1 CMake config needs it (the GUI links VTK).
+project(LidarScope VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIDARSCOPE_STRICT "Treat warnings as errors" OFF)
+option(LIDARSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(LIDARSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LIDARSCOPE_BUILD_FUZZERS "Build libFuzzer harnesses (clang only)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Ccache)
+include(Warnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(absl REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+if(NOT LIDARSCOPE_BUILD_FUZZERS)
+  add_subdirectory(app)
+endif()
+
+if(LIDARSCOPE_BUILD_TESTS OR LIDARSCOPE_BUILD_BENCHMARKS OR LIDARSCOPE_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,76 @@
+#include "app/cli/CliSupport.h"
+
+#include <csignal>
+#include <cstdio>
+#include <sstream>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::app {
+
+void addCommonFlags(CLI::App& command, CommonOptions& options) {
+  command.add_flag("--json", options.json, "Print one JSON summary of the run on stdout");
+  command.add_flag("--progress", options.progress, "Show progress on stderr");
+  command.add_option("--threads", options.threads, "Worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void addReadFlags(CLI::App& command, CommonOptions& options) {
+  command.add_option("--columns", options.columns,
+                     "Text files: column names in order, e.g. x,y,z,label,confidence ('_' skips)");
+  command.add_option("--non-finite", options.nonFinite,
+                     "Points with NaN/Inf coordinates: drop (and report) or reject")
+      ->check(CLI::IsMember({"drop", "reject"}));
+}
+
+core::io::ReadOptions readOptionsFrom(const CommonOptions& options) {
+  core::io::ReadOptions read;
+  std::stringstream stream(options.columns);
+  std::string name;
+  while (std::getline(stream, name, ',')) {
+    read.columns.push_back(name);
+  }
+  read.nonFinite = options.nonFinite == "reject" ? core::io::NonFinitePolicy::Reject
+                                                 : core::io::NonFinitePolicy::Drop;
+  return read;
+}
+
+core::CancelToken& cancelToken() {
+  static core::CancelToken token;
+  return token;
+}
+
+namespace {
+extern "C" void onSignal(int /*signal*/) { cancelToken().requestCancel(); }
+}  // namespace
+
+void installSignalHandlers() {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+}
+
+core::TaskContext makeTask(const CommonOptions& options) {
+  if (!options.progress) {
+    return core::TaskContext({}, &cancelToken());
+  }
+  return core::TaskContext(
+      [](double fraction, const std::string& stage) {
+        std::fprintf(stderr, "\r%-10s %5.1f %%", stage.c_str(), 100.0 * fraction);
+        if (fraction >= 1.0) {
+          std::fputc('\n', stderr);
+        }
+        std::fflush(stderr);
+      },
+      &cancelToken(), std::chrono::milliseconds(100));
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+nlohmann::json boundsJson(const core::Bounds& bounds) {
+  return {{"min", {bounds.min.x(), bounds.min.y(), bounds.min.z()}},
+          {"max", {bounds.max.x(), bounds.max.y(), bounds.max.z()}}};
+}
+
+}  // namespace lidarscope::app

@@ -1,0 +1,42 @@
+#pragma once
+// What every lidarscope-cli command shares: common flags, progress on stderr, JSON on stdout,
+// Ctrl-C as cancellation.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/common/TaskContext.h"
+#include "core/io/CloudIo.h"
+
+namespace lidarscope::app {
+
+struct CommonOptions {
+  bool json = false;
+  bool progress = false;
+  int threads = 0;  ///< 0: all cores
+  std::string columns;
+  std::string nonFinite = "drop";
+};
+
+/// Adds --json --progress --threads to a subcommand.
+void addCommonFlags(CLI::App& command, CommonOptions& options);
+/// Adds --columns and --non-finite (reading options).
+void addReadFlags(CLI::App& command, CommonOptions& options);
+core::io::ReadOptions readOptionsFrom(const CommonOptions& options);
+
+/// The process-wide cancel token (set by SIGINT/SIGTERM).
+core::CancelToken& cancelToken();
+void installSignalHandlers();
+
+/// A TaskContext that prints a progress line on stderr when --progress is given.
+core::TaskContext makeTask(const CommonOptions& options);
+
+/// Seconds since start, for the JSON timings.
+double secondsSince(std::chrono::steady_clock::time_point start);
+
+/// JSON of bounds {min:[x,y,z], max:[x,y,z]}.
+nlohmann::json boundsJson(const core::Bounds& bounds);
+
+}  // namespace lidarscope::app

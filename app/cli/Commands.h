@@ -1,0 +1,14 @@
+#pragma once
+// Registration of lidarscope-cli's subcommands; each returns the process exit code when run.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace lidarscope::app {
+
+using CommandRunner = std::function<int()>;
+
+CommandRunner addInfoCommand(CLI::App& cli);
+CommandRunner addConvertCommand(CLI::App& cli);
+
+}  // namespace lidarscope::app

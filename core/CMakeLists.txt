@@ -1,0 +1,30 @@
+# lidarscope_core: the engine. Never links Qt or VTK (tests/core/CoreIsolationTest checks).
+add_library(lidarscope_core STATIC
+  common/Error.cpp
+  common/TaskContext.cpp
+  cloud/ScalarType.cpp
+  cloud/PointField.cpp
+  cloud/PointCloud.cpp
+  io/AtomicFile.cpp
+  io/CloudFormat.cpp
+  io/CloudIo.cpp
+  io/LasReader.cpp
+  io/LasWriter.cpp
+  io/Lzf.cpp
+  io/MappedFile.cpp
+  io/PcdReader.cpp
+  io/PcdWriter.cpp
+  io/PlyReader.cpp
+  io/PlyWriter.cpp
+  io/RawFloatReader.cpp
+  io/ReaderSupport.cpp
+  io/TextReader.cpp
+  io/TextWriter.cpp
+  grid/Moments.cpp
+  grid/VoxelGrid.cpp
+)
+target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map Threads::Threads)
+target_compile_features(lidarscope_core PUBLIC cxx_std_17)
+set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+lidarscope_warnings(lidarscope_core)

@@ -1,0 +1,195 @@
+#include "core/cloud/PointCloud.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace lidarscope::core {
+
+void PointCloud::resize(std::size_t size) {
+  m_x.resize(size);
+  m_y.resize(size);
+  m_z.resize(size);
+  for (auto& field : m_fields) {
+    field.resize(size);
+  }
+}
+
+void PointCloud::reserve(std::size_t size) {
+  m_x.reserve(size);
+  m_y.reserve(size);
+  m_z.reserve(size);
+  for (auto& field : m_fields) {
+    field.reserve(size);
+  }
+}
+
+void PointCloud::setWorldPoint(std::size_t i, const Eigen::Vector3d& world) {
+  m_x[i] = static_cast<float>(world.x() - m_origin.x());
+  m_y[i] = static_cast<float>(world.y() - m_origin.y());
+  m_z[i] = static_cast<float>(world.z() - m_origin.z());
+}
+
+Eigen::Vector3d PointCloud::chooseOrigin(const Eigen::Vector3d& firstWorldPoint) {
+  // Below 10 km float keeps ~1 mm; beyond, shift to an integer origin so local values stay small.
+  constexpr double kShiftBeyond = 1.0e4;
+  if (!firstWorldPoint.allFinite() || firstWorldPoint.cwiseAbs().maxCoeff() < kShiftBeyond) {
+    return Eigen::Vector3d::Zero();
+  }
+  return firstWorldPoint.array().floor().matrix();
+}
+
+PointField& PointCloud::addField(const std::string& name, ScalarType type) {
+  if (findField(name) != nullptr) {
+    throw std::invalid_argument("field '" + name + "' already exists");
+  }
+  m_fields.emplace_back(name, type, size());
+  return m_fields.back();
+}
+
+PointField& PointCloud::fieldOrAdd(const std::string& name, ScalarType type) {
+  if (PointField* existing = findField(name)) {
+    if (existing->type() != type) {
+      throw std::invalid_argument("field '" + name + "' exists with type " +
+                                  std::string(scalarName(existing->type())));
+    }
+    return *existing;
+  }
+  return addField(name, type);
+}
+
+PointField* PointCloud::findField(std::string_view name) noexcept {
+  for (auto& field : m_fields) {
+    if (field.name() == name) {
+      return &field;
+    }
+  }
+  return nullptr;
+}
+
+const PointField* PointCloud::findField(std::string_view name) const noexcept {
+  return const_cast<PointCloud*>(this)->findField(name);
+}
+
+const PointField& PointCloud::field(std::string_view name) const {
+  if (const PointField* found = findField(name)) {
+    return *found;
+  }
+  throw std::out_of_range("the cloud has no field '" + std::string(name) + "'");
+}
+
+PointField& PointCloud::field(std::string_view name) {
+  return const_cast<PointField&>(static_cast<const PointCloud*>(this)->field(name));
+}
+
+bool PointCloud::removeField(std::string_view name) {
+  for (auto it = m_fields.begin(); it != m_fields.end(); ++it) {
+    if (it->name() == name) {
+      m_fields.erase(it);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::size_t PointCloud::bytesPerPoint() const noexcept {
+  std::size_t bytes = 3 * sizeof(float);
+  for (const auto& field : m_fields) {
+    bytes += field.elementSize();
+  }
+  return bytes;
+}
+
+Bounds PointCloud::bounds() const {
+  Bounds result;
+  if (empty()) {
+    return result;
+  }
+  Eigen::Vector3f low = localPoint(0);
+  Eigen::Vector3f high = low;
+  for (std::size_t i = 1; i < size(); ++i) {
+    const Eigen::Vector3f p = localPoint(i);
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  result.min = m_origin + low.cast<double>();
+  result.max = m_origin + high.cast<double>();
+  result.empty = false;
+  return result;
+}
+
+std::size_t PointCloud::removeNonFinitePoints() {
+  std::vector<unsigned char> keep(size());
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    keep[i] = std::isfinite(m_x[i]) && std::isfinite(m_y[i]) && std::isfinite(m_z[i]);
+    removed += keep[i] ? 0 : 1;
+  }
+  if (removed > 0) {
+    compact(keep);
+  }
+  return removed;
+}
+
+void PointCloud::compact(const std::vector<unsigned char>& keep) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i] != 0) {
+      m_x[out] = m_x[i];
+      m_y[out] = m_y[i];
+      m_z[out] = m_z[i];
+      ++out;
+    }
+  }
+  m_x.resize(out);
+  m_y.resize(out);
+  m_z.resize(out);
+  for (auto& field : m_fields) {
+    field.compact(keep);
+  }
+}
+
+void PointCloud::append(const PointCloud& other) {
+  if (empty()) {
+    // An empty cloud adopts the other's origin and schema, so blocks can be concatenated.
+    m_origin = other.m_origin;
+    m_fields.clear();
+    for (const auto& field : other.m_fields) {
+      m_fields.emplace_back(field.name(), field.type(), 0);
+    }
+  }
+  if (other.m_fields.size() != m_fields.size()) {
+    throw std::invalid_argument("cannot append clouds with different fields");
+  }
+  for (std::size_t f = 0; f < m_fields.size(); ++f) {
+    if (m_fields[f].name() != other.m_fields[f].name() ||
+        m_fields[f].type() != other.m_fields[f].type()) {
+      throw std::invalid_argument("cannot append: field '" + other.m_fields[f].name() +
+                                  "' differs");
+    }
+  }
+  const std::size_t start = size();
+  resize(start + other.size());
+  for (std::size_t i = 0; i < other.size(); ++i) {
+    setWorldPoint(start + i, other.worldPoint(i));
+  }
+  for (std::size_t f = 0; f < m_fields.size(); ++f) {
+    const auto width = m_fields[f].elementSize();
+    std::memcpy(m_fields[f].bytes() + start * width, other.m_fields[f].bytes(),
+                other.size() * width);
+  }
+}
+
+bool PointCloud::sameContent(const PointCloud& other) const {
+  if (size() != other.size() || m_fields != other.m_fields) {
+    return false;
+  }
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (worldPoint(i) != other.worldPoint(i)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace lidarscope::core

@@ -1,0 +1,109 @@
+#pragma once
+// The in-memory point cloud every part of LidarScope reads and annotates.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/cloud/PointField.h"
+
+namespace lidarscope::core {
+
+/// Axis-aligned bounds in world coordinates (metres). Empty when the cloud has no points.
+struct Bounds {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  bool empty = true;
+  Eigen::Vector3d extent() const { return empty ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min); }
+};
+
+/// LAS integer quantisation (world = integer * scale + offset), kept so that LAS -> cloud -> LAS
+/// reproduces the integers exactly.
+struct Quantization {
+  Eigen::Vector3d scale = Eigen::Vector3d::Constant(0.001);
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  bool operator==(const Quantization& other) const {
+    return scale == other.scale && offset == other.offset;
+  }
+};
+
+/// Points as three float columns (structure of arrays) relative to a double-precision origin, plus
+/// any number of named typed fields of the same length.
+///
+/// Why an origin: lidar coordinates are often UTM-sized (1e5..1e6 m) where float resolution is
+/// 1-6 cm. world = origin + local; the origin is 0 for clouds near the origin and the floor of the
+/// first point otherwise (see chooseOrigin), so local coordinates stay small and exact.
+/// Memory: 12 bytes per point plus each field's element size (bytesPerPoint()).
+/// Not thread-safe for concurrent mutation; concurrent reads are fine.
+class PointCloud {
+ public:
+  PointCloud() = default;
+
+  std::size_t size() const noexcept { return m_x.size(); }
+  bool empty() const noexcept { return m_x.empty(); }
+  /// Resizes positions and every field (new elements are zero).
+  void resize(std::size_t size);
+  void reserve(std::size_t size);
+
+  std::vector<float>& x() noexcept { return m_x; }
+  std::vector<float>& y() noexcept { return m_y; }
+  std::vector<float>& z() noexcept { return m_z; }
+  const std::vector<float>& x() const noexcept { return m_x; }
+  const std::vector<float>& y() const noexcept { return m_y; }
+  const std::vector<float>& z() const noexcept { return m_z; }
+
+  Eigen::Vector3f localPoint(std::size_t i) const { return {m_x[i], m_y[i], m_z[i]}; }
+  Eigen::Vector3d worldPoint(std::size_t i) const {
+    return m_origin + Eigen::Vector3d(m_x[i], m_y[i], m_z[i]);
+  }
+  /// Sets point i from world coordinates (origin must already be chosen).
+  void setWorldPoint(std::size_t i, const Eigen::Vector3d& world);
+
+  const Eigen::Vector3d& origin() const noexcept { return m_origin; }
+  void setOrigin(const Eigen::Vector3d& origin) { m_origin = origin; }
+  /// The origin rule every reader applies to the first point it reads.
+  static Eigen::Vector3d chooseOrigin(const Eigen::Vector3d& firstWorldPoint);
+
+  /// Adds a zero-filled field; throws std::invalid_argument if the name exists.
+  PointField& addField(const std::string& name, ScalarType type);
+  /// Returns the field, adding it (zero-filled) if absent; throws if it exists with another type.
+  PointField& fieldOrAdd(const std::string& name, ScalarType type);
+  PointField* findField(std::string_view name) noexcept;
+  const PointField* findField(std::string_view name) const noexcept;
+  /// Throws std::out_of_range naming the missing field.
+  const PointField& field(std::string_view name) const;
+  PointField& field(std::string_view name);
+  bool removeField(std::string_view name);
+  const std::vector<PointField>& fields() const noexcept { return m_fields; }
+  std::vector<PointField>& fields() noexcept { return m_fields; }
+
+  std::size_t bytesPerPoint() const noexcept;
+  Bounds bounds() const;
+
+  /// Removes points whose coordinates are NaN or infinite; returns how many were removed.
+  std::size_t removeNonFinitePoints();
+  /// Keeps points i with keep[i] != 0.
+  void compact(const std::vector<unsigned char>& keep);
+  /// Appends other's points (world coordinates preserved); fields must match by name and type.
+  void append(const PointCloud& other);
+
+  /// Sensor position in world coordinates when the file says (PCD VIEWPOINT, known scanners).
+  std::optional<Eigen::Vector3d> sensorOrigin;
+  /// Quantisation of the LAS file this cloud came from, reused when writing LAS.
+  std::optional<Quantization> quantization;
+
+  /// Same world coordinates bit for bit and identical fields (order included).
+  bool sameContent(const PointCloud& other) const;
+
+ private:
+  Eigen::Vector3d m_origin = Eigen::Vector3d::Zero();
+  std::vector<float> m_x;
+  std::vector<float> m_y;
+  std::vector<float> m_z;
+  std::vector<PointField> m_fields;
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,97 @@
+#include "core/io/ReaderSupport.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lidarscope::core::io::detail {
+
+std::string describeBytes(std::uint64_t bytes) {
+  char text[32];
+  const double value = static_cast<double>(bytes);
+  if (bytes >= (1ULL << 30)) {
+    std::snprintf(text, sizeof(text), "%.1f GB", value / double(1ULL << 30));
+  } else if (bytes >= (1ULL << 20)) {
+    std::snprintf(text, sizeof(text), "%.1f MB", value / double(1ULL << 20));
+  } else {
+    std::snprintf(text, sizeof(text), "%llu bytes", static_cast<unsigned long long>(bytes));
+  }
+  return text;
+}
+
+void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint64_t recordBytes,
+                       std::uint64_t available, std::uint64_t offset, std::string_view what) {
+  if (recordBytes == 0) {
+    throw IoError(path, "byte " + std::to_string(offset), "records of zero bytes");
+  }
+  const std::uint64_t fullRecords = available / recordBytes;
+  if (records > fullRecords) {
+    const std::uint64_t need =
+        records > UINT64_MAX / recordBytes ? UINT64_MAX : records * recordBytes;
+    throw IoError(path, "record " + std::to_string(fullRecords) + " (byte " +
+                            std::to_string(offset + fullRecords * recordBytes) + ")",
+                  "truncated: " + std::string(what) + " declares " + std::to_string(records) +
+                      " points of " + std::to_string(recordBytes) + " bytes (" +
+                      describeBytes(need) + ") but only " + describeBytes(available) +
+                      " follow byte " + std::to_string(offset));
+  }
+}
+
+std::vector<std::string_view> splitWords(std::string_view line, bool commaToo) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  const auto isSeparator = [commaToo](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || (commaToo && (c == ',' || c == ';'));
+  };
+  while (i < line.size()) {
+    while (i < line.size() && isSeparator(line[i])) {
+      ++i;
+    }
+    const std::size_t start = i;
+    while (i < line.size() && !isSeparator(line[i])) {
+      ++i;
+    }
+    if (i > start) {
+      words.push_back(line.substr(start, i - start));
+    }
+  }
+  return words;
+}
+
+std::string sanitizeFieldName(std::string_view name) {
+  std::string clean;
+  for (char c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_';
+    clean.push_back(keep ? c : '_');
+  }
+  return clean.empty() ? std::string("field") : clean;
+}
+
+void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& options,
+                 ReadReport& report) {
+  report.recordsInFile = cloud.size();
+  if (cloud.empty()) {
+    throw IoError(path, "", "the file holds no points");
+  }
+  if (options.nonFinite == NonFinitePolicy::Reject) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!std::isfinite(cloud.x()[i]) || !std::isfinite(cloud.y()[i]) ||
+          !std::isfinite(cloud.z()[i])) {
+        throw IoError(path, "point " + std::to_string(i),
+                      "non-finite coordinate (NaN or Inf) and the policy is to reject them");
+      }
+    }
+    return;
+  }
+  report.droppedNonFinite = cloud.removeNonFinitePoints();
+  if (report.droppedNonFinite > 0) {
+    if (cloud.empty()) {
+      throw IoError(path, "", "all " + std::to_string(report.recordsInFile) +
+                                  " points have NaN or infinite coordinates");
+    }
+    report.warnings.push_back("dropped " + std::to_string(report.droppedNonFinite) +
+                              " points with NaN or infinite coordinates");
+  }
+}
+
+}  // namespace lidarscope::core::io::detail

@@ -1,0 +1,77 @@
+#pragma once
+// Helpers shared by the format readers and writers (internal to core/io).
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/cloud/PointCloud.h"
+#include "core/common/Error.h"
+#include "core/common/TaskContext.h"
+#include "core/io/CloudIo.h"
+#include "core/io/MappedFile.h"
+
+namespace lidarscope::core::io::detail {
+
+static_assert(sizeof(float) == 4 && sizeof(double) == 8, "IEEE 754 floats expected");
+
+/// Little-endian load from an unaligned address (the host is little-endian x86-64 / arm64).
+template <typename T>
+inline T loadLittle(const unsigned char* at) {
+  T value;
+  std::memcpy(&value, at, sizeof(T));
+  return value;
+}
+
+template <typename T>
+inline void storeLittle(std::vector<unsigned char>& out, T value) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+  out.insert(out.end(), bytes, bytes + sizeof(T));
+}
+
+/// Throws IoError unless `records` records of `recordBytes` fit in `available` bytes starting at
+/// byte `offset`. Runs before any allocation, so a header claiming 10 GB costs nothing.
+void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint64_t recordBytes,
+                       std::uint64_t available, std::uint64_t offset, std::string_view what);
+
+/// Splits text on spaces and tabs (and commas when commaToo).
+std::vector<std::string_view> splitWords(std::string_view line, bool commaToo = false);
+
+/// Field names we write must survive every format's header: letters, digits and '_' only.
+std::string sanitizeFieldName(std::string_view name);
+
+/// Applies the non-finite policy after a reader filled the cloud.
+void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& options,
+                 ReadReport& report);
+
+/// Reports progress every few thousand records and checks for cancellation.
+inline void recordProgress(TaskContext& task, std::size_t done, std::size_t total,
+                           const char* stage) {
+  if ((done & 0xFFFF) == 0) {
+    task.checkCancelled();
+    task.reportProgress(total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total),
+                        stage);
+  }
+}
+
+/// A human-readable byte size for messages ("16.0 GB").
+std::string describeBytes(std::uint64_t bytes);
+
+// Format readers: each parses a whole mapped file or throws IoError.
+PointCloud readPcd(const MappedFile& file, ReadReport& report, TaskContext& task);
+PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task);
+PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                    TaskContext& task);
+PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task);
+PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport& report,
+                         TaskContext& task);
+
+// Format writers: write through an AtomicFile.
+void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& task);
+void writePly(const std::string& path, const PointCloud& cloud, TaskContext& task);
+void writeText(const std::string& path, const PointCloud& cloud, TaskContext& task);
+void writeLas(const std::string& path, const PointCloud& cloud, TaskContext& task);
+
+}  // namespace lidarscope::core::io::detail
