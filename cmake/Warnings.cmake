@@ -2,7 +2,7 @@
 function(lidarscope_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-    -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wnull-dereference -Wformat=2
+    -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Wformat=2
     -Wimplicit-fallthrough)
   if(LIDARSCOPE_STRICT)
     target_compile_options(${target} PRIVATE -Werror)

@@ -211,11 +211,12 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
     }
     return false;
   };
-  const auto standard = [&](const char* name, ScalarType type) -> PointField* {
-    if (!wanted(name) || overriddenByExtra(name)) {
-      return nullptr;
+  std::vector<std::string> standardNames;
+  const auto standard = [&](const char* name, ScalarType type) {
+    if (wanted(name) && !overriddenByExtra(name)) {
+      cloud.addField(name, type);
+      standardNames.emplace_back(name);
     }
-    return &cloud.addField(name, type);
   };
   standard("intensity", ScalarType::UInt16);
   standard("return_number", ScalarType::UInt8);
@@ -243,7 +244,12 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   }
   cloud.resize(count);
   // Pointers after every addField (fields() may reallocate).
-  const auto column = [&](const char* name) { return cloud.findField(name); };
+  // Only standard columns: an extra-bytes field may carry a standard name with another type.
+  const auto column = [&](const char* name) -> PointField* {
+    const bool isStandard =
+        std::find(standardNames.begin(), standardNames.end(), name) != standardNames.end();
+    return isStandard ? cloud.findField(name) : nullptr;
+  };
   PointField* intensity = column("intensity");
   PointField* returnNumber = column("return_number");
   PointField* returnCount = column("number_of_returns");

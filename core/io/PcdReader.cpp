@@ -99,7 +99,7 @@ PcdHeader parseHeader(const MappedFile& file) {
     pos = end < size ? end + 1 : end;
     for (char c : line) {
       const auto u = static_cast<unsigned char>(c);
-      if (u < 9 || (u > 13 && u < 32) || u == 127) {
+      if (u < 9 || (u > 13 && u < 32) || u >= 127) {  // PCD headers are ASCII
         throw IoError(path, "line " + std::to_string(lineNumber),
                       "binary data where a PCD header line was expected (not a PCD file?)");
       }
@@ -320,6 +320,9 @@ void readAscii(const MappedFile& file, const PcdHeader& header, PointCloud& clou
       throw IoError(path, at,
                     "more data lines than the header's POINTS " + std::to_string(count));
     }
+    if (point == cloud.size()) {
+      cloud.resize(point + 1);  // cannot happen for well-formed lines; kept as a guard
+    }
     if (words.size() != header.elements.size()) {
       throw IoError(path, at,
                     std::to_string(words.size()) + " values, expected " +
@@ -370,10 +373,10 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
   const std::uint64_t points = *header.points;
   const std::uint64_t available = file.size() - header.dataOffset;
   if (header.data == "ascii") {
-    // An ascii point needs at least two bytes per element: bound the claim before allocating.
-    requireRecordsFit(path, points, 2 * header.elements.size(), available + 1, header.dataOffset,
-                      "the header");
-    cloud.resize(points);
+    // An ascii point needs at least two bytes per element: a larger claim cannot be met, so
+    // allocate only what the file could hold and let parsing report the shortfall.
+    const std::uint64_t possible = available / (2 * header.elements.size()) + 1;
+    cloud.resize(std::min(points, possible));
     readAscii(file, header, cloud, points, task);
   } else if (header.data == "binary") {
     requireRecordsFit(path, points, header.rowBytes, available, header.dataOffset, "the header");

@@ -278,16 +278,20 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
     fixedSize = fixedSize && !property.isList;
     recordBytes += scalarSize(property.type);
   }
-  if (*encoding == PlyEncoding::Ascii) {
-    requireRecordsFit(path, count, 2 * vertex.properties.size(), file.size() - cursor.pos + 1,
-                      cursor.pos, "the vertex element");
-  } else if (fixedSize) {
-    requireRecordsFit(path, count, recordBytes, file.size() - cursor.pos, cursor.pos,
-                      "the vertex element");
+  const std::uint64_t available = file.size() - cursor.pos;
+  if (*encoding != PlyEncoding::Ascii && fixedSize) {
+    requireRecordsFit(path, count, recordBytes, available, cursor.pos, "the vertex element");
   }
-  cloud.resize(count);
+  // Never allocate more points than the remaining bytes could hold (two bytes per ascii value,
+  // one per binary record at the very least); parsing reports any shortfall with its position.
+  const std::uint64_t possible =
+      *encoding == PlyEncoding::Ascii ? available / (2 * vertex.properties.size()) + 1 : available + 1;
+  cloud.resize(std::min(count, possible));
   std::vector<double> values(vertex.properties.size());
   for (std::uint64_t i = 0; i < count; ++i) {
+    if (i == cloud.size()) {
+      cloud.resize(i + 1);  // guard only: `possible` bounds every well-formed file
+    }
     if (*encoding == PlyEncoding::Ascii) {
       const auto words = nextWords(cursor, "the vertex element");
       const auto at = "line " + std::to_string(cursor.line);

@@ -23,6 +23,7 @@ void writeText(const std::string& path, const PointCloud& cloud, TaskContext& ta
     header += " " + sanitizeFieldName(field.name()) + ":" + std::string(scalarName(field.type()));
   }
   header += "\n";
+  task.checkCancelled();
   AtomicFile out(path);
   out.write(header);
   std::string chunk;
@@ -47,7 +48,7 @@ void writeText(const std::string& path, const PointCloud& cloud, TaskContext& ta
       });
     }
     chunk.push_back('\n');
-    if (chunk.size() > (1 << 20)) {
+    if (chunk.size() > (1 << 20) || (i & 0x3FFF) == 0) {
       out.write(chunk);
       chunk.clear();
       task.checkCancelled();

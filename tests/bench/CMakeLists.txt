@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_voxelize VoxelizeBenchmark.cpp)
+target_link_libraries(bench_voxelize PRIVATE lidarscope_test_support benchmark::benchmark)
+lidarscope_warnings(bench_voxelize)

@@ -1,0 +1,16 @@
+add_executable(core_tests
+  CoreIsolationTest.cpp
+  MomentsTest.cpp
+  PointCloudTest.cpp
+  TaskContextTest.cpp
+  VoxelGridTest.cpp
+)
+target_link_libraries(core_tests PRIVATE lidarscope_test_support GTest::gtest_main)
+# What the core library links, for CoreIsolationTest (generator expressions resolve at build time).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt
+     CONTENT "$<TARGET_PROPERTY:lidarscope_core,LINK_LIBRARIES>\n$<TARGET_PROPERTY:lidarscope_core,INTERFACE_LINK_LIBRARIES>\n")
+target_compile_definitions(core_tests PRIVATE
+  LIDARSCOPE_CORE_DIR="${PROJECT_SOURCE_DIR}/core"
+  LIDARSCOPE_CORE_LINKS="${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt")
+lidarscope_warnings(core_tests)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "core/cloud/PointCloud.h"
+#include "tests/support/SyntheticClouds.h"
+
+namespace lidarscope::core {
+namespace {
+
+TEST(PointCloud, OriginRuleKeepsSmallCloudsAtZeroAndShiftsLargeOnes) {
+  EXPECT_EQ(PointCloud::chooseOrigin({12.5, -3.0, 100.0}), Eigen::Vector3d::Zero());
+  EXPECT_EQ(PointCloud::chooseOrigin({637012.24, 849028.31, 431.66}),
+            Eigen::Vector3d(637012.0, 849028.0, 431.0));
+}
+
+TEST(PointCloud, FieldsResizeWithThePointsAndCheckTypes) {
+  PointCloud cloud;
+  cloud.resize(3);
+  PointField& label = cloud.addField("label", ScalarType::Int32);
+  label.data<std::int32_t>()[2] = 7;
+  cloud.resize(5);
+  EXPECT_EQ(cloud.field("label").size(), 5U);
+  EXPECT_EQ(cloud.field("label").data<std::int32_t>()[2], 7);
+  EXPECT_THROW(cloud.field("label").data<float>(), std::logic_error);
+  EXPECT_THROW(cloud.addField("label", ScalarType::Float32), std::invalid_argument);
+  EXPECT_THROW(cloud.field("missing"), std::out_of_range);
+  EXPECT_EQ(cloud.bytesPerPoint(), 16U);
+}
+
+TEST(PointCloud, RemoveNonFiniteCompactsEveryField) {
+  PointCloud cloud;
+  cloud.resize(4);
+  PointField& id = cloud.addField("id", ScalarType::UInt16);
+  for (std::size_t i = 0; i < 4; ++i) {
+    cloud.x()[i] = static_cast<float>(i);
+    id.data<std::uint16_t>()[i] = static_cast<std::uint16_t>(i);
+  }
+  cloud.y()[1] = std::nanf("");
+  cloud.z()[3] = INFINITY;
+  EXPECT_EQ(cloud.removeNonFinitePoints(), 2U);
+  ASSERT_EQ(cloud.size(), 2U);
+  EXPECT_EQ(cloud.field("id").data<std::uint16_t>()[1], 2);
+  EXPECT_EQ(cloud.x()[1], 2.0F);
+}
+
+TEST(PointCloud, AppendKeepsWorldCoordinates) {
+  PointCloud a;
+  a.resize(1);
+  a.setOrigin({1000000, 0, 0});
+  a.setWorldPoint(0, {1000000.5, 1, 2});
+  PointCloud b;
+  b.resize(1);
+  b.setWorldPoint(0, {1000001.25, 3, 4});
+  PointCloud all;
+  all.append(a);
+  all.append(b);
+  ASSERT_EQ(all.size(), 2U);
+  EXPECT_EQ(all.worldPoint(1), Eigen::Vector3d(1000001.25, 3, 4));
+  EXPECT_EQ(all.origin(), a.origin());
+}
+
+TEST(PointCloud, SetFromDoubleSaturatesIntegers) {
+  PointField field("v", ScalarType::UInt8, 3);
+  field.setFromDouble(0, 300.0);
+  field.setFromDouble(1, -5.0);
+  field.setFromDouble(2, 41.6);
+  EXPECT_EQ(field.data<std::uint8_t>()[0], 255);
+  EXPECT_EQ(field.data<std::uint8_t>()[1], 0);
+  EXPECT_EQ(field.data<std::uint8_t>()[2], 42);
+}
+
+}  // namespace
+}  // namespace lidarscope::core

@@ -1,0 +1,232 @@
+// Every kind of bad input gets an IoError naming the file, the position and the reason, and no
+// writer leaves a half-written file behind.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/Error.h"
+#include "core/io/CloudIo.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope::core::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+class BadInput : public ::testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& bytes) {
+    const std::string path = m_dir + "/" + name;
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  /// Reads path expecting an IoError; returns its message (which must name the file).
+  std::string errorOf(const std::string& path, const ReadOptions& options = {}) {
+    try {
+      readCloud(path, options);
+    } catch (const IoError& error) {
+      EXPECT_EQ(error.file(), path);
+      EXPECT_NE(std::string(error.what()).find(path), std::string::npos);
+      return error.what();
+    }
+    ADD_FAILURE() << "no error reading " << path;
+    return {};
+  }
+  std::string validFile(const std::string& extension, std::size_t points = 100) {
+    PointCloud cloud = test::uniformBall(points, 1.0, 31);
+    cloud.addField("intensity", ScalarType::Float32);
+    const std::string path = m_dir + "/valid" + extension;
+    writeCloud(path, cloud);
+    return path;
+  }
+  std::string m_dir = test::makeTempDir();
+};
+
+const std::string kPcdHeader =
+    "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+    "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n";
+
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE((text).find(part), std::string::npos) << "message: " << (text) << "\nexpected: " << (part)
+
+TEST_F(BadInput, TruncatedBinaryFilesNameTheRecord) {
+  for (const char* extension : {".pcd", ".ply", ".las"}) {
+    const std::string path = validFile(extension);
+    const std::string bytes = readBytes(path);
+    const std::string cut = write(std::string("cut") + extension, bytes.substr(0, bytes.size() - 7));
+    const std::string message = errorOf(cut);
+    EXPECT_CONTAINS(message, "truncated");
+    EXPECT_TRUE(message.find("record 99") != std::string::npos ||
+                message.find("vertex 99") != std::string::npos)
+        << message;
+  }
+  const std::string kitti = write("frame.bin", std::string(16 * 3 + 5, '\0'));
+  const std::string message = errorOf(kitti);
+  EXPECT_CONTAINS(message, "record 3 (byte 48)");
+  EXPECT_CONTAINS(message, "not a multiple of the 16-byte");
+  EXPECT_CONTAINS(errorOf(write("sweep.pcd.bin", std::string(20 * 2 + 3, '\0'))), "20-byte nuScenes");
+}
+
+TEST_F(BadInput, TextCutMidLine) {
+  const std::string message = errorOf(write("cut.xyz", "1 2 3\n4 5 6\n7 8"));
+  EXPECT_CONTAINS(message, "line 3: 2 values, expected 3");
+}
+
+TEST_F(BadInput, HeaderThatLiesAboutTheCount) {
+  EXPECT_CONTAINS(errorOf(write("few.pcd", kPcdHeader + "1 2 3\n4 5 6\n")),
+                  "truncated: header declares 3 points, found 2");
+  EXPECT_CONTAINS(errorOf(write("many.pcd", kPcdHeader + "1 2 3\n4 5 6\n7 8 9\n1 1 1\n")),
+                  "line 14: more data lines than the header's POINTS 3");
+  std::string disagree = kPcdHeader;
+  disagree.replace(disagree.find("POINTS 3"), 8, "POINTS 4");
+  EXPECT_CONTAINS(errorOf(write("disagree.pcd", disagree + "1 2 3\n")),
+                  "POINTS 4 disagrees with WIDTH x HEIGHT = 3");
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header\n1 2 3\n";
+  EXPECT_CONTAINS(errorOf(write("few.ply", ply)), "truncated: file ends inside the vertex element");
+}
+
+TEST_F(BadInput, UnknownOrMissingFields) {
+  std::string unknownType = kPcdHeader;
+  unknownType.replace(unknownType.find("TYPE F F F"), 10, "TYPE F F Q");
+  EXPECT_CONTAINS(errorOf(write("type.pcd", unknownType + "1 2 3\n")), "line 4: TYPE 'Q' is not F, I or U");
+  std::string noZ = "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n";
+  EXPECT_CONTAINS(errorOf(write("noz.pcd", noZ)), "line 6: missing field 'z'");
+  EXPECT_CONTAINS(errorOf(write("keyword.pcd", "VERSION 0.7\nFIELDZ x y z\n")),
+                  "line 2: unknown PCD header keyword 'FIELDZ'");
+  ReadOptions columns;
+  columns.columns = {"a", "y", "z"};
+  EXPECT_CONTAINS(errorOf(write("cols.xyz", "1 2 3\n"), columns), "no 'x' column");
+  EXPECT_CONTAINS(errorOf(write("novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n")),
+                  "no vertex element");
+}
+
+TEST_F(BadInput, NonNumericText) {
+  EXPECT_CONTAINS(errorOf(write("word.xyz", "1 2 3\n4 5 abc\n")),
+                  "line 2, column 3: 'abc' is not a number");
+  EXPECT_CONTAINS(errorOf(write("word.pcd", kPcdHeader + "1 2 3\n4 x 6\n7 8 9\n")),
+                  "line 12, column 2: 'x' is not a number");
+}
+
+TEST_F(BadInput, NonFiniteCoordinatesAreDroppedAndCountedOrRejected) {
+  const std::string path = write("nan.xyz", "1 2 3\nnan 5 6\n7 inf 9\n10 11 12\n");
+  const ReadResult result = readCloud(path);
+  EXPECT_EQ(result.cloud.size(), 2U);
+  EXPECT_EQ(result.report.droppedNonFinite, 2U);
+  EXPECT_EQ(result.report.recordsInFile, 4U);
+  ASSERT_EQ(result.report.warnings.size(), 1U);
+  EXPECT_CONTAINS(result.report.warnings[0], "dropped 2 points");
+  ReadOptions reject;
+  reject.nonFinite = NonFinitePolicy::Reject;
+  EXPECT_CONTAINS(errorOf(path, reject), "point 1: non-finite coordinate");
+  EXPECT_CONTAINS(errorOf(write("allnan.xyz", "nan 1 1\n")), "all 1 points have NaN");
+}
+
+TEST_F(BadInput, EmptyFilesAndFilesWithoutPoints) {
+  for (const char* name : {"e.pcd", "e.ply", "e.las", "e.xyz", "e.bin", "e.pcd.bin"}) {
+    EXPECT_CONTAINS(errorOf(write(name, "")), "empty file");
+  }
+  EXPECT_CONTAINS(errorOf(write("comments.xyz", "# nothing\n\n")), "holds no points");
+}
+
+TEST_F(BadInput, DirectoryAndMissingFile) {
+  const std::string dir = m_dir + "/folder.pcd";
+  fs::create_directories(dir);
+  EXPECT_CONTAINS(errorOf(dir), "is a directory");
+  EXPECT_CONTAINS(errorOf(m_dir + "/absent.ply"), "cannot open: No such file");
+  EXPECT_CONTAINS(errorOf(write("cloud.foo", "1 2 3\n")), "unknown point cloud format");
+  EXPECT_CONTAINS(errorOf(write("cloud.laz", "LASF")), "LAZ");
+}
+
+TEST_F(BadInput, BinaryFileThatIsNotACloud) {
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += std::string("\0\0\0\rIHDR\0\0\0\x10", 12);
+  for (int i = 0; i < 200; ++i) {
+    png.push_back(static_cast<char>(i * 37));
+  }
+  EXPECT_CONTAINS(errorOf(write("image.pcd", png)), "binary data where a PCD header line");
+  EXPECT_CONTAINS(errorOf(write("image.xyz", png)), "NUL byte");
+  EXPECT_CONTAINS(errorOf(write("image.las", png)), "no LASF signature");
+  EXPECT_CONTAINS(errorOf(write("image.ply", png)), "does not start with 'ply'");
+  std::string noise(16 * 64, '\0');
+  for (std::size_t i = 0; i < noise.size(); ++i) {
+    noise[i] = static_cast<char>(0x7F + (i % 3));  // exponent bytes of huge or NaN floats
+  }
+  EXPECT_CONTAINS(errorOf(write("noise.bin", noise)), "not a KITTI");
+}
+
+TEST_F(BadInput, TenGigabyteHeaderClaimFailsBeforeAllocating) {
+  const std::string header =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 900000000\nHEIGHT 1\nPOINTS 900000000\n";
+  const std::string binary = errorOf(write("huge.pcd", header + "DATA binary\n" + std::string(24, '\0')));
+  EXPECT_CONTAINS(binary, "declares 900000000 points");
+  EXPECT_CONTAINS(binary, "10.1 GB");
+  EXPECT_CONTAINS(errorOf(write("huge_ascii.pcd", header + "DATA ascii\n1 2 3\n")), "truncated");
+  EXPECT_CONTAINS(errorOf(write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                            "900000000\nproperty float x\nproperty float y\n"
+                                            "property float z\nend_header\n" + std::string(12, '\0'))),
+                  "truncated");
+  std::string las = readBytes(validFile(".las", 10));
+  const std::uint64_t claim = 900000000ULL;
+  std::memcpy(las.data() + 247, &claim, 8);  // LAS 1.4 64-bit point count
+  EXPECT_CONTAINS(errorOf(write("huge.las", las)), "declares 900000000 points");
+}
+
+TEST_F(BadInput, FailedWriteLeavesNoFile) {
+  const PointCloud cloud = test::uniformBall(1000, 1.0, 32);
+  EXPECT_THROW(writeCloud(m_dir + "/missing/dir/out.pcd", cloud), IoError);
+  EXPECT_FALSE(fs::exists(m_dir + "/missing"));
+  EXPECT_THROW(writeCloud(m_dir + "/out.bin", cloud), IoError);  // no KITTI writer
+
+  CancelToken token;
+  token.requestCancel();
+  TaskContext cancelled({}, &token);
+  for (const char* name : {"out.pcd", "out.ply", "out.las", "out.xyz"}) {
+    EXPECT_THROW(writeCloud(m_dir + "/" + name, cloud, cancelled), CancelledError);
+  }
+  // Nothing at all appeared: neither outputs nor temporaries.
+  for (const auto& entry : fs::directory_iterator(m_dir)) {
+    ADD_FAILURE() << "left behind: " << entry.path();
+  }
+  // A valid earlier file survives a failed overwrite untouched.
+  const std::string keep = m_dir + "/keep.pcd";
+  writeCloud(keep, cloud);
+  const std::string before = readBytes(keep);
+  EXPECT_THROW(writeCloud(keep, test::uniformBall(5, 1.0, 33), cancelled), CancelledError);
+  EXPECT_EQ(readBytes(keep), before);
+}
+
+TEST_F(BadInput, CorruptLasHeaders) {
+  std::string las = readBytes(validFile(".las", 10));
+  std::string format = las;
+  format[104] = 5;
+  EXPECT_CONTAINS(errorOf(write("format.las", format)), "point data format 5 is not supported");
+  std::string compressed = las;
+  compressed[104] = static_cast<char>(0x86);
+  EXPECT_CONTAINS(errorOf(write("laz.las", compressed)), "LAZ-compressed");
+  std::string scale = las;
+  std::memset(scale.data() + 131, 0, 8);
+  EXPECT_CONTAINS(errorOf(write("scale.las", scale)), "invalid x scale");
+}
+
+TEST_F(BadInput, CorruptCompressedPcd) {
+  const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA binary_compressed\n";
+  std::string sizes(8, '\0');
+  const std::uint32_t compressed = 4;
+  const std::uint32_t raw = 24;
+  std::memcpy(sizes.data(), &compressed, 4);
+  std::memcpy(sizes.data() + 4, &raw, 4);
+  EXPECT_CONTAINS(errorOf(write("lzf.pcd", header + sizes + std::string("\x1f\x00\x00\x00", 4))),
+                  "corrupt binary_compressed");
+  EXPECT_CONTAINS(errorOf(write("lzf2.pcd", header + sizes)), "truncated: compressed block");
+}
+
+}  // namespace
+}  // namespace lidarscope::core::io

@@ -1,0 +1,127 @@
+// read(write(cloud)) == cloud for every writer, with every field type the format can hold.
+
+#include <gtest/gtest.h>
+
+#include "core/io/CloudIo.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope::core::io {
+namespace {
+
+PointCloud richCloud(const Eigen::Vector3d& translation) {
+  PointCloud cloud = test::uniformBall(2500, 20.0, 21);
+  PointCloud moved;
+  moved.resize(cloud.size());
+  moved.setOrigin(PointCloud::chooseOrigin(cloud.worldPoint(0) + translation));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    moved.setWorldPoint(i, cloud.worldPoint(i) + translation);
+  }
+  test::addEveryFieldType(moved, 22);
+  PointField& rgb = moved.addField("rgb", ScalarType::UInt32);
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    rgb.data<std::uint32_t>()[i] = static_cast<std::uint32_t>(i * 2654435761U) & 0x00FFFFFFU;
+  }
+  return moved;
+}
+
+class RoundTrip : public ::testing::TestWithParam<std::tuple<std::string, bool>> {};
+
+TEST_P(RoundTrip, ReadOfWriteIsTheSameCloud) {
+  const auto& [extension, utm] = GetParam();
+  const PointCloud cloud = richCloud(utm ? Eigen::Vector3d(500000.0, 4000000.0, 100.0)
+                                         : Eigen::Vector3d::Zero());
+  const std::string path = test::makeTempDir() + "/cloud" + extension;
+  writeCloud(path, cloud);
+  const ReadResult back = readCloud(path);
+  ASSERT_EQ(back.cloud.size(), cloud.size());
+  EXPECT_EQ(back.cloud.origin(), cloud.origin());
+  if (extension == ".ply") {
+    // PLY has no 64-bit integers: they come back as double, with the same values.
+    for (const auto& field : cloud.fields()) {
+      const PointField& read = back.cloud.field(field.name());
+      for (std::size_t i = 0; i < cloud.size(); ++i) {
+        ASSERT_EQ(read.valueAsDouble(i), field.valueAsDouble(i)) << field.name();
+      }
+    }
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      ASSERT_EQ(back.cloud.worldPoint(i), cloud.worldPoint(i));
+    }
+    return;
+  }
+  EXPECT_TRUE(back.cloud.sameContent(cloud));
+  for (std::size_t f = 0; f < cloud.fields().size(); ++f) {
+    EXPECT_EQ(back.cloud.fields()[f], cloud.fields()[f]) << cloud.fields()[f].name();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Writers, RoundTrip,
+                         ::testing::Combine(::testing::Values(".pcd", ".ply", ".xyz", ".txt"),
+                                            ::testing::Bool()));
+
+TEST(RoundTripLas, FieldsExactPositionsWithinHalfAStep) {
+  const PointCloud cloud = richCloud(Eigen::Vector3d(500000.0, 4000000.0, 100.0));
+  const std::string path = test::makeTempDir() + "/cloud.las";
+  writeCloud(path, cloud);
+  const ReadResult back = readCloud(path);
+  ASSERT_EQ(back.cloud.size(), cloud.size());
+  ASSERT_EQ(back.cloud.fields().size(), cloud.fields().size());
+  for (const auto& field : cloud.fields()) {  // LAS puts its standard attributes first
+    EXPECT_EQ(back.cloud.field(field.name()), field) << field.name();
+  }
+  // Half a 0.1 mm LAS step, plus half a float ulp of the ~20 m local coordinates read back.
+  const double tolerance = 0.5e-4 + 2e-6;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    ASSERT_LE((back.cloud.worldPoint(i) - cloud.worldPoint(i)).cwiseAbs().maxCoeff(), tolerance);
+  }
+  // Once quantised, the cloud is LAS-exact: a second trip changes nothing.
+  const std::string again = test::makeTempDir() + "/again.las";
+  writeCloud(again, back.cloud);
+  EXPECT_TRUE(readCloud(again).cloud.sameContent(back.cloud));
+}
+
+TEST(RoundTripLas, StandardLasFieldsBothFormatFamilies) {
+  for (const bool legacy : {true, false}) {
+    PointCloud cloud = test::flatGround(500, 10, 10, 0.1, 23);
+    cloud.addField("intensity", ScalarType::UInt16);
+    cloud.addField("classification", ScalarType::UInt8);
+    cloud.addField("scan_angle", ScalarType::Float32);
+    cloud.addField("time", ScalarType::Float64);
+    test::Rng rng(24);
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      cloud.field("intensity").data<std::uint16_t>()[i] = static_cast<std::uint16_t>(rng.next());
+      // Class 40 and fractional angles need LAS 1.4's format 6; 0-31 and whole degrees fit 0-3.
+      cloud.field("classification").data<std::uint8_t>()[i] =
+          static_cast<std::uint8_t>(legacy ? rng.next() % 32 : 32 + rng.next() % 200);
+      cloud.field("scan_angle").data<float>()[i] =
+          legacy ? static_cast<float>(static_cast<int>(rng.next() % 60) - 30)
+                 : static_cast<float>(0.006 * static_cast<int>(rng.next() % 5000));
+      cloud.field("time").data<double>()[i] = 1e5 + rng.uniform();
+    }
+    const std::string path = test::makeTempDir() + "/standard.las";
+    writeCloud(path, cloud);
+    const PointCloud back = readCloud(path).cloud;
+    ASSERT_EQ(back.fields().size(), 4U) << "no invented zero columns";
+    for (const char* name : {"intensity", "classification", "time"}) {
+      EXPECT_EQ(back.field(name), cloud.field(name)) << name;
+    }
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      ASSERT_NEAR(back.field("scan_angle").data<float>()[i], cloud.field("scan_angle").data<float>()[i],
+                  legacy ? 0.0 : 1e-4);
+    }
+  }
+}
+
+TEST(RoundTripLas, SharedLasFilesSurviveAWriteUnchanged) {
+  for (const char* name : {"las/simple.las", "las/simple1_4.las", "las/extrabytes.las"}) {
+    const std::string path = test::sharedFile(name);
+    LIDARSCOPE_REQUIRE_SHARED(path);
+    const PointCloud original = readCloud(path).cloud;
+    const std::string out = test::makeTempDir() + "/copy.las";
+    writeCloud(out, original);
+    EXPECT_TRUE(readCloud(out).cloud.sameContent(original)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::core::io
