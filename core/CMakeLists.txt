@@ -20,7 +20,9 @@ add_library(lidarscope_core STATIC
   io/ReaderSupport.cpp
   io/TextReader.cpp
   io/TextWriter.cpp
+  grid/FixedMoments.cpp
   grid/Moments.cpp
+  grid/RadixSort.cpp
   grid/VoxelGrid.cpp
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})

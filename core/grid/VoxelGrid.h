@@ -5,74 +5,122 @@
 #include <absl/container/flat_hash_map.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
 #include "core/cloud/PointCloud.h"
 #include "core/common/TaskContext.h"
+#include "core/grid/FixedMoments.h"
 #include "core/grid/Moments.h"
 #include "core/grid/VoxelKey.h"
 
 namespace lidarscope::core {
 
-/// Occupied voxels in creation order, each with its key and the moments of its points relative to
-/// the voxel's centre; a hash map from key to voxel index; and, for points inserted through
-/// insertCloud / insertPoints, the voxel index of every point.
+/// Occupied voxels, each with its key and exact moments (FixedMoments, grid frame); a hash map
+/// from key to voxel index; and the voxel index of every inserted point.
 ///
-/// Coordinates are the cloud's local frame (PointCloud::origin() removed); voxel (i, j, k) spans
-/// [i v, (i + 1) v) on x and so on. Voxel indices are stable: a voxel emptied by removal keeps its
-/// slot with n = 0. Memory: sizeof(Moments) + 8 bytes of key per voxel plus the hash map (about
-/// 16 bytes per voxel at its load factor) and 4 bytes per point. Not thread-safe for mutation.
+/// Coordinates are the cloud's local frame (PointCloud::origin() removed), quantised to
+/// voxel / 4096; voxel (i, j, k) spans [i v, (i + 1) v) on x and so on. build() orders voxels by
+/// (k, j, i), x fastest; insertPoints() appends new voxels in order of creation. Voxel indices
+/// are stable: a voxel emptied by removal keeps its slot with n = 0.
+/// Memory per occupied voxel: 12 bytes of key + 80 of moments + about 16 of hash map; per point
+/// 4 bytes (its voxel), plus 8 bytes of reusable scratch during build(). Not thread-safe for
+/// mutation; const methods may run concurrently.
 class VoxelGrid {
  public:
   /// Throws ParameterError unless voxelSize is positive and finite.
   explicit VoxelGrid(double voxelSize);
 
   double voxelSize() const noexcept { return m_voxelSize; }
+  /// Length of one quantisation step (voxel / 4096).
+  double quantum() const noexcept { return m_quantum; }
   std::size_t voxelCount() const noexcept { return m_keys.size(); }
   std::size_t pointCount() const noexcept { return m_pointVoxel.size(); }
 
-  /// Clears the grid and inserts every point of cloud (batch voxelisation).
+  /// Clears the grid and inserts every point of cloud (batch voxelisation, sort-based).
   void build(const PointCloud& cloud, TaskContext& task = TaskContext::none());
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
-  /// index of the first voxel created by this call (voxels from there on are new).
+  /// index of the first voxel this call created.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,
                            TaskContext& task = TaskContext::none());
-  /// Subtracts one earlier-inserted point's contribution from its voxel. The point keeps its
-  /// voxel index; removing a point twice is the caller's error.
+  /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
 
   const VoxelKey& key(std::size_t voxel) const noexcept { return m_keys[voxel]; }
-  const Moments& moments(std::size_t voxel) const noexcept { return m_moments[voxel]; }
   const std::vector<VoxelKey>& keys() const noexcept { return m_keys; }
-  const std::vector<Moments>& allMoments() const noexcept { return m_moments; }
+  const FixedMoments& fixedMoments(std::size_t voxel) const noexcept { return m_moments[voxel]; }
+  const std::vector<FixedMoments>& allFixedMoments() const noexcept { return m_moments; }
+  /// Points in the voxel.
+  std::uint64_t count(std::size_t voxel) const noexcept { return m_moments[voxel].n; }
   /// Voxel index of every inserted point.
   const std::vector<std::uint32_t>& pointVoxel() const noexcept { return m_pointVoxel; }
 
+  /// Voxel holding key, if occupied. The first call after build() creates the hash index.
   std::optional<std::uint32_t> find(const VoxelKey& key) const;
-  /// Key of the voxel holding a local-frame position; throws ParameterError outside the key range
-  /// (+-2^20 voxels) or for NaN.
-  VoxelKey keyOf(const Eigen::Vector3f& position) const;
+  /// Quantised grid-frame coordinates of a local-frame position; throws ParameterError for NaN
+  /// or outside the key range (+-2^20 voxels).
+  std::array<std::int64_t, 3> quantize(const Eigen::Vector3f& position) const;
+  VoxelKey keyOf(const Eigen::Vector3f& position) const { return keyOfQuanta(quantize(position)); }
+  static VoxelKey keyOfQuanta(const std::array<std::int64_t, 3>& q) noexcept {
+    return {static_cast<std::int32_t>(q[0] >> FixedMoments::kQuantaBits),
+            static_cast<std::int32_t>(q[1] >> FixedMoments::kQuantaBits),
+            static_cast<std::int32_t>(q[2] >> FixedMoments::kQuantaBits)};
+  }
+  /// The voxel centre in quanta: the reference that makes a voxel's or a support's sums small.
+  static std::array<std::int64_t, 3> centreQuanta(const VoxelKey& key) noexcept {
+    constexpr std::int64_t half = FixedMoments::kQuantaPerVoxel / 2;
+    return {key.i * FixedMoments::kQuantaPerVoxel + half, key.j * FixedMoments::kQuantaPerVoxel + half,
+            key.k * FixedMoments::kQuantaPerVoxel + half};
+  }
   Eigen::Vector3d centre(const VoxelKey& key) const {
     return (Eigen::Vector3d(key.i, key.j, key.k).array() + 0.5).matrix() * m_voxelSize;
   }
-  /// Mean and unbiased covariance of voxel's points in the local frame.
+  /// Moments of fixed (any sum of voxels) relative to the centre of `around`, in metres.
+  Moments decode(const FixedMoments& fixed, const VoxelKey& around) const {
+    return fixed.decode(centreQuanta(around), m_quantum);
+  }
+  /// The voxel's own moments relative to its centre, in metres.
+  Moments moments(std::size_t voxel) const { return decode(m_moments[voxel], m_keys[voxel]); }
+  /// Mean (local frame) and unbiased covariance of the voxel's points.
   Eigen::Vector3d mean(std::size_t voxel) const;
-  Eigen::Matrix3d covariance(std::size_t voxel) const { return m_moments[voxel].covariance(); }
+  Eigen::Matrix3d covariance(std::size_t voxel) const { return moments(voxel).covariance(); }
 
   /// Bytes held per occupied voxel (records plus hash map), for the benchmarks.
   double bytesPerVoxel() const;
 
  private:
   std::uint32_t voxelFor(const VoxelKey& key);
+  /// quantize() without the checks, for coordinates already known to be in range.
+  std::array<std::int64_t, 3> quantizeUnchecked(float x, float y, float z) const noexcept {
+    return {roundToStep(x), roundToStep(y), roundToStep(z)};
+  }
+  /// floor(value * quanta per metre + 0.5) without a libm call (the hot loop of build()).
+  std::int64_t roundToStep(float value) const noexcept {
+    const double scaled = static_cast<double>(value) * m_quantaPerMetre + 0.5;
+    const auto truncated = static_cast<std::int64_t>(scaled);
+    return truncated - (scaled < static_cast<double>(truncated) ? 1 : 0);
+  }
+  /// Builds the key -> voxel hash map on first use (build() does not need it).
+  void ensureIndex() const;
+  void clear();
 
   double m_voxelSize;
-  double m_inverseVoxelSize;
+  double m_quantum;
+  double m_quantaPerMetre;
   std::vector<VoxelKey> m_keys;
-  std::vector<Moments> m_moments;
+  std::vector<FixedMoments> m_moments;
   std::vector<std::uint32_t> m_pointVoxel;
-  absl::flat_hash_map<std::uint64_t, std::uint32_t> m_index;
+  // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
+  mutable absl::flat_hash_map<std::uint64_t, std::uint32_t> m_index;
+  mutable std::unique_ptr<std::once_flag> m_indexOnce = std::make_unique<std::once_flag>();
+  // Reused by build() so repeated builds do not touch fresh pages.
+  std::vector<std::uint64_t> m_sortItems;
+  std::vector<std::uint64_t> m_sortScratch;
 };
 
 }  // namespace lidarscope::core

@@ -43,7 +43,7 @@ MappedFile::MappedFile(const std::string& path) : m_path(path) {
 }
 
 MappedFile::~MappedFile() {
-  if (m_data != nullptr) {
+  if (m_owned && m_data != nullptr) {
     ::munmap(const_cast<unsigned char*>(m_data), m_size);
   }
 }

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 
 namespace lidarscope::core::io {
 
@@ -11,6 +12,10 @@ namespace lidarscope::core::io {
 class MappedFile {
  public:
   explicit MappedFile(const std::string& path);
+  /// A non-owning view of bytes already in memory, named `path` in error messages (fuzzing,
+  /// in-memory sources). The bytes must outlive the view.
+  MappedFile(std::string path, const unsigned char* data, std::size_t size)
+      : m_path(std::move(path)), m_data(data), m_size(size), m_owned(false) {}
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
@@ -23,6 +28,7 @@ class MappedFile {
   std::string m_path;
   const unsigned char* m_data = nullptr;
   std::size_t m_size = 0;
+  bool m_owned = true;
 };
 
 }  // namespace lidarscope::core::io

@@ -112,6 +112,9 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
       continue;
     }
     const auto words = splitWords(line, true);
+    if (words.empty()) {
+      continue;  // only separators (",,;") count as a blank line
+    }
     if (!isNumber(words[0])) {
       if (!columns.empty() || namesFromFile) {
         throw IoError(path, "line " + std::to_string(lineNumber) + ", column 1",

@@ -1,5 +1,5 @@
 // Voxelisation speed: the seven Oakland part3 blocks concatenated (614,627 points) and a
-// synthetic 5M-point cloud, 0.1 m voxels. Run: build/release/tests/bench/bench_voxelize
+// synthetic 5M-point street in scan order (and shuffled, the worst case), 0.1 m voxels. Run: build/release/tests/bench/bench_voxelize
 // --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
@@ -25,17 +25,48 @@ const PointCloud& oakland() {
   return cloud;
 }
 
-const PointCloud& synthetic5M() {
-  // A street-like mix: ground plane, two facades, noise; 100 x 60 m.
-  static const PointCloud cloud = [] {
-    PointCloud ground = lidarscope::test::flatGround(5000000, 100.0, 60.0, 0.02, 51);
-    lidarscope::test::Rng rng(52);
-    for (std::size_t i = 0; i < ground.size(); i += 3) {
-      ground.z()[i] = static_cast<float>(rng.uniform(0.0, 10.0));
-      ground.y()[i] = (i % 2 == 0) ? 0.0F : 60.0F;
+/// A 100 x 60 m street scanned push-broom style (5,000 lines of 1,000 points: ground, then the
+/// two facades), in acquisition order as a real sensor delivers it.
+PointCloud makeStreet(bool shuffled) {
+  constexpr std::size_t kLines = 5000;
+  constexpr std::size_t kPerLine = 1000;
+  PointCloud cloud;
+  cloud.resize(kLines * kPerLine);
+  lidarscope::test::Rng rng(51);
+  std::size_t p = 0;
+  for (std::size_t line = 0; line < kLines; ++line) {
+    const double x = 100.0 * static_cast<double>(line) / kLines;
+    for (std::size_t s = 0; s < kPerLine; ++s, ++p) {
+      const double t = static_cast<double>(s) / kPerLine;  // sweep parameter along the line
+      Eigen::Vector3d point;
+      if (t < 0.2) {
+        point = {x, 0.02 * rng.normal(), 10.0 * t / 0.2};  // facade at y = 0
+      } else if (t < 0.8) {
+        point = {x, 60.0 * (t - 0.2) / 0.6, 0.02 * rng.normal()};  // ground
+      } else {
+        point = {x, 60.0 + 0.02 * rng.normal(), 10.0 * (1.0 - t) / 0.2};  // facade at y = 60
+      }
+      cloud.setWorldPoint(p, point);
     }
-    return ground;
-  }();
+  }
+  if (shuffled) {
+    for (std::size_t i = cloud.size() - 1; i > 0; --i) {
+      const std::size_t j = rng.next() % (i + 1);
+      std::swap(cloud.x()[i], cloud.x()[j]);
+      std::swap(cloud.y()[i], cloud.y()[j]);
+      std::swap(cloud.z()[i], cloud.z()[j]);
+    }
+  }
+  return cloud;
+}
+
+const PointCloud& street5M() {
+  static const PointCloud cloud = makeStreet(false);
+  return cloud;
+}
+
+const PointCloud& street5MShuffled() {
+  static const PointCloud cloud = makeStreet(true);
   return cloud;
 }
 
@@ -52,8 +83,8 @@ void voxelize(benchmark::State& state, const PointCloud& cloud) {
   state.counters["points"] = static_cast<double>(cloud.size());
   state.counters["voxels"] = static_cast<double>(grid.voxelCount());
   state.counters["bytes_per_voxel"] = grid.bytesPerVoxel();
-  state.counters["ms_per_Mpoint"] = benchmark::Counter(
-      static_cast<double>(cloud.size()) / 1e3 * static_cast<double>(state.iterations()),
+  state.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(cloud.size()) * static_cast<double>(state.iterations()) * 1e-9,
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
@@ -68,15 +99,17 @@ void voxelizeCold(benchmark::State& state, const PointCloud& cloud) {
     grid.build(cloud);
     benchmark::DoNotOptimize(grid.voxelCount());
   }
-  state.counters["ms_per_Mpoint"] = benchmark::Counter(
-      static_cast<double>(cloud.size()) / 1e3 * static_cast<double>(state.iterations()),
+  state.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(cloud.size()) * static_cast<double>(state.iterations()) * 1e-9,
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 BENCHMARK_CAPTURE(voxelize, oakland_warm, oakland())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(voxelizeCold, oakland_cold, oakland())->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(voxelize, synthetic5M_warm, synthetic5M())->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(voxelizeCold, synthetic5M_cold, synthetic5M())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(voxelize, street5M_warm, street5M())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(voxelizeCold, street5M_cold, street5M())->Unit(benchmark::kMillisecond);
+// Worst case: the same points in random order (every point a cache miss).
+BENCHMARK_CAPTURE(voxelize, street5M_shuffled_warm, street5MShuffled())->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/grid/FixedMoments.h"
 #include "core/grid/Moments.h"
 #include "core/grid/VoxelGrid.h"
 #include "tests/support/SyntheticClouds.h"
@@ -105,6 +106,33 @@ TEST(Moments, UtmSizedTranslationKeepsCovariance) {
     naive.add(p + Eigen::Vector3d(1e6, 1e6, 1e6));
   }
   EXPECT_GT((naive.covariance() - near).norm() / near.norm(), 1e-6);
+}
+
+}  // namespace
+}  // namespace lidarscope::core
+
+namespace lidarscope::core {
+namespace {
+
+TEST(FixedMoments, WrapAroundSumsDecodeExactly) {
+  // Grid-frame coordinates near 2^32 quanta overflow sums of squares; relative to a nearby
+  // reference the true values come back bit for bit.
+  test::Rng rng(7);
+  FixedMoments far;
+  FixedMoments near;
+  const std::int64_t base = (std::int64_t{1} << 32) - 12345;
+  for (int i = 0; i < 1000; ++i) {
+    const std::array<std::int64_t, 3> local = {static_cast<std::int64_t>(rng.next() % 8192) - 4096,
+                                               static_cast<std::int64_t>(rng.next() % 8192) - 4096,
+                                               static_cast<std::int64_t>(rng.next() % 8192) - 4096};
+    near.add(local);
+    far.add({local[0] + base, local[1] - base, local[2] + 3 * base});
+  }
+  EXPECT_EQ(far.relativeTo({base, -base, 3 * base}), near);
+  FixedMoments a = far;
+  a -= near;  // subtracting a different frame's sums is meaningless but must still be a ring op
+  a += near;
+  EXPECT_EQ(a, far);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include "core/common/Error.h"
 #include "core/grid/VoxelGrid.h"
+
+#include <tuple>
 #include "tests/support/SyntheticClouds.h"
 
 namespace lidarscope::core {
@@ -29,23 +31,34 @@ TEST(VoxelGrid, MomentsMatchABruteForceGrouping) {
   const PointCloud cloud = test::uniformBall(20000, 1.0, 11);
   VoxelGrid grid(0.25);
   grid.build(cloud);
-  // Brute force: group points by key with std::map, accumulate about the voxel centre.
-  std::map<std::uint64_t, Moments> expected;
+  // Brute force: group the quantised points by key with std::map.
+  std::map<std::uint64_t, FixedMoments> expected;
+  std::map<std::uint64_t, Moments> floating;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const VoxelKey key = grid.keyOf(cloud.localPoint(i));
-    expected[key.packed()].add(cloud.localPoint(i).cast<double>() - grid.centre(key));
+    const auto q = grid.quantize(cloud.localPoint(i));
+    const VoxelKey key = VoxelGrid::keyOfQuanta(q);
+    expected[key.packed()].add(q);
+    floating[key.packed()].add(cloud.localPoint(i).cast<double>() - grid.centre(key));
   }
   ASSERT_EQ(grid.voxelCount(), expected.size());
-  double total = 0;
+  std::uint64_t total = 0;
   for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
-    const Moments& want = expected.at(grid.key(v).packed());
-    EXPECT_EQ(grid.moments(v).n, want.n);
-    EXPECT_TRUE(grid.moments(v).s2.isApprox(want.s2, 1e-12));
-    total += grid.moments(v).n;
+    EXPECT_EQ(grid.fixedMoments(v), expected.at(grid.key(v).packed()));  // exact
+    // Decoded moments equal the floating-point ones up to the 0.06 mm quantisation.
+    const Moments want = floating.at(grid.key(v).packed());
+    const Moments got = grid.moments(v);
+    EXPECT_LT((got.s1 - want.s1).cwiseAbs().maxCoeff(), want.n * grid.quantum());
+    total += grid.count(v);
   }
-  EXPECT_EQ(total, static_cast<double>(cloud.size()));
+  EXPECT_EQ(total, cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     ASSERT_EQ(grid.key(grid.pointVoxel()[i]), grid.keyOf(cloud.localPoint(i)));
+  }
+  // Voxels come sorted by (k, j, i), x fastest.
+  for (std::size_t v = 1; v < grid.voxelCount(); ++v) {
+    const VoxelKey& a = grid.key(v - 1);
+    const VoxelKey& b = grid.key(v);
+    ASSERT_LT(std::make_tuple(a.k, a.j, a.i), std::make_tuple(b.k, b.j, b.i));
   }
 }
 
@@ -54,30 +67,30 @@ TEST(VoxelGrid, IncrementalBatchesEqualOneBatch) {
   VoxelGrid whole(0.1);
   whole.build(cloud);
   VoxelGrid streamed(0.1);
-  std::size_t newVoxels = 0;
   for (std::size_t start = 0; start < cloud.size(); start += 777) {
     const std::size_t count = std::min<std::size_t>(777, cloud.size() - start);
     const std::size_t before = streamed.voxelCount();
     EXPECT_EQ(streamed.insertPoints(cloud.x().data() + start, cloud.y().data() + start,
                                     cloud.z().data() + start, count),
               before);
-    newVoxels += streamed.voxelCount() - before;
   }
   ASSERT_EQ(streamed.voxelCount(), whole.voxelCount());
-  EXPECT_EQ(newVoxels, whole.voxelCount());
-  EXPECT_EQ(streamed.pointVoxel(), whole.pointVoxel());
   for (std::size_t v = 0; v < whole.voxelCount(); ++v) {
-    EXPECT_EQ(streamed.key(v), whole.key(v));
-    EXPECT_EQ(streamed.moments(v).n, whole.moments(v).n);
-    EXPECT_EQ(streamed.moments(v).s2, whole.moments(v).s2);  // same order of additions: exact
+    const auto found = streamed.find(whole.key(v));
+    ASSERT_TRUE(found.has_value());
+    // Integer sums: any insertion order gives the same bits.
+    EXPECT_EQ(streamed.fixedMoments(*found), whole.fixedMoments(v));
+  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    ASSERT_EQ(streamed.key(streamed.pointVoxel()[i]), whole.key(whole.pointVoxel()[i]));
   }
 }
 
-TEST(VoxelGrid, RemovingPointsRestoresTheEarlierMoments) {
+TEST(VoxelGrid, RemovingPointsRestoresTheEarlierMomentsExactly) {
   const PointCloud cloud = test::uniformBall(3000, 0.5, 13);
   VoxelGrid grid(0.2);
   grid.insertPoints(cloud.x().data(), cloud.y().data(), cloud.z().data(), 2000);
-  const std::vector<Moments> before = grid.allMoments();
+  const std::vector<FixedMoments> before = grid.allFixedMoments();
   const std::size_t voxelsBefore = grid.voxelCount();
   grid.insertPoints(cloud.x().data() + 2000, cloud.y().data() + 2000, cloud.z().data() + 2000,
                     1000);
@@ -85,12 +98,27 @@ TEST(VoxelGrid, RemovingPointsRestoresTheEarlierMoments) {
     grid.removePoint(i, cloud.localPoint(i));
   }
   for (std::size_t v = 0; v < voxelsBefore; ++v) {
-    EXPECT_EQ(grid.moments(v).n, before[v].n);
-    EXPECT_LT((grid.moments(v).s2 - before[v].s2).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(grid.fixedMoments(v), before[v]);
   }
   for (std::size_t v = voxelsBefore; v < grid.voxelCount(); ++v) {
-    EXPECT_EQ(grid.moments(v).n, 0.0) << "voxel created by removed points keeps its slot, empty";
+    EXPECT_EQ(grid.count(v), 0U) << "voxel created by removed points keeps its slot, empty";
   }
+}
+
+TEST(VoxelGrid, HugeBoundingBoxFallsBackToHashing) {
+  // Two clusters 5 km apart at 1 cm voxels: more than 2^32 voxels in the bounding box.
+  PointCloud cloud = test::uniformBall(2000, 0.5, 15);
+  for (std::size_t i = 0; i < cloud.size(); i += 2) {
+    cloud.x()[i] += 5000.0F;
+  }
+  VoxelGrid grid(0.01);
+  grid.build(cloud);
+  std::uint64_t total = 0;
+  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
+    total += grid.count(v);
+  }
+  EXPECT_EQ(total, cloud.size());
+  EXPECT_EQ(grid.key(grid.pointVoxel()[0]), grid.keyOf(cloud.localPoint(0)));
 }
 
 TEST(VoxelGrid, CancelledBuildThrows) {

@@ -108,6 +108,11 @@ TEST_F(BadInput, UnknownOrMissingFields) {
                   "no vertex element");
 }
 
+TEST_F(BadInput, SeparatorOnlyLinesAreBlank) {  // found by fuzz_readers
+  const ReadResult result = readCloud(write("commas.csv", " ,;\n1,2,3\n,,\n4;5;6\n"));
+  EXPECT_EQ(result.cloud.size(), 2U);
+}
+
 TEST_F(BadInput, NonNumericText) {
   EXPECT_CONTAINS(errorOf(write("word.xyz", "1 2 3\n4 5 abc\n")),
                   "line 2, column 3: 'abc' is not a number");
