@@ -192,6 +192,13 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   for (const auto& extra : extras) {
     described = std::max(described, extra.offset + scalarSize(extra.type));
   }
+  constexpr std::size_t kMaxExtraColumns = 1024;
+  if (extras.size() + (recordLength - described) > kMaxExtraColumns) {
+    throw IoError(path, "byte " + std::to_string(las::kRecordLength),
+                  std::to_string(extras.size() + (recordLength - described)) +
+                      " extra-bytes columns per point exceed the limit of " +
+                      std::to_string(kMaxExtraColumns) + " (corrupt header?)");
+  }
   for (std::size_t b = described; b < recordLength; ++b) {
     extras.push_back({"extra_byte_" + std::to_string(b - base), ScalarType::UInt8, b});
   }
