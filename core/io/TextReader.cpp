@@ -228,6 +228,9 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
         }
       }
     }
+    if (words.empty()) {
+      continue;  // a line of separators only
+    }
     if (words.size() != expected) {
       throw IoError(path, "line " + std::to_string(lineNumber),
                     std::to_string(words.size()) + " values, expected " + std::to_string(expected));
