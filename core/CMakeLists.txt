@@ -1,6 +1,7 @@
 # lidarscope_core: the engine. Never links Qt or VTK (tests/core/CoreIsolationTest checks).
 add_library(lidarscope_core STATIC
   common/Error.cpp
+  common/Parallel.cpp
   common/TaskContext.cpp
   cloud/ScalarType.cpp
   cloud/PointField.cpp
@@ -24,9 +25,15 @@ add_library(lidarscope_core STATIC
   grid/Moments.cpp
   grid/RadixSort.cpp
   grid/VoxelGrid.cpp
+  support/DirectSupport.cpp
+  support/FastSupport.cpp
+  support/ScanOrder.cpp
+  support/ScanSupport.cpp
+  support/SupportMethod.cpp
+  support/SupportSums.cpp
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map Threads::Threads)
+target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads)
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)

@@ -2,6 +2,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   MomentsTest.cpp
   PointCloudTest.cpp
+  SupportSumsTest.cpp
   TaskContextTest.cpp
   VoxelGridTest.cpp
 )

@@ -1,0 +1,153 @@
+// The seed's scan methods (Lalonde et al.): visit voxels row by row and, when the previous result
+// lies within d < k/2 voxels along the row, move it: subtract the d slabs that left the cube and
+// add the d slabs that entered (2 d k^2 reads instead of k^3).
+
+#include <absl/container/flat_hash_map.h>
+
+#include <algorithm>
+
+#include "core/support/CubeReader.h"
+#include "core/support/ScanOrder.h"
+#include "core/support/SupportSums.h"
+
+namespace lidarscope::core::detail {
+
+namespace {
+
+void resetHistograms(SupportStats& stats) {
+  for (auto& histogram : stats.gapHistogram) {
+    histogram.assign(static_cast<std::size_t>(stats.k) + 1, 0);
+  }
+}
+
+/// Moves the cube sum `sums` of `from` along axis by d > 0 voxels to `to`; returns reads.
+std::uint64_t slideCube(const VoxelGrid& grid, const VoxelKey& from, int axis, int d, int h,
+                        FixedMoments& sums) {
+  std::uint64_t reads = 0;
+  for (int t = 0; t < d; ++t) {
+    VoxelKey lo{from.i - h, from.j - h, from.k - h};
+    VoxelKey hi{from.i + h, from.j + h, from.k + h};
+    // Leaving slab at from - h + t, entering slab at from + h + 1 + t (along axis).
+    VoxelKey leaveLo = lo;
+    VoxelKey leaveHi = hi;
+    VoxelKey enterLo = lo;
+    VoxelKey enterHi = hi;
+    std::int32_t* coordinates[4] = {axis == 0 ? &leaveLo.i : axis == 1 ? &leaveLo.j : &leaveLo.k,
+                                    axis == 0 ? &leaveHi.i : axis == 1 ? &leaveHi.j : &leaveHi.k,
+                                    axis == 0 ? &enterLo.i : axis == 1 ? &enterLo.j : &enterLo.k,
+                                    axis == 0 ? &enterHi.i : axis == 1 ? &enterHi.j : &enterHi.k};
+    const std::int32_t centre = along(from, axis);
+    *coordinates[0] = *coordinates[1] = centre - h + t;
+    *coordinates[2] = *coordinates[3] = centre + h + 1 + t;
+    reads += accumulateBox(grid, leaveLo, leaveHi, true, sums);
+    reads += accumulateBox(grid, enterLo, enterHi, false, sums);
+  }
+  return reads;
+}
+
+}  // namespace
+
+void defaultScanSums(const VoxelGrid& grid, int h, ScanAxis scanAxis, SupportResult& out,
+                     TaskContext& task) {
+  SupportStats& stats = out.stats;
+  resetHistograms(stats);
+  const int axis = static_cast<int>(scanAxis);
+  const auto order = scanOrder(grid, scanAxis);
+  grid.find({0, 0, 0});  // build the hash index
+  const std::size_t noGap = static_cast<std::size_t>(stats.k);
+  for (std::size_t s = 0; s < order.size(); ++s) {
+    if ((s & 0x3FFF) == 0) {
+      task.checkCancelled();
+      task.reportProgress(static_cast<double>(s) / static_cast<double>(order.size()), "support");
+    }
+    const std::uint32_t v = order[s];
+    const VoxelKey& key = grid.key(v);
+    FixedMoments sums;
+    bool reused = false;
+    std::size_t bin = noGap;
+    if (s > 0) {
+      const std::uint32_t previous = order[s - 1];
+      const VoxelKey& before = grid.key(previous);
+      if (sameRow(before, key, axis)) {
+        const int d = along(key, axis) - along(before, axis);
+        bin = std::min<std::size_t>(static_cast<std::size_t>(d), noGap);
+        if (2 * d < stats.k) {
+          sums = out.sums[previous];
+          stats.reads += slideCube(grid, before, axis, d, h, sums);
+          reused = true;
+        }
+      }
+    }
+    if (!reused) {
+      stats.reads += accumulateCube(grid, key, h, sums);
+    }
+    stats.reused += reused ? 1 : 0;
+    ++stats.gapHistogram[axis][bin];
+    out.sums[v] = sums;
+  }
+}
+
+void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskContext& task) {
+  SupportStats& stats = out.stats;
+  resetHistograms(stats);
+  const auto order = scanOrder(grid, ScanAxis::X);  // (k, j, i): y- and z-rows come back later
+  grid.find({0, 0, 0});
+  // Last visited voxel of each y-row (same i, k) and z-row (same i, j).
+  const auto rowKey = [](std::int32_t a, std::int32_t b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+           static_cast<std::uint32_t>(b);
+  };
+  absl::flat_hash_map<std::uint64_t, std::uint32_t> lastInY;
+  absl::flat_hash_map<std::uint64_t, std::uint32_t> lastInZ;
+  lastInY.reserve(order.size());
+  lastInZ.reserve(order.size());
+  const std::size_t noGap = static_cast<std::size_t>(stats.k);
+  for (std::size_t s = 0; s < order.size(); ++s) {
+    if ((s & 0x3FFF) == 0) {
+      task.checkCancelled();
+      task.reportProgress(static_cast<double>(s) / static_cast<double>(order.size()), "support");
+    }
+    const std::uint32_t v = order[s];
+    const VoxelKey& key = grid.key(v);
+    // Candidates: the previous result along x, y and z, with their gaps.
+    std::int64_t candidate[3] = {-1, -1, -1};
+    if (s > 0 && sameRow(grid.key(order[s - 1]), key, 0)) {
+      candidate[0] = order[s - 1];
+    }
+    auto& yEntry = lastInY[rowKey(key.i, key.k)];
+    auto& zEntry = lastInZ[rowKey(key.i, key.j)];
+    const bool hadY = yEntry != 0;
+    const bool hadZ = zEntry != 0;
+    if (hadY) candidate[1] = yEntry - 1;  // stored + 1 so that 0 means "none"
+    if (hadZ) candidate[2] = zEntry - 1;
+    int bestAxis = -1;
+    int bestGap = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (candidate[axis] < 0) {
+        ++stats.gapHistogram[axis][noGap];
+        continue;
+      }
+      const int d = along(key, axis) - along(grid.key(static_cast<std::size_t>(candidate[axis])), axis);
+      ++stats.gapHistogram[axis][std::min<std::size_t>(static_cast<std::size_t>(d), noGap)];
+      if (bestAxis < 0 || d < bestGap) {
+        bestAxis = axis;
+        bestGap = d;
+      }
+    }
+    FixedMoments sums;
+    if (bestAxis >= 0 && 2 * bestGap < stats.k) {
+      const auto previous = static_cast<std::uint32_t>(candidate[bestAxis]);
+      sums = out.sums[previous];
+      stats.reads += slideCube(grid, grid.key(previous), bestAxis, bestGap, h, sums);
+      ++stats.reused;
+      ++stats.reusedAlong[bestAxis];
+    } else {
+      stats.reads += accumulateCube(grid, key, h, sums);
+    }
+    out.sums[v] = sums;
+    yEntry = v + 1;
+    zEntry = v + 1;
+  }
+}
+
+}  // namespace lidarscope::core::detail

@@ -1,0 +1,54 @@
+#include "core/support/SupportSums.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::core {
+
+int supportHalfWidth(double radius, double voxelSize) {
+  if (!(radius > 0.0) || !std::isfinite(radius)) {
+    throw ParameterError("support radius must be a positive number of metres (got " +
+                         std::to_string(radius) + ")");
+  }
+  // A tiny tolerance so 0.4 / 0.1 = 4.000000000000001 counts as 4, not 5.
+  const double ratio = radius / voxelSize;
+  const int h = static_cast<int>(std::ceil(ratio - 1e-9));
+  if (h > 127) {
+    throw ParameterError("support radius " + std::to_string(radius) + " m is " +
+                         std::to_string(h) + " voxels: at most 127 voxels are supported; use a "
+                         "larger voxel size");
+  }
+  return std::max(h, 1);
+}
+
+void computeSupportSums(const VoxelGrid& grid, const SupportParameters& parameters,
+                        SupportResult& out, TaskContext& task) {
+  const int h = supportHalfWidth(parameters.radius, grid.voxelSize());
+  if (parameters.spherical && parameters.method != SupportMethod::Direct) {
+    throw ParameterError("a spherical support is available with the direct method only");
+  }
+  out.stats = SupportStats{};
+  out.stats.k = 2 * h + 1;
+  out.stats.voxels = grid.voxelCount();
+  out.sums.resize(grid.voxelCount());
+  task.reportProgress(0.0, "support");
+  const auto start = std::chrono::steady_clock::now();
+  switch (parameters.method) {
+    case SupportMethod::Direct:
+      detail::directSums(grid, h, parameters.spherical, parameters.threads, out, task);
+      break;
+    case SupportMethod::DefaultScan:
+      detail::defaultScanSums(grid, h, parameters.scanAxis, out, task);
+      break;
+    case SupportMethod::OptimizedScan: detail::optimizedScanSums(grid, h, out, task); break;
+    case SupportMethod::Fast: detail::fastSums(grid, h, parameters.threads, out, task); break;
+  }
+  out.stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  task.reportProgress(1.0, "support");
+}
+
+}  // namespace lidarscope::core
