@@ -1,12 +1,11 @@
 // Fast: row prefix sums swept against neighbouring rows ("row sweep"), our own method.
 //
-// Voxels in (k, j, i) order form rows along x. Per row we keep inclusive prefix sums of the
-// moments, so the sum of any run of a row between two x bounds costs two loads. The support cube
-// of voxel (i, j, k) is the union of the k x k rows (j + dj, k + dk) cut to [i - h, i + h]; for a
-// whole target row these neighbour rows are found by k monotone cursors (no hashing), and each is
-// merged once against the target row with two moving pointers. Cost per voxel: one prefix
-// difference per non-empty neighbour row; empty rows and empty cells cost nothing, so sparse lidar
-// grids pay for what they hold, not for k^3.
+// Voxels in (k, j, i) order form rows along x. The support cube of voxel (i, j, k) is the union of
+// the k x k rows (j + dj, k + dk) cut to [i - h, i + h]. For a whole target row these neighbour
+// rows are found by k monotone cursors (no hashing), and each is swept once against the target row
+// with a sliding window (add the voxel entering at x + h, subtract the one leaving at x - h).
+// Every occupied voxel of a neighbour row is read at most twice per sweep; empty rows and empty
+// cells cost nothing, so sparse lidar grids pay for what they hold, not for k^3.
 
 #include <algorithm>
 #include <atomic>
@@ -20,97 +19,108 @@ namespace lidarscope::core::detail {
 
 namespace {
 
-struct Row {
-  std::int32_t k;
-  std::int32_t j;
-  std::uint32_t begin;  // in sorted voxel order
-  std::uint32_t end;
-};
+// A row along x: {k, j, begin, end} with begin/end in sorted voxel order (k and j biased by 2^31
+// so that unsigned comparison orders them).
+using Row = std::array<std::uint32_t, 4>;
 
-bool rowBefore(const Row& row, std::int32_t k, std::int32_t j) {
-  return row.k < k || (row.k == k && row.j < j);
+std::uint32_t biased(std::int32_t c) { return static_cast<std::uint32_t>(c) ^ 0x80000000U; }
+
+bool rowBefore(const Row& row, std::uint32_t k, std::uint32_t j) {
+  return row[0] < k || (row[0] == k && row[1] < j);
 }
 
 }  // namespace
 
 void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, TaskContext& task) {
-  const auto order = scanOrder(grid, ScanAxis::X);
-  const std::size_t count = order.size();
-  // Sorted copies: x coordinate and prefix sums per row.
-  std::vector<std::int32_t> xs(count);
-  std::vector<FixedMoments> prefix(count);
-  std::vector<Row> rows;
-  rows.reserve(count / 2 + 1);
+  // Batch-built grids are already in (k, j, i) order; others get a sorted permutation.
+  const std::size_t count = grid.voxelCount();
+  SupportWorkspace& work = out.workspace;
+  const std::vector<std::uint32_t>& order = work.order;
+  const bool identity = scanOrder(grid, ScanAxis::X, work.order, work.sortItems);
+  // Sorted copies of what the sweep reads: x per voxel (4 bytes) and the moments (only when the
+  // grid is not already sorted), plus one record per row.
+  std::vector<std::int32_t>& xs = work.xs;
+  xs.resize(count);
+  std::vector<FixedMoments>& sortedMoments = work.sortedMoments;
+  if (!identity) {
+    sortedMoments.resize(count);
+  }
+  std::vector<Row>& rows = work.rows;
+  rows.clear();
   for (std::size_t s = 0; s < count; ++s) {
     const VoxelKey& key = grid.key(order[s]);
     xs[s] = key.i;
-    if (rows.empty() || rows.back().k != key.k || rows.back().j != key.j) {
-      rows.push_back({key.k, key.j, static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(s)});
-      prefix[s] = grid.fixedMoments(order[s]);
-    } else {
-      prefix[s] = prefix[s - 1];
-      prefix[s] += grid.fixedMoments(order[s]);
+    if (!identity) {
+      sortedMoments[s] = grid.fixedMoments(order[s]);
     }
-    rows.back().end = static_cast<std::uint32_t>(s + 1);
+    if (rows.empty() || rows.back()[0] != biased(key.k) || rows.back()[1] != biased(key.j)) {
+      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s), 0});
+    }
+    rows.back()[3] = static_cast<std::uint32_t>(s + 1);
   }
+  const FixedMoments* moments = identity ? grid.allFixedMoments().data() : sortedMoments.data();
   task.checkCancelled();
 
   std::atomic<std::uint64_t> reads{0};
   std::atomic<std::size_t> done{0};
   const int width = 2 * h + 1;
-  parallelChunks(rows.size(), 2048, threads, [&](std::size_t firstRow, std::size_t lastRow) {
+  parallelChunks(rows.size(), 4096, threads, [&](std::size_t firstRow, std::size_t lastRow) {
     task.checkCancelled();
     std::uint64_t localReads = 0;
     // One cursor per dk: the first row at or after (k + dk, j - h); moves forward only.
     std::vector<std::size_t> cursor(static_cast<std::size_t>(width));
-    {
-      const Row& first = rows[firstRow];
-      for (int dk = -h; dk <= h; ++dk) {
-        cursor[static_cast<std::size_t>(dk + h)] = static_cast<std::size_t>(
-            std::partition_point(rows.begin(), rows.end(),
-                                 [&](const Row& row) { return rowBefore(row, first.k + dk, first.j - h); }) -
-            rows.begin());
-      }
+    const Row& first = rows[firstRow];
+    const auto offset = [](std::uint32_t c, int d) { return c + static_cast<std::uint32_t>(d); };
+    for (int dk = -h; dk <= h; ++dk) {
+      cursor[static_cast<std::size_t>(dk + h)] = static_cast<std::size_t>(
+          std::partition_point(rows.begin(), rows.end(),
+                               [&](const Row& row) {
+                                 return rowBefore(row, offset(first[0], dk), offset(first[1], -h));
+                               }) -
+          rows.begin());
     }
     std::vector<FixedMoments> sums;
     for (std::size_t r = firstRow; r < lastRow; ++r) {
       const Row& target = rows[r];
-      const std::uint32_t length = target.end - target.begin;
-      sums.assign(length, FixedMoments{});
+      const std::uint32_t length = target[3] - target[2];
+      if (sums.size() < length) {
+        sums.resize(length);
+      }
+      std::fill(sums.begin(), sums.begin() + length, FixedMoments{});
+      const std::int32_t* targetX = xs.data() + target[2];
+      const std::uint32_t jLow = offset(target[1], -h);
+      const std::uint32_t jHigh = offset(target[1], h);
       for (int dk = -h; dk <= h; ++dk) {
         std::size_t& c = cursor[static_cast<std::size_t>(dk + h)];
-        while (c < rows.size() && rowBefore(rows[c], target.k + dk, target.j - h)) {
+        const std::uint32_t kRow = offset(target[0], dk);
+        while (c < rows.size() && rowBefore(rows[c], kRow, jLow)) {
           ++c;
         }
-        for (std::size_t q = c;
-             q < rows.size() && rows[q].k == target.k + dk && rows[q].j <= target.j + h; ++q) {
+        for (std::size_t q = c; q < rows.size() && rows[q][0] == kRow && rows[q][1] <= jHigh; ++q) {
           const Row& neighbour = rows[q];
-          // Merge: for each target voxel, the neighbour run within [x - h, x + h].
-          std::uint32_t lo = neighbour.begin;
-          std::uint32_t hi = neighbour.begin;  // one past the last voxel with x <= target x + h
+          // Sliding window over the neighbour row: [lo, hi) holds its voxels within x +- h.
+          FixedMoments window;
+          std::uint32_t lo = neighbour[2];
+          std::uint32_t hi = neighbour[2];
+          const std::uint32_t end = neighbour[3];
           for (std::uint32_t t = 0; t < length; ++t) {
-            const std::int32_t x = xs[target.begin + t];
-            while (lo < neighbour.end && xs[lo] < x - h) {
-              ++lo;
+            const std::int32_t x = targetX[t];
+            while (hi < end && xs[hi] <= x + h) {
+              window += moments[hi++];
+              ++localReads;
             }
-            if (hi < lo) {
-              hi = lo;
-            }
-            while (hi < neighbour.end && xs[hi] <= x + h) {
-              ++hi;
+            while (lo < hi && xs[lo] < x - h) {
+              window -= moments[lo++];
+              ++localReads;
             }
             if (hi > lo) {
-              sums[t] += prefix[hi - 1];
-              if (lo > neighbour.begin) {
-                sums[t] -= prefix[lo - 1];
-              }
-              localReads += lo > neighbour.begin ? 2 : 1;
+              sums[t] += window;
             }
           }
         }
       }
       for (std::uint32_t t = 0; t < length; ++t) {
-        out.sums[order[target.begin + t]] = sums[t];
+        out.sums[order[target[2] + t]] = sums[t];
       }
     }
     reads += localReads;

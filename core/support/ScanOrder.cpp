@@ -6,7 +6,8 @@
 
 namespace lidarscope::core::detail {
 
-std::vector<std::uint32_t> scanOrder(const VoxelGrid& grid, ScanAxis axis) {
+bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>& order,
+               std::vector<std::pair<std::uint64_t, std::uint32_t>>& items) {
   const std::size_t count = grid.voxelCount();
   // 21 bits per biased coordinate: slowest, middle, fastest (the scan axis).
   const auto packed = [axis](const VoxelKey& key) {
@@ -18,20 +19,27 @@ std::vector<std::uint32_t> scanOrder(const VoxelGrid& grid, ScanAxis axis) {
     }
     return (bias(key.j) << 42) | (bias(key.i) << 21) | bias(key.k);
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> items(count);
+  order.resize(count);
   bool sorted = true;
+  std::uint64_t previous = 0;
+  for (std::size_t v = 0; v < count && sorted; ++v) {
+    const std::uint64_t key = packed(grid.key(v));
+    sorted = v == 0 || previous < key;
+    previous = key;
+  }
+  if (sorted) {
+    std::iota(order.begin(), order.end(), 0U);
+    return true;
+  }
+  items.resize(count);
   for (std::size_t v = 0; v < count; ++v) {
     items[v] = {packed(grid.key(v)), static_cast<std::uint32_t>(v)};
-    sorted = sorted && (v == 0 || items[v - 1].first < items[v].first);
   }
-  if (!sorted) {
-    std::sort(items.begin(), items.end());
-  }
-  std::vector<std::uint32_t> order(count);
+  std::sort(items.begin(), items.end());
   for (std::size_t s = 0; s < count; ++s) {
     order[s] = items[s].second;
   }
-  return order;
+  return false;
 }
 
 }  // namespace lidarscope::core::detail

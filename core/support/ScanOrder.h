@@ -2,6 +2,7 @@
 // Voxel visiting orders for the scan methods: rows along one axis, the rows one after another.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/grid/VoxelGrid.h"
@@ -21,6 +22,8 @@ inline bool sameRow(const VoxelKey& a, const VoxelKey& b, int axis) {
 
 /// Voxel indices sorted so that rows along `axis` are contiguous and increasing along it.
 /// Axis x gives (k, j, i) order, y gives (k, i, j), z gives (j, i, k).
-std::vector<std::uint32_t> scanOrder(const VoxelGrid& grid, ScanAxis axis);
+/// `items` is scratch; returns true when the order is the identity (batch-built grid, axis x).
+bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>& order,
+               std::vector<std::pair<std::uint64_t, std::uint32_t>>& items);
 
 }  // namespace lidarscope::core::detail

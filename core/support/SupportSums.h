@@ -3,7 +3,9 @@
 // centred on it (k = 2 ceil(r / v) + 1), by any of the four methods. All methods return the same
 // FixedMoments bit for bit (integer sums), which the tests check.
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/common/TaskContext.h"
@@ -41,9 +43,19 @@ struct SupportStats {
   double secondsPerVoxel() const { return voxels ? seconds / double(voxels) : 0.0; }
 };
 
+/// Scratch the methods reuse between runs, so a warm run touches no fresh pages.
+struct SupportWorkspace {
+  std::vector<std::uint32_t> order;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sortItems;
+  std::vector<std::int32_t> xs;
+  std::vector<FixedMoments> sortedMoments;
+  std::vector<std::array<std::uint32_t, 4>> rows;  // k, j, begin, end
+};
+
 struct SupportResult {
   std::vector<FixedMoments> sums;  ///< index = voxel index of the grid
   SupportStats stats;
+  SupportWorkspace workspace;
 };
 
 /// Half-width h = ceil(radius / voxel) in voxels (k = 2h + 1); throws ParameterError for a
