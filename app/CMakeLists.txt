@@ -5,6 +5,8 @@ add_executable(lidarscope-cli
   cli/CliSupport.cpp
   cli/InfoCommand.cpp
   cli/ConvertCommand.cpp
+  cli/FeaturesCommand.cpp
+  cli/BenchSupportCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)

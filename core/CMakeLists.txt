@@ -21,10 +21,13 @@ add_library(lidarscope_core STATIC
   io/ReaderSupport.cpp
   io/TextReader.cpp
   io/TextWriter.cpp
+  features/EigenFeatures.cpp
   grid/FixedMoments.cpp
   grid/Moments.cpp
   grid/RadixSort.cpp
   grid/VoxelGrid.cpp
+  pipeline/FeaturePipeline.cpp
+  settings/AnalysisSettings.cpp
   support/DirectSupport.cpp
   support/FastSupport.cpp
   support/ScanOrder.cpp

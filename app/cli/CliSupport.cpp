@@ -23,6 +23,31 @@ void addReadFlags(CLI::App& command, CommonOptions& options) {
       ->check(CLI::IsMember({"drop", "reject"}));
 }
 
+void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
+  command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)");
+  command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)");
+  command.add_option("--method", options.method, "Support method: direct|default|optimized|fast")
+      ->check(CLI::IsMember({"direct", "default", "optimized", "fast"}));
+  command.add_option("--axis", options.axis, "Scan axis of the default method: x|y|z")
+      ->check(CLI::IsMember({"x", "y", "z"}));
+  command.add_flag("--spherical", options.spherical, "Direct method: ball instead of cube");
+  command.add_option("--min-support", options.minSupport,
+                     "Fewest support points for features (default 5)");
+}
+
+core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common) {
+  core::AnalysisSettings settings;
+  settings.voxelSize = options.voxel;
+  settings.supportRadius = options.radius;
+  settings.method = *core::methodFromName(options.method);
+  settings.scanAxis = *core::axisFromName(options.axis);
+  settings.sphericalDirect = options.spherical;
+  settings.minSupportPoints = options.minSupport;
+  settings.threads = common.threads;
+  settings.validate();
+  return settings;
+}
+
 core::io::ReadOptions readOptionsFrom(const CommonOptions& options) {
   core::io::ReadOptions read;
   std::stringstream stream(options.columns);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/common/TaskContext.h"
+#include "core/settings/AnalysisSettings.h"
 #include "core/io/CloudIo.h"
 
 namespace lidarscope::app {
@@ -19,6 +20,21 @@ struct CommonOptions {
   std::string columns;
   std::string nonFinite = "drop";
 };
+
+/// The analysis flags (cli.md's common options) as strings until validated.
+struct AnalysisOptions {
+  double voxel = 0.1;
+  double radius = 0.4;
+  std::string method = "fast";
+  std::string axis = "x";
+  bool spherical = false;
+  int minSupport = 5;
+};
+
+/// Adds --voxel --radius --method --axis --spherical --min-support.
+void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);
+/// Settings from the flags; throws ParameterError for invalid combinations.
+core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common);
 
 /// Adds --json --progress --threads to a subcommand.
 void addCommonFlags(CLI::App& command, CommonOptions& options);

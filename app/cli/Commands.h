@@ -10,5 +10,7 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner addInfoCommand(CLI::App& cli);
 CommandRunner addConvertCommand(CLI::App& cli);
+CommandRunner addFeaturesCommand(CLI::App& cli);
+CommandRunner addBenchSupportCommand(CLI::App& cli);
 
 }  // namespace lidarscope::app

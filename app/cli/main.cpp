@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   std::map<std::string, app::CommandRunner> runners;
   runners["info"] = app::addInfoCommand(cli);
   runners["convert"] = app::addConvertCommand(cli);
+  runners["features"] = app::addFeaturesCommand(cli);
+  runners["bench-support"] = app::addBenchSupportCommand(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,5 +1,6 @@
 add_executable(core_tests
   CoreIsolationTest.cpp
+  EigenFeaturesTest.cpp
   MomentsTest.cpp
   PointCloudTest.cpp
   SupportSumsTest.cpp

@@ -78,3 +78,56 @@ TEST(Cli, FailuresExitNonZeroWithOneLineNamingTheFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, FeaturesWritesPerPointFieldsAndTimings) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(20000, 4, 4, 0.01, 44));
+  const CliRun run = runCli("features --json --radius 0.3 " + dir + "/ground.pcd " + dir + "/out.ply");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"points", "voxels", "voxelize_s", "support_s", "features_s", "total_s"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["points"], 20000);
+  EXPECT_EQ(json["k"], 7);
+  const auto cloud = lidarscope::core::io::readCloud(dir + "/out.ply").cloud;
+  const auto& normalZ = cloud.field("normal_z");
+  EXPECT_GT(normalZ.data<float>()[0], 0.99F) << "flat ground: vertical normals";
+  EXPECT_NE(cloud.findField("planarity"), nullptr);
+}
+
+TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
+  const CliRun radius = runCli("features --radius -1 /nonexistent.pcd /tmp/x.ply");
+  EXPECT_EQ(radius.exitCode, 1);
+  EXPECT_NE(radius.err.find("support radius must be a positive number"), std::string::npos) << radius.err;
+  const CliRun method = runCli("features --method quick a.pcd b.ply");
+  EXPECT_NE(method.exitCode, 0);
+  const CliRun spherical = runCli("features --spherical --method fast a.pcd b.ply");
+  EXPECT_NE(spherical.err.find("direct method only"), std::string::npos) << spherical.err;
+}
+
+TEST(Cli, BenchSupportWritesTheContractCsv) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/g.pcd", lidarscope::test::flatGround(5000, 3, 3, 0.01, 45));
+  const CliRun run = runCli("bench-support " + dir + "/g.pcd --radii 0.1,0.2 --methods direct,default,fast --out " +
+                            dir + "/t.csv --histograms " + dir + "/h.csv --json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  std::ifstream csv(dir + "/t.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "method,radius,k,voxels,seconds,us_per_voxel,reads_per_voxel,reuse_fraction");
+  int rows = 0;
+  std::string line;
+  while (std::getline(csv, line)) {
+    ++rows;
+  }
+  EXPECT_EQ(rows, 6);
+  EXPECT_EQ(nlohmann::json::parse(run.out)["runs"].size(), 6U);
+  std::ifstream histograms(dir + "/h.csv");
+  std::getline(histograms, header);
+  EXPECT_EQ(header, "method,radius,axis,gap,count");
+}
+
+}  // namespace

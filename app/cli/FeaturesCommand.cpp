@@ -1,0 +1,82 @@
+// lidarscope-cli features IN OUT: voxelise, support sums, eigen features; per-point fields in OUT.
+
+#include <cstdio>
+#include <memory>
+
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "core/pipeline/FeaturePipeline.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct FeaturesArguments {
+  std::string input;
+  std::string output;
+  CommonOptions common;
+  AnalysisOptions analysis;
+};
+}  // namespace
+
+CommandRunner addFeaturesCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<FeaturesArguments>();
+  CLI::App* command =
+      cli.add_subcommand("features", "Per-point eigen features from voxel support regions");
+  command->add_option("input", arguments->input, "Input cloud")->required();
+  command->add_option("output", arguments->output, "Output cloud with the feature fields")->required();
+  addCommonFlags(*command, arguments->common);
+  addReadFlags(*command, arguments->common);
+  addAnalysisFlags(*command, arguments->analysis);
+  return [arguments]() {
+    const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    auto task = makeTask(arguments->common);
+    const auto start = std::chrono::steady_clock::now();
+    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    const double readSeconds = secondsSince(start);
+    core::FeatureRun run;
+    run.run(read.cloud, settings, task);
+    const auto attachStart = std::chrono::steady_clock::now();
+    run.attachToPoints(read.cloud);
+    const double attachSeconds = secondsSince(attachStart);
+    const auto writeStart = std::chrono::steady_clock::now();
+    core::io::writeCloud(arguments->output, read.cloud, task);
+    const double writeSeconds = secondsSince(writeStart);
+    std::size_t withFeatures = 0;
+    for (const auto& f : run.features()) {
+      withFeatures += f.valid ? 1 : 0;
+    }
+    const auto& timings = run.timings();
+    if (arguments->common.json) {
+      const nlohmann::json summary = {
+          {"input", arguments->input},
+          {"output", arguments->output},
+          {"points", read.cloud.size()},
+          {"voxels", run.grid().voxelCount()},
+          {"voxels_with_features", withFeatures},
+          {"method", std::string(core::methodName(settings.method))},
+          {"radius", settings.supportRadius},
+          {"voxel", settings.voxelSize},
+          {"k", run.support().stats.k},
+          {"reads_per_voxel", run.support().stats.readsPerVoxel()},
+          {"read_s", readSeconds},
+          {"voxelize_s", timings.voxelizeSeconds},
+          {"support_s", timings.supportSeconds},
+          {"features_s", timings.featuresSeconds},
+          {"compute_s", timings.totalSeconds()},
+          {"attach_s", attachSeconds},
+          {"write_s", writeSeconds},
+          {"total_s", secondsSince(start)}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("%zu points, %zu voxels (%zu with features), %s support r = %g m: "
+                  "voxelize %.3f s, support %.3f s, features %.3f s; wrote %s\n",
+                  read.cloud.size(), run.grid().voxelCount(), withFeatures,
+                  std::string(core::methodName(settings.method)).c_str(), settings.supportRadius,
+                  timings.voxelizeSeconds, timings.supportSeconds, timings.featuresSeconds,
+                  arguments->output.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app

@@ -1,0 +1,51 @@
+#pragma once
+// Per-voxel eigen decomposition of the support covariance and every feature derived from it
+// (algorithms.md §3).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/common/TaskContext.h"
+#include "core/grid/VoxelGrid.h"
+#include "core/support/SupportSums.h"
+
+namespace lidarscope::core {
+
+/// One voxel's support geometry. Eigenvalues of the unbiased covariance (m^2), descending,
+/// tiny negatives clamped to 0; e0 the principal (tangent) direction, e2 the normal, unit length.
+/// valid is false when the support holds fewer than the minimum points (then all values are 0).
+struct EigenFeature {
+  float lambda[3] = {0, 0, 0};
+  Eigen::Vector3f e0 = Eigen::Vector3f::Zero();
+  Eigen::Vector3f e2 = Eigen::Vector3f::Zero();
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();  ///< support mean, local frame
+  std::uint32_t supportPoints = 0;
+  bool valid = false;
+};
+
+/// Derived features; conventions: li raw eigenvalues, ei = li / (l0 + l1 + l2) normalised.
+/// linearity (l0-l1)/l0, planarity (l1-l2)/l0, scattering l2/l0, anisotropy (l0-l2)/l0 (ratios:
+/// raw and normalised agree); omnivariance (e0 e1 e2)^(1/3) and eigenentropy -sum ei ln ei on the
+/// normalised values; sum = l0 + l1 + l2 (raw, m^2); surface variation e2 (= l2 / sum);
+/// verticality 1 - |n . z|. Saliency (Lalonde/Vandapel, raw m^2): scatter l2, linear l0 - l1,
+/// surface l1 - l2.
+enum class Feature {
+  Lambda0, Lambda1, Lambda2, Linearity, Planarity, Scattering, Omnivariance, Anisotropy,
+  Eigenentropy, EigenSum, SurfaceVariation, Verticality, SaliencyScatter, SaliencyLinear,
+  SaliencySurface, NormalX, NormalY, NormalZ, TangentX, TangentY, TangentZ
+};
+constexpr int kFeatureCount = 21;
+std::string_view featureName(Feature feature) noexcept;
+float featureValue(const EigenFeature& f, Feature feature) noexcept;
+
+/// Decomposes every voxel's support sums (parallel, deterministic). `out` is reused.
+void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
+                          int minSupportPoints, int threads, std::vector<EigenFeature>& out,
+                          TaskContext& task = TaskContext::none());
+
+/// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
+EigenFeature decompose(const Eigen::Matrix3d& covariance);
+
+}  // namespace lidarscope::core

@@ -1,0 +1,83 @@
+#include "core/pipeline/FeaturePipeline.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/common/Error.h"
+#include "core/common/Parallel.h"
+
+namespace lidarscope::core {
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, TaskContext& task) {
+  settings.validate();
+  if (cloud.empty()) {
+    throw ParameterError("the cloud has no points");
+  }
+  if (m_grid.voxelSize() != settings.voxelSize) {
+    m_grid = VoxelGrid(settings.voxelSize);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  m_grid.build(cloud, task);
+  m_timings.voxelizeSeconds = secondsSince(start);
+  rerunSupport(settings, task);
+}
+
+void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& task) {
+  settings.validate();
+  if (settings.voxelSize != m_grid.voxelSize()) {
+    throw ParameterError("a new voxel size needs a full run");
+  }
+  SupportParameters parameters;
+  parameters.radius = settings.supportRadius;
+  parameters.method = settings.method;
+  parameters.scanAxis = settings.scanAxis;
+  parameters.spherical = settings.sphericalDirect;
+  parameters.threads = settings.threads;
+  auto start = std::chrono::steady_clock::now();
+  computeSupportSums(m_grid, parameters, m_support, task);
+  m_timings.supportSeconds = secondsSince(start);
+  start = std::chrono::steady_clock::now();
+  task.reportProgress(0.0, "features");
+  computeEigenFeatures(m_grid, m_support, settings.minSupportPoints, settings.threads, m_features,
+                       task);
+  task.reportProgress(1.0, "features");
+  m_timings.featuresSeconds = secondsSince(start);
+  m_settings = settings;
+}
+
+void FeatureRun::attachToPoints(PointCloud& cloud) const {
+  const auto& pointVoxel = m_grid.pointVoxel();
+  if (pointVoxel.size() != cloud.size()) {
+    throw ParameterError("the features were computed for another cloud");
+  }
+  const auto field = [&cloud](const std::string& name, ScalarType type) -> PointField& {
+    if (PointField* existing = cloud.findField(name); existing != nullptr && existing->type() != type) {
+      cloud.removeField(name);
+    }
+    return cloud.fieldOrAdd(name, type);
+  };
+  for (int f = 0; f < kFeatureCount; ++f) {
+    const auto feature = static_cast<Feature>(f);
+    float* values = field(std::string(featureName(feature)), ScalarType::Float32).data<float>();
+    parallelChunks(cloud.size(), 1 << 16, m_settings.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        const EigenFeature& voxel = m_features[pointVoxel[p]];
+        values[p] = voxel.valid ? featureValue(voxel, feature) : std::nanf("");
+      }
+    });
+  }
+  auto* support = field("support_points", ScalarType::UInt32).data<std::uint32_t>();
+  auto* voxels = field("voxel", ScalarType::UInt32).data<std::uint32_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    support[p] = m_features[pointVoxel[p]].supportPoints;
+    voxels[p] = pointVoxel[p];
+  }
+}
+
+}  // namespace lidarscope::core
