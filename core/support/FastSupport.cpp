@@ -41,24 +41,24 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
   // grid is not already sorted), plus one record per row.
   std::vector<std::int32_t>& xs = work.xs;
   xs.resize(count);
-  std::vector<FixedMoments>& sortedMoments = work.sortedMoments;
-  if (!identity) {
-    sortedMoments.resize(count);
-  }
+  // Inclusive prefix sums of the moments along each row: a run's sum is two loads.
+  std::vector<FixedMoments>& prefix = work.sortedMoments;
+  prefix.resize(count);
   std::vector<Row>& rows = work.rows;
   rows.clear();
   for (std::size_t s = 0; s < count; ++s) {
     const VoxelKey& key = grid.key(order[s]);
     xs[s] = key.i;
-    if (!identity) {
-      sortedMoments[s] = grid.fixedMoments(order[s]);
-    }
     if (rows.empty() || rows.back()[0] != biased(key.k) || rows.back()[1] != biased(key.j)) {
       rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s), 0});
+      prefix[s] = grid.fixedMoments(order[s]);
+    } else {
+      prefix[s] = prefix[s - 1];
+      prefix[s] += grid.fixedMoments(order[s]);
     }
     rows.back()[3] = static_cast<std::uint32_t>(s + 1);
   }
-  const FixedMoments* moments = identity ? grid.allFixedMoments().data() : sortedMoments.data();
+  static_cast<void>(identity);
   task.checkCancelled();
 
   std::atomic<std::uint64_t> reads{0};
@@ -98,23 +98,32 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
         }
         for (std::size_t q = c; q < rows.size() && rows[q][0] == kRow && rows[q][1] <= jHigh; ++q) {
           const Row& neighbour = rows[q];
-          // Sliding window over the neighbour row: [lo, hi) holds its voxels within x +- h.
-          FixedMoments window;
-          std::uint32_t lo = neighbour[2];
-          std::uint32_t hi = neighbour[2];
+          const std::uint32_t begin = neighbour[2];
           const std::uint32_t end = neighbour[3];
+          // Rows that end before the target row's reach, or start after it, add nothing.
+          if (xs[end - 1] < targetX[0] - h || xs[begin] > targetX[length - 1] + h) {
+            continue;
+          }
+          // lo: first voxel with x >= target x - h; hi: one past the last with x <= target x + h.
+          std::uint32_t lo = begin;
+          std::uint32_t hi = begin;
           for (std::uint32_t t = 0; t < length; ++t) {
             const std::int32_t x = targetX[t];
-            while (hi < end && xs[hi] <= x + h) {
-              window += moments[hi++];
-              ++localReads;
+            while (lo < end && xs[lo] < x - h) {
+              ++lo;
             }
-            while (lo < hi && xs[lo] < x - h) {
-              window -= moments[lo++];
-              ++localReads;
+            if (hi < lo) {
+              hi = lo;
+            }
+            while (hi < end && xs[hi] <= x + h) {
+              ++hi;
             }
             if (hi > lo) {
-              sums[t] += window;
+              sums[t] += prefix[hi - 1];
+              if (lo > begin) {
+                sums[t] -= prefix[lo - 1];
+              }
+              localReads += lo > begin ? 2 : 1;
             }
           }
         }
