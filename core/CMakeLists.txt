@@ -21,11 +21,13 @@ add_library(lidarscope_core STATIC
   io/ReaderSupport.cpp
   io/TextReader.cpp
   io/TextWriter.cpp
+  analysis/CubeVsSphere.cpp
   features/EigenFeatures.cpp
   grid/FixedMoments.cpp
   grid/Moments.cpp
   grid/RadixSort.cpp
   grid/VoxelGrid.cpp
+  index/PointIndex.cpp
   pipeline/FeaturePipeline.cpp
   settings/AnalysisSettings.cpp
   support/DirectSupport.cpp
@@ -36,7 +38,8 @@ add_library(lidarscope_core STATIC
   support/SupportSums.cpp
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads)
+target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads
+                      PRIVATE nanoflann::nanoflann)
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)

@@ -12,5 +12,6 @@ CommandRunner addInfoCommand(CLI::App& cli);
 CommandRunner addConvertCommand(CLI::App& cli);
 CommandRunner addFeaturesCommand(CLI::App& cli);
 CommandRunner addBenchSupportCommand(CLI::App& cli);
+CommandRunner addCompareSupportCommand(CLI::App& cli);
 
 }  // namespace lidarscope::app

@@ -1,6 +1,8 @@
 // lidarscope-cli features IN OUT: voxelise, support sums, eigen features; per-point fields in OUT.
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 #include <memory>
 
 #include "app/cli/CliSupport.h"
@@ -15,7 +17,13 @@ struct FeaturesArguments {
   std::string output;
   CommonOptions common;
   AnalysisOptions analysis;
+  int repeat = 1;
 };
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
 }  // namespace
 
 CommandRunner addFeaturesCommand(CLI::App& cli) {
@@ -27,6 +35,10 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
+  command
+      ->add_option("--repeat", arguments->repeat,
+                   "Also time N-1 warm reruns in the same process (buffers reused); JSON gets the medians")
+      ->check(CLI::Range(1, 1000));
   return [arguments]() {
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     auto task = makeTask(arguments->common);
@@ -35,6 +47,18 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     const double readSeconds = secondsSince(start);
     core::FeatureRun run;
     run.run(read.cloud, settings, task);
+    const core::FeatureTimings cold = run.timings();
+    std::vector<double> warmVoxelize;
+    std::vector<double> warmSupport;
+    std::vector<double> warmFeatures;
+    std::vector<double> warmCompute;
+    for (int r = 1; r < arguments->repeat; ++r) {
+      run.run(read.cloud, settings, task);
+      warmVoxelize.push_back(run.timings().voxelizeSeconds);
+      warmSupport.push_back(run.timings().supportSeconds);
+      warmFeatures.push_back(run.timings().featuresSeconds);
+      warmCompute.push_back(run.timings().totalSeconds());
+    }
     const auto attachStart = std::chrono::steady_clock::now();
     run.attachToPoints(read.cloud);
     const double attachSeconds = secondsSince(attachStart);
@@ -45,9 +69,9 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     for (const auto& f : run.features()) {
       withFeatures += f.valid ? 1 : 0;
     }
-    const auto& timings = run.timings();
+    const core::FeatureTimings& timings = cold;
     if (arguments->common.json) {
-      const nlohmann::json summary = {
+      nlohmann::json summary = {
           {"input", arguments->input},
           {"output", arguments->output},
           {"points", read.cloud.size()},
@@ -66,6 +90,13 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
           {"attach_s", attachSeconds},
           {"write_s", writeSeconds},
           {"total_s", secondsSince(start)}};
+      if (!warmCompute.empty()) {
+        summary["warm"] = {{"runs", warmCompute.size()},
+                           {"voxelize_s", median(warmVoxelize)},
+                           {"support_s", median(warmSupport)},
+                           {"features_s", median(warmFeatures)},
+                           {"compute_s", median(warmCompute)}};
+      }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("%zu points, %zu voxels (%zu with features), %s support r = %g m: "

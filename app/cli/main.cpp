@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   runners["convert"] = app::addConvertCommand(cli);
   runners["features"] = app::addFeaturesCommand(cli);
   runners["bench-support"] = app::addBenchSupportCommand(cli);
+  runners["compare-support"] = app::addCompareSupportCommand(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

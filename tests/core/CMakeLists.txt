@@ -2,6 +2,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp
   MomentsTest.cpp
+  PointIndexTest.cpp
   PointCloudTest.cpp
   SupportSumsTest.cpp
   TaskContextTest.cpp
