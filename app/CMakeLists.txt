@@ -8,6 +8,12 @@ add_executable(lidarscope-cli
   cli/FeaturesCommand.cpp
   cli/BenchSupportCommand.cpp
   cli/CompareSupportCommand.cpp
+  cli/ClassifierChoice.cpp
+  cli/ClassifyCommand.cpp
+  cli/EvalCommand.cpp
+  cli/ModelOptions.cpp
+  cli/TrainCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)
+target_compile_definitions(lidarscope-cli PRIVATE LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -3,6 +3,15 @@ add_library(lidarscope_core STATIC
   common/Error.cpp
   common/Parallel.cpp
   common/TaskContext.cpp
+  classify/Evaluation.cpp
+  classify/GaussianMixture.cpp
+  classify/Grouping.cpp
+  classify/LabelMap.cpp
+  classify/MixtureClassifier.cpp
+  classify/ModelFeatures.cpp
+  classify/ThresholdClassifier.cpp
+  classify/Training.cpp
+  classify/VoxelClasses.cpp
   cloud/ScalarType.cpp
   cloud/PointField.cpp
   cloud/PointCloud.cpp
@@ -39,7 +48,7 @@ add_library(lidarscope_core STATIC
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads
-                      PRIVATE nanoflann::nanoflann)
+                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json)
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)

@@ -24,14 +24,14 @@ void addReadFlags(CLI::App& command, CommonOptions& options) {
 }
 
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
-  command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)");
-  command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)");
+  options.voxelFlag = command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)");
+  options.radiusFlag = command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)");
   command.add_option("--method", options.method, "Support method: direct|default|optimized|fast")
       ->check(CLI::IsMember({"direct", "default", "optimized", "fast"}));
   command.add_option("--axis", options.axis, "Scan axis of the default method: x|y|z")
       ->check(CLI::IsMember({"x", "y", "z"}));
   command.add_flag("--spherical", options.spherical, "Direct method: ball instead of cube");
-  command.add_option("--min-support", options.minSupport,
+  options.minSupportFlag = command.add_option("--min-support", options.minSupport,
                      "Fewest support points for features (default 5)");
 }
 

@@ -29,6 +29,13 @@ struct AnalysisOptions {
   std::string axis = "x";
   bool spherical = false;
   int minSupport = 5;
+  /// The flags that shape the features (so a model's settings apply unless given explicitly).
+  CLI::Option* voxelFlag = nullptr;
+  CLI::Option* radiusFlag = nullptr;
+  CLI::Option* minSupportFlag = nullptr;
+  bool shapeGiven() const {
+    return voxelFlag->count() + radiusFlag->count() + minSupportFlag->count() > 0;
+  }
 };
 
 /// Adds --voxel --radius --method --axis --spherical --min-support.

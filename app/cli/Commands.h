@@ -13,5 +13,8 @@ CommandRunner addConvertCommand(CLI::App& cli);
 CommandRunner addFeaturesCommand(CLI::App& cli);
 CommandRunner addBenchSupportCommand(CLI::App& cli);
 CommandRunner addCompareSupportCommand(CLI::App& cli);
+CommandRunner addTrainCommand(CLI::App& cli);
+CommandRunner addClassifyCommand(CLI::App& cli);
+CommandRunner addEvalCommand(CLI::App& cli);
 
 }  // namespace lidarscope::app

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   runners["features"] = app::addFeaturesCommand(cli);
   runners["bench-support"] = app::addBenchSupportCommand(cli);
   runners["compare-support"] = app::addCompareSupportCommand(cli);
+  runners["train"] = app::addTrainCommand(cli);
+  runners["classify"] = app::addClassifyCommand(cli);
+  runners["eval"] = app::addEvalCommand(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,4 +1,5 @@
 add_executable(core_tests
+  ClassifyTest.cpp
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp
   MomentsTest.cpp
@@ -14,6 +15,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt
      CONTENT "$<TARGET_PROPERTY:lidarscope_core,LINK_LIBRARIES>\n$<TARGET_PROPERTY:lidarscope_core,INTERFACE_LINK_LIBRARIES>\n")
 target_compile_definitions(core_tests PRIVATE
   LIDARSCOPE_CORE_DIR="${PROJECT_SOURCE_DIR}/core"
+  LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   LIDARSCOPE_CORE_LINKS="${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt")
 lidarscope_warnings(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

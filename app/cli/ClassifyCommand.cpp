@@ -1,0 +1,88 @@
+// lidarscope-cli classify IN OUT: features + classes; OUT gets class, confidence and the features.
+
+#include <cstdio>
+#include <memory>
+
+#include "app/cli/ClassifierChoice.h"
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "core/classify/Grouping.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct ClassifyArguments {
+  std::string input;
+  std::string output;
+  ClassifierChoice classifier;
+  CommonOptions common;
+  AnalysisOptions analysis;
+  bool group = false;
+  core::GroupingOptions grouping;
+};
+}  // namespace
+
+CommandRunner addClassifyCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<ClassifyArguments>();
+  CLI::App* command = cli.add_subcommand("classify", "Features and scatter / linear / surface classes per point");
+  command->add_option("input", arguments->input, "Input cloud")->required();
+  command->add_option("output", arguments->output, "Output cloud with class, confidence and features")->required();
+  addClassifierFlags(*command, arguments->classifier);
+  command->add_flag("--group", arguments->group, "Also group voxels into components (per-point 'component')");
+  command->add_option("--group-angle", arguments->grouping.angleDegrees,
+                      "Grouping: largest direction difference in degrees (default 20; 90 = none)");
+  command->add_option("--group-gap", arguments->grouping.maxGapVoxels, "Grouping: largest gap in voxels (default 1)");
+  command->add_option("--group-min", arguments->grouping.minVoxels, "Grouping: fewest voxels per component (default 5)");
+  addCommonFlags(*command, arguments->common);
+  addReadFlags(*command, arguments->common);
+  addAnalysisFlags(*command, arguments->analysis);
+  return [arguments]() {
+    const auto start = std::chrono::steady_clock::now();
+    core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    arguments->classifier.prepare(arguments->analysis, settings);
+    auto task = makeTask(arguments->common);
+    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    core::FeatureRun run;
+    run.run(read.cloud, settings, task);
+    const auto classifyStart = std::chrono::steady_clock::now();
+    core::VoxelClasses classes;
+    arguments->classifier.classify(run, settings.threads, classes);
+    const double classifySeconds = secondsSince(classifyStart);
+    run.attachToPoints(read.cloud);
+    core::attachClassesToPoints(run.grid(), classes, read.cloud);
+    core::VoxelGrouping grouping;
+    if (arguments->group) {
+      core::groupVoxels(run.grid(), run.features(), classes, arguments->grouping, grouping, task);
+      core::attachComponentsToPoints(run.grid(), grouping, read.cloud);
+    }
+    core::io::writeCloud(arguments->output, read.cloud, task);
+    std::vector<std::size_t> perClass(classes.names.size() + 1, 0);
+    for (std::uint32_t voxel : run.grid().pointVoxel()) {
+      const std::uint8_t label = classes.label[voxel];
+      ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
+    }
+    if (arguments->common.json) {
+      nlohmann::json counts = nlohmann::json::object();
+      for (std::size_t c = 0; c < classes.names.size(); ++c) {
+        counts[classes.names[c]] = perClass[c];
+      }
+      counts["unknown"] = perClass.back();
+      const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
+                                      {"points", read.cloud.size()}, {"classifier", arguments->classifier.describe()},
+                                      {"voxel", settings.voxelSize}, {"radius", settings.supportRadius},
+                                      {"classes", counts}, {"components", grouping.components.size()},
+                                      {"features_s", run.timings().totalSeconds()},
+                                      {"classify_s", classifySeconds}, {"total_s", secondsSince(start)}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("%zu points classified (%s):", read.cloud.size(), arguments->classifier.describe().c_str());
+      for (std::size_t c = 0; c < classes.names.size(); ++c) {
+        std::printf(" %s %zu,", classes.names[c].c_str(), perClass[c]);
+      }
+      std::printf(" unknown %zu; wrote %s\n", perClass.back(), arguments->output.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app

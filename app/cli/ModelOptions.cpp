@@ -1,0 +1,53 @@
+#include "app/cli/ModelOptions.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::app {
+
+void addModelFlags(CLI::App& command, ModelOptions& options) {
+  command.add_option("--model", options.model, "Model JSON (default: the bundled Oakland model)");
+  command.add_flag("--priors", options.priors, "MAP: weigh classes by their training frequency");
+  command.add_flag("--allow-mismatch", options.allowMismatch,
+                   "Use the model even at other voxel / radius / min-support settings (warns)");
+}
+
+std::string defaultModelPath() {
+  const char* resources = std::getenv("LIDARSCOPE_RESOURCES");
+  const std::string root = resources != nullptr ? resources : LIDARSCOPE_RESOURCE_DIR;
+  return root + "/models/oakland_geometric.json";
+}
+
+core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
+                             core::AnalysisSettings& settings) {
+  core::MixtureModel model = core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);
+  if (!analysis.shapeGiven()) {
+    settings = model.trainedSettings(settings);
+    return model;
+  }
+  const std::vector<std::string> differences = model.mismatches(settings);
+  if (differences.empty()) {
+    return model;
+  }
+  std::string text;
+  for (const std::string& d : differences) {
+    text += (text.empty() ? "" : "; ") + d;
+  }
+  if (!options.allowMismatch) {
+    throw core::ParameterError("the model does not fit these settings (" + text +
+                               "); drop the flags to use the model's, or pass --allow-mismatch");
+  }
+  std::fprintf(stderr, "warning: model used outside its training settings: %s\n", text.c_str());
+  return model;
+}
+
+void addMapFlags(CLI::App& command, MapOptions& options) {
+  command.add_option("--map", options.map, "CSV: label code -> class (first column the code)")->required();
+  command.add_option("--class-column", options.classColumn, "Class column of the map (default: the last)");
+}
+
+core::LabelMap readMap(const MapOptions& options) { return core::LabelMap::read(options.map, options.classColumn); }
+
+}  // namespace lidarscope::app

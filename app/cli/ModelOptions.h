@@ -1,0 +1,37 @@
+#pragma once
+// Choosing and loading a classification model on the command line: --model, the bundled default,
+// the settings check, and --map / --class-column for labels.
+
+#include <string>
+
+#include "app/cli/CliSupport.h"
+#include "core/classify/LabelMap.h"
+#include "core/classify/MixtureClassifier.h"
+
+namespace lidarscope::app {
+
+struct ModelOptions {
+  std::string model;  ///< empty: the bundled default
+  bool priors = false;
+  bool allowMismatch = false;
+};
+
+void addModelFlags(CLI::App& command, ModelOptions& options);
+
+/// resources/models/oakland_geometric.json: from $LIDARSCOPE_RESOURCES, else the source tree.
+std::string defaultModelPath();
+
+/// Loads the model and settles the analysis settings: the model's own unless --voxel / --radius /
+/// --min-support were given; given and different, it refuses (ParameterError naming each
+/// difference) unless --allow-mismatch, which warns on stderr.
+core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
+                             core::AnalysisSettings& settings);
+
+struct MapOptions {
+  std::string map;
+  std::string classColumn;
+};
+void addMapFlags(CLI::App& command, MapOptions& options);
+core::LabelMap readMap(const MapOptions& options);
+
+}  // namespace lidarscope::app

@@ -1,0 +1,83 @@
+// lidarscope-cli train --map CSV --out MODEL TRAIN...: one Gaussian mixture per class.
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "app/cli/ModelOptions.h"
+#include "core/classify/Training.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct TrainArguments {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string features;
+  MapOptions map;
+  CommonOptions common;
+  AnalysisOptions analysis;
+  core::TrainingOptions training;
+};
+}  // namespace
+
+CommandRunner addTrainCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<TrainArguments>();
+  CLI::App* command = cli.add_subcommand("train", "Fit one Gaussian mixture per class from labelled clouds");
+  command->add_option("inputs", arguments->inputs, "Labelled training clouds")->required();
+  command->add_option("--out", arguments->output, "Model JSON to write")->required();
+  command->add_option("--components", arguments->training.fit.components, "Components per class (default 3)")
+      ->check(CLI::Range(1, 64));
+  command->add_option("--max-samples", arguments->training.maxSamplesPerClass,
+                      "Samples per class kept for fitting (strided; default 20000)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--features", arguments->features,
+                      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
+                      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
+  command->add_option("--seed", arguments->training.fit.seed, "EM initialisation seed (default 1)");
+  addMapFlags(*command, arguments->map);
+  addCommonFlags(*command, arguments->common);
+  addReadFlags(*command, arguments->common);
+  addAnalysisFlags(*command, arguments->analysis);
+  return [arguments]() {
+    const auto start = std::chrono::steady_clock::now();
+    const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    if (!arguments->features.empty()) {
+      arguments->training.features.clear();
+      std::stringstream list(arguments->features);
+      for (std::string name; std::getline(list, name, ',');) {
+        arguments->training.features.push_back(name);
+      }
+    }
+    const core::LabelMap map = readMap(arguments->map);
+    auto task = makeTask(arguments->common);
+    core::TrainingSet training(map, arguments->training);
+    core::FeatureRun run;
+    for (const std::string& input : arguments->inputs) {
+      auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+      run.run(read.cloud, settings, task);
+      training.add(read.cloud, run);
+    }
+    const core::MixtureModel model = training.fit(settings, task);
+    model.save(arguments->output);
+    const double seconds = secondsSince(start);
+    if (arguments->common.json) {
+      nlohmann::json classes = nlohmann::json::object();
+      for (std::size_t c = 0; c < model.classNames.size(); ++c) {
+        classes[model.classNames[c]] = training.counts()[c];
+      }
+      const nlohmann::json summary = {{"model", arguments->output}, {"classes", classes},
+                                      {"samples", model.trainingSamples}, {"features", model.features},
+                                      {"seconds", seconds}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("trained %zu classes on %zu samples in %.2f s; wrote %s\n", model.classNames.size(),
+                  model.trainingSamples, seconds, arguments->output.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app

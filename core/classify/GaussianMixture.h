@@ -1,0 +1,64 @@
+#pragma once
+// A Gaussian mixture with full covariances fitted by expectation-maximisation (algorithms.md §3):
+// k-means++ initialisation from a fixed seed, a covariance floor, and a convergence test on the
+// mean log-likelihood. Small dimension (the model's features, <= 16), many samples.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace lidarscope::core {
+
+struct MixtureFitOptions {
+  int components = 3;
+  int maxIterations = 300;
+  /// Stop when the mean log-likelihood per sample rises by less than this.
+  double tolerance = 1e-6;
+  /// Added to every covariance diagonal (in feature units squared): keeps components from
+  /// collapsing onto duplicated samples.
+  double covarianceFloor = 1e-6;
+  std::uint64_t seed = 1;
+  /// Independent k-means++ starts (seeds seed, seed + 1, ...); the fit with the highest
+  /// log-likelihood is kept. One start can merge two clusters and split a third.
+  int restarts = 4;
+};
+
+struct MixtureComponent {
+  double weight = 0.0;
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;
+};
+
+class GaussianMixture {
+ public:
+  GaussianMixture() = default;
+  explicit GaussianMixture(std::vector<MixtureComponent> components);
+
+  /// Fits to the columns of `samples` (dimension x count). Throws ParameterError when there are
+  /// fewer samples than components or a sample is not finite.
+  static GaussianMixture fit(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
+                             std::vector<double>* meanLogLikelihoodTrace = nullptr);
+
+  /// log p(x) = log sum_c w_c N(x | mu_c, S_c).
+  double logLikelihood(const Eigen::VectorXd& x) const;
+  int dimension() const { return m_components.empty() ? 0 : static_cast<int>(m_components[0].mean.size()); }
+  const std::vector<MixtureComponent>& components() const { return m_components; }
+  int iterations() const { return m_iterations; }
+  bool converged() const { return m_converged; }
+  /// Mean log-likelihood of the training samples under the fit.
+  double meanLogLikelihood() const { return m_meanLogLikelihood; }
+
+ private:
+  void prepare();  // caches Cholesky factors and log-normalisers
+  static GaussianMixture fitOnce(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
+                                 std::uint64_t seed, std::vector<double>* trace);
+
+  std::vector<MixtureComponent> m_components;
+  std::vector<Eigen::MatrixXd> m_choleskyL;  // lower factor of each covariance
+  std::vector<double> m_logNormaliser;       // log w - d/2 log 2pi - 1/2 log det S
+  double m_meanLogLikelihood = 0.0;
+  int m_iterations = 0;
+  bool m_converged = false;
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,163 @@
+#include "core/classify/Grouping.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numeric>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::core {
+
+namespace {
+// Union-find with path halving; the smaller index becomes the root, so roots are deterministic.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t count) : m_parent(count) {
+    std::iota(m_parent.begin(), m_parent.end(), 0U);
+  }
+  std::uint32_t find(std::uint32_t v) {
+    while (m_parent[v] != v) {
+      m_parent[v] = m_parent[m_parent[v]];
+      v = m_parent[v];
+    }
+    return v;
+  }
+  void join(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) {
+      m_parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+ private:
+  std::vector<std::uint32_t> m_parent;
+};
+
+enum class DirectionTest { None, Tangent, Normal };
+}  // namespace
+
+void GroupingOptions::validate() const {
+  if (!(angleDegrees >= 0.0 && angleDegrees <= 90.0)) {
+    throw ParameterError("grouping angle must be in [0, 90] degrees, got " + std::to_string(angleDegrees));
+  }
+  if (maxGapVoxels < 1 || maxGapVoxels > 4) {
+    throw ParameterError("grouping gap must be 1..4 voxels, got " + std::to_string(maxGapVoxels));
+  }
+}
+
+void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& features,
+                 const VoxelClasses& classes, const GroupingOptions& options, VoxelGrouping& out,
+                 TaskContext& task) {
+  options.validate();
+  const std::size_t count = grid.voxelCount();
+  if (features.size() != count || classes.label.size() != count) {
+    throw ParameterError("grouping needs the features and classes of this grid");
+  }
+  std::vector<DirectionTest> test(classes.names.size(), DirectionTest::None);
+  const bool directions = options.angleDegrees < 90.0;
+  for (std::size_t c = 0; c < classes.names.size() && directions; ++c) {
+    test[c] = classes.names[c] == "linear" ? DirectionTest::Tangent
+              : classes.names[c] == "surface" ? DirectionTest::Normal
+                                              : DirectionTest::None;
+  }
+  const float cosine = static_cast<float>(std::cos(options.angleDegrees * M_PI / 180.0));
+  const auto direction = [&](std::size_t v, DirectionTest t) -> const Eigen::Vector3f& {
+    return t == DirectionTest::Tangent ? features[v].e0 : features[v].e2;
+  };
+
+  DisjointSets sets(count);
+  const int g = options.maxGapVoxels;
+  for (std::size_t v = 0; v < count; ++v) {
+    if ((v & 0xFFFF) == 0) {
+      task.checkCancelled();
+      task.reportProgress(static_cast<double>(v) / static_cast<double>(count), "grouping");
+    }
+    const std::uint8_t label = classes.label[v];
+    if (label == kUnknownClass) {
+      continue;
+    }
+    const VoxelKey key = grid.key(v);
+    // Half the neighbourhood (lexicographically positive offsets): each pair is seen once.
+    for (int dk = 0; dk <= g; ++dk) {
+      for (int dj = dk == 0 ? 0 : -g; dj <= g; ++dj) {
+        for (int di = (dk == 0 && dj == 0) ? 1 : -g; di <= g; ++di) {
+          const std::optional<std::uint32_t> other = grid.find({key.i + di, key.j + dj, key.k + dk});
+          if (!other || classes.label[*other] != label) {
+            continue;
+          }
+          const DirectionTest t = test[label];
+          if (t != DirectionTest::None && std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
+            continue;
+          }
+          sets.join(static_cast<std::uint32_t>(v), *other);
+        }
+      }
+    }
+  }
+
+  // Sizes per root, then ids for the roots of large enough sets, in voxel order.
+  std::vector<std::uint32_t> rootSize(count, 0);
+  for (std::size_t v = 0; v < count; ++v) {
+    if (classes.label[v] != kUnknownClass) {
+      ++rootSize[sets.find(static_cast<std::uint32_t>(v))];
+    }
+  }
+  out.voxelComponent.assign(count, 0);
+  out.components.clear();
+  std::vector<std::uint32_t> rootId(count, 0);
+  std::vector<Eigen::Matrix3f> directionScatter;
+  const double half = grid.voxelSize() / 2.0;
+  for (std::size_t v = 0; v < count; ++v) {
+    if (classes.label[v] == kUnknownClass) {
+      continue;
+    }
+    const std::uint32_t root = sets.find(static_cast<std::uint32_t>(v));
+    if (rootSize[root] < options.minVoxels) {
+      continue;
+    }
+    if (rootId[root] == 0) {
+      out.components.emplace_back();
+      out.components.back().classLabel = classes.label[v];
+      const Eigen::Vector3d c = grid.centre(grid.key(v));
+      out.components.back().min = c.array() - half;
+      out.components.back().max = c.array() + half;
+      directionScatter.push_back(Eigen::Matrix3f::Zero());
+      rootId[root] = static_cast<std::uint32_t>(out.components.size());
+    }
+    const std::uint32_t id = rootId[root];
+    out.voxelComponent[v] = id;
+    VoxelComponent& component = out.components[id - 1];
+    ++component.voxels;
+    component.points += grid.fixedMoments(v).n;
+    const Eigen::Vector3d c = grid.centre(grid.key(v));
+    component.min = component.min.cwiseMin((c.array() - half).matrix());
+    component.max = component.max.cwiseMax((c.array() + half).matrix());
+    const DirectionTest t = test[classes.label[v]];
+    if (t != DirectionTest::None) {
+      directionScatter[id - 1] += direction(v, t) * direction(v, t).transpose();
+    }
+  }
+  for (std::size_t id = 0; id < out.components.size(); ++id) {
+    if (!directionScatter[id].isZero()) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver(directionScatter[id]);
+      out.components[id].direction = solver.eigenvectors().col(2);
+    }
+  }
+}
+
+void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& grouping, PointCloud& cloud) {
+  const auto& pointVoxel = grid.pointVoxel();
+  if (pointVoxel.size() != cloud.size() || grouping.voxelComponent.size() != grid.voxelCount()) {
+    throw ParameterError("the components were computed for another cloud");
+  }
+  if (cloud.findField("component") != nullptr) {
+    cloud.removeField("component");
+  }
+  auto* component = cloud.fieldOrAdd("component", ScalarType::UInt32).data<std::uint32_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    component[p] = grouping.voxelComponent[pointVoxel[p]];
+  }
+}
+
+}  // namespace lidarscope::core

@@ -1,0 +1,195 @@
+#include "core/classify/MixtureClassifier.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/common/Error.h"
+#include "core/common/Parallel.h"
+#include "core/io/AtomicFile.h"
+
+namespace lidarscope::core {
+
+namespace {
+constexpr const char* kFormat = "lidarscope-gmm";
+
+nlohmann::json mixtureToJson(const GaussianMixture& mixture) {
+  nlohmann::json components = nlohmann::json::array();
+  for (const MixtureComponent& c : mixture.components()) {
+    std::vector<double> mean(c.mean.data(), c.mean.data() + c.mean.size());
+    std::vector<std::vector<double>> covariance;
+    for (Eigen::Index r = 0; r < c.covariance.rows(); ++r) {
+      covariance.emplace_back();
+      for (Eigen::Index col = 0; col < c.covariance.cols(); ++col) {
+        covariance.back().push_back(c.covariance(r, col));
+      }
+    }
+    components.push_back({{"weight", c.weight}, {"mean", mean}, {"covariance", covariance}});
+  }
+  return components;
+}
+
+GaussianMixture mixtureFromJson(const nlohmann::json& json, std::size_t dimension) {
+  std::vector<MixtureComponent> components;
+  for (const auto& item : json) {
+    MixtureComponent c;
+    c.weight = item.at("weight").get<double>();
+    const auto mean = item.at("mean").get<std::vector<double>>();
+    const auto covariance = item.at("covariance").get<std::vector<std::vector<double>>>();
+    if (mean.size() != dimension || covariance.size() != dimension) {
+      throw std::runtime_error("a component's size does not match the feature list");
+    }
+    c.mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(dimension));
+    c.covariance.resize(static_cast<Eigen::Index>(dimension), static_cast<Eigen::Index>(dimension));
+    for (std::size_t r = 0; r < dimension; ++r) {
+      if (covariance[r].size() != dimension) {
+        throw std::runtime_error("a covariance row has the wrong length");
+      }
+      for (std::size_t col = 0; col < dimension; ++col) {
+        c.covariance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(col)) = covariance[r][col];
+      }
+    }
+    components.push_back(std::move(c));
+  }
+  if (components.empty()) {
+    throw std::runtime_error("a class has no mixture components");
+  }
+  return GaussianMixture(std::move(components));
+}
+}  // namespace
+
+void MixtureModel::save(const std::string& path) const {
+  nlohmann::json classes = nlohmann::json::array();
+  for (std::size_t c = 0; c < classNames.size(); ++c) {
+    classes.push_back({{"name", classNames[c]}, {"prior", priors[c]}, {"components", mixtureToJson(mixtures[c])}});
+  }
+  const nlohmann::json json = {{"format", kFormat},
+                               {"version", kFormatVersion},
+                               {"features", features},
+                               {"voxel", voxelSize},
+                               {"radius", supportRadius},
+                               {"min_support", minSupportPoints},
+                               {"training_samples", trainingSamples},
+                               {"classes", classes}};
+  io::AtomicFile file(path);
+  file.write(json.dump(1) + "\n");
+  file.commit();
+}
+
+MixtureModel MixtureModel::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw IoError(path, "", "cannot open the model");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& error) {
+    throw IoError(path, "byte " + std::to_string(error.byte), "not a JSON model file");
+  }
+  try {
+    if (!json.is_object() || json.value("format", "") != kFormat) {
+      throw std::runtime_error(std::string("not a ") + kFormat + " model (\"format\" key)");
+    }
+    const int version = json.at("version").get<int>();
+    if (version != kFormatVersion) {
+      throw std::runtime_error("model format version " + std::to_string(version) +
+                               ", this build reads version " + std::to_string(kFormatVersion));
+    }
+    MixtureModel model;
+    model.features = json.at("features").get<std::vector<std::string>>();
+    ModelFeatures check(model.features);  // unknown names throw ParameterError
+    model.voxelSize = json.at("voxel").get<double>();
+    model.supportRadius = json.at("radius").get<double>();
+    model.minSupportPoints = json.at("min_support").get<int>();
+    model.trainingSamples = json.value("training_samples", std::size_t{0});
+    for (const auto& item : json.at("classes")) {
+      model.classNames.push_back(item.at("name").get<std::string>());
+      model.priors.push_back(item.at("prior").get<double>());
+      model.mixtures.push_back(mixtureFromJson(item.at("components"), model.features.size()));
+    }
+    if (model.classNames.empty() || model.classNames.size() >= kUnknownClass) {
+      throw std::runtime_error("a model needs 1 to 254 classes");
+    }
+    return model;
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw IoError(path, "", error.what());
+  }
+}
+
+std::vector<std::string> MixtureModel::mismatches(const AnalysisSettings& settings) const {
+  std::vector<std::string> differences;
+  const auto differ = [](double a, double b) { return std::fabs(a - b) > 1e-9 * std::max(1.0, std::fabs(b)); };
+  std::ostringstream text;
+  if (differ(settings.voxelSize, voxelSize)) {
+    text << "voxel " << settings.voxelSize << " m, model trained at " << voxelSize << " m";
+    differences.push_back(text.str());
+    text.str("");
+  }
+  if (differ(settings.supportRadius, supportRadius)) {
+    text << "radius " << settings.supportRadius << " m, model trained at " << supportRadius << " m";
+    differences.push_back(text.str());
+    text.str("");
+  }
+  if (settings.minSupportPoints != minSupportPoints) {
+    text << "minimum support " << settings.minSupportPoints << " points, model trained with " << minSupportPoints;
+    differences.push_back(text.str());
+  }
+  return differences;
+}
+
+AnalysisSettings MixtureModel::trainedSettings(AnalysisSettings base) const {
+  base.voxelSize = voxelSize;
+  base.supportRadius = supportRadius;
+  base.minSupportPoints = minSupportPoints;
+  return base;
+}
+
+void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,
+                        bool usePriors, int threads, VoxelClasses& out, TaskContext& task) {
+  const ModelFeatures vector(model.features);
+  const std::size_t classes = model.classNames.size();
+  out.names = model.classNames;
+  out.label.resize(features.size());
+  out.confidence.resize(features.size());
+  std::vector<double> logPrior(classes, 0.0);
+  if (usePriors) {
+    for (std::size_t c = 0; c < classes; ++c) {
+      logPrior[c] = std::log(std::max(model.priors[c], 1e-300));
+    }
+  }
+  parallelChunks(features.size(), 4096, threads, [&](std::size_t begin, std::size_t end) {
+    task.checkCancelled();
+    Eigen::VectorXd x;
+    std::vector<double> score(classes);
+    for (std::size_t v = begin; v < end; ++v) {
+      if (!features[v].valid) {
+        out.label[v] = kUnknownClass;
+        out.confidence[v] = 0.0F;
+        continue;
+      }
+      vector.evaluate(features[v], x);
+      std::size_t best = 0;
+      for (std::size_t c = 0; c < classes; ++c) {
+        score[c] = model.mixtures[c].logLikelihood(x) + logPrior[c];
+        if (score[c] > score[best]) {
+          best = c;
+        }
+      }
+      double total = 0.0;
+      for (std::size_t c = 0; c < classes; ++c) {
+        total += std::exp(score[c] - score[best]);
+      }
+      out.label[v] = static_cast<std::uint8_t>(best);
+      out.confidence[v] = static_cast<float>(1.0 / total);
+    }
+  });
+}
+
+}  // namespace lidarscope::core

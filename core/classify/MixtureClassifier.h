@@ -1,0 +1,47 @@
+#pragma once
+// The seed's classifier: one Gaussian mixture per class over the model's features; label =
+// argmax log p(F | c) (maximum likelihood) or argmax log p(F | c) + log P(c) (MAP, the training
+// frequencies as priors); confidence = the class posterior. Saved as versioned JSON with what it
+// needs to be used correctly: features, voxel size, radius, minimum support, class names.
+
+#include <string>
+#include <vector>
+
+#include "core/classify/GaussianMixture.h"
+#include "core/classify/ModelFeatures.h"
+#include "core/classify/VoxelClasses.h"
+#include "core/common/TaskContext.h"
+#include "core/settings/AnalysisSettings.h"
+
+namespace lidarscope::core {
+
+struct MixtureModel {
+  static constexpr int kFormatVersion = 1;
+  std::vector<std::string> classNames;
+  std::vector<GaussianMixture> mixtures;  ///< one per class
+  std::vector<double> priors;             ///< training frequency per class (sums to 1)
+  std::vector<std::string> features;      ///< ModelFeatures names
+  double voxelSize = 0.1;
+  double supportRadius = 0.4;
+  int minSupportPoints = 5;
+  std::size_t trainingSamples = 0;
+
+  /// Writes atomically. Throws IoError.
+  void save(const std::string& path) const;
+  /// Throws IoError naming the file and what is wrong (not JSON, other format or version,
+  /// missing key, inconsistent sizes).
+  static MixtureModel load(const std::string& path);
+
+  /// Ways in which `settings` differ from the training settings ("voxel 0.2 m, model 0.1 m"); empty
+  /// when they match. Callers warn or refuse.
+  std::vector<std::string> mismatches(const AnalysisSettings& settings) const;
+  /// The analysis settings the model was trained with (method, threads left to the caller).
+  AnalysisSettings trainedSettings(AnalysisSettings base = {}) const;
+};
+
+/// Classifies every voxel (parallel, deterministic).
+void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,
+                        bool usePriors, int threads, VoxelClasses& out,
+                        TaskContext& task = TaskContext::none());
+
+}  // namespace lidarscope::core

@@ -1,0 +1,50 @@
+#include "core/classify/ModelFeatures.h"
+
+#include <cmath>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::core {
+
+namespace {
+constexpr std::string_view kLogPrefix = "log_";
+constexpr double kLogOffset = 1e-9;
+}  // namespace
+
+ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move(names)) {
+  if (m_names.empty()) {
+    throw ParameterError("a classifier needs at least one feature");
+  }
+  for (const std::string& name : m_names) {
+    std::string_view base = name;
+    const bool log = base.substr(0, kLogPrefix.size()) == kLogPrefix;
+    if (log) {
+      base.remove_prefix(kLogPrefix.size());
+    }
+    bool found = false;
+    for (int f = 0; f < kFeatureCount && !found; ++f) {
+      if (featureName(static_cast<Feature>(f)) == base) {
+        m_features.push_back(static_cast<Feature>(f));
+        m_log.push_back(log);
+        found = true;
+      }
+    }
+    if (!found) {
+      throw ParameterError("unknown classifier feature '" + name + "'");
+    }
+  }
+}
+
+std::vector<std::string> ModelFeatures::defaultNames() {
+  return {"log_saliency_scatter", "log_saliency_linear", "log_saliency_surface", "verticality"};
+}
+
+void ModelFeatures::evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const {
+  out.resize(dimension());
+  for (std::size_t i = 0; i < m_features.size(); ++i) {
+    const double value = featureValue(feature, m_features[i]);
+    out[static_cast<Eigen::Index>(i)] = m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value;
+  }
+}
+
+}  // namespace lidarscope::core

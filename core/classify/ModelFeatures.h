@@ -1,0 +1,32 @@
+#pragma once
+// The feature vector a classifier sees: a list of names, each a Feature (featureName()) or
+// "log_" + a Feature name for log(max(value, 0) + 1e-9) (the saliencies span decades).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/features/EigenFeatures.h"
+
+namespace lidarscope::core {
+
+class ModelFeatures {
+ public:
+  /// Throws ParameterError naming an unknown feature.
+  explicit ModelFeatures(std::vector<std::string> names);
+  /// The seed's three saliencies (in log) plus verticality, which separates poles from wires and
+  /// facades from ground: on Oakland (train an, validate am) macro-F1 0.617 -> 0.646.
+  static std::vector<std::string> defaultNames();
+
+  const std::vector<std::string>& names() const { return m_names; }
+  int dimension() const { return static_cast<int>(m_names.size()); }
+  /// Fills `out` (resized to dimension()).
+  void evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const;
+
+ private:
+  std::vector<std::string> m_names;
+  std::vector<Feature> m_features;
+  std::vector<bool> m_log;
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,83 @@
+#include "core/classify/Training.h"
+
+#include <cmath>
+
+#include "core/common/Error.h"
+#include "core/common/Parallel.h"
+
+namespace lidarscope::core {
+
+TrainingSet::TrainingSet(const LabelMap& map, const TrainingOptions& options)
+    : m_map(map), m_options(options), m_features(options.features),
+      m_samples(map.classes().size()), m_counts(map.classes().size(), 0) {}
+
+void TrainingSet::add(const PointCloud& cloud, const FeatureRun& run) {
+  const PointField* labels = cloud.findField(m_options.labelField);
+  if (labels == nullptr) {
+    throw ParameterError("the training cloud has no '" + m_options.labelField + "' field");
+  }
+  const auto& pointVoxel = run.grid().pointVoxel();
+  if (pointVoxel.size() != cloud.size()) {
+    throw ParameterError("the features were computed for another cloud");
+  }
+  const auto dimension = static_cast<std::size_t>(m_features.dimension());
+  Eigen::VectorXd x;
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    const auto code = static_cast<std::int64_t>(std::llround(labels->valueAsDouble(p)));
+    const std::optional<int> label = m_map.classOf(code);
+    const EigenFeature& feature = run.features()[pointVoxel[p]];
+    if (!label || !feature.valid) {
+      continue;
+    }
+    m_features.evaluate(feature, x);
+    std::vector<double>& samples = m_samples[static_cast<std::size_t>(*label)];
+    samples.insert(samples.end(), x.data(), x.data() + dimension);
+    ++m_counts[static_cast<std::size_t>(*label)];
+  }
+}
+
+MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& task) const {
+  MixtureModel model;
+  model.classNames = m_map.classes();
+  model.features = m_features.names();
+  model.voxelSize = settings.voxelSize;
+  model.supportRadius = settings.supportRadius;
+  model.minSupportPoints = settings.minSupportPoints;
+  const auto dimension = static_cast<Eigen::Index>(m_features.dimension());
+  std::size_t total = 0;
+  for (std::size_t count : m_counts) {
+    total += count;
+  }
+  const std::size_t classes = m_samples.size();
+  model.mixtures.resize(classes);
+  model.priors.resize(classes);
+  // Each class fits on its own (independent, so in parallel; each fit is deterministic).
+  parallelChunks(classes, 1, settings.threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      task.checkCancelled();
+      const std::size_t count = m_counts[c];
+      if (count < static_cast<std::size_t>(m_options.fit.components) * 10) {
+        throw ParameterError("class '" + model.classNames[c] + "' has " + std::to_string(count) +
+                             " labelled samples; a " + std::to_string(m_options.fit.components) +
+                             "-component mixture needs at least " +
+                             std::to_string(m_options.fit.components * 10));
+      }
+      // A strided subsample: deterministic and spread over the whole acquisition.
+      const std::size_t kept = std::min(count, m_options.maxSamplesPerClass);
+      Eigen::MatrixXd x(dimension, static_cast<Eigen::Index>(kept));
+      for (std::size_t s = 0; s < kept; ++s) {
+        const std::size_t source = s * count / kept;
+        for (Eigen::Index d = 0; d < dimension; ++d) {
+          x(d, static_cast<Eigen::Index>(s)) =
+              m_samples[c][source * static_cast<std::size_t>(dimension) + static_cast<std::size_t>(d)];
+        }
+      }
+      model.mixtures[c] = GaussianMixture::fit(x, m_options.fit);
+      model.priors[c] = static_cast<double>(count) / static_cast<double>(total);
+    }
+  });
+  model.trainingSamples = total;
+  return model;
+}
+
+}  // namespace lidarscope::core

@@ -1,0 +1,42 @@
+#pragma once
+// Training a MixtureModel from labelled clouds: each labelled point contributes its voxel's
+// feature vector to its class (codes mapped by a LabelMap, "ignore" and unknown voxels left out),
+// classes are capped to a deterministic subsample, one mixture is fitted per class.
+
+#include <string>
+#include <vector>
+
+#include "core/classify/LabelMap.h"
+#include "core/classify/MixtureClassifier.h"
+#include "core/classify/ModelFeatures.h"
+#include "core/pipeline/FeaturePipeline.h"
+
+namespace lidarscope::core {
+
+struct TrainingOptions {
+  MixtureFitOptions fit;
+  std::size_t maxSamplesPerClass = 20000;
+  std::vector<std::string> features = ModelFeatures::defaultNames();
+  std::string labelField = "label";
+};
+
+class TrainingSet {
+ public:
+  TrainingSet(const LabelMap& map, const TrainingOptions& options);
+  /// Adds the labelled points of `cloud` (whose features `run` computed). Throws ParameterError when
+  /// the cloud has no label field.
+  void add(const PointCloud& cloud, const FeatureRun& run);
+  /// Samples seen per class (before the cap).
+  const std::vector<std::size_t>& counts() const { return m_counts; }
+  /// Fits the mixtures. Throws ParameterError when a class has too few samples.
+  MixtureModel fit(const AnalysisSettings& settings, TaskContext& task = TaskContext::none()) const;
+
+ private:
+  const LabelMap& m_map;
+  TrainingOptions m_options;
+  ModelFeatures m_features;
+  std::vector<std::vector<double>> m_samples;  // per class, dimension-strided
+  std::vector<std::size_t> m_counts;
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,310 @@
+// Classification (algorithms.md §3): EM oracles, the threshold classifier, model files, label
+// maps, scores and grouping.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/classify/Evaluation.h"
+#include "core/classify/GaussianMixture.h"
+#include "core/classify/Grouping.h"
+#include "core/classify/LabelMap.h"
+#include "core/classify/MixtureClassifier.h"
+#include "core/classify/ThresholdClassifier.h"
+#include "core/classify/Training.h"
+#include "core/io/CloudIo.h"
+#include "core/common/Error.h"
+#include "core/pipeline/FeaturePipeline.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope::core {
+namespace {
+
+// Three well separated 2-D Gaussians with known weights, means and spreads.
+Eigen::MatrixXd threeBlobs(std::size_t perBlob, std::uint64_t seed) {
+  test::Rng rng(seed);
+  const double centres[3][2] = {{0, 0}, {10, 0}, {0, 10}};
+  const double sigma[3] = {0.5, 1.0, 2.0};
+  const std::size_t counts[3] = {perBlob, 2 * perBlob, 3 * perBlob};
+  Eigen::MatrixXd x(2, static_cast<Eigen::Index>(6 * perBlob));
+  Eigen::Index column = 0;
+  for (int b = 0; b < 3; ++b) {
+    for (std::size_t i = 0; i < counts[b]; ++i, ++column) {
+      x(0, column) = centres[b][0] + sigma[b] * rng.normal();
+      x(1, column) = centres[b][1] + sigma[b] * rng.normal();
+    }
+  }
+  return x;
+}
+
+TEST(GaussianMixture, LogLikelihoodNeverDecreases) {
+  std::vector<double> trace;
+  MixtureFitOptions options;
+  options.tolerance = 0.0;  // run every iteration
+  options.maxIterations = 60;
+  GaussianMixture::fit(threeBlobs(300, 81), options, &trace);
+  ASSERT_GT(trace.size(), 5U);
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    EXPECT_GE(trace[i], trace[i - 1] - 1e-9) << "iteration " << i;
+  }
+}
+
+TEST(GaussianMixture, RecoversSeparatedComponents) {
+  const GaussianMixture mixture = GaussianMixture::fit(threeBlobs(1000, 82), MixtureFitOptions{});
+  EXPECT_TRUE(mixture.converged());
+  ASSERT_EQ(mixture.components().size(), 3U);
+  // Match components to blobs by their means.
+  const double weights[3] = {1.0 / 6, 2.0 / 6, 3.0 / 6};
+  const double variance[3] = {0.25, 1.0, 4.0};
+  const Eigen::Vector2d centres[3] = {{0, 0}, {10, 0}, {0, 10}};
+  for (int b = 0; b < 3; ++b) {
+    const MixtureComponent* match = nullptr;
+    for (const MixtureComponent& c : mixture.components()) {
+      if ((c.mean - centres[b]).norm() < 0.5) {
+        match = &c;
+      }
+    }
+    if (match == nullptr) {
+      for (const MixtureComponent& c : mixture.components()) {
+        ADD_FAILURE() << "component w " << c.weight << " mean " << c.mean.transpose();
+      }
+    }
+    ASSERT_NE(match, nullptr) << "blob " << b;
+    EXPECT_NEAR(match->weight, weights[b], 0.01);
+    EXPECT_NEAR(match->covariance(0, 0), variance[b], 0.15 * variance[b]);
+    EXPECT_NEAR(match->covariance(0, 1), 0.0, 0.1 * variance[b]);
+  }
+}
+
+TEST(GaussianMixture, SameSeedSameFitAndClearErrors) {
+  const Eigen::MatrixXd x = threeBlobs(200, 83);
+  const GaussianMixture a = GaussianMixture::fit(x, MixtureFitOptions{});
+  const GaussianMixture b = GaussianMixture::fit(x, MixtureFitOptions{});
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(a.components()[c].mean, b.components()[c].mean);
+  }
+  EXPECT_THROW(GaussianMixture::fit(x.leftCols(2), MixtureFitOptions{}), ParameterError);
+  Eigen::MatrixXd bad = x;
+  bad(0, 5) = std::nan("");
+  EXPECT_THROW(GaussianMixture::fit(bad, MixtureFitOptions{}), ParameterError);
+}
+
+TEST(GaussianMixture, DuplicatedSamplesStayFiniteThanksToTheFloor) {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Ones(3, 500);
+  x.rightCols(250).setConstant(2.0);
+  const GaussianMixture mixture = GaussianMixture::fit(x, MixtureFitOptions{});
+  EXPECT_TRUE(std::isfinite(mixture.logLikelihood(Eigen::Vector3d(1, 1, 1))));
+}
+
+std::vector<EigenFeature> featuresOfVoxels(const PointCloud& cloud, FeatureRun& run, double radius) {
+  AnalysisSettings settings;
+  settings.supportRadius = radius;
+  run.run(cloud, settings);
+  return run.features();
+}
+
+TEST(ThresholdClassifier, SegmentSquareBallAndLiveThresholds) {
+  FeatureRun run;
+  VoxelClasses classes;
+  const auto majority = [&classes]() {
+    std::size_t counts[3] = {0, 0, 0};
+    for (std::uint8_t label : classes.label) {
+      if (label < 3) {
+        ++counts[label];
+      }
+    }
+    return static_cast<int>(std::max_element(counts, counts + 3) - counts);
+  };
+  classifyByThresholds(featuresOfVoxels(test::noisySegment(20000, 4.0, 0.01, 84), run, 0.3), {}, 1, classes);
+  EXPECT_EQ(majority(), 1) << "segment -> linear";
+  classifyByThresholds(featuresOfVoxels(test::noisySquare(20000, 0.005, 85), run, 0.3), {}, 1, classes);
+  EXPECT_EQ(majority(), 2) << "square -> surface";
+  // A big ball, so that most voxels are inside it (near its boundary the support is a half-cube).
+  classifyByThresholds(featuresOfVoxels(test::uniformBall(60000, 2.0, 86), run, 0.2), {}, 1, classes);
+  EXPECT_EQ(majority(), 0) << "ball -> scatter";
+  // Moving a threshold reclassifies from the same features: a planarity threshold above 1 is
+  // refused, one at 0 makes every non-linear voxel a surface.
+  EXPECT_THROW(classifyByThresholds(run.features(), {0.6, 1.5}, 1, classes), ParameterError);
+  classifyByThresholds(run.features(), {1.0, 0.0}, 1, classes);
+  EXPECT_EQ(majority(), 2);
+}
+
+TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
+  // Train on a segment, a square and a ball; classify each.
+  const LabelMap map = LabelMap::fromPairs({{1, "scatter"}, {2, "linear"}, {3, "surface"}, {9, "ignore"}});
+  TrainingOptions options;
+  TrainingSet training(map, options);
+  FeatureRun run;
+  const auto labelled = [](PointCloud cloud, std::int32_t code) {
+    auto* label = cloud.fieldOrAdd("label", ScalarType::Int32).data<std::int32_t>();
+    std::fill(label, label + cloud.size(), code);
+    return cloud;
+  };
+  const PointCloud clouds[3] = {labelled(test::uniformBall(30000, 1.0, 87), 1),
+                                labelled(test::noisySegment(20000, 4.0, 0.01, 88), 2),
+                                labelled(test::noisySquare(20000, 0.005, 89), 3)};
+  AnalysisSettings settings;
+  settings.supportRadius = 0.3;
+  for (const PointCloud& cloud : clouds) {
+    run.run(cloud, settings);
+    training.add(cloud, run);
+  }
+  const MixtureModel model = training.fit(settings);
+  const std::string path = test::makeTempDir() + "/model.json";
+  model.save(path);
+  const MixtureModel loaded = MixtureModel::load(path);
+  EXPECT_EQ(loaded.classNames, model.classNames);
+  EXPECT_EQ(loaded.features, model.features);
+  EXPECT_TRUE(loaded.mismatches(settings).empty());
+  AnalysisSettings other = settings;
+  other.supportRadius = 0.5;
+  EXPECT_EQ(loaded.mismatches(other).size(), 1U);
+
+  for (int c = 0; c < 3; ++c) {
+    run.run(clouds[c], settings);
+    VoxelClasses fromModel;
+    VoxelClasses fromFile;
+    classifyByMixtures(model, run.features(), false, 1, fromModel);
+    classifyByMixtures(loaded, run.features(), false, 2, fromFile);
+    EXPECT_EQ(fromModel.label, fromFile.label) << "the file holds the model exactly";
+    Evaluation evaluation(map.classes());
+    evaluation.add(clouds[c], run.grid(), fromModel, map);
+    EXPECT_GT(evaluation.score(static_cast<std::size_t>(c)).recall, 0.9) << map.classes()[static_cast<std::size_t>(c)];
+  }
+}
+
+TEST(MixtureModel, BadModelFilesNameTheProblem) {
+  const std::string dir = test::makeTempDir();
+  const auto write = [&dir](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const auto message = [](const std::string& path) {
+    try {
+      MixtureModel::load(path);
+    } catch (const IoError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(write("a.json", "{not json")).find("not a JSON model"), std::string::npos);
+  EXPECT_NE(message(write("b.json", R"({"format":"other"})")).find("format"), std::string::npos);
+  EXPECT_NE(message(write("c.json", R"({"format":"lidarscope-gmm","version":99})")).find("version 99"),
+            std::string::npos);
+  EXPECT_NE(message(write("d.json", R"({"format":"lidarscope-gmm","version":1,"features":["nope"]})"))
+                .find("nope"),
+            std::string::npos);
+  EXPECT_NE(message(dir + "/missing.json").find("cannot open"), std::string::npos);
+}
+
+TEST(LabelMap, ReadsTheOaklandMapAndRejectsBadLines) {
+  const std::string dir = test::makeTempDir();
+  std::ofstream(dir + "/map.csv") << "code,name,geometric\n1,a,linear\n2,b,ignore\n3,c,surface\n";
+  const LabelMap map = LabelMap::read(dir + "/map.csv");
+  EXPECT_EQ(map.classes(), (std::vector<std::string>{"linear", "surface"}));
+  EXPECT_EQ(map.classOf(3), 1);
+  EXPECT_FALSE(map.classOf(2).has_value()) << "ignore";
+  EXPECT_FALSE(map.classOf(7).has_value()) << "unlisted";
+  EXPECT_EQ(LabelMap::read(dir + "/map.csv", "name").classes().size(), 3U);
+  std::ofstream(dir + "/bad.csv") << "code,class\n1,a\nx,b\n";
+  try {
+    LabelMap::read(dir + "/bad.csv");
+    FAIL() << "a non-integer code must be refused";
+  } catch (const IoError& error) {
+    EXPECT_NE(std::string(error.what()).find("line 3"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(LabelMap::read(dir + "/map.csv", "missing"), IoError);
+}
+
+TEST(Evaluation, ScoresFromAHandCountedConfusion) {
+  Evaluation e({"a", "b"});
+  e.count(0, 0, 8);  // a as a
+  e.count(0, 1, 2);  // a as b
+  e.count(1, 1, 5);  // b as b
+  e.count(1, 2, 5);  // b unknown
+  EXPECT_EQ(e.scored(), 20U);
+  EXPECT_DOUBLE_EQ(e.accuracy(), 13.0 / 20.0);
+  EXPECT_DOUBLE_EQ(e.score(0).precision, 1.0);
+  EXPECT_DOUBLE_EQ(e.score(0).recall, 0.8);
+  EXPECT_DOUBLE_EQ(e.score(1).precision, 5.0 / 7.0);
+  EXPECT_DOUBLE_EQ(e.score(1).recall, 0.5);
+  const double f1b = 2 * (5.0 / 7.0) * 0.5 / (5.0 / 7.0 + 0.5);
+  EXPECT_NEAR(e.macroF1(), (2 * 0.8 / 1.8 + f1b) / 2, 1e-12);
+}
+
+TEST(Grouping, CrossingWiresSplitOnlyWithTheDirectionTest) {
+  PointCloud wires = test::noisySegment(8000, 4.0, 0.005, 90);
+  const PointCloud across = test::noisySegment(8000, 4.0, 0.005, 91);
+  // The second wire along y: swap its x and y.
+  for (std::size_t i = 0; i < across.size(); ++i) {
+    wires.x().push_back(across.y()[i]);
+    wires.y().push_back(across.x()[i]);
+    wires.z().push_back(across.z()[i]);
+  }
+  FeatureRun run;
+  AnalysisSettings settings;
+  // r = 0.1 m: only the 3 voxels of each wire nearest the crossing see both wires (their e0 is
+  // off-axis); a gap of 4 voxels lets each wire bridge them.
+  settings.supportRadius = 0.1;
+  run.run(wires, settings);
+  VoxelClasses classes;
+  classes.names = {"scatter", "linear", "surface"};
+  classes.label.assign(run.grid().voxelCount(), 1);  // every voxel linear
+  classes.confidence.assign(run.grid().voxelCount(), 1.0F);
+  VoxelGrouping grouping;
+  GroupingOptions options;
+  options.maxGapVoxels = 4;
+  options.angleDegrees = 90.0;
+  groupVoxels(run.grid(), run.features(), classes, options, grouping);
+  EXPECT_EQ(grouping.components.size(), 1U) << "without the direction test the cross is one piece";
+  ASSERT_EQ(grouping.components[0].voxels, run.grid().voxelCount());
+  options.angleDegrees = 20.0;
+  groupVoxels(run.grid(), run.features(), classes, options, grouping);
+  const auto componentAt = [&](float x, float y) {
+    return grouping.voxelComponent[*run.grid().find(run.grid().keyOf({x, y, 0.0F}))];
+  };
+  EXPECT_NE(componentAt(1.5F, 0.0F), componentAt(0.0F, 1.5F)) << "with it, the wires part";
+  EXPECT_EQ(componentAt(1.5F, 0.0F), componentAt(-1.5F, 0.0F)) << "each wire stays whole";
+  EXPECT_EQ(componentAt(0.0F, 1.5F), componentAt(0.0F, -1.5F));
+  const VoxelComponent& alongX = grouping.components[componentAt(1.5F, 0.0F) - 1];
+  EXPECT_GT(std::fabs(alongX.direction.x()), 0.99F);
+  EXPECT_NEAR(alongX.max.x() - alongX.min.x(), 4.0, 0.25);
+  EXPECT_THROW(groupVoxels(run.grid(), run.features(), classes, GroupingOptions{120.0, 1, 5}, grouping),
+               ParameterError);
+}
+
+TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
+  const std::string train = test::sharedFile("oakland/oakland_part3_an.xyz_label_conf");
+  const std::string mapPath = test::sharedFile("oakland/classes.csv");
+  LIDARSCOPE_REQUIRE_SHARED(train);
+  LIDARSCOPE_REQUIRE_SHARED(mapPath);
+  const MixtureModel bundled = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const LabelMap map = LabelMap::read(mapPath);
+  TrainingOptions options;
+  options.features = bundled.features;
+  TrainingSet training(map, options);
+  const auto read = io::readCloud(train);
+  FeatureRun run;
+  const AnalysisSettings settings = bundled.trainedSettings();
+  run.run(read.cloud, settings);
+  training.add(read.cloud, run);
+  const MixtureModel retrained = training.fit(settings);
+  ASSERT_EQ(retrained.classNames, bundled.classNames);
+  EXPECT_EQ(retrained.trainingSamples, bundled.trainingSamples);
+  for (std::size_t c = 0; c < bundled.classNames.size(); ++c) {
+    EXPECT_NEAR(retrained.priors[c], bundled.priors[c], 1e-12);
+    const auto& a = retrained.mixtures[c].components();
+    const auto& b = bundled.mixtures[c].components();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_NEAR(a[k].weight, b[k].weight, 1e-9);
+      EXPECT_LT((a[k].mean - b[k].mean).norm(), 1e-7 * (1.0 + b[k].mean.norm()));
+      EXPECT_LT((a[k].covariance - b[k].covariance).norm(), 1e-7 * (1.0 + b[k].covariance.norm()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::core
