@@ -32,7 +32,7 @@ void ClassifierChoice::classify(const core::FeatureRun& run, int threads, core::
   if (m_useThresholds) {
     core::classifyByThresholds(run.features(), m_thresholds, threads, out);
   } else {
-    core::classifyByMixtures(m_mixtures, run.features(), model.priors, threads, out);
+    core::classifyByMixtures(m_mixtures, run.features(), m_mixtures.usePriors, threads, out);
   }
 }
 
@@ -40,7 +40,7 @@ std::string ClassifierChoice::describe() const {
   if (m_useThresholds) {
     return "thresholds " + thresholds;
   }
-  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) + (model.priors ? " (MAP)" : "");
+  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) + (m_mixtures.usePriors ? " (MAP)" : " (ML)");
 }
 
 }  // namespace lidarscope::app

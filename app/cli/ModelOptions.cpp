@@ -9,7 +9,9 @@ namespace lidarscope::app {
 
 void addModelFlags(CLI::App& command, ModelOptions& options) {
   command.add_option("--model", options.model, "Model JSON (default: the bundled Oakland model)");
-  command.add_flag("--priors", options.priors, "MAP: weigh classes by their training frequency");
+  command.add_option("--decision", options.decision,
+                     "ml: argmax likelihood; map: with the training class frequencies as priors (default: the model's)")
+      ->check(CLI::IsMember({"ml", "map"}));
   command.add_flag("--allow-mismatch", options.allowMismatch,
                    "Use the model even at other voxel / radius / min-support settings (warns)");
 }
@@ -23,6 +25,9 @@ std::string defaultModelPath() {
 core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings) {
   core::MixtureModel model = core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);
+  if (!options.decision.empty()) {
+    model.usePriors = options.decision == "map";
+  }
   if (!analysis.shapeGiven()) {
     settings = model.trainedSettings(settings);
     return model;

@@ -12,7 +12,7 @@ namespace lidarscope::app {
 
 struct ModelOptions {
   std::string model;  ///< empty: the bundled default
-  bool priors = false;
+  std::string decision;  ///< "ml", "map" or empty: the model's own
   bool allowMismatch = false;
 };
 

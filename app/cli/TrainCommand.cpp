@@ -20,6 +20,7 @@ struct TrainArguments {
   CommonOptions common;
   AnalysisOptions analysis;
   core::TrainingOptions training;
+  std::string decision = "map";
 };
 }  // namespace
 
@@ -36,6 +37,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   command->add_option("--features", arguments->features,
                       "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
                       "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
+  command->add_option("--decision", arguments->decision, "Decision rule stored in the model: map (default) or ml")
+      ->check(CLI::IsMember({"ml", "map"}));
   command->add_option("--seed", arguments->training.fit.seed, "EM initialisation seed (default 1)");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
@@ -60,7 +63,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       run.run(read.cloud, settings, task);
       training.add(read.cloud, run);
     }
-    const core::MixtureModel model = training.fit(settings, task);
+    core::MixtureModel model = training.fit(settings, task);
+    model.usePriors = arguments->decision == "map";
     model.save(arguments->output);
     const double seconds = secondsSince(start);
     if (arguments->common.json) {

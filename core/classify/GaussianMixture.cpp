@@ -112,12 +112,24 @@ void GaussianMixture::prepare() {
 }
 
 double GaussianMixture::logLikelihood(const Eigen::VectorXd& x) const {
+  // Forward substitution on the stack: this runs once per voxel and class, so no allocations.
   double terms[64];
-  const int count = std::min<int>(static_cast<int>(m_components.size()), 64);
+  double z[kMaxDimension];
+  const int count = static_cast<int>(m_components.size());
+  const Eigen::Index d = x.size();
   for (int c = 0; c < count; ++c) {
-    const Eigen::VectorXd z =
-        m_choleskyL[static_cast<std::size_t>(c)].triangularView<Eigen::Lower>().solve(x - m_components[static_cast<std::size_t>(c)].mean);
-    terms[c] = m_logNormaliser[static_cast<std::size_t>(c)] - 0.5 * z.squaredNorm();
+    const Eigen::MatrixXd& lower = m_choleskyL[static_cast<std::size_t>(c)];
+    const Eigen::VectorXd& mean = m_components[static_cast<std::size_t>(c)].mean;
+    double squared = 0.0;
+    for (Eigen::Index r = 0; r < d; ++r) {
+      double value = x[r] - mean[r];
+      for (Eigen::Index k = 0; k < r; ++k) {
+        value -= lower(r, k) * z[k];
+      }
+      z[r] = value / lower(r, r);
+      squared += z[r] * z[r];
+    }
+    terms[c] = m_logNormaliser[static_cast<std::size_t>(c)] - 0.5 * squared;
   }
   return logSumExp(terms, count);
 }
@@ -154,6 +166,9 @@ GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const M
   if (n < k) {
     throw ParameterError("a mixture of " + std::to_string(k) + " components needs at least " +
                          std::to_string(k) + " samples, got " + std::to_string(n));
+  }
+  if (samples.rows() < 1 || samples.rows() > kMaxDimension) {
+    throw ParameterError("mixture dimension must be 1.." + std::to_string(kMaxDimension));
   }
   if (!samples.allFinite()) {
     throw ParameterError("mixture samples must be finite");

@@ -31,6 +31,7 @@ struct MixtureComponent {
 
 class GaussianMixture {
  public:
+  static constexpr int kMaxDimension = 16;
   GaussianMixture() = default;
   explicit GaussianMixture(std::vector<MixtureComponent> components);
 

@@ -71,6 +71,7 @@ void MixtureModel::save(const std::string& path) const {
                                {"voxel", voxelSize},
                                {"radius", supportRadius},
                                {"min_support", minSupportPoints},
+                               {"decision", usePriors ? "map" : "ml"},
                                {"training_samples", trainingSamples},
                                {"classes", classes}};
   io::AtomicFile file(path);
@@ -107,10 +108,18 @@ MixtureModel MixtureModel::load(const std::string& path) {
     model.supportRadius = json.at("radius").get<double>();
     model.minSupportPoints = json.at("min_support").get<int>();
     model.trainingSamples = json.value("training_samples", std::size_t{0});
+    const std::string decision = json.value("decision", "ml");
+    if (decision != "ml" && decision != "map") {
+      throw std::runtime_error("\"decision\" must be \"ml\" or \"map\", got \"" + decision + "\"");
+    }
+    model.usePriors = decision == "map";
     for (const auto& item : json.at("classes")) {
       model.classNames.push_back(item.at("name").get<std::string>());
       model.priors.push_back(item.at("prior").get<double>());
       model.mixtures.push_back(mixtureFromJson(item.at("components"), model.features.size()));
+    }
+    if (model.features.size() > static_cast<std::size_t>(GaussianMixture::kMaxDimension)) {
+      throw std::runtime_error("more than " + std::to_string(GaussianMixture::kMaxDimension) + " features");
     }
     if (model.classNames.empty() || model.classNames.size() >= kUnknownClass) {
       throw std::runtime_error("a model needs 1 to 254 classes");

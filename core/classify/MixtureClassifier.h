@@ -21,6 +21,9 @@ struct MixtureModel {
   std::vector<GaussianMixture> mixtures;  ///< one per class
   std::vector<double> priors;             ///< training frequency per class (sums to 1)
   std::vector<std::string> features;      ///< ModelFeatures names
+  /// The decision rule the model recommends: MAP (with priors) or maximum likelihood. MAP is the
+  /// default: on Oakland's 73 % surface / 1 % linear balance it is clearly better on every block.
+  bool usePriors = true;
   double voxelSize = 0.1;
   double supportRadius = 0.4;
   int minSupportPoints = 5;

@@ -292,6 +292,7 @@ TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
   training.add(read.cloud, run);
   const MixtureModel retrained = training.fit(settings);
   ASSERT_EQ(retrained.classNames, bundled.classNames);
+  EXPECT_TRUE(bundled.usePriors) << "the bundled model recommends MAP";
   EXPECT_EQ(retrained.trainingSamples, bundled.trainingSamples);
   for (std::size_t c = 0; c < bundled.classNames.size(); ++c) {
     EXPECT_NEAR(retrained.priors[c], bundled.priors[c], 1e-12);
@@ -303,6 +304,36 @@ TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
       EXPECT_LT((a[k].mean - b[k].mean).norm(), 1e-7 * (1.0 + b[k].mean.norm()));
       EXPECT_LT((a[k].covariance - b[k].covariance).norm(), 1e-7 * (1.0 + b[k].covariance.norm()));
     }
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::core
+
+namespace lidarscope::core {
+namespace {
+
+// The bundled model on the validation block must stay clearly above the Open3D + scikit-learn
+// peer measured on it (macro-F1 0.563, linear F1 0.182; docs/benchmarks.md).
+TEST(DefaultModel, BeatsThePeerOnOaklandAm) {
+  const std::string block = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
+  const std::string mapPath = test::sharedFile("oakland/classes.csv");
+  LIDARSCOPE_REQUIRE_SHARED(block);
+  LIDARSCOPE_REQUIRE_SHARED(mapPath);
+  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const LabelMap map = LabelMap::read(mapPath);
+  const auto read = io::readCloud(block);
+  FeatureRun run;
+  run.run(read.cloud, model.trainedSettings());
+  for (bool priors : {false, true}) {
+    VoxelClasses classes;
+    classifyByMixtures(model, run.features(), priors, 0, classes);
+    Evaluation evaluation(map.classes());
+    evaluation.add(read.cloud, run.grid(), classes, map);
+    EXPECT_GT(evaluation.macroF1(), 0.62) << (priors ? "MAP" : "ML");
+    const auto linear = static_cast<std::size_t>(
+        std::find(map.classes().begin(), map.classes().end(), "linear") - map.classes().begin());
+    EXPECT_GT(evaluation.score(linear).f1, 0.22) << (priors ? "MAP" : "ML");
   }
 }
 

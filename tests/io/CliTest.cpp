@@ -130,4 +130,77 @@ TEST(Cli, BenchSupportWritesTheContractCsv) {
   EXPECT_EQ(header, "method,radius,axis,gap,count");
 }
 
+// Writes ball (code 1), segment (2), square (3) clouds with labels, and a map naming them.
+std::string writeLabelledScene(const std::string& dir) {
+  using lidarscope::core::ScalarType;
+  const auto write = [&dir](lidarscope::core::PointCloud cloud, std::int32_t code, const std::string& name) {
+    auto* label = cloud.fieldOrAdd("label", ScalarType::Int32).data<std::int32_t>();
+    std::fill(label, label + cloud.size(), code);
+    lidarscope::core::io::writeCloud(dir + "/" + name, cloud);
+  };
+  write(lidarscope::test::uniformBall(30000, 1.0, 46), 1, "ball.ply");
+  write(lidarscope::test::noisySegment(20000, 4.0, 0.01, 47), 2, "segment.ply");
+  write(lidarscope::test::noisySquare(20000, 0.005, 48), 3, "square.ply");
+  std::ofstream(dir + "/map.csv") << "code,geometric\n1,scatter\n2,linear\n3,surface\n";
+  return dir + "/ball.ply " + dir + "/segment.ply " + dir + "/square.ply";
+}
+
+TEST(Cli, TrainClassifyEvalRoundTrip) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  const std::string scene = writeLabelledScene(dir);
+  const CliRun train = runCli("train --json --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/m.json " + scene);
+  ASSERT_EQ(train.exitCode, 0) << train.err;
+  const auto trained = nlohmann::json::parse(train.out);
+  EXPECT_EQ(trained["classes"].size(), 3U);
+  EXPECT_GT(trained["samples"].get<int>(), 1000);
+
+  const CliRun classify = runCli("classify --json --group --model " + dir + "/m.json " + dir + "/segment.ply " + dir + "/out.pcd");
+  ASSERT_EQ(classify.exitCode, 0) << classify.err;
+  const auto classified = nlohmann::json::parse(classify.out);
+  EXPECT_EQ(classified["radius"], 0.3) << "the model's radius applies when none is given";
+  EXPECT_GT(classified["classes"]["linear"].get<int>(), 15000);
+  const auto cloud = lidarscope::core::io::readCloud(dir + "/out.pcd").cloud;
+  for (const char* field : {"class", "confidence", "component", "linearity", "label"}) {
+    EXPECT_NE(cloud.findField(field), nullptr) << field;
+  }
+
+  const CliRun eval = runCli("eval --json --model " + dir + "/m.json --map " + dir + "/map.csv " + scene);
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const auto scores = nlohmann::json::parse(eval.out);
+  EXPECT_GT(scores["macro_f1"].get<double>(), 0.8);
+  EXPECT_EQ(scores["points"], 70000);
+  for (const char* name : {"scatter", "linear", "surface"}) {
+    EXPECT_TRUE(scores["per_class"][name].contains("f1")) << name;
+  }
+  EXPECT_EQ(scores["confusion"]["columns"].back(), "unknown");
+}
+
+TEST(Cli, ModelUsedAtOtherSettingsIsRefusedOrWarned) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  const std::string scene = writeLabelledScene(dir);
+  ASSERT_EQ(runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/m.json " + scene).exitCode, 0);
+  const CliRun refused = runCli("classify --radius 0.5 --model " + dir + "/m.json " + dir + "/ball.ply " + dir + "/o.ply");
+  EXPECT_NE(refused.exitCode, 0);
+  EXPECT_NE(refused.err.find("radius 0.5 m, model trained at 0.3 m"), std::string::npos) << refused.err;
+  std::ifstream none(dir + "/o.ply");
+  EXPECT_FALSE(none.good()) << "nothing written";
+  const CliRun warned = runCli("classify --allow-mismatch --radius 0.5 --model " + dir + "/m.json " + dir +
+                               "/ball.ply " + dir + "/o.ply");
+  EXPECT_EQ(warned.exitCode, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning"), std::string::npos);
+}
+
+TEST(Cli, ClassifyWorksOutOfTheBoxWithTheBundledModel) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  writeLabelledScene(dir);
+  const CliRun run = runCli("classify --json " + dir + "/square.ply " + dir + "/o.ply");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_NE(json["classifier"].get<std::string>().find("oakland_geometric.json"), std::string::npos);
+  EXPECT_GT(json["classes"]["surface"].get<int>(), 15000) << "a flat square is surface";
+  const CliRun thresholds = runCli("classify --thresholds 0.6,2 " + dir + "/square.ply " + dir + "/p.ply");
+  EXPECT_NE(thresholds.exitCode, 0);
+  EXPECT_NE(thresholds.err.find("surface threshold must be in [0, 1]"), std::string::npos) << thresholds.err;
+}
+
 }  // namespace
