@@ -89,7 +89,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
           {"compute_s", timings.totalSeconds()},
           {"attach_s", attachSeconds},
           {"write_s", writeSeconds},
-          {"total_s", secondsSince(start)}};
+          {"total_s", readSeconds + timings.totalSeconds() + attachSeconds + writeSeconds}};
       if (!warmCompute.empty()) {
         summary["warm"] = {{"runs", warmCompute.size()},
                            {"voxelize_s", median(warmVoxelize)},
