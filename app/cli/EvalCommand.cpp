@@ -40,6 +40,7 @@ CommandRunner addEvalCommand(CLI::App& cli) {
     core::VoxelClasses classes;
     for (const std::string& input : arguments->inputs) {
       auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+      requireLabels(read.cloud, input);
       run.run(read.cloud, settings, task);
       arguments->classifier.classify(run, settings.threads, classes);
       evaluation.add(read.cloud, run.grid(), classes, map);

@@ -53,6 +53,13 @@ void addMapFlags(CLI::App& command, MapOptions& options) {
   command.add_option("--class-column", options.classColumn, "Class column of the map (default: the last)");
 }
 
+void requireLabels(const core::PointCloud& cloud, const std::string& file) {
+  if (cloud.findField("label") == nullptr) {
+    throw core::ParameterError(file + ": no 'label' field to train on or score against (text files: "
+                               "--columns x,y,z,label,...)");
+  }
+}
+
 core::LabelMap readMap(const MapOptions& options) { return core::LabelMap::read(options.map, options.classColumn); }
 
 }  // namespace lidarscope::app

@@ -32,6 +32,8 @@ struct MapOptions {
   std::string classColumn;
 };
 void addMapFlags(CLI::App& command, MapOptions& options);
+/// Throws ParameterError naming `file` when `cloud` has no label field (train and eval need one).
+void requireLabels(const core::PointCloud& cloud, const std::string& file);
 core::LabelMap readMap(const MapOptions& options);
 
 }  // namespace lidarscope::app

@@ -60,6 +60,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
     core::FeatureRun run;
     for (const std::string& input : arguments->inputs) {
       auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+      requireLabels(read.cloud, input);
       run.run(read.cloud, settings, task);
       training.add(read.cloud, run);
     }

@@ -10,8 +10,7 @@ void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, P
     throw ParameterError("the classes were computed for another cloud");
   }
   for (const char* name : {"class", "confidence"}) {
-    if (PointField* old = cloud.findField(name); old != nullptr) {
-      static_cast<void>(old);
+    if (cloud.findField(name) != nullptr) {
       cloud.removeField(name);
     }
   }

@@ -203,4 +203,13 @@ TEST(Cli, ClassifyWorksOutOfTheBoxWithTheBundledModel) {
   EXPECT_NE(thresholds.err.find("surface threshold must be in [0, 1]"), std::string::npos) << thresholds.err;
 }
 
+TEST(Cli, ScoringACloudWithoutLabelsNamesTheFile) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/plain.ply", lidarscope::test::flatGround(2000, 2, 2, 0.01, 49));
+  writeLabelledScene(dir);
+  const CliRun run = runCli("eval --map " + dir + "/map.csv " + dir + "/plain.ply");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.err.find(dir + "/plain.ply: no 'label' field"), std::string::npos) << run.err;
+}
+
 }  // namespace
