@@ -89,14 +89,13 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
           core::computeSupportSums(grid, parameters, result, task);
           seconds.push_back(result.stats.seconds);
         }
-        std::sort(seconds.begin(), seconds.end());
-        const double median = seconds[seconds.size() / 2];
+        const double medianSeconds = median(seconds);
         const auto& stats = result.stats;
         const std::string name(core::methodName(method));
         char line[256];
         std::snprintf(line, sizeof(line), "%s,%g,%d,%llu,%.6f,%.4f,%.2f,%.4f\n", name.c_str(), radius,
-                      stats.k, static_cast<unsigned long long>(stats.voxels), median,
-                      1e6 * median / static_cast<double>(stats.voxels), stats.readsPerVoxel(),
+                      stats.k, static_cast<unsigned long long>(stats.voxels), medianSeconds,
+                      1e6 * medianSeconds / static_cast<double>(stats.voxels), stats.readsPerVoxel(),
                       stats.reuseFraction());
         csv += line;
         for (int axis = 0; axis < 3; ++axis) {
@@ -110,7 +109,7 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
           }
         }
         runs.push_back({{"method", name}, {"radius", radius}, {"k", stats.k},
-                        {"seconds", median}, {"reads_per_voxel", stats.readsPerVoxel()},
+                        {"seconds", medianSeconds}, {"reads_per_voxel", stats.readsPerVoxel()},
                         {"reuse_fraction", stats.reuseFraction()}});
         if (!arguments->common.json) {
           std::fprintf(stderr, "%s", line);

@@ -1,5 +1,6 @@
 #include "app/cli/CliSupport.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <sstream>
@@ -87,6 +88,11 @@ core::TaskContext makeTask(const CommonOptions& options) {
         std::fflush(stderr);
       },
       &cancelToken(), std::chrono::milliseconds(100));
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/common/TaskContext.h"
 #include "core/settings/AnalysisSettings.h"
@@ -55,6 +56,9 @@ void installSignalHandlers();
 
 /// A TaskContext that prints a progress line on stderr when --progress is given.
 core::TaskContext makeTask(const CommonOptions& options);
+
+/// Median of timings (the upper one of an even count), for --repeat.
+double median(std::vector<double> values);
 
 /// Seconds since start, for the JSON timings.
 double secondsSince(std::chrono::steady_clock::time_point start);

@@ -19,11 +19,6 @@ struct FeaturesArguments {
   AnalysisOptions analysis;
   int repeat = 1;
 };
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 }  // namespace
 
 CommandRunner addFeaturesCommand(CLI::App& cli) {

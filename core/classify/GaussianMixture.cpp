@@ -111,15 +111,13 @@ void GaussianMixture::prepare() {
   }
 }
 
-double GaussianMixture::logLikelihood(const Eigen::VectorXd& x) const {
-  // Forward substitution on the stack: this runs once per voxel and class, so no allocations.
-  double terms[64];
+void GaussianMixture::componentLogDensities(const double* x, double* terms) const {
+  // Forward substitution on the stack: this runs once per sample (or voxel) and component.
   double z[kMaxDimension];
-  const int count = static_cast<int>(m_components.size());
-  const Eigen::Index d = x.size();
-  for (int c = 0; c < count; ++c) {
-    const Eigen::MatrixXd& lower = m_choleskyL[static_cast<std::size_t>(c)];
-    const Eigen::VectorXd& mean = m_components[static_cast<std::size_t>(c)].mean;
+  const Eigen::Index d = m_components.empty() ? 0 : m_components[0].mean.size();
+  for (std::size_t c = 0; c < m_components.size(); ++c) {
+    const Eigen::MatrixXd& lower = m_choleskyL[c];
+    const Eigen::VectorXd& mean = m_components[c].mean;
     double squared = 0.0;
     for (Eigen::Index r = 0; r < d; ++r) {
       double value = x[r] - mean[r];
@@ -129,9 +127,14 @@ double GaussianMixture::logLikelihood(const Eigen::VectorXd& x) const {
       z[r] = value / lower(r, r);
       squared += z[r] * z[r];
     }
-    terms[c] = m_logNormaliser[static_cast<std::size_t>(c)] - 0.5 * squared;
+    terms[c] = m_logNormaliser[c] - 0.5 * squared;
   }
-  return logSumExp(terms, count);
+}
+
+double GaussianMixture::logLikelihood(const Eigen::VectorXd& x) const {
+  double terms[kMaxComponents];
+  componentLogDensities(x.data(), terms);
+  return logSumExp(terms, static_cast<int>(m_components.size()));
 }
 
 GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
@@ -160,7 +163,7 @@ GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const M
   const int k = options.components;
   const Eigen::Index n = samples.cols();
   const Eigen::Index d = samples.rows();
-  if (k < 1 || k > 64) {
+  if (k < 1 || k > kMaxComponents) {
     throw ParameterError("mixture components must be 1..64, got " + std::to_string(k));
   }
   if (n < k) {
@@ -210,14 +213,9 @@ GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const M
     model.m_iterations = iteration + 1;
     // E-step, and the log-likelihood of the model just fitted.
     double total = 0.0;
-    double terms[64];
+    double terms[kMaxComponents];
     for (Eigen::Index i = 0; i < n; ++i) {
-      for (int c = 0; c < k; ++c) {
-        const Eigen::VectorXd z = model.m_choleskyL[static_cast<std::size_t>(c)]
-                                      .triangularView<Eigen::Lower>()
-                                      .solve(samples.col(i) - model.m_components[static_cast<std::size_t>(c)].mean);
-        terms[c] = model.m_logNormaliser[static_cast<std::size_t>(c)] - 0.5 * z.squaredNorm();
-      }
+      model.componentLogDensities(samples.col(i).data(), terms);
       const double logP = logSumExp(terms, k);
       total += logP;
       for (int c = 0; c < k; ++c) {

@@ -32,6 +32,7 @@ struct MixtureComponent {
 class GaussianMixture {
  public:
   static constexpr int kMaxDimension = 16;
+  static constexpr int kMaxComponents = 64;
   GaussianMixture() = default;
   explicit GaussianMixture(std::vector<MixtureComponent> components);
 
@@ -51,6 +52,8 @@ class GaussianMixture {
 
  private:
   void prepare();  // caches Cholesky factors and log-normalisers
+  /// terms[c] = log w_c + log N(x | mu_c, S_c), for x of dimension() values.
+  void componentLogDensities(const double* x, double* terms) const;
   static GaussianMixture fitOnce(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
                                  std::uint64_t seed, std::vector<double>* trace);
 
