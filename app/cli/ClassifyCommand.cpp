@@ -7,6 +7,8 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "core/classify/Grouping.h"
+#include "core/common/Error.h"
+#include "core/io/AtomicFile.h"
 
 namespace lidarscope::app {
 
@@ -18,8 +20,27 @@ struct ClassifyArguments {
   CommonOptions common;
   AnalysisOptions analysis;
   bool group = false;
+  std::string componentsCsv;
   core::GroupingOptions grouping;
 };
+
+// World-frame extents, so the table lines up with the exported cloud.
+void writeComponentsCsv(const std::string& path, const core::VoxelGrouping& grouping,
+                        const core::VoxelClasses& classes, const Eigen::Vector3d& origin) {
+  core::io::AtomicFile file(path);
+  file.write("id,class,voxels,points,min_x,min_y,min_z,max_x,max_y,max_z,dir_x,dir_y,dir_z\n");
+  char line[512];
+  for (std::size_t c = 0; c < grouping.components.size(); ++c) {
+    const core::VoxelComponent& k = grouping.components[c];
+    const Eigen::Vector3d low = k.min + origin;
+    const Eigen::Vector3d high = k.max + origin;
+    std::snprintf(line, sizeof(line), "%zu,%s,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f\n", c + 1,
+                  classes.nameOf(k.classLabel).c_str(), k.voxels, k.points, low.x(), low.y(), low.z(),
+                  high.x(), high.y(), high.z(), k.direction.x(), k.direction.y(), k.direction.z());
+    file.write(line);
+  }
+  file.commit();
+}
 }  // namespace
 
 CommandRunner addClassifyCommand(CLI::App& cli) {
@@ -32,6 +53,8 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
                       "Grouping: largest direction difference in degrees (default 20; 90 = none)");
   command->add_option("--group-gap", arguments->grouping.maxGapVoxels, "Grouping: largest gap in voxels (default 1)");
+  command->add_option("--components-out", arguments->componentsCsv,
+                      "With --group: CSV of the components (id, class, voxels, points, extent, direction)");
   command->add_option("--group-min", arguments->grouping.minVoxels, "Grouping: fewest voxels per component (default 5)");
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -54,6 +77,12 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     if (arguments->group) {
       core::groupVoxels(run.grid(), run.features(), classes, arguments->grouping, grouping, task);
       core::attachComponentsToPoints(run.grid(), grouping, read.cloud);
+    }
+    if (!arguments->componentsCsv.empty()) {
+      if (!arguments->group) {
+        throw core::ParameterError("--components-out needs --group");
+      }
+      writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
     }
     core::io::writeCloud(arguments->output, read.cloud, task);
     std::vector<std::size_t> perClass(classes.names.size() + 1, 0);

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/io/CloudIo.h"
@@ -154,7 +156,8 @@ TEST(Cli, TrainClassifyEvalRoundTrip) {
   EXPECT_EQ(trained["classes"].size(), 3U);
   EXPECT_GT(trained["samples"].get<int>(), 1000);
 
-  const CliRun classify = runCli("classify --json --group --model " + dir + "/m.json " + dir + "/segment.ply " + dir + "/out.pcd");
+  const CliRun classify = runCli("classify --json --group --components-out " + dir + "/c.csv --model " + dir +
+                                 "/m.json " + dir + "/segment.ply " + dir + "/out.pcd");
   ASSERT_EQ(classify.exitCode, 0) << classify.err;
   const auto classified = nlohmann::json::parse(classify.out);
   EXPECT_EQ(classified["radius"], 0.3) << "the model's radius applies when none is given";
@@ -163,6 +166,22 @@ TEST(Cli, TrainClassifyEvalRoundTrip) {
   for (const char* field : {"class", "confidence", "component", "linearity", "label"}) {
     EXPECT_NE(cloud.findField(field), nullptr) << field;
   }
+  // The segment is one linear component along x, about 4 m long.
+  std::ifstream components(dir + "/c.csv");
+  std::string header;
+  std::string first;
+  std::getline(components, header);
+  std::getline(components, first);
+  EXPECT_EQ(header, "id,class,voxels,points,min_x,min_y,min_z,max_x,max_y,max_z,dir_x,dir_y,dir_z");
+  std::vector<std::string> cells;
+  std::stringstream row(first);
+  for (std::string cell; std::getline(row, cell, ',');) {
+    cells.push_back(cell);
+  }
+  ASSERT_EQ(cells.size(), 13U) << first;
+  EXPECT_EQ(cells[1], "linear");
+  EXPECT_NEAR(std::stod(cells[7]) - std::stod(cells[4]), 4.0, 0.3);
+  EXPECT_GT(std::fabs(std::stod(cells[10])), 0.99);
 
   const CliRun eval = runCli("eval --json --model " + dir + "/m.json --map " + dir + "/map.csv " + scene);
   ASSERT_EQ(eval.exitCode, 0) << eval.err;
