@@ -14,6 +14,7 @@ option(LIDARSCOPE_STRICT "Treat warnings as errors" OFF)
 option(LIDARSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LIDARSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LIDARSCOPE_BUILD_FUZZERS "Build libFuzzer harnesses (clang only)" OFF)
+option(LIDARSCOPE_BUILD_UI "Build the Qt/VTK application and the render command" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Ccache)
@@ -27,6 +28,17 @@ find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+if(LIDARSCOPE_BUILD_FUZZERS)
+  set(LIDARSCOPE_BUILD_UI OFF)
+endif()
+if(LIDARSCOPE_BUILD_UI)
+  # Only the VTK modules the view needs: Debian's full VTK pulls in far more.
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources IOImage
+               InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2
+               RenderingUI GUISupportQt)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent Test)
+  add_subdirectory(ui)
+endif()
 if(NOT LIDARSCOPE_BUILD_FUZZERS)
   add_subdirectory(app)
 endif()

@@ -17,3 +17,8 @@ add_executable(lidarscope-cli
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)
 target_compile_definitions(lidarscope-cli PRIVATE LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+if(LIDARSCOPE_BUILD_UI)
+  target_sources(lidarscope-cli PRIVATE cli/RenderCommand.cpp)
+  target_link_libraries(lidarscope-cli PRIVATE lidarscope_render)
+  target_compile_definitions(lidarscope-cli PRIVATE LIDARSCOPE_WITH_RENDER)
+endif()

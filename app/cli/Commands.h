@@ -16,5 +16,8 @@ CommandRunner addCompareSupportCommand(CLI::App& cli);
 CommandRunner addTrainCommand(CLI::App& cli);
 CommandRunner addClassifyCommand(CLI::App& cli);
 CommandRunner addEvalCommand(CLI::App& cli);
+#ifdef LIDARSCOPE_WITH_RENDER
+CommandRunner addRenderCommand(CLI::App& cli);
+#endif
 
 }  // namespace lidarscope::app

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   runners["train"] = app::addTrainCommand(cli);
   runners["classify"] = app::addClassifyCommand(cli);
   runners["eval"] = app::addEvalCommand(cli);
+#ifdef LIDARSCOPE_WITH_RENDER
+  runners["render"] = app::addRenderCommand(cli);
+#endif
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

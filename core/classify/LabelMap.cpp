@@ -83,7 +83,29 @@ LabelMap LabelMap::read(const std::string& path, const std::string& classColumn)
   if (map.m_classes.empty()) {
     throw IoError(path, "", "the label map names no class other than 'ignore'");
   }
+  map.putGeometricClassesFirst();
   return map;
+}
+
+void LabelMap::putGeometricClassesFirst() {
+  std::vector<std::string> ordered;
+  for (const char* name : {"scatter", "linear", "surface"}) {
+    if (std::find(m_classes.begin(), m_classes.end(), name) != m_classes.end()) {
+      ordered.emplace_back(name);
+    }
+  }
+  for (const std::string& name : m_classes) {
+    if (std::find(ordered.begin(), ordered.end(), name) == ordered.end()) {
+      ordered.push_back(name);
+    }
+  }
+  for (auto& [code, index] : m_codes) {
+    if (index >= 0) {
+      index = static_cast<int>(std::find(ordered.begin(), ordered.end(), m_classes[static_cast<std::size_t>(index)]) -
+                               ordered.begin());
+    }
+  }
+  m_classes = std::move(ordered);
 }
 
 LabelMap LabelMap::fromPairs(const std::vector<std::pair<std::int64_t, std::string>>& pairs) {
@@ -91,6 +113,7 @@ LabelMap LabelMap::fromPairs(const std::vector<std::pair<std::int64_t, std::stri
   for (const auto& [code, name] : pairs) {
     map.m_codes[code] = classIndex(map.m_classes, name);
   }
+  map.putGeometricClassesFirst();
   return map;
 }
 

@@ -18,7 +18,8 @@ class LabelMap {
   /// From explicit pairs (tests, programmatic use).
   static LabelMap fromPairs(const std::vector<std::pair<std::int64_t, std::string>>& pairs);
 
-  /// Class names in order of first appearance, "ignore" excluded.
+  /// Class names, "ignore" excluded: scatter, linear, surface first (in that order, the class
+  /// codes the threshold classifier and the palette use), then any others by first appearance.
   const std::vector<std::string>& classes() const { return m_classes; }
   /// Class index of a code; nullopt for "ignore" and for codes the map does not list.
   std::optional<int> classOf(std::int64_t code) const;
@@ -26,6 +27,7 @@ class LabelMap {
   bool knows(std::int64_t code) const { return m_codes.count(code) != 0; }
 
  private:
+  void putGeometricClassesFirst();
   std::vector<std::string> m_classes;
   std::unordered_map<std::int64_t, int> m_codes;  // -1: ignore
 };

@@ -205,6 +205,11 @@ TEST(LabelMap, ReadsTheOaklandMapAndRejectsBadLines) {
   const LabelMap map = LabelMap::read(dir + "/map.csv");
   EXPECT_EQ(map.classes(), (std::vector<std::string>{"linear", "surface"}));
   EXPECT_EQ(map.classOf(3), 1);
+  // The geometric classes come first in palette order whatever the file's order.
+  std::ofstream(dir + "/order.csv") << "code,geometric\n1,surface\n2,other\n3,scatter\n4,linear\n";
+  EXPECT_EQ(LabelMap::read(dir + "/order.csv").classes(),
+            (std::vector<std::string>{"scatter", "linear", "surface", "other"}));
+  EXPECT_EQ(LabelMap::read(dir + "/order.csv").classOf(1), 2);
   EXPECT_FALSE(map.classOf(2).has_value()) << "ignore";
   EXPECT_FALSE(map.classOf(7).has_value()) << "unlisted";
   EXPECT_EQ(LabelMap::read(dir + "/map.csv", "name").classes().size(), 3U);

@@ -1,0 +1,96 @@
+// lidarscope-cli render IN --color FIELD --out PNG: an offscreen image drawn by the application's
+// own scene code. Fields the file lacks (class, confidence, component, any feature) are computed
+// first with the bundled model, so `render scan.pcd --color class` works on a raw scan.
+
+#include <cstdio>
+#include <memory>
+
+#include "app/cli/ClassifierChoice.h"
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "core/classify/Grouping.h"
+#include "core/common/Error.h"
+#include "ui/render/OffscreenRender.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct RenderArguments {
+  std::string input;
+  std::string output;
+  std::string color = "elevation";
+  std::string camera = "iso";
+  int width = 1280;
+  int height = 800;
+  float pointSize = 2.0F;
+  bool eyeDome = false;
+  ClassifierChoice classifier;
+  CommonOptions common;
+  AnalysisOptions analysis;
+};
+
+ui::CameraPreset presetFrom(const std::string& name) {
+  return name == "top" ? ui::CameraPreset::Top : name == "side" ? ui::CameraPreset::Side : ui::CameraPreset::Iso;
+}
+}  // namespace
+
+CommandRunner addRenderCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<RenderArguments>();
+  CLI::App* command = cli.add_subcommand("render", "Offscreen PNG of a cloud coloured by a field");
+  command->add_option("input", arguments->input, "Input cloud")->required();
+  command->add_option("--out", arguments->output, "PNG to write")->required();
+  command->add_option("--color", arguments->color,
+                      "elevation, class, confidence, component, any feature or any field of the file");
+  command->add_option("--width", arguments->width, "Image width in pixels (default 1280)");
+  command->add_option("--height", arguments->height, "Image height in pixels (default 800)");
+  command->add_option("--camera", arguments->camera, "top|side|iso (default iso)")
+      ->check(CLI::IsMember({"top", "side", "iso"}));
+  command->add_option("--point-size", arguments->pointSize, "Point size in pixels (default 2)");
+  command->add_flag("--edl", arguments->eyeDome, "Eye-dome lighting");
+  addClassifierFlags(*command, arguments->classifier);
+  addCommonFlags(*command, arguments->common);
+  addReadFlags(*command, arguments->common);
+  addAnalysisFlags(*command, arguments->analysis);
+  return [arguments]() {
+    const auto start = std::chrono::steady_clock::now();
+    core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    auto task = makeTask(arguments->common);
+    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    core::PointCloud& cloud = read.cloud;
+    const std::string& by = arguments->color;
+    if (by != "elevation" && cloud.findField(by) == nullptr) {
+      // Compute what the colour needs: features, classes (bundled model unless told) and components.
+      arguments->classifier.prepare(arguments->analysis, settings);
+      core::FeatureRun run;
+      run.run(cloud, settings, task);
+      run.attachToPoints(cloud);
+      core::VoxelClasses classes;
+      arguments->classifier.classify(run, settings.threads, classes);
+      core::attachClassesToPoints(run.grid(), classes, cloud);
+      core::VoxelGrouping grouping;
+      core::groupVoxels(run.grid(), run.features(), classes, core::GroupingOptions{}, grouping, task);
+      core::attachComponentsToPoints(run.grid(), grouping, cloud);
+    }
+    ui::CloudScene scene;
+    scene.setCloud(cloud);
+    scene.setColors(ui::colorPoints(cloud, by));
+    scene.setPointSize(arguments->pointSize);
+    scene.setEyeDomeLighting(arguments->eyeDome);
+    scene.setCamera(presetFrom(arguments->camera));
+    const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
+    ui::writePng(image, arguments->output);
+    if (arguments->common.json) {
+      const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
+                                      {"points", cloud.size()}, {"color", by},
+                                      {"width", image.width}, {"height", image.height},
+                                      {"total_s", secondsSince(start)}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("rendered %zu points coloured by %s to %s (%dx%d)\n", cloud.size(), by.c_str(),
+                  arguments->output.c_str(), image.width, image.height);
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app

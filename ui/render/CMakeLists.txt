@@ -1,0 +1,13 @@
+# lidarscope_render: VTK scene, colouring and offscreen images. No Qt (the CLI's `render` links it).
+add_library(lidarscope_render STATIC
+  CloudScene.cpp
+  OffscreenRender.cpp
+  PointColoring.cpp
+)
+target_link_libraries(lidarscope_render
+  PUBLIC lidarscope_core VTK::CommonCore VTK::RenderingCore
+  PRIVATE VTK::CommonDataModel VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation
+          VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS lidarscope_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+                    VTK::RenderingUI VTK::InteractionStyle)
+lidarscope_warnings(lidarscope_render)

@@ -1,0 +1,186 @@
+#include "ui/render/CloudScene.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkEDLShading.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace lidarscope::ui {
+
+CloudScene::CloudScene() {
+  m_renderer->SetBackground(0.11, 0.12, 0.14);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(m_polyData);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUsePointData();
+  m_actor->SetMapper(mapper);
+  m_actor->GetProperty()->SetPointSize(2.0F);
+  m_renderer->AddActor(m_actor);
+
+  m_legend->SetNumberOfLabels(5);
+  m_legend->SetMaximumWidthInPixels(90);
+  m_legend->SetPosition(0.88, 0.1);
+  m_legend->SetPosition2(0.11, 0.8);
+  m_legend->GetTitleTextProperty()->SetFontSize(12);
+  m_legend->GetLabelTextProperty()->SetFontSize(11);
+  m_legend->SetVisibility(false);
+  m_renderer->AddActor2D(m_legend);
+
+  vtkNew<vtkPolyDataMapper> boxMapper;
+  boxMapper->SetInputConnection(m_boxSource->GetOutputPort());
+  m_boxActor->SetMapper(boxMapper);
+  m_boxActor->GetProperty()->SetRepresentationToWireframe();
+  m_boxActor->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  m_boxActor->GetProperty()->SetLineWidth(2.0F);
+  m_boxActor->GetProperty()->LightingOff();
+  m_boxActor->SetVisibility(false);
+  m_renderer->AddActor(m_boxActor);
+}
+
+CloudScene::~CloudScene() = default;
+
+vtkRenderer* CloudScene::renderer() const { return m_renderer; }
+
+void CloudScene::setCloud(const core::PointCloud& cloud) {
+  m_points = cloud.size();
+  const auto count = static_cast<vtkIdType>(cloud.size());
+  vtkNew<vtkFloatArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(count);
+  float* out = xyz->GetPointer(0);
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    out[3 * p] = cloud.x()[p];
+    out[3 * p + 1] = cloud.y()[p];
+    out[3 * p + 2] = cloud.z()[p];
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  // One vertex cell per point, built directly as offsets + connectivity (fast for 10^7 points).
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetNumberOfValues(count + 1);
+  connectivity->SetNumberOfValues(count);
+  for (vtkIdType i = 0; i < count; ++i) {
+    offsets->SetValue(i, i);
+    connectivity->SetValue(i, i);
+  }
+  offsets->SetValue(count, count);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  m_polyData->Initialize();
+  m_polyData->SetPoints(points);
+  m_polyData->SetVerts(verts);
+  m_colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  m_colors->SetNumberOfComponents(3);
+  m_colors->SetName("colors");
+  m_colors->SetNumberOfTuples(count);
+  m_colors->FillValue(200);
+  m_polyData->GetPointData()->SetScalars(m_colors);
+  m_polyData->Modified();
+  setCamera(CameraPreset::Iso);
+}
+
+void CloudScene::setColors(const PointColors& colors) {
+  if (colors.rgb.size() != 3 * m_points) {
+    return;  // colours of another cloud (a late result): ignore rather than read past the end
+  }
+  std::copy(colors.rgb.begin(), colors.rgb.end(), m_colors->GetPointer(0));
+  m_colors->Modified();
+  const ColorLegend& legend = colors.legend;
+  vtkNew<vtkLookupTable> table;
+  if (legend.categorical) {
+    table->IndexedLookupOn();
+    table->SetNumberOfTableValues(static_cast<vtkIdType>(legend.categories.size()));
+    for (std::size_t i = 0; i < legend.categories.size(); ++i) {
+      const Rgb& c = legend.categories[i].second;
+      table->SetTableValue(static_cast<vtkIdType>(i), c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+      table->SetAnnotation(vtkVariant(static_cast<int>(i)), legend.categories[i].first);
+    }
+  } else {
+    constexpr int kSteps = 64;
+    table->SetNumberOfTableValues(kSteps);
+    for (int i = 0; i < kSteps; ++i) {
+      const Rgb c = colorMap(static_cast<double>(i) / (kSteps - 1));
+      table->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+    }
+    table->SetRange(legend.min, legend.max);
+  }
+  table->Build();
+  m_legend->SetLookupTable(table);
+  m_legend->SetTitle(legend.title.c_str());
+  m_legend->SetVisibility(true);
+}
+
+void CloudScene::setPointSize(float pixels) { m_actor->GetProperty()->SetPointSize(pixels); }
+
+void CloudScene::setLegendVisible(bool visible) { m_legend->SetVisibility(visible); }
+
+void CloudScene::setEyeDomeLighting(bool enabled) {
+  if (enabled == m_eyeDome) {
+    return;
+  }
+  m_eyeDome = enabled;
+  auto* gl = vtkOpenGLRenderer::SafeDownCast(m_renderer);
+  if (gl == nullptr) {
+    return;
+  }
+  if (enabled) {
+    vtkNew<vtkRenderStepsPass> basic;
+    vtkNew<vtkEDLShading> edl;
+    edl->SetDelegatePass(basic);
+    gl->SetPass(edl);
+  } else {
+    gl->SetPass(nullptr);
+  }
+}
+
+void CloudScene::setCamera(CameraPreset preset) {
+  vtkCamera* camera = m_renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  switch (preset) {
+    case CameraPreset::Top:
+      camera->SetPosition(0, 0, 1);
+      camera->SetViewUp(0, 1, 0);
+      break;
+    case CameraPreset::Side:
+      camera->SetPosition(0, -1, 0);
+      camera->SetViewUp(0, 0, 1);
+      break;
+    case CameraPreset::Iso:
+    case CameraPreset::Reset:
+      camera->SetPosition(-1, -1.5, 1);
+      camera->SetViewUp(0, 0, 1);
+      break;
+  }
+  double bounds[6];
+  m_actor->GetBounds(bounds);
+  m_renderer->ResetCamera(bounds);
+  m_renderer->ResetCameraClippingRange();
+}
+
+void CloudScene::setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box) {
+  if (!box) {
+    m_boxActor->SetVisibility(false);
+    return;
+  }
+  m_boxSource->SetBounds(box->first.x(), box->second.x(), box->first.y(), box->second.y(),
+                         box->first.z(), box->second.z());
+  m_boxActor->SetVisibility(true);
+}
+
+}  // namespace lidarscope::ui

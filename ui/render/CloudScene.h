@@ -1,0 +1,60 @@
+#pragma once
+// The VTK side of a cloud view: points (coloured by PointColors), the legend, point size, eye-dome
+// lighting, camera presets and the inspector's support box. The interactive view and the offscreen
+// renderer share one CloudScene, so a screenshot and a test image are what the window shows.
+// GUI thread only (VTK objects).
+
+#include <Eigen/Core>
+#include <optional>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include "core/cloud/PointCloud.h"
+#include "ui/render/PointColoring.h"
+
+class vtkActor;
+class vtkCubeSource;
+class vtkPolyData;
+class vtkRenderer;
+class vtkScalarBarActor;
+class vtkUnsignedCharArray;
+
+namespace lidarscope::ui {
+
+enum class CameraPreset { Reset, Top, Side, Iso };
+
+class CloudScene {
+ public:
+  CloudScene();
+  ~CloudScene();
+  CloudScene(const CloudScene&) = delete;
+  CloudScene& operator=(const CloudScene&) = delete;
+
+  vtkRenderer* renderer() const;
+
+  /// Replaces the points (local frame floats, no copy of the fields) and resets the camera.
+  void setCloud(const core::PointCloud& cloud);
+  /// New colours for the current points (same count) and the legend that explains them.
+  void setColors(const PointColors& colors);
+  void setPointSize(float pixels);
+  void setLegendVisible(bool visible);
+  /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
+  void setEyeDomeLighting(bool enabled);
+  void setCamera(CameraPreset preset);
+  /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
+  void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
+  std::size_t pointCount() const { return m_points; }
+
+ private:
+  vtkNew<vtkRenderer> m_renderer;
+  vtkNew<vtkPolyData> m_polyData;
+  vtkNew<vtkActor> m_actor;
+  vtkNew<vtkScalarBarActor> m_legend;
+  vtkNew<vtkCubeSource> m_boxSource;
+  vtkNew<vtkActor> m_boxActor;
+  vtkSmartPointer<vtkUnsignedCharArray> m_colors;
+  std::size_t m_points = 0;
+  bool m_eyeDome = false;
+};
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,93 @@
+#include "ui/render/OffscreenRender.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::ui {
+
+RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
+  if (width < 16 || height < 16 || width > 16384 || height > 16384) {
+    throw core::ParameterError("image size must be 16..16384 pixels per side, got " + std::to_string(width) +
+                               "x" + std::to_string(height));
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(scene.renderer());
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->SetInputBufferTypeToRGB();
+  capture->ReadFrontBufferOff();
+  capture->Update();
+  vtkImageData* image = capture->GetOutput();
+  RgbImage out;
+  int dims[3];
+  image->GetDimensions(dims);
+  out.width = dims[0];
+  out.height = dims[1];
+  auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  out.rgb.assign(scalars->GetPointer(0), scalars->GetPointer(0) + 3 * out.width * out.height);
+  window->RemoveRenderer(scene.renderer());
+  return out;
+}
+
+void writePng(const RgbImage& image, const std::string& path) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(image.rgb.begin(), image.rgb.end(), static_cast<std::uint8_t*>(data->GetScalarPointer()));
+  const std::string temporary = path + ".partial";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(data);
+  writer->Write();
+  std::error_code error;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, error)) {
+    std::filesystem::remove(temporary, error);
+    throw core::IoError(path, "", "cannot write the PNG");
+  }
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw core::IoError(path, "", "cannot move the PNG into place");
+  }
+}
+
+RgbImage readPng(const std::string& path) {
+  vtkNew<vtkPNGReader> reader;
+  if (!std::filesystem::exists(path) || reader->CanReadFile(path.c_str()) == 0) {
+    throw core::IoError(path, "", "not a readable PNG");
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  const int components = image->GetNumberOfScalarComponents();
+  RgbImage out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgb.resize(static_cast<std::size_t>(3 * out.width * out.height));
+  const auto* source = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  for (int i = 0; i < out.width * out.height; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      out.rgb[static_cast<std::size_t>(3 * i + c)] = source[i * components + std::min(c, components - 1)];
+    }
+  }
+  return out;
+}
+
+}  // namespace lidarscope::ui

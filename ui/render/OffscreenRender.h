@@ -1,0 +1,27 @@
+#pragma once
+// Renders a CloudScene without a window: the `render` command, screenshots at a chosen size, and
+// the render tests. Needs an X display on Debian's VTK 9.1 (Xvfb in tests and CI).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ui/render/CloudScene.h"
+
+namespace lidarscope::ui {
+
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  ///< rows bottom to top (VTK's order), 3 bytes per pixel
+};
+
+/// Renders `scene` at width x height (multisampling off, so images repeat exactly).
+RgbImage renderOffscreen(CloudScene& scene, int width, int height);
+
+/// Writes a PNG atomically (temporary + rename). Throws core::IoError.
+void writePng(const RgbImage& image, const std::string& path);
+/// Reads a PNG into RGB. Throws core::IoError.
+RgbImage readPng(const std::string& path);
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,142 @@
+#include "ui/render/PointColoring.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/Error.h"
+
+namespace lidarscope::ui {
+
+namespace {
+// Viridis sampled at 9 stops; linear in between (close to the original to the eye).
+constexpr std::array<Rgb, 9> kStops = {{{68, 1, 84},
+                                        {71, 44, 122},
+                                        {59, 81, 139},
+                                        {44, 113, 142},
+                                        {33, 144, 141},
+                                        {39, 173, 129},
+                                        {92, 200, 99},
+                                        {170, 220, 50},
+                                        {253, 231, 37}}};
+
+const std::array<std::pair<const char*, Rgb>, 3> kClasses = {{{"scatter", {46, 160, 67}},
+                                                               {"linear", {230, 85, 13}},
+                                                               {"surface", {70, 130, 180}}}};
+
+std::pair<double, double> robustRange(const std::vector<double>& values) {
+  std::vector<double> finite;
+  finite.reserve(values.size() / 16 + 1);
+  // A strided sample is enough for percentiles and keeps this fast on 10M points.
+  const std::size_t stride = std::max<std::size_t>(1, values.size() / 200000);
+  for (std::size_t i = 0; i < values.size(); i += stride) {
+    if (std::isfinite(values[i])) {
+      finite.push_back(values[i]);
+    }
+  }
+  if (finite.empty()) {
+    return {0.0, 1.0};
+  }
+  const auto at = [&finite](double q) {
+    const auto index = static_cast<std::size_t>(q * static_cast<double>(finite.size() - 1));
+    std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(index), finite.end());
+    return finite[index];
+  };
+  double low = at(0.02);
+  double high = at(0.98);
+  if (!(high > low)) {
+    high = low + 1.0;
+  }
+  return {low, high};
+}
+}  // namespace
+
+Rgb colorMap(double t) {
+  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(kStops.size() - 1);
+  const auto i = std::min<std::size_t>(static_cast<std::size_t>(t), kStops.size() - 2);
+  const double f = t - static_cast<double>(i);
+  Rgb out{};
+  for (int c = 0; c < 3; ++c) {
+    out[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(
+        std::lround((1.0 - f) * kStops[i][static_cast<std::size_t>(c)] + f * kStops[i + 1][static_cast<std::size_t>(c)]));
+  }
+  return out;
+}
+
+Rgb classColor(std::uint8_t label) {
+  return label < kClasses.size() ? kClasses[label].second : kMissingColor;
+}
+
+std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
+  std::vector<std::string> choices = {"elevation"};
+  for (const core::PointField& field : cloud.fields()) {
+    choices.push_back(field.name());
+  }
+  return choices;
+}
+
+PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
+                        std::optional<std::pair<double, double>> range) {
+  PointColors out;
+  out.rgb.resize(cloud.size() * 3);
+  const auto paint = [&out](std::size_t p, const Rgb& color) {
+    std::copy(color.begin(), color.end(), out.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p));
+  };
+  if (by == "class") {
+    const core::PointField* field = cloud.findField("class");
+    if (field == nullptr) {
+      throw core::ParameterError("no 'class' field yet: run the classifier first");
+    }
+    out.legend.title = "class";
+    out.legend.categorical = true;
+    for (const auto& [name, color] : kClasses) {
+      out.legend.categories.emplace_back(name, color);
+    }
+    out.legend.categories.emplace_back("unknown", kMissingColor);
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      paint(p, classColor(static_cast<std::uint8_t>(field->valueAsDouble(p))));
+    }
+    return out;
+  }
+  if (by == "component") {
+    const core::PointField* field = cloud.findField("component");
+    if (field == nullptr) {
+      throw core::ParameterError("no 'component' field yet: run the grouping first");
+    }
+    out.legend.title = "component";
+    out.legend.categorical = true;
+    out.legend.categories.emplace_back("none", kMissingColor);
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      const auto id = static_cast<std::uint64_t>(field->valueAsDouble(p));
+      // A golden-ratio walk around the map: neighbouring ids get distant colours.
+      paint(p, id == 0 ? kMissingColor : colorMap(std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0)));
+    }
+    return out;
+  }
+  std::vector<double> values(cloud.size());
+  if (by == "elevation") {
+    const double originZ = cloud.origin().z();
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      values[p] = originZ + cloud.z()[p];
+    }
+    out.legend.title = "elevation (m)";
+  } else {
+    const core::PointField* field = cloud.findField(by);
+    if (field == nullptr) {
+      throw core::ParameterError("no field '" + by + "' to colour by");
+    }
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      values[p] = field->valueAsDouble(p);
+    }
+    out.legend.title = by;
+  }
+  const auto [low, high] = range ? *range : robustRange(values);
+  out.legend.min = low;
+  out.legend.max = high;
+  const double scale = high > low ? 1.0 / (high - low) : 0.0;
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    paint(p, std::isfinite(values[p]) ? colorMap((values[p] - low) * scale) : kMissingColor);
+  }
+  return out;
+}
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,46 @@
+#pragma once
+// Per-point colours for a cloud, coloured by elevation, class, component or any field, with the
+// legend that explains them. Plain C++ (no Qt, no VTK): the view, the offscreen renderer and the
+// tests share it.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cloud/PointCloud.h"
+
+namespace lidarscope::ui {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+struct ColorLegend {
+  std::string title;
+  bool categorical = false;
+  double min = 0.0;  ///< continuous: the range mapped to the colour map ends
+  double max = 1.0;
+  std::vector<std::pair<std::string, Rgb>> categories;  ///< categorical: name and colour
+};
+
+struct PointColors {
+  std::vector<std::uint8_t> rgb;  ///< 3 bytes per point
+  ColorLegend legend;
+};
+
+/// "elevation" (world z), "class" (scatter / linear / surface / unknown palette), "component"
+/// (hashed colours, 0 grey) or any field name. Continuous fields map their 2nd..98th percentile
+/// (or `range`) onto a viridis-like map; NaN is grey. Throws ParameterError for an unknown field.
+PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
+                        std::optional<std::pair<double, double>> range = std::nullopt);
+
+/// What colorPoints accepts for this cloud: elevation first, then its fields.
+std::vector<std::string> colorChoices(const core::PointCloud& cloud);
+
+/// The fixed class palette: index 0 scatter, 1 linear, 2 surface; 255 unknown.
+Rgb classColor(std::uint8_t label);
+/// The continuous map at t in [0, 1].
+Rgb colorMap(double t);
+constexpr Rgb kMissingColor = {128, 128, 128};
+
+}  // namespace lidarscope::ui
