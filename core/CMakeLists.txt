@@ -2,6 +2,7 @@
 add_library(lidarscope_core STATIC
   common/Error.cpp
   common/Parallel.cpp
+  common/Resources.cpp
   common/TaskContext.cpp
   classify/Evaluation.cpp
   classify/GaussianMixture.cpp
@@ -52,3 +53,6 @@ target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map T
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)
+
+set_source_files_properties(common/Resources.cpp PROPERTIES COMPILE_DEFINITIONS
+                            LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -31,10 +31,16 @@ install_missing
 case "$mode" in
   app)
     build release
-    sample=samples/room_scan1.pcd
-    echo
-    echo "LidarScope: the desktop application is not built yet; summary of the bundled sample:"
+    sample=samples/oakland_part3_am_excerpt.xyz_label_conf
     build/release/app/lidarscope-cli info "$sample"
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      echo "Opening LidarScope on $sample"
+      exec build/release/app/lidarscope "$sample" --compute
+    fi
+    # No display (a server, CI): run the same window on a virtual one and save what it shows.
+    echo "No display: rendering the window on Xvfb to build/release/lidarscope-window.png"
+    LIDARSCOPE_NO_DIALOGS=1 xvfb-run -a -s "-screen 0 1600x1000x24" \
+      build/release/app/lidarscope "$sample" --compute --screenshot build/release/lidarscope-window.png
     ;;
   test)
     build strict

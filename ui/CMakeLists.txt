@@ -1,2 +1,18 @@
 # The application's libraries: render/ (VTK only) and the Qt widgets around it.
 add_subdirectory(render)
+
+set(CMAKE_AUTOMOC ON)
+add_library(lidarscope_ui STATIC
+  Analysis.cpp
+  CloudView.cpp
+  Descriptions.cpp
+  MainWindow.cpp
+  ParametersPanel.cpp
+  TaskRunner.cpp
+)
+target_link_libraries(lidarscope_ui
+  PUBLIC lidarscope_render Qt5::Widgets VTK::GUISupportQt
+  PRIVATE Qt5::Concurrent VTK::RenderingOpenGL2 VTK::InteractionStyle)
+# Qt and VTK headers dominate the compile time of these few files.
+target_precompile_headers(lidarscope_ui PRIVATE <QtWidgets> <QVTKOpenGLNativeWidget.h>)
+lidarscope_warnings(lidarscope_ui)

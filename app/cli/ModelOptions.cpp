@@ -16,12 +16,6 @@ void addModelFlags(CLI::App& command, ModelOptions& options) {
                    "Use the model even at other voxel / radius / min-support settings (warns)");
 }
 
-std::string defaultModelPath() {
-  const char* resources = std::getenv("LIDARSCOPE_RESOURCES");
-  const std::string root = resources != nullptr ? resources : LIDARSCOPE_RESOURCE_DIR;
-  return root + "/models/oakland_geometric.json";
-}
-
 core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings) {
   core::MixtureModel model = core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);

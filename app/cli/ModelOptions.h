@@ -7,6 +7,7 @@
 #include "app/cli/CliSupport.h"
 #include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
+#include "core/common/Resources.h"
 
 namespace lidarscope::app {
 
@@ -18,8 +19,7 @@ struct ModelOptions {
 
 void addModelFlags(CLI::App& command, ModelOptions& options);
 
-/// resources/models/oakland_geometric.json: from $LIDARSCOPE_RESOURCES, else the source tree.
-std::string defaultModelPath();
+using core::defaultModelPath;
 
 /// Loads the model and settles the analysis settings: the model's own unless --voxel / --radius /
 /// --min-support were given; given and different, it refuses (ParameterError naming each

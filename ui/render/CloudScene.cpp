@@ -58,15 +58,16 @@ vtkRenderer* CloudScene::renderer() const { return m_renderer; }
 
 void CloudScene::setCloud(const core::PointCloud& cloud) {
   m_points = cloud.size();
-  const auto count = static_cast<vtkIdType>(cloud.size());
+  m_stride = m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (cloud.size() + m_maxDrawn - 1) / m_maxDrawn);
+  const auto count = static_cast<vtkIdType>((cloud.size() + m_stride - 1) / m_stride);
   vtkNew<vtkFloatArray> xyz;
   xyz->SetNumberOfComponents(3);
   xyz->SetNumberOfTuples(count);
   float* out = xyz->GetPointer(0);
-  for (std::size_t p = 0; p < cloud.size(); ++p) {
-    out[3 * p] = cloud.x()[p];
-    out[3 * p + 1] = cloud.y()[p];
-    out[3 * p + 2] = cloud.z()[p];
+  for (std::size_t d = 0, p = 0; p < cloud.size(); ++d, p += m_stride) {
+    out[3 * d] = cloud.x()[p];
+    out[3 * d + 1] = cloud.y()[p];
+    out[3 * d + 2] = cloud.z()[p];
   }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
@@ -99,7 +100,10 @@ void CloudScene::setColors(const PointColors& colors) {
   if (colors.rgb.size() != 3 * m_points) {
     return;  // colours of another cloud (a late result): ignore rather than read past the end
   }
-  std::copy(colors.rgb.begin(), colors.rgb.end(), m_colors->GetPointer(0));
+  std::uint8_t* drawn = m_colors->GetPointer(0);
+  for (std::size_t d = 0, p = 0; p < m_points; ++d, p += m_stride) {
+    std::copy_n(colors.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
+  }
   m_colors->Modified();
   const ColorLegend& legend = colors.legend;
   vtkNew<vtkLookupTable> table;

@@ -44,6 +44,12 @@ class CloudScene {
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
   std::size_t pointCount() const { return m_points; }
+  /// Level of detail: at most this many points are drawn (every stride-th); default 500,000, so
+  /// that software OpenGL redraws stay interactive. 0 draws all.
+  void setMaxDrawnPoints(std::size_t maxPoints) { m_maxDrawn = maxPoints; }
+  std::size_t drawnStride() const { return m_stride; }
+  /// The cloud index of a drawn point (what a picker returns).
+  std::size_t cloudIndex(std::size_t drawn) const { return drawn * m_stride; }
 
  private:
   vtkNew<vtkRenderer> m_renderer;
@@ -54,6 +60,8 @@ class CloudScene {
   vtkNew<vtkActor> m_boxActor;
   vtkSmartPointer<vtkUnsignedCharArray> m_colors;
   std::size_t m_points = 0;
+  std::size_t m_maxDrawn = 500000;
+  std::size_t m_stride = 1;
   bool m_eyeDome = false;
 };
 

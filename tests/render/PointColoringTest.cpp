@@ -1,0 +1,67 @@
+// Colours and legends, without rendering.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/Error.h"
+#include "tests/support/SyntheticClouds.h"
+#include "ui/render/PointColoring.h"
+
+namespace lidarscope::ui {
+namespace {
+
+TEST(PointColoring, ColourMapEndsAndMonotoneBrightness) {
+  EXPECT_EQ(colorMap(0.0), (Rgb{68, 1, 84}));
+  EXPECT_EQ(colorMap(1.0), (Rgb{253, 231, 37}));
+  EXPECT_EQ(colorMap(-3.0), colorMap(0.0)) << "clamped";
+  int previous = -1;
+  for (int i = 0; i <= 20; ++i) {
+    const Rgb c = colorMap(i / 20.0);
+    const int brightness = c[0] + 2 * c[1] + c[2];
+    EXPECT_GE(brightness, previous) << i;
+    previous = brightness;
+  }
+}
+
+TEST(PointColoring, ClassesUseTheFixedPaletteAndUnknownIsGrey) {
+  core::PointCloud cloud = test::uniformBall(4, 1.0, 301);
+  auto* label = cloud.fieldOrAdd("class", core::ScalarType::UInt8).data<std::uint8_t>();
+  label[0] = 0;
+  label[1] = 1;
+  label[2] = 2;
+  label[3] = 255;
+  const PointColors colors = colorPoints(cloud, "class");
+  for (std::size_t p = 0; p < 4; ++p) {
+    const Rgb expected = classColor(label[p]);
+    EXPECT_EQ((Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]}), expected) << p;
+  }
+  EXPECT_EQ(classColor(255), kMissingColor);
+  EXPECT_TRUE(colors.legend.categorical);
+  ASSERT_EQ(colors.legend.categories.size(), 4U);
+  EXPECT_EQ(colors.legend.categories[1].first, "linear");
+}
+
+TEST(PointColoring, ContinuousFieldsUseARobustRangeAndGreyForNaN) {
+  core::PointCloud cloud = test::uniformBall(1000, 1.0, 302);
+  auto* value = cloud.fieldOrAdd("intensity", core::ScalarType::Float32).data<float>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    value[p] = static_cast<float>(p);
+  }
+  value[999] = 1e9F;  // one outlier must not squash the map
+  value[0] = std::nanf("");
+  const PointColors colors = colorPoints(cloud, "intensity");
+  EXPECT_NEAR(colors.legend.min, 20.0, 2.0);
+  EXPECT_NEAR(colors.legend.max, 979.0, 2.0);
+  EXPECT_EQ((Rgb{colors.rgb[0], colors.rgb[1], colors.rgb[2]}), kMissingColor);
+  EXPECT_EQ((Rgb{colors.rgb[3 * 500], colors.rgb[3 * 500 + 1], colors.rgb[3 * 500 + 2]}),
+            colorMap((500.0 - colors.legend.min) / (colors.legend.max - colors.legend.min)));
+  const PointColors fixed = colorPoints(cloud, "intensity", std::make_pair(0.0, 10.0));
+  EXPECT_EQ(fixed.legend.max, 10.0);
+  EXPECT_THROW(colorPoints(cloud, "nope"), core::ParameterError);
+  EXPECT_THROW(colorPoints(cloud, "class"), core::ParameterError);
+  EXPECT_EQ(colorChoices(cloud).front(), "elevation");
+}
+
+}  // namespace
+}  // namespace lidarscope::ui

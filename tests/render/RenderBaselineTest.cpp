@@ -1,0 +1,121 @@
+// Offscreen images against baselines (style.md): fixed size and camera, multisampling off, strict
+// per-pixel comparison. A missing baseline or a mismatch writes the image (and a diff) beside the
+// test binary and fails; LIDARSCOPE_UPDATE_BASELINES=1 writes new baselines into tests/render.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/classify/ThresholdClassifier.h"
+#include "core/pipeline/FeaturePipeline.h"
+#include "core/classify/VoxelClasses.h"
+#include "tests/support/SyntheticClouds.h"
+#include "ui/render/OffscreenRender.h"
+
+namespace lidarscope::ui {
+namespace {
+
+// A ground square, a wire above it and a bush, classified by the default thresholds.
+core::PointCloud classifiedScene() {
+  core::PointCloud scene = test::flatGround(20000, 6, 6, 0.005, 201);
+  const core::PointCloud wire = test::noisySegment(3000, 5.0, 0.005, 202);
+  const core::PointCloud bush = test::uniformBall(5000, 0.8, 203);
+  for (std::size_t i = 0; i < wire.size(); ++i) {
+    scene.x().push_back(wire.x()[i] + 3.0F);
+    scene.y().push_back(wire.y()[i] + 3.0F);
+    scene.z().push_back(wire.z()[i] + 2.5F);
+  }
+  for (std::size_t i = 0; i < bush.size(); ++i) {
+    scene.x().push_back(bush.x()[i] + 1.5F);
+    scene.y().push_back(bush.y()[i] + 1.5F);
+    scene.z().push_back(bush.z()[i] + 1.0F);
+  }
+  core::FeatureRun run;
+  core::AnalysisSettings settings;
+  settings.threads = 1;
+  run.run(scene, settings);
+  core::VoxelClasses classes;
+  core::classifyByThresholds(run.features(), {}, 1, classes);
+  core::attachClassesToPoints(run.grid(), classes, scene);
+  return scene;
+}
+
+void compareWithBaseline(const RgbImage& image, const std::string& name) {
+  const std::filesystem::path baseline = std::filesystem::path(LIDARSCOPE_BASELINE_DIR) / (name + ".png");
+  const std::filesystem::path actual = std::filesystem::current_path() / (name + ".actual.png");
+  if (std::getenv("LIDARSCOPE_UPDATE_BASELINES") != nullptr) {
+    writePng(image, baseline.string());
+    GTEST_SKIP() << "baseline written: " << baseline;
+  }
+  if (!std::filesystem::exists(baseline)) {
+    writePng(image, actual.string());
+    FAIL() << "no baseline " << baseline << "; the rendered image is at " << actual;
+  }
+  const RgbImage expected = readPng(baseline.string());
+  ASSERT_EQ(expected.width, image.width);
+  ASSERT_EQ(expected.height, image.height);
+  // Strict: a pixel differs when any channel is off by more than 2; at most 0.05 % may differ
+  // (software GL rounding at a few edges), so a changed colour or point size fails.
+  RgbImage diff = image;
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+    bool off = false;
+    for (std::size_t c = 0; c < 3; ++c) {
+      off |= std::abs(int(image.rgb[i + c]) - int(expected.rgb[i + c])) > 2;
+    }
+    differing += off ? 1 : 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      diff.rgb[i + c] = off ? (c == 0 ? 255 : 0) : static_cast<std::uint8_t>(image.rgb[i + c] / 4);
+    }
+  }
+  const std::size_t pixels = image.rgb.size() / 3;
+  if (differing * 2000 > pixels) {
+    writePng(image, actual.string());
+    writePng(diff, (std::filesystem::current_path() / (name + ".diff.png")).string());
+    FAIL() << differing << " of " << pixels << " pixels differ from " << baseline << "; see " << actual;
+  }
+}
+
+TEST(RenderBaseline, ClassColoursAndLegend) {
+  const core::PointCloud scene = classifiedScene();
+  CloudScene view;
+  view.setCloud(scene);
+  view.setColors(colorPoints(scene, "class"));
+  view.setPointSize(2.0F);
+  view.setCamera(CameraPreset::Iso);
+  compareWithBaseline(renderOffscreen(view, 480, 320), "classes_iso");
+}
+
+TEST(RenderBaseline, ElevationColourBarTopView) {
+  const core::PointCloud scene = classifiedScene();
+  CloudScene view;
+  view.setCloud(scene);
+  view.setColors(colorPoints(scene, "elevation"));
+  view.setPointSize(3.0F);
+  view.setCamera(CameraPreset::Top);
+  compareWithBaseline(renderOffscreen(view, 480, 320), "elevation_top");
+}
+
+TEST(RenderBaseline, ThePaletteReachesThePixels) {
+  // Independent of any baseline: a flat surface-class cloud seen from the top fills the centre
+  // of the image with the surface colour.
+  core::PointCloud ground = test::flatGround(40000, 4, 4, 0.001, 204);
+  auto* label = ground.fieldOrAdd("class", core::ScalarType::UInt8).data<std::uint8_t>();
+  std::fill(label, label + ground.size(), std::uint8_t{2});
+  CloudScene view;
+  view.setCloud(ground);
+  view.setColors(colorPoints(ground, "class"));
+  view.setLegendVisible(false);
+  view.setPointSize(4.0F);
+  view.setCamera(CameraPreset::Top);
+  const RgbImage image = renderOffscreen(view, 200, 200);
+  const std::size_t centre = 3 * (100 * 200 + 100);
+  const Rgb surface = classColor(2);
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_NEAR(image.rgb[centre + c], surface[c], 3) << "channel " << c;
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::ui

@@ -1,0 +1,228 @@
+// The window as a user drives it: open, compute, tune a threshold, inspect, cancel, export,
+// screenshot, bad input; and the event loop stays responsive while a 1M-point job runs.
+
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QRadioButton>
+#include <QEventLoop>
+#include <QSlider>
+#include <QTimer>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+
+#include "core/io/CloudIo.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+#include "ui/CloudView.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/TaskRunner.h"
+#include "ui/render/OffscreenRender.h"
+
+namespace lidarscope::ui {
+namespace {
+
+// Runs the event loop until `done` or the timeout; returns done().
+bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done() && clock.elapsed() < timeoutMs) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return done();
+}
+
+bool waitIdle(MainWindow& window) {
+  return waitUntil([&window]() { return !window.tasks().busy(); });
+}
+
+// Ground, a wire and a bush: every class present.
+std::string writeScene(const std::string& dir, std::size_t scale = 1) {
+  core::PointCloud scene = test::flatGround(20000 * scale, 8, 8, 0.005, 101);
+  const core::PointCloud wire = test::noisySegment(4000 * scale, 6.0, 0.005, 102);
+  const core::PointCloud bush = test::uniformBall(6000 * scale, 0.8, 103);
+  for (std::size_t i = 0; i < wire.size(); ++i) {
+    scene.x().push_back(wire.x()[i] + 4.0F);
+    scene.y().push_back(wire.y()[i] + 4.0F);
+    scene.z().push_back(wire.z()[i] + 3.0F);
+  }
+  for (std::size_t i = 0; i < bush.size(); ++i) {
+    scene.x().push_back(bush.x()[i] + 2.0F);
+    scene.y().push_back(bush.y()[i] + 2.0F);
+    scene.z().push_back(bush.z()[i] + 1.0F);
+  }
+  const std::string path = dir + "/scene.ply";
+  core::io::writeCloud(path, scene);
+  return path;
+}
+
+std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label) {
+  const auto* classes = cloud.field("class").data<std::uint8_t>();
+  return static_cast<std::size_t>(std::count(classes, classes + cloud.size(), label));
+}
+
+TEST(MainWindow, OpensAFileAndSummarisesIt) {
+  MainWindow window;
+  window.show();
+  const std::string path = writeScene(test::makeTempDir());
+  ASSERT_TRUE(window.openFile(QString::fromStdString(path)));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.loaded(), nullptr) << window.statusText().toStdString();
+  EXPECT_EQ(window.loaded()->cloud->size(), 30000U);
+  EXPECT_TRUE(window.infoText().contains("30000 points")) << window.infoText().toStdString();
+  EXPECT_TRUE(window.infoText().contains("density")) << window.infoText().toStdString();
+  EXPECT_EQ(window.colorBy(), "elevation");
+}
+
+TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  window.parameters().thresholdsChoice()->setChecked(true);
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
+  EXPECT_EQ(window.featureRuns(), 1);
+  EXPECT_EQ(window.colorBy(), "class") << "after Compute the view shows the classes";
+  const core::PointCloud& cloud = *window.analysis()->cloud;
+  const std::size_t linear = countClass(cloud, 1);
+  EXPECT_GT(linear, 2000U) << "the wire";
+  EXPECT_GT(countClass(cloud, 2), 15000U) << "the ground";
+  // A linearity threshold of 1.0 leaves nothing linear: recoloured at once, same features.
+  window.parameters().linearSlider()->setValue(100);
+  EXPECT_EQ(countClass(*window.analysis()->cloud, 1), 0U);
+  window.parameters().linearSlider()->setValue(60);
+  EXPECT_EQ(countClass(*window.analysis()->cloud, 1), linear);
+  EXPECT_EQ(window.featureRuns(), 1);
+}
+
+TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  window.inspectPoint(0);
+  EXPECT_TRUE(window.inspectorText().contains("compute features")) << window.inspectorText().toStdString();
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  window.inspectPoint(100);  // a ground point
+  const std::string text = window.inspectorText().toStdString();
+  EXPECT_NE(text.find("support 9\u00b3 voxels"), std::string::npos) << text;
+  EXPECT_NE(text.find("class surface"), std::string::npos) << text;
+}
+
+TEST(MainWindow, CancelledComputeKeepsThePreviousResult) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir(), 30)));  // 900k points
+  ASSERT_TRUE(waitIdle(window));
+  window.parameters().thresholdsChoice()->setChecked(true);
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.analysis(), nullptr);
+  const core::FeatureRun* before = window.analysis()->run.get();
+  window.compute();
+  window.tasks().cancel();
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_TRUE(window.statusText().contains("cancelled")) << window.statusText().toStdString();
+  ASSERT_NE(window.analysis(), nullptr);
+  EXPECT_EQ(window.analysis()->run.get(), before);
+  EXPECT_EQ(window.featureRuns(), 1);
+}
+
+TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir(), 34)));  // 1.02M points
+  ASSERT_TRUE(waitIdle(window));
+  // Let the view draw the loaded cloud first (its paint is deferred to the event loop), as it has
+  // by the time a user clicks Compute.
+  QElapsedTimer settle;
+  settle.start();
+  waitUntil([&settle]() { return settle.elapsed() > 2000; });
+  window.parameters().thresholdsChoice()->setChecked(true);
+  QElapsedTimer clock;
+  qint64 last = 0;
+  qint64 worstGap = 0;
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, [&]() {
+    const qint64 now = clock.elapsed();
+    worstGap = std::max(worstGap, now - last);
+    last = now;
+  });
+  ASSERT_TRUE(window.compute());
+  clock.start();
+  ticker.start(5);
+  // The job's time on the worker; applying its result (colours, a redraw) is measured apart.
+  qint64 jobMs = -1;
+  qint64 jobWorstGap = 0;
+  QObject::connect(&window.tasks(), &TaskRunner::workDone, [&]() {
+    jobMs = clock.elapsed();
+    jobWorstGap = std::max(worstGap, jobMs - last);
+  });
+  ASSERT_TRUE(waitIdle(window));
+  ticker.stop();
+  const qint64 applyMs = clock.elapsed() - jobMs;
+  worstGap = jobWorstGap;
+  std::printf("1M-point job %lld ms, worst event-loop gap %lld ms, result applied in %lld ms\n",
+              static_cast<long long>(jobMs), static_cast<long long>(worstGap), static_cast<long long>(applyMs));
+  EXPECT_GT(jobMs, 50) << "the job ran long enough to measure";
+  EXPECT_LT(worstGap, 100) << "longest event-loop stall (ms) while the job ran";
+}
+
+TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {
+  MainWindow window;
+  window.show();
+  const std::string dir = test::makeTempDir();
+  window.openFile(QString::fromStdString(writeScene(dir)));
+  ASSERT_TRUE(waitIdle(window));
+  std::ofstream(dir + "/broken.pcd") << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                        "WIDTH 5\nHEIGHT 1\nPOINTS 5\nDATA ascii\n1 2 3\n4 5\n";
+  window.openFile(QString::fromStdString(dir + "/broken.pcd"));
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_TRUE(window.statusText().contains("broken.pcd")) << window.statusText().toStdString();
+  ASSERT_NE(window.loaded(), nullptr);
+  EXPECT_EQ(window.loaded()->cloud->size(), 30000U) << "the previous cloud stays";
+}
+
+TEST(MainWindow, ModelAtOtherSettingsIsRefusedClearly) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  core::AnalysisSettings settings = window.parameters().analysisSettings();
+  settings.supportRadius = 0.7;
+  window.parameters().setAnalysisSettings(settings);
+  EXPECT_FALSE(window.compute());
+  EXPECT_TRUE(window.statusText().contains("radius 0.7 m, model trained at 0.4 m")) << window.statusText().toStdString();
+  EXPECT_EQ(window.analysis(), nullptr);
+}
+
+TEST(MainWindow, ExportsFieldsAndScreenshots) {
+  MainWindow window;
+  window.show();
+  const std::string dir = test::makeTempDir();
+  window.openFile(QString::fromStdString(writeScene(dir)));
+  ASSERT_TRUE(waitIdle(window));
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  window.exportCloud(QString::fromStdString(dir + "/labelled.pcd"));
+  const core::PointCloud exported = core::io::readCloud(dir + "/labelled.pcd").cloud;
+  for (const char* field : {"class", "confidence", "component", "planarity"}) {
+    EXPECT_NE(exported.findField(field), nullptr) << field;
+  }
+  window.saveScreenshot(QString::fromStdString(dir + "/shot.png"), 640, 360);
+  const RgbImage shot = readPng(dir + "/shot.png");
+  EXPECT_EQ(shot.width, 640);
+  EXPECT_EQ(shot.height, 360);
+  window.saveScreenshot(QString::fromStdString(dir + "/bad.png"), 5, 5);
+  EXPECT_TRUE(window.statusText().contains("16..16384")) << window.statusText().toStdString();
+}
+
+}  // namespace
+}  // namespace lidarscope::ui

@@ -1,0 +1,53 @@
+#include "ui/Analysis.h"
+
+#include "core/common/Error.h"
+
+namespace lidarscope::ui {
+
+LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
+  core::io::ReadResult read = core::io::readCloud(path, {}, task);
+  LoadedCloud loaded;
+  loaded.path = path;
+  loaded.droppedNonFinite = read.report.droppedNonFinite;
+  loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
+  return loaded;
+}
+
+Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
+                 const ClassifierSettings& classifier, const core::MixtureModel* model,
+                 core::TaskContext& task) {
+  if (!loaded.cloud) {
+    throw core::ParameterError("no cloud loaded");
+  }
+  Analysis analysis;
+  analysis.settings = settings;
+  analysis.run = std::make_shared<core::FeatureRun>();
+  analysis.run->run(*loaded.cloud, settings, task);
+  task.checkCancelled();
+  analysis.cloud = std::make_shared<core::PointCloud>(*loaded.cloud);
+  analysis.run->attachToPoints(*analysis.cloud);
+  task.checkCancelled();
+  reclassify(analysis, classifier, model);
+  return analysis;
+}
+
+void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const core::MixtureModel* model) {
+  if (!analysis.run || !analysis.cloud) {
+    return;
+  }
+  const core::FeatureRun& run = *analysis.run;
+  if (classifier.useModel) {
+    if (model == nullptr) {
+      throw core::ParameterError("no classification model loaded");
+    }
+    core::classifyByMixtures(*model, run.features(), classifier.usePriors, analysis.settings.threads,
+                             analysis.classes);
+  } else {
+    core::classifyByThresholds(run.features(), classifier.thresholds, analysis.settings.threads, analysis.classes);
+  }
+  core::groupVoxels(run.grid(), run.features(), analysis.classes, classifier.grouping, analysis.grouping);
+  core::attachClassesToPoints(run.grid(), analysis.classes, *analysis.cloud);
+  core::attachComponentsToPoints(run.grid(), analysis.grouping, *analysis.cloud);
+}
+
+}  // namespace lidarscope::ui

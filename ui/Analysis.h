@@ -1,0 +1,51 @@
+#pragma once
+// What the window shows, as plain data a worker can build and the GUI thread can swap in: the
+// loaded cloud, and an analysis of it (features, classes, components, the per-point fields).
+// Building a new Analysis never touches the current one, so a cancelled run loses nothing.
+
+#include <memory>
+#include <string>
+
+#include "core/classify/Grouping.h"
+#include "core/classify/MixtureClassifier.h"
+#include "core/classify/ThresholdClassifier.h"
+#include "core/io/CloudIo.h"
+#include "core/pipeline/FeaturePipeline.h"
+
+namespace lidarscope::ui {
+
+struct LoadedCloud {
+  std::string path;
+  std::shared_ptr<const core::PointCloud> cloud;  ///< as read: positions and the file's fields
+  std::size_t droppedNonFinite = 0;
+};
+
+struct ClassifierSettings {
+  bool useModel = true;  ///< the mixture model, else the thresholds
+  bool usePriors = true;
+  core::SaliencyThresholds thresholds;
+  core::GroupingOptions grouping;
+};
+
+struct Analysis {
+  core::AnalysisSettings settings;
+  std::shared_ptr<core::FeatureRun> run;
+  core::VoxelClasses classes;
+  core::VoxelGrouping grouping;
+  /// The loaded cloud plus features, class, confidence, component.
+  std::shared_ptr<core::PointCloud> cloud;
+};
+
+LoadedCloud loadCloud(const std::string& path, core::TaskContext& task);
+
+/// Features, classes and components of `loaded` (worker thread). `model` may be null when the
+/// thresholds are used.
+Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
+                 const ClassifierSettings& classifier, const core::MixtureModel* model,
+                 core::TaskContext& task);
+
+/// New classes and components from the same features (a threshold moved): milliseconds, no
+/// features recomputed. Updates the class, confidence and component fields in place.
+void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const core::MixtureModel* model);
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,61 @@
+#include "ui/CloudView.h"
+
+#include <QMouseEvent>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPointPicker.h>
+#include <vtkRenderer.h>
+
+#include "ui/render/OffscreenRender.h"
+
+namespace lidarscope::ui {
+
+CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  setRenderWindow(window);
+  renderWindow()->AddRenderer(m_scene.renderer());
+  setMinimumSize(320, 240);
+}
+
+CloudView::~CloudView() = default;
+
+void CloudView::refresh() { renderWindow()->Render(); }
+
+void CloudView::saveScreenshot(const std::string& path, int width, int height) {
+  // The renderer belongs to one window at a time: lend it to the offscreen one, then take it back.
+  renderWindow()->RemoveRenderer(m_scene.renderer());
+  try {
+    writePng(renderOffscreen(m_scene, width, height), path);
+  } catch (...) {
+    renderWindow()->AddRenderer(m_scene.renderer());
+    throw;
+  }
+  renderWindow()->AddRenderer(m_scene.renderer());
+  refresh();
+}
+
+void CloudView::mousePressEvent(QMouseEvent* event) {
+  m_pressPosition = event->pos();
+  QVTKOpenGLNativeWidget::mousePressEvent(event);
+}
+
+void CloudView::mouseReleaseEvent(QMouseEvent* event) {
+  QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
+  // A click, not the end of a rotation.
+  if (event->button() != Qt::LeftButton || (event->pos() - m_pressPosition).manhattanLength() > 3 ||
+      m_scene.pointCount() == 0) {
+    return;
+  }
+  const qreal ratio = devicePixelRatioF();
+  vtkNew<vtkPointPicker> picker;
+  picker->SetTolerance(0.005);
+  const int x = static_cast<int>(event->pos().x() * ratio);
+  const int y = static_cast<int>((height() - event->pos().y()) * ratio);
+  if (picker->Pick(x, y, 0, m_scene.renderer()) != 0 && picker->GetPointId() >= 0) {
+    emit pointPicked(m_scene.cloudIndex(static_cast<std::size_t>(picker->GetPointId())));
+  } else {
+    emit pointPicked(std::nullopt);
+  }
+}
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,463 @@
+#include "ui/MainWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileSystemModel>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include "core/common/Resources.h"
+#include "core/io/CloudIo.h"
+#include "ui/CloudView.h"
+#include "ui/Descriptions.h"
+#include "ui/ParametersPanel.h"
+#include "ui/TaskRunner.h"
+#include "ui/render/PointColoring.h"
+
+namespace lidarscope::ui {
+
+namespace {
+const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.xyz", "*.txt", "*.asc", "*.csv",
+                                    "*.pts", "*.xyz_label_conf", "*.bin"};
+
+QString samplesDir() { return QString::fromStdString(core::resourcePath("../samples")); }
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("LidarScope"));
+  setAcceptDrops(true);
+  m_view = new CloudView(this);
+  setCentralWidget(m_view);
+  m_tasks = new TaskRunner(this);
+  buildDocks();
+  buildMenus();
+
+  m_progress = new QProgressBar;
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(220);
+  // Always laid out, enabled while a task runs: showing them would resize (and redraw) the view.
+  m_progress->setEnabled(false);
+  m_progress->setTextVisible(false);
+  m_cancel = new QPushButton(tr("Cancel"));
+  m_cancel->setEnabled(false);
+  m_status = new QLabel(tr("Open a cloud: File > Open, drag and drop, or a sample on the left"));
+  statusBar()->addWidget(m_status, 1);
+  statusBar()->addPermanentWidget(m_progress);
+  statusBar()->addPermanentWidget(m_cancel);
+  connect(m_cancel, &QPushButton::clicked, m_tasks, &TaskRunner::cancel);
+  connect(m_tasks, &TaskRunner::started, this, [this](const QString& label) {
+    m_status->setText(label + QStringLiteral("..."));
+    m_progress->setValue(0);
+    m_progress->setEnabled(true);
+    m_progress->setTextVisible(true);
+    m_cancel->setEnabled(true);
+    m_parameters->setBusy(true);
+  });
+  connect(m_tasks, &TaskRunner::progress, this, [this](double fraction, const QString& stage) {
+    m_progress->setValue(static_cast<int>(fraction * 1000));
+    m_progress->setFormat(stage + QStringLiteral(" %p%"));
+  });
+  connect(m_tasks, &TaskRunner::finished, this, [this](const QString& label, double seconds) {
+    m_status->setText(tr("%1: done in %2 s").arg(label).arg(seconds, 0, 'f', 2));
+  });
+  connect(m_tasks, &TaskRunner::cancelled, this, [this](const QString& label) {
+    m_status->setText(tr("%1: cancelled; the previous result is kept").arg(label));
+  });
+  connect(m_tasks, &TaskRunner::failed, this, [this](const QString& label, const QString& message) {
+    m_status->setText(tr("%1 failed").arg(label));
+    showError(label, message);
+  });
+  connect(m_tasks, &TaskRunner::idle, this, [this]() {
+    m_progress->setValue(0);
+    m_progress->setEnabled(false);
+    m_progress->setTextVisible(false);
+    m_cancel->setEnabled(false);
+    m_parameters->setBusy(false);
+  });
+  connect(m_parameters, &ParametersPanel::computeRequested, this, [this]() { compute(); });
+  connect(m_parameters, &ParametersPanel::classifierChanged, this, &MainWindow::reclassifyNow);
+  connect(m_view, &CloudView::pointPicked, this, &MainWindow::inspectPoint);
+
+  try {
+    m_model = core::MixtureModel::load(core::defaultModelPath());
+  } catch (const std::exception& error) {
+    m_modelError = QString::fromUtf8(error.what());
+  }
+  loadSettings();
+  resize(1400, 900);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  // Dataset browser: the bundled samples and a folder tree filtered to cloud files.
+  m_samples = new QListWidget;
+  QStringList samplePatterns = kCloudPatterns;
+  samplePatterns.removeAll("*.csv");  // samples/ keeps label maps as CSV beside the clouds
+  for (const QString& name : QDir(samplesDir()).entryList(samplePatterns, QDir::Files)) {
+    m_samples->addItem(name);
+  }
+  connect(m_samples, &QListWidget::itemActivated, this,
+          [this](QListWidgetItem* item) { openFile(QDir(samplesDir()).filePath(item->text())); });
+  auto* model = new QFileSystemModel(this);
+  model->setNameFilters(kCloudPatterns);
+  model->setNameFilterDisables(false);
+  model->setRootPath(QDir::homePath());
+  m_files = new QTreeView;
+  m_files->setModel(model);
+  m_files->setRootIndex(model->index(QDir::currentPath()));
+  for (int column = 1; column < model->columnCount(); ++column) {
+    m_files->hideColumn(column);
+  }
+  m_files->header()->hide();
+  connect(m_files, &QTreeView::activated, this, [this, model](const QModelIndex& index) {
+    if (!model->isDir(index)) {
+      openFile(model->filePath(index));
+    }
+  });
+  auto* browser = new QWidget;
+  auto* browserLayout = new QVBoxLayout(browser);
+  browserLayout->addWidget(new QLabel(tr("Samples")));
+  browserLayout->addWidget(m_samples, 1);
+  browserLayout->addWidget(new QLabel(tr("Files")));
+  browserLayout->addWidget(m_files, 3);
+  m_info = new QLabel(tr("No cloud"));
+  m_info->setWordWrap(true);
+  m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  browserLayout->addWidget(m_info);
+  auto* browserDock = new QDockWidget(tr("Data"), this);
+  browserDock->setObjectName("data");
+  browserDock->setWidget(browser);
+  addDockWidget(Qt::LeftDockWidgetArea, browserDock);
+
+  m_parameters = new ParametersPanel;
+  auto* parametersDock = new QDockWidget(tr("Parameters"), this);
+  parametersDock->setObjectName("parameters");
+  parametersDock->setWidget(m_parameters);
+  addDockWidget(Qt::RightDockWidgetArea, parametersDock);
+
+  m_inspector = new QLabel(tr("Click a point to inspect it"));
+  m_inspector->setWordWrap(true);
+  m_inspector->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  m_inspector->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* inspectorDock = new QDockWidget(tr("Inspector"), this);
+  inspectorDock->setObjectName("inspector");
+  inspectorDock->setWidget(m_inspector);
+  addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
+
+  auto* toolbar = addToolBar(tr("View"));
+  toolbar->setObjectName("view");
+  toolbar->addWidget(new QLabel(tr(" Colour by ")));
+  m_colorBy = new QComboBox;
+  m_colorBy->setMinimumContentsLength(16);
+  m_colorBy->addItem("elevation");
+  connect(m_colorBy, &QComboBox::currentTextChanged, this, [this]() { recolor(); });
+  toolbar->addWidget(m_colorBy);
+  toolbar->addWidget(new QLabel(tr(" Point size ")));
+  m_pointSize = new QDoubleSpinBox;
+  m_pointSize->setRange(1.0, 12.0);
+  m_pointSize->setValue(2.0);
+  connect(m_pointSize, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double size) {
+    m_view->scene().setPointSize(static_cast<float>(size));
+    m_view->refresh();
+  });
+  toolbar->addWidget(m_pointSize);
+  toolbar->addSeparator();
+  const auto camera = [this, toolbar](const QString& name, CameraPreset preset) {
+    toolbar->addAction(name, this, [this, preset]() {
+      m_view->scene().setCamera(preset);
+      m_view->refresh();
+    });
+  };
+  camera(tr("Top"), CameraPreset::Top);
+  camera(tr("Side"), CameraPreset::Side);
+  camera(tr("Iso"), CameraPreset::Iso);
+  QAction* edl = toolbar->addAction(tr("Eye-dome lighting"));
+  edl->setCheckable(true);
+  connect(edl, &QAction::toggled, this, [this](bool on) {
+    m_view->scene().setEyeDomeLighting(on);
+    m_view->refresh();
+  });
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open..."), this, [this]() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud"), QString(),
+                                                      tr("Point clouds (%1);;All files (*)").arg(kCloudPatterns.join(' ')));
+    if (!path.isEmpty()) {
+      openFile(path);
+    }
+  }, QKeySequence::Open);
+  m_recentMenu = file->addMenu(tr("Open &recent"));
+  file->addSeparator();
+  file->addAction(tr("&Export cloud..."), this, [this]() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the cloud with its fields"), QString(),
+                                                      tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;Text (*.xyz)"));
+    if (!path.isEmpty()) {
+      exportCloud(path);
+    }
+  });
+  file->addAction(tr("Save &screenshot..."), this, [this]() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"), QStringLiteral("lidarscope.png"), tr("PNG (*.png)"));
+    if (path.isEmpty()) {
+      return;
+    }
+    bool ok = false;
+    const int width = QInputDialog::getInt(this, tr("Screenshot"), tr("Width (pixels)"), 1920, 16, 16384, 1, &ok);
+    if (!ok) {
+      return;
+    }
+    const int height = QInputDialog::getInt(this, tr("Screenshot"), tr("Height (pixels)"), 1080, 16, 16384, 1, &ok);
+    if (ok) {
+      saveScreenshot(path, width, height);
+    }
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+  analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
+  analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
+  analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
+  refreshRecentMenu();
+}
+
+bool MainWindow::openFile(const QString& path) {
+  const std::string file = path.toStdString();
+  return m_tasks->start(tr("Loading %1").arg(QFileInfo(path).fileName()), [this, file](core::TaskContext& task) {
+    auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
+    return TaskRunner::Apply([this, loaded]() {
+      m_loaded = std::move(*loaded);
+      m_analysis.reset();
+      m_view->scene().setCloud(*m_loaded->cloud);
+      m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
+      m_inspector->setText(tr("Click a point to inspect it"));
+      m_view->scene().setBox(std::nullopt);
+      rememberRecent(QString::fromStdString(m_loaded->path));
+      setWindowTitle(tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
+      recolor();
+    });
+  });
+}
+
+bool MainWindow::compute() {
+  if (!m_loaded) {
+    showError(tr("Compute"), tr("Open a cloud first."));
+    return false;
+  }
+  const core::AnalysisSettings settings = m_parameters->analysisSettings();
+  const ClassifierSettings classifier = m_parameters->classifierSettings();
+  if (classifier.useModel && !m_model) {
+    showError(tr("Compute"), tr("The bundled model could not be loaded (%1); use the thresholds.").arg(m_modelError));
+    return false;
+  }
+  if (classifier.useModel) {
+    // A model fits only the settings it was trained with: say so rather than mislabel.
+    const auto differences = m_model->mismatches(settings);
+    if (!differences.empty()) {
+      showError(tr("Compute"), tr("The bundled model was trained with other settings: %1. Use its settings "
+                                  "(Reset parameters) or the threshold classifier.")
+                                   .arg(QString::fromStdString(differences.front())));
+      return false;
+    }
+  }
+  const LoadedCloud loaded = *m_loaded;
+  const core::MixtureModel* model = m_model ? &*m_model : nullptr;
+  return m_tasks->start(tr("Features and classes"), [this, loaded, settings, classifier, model](core::TaskContext& task) {
+    auto result = std::make_shared<Analysis>(analyse(loaded, settings, classifier, model, task));
+    return TaskRunner::Apply([this, result, path = loaded.path]() {
+      if (!m_loaded || m_loaded->path != path) {
+        return;  // another cloud was opened meanwhile
+      }
+      m_analysis = std::move(*result);
+      ++m_featureRuns;
+      recolor(m_colorBy->currentText() == "elevation" ? QStringLiteral("class") : QString());
+    });
+  });
+}
+
+void MainWindow::reclassifyNow() {
+  if (!m_analysis || m_tasks->busy()) {
+    return;
+  }
+  try {
+    reclassify(*m_analysis, m_parameters->classifierSettings(), m_model ? &*m_model : nullptr);
+    recolor();
+  } catch (const std::exception& error) {
+    showError(tr("Classifier"), QString::fromUtf8(error.what()));
+  }
+}
+
+const core::PointCloud* MainWindow::shownCloud() const {
+  if (m_analysis) {
+    return m_analysis->cloud.get();
+  }
+  return m_loaded ? m_loaded->cloud.get() : nullptr;
+}
+
+void MainWindow::recolor(const QString& preferred) {
+  const core::PointCloud* cloud = shownCloud();
+  if (cloud == nullptr) {
+    return;
+  }
+  // Keep the colour choices in step with the fields (features appear after Compute).
+  const QString wanted = preferred.isEmpty() ? m_colorBy->currentText() : preferred;
+  QStringList choices;
+  for (const std::string& choice : colorChoices(*cloud)) {
+    choices << QString::fromStdString(choice);
+  }
+  m_colorBy->blockSignals(true);
+  m_colorBy->clear();
+  m_colorBy->addItems(choices);
+  m_colorBy->setCurrentText(choices.contains(wanted) ? wanted : QStringLiteral("elevation"));
+  m_colorBy->blockSignals(false);
+  try {
+    m_view->scene().setColors(colorPoints(*cloud, m_colorBy->currentText().toStdString()));
+  } catch (const std::exception& error) {
+    showError(tr("Colour"), QString::fromUtf8(error.what()));
+  }
+  m_view->refresh();
+}
+
+void MainWindow::setColorBy(const QString& field) {
+  m_colorBy->setCurrentText(field);
+  recolor();
+}
+
+QString MainWindow::colorBy() const { return m_colorBy->currentText(); }
+
+void MainWindow::inspectPoint(std::optional<std::size_t> point) {
+  if (!m_loaded || !point) {
+    m_inspector->setText(tr("Click a point to inspect it"));
+    m_view->scene().setBox(std::nullopt);
+    m_view->refresh();
+    return;
+  }
+  const Analysis* analysis = m_analysis ? &*m_analysis : nullptr;
+  m_inspector->setText(QString::fromStdString(describePoint(*m_loaded, analysis, *point)));
+  m_view->scene().setBox(analysis != nullptr ? supportCube(*analysis, *point) : std::nullopt);
+  m_view->refresh();
+}
+
+void MainWindow::exportCloud(const QString& path) {
+  const core::PointCloud* cloud = shownCloud();
+  if (cloud == nullptr) {
+    showError(tr("Export"), tr("Nothing to export: open a cloud first."));
+    return;
+  }
+  try {
+    core::io::writeCloud(path.toStdString(), *cloud);
+    m_status->setText(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
+  } catch (const std::exception& error) {
+    showError(tr("Export"), QString::fromUtf8(error.what()));
+  }
+}
+
+void MainWindow::saveScreenshot(const QString& path, int width, int height) {
+  try {
+    m_view->saveScreenshot(path.toStdString(), width, height);
+    m_status->setText(tr("Saved %1 (%2 x %3)").arg(path).arg(width).arg(height));
+  } catch (const std::exception& error) {
+    showError(tr("Screenshot"), QString::fromUtf8(error.what()));
+  }
+}
+
+void MainWindow::showError(const QString& what, const QString& message) {
+  m_status->setText(what + QStringLiteral(": ") + message);
+  // Tests and scripted runs set LIDARSCOPE_NO_DIALOGS: the status line carries the message.
+  if (qEnvironmentVariableIsEmpty("LIDARSCOPE_NO_DIALOGS")) {
+    QMessageBox::warning(this, what, message);
+  }
+}
+
+QString MainWindow::infoText() const { return m_info->text(); }
+QString MainWindow::inspectorText() const { return m_inspector->text(); }
+QString MainWindow::statusText() const { return m_status->text(); }
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) {
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) {
+    openFile(urls.front().toLocalFile());
+  }
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  settings.setValue("recentFiles", QVariant(recent.mid(0, 10)));
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  if (m_recentMenu == nullptr) {
+    return;
+  }
+  m_recentMenu->clear();
+  for (const QString& path : QSettings().value("recentFiles").toStringList()) {
+    m_recentMenu->addAction(path, this, [this, path]() { openFile(path); });
+  }
+  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::loadSettings() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  core::AnalysisSettings analysis = m_parameters->analysisSettings();
+  analysis.voxelSize = settings.value("analysis/voxel", analysis.voxelSize).toDouble();
+  analysis.supportRadius = settings.value("analysis/radius", analysis.supportRadius).toDouble();
+  analysis.minSupportPoints = settings.value("analysis/minSupport", analysis.minSupportPoints).toInt();
+  try {
+    analysis.validate();
+    m_parameters->setAnalysisSettings(analysis);
+  } catch (const std::exception&) {
+    m_parameters->resetToDefaults();  // a stored bad value must not lock the user out
+  }
+  m_pointSize->setValue(settings.value("view/pointSize", 2.0).toDouble());
+}
+
+void MainWindow::saveSettings() const {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  const core::AnalysisSettings analysis = m_parameters->analysisSettings();
+  settings.setValue("analysis/voxel", analysis.voxelSize);
+  settings.setValue("analysis/radius", analysis.supportRadius);
+  settings.setValue("analysis/minSupport", analysis.minSupportPoints);
+  settings.setValue("view/pointSize", m_pointSize->value());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  m_tasks->cancel();
+  saveSettings();
+  event->accept();
+}
+
+}  // namespace lidarscope::ui

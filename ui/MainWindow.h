@@ -1,0 +1,93 @@
+#pragma once
+// The application window: dataset browser, 3-D view, parameters, inspector, progress with
+// Cancel, export. Every long task runs through the TaskRunner; the GUI thread only swaps results
+// in and draws.
+
+#include <QMainWindow>
+#include <memory>
+#include <optional>
+
+#include "ui/Analysis.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QTreeView;
+
+namespace lidarscope::ui {
+
+class CloudView;
+class ParametersPanel;
+class TaskRunner;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Starts loading `path` in the background (false when another task runs).
+  bool openFile(const QString& path);
+  /// Starts features + classes with the panel's parameters.
+  bool compute();
+  /// Writes the shown cloud with every computed field (format by extension). Synchronous.
+  void exportCloud(const QString& path);
+  void saveScreenshot(const QString& path, int width, int height);
+  void setColorBy(const QString& field);
+
+  // For tests and scripting.
+  TaskRunner& tasks() { return *m_tasks; }
+  ParametersPanel& parameters() { return *m_parameters; }
+  CloudView& view() { return *m_view; }
+  const LoadedCloud* loaded() const { return m_loaded ? &*m_loaded : nullptr; }
+  const Analysis* analysis() const { return m_analysis ? &*m_analysis : nullptr; }
+  QString infoText() const;
+  QString inspectorText() const;
+  QString statusText() const;
+  QString colorBy() const;
+  int featureRuns() const { return m_featureRuns; }
+  void inspectPoint(std::optional<std::size_t> point);
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void buildDocks();
+  /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.
+  void recolor(const QString& preferred = QString());
+  void reclassifyNow();
+  void showError(const QString& what, const QString& message);
+  void rememberRecent(const QString& path);
+  void refreshRecentMenu();
+  void loadSettings();
+  void saveSettings() const;
+  const core::PointCloud* shownCloud() const;
+
+  CloudView* m_view;
+  ParametersPanel* m_parameters;
+  TaskRunner* m_tasks;
+  QLabel* m_info;
+  QLabel* m_inspector;
+  QComboBox* m_colorBy;
+  QDoubleSpinBox* m_pointSize;
+  QProgressBar* m_progress;
+  QPushButton* m_cancel;
+  QLabel* m_status;
+  QListWidget* m_samples;
+  QTreeView* m_files;
+  QMenu* m_recentMenu = nullptr;
+
+  std::optional<LoadedCloud> m_loaded;
+  std::optional<Analysis> m_analysis;
+  std::optional<core::MixtureModel> m_model;
+  QString m_modelError;
+  int m_featureRuns = 0;
+};
+
+}  // namespace lidarscope::ui

@@ -1,0 +1,65 @@
+#pragma once
+// The parameters a user tunes: voxel size, support radius and method, minimum support, the
+// classifier (model with ML/MAP, or thresholds on sliders) and grouping. Threshold moves are
+// announced at once (recolour, no recomputation); the rest waits for "Compute".
+
+#include <QWidget>
+
+#include "core/settings/AnalysisSettings.h"
+#include "ui/Analysis.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QRadioButton;
+class QSlider;
+class QSpinBox;
+
+namespace lidarscope::ui {
+
+class ParametersPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParametersPanel(QWidget* parent = nullptr);
+
+  core::AnalysisSettings analysisSettings() const;
+  ClassifierSettings classifierSettings() const;
+  void setAnalysisSettings(const core::AnalysisSettings& settings);
+  void setClassifierSettings(const ClassifierSettings& settings);
+  void setBusy(bool busy);
+  /// For tests and the threshold shortcut: slider values 0..100.
+  QSlider* linearSlider() const { return m_linear; }
+  QSlider* surfaceSlider() const { return m_surface; }
+  QPushButton* computeButton() const { return m_compute; }
+  QRadioButton* thresholdsChoice() const { return m_useThresholds; }
+
+ signals:
+  void computeRequested();
+  /// The classifier changed (threshold, ML/MAP, grouping): reclassify from the same features.
+  void classifierChanged();
+
+ public slots:
+  void resetToDefaults();
+
+ private:
+  void updateLabels();
+
+  QDoubleSpinBox* m_voxel;
+  QDoubleSpinBox* m_radius;
+  QComboBox* m_method;
+  QComboBox* m_axis;
+  QSpinBox* m_minSupport;
+  QRadioButton* m_useModel;
+  QRadioButton* m_useThresholds;
+  QCheckBox* m_priors;
+  QSlider* m_linear;
+  QSlider* m_surface;
+  QLabel* m_linearValue;
+  QLabel* m_surfaceValue;
+  QDoubleSpinBox* m_groupAngle;
+  QPushButton* m_compute;
+};
+
+}  // namespace lidarscope::ui
