@@ -1,5 +1,7 @@
 #include "ui/render/CloudScene.h"
 
+#include <algorithm>
+#include <vector>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -93,6 +95,25 @@ void CloudScene::setCloud(const core::PointCloud& cloud) {
   m_colors->FillValue(200);
   m_polyData->GetPointData()->SetScalars(m_colors);
   m_polyData->Modified();
+  // Frame the bulk of the points, not a few far strays (a lidar's long-range returns).
+  const float* axes[3] = {cloud.x().data(), cloud.y().data(), cloud.z().data()};
+  const std::size_t sampleStride = std::max<std::size_t>(1, cloud.size() / 100000);
+  for (int a = 0; a < 3; ++a) {
+    std::vector<float> sample;
+    for (std::size_t p = 0; p < cloud.size(); p += sampleStride) {
+      sample.push_back(axes[a][p]);
+    }
+    if (sample.empty()) {
+      continue;
+    }
+    const auto at = [&sample](double q) {
+      const auto i = static_cast<std::size_t>(q * static_cast<double>(sample.size() - 1));
+      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(i), sample.end());
+      return static_cast<double>(sample[i]);
+    };
+    m_focus[2 * a] = at(0.01);
+    m_focus[2 * a + 1] = at(0.99);
+  }
   setCamera(CameraPreset::Iso);
 }
 
@@ -171,9 +192,7 @@ void CloudScene::setCamera(CameraPreset preset) {
       camera->SetViewUp(0, 0, 1);
       break;
   }
-  double bounds[6];
-  m_actor->GetBounds(bounds);
-  m_renderer->ResetCamera(bounds);
+  m_renderer->ResetCamera(m_focus);
   m_renderer->ResetCameraClippingRange();
 }
 

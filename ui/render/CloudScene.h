@@ -62,6 +62,7 @@ class CloudScene {
   std::size_t m_points = 0;
   std::size_t m_maxDrawn = 500000;
   std::size_t m_stride = 1;
+  double m_focus[6] = {-1, 1, -1, 1, -1, 1};  // the camera frames the 1..99 % percentile box
   bool m_eyeDome = false;
 };
 
