@@ -15,20 +15,30 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
 
 Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
                  const ClassifierSettings& classifier, const core::MixtureModel* model,
-                 core::TaskContext& task) {
+                 core::TaskContext& task, const Analysis* previous) {
   if (!loaded.cloud) {
     throw core::ParameterError("no cloud loaded");
   }
   Analysis analysis;
   analysis.settings = settings;
-  analysis.run = std::make_shared<core::FeatureRun>();
-  analysis.run->run(*loaded.cloud, settings, task);
+  if (previous != nullptr && canReuseGrid(*previous, settings)) {
+    analysis.run = std::make_shared<core::FeatureRun>(previous->run->sharingGrid());
+    analysis.run->rerunSupport(settings, task);
+  } else {
+    analysis.run = std::make_shared<core::FeatureRun>();
+    analysis.run->run(*loaded.cloud, settings, task);
+  }
   task.checkCancelled();
   analysis.cloud = std::make_shared<core::PointCloud>(*loaded.cloud);
   analysis.run->attachToPoints(*analysis.cloud);
   task.checkCancelled();
   reclassify(analysis, classifier, model);
   return analysis;
+}
+
+bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings) {
+  return previous.run && previous.run->grid().voxelSize() == settings.voxelSize &&
+         previous.run->grid().voxelCount() > 0;
 }
 
 void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const core::MixtureModel* model) {

@@ -42,7 +42,11 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task);
 /// thresholds are used.
 Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
                  const ClassifierSettings& classifier, const core::MixtureModel* model,
-                 core::TaskContext& task);
+                 core::TaskContext& task, const Analysis* previous = nullptr);
+
+/// True when `previous` (of the same cloud) has the grid `settings` need: only the support and
+/// what follows are recomputed (a new radius, method or minimum support).
+bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings);
 
 /// New classes and components from the same features (a threshold moved): milliseconds, no
 /// features recomputed. Updates the class, confidence and component fields in place.

@@ -282,8 +282,15 @@ bool MainWindow::compute() {
   }
   const LoadedCloud loaded = *m_loaded;
   const core::MixtureModel* model = m_model ? &*m_model : nullptr;
-  return m_tasks->start(tr("Features and classes"), [this, loaded, settings, classifier, model](core::TaskContext& task) {
-    auto result = std::make_shared<Analysis>(analyse(loaded, settings, classifier, model, task));
+  // The worker shares the current run (and so its grid) but never modifies it.
+  Analysis previous;
+  if (m_analysis) {
+    previous.run = m_analysis->run;
+  }
+  const QString label = m_analysis && canReuseGrid(previous, settings) ? tr("Support, features and classes")
+                                                                        : tr("Features and classes");
+  return m_tasks->start(label, [this, loaded, settings, classifier, model, previous](core::TaskContext& task) {
+    auto result = std::make_shared<Analysis>(analyse(loaded, settings, classifier, model, task, &previous));
     return TaskRunner::Apply([this, result, path = loaded.path]() {
       if (!m_loaded || m_loaded->path != path) {
         return;  // another cloud was opened meanwhile

@@ -19,18 +19,19 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
   if (cloud.empty()) {
     throw ParameterError("the cloud has no points");
   }
-  if (m_grid.voxelSize() != settings.voxelSize) {
-    m_grid = VoxelGrid(settings.voxelSize);
+  // Reuse the grid's buffers when this run owns it alone; a shared grid is never modified.
+  if (m_grid.use_count() > 1 || m_grid->voxelSize() != settings.voxelSize) {
+    m_grid = std::make_shared<VoxelGrid>(settings.voxelSize);
   }
   const auto start = std::chrono::steady_clock::now();
-  m_grid.build(cloud, task);
+  m_grid->build(cloud, task);
   m_timings.voxelizeSeconds = secondsSince(start);
   rerunSupport(settings, task);
 }
 
 void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& task) {
   settings.validate();
-  if (settings.voxelSize != m_grid.voxelSize()) {
+  if (settings.voxelSize != m_grid->voxelSize()) {
     throw ParameterError("a new voxel size needs a full run");
   }
   SupportParameters parameters;
@@ -40,19 +41,27 @@ void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& tas
   parameters.spherical = settings.sphericalDirect;
   parameters.threads = settings.threads;
   auto start = std::chrono::steady_clock::now();
-  computeSupportSums(m_grid, parameters, m_support, task);
+  computeSupportSums(*m_grid, parameters, m_support, task);
   m_timings.supportSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   task.reportProgress(0.0, "features");
-  computeEigenFeatures(m_grid, m_support, settings.minSupportPoints, settings.threads, m_features,
+  computeEigenFeatures(*m_grid, m_support, settings.minSupportPoints, settings.threads, m_features,
                        task);
   task.reportProgress(1.0, "features");
   m_timings.featuresSeconds = secondsSince(start);
   m_settings = settings;
 }
 
+FeatureRun FeatureRun::sharingGrid() const {
+  FeatureRun run;
+  run.m_grid = m_grid;
+  run.m_settings = m_settings;
+  run.m_timings.voxelizeSeconds = 0.0;
+  return run;
+}
+
 void FeatureRun::attachToPoints(PointCloud& cloud) const {
-  const auto& pointVoxel = m_grid.pointVoxel();
+  const auto& pointVoxel = m_grid->pointVoxel();
   if (pointVoxel.size() != cloud.size()) {
     throw ParameterError("the features were computed for another cloud");
   }

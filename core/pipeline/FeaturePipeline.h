@@ -3,6 +3,7 @@
 // and playback run. Buffers persist in the run object, so a repeated run (new radius, new
 // threshold) reuses them.
 
+#include <memory>
 #include <vector>
 
 #include "core/cloud/PointCloud.h"
@@ -30,8 +31,13 @@ class FeatureRun {
            TaskContext& task = TaskContext::none());
   /// Re-runs only support sums and features (the grid is kept): a new radius or method.
   void rerunSupport(const AnalysisSettings& settings, TaskContext& task = TaskContext::none());
+  /// A run that shares this run's grid (read-only) and has no support or features yet: the UI
+  /// builds a new radius on it while the current result stays intact. A later run() on either
+  /// builds a fresh grid instead of touching the shared one.
+  FeatureRun sharingGrid() const;
+  const AnalysisSettings& lastSettings() const { return m_settings; }
 
-  const VoxelGrid& grid() const { return m_grid; }
+  const VoxelGrid& grid() const { return *m_grid; }
   const SupportResult& support() const { return m_support; }
   const std::vector<EigenFeature>& features() const { return m_features; }
   const FeatureTimings& timings() const { return m_timings; }
@@ -43,7 +49,7 @@ class FeatureRun {
 
  private:
   AnalysisSettings m_settings;
-  VoxelGrid m_grid{0.1};
+  std::shared_ptr<VoxelGrid> m_grid = std::make_shared<VoxelGrid>(0.1);
   SupportResult m_support;
   std::vector<EigenFeature> m_features;
   FeatureTimings m_timings;

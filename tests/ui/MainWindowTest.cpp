@@ -101,6 +101,29 @@ TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
   EXPECT_EQ(window.featureRuns(), 1);
 }
 
+TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  window.parameters().thresholdsChoice()->setChecked(true);
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  const core::VoxelGrid* grid = &window.analysis()->run->grid();
+  core::AnalysisSettings settings = window.parameters().analysisSettings();
+  settings.supportRadius = 0.6;
+  window.parameters().setAnalysisSettings(settings);
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(&window.analysis()->run->grid(), grid) << "same grid, only support and features rerun";
+  EXPECT_EQ(window.analysis()->run->support().stats.k, 13);
+  settings.voxelSize = 0.2;
+  window.parameters().setAnalysisSettings(settings);
+  window.compute();
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(window.analysis()->run->grid().voxelSize(), 0.2) << "a new voxel size builds a new grid";
+}
+
 TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
   MainWindow window;
   window.show();
