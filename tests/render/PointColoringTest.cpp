@@ -42,6 +42,28 @@ TEST(PointColoring, ClassesUseTheFixedPaletteAndUnknownIsGrey) {
   EXPECT_EQ(colors.legend.categories[1].first, "linear");
 }
 
+TEST(PointColoring, FewValuedIntegerFieldsAreCategories) {
+  core::PointCloud cloud = test::uniformBall(300, 1.0, 303);
+  auto* label = cloud.fieldOrAdd("label", core::ScalarType::Int32).data<std::int32_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    label[p] = p % 3 == 0 ? 1400 : (p % 3 == 1 ? 1200 : 1004);
+  }
+  const PointColors colors = colorPoints(cloud, "label");
+  ASSERT_TRUE(colors.legend.categorical);
+  ASSERT_EQ(colors.legend.categories.size(), 3U);
+  EXPECT_EQ(colors.legend.categories[0].first, "1004");
+  const auto rgbOf = [&colors](std::size_t p) { return Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]}; };
+  EXPECT_EQ(rgbOf(0), rgbOf(3)) << "same code, same colour";
+  EXPECT_NE(rgbOf(0), rgbOf(1));
+  EXPECT_NE(rgbOf(1), rgbOf(2));
+  EXPECT_EQ(rgbOf(2), colors.legend.categories[0].second);
+  // Many distinct integers are a continuous field again.
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    label[p] = static_cast<std::int32_t>(p);
+  }
+  EXPECT_FALSE(colorPoints(cloud, "label").legend.categorical);
+}
+
 TEST(PointColoring, ContinuousFieldsUseARobustRangeAndGreyForNaN) {
   core::PointCloud cloud = test::uniformBall(1000, 1.0, 302);
   auto* value = cloud.fieldOrAdd("intensity", core::ScalarType::Float32).data<float>();

@@ -19,6 +19,8 @@ constexpr std::array<Rgb, 9> kStops = {{{68, 1, 84},
                                         {170, 220, 50},
                                         {253, 231, 37}}};
 
+constexpr std::size_t kMaxCategories = 32;
+
 const std::array<std::pair<const char*, Rgb>, 3> kClasses = {{{"scatter", {46, 160, 67}},
                                                                {"linear", {230, 85, 13}},
                                                                {"surface", {70, 130, 180}}}};
@@ -111,6 +113,33 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
       paint(p, id == 0 ? kMissingColor : colorMap(std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0)));
     }
     return out;
+  }
+  // Integer fields with few distinct values (label codes, rings, LAS classifications) are
+  // categories: one colour per value, listed in the legend.
+  if (const core::PointField* field = cloud.findField(by); field != nullptr && !core::isFloatingPoint(field->type())) {
+    std::vector<std::int64_t> distinct;
+    for (std::size_t p = 0; p < cloud.size() && distinct.size() <= kMaxCategories; ++p) {
+      const auto value = static_cast<std::int64_t>(field->valueAsDouble(p));
+      if (std::find(distinct.begin(), distinct.end(), value) == distinct.end()) {
+        distinct.push_back(value);
+      }
+    }
+    if (distinct.size() <= kMaxCategories) {
+      std::sort(distinct.begin(), distinct.end());
+      out.legend.title = by;
+      out.legend.categorical = true;
+      const auto colorOf = [&distinct](std::int64_t value) {
+        const auto index = std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin();
+        return colorMap(std::fmod(static_cast<double>(index) * 0.618033988749895, 1.0));
+      };
+      for (std::int64_t value : distinct) {
+        out.legend.categories.emplace_back(std::to_string(value), colorOf(value));
+      }
+      for (std::size_t p = 0; p < cloud.size(); ++p) {
+        paint(p, colorOf(static_cast<std::int64_t>(field->valueAsDouble(p))));
+      }
+      return out;
+    }
   }
   std::vector<double> values(cloud.size());
   if (by == "elevation") {

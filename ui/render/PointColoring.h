@@ -29,7 +29,8 @@ struct PointColors {
 };
 
 /// "elevation" (world z), "class" (scatter / linear / surface / unknown palette), "component"
-/// (hashed colours, 0 grey) or any field name. Continuous fields map their 2nd..98th percentile
+/// (hashed colours, 0 grey) or any field name; integer fields with at most 32 distinct values
+/// (label codes, rings) get one colour per value. Continuous fields map their 2nd..98th percentile
 /// (or `range`) onto a viridis-like map; NaN is grey. Throws ParameterError for an unknown field.
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         std::optional<std::pair<double, double>> range = std::nullopt);
