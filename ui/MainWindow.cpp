@@ -106,7 +106,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1400, 900);
 }
 
-MainWindow::~MainWindow() = default;
+// The worker reads the model and the loaded cloud: stop it before they go.
+MainWindow::~MainWindow() { m_tasks->cancelAndWait(); }
 
 void MainWindow::buildDocks() {
   // Dataset browser: the bundled samples and a folder tree filtered to cloud files.

@@ -13,10 +13,14 @@ TaskRunner::TaskRunner(QObject* parent) : QObject(parent) {
   connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, &TaskRunner::onDone);
 }
 
-TaskRunner::~TaskRunner() {
+TaskRunner::~TaskRunner() { cancelAndWait(); }
+
+void TaskRunner::cancelAndWait() {
   if (m_busy) {
     m_token->requestCancel();
+    m_watcher.disconnect(this);
     m_watcher.waitForFinished();
+    m_busy = false;
   }
 }
 

@@ -28,6 +28,10 @@ class TaskRunner : public QObject {
   bool busy() const { return m_busy; }
   const QString& label() const { return m_label; }
 
+  /// Cancels and blocks until the worker has stopped (its result is dropped): for shutdown, when
+  /// what the worker reads is about to be destroyed.
+  void cancelAndWait();
+
  public slots:
   void cancel();
 

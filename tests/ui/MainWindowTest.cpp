@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <memory>
 
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
@@ -196,6 +197,16 @@ TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
               static_cast<long long>(jobMs), static_cast<long long>(worstGap), static_cast<long long>(applyMs));
   EXPECT_GT(jobMs, 50) << "the job ran long enough to measure";
   EXPECT_LT(worstGap, 100) << "longest event-loop stall (ms) while the job ran";
+}
+
+TEST(MainWindow, ClosingDuringAJobStopsItFirst) {
+  auto window = std::make_unique<MainWindow>();
+  window->show();
+  window->openFile(QString::fromStdString(writeScene(test::makeTempDir(), 20)));
+  ASSERT_TRUE(waitIdle(*window));
+  ASSERT_TRUE(window->compute());
+  window.reset();  // must not crash or read freed memory (the ASan preset checks the latter)
+  SUCCEED();
 }
 
 TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {
