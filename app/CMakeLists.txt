@@ -13,6 +13,10 @@ add_executable(lidarscope-cli
   cli/EvalCommand.cpp
   cli/ModelOptions.cpp
   cli/TrainCommand.cpp
+  cli/ScaleOptions.cpp
+  cli/ScalesCommand.cpp
+  cli/ScaleEvalCommand.cpp
+  cli/SyntheticCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)

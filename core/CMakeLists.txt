@@ -32,13 +32,20 @@ add_library(lidarscope_core STATIC
   io/TextReader.cpp
   io/TextWriter.cpp
   analysis/CubeVsSphere.cpp
+  analysis/NormalError.cpp
+  analysis/SyntheticSurfaces.cpp
   features/EigenFeatures.cpp
+  features/FeatureFields.cpp
   grid/FixedMoments.cpp
   grid/Moments.cpp
   grid/RadixSort.cpp
   grid/VoxelGrid.cpp
   index/PointIndex.cpp
   pipeline/FeaturePipeline.cpp
+  scale/MitraRadius.cpp
+  scale/RadiusShells.cpp
+  scale/ScaleSelection.cpp
+  scale/SortedNeighbourhood.cpp
   settings/AnalysisSettings.cpp
   support/DirectSupport.cpp
   support/FastSupport.cpp

@@ -16,6 +16,9 @@ CommandRunner addCompareSupportCommand(CLI::App& cli);
 CommandRunner addTrainCommand(CLI::App& cli);
 CommandRunner addClassifyCommand(CLI::App& cli);
 CommandRunner addEvalCommand(CLI::App& cli);
+CommandRunner addScalesCommand(CLI::App& cli);
+CommandRunner addScaleEvalCommand(CLI::App& cli);
+CommandRunner addSyntheticCommand(CLI::App& cli);
 #ifdef LIDARSCOPE_WITH_RENDER
 CommandRunner addRenderCommand(CLI::App& cli);
 #endif

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   runners["train"] = app::addTrainCommand(cli);
   runners["classify"] = app::addClassifyCommand(cli);
   runners["eval"] = app::addEvalCommand(cli);
+  runners["scales"] = app::addScalesCommand(cli);
+  runners["scale-eval"] = app::addScaleEvalCommand(cli);
+  runners["synthetic"] = app::addSyntheticCommand(cli);
 #ifdef LIDARSCOPE_WITH_RENDER
   runners["render"] = app::addRenderCommand(cli);
 #endif

@@ -5,6 +5,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Parallel.h"
+#include "core/features/FeatureFields.h"
 
 namespace lidarscope::core {
 
@@ -65,24 +66,9 @@ void FeatureRun::attachToPoints(PointCloud& cloud) const {
   if (pointVoxel.size() != cloud.size()) {
     throw ParameterError("the features were computed for another cloud");
   }
-  const auto field = [&cloud](const std::string& name, ScalarType type) -> PointField& {
-    if (PointField* existing = cloud.findField(name); existing != nullptr && existing->type() != type) {
-      cloud.removeField(name);
-    }
-    return cloud.fieldOrAdd(name, type);
-  };
-  for (int f = 0; f < kFeatureCount; ++f) {
-    const auto feature = static_cast<Feature>(f);
-    float* values = field(std::string(featureName(feature)), ScalarType::Float32).data<float>();
-    parallelChunks(cloud.size(), 1 << 16, m_settings.threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t p = begin; p < end; ++p) {
-        const EigenFeature& voxel = m_features[pointVoxel[p]];
-        values[p] = voxel.valid ? featureValue(voxel, feature) : std::nanf("");
-      }
-    });
-  }
-  auto* support = field("support_points", ScalarType::UInt32).data<std::uint32_t>();
-  auto* voxels = field("voxel", ScalarType::UInt32).data<std::uint32_t>();
+  writeFeatureFields(cloud, m_features, &pointVoxel, m_settings.threads);
+  auto* support = replaceOrAddField(cloud, "support_points", ScalarType::UInt32).data<std::uint32_t>();
+  auto* voxels = replaceOrAddField(cloud, "voxel", ScalarType::UInt32).data<std::uint32_t>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     support[p] = m_features[pointVoxel[p]].supportPoints;
     voxels[p] = pointVoxel[p];

@@ -4,6 +4,8 @@ add_executable(core_tests
   EigenFeaturesTest.cpp
   MomentsTest.cpp
   PointIndexTest.cpp
+  ScaleSelectionTest.cpp
+  SyntheticSurfacesTest.cpp
   PointCloudTest.cpp
   SupportSumsTest.cpp
   TaskContextTest.cpp

@@ -232,3 +232,62 @@ TEST(Cli, ScoringACloudWithoutLabelsNamesTheFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SyntheticScalesAndScaleEvalFollowTheContract) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  const CliRun made = runCli("synthetic crease " + dir + "/crease.ply --points 2000 --noise 0.02 --json");
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  EXPECT_EQ(nlohmann::json::parse(made.out)["points"], 2000);
+
+  const CliRun scales = runCli("scales --json --noise 0.02 --trace 0,7 --trace-out " + dir + "/trace.csv " + dir +
+                               "/crease.ply " + dir + "/scales.ply");
+  ASSERT_EQ(scales.exitCode, 0) << scales.err;
+  const auto summary = nlohmann::json::parse(scales.out);
+  EXPECT_EQ(summary["points"], 2000);
+  EXPECT_TRUE(summary.contains("total_s"));
+  EXPECT_GT(summary["converged_fraction"].get<double>(), 0.99);
+  const auto cloud = lidarscope::core::io::readCloud(dir + "/scales.ply").cloud;
+  for (const char* field : {"scale_radius", "scale_k", "scale_iterations", "curvature", "density", "planarity"}) {
+    EXPECT_NE(cloud.findField(field), nullptr) << field;
+  }
+  std::ifstream trace(dir + "/trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  EXPECT_EQ(header, "point,iteration,k,curvature,density,optimal_radius,target_k");
+  std::string first;
+  std::getline(trace, first);
+  EXPECT_EQ(first.rfind("0,1,15,", 0), 0U) << first;  // point 0, iteration 1 starts at k0 = 15
+
+  const CliRun eval = runCli("scale-eval --json --noise 0.02 --select mitra,eigenentropy --fixed 0.3 " + dir +
+                             "/crease.ply");
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const auto results = nlohmann::json::parse(eval.out)["results"];
+  for (const char* method : {"mitra", "eigenentropy", "fixed:0.3"}) {
+    ASSERT_TRUE(results.contains(method)) << method;
+    const double mean = results[method]["mean_deg"];
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(mean, 30.0) << method;
+    EXPECT_TRUE(results[method].contains("median_deg"));
+  }
+}
+
+TEST(Cli, ScaleCommandsNameWhatIsWrong) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(500, 2, 2, 0.01, 45));
+  const CliRun noTruth = runCli("scale-eval " + dir + "/ground.pcd");
+  EXPECT_EQ(noTruth.exitCode, 1);
+  EXPECT_NE(noTruth.err.find("ground-truth normals"), std::string::npos) << noTruth.err;
+  const CliRun gamma = runCli("scales --gamma 0 /nonexistent.pcd " + dir + "/out.ply");
+  EXPECT_EQ(gamma.exitCode, 1);
+  EXPECT_NE(gamma.err.find("gamma"), std::string::npos) << gamma.err;
+  const CliRun origin = runCli("scales --origin 1,2 " + dir + "/ground.pcd " + dir + "/out.ply");
+  EXPECT_NE(origin.err.find("--origin '1,2' is not X,Y,Z"), std::string::npos) << origin.err;
+  const CliRun traceOnly = runCli("scales --trace 3 " + dir + "/ground.pcd " + dir + "/out.ply");
+  EXPECT_NE(traceOnly.err.find("--trace needs --trace-out"), std::string::npos) << traceOnly.err;
+  std::ifstream written(dir + "/out.ply");
+  EXPECT_FALSE(written.good()) << "no output after an error";
+}
+
+}  // namespace

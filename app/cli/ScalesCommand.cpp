@@ -1,0 +1,118 @@
+// lidarscope-cli scales IN OUT: per-point scale selection; OUT gets the chosen radius and k, the
+// curvature and density estimates, the oriented normal and every feature at the chosen scale.
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "app/cli/ScaleOptions.h"
+#include "core/common/Error.h"
+#include "core/io/AtomicFile.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct ScalesArguments {
+  std::string input;
+  std::string output;
+  std::string select = "mitra";
+  CommonOptions common;
+  ScaleOptions scale;
+  std::vector<std::uint32_t> trace;
+  std::string traceOutput;
+};
+
+void writeTraces(const std::string& path, const std::vector<std::uint32_t>& points,
+                 const core::ScaleResult& result) {
+  core::io::AtomicFile file(path);
+  file.write("point,iteration,k,curvature,density,optimal_radius,target_k\n");
+  char line[256];
+  for (std::size_t t = 0; t < points.size(); ++t) {
+    int iteration = 0;
+    for (const core::ScaleIteration& step : result.traces[t]) {
+      const int n = std::snprintf(line, sizeof line, "%u,%d,%d,%.6g,%.6g,%.6g,%d\n", points[t], ++iteration,
+                                  step.k, step.curvature, step.density, step.optimalRadius, step.targetK);
+      file.write(line, static_cast<std::size_t>(n));
+    }
+  }
+  file.commit();
+}
+
+double medianOf(std::vector<double> values) { return values.empty() ? 0.0 : median(std::move(values)); }
+}  // namespace
+
+CommandRunner addScalesCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<ScalesArguments>();
+  CLI::App* command = cli.add_subcommand("scales", "Per-point scale selection (Mitra with dampening, eigenentropy, dimensionality)");
+  command->add_option("input", arguments->input, "Input cloud")->required();
+  command->add_option("output", arguments->output, "Output cloud with the scale and feature fields")->required();
+  command->add_option("--select", arguments->select, "mitra|eigenentropy|dimensionality|fixed-radius|fixed-count")
+      ->check(CLI::IsMember({"mitra", "eigenentropy", "dimensionality", "fixed-radius", "fixed-count"}));
+  command->add_option("--fixed-radius", arguments->scale.parameters.fixedRadius, "Radius of fixed-radius (m)");
+  command->add_option("--fixed-count", arguments->scale.parameters.fixedCount, "k of fixed-count");
+  command->add_option("--trace", arguments->trace, "Point indices whose Mitra iterations are recorded")
+      ->delimiter(',');
+  command->add_option("--trace-out", arguments->traceOutput, "CSV of the traced iterations");
+  addScaleFlags(*command, arguments->scale);
+  addCommonFlags(*command, arguments->common);
+  addReadFlags(*command, arguments->common);
+  return [arguments]() {
+    core::ScaleParameters parameters = scaleParametersFrom(
+        arguments->scale, core::parseScaleMethod(arguments->select), arguments->common.threads);
+    parameters.tracePoints = arguments->trace;
+    if (!arguments->trace.empty() && arguments->traceOutput.empty()) {
+      throw core::ParameterError("--trace needs --trace-out CSV");
+    }
+    auto task = makeTask(arguments->common);
+    const auto start = std::chrono::steady_clock::now();
+    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    if (!parameters.sensorOrigin && read.cloud.sensorOrigin) {
+      parameters.sensorOrigin = read.cloud.sensorOrigin;  // the file's viewpoint
+    }
+    const double readSeconds = secondsSince(start);
+    const auto selectStart = std::chrono::steady_clock::now();
+    const core::ScaleResult result = core::selectScales(read.cloud, parameters, task);
+    const double selectSeconds = secondsSince(selectStart);
+    core::attachScales(read.cloud, result, parameters.threads);
+    if (!arguments->traceOutput.empty()) {
+      writeTraces(arguments->traceOutput, arguments->trace, result);
+    }
+    core::io::writeCloud(arguments->output, read.cloud, task);
+    std::vector<double> radii;
+    std::vector<double> ks;
+    for (const core::PointScale& s : result.scales) {
+      if (s.k > 0) {
+        radii.push_back(s.radius);
+        ks.push_back(s.k);
+      }
+    }
+    const double totalSeconds = secondsSince(start);
+    const double convergedFraction =
+        result.scales.empty() ? 0.0 : static_cast<double>(result.converged) / static_cast<double>(result.scales.size());
+    if (arguments->common.json) {
+      const nlohmann::json summary = {{"input", arguments->input},
+                                      {"output", arguments->output},
+                                      {"select", arguments->select},
+                                      {"points", read.cloud.size()},
+                                      {"with_scale", radii.size()},
+                                      {"converged_fraction", convergedFraction},
+                                      {"mean_iterations", result.meanIterations},
+                                      {"median_radius", medianOf(radii)},
+                                      {"median_k", medianOf(ks)},
+                                      {"read_s", readSeconds},
+                                      {"select_s", selectSeconds},
+                                      {"total_s", totalSeconds}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("%zu points, %s: median radius %.3f m (k %.0f), %.1f %% converged in %.1f iterations on average; "
+                  "%.3f s; wrote %s\n",
+                  read.cloud.size(), arguments->select.c_str(), medianOf(radii), medianOf(ks), 100.0 * convergedFraction,
+                  result.meanIterations, selectSeconds, arguments->output.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app
