@@ -36,11 +36,42 @@ void ClassifierChoice::classify(const core::FeatureRun& run, int threads, core::
   }
 }
 
+core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {
+  core::ScaleParameters p;
+  p.method = core::parseScaleMethod(m_mixtures.scaleSelection);
+  p.mitra.sensorNoise = m_mixtures.sensorNoise;
+  p.fixedRadius = m_mixtures.supportRadius;
+  p.threads = threads;
+  return p;
+}
+
+void ClassifierChoice::classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings,
+                                      core::FeatureRun& run, core::ScaleResult& scales, core::VoxelClasses& out,
+                                      core::TaskContext& task) const {
+  if (!m_useThresholds && !scaleSelection().empty()) {
+    scales = core::selectScales(cloud, scaleParameters(settings.threads), task);
+    core::classifyByMixtures(m_mixtures, scales.features, m_mixtures.usePriors, settings.threads, out, task);
+    return;
+  }
+  run.run(cloud, settings, task);
+  core::VoxelClasses voxels;
+  classify(run, settings.threads, voxels);
+  out.names = voxels.names;
+  const auto& pointVoxel = run.grid().pointVoxel();
+  out.label.resize(cloud.size());
+  out.confidence.resize(cloud.size());
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    out.label[p] = voxels.label[pointVoxel[p]];
+    out.confidence[p] = voxels.confidence[pointVoxel[p]];
+  }
+}
+
 std::string ClassifierChoice::describe() const {
   if (m_useThresholds) {
     return "thresholds " + thresholds;
   }
-  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) + (m_mixtures.usePriors ? " (MAP)" : " (ML)");
+  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) + (m_mixtures.usePriors ? " (MAP)" : " (ML)") +
+         (scaleSelection().empty() ? "" : ", features at " + scaleSelection() + " scales");
 }
 
 }  // namespace lidarscope::app

@@ -7,6 +7,7 @@
 #include "app/cli/ModelOptions.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/pipeline/FeaturePipeline.h"
+#include "core/scale/ScaleSelection.h"
 
 namespace lidarscope::app {
 
@@ -18,6 +19,15 @@ struct ClassifierChoice {
   void prepare(const AnalysisOptions& analysis, core::AnalysisSettings& settings);
   void classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const;
   std::string describe() const;
+
+  /// The per-point scale selection the model was trained on ("" for voxel-support models).
+  const std::string& scaleSelection() const { return m_mixtures.scaleSelection; }
+  /// Scale parameters that reproduce the model's training features.
+  core::ScaleParameters scaleParameters(int threads) const;
+  /// One class per point, whatever features the model needs (voxel support computed into `run`,
+  /// or per-point scales into `scales`); `out` is indexed by point.
+  void classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings, core::FeatureRun& run,
+                      core::ScaleResult& scales, core::VoxelClasses& out, core::TaskContext& task) const;
 
  private:
   bool m_useThresholds = false;

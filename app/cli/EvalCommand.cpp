@@ -14,10 +14,41 @@ namespace {
 struct EvalArguments {
   std::vector<std::string> inputs;
   ClassifierChoice classifier;
+  std::string baselineModel;
   MapOptions map;
   CommonOptions common;
   AnalysisOptions analysis;
 };
+/// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
+/// one fixes, and how many new ones it makes (the seed's "30 % of the misclassified points fixed").
+struct Comparison {
+  std::size_t baselineWrong = 0;
+  std::size_t fixed = 0;
+  std::size_t thisWrong = 0;
+  std::size_t broken = 0;
+
+  void add(const core::PointCloud& cloud, const core::LabelMap& map, const core::VoxelClasses& mine,
+           const core::VoxelClasses& baseline) {
+    const core::PointField& labels = cloud.field("label");
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      const std::optional<int> truth = map.classOf(std::llround(labels.valueAsDouble(p)));
+      if (!truth) {
+        continue;
+      }
+      const std::string& name = map.classes()[static_cast<std::size_t>(*truth)];
+      const bool mineRight = mine.nameOf(mine.label[p]) == name;
+      const bool baselineRight = baseline.nameOf(baseline.label[p]) == name;
+      baselineWrong += baselineRight ? 0 : 1;
+      thisWrong += mineRight ? 0 : 1;
+      fixed += !baselineRight && mineRight ? 1 : 0;
+      broken += baselineRight && !mineRight ? 1 : 0;
+    }
+  }
+};
+
+double fraction(std::size_t part, std::size_t whole) {
+  return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
+}
 }  // namespace
 
 CommandRunner addEvalCommand(CLI::App& cli) {
@@ -25,6 +56,8 @@ CommandRunner addEvalCommand(CLI::App& cli) {
   CLI::App* command = cli.add_subcommand("eval", "Score the classifier against labelled clouds");
   command->add_option("inputs", arguments->inputs, "Labelled test clouds")->required();
   addClassifierFlags(*command, arguments->classifier);
+  command->add_option("--baseline", arguments->baselineModel,
+                      "Second model scored on the same points: which of its errors this classifier fixes");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -33,17 +66,32 @@ CommandRunner addEvalCommand(CLI::App& cli) {
     const auto start = std::chrono::steady_clock::now();
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     arguments->classifier.prepare(arguments->analysis, settings);
+    ClassifierChoice baseline;
+    core::AnalysisSettings baselineSettings = settingsFrom(arguments->analysis, arguments->common);
+    if (!arguments->baselineModel.empty()) {
+      baseline.model.model = arguments->baselineModel;
+      baseline.model.allowMismatch = arguments->classifier.model.allowMismatch;
+      baseline.prepare(arguments->analysis, baselineSettings);
+    }
     const core::LabelMap map = readMap(arguments->map);
     auto task = makeTask(arguments->common);
     core::Evaluation evaluation(map.classes());
+    core::Evaluation baselineEvaluation(map.classes());
+    Comparison comparison;
     core::FeatureRun run;
+    core::ScaleResult scales;
     core::VoxelClasses classes;
+    core::VoxelClasses baselineClasses;
     for (const std::string& input : arguments->inputs) {
       auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
       requireLabels(read.cloud, input);
-      run.run(read.cloud, settings, task);
-      arguments->classifier.classify(run, settings.threads, classes);
-      evaluation.add(read.cloud, run.grid(), classes, map);
+      arguments->classifier.classifyPoints(read.cloud, settings, run, scales, classes, task);
+      evaluation.addPerPoint(read.cloud, classes, map);
+      if (!arguments->baselineModel.empty()) {
+        baseline.classifyPoints(read.cloud, baselineSettings, run, scales, baselineClasses, task);
+        baselineEvaluation.addPerPoint(read.cloud, baselineClasses, map);
+        comparison.add(read.cloud, map, classes, baselineClasses);
+      }
     }
     const double seconds = secondsSince(start);
     if (arguments->common.json) {
@@ -55,7 +103,7 @@ CommandRunner addEvalCommand(CLI::App& cli) {
       }
       nlohmann::json columns = evaluation.names();
       columns.push_back("unknown");
-      const nlohmann::json summary = {{"classifier", arguments->classifier.describe()},
+      nlohmann::json summary = {{"classifier", arguments->classifier.describe()},
                                       {"points", evaluation.scored()},
                                       {"accuracy", evaluation.accuracy()},
                                       {"macro_f1", evaluation.macroF1()},
@@ -63,6 +111,16 @@ CommandRunner addEvalCommand(CLI::App& cli) {
                                       {"confusion", {{"rows", evaluation.names()}, {"columns", columns},
                                                      {"counts", evaluation.confusion()}}},
                                       {"seconds", seconds}};
+      if (!arguments->baselineModel.empty()) {
+        summary["baseline"] = {{"classifier", baseline.describe()},
+                               {"accuracy", baselineEvaluation.accuracy()},
+                               {"macro_f1", baselineEvaluation.macroF1()},
+                               {"baseline_wrong", comparison.baselineWrong},
+                               {"fixed", comparison.fixed},
+                               {"fixed_fraction", fraction(comparison.fixed, comparison.baselineWrong)},
+                               {"broken", comparison.broken},
+                               {"broken_fraction", fraction(comparison.broken, comparison.baselineWrong)}};
+      }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("%zu points scored (%s): accuracy %.3f, macro-F1 %.3f\n", evaluation.scored(),
@@ -71,6 +129,13 @@ CommandRunner addEvalCommand(CLI::App& cli) {
         const core::ClassScore s = evaluation.score(c);
         std::printf("  %-10s precision %.3f recall %.3f F1 %.3f (%zu points)\n", evaluation.names()[c].c_str(),
                     s.precision, s.recall, s.f1, s.support);
+      }
+      if (!arguments->baselineModel.empty()) {
+        std::printf("baseline (%s): accuracy %.3f, macro-F1 %.3f; of its %zu errors this fixes %zu (%.1f %%) "
+                    "and makes %zu new ones\n",
+                    baseline.describe().c_str(), baselineEvaluation.accuracy(), baselineEvaluation.macroF1(),
+                    comparison.baselineWrong, comparison.fixed, 100.0 * fraction(comparison.fixed, comparison.baselineWrong),
+                    comparison.broken);
       }
     }
     return 0;

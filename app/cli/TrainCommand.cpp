@@ -7,6 +7,7 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "app/cli/ModelOptions.h"
+#include "app/cli/ScaleOptions.h"
 #include "core/classify/Training.h"
 
 namespace lidarscope::app {
@@ -21,6 +22,8 @@ struct TrainArguments {
   AnalysisOptions analysis;
   core::TrainingOptions training;
   std::string decision = "map";
+  std::string scales;  ///< empty: voxel support features
+  ScaleOptions scale;
 };
 }  // namespace
 
@@ -40,6 +43,14 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   command->add_option("--decision", arguments->decision, "Decision rule stored in the model: map (default) or ml")
       ->check(CLI::IsMember({"ml", "map"}));
   command->add_option("--seed", arguments->training.fit.seed, "EM initialisation seed (default 1)");
+  command->add_option("--scales", arguments->scales,
+                      "Train on per-point features at the scale this selects (mitra|eigenentropy|dimensionality, or "
+                      "fixed-radius: exact balls of --radius) instead of the voxel support at --radius")
+      ->check(CLI::IsMember({"mitra", "eigenentropy", "dimensionality", "fixed-radius"}));
+  // The model records the method and the noise; the other selection parameters stay at their
+  // defaults so that eval and classify reproduce the training features exactly.
+  command->add_option("--noise", arguments->scale.parameters.mitra.sensorNoise,
+                      "With --scales mitra: sensor noise sigma_n in metres (default 0.01)");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -58,13 +69,27 @@ CommandRunner addTrainCommand(CLI::App& cli) {
     auto task = makeTask(arguments->common);
     core::TrainingSet training(map, arguments->training);
     core::FeatureRun run;
+    std::optional<core::ScaleParameters> scaleParameters;
+    if (!arguments->scales.empty()) {
+      scaleParameters = scaleParametersFrom(arguments->scale, core::parseScaleMethod(arguments->scales),
+                                            arguments->common.threads);
+      scaleParameters->fixedRadius = settings.supportRadius;
+    }
     for (const std::string& input : arguments->inputs) {
       auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
       requireLabels(read.cloud, input);
-      run.run(read.cloud, settings, task);
-      training.add(read.cloud, run);
+      if (scaleParameters) {
+        training.addPerPoint(read.cloud, core::selectScales(read.cloud, *scaleParameters, task).features);
+      } else {
+        run.run(read.cloud, settings, task);
+        training.add(read.cloud, run);
+      }
     }
     core::MixtureModel model = training.fit(settings, task);
+    if (scaleParameters) {
+      model.scaleSelection = arguments->scales;
+      model.sensorNoise = scaleParameters->mitra.sensorNoise;
+    }
     model.usePriors = arguments->decision == "map";
     model.save(arguments->output);
     const double seconds = secondsSince(start);

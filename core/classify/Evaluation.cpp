@@ -17,6 +17,22 @@ void Evaluation::count(std::size_t truth, std::size_t predicted, std::size_t tim
 
 void Evaluation::add(const PointCloud& cloud, const VoxelGrid& grid, const VoxelClasses& classes,
                      const LabelMap& map, const std::string& labelField) {
+  if (grid.pointVoxel().size() != cloud.size()) {
+    throw ParameterError("the classes were computed for another cloud");
+  }
+  addMapped(cloud, &grid.pointVoxel(), classes, map, labelField);
+}
+
+void Evaluation::addPerPoint(const PointCloud& cloud, const VoxelClasses& classes, const LabelMap& map,
+                             const std::string& labelField) {
+  if (classes.label.size() != cloud.size()) {
+    throw ParameterError("the classes were computed for another cloud");
+  }
+  addMapped(cloud, nullptr, classes, map, labelField);
+}
+
+void Evaluation::addMapped(const PointCloud& cloud, const std::vector<std::uint32_t>* pointToClass,
+                           const VoxelClasses& classes, const LabelMap& map, const std::string& labelField) {
   const PointField* labels = cloud.findField(labelField);
   if (labels == nullptr) {
     throw ParameterError("the cloud to score has no '" + labelField + "' field");
@@ -37,13 +53,12 @@ void Evaluation::add(const PointCloud& cloud, const VoxelGrid& grid, const Voxel
   for (const std::string& name : map.classes()) {
     fromMap.push_back(indexOf(name));
   }
-  const auto& pointVoxel = grid.pointVoxel();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     const std::optional<int> truth = map.classOf(std::llround(labels->valueAsDouble(p)));
     if (!truth) {
       continue;
     }
-    const std::uint8_t predicted = classes.label[pointVoxel[p]];
+    const std::uint8_t predicted = classes.label[pointToClass != nullptr ? (*pointToClass)[p] : p];
     count(fromMap[static_cast<std::size_t>(*truth)],
           predicted == kUnknownClass ? classCount() : fromModel.at(predicted));
   }

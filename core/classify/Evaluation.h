@@ -25,6 +25,9 @@ class Evaluation {
   /// (whose names must be the evaluation's classes, in any order). Throws ParameterError otherwise.
   void add(const PointCloud& cloud, const VoxelGrid& grid, const VoxelClasses& classes,
            const LabelMap& map, const std::string& labelField = "label");
+  /// The same with per-point classes (classes.label[p] for point p).
+  void addPerPoint(const PointCloud& cloud, const VoxelClasses& classes, const LabelMap& map,
+                   const std::string& labelField = "label");
   /// truth, predicted: class indices; predicted == classCount() for unknown.
   void count(std::size_t truth, std::size_t predicted, std::size_t times = 1);
 
@@ -37,6 +40,9 @@ class Evaluation {
   double macroF1() const;
 
  private:
+  void addMapped(const PointCloud& cloud, const std::vector<std::uint32_t>* pointToClass,
+                 const VoxelClasses& classes, const LabelMap& map, const std::string& labelField);
+
   std::vector<std::string> m_names;
   std::vector<std::vector<std::size_t>> m_confusion;
 };

@@ -65,7 +65,7 @@ void MixtureModel::save(const std::string& path) const {
   for (std::size_t c = 0; c < classNames.size(); ++c) {
     classes.push_back({{"name", classNames[c]}, {"prior", priors[c]}, {"components", mixtureToJson(mixtures[c])}});
   }
-  const nlohmann::json json = {{"format", kFormat},
+  nlohmann::json json = {{"format", kFormat},
                                {"version", kFormatVersion},
                                {"features", features},
                                {"voxel", voxelSize},
@@ -74,6 +74,9 @@ void MixtureModel::save(const std::string& path) const {
                                {"decision", usePriors ? "map" : "ml"},
                                {"training_samples", trainingSamples},
                                {"classes", classes}};
+  if (!scaleSelection.empty()) {
+    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}};
+  }
   io::AtomicFile file(path);
   file.write(json.dump(1) + "\n");
   file.commit();
@@ -108,6 +111,14 @@ MixtureModel MixtureModel::load(const std::string& path) {
     model.supportRadius = json.at("radius").get<double>();
     model.minSupportPoints = json.at("min_support").get<int>();
     model.trainingSamples = json.value("training_samples", std::size_t{0});
+    if (json.contains("scale_selection")) {
+      model.scaleSelection = json["scale_selection"].at("method").get<std::string>();
+      if (model.scaleSelection != "mitra" && model.scaleSelection != "eigenentropy" &&
+          model.scaleSelection != "dimensionality" && model.scaleSelection != "fixed-radius") {
+        throw std::runtime_error("unknown scale selection \"" + model.scaleSelection + "\"");
+      }
+      model.sensorNoise = json["scale_selection"].value("sensor_noise", 0.0);
+    }
     const std::string decision = json.value("decision", "ml");
     if (decision != "ml" && decision != "map") {
       throw std::runtime_error("\"decision\" must be \"ml\" or \"map\", got \"" + decision + "\"");

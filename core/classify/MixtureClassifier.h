@@ -27,6 +27,12 @@ struct MixtureModel {
   double voxelSize = 0.1;
   double supportRadius = 0.4;
   int minSupportPoints = 5;
+  /// Empty: features of the voxel support at supportRadius. Otherwise the per-point scale
+  /// selection the features came from ("mitra", "eigenentropy", "dimensionality", or
+  /// "fixed-radius" for exact balls of supportRadius) and, for
+  /// mitra, the sensor noise it assumed.
+  std::string scaleSelection;
+  double sensorNoise = 0.0;
   std::size_t trainingSamples = 0;
 
   /// Writes atomically. Throws IoError.

@@ -12,20 +12,31 @@ TrainingSet::TrainingSet(const LabelMap& map, const TrainingOptions& options)
       m_samples(map.classes().size()), m_counts(map.classes().size(), 0) {}
 
 void TrainingSet::add(const PointCloud& cloud, const FeatureRun& run) {
+  if (run.grid().pointVoxel().size() != cloud.size()) {
+    throw ParameterError("the features were computed for another cloud");
+  }
+  addMapped(cloud, run.features(), &run.grid().pointVoxel());
+}
+
+void TrainingSet::addPerPoint(const PointCloud& cloud, const std::vector<EigenFeature>& features) {
+  if (features.size() != cloud.size()) {
+    throw ParameterError("the features were computed for another cloud");
+  }
+  addMapped(cloud, features, nullptr);
+}
+
+void TrainingSet::addMapped(const PointCloud& cloud, const std::vector<EigenFeature>& features,
+                            const std::vector<std::uint32_t>* pointToFeature) {
   const PointField* labels = cloud.findField(m_options.labelField);
   if (labels == nullptr) {
     throw ParameterError("the training cloud has no '" + m_options.labelField + "' field");
-  }
-  const auto& pointVoxel = run.grid().pointVoxel();
-  if (pointVoxel.size() != cloud.size()) {
-    throw ParameterError("the features were computed for another cloud");
   }
   const auto dimension = static_cast<std::size_t>(m_features.dimension());
   Eigen::VectorXd x;
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     const auto code = static_cast<std::int64_t>(std::llround(labels->valueAsDouble(p)));
     const std::optional<int> label = m_map.classOf(code);
-    const EigenFeature& feature = run.features()[pointVoxel[p]];
+    const EigenFeature& feature = features[pointToFeature != nullptr ? (*pointToFeature)[p] : p];
     if (!label || !feature.valid) {
       continue;
     }

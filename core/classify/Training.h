@@ -26,12 +26,17 @@ class TrainingSet {
   /// Adds the labelled points of `cloud` (whose features `run` computed). Throws ParameterError when
   /// the cloud has no label field.
   void add(const PointCloud& cloud, const FeatureRun& run);
+  /// The same with one feature per point (features at a selected scale).
+  void addPerPoint(const PointCloud& cloud, const std::vector<EigenFeature>& features);
   /// Samples seen per class (before the cap).
   const std::vector<std::size_t>& counts() const { return m_counts; }
   /// Fits the mixtures. Throws ParameterError when a class has too few samples.
   MixtureModel fit(const AnalysisSettings& settings, TaskContext& task = TaskContext::none()) const;
 
  private:
+  void addMapped(const PointCloud& cloud, const std::vector<EigenFeature>& features,
+                 const std::vector<std::uint32_t>* pointToFeature);
+
   const LabelMap& m_map;
   TrainingOptions m_options;
   ModelFeatures m_features;

@@ -5,10 +5,19 @@
 namespace lidarscope::core {
 
 void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, PointCloud& cloud) {
-  const auto& pointVoxel = grid.pointVoxel();
-  if (pointVoxel.size() != cloud.size() || classes.label.size() != grid.voxelCount()) {
+  if (grid.pointVoxel().size() != cloud.size() || classes.label.size() != grid.voxelCount()) {
     throw ParameterError("the classes were computed for another cloud");
   }
+  attachClassesToPoints(&grid.pointVoxel(), classes, cloud);
+}
+
+void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass, const VoxelClasses& classes,
+                           PointCloud& cloud) {
+  if ((pointToClass == nullptr && classes.label.size() != cloud.size()) ||
+      (pointToClass != nullptr && pointToClass->size() != cloud.size())) {
+    throw ParameterError("the classes were computed for another cloud");
+  }
+  const auto at = [pointToClass](std::size_t p) { return pointToClass != nullptr ? (*pointToClass)[p] : p; };
   for (const char* name : {"class", "confidence"}) {
     if (cloud.findField(name) != nullptr) {
       cloud.removeField(name);
@@ -17,8 +26,8 @@ void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, P
   auto* label = cloud.fieldOrAdd("class", ScalarType::UInt8).data<std::uint8_t>();
   auto* confidence = cloud.fieldOrAdd("confidence", ScalarType::Float32).data<float>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
-    label[p] = classes.label[pointVoxel[p]];
-    confidence[p] = classes.confidence[pointVoxel[p]];
+    label[p] = classes.label[at(p)];
+    confidence[p] = classes.confidence[at(p)];
   }
 }
 

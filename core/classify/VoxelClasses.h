@@ -26,5 +26,9 @@ struct VoxelClasses {
 /// Adds (or overwrites) the per-point fields "class" (u8, kUnknownClass = unknown) and
 /// "confidence" (f32) from the voxel of each point.
 void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, PointCloud& cloud);
+/// The same for classes indexed by pointToClass[p], or by p itself when it is null (per-point
+/// classes, e.g. from features at a selected scale).
+void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass, const VoxelClasses& classes,
+                           PointCloud& cloud);
 
 }  // namespace lidarscope::core

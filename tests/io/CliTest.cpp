@@ -291,3 +291,44 @@ TEST(Cli, ScaleCommandsNameWhatIsWrong) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  const std::string scene = writeLabelledScene(dir);
+  ASSERT_EQ(runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/voxel.json " + scene).exitCode, 0);
+  const CliRun train = runCli("train --scales mitra --noise 0.01 --map " + dir + "/map.csv --out " + dir +
+                              "/mitra.json " + scene);
+  ASSERT_EQ(train.exitCode, 0) << train.err;
+  std::ifstream model(dir + "/mitra.json");
+  const auto saved = nlohmann::json::parse(model);
+  EXPECT_EQ(saved["scale_selection"]["method"], "mitra");
+  EXPECT_EQ(saved["scale_selection"]["sensor_noise"], 0.01);
+
+  const CliRun eval = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/voxel.json --map " +
+                             dir + "/map.csv " + scene);
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const auto scores = nlohmann::json::parse(eval.out);
+  EXPECT_GT(scores["macro_f1"].get<double>(), 0.7);
+  const auto& baseline = scores["baseline"];
+  const double wrong = baseline["baseline_wrong"];
+  const double thisWrong = (1.0 - scores["accuracy"].get<double>()) * scores["points"].get<double>();
+  EXPECT_LE(baseline["fixed"].get<double>(), wrong);
+  // Errors move between the two: this one's = the baseline's - fixed + broken.
+  EXPECT_NEAR(thisWrong, wrong - baseline["fixed"].get<double>() + baseline["broken"].get<double>(), 1e-6);
+  if (wrong > 0) {
+    EXPECT_NEAR(baseline["fixed_fraction"].get<double>(), baseline["fixed"].get<double>() / wrong, 1e-12);
+  }
+  EXPECT_NEAR(1.0 - baseline["accuracy"].get<double>(), wrong / scores["points"].get<double>(), 1e-9);
+
+  // Against itself nothing is fixed or broken.
+  const CliRun self = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/mitra.json --map " +
+                             dir + "/map.csv " + scene);
+  ASSERT_EQ(self.exitCode, 0) << self.err;
+  const auto same = nlohmann::json::parse(self.out)["baseline"];
+  EXPECT_EQ(same["fixed"], 0);
+  EXPECT_EQ(same["broken"], 0);
+}
+
+}  // namespace
