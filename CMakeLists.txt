@@ -24,6 +24,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(absl REQUIRED)
 find_package(TBB REQUIRED)
+find_package(octomap REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -17,6 +17,8 @@ add_executable(lidarscope-cli
   cli/ScalesCommand.cpp
   cli/ScaleEvalCommand.cpp
   cli/SyntheticCommand.cpp
+  cli/NdtCommand.cpp
+  cli/NdtEvalCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)

@@ -41,6 +41,12 @@ add_library(lidarscope_core STATIC
   grid/RadixSort.cpp
   grid/VoxelGrid.cpp
   index/PointIndex.cpp
+  ndt/NdtCell.cpp
+  ndt/NdtGrid.cpp
+  ndt/NdtOctree.cpp
+  ndt/OccupancyEvaluation.cpp
+  ndt/OccupancyModel.cpp
+  ndt/OctomapOccupancy.cpp
   pipeline/FeaturePipeline.cpp
   scale/MitraRadius.cpp
   scale/RadiusShells.cpp
@@ -56,7 +62,8 @@ add_library(lidarscope_core STATIC
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads
-                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json)
+                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
+target_include_directories(lidarscope_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)

@@ -19,6 +19,8 @@ CommandRunner addEvalCommand(CLI::App& cli);
 CommandRunner addScalesCommand(CLI::App& cli);
 CommandRunner addScaleEvalCommand(CLI::App& cli);
 CommandRunner addSyntheticCommand(CLI::App& cli);
+CommandRunner addNdtCommand(CLI::App& cli);
+CommandRunner addNdtEvalCommand(CLI::App& cli);
 #ifdef LIDARSCOPE_WITH_RENDER
 CommandRunner addRenderCommand(CLI::App& cli);
 #endif

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   runners["scales"] = app::addScalesCommand(cli);
   runners["scale-eval"] = app::addScaleEvalCommand(cli);
   runners["synthetic"] = app::addSyntheticCommand(cli);
+  runners["ndt"] = app::addNdtCommand(cli);
+  runners["ndt-eval"] = app::addNdtEvalCommand(cli);
 #ifdef LIDARSCOPE_WITH_RENDER
   runners["render"] = app::addRenderCommand(cli);
 #endif

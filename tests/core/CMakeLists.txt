@@ -3,6 +3,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp
   MomentsTest.cpp
+  NdtTest.cpp
   PointIndexTest.cpp
   ScaleSelectionTest.cpp
   SyntheticSurfacesTest.cpp

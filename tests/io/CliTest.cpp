@@ -332,3 +332,43 @@ TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, NdtCellsAndTheEvaluationFollowTheContract) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(8000, 10, 10, 0.01, 51));
+  const CliRun cells = runCli("ndt --json --variant octree --cell 0.5 " + dir + "/ground.pcd " + dir + "/cells.csv");
+  ASSERT_EQ(cells.exitCode, 0) << cells.err;
+  const auto summary = nlohmann::json::parse(cells.out);
+  EXPECT_GT(summary["cells"].get<int>(), 100);
+  EXPECT_EQ(summary["classes"]["horizontal"], summary["cells"]) << "flat ground: every cell green";
+  std::ifstream csv(dir + "/cells.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("x,y,z,points,class,cell_size,l0,l1,l2,", 0), 0U) << header;
+
+  const CliRun eval = runCli("ndt-eval --json --origin 0,0,2 --cells 0.5,1 --folds 3 --out " + dir + "/curves " + dir +
+                             "/ground.pcd");
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const auto models = nlohmann::json::parse(eval.out)["models"];
+  for (const char* model : {"ndt-grid", "ndt-octree", "ndt-interp", "octomap"}) {
+    for (const char* cell : {"0.5", "1"}) {
+      ASSERT_TRUE(models[model].contains(cell)) << model << " " << cell;
+      for (const char* key : {"auc", "accuracy", "precision", "build_s"}) {
+        EXPECT_TRUE(models[model][cell].contains(key)) << key;
+      }
+    }
+  }
+  for (const char* file : {"roc.csv", "accuracy.csv", "precision.csv"}) {
+    std::ifstream in(dir + "/curves/" + file);
+    EXPECT_TRUE(in.good()) << file;
+  }
+  const CliRun noOrigin = runCli("ndt-eval " + dir + "/ground.xyz");
+  EXPECT_NE(noOrigin.exitCode, 0);
+  lidarscope::core::io::writeCloud(dir + "/ground.ply", lidarscope::test::flatGround(100, 2, 2, 0.01, 52));
+  const CliRun unknownOrigin = runCli("ndt-eval " + dir + "/ground.ply");
+  EXPECT_NE(unknownOrigin.err.find("give --origin"), std::string::npos) << unknownOrigin.err;
+}
+
+}  // namespace
