@@ -19,6 +19,7 @@ add_executable(lidarscope-cli
   cli/SyntheticCommand.cpp
   cli/NdtCommand.cpp
   cli/NdtEvalCommand.cpp
+  cli/PlaybackCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 lidarscope_warnings(lidarscope-cli)

@@ -48,6 +48,8 @@ add_library(lidarscope_core STATIC
   ndt/OccupancyModel.cpp
   ndt/OctomapOccupancy.cpp
   pipeline/FeaturePipeline.cpp
+  playback/Playback.cpp
+  playback/StreamingClassifier.cpp
   scale/MitraRadius.cpp
   scale/RadiusShells.cpp
   scale/ScaleSelection.cpp

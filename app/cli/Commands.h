@@ -21,6 +21,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli);
 CommandRunner addSyntheticCommand(CLI::App& cli);
 CommandRunner addNdtCommand(CLI::App& cli);
 CommandRunner addNdtEvalCommand(CLI::App& cli);
+CommandRunner addPlaybackCommand(CLI::App& cli);
 #ifdef LIDARSCOPE_WITH_RENDER
 CommandRunner addRenderCommand(CLI::App& cli);
 #endif

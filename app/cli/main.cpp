@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   runners["synthetic"] = app::addSyntheticCommand(cli);
   runners["ndt"] = app::addNdtCommand(cli);
   runners["ndt-eval"] = app::addNdtEvalCommand(cli);
+  runners["playback"] = app::addPlaybackCommand(cli);
 #ifdef LIDARSCOPE_WITH_RENDER
   runners["render"] = app::addRenderCommand(cli);
 #endif

@@ -47,7 +47,9 @@ std::array<std::int64_t, 3> VoxelGrid::quantize(const Eigen::Vector3f& position)
 }
 
 std::optional<std::uint32_t> VoxelGrid::find(const VoxelKey& key) const {
-  ensureIndex();
+  if (!m_indexState->ready.load(std::memory_order_acquire)) {
+    ensureIndex();
+  }
   const auto it = m_index.find(key.packed());
   if (it == m_index.end()) {
     return std::nullopt;
@@ -70,12 +72,13 @@ void VoxelGrid::clear() {
   m_moments.clear();
   m_pointVoxel.clear();
   m_index.clear();
-  m_indexOnce = std::make_unique<std::once_flag>();
+  m_indexState = std::make_unique<IndexState>();
 }
 
 void VoxelGrid::ensureIndex() const {
-  std::call_once(*m_indexOnce, [this] {
+  std::call_once(m_indexState->once, [this] {
     if (m_index.size() == m_keys.size()) {
+      m_indexState->ready.store(true, std::memory_order_release);
       return;  // insertPoints() maintained it
     }
     m_index.clear();
@@ -83,6 +86,7 @@ void VoxelGrid::ensureIndex() const {
     for (std::size_t v = 0; v < m_keys.size(); ++v) {
       m_index.emplace(m_keys[v].packed(), static_cast<std::uint32_t>(v));
     }
+    m_indexState->ready.store(true, std::memory_order_release);
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -117,7 +118,13 @@ class VoxelGrid {
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
   mutable absl::flat_hash_map<std::uint64_t, std::uint32_t> m_index;
-  mutable std::unique_ptr<std::once_flag> m_indexOnce = std::make_unique<std::once_flag>();
+  // Lazy index: built once by the first find(); `ready` spares later finds the call_once (which
+  // was 10 % of a playback run). Behind a pointer so that the grid stays movable.
+  struct IndexState {
+    std::once_flag once;
+    std::atomic<bool> ready{false};
+  };
+  mutable std::unique_ptr<IndexState> m_indexState = std::make_unique<IndexState>();
   // Reused by build() so repeated builds do not touch fresh pages.
   std::vector<std::uint64_t> m_sortItems;
   std::vector<std::uint64_t> m_sortScratch;

@@ -4,6 +4,7 @@ add_executable(core_tests
   EigenFeaturesTest.cpp
   MomentsTest.cpp
   NdtTest.cpp
+  PlaybackTest.cpp
   PointIndexTest.cpp
   ScaleSelectionTest.cpp
   SyntheticSurfacesTest.cpp

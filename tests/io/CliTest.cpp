@@ -372,3 +372,26 @@ TEST(Cli, NdtCellsAndTheEvaluationFollowTheContract) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, PlaybackReportsLatencyPerVoxel) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(5000, 6, 6, 0.01, 71));
+  const CliRun run = runCli("playback --json --rate 50000 --chunk 500 --out " + dir + "/times.csv " + dir + "/ground.pcd");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  for (const char* key : {"points", "voxels", "t50_ms", "t90_ms", "wall_s", "sustainable_rate"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["points"], 5000);
+  EXPECT_LE(summary["t50_ms"].get<double>(), summary["t90_ms"].get<double>());
+  std::ifstream csv(dir + "/times.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "voxel,created_s,first_classified_s,last_classified_s,latency_ms");
+  const CliRun bad = runCli("playback --rate -5 " + dir + "/ground.pcd");
+  EXPECT_NE(bad.exitCode, 0);
+}
+
+}  // namespace

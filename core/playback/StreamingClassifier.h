@@ -1,0 +1,73 @@
+#pragma once
+// The seed's dynamic setting (algorithms.md §6): points arrive in chunks with no bounds known in
+// advance; each chunk is inserted into the voxel grid and only the voxels whose support cube holds
+// a changed voxel get new support sums, features and classes.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/classify/MixtureClassifier.h"
+#include "core/classify/VoxelClasses.h"
+#include "core/features/EigenFeatures.h"
+#include "core/grid/VoxelGrid.h"
+#include "core/settings/AnalysisSettings.h"
+
+namespace lidarscope::core {
+
+/// How the dirty voxels' support sums are brought up to date.
+enum class StreamingMethod {
+  Direct,       ///< every cell of each dirty voxel's cube again (the seed's baseline)
+  Incremental,  ///< ours: add each changed voxel's moment change to the sums that contain it
+                ///< (exact in FixedMoments); new voxels sum their cube once
+};
+std::string_view streamingMethodName(StreamingMethod method) noexcept;
+StreamingMethod parseStreamingMethod(std::string_view name);
+
+struct ChunkUpdate {
+  std::size_t points = 0;
+  std::size_t newVoxels = 0;
+  std::size_t touchedVoxels = 0;  ///< voxels that received points
+  std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
+  std::uint64_t reads = 0;        ///< cell probes
+  /// Dirty voxels, and for each whether it now has a class (support >= min points).
+  std::vector<std::uint32_t> dirty;
+  std::vector<std::uint8_t> classified;
+};
+
+class StreamingClassifier {
+ public:
+  /// `model` must outlive the classifier. Throws ParameterError for bad settings.
+  StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method, const MixtureModel& model);
+
+  /// Inserts points (local frame) and updates everything that depends on them.
+  const ChunkUpdate& ingest(const float* x, const float* y, const float* z, std::size_t count);
+
+  const VoxelGrid& grid() const noexcept { return m_grid; }
+  const std::vector<FixedMoments>& supportSums() const noexcept { return m_sums; }
+  const std::vector<EigenFeature>& features() const noexcept { return m_features; }
+  const VoxelClasses& classes() const noexcept { return m_classes; }
+
+ private:
+  /// Marks voxel v for this chunk; false when it already was.
+  bool mark(std::uint32_t v);
+  void updateFeatures();
+
+  AnalysisSettings m_settings;
+  StreamingMethod m_method;
+  const MixtureModel& m_model;
+  int m_halfWidth = 0;
+  VoxelGrid m_grid;
+  std::vector<FixedMoments> m_sums;
+  std::vector<EigenFeature> m_features;
+  VoxelClasses m_classes;
+  // Per chunk: generation stamps for de-duplication, the moments of touched voxels before it.
+  std::vector<std::uint32_t> m_stamp;
+  std::uint32_t m_generation = 0;
+  std::vector<std::pair<std::uint32_t, FixedMoments>> m_before;
+  ChunkUpdate m_update;
+  std::vector<EigenFeature> m_scratchFeatures;
+  VoxelClasses m_scratchClasses;
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,115 @@
+// Streaming: the incremental result equals the batch result on the same points (sums bit for
+// bit, features, classes), for both update methods and any chunking; latency bookkeeping.
+
+#include <gtest/gtest.h>
+
+#include "core/classify/MixtureClassifier.h"
+#include "core/common/Resources.h"
+#include "core/common/Error.h"
+#include "core/io/CloudIo.h"
+#include "core/playback/Playback.h"
+#include "core/playback/StreamingClassifier.h"
+#include "core/support/SupportSums.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope::core {
+namespace {
+
+PointCloud scene() {
+  PointCloud cloud = test::flatGround(6000, 8, 8, 0.02, 61);
+  cloud.append(test::noisySegment(1500, 3.0, 0.01, 62));
+  cloud.append(test::uniformBall(1500, 0.8, 63));
+  return cloud;
+}
+
+void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::size_t chunk) {
+  AnalysisSettings settings;
+  settings.voxelSize = 0.1;
+  settings.supportRadius = 0.3;
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  StreamingClassifier stream(settings, method, model);
+  for (std::size_t begin = 0; begin < cloud.size(); begin += chunk) {
+    const std::size_t n = std::min(chunk, cloud.size() - begin);
+    stream.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, n);
+  }
+  VoxelGrid batch(settings.voxelSize);
+  batch.build(cloud);
+  SupportParameters support;
+  support.radius = settings.supportRadius;
+  support.method = SupportMethod::Direct;
+  SupportResult sums;
+  computeSupportSums(batch, support, sums);
+  std::vector<EigenFeature> features;
+  computeEigenFeatures(batch, sums, settings.minSupportPoints, 1, features);
+  VoxelClasses classes;
+  classifyByMixtures(model, features, model.usePriors, 1, classes);
+  ASSERT_EQ(stream.grid().voxelCount(), batch.voxelCount());
+  for (std::size_t v = 0; v < batch.voxelCount(); ++v) {
+    const auto s = stream.grid().find(batch.key(v));
+    ASSERT_TRUE(s);
+    ASSERT_EQ(stream.grid().fixedMoments(*s), batch.fixedMoments(v));
+    ASSERT_EQ(stream.supportSums()[*s], sums.sums[v]) << streamingMethodName(method) << " voxel " << v;
+    ASSERT_EQ(stream.features()[*s].valid, features[v].valid);
+    if (features[v].valid) {
+      EXPECT_EQ(stream.features()[*s].lambda[0], features[v].lambda[0]);
+      EXPECT_EQ(stream.classes().label[*s], classes.label[v]);
+    }
+  }
+}
+
+TEST(Streaming, IncrementalEqualsBatch) {
+  const PointCloud cloud = scene();
+  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct}) {
+    for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
+      SCOPED_TRACE("chunk " + std::to_string(chunk));
+      expectSameAsBatch(cloud, method, chunk);
+    }
+  }
+}
+
+TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
+  const std::string path = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
+  LIDARSCOPE_REQUIRE_SHARED(path);
+  expectSameAsBatch(io::readCloud(path).cloud, StreamingMethod::Incremental, 1000);
+}
+
+TEST(Playback, LatenciesAreOrderedAndBounded) {
+  const PointCloud cloud = scene();
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  PlaybackOptions options;
+  options.settings.supportRadius = 0.3;
+  options.rate = 20000.0;
+  options.chunkPoints = 500;
+  const PlaybackReport report = playBack(cloud, options, model);
+  EXPECT_EQ(report.points, cloud.size());
+  EXPECT_GT(report.classifiedVoxels, report.voxels / 2);
+  for (const VoxelTimes& t : report.times) {
+    if (t.firstClassified >= 0.0) {
+      // Classified no earlier than the chunk holding its first point was complete.
+      EXPECT_GE(t.firstClassified, t.created);
+      EXPECT_GE(t.lastClassified, t.firstClassified);
+    }
+    EXPECT_LE(t.created, static_cast<double>(cloud.size()) / options.rate);
+  }
+  EXPECT_LE(report.t50, report.t90);
+  // The wait for a chunk to fill is at most 500 / 20000 s; the rest is compute.
+  EXPECT_GE(report.t90, 0.0);
+  EXPECT_GE(report.wallSeconds, static_cast<double>(cloud.size() - 1) / options.rate);
+  options.chunkPoints = 0;
+  EXPECT_THROW(playBack(cloud, options, model), ParameterError);
+}
+
+TEST(Playback, LatencyQuantilesOfKnownTimes) {
+  std::vector<VoxelTimes> times(10);
+  for (int i = 0; i < 10; ++i) {
+    times[static_cast<std::size_t>(i)] = {1.0, 1.0 + 0.01 * (i + 1), 2.0};
+  }
+  times.push_back({3.0, -1.0, -1.0});  // never classified: left out
+  EXPECT_NEAR(latencyQuantile(times, 0.5), 0.05, 1e-12);
+  EXPECT_NEAR(latencyQuantile(times, 0.9), 0.09, 1e-12);
+  EXPECT_NEAR(latencyQuantile(times, 1.0), 0.10, 1e-12);
+}
+
+}  // namespace
+}  // namespace lidarscope::core
