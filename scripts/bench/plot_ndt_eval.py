@@ -18,7 +18,9 @@ for column, cell in enumerate(cells):
     for model in models:
         pick = lambda rows: [r for r in rows if r["model"] == model and float(r["cell"]) == cell]
         r = pick(roc)
-        axes[0][column].plot([float(p["fpr"]) for p in r], [float(p["tpr"]) for p in r], color=colours.get(model), label=model)
+        # (1, 1): everything called occupied, the end every ROC reaches (the CSV starts at threshold 0).
+        axes[0][column].plot([float(p["fpr"]) for p in r] + [1.0], [float(p["tpr"]) for p in r] + [1.0],
+                             color=colours.get(model), label=model)
         a = pick(accuracy)
         axes[1][column].plot([float(p["threshold"]) for p in a], [float(p["accuracy"]) for p in a], color=colours.get(model))
         p = pick(precision)
