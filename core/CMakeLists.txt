@@ -33,6 +33,7 @@ add_library(lidarscope_core STATIC
   io/TextWriter.cpp
   analysis/CubeVsSphere.cpp
   analysis/NormalError.cpp
+  analysis/Quantiles.cpp
   analysis/SyntheticSurfaces.cpp
   features/EigenFeatures.cpp
   features/FeatureFields.cpp

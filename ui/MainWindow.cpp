@@ -27,6 +27,7 @@
 
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
+#include "core/scale/ScaleSelection.h"
 #include "ui/CloudView.h"
 #include "ui/Descriptions.h"
 #include "ui/ParametersPanel.h"
@@ -237,6 +238,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
+  analysis->addAction(tr("Select &scales per point (Mitra)"), this, [this]() { selectScales(); },
+                      QKeySequence(Qt::Key_F6));
   analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
   analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
   refreshRecentMenu();
@@ -299,6 +302,34 @@ bool MainWindow::compute() {
       m_analysis = std::move(*result);
       ++m_featureRuns;
       recolor(m_colorBy->currentText() == "elevation" ? QStringLiteral("class") : QString());
+    });
+  });
+}
+
+bool MainWindow::selectScales(double noise) {
+  if (!m_loaded) {
+    showError(tr("Scales"), tr("Open a cloud first."));
+    return false;
+  }
+  // The worker copies the shown cloud (reclassifyNow, the only in-place writer, waits while busy).
+  std::shared_ptr<const core::PointCloud> shown =
+      m_analysis ? std::shared_ptr<const core::PointCloud>(m_analysis->cloud) : m_loaded->cloud;
+  core::ScaleParameters parameters;
+  parameters.mitra.sensorNoise = noise;
+  parameters.sensorOrigin = shown->sensorOrigin;
+  return m_tasks->start(tr("Scale selection"), [this, shown, parameters, path = m_loaded->path](core::TaskContext& task) {
+    auto scaled = std::make_shared<core::PointCloud>(*shown);
+    core::attachScaleFields(*scaled, core::selectScales(*scaled, parameters, task));
+    return TaskRunner::Apply([this, scaled, path]() {
+      if (!m_loaded || m_loaded->path != path) {
+        return;  // another cloud was opened meanwhile
+      }
+      if (m_analysis) {
+        m_analysis->cloud = scaled;
+      } else {
+        m_loaded->cloud = scaled;
+      }
+      recolor(QStringLiteral("scale_radius"));
     });
   });
 }

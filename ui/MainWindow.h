@@ -33,6 +33,9 @@ class MainWindow : public QMainWindow {
   bool openFile(const QString& path);
   /// Starts features + classes with the panel's parameters.
   bool compute();
+  /// Starts per-point scale selection (Mitra with dampening, sensor noise `noise` metres); the
+  /// shown cloud gains scale_radius, scale_k, curvature, density, ... and is coloured by the radius.
+  bool selectScales(double noise = 0.05);
   /// Writes the shown cloud with every computed field (format by extension). Synchronous.
   void exportCloud(const QString& path);
   void saveScreenshot(const QString& path, int width, int height);

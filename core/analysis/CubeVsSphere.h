@@ -6,16 +6,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/analysis/Quantiles.h"
 #include "core/cloud/PointCloud.h"
 #include "core/common/TaskContext.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::core {
-
-struct Quantiles {
-  double median = 0.0;
-  double p90 = 0.0;
-};
 
 struct CubeVsSphereReport {
   std::size_t sampled = 0;            ///< points compared (both supports with >= min points)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/analysis/Quantiles.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {
@@ -42,13 +43,9 @@ NormalErrorSummary normalError(const PointCloud& truth, const std::vector<EigenF
     return summary;
   }
   summary.meanDegrees = std::accumulate(angles.begin(), angles.end(), 0.0) / static_cast<double>(angles.size());
-  const auto at = [&angles](double fraction) {
-    const auto k = static_cast<std::size_t>(fraction * static_cast<double>(angles.size() - 1));
-    std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(k), angles.end());
-    return angles[k];
-  };
-  summary.medianDegrees = at(0.5);
-  summary.p90Degrees = at(0.9);
+  const Quantiles q = quantiles(angles);
+  summary.medianDegrees = q.median;
+  summary.p90Degrees = q.p90;
   return summary;
 }
 

@@ -23,11 +23,15 @@ struct SortedPointsAdaptor {
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, SortedPointsAdaptor>,
                                                    SortedPointsAdaptor, 3, std::uint32_t>;
 
-// Collects indices only (the distances are not needed and the pairs vector doubles the memory).
-class IndexCollector {
+// Collects what `pack` makes of each point within the radius: indices only (the distances are
+// not needed, and pairs would double the memory), or (float distance bits, index) keys, which
+// sort by distance then index because non-negative floats order like their bit patterns (and
+// integers sort about twice as fast as pairs).
+template <class Item, class Pack>
+class RadiusCollector {
  public:
-  IndexCollector(float radiusSquared, std::vector<std::uint32_t>& out)
-      : m_radiusSquared(radiusSquared), m_out(out) {
+  RadiusCollector(float radiusSquared, std::vector<Item>& out, Pack pack)
+      : m_radiusSquared(radiusSquared), m_out(out), m_pack(pack) {
     m_out.clear();
   }
   void init() {}
@@ -36,7 +40,7 @@ class IndexCollector {
   bool full() const { return true; }
   bool addPoint(float distance, std::uint32_t index) {
     if (distance < m_radiusSquared) {
-      m_out.push_back(index);
+      m_out.push_back(m_pack(distance, index));
     }
     return true;
   }
@@ -44,35 +48,15 @@ class IndexCollector {
 
  private:
   float m_radiusSquared;
-  std::vector<std::uint32_t>& m_out;
+  std::vector<Item>& m_out;
+  Pack m_pack;
 };
 
-// Collects (squared distance, position) packed in one 64-bit key: non-negative floats order like
-// their bit patterns, so sorting the keys sorts by distance then position, and integer sorting
-// is about twice as fast as sorting pairs.
-class DistanceKeyCollector {
- public:
-  DistanceKeyCollector(float radiusSquared, std::vector<std::uint64_t>& out) : m_radiusSquared(radiusSquared), m_out(out) {
-    m_out.clear();
-  }
-  void init() {}
-  void clear() { m_out.clear(); }
-  std::size_t size() const { return m_out.size(); }
-  bool full() const { return true; }
-  bool addPoint(float distance, std::uint32_t index) {
-    if (distance < m_radiusSquared) {
-      std::uint32_t bits = 0;
-      std::memcpy(&bits, &distance, sizeof bits);
-      m_out.push_back((static_cast<std::uint64_t>(bits) << 32) | index);
-    }
-    return true;
-  }
-  float worstDist() const { return m_radiusSquared; }
-
- private:
-  float m_radiusSquared;
-  std::vector<std::uint64_t>& m_out;
-};
+std::uint64_t distanceKey(float distance, std::uint32_t index) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &distance, sizeof bits);
+  return (static_cast<std::uint64_t>(bits) << 32) | index;
+}
 
 // Spreads the low 10 bits of v to every third bit.
 std::uint64_t spreadBits(std::uint64_t v) {
@@ -138,7 +122,8 @@ PointIndex::~PointIndex() = default;
 
 void PointIndex::radiusSorted(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& positions) const {
   // <= radius: nanoflann's callback compares strictly, so pad by one ulp-ish relative step.
-  IndexCollector collector(radius * radius * (1.0F + 1e-6F), positions);
+  RadiusCollector collector(radius * radius * (1.0F + 1e-6F), positions,
+                            [](float /*distance*/, std::uint32_t index) { return index; });
   m_tree->tree.findNeighbors(collector, query.data(), nanoflann::SearchParams(32, 0.0F, false));
 }
 
@@ -146,7 +131,7 @@ void PointIndex::radiusSortedByDistance(const Eigen::Vector3f& query, float radi
                                         std::vector<std::uint32_t>& positions,
                                         std::vector<float>& squaredDistances) const {
   thread_local std::vector<std::uint64_t> keys;
-  DistanceKeyCollector collector(radius * radius * (1.0F + 1e-6F), keys);
+  RadiusCollector collector(radius * radius * (1.0F + 1e-6F), keys, distanceKey);
   m_tree->tree.findNeighbors(collector, query.data(), nanoflann::SearchParams(32, 0.0F, false));
   std::sort(keys.begin(), keys.end());
   positions.resize(keys.size());

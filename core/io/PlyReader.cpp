@@ -269,6 +269,12 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
   static_cast<void>(hasAlpha);
   const std::size_t rgbIndex = cloud.fields().size();
   if (hasColour) {
+    // red/green/blue become one packed "rgb" field: a property of that name would collide
+    // (found by the fuzzer).
+    if (cloud.findField("rgb") != nullptr) {
+      throw IoError(path, "line " + std::to_string(vertex.line),
+                    "vertex has both an 'rgb' property and red/green/blue, which LidarScope packs into 'rgb'");
+    }
     cloud.addField("rgb", ScalarType::UInt32);
   }
   const std::uint64_t count = vertex.count;

@@ -328,6 +328,13 @@ void attachScales(PointCloud& cloud, const ScaleResult& result, int threads) {
     throw ParameterError("the scales were selected for another cloud");
   }
   writeFeatureFields(cloud, result.features, nullptr, threads);
+  attachScaleFields(cloud, result);
+}
+
+void attachScaleFields(PointCloud& cloud, const ScaleResult& result) {
+  if (result.scales.size() != cloud.size()) {
+    throw ParameterError("the scales were selected for another cloud");
+  }
   float* radius = replaceOrAddField(cloud, "scale_radius", ScalarType::Float32).data<float>();
   auto* k = replaceOrAddField(cloud, "scale_k", ScalarType::UInt16).data<std::uint16_t>();
   auto* iterations = replaceOrAddField(cloud, "scale_iterations", ScalarType::UInt8).data<std::uint8_t>();

@@ -107,5 +107,8 @@ ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& paramet
 /// curvature, density, and every feature at the chosen scale (the names of FeatureRun's fields,
 /// normal_x/y/z included), replacing fields of the same name.
 void attachScales(PointCloud& cloud, const ScaleResult& result, int threads = 0);
+/// Only the scale fields (scale_radius, scale_k, scale_iterations, scale_converged, curvature,
+/// density): what the window adds beside the voxel features it already shows.
+void attachScaleFields(PointCloud& cloud, const ScaleResult& result);
 
 }  // namespace lidarscope::core

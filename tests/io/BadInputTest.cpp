@@ -108,6 +108,12 @@ TEST_F(BadInput, UnknownOrMissingFields) {
                   "no vertex element");
 }
 
+TEST_F(BadInput, PlyRgbPropertyBesideRedGreenBlueIsRefused) {  // found by fuzz_readers
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                          "property float z\nproperty uchar rgb\nproperty uchar green\nend_header\n1 2 3 4 5\n";
+  EXPECT_CONTAINS(errorOf(write("rgb.ply", ply)), "both an 'rgb' property and red/green/blue");
+}
+
 TEST_F(BadInput, SeparatorOnlyLinesAreBlank) {  // found by fuzz_readers
   const ReadResult result = readCloud(write("commas.csv", " ,;\n1,2,3\n,,\n4;5;6\n"));
   EXPECT_EQ(result.cloud.size(), 2U);

@@ -125,6 +125,28 @@ TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
   EXPECT_EQ(window.analysis()->run->grid().voxelSize(), 0.2) << "a new voxel size builds a new grid";
 }
 
+TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  window.parameters().thresholdsChoice()->setChecked(true);
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.selectScales(0.02));
+  ASSERT_TRUE(waitIdle(window));
+  const core::PointCloud* shown = window.analysis()->cloud.get();
+  ASSERT_NE(shown->findField("scale_radius"), nullptr) << window.statusText().toStdString();
+  EXPECT_NE(shown->findField("class"), nullptr) << "the voxel classes stay";
+  EXPECT_EQ(window.colorBy(), "scale_radius");
+  // The radii are the core's: the k-th neighbour distance, within the k range.
+  const auto& k = shown->field("scale_k");
+  for (std::size_t i = 0; i < shown->size(); i += 997) {
+    EXPECT_GE(k.valueAsDouble(i), 10.0);
+    EXPECT_LE(k.valueAsDouble(i), 100.0);
+  }
+}
+
 TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
   MainWindow window;
   window.show();
