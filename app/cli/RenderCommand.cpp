@@ -10,6 +10,8 @@
 #include "app/cli/Commands.h"
 #include "core/classify/Grouping.h"
 #include "core/common/Error.h"
+#include "core/ndt/NdtGrid.h"
+#include "core/ndt/NdtOctree.h"
 #include "ui/render/OffscreenRender.h"
 
 namespace lidarscope::app {
@@ -24,6 +26,9 @@ struct RenderArguments {
   int height = 800;
   float pointSize = 2.0F;
   bool eyeDome = false;
+  std::string ellipsoids;  ///< "", "grid" or "octree"
+  core::NdtOptions ndt;
+  double sigma = 1.0;
   ClassifierChoice classifier;
   CommonOptions common;
   AnalysisOptions analysis;
@@ -47,6 +52,12 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       ->check(CLI::IsMember({"top", "side", "iso"}));
   command->add_option("--point-size", arguments->pointSize, "Point size in pixels (default 2)");
   command->add_flag("--edl", arguments->eyeDome, "Eye-dome lighting");
+  command->add_option("--ellipsoids", arguments->ellipsoids,
+                      "Draw NDT cells as ellipsoids coloured by class: grid|octree (--cell, --sigma)")
+      ->check(CLI::IsMember({"grid", "octree"}));
+  command->add_option("--cell", arguments->ndt.cellSize, "NDT cell size in metres (default 1)");
+  command->add_option("--sigma", arguments->sigma, "Ellipsoid semi-axes in standard deviations (default 1)")
+      ->check(CLI::PositiveNumber);
   addClassifierFlags(*command, arguments->classifier);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -54,6 +65,10 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   return [arguments]() {
     const auto start = std::chrono::steady_clock::now();
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    if (!arguments->ellipsoids.empty()) {
+      arguments->ndt.octreeRootSize = std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
+      arguments->ndt.validate();
+    }
     auto task = makeTask(arguments->common);
     auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
     core::PointCloud& cloud = read.cloud;
@@ -76,6 +91,15 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     scene.setColors(ui::colorPoints(cloud, by));
     scene.setPointSize(arguments->pointSize);
     scene.setEyeDomeLighting(arguments->eyeDome);
+    std::size_t ellipsoids = 0;
+    if (arguments->ellipsoids == "octree") {
+      const core::NdtOctree tree(cloud, arguments->ndt, settings.threads, task);
+      scene.setEllipsoids(ui::ndtEllipsoids(tree.cells(), arguments->sigma));
+    } else if (arguments->ellipsoids == "grid") {
+      const core::NdtGrid grid(cloud, arguments->ndt, settings.threads, task);
+      scene.setEllipsoids(ui::ndtEllipsoids(grid.cells(), arguments->sigma));
+    }
+    ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
     ui::writePng(image, arguments->output);
@@ -83,6 +107,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
                                       {"points", cloud.size()}, {"color", by},
                                       {"width", image.width}, {"height", image.height},
+                                      {"ellipsoids", ellipsoids},
                                       {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {

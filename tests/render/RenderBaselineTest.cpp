@@ -10,6 +10,7 @@
 #include "core/classify/ThresholdClassifier.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "core/classify/VoxelClasses.h"
+#include "core/ndt/NdtGrid.h"
 #include "tests/support/SyntheticClouds.h"
 #include "ui/render/OffscreenRender.h"
 
@@ -115,6 +116,52 @@ TEST(RenderBaseline, ThePaletteReachesThePixels) {
   for (std::size_t c = 0; c < 3; ++c) {
     EXPECT_NEAR(image.rgb[centre + c], surface[c], 3) << "channel " << c;
   }
+}
+
+// A floor and a wall along x = 3 as NDT cells: green discs and cyan discs (the paper's figure).
+std::vector<Ellipsoid> floorAndWallCells() {
+  core::PointCloud scene = test::flatGround(20000, 6, 6, 0.01, 205);
+  const core::PointCloud wall = test::flatGround(10000, 6, 3, 0.01, 206);
+  for (std::size_t i = 0; i < wall.size(); ++i) {  // the ground rotated upright at x = 3
+    scene.x().push_back(3.0F + wall.z()[i]);
+    scene.y().push_back(wall.x()[i]);
+    scene.z().push_back(wall.y()[i] + 1.5F);
+  }
+  core::NdtOptions options;
+  options.cellSize = 1.0;
+  const core::NdtGrid grid(scene, options, 1);
+  return ndtEllipsoids(grid.cells(), 1.0);
+}
+
+TEST(RenderBaseline, NdtEllipsoidsOfAFloorAndAWall) {
+  CloudScene view;
+  view.setEllipsoids(floorAndWallCells());
+  view.setCamera(CameraPreset::Iso);
+  compareWithBaseline(renderOffscreen(view, 480, 320), "ndt_ellipsoids_iso");
+}
+
+TEST(RenderBaseline, NdtClassColoursReachThePixels) {
+  const std::vector<Ellipsoid> cells = floorAndWallCells();
+  CloudScene view;
+  view.setEllipsoids(cells);
+  EXPECT_EQ(view.ellipsoidCount(), cells.size());
+  view.setCamera(CameraPreset::Iso);
+  const RgbImage image = renderOffscreen(view, 320, 240);
+  // Shading darkens the colours: count pixels by their dominant channels.
+  std::size_t green = 0;
+  std::size_t cyan = 0;
+  std::size_t red = 0;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+    const int r = image.rgb[i];
+    const int g = image.rgb[i + 1];
+    const int b = image.rgb[i + 2];
+    green += g > 80 && g > 2 * r && g > 2 * b ? 1 : 0;
+    cyan += g > 80 && b > 80 && g > 2 * r && b > 2 * r ? 1 : 0;
+    red += r > 80 && r > 2 * g && r > 2 * b ? 1 : 0;
+  }
+  EXPECT_GT(green, 1000U) << "floor cells are green";
+  EXPECT_GT(cyan, 500U) << "wall cells are cyan";
+  EXPECT_LT(red, 50U) << "no rough cells on flat patches";
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ CloudScene::CloudScene() {
   m_boxActor->GetProperty()->LightingOff();
   m_boxActor->SetVisibility(false);
   m_renderer->AddActor(m_boxActor);
+  m_renderer->AddActor(m_ellipsoids.actor());
 }
 
 CloudScene::~CloudScene() = default;
@@ -194,6 +195,22 @@ void CloudScene::setCamera(CameraPreset preset) {
   }
   m_renderer->ResetCamera(m_focus);
   m_renderer->ResetCameraClippingRange();
+}
+
+void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids) {
+  m_ellipsoids.set(ellipsoids);
+  if (m_points == 0 && !ellipsoids.empty()) {
+    Eigen::Vector3d low = ellipsoids.front().centre;
+    Eigen::Vector3d high = low;
+    for (const Ellipsoid& e : ellipsoids) {
+      low = low.cwiseMin(e.centre);
+      high = high.cwiseMax(e.centre);
+    }
+    for (int a = 0; a < 3; ++a) {
+      m_focus[2 * a] = low[a];
+      m_focus[2 * a + 1] = high[a];
+    }
+  }
 }
 
 void CloudScene::setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box) {

@@ -10,6 +10,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/cloud/PointCloud.h"
+#include "ui/render/EllipsoidGlyphs.h"
 #include "ui/render/PointColoring.h"
 
 class vtkActor;
@@ -41,6 +42,10 @@ class CloudScene {
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
+  /// Ellipsoids drawn with the points (NDT cells, covariances); empty hides them. Without points
+  /// the camera frames them.
+  void setEllipsoids(const std::vector<Ellipsoid>& ellipsoids);
+  std::size_t ellipsoidCount() const { return m_ellipsoids.count(); }
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
   std::size_t pointCount() const { return m_points; }
@@ -59,6 +64,7 @@ class CloudScene {
   vtkNew<vtkCubeSource> m_boxSource;
   vtkNew<vtkActor> m_boxActor;
   vtkSmartPointer<vtkUnsignedCharArray> m_colors;
+  EllipsoidLayer m_ellipsoids;
   std::size_t m_points = 0;
   std::size_t m_maxDrawn = 500000;
   std::size_t m_stride = 1;
