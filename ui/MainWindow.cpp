@@ -27,6 +27,8 @@
 
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
+#include "core/ndt/NdtGrid.h"
+#include "core/ndt/NdtOctree.h"
 #include "core/scale/ScaleSelection.h"
 #include "ui/CloudView.h"
 #include "ui/Descriptions.h"
@@ -240,6 +242,9 @@ void MainWindow::buildMenus() {
   analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
   analysis->addAction(tr("Select &scales per point (Mitra)"), this, [this]() { selectScales(); },
                       QKeySequence(Qt::Key_F6));
+  analysis->addAction(tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
+                      QKeySequence(Qt::Key_F7));
+  analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
   analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
   analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
   refreshRecentMenu();
@@ -330,6 +335,40 @@ bool MainWindow::selectScales(double noise) {
         m_loaded->cloud = scaled;
       }
       recolor(QStringLiteral("scale_radius"));
+    });
+  });
+}
+
+bool MainWindow::showNdtCells(double cell, bool octree) {
+  if (cell <= 0.0) {
+    m_view->scene().setEllipsoids({});
+    m_view->refresh();
+    return true;
+  }
+  if (!m_loaded) {
+    showError(tr("NDT"), tr("Open a cloud first."));
+    return false;
+  }
+  core::NdtOptions options;
+  options.cellSize = cell;
+  options.octreeRootSize = std::max(options.octreeRootSize, cell);
+  std::shared_ptr<const core::PointCloud> shown =
+      m_analysis ? std::shared_ptr<const core::PointCloud>(m_analysis->cloud) : m_loaded->cloud;
+  const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
+                               : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
+  return m_tasks->start(label, [this, shown, options, octree, path = m_loaded->path](core::TaskContext& task) {
+    auto cells = std::make_shared<std::vector<Ellipsoid>>();
+    if (octree) {
+      *cells = ndtEllipsoids(core::NdtOctree(*shown, options, 0, task).cells());
+    } else {
+      *cells = ndtEllipsoids(core::NdtGrid(*shown, options, 0, task).cells());
+    }
+    return TaskRunner::Apply([this, cells, path]() {
+      if (!m_loaded || m_loaded->path != path) {
+        return;
+      }
+      m_view->scene().setEllipsoids(*cells);
+      m_view->refresh();
     });
   });
 }

@@ -36,6 +36,9 @@ class MainWindow : public QMainWindow {
   /// Starts per-point scale selection (Mitra with dampening, sensor noise `noise` metres); the
   /// shown cloud gains scale_radius, scale_k, curvature, density, ... and is coloured by the radius.
   bool selectScales(double noise = 0.05);
+  /// Starts an NDT map of the shown cloud (octree or grid, smallest cell `cell` metres) and draws
+  /// its cells as ellipsoids coloured by class; cell <= 0 hides them.
+  bool showNdtCells(double cell = 0.5, bool octree = true);
   /// Writes the shown cloud with every computed field (format by extension). Synchronous.
   void exportCloud(const QString& path);
   void saveScreenshot(const QString& path, int width, int height);

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "core/io/CloudIo.h"
+#include "core/ndt/NdtOctree.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
 #include "ui/CloudView.h"
@@ -145,6 +146,25 @@ TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
     EXPECT_GE(k.valueAsDouble(i), 10.0);
     EXPECT_LE(k.valueAsDouble(i), 100.0);
   }
+}
+
+TEST(MainWindow, NdtCellsAreDrawnAsEllipsoidsAndHidden) {
+  MainWindow window;
+  window.show();
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.showNdtCells(0.5, true));
+  ASSERT_TRUE(waitIdle(window));
+  const core::NdtOctree direct(*window.loaded()->cloud, [] {
+    core::NdtOptions o;
+    o.cellSize = 0.5;
+    return o;
+  }());
+  EXPECT_EQ(window.view().scene().ellipsoidCount(), direct.cellCount()) << "the core's cells, one each";
+  EXPECT_GT(direct.cellCount(), 10U);
+  EXPECT_TRUE(window.statusText().contains("NDT-Octree cells")) << window.statusText().toStdString();
+  window.showNdtCells(0.0);
+  EXPECT_EQ(window.view().scene().ellipsoidCount(), 0U);
 }
 
 TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
