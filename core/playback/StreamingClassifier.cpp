@@ -1,6 +1,9 @@
 #include "core/playback/StreamingClassifier.h"
 
+#include <algorithm>
+#include <array>
 #include <string>
+#include <tuple>
 
 #include "core/common/Error.h"
 #include "core/support/CubeReader.h"
@@ -91,34 +94,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
   };
   if (m_method == StreamingMethod::Incremental) {
-    // Old voxels: sums += the change of every touched voxel in their cube. A new voxel's cube is
-    // visited once for both: its full moments go to the old voxels around it, and theirs (final,
-    // new ones included) make its own sum.
-    std::size_t b = 0;
-    for (std::uint32_t t : touched) {
-      const bool isNew = t >= firstNew;
-      FixedMoments delta = m_grid.fixedMoments(t);
-      if (!isNew) {
-        // Both passes walk the chunk's points in order and keep first visits, so the old touched
-        // voxels come in m_before's order.
-        delta -= m_before[b++].second;
-      }
-      FixedMoments own;
-      visitCube(t, [&](std::uint32_t u) {
-        if (u < firstNew) {
-          m_sums[u] += delta;
-        }
-        if (isNew) {
-          own += m_grid.fixedMoments(u);
-        }
-        if (mark(u)) {
-          m_update.dirty.push_back(u);
-        }
-      });
-      if (isNew) {
-        m_sums[t] = own;
-      }
-    }
+    incrementalUpdate(touched, firstNew);
   } else {
     for (std::uint32_t t : touched) {
       visitCube(t, [&](std::uint32_t u) {
@@ -136,6 +112,151 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   m_update.dirtyVoxels = m_update.dirty.size();
   updateFeatures();
   return m_update;
+}
+
+void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
+  // Each touched voxel's moment change, sorted into rows along the axis where this chunk's
+  // touched voxels line up best (a push-broom chunk is a fan of scan lines, rarely along x): the
+  // cubes of a run of touched voxels in one row share their cells, so each cell of the run's
+  // (2h+1)^2 neighbouring rows is probed once (instead of once per touched voxel whose cube
+  // holds it), and a window over the run's prefix sums gives the change each probed voxel
+  // receives. New voxels sum their own cubes from the same probes (prefix sums along each row).
+  const int h = m_halfWidth;
+  struct Item {
+    std::array<std::int32_t, 3> c;  // row axis first, then the two others
+    std::uint32_t voxel;
+    bool isNew;
+    FixedMoments delta;
+  };
+  // The row axis: the one whose grouping leaves the fewest runs.
+  const auto runsAlong = [&](int axis) {
+    std::vector<std::array<std::int32_t, 3>> keys;
+    keys.reserve(touched.size());
+    for (std::uint32_t t : touched) {
+      const VoxelKey& k = m_grid.key(t);
+      const std::array<std::int32_t, 3> xyz = {k.i, k.j, k.k};
+      keys.push_back({xyz[(axis + 1) % 3], xyz[(axis + 2) % 3], xyz[axis]});
+    }
+    std::sort(keys.begin(), keys.end());
+    std::size_t runs = keys.empty() ? 0 : 1;
+    for (std::size_t q = 1; q < keys.size(); ++q) {
+      runs += keys[q][0] != keys[q - 1][0] || keys[q][1] != keys[q - 1][1] || keys[q][2] - keys[q - 1][2] > 2 * h + 1;
+    }
+    return runs;
+  };
+  int axis = 0;
+  std::size_t fewest = runsAlong(0);
+  for (int candidate = 1; candidate < 3; ++candidate) {
+    if (const std::size_t runs = runsAlong(candidate); runs < fewest) {
+      fewest = runs;
+      axis = candidate;
+    }
+  }
+  const auto keyOf = [axis](std::int32_t row, std::int32_t first, std::int32_t second) {
+    std::array<std::int32_t, 3> xyz{};
+    xyz[static_cast<std::size_t>(axis)] = row;
+    xyz[static_cast<std::size_t>((axis + 1) % 3)] = first;
+    xyz[static_cast<std::size_t>((axis + 2) % 3)] = second;
+    return VoxelKey{xyz[0], xyz[1], xyz[2]};
+  };
+  std::vector<Item> items;
+  items.reserve(touched.size());
+  std::size_t b = 0;
+  for (std::uint32_t t : touched) {
+    const VoxelKey& k = m_grid.key(t);
+    const std::array<std::int32_t, 3> xyz = {k.i, k.j, k.k};
+    Item item{{xyz[static_cast<std::size_t>(axis)], xyz[static_cast<std::size_t>((axis + 1) % 3)],
+               xyz[static_cast<std::size_t>((axis + 2) % 3)]},
+              t, t >= firstNew, m_grid.fixedMoments(t)};
+    if (!item.isNew) {
+      // Both passes walk the chunk's points in order and keep first visits, so the old touched
+      // voxels come in m_before's order.
+      item.delta -= m_before[b++].second;
+    }
+    items.push_back(item);
+  }
+  std::sort(items.begin(), items.end(), [](const Item& p, const Item& q) {
+    return std::tie(p.c[2], p.c[1], p.c[0]) < std::tie(q.c[2], q.c[1], q.c[0]);
+  });
+  std::vector<FixedMoments> prefix;
+  std::vector<FixedMoments> rowPrefix;
+  std::vector<FixedMoments> own;
+  for (std::size_t r0 = 0; r0 < items.size();) {
+    // A run: same row, gaps small enough that the cubes' intervals touch.
+    std::size_t r1 = r0 + 1;
+    while (r1 < items.size() && items[r1].c[2] == items[r0].c[2] && items[r1].c[1] == items[r0].c[1] &&
+           items[r1].c[0] - items[r1 - 1].c[0] <= 2 * h + 1) {
+      ++r1;
+    }
+    const std::size_t m = r1 - r0;
+    prefix.assign(m + 1, FixedMoments{});
+    bool anyNew = false;
+    for (std::size_t q = 0; q < m; ++q) {
+      prefix[q + 1] = prefix[q];
+      prefix[q + 1] += items[r0 + q].delta;
+      anyNew = anyNew || items[r0 + q].isNew;
+    }
+    const std::int32_t lo = items[r0].c[0] - h;
+    const std::int32_t hi = items[r1 - 1].c[0] + h;
+    const auto span = static_cast<std::size_t>(hi - lo + 1);
+    own.assign(anyNew ? m : 0, FixedMoments{});
+    for (std::int32_t d2 = -h; d2 <= h; ++d2) {
+      for (std::int32_t d1 = -h; d1 <= h; ++d1) {
+        const std::int32_t first = items[r0].c[1] + d1;
+        const std::int32_t second = items[r0].c[2] + d2;
+        if (anyNew) {
+          rowPrefix.assign(span + 1, FixedMoments{});
+        }
+        std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
+        std::size_t e = 0;
+        for (std::int32_t row = lo; row <= hi; ++row) {
+          const auto slot = static_cast<std::size_t>(row - lo);
+          if (anyNew) {
+            rowPrefix[slot + 1] = rowPrefix[slot];
+          }
+          ++m_update.reads;
+          const auto u = m_grid.find(keyOf(row, first, second));
+          if (!u) {
+            continue;
+          }
+          while (a < m && items[r0 + a].c[0] < row - h) {
+            ++a;
+          }
+          while (e < m && items[r0 + e].c[0] <= row + h) {
+            ++e;
+          }
+          if (anyNew) {
+            rowPrefix[slot + 1] += m_grid.fixedMoments(*u);
+          }
+          if (a < e) {
+            if (*u < firstNew) {
+              FixedMoments change = prefix[e];
+              change -= prefix[a];
+              m_sums[*u] += change;
+            }
+            if (mark(*u)) {
+              m_update.dirty.push_back(*u);
+            }
+          }
+        }
+        if (anyNew) {
+          for (std::size_t q = 0; q < m; ++q) {
+            if (items[r0 + q].isNew) {
+              const auto centre = static_cast<std::size_t>(items[r0 + q].c[0] - lo);
+              own[q] += rowPrefix[centre + static_cast<std::size_t>(h) + 1];
+              own[q] -= rowPrefix[centre - static_cast<std::size_t>(h)];
+            }
+          }
+        }
+      }
+    }
+    for (std::size_t q = 0; q < own.size(); ++q) {
+      if (items[r0 + q].isNew) {
+        m_sums[items[r0 + q].voxel] = own[q];
+      }
+    }
+    r0 = r1;
+  }
 }
 
 void StreamingClassifier::updateFeatures() {

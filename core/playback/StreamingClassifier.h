@@ -52,6 +52,8 @@ class StreamingClassifier {
   /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   void updateFeatures();
+  /// Incremental method: updates the sums of old voxels and sums new ones (row runs).
+  void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
 
   AnalysisSettings m_settings;
   StreamingMethod m_method;
