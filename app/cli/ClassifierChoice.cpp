@@ -29,6 +29,10 @@ void ClassifierChoice::prepare(const AnalysisOptions& analysis, core::AnalysisSe
 }
 
 void ClassifierChoice::classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const {
+  if (!m_useThresholds && !scaleSelection().empty()) {
+    throw core::ParameterError("this model classifies points at " + scaleSelection() +
+                               " scales, not voxel features (use classify or eval)");
+  }
   if (m_useThresholds) {
     core::classifyByThresholds(run.features(), m_thresholds, threads, out);
   } else {

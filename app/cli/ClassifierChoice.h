@@ -20,6 +20,8 @@ struct ClassifierChoice {
   void classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const;
   std::string describe() const;
 
+  const core::MixtureModel& mixtures() const { return m_mixtures; }
+  bool usesPriors() const { return m_mixtures.usePriors; }
   /// The per-point scale selection the model was trained on ("" for voxel-support models).
   const std::string& scaleSelection() const { return m_mixtures.scaleSelection; }
   /// Scale parameters that reproduce the model's training features.

@@ -65,31 +65,56 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     arguments->classifier.prepare(arguments->analysis, settings);
     auto task = makeTask(arguments->common);
     auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
-    core::FeatureRun run;
-    run.run(read.cloud, settings, task);
-    const auto classifyStart = std::chrono::steady_clock::now();
-    core::VoxelClasses classes;
-    arguments->classifier.classify(run, settings.threads, classes);
-    const double classifySeconds = secondsSince(classifyStart);
-    run.attachToPoints(read.cloud);
-    core::attachClassesToPoints(run.grid(), classes, read.cloud);
+    core::VoxelClasses classes;  // per voxel, or per point for a model trained at selected scales
     core::VoxelGrouping grouping;
-    if (arguments->group) {
-      core::groupVoxels(run.grid(), run.features(), classes, arguments->grouping, grouping, task);
-      core::attachComponentsToPoints(run.grid(), grouping, read.cloud);
-    }
-    if (!arguments->componentsCsv.empty()) {
-      if (!arguments->group) {
-        throw core::ParameterError("--components-out needs --group");
+    std::vector<std::size_t> perClass;
+    double featuresSeconds = 0.0;
+    double classifySeconds = 0.0;
+    if (!arguments->classifier.scaleSelection().empty()) {
+      if (arguments->group || !arguments->componentsCsv.empty()) {
+        throw core::ParameterError("--group needs voxel features; this model classifies points at " +
+                                   arguments->classifier.scaleSelection() + " scales");
       }
-      writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
+      const auto featuresStart = std::chrono::steady_clock::now();
+      const core::ScaleResult scales =
+          core::selectScales(read.cloud, arguments->classifier.scaleParameters(settings.threads), task);
+      featuresSeconds = secondsSince(featuresStart);
+      const auto classifyStart = std::chrono::steady_clock::now();
+      core::classifyByMixtures(arguments->classifier.mixtures(), scales.features, arguments->classifier.usesPriors(),
+                               settings.threads, classes, task);
+      classifySeconds = secondsSince(classifyStart);
+      core::attachScales(read.cloud, scales, settings.threads);
+      core::attachClassesToPoints(nullptr, classes, read.cloud);
+      perClass.assign(classes.names.size() + 1, 0);
+      for (std::uint8_t label : classes.label) {
+        ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
+      }
+    } else {
+      core::FeatureRun run;
+      run.run(read.cloud, settings, task);
+      featuresSeconds = run.timings().totalSeconds();
+      const auto classifyStart = std::chrono::steady_clock::now();
+      arguments->classifier.classify(run, settings.threads, classes);
+      classifySeconds = secondsSince(classifyStart);
+      run.attachToPoints(read.cloud);
+      core::attachClassesToPoints(run.grid(), classes, read.cloud);
+      if (arguments->group) {
+        core::groupVoxels(run.grid(), run.features(), classes, arguments->grouping, grouping, task);
+        core::attachComponentsToPoints(run.grid(), grouping, read.cloud);
+      }
+      if (!arguments->componentsCsv.empty()) {
+        if (!arguments->group) {
+          throw core::ParameterError("--components-out needs --group");
+        }
+        writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
+      }
+      perClass.assign(classes.names.size() + 1, 0);
+      for (std::uint32_t voxel : run.grid().pointVoxel()) {
+        const std::uint8_t label = classes.label[voxel];
+        ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
+      }
     }
     core::io::writeCloud(arguments->output, read.cloud, task);
-    std::vector<std::size_t> perClass(classes.names.size() + 1, 0);
-    for (std::uint32_t voxel : run.grid().pointVoxel()) {
-      const std::uint8_t label = classes.label[voxel];
-      ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
-    }
     if (arguments->common.json) {
       nlohmann::json counts = nlohmann::json::object();
       for (std::size_t c = 0; c < classes.names.size(); ++c) {
@@ -100,7 +125,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
                                       {"points", read.cloud.size()}, {"classifier", arguments->classifier.describe()},
                                       {"voxel", settings.voxelSize}, {"radius", settings.supportRadius},
                                       {"classes", counts}, {"components", grouping.components.size()},
-                                      {"features_s", run.timings().totalSeconds()},
+                                      {"features_s", featuresSeconds},
                                       {"classify_s", classifySeconds}, {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {

@@ -322,6 +322,18 @@ TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
   }
   EXPECT_NEAR(1.0 - baseline["accuracy"].get<double>(), wrong / scores["points"].get<double>(), 1e-9);
 
+  // classify uses the model's per-point scales; grouping (a voxel notion) is refused.
+  const CliRun classify = runCli("classify --json --model " + dir + "/mitra.json " + dir + "/segment.ply " + dir +
+                                 "/segment_classes.ply");
+  ASSERT_EQ(classify.exitCode, 0) << classify.err;
+  EXPECT_GT(nlohmann::json::parse(classify.out)["classes"]["linear"].get<int>(), 15000);
+  const auto classified = lidarscope::core::io::readCloud(dir + "/segment_classes.ply").cloud;
+  EXPECT_NE(classified.findField("scale_radius"), nullptr);
+  EXPECT_NE(classified.findField("class"), nullptr);
+  const CliRun grouped = runCli("classify --group --model " + dir + "/mitra.json " + dir + "/segment.ply " + dir +
+                                "/g.ply");
+  EXPECT_NE(grouped.err.find("--group needs voxel features"), std::string::npos) << grouped.err;
+
   // Against itself nothing is fixed or broken.
   const CliRun self = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/mitra.json --map " +
                              dir + "/map.csv " + scene);
