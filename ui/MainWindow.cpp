@@ -24,6 +24,7 @@
 #include <QToolBar>
 #include <QTreeView>
 #include <QVBoxLayout>
+#include <utility>
 
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
@@ -263,9 +264,19 @@ bool MainWindow::openFile(const QString& path) {
       m_view->scene().setBox(std::nullopt);
       rememberRecent(QString::fromStdString(m_loaded->path));
       setWindowTitle(tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
-      recolor();
+      recolor(std::exchange(m_restoreColorBy, QString()));
     });
   });
+}
+
+bool MainWindow::restoreLastSession() {
+  QSettings settings;
+  const QStringList recent = settings.value("recentFiles").toStringList();
+  if (recent.isEmpty() || !QFileInfo::exists(recent.front())) {
+    return false;
+  }
+  m_restoreColorBy = settings.value("view/colorBy").toString();
+  return openFile(recent.front());
 }
 
 bool MainWindow::compute() {
@@ -530,6 +541,7 @@ void MainWindow::saveSettings() const {
   settings.setValue("analysis/radius", analysis.supportRadius);
   settings.setValue("analysis/minSupport", analysis.minSupportPoints);
   settings.setValue("view/pointSize", m_pointSize->value());
+  settings.setValue("view/colorBy", m_colorBy->currentText());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

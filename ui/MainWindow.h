@@ -31,6 +31,9 @@ class MainWindow : public QMainWindow {
 
   /// Starts loading `path` in the background (false when another task runs).
   bool openFile(const QString& path);
+  /// Reopens the cloud of the last session (the most recent file, if it still exists) with the
+  /// colouring it was shown in. False when there is none.
+  bool restoreLastSession();
   /// Starts features + classes with the panel's parameters.
   bool compute();
   /// Starts per-point scale selection (Mitra with dampening, sensor noise `noise` metres); the
@@ -94,6 +97,7 @@ class MainWindow : public QMainWindow {
   std::optional<core::MixtureModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;
+  QString m_restoreColorBy;  ///< colouring of the last session, applied once its cloud is loaded
 };
 
 }  // namespace lidarscope::ui

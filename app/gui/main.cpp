@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   window.show();
   const QStringList clouds = parser.positionalArguments();
   if (clouds.isEmpty()) {
+    window.restoreLastSession();  // the cloud (and colouring) the last session showed, if any
     return QApplication::exec();
   }
   bool failed = false;

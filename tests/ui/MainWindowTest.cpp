@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QRadioButton>
 #include <QEventLoop>
+#include <QSettings>
 #include <QSlider>
 #include <QTimer>
 #include <chrono>
@@ -78,6 +79,34 @@ TEST(MainWindow, OpensAFileAndSummarisesIt) {
   EXPECT_TRUE(window.infoText().contains("30000 points")) << window.infoText().toStdString();
   EXPECT_TRUE(window.infoText().contains("density")) << window.infoText().toStdString();
   EXPECT_EQ(window.colorBy(), "elevation");
+}
+
+TEST(MainWindow, TheLastSessionsCloudAndColouringComeBack) {
+  core::PointCloud ground = test::flatGround(5000, 4, 4, 0.01, 104);
+  float* intensity = ground.addField("intensity", core::ScalarType::Float32).data<float>();
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    intensity[i] = static_cast<float>(i % 100);
+  }
+  const std::string path = test::makeTempDir() + "/ground.ply";
+  core::io::writeCloud(path, ground);
+  {
+    MainWindow first;
+    first.show();
+    ASSERT_TRUE(first.openFile(QString::fromStdString(path)));
+    ASSERT_TRUE(waitIdle(first));
+    first.setColorBy("intensity");
+    first.close();  // saves the settings
+  }
+  MainWindow second;
+  second.show();
+  ASSERT_TRUE(second.restoreLastSession());
+  ASSERT_TRUE(waitIdle(second));
+  ASSERT_NE(second.loaded(), nullptr);
+  EXPECT_EQ(second.loaded()->path, path);
+  EXPECT_EQ(second.colorBy(), "intensity");
+  QSettings().setValue("recentFiles", QStringList{QStringLiteral("/nonexistent/cloud.pcd")});
+  MainWindow third;
+  EXPECT_FALSE(third.restoreLastSession()) << "a vanished file is not reopened";
 }
 
 TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
