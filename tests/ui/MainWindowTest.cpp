@@ -63,6 +63,17 @@ std::string writeScene(const std::string& dir, std::size_t scale = 1) {
   return path;
 }
 
+/// Opens a fresh scene and waits for it (false if either fails).
+bool openScene(MainWindow& window) {
+  return window.openFile(QString::fromStdString(writeScene(test::makeTempDir()))) && waitIdle(window);
+}
+
+/// Computes with the threshold classifier (no model needed) and waits.
+bool computeWithThresholds(MainWindow& window) {
+  window.parameters().thresholdsChoice()->setChecked(true);
+  return window.compute() && waitIdle(window);
+}
+
 std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label) {
   const auto* classes = cloud.field("class").data<std::uint8_t>();
   return static_cast<std::size_t>(std::count(classes, classes + cloud.size(), label));
@@ -112,11 +123,8 @@ TEST(MainWindow, TheLastSessionsCloudAndColouringComeBack) {
 TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
-  window.parameters().thresholdsChoice()->setChecked(true);
-  ASSERT_TRUE(window.compute());
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
   ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
   EXPECT_EQ(window.featureRuns(), 1);
   EXPECT_EQ(window.colorBy(), "class") << "after Compute the view shows the classes";
@@ -135,11 +143,8 @@ TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
 TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
-  window.parameters().thresholdsChoice()->setChecked(true);
-  window.compute();
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
   const core::VoxelGrid* grid = &window.analysis()->run->grid();
   core::AnalysisSettings settings = window.parameters().analysisSettings();
   settings.supportRadius = 0.6;
@@ -158,11 +163,8 @@ TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
 TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
-  window.parameters().thresholdsChoice()->setChecked(true);
-  ASSERT_TRUE(window.compute());
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
   ASSERT_TRUE(window.selectScales(0.02));
   ASSERT_TRUE(waitIdle(window));
   const core::PointCloud* shown = window.analysis()->cloud.get();
@@ -180,8 +182,7 @@ TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
 TEST(MainWindow, NdtCellsAreDrawnAsEllipsoidsAndHidden) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
   ASSERT_TRUE(window.showNdtCells(0.5, true));
   ASSERT_TRUE(waitIdle(window));
   const core::NdtOctree direct(*window.loaded()->cloud, [] {
@@ -199,8 +200,7 @@ TEST(MainWindow, NdtCellsAreDrawnAsEllipsoidsAndHidden) {
 TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
   window.inspectPoint(0);
   EXPECT_TRUE(window.inspectorText().contains("compute features")) << window.inspectorText().toStdString();
   window.compute();
@@ -298,8 +298,7 @@ TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {
 TEST(MainWindow, ModelAtOtherSettingsIsRefusedClearly) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir())));
-  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(openScene(window));
   core::AnalysisSettings settings = window.parameters().analysisSettings();
   settings.supportRadius = 0.7;
   window.parameters().setAnalysisSettings(settings);
