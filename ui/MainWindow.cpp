@@ -106,6 +106,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   } catch (const std::exception& error) {
     m_modelError = QString::fromUtf8(error.what());
   }
+  try {
+    m_oaklandNames = core::LabelMap::read(core::resourcePath("../samples/oakland_classes.csv"), "name");
+  } catch (const std::exception&) {
+    // Without it the label legend shows the bare codes.
+  }
   loadSettings();
   resize(1400, 900);
 }
@@ -420,7 +425,21 @@ void MainWindow::recolor(const QString& preferred) {
   m_colorBy->setCurrentText(choices.contains(wanted) ? wanted : QStringLiteral("elevation"));
   m_colorBy->blockSignals(false);
   try {
-    m_view->scene().setColors(colorPoints(*cloud, m_colorBy->currentText().toStdString()));
+    const std::string by = m_colorBy->currentText().toStdString();
+    // Oakland's label codes get their class names in the legend when every code is one of them.
+    CategoryNamer names;
+    if (by == "label" && m_oaklandNames) {
+      names = [this](std::int64_t code) {
+        const auto index = m_oaklandNames->classOf(code);
+        return index ? m_oaklandNames->classes()[static_cast<std::size_t>(*index)] : std::string();
+      };
+    }
+    const PointColors colors = colorPoints(*cloud, by, std::nullopt, names);
+    m_legendEntries.clear();
+    for (const auto& category : colors.legend.categories) {
+      m_legendEntries.push_back(category.first);
+    }
+    m_view->scene().setColors(colors);
   } catch (const std::exception& error) {
     showError(tr("Colour"), QString::fromUtf8(error.what()));
   }
@@ -433,6 +452,8 @@ void MainWindow::setColorBy(const QString& field) {
 }
 
 QString MainWindow::colorBy() const { return m_colorBy->currentText(); }
+
+std::vector<std::string> MainWindow::legendEntries() const { return m_legendEntries; }
 
 void MainWindow::inspectPoint(std::optional<std::size_t> point) {
   if (!m_loaded || !point) {

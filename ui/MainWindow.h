@@ -6,7 +6,10 @@
 #include <QMainWindow>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "core/classify/LabelMap.h"
 #include "ui/Analysis.h"
 
 class QComboBox;
@@ -57,6 +60,8 @@ class MainWindow : public QMainWindow {
   QString inspectorText() const;
   QString statusText() const;
   QString colorBy() const;
+  /// The legend entries of the current colouring (tests).
+  std::vector<std::string> legendEntries() const;
   int featureRuns() const { return m_featureRuns; }
   void inspectPoint(std::optional<std::size_t> point);
 
@@ -97,7 +102,10 @@ class MainWindow : public QMainWindow {
   std::optional<core::MixtureModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;
-  QString m_restoreColorBy;  ///< colouring of the last session, applied once its cloud is loaded
+  QString m_restoreColorBy;
+  /// Names of the Oakland label codes (samples/oakland_classes.csv) for the legend of "label".
+  std::optional<core::LabelMap> m_oaklandNames;
+  std::vector<std::string> m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
 };
 
 }  // namespace lidarscope::ui

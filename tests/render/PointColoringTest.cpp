@@ -57,6 +57,12 @@ TEST(PointColoring, FewValuedIntegerFieldsAreCategories) {
   EXPECT_NE(rgbOf(0), rgbOf(1));
   EXPECT_NE(rgbOf(1), rgbOf(2));
   EXPECT_EQ(rgbOf(2), colors.legend.categories[0].second);
+  // Named categories keep their colours and show "name (code)"; unnamed ones the bare code.
+  const PointColors named = colorPoints(cloud, "label", std::nullopt,
+                                        [](std::int64_t code) { return code == 1400 ? std::string("facade") : std::string(); });
+  EXPECT_EQ(named.legend.categories[2].first, "facade (1400)");
+  EXPECT_EQ(named.legend.categories[0].first, "1004");
+  EXPECT_EQ(named.rgb, colors.rgb);
   // Many distinct integers are a continuous field again.
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     label[p] = static_cast<std::int32_t>(p);

@@ -1,4 +1,5 @@
 add_executable(ui_tests UiTestMain.cpp MainWindowTest.cpp)
 target_link_libraries(ui_tests PRIVATE lidarscope_ui lidarscope_test_support GTest::gtest)
+target_compile_definitions(ui_tests PRIVATE LIDARSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 lidarscope_warnings(ui_tests)
 lidarscope_add_display_test(ui_tests)

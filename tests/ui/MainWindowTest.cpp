@@ -120,6 +120,19 @@ TEST(MainWindow, TheLastSessionsCloudAndColouringComeBack) {
   EXPECT_FALSE(third.restoreLastSession()) << "a vanished file is not reopened";
 }
 
+TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
+  MainWindow window;
+  window.show();
+  const std::string sample = std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  window.setColorBy("label");
+  const std::vector<std::string> entries = window.legendEntries();
+  ASSERT_FALSE(entries.empty());
+  EXPECT_NE(std::find(entries.begin(), entries.end(), "facade (1400)"), entries.end())
+      << "first entry: " << entries.front();
+}
+
 TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
   MainWindow window;
   window.show();

@@ -77,7 +77,7 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
 }
 
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
-                        std::optional<std::pair<double, double>> range) {
+                        std::optional<std::pair<double, double>> range, const CategoryNamer& categoryName) {
   PointColors out;
   out.rgb.resize(cloud.size() * 3);
   const auto paint = [&out](std::size_t p, const Rgb& color) {
@@ -133,7 +133,9 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
         return colorMap(std::fmod(static_cast<double>(index) * 0.618033988749895, 1.0));
       };
       for (std::int64_t value : distinct) {
-        out.legend.categories.emplace_back(std::to_string(value), colorOf(value));
+        const std::string name = categoryName ? categoryName(value) : std::string();
+        out.legend.categories.emplace_back(
+            name.empty() ? std::to_string(value) : name + " (" + std::to_string(value) + ")", colorOf(value));
       }
       for (std::size_t p = 0; p < cloud.size(); ++p) {
         paint(p, colorOf(static_cast<std::int64_t>(field->valueAsDouble(p))));

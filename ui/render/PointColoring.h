@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,8 +33,12 @@ struct PointColors {
 /// (hashed colours, 0 grey) or any field name; integer fields with at most 32 distinct values
 /// (label codes, rings) get one colour per value. Continuous fields map their 2nd..98th percentile
 /// (or `range`) onto a viridis-like map; NaN is grey. Throws ParameterError for an unknown field.
+/// `categoryName` (optional) names integer categories in the legend ("wire (1100)"): an empty
+/// string leaves the bare value.
+using CategoryNamer = std::function<std::string(std::int64_t value)>;
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
-                        std::optional<std::pair<double, double>> range = std::nullopt);
+                        std::optional<std::pair<double, double>> range = std::nullopt,
+                        const CategoryNamer& categoryName = {});
 
 /// What colorPoints accepts for this cloud: elevation first, then its fields.
 std::vector<std::string> colorChoices(const core::PointCloud& cloud);
