@@ -219,6 +219,13 @@ void MainWindow::buildMenus() {
     }
   }, QKeySequence::Open);
   m_recentMenu = file->addMenu(tr("Open &recent"));
+  file->addAction(tr("Load classifier &model..."), this, [this]() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
+                                                      tr("Models (*.json);;All files (*)"));
+    if (!path.isEmpty()) {
+      loadModelFile(path);
+    }
+  });
   file->addSeparator();
   file->addAction(tr("&Export cloud..."), this, [this]() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export the cloud with its fields"), QString(),
@@ -274,6 +281,26 @@ bool MainWindow::openFile(const QString& path) {
   });
 }
 
+bool MainWindow::loadModelFile(const QString& path) {
+  try {
+    core::MixtureModel model = core::MixtureModel::load(path.toStdString());
+    if (!model.scaleSelection.empty()) {
+      showError(tr("Model"), tr("%1 classifies points at %2 scales; the window classifies voxels. Use "
+                                "lidarscope-cli classify or eval with it.")
+                                 .arg(QFileInfo(path).fileName(), QString::fromStdString(model.scaleSelection)));
+      return false;
+    }
+    m_model = std::move(model);
+    m_modelError.clear();
+    m_parameters->setModelName(QFileInfo(path).fileName());
+    m_status->setText(tr("Classifier model %1 loaded").arg(QFileInfo(path).fileName()));
+    return true;
+  } catch (const std::exception& error) {
+    showError(tr("Model"), QString::fromUtf8(error.what()));
+    return false;
+  }
+}
+
 bool MainWindow::restoreLastSession() {
   QSettings settings;
   const QStringList recent = settings.value("recentFiles").toStringList();
@@ -299,7 +326,7 @@ bool MainWindow::compute() {
     // A model fits only the settings it was trained with: say so rather than mislabel.
     const auto differences = m_model->mismatches(settings);
     if (!differences.empty()) {
-      showError(tr("Compute"), tr("The bundled model was trained with other settings: %1. Use its settings "
+      showError(tr("Compute"), tr("The classifier model was trained with other settings: %1. Use its settings "
                                   "(Reset parameters) or the threshold classifier.")
                                    .arg(QString::fromStdString(differences.front())));
       return false;

@@ -34,6 +34,10 @@ class MainWindow : public QMainWindow {
 
   /// Starts loading `path` in the background (false when another task runs).
   bool openFile(const QString& path);
+  /// Uses the mixture model in `path` (from `lidarscope-cli train`) for Compute; false, with the
+  /// reason shown, for a bad file or a model trained on per-point scales (the window classifies
+  /// voxels). The previous model stays on failure.
+  bool loadModelFile(const QString& path);
   /// Reopens the cloud of the last session (the most recent file, if it still exists) with the
   /// colouring it was shown in. False when there is none.
   bool restoreLastSession();

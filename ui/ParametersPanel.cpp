@@ -163,4 +163,8 @@ void ParametersPanel::setClassifierSettings(const ClassifierSettings& c) {
 
 void ParametersPanel::setBusy(bool busy) { m_compute->setEnabled(!busy); }
 
+void ParametersPanel::setModelName(const QString& name) {
+  m_useModel->setText(tr("Gaussian mixtures (%1)").arg(name));
+}
+
 }  // namespace lidarscope::ui

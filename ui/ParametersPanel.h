@@ -29,6 +29,8 @@ class ParametersPanel : public QWidget {
   void setAnalysisSettings(const core::AnalysisSettings& settings);
   void setClassifierSettings(const ClassifierSettings& settings);
   void setBusy(bool busy);
+  /// Names the mixture model the radio button stands for ("bundled model", a file name).
+  void setModelName(const QString& name);
   /// For tests and the threshold shortcut: slider values 0..100.
   QSlider* linearSlider() const { return m_linear; }
   QSlider* surfaceSlider() const { return m_surface; }

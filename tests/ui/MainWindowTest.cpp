@@ -16,6 +16,8 @@
 #include <functional>
 #include <memory>
 
+#include "core/classify/MixtureClassifier.h"
+#include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
 #include "core/ndt/NdtOctree.h"
 #include "tests/support/SyntheticClouds.h"
@@ -118,6 +120,25 @@ TEST(MainWindow, TheLastSessionsCloudAndColouringComeBack) {
   QSettings().setValue("recentFiles", QStringList{QStringLiteral("/nonexistent/cloud.pcd")});
   MainWindow third;
   EXPECT_FALSE(third.restoreLastSession()) << "a vanished file is not reopened";
+}
+
+TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
+  MainWindow window;
+  window.show();
+  const std::string dir = test::makeTempDir();
+  std::ofstream(dir + "/bad.json") << "{ not json";
+  EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/bad.json")));
+  EXPECT_TRUE(window.statusText().contains("bad.json")) << window.statusText().toStdString();
+  // A copy of the bundled model with other training settings: Compute must then refuse the panel's.
+  core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
+  model.supportRadius = 0.6;
+  model.save(dir + "/r06.json");
+  ASSERT_TRUE(window.loadModelFile(QString::fromStdString(dir + "/r06.json")));
+  ASSERT_TRUE(openScene(window));
+  EXPECT_FALSE(window.compute()) << "the loaded model, trained at 0.6 m, refuses 0.4 m";
+  model.scaleSelection = "mitra";
+  model.save(dir + "/mitra.json");
+  EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/mitra.json")));
 }
 
 TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
