@@ -41,6 +41,16 @@ void writeComponentsCsv(const std::string& path, const core::VoxelGrouping& grou
   }
   file.commit();
 }
+/// Points per class (last entry: unknown); classes indexed by pointToClass[p], or by p when null.
+std::vector<std::size_t> pointsPerClass(const core::VoxelClasses& classes,
+                                        const std::vector<std::uint32_t>* pointToClass, std::size_t points) {
+  std::vector<std::size_t> counts(classes.names.size() + 1, 0);
+  for (std::size_t p = 0; p < points; ++p) {
+    const std::uint8_t label = classes.label[pointToClass != nullptr ? (*pointToClass)[p] : p];
+    ++counts[label == core::kUnknownClass ? classes.names.size() : label];
+  }
+  return counts;
+}
 }  // namespace
 
 CommandRunner addClassifyCommand(CLI::App& cli) {
@@ -85,10 +95,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       classifySeconds = secondsSince(classifyStart);
       core::attachScales(read.cloud, scales, settings.threads);
       core::attachClassesToPoints(nullptr, classes, read.cloud);
-      perClass.assign(classes.names.size() + 1, 0);
-      for (std::uint8_t label : classes.label) {
-        ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
-      }
+      perClass = pointsPerClass(classes, nullptr, read.cloud.size());
     } else {
       core::FeatureRun run;
       run.run(read.cloud, settings, task);
@@ -108,11 +115,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
         }
         writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
       }
-      perClass.assign(classes.names.size() + 1, 0);
-      for (std::uint32_t voxel : run.grid().pointVoxel()) {
-        const std::uint8_t label = classes.label[voxel];
-        ++perClass[label == core::kUnknownClass ? classes.names.size() : label];
-      }
+      perClass = pointsPerClass(classes, &run.grid().pointVoxel(), read.cloud.size());
     }
     core::io::writeCloud(arguments->output, read.cloud, task);
     if (arguments->common.json) {

@@ -3,6 +3,7 @@
 // Ctrl-C as cancellation.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -57,11 +58,14 @@ void installSignalHandlers();
 /// A TaskContext that prints a progress line on stderr when --progress is given.
 core::TaskContext makeTask(const CommonOptions& options);
 
-/// Median of timings (the upper one of an even count), for --repeat.
+/// Median (the upper one of an even count; 0 when empty), for --repeat and summaries.
 double median(std::vector<double> values);
 
 /// Seconds since start, for the JSON timings.
 double secondsSince(std::chrono::steady_clock::time_point start);
+
+/// "X,Y,Z" -> point; ParameterError naming `what` and the text otherwise.
+Eigen::Vector3d parsePoint(const std::string& text, const std::string& what);
 
 /// JSON of bounds {min:[x,y,z], max:[x,y,z]}.
 nlohmann::json boundsJson(const core::Bounds& bounds);

@@ -8,7 +8,6 @@
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
-#include "app/cli/ScaleOptions.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
 #include "core/ndt/OccupancyEvaluation.h"

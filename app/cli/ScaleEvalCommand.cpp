@@ -100,7 +100,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
                                  {"median_deg", error.medianDegrees},
                                  {"p90_deg", error.p90Degrees},
                                  {"missing", error.missing},
-                                 {"median_radius", radii.empty() ? 0.0 : median(radii)},
+                                 {"median_radius", median(radii)},
                                  {"select_s", seconds}};
       if (error.meanDegrees < bestMean) {
         bestMean = error.meanDegrees;
@@ -108,7 +108,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
       }
       if (!arguments->common.json) {
         std::printf("%-16s mean %6.2f deg  median %6.2f  p90 %6.2f  radius %.3f m  %.2f s\n", candidate.name.c_str(),
-                    error.meanDegrees, error.medianDegrees, error.p90Degrees, radii.empty() ? 0.0 : median(radii),
+                    error.meanDegrees, error.medianDegrees, error.p90Degrees, median(radii),
                     seconds);
       }
     }

@@ -1,6 +1,6 @@
 #include "app/cli/ScaleOptions.h"
 
-#include <sstream>
+#include "app/cli/CliSupport.h"
 
 #include "core/common/Error.h"
 
@@ -24,18 +24,6 @@ void addScaleFlags(CLI::App& command, ScaleOptions& options) {
   command.add_option("--curvature", options.curvature, "Mitra's curvature: normal-variance|gumhold")
       ->check(CLI::IsMember({"normal-variance", "gumhold"}));
   command.add_option("--origin", options.origin, "Sensor origin X,Y,Z: normals turn toward it");
-}
-
-Eigen::Vector3d parsePoint(const std::string& text, const std::string& what) {
-  std::istringstream in(text);
-  Eigen::Vector3d point;
-  char comma1 = 0;
-  char comma2 = 0;
-  if (!(in >> point.x() >> comma1 >> point.y() >> comma2 >> point.z()) || comma1 != ',' || comma2 != ',' ||
-      !point.allFinite()) {
-    throw core::ParameterError(what + " '" + text + "' is not X,Y,Z");
-  }
-  return point;
 }
 
 core::ScaleParameters scaleParametersFrom(const ScaleOptions& options, core::ScaleMethod method, int threads) {

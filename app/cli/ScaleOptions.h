@@ -19,7 +19,5 @@ struct ScaleOptions {
 void addScaleFlags(CLI::App& command, ScaleOptions& options);
 /// Validated parameters for `method` (ParameterError on bad values).
 core::ScaleParameters scaleParametersFrom(const ScaleOptions& options, core::ScaleMethod method, int threads);
-/// "X,Y,Z" -> vector; ParameterError naming the text otherwise.
-Eigen::Vector3d parsePoint(const std::string& text, const std::string& what);
 
 }  // namespace lidarscope::app

@@ -39,8 +39,6 @@ void writeTraces(const std::string& path, const std::vector<std::uint32_t>& poin
   }
   file.commit();
 }
-
-double medianOf(std::vector<double> values) { return values.empty() ? 0.0 : median(std::move(values)); }
 }  // namespace
 
 CommandRunner addScalesCommand(CLI::App& cli) {
@@ -99,8 +97,8 @@ CommandRunner addScalesCommand(CLI::App& cli) {
                                       {"with_scale", radii.size()},
                                       {"converged_fraction", convergedFraction},
                                       {"mean_iterations", result.meanIterations},
-                                      {"median_radius", medianOf(radii)},
-                                      {"median_k", medianOf(ks)},
+                                      {"median_radius", median(radii)},
+                                      {"median_k", median(ks)},
                                       {"read_s", readSeconds},
                                       {"select_s", selectSeconds},
                                       {"total_s", totalSeconds}};
@@ -108,7 +106,7 @@ CommandRunner addScalesCommand(CLI::App& cli) {
     } else {
       std::printf("%zu points, %s: median radius %.3f m (k %.0f), %.1f %% converged in %.1f iterations on average; "
                   "%.3f s; wrote %s\n",
-                  read.cloud.size(), arguments->select.c_str(), medianOf(radii), medianOf(ks), 100.0 * convergedFraction,
+                  read.cloud.size(), arguments->select.c_str(), median(radii), median(ks), 100.0 * convergedFraction,
                   result.meanIterations, selectSeconds, arguments->output.c_str());
     }
     return 0;

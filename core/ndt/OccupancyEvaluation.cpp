@@ -7,6 +7,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/analysis/Quantiles.h"
 #include "core/common/Error.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
@@ -17,14 +18,6 @@ namespace lidarscope::core {
 namespace {
 double seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double medianOf(std::vector<double> values) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  return values[values.size() / 2];
 }
 
 std::unique_ptr<OccupancyModel> buildModel(OccupancyModelKind kind, const PointCloud& cloud,
@@ -240,8 +233,8 @@ OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vect
       const ThresholdPoint operating = thresholdCurve(samples[run], {result.threshold}).front();
       result.accuracy = operating.accuracy;
       result.precision = operating.precision;
-      result.buildSeconds = medianOf(buildTimes[run]);
-      result.cells = static_cast<std::size_t>(medianOf(cellCounts[run]));
+      result.buildSeconds = quantiles(buildTimes[run]).median;
+      result.cells = static_cast<std::size_t>(quantiles(cellCounts[run]).median);
       result.queriesPerSecond =
           queryTime[run] > 0.0 ? static_cast<double>(samples[run].scores.size()) / queryTime[run] : 0.0;
       report.results.push_back(std::move(result));

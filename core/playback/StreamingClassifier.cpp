@@ -80,22 +80,22 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
 
   // Dirty voxels: occupied voxels whose cube holds a touched voxel (the cube is symmetric).
   ++m_generation;
-  const auto visitCube = [&](std::uint32_t centre, auto&& onVoxel) {
-    const VoxelKey c = m_grid.key(centre);
-    for (std::int32_t dk = -h; dk <= h; ++dk) {
-      for (std::int32_t dj = -h; dj <= h; ++dj) {
-        for (std::int32_t di = -h; di <= h; ++di) {
-          ++m_update.reads;
-          if (const auto u = m_grid.find({c.i + di, c.j + dj, c.k + dk})) {
-            onVoxel(*u);
-          }
-        }
-      }
-    }
-  };
   if (m_method == StreamingMethod::Incremental) {
     incrementalUpdate(touched, firstNew);
   } else {
+    const auto visitCube = [&](std::uint32_t centre, auto&& onVoxel) {
+      const VoxelKey c = m_grid.key(centre);
+      for (std::int32_t dk = -h; dk <= h; ++dk) {
+        for (std::int32_t dj = -h; dj <= h; ++dj) {
+          for (std::int32_t di = -h; di <= h; ++di) {
+            ++m_update.reads;
+            if (const auto u = m_grid.find({c.i + di, c.j + dj, c.k + dk})) {
+              onVoxel(*u);
+            }
+          }
+        }
+      }
+    };
     for (std::uint32_t t : touched) {
       visitCube(t, [&](std::uint32_t u) {
         if (mark(u)) {
