@@ -1,7 +1,6 @@
 #include "app/cli/ScaleOptions.h"
 
 #include "app/cli/CliSupport.h"
-
 #include "core/common/Error.h"
 
 namespace lidarscope::app {
