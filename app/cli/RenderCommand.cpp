@@ -29,6 +29,7 @@ struct RenderArguments {
   std::string ellipsoids;  ///< "", "grid" or "octree"
   core::NdtOptions ndt;
   double sigma = 1.0;
+  int frames = 0;  ///< > 0: also time this many orbit frames (interaction cost)
   ClassifierChoice classifier;
   CommonOptions common;
   AnalysisOptions analysis;
@@ -55,6 +56,9 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   command->add_option("--ellipsoids", arguments->ellipsoids,
                       "Draw NDT cells as ellipsoids coloured by class: grid|octree (--cell, --sigma)")
       ->check(CLI::IsMember({"grid", "octree"}));
+  command->add_option("--frames", arguments->frames,
+                      "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
+      ->check(CLI::Range(1, 10000));
   command->add_option("--cell", arguments->ndt.cellSize, "NDT cell size in metres (default 1)");
   command->add_option("--sigma", arguments->sigma, "Ellipsoid semi-axes in standard deviations (default 1)")
       ->check(CLI::PositiveNumber);
@@ -102,12 +106,16 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
+    const double frameSeconds =
+        arguments->frames > 0 ? ui::orbitFrameSeconds(scene, arguments->width, arguments->height, arguments->frames) : 0.0;
     ui::writePng(image, arguments->output);
     if (arguments->common.json) {
       const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
                                       {"points", cloud.size()}, {"color", by},
                                       {"width", image.width}, {"height", image.height},
                                       {"ellipsoids", ellipsoids},
+                                      {"drawn_points", (cloud.size() + scene.drawnStride() - 1) / scene.drawnStride()},
+                                      {"frame_ms", 1000.0 * frameSeconds},
                                       {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {

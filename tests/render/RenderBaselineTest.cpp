@@ -7,7 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include "core/classify/ThresholdClassifier.h"
+#include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "core/classify/VoxelClasses.h"
 #include "core/ndt/NdtGrid.h"
@@ -162,6 +166,27 @@ TEST(RenderBaseline, NdtClassColoursReachThePixels) {
   EXPECT_GT(green, 1000U) << "floor cells are green";
   EXPECT_GT(cyan, 500U) << "wall cells are cyan";
   EXPECT_LT(red, 50U) << "no rough cells on flat patches";
+}
+
+TEST(RenderBaseline, OrbitFramesTurnTheCameraAndAreTimed) {
+  const core::PointCloud scene = classifiedScene();
+  CloudScene view;
+  view.setCloud(scene);
+  view.setCamera(CameraPreset::Iso);
+  vtkCamera* camera = view.renderer()->GetActiveCamera();
+  double before[3];
+  camera->GetPosition(before);
+  const double seconds = orbitFrameSeconds(view, 160, 120, 18);
+  double after[3];
+  camera->GetPosition(after);
+  EXPECT_GT(seconds, 0.0);
+  // 18 frames of 5 degrees: the camera has swung 90 degrees about the focal point.
+  double focal[3];
+  camera->GetFocalPoint(focal);
+  const Eigen::Vector3d a = Eigen::Vector3d(before[0], before[1], before[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
+  const Eigen::Vector3d b = Eigen::Vector3d(after[0], after[1], after[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
+  EXPECT_NEAR(std::acos(a.normalized().dot(b.normalized())) * 180.0 / M_PI, 90.0, 30.0);
+  EXPECT_THROW(orbitFrameSeconds(view, 160, 120, 0), core::ParameterError);
 }
 
 }  // namespace

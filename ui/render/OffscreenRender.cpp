@@ -1,7 +1,10 @@
 #include "ui/render/OffscreenRender.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -15,6 +18,29 @@
 #include "core/common/Error.h"
 
 namespace lidarscope::ui {
+
+double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames) {
+  if (frames < 1) {
+    throw core::ParameterError("frames must be at least 1");
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(scene.renderer());
+  window->Render();  // first frame: buffers uploaded to the GL
+  std::vector<double> times;
+  for (int f = 0; f < frames; ++f) {
+    scene.renderer()->GetActiveCamera()->Azimuth(5.0);
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  window->RemoveRenderer(scene.renderer());
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  return times[times.size() / 2];
+}
 
 RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   if (width < 16 || height < 16 || width > 16384 || height > 16384) {

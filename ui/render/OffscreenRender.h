@@ -19,6 +19,9 @@ struct RgbImage {
 /// Renders `scene` at width x height (multisampling off, so images repeat exactly).
 RgbImage renderOffscreen(CloudScene& scene, int width, int height);
 
+/// Interaction cost: renders `scene` once (upload), then `frames` times while orbiting the camera
+/// by 5 degrees a frame, in one offscreen window; returns the median seconds per orbit frame.
+double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames);
 /// Writes a PNG atomically (temporary + rename). Throws core::IoError.
 void writePng(const RgbImage& image, const std::string& path);
 /// Reads a PNG into RGB. Throws core::IoError.
