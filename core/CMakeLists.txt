@@ -51,6 +51,7 @@ add_library(lidarscope_core STATIC
   pipeline/FeaturePipeline.cpp
   playback/Playback.cpp
   playback/StreamingClassifier.cpp
+  report/ReportTables.cpp
   scale/MitraRadius.cpp
   scale/RadiusShells.cpp
   scale/ScaleSelection.cpp
@@ -58,6 +59,7 @@ add_library(lidarscope_core STATIC
   settings/AnalysisSettings.cpp
   support/DirectSupport.cpp
   support/FastSupport.cpp
+  support/SupportTiming.cpp
   support/ScanOrder.cpp
   support/ScanSupport.cpp
   support/SupportMethod.cpp

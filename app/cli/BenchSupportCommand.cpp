@@ -2,7 +2,6 @@
 // per method (the seed's figure), with reads, reuse and the gap histograms.
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -10,7 +9,8 @@
 #include "app/cli/Commands.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
-#include "core/support/SupportSums.h"
+#include "core/report/ReportTables.h"
+#include "core/support/SupportTiming.h"
 
 namespace lidarscope::app {
 
@@ -55,81 +55,51 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
   addAnalysisFlags(*command, arguments->analysis);
   return [arguments]() {
     const core::AnalysisSettings base = settingsFrom(arguments->analysis, arguments->common);
-    std::vector<core::SupportMethod> methods;
+    core::SupportTimingOptions options;
+    options.methods.clear();
     for (const auto& name : splitList(arguments->methods)) {
       const auto method = core::methodFromName(name);
       if (!method) {
         throw core::ParameterError("unknown method '" + name + "' (direct, default, optimized, fast)");
       }
-      methods.push_back(*method);
+      options.methods.push_back(*method);
     }
-    std::vector<double> radii;
+    options.radii.clear();
     for (const auto& text : splitList(arguments->radii)) {
-      radii.push_back(std::stod(text));
-      core::supportHalfWidth(radii.back(), base.voxelSize);
+      options.radii.push_back(std::stod(text));
     }
+    options.scanAxis = base.scanAxis;
+    options.threads = base.threads;
+    options.repeat = arguments->repeat;
+    options.validate(base.voxelSize);
     auto task = makeTask(arguments->common);
     const auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
     core::VoxelGrid grid(base.voxelSize);
     grid.build(read.cloud, task);
-    grid.find({0, 0, 0});  // the hash index, outside the timings
-    std::string csv = "method,radius,k,voxels,seconds,us_per_voxel,reads_per_voxel,reuse_fraction\n";
-    std::string histograms = "method,radius,axis,gap,count\n";
-    nlohmann::json runs = nlohmann::json::array();
-    core::SupportResult result;
-    for (const double radius : radii) {
-      for (const auto method : methods) {
-        core::SupportParameters parameters;
-        parameters.radius = radius;
-        parameters.method = method;
-        parameters.scanAxis = base.scanAxis;
-        parameters.threads = base.threads;
-        std::vector<double> seconds;
-        for (int r = 0; r < arguments->repeat; ++r) {
-          core::computeSupportSums(grid, parameters, result, task);
-          seconds.push_back(result.stats.seconds);
-        }
-        const double medianSeconds = median(seconds);
-        const auto& stats = result.stats;
-        const std::string name(core::methodName(method));
-        char line[256];
-        std::snprintf(line, sizeof(line), "%s,%g,%d,%llu,%.6f,%.4f,%.2f,%.4f\n", name.c_str(), radius,
-                      stats.k, static_cast<unsigned long long>(stats.voxels), medianSeconds,
-                      1e6 * medianSeconds / static_cast<double>(stats.voxels), stats.readsPerVoxel(),
-                      stats.reuseFraction());
-        csv += line;
-        for (int axis = 0; axis < 3; ++axis) {
-          for (std::size_t gap = 0; gap < stats.gapHistogram[axis].size(); ++gap) {
-            if (stats.gapHistogram[axis][gap] > 0) {
-              histograms += name + "," + std::to_string(radius) + "," + "xyz"[axis] + "," +
-                            (gap + 1 == stats.gapHistogram[axis].size() ? std::string("none")
-                                                                       : std::to_string(gap)) +
-                            "," + std::to_string(stats.gapHistogram[axis][gap]) + "\n";
-            }
-          }
-        }
-        runs.push_back({{"method", name}, {"radius", radius}, {"k", stats.k},
-                        {"seconds", medianSeconds}, {"reads_per_voxel", stats.readsPerVoxel()},
-                        {"reuse_fraction", stats.reuseFraction()}});
-        if (!arguments->common.json) {
-          std::fprintf(stderr, "%s", line);
-        }
-      }
-    }
+    const std::vector<core::SupportTiming> timings = core::timeSupportMethods(grid, options, task);
+    const std::string csv = core::supportTimingCsv(timings);
     core::io::AtomicFile out(arguments->output);
     out.write(csv);
     out.commit();
     if (!arguments->histogramOutput.empty()) {
       core::io::AtomicFile hist(arguments->histogramOutput);
-      hist.write(histograms);
+      hist.write(core::gapHistogramCsv(timings));
       hist.commit();
     }
     if (arguments->common.json) {
+      nlohmann::json runs = nlohmann::json::array();
+      for (const core::SupportTiming& t : timings) {
+        runs.push_back({{"method", std::string(core::methodName(t.method))}, {"radius", t.radius},
+                        {"k", t.stats.k}, {"seconds", t.seconds}, {"reads_per_voxel", t.stats.readsPerVoxel()},
+                        {"reuse_fraction", t.stats.reuseFraction()}});
+      }
       std::printf("%s\n", nlohmann::json{{"points", read.cloud.size()},
                                          {"voxels", grid.voxelCount()},
                                          {"runs", runs}}
                                 .dump(2)
                                 .c_str());
+    } else {
+      std::fprintf(stderr, "%s", csv.c_str());
     }
     return 0;
   };

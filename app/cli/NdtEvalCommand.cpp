@@ -11,6 +11,7 @@
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
 #include "core/ndt/OccupancyEvaluation.h"
+#include "core/report/ReportTables.h"
 
 namespace lidarscope::app {
 
@@ -35,22 +36,9 @@ void writeCurves(const std::string& dir, const core::OccupancyEvaluation& report
   core::io::AtomicFile roc(dir + "/roc.csv");
   core::io::AtomicFile accuracy(dir + "/accuracy.csv");
   core::io::AtomicFile precision(dir + "/precision.csv");
-  roc.write("model,cell,threshold,tpr,fpr\n");
-  accuracy.write("model,cell,threshold,accuracy\n");
-  precision.write("model,cell,threshold,precision\n");
-  char line[256];
-  for (const core::OccupancyModelResult& r : report.results) {
-    const std::string model(core::occupancyModelName(r.model));
-    for (const core::ThresholdPoint& p : r.curve) {
-      int n = std::snprintf(line, sizeof line, "%s,%g,%g,%.6f,%.6f\n", model.c_str(), r.cellSize, p.threshold,
-                            p.truePositiveRate, p.falsePositiveRate);
-      roc.write(line, static_cast<std::size_t>(n));
-      n = std::snprintf(line, sizeof line, "%s,%g,%g,%.6f\n", model.c_str(), r.cellSize, p.threshold, p.accuracy);
-      accuracy.write(line, static_cast<std::size_t>(n));
-      n = std::snprintf(line, sizeof line, "%s,%g,%g,%.6f\n", model.c_str(), r.cellSize, p.threshold, p.precision);
-      precision.write(line, static_cast<std::size_t>(n));
-    }
-  }
+  roc.write(core::rocCsv(report));
+  accuracy.write(core::accuracyCsv(report));
+  precision.write(core::precisionCsv(report));
   roc.commit();
   accuracy.commit();
   precision.commit();

@@ -9,6 +9,7 @@
 #include "app/cli/ModelOptions.h"
 #include "core/io/AtomicFile.h"
 #include "core/playback/Playback.h"
+#include "core/report/ReportTables.h"
 
 namespace lidarscope::app {
 
@@ -25,16 +26,7 @@ struct PlaybackArguments {
 
 void writeVoxelTimes(const std::string& path, const core::PlaybackReport& report) {
   core::io::AtomicFile file(path);
-  file.write("voxel,created_s,first_classified_s,last_classified_s,latency_ms\n");
-  char line[160];
-  for (std::size_t v = 0; v < report.times.size(); ++v) {
-    const core::VoxelTimes& t = report.times[v];
-    const int n = t.firstClassified >= 0.0
-                      ? std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%.6f,%.3f\n", v, t.created, t.firstClassified,
-                                      t.lastClassified, 1000.0 * (t.firstClassified - t.created))
-                      : std::snprintf(line, sizeof line, "%zu,%.6f,,,\n", v, t.created);
-    file.write(line, static_cast<std::size_t>(n));
-  }
+  file.write(core::voxelTimesCsv(report.times));
   file.commit();
 }
 }  // namespace
