@@ -10,6 +10,7 @@
 #include "app/cli/ScaleOptions.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
+#include "core/report/ReportTables.h"
 
 namespace lidarscope::app {
 
@@ -27,16 +28,7 @@ struct ScalesArguments {
 void writeTraces(const std::string& path, const std::vector<std::uint32_t>& points,
                  const core::ScaleResult& result) {
   core::io::AtomicFile file(path);
-  file.write("point,iteration,k,curvature,density,optimal_radius,target_k\n");
-  char line[256];
-  for (std::size_t t = 0; t < points.size(); ++t) {
-    int iteration = 0;
-    for (const core::ScaleIteration& step : result.traces[t]) {
-      const int n = std::snprintf(line, sizeof line, "%u,%d,%d,%.6g,%.6g,%.6g,%d\n", points[t], ++iteration,
-                                  step.k, step.curvature, step.density, step.optimalRadius, step.targetK);
-      file.write(line, static_cast<std::size_t>(n));
-    }
-  }
+  file.write(core::scaleTraceCsv(points, result.traces));
   file.commit();
 }
 }  // namespace

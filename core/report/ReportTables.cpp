@@ -97,4 +97,17 @@ std::string voxelTimesCsv(const std::vector<VoxelTimes>& times) {
   return csv;
 }
 
+std::string scaleTraceCsv(const std::vector<std::uint32_t>& points,
+                          const std::vector<std::vector<ScaleIteration>>& traces) {
+  std::string csv = "point,iteration,k,curvature,density,optimal_radius,target_k\n";
+  for (std::size_t t = 0; t < points.size() && t < traces.size(); ++t) {
+    int iteration = 0;
+    for (const ScaleIteration& step : traces[t]) {
+      appendLine(csv, "%u,%d,%d,%.6g,%.6g,%.6g,%d\n", points[t], ++iteration, step.k, step.curvature, step.density,
+                 step.optimalRadius, step.targetK);
+    }
+  }
+  return csv;
+}
+
 }  // namespace lidarscope::core

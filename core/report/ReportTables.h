@@ -7,6 +7,7 @@
 
 #include "core/ndt/OccupancyEvaluation.h"
 #include "core/playback/Playback.h"
+#include "core/scale/ScaleSelection.h"
 #include "core/support/SupportTiming.h"
 
 namespace lidarscope::core {
@@ -25,5 +26,10 @@ std::string precisionCsv(const OccupancyEvaluation& report);
 
 /// voxel,created_s,first_classified_s,last_classified_s,latency_ms (empty: never classified)
 std::string voxelTimesCsv(const std::vector<VoxelTimes>& times);
+
+/// point,iteration,k,curvature,density,optimal_radius,target_k: the Mitra iterations of each
+/// traced point (`traces[t]` belongs to `points[t]`), iteration counted from 1.
+std::string scaleTraceCsv(const std::vector<std::uint32_t>& points,
+                          const std::vector<std::vector<ScaleIteration>>& traces);
 
 }  // namespace lidarscope::core

@@ -323,6 +323,34 @@ ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& paramet
   return result;
 }
 
+ScaleProbe::ScaleProbe(const PointCloud& cloud, ScaleParameters parameters)
+    : m_cloud(cloud), m_parameters(std::move(parameters)) {
+  m_parameters.validate();
+  m_index = std::make_unique<PointIndex>(cloud);
+}
+
+ScaleProbe::~ScaleProbe() = default;
+
+ScaleProbe::Result ScaleProbe::probe(std::uint32_t point) const {
+  if (point >= m_cloud.size()) {
+    throw ParameterError("point " + std::to_string(point) + " is beyond the cloud's " +
+                         std::to_string(m_cloud.size()) + " points");
+  }
+  // The index answers in sorted positions: find the point's (one linear pass, far below a query).
+  std::uint32_t position = 0;
+  while (m_index->originalIndex(position) != point) {
+    ++position;
+  }
+  Result result;
+  Selector selector{*m_index, m_parameters, {}, {}};
+  selector.select(position, result.scale, result.feature, &result.trace);
+  if (m_parameters.sensorOrigin) {
+    const Eigen::Vector3f sensor = (*m_parameters.sensorOrigin - m_cloud.origin()).cast<float>();
+    orientNormal(result.feature, m_cloud.localPoint(point), sensor);
+  }
+  return result;
+}
+
 void attachScales(PointCloud& cloud, const ScaleResult& result, int threads) {
   if (result.scales.size() != cloud.size()) {
     throw ParameterError("the scales were selected for another cloud");

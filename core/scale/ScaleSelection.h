@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -102,6 +103,35 @@ struct ScaleResult {
 /// Points with fewer than 3 neighbours get invalid features.
 ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters,
                          TaskContext& task = TaskContext::none());
+
+class PointIndex;
+
+/// Scale selection for one point at a time over an index built once: the window's picked point
+/// (its radius, normal and convergence trace) without selecting every point again. probe(i) is
+/// what selectScales gives point i, trace included.
+class ScaleProbe {
+ public:
+  struct Result {
+    PointScale scale;
+    EigenFeature feature;  ///< e2 oriented as selectScales orients it
+    std::vector<ScaleIteration> trace;  ///< Mitra only
+  };
+  /// Builds the index (O(n log n)); `cloud` must outlive the probe. Throws ParameterError.
+  ScaleProbe(const PointCloud& cloud, ScaleParameters parameters);
+  ~ScaleProbe();
+  ScaleProbe(const ScaleProbe&) = delete;
+  ScaleProbe& operator=(const ScaleProbe&) = delete;
+
+  /// Throws ParameterError for a point beyond the cloud.
+  Result probe(std::uint32_t point) const;
+  const PointCloud& cloud() const { return m_cloud; }
+  const ScaleParameters& parameters() const { return m_parameters; }
+
+ private:
+  const PointCloud& m_cloud;
+  ScaleParameters m_parameters;
+  std::unique_ptr<PointIndex> m_index;
+};
 
 /// Writes the per-point fields: scale_radius, scale_k, scale_iterations, scale_converged,
 /// curvature, density, and every feature at the chosen scale (the names of FeatureRun's fields,

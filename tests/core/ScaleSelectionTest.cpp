@@ -182,6 +182,32 @@ TEST(ScaleSelection, TracesFollowTheDampenedIteration) {
   }
 }
 
+TEST(ScaleSelection, AProbeOfOnePointIsWhatTheWholeSelectionChose) {
+  const PointCloud cloud = synthetic(SyntheticShape::Crease, 3000, 0.01);
+  ScaleParameters p;
+  p.mitra.sensorNoise = 0.01;
+  p.sensorOrigin = Eigen::Vector3d(0, 0, 5);
+  for (std::uint32_t i = 0; i < 3000; i += 211) {
+    p.tracePoints.push_back(i);
+  }
+  const ScaleResult all = selectScales(cloud, p);
+  const ScaleProbe probe(cloud, p);
+  for (std::size_t t = 0; t < p.tracePoints.size(); ++t) {
+    const std::uint32_t i = p.tracePoints[t];
+    const ScaleProbe::Result one = probe.probe(i);
+    EXPECT_EQ(one.scale.radius, all.scales[i].radius) << i;
+    EXPECT_EQ(one.scale.k, all.scales[i].k);
+    EXPECT_EQ(one.scale.iterations, all.scales[i].iterations);
+    EXPECT_EQ(one.feature.e2, all.features[i].e2) << "oriented the same way";
+    ASSERT_EQ(one.trace.size(), all.traces[t].size());
+    for (std::size_t s = 0; s < one.trace.size(); ++s) {
+      EXPECT_EQ(one.trace[s].k, all.traces[t][s].k);
+      EXPECT_EQ(one.trace[s].targetK, all.traces[t][s].targetK);
+    }
+  }
+  EXPECT_THROW(probe.probe(3000), ParameterError);
+}
+
 // algorithms.md: with gamma < 1 the k sequence converges. With the seed's fixed gamma it need not
 // (c1 = 1 on a noisy sphere: most points cycle between two k); halving on reversal always does.
 TEST(ScaleSelection, DampenedIterationConverges) {
