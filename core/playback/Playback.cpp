@@ -34,62 +34,84 @@ double latencyQuantile(const std::vector<VoxelTimes>& times, double q) {
   return latencies[index];
 }
 
-PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                        TaskContext& task) {
-  options.validate();
-  StreamingClassifier engine(options.settings, options.method, model);
-  PlaybackReport report;
-  report.points = cloud.size();
-  double previousFinish = 0.0;
-  task.reportProgress(0.0, "playback");
-  for (std::size_t begin = 0; begin < cloud.size(); begin += options.chunkPoints) {
-    task.checkCancelled();
-    const std::size_t end = std::min(cloud.size(), begin + options.chunkPoints);
-    // Arrival of point p: p / rate; as fast as possible: the chunk arrives when the engine is free.
-    const auto arrival = [&](std::size_t p) {
-      return options.rate > 0.0 ? static_cast<double>(p) / options.rate : previousFinish;
-    };
-    const double ready = options.rate > 0.0 ? arrival(end - 1) : previousFinish;
-    const std::size_t firstNewVoxel = engine.grid().voxelCount();
-    const std::size_t firstPoint = engine.grid().pointCount();
-    const auto start = std::chrono::steady_clock::now();
-    const ChunkUpdate& update =
-        engine.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, end - begin);
-    const double compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double finish = std::max(ready, previousFinish) + compute;
-    report.computeSeconds += compute;
-    report.reads += update.reads;
-    report.times.resize(engine.grid().voxelCount());
-    // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
-    std::vector<std::uint8_t> dated(engine.grid().voxelCount() - firstNewVoxel, 0);
-    for (std::size_t p = firstPoint; p < engine.grid().pointCount(); ++p) {
-      const std::uint32_t v = engine.grid().pointVoxel()[p];
-      if (v >= firstNewVoxel && dated[v - firstNewVoxel] == 0) {
-        dated[v - firstNewVoxel] = 1;
-        report.times[v].created = arrival(begin + (p - firstPoint));
-      }
-    }
-    for (std::size_t d = 0; d < update.dirty.size(); ++d) {
-      if (update.classified[d] != 0) {
-        VoxelTimes& t = report.times[update.dirty[d]];
-        if (t.firstClassified < 0.0) {
-          t.firstClassified = finish;
-        }
-        t.lastClassified = finish;
-      }
-    }
-    previousFinish = finish;
-    task.reportProgress(static_cast<double>(end) / static_cast<double>(cloud.size()), "playback");
+PlaybackSession::PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model)
+    : m_cloud(cloud), m_options((options.validate(), options)), m_engine(options.settings, options.method, model) {
+  m_report.points = cloud.size();
+}
+
+bool PlaybackSession::step() {
+  if (finished()) {
+    return false;
   }
-  report.voxels = engine.grid().voxelCount();
+  const std::size_t begin = m_position;
+  const std::size_t end = std::min(m_cloud.size(), begin + m_options.chunkPoints);
+  const double rate = m_options.rate;
+  // Arrival of point p: p / rate; as fast as possible: the chunk arrives when the engine is free.
+  const auto arrival = [&](std::size_t p) { return rate > 0.0 ? static_cast<double>(p) / rate : m_previousFinish; };
+  const double ready = arrival(end - 1);
+  const std::size_t firstNewVoxel = m_engine.grid().voxelCount();
+  const std::size_t firstPoint = m_engine.grid().pointCount();
+  const auto start = std::chrono::steady_clock::now();
+  const ChunkUpdate& update =
+      m_engine.ingest(m_cloud.x().data() + begin, m_cloud.y().data() + begin, m_cloud.z().data() + begin, end - begin);
+  const double compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double finish = std::max(ready, m_previousFinish) + compute;
+  m_report.computeSeconds += compute;
+  m_report.reads += update.reads;
+  m_report.times.resize(m_engine.grid().voxelCount());
+  // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
+  m_dated.assign(m_engine.grid().voxelCount() - firstNewVoxel, 0);
+  for (std::size_t p = firstPoint; p < m_engine.grid().pointCount(); ++p) {
+    const std::uint32_t v = m_engine.grid().pointVoxel()[p];
+    if (v >= firstNewVoxel && m_dated[v - firstNewVoxel] == 0) {
+      m_dated[v - firstNewVoxel] = 1;
+      m_report.times[v].created = arrival(begin + (p - firstPoint));
+    }
+  }
+  for (std::size_t d = 0; d < update.dirty.size(); ++d) {
+    if (update.classified[d] != 0) {
+      VoxelTimes& t = m_report.times[update.dirty[d]];
+      if (t.firstClassified < 0.0) {
+        t.firstClassified = finish;
+      }
+      t.lastClassified = finish;
+    }
+  }
+  m_previousFinish = finish;
+  m_position = end;
+  return true;
+}
+
+void PlaybackSession::advanceTo(std::size_t points, TaskContext& task) {
+  const double total = static_cast<double>(std::max<std::size_t>(1, m_cloud.size()));
+  while (m_position < points && !finished()) {
+    task.checkCancelled();
+    step();
+    task.reportProgress(static_cast<double>(m_position) / total, "playback");
+  }
+}
+
+PlaybackReport PlaybackSession::report() const {
+  PlaybackReport report = m_report;
+  report.voxels = m_engine.grid().voxelCount();
+  report.classifiedVoxels = 0;
   for (const VoxelTimes& t : report.times) {
     report.classifiedVoxels += t.firstClassified >= 0.0 ? 1 : 0;
   }
   report.t50 = latencyQuantile(report.times, 0.5);
   report.t90 = latencyQuantile(report.times, 0.9);
-  report.wallSeconds = previousFinish;
-  report.sustainableRate = report.computeSeconds > 0.0 ? static_cast<double>(cloud.size()) / report.computeSeconds : 0.0;
+  report.wallSeconds = m_previousFinish;
+  report.sustainableRate =
+      report.computeSeconds > 0.0 ? static_cast<double>(m_position) / report.computeSeconds : 0.0;
   return report;
+}
+
+PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
+                        TaskContext& task) {
+  PlaybackSession session(cloud, options, model);
+  task.reportProgress(0.0, "playback");
+  session.advanceTo(cloud.size(), task);
+  return session.report();
 }
 
 }  // namespace lidarscope::core

@@ -41,6 +41,40 @@ struct PlaybackReport {
   std::vector<VoxelTimes> times;  ///< per voxel of the final grid
 };
 
+/// A playback one chunk at a time: what playBack runs to the end and what the window steps
+/// through as the user plays, pauses and seeks. The cloud and model must outlive the session.
+class PlaybackSession {
+ public:
+  /// Throws ParameterError for bad options.
+  PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model);
+
+  /// Ingests the next chunk; false when every point has arrived.
+  bool step();
+  /// Steps until at least `points` points have arrived or the cloud ends (cancellable, progress
+  /// "playback" as the fraction of the cloud).
+  void advanceTo(std::size_t points, TaskContext& task = TaskContext::none());
+
+  std::size_t position() const noexcept { return m_position; }
+  bool finished() const noexcept { return m_position >= m_cloud.size(); }
+  const PointCloud& cloud() const noexcept { return m_cloud; }
+  const StreamingClassifier& engine() const noexcept { return m_engine; }
+  /// Per voxel of the grid so far.
+  const std::vector<VoxelTimes>& times() const noexcept { return m_report.times; }
+  /// Sum of the chunks' measured compute times so far.
+  double computeSeconds() const noexcept { return m_report.computeSeconds; }
+  /// The report of the points played so far (quantiles over the voxels classified so far).
+  PlaybackReport report() const;
+
+ private:
+  const PointCloud& m_cloud;
+  PlaybackOptions m_options;
+  StreamingClassifier m_engine;
+  PlaybackReport m_report;
+  std::size_t m_position = 0;
+  double m_previousFinish = 0.0;
+  std::vector<std::uint8_t> m_dated;
+};
+
 /// Plays `cloud` (acquisition order) through a new StreamingClassifier. Progress "playback".
 PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
                         TaskContext& task = TaskContext::none());

@@ -100,6 +100,41 @@ TEST(Playback, LatenciesAreOrderedAndBounded) {
   EXPECT_THROW(playBack(cloud, options, model), ParameterError);
 }
 
+// The window steps a session, seeks by replaying: its state at a point count is the batch's.
+TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
+  const PointCloud cloud = scene();
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  PlaybackOptions options;
+  options.settings.supportRadius = 0.3;
+  options.chunkPoints = 700;
+  PlaybackSession session(cloud, options, model);
+  session.advanceTo(2000);
+  EXPECT_EQ(session.position(), 2100U) << "whole chunks: the first boundary at or past 2000";
+  EXPECT_FALSE(session.finished());
+  while (session.step()) {
+  }
+  EXPECT_TRUE(session.finished());
+  EXPECT_FALSE(session.step());
+  const PlaybackReport stepped = session.report();
+  const PlaybackReport oneShot = playBack(cloud, options, model);
+  EXPECT_EQ(stepped.voxels, oneShot.voxels);
+  EXPECT_EQ(stepped.classifiedVoxels, oneShot.classifiedVoxels);
+  EXPECT_EQ(stepped.reads, oneShot.reads);
+  ASSERT_EQ(stepped.times.size(), oneShot.times.size());
+  for (std::size_t v = 0; v < stepped.times.size(); ++v) {
+    EXPECT_EQ(stepped.times[v].created, oneShot.times[v].created) << "creation depends on the rate only";
+    EXPECT_EQ(stepped.times[v].firstClassified >= 0.0, oneShot.times[v].firstClassified >= 0.0);
+  }
+  // Seeking back replays from the start: the same classes at the same point count.
+  PlaybackSession first(cloud, options, model);
+  first.advanceTo(2000);
+  PlaybackSession replay(cloud, options, model);
+  replay.advanceTo(2000);
+  EXPECT_EQ(replay.engine().grid().voxelCount(), first.engine().grid().voxelCount());
+  EXPECT_EQ(replay.engine().classes().label, first.engine().classes().label);
+  EXPECT_LT(first.engine().grid().voxelCount(), stepped.voxels);
+}
+
 TEST(Playback, LatencyQuantilesOfKnownTimes) {
   std::vector<VoxelTimes> times(10);
   for (int i = 0; i < 10; ++i) {
