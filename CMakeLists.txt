@@ -37,7 +37,7 @@ if(LIDARSCOPE_BUILD_UI)
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources IOImage
                InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2
                RenderingUI GUISupportQt)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent Charts Svg Test)
   add_subdirectory(ui)
 endif()
 if(NOT LIDARSCOPE_BUILD_FUZZERS)
