@@ -1,5 +1,6 @@
 # The application's libraries: render/ (VTK only) and the Qt widgets around it.
 add_subdirectory(render)
+add_subdirectory(plots)
 
 set(CMAKE_AUTOMOC ON)
 add_library(lidarscope_ui STATIC
@@ -8,10 +9,12 @@ add_library(lidarscope_ui STATIC
   Descriptions.cpp
   MainWindow.cpp
   ParametersPanel.cpp
+  PlaybackController.cpp
+  PlaybackPanel.cpp
   TaskRunner.cpp
 )
 target_link_libraries(lidarscope_ui
-  PUBLIC lidarscope_render Qt5::Widgets VTK::GUISupportQt
+  PUBLIC lidarscope_render lidarscope_plots Qt5::Widgets VTK::GUISupportQt
   PRIVATE Qt5::Concurrent VTK::RenderingOpenGL2 VTK::InteractionStyle)
 # Qt and VTK headers dominate the compile time of these few files.
 target_precompile_headers(lidarscope_ui PRIVATE <QtWidgets> <QVTKOpenGLNativeWidget.h>)

@@ -21,6 +21,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeView>
 #include <QVBoxLayout>
@@ -30,8 +31,16 @@
 #include "core/io/CloudIo.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
+#include "core/ndt/OccupancyEvaluation.h"
+#include "core/report/ReportTables.h"
 #include "core/scale/ScaleSelection.h"
+#include "core/support/SupportTiming.h"
 #include "ui/CloudView.h"
+#include "ui/PlaybackController.h"
+#include "ui/PlaybackPanel.h"
+#include "ui/plots/CsvTable.h"
+#include "ui/plots/PlotBuilders.h"
+#include "ui/plots/PlotsPanel.h"
 #include "ui/Descriptions.h"
 #include "ui/ParametersPanel.h"
 #include "ui/TaskRunner.h"
@@ -97,6 +106,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_cancel->setEnabled(false);
     m_parameters->setBusy(false);
   });
+  // A new result replaces what the view shows: the playback gives the view back first.
+  connect(m_tasks, &TaskRunner::workDone, this, [this]() { stopPlayback(); });
   connect(m_parameters, &ParametersPanel::computeRequested, this, [this]() { compute(); });
   connect(m_parameters, &ParametersPanel::classifierChanged, this, &MainWindow::reclassifyNow);
   connect(m_view, &CloudView::pointPicked, this, &MainWindow::inspectPoint);
@@ -173,6 +184,22 @@ void MainWindow::buildDocks() {
   inspectorDock->setObjectName("inspector");
   inspectorDock->setWidget(m_inspector);
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
+
+  m_plots = new PlotsPanel;
+  m_plotsDock = new QDockWidget(tr("Plots"), this);
+  m_plotsDock->setObjectName("plots");
+  m_plotsDock->setWidget(m_plots);
+  addDockWidget(Qt::BottomDockWidgetArea, m_plotsDock);
+  m_plotsDock->hide();  // until there is something to plot
+  connect(m_plots, &PlotsPanel::failed, this, &MainWindow::showError);
+
+  m_playbackPanel = new PlaybackPanel;
+  m_playbackDock = new QDockWidget(tr("Playback"), this);
+  m_playbackDock->setObjectName("playback");
+  m_playbackDock->setWidget(m_playbackPanel);
+  addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
+  m_playbackDock->hide();
+  connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
 
   auto* toolbar = addToolBar(tr("View"));
   toolbar->setObjectName("view");
@@ -251,6 +278,10 @@ void MainWindow::buildMenus() {
   });
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+  QMenu* docks = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+    docks->addAction(dock->toggleViewAction());
+  }
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
   analysis->addAction(tr("Select &scales per point (Mitra)"), this, [this]() { selectScales(); },
@@ -258,6 +289,26 @@ void MainWindow::buildMenus() {
   analysis->addAction(tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
                       QKeySequence(Qt::Key_F7));
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
+  analysis->addSeparator();
+  analysis->addAction(tr("&Play back in acquisition order"), this, [this]() { startPlayback(); },
+                      QKeySequence(Qt::Key_F8));
+  analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
+  analysis->addSeparator();
+  analysis->addAction(tr("&Time the support methods (plots)"), this, [this]() { benchmarkSupport(); });
+  analysis->addAction(tr("&Evaluate NDT accuracy against OctoMap (plots)"), this, [this]() { evaluateNdt(); });
+  analysis->addAction(tr("&Open a plot table..."), this, [this]() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"), QString(), tr("CSV (*.csv)"));
+    if (path.isEmpty()) {
+      return;
+    }
+    try {
+      m_plots->openTable(path);
+      showPlotsDock();
+    } catch (const std::exception& error) {
+      showError(tr("Plot"), QString::fromUtf8(error.what()));
+    }
+  });
+  analysis->addSeparator();
   analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
   analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
   refreshRecentMenu();
@@ -269,6 +320,8 @@ bool MainWindow::openFile(const QString& path) {
     auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
     return TaskRunner::Apply([this, loaded]() {
       m_loaded = std::move(*loaded);
+      m_scaledCloud.reset();
+      m_scaleProbe.reset();
       m_analysis.reset();
       m_view->scene().setCloud(*m_loaded->cloud);
       m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
@@ -360,15 +413,22 @@ bool MainWindow::selectScales(double noise) {
     return false;
   }
   // The worker copies the shown cloud (reclassifyNow, the only in-place writer, waits while busy).
-  std::shared_ptr<const core::PointCloud> shown =
-      m_analysis ? std::shared_ptr<const core::PointCloud>(m_analysis->cloud) : m_loaded->cloud;
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
   core::ScaleParameters parameters;
   parameters.mitra.sensorNoise = noise;
   parameters.sensorOrigin = shown->sensorOrigin;
   return m_tasks->start(tr("Scale selection"), [this, shown, parameters, path = m_loaded->path](core::TaskContext& task) {
     auto scaled = std::make_shared<core::PointCloud>(*shown);
-    core::attachScaleFields(*scaled, core::selectScales(*scaled, parameters, task));
-    return TaskRunner::Apply([this, scaled, path]() {
+    const core::ScaleResult result = core::selectScales(*scaled, parameters, task);
+    core::attachScaleFields(*scaled, result);
+    // Picked points are probed against the same index the selection used (built once here).
+    auto probe = std::make_shared<const core::ScaleProbe>(*scaled, parameters);
+    std::vector<float> radii(result.scales.size());
+    for (std::size_t p = 0; p < radii.size(); ++p) {
+      radii[p] = result.scales[p].radius;
+    }
+    auto histogram = std::make_shared<Plot>(scaleHistogramPlot(radii));
+    return TaskRunner::Apply([this, scaled, probe, histogram, path]() {
       if (!m_loaded || m_loaded->path != path) {
         return;  // another cloud was opened meanwhile
       }
@@ -377,9 +437,172 @@ bool MainWindow::selectScales(double noise) {
       } else {
         m_loaded->cloud = scaled;
       }
+      m_scaledCloud = scaled;
+      m_scaleProbe = probe;
+      m_plots->showPlots({*histogram});
+      showPlotsDock();
       recolor(QStringLiteral("scale_radius"));
     });
   });
+}
+
+bool MainWindow::benchmarkSupport(std::vector<double> radii) {
+  if (!m_loaded) {
+    showError(tr("Support timing"), tr("Open a cloud first."));
+    return false;
+  }
+  const core::AnalysisSettings settings = m_parameters->analysisSettings();
+  core::SupportTimingOptions options;
+  if (!radii.empty()) {
+    options.radii = std::move(radii);
+  }
+  // Radii below the voxel size all mean a 3 x 3 x 3 cube: keep one of them.
+  options.radii.erase(std::remove_if(options.radii.begin(), options.radii.end(),
+                                     [&](double r) { return r < settings.voxelSize; }),
+                      options.radii.end());
+  if (options.radii.empty()) {
+    options.radii = {settings.voxelSize};
+  }
+  options.scanAxis = settings.scanAxis;
+  options.threads = settings.threads;
+  try {
+    options.validate(settings.voxelSize);
+  } catch (const std::exception& error) {
+    showError(tr("Support timing"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  // The current run's grid when it has the same voxel size; otherwise a new one.
+  std::shared_ptr<const core::FeatureRun> run =
+      m_analysis && m_analysis->run && m_analysis->run->settings().voxelSize == settings.voxelSize ? m_analysis->run
+                                                                                                     : nullptr;
+  const LoadedCloud loaded = *m_loaded;
+  return m_tasks->start(tr("Support timing"), [this, run, loaded, settings, options](core::TaskContext& task) {
+    std::optional<core::VoxelGrid> own;
+    const core::VoxelGrid* grid = run ? &run->grid() : nullptr;
+    if (grid == nullptr) {
+      own.emplace(settings.voxelSize);
+      own->build(*loaded.cloud, task);
+      grid = &*own;
+    }
+    const std::vector<core::SupportTiming> timings = core::timeSupportMethods(*grid, options, task);
+    // Through the CLI's tables: the plots show what bench-support would write.
+    auto plots = std::make_shared<std::vector<Plot>>(
+        supportTimingPlots(CsvTable::parse(core::supportTimingCsv(timings), "support timing")));
+    for (Plot& plot : gapHistogramPlots(CsvTable::parse(core::gapHistogramCsv(timings), "gap histograms"))) {
+      plots->push_back(std::move(plot));
+    }
+    return TaskRunner::Apply([this, plots]() {
+      m_plots->showPlots(*plots);
+      showPlotsDock();
+    });
+  });
+}
+
+bool MainWindow::evaluateNdt(std::vector<double> cells, int folds) {
+  if (!m_loaded) {
+    showError(tr("NDT accuracy"), tr("Open a cloud first."));
+    return false;
+  }
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
+  if (!shown->sensorOrigin) {
+    showError(tr("NDT accuracy"), tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example); "
+                                     "use lidarscope-cli ndt-eval --origin X,Y,Z and open its tables.")
+                                      .arg(QString::fromStdString(m_loaded->path)));
+    return false;
+  }
+  core::OccupancyEvaluationOptions options;
+  options.cellSizes = std::move(cells);
+  options.folds = folds;
+  options.threads = m_parameters->analysisSettings().threads;
+  try {
+    options.validate();
+  } catch (const std::exception& error) {
+    showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  return m_tasks->start(tr("NDT accuracy"), [this, shown, options](core::TaskContext& task) {
+    const core::OccupancyEvaluation report = core::evaluateOccupancy(*shown, *shown->sensorOrigin, options, task);
+    auto plots = std::make_shared<std::vector<Plot>>();
+    plots->push_back(rocPlot(CsvTable::parse(core::rocCsv(report), "roc")));
+    plots->push_back(thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy"), "accuracy"));
+    plots->push_back(thresholdPlot(CsvTable::parse(core::precisionCsv(report), "precision"), "precision"));
+    return TaskRunner::Apply([this, plots]() {
+      m_plots->showPlots(*plots);
+      showPlotsDock();
+    });
+  });
+}
+
+bool MainWindow::startPlayback(double rate) {
+  if (!m_loaded) {
+    showError(tr("Playback"), tr("Open a cloud first."));
+    return false;
+  }
+  if (m_tasks->busy()) {
+    showError(tr("Playback"), tr("Wait for %1 to finish (or cancel it).").arg(m_tasks->label()));
+    return false;
+  }
+  if (!m_model) {
+    showError(tr("Playback"), tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+    return false;
+  }
+  core::PlaybackOptions options;
+  options.settings = m_parameters->analysisSettings();
+  options.rate = rate;
+  const auto differences = m_model->mismatches(options.settings);
+  if (!differences.empty()) {
+    showError(tr("Playback"), tr("The classifier model was trained with other settings: %1. Reset parameters first.")
+                                  .arg(QString::fromStdString(differences.front())));
+    return false;
+  }
+  stopPlayback();
+  try {
+    m_playback = std::make_unique<PlaybackController>(m_loaded->cloud, options, *m_model);
+  } catch (const std::exception& error) {
+    showError(tr("Playback"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  connect(m_playback.get(), &PlaybackController::frameReady, this, &MainWindow::showPlaybackFrame);
+  connect(m_playback.get(), &PlaybackController::finished, this,
+          [this]() { m_status->setText(tr("Playback: every point has arrived")); });
+  connect(m_playback.get(), &PlaybackController::failed, this,
+          [this](const QString& message) { showError(tr("Playback"), message); });
+  m_view->scene().setEllipsoids({});
+  m_view->scene().setBox(std::nullopt);
+  m_view->scene().setSupportSphere(std::nullopt);
+  m_view->scene().setCloud(*m_loaded->cloud);  // frames the whole scan before any point arrives
+  m_playbackPanel->attach(m_playback.get());
+  m_playbackDock->show();
+  showPlotsDock();
+  showPlaybackFrame();
+  m_plots->selectPlot(m_playback->frame().latency.id);
+  m_playback->play();
+  m_status->setText(tr("Playback at %1 points/s: class colours appear as voxels are classified").arg(rate));
+  return true;
+}
+
+void MainWindow::showPlaybackFrame() {
+  if (!m_playback) {
+    return;
+  }
+  const PlaybackFrame& frame = m_playback->frame();
+  m_view->scene().setColors(frame.colors);
+  m_view->scene().setVisiblePoints(frame.position);
+  m_view->refresh();
+  m_plots->updatePlot(frame.latency);
+  m_playbackPanel->showFrame();
+}
+
+void MainWindow::stopPlayback() {
+  if (!m_playback) {
+    return;
+  }
+  m_playbackPanel->attach(nullptr);
+  m_playback.reset();  // waits for its worker
+  if (const core::PointCloud* cloud = shownCloud()) {
+    m_view->scene().setCloud(*cloud);
+    recolor();
+  }
 }
 
 bool MainWindow::showNdtCells(double cell, bool octree) {
@@ -395,8 +618,7 @@ bool MainWindow::showNdtCells(double cell, bool octree) {
   core::NdtOptions options;
   options.cellSize = cell;
   options.octreeRootSize = std::max(options.octreeRootSize, cell);
-  std::shared_ptr<const core::PointCloud> shown =
-      m_analysis ? std::shared_ptr<const core::PointCloud>(m_analysis->cloud) : m_loaded->cloud;
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
   const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
                                : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
   return m_tasks->start(label, [this, shown, options, octree, path = m_loaded->path](core::TaskContext& task) {
@@ -433,6 +655,22 @@ const core::PointCloud* MainWindow::shownCloud() const {
     return m_analysis->cloud.get();
   }
   return m_loaded ? m_loaded->cloud.get() : nullptr;
+}
+
+void MainWindow::showPlotsDock() {
+  if (m_plotsDock->isVisible()) {
+    return;
+  }
+  m_plotsDock->show();
+  // After the dock's first layout, or the main window keeps its old split.
+  QTimer::singleShot(0, this, [this]() { resizeDocks({m_plotsDock}, {height() * 2 / 5}, Qt::Vertical); });
+}
+
+std::shared_ptr<const core::PointCloud> MainWindow::sharedShownCloud() const {
+  if (m_analysis) {
+    return m_analysis->cloud;
+  }
+  return m_loaded ? m_loaded->cloud : nullptr;
 }
 
 void MainWindow::recolor(const QString& preferred) {
@@ -486,13 +724,41 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
   if (!m_loaded || !point) {
     m_inspector->setText(tr("Click a point to inspect it"));
     m_view->scene().setBox(std::nullopt);
+    m_view->scene().setSupportSphere(std::nullopt);
     m_view->refresh();
     return;
   }
   const Analysis* analysis = m_analysis ? &*m_analysis : nullptr;
   m_inspector->setText(QString::fromStdString(describePoint(*m_loaded, analysis, *point)));
   m_view->scene().setBox(analysis != nullptr ? supportCube(*analysis, *point) : std::nullopt);
+  m_view->scene().setSupportSphere(std::nullopt);
+  if (m_scaleProbe && m_scaledCloud.get() == shownCloud()) {
+    inspectScale(*point);
+  }
   m_view->refresh();
+}
+
+void MainWindow::inspectScale(std::size_t point) {
+  // One point's selection against the kept index: well under a millisecond, on the GUI thread.
+  const core::ScaleProbe::Result probe = m_scaleProbe->probe(static_cast<std::uint32_t>(point));
+  if (!probe.feature.valid) {
+    return;
+  }
+  SupportSphere sphere;
+  sphere.centre = m_scaledCloud->localPoint(point).cast<double>();
+  sphere.radius = probe.scale.radius;
+  sphere.normal = probe.feature.e2.cast<double>().normalized();
+  m_view->scene().setSupportSphere(sphere);
+  m_inspector->setText(m_inspector->text() +
+                       tr("\nChosen scale: radius %1 m, k %2, %3 iterations%4")
+                           .arg(probe.scale.radius, 0, 'f', 3)
+                           .arg(probe.scale.k)
+                           .arg(probe.scale.iterations)
+                           .arg(probe.scale.converged ? QString() : tr(" (not converged)")));
+  if (!probe.trace.empty()) {
+    m_plots->showPlots({scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace)});
+    showPlotsDock();
+  }
 }
 
 void MainWindow::exportCloud(const QString& path) {

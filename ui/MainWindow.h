@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "core/classify/LabelMap.h"
+#include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
 
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
@@ -23,6 +25,9 @@ class QTreeView;
 namespace lidarscope::ui {
 
 class CloudView;
+class PlaybackController;
+class PlaybackPanel;
+class PlotsPanel;
 class ParametersPanel;
 class TaskRunner;
 
@@ -49,6 +54,18 @@ class MainWindow : public QMainWindow {
   /// Starts an NDT map of the shown cloud (octree or grid, smallest cell `cell` metres) and draws
   /// its cells as ellipsoids coloured by class; cell <= 0 hides them.
   bool showNdtCells(double cell = 0.5, bool octree = true);
+  /// Times the support-region methods on the current grid over `radii` (default 0.1..1.0 m,
+  /// those the voxel size allows) and plots time and reads per voxel, reuse and the gap
+  /// histograms (the seed's figures; the same table as lidarscope-cli bench-support).
+  bool benchmarkSupport(std::vector<double> radii = {});
+  /// Cross-validated accuracy of the NDT maps against OctoMap on the shown cloud (needs the sensor
+  /// position in the file) and plots ROC, accuracy and precision per model and cell size.
+  bool evaluateNdt(std::vector<double> cells = {0.5, 1.0, 2.0}, int folds = 10);
+  /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
+  /// features and classes; the view shows the points as they arrive, the plots the latency.
+  bool startPlayback(double rate = 100000.0);
+  /// Ends the playback and shows the whole cloud again.
+  void stopPlayback();
   /// Writes the shown cloud with every computed field (format by extension). Synchronous.
   void exportCloud(const QString& path);
   void saveScreenshot(const QString& path, int width, int height);
@@ -56,6 +73,9 @@ class MainWindow : public QMainWindow {
 
   // For tests and scripting.
   TaskRunner& tasks() { return *m_tasks; }
+  PlotsPanel& plots() { return *m_plots; }
+  PlaybackController* playback() { return m_playback.get(); }
+  PlaybackPanel& playbackPanel() { return *m_playbackPanel; }
   ParametersPanel& parameters() { return *m_parameters; }
   CloudView& view() { return *m_view; }
   const LoadedCloud* loaded() const { return m_loaded ? &*m_loaded : nullptr; }
@@ -86,6 +106,14 @@ class MainWindow : public QMainWindow {
   void loadSettings();
   void saveSettings() const;
   const core::PointCloud* shownCloud() const;
+  /// The shown cloud as shared data a worker may read.
+  std::shared_ptr<const core::PointCloud> sharedShownCloud() const;
+  /// Shows the plots below the view at two fifths of the window's height.
+  void showPlotsDock();
+  /// Draws a playback frame: the arrived points in their classes, the latency curve.
+  void showPlaybackFrame();
+  /// Support sphere, normal and convergence trace of a picked point after scale selection.
+  void inspectScale(std::size_t point);
 
   CloudView* m_view;
   ParametersPanel* m_parameters;
@@ -100,6 +128,14 @@ class MainWindow : public QMainWindow {
   QListWidget* m_samples;
   QTreeView* m_files;
   QMenu* m_recentMenu = nullptr;
+  PlotsPanel* m_plots;
+  QDockWidget* m_plotsDock;
+  PlaybackPanel* m_playbackPanel;
+  QDockWidget* m_playbackDock;
+  std::unique_ptr<PlaybackController> m_playback;
+  /// After scale selection: the cloud it ran on and a probe for picked points.
+  std::shared_ptr<const core::PointCloud> m_scaledCloud;
+  std::shared_ptr<const core::ScaleProbe> m_scaleProbe;
 
   std::optional<LoadedCloud> m_loaded;
   std::optional<Analysis> m_analysis;

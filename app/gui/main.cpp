@@ -1,8 +1,11 @@
 // lidarscope: the desktop application.
 //   lidarscope [CLOUD]                                   open CLOUD (or nothing)
-//   lidarscope CLOUD --compute [--color FIELD] --screenshot PNG [--size WxH]
-//       open, optionally compute features and classes, save a picture of the whole window, quit
-//       (how docs/ screenshots are made; exit code 1 when something failed).
+//   lidarscope CLOUD [--compute] [--view VIEW] [--color FIELD] --screenshot PNG [--size WxH]
+//       open, optionally compute features and classes and open an analysis view, save a picture
+//       of the whole window, quit (how docs/ screenshots are made; exit code 1 on failure).
+//       VIEW: timing (support-method timing plots), ndt-eval (ROC curves), scales (scale selection
+//       and a picked point's support sphere and trace: --pick N), playback (mid-stream after
+//       --playback-ms).
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -10,6 +13,8 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <deque>
+#include <functional>
 
 #include "ui/MainWindow.h"
 #include "ui/TaskRunner.h"
@@ -25,11 +30,20 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addPositionalArgument("cloud", "Point cloud to open");
   const QCommandLineOption compute("compute", "Compute features and classes after opening");
+  const QCommandLineOption view("view", "Open an analysis view: timing, ndt-eval, scales or playback", "VIEW");
+  const QCommandLineOption pick("pick", "Scales view: the point to inspect (default 0)", "N", "0");
+  const QCommandLineOption playbackMs("playback-ms", "Playback view: screenshot after this long (default 1500)",
+                                      "MS", "1500");
   const QCommandLineOption color("color", "Colour the view by FIELD", "FIELD");
   const QCommandLineOption screenshot("screenshot", "Save the window as PNG and quit", "PNG");
   const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900)", "WxH", "1400x900");
-  parser.addOptions({compute, color, screenshot, size});
+  parser.addOptions({compute, view, pick, playbackMs, color, screenshot, size});
   parser.process(app);
+  const QString viewName = parser.value(view);
+  if (!viewName.isEmpty() && !QStringList{"timing", "ndt-eval", "scales", "playback"}.contains(viewName)) {
+    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, playback)\n", qPrintable(viewName));
+    return 2;
+  }
 
   lidarscope::ui::MainWindow window;
   const QStringList size2 = parser.value(size).split('x');
@@ -43,15 +57,30 @@ int main(int argc, char** argv) {
     return QApplication::exec();
   }
   bool failed = false;
-  // Scripted steps run one after another as each task finishes.
-  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::failed, [&failed]() { failed = true; });
-  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::idle, &window, [&]() {
-    static int step = 0;
-    ++step;
-    if (step == 1 && parser.isSet(compute) && !failed) {
-      window.compute();
-      return;
-    }
+  int screenshotDelayMs = 1500;
+  // Scripted steps, one per finished task; a step returns true when it started another task.
+  std::deque<std::function<bool()>> steps;
+  if (parser.isSet(compute)) {
+    steps.emplace_back([&]() { return window.compute(); });
+  }
+  if (viewName == "timing") {
+    steps.emplace_back([&]() { return window.benchmarkSupport({0.1, 0.2, 0.3, 0.4, 0.5, 0.6}); });
+  } else if (viewName == "ndt-eval") {
+    steps.emplace_back([&]() { return window.evaluateNdt({0.5, 1.0, 2.0}); });
+  } else if (viewName == "scales") {
+    steps.emplace_back([&]() { return window.selectScales(0.02); });
+    steps.emplace_back([&]() {
+      window.inspectPoint(parser.value(pick).toULongLong());
+      return false;
+    });
+  } else if (viewName == "playback") {
+    steps.emplace_back([&]() {
+      failed = !window.startPlayback();
+      screenshotDelayMs = parser.value(playbackMs).toInt();
+      return false;
+    });
+  }
+  const auto finish = [&]() {
     if (!parser.isSet(screenshot)) {
       return;
     }
@@ -59,11 +88,22 @@ int main(int argc, char** argv) {
       window.setColorBy(parser.value(color));
     }
     // Give the view its deferred paint, then grab the whole window.
-    QTimer::singleShot(1500, &window, [&]() {
+    QTimer::singleShot(screenshotDelayMs, &window, [&]() {
       const bool saved = window.grab().save(parser.value(screenshot));
       std::fprintf(stderr, "%s %s\n", saved ? "saved" : "could not save", qPrintable(parser.value(screenshot)));
       QApplication::exit(saved && !failed ? 0 : 1);
     });
+  };
+  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::failed, [&failed]() { failed = true; });
+  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::idle, &window, [&]() {
+    while (!steps.empty() && !failed) {
+      const auto step = std::move(steps.front());
+      steps.pop_front();
+      if (step()) {
+        return;  // the next idle goes on
+      }
+    }
+    finish();
   });
   window.openFile(clouds.front());
   return QApplication::exec();

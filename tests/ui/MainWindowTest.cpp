@@ -22,6 +22,7 @@
 #include "core/ndt/NdtOctree.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
+#include "tests/ui/WindowTestSupport.h"
 #include "ui/CloudView.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
@@ -31,55 +32,12 @@
 namespace lidarscope::ui {
 namespace {
 
-// Runs the event loop until `done` or the timeout; returns done().
-bool waitUntil(const std::function<bool()>& done, int timeoutMs = 30000) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < timeoutMs) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return done();
-}
-
-bool waitIdle(MainWindow& window) {
-  return waitUntil([&window]() { return !window.tasks().busy(); });
-}
-
-// Ground, a wire and a bush: every class present.
-std::string writeScene(const std::string& dir, std::size_t scale = 1) {
-  core::PointCloud scene = test::flatGround(20000 * scale, 8, 8, 0.005, 101);
-  const core::PointCloud wire = test::noisySegment(4000 * scale, 6.0, 0.005, 102);
-  const core::PointCloud bush = test::uniformBall(6000 * scale, 0.8, 103);
-  for (std::size_t i = 0; i < wire.size(); ++i) {
-    scene.x().push_back(wire.x()[i] + 4.0F);
-    scene.y().push_back(wire.y()[i] + 4.0F);
-    scene.z().push_back(wire.z()[i] + 3.0F);
-  }
-  for (std::size_t i = 0; i < bush.size(); ++i) {
-    scene.x().push_back(bush.x()[i] + 2.0F);
-    scene.y().push_back(bush.y()[i] + 2.0F);
-    scene.z().push_back(bush.z()[i] + 1.0F);
-  }
-  const std::string path = dir + "/scene.ply";
-  core::io::writeCloud(path, scene);
-  return path;
-}
-
-/// Opens a fresh scene and waits for it (false if either fails).
-bool openScene(MainWindow& window) {
-  return window.openFile(QString::fromStdString(writeScene(test::makeTempDir()))) && waitIdle(window);
-}
-
-/// Computes with the threshold classifier (no model needed) and waits.
-bool computeWithThresholds(MainWindow& window) {
-  window.parameters().thresholdsChoice()->setChecked(true);
-  return window.compute() && waitIdle(window);
-}
-
-std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label) {
-  const auto* classes = cloud.field("class").data<std::uint8_t>();
-  return static_cast<std::size_t>(std::count(classes, classes + cloud.size(), label));
-}
+using windowtest::computeWithThresholds;
+using windowtest::countClass;
+using windowtest::openScene;
+using windowtest::waitIdle;
+using windowtest::waitUntil;
+using windowtest::writeScene;
 
 TEST(MainWindow, OpensAFileAndSummarisesIt) {
   MainWindow window;

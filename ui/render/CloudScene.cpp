@@ -9,6 +9,7 @@
 #include <vtkEDLShading.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkLineSource.h>
 #include <vtkLookupTable.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkPointData.h>
@@ -19,6 +20,7 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -53,6 +55,25 @@ CloudScene::CloudScene() {
   m_boxActor->SetVisibility(false);
   m_renderer->AddActor(m_boxActor);
   m_renderer->AddActor(m_ellipsoids.actor());
+
+  m_sphereSource->SetThetaResolution(24);
+  m_sphereSource->SetPhiResolution(12);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(m_sphereSource->GetOutputPort());
+  m_sphereActor->SetMapper(sphereMapper);
+  m_sphereActor->GetProperty()->SetRepresentationToWireframe();
+  m_sphereActor->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  m_sphereActor->GetProperty()->LightingOff();
+  m_sphereActor->SetVisibility(false);
+  m_renderer->AddActor(m_sphereActor);
+  vtkNew<vtkPolyDataMapper> normalMapper;
+  normalMapper->SetInputConnection(m_normalSource->GetOutputPort());
+  m_normalActor->SetMapper(normalMapper);
+  m_normalActor->GetProperty()->SetColor(1.0, 0.3, 0.9);
+  m_normalActor->GetProperty()->SetLineWidth(3.0F);
+  m_normalActor->GetProperty()->LightingOff();
+  m_normalActor->SetVisibility(false);
+  m_renderer->AddActor(m_normalActor);
 }
 
 CloudScene::~CloudScene() = default;
@@ -75,20 +96,19 @@ void CloudScene::setCloud(const core::PointCloud& cloud) {
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
   // One vertex cell per point, built directly as offsets + connectivity (fast for 10^7 points).
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
-  offsets->SetNumberOfValues(count + 1);
-  connectivity->SetNumberOfValues(count);
+  m_offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  m_connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  m_offsets->SetNumberOfValues(count + 1);
+  m_connectivity->SetNumberOfValues(count);
   for (vtkIdType i = 0; i < count; ++i) {
-    offsets->SetValue(i, i);
-    connectivity->SetValue(i, i);
+    m_offsets->SetValue(i, i);
+    m_connectivity->SetValue(i, i);
   }
-  offsets->SetValue(count, count);
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(offsets, connectivity);
+  m_offsets->SetValue(count, count);
   m_polyData->Initialize();
   m_polyData->SetPoints(points);
-  m_polyData->SetVerts(verts);
+  m_visible = 0;
+  setVisiblePoints(cloud.size());
   m_colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   m_colors->SetNumberOfComponents(3);
   m_colors->SetName("colors");
@@ -212,6 +232,39 @@ void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids) {
     }
   }
 }
+
+void CloudScene::setVisiblePoints(std::size_t points) {
+  if (!m_offsets) {
+    return;
+  }
+  points = std::min(points, m_points);
+  m_visible = points;
+  const auto drawn = static_cast<vtkIdType>((points + m_stride - 1) / m_stride);
+  // Views of the first `drawn` vertices (save = 1: the full arrays keep ownership).
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetArray(m_offsets->GetPointer(0), drawn + 1, 1);
+  connectivity->SetArray(m_connectivity->GetPointer(0), drawn, 1);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  m_polyData->SetVerts(verts);
+  m_polyData->Modified();
+}
+
+void CloudScene::setSupportSphere(const std::optional<SupportSphere>& sphere) {
+  m_sphereActor->SetVisibility(sphere.has_value());
+  m_normalActor->SetVisibility(sphere.has_value());
+  if (!sphere) {
+    return;
+  }
+  m_sphereSource->SetCenter(sphere->centre.data());
+  m_sphereSource->SetRadius(sphere->radius);
+  const Eigen::Vector3d tip = sphere->centre + sphere->radius * sphere->normal;
+  m_normalSource->SetPoint1(sphere->centre.data());
+  m_normalSource->SetPoint2(tip.data());
+}
+
+bool CloudScene::supportSphereVisible() const { return m_sphereActor->GetVisibility() != 0; }
 
 void CloudScene::setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box) {
   if (!box) {

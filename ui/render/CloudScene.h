@@ -15,6 +15,9 @@
 
 class vtkActor;
 class vtkCubeSource;
+class vtkIdTypeArray;
+class vtkLineSource;
+class vtkSphereSource;
 class vtkPolyData;
 class vtkRenderer;
 class vtkScalarBarActor;
@@ -23,6 +26,13 @@ class vtkUnsignedCharArray;
 namespace lidarscope::ui {
 
 enum class CameraPreset { Reset, Top, Side, Iso };
+
+/// A picked point's support sphere and normal (local frame), as the scale selection chose them.
+struct SupportSphere {
+  Eigen::Vector3d centre;
+  double radius = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit; drawn as a line one radius long
+};
 
 class CloudScene {
  public:
@@ -48,6 +58,13 @@ class CloudScene {
   std::size_t ellipsoidCount() const { return m_ellipsoids.count(); }
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
+  /// Draws only the first `points` points of the cloud (playback: the points that have arrived);
+  /// the cloud's size draws all. No copy: the vertex list is shortened.
+  void setVisiblePoints(std::size_t points);
+  std::size_t visiblePoints() const { return m_visible; }
+  /// The picked point's support sphere (wireframe) and normal; nullopt hides them.
+  void setSupportSphere(const std::optional<SupportSphere>& sphere);
+  bool supportSphereVisible() const;
   std::size_t pointCount() const { return m_points; }
   /// Level of detail: at most this many points are drawn (every stride-th); default 500,000, so
   /// that software OpenGL redraws stay interactive. 0 draws all.
@@ -63,7 +80,14 @@ class CloudScene {
   vtkNew<vtkScalarBarActor> m_legend;
   vtkNew<vtkCubeSource> m_boxSource;
   vtkNew<vtkActor> m_boxActor;
+  vtkNew<vtkSphereSource> m_sphereSource;
+  vtkNew<vtkActor> m_sphereActor;
+  vtkNew<vtkLineSource> m_normalSource;
+  vtkNew<vtkActor> m_normalActor;
   vtkSmartPointer<vtkUnsignedCharArray> m_colors;
+  vtkSmartPointer<vtkIdTypeArray> m_offsets;  // of every drawn point; prefixes share them
+  vtkSmartPointer<vtkIdTypeArray> m_connectivity;
+  std::size_t m_visible = 0;
   EllipsoidLayer m_ellipsoids;
   std::size_t m_points = 0;
   std::size_t m_maxDrawn = 500000;

@@ -68,6 +68,17 @@ Rgb classColor(std::uint8_t label) {
   return label < kClasses.size() ? kClasses[label].second : kMissingColor;
 }
 
+ColorLegend classLegend() {
+  ColorLegend legend;
+  legend.title = "class";
+  legend.categorical = true;
+  for (const auto& [name, color] : kClasses) {
+    legend.categories.emplace_back(name, color);
+  }
+  legend.categories.emplace_back("unknown", kMissingColor);
+  return legend;
+}
+
 std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
   std::vector<std::string> choices = {"elevation"};
   for (const core::PointField& field : cloud.fields()) {
@@ -88,12 +99,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     if (field == nullptr) {
       throw core::ParameterError("no 'class' field yet: run the classifier first");
     }
-    out.legend.title = "class";
-    out.legend.categorical = true;
-    for (const auto& [name, color] : kClasses) {
-      out.legend.categories.emplace_back(name, color);
-    }
-    out.legend.categories.emplace_back("unknown", kMissingColor);
+    out.legend = classLegend();
     for (std::size_t p = 0; p < cloud.size(); ++p) {
       paint(p, classColor(static_cast<std::uint8_t>(field->valueAsDouble(p))));
     }

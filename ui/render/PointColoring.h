@@ -45,6 +45,8 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud);
 
 /// The fixed class palette: index 0 scatter, 1 linear, 2 surface; 255 unknown.
 Rgb classColor(std::uint8_t label);
+/// The legend of the class palette (scatter, linear, surface, unknown).
+ColorLegend classLegend();
 /// The continuous map at t in [0, 1].
 Rgb colorMap(double t);
 constexpr Rgb kMissingColor = {128, 128, 128};

@@ -1,0 +1,212 @@
+// The analysis views as a user drives them: support timing plots from a run in the window, NDT
+// accuracy curves, the scale histogram and a picked point's support sphere and trace, and live
+// playback (play, seek, stop) with the event loop responsive while it streams.
+
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <algorithm>
+#include <numeric>
+
+#include "core/common/Resources.h"
+#include "core/ndt/OccupancyEvaluation.h"
+#include "core/playback/StreamingClassifier.h"
+#include "core/report/ReportTables.h"
+#include "core/support/SupportTiming.h"
+#include "tests/support/TestData.h"
+#include "tests/ui/WindowTestSupport.h"
+#include "ui/CloudView.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/PlaybackController.h"
+#include "ui/PlaybackPanel.h"
+#include "ui/TaskRunner.h"
+#include "ui/plots/CsvTable.h"
+#include "ui/plots/PlotBuilders.h"
+#include "ui/plots/PlotsPanel.h"
+
+namespace lidarscope::ui {
+namespace {
+
+using windowtest::computeWithThresholds;
+using windowtest::openScene;
+using windowtest::waitIdle;
+using windowtest::waitUntil;
+
+const PlotSeries& seriesNamed(const Plot& plot, const std::string& name) {
+  for (const PlotSeries& s : plot.series) {
+    if (s.name == name) return s;
+  }
+  throw std::runtime_error("no series " + name + " in " + plot.id);
+}
+
+std::string sample(const std::string& name) { return core::resourcePath("../samples/" + name); }
+
+TEST(AnalysisViews, SupportTimingPlotsShowTheCoresReadsAndGaps) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
+  ASSERT_TRUE(window.benchmarkSupport({0.2, 0.4}));
+  ASSERT_TRUE(waitIdle(window));
+  const Plot* reads = window.plots().findPlot("support-reads");
+  ASSERT_NE(reads, nullptr) << window.statusText().toStdString();
+  ASSERT_NE(window.plots().findPlot("gaps-x"), nullptr);
+  EXPECT_EQ(window.plots().currentPlot()->id, "support-time") << "the seed's figure is shown first";
+  // The same run in the core on the window's grid: reads per voxel do not depend on timing.
+  core::SupportTimingOptions options;
+  options.radii = {0.2, 0.4};
+  const auto timings = core::timeSupportMethods(window.analysis()->run->grid(), options);
+  for (const core::SupportTiming& t : timings) {
+    const PlotSeries& s = seriesNamed(*reads, std::string(core::methodName(t.method)));
+    EXPECT_NEAR(s.y[t.radius < 0.3 ? 0 : 1], t.stats.readsPerVoxel(), 0.005) << s.name;
+  }
+}
+
+TEST(AnalysisViews, NdtAccuracyCurvesComeFromTheEvaluation) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  EXPECT_FALSE(window.evaluateNdt({1.0}, 3)) << "a PLY without a sensor position";
+  EXPECT_TRUE(window.statusText().contains("sensor position")) << window.statusText().toStdString();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("room_scan1.pcd"))));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.evaluateNdt({1.0}, 3));
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, 120000));
+  const Plot* roc = window.plots().findPlot("ndt-roc");
+  ASSERT_NE(roc, nullptr) << window.statusText().toStdString();
+  ASSERT_NE(window.plots().findPlot("ndt-accuracy"), nullptr);
+  ASSERT_NE(window.plots().findPlot("ndt-precision"), nullptr);
+  EXPECT_EQ(roc->series.size(), 4U) << "grid, octree, interpolated, OctoMap at 1 m";
+  core::OccupancyEvaluationOptions options;
+  options.cellSizes = {1.0};
+  options.folds = 3;
+  const core::PointCloud& cloud = *window.loaded()->cloud;
+  const auto report = core::evaluateOccupancy(cloud, *cloud.sensorOrigin, options);
+  const Plot expected = rocPlot(CsvTable::parse(core::rocCsv(report), "roc"));
+  for (const PlotSeries& s : expected.series) {
+    EXPECT_EQ(seriesNamed(*roc, s.name).y, s.y) << s.name << ": the core's curve, point for point";
+  }
+}
+
+TEST(AnalysisViews, ScalesGetAHistogramAndAPickedPointItsSphereAndTrace) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(window.selectScales(0.02));
+  ASSERT_TRUE(waitIdle(window));
+  const Plot* histogram = window.plots().findPlot("scale-histogram");
+  ASSERT_NE(histogram, nullptr) << window.statusText().toStdString();
+  const core::PointCloud& cloud = *window.loaded()->cloud;
+  const auto& radius = cloud.field("scale_radius");
+  std::size_t chosen = 0;
+  for (std::size_t p = 0; p < cloud.size(); ++p) chosen += radius.valueAsDouble(p) > 0.0 ? 1 : 0;
+  const auto& bars = histogram->series[0].y;
+  EXPECT_DOUBLE_EQ(std::accumulate(bars.begin(), bars.end(), 0.0), static_cast<double>(chosen));
+
+  window.inspectPoint(100);
+  EXPECT_TRUE(window.view().scene().supportSphereVisible());
+  EXPECT_TRUE(window.inspectorText().contains("Chosen scale: radius")) << window.inspectorText().toStdString();
+  const Plot* trace = window.plots().currentPlot();
+  ASSERT_NE(trace, nullptr);
+  ASSERT_EQ(trace->id, "scale-trace");
+  // The whole-cloud selection records the same iterations for that point.
+  core::ScaleParameters parameters;
+  parameters.mitra.sensorNoise = 0.02;
+  parameters.tracePoints = {100};
+  const auto result = core::selectScales(cloud, parameters);
+  const PlotSeries& used = seriesNamed(*trace, "k used, point 100");
+  ASSERT_EQ(used.y.size(), result.traces[0].size());
+  for (std::size_t i = 0; i < used.y.size(); ++i) EXPECT_EQ(used.y[i], result.traces[0][i].k);
+  EXPECT_NEAR(radius.valueAsDouble(100), result.scales[100].radius, 1e-6);
+  window.inspectPoint(std::nullopt);
+  EXPECT_FALSE(window.view().scene().supportSphereVisible());
+}
+
+TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.startPlayback()) << window.statusText().toStdString();
+  PlaybackController* playback = window.playback();
+  ASSERT_NE(playback, nullptr);
+  playback->setSpeed(0.0);  // as fast as possible
+  const std::size_t total = window.loaded()->cloud->size();
+  ASSERT_TRUE(waitUntil([&]() { return playback->frame().position == total && !playback->busy(); }, 60000));
+  EXPECT_EQ(window.view().scene().visiblePoints(), total);
+  EXPECT_FALSE(playback->playing()) << "stops at the end";
+  // The colours are the classes of a streaming classifier fed the same chunks.
+  const core::PointCloud& cloud = *window.loaded()->cloud;
+  core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
+  core::StreamingClassifier engine(window.parameters().analysisSettings(), core::StreamingMethod::Incremental, model);
+  for (std::size_t begin = 0; begin < total; begin += 1000) {
+    const std::size_t n = std::min<std::size_t>(1000, total - begin);
+    engine.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, n);
+  }
+  const auto& rgb = playback->frame().colors.rgb;
+  std::size_t mismatched = 0;
+  for (std::size_t p = 0; p < total; ++p) {
+    const Rgb c = classColor(engine.classes().label[engine.grid().pointVoxel()[p]]);
+    mismatched += std::equal(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * p)) ? 0 : 1;
+  }
+  EXPECT_EQ(mismatched, 0U);
+  const Plot* latency = window.plots().findPlot("latency");
+  ASSERT_NE(latency, nullptr);
+  EXPECT_NEAR(latency->series[0].y.back(),
+              100.0 * static_cast<double>(playback->frame().classifiedVoxels) / static_cast<double>(playback->frame().voxels),
+              1e-9);
+  EXPECT_TRUE(window.playbackPanel().statusText().contains("t90")) << window.playbackPanel().statusText().toStdString();
+
+  playback->seek(10000);  // backward: replays from the start
+  ASSERT_TRUE(waitUntil([&]() { return !playback->busy() && playback->frame().position == 10000; }));
+  EXPECT_EQ(window.view().scene().visiblePoints(), 10000U);
+  EXPECT_LT(playback->frame().voxels, engine.grid().voxelCount());
+  window.stopPlayback();
+  EXPECT_EQ(window.playback(), nullptr);
+  EXPECT_EQ(window.view().scene().visiblePoints(), total) << "the whole cloud again";
+}
+
+TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(waitIdle(window));
+  QElapsedTimer settle;
+  settle.start();
+  waitUntil([&settle]() { return settle.elapsed() > 1000; });
+  // A quarter of the seed's 100,000 points/s: the 30,000-point excerpt lasts about 1.2 s.
+  QElapsedTimer sincePlay;
+  sincePlay.start();
+  ASSERT_TRUE(window.startPlayback(100000.0));
+  window.playback()->setSpeed(0.25);
+  // The docks' first layout and paint happen once, when playback starts: measure the stream.
+  QElapsedTimer clock;
+  clock.start();
+  waitUntil([&clock]() { return clock.elapsed() > 300; });
+  clock.restart();
+  qint64 last = 0;
+  qint64 worstGap = 0;
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, [&]() {
+    const qint64 now = clock.elapsed();
+    worstGap = std::max(worstGap, now - last);
+    last = now;
+  });
+  ticker.start(5);
+  waitUntil([&clock]() { return clock.elapsed() > 600; });
+  ticker.stop();
+  const std::size_t position = window.playback()->frame().position;
+  // Real time: the sensor's points are due from Play on, a stall included; one chunk and one
+  // frame (40 ms) of slack.
+  const double due = 25.0 * static_cast<double>(sincePlay.elapsed());
+  std::printf("playback: %zu points after %lld ms at 25,000 points/s (due %.0f), worst event-loop gap %lld ms\n",
+              position, static_cast<long long>(sincePlay.elapsed()), due, static_cast<long long>(worstGap));
+  EXPECT_GT(static_cast<double>(position), std::min(0.6 * due, 25000.0)) << "the stream kept up with the rate";
+  EXPECT_LT(static_cast<double>(position), due + 2000.0) << "and went no faster";
+  EXPECT_LT(worstGap, 100) << "longest event-loop stall (ms) while streaming";
+}
+
+}  // namespace
+}  // namespace lidarscope::ui

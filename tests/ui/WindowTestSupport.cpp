@@ -1,0 +1,65 @@
+#include "tests/ui/WindowTestSupport.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QRadioButton>
+#include <algorithm>
+
+#include "core/io/CloudIo.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/TaskRunner.h"
+
+namespace lidarscope::ui::windowtest {
+
+using namespace lidarscope::test;
+
+bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done() && clock.elapsed() < timeoutMs) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return done();
+}
+
+bool waitIdle(MainWindow& window) {
+  return waitUntil([&window]() { return !window.tasks().busy(); });
+}
+
+std::string writeScene(const std::string& dir, std::size_t scale) {
+  core::PointCloud scene = flatGround(20000 * scale, 8, 8, 0.005, 101);
+  const core::PointCloud wire = noisySegment(4000 * scale, 6.0, 0.005, 102);
+  const core::PointCloud bush = uniformBall(6000 * scale, 0.8, 103);
+  for (std::size_t i = 0; i < wire.size(); ++i) {
+    scene.x().push_back(wire.x()[i] + 4.0F);
+    scene.y().push_back(wire.y()[i] + 4.0F);
+    scene.z().push_back(wire.z()[i] + 3.0F);
+  }
+  for (std::size_t i = 0; i < bush.size(); ++i) {
+    scene.x().push_back(bush.x()[i] + 2.0F);
+    scene.y().push_back(bush.y()[i] + 2.0F);
+    scene.z().push_back(bush.z()[i] + 1.0F);
+  }
+  const std::string path = dir + "/scene.ply";
+  core::io::writeCloud(path, scene);
+  return path;
+}
+
+bool openScene(MainWindow& window) {
+  return window.openFile(QString::fromStdString(writeScene(makeTempDir()))) && waitIdle(window);
+}
+
+bool computeWithThresholds(MainWindow& window) {
+  window.parameters().thresholdsChoice()->setChecked(true);
+  return window.compute() && waitIdle(window);
+}
+
+std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label) {
+  const auto* classes = cloud.field("class").data<std::uint8_t>();
+  return static_cast<std::size_t>(std::count(classes, classes + cloud.size(), label));
+}
+
+}  // namespace lidarscope::ui::windowtest
