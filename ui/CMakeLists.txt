@@ -7,6 +7,7 @@ add_library(lidarscope_ui STATIC
   Analysis.cpp
   CloudView.cpp
   Descriptions.cpp
+  EllipsoidControls.cpp
   MainWindow.cpp
   ParametersPanel.cpp
   PlaybackController.cpp

@@ -42,6 +42,7 @@
 #include "ui/plots/PlotBuilders.h"
 #include "ui/plots/PlotsPanel.h"
 #include "ui/Descriptions.h"
+#include "ui/EllipsoidControls.h"
 #include "ui/ParametersPanel.h"
 #include "ui/TaskRunner.h"
 #include "ui/render/PointColoring.h"
@@ -200,6 +201,14 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
   m_playbackDock->hide();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
+
+  auto* ellipsoidBar = addToolBar(tr("Ellipsoids"));
+  ellipsoidBar->setObjectName("ellipsoids");
+  m_ellipsoidControls = new EllipsoidControls;
+  ellipsoidBar->addWidget(m_ellipsoidControls);
+  connect(m_ellipsoidControls, &EllipsoidControls::rebuildRequested, this,
+          [this]() { showEllipsoids(m_ellipsoidControls->request()); });
+  connect(m_ellipsoidControls, &EllipsoidControls::restyleRequested, this, &MainWindow::restyleEllipsoids);
 
   auto* toolbar = addToolBar(tr("View"));
   toolbar->setObjectName("view");
@@ -606,36 +615,72 @@ void MainWindow::stopPlayback() {
 }
 
 bool MainWindow::showNdtCells(double cell, bool octree) {
-  if (cell <= 0.0) {
+  EllipsoidRequest request = m_ellipsoidControls->request();
+  request.source = cell <= 0.0 ? EllipsoidSource::None : octree ? EllipsoidSource::NdtOctree : EllipsoidSource::NdtGrid;
+  request.cell = cell > 0.0 ? cell : request.cell;
+  m_ellipsoidControls->setRequest(request);
+  return showEllipsoids(request);
+}
+
+bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
+  if (request.source == EllipsoidSource::None) {
+    m_ellipsoidBase.reset();
     m_view->scene().setEllipsoids({});
     m_view->refresh();
     return true;
   }
   if (!m_loaded) {
-    showError(tr("NDT"), tr("Open a cloud first."));
+    showError(tr("Ellipsoids"), tr("Open a cloud first."));
     return false;
   }
-  core::NdtOptions options;
-  options.cellSize = cell;
-  options.octreeRootSize = std::max(options.octreeRootSize, cell);
   const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
-  const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
-                               : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
-  return m_tasks->start(label, [this, shown, options, octree, path = m_loaded->path](core::TaskContext& task) {
-    auto cells = std::make_shared<std::vector<Ellipsoid>>();
-    if (octree) {
-      *cells = ndtEllipsoids(core::NdtOctree(*shown, options, 0, task).cells());
-    } else {
-      *cells = ndtEllipsoids(core::NdtGrid(*shown, options, 0, task).cells());
-    }
-    return TaskRunner::Apply([this, cells, path]() {
+  const std::string path = m_loaded->path;
+  // Built at sigma 1 and coloured by class; restyleEllipsoids scales and recolours them.
+  const auto deliver = [this, path](std::shared_ptr<std::vector<Ellipsoid>> built) {
+    return TaskRunner::Apply([this, built, path]() {
       if (!m_loaded || m_loaded->path != path) {
         return;
       }
-      m_view->scene().setEllipsoids(*cells);
-      m_view->refresh();
+      m_ellipsoidBase = built;
+      restyleEllipsoids();
     });
+  };
+  if (request.source == EllipsoidSource::VoxelCovariances) {
+    if (!m_analysis) {
+      showError(tr("Ellipsoids"), tr("Compute features first (F5): the covariances are the voxels' supports."));
+      return false;
+    }
+    // The features are read-only once computed: no worker needed for a copy into glyphs.
+    deliver(std::make_shared<std::vector<Ellipsoid>>(featureEllipsoids(m_analysis->run->features())))();
+    m_status->setText(tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
+    return true;
+  }
+  core::NdtOptions options;
+  options.cellSize = request.cell;
+  options.octreeRootSize = std::max(options.octreeRootSize, request.cell);
+  const bool octree = request.source == EllipsoidSource::NdtOctree;
+  const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
+                               : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
+  return m_tasks->start(label, [shown, options, octree, deliver](core::TaskContext& task) {
+    auto cells = std::make_shared<std::vector<Ellipsoid>>(
+        octree ? ndtEllipsoids(core::NdtOctree(*shown, options, 0, task).cells())
+               : ndtEllipsoids(core::NdtGrid(*shown, options, 0, task).cells()));
+    return deliver(cells);
   });
+}
+
+void MainWindow::restyleEllipsoids() {
+  if (!m_ellipsoidBase) {
+    return;
+  }
+  const EllipsoidRequest request = m_ellipsoidControls->request();
+  std::vector<Ellipsoid> styled = *m_ellipsoidBase;
+  for (Ellipsoid& e : styled) {
+    e.radii *= request.sigma;
+  }
+  const ColorLegend legend = colourEllipsoids(styled, request.colour);
+  m_view->scene().setEllipsoids(styled, legend);
+  m_view->refresh();
 }
 
 void MainWindow::reclassifyNow() {

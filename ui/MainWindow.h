@@ -12,6 +12,7 @@
 #include "core/classify/LabelMap.h"
 #include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
+#include "ui/EllipsoidControls.h"
 
 class QComboBox;
 class QDockWidget;
@@ -25,6 +26,7 @@ class QTreeView;
 namespace lidarscope::ui {
 
 class CloudView;
+class EllipsoidControls;
 class PlaybackController;
 class PlaybackPanel;
 class PlotsPanel;
@@ -66,6 +68,10 @@ class MainWindow : public QMainWindow {
   bool startPlayback(double rate = 100000.0);
   /// Ends the playback and shows the whole cloud again.
   void stopPlayback();
+  /// Draws NDT cells or voxel covariances as ellipsoids (NDT in the background); source None hides
+  /// them. The toolbar's sigma and colour apply.
+  bool showEllipsoids(const EllipsoidRequest& request);
+  EllipsoidControls& ellipsoidControls() { return *m_ellipsoidControls; }
   /// Writes the shown cloud with every computed field (format by extension). Synchronous.
   void exportCloud(const QString& path);
   void saveScreenshot(const QString& path, int width, int height);
@@ -108,6 +114,8 @@ class MainWindow : public QMainWindow {
   const core::PointCloud* shownCloud() const;
   /// The shown cloud as shared data a worker may read.
   std::shared_ptr<const core::PointCloud> sharedShownCloud() const;
+  /// Scales and colours the built ellipsoids as the toolbar says.
+  void restyleEllipsoids();
   /// Shows the plots below the view at two fifths of the window's height.
   void showPlotsDock();
   /// Draws a playback frame: the arrived points in their classes, the latency curve.
@@ -128,6 +136,9 @@ class MainWindow : public QMainWindow {
   QListWidget* m_samples;
   QTreeView* m_files;
   QMenu* m_recentMenu = nullptr;
+  EllipsoidControls* m_ellipsoidControls;
+  /// The ellipsoids last built (sigma 1, class colours), restyled without a rebuild.
+  std::shared_ptr<const std::vector<Ellipsoid>> m_ellipsoidBase;
   PlotsPanel* m_plots;
   QDockWidget* m_plotsDock;
   PlaybackPanel* m_playbackPanel;

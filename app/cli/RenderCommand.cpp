@@ -26,7 +26,8 @@ struct RenderArguments {
   int height = 800;
   float pointSize = 2.0F;
   bool eyeDome = false;
-  std::string ellipsoids;  ///< "", "grid" or "octree"
+  std::string ellipsoids;  ///< "", "grid", "octree" or "voxels"
+  std::string ellipsoidColor = "orientation-class";
   core::NdtOptions ndt;
   double sigma = 1.0;
   int frames = 0;  ///< > 0: also time this many orbit frames (interaction cost)
@@ -54,8 +55,11 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   command->add_option("--point-size", arguments->pointSize, "Point size in pixels (default 2)");
   command->add_flag("--edl", arguments->eyeDome, "Eye-dome lighting");
   command->add_option("--ellipsoids", arguments->ellipsoids,
-                      "Draw NDT cells as ellipsoids coloured by class: grid|octree (--cell, --sigma)")
-      ->check(CLI::IsMember({"grid", "octree"}));
+                      "Draw ellipsoids: NDT cells (grid|octree, --cell) or the voxels' support covariances "
+                      "(voxels), --sigma, --ellipsoid-color")
+      ->check(CLI::IsMember({"grid", "octree", "voxels"}));
+  command->add_option("--ellipsoid-color", arguments->ellipsoidColor,
+                      "orientation-class (default), points, linearity, planarity, scattering, verticality");
   command->add_option("--frames", arguments->frames,
                       "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
       ->check(CLI::Range(1, 10000));
@@ -69,6 +73,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   return [arguments]() {
     const auto start = std::chrono::steady_clock::now();
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    const ui::EllipsoidValue ellipsoidColor = ui::parseEllipsoidValue(arguments->ellipsoidColor);
     if (!arguments->ellipsoids.empty()) {
       arguments->ndt.octreeRootSize = std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
       arguments->ndt.validate();
@@ -77,11 +82,16 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
     core::PointCloud& cloud = read.cloud;
     const std::string& by = arguments->color;
+    core::FeatureRun run;
+    if (arguments->ellipsoids == "voxels") {
+      run.run(cloud, settings, task);
+    }
     if (by != "elevation" && cloud.findField(by) == nullptr) {
       // Compute what the colour needs: features, classes (bundled model unless told) and components.
       arguments->classifier.prepare(arguments->analysis, settings);
-      core::FeatureRun run;
-      run.run(cloud, settings, task);
+      if (arguments->ellipsoids != "voxels") {
+        run.run(cloud, settings, task);
+      }
       run.attachToPoints(cloud);
       core::VoxelClasses classes;
       arguments->classifier.classify(run, settings.threads, classes);
@@ -95,15 +105,19 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     scene.setColors(ui::colorPoints(cloud, by));
     scene.setPointSize(arguments->pointSize);
     scene.setEyeDomeLighting(arguments->eyeDome);
-    std::size_t ellipsoids = 0;
+    std::vector<ui::Ellipsoid> glyphs;
     if (arguments->ellipsoids == "octree") {
-      const core::NdtOctree tree(cloud, arguments->ndt, settings.threads, task);
-      scene.setEllipsoids(ui::ndtEllipsoids(tree.cells(), arguments->sigma));
+      glyphs = ui::ndtEllipsoids(core::NdtOctree(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
     } else if (arguments->ellipsoids == "grid") {
-      const core::NdtGrid grid(cloud, arguments->ndt, settings.threads, task);
-      scene.setEllipsoids(ui::ndtEllipsoids(grid.cells(), arguments->sigma));
+      glyphs = ui::ndtEllipsoids(core::NdtGrid(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
+    } else if (arguments->ellipsoids == "voxels") {
+      glyphs = ui::featureEllipsoids(run.features(), arguments->sigma);
     }
-    ellipsoids = scene.ellipsoidCount();
+    if (!glyphs.empty()) {
+      const ui::ColorLegend legend = ui::colourEllipsoids(glyphs, ellipsoidColor);
+      scene.setEllipsoids(glyphs, legend);
+    }
+    const std::size_t ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
     const double frameSeconds =
@@ -114,6 +128,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
                                       {"points", cloud.size()}, {"color", by},
                                       {"width", image.width}, {"height", image.height},
                                       {"ellipsoids", ellipsoids},
+                                      {"drawn_ellipsoids", scene.drawnEllipsoidCount()},
                                       {"drawn_points", (cloud.size() + scene.drawnStride() - 1) / scene.drawnStride()},
                                       {"frame_ms", 1000.0 * frameSeconds},
                                       {"total_s", secondsSince(start)}};

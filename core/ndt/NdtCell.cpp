@@ -49,18 +49,21 @@ std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d
   }
   const Eigen::Matrix3d& v = cell.axes;
   cell.inverse = v * cell.eigenvalues.cwiseInverse().asDiagonal() * v.transpose();
-  const double rawSum = ascending.sum();
-  const double normalZ = std::fabs(v(2, 2));
-  if (ascending[0] / rawSum > options.roughness) {
-    cell.cellClass = NdtCellClass::Rough;
-  } else if (normalZ > 0.826) {  // within ~34 degrees of vertical normal: floor, road
-    cell.cellClass = NdtCellClass::Horizontal;
-  } else if (normalZ < 0.174) {  // within ~10 degrees of horizontal normal: wall
-    cell.cellClass = NdtCellClass::Vertical;
-  } else {
-    cell.cellClass = NdtCellClass::Inclined;
-  }
+  cell.cellClass = orientationClass(ascending[0] / ascending.sum(), std::fabs(v(2, 2)), options.roughness);
   return cell;
+}
+
+NdtCellClass orientationClass(double smallestShare, double normalZ, double roughness) noexcept {
+  if (smallestShare > roughness) {
+    return NdtCellClass::Rough;
+  }
+  if (normalZ > 0.826) {  // within ~34 degrees of vertical normal: floor, road
+    return NdtCellClass::Horizontal;
+  }
+  if (normalZ < 0.174) {  // within ~10 degrees of horizontal normal: wall
+    return NdtCellClass::Vertical;
+  }
+  return NdtCellClass::Inclined;
 }
 
 }  // namespace lidarscope::core

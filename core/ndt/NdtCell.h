@@ -15,6 +15,9 @@ namespace lidarscope::core {
 /// The paper's colours: horizontal green, vertical cyan, inclined blue, rough red.
 enum class NdtCellClass : std::uint8_t { Horizontal, Vertical, Inclined, Rough };
 std::string_view ndtCellClassName(NdtCellClass cellClass) noexcept;
+/// The class of a covariance with smallest-eigenvalue share l2 / (l0 + l1 + l2) and normal
+/// z-component normalZ (|e2 . z|): rough above `roughness`, else by the normal's tilt.
+NdtCellClass orientationClass(double smallestShare, double normalZ, double roughness) noexcept;
 
 struct NdtOptions {
   double cellSize = 1.0;  ///< metres (the octree's smallest cell)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -15,6 +17,7 @@
 #include "core/pipeline/FeaturePipeline.h"
 #include "core/classify/VoxelClasses.h"
 #include "core/ndt/NdtGrid.h"
+#include "core/scale/ScaleSelection.h"
 #include "tests/support/SyntheticClouds.h"
 #include "ui/render/OffscreenRender.h"
 
@@ -187,6 +190,78 @@ TEST(RenderBaseline, OrbitFramesTurnTheCameraAndAreTimed) {
   const Eigen::Vector3d b = Eigen::Vector3d(after[0], after[1], after[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
   EXPECT_NEAR(std::acos(a.normalized().dot(b.normalized())) * 180.0 / M_PI, 90.0, 30.0);
   EXPECT_THROW(orbitFrameSeconds(view, 160, 120, 0), core::ParameterError);
+}
+
+// Voxel support covariances: on flat ground every ellipsoid is a horizontal disc, coloured green
+// (orientation) or by planarity near 1; sigma scales the semi-axes.
+TEST(EllipsoidGlyphs, VoxelCovariancesOfGroundAreFlatHorizontalDiscs) {
+  const core::PointCloud ground = test::flatGround(20000, 6, 6, 0.005, 211);
+  core::FeatureRun run;
+  core::AnalysisSettings settings;
+  settings.threads = 1;
+  run.run(ground, settings);
+  std::size_t valid = 0;
+  for (const auto& f : run.features()) valid += f.valid ? 1 : 0;
+  std::vector<Ellipsoid> discs = featureEllipsoids(run.features(), 2.0);
+  ASSERT_EQ(discs.size(), valid);
+  const auto green = ndtClassColour(core::NdtCellClass::Horizontal);
+  std::size_t horizontal = 0;
+  for (const Ellipsoid& e : discs) {
+    horizontal += e.rgb == green ? 1 : 0;
+    EXPECT_NEAR(e.axes.col(0).norm(), 1.0, 1e-6);
+    EXPECT_NEAR(std::fabs(e.axes.col(0).dot(e.axes.col(2))), 0.0, 1e-5) << "orthonormal axes";
+  }
+  EXPECT_GT(horizontal, discs.size() * 95 / 100);
+  const core::EigenFeature& f = *std::find_if(run.features().begin(), run.features().end(),
+                                              [](const core::EigenFeature& x) { return x.valid; });
+  EXPECT_NEAR(discs[0].radii.x(), 2.0 * std::sqrt(f.lambda[0]), 1e-6) << "sigma 2: twice the standard deviation";
+  EXPECT_GT(ellipsoidValue(discs[0], EllipsoidValue::Planarity), 0.5);
+  EXPECT_LT(ellipsoidValue(discs[0], EllipsoidValue::Verticality), 0.1);
+  EXPECT_EQ(ellipsoidValue(discs[0], EllipsoidValue::Points), f.supportPoints);
+  const ColorLegend legend = colourEllipsoids(discs, EllipsoidValue::Planarity);
+  EXPECT_FALSE(legend.categorical);
+  EXPECT_LE(legend.min, legend.max);
+  EXPECT_EQ(legend.title, "planarity");
+  EXPECT_EQ(parseEllipsoidValue("verticality"), EllipsoidValue::Verticality);
+  EXPECT_THROW(parseEllipsoidValue("colour"), core::ParameterError);
+}
+
+TEST(EllipsoidGlyphs, ManyEllipsoidsAreThinnedToTheLevelOfDetail) {
+  std::vector<Ellipsoid> many(250000);
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    many[i].centre = Eigen::Vector3d(static_cast<double>(i % 500), static_cast<double>(i / 500), 0.0);
+    many[i].radii = Eigen::Vector3d(0.3, 0.2, 0.1 + 1e-6 * static_cast<double>(i));
+  }
+  CloudScene view;
+  view.setEllipsoids(many);
+  EXPECT_EQ(view.ellipsoidCount(), 250000U);
+  EXPECT_EQ(view.drawnEllipsoidCount(), 125000U) << "every 2nd of 250,000 under the 200,000 cap";
+  EXPECT_NEAR(view.ellipsoids().drawnRadii(1).z(), many[2].radii.z(), 1e-6) << "the 2nd drawn is the 3rd given";
+  view.ellipsoids().setMaxDrawn(0);
+  view.setEllipsoids(many);
+  EXPECT_EQ(view.drawnEllipsoidCount(), 250000U) << "0: all";
+}
+
+// Scale selection's radius as colour: a plane meeting a sphere (small radii at the crease).
+TEST(RenderBaseline, ChosenScaleColouring) {
+  core::PointCloud scene = test::flatGround(15000, 6, 6, 0.005, 221);
+  const core::PointCloud ball = test::uniformBall(4000, 1.0, 222);
+  for (std::size_t i = 0; i < ball.size(); ++i) {
+    const Eigen::Vector3f p(ball.x()[i], ball.y()[i], ball.z()[i]);
+    const Eigen::Vector3f onSphere = p.normalized();  // the ball's directions: a sphere shell
+    scene.x().push_back(onSphere.x() + 3.0F);
+    scene.y().push_back(onSphere.y() + 3.0F);
+    scene.z().push_back(onSphere.z() + 0.5F);
+  }
+  core::ScaleParameters parameters;
+  parameters.mitra.sensorNoise = 0.005;
+  parameters.threads = 1;
+  core::attachScaleFields(scene, core::selectScales(scene, parameters));
+  CloudScene view;
+  view.setCloud(scene);
+  view.setColors(colorPoints(scene, "scale_radius"));
+  view.setCamera(CameraPreset::Iso);
+  compareWithBaseline(renderOffscreen(view, 480, 320), "scale_radius_iso");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include "tests/support/TestData.h"
 #include "tests/ui/WindowTestSupport.h"
 #include "ui/CloudView.h"
+#include "ui/EllipsoidControls.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
@@ -122,6 +125,39 @@ TEST(AnalysisViews, ScalesGetAHistogramAndAPickedPointItsSphereAndTrace) {
   EXPECT_NEAR(radius.valueAsDouble(100), result.scales[100].radius, 1e-6);
   window.inspectPoint(std::nullopt);
   EXPECT_FALSE(window.view().scene().supportSphereVisible());
+}
+
+TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  EllipsoidRequest request;
+  request.source = EllipsoidSource::VoxelCovariances;
+  EXPECT_FALSE(window.showEllipsoids(request)) << "no features yet";
+  ASSERT_TRUE(computeWithThresholds(window));
+  ASSERT_TRUE(window.showEllipsoids(request));
+  const auto& features = window.analysis()->run->features();
+  const auto valid = static_cast<std::size_t>(
+      std::count_if(features.begin(), features.end(), [](const core::EigenFeature& f) { return f.valid; }));
+  const CloudScene& scene = window.view().scene();
+  ASSERT_EQ(scene.ellipsoidCount(), valid);
+  const Eigen::Vector3d before = scene.ellipsoids().drawnRadii(0);
+  const auto colourBefore = scene.ellipsoids().drawnColour(0);
+  // The toolbar's sigma and colour act on what is drawn.
+  QDoubleSpinBox* sigma = nullptr;
+  for (auto* spin : window.ellipsoidControls().findChildren<QDoubleSpinBox*>()) {
+    if (spin->prefix().startsWith(QStringLiteral("σ"))) sigma = spin;
+  }
+  ASSERT_NE(sigma, nullptr);
+  sigma->setValue(2.0);
+  EXPECT_NEAR(scene.ellipsoids().drawnRadii(0).x(), 2.0 * before.x(), 1e-9);
+  EXPECT_FALSE(window.tasks().busy()) << "restyling needs no background run";
+  auto* colour = window.ellipsoidControls().findChildren<QComboBox*>().back();
+  colour->setCurrentText(QStringLiteral("points"));
+  EXPECT_NE(scene.ellipsoids().drawnColour(0), colourBefore) << "coloured by support points now";
+  request.source = EllipsoidSource::None;
+  window.showEllipsoids(request);
+  EXPECT_EQ(scene.ellipsoidCount(), 0U);
 }
 
 TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {

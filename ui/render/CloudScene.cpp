@@ -44,6 +44,15 @@ CloudScene::CloudScene() {
   m_legend->GetLabelTextProperty()->SetFontSize(11);
   m_legend->SetVisibility(false);
   m_renderer->AddActor2D(m_legend);
+  // The ellipsoids' colours are explained on the left, the points' on the right.
+  m_ellipsoidLegend->SetNumberOfLabels(5);
+  m_ellipsoidLegend->SetMaximumWidthInPixels(90);
+  m_ellipsoidLegend->SetPosition(0.01, 0.1);
+  m_ellipsoidLegend->SetPosition2(0.11, 0.8);
+  m_ellipsoidLegend->GetTitleTextProperty()->SetFontSize(12);
+  m_ellipsoidLegend->GetLabelTextProperty()->SetFontSize(11);
+  m_ellipsoidLegend->SetVisibility(false);
+  m_renderer->AddActor2D(m_ellipsoidLegend);
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(m_boxSource->GetOutputPort());
@@ -138,16 +147,9 @@ void CloudScene::setCloud(const core::PointCloud& cloud) {
   setCamera(CameraPreset::Iso);
 }
 
-void CloudScene::setColors(const PointColors& colors) {
-  if (colors.rgb.size() != 3 * m_points) {
-    return;  // colours of another cloud (a late result): ignore rather than read past the end
-  }
-  std::uint8_t* drawn = m_colors->GetPointer(0);
-  for (std::size_t d = 0, p = 0; p < m_points; ++d, p += m_stride) {
-    std::copy_n(colors.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
-  }
-  m_colors->Modified();
-  const ColorLegend& legend = colors.legend;
+namespace {
+// A scalar bar explaining `legend`: categories as annotated swatches, or the colour map's range.
+void showLegend(vtkScalarBarActor* bar, const ColorLegend& legend) {
   vtkNew<vtkLookupTable> table;
   if (legend.categorical) {
     table->IndexedLookupOn();
@@ -167,9 +169,22 @@ void CloudScene::setColors(const PointColors& colors) {
     table->SetRange(legend.min, legend.max);
   }
   table->Build();
-  m_legend->SetLookupTable(table);
-  m_legend->SetTitle(legend.title.c_str());
-  m_legend->SetVisibility(true);
+  bar->SetLookupTable(table);
+  bar->SetTitle(legend.title.c_str());
+  bar->SetVisibility(true);
+}
+}  // namespace
+
+void CloudScene::setColors(const PointColors& colors) {
+  if (colors.rgb.size() != 3 * m_points) {
+    return;  // colours of another cloud (a late result): ignore rather than read past the end
+  }
+  std::uint8_t* drawn = m_colors->GetPointer(0);
+  for (std::size_t d = 0, p = 0; p < m_points; ++d, p += m_stride) {
+    std::copy_n(colors.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
+  }
+  m_colors->Modified();
+  showLegend(m_legend, colors.legend);
 }
 
 void CloudScene::setPointSize(float pixels) { m_actor->GetProperty()->SetPointSize(pixels); }
@@ -217,8 +232,12 @@ void CloudScene::setCamera(CameraPreset preset) {
   m_renderer->ResetCameraClippingRange();
 }
 
-void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids) {
+void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids, const std::optional<ColorLegend>& legend) {
   m_ellipsoids.set(ellipsoids);
+  m_ellipsoidLegend->SetVisibility(false);
+  if (legend && !ellipsoids.empty()) {
+    showLegend(m_ellipsoidLegend, *legend);
+  }
   if (m_points == 0 && !ellipsoids.empty()) {
     Eigen::Vector3d low = ellipsoids.front().centre;
     Eigen::Vector3d high = low;

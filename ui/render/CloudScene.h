@@ -52,10 +52,15 @@ class CloudScene {
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
-  /// Ellipsoids drawn with the points (NDT cells, covariances); empty hides them. Without points
-  /// the camera frames them.
-  void setEllipsoids(const std::vector<Ellipsoid>& ellipsoids);
+  /// Ellipsoids drawn with the points (NDT cells, covariances), with the legend of their colours
+  /// (drawn on the left) when given; empty hides them. Without points the camera frames them.
+  void setEllipsoids(const std::vector<Ellipsoid>& ellipsoids,
+                     const std::optional<ColorLegend>& legend = std::nullopt);
   std::size_t ellipsoidCount() const { return m_ellipsoids.count(); }
+  /// Drawn after the level of detail (every n-th above EllipsoidLayer::maxDrawn()).
+  std::size_t drawnEllipsoidCount() const { return m_ellipsoids.drawnCount(); }
+  const EllipsoidLayer& ellipsoids() const { return m_ellipsoids; }
+  EllipsoidLayer& ellipsoids() { return m_ellipsoids; }
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
   /// Draws only the first `points` points of the cloud (playback: the points that have arrived);
@@ -78,6 +83,7 @@ class CloudScene {
   vtkNew<vtkPolyData> m_polyData;
   vtkNew<vtkActor> m_actor;
   vtkNew<vtkScalarBarActor> m_legend;
+  vtkNew<vtkScalarBarActor> m_ellipsoidLegend;
   vtkNew<vtkCubeSource> m_boxSource;
   vtkNew<vtkActor> m_boxActor;
   vtkNew<vtkSphereSource> m_sphereSource;

@@ -11,8 +11,12 @@
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "core/common/Error.h"
+
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace lidarscope::ui {
 
@@ -35,19 +39,122 @@ std::vector<Ellipsoid> ndtEllipsoids(const std::vector<core::NdtCell>& cells, do
     e.axes = cell.axes;
     e.radii = sigma * cell.eigenvalues.cwiseMax(0.0).cwiseSqrt();
     e.rgb = ndtClassColour(cell.cellClass);
+    e.points = cell.points;
     out.push_back(e);
   }
   return out;
 }
 
+std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features, double sigma,
+                                         double roughness) {
+  std::vector<Ellipsoid> out;
+  out.reserve(features.size());
+  for (const core::EigenFeature& f : features) {
+    if (!f.valid) {
+      continue;
+    }
+    Ellipsoid e;
+    e.centre = f.mean.cast<double>();
+    const Eigen::Vector3d e0 = f.e0.cast<double>().normalized();
+    const Eigen::Vector3d e2 = f.e2.cast<double>().normalized();
+    e.axes.col(0) = e0;
+    e.axes.col(1) = e2.cross(e0);
+    e.axes.col(2) = e2;
+    const Eigen::Vector3d lambda(f.lambda[0], f.lambda[1], f.lambda[2]);
+    e.radii = sigma * lambda.cwiseMax(0.0).cwiseSqrt();
+    const double sum = lambda.sum();
+    e.rgb = ndtClassColour(core::orientationClass(sum > 0.0 ? lambda[2] / sum : 1.0, std::fabs(e2.z()), roughness));
+    e.points = f.supportPoints;
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::string_view ellipsoidValueName(EllipsoidValue value) noexcept {
+  switch (value) {
+    case EllipsoidValue::OrientationClass: return "orientation-class";
+    case EllipsoidValue::Points: return "points";
+    case EllipsoidValue::Linearity: return "linearity";
+    case EllipsoidValue::Planarity: return "planarity";
+    case EllipsoidValue::Scattering: return "scattering";
+    case EllipsoidValue::Verticality: return "verticality";
+  }
+  return "?";
+}
+
+const std::vector<EllipsoidValue>& ellipsoidValues() {
+  static const std::vector<EllipsoidValue> values = {EllipsoidValue::OrientationClass, EllipsoidValue::Points,
+                                                     EllipsoidValue::Linearity,        EllipsoidValue::Planarity,
+                                                     EllipsoidValue::Scattering,       EllipsoidValue::Verticality};
+  return values;
+}
+
+EllipsoidValue parseEllipsoidValue(std::string_view name) {
+  for (const EllipsoidValue value : ellipsoidValues()) {
+    if (name == ellipsoidValueName(value)) {
+      return value;
+    }
+  }
+  throw core::ParameterError("unknown ellipsoid colouring '" + std::string(name) +
+                             "' (orientation-class, points, linearity, planarity, scattering, verticality)");
+}
+
+double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
+  // Eigenvalues up to sigma^2 from the semi-axes, largest first.
+  Eigen::Vector3d l = e.radii.cwiseProduct(e.radii);
+  std::sort(l.data(), l.data() + 3, std::greater<>());
+  const double l0 = l[0] > 0.0 ? l[0] : 1.0;
+  switch (value) {
+    case EllipsoidValue::Points: return e.points;
+    case EllipsoidValue::Linearity: return (l[0] - l[1]) / l0;
+    case EllipsoidValue::Planarity: return (l[1] - l[2]) / l0;
+    case EllipsoidValue::Scattering: return l[2] / l0;
+    case EllipsoidValue::Verticality: {
+      // The axis of the smallest radius is the normal.
+      int smallest = 0;
+      e.radii.minCoeff(&smallest);
+      return 1.0 - std::fabs(e.axes.col(smallest).normalized().z());
+    }
+    case EllipsoidValue::OrientationClass: break;
+  }
+  return 0.0;
+}
+
+ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue value) {
+  ColorLegend legend;
+  if (value == EllipsoidValue::OrientationClass) {
+    legend.title = "cell orientation";
+    legend.categorical = true;
+    for (const auto c : {core::NdtCellClass::Horizontal, core::NdtCellClass::Vertical, core::NdtCellClass::Inclined,
+                         core::NdtCellClass::Rough}) {
+      legend.categories.emplace_back(std::string(core::ndtCellClassName(c)), ndtClassColour(c));
+    }
+    return legend;  // the builders colour by class already
+  }
+  std::vector<double> values;
+  values.reserve(ellipsoids.size());
+  for (const Ellipsoid& e : ellipsoids) {
+    values.push_back(ellipsoidValue(e, value));
+  }
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  legend.title = std::string(ellipsoidValueName(value));
+  legend.min = sorted.empty() ? 0.0 : sorted[sorted.size() * 2 / 100];
+  legend.max = sorted.empty() ? 1.0 : sorted[(sorted.size() - 1) * 98 / 100];
+  const double span = legend.max > legend.min ? legend.max - legend.min : 1.0;
+  for (std::size_t i = 0; i < ellipsoids.size(); ++i) {
+    ellipsoids[i].rgb = colorMap(std::clamp((values[i] - legend.min) / span, 0.0, 1.0));
+  }
+  return legend;
+}
+
 EllipsoidLayer::EllipsoidLayer() {
-  vtkNew<vtkSphereSource> sphere;  // radius 1: the per-axis scale is the semi-axis
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(10);
-  sphere->SetPhiResolution(6);
+  m_sphere->SetRadius(1.0);  // the per-axis scale is the semi-axis
+  m_sphere->SetThetaResolution(10);
+  m_sphere->SetPhiResolution(6);
   vtkNew<vtkGlyph3DMapper> mapper;
   mapper->SetInputData(m_instances);
-  mapper->SetSourceConnection(sphere->GetOutputPort());
+  mapper->SetSourceConnection(m_sphere->GetOutputPort());
   mapper->SetScaleArray("radii");
   mapper->SetScaleModeToScaleByVectorComponents();
   mapper->SetOrientationArray("orientation");
@@ -63,9 +170,29 @@ EllipsoidLayer::~EllipsoidLayer() = default;
 
 vtkActor* EllipsoidLayer::actor() const { return m_actor; }
 
+Eigen::Vector3d EllipsoidLayer::drawnRadii(std::size_t i) const {
+  double r[3];
+  m_instances->GetPointData()->GetArray("radii")->GetTuple(static_cast<vtkIdType>(i), r);
+  return {r[0], r[1], r[2]};
+}
+
+std::array<std::uint8_t, 3> EllipsoidLayer::drawnColour(std::size_t i) const {
+  std::array<std::uint8_t, 3> rgb{};
+  vtkUnsignedCharArray::SafeDownCast(m_instances->GetPointData()->GetScalars())
+      ->GetTypedTuple(static_cast<vtkIdType>(i), rgb.data());
+  return rgb;
+}
+
 void EllipsoidLayer::set(const std::vector<Ellipsoid>& ellipsoids) {
   m_count = ellipsoids.size();
-  const auto n = static_cast<vtkIdType>(ellipsoids.size());
+  const std::size_t stride =
+      m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (ellipsoids.size() + m_maxDrawn - 1) / m_maxDrawn);
+  m_drawn = (ellipsoids.size() + stride - 1) / stride;
+  const auto n = static_cast<vtkIdType>(m_drawn);
+  // Software OpenGL draws triangles per instance: coarser spheres keep 100k+ interactive.
+  const bool coarse = m_drawn > 50000;
+  m_sphere->SetThetaResolution(coarse ? 6 : 10);
+  m_sphere->SetPhiResolution(coarse ? 4 : 6);
   vtkNew<vtkPoints> centres;
   centres->SetDataTypeToDouble();
   centres->SetNumberOfPoints(n);
@@ -82,7 +209,7 @@ void EllipsoidLayer::set(const std::vector<Ellipsoid>& ellipsoids) {
   colours->SetNumberOfComponents(3);
   colours->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) {
-    const Ellipsoid& e = ellipsoids[static_cast<std::size_t>(i)];
+    const Ellipsoid& e = ellipsoids[static_cast<std::size_t>(i) * stride];
     centres->SetPoint(i, e.centre.data());
     radii->SetTuple3(i, e.radii.x(), e.radii.y(), e.radii.z());
     // A proper rotation (eigenvector matrices may be reflections): flip the third axis if needed.

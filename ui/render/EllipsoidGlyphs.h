@@ -8,12 +8,16 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
+#include "core/features/EigenFeatures.h"
 #include "core/ndt/NdtCell.h"
+#include "ui/render/PointColoring.h"
 
 class vtkActor;
 class vtkPolyData;
+class vtkSphereSource;
 
 namespace lidarscope::ui {
 
@@ -22,13 +26,30 @@ struct Ellipsoid {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();           ///< unit columns
   Eigen::Vector3d radii = Eigen::Vector3d::Ones();              ///< along each column (m)
   std::array<std::uint8_t, 3> rgb = {200, 200, 200};
+  std::uint32_t points = 0;  ///< points the covariance was estimated from
 };
+
+/// What an ellipsoid can be coloured by besides its orientation class.
+enum class EllipsoidValue { OrientationClass, Points, Linearity, Planarity, Scattering, Verticality };
+std::string_view ellipsoidValueName(EllipsoidValue value) noexcept;
+const std::vector<EllipsoidValue>& ellipsoidValues();
+/// Parses the names above (orientation-class, points, ...). Throws ParameterError.
+EllipsoidValue parseEllipsoidValue(std::string_view name);
+/// The value of one ellipsoid (shape ratios from its radii, so independent of sigma).
+double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept;
 
 /// The paper's cell colours: horizontal green, vertical cyan, inclined blue, rough red.
 std::array<std::uint8_t, 3> ndtClassColour(core::NdtCellClass cellClass) noexcept;
 
 /// One ellipsoid per cell: radii sigma * sqrt(eigenvalue), coloured by class.
 std::vector<Ellipsoid> ndtEllipsoids(const std::vector<core::NdtCell>& cells, double sigma = 1.0);
+/// One ellipsoid per valid voxel: its support covariance (centre the support mean, axes e0,
+/// e0 x e2, e2, radii sigma * sqrt(lambda)), coloured by the same orientation classes.
+std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features, double sigma = 1.0,
+                                         double roughness = 0.1);
+/// Recolours by `value` (the colour map over the 2nd..98th percentile, or the class colours) and
+/// returns the legend that explains the colours.
+ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue value);
 
 class EllipsoidLayer {
  public:
@@ -37,15 +58,25 @@ class EllipsoidLayer {
   EllipsoidLayer(const EllipsoidLayer&) = delete;
   EllipsoidLayer& operator=(const EllipsoidLayer&) = delete;
 
-  /// Replaces the ellipsoids; empty hides the layer.
+  /// Replaces the ellipsoids; empty hides the layer. Level of detail: above maxDrawn() every
+  /// n-th is drawn, and above 50,000 drawn the glyph is coarser.
   void set(const std::vector<Ellipsoid>& ellipsoids);
   vtkActor* actor() const;
   std::size_t count() const noexcept { return m_count; }
+  std::size_t drawnCount() const noexcept { return m_drawn; }
+  void setMaxDrawn(std::size_t maxDrawn) { m_maxDrawn = maxDrawn; }
+  /// The semi-axes and colour of the i-th drawn ellipsoid (what the glyphs read; tests).
+  Eigen::Vector3d drawnRadii(std::size_t i) const;
+  std::array<std::uint8_t, 3> drawnColour(std::size_t i) const;
+  std::size_t maxDrawn() const noexcept { return m_maxDrawn; }
 
  private:
+  vtkNew<vtkSphereSource> m_sphere;
   vtkNew<vtkPolyData> m_instances;
   vtkNew<vtkActor> m_actor;
   std::size_t m_count = 0;
+  std::size_t m_drawn = 0;
+  std::size_t m_maxDrawn = 200000;
 };
 
 }  // namespace lidarscope::ui
