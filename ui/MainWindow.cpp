@@ -581,6 +581,7 @@ bool MainWindow::startPlayback(double rate) {
   m_view->scene().setSupportSphere(std::nullopt);
   m_view->scene().setCloud(*m_loaded->cloud);  // frames the whole scan before any point arrives
   m_playbackPanel->attach(m_playback.get());
+  m_colorBy->setEnabled(false);  // the stream shows its classes until Stop
   m_playbackDock->show();
   showPlotsDock();
   showPlaybackFrame();
@@ -608,6 +609,7 @@ void MainWindow::stopPlayback() {
   }
   m_playbackPanel->attach(nullptr);
   m_playback.reset();  // waits for its worker
+  m_colorBy->setEnabled(true);
   if (const core::PointCloud* cloud = shownCloud()) {
     m_view->scene().setCloud(*cloud);
     recolor();

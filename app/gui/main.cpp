@@ -4,8 +4,8 @@
 //       open, optionally compute features and classes and open an analysis view, save a picture
 //       of the whole window, quit (how docs/ screenshots are made; exit code 1 on failure).
 //       VIEW: timing (support-method timing plots), ndt-eval (ROC curves), scales (scale selection
-//       and a picked point's support sphere and trace: --pick N), playback (mid-stream after
-//       --playback-ms).
+//       and a picked point's support sphere and trace: --pick N), ellipsoids (the voxels' support
+//       covariances, after --compute), playback (mid-stream after --playback-ms).
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addPositionalArgument("cloud", "Point cloud to open");
   const QCommandLineOption compute("compute", "Compute features and classes after opening");
-  const QCommandLineOption view("view", "Open an analysis view: timing, ndt-eval, scales or playback", "VIEW");
+  const QCommandLineOption view("view", "Open an analysis view: timing, ndt-eval, scales, ellipsoids or playback",
+                                "VIEW");
   const QCommandLineOption pick("pick", "Scales view: the point to inspect (default 0)", "N", "0");
   const QCommandLineOption playbackMs("playback-ms", "Playback view: screenshot after this long (default 1500)",
                                       "MS", "1500");
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
   parser.addOptions({compute, view, pick, playbackMs, color, screenshot, size});
   parser.process(app);
   const QString viewName = parser.value(view);
-  if (!viewName.isEmpty() && !QStringList{"timing", "ndt-eval", "scales", "playback"}.contains(viewName)) {
-    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, playback)\n", qPrintable(viewName));
+  if (!viewName.isEmpty() && !QStringList{"timing", "ndt-eval", "scales", "ellipsoids", "playback"}.contains(viewName)) {
+    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, ellipsoids, playback)\n", qPrintable(viewName));
     return 2;
   }
 
@@ -71,6 +72,14 @@ int main(int argc, char** argv) {
     steps.emplace_back([&]() { return window.selectScales(0.02); });
     steps.emplace_back([&]() {
       window.inspectPoint(parser.value(pick).toULongLong());
+      return false;
+    });
+  } else if (viewName == "ellipsoids") {
+    steps.emplace_back([&]() {
+      lidarscope::ui::EllipsoidRequest request;
+      request.source = lidarscope::ui::EllipsoidSource::VoxelCovariances;
+      window.ellipsoidControls().setRequest(request);
+      failed = !window.showEllipsoids(request);
       return false;
     });
   } else if (viewName == "playback") {

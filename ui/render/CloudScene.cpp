@@ -49,6 +49,8 @@ CloudScene::CloudScene() {
   m_ellipsoidLegend->SetMaximumWidthInPixels(90);
   m_ellipsoidLegend->SetPosition(0.01, 0.1);
   m_ellipsoidLegend->SetPosition2(0.11, 0.8);
+  // Category names are drawn opposite the tick labels: put them right of the bar, inside the view.
+  m_ellipsoidLegend->SetTextPositionToPrecedeScalarBar();
   m_ellipsoidLegend->GetTitleTextProperty()->SetFontSize(12);
   m_ellipsoidLegend->GetLabelTextProperty()->SetFontSize(11);
   m_ellipsoidLegend->SetVisibility(false);

@@ -123,7 +123,7 @@ double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
 ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue value) {
   ColorLegend legend;
   if (value == EllipsoidValue::OrientationClass) {
-    legend.title = "cell orientation";
+    legend.title = "orientation";
     legend.categorical = true;
     for (const auto c : {core::NdtCellClass::Horizontal, core::NdtCellClass::Vertical, core::NdtCellClass::Inclined,
                          core::NdtCellClass::Rough}) {
