@@ -28,6 +28,7 @@ struct RenderArguments {
   bool eyeDome = false;
   std::string ellipsoids;  ///< "", "grid", "octree" or "voxels"
   std::string ellipsoidColor = "orientation-class";
+  std::size_t maxEllipsoids = 200000;
   core::NdtOptions ndt;
   double sigma = 1.0;
   int frames = 0;  ///< > 0: also time this many orbit frames (interaction cost)
@@ -58,6 +59,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
                       "Draw ellipsoids: NDT cells (grid|octree, --cell) or the voxels' support covariances "
                       "(voxels), --sigma, --ellipsoid-color")
       ->check(CLI::IsMember({"grid", "octree", "voxels"}));
+  command->add_option("--max-ellipsoids", arguments->maxEllipsoids,
+                      "Level of detail: above this many every n-th ellipsoid is drawn (default 200000; 0: all)");
   command->add_option("--ellipsoid-color", arguments->ellipsoidColor,
                       "orientation-class (default), points, linearity, planarity, scattering, verticality");
   command->add_option("--frames", arguments->frames,
@@ -113,6 +116,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     } else if (arguments->ellipsoids == "voxels") {
       glyphs = ui::featureEllipsoids(run.features(), arguments->sigma);
     }
+    scene.ellipsoids().setMaxDrawn(arguments->maxEllipsoids);
     if (!glyphs.empty()) {
       const ui::ColorLegend legend = ui::colourEllipsoids(glyphs, ellipsoidColor);
       scene.setEllipsoids(glyphs, legend);

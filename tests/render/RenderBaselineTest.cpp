@@ -235,11 +235,22 @@ TEST(EllipsoidGlyphs, ManyEllipsoidsAreThinnedToTheLevelOfDetail) {
   CloudScene view;
   view.setEllipsoids(many);
   EXPECT_EQ(view.ellipsoidCount(), 250000U);
-  EXPECT_EQ(view.drawnEllipsoidCount(), 125000U) << "every 2nd of 250,000 under the 200,000 cap";
-  EXPECT_NEAR(view.ellipsoids().drawnRadii(1).z(), many[2].radii.z(), 1e-6) << "the 2nd drawn is the 3rd given";
+  // 1.5M triangles: the 16-triangle sphere on every 3rd (83,334 drawn).
+  EXPECT_EQ(view.ellipsoids().trianglesPerGlyph(), 16U);
+  EXPECT_EQ(view.drawnEllipsoidCount(), 83334U);
+  EXPECT_NEAR(view.ellipsoids().drawnRadii(1).z(), many[3].radii.z(), 1e-6) << "the 2nd drawn is the 4th given";
+  many.resize(10000);
+  view.setEllipsoids(many);
+  EXPECT_EQ(view.drawnEllipsoidCount(), 10000U);
+  EXPECT_EQ(view.ellipsoids().trianglesPerGlyph(), 100U) << "few: the finest sphere";
+  many.resize(30000);
+  view.setEllipsoids(many);
+  EXPECT_EQ(view.ellipsoids().trianglesPerGlyph(), 36U);
+  view.ellipsoids().setTriangleBudget(0);
   view.ellipsoids().setMaxDrawn(0);
   view.setEllipsoids(many);
-  EXPECT_EQ(view.drawnEllipsoidCount(), 250000U) << "0: all";
+  EXPECT_EQ(view.drawnEllipsoidCount(), 30000U) << "no limits: all, finest";
+  EXPECT_EQ(view.ellipsoids().trianglesPerGlyph(), 100U);
 }
 
 // Scale selection's radius as colour: a plane meeting a sphere (small radii at the crease).

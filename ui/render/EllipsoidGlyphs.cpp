@@ -185,14 +185,32 @@ std::array<std::uint8_t, 3> EllipsoidLayer::drawnColour(std::size_t i) const {
 
 void EllipsoidLayer::set(const std::vector<Ellipsoid>& ellipsoids) {
   m_count = ellipsoids.size();
-  const std::size_t stride =
-      m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (ellipsoids.size() + m_maxDrawn - 1) / m_maxDrawn);
+  // Level of detail by a triangle budget (software OpenGL rasterises ~10M triangles/s on two
+  // cores): the finest sphere that fits, else the coarsest one on every n-th ellipsoid.
+  struct Glyph {
+    int theta, phi;
+  };
+  constexpr Glyph kGlyphs[] = {{10, 6}, {6, 4}, {4, 3}};
+  const auto triangles = [](const Glyph& g) { return static_cast<std::size_t>(2 * g.theta * (g.phi - 1)); };
+  std::size_t cap = m_maxDrawn == 0 ? ellipsoids.size() : std::min(ellipsoids.size(), m_maxDrawn);
+  Glyph glyph = kGlyphs[2];
+  bool fits = false;
+  for (const Glyph& g : kGlyphs) {
+    if (m_triangleBudget == 0 || cap * triangles(g) <= m_triangleBudget) {
+      glyph = g;
+      fits = true;
+      break;
+    }
+  }
+  if (!fits) {
+    cap = std::max<std::size_t>(1, m_triangleBudget / triangles(glyph));
+  }
+  const std::size_t stride = cap == 0 ? 1 : std::max<std::size_t>(1, (ellipsoids.size() + cap - 1) / cap);
   m_drawn = (ellipsoids.size() + stride - 1) / stride;
+  m_trianglesPerGlyph = triangles(glyph);
+  m_sphere->SetThetaResolution(glyph.theta);
+  m_sphere->SetPhiResolution(glyph.phi);
   const auto n = static_cast<vtkIdType>(m_drawn);
-  // Software OpenGL draws triangles per instance: coarser spheres keep 100k+ interactive.
-  const bool coarse = m_drawn > 50000;
-  m_sphere->SetThetaResolution(coarse ? 6 : 10);
-  m_sphere->SetPhiResolution(coarse ? 4 : 6);
   vtkNew<vtkPoints> centres;
   centres->SetDataTypeToDouble();
   centres->SetNumberOfPoints(n);

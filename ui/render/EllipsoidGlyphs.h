@@ -58,13 +58,17 @@ class EllipsoidLayer {
   EllipsoidLayer(const EllipsoidLayer&) = delete;
   EllipsoidLayer& operator=(const EllipsoidLayer&) = delete;
 
-  /// Replaces the ellipsoids; empty hides the layer. Level of detail: above maxDrawn() every
-  /// n-th is drawn, and above 50,000 drawn the glyph is coarser.
+  /// Replaces the ellipsoids; empty hides the layer. Level of detail: the finest sphere (100, 36
+  /// or 16 triangles) whose total fits the triangle budget; beyond the coarsest, and above
+  /// maxDrawn(), every n-th ellipsoid is drawn.
   void set(const std::vector<Ellipsoid>& ellipsoids);
   vtkActor* actor() const;
   std::size_t count() const noexcept { return m_count; }
   std::size_t drawnCount() const noexcept { return m_drawn; }
   void setMaxDrawn(std::size_t maxDrawn) { m_maxDrawn = maxDrawn; }
+  /// Triangles drawn at most (default 1.5M: about 150 ms a frame in software OpenGL); 0: no limit.
+  void setTriangleBudget(std::size_t triangles) { m_triangleBudget = triangles; }
+  std::size_t trianglesPerGlyph() const noexcept { return m_trianglesPerGlyph; }
   /// The semi-axes and colour of the i-th drawn ellipsoid (what the glyphs read; tests).
   Eigen::Vector3d drawnRadii(std::size_t i) const;
   std::array<std::uint8_t, 3> drawnColour(std::size_t i) const;
@@ -77,6 +81,8 @@ class EllipsoidLayer {
   std::size_t m_count = 0;
   std::size_t m_drawn = 0;
   std::size_t m_maxDrawn = 200000;
+  std::size_t m_triangleBudget = 1500000;
+  std::size_t m_trianglesPerGlyph = 0;
 };
 
 }  // namespace lidarscope::ui
