@@ -13,6 +13,7 @@
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -304,7 +305,32 @@ void MainWindow::buildMenus() {
   analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
   analysis->addSeparator();
   analysis->addAction(tr("&Time the support methods (plots)"), this, [this]() { benchmarkSupport(); });
-  analysis->addAction(tr("&Evaluate NDT accuracy against OctoMap (plots)"), this, [this]() { evaluateNdt(); });
+  analysis->addAction(tr("&Evaluate NDT accuracy against OctoMap (plots)"), this, [this]() {
+    const core::PointCloud* cloud = shownCloud();
+    if (cloud == nullptr || cloud->sensorOrigin) {
+      evaluateNdt();
+      return;
+    }
+    // No viewpoint in the file: ask where the sensor stood (world frame).
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, tr("NDT accuracy"),
+                                               tr("The file gives no sensor position. Sensor at X,Y,Z (m):"),
+                                               QLineEdit::Normal, QStringLiteral("0,0,0"), &ok);
+    if (!ok) {
+      return;
+    }
+    const QStringList parts = text.split(',');
+    Eigen::Vector3d origin;
+    bool valid = parts.size() == 3;
+    for (int i = 0; valid && i < 3; ++i) {
+      origin[i] = parts[i].trimmed().toDouble(&valid);
+    }
+    if (!valid) {
+      showError(tr("NDT accuracy"), tr("'%1' is not X,Y,Z").arg(text));
+      return;
+    }
+    evaluateNdt({0.5, 1.0, 2.0}, 10, origin);
+  });
   analysis->addAction(tr("&Open a plot table..."), this, [this]() {
     const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"), QString(), tr("CSV (*.csv)"));
     if (path.isEmpty()) {
@@ -507,15 +533,18 @@ bool MainWindow::benchmarkSupport(std::vector<double> radii) {
   });
 }
 
-bool MainWindow::evaluateNdt(std::vector<double> cells, int folds) {
+bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional<Eigen::Vector3d> origin) {
   if (!m_loaded) {
     showError(tr("NDT accuracy"), tr("Open a cloud first."));
     return false;
   }
   const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
-  if (!shown->sensorOrigin) {
-    showError(tr("NDT accuracy"), tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example); "
-                                     "use lidarscope-cli ndt-eval --origin X,Y,Z and open its tables.")
+  if (!origin) {
+    origin = shown->sensorOrigin;
+  }
+  if (!origin) {
+    showError(tr("NDT accuracy"), tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example): "
+                                     "give it as X,Y,Z.")
                                       .arg(QString::fromStdString(m_loaded->path)));
     return false;
   }
@@ -529,8 +558,8 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds) {
     showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
     return false;
   }
-  return m_tasks->start(tr("NDT accuracy"), [this, shown, options](core::TaskContext& task) {
-    const core::OccupancyEvaluation report = core::evaluateOccupancy(*shown, *shown->sensorOrigin, options, task);
+  return m_tasks->start(tr("NDT accuracy"), [this, shown, options, sensor = *origin](core::TaskContext& task) {
+    const core::OccupancyEvaluation report = core::evaluateOccupancy(*shown, sensor, options, task);
     auto plots = std::make_shared<std::vector<Plot>>();
     plots->push_back(rocPlot(CsvTable::parse(core::rocCsv(report), "roc")));
     plots->push_back(thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy"), "accuracy"));

@@ -60,9 +60,11 @@ class MainWindow : public QMainWindow {
   /// those the voxel size allows) and plots time and reads per voxel, reuse and the gap
   /// histograms (the seed's figures; the same table as lidarscope-cli bench-support).
   bool benchmarkSupport(std::vector<double> radii = {});
-  /// Cross-validated accuracy of the NDT maps against OctoMap on the shown cloud (needs the sensor
-  /// position in the file) and plots ROC, accuracy and precision per model and cell size.
-  bool evaluateNdt(std::vector<double> cells = {0.5, 1.0, 2.0}, int folds = 10);
+  /// Cross-validated accuracy of the NDT maps against OctoMap on the shown cloud, the sensor at
+  /// `origin` (world frame; default the file's viewpoint), and plots ROC, accuracy and precision
+  /// per model and cell size.
+  bool evaluateNdt(std::vector<double> cells = {0.5, 1.0, 2.0}, int folds = 10,
+                   std::optional<Eigen::Vector3d> origin = std::nullopt);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.
   bool startPlayback(double rate = 100000.0);

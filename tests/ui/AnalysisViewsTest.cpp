@@ -73,6 +73,9 @@ TEST(AnalysisViews, NdtAccuracyCurvesComeFromTheEvaluation) {
   ASSERT_TRUE(openScene(window));
   EXPECT_FALSE(window.evaluateNdt({1.0}, 3)) << "a PLY without a sensor position";
   EXPECT_TRUE(window.statusText().contains("sensor position")) << window.statusText().toStdString();
+  ASSERT_TRUE(window.evaluateNdt({2.0}, 3, Eigen::Vector3d(4, 4, 2))) << "a sensor position given instead";
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, 120000));
+  ASSERT_NE(window.plots().findPlot("ndt-roc"), nullptr);
   ASSERT_TRUE(window.openFile(QString::fromStdString(sample("room_scan1.pcd"))));
   ASSERT_TRUE(waitIdle(window));
   ASSERT_TRUE(window.evaluateNdt({1.0}, 3));
