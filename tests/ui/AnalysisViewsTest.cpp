@@ -224,18 +224,11 @@ TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
   QElapsedTimer clock;
   clock.start();
   waitUntil([&clock]() { return clock.elapsed() > 300; });
-  clock.restart();
-  qint64 last = 0;
-  qint64 worstGap = 0;
-  QTimer ticker;
-  QObject::connect(&ticker, &QTimer::timeout, [&]() {
-    const qint64 now = clock.elapsed();
-    worstGap = std::max(worstGap, now - last);
-    last = now;
-  });
-  ticker.start(5);
-  waitUntil([&clock]() { return clock.elapsed() > 600; });
-  ticker.stop();
+  windowtest::EventLoopGapMeter meter;
+  meter.start();
+  waitUntil([&meter]() { return meter.elapsed() > 600; });
+  meter.stop();
+  const qint64 worstGap = meter.worstGap();
   const std::size_t position = window.playback()->frame().position;
   // Real time: the sensor's points are due from Play on, a stall included; one chunk and one
   // frame (40 ms) of slack.

@@ -233,29 +233,19 @@ TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
   settle.start();
   waitUntil([&settle]() { return settle.elapsed() > 2000; });
   window.parameters().thresholdsChoice()->setChecked(true);
-  QElapsedTimer clock;
-  qint64 last = 0;
-  qint64 worstGap = 0;
-  QTimer ticker;
-  QObject::connect(&ticker, &QTimer::timeout, [&]() {
-    const qint64 now = clock.elapsed();
-    worstGap = std::max(worstGap, now - last);
-    last = now;
-  });
+  windowtest::EventLoopGapMeter meter;
   ASSERT_TRUE(window.compute());
-  clock.start();
-  ticker.start(5);
+  meter.start();
   // The job's time on the worker; applying its result (colours, a redraw) is measured apart.
   qint64 jobMs = -1;
-  qint64 jobWorstGap = 0;
+  qint64 worstGap = 0;
   QObject::connect(&window.tasks(), &TaskRunner::workDone, [&]() {
-    jobMs = clock.elapsed();
-    jobWorstGap = std::max(worstGap, jobMs - last);
+    jobMs = meter.elapsed();
+    worstGap = meter.worstGapSoFar();
   });
   ASSERT_TRUE(waitIdle(window));
-  ticker.stop();
-  const qint64 applyMs = clock.elapsed() - jobMs;
-  worstGap = jobWorstGap;
+  meter.stop();
+  const qint64 applyMs = meter.elapsed() - jobMs;
   std::printf("1M-point job %lld ms, worst event-loop gap %lld ms, result applied in %lld ms\n",
               static_cast<long long>(jobMs), static_cast<long long>(worstGap), static_cast<long long>(applyMs));
   EXPECT_GT(jobMs, 50) << "the job ran long enough to measure";

@@ -25,6 +25,23 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
   return done();
 }
 
+EventLoopGapMeter::EventLoopGapMeter() {
+  QObject::connect(&m_ticker, &QTimer::timeout, [this]() {
+    const qint64 now = m_clock.elapsed();
+    m_worst = std::max(m_worst, now - m_last);
+    m_last = now;
+  });
+}
+
+void EventLoopGapMeter::start() {
+  m_clock.start();
+  m_last = 0;
+  m_worst = 0;
+  m_ticker.start(5);
+}
+
+qint64 EventLoopGapMeter::worstGapSoFar() const { return std::max(m_worst, m_clock.elapsed() - m_last); }
+
 bool waitIdle(MainWindow& window) {
   return waitUntil([&window]() { return !window.tasks().busy(); });
 }

@@ -2,6 +2,8 @@
 // What the window tests share: running the event loop until something happens, a scene with
 // every class, opening it and computing with the thresholds.
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -23,6 +25,24 @@ std::string writeScene(const std::string& dir, std::size_t scale = 1);
 bool openScene(MainWindow& window);
 /// Computes with the threshold classifier (no model needed) and waits.
 bool computeWithThresholds(MainWindow& window);
+/// The longest stall of the event loop: a 5 ms timer records the largest gap between its ticks
+/// from start() on (worstGapSoFar() counts the current, unfinished gap too).
+class EventLoopGapMeter {
+ public:
+  EventLoopGapMeter();
+  void start();
+  void stop() { m_ticker.stop(); }
+  qint64 elapsed() const { return m_clock.elapsed(); }
+  qint64 worstGap() const { return m_worst; }
+  qint64 worstGapSoFar() const;
+
+ private:
+  QElapsedTimer m_clock;
+  QTimer m_ticker;
+  qint64 m_last = 0;
+  qint64 m_worst = 0;
+};
+
 /// Points of `cloud` whose "class" field is `label`.
 std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label);
 
