@@ -9,6 +9,7 @@ add_library(lidarscope_ui STATIC
   Descriptions.cpp
   EllipsoidControls.cpp
   MainWindow.cpp
+  MainWindowAnalysis.cpp
   ParametersPanel.cpp
   PlaybackController.cpp
   PlaybackPanel.cpp

@@ -1,0 +1,333 @@
+// The window's analysis views: per-point scales and a picked point's trace, ellipsoids, the
+// support timing and NDT accuracy plots, and live playback. Each long run goes through the
+// TaskRunner like Compute; the results land in the view and the plots dock.
+
+#include <QDockWidget>
+#include <QLabel>
+#include <QTimer>
+#include <algorithm>
+
+#include "core/ndt/NdtGrid.h"
+#include "core/ndt/NdtOctree.h"
+#include "core/ndt/OccupancyEvaluation.h"
+#include "core/report/ReportTables.h"
+#include "core/scale/ScaleSelection.h"
+#include "core/support/SupportTiming.h"
+#include "ui/CloudView.h"
+#include "ui/EllipsoidControls.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/PlaybackController.h"
+#include "ui/PlaybackPanel.h"
+#include "ui/TaskRunner.h"
+#include "ui/plots/CsvTable.h"
+#include "ui/plots/PlotBuilders.h"
+#include "ui/plots/PlotsPanel.h"
+
+namespace lidarscope::ui {
+
+bool MainWindow::selectScales(double noise) {
+  if (!m_loaded) {
+    showError(tr("Scales"), tr("Open a cloud first."));
+    return false;
+  }
+  // The worker copies the shown cloud (reclassifyNow, the only in-place writer, waits while busy).
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
+  core::ScaleParameters parameters;
+  parameters.mitra.sensorNoise = noise;
+  parameters.sensorOrigin = shown->sensorOrigin;
+  return m_tasks->start(tr("Scale selection"), [this, shown, parameters, path = m_loaded->path](core::TaskContext& task) {
+    auto scaled = std::make_shared<core::PointCloud>(*shown);
+    const core::ScaleResult result = core::selectScales(*scaled, parameters, task);
+    core::attachScaleFields(*scaled, result);
+    // Picked points are probed against the same index the selection used (built once here).
+    auto probe = std::make_shared<const core::ScaleProbe>(*scaled, parameters);
+    std::vector<float> radii(result.scales.size());
+    for (std::size_t p = 0; p < radii.size(); ++p) {
+      radii[p] = result.scales[p].radius;
+    }
+    auto histogram = std::make_shared<Plot>(scaleHistogramPlot(radii));
+    return TaskRunner::Apply([this, scaled, probe, histogram, path]() {
+      if (!m_loaded || m_loaded->path != path) {
+        return;  // another cloud was opened meanwhile
+      }
+      if (m_analysis) {
+        m_analysis->cloud = scaled;
+      } else {
+        m_loaded->cloud = scaled;
+      }
+      m_scaledCloud = scaled;
+      m_scaleProbe = probe;
+      m_plots->showPlots({*histogram});
+      showPlotsDock();
+      recolor(QStringLiteral("scale_radius"));
+    });
+  });
+}
+
+bool MainWindow::benchmarkSupport(std::vector<double> radii) {
+  if (!m_loaded) {
+    showError(tr("Support timing"), tr("Open a cloud first."));
+    return false;
+  }
+  const core::AnalysisSettings settings = m_parameters->analysisSettings();
+  core::SupportTimingOptions options;
+  if (!radii.empty()) {
+    options.radii = std::move(radii);
+  }
+  // Radii below the voxel size all mean a 3 x 3 x 3 cube: keep one of them.
+  options.radii.erase(std::remove_if(options.radii.begin(), options.radii.end(),
+                                     [&](double r) { return r < settings.voxelSize; }),
+                      options.radii.end());
+  if (options.radii.empty()) {
+    options.radii = {settings.voxelSize};
+  }
+  options.scanAxis = settings.scanAxis;
+  options.threads = settings.threads;
+  try {
+    options.validate(settings.voxelSize);
+  } catch (const std::exception& error) {
+    showError(tr("Support timing"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  // The current run's grid when it has the same voxel size; otherwise a new one.
+  std::shared_ptr<const core::FeatureRun> run =
+      m_analysis && m_analysis->run && m_analysis->run->settings().voxelSize == settings.voxelSize ? m_analysis->run
+                                                                                                     : nullptr;
+  const LoadedCloud loaded = *m_loaded;
+  return m_tasks->start(tr("Support timing"), [this, run, loaded, settings, options](core::TaskContext& task) {
+    std::optional<core::VoxelGrid> own;
+    const core::VoxelGrid* grid = run ? &run->grid() : nullptr;
+    if (grid == nullptr) {
+      own.emplace(settings.voxelSize);
+      own->build(*loaded.cloud, task);
+      grid = &*own;
+    }
+    const std::vector<core::SupportTiming> timings = core::timeSupportMethods(*grid, options, task);
+    // Through the CLI's tables: the plots show what bench-support would write.
+    auto plots = std::make_shared<std::vector<Plot>>(
+        supportTimingPlots(CsvTable::parse(core::supportTimingCsv(timings), "support timing")));
+    for (Plot& plot : gapHistogramPlots(CsvTable::parse(core::gapHistogramCsv(timings), "gap histograms"))) {
+      plots->push_back(std::move(plot));
+    }
+    return TaskRunner::Apply([this, plots]() {
+      m_plots->showPlots(*plots);
+      showPlotsDock();
+    });
+  });
+}
+
+bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional<Eigen::Vector3d> origin) {
+  if (!m_loaded) {
+    showError(tr("NDT accuracy"), tr("Open a cloud first."));
+    return false;
+  }
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
+  if (!origin) {
+    origin = shown->sensorOrigin;
+  }
+  if (!origin) {
+    showError(tr("NDT accuracy"), tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example): "
+                                     "give it as X,Y,Z.")
+                                      .arg(QString::fromStdString(m_loaded->path)));
+    return false;
+  }
+  core::OccupancyEvaluationOptions options;
+  options.cellSizes = std::move(cells);
+  options.folds = folds;
+  options.threads = m_parameters->analysisSettings().threads;
+  try {
+    options.validate();
+  } catch (const std::exception& error) {
+    showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  return m_tasks->start(tr("NDT accuracy"), [this, shown, options, sensor = *origin](core::TaskContext& task) {
+    const core::OccupancyEvaluation report = core::evaluateOccupancy(*shown, sensor, options, task);
+    auto plots = std::make_shared<std::vector<Plot>>();
+    plots->push_back(rocPlot(CsvTable::parse(core::rocCsv(report), "roc")));
+    plots->push_back(thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy"), "accuracy"));
+    plots->push_back(thresholdPlot(CsvTable::parse(core::precisionCsv(report), "precision"), "precision"));
+    return TaskRunner::Apply([this, plots]() {
+      m_plots->showPlots(*plots);
+      showPlotsDock();
+    });
+  });
+}
+
+bool MainWindow::startPlayback(double rate) {
+  if (!m_loaded) {
+    showError(tr("Playback"), tr("Open a cloud first."));
+    return false;
+  }
+  if (m_tasks->busy()) {
+    showError(tr("Playback"), tr("Wait for %1 to finish (or cancel it).").arg(m_tasks->label()));
+    return false;
+  }
+  if (!m_model) {
+    showError(tr("Playback"), tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+    return false;
+  }
+  core::PlaybackOptions options;
+  options.settings = m_parameters->analysisSettings();
+  options.rate = rate;
+  const auto differences = m_model->mismatches(options.settings);
+  if (!differences.empty()) {
+    showError(tr("Playback"), tr("The classifier model was trained with other settings: %1. Reset parameters first.")
+                                  .arg(QString::fromStdString(differences.front())));
+    return false;
+  }
+  stopPlayback();
+  try {
+    m_playback = std::make_unique<PlaybackController>(m_loaded->cloud, options, *m_model);
+  } catch (const std::exception& error) {
+    showError(tr("Playback"), QString::fromUtf8(error.what()));
+    return false;
+  }
+  connect(m_playback.get(), &PlaybackController::frameReady, this, &MainWindow::showPlaybackFrame);
+  connect(m_playback.get(), &PlaybackController::finished, this,
+          [this]() { m_status->setText(tr("Playback: every point has arrived")); });
+  connect(m_playback.get(), &PlaybackController::failed, this,
+          [this](const QString& message) { showError(tr("Playback"), message); });
+  m_view->scene().setEllipsoids({});
+  m_view->scene().setBox(std::nullopt);
+  m_view->scene().setSupportSphere(std::nullopt);
+  m_view->scene().setCloud(*m_loaded->cloud);  // frames the whole scan before any point arrives
+  m_playbackPanel->attach(m_playback.get());
+  m_colorBy->setEnabled(false);  // the stream shows its classes until Stop
+  m_playbackDock->show();
+  showPlotsDock();
+  showPlaybackFrame();
+  m_plots->selectPlot(m_playback->frame().latency.id);
+  m_playback->play();
+  m_status->setText(tr("Playback at %1 points/s: class colours appear as voxels are classified").arg(rate));
+  return true;
+}
+
+void MainWindow::showPlaybackFrame() {
+  if (!m_playback) {
+    return;
+  }
+  const PlaybackFrame& frame = m_playback->frame();
+  m_view->scene().setColors(frame.colors);
+  m_view->scene().setVisiblePoints(frame.position);
+  m_view->refresh();
+  m_plots->updatePlot(frame.latency);
+  m_playbackPanel->showFrame();
+}
+
+void MainWindow::stopPlayback() {
+  if (!m_playback) {
+    return;
+  }
+  m_playbackPanel->attach(nullptr);
+  m_playback.reset();  // waits for its worker
+  m_colorBy->setEnabled(true);
+  if (const core::PointCloud* cloud = shownCloud()) {
+    m_view->scene().setCloud(*cloud);
+    recolor();
+  }
+}
+
+bool MainWindow::showNdtCells(double cell, bool octree) {
+  EllipsoidRequest request = m_ellipsoidControls->request();
+  request.source = cell <= 0.0 ? EllipsoidSource::None : octree ? EllipsoidSource::NdtOctree : EllipsoidSource::NdtGrid;
+  request.cell = cell > 0.0 ? cell : request.cell;
+  m_ellipsoidControls->setRequest(request);
+  return showEllipsoids(request);
+}
+
+bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
+  if (request.source == EllipsoidSource::None) {
+    m_ellipsoidBase.reset();
+    m_view->scene().setEllipsoids({});
+    m_view->refresh();
+    return true;
+  }
+  if (!m_loaded) {
+    showError(tr("Ellipsoids"), tr("Open a cloud first."));
+    return false;
+  }
+  const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
+  const std::string path = m_loaded->path;
+  // Built at sigma 1 and coloured by class; restyleEllipsoids scales and recolours them.
+  const auto deliver = [this, path](std::shared_ptr<std::vector<Ellipsoid>> built) {
+    return TaskRunner::Apply([this, built, path]() {
+      if (!m_loaded || m_loaded->path != path) {
+        return;
+      }
+      m_ellipsoidBase = built;
+      restyleEllipsoids();
+    });
+  };
+  if (request.source == EllipsoidSource::VoxelCovariances) {
+    if (!m_analysis) {
+      showError(tr("Ellipsoids"), tr("Compute features first (F5): the covariances are the voxels' supports."));
+      return false;
+    }
+    // The features are read-only once computed: no worker needed for a copy into glyphs.
+    deliver(std::make_shared<std::vector<Ellipsoid>>(featureEllipsoids(m_analysis->run->features())))();
+    m_status->setText(tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
+    return true;
+  }
+  core::NdtOptions options;
+  options.cellSize = request.cell;
+  options.octreeRootSize = std::max(options.octreeRootSize, request.cell);
+  const bool octree = request.source == EllipsoidSource::NdtOctree;
+  const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
+                               : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
+  return m_tasks->start(label, [shown, options, octree, deliver](core::TaskContext& task) {
+    auto cells = std::make_shared<std::vector<Ellipsoid>>(
+        octree ? ndtEllipsoids(core::NdtOctree(*shown, options, 0, task).cells())
+               : ndtEllipsoids(core::NdtGrid(*shown, options, 0, task).cells()));
+    return deliver(cells);
+  });
+}
+
+void MainWindow::restyleEllipsoids() {
+  if (!m_ellipsoidBase) {
+    return;
+  }
+  const EllipsoidRequest request = m_ellipsoidControls->request();
+  std::vector<Ellipsoid> styled = *m_ellipsoidBase;
+  for (Ellipsoid& e : styled) {
+    e.radii *= request.sigma;
+  }
+  const ColorLegend legend = colourEllipsoids(styled, request.colour);
+  m_view->scene().setEllipsoids(styled, legend);
+  m_view->refresh();
+}
+
+void MainWindow::showPlotsDock() {
+  if (m_plotsDock->isVisible()) {
+    return;
+  }
+  m_plotsDock->show();
+  // After the dock's first layout, or the main window keeps its old split.
+  QTimer::singleShot(0, this, [this]() { resizeDocks({m_plotsDock}, {height() * 2 / 5}, Qt::Vertical); });
+}
+
+void MainWindow::inspectScale(std::size_t point) {
+  // One point's selection against the kept index: well under a millisecond, on the GUI thread.
+  const core::ScaleProbe::Result probe = m_scaleProbe->probe(static_cast<std::uint32_t>(point));
+  if (!probe.feature.valid) {
+    return;
+  }
+  SupportSphere sphere;
+  sphere.centre = m_scaledCloud->localPoint(point).cast<double>();
+  sphere.radius = probe.scale.radius;
+  sphere.normal = probe.feature.e2.cast<double>().normalized();
+  m_view->scene().setSupportSphere(sphere);
+  m_inspector->setText(m_inspector->text() +
+                       tr("\nChosen scale: radius %1 m, k %2, %3 iterations%4")
+                           .arg(probe.scale.radius, 0, 'f', 3)
+                           .arg(probe.scale.k)
+                           .arg(probe.scale.iterations)
+                           .arg(probe.scale.converged ? QString() : tr(" (not converged)")));
+  if (!probe.trace.empty()) {
+    m_plots->showPlots({scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace)});
+    showPlotsDock();
+  }
+}
+
+}  // namespace lidarscope::ui
