@@ -40,6 +40,7 @@ add_library(lidarscope_core STATIC
   grid/FixedMoments.cpp
   grid/Moments.cpp
   grid/RadixSort.cpp
+  grid/RowIndex.cpp
   grid/VoxelGrid.cpp
   index/PointIndex.cpp
   ndt/NdtCell.cpp

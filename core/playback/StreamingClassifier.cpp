@@ -6,10 +6,17 @@
 #include <tuple>
 
 #include "core/common/Error.h"
-#include "core/support/CubeReader.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
+
+namespace {
+// The first cell of `row` at or after `at`.
+RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
+  return std::lower_bound(row.begin(), row.end(), at,
+                          [](const RowIndex::Entry& e, std::int32_t value) { return e.at < value; });
+}
+}  // namespace
 
 std::string_view streamingMethodName(StreamingMethod method) noexcept {
   return method == StreamingMethod::Direct ? "direct" : "incremental";
@@ -60,6 +67,9 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   const std::size_t firstPoint = m_grid.pointCount();
   const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
   const std::size_t voxels = m_grid.voxelCount();
+  for (auto v = firstNew; v < voxels; ++v) {
+    m_rows.insert(m_grid.key(v), v);
+  }
   m_sums.resize(voxels);
   m_features.resize(voxels);
   m_classes.label.resize(voxels, kUnknownClass);
@@ -83,15 +93,16 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   if (m_method == StreamingMethod::Incremental) {
     incrementalUpdate(touched, firstNew);
   } else {
+    // The cube's (2h+1)^2 rows along x, and in each only its occupied cells.
     const auto visitCube = [&](std::uint32_t centre, auto&& onVoxel) {
       const VoxelKey c = m_grid.key(centre);
       for (std::int32_t dk = -h; dk <= h; ++dk) {
         for (std::int32_t dj = -h; dj <= h; ++dj) {
-          for (std::int32_t di = -h; di <= h; ++di) {
+          ++m_update.reads;
+          const RowIndex::Row& row = m_rows.row(0, c.j + dj, c.k + dk);
+          for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
             ++m_update.reads;
-            if (const auto u = m_grid.find({c.i + di, c.j + dj, c.k + dk})) {
-              onVoxel(*u);
-            }
+            onVoxel(it->voxel);
           }
         }
       }
@@ -105,7 +116,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
     for (std::uint32_t u : m_update.dirty) {
       FixedMoments sums;
-      m_update.reads += detail::accumulateCube(m_grid, m_grid.key(u), h, sums);
+      visitCube(u, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
       m_sums[u] = sums;
     }
   }
@@ -117,10 +128,10 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
 void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
   // Each touched voxel's moment change, sorted into rows along the axis where this chunk's
   // touched voxels line up best (a push-broom chunk is a fan of scan lines, rarely along x): the
-  // cubes of a run of touched voxels in one row share their cells, so each cell of the run's
-  // (2h+1)^2 neighbouring rows is probed once (instead of once per touched voxel whose cube
-  // holds it), and a window over the run's prefix sums gives the change each probed voxel
-  // receives. New voxels sum their own cubes from the same probes (prefix sums along each row).
+  // cubes of a run of touched voxels in one row share their cells, so each occupied cell of the
+  // run's (2h+1)^2 neighbouring rows (from the row index: one lookup per row, no probes of empty
+  // cells) is visited once, and a window over the run's prefix sums gives the change it
+  // receives. New voxels sum their own cubes from the same cells (prefix sums along each row).
   const int h = m_halfWidth;
   struct Item {
     std::array<std::int32_t, 3> c;  // row axis first, then the two others
@@ -152,13 +163,6 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       axis = candidate;
     }
   }
-  const auto keyOf = [axis](std::int32_t row, std::int32_t first, std::int32_t second) {
-    std::array<std::int32_t, 3> xyz{};
-    xyz[static_cast<std::size_t>(axis)] = row;
-    xyz[static_cast<std::size_t>((axis + 1) % 3)] = first;
-    xyz[static_cast<std::size_t>((axis + 2) % 3)] = second;
-    return VoxelKey{xyz[0], xyz[1], xyz[2]};
-  };
   std::vector<Item> items;
   items.reserve(touched.size());
   std::size_t b = 0;
@@ -179,7 +183,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     return std::tie(p.c[2], p.c[1], p.c[0]) < std::tie(q.c[2], q.c[1], q.c[0]);
   });
   std::vector<FixedMoments> prefix;
-  std::vector<FixedMoments> rowPrefix;
+  std::vector<FixedMoments> cellPrefix;
   std::vector<FixedMoments> own;
   for (std::size_t r0 = 0; r0 < items.size();) {
     // A run: same row, gaps small enough that the cubes' intervals touch.
@@ -198,53 +202,62 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     }
     const std::int32_t lo = items[r0].c[0] - h;
     const std::int32_t hi = items[r1 - 1].c[0] + h;
-    const auto span = static_cast<std::size_t>(hi - lo + 1);
     own.assign(anyNew ? m : 0, FixedMoments{});
     for (std::int32_t d2 = -h; d2 <= h; ++d2) {
       for (std::int32_t d1 = -h; d1 <= h; ++d1) {
-        const std::int32_t first = items[r0].c[1] + d1;
-        const std::int32_t second = items[r0].c[2] + d2;
-        if (anyNew) {
-          rowPrefix.assign(span + 1, FixedMoments{});
+        // The occupied cells of this neighbouring row within [lo, hi].
+        ++m_update.reads;
+        const RowIndex::Row& row = m_rows.row(axis, items[r0].c[1] + d1, items[r0].c[2] + d2);
+        const auto begin = lowerBound(row, lo);
+        auto end = begin;
+        while (end != row.end() && end->at <= hi) {
+          ++end;
         }
+        const auto n = static_cast<std::size_t>(end - begin);
+        if (n == 0) {
+          continue;
+        }
+        m_update.reads += n;
         std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
         std::size_t e = 0;
-        for (std::int32_t row = lo; row <= hi; ++row) {
-          const auto slot = static_cast<std::size_t>(row - lo);
-          if (anyNew) {
-            rowPrefix[slot + 1] = rowPrefix[slot];
-          }
-          ++m_update.reads;
-          const auto u = m_grid.find(keyOf(row, first, second));
-          if (!u) {
-            continue;
-          }
-          while (a < m && items[r0 + a].c[0] < row - h) {
+        for (auto cell = begin; cell != end; ++cell) {
+          while (a < m && items[r0 + a].c[0] < cell->at - h) {
             ++a;
           }
-          while (e < m && items[r0 + e].c[0] <= row + h) {
+          while (e < m && items[r0 + e].c[0] <= cell->at + h) {
             ++e;
           }
-          if (anyNew) {
-            rowPrefix[slot + 1] += m_grid.fixedMoments(*u);
-          }
           if (a < e) {
-            if (*u < firstNew) {
+            if (cell->voxel < firstNew) {
               FixedMoments change = prefix[e];
               change -= prefix[a];
-              m_sums[*u] += change;
+              m_sums[cell->voxel] += change;
             }
-            if (mark(*u)) {
-              m_update.dirty.push_back(*u);
+            if (mark(cell->voxel)) {
+              m_update.dirty.push_back(cell->voxel);
             }
           }
         }
         if (anyNew) {
+          // New voxels sum their cubes: prefix sums over this row's occupied cells.
+          cellPrefix.assign(n + 1, FixedMoments{});
+          for (std::size_t i = 0; i < n; ++i) {
+            cellPrefix[i + 1] = cellPrefix[i];
+            cellPrefix[i + 1] += m_grid.fixedMoments(begin[static_cast<std::ptrdiff_t>(i)].voxel);
+          }
+          std::size_t j0 = 0;
+          std::size_t j1 = 0;
           for (std::size_t q = 0; q < m; ++q) {
+            const std::int32_t centre = items[r0 + q].c[0];
+            while (j0 < n && begin[static_cast<std::ptrdiff_t>(j0)].at < centre - h) {
+              ++j0;
+            }
+            while (j1 < n && begin[static_cast<std::ptrdiff_t>(j1)].at <= centre + h) {
+              ++j1;
+            }
             if (items[r0 + q].isNew) {
-              const auto centre = static_cast<std::size_t>(items[r0 + q].c[0] - lo);
-              own[q] += rowPrefix[centre + static_cast<std::size_t>(h) + 1];
-              own[q] -= rowPrefix[centre - static_cast<std::size_t>(h)];
+              own[q] += cellPrefix[j1];
+              own[q] -= cellPrefix[j0];
             }
           }
         }

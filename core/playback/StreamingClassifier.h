@@ -10,6 +10,7 @@
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/VoxelClasses.h"
 #include "core/features/EigenFeatures.h"
+#include "core/grid/RowIndex.h"
 #include "core/grid/VoxelGrid.h"
 #include "core/settings/AnalysisSettings.h"
 
@@ -29,7 +30,7 @@ struct ChunkUpdate {
   std::size_t newVoxels = 0;
   std::size_t touchedVoxels = 0;  ///< voxels that received points
   std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
-  std::uint64_t reads = 0;        ///< cell probes
+  std::uint64_t reads = 0;        ///< row lookups plus occupied cells visited
   /// Dirty voxels, and for each whether it now has a class (support >= min points).
   std::vector<std::uint32_t> dirty;
   std::vector<std::uint8_t> classified;
@@ -60,6 +61,8 @@ class StreamingClassifier {
   const MixtureModel& m_model;
   int m_halfWidth = 0;
   VoxelGrid m_grid;
+  /// The grid's occupied cells by row: the cube sweeps skip empty cells without probing them.
+  RowIndex m_rows;
   std::vector<FixedMoments> m_sums;
   std::vector<EigenFeature> m_features;
   VoxelClasses m_classes;

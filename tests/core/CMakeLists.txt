@@ -5,6 +5,7 @@ add_executable(core_tests
   MomentsTest.cpp
   NdtTest.cpp
   PlaybackTest.cpp
+  RowIndexTest.cpp
   PointIndexTest.cpp
   ScaleSelectionTest.cpp
   SyntheticSurfacesTest.cpp

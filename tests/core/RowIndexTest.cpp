@@ -1,0 +1,51 @@
+// The row index lists, for every row along each axis, exactly the voxels on it, sorted.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "core/grid/RowIndex.h"
+
+namespace lidarscope::core {
+namespace {
+
+TEST(RowIndex, EveryRowHoldsItsVoxelsSortedAlongIt) {
+  std::mt19937 random(11);
+  std::uniform_int_distribution<std::int32_t> coordinate(-12, 12);
+  std::set<std::tuple<int, int, int>> keys;
+  while (keys.size() < 3000) {
+    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
+  }
+  std::vector<VoxelKey> voxels;
+  RowIndex index;
+  for (const auto& [i, j, k] : keys) {
+    index.insert({i, j, k}, static_cast<std::uint32_t>(voxels.size()));
+    voxels.push_back({i, j, k});
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    std::size_t listed = 0;
+    for (int first = -13; first <= 13; ++first) {
+      for (int second = -13; second <= 13; ++second) {
+        const RowIndex::Row& row = index.row(axis, first, second);
+        listed += row.size();
+        EXPECT_TRUE(std::is_sorted(row.begin(), row.end(),
+                                   [](const RowIndex::Entry& a, const RowIndex::Entry& b) { return a.at < b.at; }));
+        for (const RowIndex::Entry& e : row) {
+          const VoxelKey& key = voxels[e.voxel];
+          const std::array<std::int32_t, 3> xyz = {key.i, key.j, key.k};
+          EXPECT_EQ(xyz[static_cast<std::size_t>(axis)], e.at);
+          EXPECT_EQ(xyz[static_cast<std::size_t>((axis + 1) % 3)], first);
+          EXPECT_EQ(xyz[static_cast<std::size_t>((axis + 2) % 3)], second);
+        }
+      }
+    }
+    EXPECT_EQ(listed, voxels.size()) << "every voxel on exactly one row per axis";
+  }
+  EXPECT_TRUE(index.row(0, 100, 100).empty());
+}
+
+}  // namespace
+}  // namespace lidarscope::core
