@@ -87,6 +87,13 @@ EigenFeature decompose(const Eigen::Matrix3d& covariance) {
   return f;
 }
 
+float smallestEigenvalue(const Eigen::Matrix3d& covariance) {
+  // The same closed form as decompose, without the eigenvectors: the same value, bit for bit.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(covariance, Eigen::EigenvaluesOnly);
+  return static_cast<float>(std::max(0.0, solver.eigenvalues()[0]));
+}
+
 void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
                           int minSupportPoints, int threads, std::vector<EigenFeature>& out,
                           TaskContext& task) {

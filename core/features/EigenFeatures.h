@@ -47,5 +47,7 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
 
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);
+/// decompose(covariance).lambda[2] without the eigenvectors (bit for bit the same).
+float smallestEigenvalue(const Eigen::Matrix3d& covariance);
 
 }  // namespace lidarscope::core

@@ -1,6 +1,7 @@
 #include "core/index/PointIndex.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <nanoflann.hpp>
 
@@ -144,12 +145,24 @@ void PointIndex::radiusSortedByDistance(const Eigen::Vector3f& query, float radi
 }
 
 void PointIndex::nearestSorted(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& positions,
-                               std::vector<float>& squaredDistances) const {
+                               std::vector<float>& squaredDistances, float boundSquared) const {
   // nanoflann's KNNResultSet keeps the list sorted by insertion: nearest first on return.
   k = std::min(k, size());
   positions.resize(k);
   squaredDistances.resize(k);
-  const std::size_t found = m_tree->tree.knnSearch(query.data(), k, positions.data(), squaredDistances.data());
+  if (k == 0) {
+    return;
+  }
+  nanoflann::KNNResultSet<float, std::uint32_t, std::size_t> result(k);
+  result.init(positions.data(), squaredDistances.data());
+  // Its worst distance is the last slot until k points are in: start it at the bound. Nodes
+  // farther than the bound hold none of the k nearest, so pruning them changes nothing; the
+  // traversal order, and so the order among equal distances, is the tree's either way.
+  if (std::isfinite(boundSquared)) {
+    squaredDistances[k - 1] = boundSquared;
+  }
+  m_tree->tree.findNeighbors(result, query.data(), nanoflann::SearchParams());
+  const std::size_t found = result.size();
   positions.resize(found);
   squaredDistances.resize(found);
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -31,9 +32,12 @@ class PointIndex {
   void nearest(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& out) const;
 
   // The same queries in sorted positions (0..size-1 in Morton order), for hot loops.
-  /// The k nearest, nearest first, with their squared distances.
+  /// The k nearest, nearest first, with their squared distances. `boundSquared`, when finite,
+  /// must be at least the squared distance of the k-th nearest (e.g. from a nearby query's
+  /// neighbours): the search then prunes with it from the start. The answer is the same.
   void nearestSorted(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& positions,
-                     std::vector<float>& squaredDistances) const;
+                     std::vector<float>& squaredDistances,
+                     float boundSquared = std::numeric_limits<float>::infinity()) const;
   /// Within `radius`, nearest first (ties by position), with their squared distances.
   void radiusSortedByDistance(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& positions,
                               std::vector<float>& squaredDistances) const;

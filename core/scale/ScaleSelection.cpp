@@ -85,7 +85,15 @@ struct Selector {
     while (iteration < p.maxIterations) {
       ++iteration;
       used = static_cast<int>(std::lround(k));
-      const EigenFeature fit = decompose(nb.covariance(static_cast<std::size_t>(used)));
+      // The normal-variance estimate needs only the smallest eigenvalue (no eigenvectors);
+      // Gumhold's needs the normal.
+      const Eigen::Matrix3d covariance = nb.covariance(static_cast<std::size_t>(used));
+      EigenFeature fit;
+      if (p.curvature == CurvatureEstimate::Gumhold) {
+        fit = decompose(covariance);
+      } else {
+        fit.lambda[2] = smallestEigenvalue(covariance);
+      }
       const double curvature = curvatureOf(nb, static_cast<std::size_t>(used), fit, p);
       const double density = nb.density(static_cast<std::size_t>(used));
       const double radius = mitraOptimalRadius(curvature, density, p.mitra);

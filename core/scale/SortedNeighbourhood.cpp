@@ -8,7 +8,17 @@ namespace lidarscope::core {
 
 void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t position, std::size_t maxCount) {
   const Eigen::Vector3f query = index.sortedPoint(position);
-  index.nearestSorted(query, maxCount, m_position, m_squared);  // nearest first
+  // Warm start: the previous query (the points come in Morton order, so it is near) had at least
+  // maxCount neighbours within sqrt(m_squared[maxCount - 1]); by the triangle inequality they lie
+  // within that plus the step from it, which bounds this query's maxCount-th nearest.
+  float bound = std::numeric_limits<float>::infinity();
+  if (m_index == &index && m_squared.size() >= maxCount && maxCount > 0) {
+    const float reach = std::sqrt(m_squared[maxCount - 1]) + (query - m_query.cast<float>()).norm();
+    // Slightly over: nanoflann keeps only points strictly nearer than its worst distance.
+    bound = reach * reach * (1.0F + 1e-5F) + std::numeric_limits<float>::min();
+  }
+  m_index = &index;
+  index.nearestSorted(query, maxCount, m_position, m_squared, bound);  // nearest first
   prepare(index, query);
   // Everything nearer than the farthest returned is in the list (all of the cloud if it is smaller).
   m_completeRadius = m_position.size() < maxCount ? std::numeric_limits<double>::infinity()

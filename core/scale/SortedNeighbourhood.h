@@ -66,6 +66,7 @@ class SortedNeighbourhood {
   double m_completeRadius = 0.0;
   std::vector<std::uint32_t> m_position;
   std::vector<float> m_squared;  // squared distances, ascending
+  const PointIndex* m_index = nullptr;  // of the last gather (its distances bound the next query)
   std::vector<Eigen::Vector3f> m_offset;
   RunningSums m_cursor;
 };
