@@ -19,17 +19,36 @@ RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t 
 }  // namespace
 
 std::string_view streamingMethodName(StreamingMethod method) noexcept {
-  return method == StreamingMethod::Direct ? "direct" : "incremental";
+  switch (method) {
+    case StreamingMethod::Direct: return "direct";
+    case StreamingMethod::DefaultScan: return "default";
+    case StreamingMethod::Incremental: return "incremental";
+  }
+  return "?";
 }
 
 StreamingMethod parseStreamingMethod(std::string_view name) {
-  if (name == "direct") {
-    return StreamingMethod::Direct;
+  for (const auto method : {StreamingMethod::Direct, StreamingMethod::DefaultScan, StreamingMethod::Incremental}) {
+    if (name == streamingMethodName(method)) {
+      return method;
+    }
   }
-  if (name == "incremental") {
-    return StreamingMethod::Incremental;
+  throw ParameterError("unknown streaming method '" + std::string(name) + "' (direct, default, incremental)");
+}
+
+template <typename OnVoxel>
+void StreamingClassifier::visitCube(const VoxelKey& c, OnVoxel&& onVoxel) {
+  const int h = m_halfWidth;
+  for (std::int32_t dk = -h; dk <= h; ++dk) {
+    for (std::int32_t dj = -h; dj <= h; ++dj) {
+      ++m_update.reads;
+      const RowIndex::Row& row = m_rows.row(0, c.j + dj, c.k + dk);
+      for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
+        ++m_update.reads;
+        onVoxel(it->voxel);
+      }
+    }
   }
-  throw ParameterError("unknown streaming method '" + std::string(name) + "' (direct, incremental)");
 }
 
 StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method,
@@ -53,7 +72,6 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   if (count == 0) {
     return m_update;
   }
-  const int h = m_halfWidth;
   // The moments of the existing voxels this chunk will touch, before it (incremental only).
   ++m_generation;
   m_before.clear();
@@ -93,36 +111,83 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   if (m_method == StreamingMethod::Incremental) {
     incrementalUpdate(touched, firstNew);
   } else {
-    // The cube's (2h+1)^2 rows along x, and in each only its occupied cells.
-    const auto visitCube = [&](std::uint32_t centre, auto&& onVoxel) {
-      const VoxelKey c = m_grid.key(centre);
-      for (std::int32_t dk = -h; dk <= h; ++dk) {
-        for (std::int32_t dj = -h; dj <= h; ++dj) {
-          ++m_update.reads;
-          const RowIndex::Row& row = m_rows.row(0, c.j + dj, c.k + dk);
-          for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
-            ++m_update.reads;
-            onVoxel(it->voxel);
-          }
-        }
-      }
-    };
     for (std::uint32_t t : touched) {
-      visitCube(t, [&](std::uint32_t u) {
+      visitCube(m_grid.key(t), [&](std::uint32_t u) {
         if (mark(u)) {
           m_update.dirty.push_back(u);
         }
       });
     }
-    for (std::uint32_t u : m_update.dirty) {
-      FixedMoments sums;
-      visitCube(u, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
-      m_sums[u] = sums;
+    if (m_method == StreamingMethod::DefaultScan) {
+      scanSums();
+    } else {
+      for (std::uint32_t u : m_update.dirty) {
+        FixedMoments sums;
+        visitCube(m_grid.key(u), [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+        m_sums[u] = sums;
+      }
     }
   }
   m_update.dirtyVoxels = m_update.dirty.size();
   updateFeatures();
   return m_update;
+}
+
+void StreamingClassifier::scanSums() {
+  const int h = m_halfWidth;
+  const auto s = static_cast<std::size_t>(m_settings.scanAxis);  // the scan axis
+  const std::size_t o1 = (s + 1) % 3;
+  const std::size_t o2 = (s + 2) % 3;
+  const auto coords = [&](std::uint32_t v) {
+    const VoxelKey& k = m_grid.key(v);
+    return std::array<std::int32_t, 3>{k.i, k.j, k.k};
+  };
+  std::vector<std::uint32_t> order = m_update.dirty;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto p = coords(a);
+    const auto q = coords(b);
+    return std::tie(p[o2], p[o1], p[s]) < std::tie(q[o2], q[o1], q[s]);
+  });
+  // The cells at scan coordinate `at` within h of the centre in the other two axes: 2h+1 rows
+  // along o1 (whose own coordinates are o2 and s, in the row index's order).
+  const auto addSlab = [&](std::int32_t at, const std::array<std::int32_t, 3>& centre, FixedMoments& sums,
+                           bool subtract) {
+    for (std::int32_t d = -h; d <= h; ++d) {
+      ++m_update.reads;
+      const RowIndex::Row& row = m_rows.row(static_cast<int>(o1), centre[o2] + d, at);
+      for (auto it = lowerBound(row, centre[o1] - h); it != row.end() && it->at <= centre[o1] + h; ++it) {
+        ++m_update.reads;
+        if (subtract) {
+          sums -= m_grid.fixedMoments(it->voxel);
+        } else {
+          sums += m_grid.fixedMoments(it->voxel);
+        }
+      }
+    }
+  };
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    const std::uint32_t u = order[q];
+    const auto c = coords(u);
+    if (q > 0) {
+      const auto p = coords(order[q - 1]);
+      const std::int32_t gap = c[s] - p[s];
+      if (p[o1] == c[o1] && p[o2] == c[o2] && gap <= h) {
+        // The seed's rule, reuse when d < k / 2: the previous sums minus the d slabs that left,
+        // plus the d that entered.
+        FixedMoments sums = m_sums[order[q - 1]];
+        for (std::int32_t t = 1; t <= gap; ++t) {
+          addSlab(p[s] - h + t - 1, c, sums, true);
+          addSlab(p[s] + h + t, c, sums, false);
+        }
+        m_sums[u] = sums;
+        ++m_update.reused;
+        continue;
+      }
+    }
+    FixedMoments sums;
+    visitCube(m_grid.key(u), [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+    m_sums[u] = sums;
+  }
 }
 
 void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {

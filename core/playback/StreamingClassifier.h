@@ -19,6 +19,10 @@ namespace lidarscope::core {
 /// How the dirty voxels' support sums are brought up to date.
 enum class StreamingMethod {
   Direct,       ///< every cell of each dirty voxel's cube again (the seed's baseline)
+  /// The seed's default scan over the dirty voxels: in rows along the settings' scan axis, a
+  /// dirty voxel within h cells of the previous one takes its sums and swaps the slabs that left
+  /// and entered; others sum their cube
+  DefaultScan,
   Incremental,  ///< ours: add each changed voxel's moment change to the sums that contain it
                 ///< (exact in FixedMoments); new voxels sum their cube once
 };
@@ -31,6 +35,7 @@ struct ChunkUpdate {
   std::size_t touchedVoxels = 0;  ///< voxels that received points
   std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
   std::uint64_t reads = 0;        ///< row lookups plus occupied cells visited
+  std::size_t reused = 0;         ///< DefaultScan: dirty voxels whose sums came from the previous one
   /// Dirty voxels, and for each whether it now has a class (support >= min points).
   std::vector<std::uint32_t> dirty;
   std::vector<std::uint8_t> classified;
@@ -53,6 +58,11 @@ class StreamingClassifier {
   /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   void updateFeatures();
+  /// DefaultScan: the sums of the dirty voxels, reusing the previous one along the scan axis.
+  void scanSums();
+  /// Every occupied cell of the cube around `centre` (rows along x through the row index).
+  template <typename OnVoxel>
+  void visitCube(const VoxelKey& centre, OnVoxel&& onVoxel);
   /// Incremental method: updates the sums of old voxels and sums new ones (row runs).
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
 

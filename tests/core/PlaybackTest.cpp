@@ -60,7 +60,7 @@ void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::siz
 
 TEST(Streaming, IncrementalEqualsBatch) {
   const PointCloud cloud = scene();
-  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct}) {
+  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct, StreamingMethod::DefaultScan}) {
     for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
       SCOPED_TRACE("chunk " + std::to_string(chunk));
       expectSameAsBatch(cloud, method, chunk);
@@ -71,7 +71,27 @@ TEST(Streaming, IncrementalEqualsBatch) {
 TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   const std::string path = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
   LIDARSCOPE_REQUIRE_SHARED(path);
-  expectSameAsBatch(io::readCloud(path).cloud, StreamingMethod::Incremental, 1000);
+  const PointCloud cloud = io::readCloud(path).cloud;
+  expectSameAsBatch(cloud, StreamingMethod::Incremental, 1000);
+  expectSameAsBatch(cloud, StreamingMethod::DefaultScan, 1000);
+}
+
+TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
+  // Ground, densely sampled: dirty voxels lie in long rows along x, nearly all one cell apart.
+  const PointCloud ground = test::flatGround(20000, 4, 4, 0.005, 71);
+  AnalysisSettings settings;
+  settings.supportRadius = 0.3;
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  StreamingClassifier scan(settings, StreamingMethod::DefaultScan, model);
+  const ChunkUpdate& update = scan.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  EXPECT_GT(update.reused, update.dirtyVoxels * 9 / 10) << "most dirty voxels reuse the previous one";
+  const std::uint64_t scanReads = update.reads;
+  StreamingClassifier direct(settings, StreamingMethod::Direct, model);
+  const std::uint64_t directReads =
+      direct.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size()).reads;
+  EXPECT_LT(scanReads, directReads) << "a slab swap reads fewer rows than a cube";
+  EXPECT_EQ(parseStreamingMethod("default"), StreamingMethod::DefaultScan);
+  EXPECT_THROW(parseStreamingMethod("optimized"), ParameterError);
 }
 
 TEST(Playback, LatenciesAreOrderedAndBounded) {
