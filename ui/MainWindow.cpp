@@ -194,6 +194,8 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
   m_playbackDock->hide();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
+  connect(m_playbackPanel, &PlaybackPanel::startRequested, this,
+          [this]() { startPlayback(m_playbackPanel->rate(), m_playbackPanel->method()); });
 
   auto* ellipsoidBar = addToolBar(tr("Ellipsoids"));
   ellipsoidBar->setObjectName("ellipsoids");
@@ -292,7 +294,8 @@ void MainWindow::buildMenus() {
                       QKeySequence(Qt::Key_F7));
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
   analysis->addSeparator();
-  analysis->addAction(tr("&Play back in acquisition order"), this, [this]() { startPlayback(); },
+  analysis->addAction(tr("&Play back in acquisition order"), this,
+                      [this]() { startPlayback(m_playbackPanel->rate(), m_playbackPanel->method()); },
                       QKeySequence(Qt::Key_F8));
   analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
   analysis->addSeparator();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/classify/LabelMap.h"
+#include "core/playback/StreamingClassifier.h"
 #include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
 #include "ui/EllipsoidControls.h"
@@ -67,7 +68,7 @@ class MainWindow : public QMainWindow {
                    std::optional<Eigen::Vector3d> origin = std::nullopt);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.
-  bool startPlayback(double rate = 100000.0);
+  bool startPlayback(double rate = 100000.0, core::StreamingMethod method = core::StreamingMethod::Incremental);
   /// Ends the playback and shows the whole cloud again.
   void stopPlayback();
   /// Draws NDT cells or voxel covariances as ellipsoids (NDT in the background); source None hides

@@ -155,7 +155,7 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional
   });
 }
 
-bool MainWindow::startPlayback(double rate) {
+bool MainWindow::startPlayback(double rate, core::StreamingMethod method) {
   if (!m_loaded) {
     showError(tr("Playback"), tr("Open a cloud first."));
     return false;
@@ -171,6 +171,7 @@ bool MainWindow::startPlayback(double rate) {
   core::PlaybackOptions options;
   options.settings = m_parameters->analysisSettings();
   options.rate = rate;
+  options.method = method;
   const auto differences = m_model->mismatches(options.settings);
   if (!differences.empty()) {
     showError(tr("Playback"), tr("The classifier model was trained with other settings: %1. Reset parameters first.")
@@ -200,7 +201,9 @@ bool MainWindow::startPlayback(double rate) {
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
-  m_status->setText(tr("Playback at %1 points/s: class colours appear as voxels are classified").arg(rate));
+  m_status->setText(tr("Playback at %1 points/s (%2 update): class colours appear as voxels are classified")
+                        .arg(rate)
+                        .arg(QString::fromUtf8(core::streamingMethodName(method).data())));
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include "ui/PlaybackController.h"
@@ -18,6 +19,9 @@ const std::vector<double>& PlaybackPanel::speeds() {
 
 PlaybackPanel::PlaybackPanel(QWidget* parent)
     : QWidget(parent),
+      m_start(new QPushButton(tr("Start"))),
+      m_rate(new QSpinBox),
+      m_method(new QComboBox),
       m_play(new QPushButton(tr("Play"))),
       m_stop(new QPushButton(tr("Stop"))),
       m_speed(new QComboBox),
@@ -27,15 +31,30 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
     m_speed->addItem(speed > 0.0 ? tr("%1x sensor rate").arg(speed) : tr("as fast as possible"));
   }
   m_speed->setCurrentIndex(2);
+  m_rate->setRange(1000, 10000000);
+  m_rate->setSingleStep(10000);
+  m_rate->setValue(100000);
+  m_rate->setSuffix(tr(" points/s"));
+  m_rate->setToolTip(tr("The sensor rate played at 1x (the seed's ladar: 100,000 points/s)"));
+  m_method->addItem(tr("incremental (ours)"), static_cast<int>(core::StreamingMethod::Incremental));
+  m_method->addItem(tr("direct"), static_cast<int>(core::StreamingMethod::Direct));
+  m_method->addItem(tr("default scan"), static_cast<int>(core::StreamingMethod::DefaultScan));
+  m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
+  m_start->setToolTip(tr("Stream the loaded cloud in acquisition order (F8)"));
   m_play->setToolTip(tr("Play or pause the stream (Space in the panel)"));
   m_stop->setToolTip(tr("End the playback and show the whole cloud again"));
   m_seek->setToolTip(tr("Drag to jump: forward streams there as fast as possible, backward replays from the start"));
   m_status->setWordWrap(true);
+  auto* setup = new QHBoxLayout;
+  setup->addWidget(m_start);
+  setup->addWidget(m_rate);
+  setup->addWidget(m_method);
   auto* controls = new QHBoxLayout;
   controls->addWidget(m_play);
   controls->addWidget(m_stop);
   controls->addWidget(m_speed);
   auto* layout = new QVBoxLayout(this);
+  layout->addLayout(setup);
   layout->addLayout(controls);
   layout->addWidget(m_seek);
   layout->addWidget(m_status);
@@ -50,6 +69,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
     showFrame();
   });
   connect(m_stop, &QPushButton::clicked, this, &PlaybackPanel::stopRequested);
+  connect(m_start, &QPushButton::clicked, this, &PlaybackPanel::startRequested);
   connect(m_speed, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int index) {
     if (m_controller != nullptr && index >= 0) m_controller->setSpeed(speeds()[static_cast<std::size_t>(index)]);
   });
@@ -69,6 +89,9 @@ void PlaybackPanel::attach(PlaybackController* controller) {
   m_controller = controller;
   for (QWidget* w : std::initializer_list<QWidget*>{m_play, m_stop, m_speed, m_seek}) {
     w->setEnabled(controller != nullptr);
+  }
+  for (QWidget* w : std::initializer_list<QWidget*>{m_start, m_rate, m_method}) {
+    w->setEnabled(controller == nullptr);
   }
   if (controller != nullptr) {
     m_seek->setRange(0, static_cast<int>(controller->cloud().size()));
@@ -99,5 +122,11 @@ void PlaybackPanel::showFrame() {
 }
 
 QString PlaybackPanel::statusText() const { return m_status->text(); }
+
+double PlaybackPanel::rate() const { return m_rate->value(); }
+
+core::StreamingMethod PlaybackPanel::method() const {
+  return static_cast<core::StreamingMethod>(m_method->currentData().toInt());
+}
 
 }  // namespace lidarscope::ui

@@ -4,8 +4,11 @@
 
 #include <QWidget>
 
+#include "core/playback/StreamingClassifier.h"
+
 class QComboBox;
 class QLabel;
+class QSpinBox;
 class QPushButton;
 class QSlider;
 
@@ -23,14 +26,22 @@ class PlaybackPanel : public QWidget {
   /// Shows the controller's latest frame (position, slider, figures).
   void showFrame();
   QString statusText() const;
+  /// The sensor rate (points/s) and support update the next playback starts with.
+  double rate() const;
+  core::StreamingMethod method() const;
   /// The speeds offered (multiples of the sensor rate; 0 = as fast as possible).
   static const std::vector<double>& speeds();
 
  signals:
   void stopRequested();
+  /// Start pressed: a new playback at rate() with method().
+  void startRequested();
 
  private:
   PlaybackController* m_controller = nullptr;
+  QPushButton* m_start;
+  QSpinBox* m_rate;
+  QComboBox* m_method;
   QPushButton* m_play;
   QPushButton* m_stop;
   QComboBox* m_speed;

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QPushButton>
 #include <QTimer>
 #include <algorithm>
 #include <numeric>
@@ -205,6 +206,34 @@ TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
   window.stopPlayback();
   EXPECT_EQ(window.playback(), nullptr);
   EXPECT_EQ(window.view().scene().visiblePoints(), total) << "the whole cloud again";
+}
+
+TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(waitIdle(window));
+  PlaybackPanel& panel = window.playbackPanel();
+  QComboBox* method = nullptr;
+  for (auto* combo : panel.findChildren<QComboBox*>()) {
+    if (combo->findText(QStringLiteral("default scan")) >= 0) method = combo;
+  }
+  ASSERT_NE(method, nullptr);
+  method->setCurrentIndex(method->findText(QStringLiteral("default scan")));
+  EXPECT_EQ(panel.method(), core::StreamingMethod::DefaultScan);
+  QPushButton* start = nullptr;
+  for (auto* button : panel.findChildren<QPushButton*>()) {
+    if (button->text() == QStringLiteral("Start")) start = button;
+  }
+  ASSERT_NE(start, nullptr);
+  start->click();
+  ASSERT_NE(window.playback(), nullptr) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("(default update)")) << window.statusText().toStdString();
+  EXPECT_FALSE(start->isEnabled()) << "one playback at a time";
+  window.playback()->setSpeed(0.0);
+  ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
+  window.stopPlayback();
+  EXPECT_TRUE(start->isEnabled());
 }
 
 TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
