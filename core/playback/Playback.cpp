@@ -58,6 +58,10 @@ bool PlaybackSession::step() {
   const double finish = std::max(ready, m_previousFinish) + compute;
   m_report.computeSeconds += compute;
   m_report.reads += update.reads;
+  if (m_report.times.capacity() < m_engine.grid().voxelCount()) {
+    // As the engine's arrays: reserved address space instead of copies that touch every page.
+    m_report.times.reserve(std::max<std::size_t>(2 * m_engine.grid().voxelCount(), std::size_t{1} << 22));
+  }
   m_report.times.resize(m_engine.grid().voxelCount());
   // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
   m_dated.assign(m_engine.grid().voxelCount() - firstNewVoxel, 0);

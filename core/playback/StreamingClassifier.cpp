@@ -88,6 +88,16 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   for (auto v = firstNew; v < voxels; ++v) {
     m_rows.insert(m_grid.key(v), v);
   }
+  if (m_sums.capacity() < voxels) {
+    // Address space for a few million voxels up front: growing by copying would touch every page
+    // again (about 2.5 ms per MB here); reserved pages cost nothing until written.
+    const std::size_t room = std::max<std::size_t>(voxels * 2, std::size_t{1} << 22);
+    m_sums.reserve(room);
+    m_features.reserve(room);
+    m_classes.label.reserve(room);
+    m_classes.confidence.reserve(room);
+    m_stamp.reserve(room);
+  }
   m_sums.resize(voxels);
   m_features.resize(voxels);
   m_classes.label.resize(voxels, kUnknownClass);
