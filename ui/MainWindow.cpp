@@ -495,6 +495,9 @@ void MainWindow::recolor(const QString& preferred) {
       m_legendEntries.push_back(category.first);
     }
     m_view->scene().setColors(colors);
+    if (m_ellipsoidBase && m_ellipsoidControls->request().colour == EllipsoidValue::PointColours) {
+      restyleEllipsoids();  // they follow the points' colouring
+    }
   } catch (const std::exception& error) {
     showError(tr("Colour"), QString::fromUtf8(error.what()));
   }

@@ -142,6 +142,7 @@ class MainWindow : public QMainWindow {
   EllipsoidControls* m_ellipsoidControls;
   /// The ellipsoids last built (sigma 1, class colours), restyled without a rebuild.
   std::shared_ptr<const std::vector<Ellipsoid>> m_ellipsoidBase;
+  EllipsoidSource m_ellipsoidSource = EllipsoidSource::None;
   PlotsPanel* m_plots;
   QDockWidget* m_plotsDock;
   PlaybackPanel* m_playbackPanel;

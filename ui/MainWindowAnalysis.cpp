@@ -254,12 +254,13 @@ bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
   const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
   const std::string path = m_loaded->path;
   // Built at sigma 1 and coloured by class; restyleEllipsoids scales and recolours them.
-  const auto deliver = [this, path](std::shared_ptr<std::vector<Ellipsoid>> built) {
-    return TaskRunner::Apply([this, built, path]() {
+  const auto deliver = [this, path, source = request.source](std::shared_ptr<std::vector<Ellipsoid>> built) {
+    return TaskRunner::Apply([this, built, path, source]() {
       if (!m_loaded || m_loaded->path != path) {
         return;
       }
       m_ellipsoidBase = built;
+      m_ellipsoidSource = source;
       restyleEllipsoids();
     });
   };
@@ -296,8 +297,24 @@ void MainWindow::restyleEllipsoids() {
   for (Ellipsoid& e : styled) {
     e.radii *= request.sigma;
   }
-  const ColorLegend legend = colourEllipsoids(styled, request.colour);
-  m_view->scene().setEllipsoids(styled, legend);
+  const core::PointCloud* cloud = shownCloud();
+  if (request.colour == EllipsoidValue::PointColours && m_ellipsoidSource == EllipsoidSource::VoxelCovariances &&
+      m_analysis && cloud != nullptr && cloud->size() == m_analysis->run->grid().pointCount()) {
+    // Each voxel's ellipsoid in the mean colour of its points: any field the points show; the
+    // points' legend explains it.
+    try {
+      colourEllipsoidsByPoints(styled, m_analysis->run->grid().pointVoxel(),
+                               colorPoints(*cloud, m_colorBy->currentText().toStdString()));
+    } catch (const std::exception& error) {
+      showError(tr("Ellipsoids"), QString::fromUtf8(error.what()));
+    }
+    m_view->scene().setEllipsoids(styled);
+  } else {
+    if (request.colour == EllipsoidValue::PointColours) {
+      m_status->setText(tr("NDT cells keep their orientation classes: the points' colours apply to voxel covariances"));
+    }
+    m_view->scene().setEllipsoids(styled, colourEllipsoids(styled, request.colour));
+  }
   m_view->refresh();
 }
 

@@ -62,7 +62,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   command->add_option("--max-ellipsoids", arguments->maxEllipsoids,
                       "Level of detail: above this many every n-th ellipsoid is drawn (default 200000; 0: all)");
   command->add_option("--ellipsoid-color", arguments->ellipsoidColor,
-                      "orientation-class (default), points, linearity, planarity, scattering, verticality");
+                      "orientation-class (default), points, linearity, planarity, scattering, verticality, "
+                      "point-colours (voxels: the mean colour of each voxel's points, as --color paints them)");
   command->add_option("--frames", arguments->frames,
                       "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
       ->check(CLI::Range(1, 10000));
@@ -117,9 +118,14 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       glyphs = ui::featureEllipsoids(run.features(), arguments->sigma);
     }
     scene.ellipsoids().setMaxDrawn(arguments->maxEllipsoids);
-    if (!glyphs.empty()) {
-      const ui::ColorLegend legend = ui::colourEllipsoids(glyphs, ellipsoidColor);
-      scene.setEllipsoids(glyphs, legend);
+    if (ellipsoidColor == ui::EllipsoidValue::PointColours) {
+      if (arguments->ellipsoids != "voxels") {
+        throw core::ParameterError("--ellipsoid-color point-colours needs --ellipsoids voxels (NDT cells keep their classes)");
+      }
+      ui::colourEllipsoidsByPoints(glyphs, run.grid().pointVoxel(), ui::colorPoints(cloud, by));
+      scene.setEllipsoids(glyphs);  // the points' legend explains the colours
+    } else if (!glyphs.empty()) {
+      scene.setEllipsoids(glyphs, ui::colourEllipsoids(glyphs, ellipsoidColor));
     }
     const std::size_t ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));

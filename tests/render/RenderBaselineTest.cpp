@@ -226,6 +226,18 @@ TEST(EllipsoidGlyphs, VoxelCovariancesOfGroundAreFlatHorizontalDiscs) {
   EXPECT_THROW(parseEllipsoidValue("colour"), core::ParameterError);
 }
 
+TEST(EllipsoidGlyphs, PointColoursAreAveragedPerVoxel) {
+  std::vector<Ellipsoid> two(2);
+  two[0].source = 3;
+  two[1].source = 7;
+  PointColors colours;
+  colours.rgb = {10, 20, 30, 30, 40, 50, 200, 0, 0, 1, 1, 1};  // points 0, 1 in voxel 3; 2 in 7; 3 elsewhere
+  colourEllipsoidsByPoints(two, {3, 3, 7, 5}, colours);
+  EXPECT_EQ(two[0].rgb, (std::array<std::uint8_t, 3>{20, 30, 40}));
+  EXPECT_EQ(two[1].rgb, (std::array<std::uint8_t, 3>{200, 0, 0}));
+  EXPECT_EQ(parseEllipsoidValue("point-colours"), EllipsoidValue::PointColours);
+}
+
 TEST(EllipsoidGlyphs, ManyEllipsoidsAreThinnedToTheLevelOfDetail) {
   std::vector<Ellipsoid> many(250000);
   for (std::size_t i = 0; i < many.size(); ++i) {

@@ -159,6 +159,15 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
   auto* colour = window.ellipsoidControls().findChildren<QComboBox*>().back();
   colour->setCurrentText(QStringLiteral("points"));
   EXPECT_NE(scene.ellipsoids().drawnColour(0), colourBefore) << "coloured by support points now";
+  // Point colours: each voxel's ellipsoid takes its points' mean colour, here their class.
+  window.setColorBy(QStringLiteral("class"));
+  colour->setCurrentText(QStringLiteral("point colours"));
+  const core::EigenFeature* first = &*std::find_if(features.begin(), features.end(),
+                                                   [](const core::EigenFeature& f) { return f.valid; });
+  const auto voxel = static_cast<std::size_t>(first - features.data());
+  const auto& labels = window.analysis()->classes.label;
+  EXPECT_EQ(scene.ellipsoids().drawnColour(0), classColor(labels[voxel]))
+      << "a voxel's points all share its class";
   request.source = EllipsoidSource::None;
   window.showEllipsoids(request);
   EXPECT_EQ(scene.ellipsoidCount(), 0U);

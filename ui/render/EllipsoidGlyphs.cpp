@@ -40,6 +40,7 @@ std::vector<Ellipsoid> ndtEllipsoids(const std::vector<core::NdtCell>& cells, do
     e.radii = sigma * cell.eigenvalues.cwiseMax(0.0).cwiseSqrt();
     e.rgb = ndtClassColour(cell.cellClass);
     e.points = cell.points;
+    e.source = static_cast<std::uint32_t>(out.size());
     out.push_back(e);
   }
   return out;
@@ -49,7 +50,8 @@ std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& 
                                          double roughness) {
   std::vector<Ellipsoid> out;
   out.reserve(features.size());
-  for (const core::EigenFeature& f : features) {
+  for (std::size_t v = 0; v < features.size(); ++v) {
+    const core::EigenFeature& f = features[v];
     if (!f.valid) {
       continue;
     }
@@ -65,6 +67,7 @@ std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& 
     const double sum = lambda.sum();
     e.rgb = ndtClassColour(core::orientationClass(sum > 0.0 ? lambda[2] / sum : 1.0, std::fabs(e2.z()), roughness));
     e.points = f.supportPoints;
+    e.source = static_cast<std::uint32_t>(v);
     out.push_back(e);
   }
   return out;
@@ -78,6 +81,7 @@ std::string_view ellipsoidValueName(EllipsoidValue value) noexcept {
     case EllipsoidValue::Planarity: return "planarity";
     case EllipsoidValue::Scattering: return "scattering";
     case EllipsoidValue::Verticality: return "verticality";
+    case EllipsoidValue::PointColours: return "point-colours";
   }
   return "?";
 }
@@ -85,7 +89,8 @@ std::string_view ellipsoidValueName(EllipsoidValue value) noexcept {
 const std::vector<EllipsoidValue>& ellipsoidValues() {
   static const std::vector<EllipsoidValue> values = {EllipsoidValue::OrientationClass, EllipsoidValue::Points,
                                                      EllipsoidValue::Linearity,        EllipsoidValue::Planarity,
-                                                     EllipsoidValue::Scattering,       EllipsoidValue::Verticality};
+                                                     EllipsoidValue::Scattering,       EllipsoidValue::Verticality,
+                                                     EllipsoidValue::PointColours};
   return values;
 }
 
@@ -115,14 +120,42 @@ double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
       e.radii.minCoeff(&smallest);
       return 1.0 - std::fabs(e.axes.col(smallest).normalized().z());
     }
-    case EllipsoidValue::OrientationClass: break;
+    case EllipsoidValue::OrientationClass:
+    case EllipsoidValue::PointColours: break;
   }
   return 0.0;
 }
 
+void colourEllipsoidsByPoints(std::vector<Ellipsoid>& ellipsoids, const std::vector<std::uint32_t>& pointSource,
+                              const PointColors& colours) {
+  std::uint32_t sources = 0;
+  for (const Ellipsoid& e : ellipsoids) {
+    sources = std::max(sources, e.source + 1);
+  }
+  std::vector<std::array<std::uint64_t, 4>> sums(sources, {0, 0, 0, 0});  // r, g, b, count
+  const std::size_t points = std::min(pointSource.size(), colours.rgb.size() / 3);
+  for (std::size_t p = 0; p < points; ++p) {
+    if (pointSource[p] < sources) {
+      auto& sum = sums[pointSource[p]];
+      for (int c = 0; c < 3; ++c) {
+        sum[static_cast<std::size_t>(c)] += colours.rgb[3 * p + static_cast<std::size_t>(c)];
+      }
+      ++sum[3];
+    }
+  }
+  for (Ellipsoid& e : ellipsoids) {
+    const auto& sum = sums[e.source];
+    if (sum[3] > 0) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        e.rgb[c] = static_cast<std::uint8_t>((sum[c] + sum[3] / 2) / sum[3]);
+      }
+    }
+  }
+}
+
 ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue value) {
   ColorLegend legend;
-  if (value == EllipsoidValue::OrientationClass) {
+  if (value == EllipsoidValue::OrientationClass || value == EllipsoidValue::PointColours) {
     legend.title = "orientation";
     legend.categorical = true;
     for (const auto c : {core::NdtCellClass::Horizontal, core::NdtCellClass::Vertical, core::NdtCellClass::Inclined,
