@@ -110,6 +110,22 @@ PlaybackReport PlaybackSession::report() const {
   return report;
 }
 
+FramePlayer::FramePlayer(const AnalysisSettings& settings, const MixtureModel& model)
+    : m_settings((settings.validate(), settings)), m_model(model) {}
+
+FrameTiming FramePlayer::play(const PointCloud& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  m_run.run(frame, m_settings);
+  classifyByMixtures(m_model, m_run.features(), m_model.usePriors, m_settings.threads, m_classes);
+  FrameTiming timing;
+  timing.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timing.points = frame.size();
+  timing.voxels = m_run.grid().voxelCount();
+  timing.classifiedVoxels = static_cast<std::size_t>(std::count_if(
+      m_classes.label.begin(), m_classes.label.end(), [](std::uint8_t c) { return c != kUnknownClass; }));
+  return timing;
+}
+
 PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
                         TaskContext& task) {
   PlaybackSession session(cloud, options, model);

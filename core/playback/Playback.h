@@ -9,6 +9,7 @@
 
 #include "core/cloud/PointCloud.h"
 #include "core/common/TaskContext.h"
+#include "core/pipeline/FeaturePipeline.h"
 #include "core/playback/StreamingClassifier.h"
 
 namespace lidarscope::core {
@@ -78,6 +79,31 @@ class PlaybackSession {
 /// Plays `cloud` (acquisition order) through a new StreamingClassifier. Progress "playback".
 PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
                         TaskContext& task = TaskContext::none());
+
+/// Frame-by-frame playback (KITTI: one sweep per frame in the sensor frame, no poses): each frame
+/// is voxelized, featured and classified on its own, and must be done before the next arrives.
+struct FrameTiming {
+  std::size_t points = 0;
+  std::size_t voxels = 0;
+  std::size_t classifiedVoxels = 0;
+  double seconds = 0.0;  ///< voxelize + support + features + classes of the frame
+};
+/// Frames through the batch pipeline (a frame arrives whole: radix-sort voxelization, the
+/// settings' support method, fast by default, features, mixture classes), reusing its buffers
+/// from frame to frame so that a warm frame touches no fresh pages.
+class FramePlayer {
+ public:
+  /// `model` must outlive the player. Throws ParameterError for bad settings.
+  FramePlayer(const AnalysisSettings& settings, const MixtureModel& model);
+  FrameTiming play(const PointCloud& frame);
+  const VoxelClasses& classes() const noexcept { return m_classes; }
+
+ private:
+  AnalysisSettings m_settings;
+  const MixtureModel& m_model;
+  FeatureRun m_run;
+  VoxelClasses m_classes;
+};
 
 /// The latency quantile q in [0, 1] (seconds) of the voxels classified at least once.
 double latencyQuantile(const std::vector<VoxelTimes>& times, double q);

@@ -155,6 +155,25 @@ TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
   EXPECT_LT(first.engine().grid().voxelCount(), stepped.voxels);
 }
 
+// Frame by frame: the reused buffers carry nothing from one frame into the next.
+TEST(Playback, AFramePlayerGivesEachFrameItsOwnClasses) {
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  AnalysisSettings settings;
+  const PointCloud first = scene();
+  const PointCloud second = test::flatGround(5000, 5, 5, 0.01, 64);
+  FramePlayer player(settings, model);
+  const FrameTiming a = player.play(first);
+  EXPECT_EQ(a.points, first.size());
+  const FrameTiming b = player.play(second);
+  const std::vector<std::uint8_t> afterFirst = player.classes().label;
+  FramePlayer fresh(settings, model);
+  const FrameTiming alone = fresh.play(second);
+  EXPECT_EQ(b.voxels, alone.voxels);
+  EXPECT_EQ(b.classifiedVoxels, alone.classifiedVoxels);
+  EXPECT_EQ(afterFirst, fresh.classes().label);
+  EXPECT_GT(b.seconds, 0.0);
+}
+
 TEST(Playback, LatencyQuantilesOfKnownTimes) {
   std::vector<VoxelTimes> times(10);
   for (int i = 0; i < 10; ++i) {

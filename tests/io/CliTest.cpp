@@ -404,6 +404,24 @@ TEST(Cli, PlaybackReportsLatencyPerVoxel) {
   EXPECT_EQ(header, "voxel,created_s,first_classified_s,last_classified_s,latency_ms");
   const CliRun bad = runCli("playback --rate -5 " + dir + "/ground.pcd");
   EXPECT_NE(bad.exitCode, 0);
+  const CliRun two = runCli("playback " + dir + "/ground.pcd " + dir + "/ground.pcd");
+  EXPECT_NE(two.exitCode, 0) << "several clouds need --frame-rate";
+  EXPECT_NE(two.err.find("--frame-rate"), std::string::npos) << two.err;
+}
+
+TEST(Cli, PlaybackFrameByFrameTimesEachFrame) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/a.pcd", lidarscope::test::flatGround(4000, 6, 6, 0.01, 72));
+  lidarscope::core::io::writeCloud(dir + "/b.pcd", lidarscope::test::flatGround(6000, 6, 6, 0.01, 73));
+  const CliRun run = runCli("playback --json --frame-rate 10 " + dir + "/a.pcd " + dir + "/b.pcd");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  EXPECT_EQ(summary["frames"], 2);
+  EXPECT_EQ(summary["points"], 10000);
+  EXPECT_EQ(summary["frame_ms"].size(), 2U);
+  EXPECT_GT(summary["voxels"].get<int>(), 0);
+  EXPECT_LE(summary["frame_ms_median"].get<double>(), summary["frame_ms_max"].get<double>());
+  EXPECT_LE(summary["late_frames"].get<int>(), 2);
 }
 
 }  // namespace
