@@ -101,8 +101,9 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
   command->add_option("--chunk", arguments->options.chunkPoints, "Points per chunk (default 1000)")
       ->check(CLI::PositiveNumber);
   command->add_option("--streaming", arguments->method,
-                      "Support update: incremental (default), direct, or default (the seed's scan along --scan-axis)")
-      ->check(CLI::IsMember({"incremental", "direct", "default"}));
+                      "Support update: incremental (default), direct, default (the seed's scan along --scan-axis) "
+                      "or optimized (its scan reusing along any axis)")
+      ->check(CLI::IsMember({"incremental", "direct", "default", "optimized"}));
   command->add_option("--out", arguments->output, "CSV per voxel: creation, first and last classification times");
   addModelFlags(*command, arguments->model);
   addCommonFlags(*command, arguments->common);

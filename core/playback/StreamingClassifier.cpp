@@ -1,5 +1,7 @@
 #include "core/playback/StreamingClassifier.h"
 
+#include <absl/container/flat_hash_map.h>
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -22,18 +24,20 @@ std::string_view streamingMethodName(StreamingMethod method) noexcept {
   switch (method) {
     case StreamingMethod::Direct: return "direct";
     case StreamingMethod::DefaultScan: return "default";
+    case StreamingMethod::OptimizedScan: return "optimized";
     case StreamingMethod::Incremental: return "incremental";
   }
   return "?";
 }
 
 StreamingMethod parseStreamingMethod(std::string_view name) {
-  for (const auto method : {StreamingMethod::Direct, StreamingMethod::DefaultScan, StreamingMethod::Incremental}) {
+  for (const auto method : {StreamingMethod::Direct, StreamingMethod::DefaultScan, StreamingMethod::OptimizedScan,
+                            StreamingMethod::Incremental}) {
     if (name == streamingMethodName(method)) {
       return method;
     }
   }
-  throw ParameterError("unknown streaming method '" + std::string(name) + "' (direct, default, incremental)");
+  throw ParameterError("unknown streaming method '" + std::string(name) + "' (direct, default, optimized, incremental)");
 }
 
 template <typename OnVoxel>
@@ -128,7 +132,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
         }
       });
     }
-    if (m_method == StreamingMethod::DefaultScan) {
+    if (m_method == StreamingMethod::DefaultScan || m_method == StreamingMethod::OptimizedScan) {
       scanSums();
     } else {
       for (std::uint32_t u : m_update.dirty) {
@@ -145,7 +149,10 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
 
 void StreamingClassifier::scanSums() {
   const int h = m_halfWidth;
-  const auto s = static_cast<std::size_t>(m_settings.scanAxis);  // the scan axis
+  const bool optimized = m_method == StreamingMethod::OptimizedScan;
+  // Default: rows along the settings' scan axis. Optimized: (z, y, x) order, x fastest, and the
+  // nearest computed dirty voxel behind along any axis.
+  const auto s = optimized ? std::size_t{0} : static_cast<std::size_t>(m_settings.scanAxis);
   const std::size_t o1 = (s + 1) % 3;
   const std::size_t o2 = (s + 2) % 3;
   const auto coords = [&](std::uint32_t v) {
@@ -158,14 +165,25 @@ void StreamingClassifier::scanSums() {
     const auto q = coords(b);
     return std::tie(p[o2], p[o1], p[s]) < std::tie(q[o2], q[o1], q[s]);
   });
-  // The cells at scan coordinate `at` within h of the centre in the other two axes: 2h+1 rows
-  // along o1 (whose own coordinates are o2 and s, in the row index's order).
-  const auto addSlab = [&](std::int32_t at, const std::array<std::int32_t, 3>& centre, FixedMoments& sums,
-                           bool subtract) {
+  // Optimized: where each dirty voxel sits in `order`, to find computed ones behind it.
+  absl::flat_hash_map<std::uint64_t, std::uint32_t> position;
+  if (optimized) {
+    position.reserve(order.size());
+    for (std::size_t q = 0; q < order.size(); ++q) {
+      position.emplace(m_grid.key(order[q]).packed(), static_cast<std::uint32_t>(q));
+    }
+  }
+  // The cells at coordinate `at` along `axis` within h of the centre in the other two: 2h+1 rows
+  // along the next axis (whose own coordinates are the one after it and `axis`, the row index's
+  // order).
+  const auto addSlab = [&](std::size_t axis, std::int32_t at, const std::array<std::int32_t, 3>& centre,
+                           FixedMoments& sums, bool subtract) {
+    const std::size_t along = (axis + 1) % 3;
+    const std::size_t other = (axis + 2) % 3;
     for (std::int32_t d = -h; d <= h; ++d) {
       ++m_update.reads;
-      const RowIndex::Row& row = m_rows.row(static_cast<int>(o1), centre[o2] + d, at);
-      for (auto it = lowerBound(row, centre[o1] - h); it != row.end() && it->at <= centre[o1] + h; ++it) {
+      const RowIndex::Row& row = m_rows.row(static_cast<int>(along), centre[other] + d, at);
+      for (auto it = lowerBound(row, centre[along] - h); it != row.end() && it->at <= centre[along] + h; ++it) {
         ++m_update.reads;
         if (subtract) {
           sums -= m_grid.fixedMoments(it->voxel);
@@ -178,21 +196,43 @@ void StreamingClassifier::scanSums() {
   for (std::size_t q = 0; q < order.size(); ++q) {
     const std::uint32_t u = order[q];
     const auto c = coords(u);
-    if (q > 0) {
-      const auto p = coords(order[q - 1]);
-      const std::int32_t gap = c[s] - p[s];
-      if (p[o1] == c[o1] && p[o2] == c[o2] && gap <= h) {
-        // The seed's rule, reuse when d < k / 2: the previous sums minus the d slabs that left,
-        // plus the d that entered.
-        FixedMoments sums = m_sums[order[q - 1]];
-        for (std::int32_t t = 1; t <= gap; ++t) {
-          addSlab(p[s] - h + t - 1, c, sums, true);
-          addSlab(p[s] + h + t, c, sums, false);
+    // The computed voxel to reuse: the nearest behind along an axis, within h (d < k / 2).
+    std::size_t axis = 3;
+    std::int32_t gap = h + 1;
+    std::uint32_t from = 0;
+    if (optimized) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        for (std::int32_t d = 1; d < gap; ++d) {
+          std::array<std::int32_t, 3> behind = c;
+          behind[a] -= d;
+          const auto it = position.find(VoxelKey{behind[0], behind[1], behind[2]}.packed());
+          if (it != position.end() && it->second < q) {
+            axis = a;
+            gap = d;
+            from = order[it->second];
+            break;
+          }
         }
-        m_sums[u] = sums;
-        ++m_update.reused;
-        continue;
       }
+    } else if (q > 0) {
+      const auto p = coords(order[q - 1]);
+      if (p[o1] == c[o1] && p[o2] == c[o2] && c[s] - p[s] <= h) {
+        axis = s;
+        gap = c[s] - p[s];
+        from = order[q - 1];
+      }
+    }
+    if (axis < 3) {
+      // The seed's rule: the previous sums minus the d slabs that left, plus the d that entered.
+      const std::int32_t base = c[axis] - gap;
+      FixedMoments sums = m_sums[from];
+      for (std::int32_t t = 1; t <= gap; ++t) {
+        addSlab(axis, base - h + t - 1, c, sums, true);
+        addSlab(axis, base + h + t, c, sums, false);
+      }
+      m_sums[u] = sums;
+      ++m_update.reused;
+      continue;
     }
     FixedMoments sums;
     visitCube(m_grid.key(u), [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });

@@ -23,6 +23,9 @@ enum class StreamingMethod {
   /// dirty voxel within h cells of the previous one takes its sums and swaps the slabs that left
   /// and entered; others sum their cube
   DefaultScan,
+  /// The seed's optimized scan: the nearest already computed dirty voxel within h cells behind
+  /// along any of the three axes is reused the same way
+  OptimizedScan,
   Incremental,  ///< ours: add each changed voxel's moment change to the sums that contain it
                 ///< (exact in FixedMoments); new voxels sum their cube once
 };
@@ -35,7 +38,7 @@ struct ChunkUpdate {
   std::size_t touchedVoxels = 0;  ///< voxels that received points
   std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
   std::uint64_t reads = 0;        ///< row lookups plus occupied cells visited
-  std::size_t reused = 0;         ///< DefaultScan: dirty voxels whose sums came from the previous one
+  std::size_t reused = 0;         ///< scans: dirty voxels whose sums came from a computed neighbour
   /// Dirty voxels, and for each whether it now has a class (support >= min points).
   std::vector<std::uint32_t> dirty;
   std::vector<std::uint8_t> classified;
@@ -58,7 +61,7 @@ class StreamingClassifier {
   /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   void updateFeatures();
-  /// DefaultScan: the sums of the dirty voxels, reusing the previous one along the scan axis.
+  /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>

@@ -60,7 +60,8 @@ void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::siz
 
 TEST(Streaming, IncrementalEqualsBatch) {
   const PointCloud cloud = scene();
-  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct, StreamingMethod::DefaultScan}) {
+  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct, StreamingMethod::DefaultScan,
+                                 StreamingMethod::OptimizedScan}) {
     for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
       SCOPED_TRACE("chunk " + std::to_string(chunk));
       expectSameAsBatch(cloud, method, chunk);
@@ -74,6 +75,7 @@ TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   const PointCloud cloud = io::readCloud(path).cloud;
   expectSameAsBatch(cloud, StreamingMethod::Incremental, 1000);
   expectSameAsBatch(cloud, StreamingMethod::DefaultScan, 1000);
+  expectSameAsBatch(cloud, StreamingMethod::OptimizedScan, 1000);
 }
 
 TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
@@ -90,8 +92,13 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   const std::uint64_t directReads =
       direct.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size()).reads;
   EXPECT_LT(scanReads, directReads) << "a slab swap reads fewer rows than a cube";
+  const std::size_t defaultReused = update.reused;
+  StreamingClassifier optimized(settings, StreamingMethod::OptimizedScan, model);
+  const ChunkUpdate& o = optimized.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  EXPECT_GE(o.reused, defaultReused) << "reuse along any axis finds at least what one axis does";
   EXPECT_EQ(parseStreamingMethod("default"), StreamingMethod::DefaultScan);
-  EXPECT_THROW(parseStreamingMethod("optimized"), ParameterError);
+  EXPECT_EQ(parseStreamingMethod("optimized"), StreamingMethod::OptimizedScan);
+  EXPECT_THROW(parseStreamingMethod("fast"), ParameterError);
 }
 
 TEST(Playback, LatenciesAreOrderedAndBounded) {
