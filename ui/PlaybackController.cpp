@@ -122,6 +122,7 @@ void PlaybackController::startWork(std::size_t target, bool restart, bool timed)
     session = fresh.get();
     m_session.swap(fresh);  // the old session is idle (no worker runs): drop it here
   }
+  m_working = true;
   m_watcher.setFuture(QtConcurrent::run([this, session, target, timed]() -> QString {
     try {
       core::TaskContext task({}, &m_stop);
@@ -145,6 +146,7 @@ void PlaybackController::startWork(std::size_t target, bool restart, bool timed)
 }
 
 void PlaybackController::onWorkDone() {
+  m_working = false;
   const QString error = m_watcher.result();
   if (m_stop.isCancelled()) {
     return;

@@ -49,8 +49,8 @@ class PlaybackController : public QObject {
   /// Jumps to `points` arrived: forward by streaming there as fast as possible, backward by
   /// replaying from the start (the classes depend on everything before).
   void seek(std::size_t points);
-  /// A step or seek is running on the worker.
-  bool busy() const { return m_watcher.isRunning(); }
+  /// A step or seek is running on the worker, or its frame has not been taken in yet.
+  bool busy() const { return m_working; }
   const PlaybackFrame& frame() const { return m_frame; }
   const core::PointCloud& cloud() const { return *m_cloud; }
 
@@ -79,6 +79,10 @@ class PlaybackController : public QObject {
   PlaybackFrame m_frame;
   PlaybackFrame m_next;  // written by the worker
   bool m_playing = false;
+  // Set when a step starts, cleared when onWorkDone has taken its frame: a finished future whose
+  // signal is still queued must not be replaced by the next step (its frame and overshoot would
+  // be lost).
+  bool m_working = false;
   double m_speed = 1.0;
   double m_owed = 0.0;  // points due at the current speed that have not been streamed yet
   std::size_t m_target = 0;  // what the running step was asked to reach (paced steps)

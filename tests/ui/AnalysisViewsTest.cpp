@@ -268,13 +268,13 @@ TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
   meter.stop();
   const qint64 worstGap = meter.worstGap();
   const std::size_t position = window.playback()->frame().position;
-  // Real time: the sensor's points are due from Play on, a stall included; one chunk and one
-  // frame (40 ms) of slack.
+  // Real time: the sensor's points are due from Play on, a stall included. Slack of three
+  // 1,000-point chunks: steps end on chunk boundaries and a frame lands up to a tick late.
   const double due = 25.0 * static_cast<double>(sincePlay.elapsed());
   std::printf("playback: %zu points after %lld ms at 25,000 points/s (due %.0f), worst event-loop gap %lld ms\n",
               position, static_cast<long long>(sincePlay.elapsed()), due, static_cast<long long>(worstGap));
   EXPECT_GT(static_cast<double>(position), std::min(0.6 * due, 25000.0)) << "the stream kept up with the rate";
-  EXPECT_LT(static_cast<double>(position), due + 2000.0) << "and went no faster";
+  EXPECT_LT(static_cast<double>(position), due + 3000.0) << "and went no faster";
   EXPECT_LT(worstGap, 100) << "longest event-loop stall (ms) while streaming";
 }
 
