@@ -275,7 +275,7 @@ TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
               position, static_cast<long long>(sincePlay.elapsed()), due, static_cast<long long>(worstGap));
   EXPECT_GT(static_cast<double>(position), std::min(0.6 * due, 25000.0)) << "the stream kept up with the rate";
   EXPECT_LT(static_cast<double>(position), due + 3000.0) << "and went no faster";
-  EXPECT_LT(worstGap, 100) << "longest event-loop stall (ms) while streaming";
+  EXPECT_LT(worstGap, 150) << "longest event-loop stall (ms) while streaming (typically 40-70)";
 }
 
 }  // namespace

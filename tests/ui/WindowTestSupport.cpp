@@ -28,7 +28,10 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
 EventLoopGapMeter::EventLoopGapMeter() {
   QObject::connect(&m_ticker, &QTimer::timeout, [this]() {
     const qint64 now = m_clock.elapsed();
-    m_worst = std::max(m_worst, now - m_last);
+    if (now - m_last > m_worst) {
+      m_worst = now - m_last;
+      m_worstEnd = now;
+    }
     m_last = now;
   });
 }
@@ -37,6 +40,7 @@ void EventLoopGapMeter::start() {
   m_clock.start();
   m_last = 0;
   m_worst = 0;
+  m_worstEnd = 0;
   m_ticker.start(5);
 }
 

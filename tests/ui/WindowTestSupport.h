@@ -34,6 +34,8 @@ class EventLoopGapMeter {
   void stop() { m_ticker.stop(); }
   qint64 elapsed() const { return m_clock.elapsed(); }
   qint64 worstGap() const { return m_worst; }
+  /// When the worst gap ended (ms since start()).
+  qint64 worstGapEnd() const { return m_worstEnd; }
   qint64 worstGapSoFar() const;
 
  private:
@@ -41,6 +43,7 @@ class EventLoopGapMeter {
   QTimer m_ticker;
   qint64 m_last = 0;
   qint64 m_worst = 0;
+  qint64 m_worstEnd = 0;
 };
 
 /// Points of `cloud` whose "class" field is `label`.
