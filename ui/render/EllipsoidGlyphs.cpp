@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 namespace lidarscope::ui {
 
@@ -169,12 +170,9 @@ ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue 
   for (const Ellipsoid& e : ellipsoids) {
     values.push_back(ellipsoidValue(e, value));
   }
-  std::vector<double> sorted = values;
-  std::sort(sorted.begin(), sorted.end());
   legend.title = std::string(ellipsoidValueName(value));
-  legend.min = sorted.empty() ? 0.0 : sorted[sorted.size() * 2 / 100];
-  legend.max = sorted.empty() ? 1.0 : sorted[(sorted.size() - 1) * 98 / 100];
-  const double span = legend.max > legend.min ? legend.max - legend.min : 1.0;
+  std::tie(legend.min, legend.max) = robustRange(values);  // as the points' colour bars
+  const double span = legend.max - legend.min;
   for (std::size_t i = 0; i < ellipsoids.size(); ++i) {
     ellipsoids[i].rgb = colorMap(std::clamp((values[i] - legend.min) / span, 0.0, 1.0));
   }

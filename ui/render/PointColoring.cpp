@@ -25,6 +25,8 @@ const std::array<std::pair<const char*, Rgb>, 3> kClasses = {{{"scatter", {46, 1
                                                                {"linear", {230, 85, 13}},
                                                                {"surface", {70, 130, 180}}}};
 
+}  // namespace
+
 std::pair<double, double> robustRange(const std::vector<double>& values) {
   std::vector<double> finite;
   finite.reserve(values.size() / 16 + 1);
@@ -50,7 +52,6 @@ std::pair<double, double> robustRange(const std::vector<double>& values) {
   }
   return {low, high};
 }
-}  // namespace
 
 Rgb colorMap(double t) {
   t = std::clamp(t, 0.0, 1.0) * static_cast<double>(kStops.size() - 1);

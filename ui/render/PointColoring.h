@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/cloud/PointCloud.h"
@@ -47,6 +48,9 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud);
 Rgb classColor(std::uint8_t label);
 /// The legend of the class palette (scatter, linear, surface, unknown).
 ColorLegend classLegend();
+/// The 2nd and 98th percentiles of the finite values (a strided sample above 200,000), the range
+/// continuous colourings map; {0, 1} when none is finite.
+std::pair<double, double> robustRange(const std::vector<double>& values);
 /// The continuous map at t in [0, 1].
 Rgb colorMap(double t);
 constexpr Rgb kMissingColor = {128, 128, 128};
