@@ -2,6 +2,7 @@
 add_library(lidarscope_core STATIC
   common/Error.cpp
   common/Parallel.cpp
+  common/ParsePoint.cpp
   common/Resources.cpp
   common/TaskContext.cpp
   classify/Evaluation.cpp

@@ -28,6 +28,7 @@
 #include <QVBoxLayout>
 #include <utility>
 
+#include "core/common/ParsePoint.h"
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
 #include "ui/CloudView.h"
@@ -314,17 +315,11 @@ void MainWindow::buildMenus() {
     if (!ok) {
       return;
     }
-    const QStringList parts = text.split(',');
-    Eigen::Vector3d origin;
-    bool valid = parts.size() == 3;
-    for (int i = 0; valid && i < 3; ++i) {
-      origin[i] = parts[i].trimmed().toDouble(&valid);
+    try {
+      evaluateNdt({0.5, 1.0, 2.0}, 10, core::parsePoint(text.toStdString(), "the sensor position"));
+    } catch (const std::exception& error) {
+      showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
     }
-    if (!valid) {
-      showError(tr("NDT accuracy"), tr("'%1' is not X,Y,Z").arg(text));
-      return;
-    }
-    evaluateNdt({0.5, 1.0, 2.0}, 10, origin);
   });
   analysis->addAction(tr("&Open a plot table..."), this, [this]() {
     const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"), QString(), tr("CSV (*.csv)"));

@@ -95,18 +95,6 @@ double median(std::vector<double> values) {
   return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
-Eigen::Vector3d parsePoint(const std::string& text, const std::string& what) {
-  std::istringstream in(text);
-  Eigen::Vector3d point;
-  char comma1 = 0;
-  char comma2 = 0;
-  if (!(in >> point.x() >> comma1 >> point.y() >> comma2 >> point.z()) || comma1 != ',' || comma2 != ',' ||
-      !point.allFinite()) {
-    throw core::ParameterError(what + " '" + text + "' is not X,Y,Z");
-  }
-  return point;
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/ParsePoint.h"
 #include "core/common/TaskContext.h"
 #include "core/settings/AnalysisSettings.h"
 #include "core/io/CloudIo.h"
@@ -64,8 +65,7 @@ double median(std::vector<double> values);
 /// Seconds since start, for the JSON timings.
 double secondsSince(std::chrono::steady_clock::time_point start);
 
-/// "X,Y,Z" -> point; ParameterError naming `what` and the text otherwise.
-Eigen::Vector3d parsePoint(const std::string& text, const std::string& what);
+using core::parsePoint;  // "X,Y,Z" (core/common/ParsePoint.h)
 
 /// JSON of bounds {min:[x,y,z], max:[x,y,z]}.
 nlohmann::json boundsJson(const core::Bounds& bounds);
