@@ -38,10 +38,10 @@ bool MainWindow::selectScales(double noise) {
   parameters.sensorOrigin = shown->sensorOrigin;
   return m_tasks->start(tr("Scale selection"), [this, shown, parameters, path = m_loaded->path](core::TaskContext& task) {
     auto scaled = std::make_shared<core::PointCloud>(*shown);
-    const core::ScaleResult result = core::selectScales(*scaled, parameters, task);
-    core::attachScaleFields(*scaled, result);
-    // Picked points are probed against the same index the selection used (built once here).
+    // One index for the whole selection and, later, the picked points' probes.
     auto probe = std::make_shared<const core::ScaleProbe>(*scaled, parameters);
+    const core::ScaleResult result = probe->selectAll(task);
+    core::attachScaleFields(*scaled, result);  // fields only: the positions the index reads stay
     std::vector<float> radii(result.scales.size());
     for (std::size_t p = 0; p < radii.size(); ++p) {
       radii[p] = result.scales[p].radius;

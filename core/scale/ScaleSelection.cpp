@@ -278,8 +278,10 @@ void ScaleParameters::validate() const {
   if (fixedCount < kMinimumNeighbours) fail("fixed count must be at least 3");
 }
 
-ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters, TaskContext& task) {
-  parameters.validate();
+namespace {
+// Every point's selection against `index` (of `cloud`).
+ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const ScaleParameters& parameters,
+                       TaskContext& task) {
   ScaleResult result;
   const std::size_t count = cloud.size();
   result.scales.resize(count);
@@ -288,8 +290,6 @@ ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& paramet
   if (count == 0) {
     return result;
   }
-  task.reportProgress(0.0, "scales");
-  const PointIndex index(cloud);
   std::vector<std::pair<std::uint32_t, std::size_t>> traced;  // point -> trace slot, sorted
   for (std::size_t t = 0; t < parameters.tracePoints.size(); ++t) {
     if (parameters.tracePoints[t] >= count) {
@@ -330,6 +330,19 @@ ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& paramet
   result.meanIterations = static_cast<double>(iterations) / static_cast<double>(count);
   return result;
 }
+}  // namespace
+
+ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters, TaskContext& task) {
+  parameters.validate();
+  task.reportProgress(0.0, "scales");
+  if (cloud.size() == 0) {
+    ScaleResult empty;
+    empty.traces.resize(parameters.tracePoints.size());
+    return empty;
+  }
+  const PointIndex index(cloud);
+  return selectWith(index, cloud, parameters, task);
+}
 
 ScaleProbe::ScaleProbe(const PointCloud& cloud, ScaleParameters parameters)
     : m_cloud(cloud), m_parameters(std::move(parameters)) {
@@ -338,6 +351,11 @@ ScaleProbe::ScaleProbe(const PointCloud& cloud, ScaleParameters parameters)
 }
 
 ScaleProbe::~ScaleProbe() = default;
+
+ScaleResult ScaleProbe::selectAll(TaskContext& task) const {
+  task.reportProgress(0.0, "scales");
+  return selectWith(*m_index, m_cloud, m_parameters, task);
+}
 
 ScaleProbe::Result ScaleProbe::probe(std::uint32_t point) const {
   if (point >= m_cloud.size()) {

@@ -124,6 +124,8 @@ class ScaleProbe {
 
   /// Throws ParameterError for a point beyond the cloud.
   Result probe(std::uint32_t point) const;
+  /// selectScales(cloud, parameters) on the probe's index (one index for both).
+  ScaleResult selectAll(TaskContext& task = TaskContext::none()) const;
   const PointCloud& cloud() const { return m_cloud; }
   const ScaleParameters& parameters() const { return m_parameters; }
 

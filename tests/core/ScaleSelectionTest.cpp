@@ -206,6 +206,11 @@ TEST(ScaleSelection, AProbeOfOnePointIsWhatTheWholeSelectionChose) {
     }
   }
   EXPECT_THROW(probe.probe(3000), ParameterError);
+  const ScaleResult again = probe.selectAll();
+  ASSERT_EQ(again.scales.size(), all.scales.size());
+  for (std::size_t i = 0; i < all.scales.size(); i += 97) {
+    EXPECT_EQ(again.scales[i].radius, all.scales[i].radius) << "selectAll on the probe's index is selectScales";
+  }
 }
 
 // algorithms.md: with gamma < 1 the k sequence converges. With the seed's fixed gamma it need not
