@@ -1,6 +1,7 @@
 # lidarscope_core: the engine. Never links Qt or VTK (tests/core/CoreIsolationTest checks).
 add_library(lidarscope_core STATIC
   common/Error.cpp
+  common/HugePages.cpp
   common/Parallel.cpp
   common/ParsePoint.cpp
   common/Resources.cpp

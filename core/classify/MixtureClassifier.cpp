@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/common/Error.h"
+#include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
 #include "core/io/AtomicFile.h"
 
@@ -176,8 +177,8 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
   const ModelFeatures vector(model.features);
   const std::size_t classes = model.classNames.size();
   out.names = model.classNames;
-  out.label.resize(features.size());
-  out.confidence.resize(features.size());
+  resizeHuge(out.label, features.size());
+  resizeHuge(out.confidence, features.size());
   std::vector<double> logPrior(classes, 0.0);
   if (usePriors) {
     for (std::size_t c = 0; c < classes; ++c) {

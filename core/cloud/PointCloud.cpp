@@ -4,21 +4,23 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/common/HugePages.h"
+
 namespace lidarscope::core {
 
 void PointCloud::resize(std::size_t size) {
-  m_x.resize(size);
-  m_y.resize(size);
-  m_z.resize(size);
+  resizeHuge(m_x, size);
+  resizeHuge(m_y, size);
+  resizeHuge(m_z, size);
   for (auto& field : m_fields) {
     field.resize(size);
   }
 }
 
 void PointCloud::reserve(std::size_t size) {
-  m_x.reserve(size);
-  m_y.reserve(size);
-  m_z.reserve(size);
+  reserveHuge(m_x, size);
+  reserveHuge(m_y, size);
+  reserveHuge(m_z, size);
   for (auto& field : m_fields) {
     field.reserve(size);
   }

@@ -6,7 +6,9 @@
 namespace lidarscope::core {
 
 PointField::PointField(std::string name, ScalarType type, std::size_t size)
-    : m_name(std::move(name)), m_type(type), m_bytes(size * scalarSize(type)) {}
+    : m_name(std::move(name)), m_type(type) {
+  resizeHuge(m_bytes, size * scalarSize(type));
+}
 
 double PointField::valueAsDouble(std::size_t index) const {
   return visitScalarType(m_type, [&](auto tag) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/cloud/ScalarType.h"
+#include "core/common/HugePages.h"
 
 namespace lidarscope::core {
 
@@ -22,8 +23,8 @@ class PointField {
   std::size_t size() const noexcept { return m_bytes.size() / scalarSize(m_type); }
   std::size_t elementSize() const noexcept { return scalarSize(m_type); }
 
-  void resize(std::size_t size) { m_bytes.resize(size * elementSize()); }
-  void reserve(std::size_t size) { m_bytes.reserve(size * elementSize()); }
+  void resize(std::size_t size) { resizeHuge(m_bytes, size * elementSize()); }
+  void reserve(std::size_t size) { reserveHuge(m_bytes, size * elementSize()); }
 
   std::byte* bytes() noexcept { return m_bytes.data(); }
   const std::byte* bytes() const noexcept { return m_bytes.data(); }
@@ -63,7 +64,7 @@ class PointField {
 
   std::string m_name;
   ScalarType m_type;
-  std::vector<std::byte> m_bytes;
+  std::vector<std::byte, HugePageAllocator<std::byte>> m_bytes;  // one 2.4 MB column per million floats
 };
 
 }  // namespace lidarscope::core

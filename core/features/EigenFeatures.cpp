@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
 
 namespace lidarscope::core {
@@ -98,7 +99,7 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
                           int minSupportPoints, int threads, std::vector<EigenFeature>& out,
                           TaskContext& task) {
   const std::size_t count = grid.voxelCount();
-  out.resize(count);
+  resizeHuge(out, count);
   parallelChunks(count, 8192, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
     for (std::size_t v = begin; v < end; ++v) {

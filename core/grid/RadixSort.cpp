@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "core/common/HugePages.h"
+
 namespace lidarscope::core {
 
 void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
@@ -13,7 +15,7 @@ void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_
   if (passes == 0 || items.size() < 2) {
     return;
   }
-  scratch.resize(items.size());
+  resizeHuge(scratch, items.size());
   // All histograms in one read of the input.
   std::vector<std::array<std::uint32_t, kBuckets>> histograms(static_cast<std::size_t>(passes));
   for (auto& histogram : histograms) {

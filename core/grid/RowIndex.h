@@ -9,7 +9,10 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <utility>
 
+#include "core/common/HugePages.h"
 #include "core/grid/VoxelKey.h"
 
 namespace lidarscope::core {
@@ -34,7 +37,9 @@ class RowIndex {
     return (static_cast<std::uint64_t>(first + VoxelKey::kRange) << 21) |
            static_cast<std::uint64_t>(second + VoxelKey::kRange);
   }
-  std::array<absl::flat_hash_map<std::uint64_t, Row>, 3> m_rows;
+  using Rows = absl::flat_hash_map<std::uint64_t, Row, absl::Hash<std::uint64_t>, std::equal_to<std::uint64_t>,
+                                   HugePageAllocator<std::pair<const std::uint64_t, Row>>>;
+  std::array<Rows, 3> m_rows;
 };
 
 }  // namespace lidarscope::core

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/common/Error.h"
+#include "core/common/HugePages.h"
 #include "core/grid/RadixSort.h"
 
 namespace lidarscope::core {
@@ -55,6 +56,12 @@ std::optional<std::uint32_t> VoxelGrid::find(const VoxelKey& key) const {
     return std::nullopt;
   }
   return it->second;
+}
+
+void VoxelGrid::reserve(std::size_t voxels, std::size_t points) {
+  reserveHuge(m_keys, voxels);
+  reserveHuge(m_moments, voxels);
+  reserveHuge(m_pointVoxel, points);
 }
 
 std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
@@ -137,7 +144,7 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
   }
   // Pass 2: (linear key << indexBits | point) items, radix-sorted so each voxel's points are
   // adjacent and voxels come in (k, j, i) order.
-  m_sortItems.resize(count);
+  resizeHuge(m_sortItems, count);
   const std::array<std::int64_t, 3> base = {std::int64_t{low.i}, std::int64_t{low.j},
                                             std::int64_t{low.k}};
   for (std::size_t p = 0; p < count; ++p) {
@@ -153,7 +160,7 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
   task.checkCancelled();
   task.reportProgress(0.6, "voxelize");
   // Pass 3: one voxel per run of equal keys; moments from the quantised coordinates.
-  m_pointVoxel.resize(count);
+  resizeHuge(m_pointVoxel, count);
   const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
   std::uint64_t previous = ~std::uint64_t{0};
   std::size_t voxels = 0;
@@ -161,8 +168,8 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
     voxels += (item >> indexBits) != previous ? 1 : 0;
     previous = item >> indexBits;
   }
-  m_keys.reserve(voxels);
-  m_moments.reserve(voxels);
+  reserveHuge(m_keys, voxels);
+  reserveHuge(m_moments, voxels);
   previous = ~std::uint64_t{0};
   FixedMoments sums;  // the current voxel's, written once when its run ends
   constexpr std::size_t kPrefetchAhead = 16;
@@ -201,7 +208,7 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
   if (firstPoint + count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }
-  m_pointVoxel.resize(firstPoint + count);
+  resizeHuge(m_pointVoxel, firstPoint + count);
   // Consecutive lidar points often share a voxel: remember the last one to skip the hash.
   std::uint64_t lastPacked = ~0ULL;
   std::uint32_t lastVoxel = 0;

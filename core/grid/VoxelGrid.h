@@ -9,12 +9,15 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/cloud/PointCloud.h"
+#include "core/common/HugePages.h"
 #include "core/common/TaskContext.h"
 #include "core/grid/FixedMoments.h"
 #include "core/grid/Moments.h"
@@ -49,6 +52,9 @@ class VoxelGrid {
   /// index of the first voxel this call created.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,
                            TaskContext& task = TaskContext::none());
+  /// Address space for at least `voxels` voxels and `points` points, so that insertPoints() grows
+  /// in place (a stream's growth by copying would touch every page again).
+  void reserve(std::size_t voxels, std::size_t points);
   /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
 
@@ -117,7 +123,10 @@ class VoxelGrid {
   std::vector<FixedMoments> m_moments;
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
-  mutable absl::flat_hash_map<std::uint64_t, std::uint32_t> m_index;
+  using Index = absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>,
+                                    std::equal_to<std::uint64_t>,
+                                    HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>;
+  mutable Index m_index;
   // Lazy index: built once by the first find(); `ready` spares later finds the call_once (which
   // was 10 % of a playback run). Behind a pointer so that the grid stays movable.
   struct IndexState {

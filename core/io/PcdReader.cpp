@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/common/HugePages.h"
 #include "core/io/Lzf.h"
 #include "core/io/ReaderSupport.h"
 
@@ -264,7 +265,8 @@ void bindElements(const std::string& path, PcdHeader& header, PointCloud& cloud)
 template <typename OffsetOf>
 void copyBinary(const unsigned char* base, const PcdHeader& header, PointCloud& cloud,
                 std::size_t count, OffsetOf offsetOf, TaskContext& task) {
-  std::vector<double> world(3 * count);
+  std::vector<double> world;
+  resizeHuge(world, 3 * count);
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const auto& element = header.elements[e];
     if (element.destination == Destination::Skip) {

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <vector>
 
+#include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
 #include "core/support/ScanOrder.h"
 #include "core/support/SupportSums.h"
@@ -40,10 +41,10 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
   // Sorted copies of what the sweep reads: x per voxel (4 bytes) and the moments (only when the
   // grid is not already sorted), plus one record per row.
   std::vector<std::int32_t>& xs = work.xs;
-  xs.resize(count);
+  resizeHuge(xs, count);
   // Inclusive prefix sums of the moments along each row: a run's sum is two loads.
   std::vector<FixedMoments>& prefix = work.sortedMoments;
-  prefix.resize(count);
+  resizeHuge(prefix, count);
   std::vector<Row>& rows = work.rows;
   rows.clear();
   for (std::size_t s = 0; s < count; ++s) {

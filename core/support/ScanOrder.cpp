@@ -4,6 +4,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/common/HugePages.h"
+
 namespace lidarscope::core::detail {
 
 bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>& order,
@@ -19,7 +21,7 @@ bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>&
     }
     return (bias(key.j) << 42) | (bias(key.i) << 21) | bias(key.k);
   };
-  order.resize(count);
+  resizeHuge(order, count);
   bool sorted = true;
   std::uint64_t previous = 0;
   for (std::size_t v = 0; v < count && sorted; ++v) {
@@ -31,7 +33,7 @@ bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>&
     std::iota(order.begin(), order.end(), 0U);
     return true;
   }
-  items.resize(count);
+  resizeHuge(items, count);
   for (std::size_t v = 0; v < count; ++v) {
     items[v] = {packed(grid.key(v)), static_cast<std::uint32_t>(v)};
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/Error.h"
+#include "core/common/HugePages.h"
 
 namespace lidarscope::core {
 
@@ -33,7 +34,7 @@ void computeSupportSums(const VoxelGrid& grid, const SupportParameters& paramete
   out.stats = SupportStats{};
   out.stats.k = 2 * h + 1;
   out.stats.voxels = grid.voxelCount();
-  out.sums.resize(grid.voxelCount());
+  resizeHuge(out.sums, grid.voxelCount());
   task.reportProgress(0.0, "support");
   const auto start = std::chrono::steady_clock::now();
   switch (parameters.method) {

@@ -2,6 +2,7 @@ add_executable(core_tests
   ClassifyTest.cpp
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp
+  HugePagesTest.cpp
   MomentsTest.cpp
   NdtTest.cpp
   PlaybackTest.cpp

@@ -1,0 +1,59 @@
+#include "core/common/HugePages.h"
+
+#include <cstdint>
+#include <cstdlib>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace lidarscope::core {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+}  // namespace
+
+void adviseHugePages(const void* data, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (data == nullptr || bytes < kHugePageAdviceBytes) {
+    return;
+  }
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+  if (last > first) {
+    // Advice only: a kernel without transparent huge pages says no and nothing changes.
+    static_cast<void>(madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE));
+  }
+#else
+  static_cast<void>(data);
+  static_cast<void>(bytes);
+#endif
+}
+
+namespace detail {
+
+void* allocateHuge(std::size_t bytes) {
+  if (bytes < kHugePageAdviceBytes) {
+    return ::operator new(bytes);
+  }
+  const std::size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
+  void* data = std::aligned_alloc(kHugePage, rounded);
+  if (data == nullptr) {
+    throw std::bad_alloc();
+  }
+  adviseHugePages(data, rounded);
+  return data;
+}
+
+void deallocateHuge(void* data, std::size_t bytes) noexcept {
+  if (bytes < kHugePageAdviceBytes) {
+    ::operator delete(data);
+  } else {
+    std::free(data);
+  }
+}
+
+}  // namespace detail
+
+}  // namespace lidarscope::core

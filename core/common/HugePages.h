@@ -1,0 +1,67 @@
+#pragma once
+// Large buffers backed by 2 MB pages. Memory here costs about 10 us per fresh 4 KB page on first
+// touch (2.5 ms per MB) and about 1.6 ms per MB when the kernel maps 2 MB pages at once, which
+// Linux does in its default "madvise" mode only for ranges that ask for it. A one-shot run of
+// the pipeline touches a few hundred MB of fresh buffers, so the big ones ask.
+
+#include <algorithm>
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace lidarscope::core {
+
+/// Buffers below this are left alone: their pages are few, or already in the heap.
+inline constexpr std::size_t kHugePageAdviceBytes = std::size_t{2} << 20;
+
+/// Asks for 2 MB pages on the 2 MB-aligned part of [data, data + bytes) (Linux
+/// madvise(MADV_HUGEPAGE); a no-op elsewhere, for small ranges, or when the kernel refuses).
+/// Only pages not yet touched benefit.
+void adviseHugePages(const void* data, std::size_t bytes) noexcept;
+
+/// v.reserve(n), growing at least twofold (as push_back would), with huge-page advice on the new
+/// allocation.
+template <typename T, typename A>
+void reserveHuge(std::vector<T, A>& v, std::size_t n) {
+  if (v.capacity() >= n) {
+    return;
+  }
+  v.reserve(std::max(n, 2 * v.capacity()));
+  adviseHugePages(v.data(), v.capacity() * sizeof(T));
+}
+
+/// v.resize(n), with huge-page advice on a new allocation.
+template <typename T, typename A>
+void resizeHuge(std::vector<T, A>& v, std::size_t n) {
+  reserveHuge(v, n);
+  v.resize(n);
+}
+
+template <typename T, typename A, typename U>
+void resizeHuge(std::vector<T, A>& v, std::size_t n, const U& value) {
+  reserveHuge(v, n);
+  v.resize(n, value);
+}
+
+namespace detail {
+void* allocateHuge(std::size_t bytes);
+void deallocateHuge(void* data, std::size_t bytes) noexcept;
+}  // namespace detail
+
+/// An allocator for containers whose element type is private, such as hash maps: allocations of
+/// kHugePageAdviceBytes or more are 2 MB aligned and advised, smaller ones come from operator new.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() noexcept = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT: allocator rebinding
+  T* allocate(std::size_t n) { return static_cast<T*>(detail::allocateHuge(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { detail::deallocateHuge(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  template <typename U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
+};
+
+}  // namespace lidarscope::core

@@ -1,0 +1,88 @@
+// Large buffers ask for 2 MB pages (core/common/HugePages.h): the allocator aligns them, the
+// vector helpers keep amortised growth, and where the kernel offers transparent huge pages the
+// advised range is really backed by them.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/common/HugePages.h"
+
+namespace lidarscope::core {
+namespace {
+
+constexpr std::uintptr_t kTwoMegabytes = std::uintptr_t{2} << 20;
+
+TEST(HugePages, AllocatorAlignsLargeBlocksAndServesSmallOnes) {
+  HugePageAllocator<double> allocator;
+  const std::size_t large = (std::size_t{3} << 20) / sizeof(double);
+  double* big = allocator.allocate(large);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big) % kTwoMegabytes, 0U);
+  big[0] = 1.0;
+  big[large - 1] = 2.0;  // the whole block is usable
+  allocator.deallocate(big, large);
+  double* small = allocator.allocate(16);
+  small[15] = 3.0;
+  allocator.deallocate(small, 16);
+}
+
+TEST(HugePages, ResizeKeepsContentsAndGrowsGeometrically) {
+  std::vector<std::uint32_t> values;
+  int reallocations = 0;
+  const std::uint32_t* data = nullptr;
+  for (std::uint32_t n = 1; n <= 200000; ++n) {
+    resizeHuge(values, n, n);  // as a stream appends: one more element each time
+    if (values.data() != data) {
+      ++reallocations;
+      data = values.data();
+    }
+  }
+  for (std::uint32_t n = 1; n <= 200000; n += 997) {
+    ASSERT_EQ(values[n - 1], n);
+  }
+  // Doubling from 1 to 200,000 is 19 reallocations; reserving exactly would be 200,000.
+  EXPECT_LE(reallocations, 20);
+}
+
+/// AnonHugePages (kB) of the mapping that holds `address`, from /proc/self/smaps; -1 if unknown.
+long hugePagesKilobytesAt(const void* address) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    std::uintptr_t begin = 0;
+    std::uintptr_t end = 0;
+    char dash = 0;
+    std::istringstream header(line);
+    if (header >> std::hex >> begin >> dash >> end && dash == '-') {
+      inside = begin <= at && at < end;
+      continue;
+    }
+    if (inside && line.rfind("AnonHugePages:", 0) == 0) {
+      return std::stol(line.substr(14));
+    }
+  }
+  return -1;
+}
+
+TEST(HugePages, AdvisedBufferIsBackedByHugePagesWhereTheKernelOffersThem) {
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(mode, modes);
+  if (modes.find("[never]") != std::string::npos || modes.empty()) {
+    GTEST_SKIP() << "transparent huge pages are off on this machine (" << modes << ")";
+  }
+  std::vector<unsigned char> buffer;
+  resizeHuge(buffer, std::size_t{16} << 20);  // zero-filled: every page touched after the advice
+  const long kilobytes = hugePagesKilobytesAt(buffer.data() + (std::size_t{8} << 20));
+  ASSERT_GE(kilobytes, 0) << "no mapping found in /proc/self/smaps";
+  EXPECT_GE(kilobytes, 2048) << "THP mode: " << modes;
+}
+
+}  // namespace
+}  // namespace lidarscope::core
