@@ -8,11 +8,16 @@
 #include <tuple>
 
 #include "core/common/Error.h"
+#include "core/common/HugePages.h"
+#include "core/common/Parallel.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
 
 namespace {
+/// Dirty voxels from which features and classes are computed on all the settings' threads.
+constexpr std::size_t kParallelDirtyVoxels = 4096;
+
 // The first cell of `row` at or after `at`.
 RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
   return std::lower_bound(row.begin(), row.end(), at,
@@ -87,6 +92,10 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
   }
   const std::size_t firstPoint = m_grid.pointCount();
+  if (m_grid.keys().capacity() < m_grid.voxelCount() + count || m_grid.pointVoxel().capacity() < firstPoint + count) {
+    m_grid.reserve(std::max<std::size_t>((m_grid.voxelCount() + count) * 2, std::size_t{1} << 22),
+                   std::max<std::size_t>((firstPoint + count) * 2, std::size_t{1} << 23));
+  }
   const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
   const std::size_t voxels = m_grid.voxelCount();
   for (auto v = firstNew; v < voxels; ++v) {
@@ -96,11 +105,11 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     // Address space for a few million voxels up front: growing by copying would touch every page
     // again (about 2.5 ms per MB here); reserved pages cost nothing until written.
     const std::size_t room = std::max<std::size_t>(voxels * 2, std::size_t{1} << 22);
-    m_sums.reserve(room);
-    m_features.reserve(room);
-    m_classes.label.reserve(room);
-    m_classes.confidence.reserve(room);
-    m_stamp.reserve(room);
+    reserveHuge(m_sums, room);
+    reserveHuge(m_features, room);
+    reserveHuge(m_classes.label, room);
+    reserveHuge(m_classes.confidence, room);
+    reserveHuge(m_stamp, room);
   }
   m_sums.resize(voxels);
   m_features.resize(voxels);
@@ -390,19 +399,24 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
 void StreamingClassifier::updateFeatures() {
   const auto& dirty = m_update.dirty;
   m_scratchFeatures.resize(dirty.size());
-  for (std::size_t d = 0; d < dirty.size(); ++d) {
-    const std::uint32_t v = dirty[d];
-    const Moments m = m_grid.decode(m_sums[v], m_grid.key(v));
-    EigenFeature f;
-    if (m.n >= static_cast<double>(m_settings.minSupportPoints)) {
-      f = decompose(m.covariance());
-      f.mean = (m_grid.centre(m_grid.key(v)) + m.mean()).cast<float>();
+  // Each voxel on its own, so any split over threads gives the same result; small chunks stay on
+  // the calling thread, where handing work over would cost more than it saves.
+  const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
+  parallelChunks(dirty.size(), kParallelDirtyVoxels / 2, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d) {
+      const std::uint32_t v = dirty[d];
+      const Moments m = m_grid.decode(m_sums[v], m_grid.key(v));
+      EigenFeature f;
+      if (m.n >= static_cast<double>(m_settings.minSupportPoints)) {
+        f = decompose(m.covariance());
+        f.mean = (m_grid.centre(m_grid.key(v)) + m.mean()).cast<float>();
+      }
+      f.supportPoints = static_cast<std::uint32_t>(m.n);
+      m_features[v] = f;
+      m_scratchFeatures[d] = f;
     }
-    f.supportPoints = static_cast<std::uint32_t>(m.n);
-    m_features[v] = f;
-    m_scratchFeatures[d] = f;
-  }
-  classifyByMixtures(m_model, m_scratchFeatures, m_model.usePriors, 1, m_scratchClasses);
+  });
+  classifyByMixtures(m_model, m_scratchFeatures, m_model.usePriors, threads, m_scratchClasses);
   m_update.classified.resize(dirty.size());
   for (std::size_t d = 0; d < dirty.size(); ++d) {
     m_classes.label[dirty[d]] = m_scratchClasses.label[d];
