@@ -20,14 +20,10 @@ namespace lidarscope::core::detail {
 
 namespace {
 
-// A row along x: {k, j, begin, end} with begin/end in sorted voxel order (k and j biased by 2^31
-// so that unsigned comparison orders them).
-using Row = std::array<std::uint32_t, 4>;
-
 std::uint32_t biased(std::int32_t c) { return static_cast<std::uint32_t>(c) ^ 0x80000000U; }
 
-bool rowBefore(const Row& row, std::uint32_t k, std::uint32_t j) {
-  return row[0] < k || (row[0] == k && row[1] < j);
+bool rowBefore(const SweepRow& row, std::uint32_t k, std::uint32_t j) {
+  return row.k < k || (row.k == k && row.j < j);
 }
 
 }  // namespace
@@ -45,19 +41,20 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
   // Inclusive prefix sums of the moments along each row: a run's sum is two loads.
   std::vector<FixedMoments>& prefix = work.sortedMoments;
   resizeHuge(prefix, count);
-  std::vector<Row>& rows = work.rows;
+  std::vector<SweepRow>& rows = work.rows;
   rows.clear();
   for (std::size_t s = 0; s < count; ++s) {
     const VoxelKey& key = grid.key(order[s]);
     xs[s] = key.i;
-    if (rows.empty() || rows.back()[0] != biased(key.k) || rows.back()[1] != biased(key.j)) {
-      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s), 0});
+    if (rows.empty() || rows.back().k != biased(key.k) || rows.back().j != biased(key.j)) {
+      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s), 0, key.i, key.i});
       prefix[s] = grid.fixedMoments(order[s]);
     } else {
       prefix[s] = prefix[s - 1];
       prefix[s] += grid.fixedMoments(order[s]);
     }
-    rows.back()[3] = static_cast<std::uint32_t>(s + 1);
+    rows.back().end = static_cast<std::uint32_t>(s + 1);
+    rows.back().last = key.i;
   }
   static_cast<void>(identity);
   task.checkCancelled();
@@ -70,41 +67,41 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
     std::uint64_t localReads = 0;
     // One cursor per dk: the first row at or after (k + dk, j - h); moves forward only.
     std::vector<std::size_t> cursor(static_cast<std::size_t>(width));
-    const Row& first = rows[firstRow];
+    const SweepRow& first = rows[firstRow];
     const auto offset = [](std::uint32_t c, int d) { return c + static_cast<std::uint32_t>(d); };
     for (int dk = -h; dk <= h; ++dk) {
       cursor[static_cast<std::size_t>(dk + h)] = static_cast<std::size_t>(
           std::partition_point(rows.begin(), rows.end(),
-                               [&](const Row& row) {
-                                 return rowBefore(row, offset(first[0], dk), offset(first[1], -h));
+                               [&](const SweepRow& row) {
+                                 return rowBefore(row, offset(first.k, dk), offset(first.j, -h));
                                }) -
           rows.begin());
     }
     std::vector<FixedMoments> sums;
     for (std::size_t r = firstRow; r < lastRow; ++r) {
-      const Row& target = rows[r];
-      const std::uint32_t length = target[3] - target[2];
+      const SweepRow& target = rows[r];
+      const std::uint32_t length = target.end - target.begin;
       if (sums.size() < length) {
         sums.resize(length);
       }
       std::fill(sums.begin(), sums.begin() + length, FixedMoments{});
-      const std::int32_t* targetX = xs.data() + target[2];
-      const std::uint32_t jLow = offset(target[1], -h);
-      const std::uint32_t jHigh = offset(target[1], h);
+      const std::int32_t* targetX = xs.data() + target.begin;
+      const std::uint32_t jLow = offset(target.j, -h);
+      const std::uint32_t jHigh = offset(target.j, h);
       for (int dk = -h; dk <= h; ++dk) {
         std::size_t& c = cursor[static_cast<std::size_t>(dk + h)];
-        const std::uint32_t kRow = offset(target[0], dk);
+        const std::uint32_t kRow = offset(target.k, dk);
         while (c < rows.size() && rowBefore(rows[c], kRow, jLow)) {
           ++c;
         }
-        for (std::size_t q = c; q < rows.size() && rows[q][0] == kRow && rows[q][1] <= jHigh; ++q) {
-          const Row& neighbour = rows[q];
-          const std::uint32_t begin = neighbour[2];
-          const std::uint32_t end = neighbour[3];
+        for (std::size_t q = c; q < rows.size() && rows[q].k == kRow && rows[q].j <= jHigh; ++q) {
+          const SweepRow& neighbour = rows[q];
           // Rows that end before the target row's reach, or start after it, add nothing.
-          if (xs[end - 1] < targetX[0] - h || xs[begin] > targetX[length - 1] + h) {
+          if (neighbour.last < target.first - h || neighbour.first > target.last + h) {
             continue;
           }
+          const std::uint32_t begin = neighbour.begin;
+          const std::uint32_t end = neighbour.end;
           // lo: first voxel with x >= target x - h; hi: one past the last with x <= target x + h.
           std::uint32_t lo = begin;
           std::uint32_t hi = begin;
@@ -130,7 +127,7 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
         }
       }
       for (std::uint32_t t = 0; t < length; ++t) {
-        out.sums[order[target[2] + t]] = sums[t];
+        out.sums[order[target.begin + t]] = sums[t];
       }
     }
     reads += localReads;

@@ -43,13 +43,25 @@ struct SupportStats {
   double secondsPerVoxel() const { return voxels ? seconds / double(voxels) : 0.0; }
 };
 
+/// A row of voxels along x for the fast method's sweep: its (k, j) biased by 2^31 so that unsigned
+/// comparison orders them, its run [begin, end) in sorted voxel order, and the x of its first and
+/// last voxel, so a sweep skips rows out of reach without touching their voxels.
+struct SweepRow {
+  std::uint32_t k;
+  std::uint32_t j;
+  std::uint32_t begin;
+  std::uint32_t end;
+  std::int32_t first;
+  std::int32_t last;
+};
+
 /// Scratch the methods reuse between runs, so a warm run touches no fresh pages.
 struct SupportWorkspace {
   std::vector<std::uint32_t> order;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> sortItems;
   std::vector<std::int32_t> xs;
   std::vector<FixedMoments> sortedMoments;
-  std::vector<std::array<std::uint32_t, 4>> rows;  // k, j, begin, end
+  std::vector<SweepRow> rows;
 };
 
 struct SupportResult {
