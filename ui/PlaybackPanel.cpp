@@ -40,6 +40,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_method->addItem(tr("direct"), static_cast<int>(core::StreamingMethod::Direct));
   m_method->addItem(tr("default scan"), static_cast<int>(core::StreamingMethod::DefaultScan));
   m_method->addItem(tr("optimized scan"), static_cast<int>(core::StreamingMethod::OptimizedScan));
+  m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::StreamingMethod::Fast));
   m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
   m_start->setToolTip(tr("Stream the loaded cloud in acquisition order (F8)"));
   m_play->setToolTip(tr("Play or pause the stream (Space in the panel)"));

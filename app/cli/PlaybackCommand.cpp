@@ -101,9 +101,9 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
   command->add_option("--chunk", arguments->options.chunkPoints, "Points per chunk (default 1000)")
       ->check(CLI::PositiveNumber);
   command->add_option("--streaming", arguments->method,
-                      "Support update: incremental (default), direct, default (the seed's scan along --scan-axis) "
-                      "or optimized (its scan reusing along any axis)")
-      ->check(CLI::IsMember({"incremental", "direct", "default", "optimized"}));
+                      "Support update: incremental (default), direct, default (the seed's scan along --scan-axis), "
+                      "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels)")
+      ->check(CLI::IsMember({"incremental", "direct", "default", "optimized", "fast"}));
   command->add_option("--out", arguments->output, "CSV per voxel: creation, first and last classification times");
   addModelFlags(*command, arguments->model);
   addCommonFlags(*command, arguments->common);

@@ -31,18 +31,20 @@ std::string_view streamingMethodName(StreamingMethod method) noexcept {
     case StreamingMethod::DefaultScan: return "default";
     case StreamingMethod::OptimizedScan: return "optimized";
     case StreamingMethod::Incremental: return "incremental";
+    case StreamingMethod::Fast: return "fast";
   }
   return "?";
 }
 
 StreamingMethod parseStreamingMethod(std::string_view name) {
   for (const auto method : {StreamingMethod::Direct, StreamingMethod::DefaultScan, StreamingMethod::OptimizedScan,
-                            StreamingMethod::Incremental}) {
+                            StreamingMethod::Incremental, StreamingMethod::Fast}) {
     if (name == streamingMethodName(method)) {
       return method;
     }
   }
-  throw ParameterError("unknown streaming method '" + std::string(name) + "' (direct, default, optimized, incremental)");
+  throw ParameterError("unknown streaming method '" + std::string(name) +
+                       "' (direct, default, optimized, incremental, fast)");
 }
 
 template <typename OnVoxel>
@@ -134,15 +136,11 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   if (m_method == StreamingMethod::Incremental) {
     incrementalUpdate(touched, firstNew);
   } else {
-    for (std::uint32_t t : touched) {
-      visitCube(m_grid.key(t), [&](std::uint32_t u) {
-        if (mark(u)) {
-          m_update.dirty.push_back(u);
-        }
-      });
-    }
+    markAround(touched);
     if (m_method == StreamingMethod::DefaultScan || m_method == StreamingMethod::OptimizedScan) {
       scanSums();
+    } else if (m_method == StreamingMethod::Fast) {
+      fastSums();
     } else {
       for (std::uint32_t u : m_update.dirty) {
         FixedMoments sums;
@@ -307,7 +305,6 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     return std::tie(p.c[2], p.c[1], p.c[0]) < std::tie(q.c[2], q.c[1], q.c[0]);
   });
   std::vector<FixedMoments> prefix;
-  std::vector<FixedMoments> cellPrefix;
   std::vector<FixedMoments> own;
   for (std::size_t r0 = 0; r0 < items.size();) {
     // A run: same row, gaps small enough that the cubes' intervals touch.
@@ -363,27 +360,9 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
           }
         }
         if (anyNew) {
-          // New voxels sum their cubes: prefix sums over this row's occupied cells.
-          cellPrefix.assign(n + 1, FixedMoments{});
-          for (std::size_t i = 0; i < n; ++i) {
-            cellPrefix[i + 1] = cellPrefix[i];
-            cellPrefix[i + 1] += m_grid.fixedMoments(begin[static_cast<std::ptrdiff_t>(i)].voxel);
-          }
-          std::size_t j0 = 0;
-          std::size_t j1 = 0;
-          for (std::size_t q = 0; q < m; ++q) {
-            const std::int32_t centre = items[r0 + q].c[0];
-            while (j0 < n && begin[static_cast<std::ptrdiff_t>(j0)].at < centre - h) {
-              ++j0;
-            }
-            while (j1 < n && begin[static_cast<std::ptrdiff_t>(j1)].at <= centre + h) {
-              ++j1;
-            }
-            if (items[r0 + q].isNew) {
-              own[q] += cellPrefix[j1];
-              own[q] -= cellPrefix[j0];
-            }
-          }
+          // New voxels sum their cubes from the same cells.
+          sweepRow(&*begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
+                   [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
         }
       }
     }
@@ -391,6 +370,123 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       if (items[r0 + q].isNew) {
         m_sums[items[r0 + q].voxel] = own[q];
       }
+    }
+    r0 = r1;
+  }
+}
+
+template <typename Centre, typename Wanted>
+void StreamingClassifier::sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre,
+                                   Wanted&& wanted, FixedMoments* sums) {
+  const int h = m_halfWidth;
+  m_cellPrefix.resize(n + 1);
+  m_cellPrefix[0] = FixedMoments{};
+  for (std::size_t i = 0; i < n; ++i) {
+    m_cellPrefix[i + 1] = m_cellPrefix[i];
+    m_cellPrefix[i + 1] += m_grid.fixedMoments(begin[i].voxel);
+  }
+  std::size_t j0 = 0;  // cells within h of the centre: [j0, j1)
+  std::size_t j1 = 0;
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::int32_t at = centre(q);
+    while (j0 < n && begin[j0].at < at - h) {
+      ++j0;
+    }
+    while (j1 < n && begin[j1].at <= at + h) {
+      ++j1;
+    }
+    if (wanted(q)) {
+      sums[q] += m_cellPrefix[j1];
+      sums[q] -= m_cellPrefix[j0];
+    }
+  }
+}
+
+void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) {
+  // Runs of touched voxels along x rows, as in fastSums: each neighbouring row is read once per
+  // run, and a cell is dirty when a voxel of the run lies within h of it.
+  const int h = m_halfWidth;
+  std::vector<std::uint32_t>& order = m_fastOrder;
+  sortRowMajor(touched, order);
+  for (std::size_t r0 = 0; r0 < order.size();) {
+    const std::size_t r1 = runEnd(order, r0);
+    const VoxelKey& first = m_grid.key(order[r0]);
+    const std::int32_t lo = first.i - h;
+    const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
+    for (std::int32_t dk = -h; dk <= h; ++dk) {
+      for (std::int32_t dj = -h; dj <= h; ++dj) {
+        ++m_update.reads;
+        const RowIndex::Row& row = m_rows.row(0, first.j + dj, first.k + dk);
+        std::size_t a = r0;  // the first run voxel not left of the cell's reach
+        for (auto cell = lowerBound(row, lo); cell != row.end() && cell->at <= hi; ++cell) {
+          ++m_update.reads;
+          while (a < r1 && m_grid.key(order[a]).i < cell->at - h) {
+            ++a;
+          }
+          if (a < r1 && m_grid.key(order[a]).i <= cell->at + h && mark(cell->voxel)) {
+            m_update.dirty.push_back(cell->voxel);
+          }
+        }
+      }
+    }
+    r0 = r1;
+  }
+}
+
+void StreamingClassifier::sortRowMajor(const std::vector<std::uint32_t>& voxels, std::vector<std::uint32_t>& order) const {
+  order = voxels;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const VoxelKey& p = m_grid.key(a);
+    const VoxelKey& q = m_grid.key(b);
+    return std::tie(p.k, p.j, p.i) < std::tie(q.k, q.j, q.i);
+  });
+}
+
+std::size_t StreamingClassifier::runEnd(const std::vector<std::uint32_t>& order, std::size_t r0) const {
+  // Same row, and gaps small enough that the cubes' reaches touch.
+  const VoxelKey& first = m_grid.key(order[r0]);
+  std::size_t r1 = r0 + 1;
+  while (r1 < order.size() && m_grid.key(order[r1]).k == first.k && m_grid.key(order[r1]).j == first.j &&
+         m_grid.key(order[r1]).i - m_grid.key(order[r1 - 1]).i <= 2 * m_halfWidth + 1) {
+    ++r1;
+  }
+  return r1;
+}
+
+void StreamingClassifier::fastSums() {
+  // The dirty voxels in (k, j, i) order form runs along x rows; a run whose gaps stay within the
+  // cube's width reads each neighbouring row once, from one row lookup, for all its voxels.
+  const int h = m_halfWidth;
+  std::vector<std::uint32_t>& order = m_fastOrder;
+  sortRowMajor(m_update.dirty, order);
+  std::vector<FixedMoments>& sums = m_fastSums;
+  for (std::size_t r0 = 0; r0 < order.size();) {
+    const VoxelKey& first = m_grid.key(order[r0]);
+    const std::size_t r1 = runEnd(order, r0);
+    const std::size_t m = r1 - r0;
+    sums.assign(m, FixedMoments{});
+    const std::int32_t lo = first.i - h;
+    const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
+    for (std::int32_t dk = -h; dk <= h; ++dk) {
+      for (std::int32_t dj = -h; dj <= h; ++dj) {
+        ++m_update.reads;
+        const RowIndex::Row& row = m_rows.row(0, first.j + dj, first.k + dk);
+        const auto begin = lowerBound(row, lo);
+        auto end = begin;
+        while (end != row.end() && end->at <= hi) {
+          ++end;
+        }
+        const auto n = static_cast<std::size_t>(end - begin);
+        if (n == 0) {
+          continue;
+        }
+        m_update.reads += n;
+        sweepRow(&*begin, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
+                 [](std::size_t) { return true; }, sums.data());
+      }
+    }
+    for (std::size_t q = 0; q < m; ++q) {
+      m_sums[order[r0 + q]] = sums[q];
     }
     r0 = r1;
   }

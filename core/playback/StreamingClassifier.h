@@ -28,6 +28,9 @@ enum class StreamingMethod {
   OptimizedScan,
   Incremental,  ///< ours: add each changed voxel's moment change to the sums that contain it
                 ///< (exact in FixedMoments); new voxels sum their cube once
+  /// The batch fast method over the dirty voxels: runs of them along x rows, each swept once
+  /// against the prefix sums of its (2h+1)^2 neighbouring rows
+  Fast,
 };
 std::string_view streamingMethodName(StreamingMethod method) noexcept;
 StreamingMethod parseStreamingMethod(std::string_view name);
@@ -68,6 +71,21 @@ class StreamingClassifier {
   void visitCube(const VoxelKey& centre, OnVoxel&& onVoxel);
   /// Incremental method: updates the sums of old voxels and sums new ones (row runs).
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
+  /// Marks dirty every occupied voxel within the cube of a touched one (all methods but
+  /// Incremental, which marks while it updates).
+  void markAround(const std::vector<std::uint32_t>& touched);
+  /// `voxels` in (k, j, i) order: runs along x rows.
+  void sortRowMajor(const std::vector<std::uint32_t>& voxels, std::vector<std::uint32_t>& order) const;
+  /// One past the run that starts at order[r0]: one x row, gaps of at most 2h + 1.
+  std::size_t runEnd(const std::vector<std::uint32_t>& order, std::size_t r0) const;
+  /// Fast method: the sums of the dirty voxels from row prefix sums.
+  void fastSums();
+  /// Adds to sums[q] the moments of the cells [begin, begin + n) of a row (sorted along it) that
+  /// lie within h of centre(q), for the q in [0, m) with wanted(q); centres ascend with q. One
+  /// pass: prefix sums over the cells and a window that only moves forward.
+  template <typename Centre, typename Wanted>
+  void sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre, Wanted&& wanted,
+                FixedMoments* sums);
 
   AnalysisSettings m_settings;
   StreamingMethod m_method;
@@ -84,6 +102,9 @@ class StreamingClassifier {
   std::uint32_t m_generation = 0;
   std::vector<std::pair<std::uint32_t, FixedMoments>> m_before;
   ChunkUpdate m_update;
+  std::vector<FixedMoments> m_cellPrefix;
+  std::vector<std::uint32_t> m_fastOrder;
+  std::vector<FixedMoments> m_fastSums;
   std::vector<EigenFeature> m_scratchFeatures;
   VoxelClasses m_scratchClasses;
 };

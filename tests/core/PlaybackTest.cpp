@@ -61,7 +61,7 @@ void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::siz
 TEST(Streaming, IncrementalEqualsBatch) {
   const PointCloud cloud = scene();
   for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct, StreamingMethod::DefaultScan,
-                                 StreamingMethod::OptimizedScan}) {
+                                 StreamingMethod::OptimizedScan, StreamingMethod::Fast}) {
     for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
       SCOPED_TRACE("chunk " + std::to_string(chunk));
       expectSameAsBatch(cloud, method, chunk);
@@ -76,6 +76,7 @@ TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   expectSameAsBatch(cloud, StreamingMethod::Incremental, 1000);
   expectSameAsBatch(cloud, StreamingMethod::DefaultScan, 1000);
   expectSameAsBatch(cloud, StreamingMethod::OptimizedScan, 1000);
+  expectSameAsBatch(cloud, StreamingMethod::Fast, 1000);
 }
 
 TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
@@ -98,7 +99,15 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   EXPECT_GE(o.reused, defaultReused) << "reuse along any axis finds at least what one axis does";
   EXPECT_EQ(parseStreamingMethod("default"), StreamingMethod::DefaultScan);
   EXPECT_EQ(parseStreamingMethod("optimized"), StreamingMethod::OptimizedScan);
-  EXPECT_THROW(parseStreamingMethod("fast"), ParameterError);
+  EXPECT_EQ(parseStreamingMethod("fast"), StreamingMethod::Fast);
+  EXPECT_THROW(parseStreamingMethod("quick"), ParameterError);
+  // The fast method reads each neighbouring row once per run of dirty voxels along x, and each of
+  // its cells once, where direct reads them again for every voxel of the run. (Both find the
+  // dirty voxels the same way, by runs of touched ones.)
+  StreamingClassifier fast(settings, StreamingMethod::Fast, model);
+  const ChunkUpdate& f = fast.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  EXPECT_EQ(f.dirtyVoxels, o.dirtyVoxels);
+  EXPECT_LT(f.reads * 3, directReads) << "fast " << f.reads << " direct " << directReads;
 }
 
 TEST(Playback, LatenciesAreOrderedAndBounded) {
