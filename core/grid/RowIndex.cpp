@@ -6,20 +6,63 @@ namespace lidarscope::core {
 
 void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
   const std::array<std::int32_t, 3> xyz = {key.i, key.j, key.k};
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    Row& row = m_rows[axis][pack(xyz[(axis + 1) % 3], xyz[(axis + 2) % 3])];
-    const Entry entry{xyz[axis], voxel};
+  for (std::size_t a = 0; a < 3; ++a) {
+    Axis& axis = m_axes[a];
+    const std::int32_t first = xyz[(a + 1) % 3];
+    const std::int32_t second = xyz[(a + 2) % 3];
+    const auto [tile, newTile] = axis.tileOf.try_emplace(tileKey(first, second), static_cast<std::uint32_t>(axis.tiles.size()));
+    if (newTile) {
+      axis.tiles.emplace_back();
+      axis.tiles.back().fill(0);
+    }
+    std::uint32_t& number = axis.tiles[tile->second][slot(first, second)];
+    if (number == 0) {
+      axis.rows.emplace_back();
+      number = static_cast<std::uint32_t>(axis.rows.size());
+    }
+    Row& row = axis.rows[number - 1];
+    const Entry entry{xyz[a], voxel};
     row.insert(std::upper_bound(row.begin(), row.end(), entry.at,
                                 [](std::int32_t at, const Entry& e) { return at < e.at; }),
                entry);
   }
 }
 
-const RowIndex::Row& RowIndex::row(int axis, std::int32_t first, std::int32_t second) const {
+const RowIndex::Tile* RowIndex::findTile(const Axis& axis, std::int32_t first, std::int32_t second) const {
+  const auto it = axis.tileOf.find(tileKey(first, second));
+  return it == axis.tileOf.end() ? nullptr : &axis.tiles[it->second];
+}
+
+const RowIndex::Row& RowIndex::row(int a, std::int32_t first, std::int32_t second) const {
   static const Row empty;
-  const auto& rows = m_rows[static_cast<std::size_t>(axis)];
-  const auto it = rows.find(pack(first, second));
-  return it == rows.end() ? empty : it->second;
+  const Axis& axis = m_axes[static_cast<std::size_t>(a)];
+  const Tile* tile = findTile(axis, first, second);
+  const std::uint32_t number = tile == nullptr ? 0 : (*tile)[slot(first, second)];
+  return number == 0 ? empty : axis.rows[number - 1];
+}
+
+void RowIndex::window(int a, std::int32_t first, std::int32_t second, int h, std::vector<const Row*>& out) const {
+  const Axis& axis = m_axes[static_cast<std::size_t>(a)];
+  const std::int32_t width = 2 * h + 1;
+  out.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(width), nullptr);
+  // Tile by tile over the window: each tile's hash lookup serves all its rows inside.
+  for (std::int32_t s0 = second - h; s0 <= second + h; s0 = ((s0 >> kTileBits) + 1) * kTileEdge) {
+    const std::int32_t s1 = std::min(second + h, s0 | kTileMask);
+    for (std::int32_t f0 = first - h; f0 <= first + h; f0 = ((f0 >> kTileBits) + 1) * kTileEdge) {
+      const std::int32_t f1 = std::min(first + h, f0 | kTileMask);
+      const Tile* tile = findTile(axis, f0, s0);
+      if (tile == nullptr) {
+        continue;
+      }
+      for (std::int32_t s = s0; s <= s1; ++s) {
+        for (std::int32_t f = f0; f <= f1; ++f) {
+          if (const std::uint32_t number = (*tile)[slot(f, s)]; number != 0) {
+            out[static_cast<std::size_t>((s - second + h) * width + (f - first + h))] = &axis.rows[number - 1];
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace lidarscope::core

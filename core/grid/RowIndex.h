@@ -1,8 +1,12 @@
 #pragma once
 // The occupied voxels of every row along each axis, sorted along it. A sweep over a support cube
-// looks up its (2h+1)^2 rows and visits only the occupied cells in each, where probing every cell
+// reads its (2h+1)^2 rows and visits only the occupied cells in each, where probing every cell
 // of the k^3 cube costs a hash probe each (most of them empty on a sparse lidar grid). The
 // streaming engine keeps one beside its grid.
+//
+// Rows are grouped into tiles of 16 x 16 neighbouring rows, found by one hash lookup each: the
+// (2h+1)^2 rows of a cube (81 at h = 4) come from two to four tile lookups instead of 81 row
+// lookups, which were a fifth of a playback's time.
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/inlined_vector.h>
@@ -11,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <utility>
+#include <vector>
 
 #include "core/common/HugePages.h"
 #include "core/grid/VoxelKey.h"
@@ -25,21 +30,41 @@ class RowIndex {
   };
   using Row = absl::InlinedVector<Entry, 3>;  // most rows of a lidar grid hold one to three voxels
 
-  /// Adds `voxel` at `key` to its row along each axis (a key must be inserted once).
+  /// Adds `voxel` at `key` to its row along each axis (a key must be inserted once). Invalidates
+  /// the rows handed out before.
   void insert(const VoxelKey& key, std::uint32_t voxel);
   /// The row along `axis` (0 x, 1 y, 2 z) whose other coordinates are `first` (axis + 1) and
   /// `second` (axis + 2), sorted by `at`; empty when no voxel lies on it.
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;
-  std::size_t rowCount(int axis) const { return m_rows[static_cast<std::size_t>(axis)].size(); }
+  /// The rows (first + d1, second + d2) along `axis` for d1, d2 in [-h, h], into
+  /// out[(d2 + h) (2h + 1) + d1 + h]; nullptr where no voxel lies.
+  void window(int axis, std::int32_t first, std::int32_t second, int h, std::vector<const Row*>& out) const;
+  std::size_t rowCount(int axis) const { return m_axes[static_cast<std::size_t>(axis)].rows.size(); }
 
  private:
-  static std::uint64_t pack(std::int32_t first, std::int32_t second) noexcept {
-    return (static_cast<std::uint64_t>(first + VoxelKey::kRange) << 21) |
-           static_cast<std::uint64_t>(second + VoxelKey::kRange);
+  static constexpr int kTileBits = 4;
+  static constexpr std::int32_t kTileEdge = 1 << kTileBits;
+  static constexpr std::int32_t kTileMask = kTileEdge - 1;
+  /// Row number + 1 of each of the tile's rows (0: none), second coordinate major.
+  using Tile = std::array<std::uint32_t, kTileEdge * kTileEdge>;
+  struct Axis {
+    absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>, std::equal_to<std::uint64_t>,
+                        HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>
+        tileOf;
+    std::vector<Tile> tiles;
+    std::vector<Row> rows;
+  };
+  static std::uint64_t tileKey(std::int32_t first, std::int32_t second) noexcept {
+    // Arithmetic shifts: floor division, so negative coordinates tile the same way.
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first >> kTileBits)) << 32) |
+           static_cast<std::uint32_t>(second >> kTileBits);
   }
-  using Rows = absl::flat_hash_map<std::uint64_t, Row, absl::Hash<std::uint64_t>, std::equal_to<std::uint64_t>,
-                                   HugePageAllocator<std::pair<const std::uint64_t, Row>>>;
-  std::array<Rows, 3> m_rows;
+  static std::size_t slot(std::int32_t first, std::int32_t second) noexcept {
+    return static_cast<std::size_t>((second & kTileMask) * kTileEdge + (first & kTileMask));
+  }
+  const Tile* findTile(const Axis& axis, std::int32_t first, std::int32_t second) const;
+
+  std::array<Axis, 3> m_axes;
 };
 
 }  // namespace lidarscope::core

@@ -50,14 +50,16 @@ StreamingMethod parseStreamingMethod(std::string_view name) {
 template <typename OnVoxel>
 void StreamingClassifier::visitCube(const VoxelKey& c, OnVoxel&& onVoxel) {
   const int h = m_halfWidth;
-  for (std::int32_t dk = -h; dk <= h; ++dk) {
-    for (std::int32_t dj = -h; dj <= h; ++dj) {
+  m_rows.window(0, c.j, c.k, h, m_window);
+  for (const RowIndex::Row* cells : m_window) {
+    ++m_update.reads;
+    if (cells == nullptr) {
+      continue;
+    }
+    const RowIndex::Row& row = *cells;
+    for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
       ++m_update.reads;
-      const RowIndex::Row& row = m_rows.row(0, c.j + dj, c.k + dk);
-      for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
-        ++m_update.reads;
-        onVoxel(it->voxel);
-      }
+      onVoxel(it->voxel);
     }
   }
 }
@@ -324,46 +326,48 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     const std::int32_t lo = items[r0].c[0] - h;
     const std::int32_t hi = items[r1 - 1].c[0] + h;
     own.assign(anyNew ? m : 0, FixedMoments{});
-    for (std::int32_t d2 = -h; d2 <= h; ++d2) {
-      for (std::int32_t d1 = -h; d1 <= h; ++d1) {
-        // The occupied cells of this neighbouring row within [lo, hi].
-        ++m_update.reads;
-        const RowIndex::Row& row = m_rows.row(axis, items[r0].c[1] + d1, items[r0].c[2] + d2);
-        const auto begin = lowerBound(row, lo);
-        auto end = begin;
-        while (end != row.end() && end->at <= hi) {
-          ++end;
+    m_rows.window(axis, items[r0].c[1], items[r0].c[2], h, m_window);
+    for (const RowIndex::Row* cells : m_window) {
+      // The occupied cells of this neighbouring row within [lo, hi].
+      ++m_update.reads;
+      if (cells == nullptr) {
+        continue;
+      }
+      const RowIndex::Row& row = *cells;
+      const auto begin = lowerBound(row, lo);
+      auto end = begin;
+      while (end != row.end() && end->at <= hi) {
+        ++end;
+      }
+      const auto n = static_cast<std::size_t>(end - begin);
+      if (n == 0) {
+        continue;
+      }
+      m_update.reads += n;
+      std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
+      std::size_t e = 0;
+      for (auto cell = begin; cell != end; ++cell) {
+        while (a < m && items[r0 + a].c[0] < cell->at - h) {
+          ++a;
         }
-        const auto n = static_cast<std::size_t>(end - begin);
-        if (n == 0) {
-          continue;
+        while (e < m && items[r0 + e].c[0] <= cell->at + h) {
+          ++e;
         }
-        m_update.reads += n;
-        std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
-        std::size_t e = 0;
-        for (auto cell = begin; cell != end; ++cell) {
-          while (a < m && items[r0 + a].c[0] < cell->at - h) {
-            ++a;
+        if (a < e) {
+          if (cell->voxel < firstNew) {
+            FixedMoments change = prefix[e];
+            change -= prefix[a];
+            m_sums[cell->voxel] += change;
           }
-          while (e < m && items[r0 + e].c[0] <= cell->at + h) {
-            ++e;
-          }
-          if (a < e) {
-            if (cell->voxel < firstNew) {
-              FixedMoments change = prefix[e];
-              change -= prefix[a];
-              m_sums[cell->voxel] += change;
-            }
-            if (mark(cell->voxel)) {
-              m_update.dirty.push_back(cell->voxel);
-            }
+          if (mark(cell->voxel)) {
+            m_update.dirty.push_back(cell->voxel);
           }
         }
-        if (anyNew) {
-          // New voxels sum their cubes from the same cells.
-          sweepRow(&*begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
-                   [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
-        }
+      }
+      if (anyNew) {
+        // New voxels sum their cubes from the same cells.
+        sweepRow(&*begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
+                 [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
       }
     }
     for (std::size_t q = 0; q < own.size(); ++q) {
@@ -413,19 +417,21 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
     const VoxelKey& first = m_grid.key(order[r0]);
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    for (std::int32_t dk = -h; dk <= h; ++dk) {
-      for (std::int32_t dj = -h; dj <= h; ++dj) {
+    m_rows.window(0, first.j, first.k, h, m_window);
+    for (const RowIndex::Row* cells : m_window) {
+      ++m_update.reads;
+      if (cells == nullptr) {
+        continue;
+      }
+      const RowIndex::Row& row = *cells;
+      std::size_t a = r0;  // the first run voxel not left of the cell's reach
+      for (auto cell = lowerBound(row, lo); cell != row.end() && cell->at <= hi; ++cell) {
         ++m_update.reads;
-        const RowIndex::Row& row = m_rows.row(0, first.j + dj, first.k + dk);
-        std::size_t a = r0;  // the first run voxel not left of the cell's reach
-        for (auto cell = lowerBound(row, lo); cell != row.end() && cell->at <= hi; ++cell) {
-          ++m_update.reads;
-          while (a < r1 && m_grid.key(order[a]).i < cell->at - h) {
-            ++a;
-          }
-          if (a < r1 && m_grid.key(order[a]).i <= cell->at + h && mark(cell->voxel)) {
-            m_update.dirty.push_back(cell->voxel);
-          }
+        while (a < r1 && m_grid.key(order[a]).i < cell->at - h) {
+          ++a;
+        }
+        if (a < r1 && m_grid.key(order[a]).i <= cell->at + h && mark(cell->voxel)) {
+          m_update.dirty.push_back(cell->voxel);
         }
       }
     }
@@ -467,23 +473,25 @@ void StreamingClassifier::fastSums() {
     sums.assign(m, FixedMoments{});
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    for (std::int32_t dk = -h; dk <= h; ++dk) {
-      for (std::int32_t dj = -h; dj <= h; ++dj) {
-        ++m_update.reads;
-        const RowIndex::Row& row = m_rows.row(0, first.j + dj, first.k + dk);
-        const auto begin = lowerBound(row, lo);
-        auto end = begin;
-        while (end != row.end() && end->at <= hi) {
-          ++end;
-        }
-        const auto n = static_cast<std::size_t>(end - begin);
-        if (n == 0) {
-          continue;
-        }
-        m_update.reads += n;
-        sweepRow(&*begin, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
-                 [](std::size_t) { return true; }, sums.data());
+    m_rows.window(0, first.j, first.k, h, m_window);
+    for (const RowIndex::Row* cells : m_window) {
+      ++m_update.reads;
+      if (cells == nullptr) {
+        continue;
       }
+      const RowIndex::Row& row = *cells;
+      const auto begin = lowerBound(row, lo);
+      auto end = begin;
+      while (end != row.end() && end->at <= hi) {
+        ++end;
+      }
+      const auto n = static_cast<std::size_t>(end - begin);
+      if (n == 0) {
+        continue;
+      }
+      m_update.reads += n;
+      sweepRow(&*begin, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
+               [](std::size_t) { return true; }, sums.data());
     }
     for (std::size_t q = 0; q < m; ++q) {
       m_sums[order[r0 + q]] = sums[q];

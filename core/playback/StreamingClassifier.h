@@ -103,6 +103,7 @@ class StreamingClassifier {
   std::vector<std::pair<std::uint32_t, FixedMoments>> m_before;
   ChunkUpdate m_update;
   std::vector<FixedMoments> m_cellPrefix;
+  std::vector<const RowIndex::Row*> m_window;
   std::vector<std::uint32_t> m_fastOrder;
   std::vector<FixedMoments> m_fastSums;
   std::vector<EigenFeature> m_scratchFeatures;

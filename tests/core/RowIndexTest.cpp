@@ -6,6 +6,8 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "core/grid/RowIndex.h"
 
@@ -45,6 +47,42 @@ TEST(RowIndex, EveryRowHoldsItsVoxelsSortedAlongIt) {
     EXPECT_EQ(listed, voxels.size()) << "every voxel on exactly one row per axis";
   }
   EXPECT_TRUE(index.row(0, 100, 100).empty());
+}
+
+TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
+  // Keys on both sides of zero and far apart: windows straddle 16 x 16 tiles, negative ones too.
+  std::mt19937 random(5);
+  std::uniform_int_distribution<std::int32_t> coordinate(-40, 40);
+  RowIndex index;
+  std::set<std::tuple<int, int, int>> keys;
+  while (keys.size() < 4000) {
+    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
+  }
+  std::uint32_t voxel = 0;
+  for (const auto& [i, j, k] : keys) {
+    index.insert({i, j, k}, voxel++);
+  }
+  std::vector<const RowIndex::Row*> window;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const int h : {1, 4, 9}) {
+      for (const auto& [first, second] : {std::pair{0, 0}, std::pair{-17, 15}, std::pair{33, -1}, std::pair{-40, -40}}) {
+        index.window(axis, first, second, h, window);
+        ASSERT_EQ(window.size(), static_cast<std::size_t>((2 * h + 1) * (2 * h + 1)));
+        for (int d2 = -h; d2 <= h; ++d2) {
+          for (int d1 = -h; d1 <= h; ++d1) {
+            const RowIndex::Row& expected = index.row(axis, first + d1, second + d2);
+            const RowIndex::Row* got = window[static_cast<std::size_t>((d2 + h) * (2 * h + 1) + d1 + h)];
+            if (expected.empty()) {
+              EXPECT_EQ(got, nullptr);
+            } else {
+              ASSERT_NE(got, nullptr) << axis << " " << first + d1 << " " << second + d2;
+              EXPECT_EQ(got, &expected) << "the same row, not a copy";
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
