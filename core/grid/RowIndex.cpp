@@ -28,6 +28,12 @@ void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
   }
 }
 
+void RowIndex::reserve(std::size_t rows) {
+  for (Axis& axis : m_axes) {
+    reserveHuge(axis.rows, rows);
+  }
+}
+
 const RowIndex::Tile* RowIndex::findTile(const Axis& axis, std::int32_t first, std::int32_t second) const {
   const auto it = axis.tileOf.find(tileKey(first, second));
   return it == axis.tileOf.end() ? nullptr : &axis.tiles[it->second];

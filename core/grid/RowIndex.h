@@ -33,6 +33,9 @@ class RowIndex {
   /// Adds `voxel` at `key` to its row along each axis (a key must be inserted once). Invalidates
   /// the rows handed out before.
   void insert(const VoxelKey& key, std::uint32_t voxel);
+  /// Address space for `rows` rows per axis, so that inserting does not move the rows (a stream
+  /// reserves ahead; pages are touched only as rows are added).
+  void reserve(std::size_t rows);
   /// The row along `axis` (0 x, 1 y, 2 z) whose other coordinates are `first` (axis + 1) and
   /// `second` (axis + 2), sorted by `at`; empty when no voxel lies on it.
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;

@@ -102,9 +102,6 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   }
   const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
   const std::size_t voxels = m_grid.voxelCount();
-  for (auto v = firstNew; v < voxels; ++v) {
-    m_rows.insert(m_grid.key(v), v);
-  }
   if (m_sums.capacity() < voxels) {
     // Address space for a few million voxels up front: growing by copying would touch every page
     // again (about 2.5 ms per MB here); reserved pages cost nothing until written.
@@ -114,6 +111,10 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     reserveHuge(m_classes.label, room);
     reserveHuge(m_classes.confidence, room);
     reserveHuge(m_stamp, room);
+    m_rows.reserve(room);
+  }
+  for (auto v = firstNew; v < voxels; ++v) {
+    m_rows.insert(m_grid.key(v), v);
   }
   m_sums.resize(voxels);
   m_features.resize(voxels);
