@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Live playback (issue 8): the seven Oakland part3 blocks concatenated in acquisition order,
-# streamed at sensor rates through both update methods; t50 / t90 of creation-to-class latency and
+# streamed at sensor rates through every update method; t50 / t90 of creation-to-class latency and
 # the sustainable rate (points per second of compute). Then KITTI frame by frame: voxelize +
 # features + classify per frame (classify --json), median over the frames.
 # Usage: scripts/bench/playback_peers.sh
@@ -12,7 +12,7 @@ all=$(mktemp --suffix=.xyz_label_conf); out=$(mktemp --suffix=.pcd)
 trap 'rm -f "$all" "$out"' EXIT
 cat "$data"/oakland/oakland_part3_a?.xyz_label_conf > "$all"
 echo "method,rate,points,voxels,t50_ms,t90_ms,compute_s,sustainable_rate"
-for method in incremental direct; do
+for method in incremental fast direct default optimized; do
   for rate in 100000 50000 0; do
     "$cli" playback "$all" --streaming "$method" --rate "$rate" --json |
       /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin)
