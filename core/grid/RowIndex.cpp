@@ -1,12 +1,17 @@
 #include "core/grid/RowIndex.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace lidarscope::core {
 
 void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
   const std::array<std::int32_t, 3> xyz = {key.i, key.j, key.k};
   for (std::size_t a = 0; a < 3; ++a) {
+    if (!m_kept[a]) {
+      continue;
+    }
     Axis& axis = m_axes[a];
     const std::int32_t first = xyz[(a + 1) % 3];
     const std::int32_t second = xyz[(a + 2) % 3];
@@ -29,9 +34,18 @@ void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
 }
 
 void RowIndex::reserve(std::size_t rows) {
-  for (Axis& axis : m_axes) {
-    reserveHuge(axis.rows, rows);
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (m_kept[a]) {
+      reserveHuge(m_axes[a].rows, rows);
+    }
   }
+}
+
+const RowIndex::Axis& RowIndex::kept(int axis) const {
+  if (axis < 0 || axis > 2 || !m_kept[static_cast<std::size_t>(axis)]) {
+    throw std::logic_error("RowIndex: rows along axis " + std::to_string(axis) + " are not kept");
+  }
+  return m_axes[static_cast<std::size_t>(axis)];
 }
 
 const RowIndex::Tile* RowIndex::findTile(const Axis& axis, std::int32_t first, std::int32_t second) const {
@@ -41,14 +55,14 @@ const RowIndex::Tile* RowIndex::findTile(const Axis& axis, std::int32_t first, s
 
 const RowIndex::Row& RowIndex::row(int a, std::int32_t first, std::int32_t second) const {
   static const Row empty;
-  const Axis& axis = m_axes[static_cast<std::size_t>(a)];
+  const Axis& axis = kept(a);
   const Tile* tile = findTile(axis, first, second);
   const std::uint32_t number = tile == nullptr ? 0 : (*tile)[slot(first, second)];
   return number == 0 ? empty : axis.rows[number - 1];
 }
 
 void RowIndex::window(int a, std::int32_t first, std::int32_t second, int h, std::vector<const Row*>& out) const {
-  const Axis& axis = m_axes[static_cast<std::size_t>(a)];
+  const Axis& axis = kept(a);
   const std::int32_t width = 2 * h + 1;
   out.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(width), nullptr);
   // Tile by tile over the window: each tile's hash lookup serves all its rows inside.

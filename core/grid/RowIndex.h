@@ -30,14 +30,18 @@ class RowIndex {
   };
   using Row = absl::InlinedVector<Entry, 3>;  // most rows of a lidar grid hold one to three voxels
 
-  /// Adds `voxel` at `key` to its row along each axis (a key must be inserted once). Invalidates
-  /// the rows handed out before.
+  /// Keeps rows along the axes marked (each costs an insert per voxel and its memory).
+  explicit RowIndex(std::array<bool, 3> axes = {true, true, true}) : m_kept(axes) {}
+
+  /// Adds `voxel` at `key` to its row along each kept axis (a key must be inserted once).
+  /// Invalidates the rows handed out before.
   void insert(const VoxelKey& key, std::uint32_t voxel);
   /// Address space for `rows` rows per axis, so that inserting does not move the rows (a stream
   /// reserves ahead; pages are touched only as rows are added).
   void reserve(std::size_t rows);
-  /// The row along `axis` (0 x, 1 y, 2 z) whose other coordinates are `first` (axis + 1) and
-  /// `second` (axis + 2), sorted by `at`; empty when no voxel lies on it.
+  /// The row along `axis` (0 x, 1 y, 2 z; a kept one, else std::logic_error) whose other
+  /// coordinates are `first` (axis + 1) and `second` (axis + 2), sorted by `at`; empty when no
+  /// voxel lies on it.
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;
   /// The rows (first + d1, second + d2) along `axis` for d1, d2 in [-h, h], into
   /// out[(d2 + h) (2h + 1) + d1 + h]; nullptr where no voxel lies.
@@ -66,7 +70,9 @@ class RowIndex {
     return static_cast<std::size_t>((second & kTileMask) * kTileEdge + (first & kTileMask));
   }
   const Tile* findTile(const Axis& axis, std::int32_t first, std::int32_t second) const;
+  const Axis& kept(int axis) const;
 
+  std::array<bool, 3> m_kept;
   std::array<Axis, 3> m_axes;
 };
 

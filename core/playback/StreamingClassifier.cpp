@@ -69,6 +69,14 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Strea
     : m_settings(settings), m_method(method), m_model(model), m_grid((settings.validate(), settings.voxelSize)) {
   m_halfWidth = supportHalfWidth(settings.supportRadius, settings.voxelSize);
   m_classes.names = model.classNames;
+  // Every method reads cubes as rows along x; the scans' slabs are rows along the next axis.
+  std::array<bool, 3> axes = {true, false, false};
+  if (method == StreamingMethod::DefaultScan) {
+    axes[(static_cast<std::size_t>(settings.scanAxis) + 1) % 3] = true;
+  } else if (method == StreamingMethod::OptimizedScan) {
+    axes = {true, true, true};
+  }
+  m_rows = RowIndex(axes);
 }
 
 bool StreamingClassifier::mark(std::uint32_t v) {
@@ -251,9 +259,8 @@ void StreamingClassifier::scanSums() {
 }
 
 void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
-  // Each touched voxel's moment change, sorted into rows along the axis where this chunk's
-  // touched voxels line up best (a push-broom chunk is a fan of scan lines, rarely along x): the
-  // cubes of a run of touched voxels in one row share their cells, so each occupied cell of the
+  // Each touched voxel's moment change, sorted into rows along x: the cubes of a run of touched
+  // voxels in one row share their cells, so each occupied cell of the
   // run's (2h+1)^2 neighbouring rows (from the row index: one lookup per row, no probes of empty
   // cells) is visited once, and a window over the run's prefix sums gives the change it
   // receives. New voxels sum their own cubes from the same cells (prefix sums along each row).
@@ -264,30 +271,10 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     bool isNew;
     FixedMoments delta;
   };
-  // The row axis: the one whose grouping leaves the fewest runs.
-  const auto runsAlong = [&](int axis) {
-    std::vector<std::array<std::int32_t, 3>> keys;
-    keys.reserve(touched.size());
-    for (std::uint32_t t : touched) {
-      const VoxelKey& k = m_grid.key(t);
-      const std::array<std::int32_t, 3> xyz = {k.i, k.j, k.k};
-      keys.push_back({xyz[(axis + 1) % 3], xyz[(axis + 2) % 3], xyz[axis]});
-    }
-    std::sort(keys.begin(), keys.end());
-    std::size_t runs = keys.empty() ? 0 : 1;
-    for (std::size_t q = 1; q < keys.size(); ++q) {
-      runs += keys[q][0] != keys[q - 1][0] || keys[q][1] != keys[q - 1][1] || keys[q][2] - keys[q - 1][2] > 2 * h + 1;
-    }
-    return runs;
-  };
-  int axis = 0;
-  std::size_t fewest = runsAlong(0);
-  for (int candidate = 1; candidate < 3; ++candidate) {
-    if (const std::size_t runs = runsAlong(candidate); runs < fewest) {
-      fewest = runs;
-      axis = candidate;
-    }
-  }
+  // Rows along x, as for the other methods. Choosing per chunk the axis that leaves the fewest runs
+  // read 25 % fewer cells on Oakland (17.1M against 22.5M) but its three sorts cost more: 10 %
+  // slower, and it needed a row index along all three axes.
+  constexpr int axis = 0;
   std::vector<Item> items;
   items.reserve(touched.size());
   std::size_t b = 0;

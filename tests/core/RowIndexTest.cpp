@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -83,6 +84,18 @@ TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
       }
     }
   }
+}
+
+TEST(RowIndex, KeepsOnlyTheAxesAskedFor) {
+  RowIndex xOnly({true, false, false});
+  xOnly.insert({3, -2, 7}, 0);
+  xOnly.insert({5, -2, 7}, 1);
+  ASSERT_EQ(xOnly.row(0, -2, 7).size(), 2U);
+  EXPECT_EQ(xOnly.row(0, -2, 7)[1].voxel, 1U);
+  EXPECT_EQ(xOnly.rowCount(1), 0U);
+  EXPECT_THROW(static_cast<void>(xOnly.row(1, 7, 3)), std::logic_error) << "y rows were not kept";
+  std::vector<const RowIndex::Row*> window;
+  EXPECT_THROW(xOnly.window(2, 3, -2, 1, window), std::logic_error);
 }
 
 }  // namespace
