@@ -96,7 +96,7 @@ GaussianMixture::GaussianMixture(std::vector<MixtureComponent> components)
 }
 
 void GaussianMixture::prepare() {
-  m_choleskyL.clear();
+  m_packed.clear();
   m_logNormaliser.clear();
   for (const MixtureComponent& c : m_components) {
     const Eigen::LLT<Eigen::MatrixXd> llt(c.covariance);
@@ -105,7 +105,13 @@ void GaussianMixture::prepare() {
     }
     Eigen::MatrixXd lower = llt.matrixL();
     const double logDet = 2.0 * lower.diagonal().array().log().sum();
-    m_choleskyL.push_back(std::move(lower));
+    for (Eigen::Index r = 0; r < lower.rows(); ++r) {
+      for (Eigen::Index k = 0; k < r; ++k) {
+        m_packed.push_back(lower(r, k));
+      }
+      m_packed.push_back(1.0 / lower(r, r));
+    }
+    m_packed.insert(m_packed.end(), c.mean.data(), c.mean.data() + c.mean.size());
     m_logNormaliser.push_back(std::log(c.weight) -
                               0.5 * (static_cast<double>(c.mean.size()) * kLog2Pi + logDet));
   }
@@ -115,19 +121,22 @@ void GaussianMixture::componentLogDensities(const double* x, double* terms) cons
   // Forward substitution on the stack: this runs once per sample (or voxel) and component.
   double z[kMaxDimension];
   const Eigen::Index d = m_components.empty() ? 0 : m_components[0].mean.size();
+  const double* packed = m_packed.data();
   for (std::size_t c = 0; c < m_components.size(); ++c) {
-    const Eigen::MatrixXd& lower = m_choleskyL[c];
-    const Eigen::VectorXd& mean = m_components[c].mean;
+    const double* lower = packed;
+    const double* mean = packed + d * (d + 1) / 2;
     double squared = 0.0;
     for (Eigen::Index r = 0; r < d; ++r) {
       double value = x[r] - mean[r];
       for (Eigen::Index k = 0; k < r; ++k) {
-        value -= lower(r, k) * z[k];
+        value -= lower[k] * z[k];
       }
-      z[r] = value / lower(r, r);
+      z[r] = value * lower[r];  // the reciprocal of the diagonal entry
       squared += z[r] * z[r];
+      lower += r + 1;
     }
     terms[c] = m_logNormaliser[c] - 0.5 * squared;
+    packed = mean + d;
   }
 }
 

@@ -58,8 +58,11 @@ class GaussianMixture {
                                  std::uint64_t seed, std::vector<double>* trace);
 
   std::vector<MixtureComponent> m_components;
-  std::vector<Eigen::MatrixXd> m_choleskyL;  // lower factor of each covariance
-  std::vector<double> m_logNormaliser;       // log w - d/2 log 2pi - 1/2 log det S
+  /// Per component, the rows of the covariance's lower Cholesky factor packed one after the other,
+  /// each row's diagonal entry stored as its reciprocal, then the mean: what one density reads,
+  /// in the order it reads it.
+  std::vector<double> m_packed;
+  std::vector<double> m_logNormaliser;  // log w - d/2 log 2pi - 1/2 log det S
   double m_meanLogLikelihood = 0.0;
   int m_iterations = 0;
   bool m_converged = false;
