@@ -47,21 +47,36 @@ StreamingMethod parseStreamingMethod(std::string_view name) {
                        "' (direct, default, optimized, incremental, fast)");
 }
 
+template <typename OnCells>
+void StreamingClassifier::forCellsInReach(int axis, std::int32_t first, std::int32_t second, std::int32_t lo,
+                                          std::int32_t hi, OnCells&& onCells) {
+  m_rows.window(axis, first, second, m_halfWidth, m_window);
+  for (const RowIndex::Row* row : m_window) {
+    ++m_update.reads;
+    if (row == nullptr) {
+      continue;
+    }
+    const auto begin = lowerBound(*row, lo);
+    auto end = begin;
+    while (end != row->end() && end->at <= hi) {
+      ++end;
+    }
+    if (end != begin) {
+      const auto n = static_cast<std::size_t>(end - begin);
+      m_update.reads += n;
+      onCells(&*begin, n);
+    }
+  }
+}
+
 template <typename OnVoxel>
 void StreamingClassifier::visitCube(const VoxelKey& c, OnVoxel&& onVoxel) {
   const int h = m_halfWidth;
-  m_rows.window(0, c.j, c.k, h, m_window);
-  for (const RowIndex::Row* cells : m_window) {
-    ++m_update.reads;
-    if (cells == nullptr) {
-      continue;
+  forCellsInReach(0, c.j, c.k, c.i - h, c.i + h, [&](const RowIndex::Entry* cells, std::size_t n) {
+    for (std::size_t q = 0; q < n; ++q) {
+      onVoxel(cells[q].voxel);
     }
-    const RowIndex::Row& row = *cells;
-    for (auto it = lowerBound(row, c.i - h); it != row.end() && it->at <= c.i + h; ++it) {
-      ++m_update.reads;
-      onVoxel(it->voxel);
-    }
-  }
+  });
 }
 
 StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method,
@@ -314,27 +329,11 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     const std::int32_t lo = items[r0].c[0] - h;
     const std::int32_t hi = items[r1 - 1].c[0] + h;
     own.assign(anyNew ? m : 0, FixedMoments{});
-    m_rows.window(axis, items[r0].c[1], items[r0].c[2], h, m_window);
-    for (const RowIndex::Row* cells : m_window) {
-      // The occupied cells of this neighbouring row within [lo, hi].
-      ++m_update.reads;
-      if (cells == nullptr) {
-        continue;
-      }
-      const RowIndex::Row& row = *cells;
-      const auto begin = lowerBound(row, lo);
-      auto end = begin;
-      while (end != row.end() && end->at <= hi) {
-        ++end;
-      }
-      const auto n = static_cast<std::size_t>(end - begin);
-      if (n == 0) {
-        continue;
-      }
-      m_update.reads += n;
+    forCellsInReach(axis, items[r0].c[1], items[r0].c[2], lo, hi, [&](const RowIndex::Entry* begin, std::size_t n) {
+      const RowIndex::Entry* const end = begin + n;
       std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
       std::size_t e = 0;
-      for (auto cell = begin; cell != end; ++cell) {
+      for (const RowIndex::Entry* cell = begin; cell != end; ++cell) {
         while (a < m && items[r0 + a].c[0] < cell->at - h) {
           ++a;
         }
@@ -354,10 +353,10 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       }
       if (anyNew) {
         // New voxels sum their cubes from the same cells.
-        sweepRow(&*begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
+        sweepRow(begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
                  [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
       }
-    }
+    });
     for (std::size_t q = 0; q < own.size(); ++q) {
       if (items[r0 + q].isNew) {
         m_sums[items[r0 + q].voxel] = own[q];
@@ -405,24 +404,17 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
     const VoxelKey& first = m_grid.key(order[r0]);
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    m_rows.window(0, first.j, first.k, h, m_window);
-    for (const RowIndex::Row* cells : m_window) {
-      ++m_update.reads;
-      if (cells == nullptr) {
-        continue;
-      }
-      const RowIndex::Row& row = *cells;
+    forCellsInReach(0, first.j, first.k, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
       std::size_t a = r0;  // the first run voxel not left of the cell's reach
-      for (auto cell = lowerBound(row, lo); cell != row.end() && cell->at <= hi; ++cell) {
-        ++m_update.reads;
-        while (a < r1 && m_grid.key(order[a]).i < cell->at - h) {
+      for (std::size_t q = 0; q < n; ++q) {
+        while (a < r1 && m_grid.key(order[a]).i < cells[q].at - h) {
           ++a;
         }
-        if (a < r1 && m_grid.key(order[a]).i <= cell->at + h && mark(cell->voxel)) {
-          m_update.dirty.push_back(cell->voxel);
+        if (a < r1 && m_grid.key(order[a]).i <= cells[q].at + h && mark(cells[q].voxel)) {
+          m_update.dirty.push_back(cells[q].voxel);
         }
       }
-    }
+    });
     r0 = r1;
   }
 }
@@ -461,26 +453,10 @@ void StreamingClassifier::fastSums() {
     sums.assign(m, FixedMoments{});
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    m_rows.window(0, first.j, first.k, h, m_window);
-    for (const RowIndex::Row* cells : m_window) {
-      ++m_update.reads;
-      if (cells == nullptr) {
-        continue;
-      }
-      const RowIndex::Row& row = *cells;
-      const auto begin = lowerBound(row, lo);
-      auto end = begin;
-      while (end != row.end() && end->at <= hi) {
-        ++end;
-      }
-      const auto n = static_cast<std::size_t>(end - begin);
-      if (n == 0) {
-        continue;
-      }
-      m_update.reads += n;
-      sweepRow(&*begin, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
+    forCellsInReach(0, first.j, first.k, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
+      sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
                [](std::size_t) { return true; }, sums.data());
-    }
+    });
     for (std::size_t q = 0; q < m; ++q) {
       m_sums[order[r0 + q]] = sums[q];
     }

@@ -66,6 +66,11 @@ class StreamingClassifier {
   void updateFeatures();
   /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
+  /// onCells(cells, n) for the occupied cells within [lo, hi] of each of the (2h+1)^2 rows along
+  /// `axis` around (first, second) that has any; counts each row and cell as a read.
+  template <typename OnCells>
+  void forCellsInReach(int axis, std::int32_t first, std::int32_t second, std::int32_t lo, std::int32_t hi,
+                       OnCells&& onCells);
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>
   void visitCube(const VoxelKey& centre, OnVoxel&& onVoxel);
