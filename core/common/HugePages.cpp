@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -31,9 +32,7 @@ void adviseHugePages(const void* data, std::size_t bytes) noexcept {
 #endif
 }
 
-namespace detail {
-
-void* allocateHuge(std::size_t bytes) {
+void* HugePageBlocks::allocate(std::size_t bytes) {
   if (bytes < kHugePageAdviceBytes) {
     return ::operator new(bytes);
   }
@@ -46,14 +45,12 @@ void* allocateHuge(std::size_t bytes) {
   return data;
 }
 
-void deallocateHuge(void* data, std::size_t bytes) noexcept {
+void HugePageBlocks::release(void* data, std::size_t bytes) noexcept {
   if (bytes < kHugePageAdviceBytes) {
     ::operator delete(data);
   } else {
     std::free(data);
   }
 }
-
-}  // namespace detail
 
 }  // namespace lidarscope::core

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <new>
 #include <vector>
 
 namespace lidarscope::core {
@@ -43,10 +42,12 @@ void resizeHuge(std::vector<T, A>& v, std::size_t n, const U& value) {
   v.resize(n, value);
 }
 
-namespace detail {
-void* allocateHuge(std::size_t bytes);
-void deallocateHuge(void* data, std::size_t bytes) noexcept;
-}  // namespace detail
+/// The allocator's untyped half: blocks of kHugePageAdviceBytes or more are 2 MB aligned and
+/// advised, smaller ones come from operator new.
+struct HugePageBlocks {
+  static void* allocate(std::size_t bytes);
+  static void release(void* data, std::size_t bytes) noexcept;
+};
 
 /// An allocator for containers whose element type is private, such as hash maps: allocations of
 /// kHugePageAdviceBytes or more are 2 MB aligned and advised, smaller ones come from operator new.
@@ -56,8 +57,8 @@ struct HugePageAllocator {
   HugePageAllocator() noexcept = default;
   template <typename U>
   HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT: allocator rebinding
-  T* allocate(std::size_t n) { return static_cast<T*>(detail::allocateHuge(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) noexcept { detail::deallocateHuge(p, n * sizeof(T)); }
+  T* allocate(std::size_t n) { return static_cast<T*>(HugePageBlocks::allocate(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { HugePageBlocks::release(p, n * sizeof(T)); }
   template <typename U>
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
   template <typename U>

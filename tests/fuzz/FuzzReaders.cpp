@@ -21,12 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ReadOptions options;
   try {
     switch (data[0] % 6) {
-      case 0: detail::readPcd(file, report, TaskContext::none()); break;
-      case 1: detail::readPly(file, report, TaskContext::none()); break;
-      case 2: detail::readLas(file, report, TaskContext::none()); break;
-      case 3: detail::readText(file, options, report, TaskContext::none()); break;
-      case 4: detail::readRawFloats(file, CloudFormat::KittiBin, report, TaskContext::none()); break;
-      default: detail::readRawFloats(file, CloudFormat::NuScenesBin, report, TaskContext::none()); break;
+      case 0: io::detail::readPcd(file, report, TaskContext::none()); break;
+      case 1: io::detail::readPly(file, report, TaskContext::none()); break;
+      case 2: io::detail::readLas(file, report, TaskContext::none()); break;
+      case 3: io::detail::readText(file, options, report, TaskContext::none()); break;
+      case 4: io::detail::readRawFloats(file, CloudFormat::KittiBin, report, TaskContext::none()); break;
+      default: io::detail::readRawFloats(file, CloudFormat::NuScenesBin, report, TaskContext::none()); break;
     }
   } catch (const IoError&) {
     // Expected for malformed input.
