@@ -48,9 +48,8 @@ StreamingMethod parseStreamingMethod(std::string_view name) {
 }
 
 template <typename OnCells>
-void StreamingClassifier::forCellsInReach(int axis, std::int32_t first, std::int32_t second, std::int32_t lo,
-                                          std::int32_t hi, OnCells&& onCells) {
-  m_rows.window(axis, first, second, m_halfWidth, m_window);
+void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, OnCells&& onCells) {
+  m_rows.window(0, centre.j, centre.k, m_halfWidth, m_window);
   for (const RowIndex::Row* row : m_window) {
     ++m_update.reads;
     if (row == nullptr) {
@@ -72,7 +71,7 @@ void StreamingClassifier::forCellsInReach(int axis, std::int32_t first, std::int
 template <typename OnVoxel>
 void StreamingClassifier::visitCube(const VoxelKey& c, OnVoxel&& onVoxel) {
   const int h = m_halfWidth;
-  forCellsInReach(0, c.j, c.k, c.i - h, c.i + h, [&](const RowIndex::Entry* cells, std::size_t n) {
+  forCellsInReach(c, c.i - h, c.i + h, [&](const RowIndex::Entry* cells, std::size_t n) {
     for (std::size_t q = 0; q < n; ++q) {
       onVoxel(cells[q].voxel);
     }
@@ -119,16 +118,13 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
   }
   const std::size_t firstPoint = m_grid.pointCount();
-  if (m_grid.keys().capacity() < m_grid.voxelCount() + count || m_grid.pointVoxel().capacity() < firstPoint + count) {
-    m_grid.reserve(std::max<std::size_t>((m_grid.voxelCount() + count) * 2, std::size_t{1} << 22),
-                   std::max<std::size_t>((firstPoint + count) * 2, std::size_t{1} << 23));
-  }
-  const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
-  const std::size_t voxels = m_grid.voxelCount();
-  if (m_sums.capacity() < voxels) {
-    // Address space for a few million voxels up front: growing by copying would touch every page
-    // again (about 2.5 ms per MB here); reserved pages cost nothing until written.
-    const std::size_t room = std::max<std::size_t>(voxels * 2, std::size_t{1} << 22);
+  // Address space for a few million voxels and points up front (at most one new voxel per point):
+  // growing by copying would touch every page again (about 2.5 ms per MB here); reserved pages
+  // cost nothing until written.
+  if (const std::size_t most = m_grid.voxelCount() + count;
+      m_sums.capacity() < most || m_grid.pointVoxel().capacity() < firstPoint + count) {
+    const std::size_t room = std::max<std::size_t>(most * 2, std::size_t{1} << 22);
+    m_grid.reserve(room, std::max<std::size_t>((firstPoint + count) * 2, std::size_t{1} << 23));
     reserveHuge(m_sums, room);
     reserveHuge(m_features, room);
     reserveHuge(m_classes.label, room);
@@ -136,6 +132,8 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     reserveHuge(m_stamp, room);
     m_rows.reserve(room);
   }
+  const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
+  const std::size_t voxels = m_grid.voxelCount();
   for (auto v = firstNew; v < voxels; ++v) {
     m_rows.insert(m_grid.key(v), v);
   }
@@ -280,25 +278,20 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   // cells) is visited once, and a window over the run's prefix sums gives the change it
   // receives. New voxels sum their own cubes from the same cells (prefix sums along each row).
   const int h = m_halfWidth;
+  // Rows along x, as for the other methods. Choosing per chunk the axis that leaves the fewest runs
+  // read 25 % fewer cells on Oakland (17.1M against 22.5M) but its three sorts cost more: 10 %
+  // slower, and it needed a row index along all three axes.
   struct Item {
-    std::array<std::int32_t, 3> c;  // row axis first, then the two others
+    VoxelKey key;
     std::uint32_t voxel;
     bool isNew;
     FixedMoments delta;
   };
-  // Rows along x, as for the other methods. Choosing per chunk the axis that leaves the fewest runs
-  // read 25 % fewer cells on Oakland (17.1M against 22.5M) but its three sorts cost more: 10 %
-  // slower, and it needed a row index along all three axes.
-  constexpr int axis = 0;
   std::vector<Item> items;
   items.reserve(touched.size());
   std::size_t b = 0;
   for (std::uint32_t t : touched) {
-    const VoxelKey& k = m_grid.key(t);
-    const std::array<std::int32_t, 3> xyz = {k.i, k.j, k.k};
-    Item item{{xyz[static_cast<std::size_t>(axis)], xyz[static_cast<std::size_t>((axis + 1) % 3)],
-               xyz[static_cast<std::size_t>((axis + 2) % 3)]},
-              t, t >= firstNew, m_grid.fixedMoments(t)};
+    Item item{m_grid.key(t), t, t >= firstNew, m_grid.fixedMoments(t)};
     if (!item.isNew) {
       // Both passes walk the chunk's points in order and keep first visits, so the old touched
       // voxels come in m_before's order.
@@ -307,17 +300,12 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     items.push_back(item);
   }
   std::sort(items.begin(), items.end(), [](const Item& p, const Item& q) {
-    return std::tie(p.c[2], p.c[1], p.c[0]) < std::tie(q.c[2], q.c[1], q.c[0]);
+    return std::tie(p.key.k, p.key.j, p.key.i) < std::tie(q.key.k, q.key.j, q.key.i);
   });
   std::vector<FixedMoments> prefix;
   std::vector<FixedMoments> own;
   for (std::size_t r0 = 0; r0 < items.size();) {
-    // A run: same row, gaps small enough that the cubes' intervals touch.
-    std::size_t r1 = r0 + 1;
-    while (r1 < items.size() && items[r1].c[2] == items[r0].c[2] && items[r1].c[1] == items[r0].c[1] &&
-           items[r1].c[0] - items[r1 - 1].c[0] <= 2 * h + 1) {
-      ++r1;
-    }
+    const std::size_t r1 = runEnd(items.size(), r0, [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
     const std::size_t m = r1 - r0;
     prefix.assign(m + 1, FixedMoments{});
     bool anyNew = false;
@@ -326,18 +314,18 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       prefix[q + 1] += items[r0 + q].delta;
       anyNew = anyNew || items[r0 + q].isNew;
     }
-    const std::int32_t lo = items[r0].c[0] - h;
-    const std::int32_t hi = items[r1 - 1].c[0] + h;
+    const std::int32_t lo = items[r0].key.i - h;
+    const std::int32_t hi = items[r1 - 1].key.i + h;
     own.assign(anyNew ? m : 0, FixedMoments{});
-    forCellsInReach(axis, items[r0].c[1], items[r0].c[2], lo, hi, [&](const RowIndex::Entry* begin, std::size_t n) {
+    forCellsInReach(items[r0].key, lo, hi, [&](const RowIndex::Entry* begin, std::size_t n) {
       const RowIndex::Entry* const end = begin + n;
       std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
       std::size_t e = 0;
       for (const RowIndex::Entry* cell = begin; cell != end; ++cell) {
-        while (a < m && items[r0 + a].c[0] < cell->at - h) {
+        while (a < m && items[r0 + a].key.i < cell->at - h) {
           ++a;
         }
-        while (e < m && items[r0 + e].c[0] <= cell->at + h) {
+        while (e < m && items[r0 + e].key.i <= cell->at + h) {
           ++e;
         }
         if (a < e) {
@@ -353,7 +341,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       }
       if (anyNew) {
         // New voxels sum their cubes from the same cells.
-        sweepRow(begin, n, m, [&](std::size_t q) { return items[r0 + q].c[0]; },
+        sweepRow(begin, n, m, [&](std::size_t q) { return items[r0 + q].key.i; },
                  [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
       }
     });
@@ -397,14 +385,14 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
   // Runs of touched voxels along x rows, as in fastSums: each neighbouring row is read once per
   // run, and a cell is dirty when a voxel of the run lies within h of it.
   const int h = m_halfWidth;
-  std::vector<std::uint32_t>& order = m_fastOrder;
+  std::vector<std::uint32_t>& order = m_runOrder;
   sortRowMajor(touched, order);
   for (std::size_t r0 = 0; r0 < order.size();) {
-    const std::size_t r1 = runEnd(order, r0);
+    const std::size_t r1 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
     const VoxelKey& first = m_grid.key(order[r0]);
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    forCellsInReach(0, first.j, first.k, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
+    forCellsInReach(first, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
       std::size_t a = r0;  // the first run voxel not left of the cell's reach
       for (std::size_t q = 0; q < n; ++q) {
         while (a < r1 && m_grid.key(order[a]).i < cells[q].at - h) {
@@ -428,12 +416,13 @@ void StreamingClassifier::sortRowMajor(const std::vector<std::uint32_t>& voxels,
   });
 }
 
-std::size_t StreamingClassifier::runEnd(const std::vector<std::uint32_t>& order, std::size_t r0) const {
+template <typename KeyOf>
+std::size_t StreamingClassifier::runEnd(std::size_t count, std::size_t r0, KeyOf&& keyOf) const {
   // Same row, and gaps small enough that the cubes' reaches touch.
-  const VoxelKey& first = m_grid.key(order[r0]);
+  const VoxelKey& first = keyOf(r0);
   std::size_t r1 = r0 + 1;
-  while (r1 < order.size() && m_grid.key(order[r1]).k == first.k && m_grid.key(order[r1]).j == first.j &&
-         m_grid.key(order[r1]).i - m_grid.key(order[r1 - 1]).i <= 2 * m_halfWidth + 1) {
+  while (r1 < count && keyOf(r1).k == first.k && keyOf(r1).j == first.j &&
+         keyOf(r1).i - keyOf(r1 - 1).i <= 2 * m_halfWidth + 1) {
     ++r1;
   }
   return r1;
@@ -443,17 +432,17 @@ void StreamingClassifier::fastSums() {
   // The dirty voxels in (k, j, i) order form runs along x rows; a run whose gaps stay within the
   // cube's width reads each neighbouring row once, from one row lookup, for all its voxels.
   const int h = m_halfWidth;
-  std::vector<std::uint32_t>& order = m_fastOrder;
+  std::vector<std::uint32_t>& order = m_runOrder;
   sortRowMajor(m_update.dirty, order);
   std::vector<FixedMoments>& sums = m_fastSums;
   for (std::size_t r0 = 0; r0 < order.size();) {
     const VoxelKey& first = m_grid.key(order[r0]);
-    const std::size_t r1 = runEnd(order, r0);
+    const std::size_t r1 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
     const std::size_t m = r1 - r0;
     sums.assign(m, FixedMoments{});
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    forCellsInReach(0, first.j, first.k, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
+    forCellsInReach(first, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
       sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
                [](std::size_t) { return true; }, sums.data());
     });

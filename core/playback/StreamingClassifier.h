@@ -66,11 +66,10 @@ class StreamingClassifier {
   void updateFeatures();
   /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
-  /// onCells(cells, n) for the occupied cells within [lo, hi] of each of the (2h+1)^2 rows along
-  /// `axis` around (first, second) that has any; counts each row and cell as a read.
+  /// onCells(cells, n) for the occupied cells within [lo, hi] (along x) of each of the (2h+1)^2 x
+  /// rows around `centre` that has any; counts each row and cell as a read.
   template <typename OnCells>
-  void forCellsInReach(int axis, std::int32_t first, std::int32_t second, std::int32_t lo, std::int32_t hi,
-                       OnCells&& onCells);
+  void forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, OnCells&& onCells);
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>
   void visitCube(const VoxelKey& centre, OnVoxel&& onVoxel);
@@ -81,8 +80,10 @@ class StreamingClassifier {
   void markAround(const std::vector<std::uint32_t>& touched);
   /// `voxels` in (k, j, i) order: runs along x rows.
   void sortRowMajor(const std::vector<std::uint32_t>& voxels, std::vector<std::uint32_t>& order) const;
-  /// One past the run that starts at order[r0]: one x row, gaps of at most 2h + 1.
-  std::size_t runEnd(const std::vector<std::uint32_t>& order, std::size_t r0) const;
+  /// One past the run of keys keyOf(r0), keyOf(r0 + 1), ... (sorted, fewer than count): one x
+  /// row, gaps of at most 2h + 1.
+  template <typename KeyOf>
+  std::size_t runEnd(std::size_t count, std::size_t r0, KeyOf&& keyOf) const;
   /// Fast method: the sums of the dirty voxels from row prefix sums.
   void fastSums();
   /// Adds to sums[q] the moments of the cells [begin, begin + n) of a row (sorted along it) that
@@ -109,7 +110,7 @@ class StreamingClassifier {
   ChunkUpdate m_update;
   std::vector<FixedMoments> m_cellPrefix;
   std::vector<const RowIndex::Row*> m_window;
-  std::vector<std::uint32_t> m_fastOrder;
+  std::vector<std::uint32_t> m_runOrder;
   std::vector<FixedMoments> m_fastSums;
   std::vector<EigenFeature> m_scratchFeatures;
   VoxelClasses m_scratchClasses;
