@@ -56,6 +56,7 @@ add_library(lidarscope_core STATIC
   playback/StreamingClassifier.cpp
   report/ReportTables.cpp
   scale/MitraRadius.cpp
+  scale/PredictedErrorRefinement.cpp
   scale/RadiusShells.cpp
   scale/ScaleSelection.cpp
   scale/SortedNeighbourhood.cpp

@@ -15,7 +15,7 @@ namespace lidarscope::app {
 namespace {
 struct ScaleEvalArguments {
   std::string input;
-  std::vector<std::string> select = {"mitra", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"};
+  std::vector<std::string> select = {"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"};
   std::vector<double> fixedRadii;
   std::vector<int> fixedCounts;
   CommonOptions common;
@@ -38,8 +38,12 @@ std::vector<Candidate> candidatesFrom(const ScaleEvalArguments& a) {
   for (const std::string& name : a.select) {
     const bool undamped = name == "mitra-undamped";
     const bool seed = name == "mitra-seed";
+    const bool unrefined = name == "mitra-unrefined";
     core::ScaleParameters p = scaleParametersFrom(
-        a.scale, core::parseScaleMethod(undamped || seed ? "mitra" : name), a.common.threads);
+        a.scale, core::parseScaleMethod(undamped || seed || unrefined ? "mitra" : name), a.common.threads);
+    if (unrefined || undamped || seed) {  // the iteration's k as it stands (the seed's method)
+      p.refineByPredictedError = false;
+    }
     if (undamped) {  // the seed's iteration without dampening
       p.dampening = 1.0;
     }
@@ -70,9 +74,9 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
       "scale-eval", "Normal error of scale selections and fixed scales against ground-truth normals");
   command->add_option("input", arguments->input, "Cloud with normal_x, normal_y, normal_z")->required();
   command->add_option("--select", arguments->select,
-                      "Selections: mitra (ours: gamma halved on reversal), mitra-seed (fixed gamma), mitra-undamped (gamma 1), eigenentropy, dimensionality")
+                      "Selections: mitra (ours: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (fixed gamma), mitra-undamped (gamma 1), eigenentropy, dimensionality")
       ->delimiter(',')
-      ->check(CLI::IsMember({"mitra", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"}));
+      ->check(CLI::IsMember({"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"}));
   command->add_option("--fixed", arguments->fixedRadii, "Fixed radii to compare (m)")->delimiter(',');
   command->add_option("--fixed-k", arguments->fixedCounts, "Fixed neighbour counts to compare")->delimiter(',');
   addScaleFlags(*command, arguments->scale);

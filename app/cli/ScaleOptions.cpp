@@ -14,6 +14,8 @@ void addScaleFlags(CLI::App& command, ScaleOptions& options) {
   command.add_option("--gamma", p.dampening, "Dampening gamma in (0, 1]; 1 = none (default 0.5)");
   command.add_flag("!--fixed-gamma", p.adaptiveDampening,
                    "Keep gamma fixed (the seed's rule) instead of halving it when a step reverses");
+  command.add_flag("!--no-refine", p.refineByPredictedError,
+                   "Mitra: keep the iteration's k instead of refining it by the predicted normal error");
   command.add_option("--k0", p.k0, "Starting neighbour count (default 15)");
   command.add_option("--k-min", p.kMin, "Smallest neighbour count (default 10)");
   command.add_option("--k-max", p.kMax, "Largest neighbour count (default 100)");

@@ -10,6 +10,7 @@
 #include "core/common/Parallel.h"
 #include "core/features/FeatureFields.h"
 #include "core/index/PointIndex.h"
+#include "core/scale/PredictedErrorRefinement.h"
 #include "core/scale/RadiusShells.h"
 #include "core/scale/SortedNeighbourhood.h"
 
@@ -64,6 +65,7 @@ struct Selector {
   const ScaleParameters& p;
   SortedNeighbourhood nb;
   RadiusShells shells;
+  PredictedErrorRefinement refinement;
 
   /// Mitra et al. as the seed iterates it, trace optional.
   void mitra(std::uint32_t position, PointScale& scale, EigenFeature& feature, std::vector<ScaleIteration>* trace) {
@@ -117,6 +119,17 @@ struct Selector {
     }
     used = static_cast<int>(std::lround(k));
     feature = featureAt(nb, static_cast<std::size_t>(used));
+    if (p.refineByPredictedError && feature.valid) {
+      nb.extendTo(index, position, std::numeric_limits<double>::infinity(), static_cast<std::size_t>(kHigh));
+      const Eigen::Vector3d normal = feature.e2.cast<double>();
+      const Eigen::Vector3d tangent = feature.e0.cast<double>();
+      const RefinementFrame frame{tangent, normal.cross(tangent), normal};
+      const int refined = refinement.refine(nb.offsets(), used, kLow, kHigh, frame, p.mitra.sensorNoise);
+      if (refined != used) {
+        used = refined;
+        feature = featureAt(nb, static_cast<std::size_t>(used));
+      }
+    }
     scale.k = static_cast<std::uint16_t>(used);
     scale.iterations = static_cast<std::uint8_t>(std::min(iteration, 255));
     scale.converged = converged;
@@ -307,7 +320,7 @@ ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const S
   // Visit the points in the index's Morton order: consecutive queries touch the same leaves.
   parallelChunks(count, 2048, parameters.threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
-    Selector selector{index, parameters, {}, {}};
+    Selector selector{index, parameters, {}, {}, {}};
     for (std::size_t s = begin; s < end; ++s) {
       const auto position = static_cast<std::uint32_t>(s);
       const std::uint32_t point = index.originalIndex(position);
@@ -368,7 +381,7 @@ ScaleProbe::Result ScaleProbe::probe(std::uint32_t point) const {
     ++position;
   }
   Result result;
-  Selector selector{*m_index, m_parameters, {}, {}};
+  Selector selector{*m_index, m_parameters, {}, {}, {}};
   selector.select(position, result.scale, result.feature, &result.trace);
   if (m_parameters.sensorOrigin) {
     const Eigen::Vector3f sensor = (*m_parameters.sensorOrigin - m_cloud.origin()).cast<float>();

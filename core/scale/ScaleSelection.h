@@ -53,6 +53,10 @@ struct ScaleParameters {
   /// fixed gamma the iteration can cycle for ever between a k whose curvature reads as noise (go
   /// large) and one where it does not (go small); halving makes the steps shrink geometrically.
   bool adaptiveDampening = true;
+  /// After the iteration, move k to the one whose PCA normal has the least predicted error under a
+  /// local quadric fit (ours; PredictedErrorRefinement.h): Mitra's bound charges every
+  /// neighbourhood the worst-case bias of a one-sided one.
+  bool refineByPredictedError = true;
   int k0 = 15;
   int kMin = 10;  ///< also the eigenentropy range
   int kMax = 100;

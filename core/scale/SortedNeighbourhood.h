@@ -36,6 +36,8 @@ class SortedNeighbourhood {
   std::size_t countWithin(double radius) const;
   /// Neighbours' sorted positions in the index, nearest first.
   const std::vector<std::uint32_t>& positions() const noexcept { return m_position; }
+  /// Neighbours relative to the query point, nearest first.
+  const std::vector<Eigen::Vector3f>& offsets() const noexcept { return m_offset; }
   /// The query point (local frame).
   const Eigen::Vector3d& queryPoint() const noexcept { return m_query; }
 

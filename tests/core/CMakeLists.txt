@@ -8,6 +8,7 @@ add_executable(core_tests
   PlaybackTest.cpp
   RowIndexTest.cpp
   PointIndexTest.cpp
+  PredictedErrorRefinementTest.cpp
   ScaleSelectionTest.cpp
   SyntheticSurfacesTest.cpp
   PointCloudTest.cpp

@@ -399,17 +399,21 @@ TEST(ScaleSelection, AttachWritesTheScaleFields) {
 
 // Issue 6's quality targets on one seed of the benchmark's sets (100 points/m^2, 2 cm noise).
 struct Errors {
-  double mitra = 0.0;
-  double undamped = 0.0;
+  double mitra = 0.0;      ///< ours: dampened, gamma halved on reversal, k refined by predicted error
+  double unrefined = 0.0;  ///< the same iteration, its k as it stands
+  double undamped = 0.0;   ///< the seed's iteration with gamma = 1
   double bestFixed = std::numeric_limits<double>::infinity();
 };
 
-Errors errorsOn(const PointCloud& cloud, double c1) {
+Errors errorsOn(const PointCloud& cloud, double c1, int kMax = 100) {
   ScaleParameters p;
   p.mitra.sensorNoise = 0.02;
   p.mitra.c1 = c1;
+  p.kMax = kMax;
   Errors e;
   e.mitra = normalError(cloud, selectScales(cloud, p).features).meanDegrees;
+  p.refineByPredictedError = false;
+  e.unrefined = normalError(cloud, selectScales(cloud, p).features).meanDegrees;
   p.dampening = 1.0;
   p.adaptiveDampening = false;
   e.undamped = normalError(cloud, selectScales(cloud, p).features).meanDegrees;
@@ -429,12 +433,29 @@ TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusWhereDensityVaries) {
   }
 }
 
+TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusOnEveryUniformShape) {
+  // The smooth closed shapes are where Mitra's worst-case bias term alone loses to a fixed radius
+  // chosen with hindsight; the refinement wins there. The plane needs a k_max that reaches the
+  // best fixed radius (0.8 m holds about 200 points here).
+  const std::pair<SyntheticShape, double> sets[] = {{SyntheticShape::Plane, 16.0},   {SyntheticShape::Sphere, 12.566},
+                                                    {SyntheticShape::Cylinder, 9.425}, {SyntheticShape::Crease, 18.475},
+                                                    {SyntheticShape::Junction, 12.0}};
+  for (auto [shape, area] : sets) {
+    const PointCloud cloud = synthetic(shape, static_cast<std::size_t>(100 * area), 0.02);
+    const Errors e = errorsOn(cloud, 10.0, shape == SyntheticShape::Plane ? 400 : 100);
+    EXPECT_LT(e.mitra, e.bestFixed) << syntheticShapeName(shape);
+    if (shape == SyntheticShape::Sphere || shape == SyntheticShape::Cylinder) {
+      EXPECT_LT(e.mitra, 0.9 * e.unrefined) << syntheticShapeName(shape);  // what the refinement adds
+    }
+  }
+}
+
 TEST(ScaleSelectionQuality, DampeningHalvesTheErrorWithUnitConstants) {
   // The seed's figure (22 -> 12 degrees): with c1 = 1 the undamped iteration collapses to small k
   // after one noisy curvature reading; the dampened one recovers.
   const PointCloud cloud = synthetic(SyntheticShape::Cylinder, 1900, 0.02, 1.0, 2);
   const Errors e = errorsOn(cloud, 1.0);
-  EXPECT_LT(e.mitra, 0.7 * e.undamped);
+  EXPECT_LT(e.unrefined, 0.7 * e.undamped);
 }
 
 }  // namespace
