@@ -119,7 +119,10 @@ struct Selector {
     }
     used = static_cast<int>(std::lround(k));
     feature = featureAt(nb, static_cast<std::size_t>(used));
-    if (p.refineByPredictedError && feature.valid) {
+    // Flat within the noise at the iteration's k (its curvature reads 0, so it went to the largest
+    // k there is): no quadric tilts the plane, nothing to refine.
+    if (p.refineByPredictedError && feature.valid &&
+        curvatureOf(nb, static_cast<std::size_t>(used), feature, p) > 0.0) {
       nb.extendTo(index, position, std::numeric_limits<double>::infinity(), static_cast<std::size_t>(kHigh));
       const Eigen::Vector3d normal = feature.e2.cast<double>();
       const Eigen::Vector3d tangent = feature.e0.cast<double>();
