@@ -44,6 +44,7 @@ core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {
   core::ScaleParameters p;
   p.method = core::parseScaleMethod(m_mixtures.scaleSelection);
   p.mitra.sensorNoise = m_mixtures.sensorNoise;
+  p.refineByPredictedError = m_mixtures.refineScales;
   p.fixedRadius = m_mixtures.supportRadius;
   p.threads = threads;
   return p;

@@ -23,6 +23,7 @@ struct TrainArguments {
   core::TrainingOptions training;
   std::string decision = "map";
   std::string scales;  ///< empty: voxel support features
+  bool refineScales = false;
   ScaleOptions scale;
 };
 }  // namespace
@@ -51,6 +52,10 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   // defaults so that eval and classify reproduce the training features exactly.
   command->add_option("--noise", arguments->scale.parameters.mitra.sensorNoise,
                       "With --scales mitra: sensor noise sigma_n in metres (default 0.01)");
+  // Off by default for classes, unlike `scales`: the refinement picks the k with the best normal,
+  // and on the Oakland blocks the classes at those scales were worse (docs/benchmarks.md).
+  command->add_flag("--refine", arguments->refineScales,
+                    "With --scales mitra: refine k by the predicted normal error, as `scales` does");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -74,6 +79,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       scaleParameters = scaleParametersFrom(arguments->scale, core::parseScaleMethod(arguments->scales),
                                             arguments->common.threads);
       scaleParameters->fixedRadius = settings.supportRadius;
+      scaleParameters->refineByPredictedError = arguments->refineScales;
     }
     for (const std::string& input : arguments->inputs) {
       auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
@@ -89,6 +95,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
     if (scaleParameters) {
       model.scaleSelection = arguments->scales;
       model.sensorNoise = scaleParameters->mitra.sensorNoise;
+      model.refineScales = scaleParameters->refineByPredictedError;
     }
     model.usePriors = arguments->decision == "map";
     model.save(arguments->output);

@@ -76,7 +76,7 @@ void MixtureModel::save(const std::string& path) const {
                                {"training_samples", trainingSamples},
                                {"classes", classes}};
   if (!scaleSelection.empty()) {
-    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}};
+    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}, {"refine", refineScales}};
   }
   io::AtomicFile file(path);
   file.write(json.dump(1) + "\n");
@@ -119,6 +119,7 @@ MixtureModel MixtureModel::load(const std::string& path) {
         throw std::runtime_error("unknown scale selection \"" + model.scaleSelection + "\"");
       }
       model.sensorNoise = json["scale_selection"].value("sensor_noise", 0.0);
+      model.refineScales = json["scale_selection"].value("refine", false);
     }
     const std::string decision = json.value("decision", "ml");
     if (decision != "ml" && decision != "map") {

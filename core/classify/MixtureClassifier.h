@@ -33,6 +33,9 @@ struct MixtureModel {
   /// mitra, the sensor noise it assumed.
   std::string scaleSelection;
   double sensorNoise = 0.0;
+  /// mitra: whether its k was refined by predicted error (ScaleParameters::refineByPredictedError).
+  /// Files written before the refinement existed have no such key and mean false.
+  bool refineScales = false;
   std::size_t trainingSamples = 0;
 
   /// Writes atomically. Throws IoError.

@@ -3,6 +3,7 @@
 # six. Baselines: per-point balls at fixed radii (the seed compares with its best fixed scale) and
 # the bundled voxel-support model; the variable-scale model uses Mitra with dampening.
 # Usage: scripts/bench/scales_oakland.sh [NOISE] [FIXED_RADII]
+# MITRA_FLAGS adds train flags for the variable-scale model (e.g. MITRA_FLAGS=--refine).
 set -euo pipefail
 noise=${1:-0.05}
 radii=${2:-0.3 0.4 0.6}
@@ -11,7 +12,7 @@ cli=${LIDARSCOPE_CLI:-$here/build/release/app/lidarscope-cli}
 data=${LIDARSCOPE_SHARED_DATA:-$here/../shared/data}/oakland
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$cli" train "$data/oakland_part3_an.xyz_label_conf" --map "$data/classes.csv" --scales mitra --noise "$noise" \
+"$cli" train "$data/oakland_part3_an.xyz_label_conf" --map "$data/classes.csv" --scales mitra --noise "$noise" ${MITRA_FLAGS:-} \
   --out "$work/mitra.json" >/dev/null
 for r in $radii; do
   "$cli" train "$data/oakland_part3_an.xyz_label_conf" --map "$data/classes.csv" --scales fixed-radius --radius "$r" \

@@ -16,7 +16,7 @@ add_executable(core_tests
   TaskContextTest.cpp
   VoxelGridTest.cpp
 )
-target_link_libraries(core_tests PRIVATE lidarscope_test_support GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE lidarscope_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # What the core library links, for CoreIsolationTest (generator expressions resolve at build time).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt
      CONTENT "$<TARGET_PROPERTY:lidarscope_core,LINK_LIBRARIES>\n$<TARGET_PROPERTY:lidarscope_core,INTERFACE_LINK_LIBRARIES>\n")

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/classify/Evaluation.h"
 #include "core/classify/GaussianMixture.h"
@@ -161,6 +162,25 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   AnalysisSettings other = settings;
   other.supportRadius = 0.5;
   EXPECT_EQ(loaded.mismatches(other).size(), 1U);
+
+  // A per-point scale model keeps its selection, noise and refinement; a file from before the
+  // refinement existed (no "refine" key) means the iteration's k.
+  MixtureModel scaled = model;
+  scaled.scaleSelection = "mitra";
+  scaled.sensorNoise = 0.03;
+  scaled.refineScales = true;
+  scaled.save(path);
+  const MixtureModel scaledLoaded = MixtureModel::load(path);
+  EXPECT_EQ(scaledLoaded.scaleSelection, "mitra");
+  EXPECT_EQ(scaledLoaded.sensorNoise, 0.03);
+  EXPECT_TRUE(scaledLoaded.refineScales);
+  {
+    std::ifstream in(path);
+    auto json = nlohmann::json::parse(in);
+    json["scale_selection"].erase("refine");
+    std::ofstream(path) << json.dump();
+  }
+  EXPECT_FALSE(MixtureModel::load(path).refineScales);
 
   for (int c = 0; c < 3; ++c) {
     run.run(clouds[c], settings);

@@ -305,6 +305,11 @@ TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
   const auto saved = nlohmann::json::parse(model);
   EXPECT_EQ(saved["scale_selection"]["method"], "mitra");
   EXPECT_EQ(saved["scale_selection"]["sensor_noise"], 0.01);
+  EXPECT_EQ(saved["scale_selection"]["refine"], false);  // classes: the iteration's k unless --refine
+  ASSERT_EQ(runCli("train --scales mitra --refine --noise 0.01 --map " + dir + "/map.csv --out " + dir +
+                   "/refined.json " + scene).exitCode, 0);
+  std::ifstream refinedModel(dir + "/refined.json");
+  EXPECT_EQ(nlohmann::json::parse(refinedModel)["scale_selection"]["refine"], true);
 
   const CliRun eval = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/voxel.json --map " +
                              dir + "/map.csv " + scene);
