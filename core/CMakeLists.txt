@@ -44,6 +44,7 @@ add_library(lidarscope_core STATIC
   grid/RadixSort.cpp
   grid/RowIndex.cpp
   grid/VoxelGrid.cpp
+  index/NearestBlocks.cpp
   index/PointIndex.cpp
   ndt/NdtCell.cpp
   ndt/NdtGrid.cpp

@@ -8,6 +8,14 @@ namespace lidarscope::core {
 
 void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t position, std::size_t maxCount) {
   const Eigen::Vector3f query = index.sortedPoint(position);
+  // The previous query's k-th distance guesses this one's (the points come in Morton order, so it
+  // was near): the block gather answers with it when it can guarantee the answer.
+  if (m_index == &index && maxCount > 0 && m_squared.size() >= maxCount &&
+      m_blocks.nearest(index, position, maxCount, std::sqrt(m_squared[maxCount - 1]), m_position, m_squared)) {
+    prepare(index, query);
+    m_completeRadius = distance(size());
+    return;
+  }
   // Warm start: the previous query (the points come in Morton order, so it is near) had at least
   // maxCount neighbours within sqrt(m_squared[maxCount - 1]); by the triangle inequality they lie
   // within that plus the step from it, which bounds this query's maxCount-th nearest.
@@ -19,6 +27,15 @@ void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t p
   }
   m_index = &index;
   index.nearestSorted(query, maxCount, m_position, m_squared, bound);  // nearest first
+  if (m_position.size() == maxCount) {
+    // The tree orders equal distances by its traversal, the blocks by position, and lattice data
+    // (the Oakland blocks' 1 cm grid) ties often: everything within the k-th distance again,
+    // sorted by (distance, position), so that both paths give one list and a single point's probe
+    // equals the whole selection.
+    index.radiusSortedByDistance(query, std::sqrt(m_squared.back()), m_position, m_squared);
+    m_position.resize(maxCount);
+    m_squared.resize(maxCount);
+  }
   prepare(index, query);
   // Everything nearer than the farthest returned is in the list (all of the cloud if it is smaller).
   m_completeRadius = m_position.size() < maxCount ? std::numeric_limits<double>::infinity()

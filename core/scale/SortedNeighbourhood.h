@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/grid/Moments.h"
+#include "core/index/NearestBlocks.h"
 #include "core/index/PointIndex.h"
 
 namespace lidarscope::core {
@@ -71,6 +72,7 @@ class SortedNeighbourhood {
   const PointIndex* m_index = nullptr;  // of the last gather (its distances bound the next query)
   std::vector<Eigen::Vector3f> m_offset;
   RunningSums m_cursor;
+  NearestBlocks m_blocks;  // k-nearest lists of consecutive points from one gather
 };
 
 }  // namespace lidarscope::core

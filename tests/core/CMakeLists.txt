@@ -4,6 +4,7 @@ add_executable(core_tests
   EigenFeaturesTest.cpp
   HugePagesTest.cpp
   MomentsTest.cpp
+  NearestBlocksTest.cpp
   NdtTest.cpp
   PlaybackTest.cpp
   RowIndexTest.cpp

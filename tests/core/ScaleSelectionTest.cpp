@@ -183,28 +183,41 @@ TEST(ScaleSelection, TracesFollowTheDampenedIteration) {
 }
 
 TEST(ScaleSelection, AProbeOfOnePointIsWhatTheWholeSelectionChose) {
+  // Also on a 5 cm lattice (the Oakland blocks are stored on a 1 cm one), where equal distances
+  // abound: the whole selection's block-shared neighbour lists and the probe's tree query order
+  // ties alike.
   const PointCloud cloud = synthetic(SyntheticShape::Crease, 3000, 0.01);
+  PointCloud lattice = cloud;
+  for (std::vector<float>* axis : {&lattice.x(), &lattice.y(), &lattice.z()}) {
+    for (float& v : *axis) {
+      v = std::round(v * 20.0F) / 20.0F;
+    }
+  }
   ScaleParameters p;
   p.mitra.sensorNoise = 0.01;
   p.sensorOrigin = Eigen::Vector3d(0, 0, 5);
-  for (std::uint32_t i = 0; i < 3000; i += 211) {
+  for (std::uint32_t i = 0; i < 3000; i += 37) {
     p.tracePoints.push_back(i);
+  }
+  for (const PointCloud* shown : {static_cast<const PointCloud*>(&lattice), &cloud}) {
+    const ScaleResult all = selectScales(*shown, p);
+    const ScaleProbe probe(*shown, p);
+    for (std::size_t t = 0; t < p.tracePoints.size(); ++t) {
+      const std::uint32_t i = p.tracePoints[t];
+      const ScaleProbe::Result one = probe.probe(i);
+      EXPECT_EQ(one.scale.radius, all.scales[i].radius) << i;
+      EXPECT_EQ(one.scale.k, all.scales[i].k);
+      EXPECT_EQ(one.scale.iterations, all.scales[i].iterations);
+      EXPECT_EQ(one.feature.e2, all.features[i].e2) << "oriented the same way";
+      ASSERT_EQ(one.trace.size(), all.traces[t].size());
+      for (std::size_t s = 0; s < one.trace.size(); ++s) {
+        EXPECT_EQ(one.trace[s].k, all.traces[t][s].k);
+        EXPECT_EQ(one.trace[s].targetK, all.traces[t][s].targetK);
+      }
+    }
   }
   const ScaleResult all = selectScales(cloud, p);
   const ScaleProbe probe(cloud, p);
-  for (std::size_t t = 0; t < p.tracePoints.size(); ++t) {
-    const std::uint32_t i = p.tracePoints[t];
-    const ScaleProbe::Result one = probe.probe(i);
-    EXPECT_EQ(one.scale.radius, all.scales[i].radius) << i;
-    EXPECT_EQ(one.scale.k, all.scales[i].k);
-    EXPECT_EQ(one.scale.iterations, all.scales[i].iterations);
-    EXPECT_EQ(one.feature.e2, all.features[i].e2) << "oriented the same way";
-    ASSERT_EQ(one.trace.size(), all.traces[t].size());
-    for (std::size_t s = 0; s < one.trace.size(); ++s) {
-      EXPECT_EQ(one.trace[s].k, all.traces[t][s].k);
-      EXPECT_EQ(one.trace[s].targetK, all.traces[t][s].targetK);
-    }
-  }
   EXPECT_THROW(probe.probe(3000), ParameterError);
   const ScaleResult again = probe.selectAll();
   ASSERT_EQ(again.scales.size(), all.scales.size());
