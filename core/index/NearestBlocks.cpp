@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace lidarscope::core {
 
@@ -49,6 +50,41 @@ void NearestBlocks::gatherBlock(const PointIndex& index, std::uint32_t position,
   }
 }
 
+void NearestBlocks::sortKeys(float rhoSquared) {
+  // A counting pass on the squared distance (about one key per bucket: on a surface, d^2 is
+  // uniform up to rho^2), then insertion sort of the nearly sorted result by the whole key.
+  // Several times faster than std::sort on a few hundred keys.
+  const std::size_t count = m_keys.size();
+  const std::size_t buckets = std::clamp<std::size_t>(count, 16, 1024);
+  const float scale = static_cast<float>(buckets) / std::max(rhoSquared, std::numeric_limits<float>::min());
+  m_bucketStart.assign(buckets + 1, 0);
+  m_bucketOf.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    float distance = 0.0F;
+    const auto bits = static_cast<std::uint32_t>(m_keys[i] >> 32);
+    std::memcpy(&distance, &bits, sizeof distance);
+    const auto bucket = std::min(buckets - 1, static_cast<std::size_t>(distance * scale));
+    m_bucketOf[i] = static_cast<std::uint32_t>(bucket);
+    ++m_bucketStart[bucket + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) {
+    m_bucketStart[b + 1] += m_bucketStart[b];
+  }
+  m_sorted.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    m_sorted[m_bucketStart[m_bucketOf[i]]++] = m_keys[i];
+  }
+  for (std::size_t i = 1; i < count; ++i) {
+    const std::uint64_t key = m_sorted[i];
+    std::size_t j = i;
+    for (; j > 0 && m_sorted[j - 1] > key; --j) {
+      m_sorted[j] = m_sorted[j - 1];
+    }
+    m_sorted[j] = key;
+  }
+  m_keys.swap(m_sorted);
+}
+
 bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std::size_t k, float reach,
                             std::vector<std::uint32_t>& positions, std::vector<float>& squaredDistances) {
   if (k == 0 || !(reach > 0.0F) || !std::isfinite(reach)) {
@@ -89,17 +125,17 @@ bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std
     return kept;
   };
   const float tight = std::min(ball, kTightReach * reach);
-  std::size_t kept = collect(tight * tight);
+  float rhoSquared = tight * tight;
+  std::size_t kept = collect(rhoSquared);
   if (kept < k && tight < ball) {
-    kept = collect(ballSquared);
+    rhoSquared = ballSquared;
+    kept = collect(rhoSquared);
   }
   if (kept < k) {
     return false;
   }
   m_keys.resize(kept);
-  const auto kth = m_keys.begin() + static_cast<std::ptrdiff_t>(k);
-  std::nth_element(m_keys.begin(), kth - 1, m_keys.end());
-  std::sort(m_keys.begin(), kth);
+  sortKeys(rhoSquared);
   positions.resize(k);
   squaredDistances.resize(k);
   for (std::size_t i = 0; i < k; ++i) {

@@ -29,6 +29,8 @@ class NearestBlocks {
 
  private:
   void gatherBlock(const PointIndex& index, std::uint32_t position, float reach);
+  /// Sorts m_keys, whose squared distances are at most rhoSquared.
+  void sortKeys(float rhoSquared);
 
   const PointIndex* m_index = nullptr;
   std::uint32_t m_begin = 0;  // block: sorted positions [m_begin, m_end)
@@ -39,6 +41,9 @@ class NearestBlocks {
   std::vector<float> m_x, m_y, m_z;  // candidates' coordinates, for a vectorised distance loop
   std::vector<float> m_distance;
   std::vector<std::uint64_t> m_keys;  // (distance bits, position) of the candidates in a point's ball
+  std::vector<std::uint64_t> m_sorted;
+  std::vector<std::uint32_t> m_bucketOf;
+  std::vector<std::uint32_t> m_bucketStart;
 };
 
 }  // namespace lidarscope::core

@@ -74,10 +74,10 @@ struct Selector {
       return;
     }
     const int kLow = std::min(std::max(p.kMin, kMinimumNeighbours), kHigh);
-    // Up to 128 neighbours one k-nearest query is cheapest; beyond, start small and let smooth
-    // regions grow the list by radius queries only when the iteration asks (Oakland, k_max 400:
-    // 2.7 s -> 1.3 s per 100k points).
-    nb.gatherNearest(index, position, static_cast<std::size_t>(kHigh <= 128 ? kHigh : std::max(2 * p.k0, kLow)));
+    // Up to 320 neighbours one k-nearest gather is cheapest (block-shared, NearestBlocks: k_max 250
+    // on 1M dense points 15 s -> 4.4 s); beyond, start small and let smooth regions grow the list
+    // by radius queries only when the iteration asks.
+    nb.gatherNearest(index, position, static_cast<std::size_t>(kHigh <= 320 ? kHigh : std::max(2 * p.k0, kLow)));
     double k = std::clamp(p.k0, kLow, static_cast<int>(nb.size()));
     int used = static_cast<int>(std::lround(k));
     int iteration = 0;
