@@ -45,6 +45,7 @@ core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {
   p.method = core::parseScaleMethod(m_mixtures.scaleSelection);
   p.mitra.sensorNoise = m_mixtures.sensorNoise;
   p.refineByPredictedError = m_mixtures.refineScales;
+  p.kMax = m_mixtures.scaleKMax;
   p.fixedRadius = m_mixtures.supportRadius;
   p.threads = threads;
   return p;

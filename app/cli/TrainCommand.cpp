@@ -96,6 +96,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       model.scaleSelection = arguments->scales;
       model.sensorNoise = scaleParameters->mitra.sensorNoise;
       model.refineScales = scaleParameters->refineByPredictedError;
+      model.scaleKMax = scaleParameters->kMax;
     }
     model.usePriors = arguments->decision == "map";
     model.save(arguments->output);

@@ -76,7 +76,7 @@ void MixtureModel::save(const std::string& path) const {
                                {"training_samples", trainingSamples},
                                {"classes", classes}};
   if (!scaleSelection.empty()) {
-    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}, {"refine", refineScales}};
+    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}, {"refine", refineScales}, {"k_max", scaleKMax}};
   }
   io::AtomicFile file(path);
   file.write(json.dump(1) + "\n");
@@ -120,6 +120,7 @@ MixtureModel MixtureModel::load(const std::string& path) {
       }
       model.sensorNoise = json["scale_selection"].value("sensor_noise", 0.0);
       model.refineScales = json["scale_selection"].value("refine", false);
+      model.scaleKMax = json["scale_selection"].value("k_max", 100);
     }
     const std::string decision = json.value("decision", "ml");
     if (decision != "ml" && decision != "map") {

@@ -36,6 +36,8 @@ struct MixtureModel {
   /// mitra: whether its k was refined by predicted error (ScaleParameters::refineByPredictedError).
   /// Files written before the refinement existed have no such key and mean false.
   bool refineScales = false;
+  /// mitra and eigenentropy: the largest k (files from before it was recorded used 100).
+  int scaleKMax = 200;
   std::size_t trainingSamples = 0;
 
   /// Writes atomically. Throws IoError.

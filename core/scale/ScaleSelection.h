@@ -59,7 +59,9 @@ struct ScaleParameters {
   bool refineByPredictedError = true;
   int k0 = 15;
   int kMin = 10;  ///< also the eigenentropy range
-  int kMax = 100;
+  /// 200: enough for the 0.8 m a flat surface deserves at Oakland's 100 points/m^2 (with 100 the
+  /// plane lost to that fixed radius; docs/benchmarks.md).
+  int kMax = 200;
   int kStep = 1;  ///< eigenentropy
   int maxIterations = 20;
   /// Dimensionality: candidate radii (m), ascending.

@@ -163,24 +163,28 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   other.supportRadius = 0.5;
   EXPECT_EQ(loaded.mismatches(other).size(), 1U);
 
-  // A per-point scale model keeps its selection, noise and refinement; a file from before the
-  // refinement existed (no "refine" key) means the iteration's k.
+  // A per-point scale model keeps its selection, noise, refinement and k_max; a file from before
+  // those were recorded means the iteration's k and k_max 100.
   MixtureModel scaled = model;
   scaled.scaleSelection = "mitra";
   scaled.sensorNoise = 0.03;
   scaled.refineScales = true;
+  scaled.scaleKMax = 150;
   scaled.save(path);
   const MixtureModel scaledLoaded = MixtureModel::load(path);
   EXPECT_EQ(scaledLoaded.scaleSelection, "mitra");
   EXPECT_EQ(scaledLoaded.sensorNoise, 0.03);
   EXPECT_TRUE(scaledLoaded.refineScales);
+  EXPECT_EQ(scaledLoaded.scaleKMax, 150);
   {
     std::ifstream in(path);
     auto json = nlohmann::json::parse(in);
     json["scale_selection"].erase("refine");
+    json["scale_selection"].erase("k_max");
     std::ofstream(path) << json.dump();
   }
   EXPECT_FALSE(MixtureModel::load(path).refineScales);
+  EXPECT_EQ(MixtureModel::load(path).scaleKMax, 100);
 
   for (int c = 0; c < 3; ++c) {
     run.run(clouds[c], settings);

@@ -418,7 +418,7 @@ struct Errors {
   double bestFixed = std::numeric_limits<double>::infinity();
 };
 
-Errors errorsOn(const PointCloud& cloud, double c1, int kMax = 100) {
+Errors errorsOn(const PointCloud& cloud, double c1, int kMax = ScaleParameters{}.kMax) {
   ScaleParameters p;
   p.mitra.sensorNoise = 0.02;
   p.mitra.c1 = c1;
@@ -448,14 +448,14 @@ TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusWhereDensityVaries) {
 
 TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusOnEveryUniformShape) {
   // The smooth closed shapes are where Mitra's worst-case bias term alone loses to a fixed radius
-  // chosen with hindsight; the refinement wins there. The plane needs a k_max that reaches the
-  // best fixed radius (0.8 m holds about 200 points here).
+  // chosen with hindsight; the refinement wins there. The plane needs the default k_max (200):
+  // the best fixed radius, 0.8 m, holds about 200 points here.
   const std::pair<SyntheticShape, double> sets[] = {{SyntheticShape::Plane, 16.0},   {SyntheticShape::Sphere, 12.566},
                                                     {SyntheticShape::Cylinder, 9.425}, {SyntheticShape::Crease, 18.475},
                                                     {SyntheticShape::Junction, 12.0}};
   for (auto [shape, area] : sets) {
     const PointCloud cloud = synthetic(shape, static_cast<std::size_t>(100 * area), 0.02);
-    const Errors e = errorsOn(cloud, 10.0, shape == SyntheticShape::Plane ? 400 : 100);
+    const Errors e = errorsOn(cloud, 10.0);
     EXPECT_LT(e.mitra, e.bestFixed) << syntheticShapeName(shape);
     if (shape == SyntheticShape::Sphere || shape == SyntheticShape::Cylinder) {
       EXPECT_LT(e.mitra, 0.9 * e.unrefined) << syntheticShapeName(shape);  // what the refinement adds

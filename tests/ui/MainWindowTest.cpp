@@ -20,6 +20,7 @@
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
 #include "core/ndt/NdtOctree.h"
+#include "core/scale/ScaleSelection.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
 #include "tests/ui/WindowTestSupport.h"
@@ -166,8 +167,8 @@ TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
   // The radii are the core's: the k-th neighbour distance, within the k range.
   const auto& k = shown->field("scale_k");
   for (std::size_t i = 0; i < shown->size(); i += 997) {
-    EXPECT_GE(k.valueAsDouble(i), 10.0);
-    EXPECT_LE(k.valueAsDouble(i), 100.0);
+    EXPECT_GE(k.valueAsDouble(i), core::ScaleParameters{}.kMin);
+    EXPECT_LE(k.valueAsDouble(i), core::ScaleParameters{}.kMax);
   }
 }
 
