@@ -9,6 +9,7 @@
 #include "app/cli/ModelOptions.h"
 #include "app/cli/ScaleOptions.h"
 #include "core/classify/Training.h"
+#include "core/common/Error.h"
 
 namespace lidarscope::app {
 
@@ -69,6 +70,9 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       for (std::string name; std::getline(list, name, ',');) {
         arguments->training.features.push_back(name);
       }
+    }
+    if (arguments->refineScales && arguments->scales != "mitra") {
+      throw core::ParameterError("--refine refines the mitra scale selection: give --scales mitra with it");
     }
     const core::LabelMap map = readMap(arguments->map);
     auto task = makeTask(arguments->common);

@@ -310,6 +310,9 @@ TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
                    "/refined.json " + scene).exitCode, 0);
   std::ifstream refinedModel(dir + "/refined.json");
   EXPECT_EQ(nlohmann::json::parse(refinedModel)["scale_selection"]["refine"], true);
+  const CliRun stray = runCli("train --refine --map " + dir + "/map.csv --out " + dir + "/stray.json " + scene);
+  EXPECT_NE(stray.exitCode, 0);
+  EXPECT_NE(stray.err.find("--refine refines the mitra scale selection"), std::string::npos) << stray.err;
 
   const CliRun eval = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/voxel.json --map " +
                              dir + "/map.csv " + scene);
