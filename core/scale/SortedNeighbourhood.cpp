@@ -32,7 +32,8 @@ void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t p
     // (the Oakland blocks' 1 cm grid) ties often: everything within the k-th distance again,
     // sorted by (distance, position), so that both paths give one list and a single point's probe
     // equals the whole selection.
-    index.radiusSortedByDistance(query, std::sqrt(m_squared.back()), m_position, m_squared);
+    // (Padded a little: the k found lie strictly inside, whatever the rounding of the root.)
+    index.radiusSortedByDistance(query, std::sqrt(m_squared.back()) * (1.0F + 1e-5F), m_position, m_squared);
     m_position.resize(maxCount);
     m_squared.resize(maxCount);
   }
