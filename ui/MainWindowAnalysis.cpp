@@ -345,7 +345,7 @@ void MainWindow::inspectScale(std::size_t point) {
                            .arg(probe.scale.iterations)
                            .arg(probe.scale.converged ? QString() : tr(" (not converged)")));
   if (!probe.trace.empty()) {
-    m_plots->showPlots({scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace)});
+    m_plots->showPlots({scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace, probe.scale.k)});
     showPlotsDock();
   }
 }

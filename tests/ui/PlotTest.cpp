@@ -165,6 +165,12 @@ TEST(PlotBuilders, ScaleHistogramCountsEveryChosenRadiusAndTheTraceItsIterations
   EXPECT_EQ(used.y, (std::vector<double>{15, 27, 34}));
   EXPECT_EQ(used.x, (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(seriesNamed(plot, "k implied by r*, point 7").y, (std::vector<double>{40, 42, 43}));
+  // The refinement's move, when it moved: one step from the iteration's last k to the chosen one.
+  const Plot refined = scaleTracePlot(7, trace, 60);
+  const PlotSeries& step = seriesNamed(refined, "k after refinement, point 7");
+  EXPECT_EQ(step.x, (std::vector<double>{3, 4}));
+  EXPECT_EQ(step.y, (std::vector<double>{34, 60}));
+  EXPECT_EQ(scaleTracePlot(7, trace, 34).series.size(), plot.series.size()) << "no move, no step";
 }
 
 Plot fixedTimingPlot() {

@@ -259,8 +259,17 @@ Plot scaleTracePlot(const CsvTable& table) {
           PlotStyle::Lines, false, false, 0.0, series.take()};
 }
 
-Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace) {
-  return scaleTracePlot(CsvTable::parse(core::scaleTraceCsv({point}, {trace}), "trace"));
+Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace, int chosenK) {
+  Plot plot = scaleTracePlot(CsvTable::parse(core::scaleTraceCsv({point}, {trace}), "trace"));
+  if (chosenK > 0 && !trace.empty() && chosenK != trace.back().k) {
+    const auto last = static_cast<double>(trace.size());
+    PlotSeries refined;
+    refined.name = "k after refinement, point " + std::to_string(point);
+    refined.x = {last, last + 1.0};
+    refined.y = {static_cast<double>(trace.back().k), static_cast<double>(chosenK)};
+    plot.series.push_back(std::move(refined));
+  }
+  return plot;
 }
 
 Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {

@@ -31,7 +31,9 @@ Plot latencyPlot(const CsvTable& table);
 Plot latencyPlot(std::vector<double> latenciesMs, std::size_t voxels);
 /// k used and k implied by the optimal radius against the iteration, per traced point.
 Plot scaleTracePlot(const CsvTable& table);
-Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace);
+/// With `chosenK` > 0 and not the iteration's last k, one more step from there to it: the
+/// refinement by predicted error.
+Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace, int chosenK = 0);
 /// Histogram of the chosen radii (m), `bins` equal bins from 0 to the largest.
 Plot scaleHistogramPlot(const std::vector<float>& radii, int bins = 30);
 
