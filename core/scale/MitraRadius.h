@@ -7,8 +7,9 @@ namespace lidarscope::core {
 /// Constants of the bound. sigma_n is the sensor noise (m), eps the failure probability; c1 and c2
 /// are the constants of Mitra et al.'s analysis, left as parameters. c1 = 10 is calibrated on one
 /// synthetic set (a 0.5 m cylinder, 100 points/m^2, 2 cm noise: mean normal error 4.2 deg at
-/// c1 = 1, 3.9 at 10) and checked on the others (docs/benchmarks.md): the bound's bias term
-/// kappa r is a worst case, so unit constants choose radii about half the best ones.
+/// c1 = 1, 3.9 at 10, before the refinement by predicted error existed) and checked on the others
+/// (docs/benchmarks.md): the bound's bias term kappa r is a worst case, so unit constants choose
+/// radii about half the best ones. With the refinement on top, c1 matters much less.
 struct MitraConstants {
   double sensorNoise = 0.01;
   double epsilon = 0.1;
