@@ -289,8 +289,18 @@ void MainWindow::buildMenus() {
   }
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
-  analysis->addAction(tr("Select &scales per point (Mitra)"), this, [this]() { selectScales(); },
-                      QKeySequence(Qt::Key_F6));
+  analysis->addAction(
+      tr("Select &scales per point (Mitra)..."), this,
+      [this]() {
+        // The sensor noise sets Mitra's radius more than anything else: ask, offering the last one.
+        bool ok = false;
+        const double noise = QInputDialog::getDouble(this, tr("Select scales"), tr("Sensor noise sigma_n (m)"),
+                                                     scaleNoise(), 0.0001, 10.0, 4, &ok);
+        if (ok) {
+          selectScales(noise);
+        }
+      },
+      QKeySequence(Qt::Key_F6));
   analysis->addAction(tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
                       QKeySequence(Qt::Key_F7));
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });

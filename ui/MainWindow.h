@@ -51,9 +51,12 @@ class MainWindow : public QMainWindow {
   bool restoreLastSession();
   /// Starts features + classes with the panel's parameters.
   bool compute();
-  /// Starts per-point scale selection (Mitra with dampening, sensor noise `noise` metres); the
-  /// shown cloud gains scale_radius, scale_k, curvature, density, ... and is coloured by the radius.
-  bool selectScales(double noise = 0.05);
+  /// Starts per-point scale selection (Mitra with dampening and the refinement, sensor noise
+  /// `noise` metres, remembered as the next default); the shown cloud gains scale_radius,
+  /// scale_k, curvature, density, ... and is coloured by the radius.
+  bool selectScales(double noise);
+  /// The sensor noise the last selection used (settings), 5 cm before any.
+  double scaleNoise() const;
   /// Starts an NDT map of the shown cloud (octree or grid, smallest cell `cell` metres) and draws
   /// its cells as ellipsoids coloured by class; cell <= 0 hides them.
   bool showNdtCells(double cell = 0.5, bool octree = true);

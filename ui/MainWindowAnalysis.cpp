@@ -4,8 +4,10 @@
 
 #include <QDockWidget>
 #include <QLabel>
+#include <QSettings>
 #include <QTimer>
 #include <algorithm>
+#include <cmath>
 
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
@@ -26,11 +28,18 @@
 
 namespace lidarscope::ui {
 
+double MainWindow::scaleNoise() const { return QSettings().value("scales/sensorNoise", 0.05).toDouble(); }
+
 bool MainWindow::selectScales(double noise) {
   if (!m_loaded) {
     showError(tr("Scales"), tr("Open a cloud first."));
     return false;
   }
+  if (!(noise > 0.0) || !std::isfinite(noise)) {
+    showError(tr("Scales"), tr("The sensor noise must be a positive number of metres."));
+    return false;
+  }
+  QSettings().setValue("scales/sensorNoise", noise);
   // The worker copies the shown cloud (reclassifyNow, the only in-place writer, waits while busy).
   const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
   core::ScaleParameters parameters;

@@ -158,7 +158,9 @@ TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
   window.show();
   ASSERT_TRUE(openScene(window));
   ASSERT_TRUE(computeWithThresholds(window));
+  EXPECT_FALSE(window.selectScales(-0.01)) << "a negative noise is refused";
   ASSERT_TRUE(window.selectScales(0.02));
+  EXPECT_DOUBLE_EQ(window.scaleNoise(), 0.02) << "the next dialog offers the noise just used";
   ASSERT_TRUE(waitIdle(window));
   const core::PointCloud* shown = window.analysis()->cloud.get();
   ASSERT_NE(shown->findField("scale_radius"), nullptr) << window.statusText().toStdString();
