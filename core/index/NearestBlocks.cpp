@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
+
+#include "core/index/DistanceKey.h"
 
 namespace lidarscope::core {
 
@@ -60,9 +61,7 @@ void NearestBlocks::sortKeys(float rhoSquared) {
   m_bucketStart.assign(buckets + 1, 0);
   m_bucketOf.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
-    float distance = 0.0F;
-    const auto bits = static_cast<std::uint32_t>(m_keys[i] >> 32);
-    std::memcpy(&distance, &bits, sizeof distance);
+    const float distance = keyDistance(m_keys[i]);
     const auto bucket = std::min(buckets - 1, static_cast<std::size_t>(distance * scale));
     m_bucketOf[i] = static_cast<std::uint32_t>(bucket);
     ++m_bucketStart[bucket + 1];
@@ -117,9 +116,7 @@ bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std
   const auto collect = [&](float rhoSquared) {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < count; ++i) {
-      std::uint32_t bits = 0;
-      std::memcpy(&bits, &m_distance[i], sizeof bits);  // non-negative floats order like their bits
-      m_keys[kept] = (static_cast<std::uint64_t>(bits) << 32) | m_candidates[i];
+      m_keys[kept] = distanceKey(m_distance[i], m_candidates[i]);
       kept += m_distance[i] <= rhoSquared ? 1 : 0;  // branch-free: the test is a coin toss
     }
     return kept;
@@ -136,13 +133,7 @@ bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std
   }
   m_keys.resize(kept);
   sortKeys(rhoSquared);
-  positions.resize(k);
-  squaredDistances.resize(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    const auto bits = static_cast<std::uint32_t>(m_keys[i] >> 32);
-    std::memcpy(&squaredDistances[i], &bits, sizeof bits);
-    positions[i] = static_cast<std::uint32_t>(m_keys[i] & 0xFFFFFFFFU);
-  }
+  unpackDistanceKeys(m_keys, k, positions, squaredDistances);
   return true;
 }
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <nanoflann.hpp>
 
 #include "core/grid/RadixSort.h"
+#include "core/index/DistanceKey.h"
 
 namespace lidarscope::core {
 
@@ -25,9 +25,7 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
                                                    SortedPointsAdaptor, 3, std::uint32_t>;
 
 // Collects what `pack` makes of each point within the radius: indices only (the distances are
-// not needed, and pairs would double the memory), or (float distance bits, index) keys, which
-// sort by distance then index because non-negative floats order like their bit patterns (and
-// integers sort about twice as fast as pairs).
+// not needed, and pairs would double the memory), or distance keys (DistanceKey.h).
 template <class Item, class Pack>
 class RadiusCollector {
  public:
@@ -52,12 +50,6 @@ class RadiusCollector {
   std::vector<Item>& m_out;
   Pack m_pack;
 };
-
-std::uint64_t distanceKey(float distance, std::uint32_t index) {
-  std::uint32_t bits = 0;
-  std::memcpy(&bits, &distance, sizeof bits);
-  return (static_cast<std::uint64_t>(bits) << 32) | index;
-}
 
 // Spreads the low 10 bits of v to every third bit.
 std::uint64_t spreadBits(std::uint64_t v) {
@@ -135,13 +127,7 @@ void PointIndex::radiusSortedByDistance(const Eigen::Vector3f& query, float radi
   RadiusCollector collector(radius * radius * (1.0F + 1e-6F), keys, distanceKey);
   m_tree->tree.findNeighbors(collector, query.data(), nanoflann::SearchParams(32, 0.0F, false));
   std::sort(keys.begin(), keys.end());
-  positions.resize(keys.size());
-  squaredDistances.resize(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const auto bits = static_cast<std::uint32_t>(keys[i] >> 32);
-    std::memcpy(&squaredDistances[i], &bits, sizeof bits);
-    positions[i] = static_cast<std::uint32_t>(keys[i] & 0xFFFFFFFFU);
-  }
+  unpackDistanceKeys(keys, keys.size(), positions, squaredDistances);
 }
 
 void PointIndex::nearestSorted(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& positions,

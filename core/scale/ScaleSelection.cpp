@@ -119,10 +119,10 @@ struct Selector {
     }
     used = static_cast<int>(std::lround(k));
     feature = featureAt(nb, static_cast<std::size_t>(used));
+    double curvature = curvatureOf(nb, static_cast<std::size_t>(used), feature, p);
     // Flat within the noise at the iteration's k (its curvature reads 0, so it went to the largest
     // k there is): no quadric tilts the plane, nothing to refine.
-    if (p.refineByPredictedError && feature.valid &&
-        curvatureOf(nb, static_cast<std::size_t>(used), feature, p) > 0.0) {
+    if (p.refineByPredictedError && feature.valid && curvature > 0.0) {
       nb.extendTo(index, position, std::numeric_limits<double>::infinity(), static_cast<std::size_t>(kHigh));
       const Eigen::Vector3d normal = feature.e2.cast<double>();
       const Eigen::Vector3d tangent = feature.e0.cast<double>();
@@ -131,12 +131,13 @@ struct Selector {
       if (refined != used) {
         used = refined;
         feature = featureAt(nb, static_cast<std::size_t>(used));
+        curvature = curvatureOf(nb, static_cast<std::size_t>(used), feature, p);
       }
     }
     scale.k = static_cast<std::uint16_t>(used);
     scale.iterations = static_cast<std::uint8_t>(std::min(iteration, 255));
     scale.converged = converged;
-    scale.curvature = static_cast<float>(curvatureOf(nb, static_cast<std::size_t>(used), feature, p));
+    scale.curvature = static_cast<float>(curvature);
     scale.density = static_cast<float>(nb.density(static_cast<std::size_t>(used)));
     scale.radius = static_cast<float>(nb.distance(static_cast<std::size_t>(used)));
   }
