@@ -20,7 +20,7 @@ void addScaleFlags(CLI::App& command, ScaleOptions& options) {
   command.add_option("--k-min", p.kMin, "Smallest neighbour count (default 10)");
   command.add_option("--k-max", p.kMax, "Largest neighbour count (default 200)");
   command.add_option("--k-step", p.kStep, "Eigenentropy: step of the k search (default 1)");
-  command.add_option("--max-iterations", p.maxIterations, "Mitra: iteration limit (default 20)");
+  command.add_option("--max-iterations", p.maxIterations, "Mitra: iteration limit (default 30)");
   command.add_option("--radii", p.radii, "Dimensionality: candidate radii in metres")->delimiter(',');
   command.add_option("--curvature", options.curvature, "Mitra's curvature: normal-variance|gumhold")
       ->check(CLI::IsMember({"normal-variance", "gumhold"}));

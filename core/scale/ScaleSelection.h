@@ -63,7 +63,9 @@ struct ScaleParameters {
   /// plane lost to that fixed radius; docs/benchmarks.md).
   int kMax = 200;
   int kStep = 1;  ///< eigenentropy
-  int maxIterations = 20;
+  /// 30: with k in [10, 200] the halved steps need a few more turns than with 100 (Oakland: 98.9 %
+  /// of the points converged within 20, all within 30, at no measurable cost).
+  int maxIterations = 30;
   /// Dimensionality: candidate radii (m), ascending.
   std::vector<double> radii = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0};
   double fixedRadius = 0.4;
