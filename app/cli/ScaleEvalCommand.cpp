@@ -74,7 +74,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
       "scale-eval", "Normal error of scale selections and fixed scales against ground-truth normals");
   command->add_option("input", arguments->input, "Cloud with normal_x, normal_y, normal_z")->required();
   command->add_option("--select", arguments->select,
-                      "Selections: mitra (ours: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (fixed gamma), mitra-undamped (gamma 1), eigenentropy, dimensionality")
+                      "Selections: mitra (ours: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (the seed: fixed gamma, unrefined), mitra-undamped (gamma 1, unrefined), eigenentropy, dimensionality")
       ->delimiter(',')
       ->check(CLI::IsMember({"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"}));
   command->add_option("--fixed", arguments->fixedRadii, "Fixed radii to compare (m)")->delimiter(',');
