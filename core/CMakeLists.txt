@@ -54,6 +54,7 @@ add_library(lidarscope_core STATIC
   ndt/OctomapOccupancy.cpp
   pipeline/FeaturePipeline.cpp
   playback/Playback.cpp
+  playback/SustainableRate.cpp
   playback/StreamingClassifier.cpp
   report/ReportTables.cpp
   scale/MitraRadius.cpp

@@ -12,6 +12,7 @@
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
 #include "core/playback/Playback.h"
+#include "core/playback/SustainableRate.h"
 #include "core/report/ReportTables.h"
 
 namespace lidarscope::app {
@@ -22,6 +23,7 @@ struct PlaybackArguments {
   double frameRate = 0.0;  ///< > 0: every input is one frame, arriving at this rate (Hz)
   std::string output;
   std::string method = "incremental";
+  bool findRate = false;
   core::PlaybackOptions options;
   ModelOptions model;
   CommonOptions common;
@@ -83,6 +85,39 @@ int playFrames(const PlaybackArguments& arguments, const core::PlaybackOptions& 
   }
   return 0;
 }
+// --find-rate: adaptive playbacks at rising rates, the highest with bounded latency.
+int findRate(const PlaybackArguments& arguments, const core::PlaybackOptions& options, const core::MixtureModel& model,
+             const core::PointCloud& cloud, core::TaskContext& task) {
+  const core::SustainableRate found = core::findSustainableRate(cloud, options, model, 100000.0, 5, task);
+  if (arguments.common.json) {
+    nlohmann::json probes = nlohmann::json::array();
+    for (const core::RateProbe& p : found.probes) {
+      probes.push_back({{"rate", p.rate},
+                        {"t90_ms", 1000.0 * p.t90},
+                        {"t90_second_quarter_ms", 1000.0 * p.t90Early},
+                        {"t90_last_quarter_ms", 1000.0 * p.t90Late},
+                        {"compute_s", p.computeSeconds},
+                        {"largest_chunk", p.largestChunk},
+                        {"bounded", p.bounded}});
+    }
+    const nlohmann::json summary = {{"input", arguments.inputs.front()},
+                                    {"streaming", arguments.method},
+                                    {"points", cloud.size()},
+                                    {"min_chunk", options.chunkPoints},
+                                    {"sustainable_rate", found.rate},
+                                    {"probes", probes}};
+    std::printf("%s\n", summary.dump(2).c_str());
+  } else {
+    for (const core::RateProbe& p : found.probes) {
+      std::printf("%12.0f points/s: t90 %.1f ms (second quarter %.1f, last %.1f), largest chunk %zu: %s\n", p.rate,
+                  1000.0 * p.t90, 1000.0 * p.t90Early, 1000.0 * p.t90Late, p.largestChunk,
+                  p.bounded ? "bounded" : "falls behind");
+    }
+    std::printf("highest sustainable rate (%s, adaptive chunks of at least %zu points): %.3g points/s\n",
+                arguments.method.c_str(), options.chunkPoints, found.rate);
+  }
+  return 0;
+}
 }  // namespace
 
 CommandRunner addPlaybackCommand(CLI::App& cli) {
@@ -100,6 +135,12 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--chunk", arguments->options.chunkPoints, "Points per chunk (default 1000)")
       ->check(CLI::PositiveNumber);
+  command->add_flag("--adaptive", arguments->options.adaptiveChunks,
+                    "Each update takes every point that arrived while the previous one ran (at least --chunk): "
+                    "a live system's way with a backlog");
+  command->add_flag("--find-rate", arguments->findRate,
+                    "Find the highest rate with bounded latency: adaptive playbacks from 100,000 points/s, "
+                    "doubling, then bisection (t90 of the last quarter within 1.5x that of the second + 10 ms)");
   command->add_option("--streaming", arguments->method,
                       "Support update: incremental (default), direct, default (the seed's scan along --scan-axis), "
                       "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels)")
@@ -117,6 +158,9 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     options.method = core::parseStreamingMethod(arguments->method);
     options.validate();
     auto task = makeTask(arguments->common);
+    if (arguments->findRate && (arguments->frameRate > 0.0 || !arguments->output.empty())) {
+      throw core::ParameterError("--find-rate plays one cloud many times and writes no --out; drop --frame-rate / --out");
+    }
     if (arguments->frameRate > 0.0) {
       return playFrames(*arguments, options, model, task);
     }
@@ -125,6 +169,9 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     }
     const std::string& input = arguments->inputs.front();
     auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+    if (arguments->findRate) {
+      return findRate(*arguments, options, model, read.cloud, task);
+    }
     const core::PlaybackReport report = core::playBack(read.cloud, options, model, task);
     if (!arguments->output.empty()) {
       writeVoxelTimes(arguments->output, report);
@@ -134,6 +181,7 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                                       {"streaming", arguments->method},
                                       {"rate", options.rate},
                                       {"chunk", options.chunkPoints},
+                                      {"adaptive", options.adaptiveChunks},
                                       {"points", report.points},
                                       {"voxels", report.voxels},
                                       {"classified_voxels", report.classifiedVoxels},
@@ -142,7 +190,14 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                                       {"wall_s", report.wallSeconds},
                                       {"compute_s", report.computeSeconds},
                                       {"sustainable_rate", report.sustainableRate},
-                                      {"reads", report.reads}};
+                                      {"reads", report.reads},
+                                      {"chunks", report.chunks},
+                                      {"largest_chunk", report.largestChunk},
+                                      {"phase_s",
+                                       {{"insert", report.phases.insert},
+                                        {"support", report.phases.support},
+                                        {"features", report.phases.features},
+                                        {"classes", report.phases.classes}}}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("%zu points in chunks of %zu at %g points/s (%s): %zu voxels, %zu classified; "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/common/Error.h"
 
@@ -16,12 +17,19 @@ void PlaybackOptions::validate() const {
   if (chunkPoints == 0) {
     throw ParameterError("playback: chunks need at least one point");
   }
+  if (adaptiveChunks && rate == 0.0) {
+    throw ParameterError("playback: adaptive chunks need a rate (at rate 0 every point has arrived at the start)");
+  }
 }
 
 double latencyQuantile(const std::vector<VoxelTimes>& times, double q) {
+  return latencyQuantile(times, q, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+}
+
+double latencyQuantile(const std::vector<VoxelTimes>& times, double q, double from, double to) {
   std::vector<double> latencies;
   for (const VoxelTimes& t : times) {
-    if (t.firstClassified >= 0.0) {
+    if (t.firstClassified >= 0.0 && t.created >= from && t.created < to) {
       latencies.push_back(t.firstClassified - t.created);
     }
   }
@@ -44,8 +52,15 @@ bool PlaybackSession::step() {
     return false;
   }
   const std::size_t begin = m_position;
-  const std::size_t end = std::min(m_cloud.size(), begin + m_options.chunkPoints);
   const double rate = m_options.rate;
+  std::size_t end = std::min(m_cloud.size(), begin + m_options.chunkPoints);
+  if (m_options.adaptiveChunks) {
+    // Every point that arrived (p / rate <= t) by the time the engine is free.
+    const double arrived = std::floor(m_previousFinish * rate) + 1.0;
+    if (arrived > static_cast<double>(end)) {
+      end = static_cast<std::size_t>(std::min(arrived, static_cast<double>(m_cloud.size())));
+    }
+  }
   // Arrival of point p: p / rate; as fast as possible: the chunk arrives when the engine is free.
   const auto arrival = [&](std::size_t p) { return rate > 0.0 ? static_cast<double>(p) / rate : m_previousFinish; };
   const double ready = arrival(end - 1);
@@ -58,6 +73,9 @@ bool PlaybackSession::step() {
   const double finish = std::max(ready, m_previousFinish) + compute;
   m_report.computeSeconds += compute;
   m_report.reads += update.reads;
+  m_report.phases += update.seconds;
+  ++m_report.chunks;
+  m_report.largestChunk = std::max(m_report.largestChunk, end - begin);
   if (m_report.times.capacity() < m_engine.grid().voxelCount()) {
     // As the engine's arrays: reserved address space instead of copies that touch every page.
     m_report.times.reserve(std::max<std::size_t>(2 * m_engine.grid().voxelCount(), std::size_t{1} << 22));

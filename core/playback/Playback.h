@@ -19,6 +19,10 @@ struct PlaybackOptions {
   StreamingMethod method = StreamingMethod::Incremental;
   double rate = 100000.0;         ///< points per second; 0 = as fast as possible
   std::size_t chunkPoints = 1000;  ///< 10 ms of the seed's 100,000 points/s ladar
+  /// Each update takes every point that arrived while the previous one ran (at least
+  /// chunkPoints): what a live system does with a backlog, instead of queueing fixed chunks.
+  /// Needs a rate (at 0 every point has arrived at the start).
+  bool adaptiveChunks = false;
   void validate() const;
 };
 
@@ -39,6 +43,9 @@ struct PlaybackReport {
   /// Points per second of compute: the highest rate at which the queue does not grow.
   double sustainableRate = 0.0;
   std::uint64_t reads = 0;
+  ChunkPhases phases;  ///< the chunks' compute seconds by phase
+  std::size_t chunks = 0;
+  std::size_t largestChunk = 0;  ///< points
   std::vector<VoxelTimes> times;  ///< per voxel of the final grid
 };
 
@@ -105,7 +112,9 @@ class FramePlayer {
   VoxelClasses m_classes;
 };
 
-/// The latency quantile q in [0, 1] (seconds) of the voxels classified at least once.
+/// The latency quantile q in [0, 1] (seconds) of the voxels classified at least once; with a
+/// creation window, of those created in [from, to) only.
 double latencyQuantile(const std::vector<VoxelTimes>& times, double q);
+double latencyQuantile(const std::vector<VoxelTimes>& times, double q, double from, double to);
 
 }  // namespace lidarscope::core

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <string>
 #include <tuple>
 
@@ -48,10 +49,11 @@ StreamingMethod parseStreamingMethod(std::string_view name) {
 }
 
 template <typename OnCells>
-void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, OnCells&& onCells) {
-  m_rows.window(0, centre.j, centre.k, m_halfWidth, m_window);
-  for (const RowIndex::Row* row : m_window) {
-    ++m_update.reads;
+void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, RunScratch& scratch,
+                                          OnCells&& onCells) const {
+  m_rows.window(0, centre.j, centre.k, m_halfWidth, scratch.window);
+  for (const RowIndex::Row* row : scratch.window) {
+    ++scratch.reads;
     if (row == nullptr) {
       continue;
     }
@@ -62,16 +64,16 @@ void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t l
     }
     if (end != begin) {
       const auto n = static_cast<std::size_t>(end - begin);
-      m_update.reads += n;
+      scratch.reads += n;
       onCells(&*begin, n);
     }
   }
 }
 
 template <typename OnVoxel>
-void StreamingClassifier::visitCube(const VoxelKey& c, OnVoxel&& onVoxel) {
+void StreamingClassifier::visitCube(const VoxelKey& c, RunScratch& scratch, OnVoxel&& onVoxel) const {
   const int h = m_halfWidth;
-  forCellsInReach(c, c.i - h, c.i + h, [&](const RowIndex::Entry* cells, std::size_t n) {
+  forCellsInReach(c, c.i - h, c.i + h, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
     for (std::size_t q = 0; q < n; ++q) {
       onVoxel(cells[q].voxel);
     }
@@ -107,16 +109,11 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   if (count == 0) {
     return m_update;
   }
-  // The moments of the existing voxels this chunk will touch, before it (incremental only).
-  ++m_generation;
-  m_before.clear();
-  if (m_method == StreamingMethod::Incremental) {
-    for (std::size_t p = 0; p < count; ++p) {
-      if (const auto v = m_grid.find(m_grid.keyOf({x[p], y[p], z[p]})); v && mark(*v)) {
-        m_before.emplace_back(*v, m_grid.fixedMoments(*v));
-      }
-    }
-  }
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point from, Clock::time_point to) {
+    return std::chrono::duration<double>(to - from).count();
+  };
+  const Clock::time_point started = Clock::now();
   const std::size_t firstPoint = m_grid.pointCount();
   // Address space for a few million voxels and points up front (at most one new voxel per point):
   // growing by copying would touch every page again (about 2.5 ms per MB here); reserved pages
@@ -130,6 +127,9 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     reserveHuge(m_classes.label, room);
     reserveHuge(m_classes.confidence, room);
     reserveHuge(m_stamp, room);
+    if (m_method == StreamingMethod::Incremental) {
+      reserveHuge(m_deltaSlot, room);
+    }
     m_rows.reserve(room);
   }
   const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
@@ -144,17 +144,35 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   m_stamp.resize(voxels, 0);
   m_update.newVoxels = voxels - firstNew;
 
-  // Touched voxels: every voxel that received a point (new ones included).
+  // Touched voxels: every voxel that received a point (new ones included). The incremental
+  // method also sums the chunk's points of each old one: its moment change, exactly what the
+  // grid added (the same quantised points, ring arithmetic).
   ++m_generation;
-  std::vector<std::uint32_t> touched;
+  std::vector<std::uint32_t>& touched = m_touched;
+  touched.clear();
+  m_deltas.clear();
+  const bool incremental = m_method == StreamingMethod::Incremental;
+  if (incremental) {
+    m_deltaSlot.resize(voxels);
+  }
   for (std::size_t p = firstPoint; p < m_grid.pointCount(); ++p) {
     const std::uint32_t v = m_grid.pointVoxel()[p];
     if (mark(v)) {
       touched.push_back(v);
+      if (incremental && v < firstNew) {
+        m_deltaSlot[v] = static_cast<std::uint32_t>(m_deltas.size());
+        m_deltas.emplace_back();
+      }
+    }
+    if (incremental && v < firstNew) {
+      const std::size_t q = p - firstPoint;
+      m_deltas[m_deltaSlot[v]].add(m_grid.quantize({x[q], y[q], z[q]}));
     }
   }
   m_update.touchedVoxels = touched.size();
 
+  const Clock::time_point inserted = Clock::now();
+  m_update.seconds.insert = seconds(started, inserted);
   // Dirty voxels: occupied voxels whose cube holds a touched voxel (the cube is symmetric).
   ++m_generation;
   if (m_method == StreamingMethod::Incremental) {
@@ -168,12 +186,16 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     } else {
       for (std::uint32_t u : m_update.dirty) {
         FixedMoments sums;
-        visitCube(m_grid.key(u), [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+        visitCube(m_grid.key(u), m_scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
         m_sums[u] = sums;
       }
     }
   }
+  // Reads of the sequential paths (the incremental one adds its own).
+  m_update.reads += m_scratch.reads;
+  m_scratch.reads = 0;
   m_update.dirtyVoxels = m_update.dirty.size();
+  m_update.seconds.support = seconds(inserted, Clock::now());
   updateFeatures();
   return m_update;
 }
@@ -266,7 +288,7 @@ void StreamingClassifier::scanSums() {
       continue;
     }
     FixedMoments sums;
-    visitCube(m_grid.key(u), [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+    visitCube(m_grid.key(u), m_scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
     m_sums[u] = sums;
   }
 }
@@ -277,35 +299,105 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   // run's (2h+1)^2 neighbouring rows (from the row index: one lookup per row, no probes of empty
   // cells) is visited once, and a window over the run's prefix sums gives the change it
   // receives. New voxels sum their own cubes from the same cells (prefix sums along each row).
-  const int h = m_halfWidth;
   // Rows along x, as for the other methods. Choosing per chunk the axis that leaves the fewest runs
   // read 25 % fewer cells on Oakland (17.1M against 22.5M) but its three sorts cost more: 10 %
   // slower, and it needed a row index along all three axes.
-  struct Item {
-    VoxelKey key;
-    std::uint32_t voxel;
-    bool isNew;
-    FixedMoments delta;
-  };
-  std::vector<Item> items;
-  items.reserve(touched.size());
-  std::size_t b = 0;
+  std::vector<TouchedVoxel>& items = m_touchedItems;
+  items.clear();
   for (std::uint32_t t : touched) {
-    Item item{m_grid.key(t), t, t >= firstNew, m_grid.fixedMoments(t)};
-    if (!item.isNew) {
-      // Both passes walk the chunk's points in order and keep first visits, so the old touched
-      // voxels come in m_before's order.
-      item.delta -= m_before[b++].second;
-    }
-    items.push_back(item);
+    const bool isNew = t >= firstNew;
+    items.push_back({m_grid.key(t), t, isNew, isNew ? m_grid.fixedMoments(t) : m_deltas[m_deltaSlot[t]]});
   }
-  std::sort(items.begin(), items.end(), [](const Item& p, const Item& q) {
+  std::sort(items.begin(), items.end(), [](const TouchedVoxel& p, const TouchedVoxel& q) {
     return std::tie(p.key.k, p.key.j, p.key.i) < std::tie(q.key.k, q.key.j, q.key.i);
   });
-  std::vector<FixedMoments> prefix;
-  std::vector<FixedMoments> own;
+  m_runBounds.clear();
   for (std::size_t r0 = 0; r0 < items.size();) {
-    const std::size_t r1 = runEnd(items.size(), r0, [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
+    m_runBounds.push_back(static_cast<std::uint32_t>(r0));
+    r0 = runEnd(items.size(), r0, [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
+  }
+  m_runBounds.push_back(static_cast<std::uint32_t>(items.size()));
+  const std::size_t runs = m_runBounds.size() - 1;
+  std::vector<std::uint32_t>& order = m_slabRuns;
+  order.resize(runs);
+  for (std::size_t r = 0; r < runs; ++r) {
+    order[r] = static_cast<std::uint32_t>(r);
+  }
+  if (items.size() < kParallelDirtyVoxels) {
+    updateRuns(order.data(), runs, firstNew, m_scratch);
+    m_update.dirty.swap(m_scratch.dirty);
+    m_scratch.dirty.clear();
+    m_update.reads += m_scratch.reads;
+    m_scratch.reads = 0;
+    return;
+  }
+  // Big chunks: slabs of 2h + 1 layers (along y or z, whichever the runs spread over more). A run
+  // writes only to cells within h layers of its own, so slabs two apart never write the same
+  // cell: the even slabs run in parallel, then the odd ones. The split depends on the chunk alone,
+  // so 1 and 2 threads give the same result, the dirty voxels listed in slab order.
+  const std::int32_t width = 2 * m_halfWidth + 1;
+  std::int32_t low[2] = {INT32_MAX, INT32_MAX};
+  std::int32_t high[2] = {INT32_MIN, INT32_MIN};
+  for (std::size_t r = 0; r < runs; ++r) {
+    const VoxelKey& key = items[m_runBounds[r]].key;
+    low[0] = std::min(low[0], key.j);
+    high[0] = std::max(high[0], key.j);
+    low[1] = std::min(low[1], key.k);
+    high[1] = std::max(high[1], key.k);
+  }
+  const int axis = static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0] ? 1 : 0;
+  const auto slabOf = [&](std::size_t r) {
+    const VoxelKey& key = items[m_runBounds[r]].key;
+    return static_cast<std::size_t>(((axis == 1 ? key.k : key.j) - static_cast<std::int64_t>(low[axis])) / width);
+  };
+  const std::size_t slabs = static_cast<std::size_t>((static_cast<std::int64_t>(high[axis]) - low[axis]) / width) + 1;
+  // Runs grouped by slab (a counting sort, stable: each slab keeps the runs' (k, j, i) order).
+  m_slabStart.assign(slabs + 1, 0);
+  for (std::size_t r = 0; r < runs; ++r) {
+    ++m_slabStart[slabOf(r) + 1];
+  }
+  for (std::size_t s = 0; s < slabs; ++s) {
+    m_slabStart[s + 1] += m_slabStart[s];
+  }
+  {
+    std::vector<std::uint32_t> next(m_slabStart.begin(), m_slabStart.end() - 1);
+    for (std::size_t r = 0; r < runs; ++r) {
+      order[next[slabOf(r)]++] = static_cast<std::uint32_t>(r);
+    }
+  }
+  m_update.slabs = slabs;
+  if (m_slabScratch.size() < slabs) {
+    m_slabScratch.resize(slabs);
+  }
+  for (std::size_t parity = 0; parity < 2; ++parity) {
+    const std::size_t count = (slabs + 1 - parity) / 2;  // slabs parity, parity + 2, ...
+    parallelChunks(count, 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c) {
+        const std::size_t s = parity + 2 * c;
+        updateRuns(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s], firstNew, m_slabScratch[s]);
+      }
+    });
+  }
+  for (std::size_t parity = 0; parity < 2; ++parity) {
+    for (std::size_t s = parity; s < slabs; s += 2) {
+      RunScratch& scratch = m_slabScratch[s];
+      m_update.dirty.insert(m_update.dirty.end(), scratch.dirty.begin(), scratch.dirty.end());
+      scratch.dirty.clear();
+      m_update.reads += scratch.reads;
+      scratch.reads = 0;
+    }
+  }
+}
+
+void StreamingClassifier::updateRuns(const std::uint32_t* runs, std::size_t count, std::uint32_t firstNew,
+                                     RunScratch& scratch) {
+  const int h = m_halfWidth;
+  const std::vector<TouchedVoxel>& items = m_touchedItems;
+  std::vector<FixedMoments>& prefix = scratch.prefix;
+  std::vector<FixedMoments>& own = scratch.own;
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t r0 = m_runBounds[runs[c]];
+    const std::size_t r1 = m_runBounds[runs[c] + 1];
     const std::size_t m = r1 - r0;
     prefix.assign(m + 1, FixedMoments{});
     bool anyNew = false;
@@ -317,7 +409,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     const std::int32_t lo = items[r0].key.i - h;
     const std::int32_t hi = items[r1 - 1].key.i + h;
     own.assign(anyNew ? m : 0, FixedMoments{});
-    forCellsInReach(items[r0].key, lo, hi, [&](const RowIndex::Entry* begin, std::size_t n) {
+    forCellsInReach(items[r0].key, lo, hi, scratch, [&](const RowIndex::Entry* begin, std::size_t n) {
       const RowIndex::Entry* const end = begin + n;
       std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
       std::size_t e = 0;
@@ -335,14 +427,14 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
             m_sums[cell->voxel] += change;
           }
           if (mark(cell->voxel)) {
-            m_update.dirty.push_back(cell->voxel);
+            scratch.dirty.push_back(cell->voxel);
           }
         }
       }
       if (anyNew) {
         // New voxels sum their cubes from the same cells.
         sweepRow(begin, n, m, [&](std::size_t q) { return items[r0 + q].key.i; },
-                 [&](std::size_t q) { return items[r0 + q].isNew; }, own.data());
+                 [&](std::size_t q) { return items[r0 + q].isNew; }, own.data(), scratch.cellPrefix);
       }
     });
     for (std::size_t q = 0; q < own.size(); ++q) {
@@ -350,19 +442,18 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
         m_sums[items[r0 + q].voxel] = own[q];
       }
     }
-    r0 = r1;
   }
 }
 
 template <typename Centre, typename Wanted>
 void StreamingClassifier::sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre,
-                                   Wanted&& wanted, FixedMoments* sums) {
+                                   Wanted&& wanted, FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const {
   const int h = m_halfWidth;
-  m_cellPrefix.resize(n + 1);
-  m_cellPrefix[0] = FixedMoments{};
+  cellPrefix.resize(n + 1);
+  cellPrefix[0] = FixedMoments{};
   for (std::size_t i = 0; i < n; ++i) {
-    m_cellPrefix[i + 1] = m_cellPrefix[i];
-    m_cellPrefix[i + 1] += m_grid.fixedMoments(begin[i].voxel);
+    cellPrefix[i + 1] = cellPrefix[i];
+    cellPrefix[i + 1] += m_grid.fixedMoments(begin[i].voxel);
   }
   std::size_t j0 = 0;  // cells within h of the centre: [j0, j1)
   std::size_t j1 = 0;
@@ -375,8 +466,8 @@ void StreamingClassifier::sweepRow(const RowIndex::Entry* begin, std::size_t n, 
       ++j1;
     }
     if (wanted(q)) {
-      sums[q] += m_cellPrefix[j1];
-      sums[q] -= m_cellPrefix[j0];
+      sums[q] += cellPrefix[j1];
+      sums[q] -= cellPrefix[j0];
     }
   }
 }
@@ -392,7 +483,7 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
     const VoxelKey& first = m_grid.key(order[r0]);
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    forCellsInReach(first, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
+    forCellsInReach(first, lo, hi, m_scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
       std::size_t a = r0;  // the first run voxel not left of the cell's reach
       for (std::size_t q = 0; q < n; ++q) {
         while (a < r1 && m_grid.key(order[a]).i < cells[q].at - h) {
@@ -442,9 +533,9 @@ void StreamingClassifier::fastSums() {
     sums.assign(m, FixedMoments{});
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    forCellsInReach(first, lo, hi, [&](const RowIndex::Entry* cells, std::size_t n) {
+    forCellsInReach(first, lo, hi, m_scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
       sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
-               [](std::size_t) { return true; }, sums.data());
+               [](std::size_t) { return true; }, sums.data(), m_scratch.cellPrefix);
     });
     for (std::size_t q = 0; q < m; ++q) {
       m_sums[order[r0 + q]] = sums[q];
@@ -454,6 +545,7 @@ void StreamingClassifier::fastSums() {
 }
 
 void StreamingClassifier::updateFeatures() {
+  const auto started = std::chrono::steady_clock::now();
   const auto& dirty = m_update.dirty;
   m_scratchFeatures.resize(dirty.size());
   // Each voxel on its own, so any split over threads gives the same result; small chunks stay on
@@ -473,6 +565,8 @@ void StreamingClassifier::updateFeatures() {
       m_scratchFeatures[d] = f;
     }
   });
+  const auto featured = std::chrono::steady_clock::now();
+  m_update.seconds.features = std::chrono::duration<double>(featured - started).count();
   classifyByMixtures(m_model, m_scratchFeatures, m_model.usePriors, threads, m_scratchClasses);
   m_update.classified.resize(dirty.size());
   for (std::size_t d = 0; d < dirty.size(); ++d) {
@@ -480,6 +574,7 @@ void StreamingClassifier::updateFeatures() {
     m_classes.confidence[dirty[d]] = m_scratchClasses.confidence[d];
     m_update.classified[d] = m_scratchClasses.label[d] != kUnknownClass ? 1 : 0;
   }
+  m_update.seconds.classes = std::chrono::duration<double>(std::chrono::steady_clock::now() - featured).count();
 }
 
 }  // namespace lidarscope::core

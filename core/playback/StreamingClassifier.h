@@ -35,6 +35,21 @@ enum class StreamingMethod {
 std::string_view streamingMethodName(StreamingMethod method) noexcept;
 StreamingMethod parseStreamingMethod(std::string_view name);
 
+/// Wall seconds of a chunk's phases (what the playback report sums up).
+struct ChunkPhases {
+  double insert = 0.0;    ///< grid, row index, touched voxels
+  double support = 0.0;   ///< dirty voxels and their support sums
+  double features = 0.0;  ///< eigen decompositions
+  double classes = 0.0;   ///< mixture classification
+  ChunkPhases& operator+=(const ChunkPhases& o) {
+    insert += o.insert;
+    support += o.support;
+    features += o.features;
+    classes += o.classes;
+    return *this;
+  }
+};
+
 struct ChunkUpdate {
   std::size_t points = 0;
   std::size_t newVoxels = 0;
@@ -42,6 +57,8 @@ struct ChunkUpdate {
   std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
   std::uint64_t reads = 0;        ///< row lookups plus occupied cells visited
   std::size_t reused = 0;         ///< scans: dirty voxels whose sums came from a computed neighbour
+  std::size_t slabs = 0;          ///< incremental: slabs of layers updated in parallel (0: one pass)
+  ChunkPhases seconds;
   /// Dirty voxels, and for each whether it now has a class (support >= min points).
   std::vector<std::uint32_t> dirty;
   std::vector<std::uint8_t> classified;
@@ -66,15 +83,35 @@ class StreamingClassifier {
   void updateFeatures();
   /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
+  /// What one worker needs to process runs of voxels: the row window, prefix sums, the voxels it
+  /// marked dirty and its reads.
+  struct RunScratch {
+    std::vector<const RowIndex::Row*> window;
+    std::vector<FixedMoments> cellPrefix;
+    std::vector<FixedMoments> prefix;
+    std::vector<FixedMoments> own;
+    std::vector<std::uint32_t> dirty;
+    std::uint64_t reads = 0;
+  };
+  /// A touched voxel of the incremental method: its key, whether it is new, its moment change.
+  struct TouchedVoxel {
+    VoxelKey key;
+    std::uint32_t voxel;
+    bool isNew;
+    FixedMoments delta;
+  };
   /// onCells(cells, n) for the occupied cells within [lo, hi] (along x) of each of the (2h+1)^2 x
   /// rows around `centre` that has any; counts each row and cell as a read.
   template <typename OnCells>
-  void forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, OnCells&& onCells);
+  void forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, RunScratch& scratch,
+                       OnCells&& onCells) const;
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>
-  void visitCube(const VoxelKey& centre, OnVoxel&& onVoxel);
+  void visitCube(const VoxelKey& centre, RunScratch& scratch, OnVoxel&& onVoxel) const;
   /// Incremental method: updates the sums of old voxels and sums new ones (row runs).
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
+  /// The incremental update of the runs [r0, r1) of m_touchedItems listed in `runs`.
+  void updateRuns(const std::uint32_t* runs, std::size_t count, std::uint32_t firstNew, RunScratch& scratch);
   /// Marks dirty every occupied voxel within the cube of a touched one (all methods but
   /// Incremental, which marks while it updates).
   void markAround(const std::vector<std::uint32_t>& touched);
@@ -91,7 +128,7 @@ class StreamingClassifier {
   /// pass: prefix sums over the cells and a window that only moves forward.
   template <typename Centre, typename Wanted>
   void sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre, Wanted&& wanted,
-                FixedMoments* sums);
+                FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const;
 
   AnalysisSettings m_settings;
   StreamingMethod m_method;
@@ -103,13 +140,22 @@ class StreamingClassifier {
   std::vector<FixedMoments> m_sums;
   std::vector<EigenFeature> m_features;
   VoxelClasses m_classes;
-  // Per chunk: generation stamps for de-duplication, the moments of touched voxels before it.
+  // Per chunk: generation stamps for de-duplication.
   std::vector<std::uint32_t> m_stamp;
   std::uint32_t m_generation = 0;
-  std::vector<std::pair<std::uint32_t, FixedMoments>> m_before;
+  std::vector<std::uint32_t> m_touched;
+  /// Incremental: the chunk's moment change of each old touched voxel, at m_deltaSlot[voxel].
+  std::vector<FixedMoments> m_deltas;
+  std::vector<std::uint32_t> m_deltaSlot;
   ChunkUpdate m_update;
-  std::vector<FixedMoments> m_cellPrefix;
-  std::vector<const RowIndex::Row*> m_window;
+  RunScratch m_scratch;  ///< the calling thread's
+  // Incremental method: the chunk's touched voxels sorted into runs along x rows (start and end
+  // in m_touchedItems), and per slab of layers its runs and scratch (big chunks run in parallel).
+  std::vector<TouchedVoxel> m_touchedItems;
+  std::vector<std::uint32_t> m_runBounds;
+  std::vector<std::uint32_t> m_slabRuns;
+  std::vector<std::uint32_t> m_slabStart;
+  std::vector<RunScratch> m_slabScratch;
   std::vector<std::uint32_t> m_runOrder;
   std::vector<FixedMoments> m_fastSums;
   std::vector<EigenFeature> m_scratchFeatures;

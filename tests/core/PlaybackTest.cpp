@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/classify/MixtureClassifier.h"
 #include "core/common/Resources.h"
 #include "core/common/Error.h"
 #include "core/io/CloudIo.h"
 #include "core/playback/Playback.h"
 #include "core/playback/StreamingClassifier.h"
+#include "core/playback/SustainableRate.h"
 #include "core/support/SupportSums.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
@@ -23,15 +26,32 @@ PointCloud scene() {
   return cloud;
 }
 
-void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::size_t chunk) {
+/// The scene turned on its side (y and z swapped): a wall, whose rows spread over layers (z).
+PointCloud wallScene() {
+  const PointCloud ground = scene();
+  PointCloud wall;
+  wall.resize(ground.size());
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    const Eigen::Vector3d p = ground.worldPoint(i);
+    wall.setWorldPoint(i, Eigen::Vector3d(p.x(), p.z(), p.y()));
+  }
+  return wall;
+}
+
+/// Streams `cloud` in chunks and compares everything with the batch result; returns the most
+/// slabs a chunk was split into.
+std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::size_t chunk, int threads = 0) {
   AnalysisSettings settings;
   settings.voxelSize = 0.1;
   settings.supportRadius = 0.3;
+  settings.threads = threads;
   const MixtureModel model = MixtureModel::load(defaultModelPath());
   StreamingClassifier stream(settings, method, model);
+  std::size_t slabs = 0;
   for (std::size_t begin = 0; begin < cloud.size(); begin += chunk) {
     const std::size_t n = std::min(chunk, cloud.size() - begin);
-    stream.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, n);
+    slabs = std::max(slabs, stream.ingest(cloud.x().data() + begin, cloud.y().data() + begin,
+                                          cloud.z().data() + begin, n).slabs);
   }
   VoxelGrid batch(settings.voxelSize);
   batch.build(cloud);
@@ -44,18 +64,24 @@ void expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::siz
   computeEigenFeatures(batch, sums, settings.minSupportPoints, 1, features);
   VoxelClasses classes;
   classifyByMixtures(model, features, model.usePriors, 1, classes);
-  ASSERT_EQ(stream.grid().voxelCount(), batch.voxelCount());
+  EXPECT_EQ(stream.grid().voxelCount(), batch.voxelCount());
+  if (stream.grid().voxelCount() != batch.voxelCount()) {
+    return slabs;
+  }
   for (std::size_t v = 0; v < batch.voxelCount(); ++v) {
     const auto s = stream.grid().find(batch.key(v));
-    ASSERT_TRUE(s);
-    ASSERT_EQ(stream.grid().fixedMoments(*s), batch.fixedMoments(v));
-    ASSERT_EQ(stream.supportSums()[*s], sums.sums[v]) << streamingMethodName(method) << " voxel " << v;
-    ASSERT_EQ(stream.features()[*s].valid, features[v].valid);
+    EXPECT_TRUE(s);
+    if (!s || stream.grid().fixedMoments(*s) != batch.fixedMoments(v) || stream.supportSums()[*s] != sums.sums[v] ||
+        stream.features()[*s].valid != features[v].valid) {
+      ADD_FAILURE() << streamingMethodName(method) << ": voxel " << v << " differs from the batch result";
+      return slabs;
+    }
     if (features[v].valid) {
       EXPECT_EQ(stream.features()[*s].lambda[0], features[v].lambda[0]);
       EXPECT_EQ(stream.classes().label[*s], classes.label[v]);
     }
   }
+  return slabs;
 }
 
 TEST(Streaming, IncrementalEqualsBatch) {
@@ -69,11 +95,24 @@ TEST(Streaming, IncrementalEqualsBatch) {
   }
 }
 
+TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
+  // Chunks of more than 4096 touched voxels are split into slabs of layers (along y for the
+  // ground, along z for the wall) updated two at a time: 1 and 2 threads, both slab axes.
+  for (const PointCloud& cloud : {scene(), wallScene()}) {
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE("threads " + std::to_string(threads));
+      EXPECT_GT(expectSameAsBatch(cloud, StreamingMethod::Incremental, cloud.size(), threads), 1U);
+      expectSameAsBatch(cloud, StreamingMethod::Incremental, 5000, threads);
+    }
+  }
+}
+
 TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   const std::string path = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
   LIDARSCOPE_REQUIRE_SHARED(path);
   const PointCloud cloud = io::readCloud(path).cloud;
   expectSameAsBatch(cloud, StreamingMethod::Incremental, 1000);
+  EXPECT_GT(expectSameAsBatch(cloud, StreamingMethod::Incremental, 30000, 2), 1U);  // slabs in parallel
   expectSameAsBatch(cloud, StreamingMethod::DefaultScan, 1000);
   expectSameAsBatch(cloud, StreamingMethod::OptimizedScan, 1000);
   expectSameAsBatch(cloud, StreamingMethod::Fast, 1000);
@@ -134,6 +173,32 @@ TEST(Playback, LatenciesAreOrderedAndBounded) {
   EXPECT_GE(report.wallSeconds, static_cast<double>(cloud.size() - 1) / options.rate);
   options.chunkPoints = 0;
   EXPECT_THROW(playBack(cloud, options, model), ParameterError);
+  options.chunkPoints = 500;
+  options.adaptiveChunks = true;
+  options.rate = 0.0;
+  EXPECT_THROW(playBack(cloud, options, model), ParameterError) << "adaptive chunks need a rate";
+}
+
+// Adaptive chunks take the whole backlog: at a rate no engine keeps up with, everything after the
+// first chunk has arrived when it is done, and the second chunk holds it all.
+TEST(Playback, AdaptiveChunksTakeTheBacklog) {
+  const PointCloud cloud = scene();
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  PlaybackOptions options;
+  options.settings.supportRadius = 0.3;
+  options.chunkPoints = 500;
+  options.rate = 1e12;
+  options.adaptiveChunks = true;
+  const PlaybackReport adaptive = playBack(cloud, options, model);
+  EXPECT_EQ(adaptive.chunks, 2U);
+  EXPECT_EQ(adaptive.largestChunk, cloud.size() - 500);
+  // A slow sensor: the engine waits, each chunk is the minimum (the last one may be short).
+  options.rate = 100.0;
+  const PlaybackReport idle = playBack(cloud, options, model);
+  EXPECT_EQ(idle.chunks, (cloud.size() + 499) / 500);
+  EXPECT_EQ(idle.largestChunk, 500U);
+  EXPECT_EQ(idle.voxels, adaptive.voxels);
+  EXPECT_EQ(idle.classifiedVoxels, adaptive.classifiedVoxels);
 }
 
 // The window steps a session, seeks by replaying: its state at a point count is the batch's.
@@ -199,6 +264,64 @@ TEST(Playback, LatencyQuantilesOfKnownTimes) {
   EXPECT_NEAR(latencyQuantile(times, 0.5), 0.05, 1e-12);
   EXPECT_NEAR(latencyQuantile(times, 0.9), 0.09, 1e-12);
   EXPECT_NEAR(latencyQuantile(times, 1.0), 0.10, 1e-12);
+  // By creation time: only the voxels created in [from, to).
+  times.push_back({5.0, 5.5, 5.5});
+  times.push_back({6.0, 6.2, 6.2});
+  EXPECT_NEAR(latencyQuantile(times, 1.0, 4.0, 7.0), 0.5, 1e-12);
+  EXPECT_NEAR(latencyQuantile(times, 0.5, 4.0, 7.0), 0.2, 1e-12);
+  EXPECT_NEAR(latencyQuantile(times, 1.0, 0.0, 5.0), 0.10, 1e-12) << "created at 5.0 is outside [0, 5)";
+  EXPECT_EQ(latencyQuantile(times, 0.9, 7.0, 8.0), 0.0) << "none created then";
+}
+
+TEST(SustainableRate, BoundedMeansTheLateLatencyDidNotGrow) {
+  RateProbe probe;
+  probe.t90Early = 0.020;
+  probe.t90Late = 0.040;  // 1.5 x 20 + 10 ms
+  EXPECT_TRUE(latencyBounded(probe));
+  probe.t90Late = 0.0401;
+  EXPECT_FALSE(latencyBounded(probe));
+}
+
+// The search against a fake engine that keeps up to 731,000 points/s: doubling from 100,000 brackets
+// it in [400,000, 800,000), each bisection halves the bracket's log-ratio.
+TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
+  const double limit = 731000.0;
+  const auto fake = [&](double rate) {
+    RateProbe p;
+    p.rate = rate;
+    p.bounded = rate <= limit;
+    return p;
+  };
+  const SustainableRate found = searchSustainableRate(fake, 100000.0, 5);
+  ASSERT_EQ(found.probes.size(), 4U + 5U) << "100k, 200k, 400k, 800k, then five bisections";
+  EXPECT_LE(found.rate, limit);
+  EXPECT_GE(found.rate, limit / std::pow(2.0, 1.0 / 32.0));
+  EXPECT_TRUE(found.probes.front().bounded);
+  EXPECT_FALSE(found.probes[3].bounded);
+  EXPECT_DOUBLE_EQ(found.probes[3].rate, 800000.0);
+  // Nothing sustained: rate 0; everything: stops after 24 doublings.
+  EXPECT_EQ(searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, false}; }, 1e5, 5).rate, 0.0);
+  const SustainableRate all = searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, true}; }, 1e5, 0);
+  EXPECT_EQ(all.probes.size(), 24U);
+  EXPECT_THROW(searchSustainableRate(fake, 0.0, 5), ParameterError);
+}
+
+// The real search on a small scene: it ends on a bounded probe, and a faster one it tried was not.
+TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
+  const PointCloud cloud = scene();
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  PlaybackOptions options;
+  options.settings.supportRadius = 0.3;
+  options.chunkPoints = 200;
+  const SustainableRate found = findSustainableRate(cloud, options, model, 1e5, 2);
+  ASSERT_GT(found.rate, 0.0);
+  bool sawBounded = false;
+  for (const RateProbe& p : found.probes) {
+    EXPECT_GE(p.largestChunk, 200U);
+    EXPECT_GE(p.t90, 0.0);
+    sawBounded = sawBounded || (p.rate == found.rate && p.bounded);
+  }
+  EXPECT_TRUE(sawBounded);
 }
 
 }  // namespace

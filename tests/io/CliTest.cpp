@@ -417,6 +417,30 @@ TEST(Cli, PlaybackReportsLatencyPerVoxel) {
   EXPECT_NE(two.err.find("--frame-rate"), std::string::npos) << two.err;
 }
 
+TEST(Cli, PlaybackFindsTheHighestSustainableRate) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(3000, 5, 5, 0.01, 73));
+  const CliRun run = runCli("playback --json --find-rate --chunk 200 " + dir + "/ground.pcd");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  const double rate = summary["sustainable_rate"].get<double>();
+  EXPECT_GE(rate, 100000.0);
+  bool found = false;
+  for (const auto& probe : summary["probes"]) {
+    found = found || (probe["rate"].get<double>() == rate && probe["bounded"].get<bool>());
+  }
+  EXPECT_TRUE(found) << "the rate reported is a bounded probe";
+  const CliRun adaptive = runCli("playback --json --adaptive --rate 1e9 --chunk 200 " + dir + "/ground.pcd");
+  ASSERT_EQ(adaptive.exitCode, 0) << adaptive.err;
+  EXPECT_EQ(nlohmann::json::parse(adaptive.out)["chunks"], 2) << "the second chunk takes the backlog";
+  const CliRun noRate = runCli("playback --adaptive --rate 0 " + dir + "/ground.pcd");
+  EXPECT_NE(noRate.exitCode, 0);
+  EXPECT_NE(noRate.err.find("rate"), std::string::npos) << noRate.err;
+  const CliRun withOut = runCli("playback --find-rate --out " + dir + "/t.csv " + dir + "/ground.pcd");
+  EXPECT_NE(withOut.exitCode, 0);
+  EXPECT_NE(withOut.err.find("--out"), std::string::npos) << withOut.err;
+}
+
 TEST(Cli, PlaybackFrameByFrameTimesEachFrame) {
   const std::string dir = lidarscope::test::makeTempDir();
   lidarscope::core::io::writeCloud(dir + "/a.pcd", lidarscope::test::flatGround(4000, 6, 6, 0.01, 72));

@@ -1,0 +1,45 @@
+#pragma once
+// The highest rate a playback sustains: played with adaptive chunks (each update takes the whole
+// backlog), a rate is sustained when the latency stays bounded over the run, i.e. the voxels
+// created late in the stream wait no longer than those created early. Found by doubling, then
+// bisection on a log scale.
+
+#include <functional>
+#include <vector>
+
+#include "core/playback/Playback.h"
+
+namespace lidarscope::core {
+
+/// One playback at a trial rate.
+struct RateProbe {
+  double rate = 0.0;      ///< points per second
+  double t90 = 0.0;       ///< seconds, every voxel
+  double t90Early = 0.0;  ///< voxels created in the second quarter of the stream
+  double t90Late = 0.0;   ///< voxels created in its last quarter
+  double computeSeconds = 0.0;
+  std::size_t largestChunk = 0;
+  bool bounded = false;
+};
+
+struct SustainableRate {
+  double rate = 0.0;  ///< the highest bounded rate probed (0: even the lowest was not)
+  std::vector<RateProbe> probes;  ///< in the order played
+};
+
+/// Bounded: t90 of the last quarter <= 1.5 x t90 of the second quarter + 10 ms (falling behind
+/// makes the late latencies grow with the run; the first quarter holds the start-up).
+bool latencyBounded(const RateProbe& probe);
+
+/// The search: `play(rate)` from `lowest` up, doubling while bounded (at most 24 times), then
+/// `refinements` bisection steps (geometric means) between the last bounded and the first not.
+SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
+                                      int refinements);
+
+/// The search over adaptive playbacks of `cloud` (options.rate ignored, adaptive chunks forced).
+/// Cancellable, progress "sustainable rate".
+SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
+                                    double lowest = 100000.0, int refinements = 5,
+                                    TaskContext& task = TaskContext::none());
+
+}  // namespace lidarscope::core
