@@ -2,6 +2,7 @@
 add_library(lidarscope_core STATIC
   common/Error.cpp
   common/HugePages.cpp
+  common/PagePrefaulter.cpp
   common/Parallel.cpp
   common/ParsePoint.cpp
   common/Resources.cpp

@@ -80,7 +80,9 @@ bool PlaybackSession::step() {
     // As the engine's arrays: reserved address space instead of copies that touch every page.
     m_report.times.reserve(std::max<std::size_t>(2 * m_engine.grid().voxelCount(), std::size_t{1} << 22));
   }
+  const std::size_t grown = m_engine.grid().voxelCount() - m_report.times.size();
   m_report.times.resize(m_engine.grid().voxelCount());
+  m_engine.prefaulter().requestAhead(m_report.times, std::max(3 * grown, (std::size_t{2} << 20) / sizeof(VoxelTimes)));
   // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
   m_dated.assign(m_engine.grid().voxelCount() - firstNewVoxel, 0);
   for (std::size_t p = firstPoint; p < m_engine.grid().pointCount(); ++p) {

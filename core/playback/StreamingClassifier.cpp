@@ -95,6 +95,22 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Strea
   m_rows = RowIndex(axes);
 }
 
+void StreamingClassifier::prefaultAhead(std::size_t newVoxels, std::size_t newPoints) {
+  // Three chunks like this one ahead, and at least one 2 MB page.
+  const auto ahead = [](std::size_t grown, std::size_t elementBytes) {
+    return std::max(3 * grown, (std::size_t{2} << 20) / elementBytes);
+  };
+  m_prefaulter.requestAhead(m_grid.keys(), ahead(newVoxels, sizeof(VoxelKey)));
+  m_prefaulter.requestAhead(m_grid.allFixedMoments(), ahead(newVoxels, sizeof(FixedMoments)));
+  m_prefaulter.requestAhead(m_grid.pointVoxel(), ahead(newPoints, sizeof(std::uint32_t)));
+  m_prefaulter.requestAhead(m_sums, ahead(newVoxels, sizeof(FixedMoments)));
+  m_prefaulter.requestAhead(m_features, ahead(newVoxels, sizeof(EigenFeature)));
+  m_prefaulter.requestAhead(m_classes.label, ahead(newVoxels, 1));
+  m_prefaulter.requestAhead(m_classes.confidence, ahead(newVoxels, sizeof(float)));
+  m_prefaulter.requestAhead(m_stamp, ahead(newVoxels, sizeof(std::uint32_t)));
+  m_prefaulter.requestAhead(m_deltaSlot, ahead(newVoxels, sizeof(std::uint32_t)));
+}
+
 bool StreamingClassifier::mark(std::uint32_t v) {
   if (m_stamp[v] == m_generation) {
     return false;
@@ -171,6 +187,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   }
   m_update.touchedVoxels = touched.size();
 
+  prefaultAhead(voxels - firstNew, count);
   const Clock::time_point inserted = Clock::now();
   m_update.seconds.insert = seconds(started, inserted);
   // Dirty voxels: occupied voxels whose cube holds a touched voxel (the cube is symmetric).

@@ -9,6 +9,7 @@
 
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/VoxelClasses.h"
+#include "core/common/PagePrefaulter.h"
 #include "core/features/EigenFeatures.h"
 #include "core/grid/RowIndex.h"
 #include "core/grid/VoxelGrid.h"
@@ -76,10 +77,15 @@ class StreamingClassifier {
   const std::vector<FixedMoments>& supportSums() const noexcept { return m_sums; }
   const std::vector<EigenFeature>& features() const noexcept { return m_features; }
   const VoxelClasses& classes() const noexcept { return m_classes; }
+  /// The helper that populates pages ahead of the stream; callers may add their own growing
+  /// buffers (the playback's per-voxel times).
+  PagePrefaulter& prefaulter() noexcept { return m_prefaulter; }
 
  private:
   /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
+  /// Asks the prefaulter for the pages the next chunks will grow the arrays into.
+  void prefaultAhead(std::size_t newVoxels, std::size_t newPoints);
   void updateFeatures();
   /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
@@ -149,6 +155,8 @@ class StreamingClassifier {
   std::vector<std::uint32_t> m_deltaSlot;
   ChunkUpdate m_update;
   RunScratch m_scratch;  ///< the calling thread's
+  /// Keeps the pages of the growing per-voxel and per-point arrays populated ahead of the stream.
+  PagePrefaulter m_prefaulter;
   // Incremental method: the chunk's touched voxels sorted into runs along x rows (start and end
   // in m_touchedItems), and per slab of layers its runs and scratch (big chunks run in parallel).
   std::vector<TouchedVoxel> m_touchedItems;

@@ -6,6 +6,7 @@ add_executable(core_tests
   MomentsTest.cpp
   NearestBlocksTest.cpp
   NdtTest.cpp
+  PagePrefaulterTest.cpp
   PlaybackTest.cpp
   RowIndexTest.cpp
   PointIndexTest.cpp

@@ -1,0 +1,126 @@
+#include "core/common/PagePrefaulter.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace lidarscope::core {
+
+namespace {
+
+constexpr std::size_t kBlock = std::size_t{2} << 20;  // populate whole 2 MB pages where possible
+
+/// Populates [begin, end) (page-rounded); false when the kernel does not know the request.
+bool populate(std::uintptr_t begin, std::uintptr_t end) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  static const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  begin &= ~(page - 1);
+  end = (end + page - 1) & ~(page - 1);
+  if (end <= begin) {
+    return true;
+  }
+  // Failures other than "unknown advice" (a range freed meanwhile, say) only mean nothing was done.
+  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0 || errno != EINVAL;
+#else
+  static_cast<void>(begin);
+  static_cast<void>(end);
+  return false;
+#endif
+}
+
+}  // namespace
+
+bool PagePrefaulter::supported() {
+  static const bool known = [] {
+    // Probe on one page of our own.
+    std::vector<char> probe(std::size_t{1} << 16);
+    const auto begin = reinterpret_cast<std::uintptr_t>(probe.data());
+    return populate(begin + 8192, begin + 16384);
+  }();
+  return known;
+}
+
+PagePrefaulter::PagePrefaulter() {
+  if (supported()) {
+    m_thread = std::thread([this] { run(); });
+  }
+}
+
+PagePrefaulter::~PagePrefaulter() {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_stop = true;
+  }
+  m_wake.notify_all();
+  if (m_thread.joinable()) {
+    m_thread.join();
+  }
+}
+
+void PagePrefaulter::request(const void* data, std::size_t usedBytes, std::size_t capacityBytes,
+                             std::size_t aheadBytes) {
+  if (!m_thread.joinable() || data == nullptr) {
+    return;
+  }
+  const std::size_t to = std::min(capacityBytes, usedBytes + aheadBytes);
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto done = m_done.find(data);
+    const std::size_t from = std::max(usedBytes, done == m_done.end() ? std::size_t{0} : done->second);
+    if (from >= to) {
+      return;
+    }
+    m_pending[data] = {from, to};
+  }
+  m_wake.notify_one();
+}
+
+void PagePrefaulter::flush() {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  m_idle.wait(lock, [this] { return m_pending.empty() && !m_busy; });
+}
+
+std::size_t PagePrefaulter::populatedBytes() const {
+  std::lock_guard<std::mutex> lock(m_mutex);
+  return m_populated;
+}
+
+void PagePrefaulter::run() {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  for (;;) {
+    m_wake.wait(lock, [this] { return m_stop || !m_pending.empty(); });
+    if (m_stop) {
+      return;
+    }
+    const auto job = *m_pending.begin();
+    m_pending.erase(m_pending.begin());
+    m_busy = true;
+    lock.unlock();
+    // In 2 MB steps, so that a newer request or a stop is seen soon.
+    const auto base = reinterpret_cast<std::uintptr_t>(job.first);
+    std::size_t at = job.second.from;
+    while (at < job.second.to) {
+      const std::size_t next = std::min(job.second.to, (at / kBlock + 1) * kBlock);
+      populate(base + at, base + next);
+      std::lock_guard<std::mutex> progress(m_mutex);
+      m_done[job.first] = std::max(m_done[job.first], next);
+      m_populated += next - at;
+      at = next;
+      if (m_stop) {
+        break;
+      }
+    }
+    lock.lock();
+    m_busy = false;
+    if (m_pending.empty()) {
+      m_idle.notify_all();
+    }
+  }
+}
+
+}  // namespace lidarscope::core
