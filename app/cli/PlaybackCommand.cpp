@@ -140,7 +140,8 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                     "a live system's way with a backlog");
   command->add_flag("--find-rate", arguments->findRate,
                     "Find the highest rate with bounded latency: adaptive playbacks from 100,000 points/s, "
-                    "doubling, then bisection (t90 of the last quarter within 1.5x that of the second + 10 ms)");
+                    "doubling, then bisection (t90 of the last quarter within 1.5x that of the second + 10 ms; a rate "
+                    "that falls behind is tried twice)");
   command->add_option("--streaming", arguments->method,
                       "Support update: incremental (default), direct, default (the seed's scan along --scan-axis), "
                       "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels)")

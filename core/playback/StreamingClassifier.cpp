@@ -363,40 +363,42 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     high[1] = std::max(high[1], key.k);
   }
   const int axis = static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0] ? 1 : 0;
-  const auto slabOf = [&](std::size_t r) {
+  const auto slabOf = [&](std::uint32_t r) {
     const VoxelKey& key = items[m_runBounds[r]].key;
-    return static_cast<std::size_t>(((axis == 1 ? key.k : key.j) - static_cast<std::int64_t>(low[axis])) / width);
+    return ((axis == 1 ? key.k : key.j) - static_cast<std::int64_t>(low[axis])) / width;
   };
-  const std::size_t slabs = static_cast<std::size_t>((static_cast<std::int64_t>(high[axis]) - low[axis]) / width) + 1;
-  // Runs grouped by slab (a counting sort, stable: each slab keeps the runs' (k, j, i) order).
-  m_slabStart.assign(slabs + 1, 0);
-  for (std::size_t r = 0; r < runs; ++r) {
-    ++m_slabStart[slabOf(r) + 1];
-  }
-  for (std::size_t s = 0; s < slabs; ++s) {
-    m_slabStart[s + 1] += m_slabStart[s];
-  }
-  {
-    std::vector<std::uint32_t> next(m_slabStart.begin(), m_slabStart.end() - 1);
-    for (std::size_t r = 0; r < runs; ++r) {
-      order[next[slabOf(r)]++] = static_cast<std::uint32_t>(r);
+  // Runs grouped by slab, each slab keeping the runs' (k, j, i) order; only occupied slabs are
+  // listed (a far outlier leaves empty slabs between, which cost nothing).
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return slabOf(a) < slabOf(b); });
+  m_slabStart.clear();
+  m_slabId.clear();
+  for (std::size_t q = 0; q < runs; ++q) {
+    if (q == 0 || slabOf(order[q]) != m_slabId.back()) {
+      m_slabStart.push_back(static_cast<std::uint32_t>(q));
+      m_slabId.push_back(slabOf(order[q]));
     }
   }
+  m_slabStart.push_back(static_cast<std::uint32_t>(runs));
+  const std::size_t slabs = m_slabId.size();
   m_update.slabs = slabs;
   if (m_slabScratch.size() < slabs) {
     m_slabScratch.resize(slabs);
   }
-  for (std::size_t parity = 0; parity < 2; ++parity) {
-    const std::size_t count = (slabs + 1 - parity) / 2;  // slabs parity, parity + 2, ...
-    parallelChunks(count, 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
+  // Even slab numbers, then odd: two slabs of one parity are at least two slabs apart.
+  for (std::int64_t parity = 0; parity < 2; ++parity) {
+    m_slabsOfParity.clear();
+    for (std::size_t s = 0; s < slabs; ++s) {
+      if (m_slabId[s] % 2 == parity) {
+        m_slabsOfParity.push_back(static_cast<std::uint32_t>(s));
+      }
+    }
+    parallelChunks(m_slabsOfParity.size(), 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c) {
-        const std::size_t s = parity + 2 * c;
+        const std::size_t s = m_slabsOfParity[c];
         updateRuns(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s], firstNew, m_slabScratch[s]);
       }
     });
-  }
-  for (std::size_t parity = 0; parity < 2; ++parity) {
-    for (std::size_t s = parity; s < slabs; s += 2) {
+    for (const std::uint32_t s : m_slabsOfParity) {
       RunScratch& scratch = m_slabScratch[s];
       m_update.dirty.insert(m_update.dirty.end(), scratch.dirty.begin(), scratch.dirty.end());
       scratch.dirty.clear();

@@ -163,6 +163,8 @@ class StreamingClassifier {
   std::vector<std::uint32_t> m_runBounds;
   std::vector<std::uint32_t> m_slabRuns;
   std::vector<std::uint32_t> m_slabStart;
+  std::vector<std::int64_t> m_slabId;  ///< layer / (2h + 1), from the chunk's lowest
+  std::vector<std::uint32_t> m_slabsOfParity;
   std::vector<RunScratch> m_slabScratch;
   std::vector<std::uint32_t> m_runOrder;
   std::vector<FixedMoments> m_fastSums;

@@ -72,7 +72,13 @@ SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptio
   return searchSustainableRate(
       [&](double rate) {
         task.reportProgress(static_cast<double>(played++) / most, "sustainable rate");
-        return probe(cloud, options, model, rate, task);
+        const RateProbe first = probe(cloud, options, model, rate, task);
+        if (first.bounded) {
+          return first;
+        }
+        // This machine stalls now and then; a rate counts as too fast only if it falls behind twice.
+        const RateProbe again = probe(cloud, options, model, rate, task);
+        return again.bounded || again.t90Late < first.t90Late ? again : first;
       },
       lowest, refinements);
 }

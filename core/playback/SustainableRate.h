@@ -36,8 +36,10 @@ bool latencyBounded(const RateProbe& probe);
 SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
                                       int refinements);
 
-/// The search over adaptive playbacks of `cloud` (options.rate ignored, adaptive chunks forced).
-/// Cancellable, progress "sustainable rate".
+/// The search over adaptive playbacks of `cloud` (options.rate ignored, adaptive chunks forced);
+/// a rate that falls behind is played once more and counts as bounded if the second run is (one
+/// stall of a noisy machine would otherwise end the search low). Cancellable, progress
+/// "sustainable rate".
 SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
                                     double lowest = 100000.0, int refinements = 5,
                                     TaskContext& task = TaskContext::none());

@@ -105,6 +105,14 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
       expectSameAsBatch(cloud, StreamingMethod::Incremental, 5000, threads);
     }
   }
+  // A far outlier (2 km up) leaves thousands of empty slabs between: only occupied ones are listed.
+  PointCloud withOutlier = wallScene();
+  const std::size_t last = withOutlier.size();
+  withOutlier.resize(last + 1);
+  withOutlier.setWorldPoint(last, withOutlier.worldPoint(0) + Eigen::Vector3d(0.0, 0.0, 2000.0));
+  const std::size_t slabs = expectSameAsBatch(withOutlier, StreamingMethod::Incremental, withOutlier.size(), 2);
+  EXPECT_GT(slabs, 1U);
+  EXPECT_LT(slabs, 100U);
 }
 
 TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
