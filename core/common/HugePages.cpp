@@ -32,6 +32,22 @@ void adviseHugePages(const void* data, std::size_t bytes) noexcept {
 #endif
 }
 
+void populatePages(const void* data, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  if (data == nullptr || bytes < kHugePageAdviceBytes) {
+    return;
+  }
+  constexpr std::uintptr_t kPage = 4096;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data) & ~(kPage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes + kPage - 1) & ~(kPage - 1);
+  // Advice only: an older kernel says EINVAL and the pages fault in as they are written.
+  static_cast<void>(madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE));
+#else
+  static_cast<void>(data);
+  static_cast<void>(bytes);
+#endif
+}
+
 void* HugePageBlocks::allocate(std::size_t bytes) {
   if (bytes < kHugePageAdviceBytes) {
     return ::operator new(bytes);
@@ -42,6 +58,8 @@ void* HugePageBlocks::allocate(std::size_t bytes) {
     throw std::bad_alloc();
   }
   adviseHugePages(data, rounded);
+  // The containers that ask (hash tables, point columns) write all of a block soon.
+  populatePages(data, bytes);
   return data;
 }
 

@@ -18,6 +18,11 @@ inline constexpr std::size_t kHugePageAdviceBytes = std::size_t{2} << 20;
 /// Only pages not yet touched benefit.
 void adviseHugePages(const void* data, std::size_t bytes) noexcept;
 
+/// Maps the pages of [data, data + bytes) now, in one call (Linux madvise(MADV_POPULATE_WRITE);
+/// contents untouched), for ranges of kHugePageAdviceBytes or more that are about to be written
+/// in full: one system call instead of a fault per page. A no-op elsewhere.
+void populatePages(const void* data, std::size_t bytes) noexcept;
+
 /// v.reserve(n), growing at least twofold (as push_back would), with huge-page advice on the new
 /// allocation.
 template <typename T, typename A>
@@ -29,21 +34,32 @@ void reserveHuge(std::vector<T, A>& v, std::size_t n) {
   adviseHugePages(v.data(), v.capacity() * sizeof(T));
 }
 
-/// v.resize(n), with huge-page advice on a new allocation.
+/// reserveHuge(v, n) for a vector that will be filled to exactly n: the new part's pages are
+/// populated at once.
+template <typename T, typename A>
+void reserveHugeToFill(std::vector<T, A>& v, std::size_t n) {
+  reserveHuge(v, n);
+  if (n > v.size()) {
+    populatePages(v.data() + v.size(), (n - v.size()) * sizeof(T));
+  }
+}
+
+/// v.resize(n), with huge-page advice on a new allocation and the grown part populated at once.
 template <typename T, typename A>
 void resizeHuge(std::vector<T, A>& v, std::size_t n) {
-  reserveHuge(v, n);
+  reserveHugeToFill(v, n);
   v.resize(n);
 }
 
 template <typename T, typename A, typename U>
 void resizeHuge(std::vector<T, A>& v, std::size_t n, const U& value) {
-  reserveHuge(v, n);
+  reserveHugeToFill(v, n);
   v.resize(n, value);
 }
 
-/// The allocator's untyped half: blocks of kHugePageAdviceBytes or more are 2 MB aligned and
-/// advised, smaller ones come from operator new.
+/// The allocator's untyped half: blocks of kHugePageAdviceBytes or more are 2 MB aligned,
+/// advised and populated (their users, hash tables and point columns, write all of them soon),
+/// smaller ones come from operator new.
 struct HugePageBlocks {
   static void* allocate(std::size_t bytes);
   static void release(void* data, std::size_t bytes) noexcept;

@@ -59,8 +59,8 @@ std::optional<std::uint32_t> VoxelGrid::find(const VoxelKey& key) const {
 }
 
 void VoxelGrid::reserve(std::size_t voxels, std::size_t points) {
-  reserveHuge(m_keys, voxels);
-  reserveHuge(m_moments, voxels);
+  reserveHugeToFill(m_keys, voxels);
+  reserveHugeToFill(m_moments, voxels);
   reserveHuge(m_pointVoxel, points);
 }
 
@@ -168,8 +168,8 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
     voxels += (item >> indexBits) != previous ? 1 : 0;
     previous = item >> indexBits;
   }
-  reserveHuge(m_keys, voxels);
-  reserveHuge(m_moments, voxels);
+  reserveHugeToFill(m_keys, voxels);
+  reserveHugeToFill(m_moments, voxels);
   previous = ~std::uint64_t{0};
   FixedMoments sums;  // the current voxel's, written once when its run ends
   constexpr std::size_t kPrefetchAhead = 16;

@@ -3,6 +3,9 @@
 // advised range is really backed by them.
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+
+#include <algorithm>
 
 #include <cstdint>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "core/common/HugePages.h"
+#include "core/common/PagePrefaulter.h"
 
 namespace lidarscope::core {
 namespace {
@@ -68,6 +72,30 @@ long hugePagesKilobytesAt(const void* address) {
     }
   }
   return -1;
+}
+
+TEST(HugePages, AVectorToBeFilledHasItsPagesMappedBeforeItIsWritten) {
+  if (!PagePrefaulter::supported()) {
+    GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14+)";
+  }
+  std::vector<std::uint64_t> filled;
+  std::vector<std::uint64_t> reserved;
+  // 64 MB each: above glibc's largest mmap threshold, so fresh mappings, never recycled heap.
+  const std::size_t n = (std::size_t{64} << 20) / sizeof(std::uint64_t);
+  reserveHugeToFill(filled, n);
+  reserveHuge(reserved, n);
+  const auto resident = [](const void* data, std::size_t bytes) {
+    const auto begin = reinterpret_cast<std::uintptr_t>(data) & ~std::uintptr_t{4095};
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~std::uintptr_t{4095};
+    std::vector<unsigned char> flags((end - begin) / 4096);
+    EXPECT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
+    return static_cast<std::size_t>(std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; }));
+  };
+  const std::size_t pages = (n * sizeof(std::uint64_t)) / 4096 - 1;
+  EXPECT_GE(resident(filled.data(), n * sizeof(std::uint64_t)), pages) << "populated before any write";
+  EXPECT_LT(resident(reserved.data(), n * sizeof(std::uint64_t)), pages / 2) << "reserved only: not yet mapped";
+  filled.resize(n, 7U);
+  EXPECT_EQ(filled[n - 1], 7U);
 }
 
 TEST(HugePages, AdvisedBufferIsBackedByHugePagesWhereTheKernelOffersThem) {
