@@ -59,8 +59,10 @@ std::optional<std::uint32_t> VoxelGrid::find(const VoxelKey& key) const {
 }
 
 void VoxelGrid::reserve(std::size_t voxels, std::size_t points) {
-  reserveHugeToFill(m_keys, voxels);
-  reserveHugeToFill(m_moments, voxels);
+  // Address space only: a stream fills it over time (its pages are populated ahead by the
+  // engine's prefaulter).
+  reserveHuge(m_keys, voxels);
+  reserveHuge(m_moments, voxels);
   reserveHuge(m_pointVoxel, points);
 }
 

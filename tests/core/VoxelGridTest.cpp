@@ -1,4 +1,9 @@
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
 
 #include <map>
 
@@ -119,6 +124,22 @@ TEST(VoxelGrid, HugeBoundingBoxFallsBackToHashing) {
   }
   EXPECT_EQ(total, cloud.size());
   EXPECT_EQ(grid.key(grid.pointVoxel()[0]), grid.keyOf(cloud.localPoint(0)));
+}
+
+// A stream reserves address space for millions of voxels; reserving must not map it (that would
+// clear hundreds of MB up front: it once did, and a 30,000-point playback took 0.5 s to start).
+TEST(VoxelGrid, ReservingLeavesThePagesUnmapped) {
+  VoxelGrid grid(0.1);
+  grid.reserve(std::size_t{1} << 22, std::size_t{1} << 23);
+  const auto& moments = grid.allFixedMoments();
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto begin = (reinterpret_cast<std::uintptr_t>(moments.data()) + page - 1) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(moments.data() + moments.capacity())) & ~(page - 1);
+  ASSERT_GT(end, begin);
+  std::vector<unsigned char> flags((end - begin) / page);
+  ASSERT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
+  const auto resident = std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return (f & 1) != 0; });
+  EXPECT_LT(static_cast<std::size_t>(resident), flags.size() / 10) << "of " << flags.size() << " pages";
 }
 
 TEST(VoxelGrid, CancelledBuildThrows) {
