@@ -109,9 +109,11 @@ int findRate(const PlaybackArguments& arguments, const core::PlaybackOptions& op
     std::printf("%s\n", summary.dump(2).c_str());
   } else {
     for (const core::RateProbe& p : found.probes) {
+      const char* verdict = p.bounded                        ? "bounded"
+                            : 8 * p.largestChunk > p.points ? "a chunk took over 1/8 of the cloud"
+                                                             : "falls behind";
       std::printf("%12.0f points/s: t90 %.1f ms (second quarter %.1f, last %.1f), largest chunk %zu: %s\n", p.rate,
-                  1000.0 * p.t90, 1000.0 * p.t90Early, 1000.0 * p.t90Late, p.largestChunk,
-                  p.bounded ? "bounded" : "falls behind");
+                  1000.0 * p.t90, 1000.0 * p.t90Early, 1000.0 * p.t90Late, p.largestChunk, verdict);
     }
     std::printf("highest sustainable rate (%s, adaptive chunks of at least %zu points): %.3g points/s\n",
                 arguments.method.c_str(), options.chunkPoints, found.rate);

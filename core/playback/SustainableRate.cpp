@@ -23,13 +23,16 @@ RateProbe probe(const PointCloud& cloud, PlaybackOptions options, const MixtureM
   result.t90Late = latencyQuantile(report.times, 0.9, 0.75 * duration, duration + 1.0);
   result.computeSeconds = report.computeSeconds;
   result.largestChunk = report.largestChunk;
+  result.points = cloud.size();
   result.bounded = latencyBounded(result);
   return result;
 }
 
 }  // namespace
 
-bool latencyBounded(const RateProbe& probe) { return probe.t90Late <= 1.5 * probe.t90Early + 0.010; }
+bool latencyBounded(const RateProbe& probe) {
+  return probe.t90Late <= 1.5 * probe.t90Early + 0.010 && 8 * probe.largestChunk <= probe.points;
+}
 
 SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
                                       int refinements) {

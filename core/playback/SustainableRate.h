@@ -19,6 +19,7 @@ struct RateProbe {
   double t90Late = 0.0;   ///< voxels created in its last quarter
   double computeSeconds = 0.0;
   std::size_t largestChunk = 0;
+  std::size_t points = 0;  ///< of the cloud played
   bool bounded = false;
 };
 
@@ -28,7 +29,9 @@ struct SustainableRate {
 };
 
 /// Bounded: t90 of the last quarter <= 1.5 x t90 of the second quarter + 10 ms (falling behind
-/// makes the late latencies grow with the run; the first quarter holds the start-up).
+/// makes the late latencies grow with the run; the first quarter holds the start-up), and no
+/// chunk took more than an eighth of the cloud (a stream swallowed by a few chunks says nothing
+/// about keeping up: every voxel then waits alike).
 bool latencyBounded(const RateProbe& probe);
 
 /// The search: `play(rate)` from `lowest` up, doubling while bounded (at most 24 times), then

@@ -283,10 +283,16 @@ TEST(Playback, LatencyQuantilesOfKnownTimes) {
 
 TEST(SustainableRate, BoundedMeansTheLateLatencyDidNotGrow) {
   RateProbe probe;
+  probe.points = 80000;
+  probe.largestChunk = 10000;
   probe.t90Early = 0.020;
   probe.t90Late = 0.040;  // 1.5 x 20 + 10 ms
   EXPECT_TRUE(latencyBounded(probe));
   probe.t90Late = 0.0401;
+  EXPECT_FALSE(latencyBounded(probe));
+  // Equal latencies, but a chunk swallowed more than an eighth of the stream: not evidence.
+  probe.t90Late = 0.020;
+  probe.largestChunk = 10001;
   EXPECT_FALSE(latencyBounded(probe));
 }
 
@@ -308,8 +314,8 @@ TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
   EXPECT_FALSE(found.probes[3].bounded);
   EXPECT_DOUBLE_EQ(found.probes[3].rate, 800000.0);
   // Nothing sustained: rate 0; everything: stops after 24 doublings.
-  EXPECT_EQ(searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, false}; }, 1e5, 5).rate, 0.0);
-  const SustainableRate all = searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, true}; }, 1e5, 0);
+  EXPECT_EQ(searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, false}; }, 1e5, 5).rate, 0.0);
+  const SustainableRate all = searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, true}; }, 1e5, 0);
   EXPECT_EQ(all.probes.size(), 24U);
   EXPECT_THROW(searchSustainableRate(fake, 0.0, 5), ParameterError);
 }
@@ -327,9 +333,12 @@ TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
   for (const RateProbe& p : found.probes) {
     EXPECT_GE(p.largestChunk, 200U);
     EXPECT_GE(p.t90, 0.0);
+    EXPECT_EQ(p.points, cloud.size());
     sawBounded = sawBounded || (p.rate == found.rate && p.bounded);
   }
   EXPECT_TRUE(sawBounded);
+  EXPECT_FALSE(found.probes.back().rate > found.rate && found.probes.back().bounded);
+  EXPECT_LT(found.rate, 1e9) << "a rate at which the stream arrives in a few chunks is not sustained";
 }
 
 }  // namespace
