@@ -196,7 +196,9 @@ void MainWindow::buildDocks() {
   m_playbackDock->hide();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
   connect(m_playbackPanel, &PlaybackPanel::startRequested, this,
-          [this]() { startPlayback(m_playbackPanel->rate(), m_playbackPanel->method()); });
+          [this]() {
+            startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(), m_playbackPanel->adaptiveChunks());
+          });
 
   auto* ellipsoidBar = addToolBar(tr("Ellipsoids"));
   ellipsoidBar->setObjectName("ellipsoids");
@@ -306,7 +308,9 @@ void MainWindow::buildMenus() {
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
   analysis->addSeparator();
   analysis->addAction(tr("&Play back in acquisition order"), this,
-                      [this]() { startPlayback(m_playbackPanel->rate(), m_playbackPanel->method()); },
+                      [this]() {
+            startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(), m_playbackPanel->adaptiveChunks());
+          },
                       QKeySequence(Qt::Key_F8));
   analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
   analysis->addSeparator();

@@ -164,7 +164,7 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional
   });
 }
 
-bool MainWindow::startPlayback(double rate, core::StreamingMethod method) {
+bool MainWindow::startPlayback(double rate, core::StreamingMethod method, bool adaptiveChunks) {
   if (!m_loaded) {
     showError(tr("Playback"), tr("Open a cloud first."));
     return false;
@@ -181,6 +181,7 @@ bool MainWindow::startPlayback(double rate, core::StreamingMethod method) {
   options.settings = m_parameters->analysisSettings();
   options.rate = rate;
   options.method = method;
+  options.adaptiveChunks = adaptiveChunks;
   const auto differences = m_model->mismatches(options.settings);
   if (!differences.empty()) {
     showError(tr("Playback"), tr("The classifier model was trained with other settings: %1. Reset parameters first.")
@@ -210,9 +211,10 @@ bool MainWindow::startPlayback(double rate, core::StreamingMethod method) {
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
-  m_status->setText(tr("Playback at %1 points/s (%2 update): class colours appear as voxels are classified")
+  m_status->setText(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
                         .arg(rate)
-                        .arg(QString::fromUtf8(core::streamingMethodName(method).data())));
+                        .arg(QString::fromUtf8(core::streamingMethodName(method).data()))
+                        .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
   return true;
 }
 

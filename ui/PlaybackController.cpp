@@ -22,6 +22,7 @@ void buildFrame(const core::PlaybackSession& session, PlaybackFrame& frame) {
   frame.total = session.cloud().size();
   frame.voxels = engine.grid().voxelCount();
   frame.computeSeconds = session.computeSeconds();
+  frame.largestChunk = session.largestChunk();
   std::vector<double> latencies;
   latencies.reserve(session.times().size());
   double lastClassified = 0.0;

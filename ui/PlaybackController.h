@@ -27,6 +27,7 @@ struct PlaybackFrame {
   double t50 = 0.0;  ///< seconds
   double t90 = 0.0;
   double computeSeconds = 0.0;
+  std::size_t largestChunk = 0;  ///< points
   PointColors colors;  ///< every point of the cloud; those not yet arrived are not drawn
   Plot latency;        ///< cumulative % of voxels classified against latency
 };

@@ -1,5 +1,6 @@
 #include "ui/PlaybackPanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -22,6 +23,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
       m_start(new QPushButton(tr("Start"))),
       m_rate(new QSpinBox),
       m_method(new QComboBox),
+      m_adaptive(new QCheckBox(tr("adaptive chunks"))),
       m_play(new QPushButton(tr("Play"))),
       m_stop(new QPushButton(tr("Stop"))),
       m_speed(new QComboBox),
@@ -42,6 +44,8 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_method->addItem(tr("optimized scan"), static_cast<int>(core::StreamingMethod::OptimizedScan));
   m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::StreamingMethod::Fast));
   m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
+  m_adaptive->setToolTip(tr("Each update takes every point that arrived while the previous one ran (at least 1,000), "
+                            "as a live system drains its backlog; off: fixed chunks of 1,000 points queue up"));
   m_start->setToolTip(tr("Stream the loaded cloud in acquisition order (F8)"));
   m_play->setToolTip(tr("Play or pause the stream (Space in the panel)"));
   m_stop->setToolTip(tr("End the playback and show the whole cloud again"));
@@ -51,6 +55,7 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   setup->addWidget(m_start);
   setup->addWidget(m_rate);
   setup->addWidget(m_method);
+  setup->addWidget(m_adaptive);
   auto* controls = new QHBoxLayout;
   controls->addWidget(m_play);
   controls->addWidget(m_stop);
@@ -92,7 +97,7 @@ void PlaybackPanel::attach(PlaybackController* controller) {
   for (QWidget* w : std::initializer_list<QWidget*>{m_play, m_stop, m_speed, m_seek}) {
     w->setEnabled(controller != nullptr);
   }
-  for (QWidget* w : std::initializer_list<QWidget*>{m_start, m_rate, m_method}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{m_start, m_rate, m_method, m_adaptive}) {
     w->setEnabled(controller == nullptr);
   }
   if (controller != nullptr) {
@@ -111,7 +116,8 @@ void PlaybackPanel::showFrame() {
     m_seek->setValue(static_cast<int>(f.position));
   }
   m_status->setText(tr("%1 of %2 points (sensor time %3 s)\n%4 voxels, %5 classified\n"
-                       "latency t50 %6 ms, t90 %7 ms; compute keeps up with %8 points/s")
+                       "latency t50 %6 ms, t90 %7 ms; compute keeps up with %8 points/s; "
+                       "largest chunk %9 points")
                         .arg(f.position)
                         .arg(f.total)
                         .arg(f.simulatedSeconds, 0, 'f', 2)
@@ -120,12 +126,15 @@ void PlaybackPanel::showFrame() {
                         .arg(1000.0 * f.t50, 0, 'f', 1)
                         .arg(1000.0 * f.t90, 0, 'f', 1)
                         .arg(f.computeSeconds > 0.0 ? static_cast<double>(f.position) / f.computeSeconds : 0.0, 0,
-                             'g', 3));
+                             'g', 3)
+                        .arg(f.largestChunk));
 }
 
 QString PlaybackPanel::statusText() const { return m_status->text(); }
 
 double PlaybackPanel::rate() const { return m_rate->value(); }
+
+bool PlaybackPanel::adaptiveChunks() const { return m_adaptive->isChecked(); }
 
 core::StreamingMethod PlaybackPanel::method() const {
   return static_cast<core::StreamingMethod>(m_method->currentData().toInt());

@@ -6,6 +6,7 @@
 
 #include "core/playback/StreamingClassifier.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSpinBox;
@@ -29,12 +30,14 @@ class PlaybackPanel : public QWidget {
   /// The sensor rate (points/s) and support update the next playback starts with.
   double rate() const;
   core::StreamingMethod method() const;
+  /// Whether each update takes the whole backlog (core PlaybackOptions::adaptiveChunks).
+  bool adaptiveChunks() const;
   /// The speeds offered (multiples of the sensor rate; 0 = as fast as possible).
   static const std::vector<double>& speeds();
 
  signals:
   void stopRequested();
-  /// Start pressed: a new playback at rate() with method().
+  /// Start pressed: a new playback at rate() with method() and adaptiveChunks().
   void startRequested();
 
  private:
@@ -42,6 +45,7 @@ class PlaybackPanel : public QWidget {
   QPushButton* m_start;
   QSpinBox* m_rate;
   QComboBox* m_method;
+  QCheckBox* m_adaptive;
   QPushButton* m_play;
   QPushButton* m_stop;
   QComboBox* m_speed;

@@ -70,6 +70,8 @@ class PlaybackSession {
   const std::vector<VoxelTimes>& times() const noexcept { return m_report.times; }
   /// Sum of the chunks' measured compute times so far.
   double computeSeconds() const noexcept { return m_report.computeSeconds; }
+  /// Points in the largest chunk so far (adaptive chunks grow when the engine falls behind).
+  std::size_t largestChunk() const noexcept { return m_report.largestChunk; }
   /// The report of the points played so far (quantiles over the voxels classified so far).
   PlaybackReport report() const;
 

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QSpinBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QPushButton>
@@ -241,8 +243,24 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   EXPECT_FALSE(start->isEnabled()) << "one playback at a time";
   window.playback()->setSpeed(0.0);
   ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
+  EXPECT_EQ(window.playback()->frame().largestChunk, 1000U) << "fixed chunks";
   window.stopPlayback();
   EXPECT_TRUE(start->isEnabled());
+  // Adaptive chunks at a rate no engine keeps up with: the updates take the backlog.
+  QCheckBox* adaptive = panel.findChild<QCheckBox*>();
+  ASSERT_NE(adaptive, nullptr);
+  adaptive->setChecked(true);
+  EXPECT_TRUE(panel.adaptiveChunks());
+  panel.findChild<QSpinBox*>()->setValue(10000000);
+  start->click();
+  ASSERT_NE(window.playback(), nullptr) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("adaptive chunks")) << window.statusText().toStdString();
+  EXPECT_FALSE(adaptive->isEnabled());
+  window.playback()->setSpeed(0.0);
+  ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
+  EXPECT_GT(window.playback()->frame().largestChunk, 1000U);
+  EXPECT_TRUE(panel.statusText().contains("largest chunk")) << panel.statusText().toStdString();
+  window.stopPlayback();
 }
 
 TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
