@@ -51,6 +51,8 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_stop->setToolTip(tr("End the playback and show the whole cloud again"));
   m_seek->setToolTip(tr("Drag to jump: forward streams there as fast as possible, backward replays from the start"));
   m_status->setWordWrap(true);
+  // Room for the four lines of figures, so that the dock never clips the last one.
+  m_status->setMinimumHeight(4 * m_status->fontMetrics().lineSpacing() + 4);
   auto* setup = new QHBoxLayout;
   setup->addWidget(m_start);
   setup->addWidget(m_rate);
@@ -116,8 +118,8 @@ void PlaybackPanel::showFrame() {
     m_seek->setValue(static_cast<int>(f.position));
   }
   m_status->setText(tr("%1 of %2 points (sensor time %3 s)\n%4 voxels, %5 classified\n"
-                       "latency t50 %6 ms, t90 %7 ms; compute keeps up with %8 points/s; "
-                       "largest chunk %9 points")
+                       "latency t50 %6 ms, t90 %7 ms\n"
+                       "keeps up with %8 points/s; largest chunk %9")
                         .arg(f.position)
                         .arg(f.total)
                         .arg(f.simulatedSeconds, 0, 'f', 2)
