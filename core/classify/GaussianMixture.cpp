@@ -36,9 +36,14 @@ double logSumExp(const double* values, int count) {
   if (!std::isfinite(top)) {
     return top;
   }
+  // Terms more than 40 below the largest add under 4e-18 each to a sum of at least 1, below
+  // double rounding: skipping their exp (most components of a voxel's mixture) changes nothing
+  // but the last bit at most, and the classifier spent most of its time there.
   double sum = 0.0;
   for (int i = 0; i < count; ++i) {
-    sum += std::exp(values[i] - top);
+    if (const double d = values[i] - top; d > -40.0) {
+      sum += std::exp(d);
+    }
   }
   return top + std::log(sum);
 }
@@ -117,16 +122,20 @@ void GaussianMixture::prepare() {
   }
 }
 
-void GaussianMixture::componentLogDensities(const double* x, double* terms) const {
-  // Forward substitution on the stack: this runs once per sample (or voxel) and component.
-  double z[kMaxDimension];
-  const Eigen::Index d = m_components.empty() ? 0 : m_components[0].mean.size();
-  const double* packed = m_packed.data();
-  for (std::size_t c = 0; c < m_components.size(); ++c) {
+namespace {
+
+/// Squared Mahalanobis distances of x to each component: forward substitution with the packed
+/// lower Cholesky factor (rows, the diagonal as its reciprocal) followed by the mean. D > 0 is the
+/// dimension known at compile time (loops unrolled), D = 0 reads it from `d`.
+template <int D>
+void mahalanobis(const double* x, const double* packed, std::size_t components, Eigen::Index d, double* squaredOut) {
+  const Eigen::Index n = D > 0 ? D : d;
+  double z[GaussianMixture::kMaxDimension];
+  for (std::size_t c = 0; c < components; ++c) {
     const double* lower = packed;
-    const double* mean = packed + d * (d + 1) / 2;
+    const double* mean = packed + n * (n + 1) / 2;
     double squared = 0.0;
-    for (Eigen::Index r = 0; r < d; ++r) {
+    for (Eigen::Index r = 0; r < n; ++r) {
       double value = x[r] - mean[r];
       for (Eigen::Index k = 0; k < r; ++k) {
         value -= lower[k] * z[k];
@@ -135,8 +144,27 @@ void GaussianMixture::componentLogDensities(const double* x, double* terms) cons
       squared += z[r] * z[r];
       lower += r + 1;
     }
-    terms[c] = m_logNormaliser[c] - 0.5 * squared;
-    packed = mean + d;
+    squaredOut[c] = squared;
+    packed = mean + n;
+  }
+}
+
+}  // namespace
+
+void GaussianMixture::componentLogDensities(const double* x, double* terms) const {
+  // Runs once per sample (or voxel): the models' usual dimensions get unrolled loops.
+  const Eigen::Index d = m_components.empty() ? 0 : m_components[0].mean.size();
+  const std::size_t k = m_components.size();
+  switch (d) {
+    case 2: mahalanobis<2>(x, m_packed.data(), k, d, terms); break;
+    case 3: mahalanobis<3>(x, m_packed.data(), k, d, terms); break;
+    case 4: mahalanobis<4>(x, m_packed.data(), k, d, terms); break;
+    case 5: mahalanobis<5>(x, m_packed.data(), k, d, terms); break;
+    case 6: mahalanobis<6>(x, m_packed.data(), k, d, terms); break;
+    default: mahalanobis<0>(x, m_packed.data(), k, d, terms); break;
+  }
+  for (std::size_t c = 0; c < k; ++c) {
+    terms[c] = m_logNormaliser[c] - 0.5 * terms[c];
   }
 }
 

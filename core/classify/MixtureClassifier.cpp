@@ -207,7 +207,9 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
       }
       double total = 0.0;
       for (std::size_t c = 0; c < classes; ++c) {
-        total += std::exp(score[c] - score[best]);
+        if (const double d = score[c] - score[best]; d > -40.0) {  // as in logSumExp
+          total += std::exp(d);
+        }
       }
       out.label[v] = static_cast<std::uint8_t>(best);
       out.confidence[v] = static_cast<float>(1.0 / total);
