@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
@@ -203,9 +204,13 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                                         {"classes", report.phases.classes}}}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points in chunks of %zu at %g points/s (%s): %zu voxels, %zu classified; "
+      const std::string chunks = options.adaptiveChunks
+                                     ? "adaptive chunks (at least " + std::to_string(options.chunkPoints) +
+                                           ", largest " + std::to_string(report.largestChunk) + ")"
+                                     : "chunks of " + std::to_string(options.chunkPoints);
+      std::printf("%zu points in %s at %g points/s (%s): %zu voxels, %zu classified; "
                   "latency t50 %.1f ms, t90 %.1f ms; compute %.3f s (sustains %.3g points/s)\n",
-                  report.points, options.chunkPoints, options.rate, arguments->method.c_str(), report.voxels,
+                  report.points, chunks.c_str(), options.rate, arguments->method.c_str(), report.voxels,
                   report.classifiedVoxels, 1000.0 * report.t50, 1000.0 * report.t90, report.computeSeconds,
                   report.sustainableRate);
     }

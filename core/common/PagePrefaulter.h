@@ -5,6 +5,7 @@
 // kernel maps the pages without changing their contents, so this is safe while the owner writes
 // the buffer; where the call is unsupported the helper does nothing.
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -29,6 +30,13 @@ class PagePrefaulter {
   void requestAhead(const V& v, std::size_t aheadElements) {
     using T = typename V::value_type;
     request(v.data(), v.size() * sizeof(T), v.capacity() * sizeof(T), aheadElements * sizeof(T));
+  }
+  /// For a buffer that just grew by `grown` elements: three such steps ahead, at least one 2 MB
+  /// page, so the next steps find their pages mapped.
+  template <typename V>
+  void keepAhead(const V& v, std::size_t grown) {
+    using T = typename V::value_type;
+    requestAhead(v, std::max(3 * grown, (std::size_t{2} << 20) / sizeof(T)));
   }
   /// Waits until every request so far is done (for tests and measurements).
   void flush();

@@ -47,6 +47,8 @@ PlaybackSession::PlaybackSession(const PointCloud& cloud, const PlaybackOptions&
   m_report.points = cloud.size();
 }
 
+PlaybackSession::~PlaybackSession() { m_engine.prefaulter().flush(); }
+
 bool PlaybackSession::step() {
   if (finished()) {
     return false;
@@ -82,7 +84,7 @@ bool PlaybackSession::step() {
   }
   const std::size_t grown = m_engine.grid().voxelCount() - m_report.times.size();
   m_report.times.resize(m_engine.grid().voxelCount());
-  m_engine.prefaulter().requestAhead(m_report.times, std::max(3 * grown, (std::size_t{2} << 20) / sizeof(VoxelTimes)));
+  m_engine.prefaulter().keepAhead(m_report.times, grown);
   // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
   m_dated.assign(m_engine.grid().voxelCount() - firstNewVoxel, 0);
   for (std::size_t p = firstPoint; p < m_engine.grid().pointCount(); ++p) {

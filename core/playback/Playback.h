@@ -55,6 +55,10 @@ class PlaybackSession {
  public:
   /// Throws ParameterError for bad options.
   PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model);
+  /// Lets the engine's prefaulter finish with the times before they are freed.
+  ~PlaybackSession();
+  PlaybackSession(const PlaybackSession&) = delete;
+  PlaybackSession& operator=(const PlaybackSession&) = delete;
 
   /// Ingests the next chunk; false when every point has arrived.
   bool step();

@@ -96,19 +96,15 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Strea
 }
 
 void StreamingClassifier::prefaultAhead(std::size_t newVoxels, std::size_t newPoints) {
-  // Three chunks like this one ahead, and at least one 2 MB page.
-  const auto ahead = [](std::size_t grown, std::size_t elementBytes) {
-    return std::max(3 * grown, (std::size_t{2} << 20) / elementBytes);
-  };
-  m_prefaulter.requestAhead(m_grid.keys(), ahead(newVoxels, sizeof(VoxelKey)));
-  m_prefaulter.requestAhead(m_grid.allFixedMoments(), ahead(newVoxels, sizeof(FixedMoments)));
-  m_prefaulter.requestAhead(m_grid.pointVoxel(), ahead(newPoints, sizeof(std::uint32_t)));
-  m_prefaulter.requestAhead(m_sums, ahead(newVoxels, sizeof(FixedMoments)));
-  m_prefaulter.requestAhead(m_features, ahead(newVoxels, sizeof(EigenFeature)));
-  m_prefaulter.requestAhead(m_classes.label, ahead(newVoxels, 1));
-  m_prefaulter.requestAhead(m_classes.confidence, ahead(newVoxels, sizeof(float)));
-  m_prefaulter.requestAhead(m_stamp, ahead(newVoxels, sizeof(std::uint32_t)));
-  m_prefaulter.requestAhead(m_deltaSlot, ahead(newVoxels, sizeof(std::uint32_t)));
+  m_prefaulter.keepAhead(m_grid.keys(), newVoxels);
+  m_prefaulter.keepAhead(m_grid.allFixedMoments(), newVoxels);
+  m_prefaulter.keepAhead(m_grid.pointVoxel(), newPoints);
+  m_prefaulter.keepAhead(m_sums, newVoxels);
+  m_prefaulter.keepAhead(m_features, newVoxels);
+  m_prefaulter.keepAhead(m_classes.label, newVoxels);
+  m_prefaulter.keepAhead(m_classes.confidence, newVoxels);
+  m_prefaulter.keepAhead(m_stamp, newVoxels);
+  m_prefaulter.keepAhead(m_deltaSlot, newVoxels);
 }
 
 bool StreamingClassifier::mark(std::uint32_t v) {

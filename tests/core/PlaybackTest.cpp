@@ -38,6 +38,16 @@ PointCloud wallScene() {
   return wall;
 }
 
+/// Playback of the scene at r = 0.3 m: `rate` points/s in chunks of at least `chunk`.
+PlaybackOptions sceneOptions(double rate, std::size_t chunk, bool adaptive = false) {
+  PlaybackOptions options;
+  options.settings.supportRadius = 0.3;
+  options.rate = rate;
+  options.chunkPoints = chunk;
+  options.adaptiveChunks = adaptive;
+  return options;
+}
+
 /// Streams `cloud` in chunks and compares everything with the batch result; returns the most
 /// slabs a chunk was split into.
 std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::size_t chunk, int threads = 0) {
@@ -160,10 +170,7 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
 TEST(Playback, LatenciesAreOrderedAndBounded) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  PlaybackOptions options;
-  options.settings.supportRadius = 0.3;
-  options.rate = 20000.0;
-  options.chunkPoints = 500;
+  PlaybackOptions options = sceneOptions(20000.0, 500);
   const PlaybackReport report = playBack(cloud, options, model);
   EXPECT_EQ(report.points, cloud.size());
   EXPECT_GT(report.classifiedVoxels, report.voxels / 2);
@@ -192,11 +199,7 @@ TEST(Playback, LatenciesAreOrderedAndBounded) {
 TEST(Playback, AdaptiveChunksTakeTheBacklog) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  PlaybackOptions options;
-  options.settings.supportRadius = 0.3;
-  options.chunkPoints = 500;
-  options.rate = 1e12;
-  options.adaptiveChunks = true;
+  PlaybackOptions options = sceneOptions(1e12, 500, true);
   const PlaybackReport adaptive = playBack(cloud, options, model);
   EXPECT_EQ(adaptive.chunks, 2U);
   EXPECT_EQ(adaptive.largestChunk, cloud.size() - 500);
@@ -213,9 +216,7 @@ TEST(Playback, AdaptiveChunksTakeTheBacklog) {
 TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  PlaybackOptions options;
-  options.settings.supportRadius = 0.3;
-  options.chunkPoints = 700;
+  const PlaybackOptions options = sceneOptions(100000.0, 700);
   PlaybackSession session(cloud, options, model);
   session.advanceTo(2000);
   EXPECT_EQ(session.position(), 2100U) << "whole chunks: the first boundary at or past 2000";
@@ -324,9 +325,7 @@ TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
 TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  PlaybackOptions options;
-  options.settings.supportRadius = 0.3;
-  options.chunkPoints = 200;
+  const PlaybackOptions options = sceneOptions(100000.0, 200);
   const SustainableRate found = findSustainableRate(cloud, options, model, 1e5, 2);
   ASSERT_GT(found.rate, 0.0);
   bool sawBounded = false;
