@@ -156,6 +156,7 @@ class StreamingClassifier {
   ChunkUpdate m_update;
   RunScratch m_scratch;  ///< the calling thread's
   /// Keeps the pages of the growing per-voxel and per-point arrays populated ahead of the stream.
+  /// Declared after every buffer it populates, so that its thread stops before they are freed.
   PagePrefaulter m_prefaulter;
   // Incremental method: the chunk's touched voxels sorted into runs along x rows (start and end
   // in m_touchedItems), and per slab of layers its runs and scratch (big chunks run in parallel).
