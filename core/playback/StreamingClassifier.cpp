@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <string>
 #include <tuple>
@@ -197,11 +198,20 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     } else if (m_method == StreamingMethod::Fast) {
       fastSums();
     } else {
-      for (std::uint32_t u : m_update.dirty) {
-        FixedMoments sums;
-        visitCube(m_grid.key(u), m_scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
-        m_sums[u] = sums;
-      }
+      // Each dirty voxel writes only its own sums: big chunks on every thread.
+      const std::vector<std::uint32_t>& dirty = m_update.dirty;
+      std::atomic<std::uint64_t> reads{0};
+      const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
+      parallelChunks(dirty.size(), 256, threads, [&](std::size_t begin, std::size_t end) {
+        RunScratch scratch;
+        for (std::size_t d = begin; d < end; ++d) {
+          FixedMoments sums;
+          visitCube(m_grid.key(dirty[d]), scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+          m_sums[dirty[d]] = sums;
+        }
+        reads += scratch.reads;
+      });
+      m_update.reads += reads;
     }
   }
   // Reads of the sequential paths (the incremental one adds its own).
@@ -536,27 +546,41 @@ std::size_t StreamingClassifier::runEnd(std::size_t count, std::size_t r0, KeyOf
 
 void StreamingClassifier::fastSums() {
   // The dirty voxels in (k, j, i) order form runs along x rows; a run whose gaps stay within the
-  // cube's width reads each neighbouring row once, from one row lookup, for all its voxels.
+  // cube's width reads each neighbouring row once, from one row lookup, for all its voxels. Runs
+  // write only their own voxels' sums, so big chunks run them on every thread.
   const int h = m_halfWidth;
   std::vector<std::uint32_t>& order = m_runOrder;
   sortRowMajor(m_update.dirty, order);
-  std::vector<FixedMoments>& sums = m_fastSums;
+  m_runBounds.clear();
   for (std::size_t r0 = 0; r0 < order.size();) {
-    const VoxelKey& first = m_grid.key(order[r0]);
-    const std::size_t r1 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
-    const std::size_t m = r1 - r0;
-    sums.assign(m, FixedMoments{});
-    const std::int32_t lo = first.i - h;
-    const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-    forCellsInReach(first, lo, hi, m_scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
-      sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
-               [](std::size_t) { return true; }, sums.data(), m_scratch.cellPrefix);
-    });
-    for (std::size_t q = 0; q < m; ++q) {
-      m_sums[order[r0 + q]] = sums[q];
-    }
-    r0 = r1;
+    m_runBounds.push_back(static_cast<std::uint32_t>(r0));
+    r0 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
   }
+  m_runBounds.push_back(static_cast<std::uint32_t>(order.size()));
+  std::atomic<std::uint64_t> reads{0};
+  const int threads = order.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
+  parallelChunks(m_runBounds.size() - 1, 64, threads, [&](std::size_t firstRun, std::size_t lastRun) {
+    RunScratch scratch;
+    std::vector<FixedMoments>& sums = scratch.own;
+    for (std::size_t run = firstRun; run < lastRun; ++run) {
+      const std::size_t r0 = m_runBounds[run];
+      const std::size_t r1 = m_runBounds[run + 1];
+      const std::size_t m = r1 - r0;
+      sums.assign(m, FixedMoments{});
+      const VoxelKey& first = m_grid.key(order[r0]);
+      const std::int32_t lo = first.i - h;
+      const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
+      forCellsInReach(first, lo, hi, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
+        sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
+                 [](std::size_t) { return true; }, sums.data(), scratch.cellPrefix);
+      });
+      for (std::size_t q = 0; q < m; ++q) {
+        m_sums[order[r0 + q]] = sums[q];
+      }
+    }
+    reads += scratch.reads;
+  });
+  m_update.reads += reads;
 }
 
 void StreamingClassifier::updateFeatures() {

@@ -159,7 +159,8 @@ class StreamingClassifier {
   /// Declared after every buffer it populates, so that its thread stops before they are freed.
   PagePrefaulter m_prefaulter;
   // Incremental method: the chunk's touched voxels sorted into runs along x rows (start and end
-  // in m_touchedItems), and per slab of layers its runs and scratch (big chunks run in parallel).
+  // in m_touchedItems; the fast method's runs of dirty voxels use m_runBounds too), and per slab
+  // of layers its runs and scratch (big chunks run in parallel).
   std::vector<TouchedVoxel> m_touchedItems;
   std::vector<std::uint32_t> m_runBounds;
   std::vector<std::uint32_t> m_slabRuns;
@@ -168,7 +169,6 @@ class StreamingClassifier {
   std::vector<std::uint32_t> m_slabsOfParity;
   std::vector<RunScratch> m_slabScratch;
   std::vector<std::uint32_t> m_runOrder;
-  std::vector<FixedMoments> m_fastSums;
   std::vector<EigenFeature> m_scratchFeatures;
   VoxelClasses m_scratchClasses;
 };

@@ -113,7 +113,13 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
       SCOPED_TRACE("threads " + std::to_string(threads));
       EXPECT_GT(expectSameAsBatch(cloud, StreamingMethod::Incremental, cloud.size(), threads), 1U);
       expectSameAsBatch(cloud, StreamingMethod::Incremental, 5000, threads);
+      // Fast and direct write only their own dirty voxels' sums: big chunks on every thread.
+      expectSameAsBatch(cloud, StreamingMethod::Fast, cloud.size(), threads);
+      expectSameAsBatch(cloud, StreamingMethod::Direct, cloud.size(), threads);
     }
+    VoxelGrid grid(0.1);
+    grid.build(cloud);
+    EXPECT_GE(grid.voxelCount(), 4096U) << "one chunk of the whole cloud takes the parallel paths";
   }
   // A far outlier (2 km up) leaves thousands of empty slabs between: only occupied ones are listed.
   PointCloud withOutlier = wallScene();
