@@ -1,11 +1,13 @@
 #include "core/common/HugePages.h"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace lidarscope::core {
@@ -32,20 +34,27 @@ void adviseHugePages(const void* data, std::size_t bytes) noexcept {
 #endif
 }
 
-void populatePages(const void* data, std::size_t bytes) noexcept {
+bool mapPagesNow(const void* data, std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  if (data == nullptr || bytes < kHugePageAdviceBytes) {
-    return;
+  static const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto begin = reinterpret_cast<std::uintptr_t>(data) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes + page - 1) & ~(page - 1);
+  if (data == nullptr || end <= begin) {
+    return true;
   }
-  constexpr std::uintptr_t kPage = 4096;
-  const auto begin = reinterpret_cast<std::uintptr_t>(data) & ~(kPage - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes + kPage - 1) & ~(kPage - 1);
-  // Advice only: an older kernel says EINVAL and the pages fault in as they are written.
-  static_cast<void>(madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE));
+  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0 || errno != EINVAL;
 #else
   static_cast<void>(data);
   static_cast<void>(bytes);
+  return false;
 #endif
+}
+
+void populatePages(const void* data, std::size_t bytes) noexcept {
+  if (bytes >= kHugePageAdviceBytes) {
+    // Advice only: without the call the pages fault in as they are written.
+    static_cast<void>(mapPagesNow(data, bytes));
+  }
 }
 
 void* HugePageBlocks::allocate(std::size_t bytes) {

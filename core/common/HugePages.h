@@ -18,9 +18,14 @@ inline constexpr std::size_t kHugePageAdviceBytes = std::size_t{2} << 20;
 /// Only pages not yet touched benefit.
 void adviseHugePages(const void* data, std::size_t bytes) noexcept;
 
-/// Maps the pages of [data, data + bytes) now, in one call (Linux madvise(MADV_POPULATE_WRITE);
-/// contents untouched), for ranges of kHugePageAdviceBytes or more that are about to be written
-/// in full: one system call instead of a fault per page. A no-op elsewhere.
+/// Maps the pages spanning [data, data + bytes) now, in one call (Linux
+/// madvise(MADV_POPULATE_WRITE); contents untouched, safe while others write them). False only
+/// when the system has no such call (before Linux 5.14, or not Linux); a range freed meanwhile
+/// just gets nothing done.
+bool mapPagesNow(const void* data, std::size_t bytes) noexcept;
+
+/// mapPagesNow for ranges of kHugePageAdviceBytes or more that are about to be written in full:
+/// one system call instead of a fault per page. Smaller ranges are left to fault in.
 void populatePages(const void* data, std::size_t bytes) noexcept;
 
 /// v.reserve(n), growing at least twofold (as push_back would), with huge-page advice on the new

@@ -1,13 +1,9 @@
 #include "core/common/PagePrefaulter.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#include <unistd.h>
-#endif
+#include "core/common/HugePages.h"
 
 namespace lidarscope::core {
 
@@ -15,32 +11,13 @@ namespace {
 
 constexpr std::size_t kBlock = std::size_t{2} << 20;  // populate whole 2 MB pages where possible
 
-/// Populates [begin, end) (page-rounded); false when the kernel does not know the request.
-bool populate(std::uintptr_t begin, std::uintptr_t end) {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  static const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  begin &= ~(page - 1);
-  end = (end + page - 1) & ~(page - 1);
-  if (end <= begin) {
-    return true;
-  }
-  // Failures other than "unknown advice" (a range freed meanwhile, say) only mean nothing was done.
-  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0 || errno != EINVAL;
-#else
-  static_cast<void>(begin);
-  static_cast<void>(end);
-  return false;
-#endif
-}
-
 }  // namespace
 
 bool PagePrefaulter::supported() {
   static const bool known = [] {
     // Probe on one page of our own.
     std::vector<char> probe(std::size_t{1} << 16);
-    const auto begin = reinterpret_cast<std::uintptr_t>(probe.data());
-    return populate(begin + 8192, begin + 16384);
+    return mapPagesNow(probe.data() + 8192, 8192);
   }();
   return known;
 }
@@ -106,7 +83,7 @@ void PagePrefaulter::run() {
     std::size_t at = job.second.from;
     while (at < job.second.to) {
       const std::size_t next = std::min(job.second.to, (at / kBlock + 1) * kBlock);
-      populate(base + at, base + next);
+      static_cast<void>(mapPagesNow(reinterpret_cast<const void*>(base + at), next - at));
       std::lock_guard<std::mutex> progress(m_mutex);
       m_done[job.first] = std::max(m_done[job.first], next);
       m_populated += next - at;

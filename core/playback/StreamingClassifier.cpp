@@ -214,7 +214,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
       m_update.reads += reads;
     }
   }
-  // Reads of the sequential paths (the incremental one adds its own).
+  // Reads through m_scratch (the scans, the dirty marking); the parallel paths add their own.
   m_update.reads += m_scratch.reads;
   m_scratch.reads = 0;
   m_update.dirtyVoxels = m_update.dirty.size();
@@ -316,6 +316,15 @@ void StreamingClassifier::scanSums() {
   }
 }
 
+template <typename KeyOf>
+void StreamingClassifier::listRuns(std::size_t count, KeyOf&& keyOf) {
+  m_runBounds.clear();
+  for (std::size_t r0 = 0; r0 < count; r0 = runEnd(count, r0, keyOf)) {
+    m_runBounds.push_back(static_cast<std::uint32_t>(r0));
+  }
+  m_runBounds.push_back(static_cast<std::uint32_t>(count));
+}
+
 void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
   // Each touched voxel's moment change, sorted into rows along x: the cubes of a run of touched
   // voxels in one row share their cells, so each occupied cell of the
@@ -334,12 +343,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   std::sort(items.begin(), items.end(), [](const TouchedVoxel& p, const TouchedVoxel& q) {
     return std::tie(p.key.k, p.key.j, p.key.i) < std::tie(q.key.k, q.key.j, q.key.i);
   });
-  m_runBounds.clear();
-  for (std::size_t r0 = 0; r0 < items.size();) {
-    m_runBounds.push_back(static_cast<std::uint32_t>(r0));
-    r0 = runEnd(items.size(), r0, [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
-  }
-  m_runBounds.push_back(static_cast<std::uint32_t>(items.size()));
+  listRuns(items.size(), [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
   const std::size_t runs = m_runBounds.size() - 1;
   std::vector<std::uint32_t>& order = m_slabRuns;
   order.resize(runs);
@@ -551,12 +555,7 @@ void StreamingClassifier::fastSums() {
   const int h = m_halfWidth;
   std::vector<std::uint32_t>& order = m_runOrder;
   sortRowMajor(m_update.dirty, order);
-  m_runBounds.clear();
-  for (std::size_t r0 = 0; r0 < order.size();) {
-    m_runBounds.push_back(static_cast<std::uint32_t>(r0));
-    r0 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
-  }
-  m_runBounds.push_back(static_cast<std::uint32_t>(order.size()));
+  listRuns(order.size(), [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
   std::atomic<std::uint64_t> reads{0};
   const int threads = order.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
   parallelChunks(m_runBounds.size() - 1, 64, threads, [&](std::size_t firstRun, std::size_t lastRun) {

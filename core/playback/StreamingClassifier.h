@@ -127,6 +127,9 @@ class StreamingClassifier {
   /// row, gaps of at most 2h + 1.
   template <typename KeyOf>
   std::size_t runEnd(std::size_t count, std::size_t r0, KeyOf&& keyOf) const;
+  /// m_runBounds = the starts of the runs of keyOf(0..count) (sorted), then count.
+  template <typename KeyOf>
+  void listRuns(std::size_t count, KeyOf&& keyOf);
   /// Fast method: the sums of the dirty voxels from row prefix sums.
   void fastSums();
   /// Adds to sums[q] the moments of the cells [begin, begin + n) of a row (sorted along it) that
