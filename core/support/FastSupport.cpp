@@ -1,15 +1,33 @@
-// Fast: row prefix sums swept against neighbouring rows ("row sweep"), our own method.
+// Fast: a separable sweep along x with running sums, our own method.
 //
-// Voxels in (k, j, i) order form rows along x. The support cube of voxel (i, j, k) is the union of
-// the k x k rows (j + dj, k + dk) cut to [i - h, i + h]. For a whole target row these neighbour
-// rows are found by k monotone cursors (no hashing), and each is swept once against the target row
-// with a sliding window (add the voxel entering at x + h, subtract the one leaving at x - h).
-// Every occupied voxel of a neighbour row is read at most twice per sweep; empty rows and empty
-// cells cost nothing, so sparse lidar grids pay for what they hold, not for k^3.
+// The cube sum S(i, j, k) = sum over dk, dj, di in [-h, h] of M(i + di, j + dj, k + dk) is taken
+// one axis at a time. Voxels are visited in x order. While the sweep stands at slab x, every
+// voxel with x' in [x - h, x + h] (the x window) has been added into the running sums
+// R(j', k') for j' in [j - h, j + h] and every voxel that left the window subtracted again, so
+// R(j, k) = sum over dj, di of M(x + di, j + dj, k): the x and y stages at once. A voxel's cube
+// sum is then the k cells R(j, k + dk): 2h + 1 reads. Per voxel the work is 2 (2h + 1) cell
+// updates and 2h + 1 reads, fixed loops over consecutive memory with no search and no branch
+// on the data, whatever the grid's sparsity (the row sweep this replaced visited 42 neighbour
+// rows per target row on Oakland at 0.4 m, 64 % of them one voxel long).
+//
+// R lives only where it can be non-zero: the occupied (j, k) rows dilated by h along j, numbered
+// in (k, j) order, so that the 2h + 1 cells a voxel updates are consecutive. Cells that no row
+// reaches are read as one shared cell that stays zero. Integer sums (FixedMoments) make every
+// add and subtract exact: the result equals direct summation bit for bit, and R is all zero
+// again when the sweep ends, so warm runs clear nothing.
+//
+// Threads take bands of z layers: a band sweeps the voxels of its layers and of h layers either
+// side (they feed its cells), and writes the sums of its own layers only. The sums do not depend
+// on the banding.
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
@@ -20,121 +38,352 @@ namespace lidarscope::core::detail {
 
 namespace {
 
+constexpr std::uint32_t kNotTarget = std::numeric_limits<std::uint32_t>::max();
+
 std::uint32_t biased(std::int32_t c) { return static_cast<std::uint32_t>(c) ^ 0x80000000U; }
 
-bool rowBefore(const SweepRow& row, std::uint32_t k, std::uint32_t j) {
-  return row.k < k || (row.k == k && row.j < j);
+// The sweep's inner loops: one voxel's moments added to (or subtracted from) 2h + 1 consecutive
+// cells. Written with the moments held in registers, five 128-bit lanes per cell: left to itself
+// GCC interchanges the loops (field-major over the cells, through the stack) and runs 3x slower.
+#if defined(__SSE2__)
+struct Lanes {
+  __m128i v[5];
+  explicit Lanes(const FixedMoments& m) {
+    const auto* p = reinterpret_cast<const __m128i*>(&m);
+    for (int l = 0; l < 5; ++l) v[l] = _mm_loadu_si128(p + l);
+  }
+};
+void addToEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
+  const Lanes lanes(m);
+  for (std::size_t c = 0; c < count; ++c) {
+    auto* p = reinterpret_cast<__m128i*>(cells + c);
+    for (int l = 0; l < 5; ++l) _mm_storeu_si128(p + l, _mm_add_epi64(_mm_loadu_si128(p + l), lanes.v[l]));
+  }
 }
+void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
+  const Lanes lanes(m);
+  for (std::size_t c = 0; c < count; ++c) {
+    auto* p = reinterpret_cast<__m128i*>(cells + c);
+    for (int l = 0; l < 5; ++l) _mm_storeu_si128(p + l, _mm_sub_epi64(_mm_loadu_si128(p + l), lanes.v[l]));
+  }
+}
+#else
+void addToEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
+  for (std::size_t c = 0; c < count; ++c) cells[c] += m;
+}
+void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
+  for (std::size_t c = 0; c < count; ++c) cells[c] -= m;
+}
+#endif
+static_assert(sizeof(FixedMoments) == 80, "FixedMoments is five 128-bit lanes");
+
+/// Layers [firstLayer, lastLayer) of the grid: their rows and voxels in sorted order.
+struct LayerSpan {
+  std::size_t firstRow;
+  std::size_t lastRow;
+};
+
+/// The occupied j-intervals of one layer after dilation by h, and their first cell.
+struct CellInterval {
+  std::uint32_t k;
+  std::uint32_t jFirst;
+  std::uint32_t jLast;
+  std::uint32_t base;
+};
+
+/// A band: its target rows [targetFirst, targetLast) and the source rows [sourceFirst,
+/// sourceLast) that reach them (the target rows plus h layers either side).
+struct BandRange {
+  std::size_t sourceFirst;
+  std::size_t sourceLast;
+  std::size_t targetFirst;
+  std::size_t targetLast;
+};
+
+/// Cuts the layers into at most `wanted` bands of about equal voxel counts, each at least 4h
+/// layers thick so the halo sweeps (2h layers) stay below half of the band's work.
+std::vector<BandRange> layerBands(const std::vector<SweepRow>& rows, std::size_t voxels, int h,
+                                  int wanted) {
+  std::vector<LayerSpan> layers;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (layers.empty() || rows[layers.back().firstRow].k != rows[r].k) {
+      layers.push_back({r, r});
+    }
+    layers.back().lastRow = r + 1;
+  }
+  const auto voxelsBefore = [&](std::size_t row) {
+    return row < rows.size() ? static_cast<std::size_t>(rows[row].begin) : voxels;
+  };
+  const std::size_t minLayers = static_cast<std::size_t>(4 * h);
+  const std::size_t bands = std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(wanted), layers.size() / minLayers));
+  std::vector<BandRange> out;
+  std::size_t layer = 0;
+  for (std::size_t b = 0; b < bands && layer < layers.size(); ++b) {
+    const std::size_t firstLayer = layer;
+    const std::size_t goal = voxels * (b + 1) / bands;
+    layer = std::max(layer + minLayers, layer + 1);
+    while (layer < layers.size() && (b + 1 == bands || voxelsBefore(layers[layer].firstRow) < goal)) {
+      ++layer;
+    }
+    layer = std::min(layer, layers.size());
+    BandRange band{};
+    band.targetFirst = layers[firstLayer].firstRow;
+    band.targetLast = layers[layer - 1].lastRow;
+    const std::uint32_t kLow = rows[band.targetFirst].k - static_cast<std::uint32_t>(h);
+    const std::uint32_t kHigh = rows[band.targetLast - 1].k + static_cast<std::uint32_t>(h);
+    std::size_t s = firstLayer;
+    while (s > 0 && rows[layers[s - 1].firstRow].k >= kLow) {
+      --s;
+    }
+    std::size_t e = layer;
+    while (e < layers.size() && rows[layers[e].firstRow].k <= kHigh) {
+      ++e;
+    }
+    band.sourceFirst = layers[s].firstRow;
+    band.sourceLast = layers[e - 1].lastRow;
+    out.push_back(band);
+  }
+  return out;
+}
+
+class BandSweep {
+ public:
+  /// done counts the voxels whose sums are written, over all bands (for progress).
+  BandSweep(const VoxelGrid& grid, const std::vector<std::uint32_t>& order,
+            const std::vector<SweepRow>& rows, int h, SweepBand& work, std::atomic<std::size_t>& done)
+      : m_grid(grid), m_order(order), m_rows(rows), m_h(h), m_width(2 * h + 1), m_work(work),
+        m_done(done) {}
+
+  /// Writes the sums of the band's target voxels into sums; returns the reads.
+  std::uint64_t run(const BandRange& band, std::vector<FixedMoments>& sums, TaskContext& task) {
+    const std::uint32_t cells = numberCells(band);
+    const std::uint64_t reads = listReadCells(band, cells);
+    sortEvents(band);
+    prepareRunning(cells);
+    sweep(sums, task);
+    return reads;
+  }
+
+ private:
+  std::size_t voxelEnd(std::size_t row) const {
+    return row + 1 < m_rows.size() ? m_rows[row + 1].begin : m_order.size();
+  }
+
+  /// Numbers the dilated cells of the source rows; returns their count (the shared zero cell
+  /// gets that number).
+  std::uint32_t numberCells(const BandRange& band) {
+    m_intervals.clear();
+    m_work.cellBase.resize(band.sourceLast - band.sourceFirst);
+    const auto h = static_cast<std::uint32_t>(m_h);
+    std::uint32_t next = 0;
+    for (std::size_t r = band.sourceFirst; r < band.sourceLast; ++r) {
+      const SweepRow& row = m_rows[r];
+      const std::uint32_t low = row.j - h;
+      const std::uint32_t high = row.j + h;
+      if (m_intervals.empty() || m_intervals.back().k != row.k || low > m_intervals.back().jLast + 1) {
+        m_intervals.push_back({row.k, low, high, next});
+      } else {
+        m_intervals.back().jLast = high;  // rows come in j order: the interval grows at its end
+      }
+      const CellInterval& interval = m_intervals.back();
+      m_work.cellBase[r - band.sourceFirst] = interval.base + (low - interval.jFirst);
+      next = interval.base + (interval.jLast - interval.jFirst + 1);
+    }
+    return next;
+  }
+
+  /// For each target row the cells (j, k + dk), dk = -h..h; returns the reads they will cost.
+  std::uint64_t listReadCells(const BandRange& band, std::uint32_t zeroCell) {
+    const std::size_t targets = band.targetLast - band.targetFirst;
+    const auto width = static_cast<std::size_t>(m_width);
+    resizeHuge(m_work.readCells, targets * width);
+    // One cursor per dk over the intervals; target rows come in (k, j) order, so each moves
+    // forward only.
+    m_cursors.assign(width, 0);
+    std::uint64_t reads = 0;
+    for (std::size_t t = 0; t < targets; ++t) {
+      const SweepRow& row = m_rows[band.targetFirst + t];
+      std::uint32_t* out = m_work.readCells.data() + t * width;
+      std::uint64_t found = 0;
+      for (std::size_t d = 0; d < width; ++d) {
+        const std::uint32_t k = row.k + static_cast<std::uint32_t>(d) - static_cast<std::uint32_t>(m_h);
+        std::size_t& c = m_cursors[d];
+        while (c < m_intervals.size() &&
+               (m_intervals[c].k < k || (m_intervals[c].k == k && m_intervals[c].jLast < row.j))) {
+          ++c;
+        }
+        const bool hit = c < m_intervals.size() && m_intervals[c].k == k && m_intervals[c].jFirst <= row.j;
+        out[d] = hit ? m_intervals[c].base + (row.j - m_intervals[c].jFirst) : zeroCell;
+        found += hit ? 1 : 0;
+      }
+      const std::size_t r = band.targetFirst + t;
+      reads += found * (voxelEnd(r) - m_rows[r].begin);
+    }
+    return reads;
+  }
+
+  /// The band's voxels as events in x order (a stable counting sort: (k, j) order within a slab,
+  /// so the running sums are visited in memory order).
+  void sortEvents(const BandRange& band) {
+    const std::size_t first = m_rows[band.sourceFirst].begin;
+    const std::size_t last = voxelEnd(band.sourceLast - 1);
+    std::int32_t xMin = std::numeric_limits<std::int32_t>::max();
+    std::int32_t xMax = std::numeric_limits<std::int32_t>::min();
+    for (std::size_t s = first; s < last; ++s) {
+      const std::int32_t x = m_grid.key(m_order[s]).i;
+      xMin = std::min(xMin, x);
+      xMax = std::max(xMax, x);
+    }
+    const std::size_t count = last - first;
+    resizeHuge(m_work.events, count);
+    const std::size_t span = static_cast<std::size_t>(static_cast<std::int64_t>(xMax) - xMin) + 1;
+    std::vector<std::uint32_t>& histogram = m_work.histogram;
+    histogram.assign(span + 1, 0);
+    for (std::size_t s = first; s < last; ++s) {
+      ++histogram[static_cast<std::size_t>(m_grid.key(m_order[s]).i - xMin) + 1];
+    }
+    for (std::size_t b = 1; b <= span; ++b) {
+      histogram[b] += histogram[b - 1];
+    }
+    for (std::size_t r = band.sourceFirst; r < band.sourceLast; ++r) {
+      const std::uint32_t cell = m_work.cellBase[r - band.sourceFirst];
+      const bool target = r >= band.targetFirst && r < band.targetLast;
+      const auto readRow = target ? static_cast<std::uint32_t>(r - band.targetFirst) : kNotTarget;
+      for (std::size_t s = m_rows[r].begin; s < voxelEnd(r); ++s) {
+        const std::uint32_t voxel = m_order[s];
+        const std::int32_t x = m_grid.key(voxel).i;
+        m_work.events[histogram[static_cast<std::size_t>(x - xMin)]++] = {x, cell, readRow, voxel};
+      }
+    }
+  }
+
+  void prepareRunning(std::uint32_t cells) {
+    std::vector<FixedMoments>& running = m_work.running;
+    if (!m_work.runningClean) {
+      std::fill(running.begin(), running.end(), FixedMoments{});
+      m_work.runningClean = true;
+    }
+    if (running.size() < std::size_t{cells} + 1) {
+      resizeHuge(running, std::size_t{cells} + 1);  // new cells are zero
+    }
+  }
+
+  void sweep(std::vector<FixedMoments>& sums, TaskContext& task) {
+    const std::vector<SweepEvent>& events = m_work.events;
+    FixedMoments* running = m_work.running.data();
+    const std::uint32_t* readCells = m_work.readCells.data();
+    const std::size_t count = events.size();
+    const std::size_t width = static_cast<std::size_t>(m_width);
+    const auto update = [&](const SweepEvent& e, bool add) {
+      const FixedMoments& m = m_grid.fixedMoments(e.voxel);
+      if (add) {
+        addToEach(running + e.cell, width, m);
+      } else {
+        subtractFromEach(running + e.cell, width, m);
+      }
+    };
+    // Events come in x order, voxels in (k, j, i) order: the moments are gathered at random, so
+    // they are fetched ahead of both the entering and the leaving front.
+    constexpr std::size_t kAhead = 16;
+    const auto fetchAhead = [&](std::size_t e) {
+      if (e + kAhead < count) {
+        const auto* m = reinterpret_cast<const char*>(&m_grid.fixedMoments(events[e + kAhead].voxel));
+        __builtin_prefetch(m);
+        __builtin_prefetch(m + sizeof(FixedMoments) - 1);
+      }
+    };
+    m_work.runningClean = false;  // until every voxel has left the window again
+    std::size_t entering = 0;
+    std::size_t leaving = 0;
+    std::size_t written = 0;
+    const auto reportWritten = [&] {
+      const double fraction = static_cast<double>(m_done += written) / static_cast<double>(m_order.size());
+      written = 0;
+      task.reportProgress(std::min(fraction, 1.0), "support");
+    };
+    for (std::size_t q = 0, nextCheck = kCheckEvery; q < count;) {
+      if (q >= nextCheck) {  // between slabs: the running sums hold a partial window
+        nextCheck = q + kCheckEvery;
+        reportWritten();
+        task.checkCancelled();
+      }
+      const std::int32_t x = events[q].x;
+      while (entering < count && events[entering].x <= x + m_h) {
+        fetchAhead(entering);
+        update(events[entering++], true);
+      }
+      while (leaving < count && events[leaving].x < x - m_h) {
+        fetchAhead(leaving);
+        update(events[leaving++], false);
+      }
+      for (; q < count && events[q].x == x; ++q) {
+        const SweepEvent& e = events[q];
+        if (e.readRow == kNotTarget) {
+          continue;
+        }
+        const std::uint32_t* cells = readCells + std::size_t{e.readRow} * width;
+        FixedMoments sum = running[cells[0]];
+        for (std::size_t d = 1; d < width; ++d) {
+          sum += running[cells[d]];
+        }
+        sums[e.voxel] = sum;
+        ++written;
+      }
+    }
+    while (leaving < count) {
+      fetchAhead(leaving);
+      update(events[leaving++], false);
+    }
+    m_work.runningClean = true;
+    reportWritten();
+  }
+
+  static constexpr std::size_t kCheckEvery = 65536;  ///< events between cancel checks
+
+  const VoxelGrid& m_grid;
+  const std::vector<std::uint32_t>& m_order;
+  const std::vector<SweepRow>& m_rows;
+  const int m_h;
+  const int m_width;
+  SweepBand& m_work;
+  std::atomic<std::size_t>& m_done;
+  std::vector<CellInterval> m_intervals;
+  std::vector<std::size_t> m_cursors;
+};
 
 }  // namespace
 
 void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, TaskContext& task) {
-  // Batch-built grids are already in (k, j, i) order; others get a sorted permutation.
   const std::size_t count = grid.voxelCount();
   SupportWorkspace& work = out.workspace;
-  const std::vector<std::uint32_t>& order = work.order;
-  const bool identity = scanOrder(grid, ScanAxis::X, work.order, work.sortItems);
-  // Sorted copies of what the sweep reads: x per voxel (4 bytes) and the moments (only when the
-  // grid is not already sorted), plus one record per row.
-  std::vector<std::int32_t>& xs = work.xs;
-  resizeHuge(xs, count);
-  // Inclusive prefix sums of the moments along each row: a run's sum is two loads.
-  std::vector<FixedMoments>& prefix = work.sortedMoments;
-  resizeHuge(prefix, count);
+  scanOrder(grid, ScanAxis::X, work.order, work.sortItems);  // (k, j, i): batch grids already are
   std::vector<SweepRow>& rows = work.rows;
   rows.clear();
   for (std::size_t s = 0; s < count; ++s) {
-    const VoxelKey& key = grid.key(order[s]);
-    xs[s] = key.i;
+    const VoxelKey& key = grid.key(work.order[s]);
     if (rows.empty() || rows.back().k != biased(key.k) || rows.back().j != biased(key.j)) {
-      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s), 0, key.i, key.i});
-      prefix[s] = grid.fixedMoments(order[s]);
-    } else {
-      prefix[s] = prefix[s - 1];
-      prefix[s] += grid.fixedMoments(order[s]);
+      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s)});
     }
-    rows.back().end = static_cast<std::uint32_t>(s + 1);
-    rows.back().last = key.i;
   }
-  static_cast<void>(identity);
+  out.stats.reads = 2 * std::uint64_t{count};
+  if (rows.empty()) {
+    return;
+  }
   task.checkCancelled();
-
+  const std::vector<BandRange> bands = layerBands(rows, count, h, effectiveThreads(threads));
+  if (work.bands.size() < bands.size()) {
+    work.bands.resize(bands.size());
+  }
   std::atomic<std::uint64_t> reads{0};
   std::atomic<std::size_t> done{0};
-  const int width = 2 * h + 1;
-  parallelChunks(rows.size(), 4096, threads, [&](std::size_t firstRow, std::size_t lastRow) {
-    task.checkCancelled();
-    std::uint64_t localReads = 0;
-    // One cursor per dk: the first row at or after (k + dk, j - h); moves forward only.
-    std::vector<std::size_t> cursor(static_cast<std::size_t>(width));
-    const SweepRow& first = rows[firstRow];
-    const auto offset = [](std::uint32_t c, int d) { return c + static_cast<std::uint32_t>(d); };
-    for (int dk = -h; dk <= h; ++dk) {
-      cursor[static_cast<std::size_t>(dk + h)] = static_cast<std::size_t>(
-          std::partition_point(rows.begin(), rows.end(),
-                               [&](const SweepRow& row) {
-                                 return rowBefore(row, offset(first.k, dk), offset(first.j, -h));
-                               }) -
-          rows.begin());
+  parallelChunks(bands.size(), 1, threads, [&](std::size_t first, std::size_t last) {
+    for (std::size_t b = first; b < last; ++b) {
+      BandSweep sweep(grid, work.order, rows, h, work.bands[b], done);
+      reads += sweep.run(bands[b], out.sums, task);
     }
-    std::vector<FixedMoments> sums;
-    for (std::size_t r = firstRow; r < lastRow; ++r) {
-      const SweepRow& target = rows[r];
-      const std::uint32_t length = target.end - target.begin;
-      if (sums.size() < length) {
-        sums.resize(length);
-      }
-      std::fill(sums.begin(), sums.begin() + length, FixedMoments{});
-      const std::int32_t* targetX = xs.data() + target.begin;
-      const std::uint32_t jLow = offset(target.j, -h);
-      const std::uint32_t jHigh = offset(target.j, h);
-      for (int dk = -h; dk <= h; ++dk) {
-        std::size_t& c = cursor[static_cast<std::size_t>(dk + h)];
-        const std::uint32_t kRow = offset(target.k, dk);
-        while (c < rows.size() && rowBefore(rows[c], kRow, jLow)) {
-          ++c;
-        }
-        for (std::size_t q = c; q < rows.size() && rows[q].k == kRow && rows[q].j <= jHigh; ++q) {
-          const SweepRow& neighbour = rows[q];
-          // Rows that end before the target row's reach, or start after it, add nothing.
-          if (neighbour.last < target.first - h || neighbour.first > target.last + h) {
-            continue;
-          }
-          const std::uint32_t begin = neighbour.begin;
-          const std::uint32_t end = neighbour.end;
-          // lo: first voxel with x >= target x - h; hi: one past the last with x <= target x + h.
-          std::uint32_t lo = begin;
-          std::uint32_t hi = begin;
-          for (std::uint32_t t = 0; t < length; ++t) {
-            const std::int32_t x = targetX[t];
-            while (lo < end && xs[lo] < x - h) {
-              ++lo;
-            }
-            if (hi < lo) {
-              hi = lo;
-            }
-            while (hi < end && xs[hi] <= x + h) {
-              ++hi;
-            }
-            if (hi > lo) {
-              sums[t] += prefix[hi - 1];
-              if (lo > begin) {
-                sums[t] -= prefix[lo - 1];
-              }
-              localReads += lo > begin ? 2 : 1;
-            }
-          }
-        }
-      }
-      for (std::uint32_t t = 0; t < length; ++t) {
-        out.sums[order[target.begin + t]] = sums[t];
-      }
-    }
-    reads += localReads;
-    task.reportProgress(static_cast<double>(done += lastRow - firstRow) / static_cast<double>(rows.size()),
-                        "support");
   });
-  out.stats.reads = reads;
+  out.stats.reads += reads;
 }
 
 }  // namespace lidarscope::core::detail

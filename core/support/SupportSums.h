@@ -29,7 +29,9 @@ struct SupportParameters {
 struct SupportStats {
   int k = 0;                     ///< cube edge in voxels
   std::uint64_t voxels = 0;      ///< occupied voxels processed
-  std::uint64_t reads = 0;       ///< cell reads (hash probes, or prefix-sum loads for Fast)
+  /// Cell reads: hash probes (direct, scans); for Fast, each voxel's moments twice (entering and
+  /// leaving the sweep's window) plus the non-empty running-sum cells its own sum gathers.
+  std::uint64_t reads = 0;
   std::uint64_t reused = 0;      ///< voxels whose sum came from a previous result
   double seconds = 0.0;          ///< wall time of the support sums
   /// Scans: histogram of the gap d (voxels) to the previous result, per axis; index d, the last
@@ -43,25 +45,41 @@ struct SupportStats {
   double secondsPerVoxel() const { return voxels ? seconds / double(voxels) : 0.0; }
 };
 
-/// A row of voxels along x for the fast method's sweep: its (k, j) biased by 2^31 so that unsigned
-/// comparison orders them, its run [begin, end) in sorted voxel order, and the x of its first and
-/// last voxel, so a sweep skips rows out of reach without touching their voxels.
+/// A voxel of the fast method's sweep, in x order: its x, the first of its 2h + 1 running-sum
+/// cells, the row of read cells its own sum gathers (kNotTarget for halo voxels of a band), and
+/// its grid index.
+struct SweepEvent {
+  std::int32_t x;
+  std::uint32_t cell;
+  std::uint32_t readRow;
+  std::uint32_t voxel;
+};
+
+/// Scratch of one layer band of the fast method (see FastSupport.cpp).
+struct SweepBand {
+  std::vector<std::uint32_t> cellBase;   ///< per source row: running-sum cell of (j - h, k)
+  std::vector<std::uint32_t> readCells;  ///< per target row, 2h + 1 cells: (j, k + dk)
+  std::vector<SweepEvent> events;        ///< the band's voxels sorted by x
+  std::vector<std::uint32_t> histogram;  ///< counting sort by x
+  /// Running sums; all zero between runs (every voxel added is subtracted again), so a warm run
+  /// clears nothing, unless a cancelled run left them dirty.
+  std::vector<FixedMoments> running;
+  bool runningClean = true;
+};
+
+/// A row of voxels along x (its biased (k, j) and first voxel in sorted order).
 struct SweepRow {
   std::uint32_t k;
   std::uint32_t j;
   std::uint32_t begin;
-  std::uint32_t end;
-  std::int32_t first;
-  std::int32_t last;
 };
 
 /// Scratch the methods reuse between runs, so a warm run touches no fresh pages.
 struct SupportWorkspace {
   std::vector<std::uint32_t> order;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> sortItems;
-  std::vector<std::int32_t> xs;
-  std::vector<FixedMoments> sortedMoments;
   std::vector<SweepRow> rows;
+  std::vector<SweepBand> bands;
 };
 
 struct SupportResult {

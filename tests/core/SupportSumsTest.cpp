@@ -158,6 +158,64 @@ TEST(SupportSums, DeterministicWithOneOrTwoThreads) {
   }
 }
 
+/// Random points in a box of the given size (metres), 0.1 m voxels.
+PointCloud boxCloud(std::uint64_t seed, std::size_t count, double x, double y, double z) {
+  test::Rng rng(seed);
+  PointCloud cloud;
+  cloud.resize(count);
+  for (std::size_t p = 0; p < count; ++p) {
+    cloud.setWorldPoint(p, {rng.uniform(0, x), rng.uniform(0, y), rng.uniform(0, z)});
+  }
+  return cloud;
+}
+
+TEST(SupportSums, FastBandsOfLayersEqualDirect) {
+  // 80 z layers: with h = 3 the fast method cuts them into as many bands as threads (each at
+  // least 4h layers), every band sweeping h halo layers either side.
+  VoxelGrid grid(0.1);
+  grid.build(boxCloud(9, 8000, 2.0, 2.0, 8.0));
+  const SupportResult direct = run(grid, SupportMethod::Direct, 0.3);
+  const SupportResult one = run(grid, SupportMethod::Fast, 0.3, ScanAxis::X, 1);
+  expectSameSums(one, direct, "fast, one band");
+  for (int threads : {2, 3, 6}) {
+    const SupportResult banded = run(grid, SupportMethod::Fast, 0.3, ScanAxis::X, threads);
+    expectSameSums(banded, direct, "fast, bands");
+    EXPECT_EQ(banded.stats.reads, one.stats.reads) << threads << " threads";
+  }
+}
+
+TEST(SupportSums, FastReusesItsRunningSumsAcrossGridsAndAfterACancel) {
+  // The running sums are all zero after a complete sweep and are not cleared again; a sweep
+  // cancelled halfway leaves them dirty, and the next run must clear them.
+  VoxelGrid big(0.1);
+  big.build(boxCloud(10, 150000, 10.0, 10.0, 1.0));  // one band of more than 65,536 voxels
+  VoxelGrid small(0.1);
+  small.build(sparseCloud(11, 3000));
+  SupportParameters parameters;
+  parameters.method = SupportMethod::Fast;
+  parameters.radius = 0.2;
+  parameters.threads = 1;
+  SupportResult reused;
+  computeSupportSums(big, parameters, reused);
+  computeSupportSums(small, parameters, reused);
+  expectSameSums(reused, run(small, SupportMethod::Direct, 0.2), "small after big");
+
+  CancelToken token;
+  bool cancelledMidway = false;
+  TaskContext task(
+      [&](double fraction, const std::string&) {
+        if (fraction > 0.0 && fraction < 1.0 && !token.isCancelled()) {
+          cancelledMidway = true;
+          token.requestCancel();
+        }
+      },
+      &token, std::chrono::milliseconds(0));
+  EXPECT_THROW(computeSupportSums(big, parameters, reused, task), CancelledError);
+  ASSERT_TRUE(cancelledMidway) << "the sweep never reported progress before it ended";
+  computeSupportSums(big, parameters, reused);
+  expectSameSums(reused, run(big, SupportMethod::Direct, 0.2), "big after a cancelled run");
+}
+
 TEST(SupportSums, IncrementallyBuiltGridsGiveTheSameSums) {
   const PointCloud cloud = sparseCloud(7, 3000);
   VoxelGrid batch(0.1);
