@@ -66,6 +66,7 @@ add_library(lidarscope_core STATIC
   settings/AnalysisSettings.cpp
   support/DirectSupport.cpp
   support/FastSupport.cpp
+  support/MomentKernels.cpp
   support/SupportTiming.cpp
   support/ScanOrder.cpp
   support/ScanSupport.cpp

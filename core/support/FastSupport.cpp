@@ -5,16 +5,16 @@
 // voxel with x' in [x - h, x + h] (the x window) has been added into the running sums
 // R(j', k') for j' in [j - h, j + h] and every voxel that left the window subtracted again, so
 // R(j, k) = sum over dj, di of M(x + di, j + dj, k): the x and y stages at once. A voxel's cube
-// sum is then the k cells R(j, k + dk): 2h + 1 reads. Per voxel the work is 2 (2h + 1) cell
-// updates and 2h + 1 reads, fixed loops over consecutive memory with no search and no branch
-// on the data, whatever the grid's sparsity (the row sweep this replaced visited 42 neighbour
-// rows per target row on Oakland at 0.4 m, 64 % of them one voxel long).
+// sum is then the cells R(j, k + dk): at most 2h + 1 reads. Per voxel the work is 2 (2h + 1) cell
+// updates over consecutive memory and those reads, with no search, whatever the grid's sparsity
+// (the row sweep this replaced visited 42 neighbour rows per target row on Oakland at 0.4 m, 64 %
+// of them one voxel long).
 //
 // R lives only where it can be non-zero: the occupied (j, k) rows dilated by h along j, numbered
-// in (k, j) order, so that the 2h + 1 cells a voxel updates are consecutive. Cells that no row
-// reaches are read as one shared cell that stays zero. Integer sums (FixedMoments) make every
-// add and subtract exact: the result equals direct summation bit for bit, and R is all zero
-// again when the sweep ends, so warm runs clear nothing.
+// in (k, j) order, so that the 2h + 1 cells a voxel updates are consecutive; a voxel reads only
+// the cells (j, k + dk) that some row reaches (flat ground: 2 or 3 of them). Integer sums
+// (FixedMoments) make every add and subtract exact: the result equals direct summation bit for
+// bit, and R is all zero again when the sweep ends, so warm runs clear nothing.
 //
 // Threads take bands of z layers: a band sweeps the voxels of its layers and of h layers either
 // side (they feed its cells), and writes the sums of its own layers only. The sums do not depend
@@ -25,12 +25,9 @@
 #include <limits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
+#include "core/support/MomentKernels.h"
 #include "core/support/ScanOrder.h"
 #include "core/support/SupportSums.h"
 
@@ -41,41 +38,6 @@ namespace {
 constexpr std::uint32_t kNotTarget = std::numeric_limits<std::uint32_t>::max();
 
 std::uint32_t biased(std::int32_t c) { return static_cast<std::uint32_t>(c) ^ 0x80000000U; }
-
-// The sweep's inner loops: one voxel's moments added to (or subtracted from) 2h + 1 consecutive
-// cells. Written with the moments held in registers, five 128-bit lanes per cell: left to itself
-// GCC interchanges the loops (field-major over the cells, through the stack) and runs 3x slower.
-#if defined(__SSE2__)
-struct Lanes {
-  __m128i v[5];
-  explicit Lanes(const FixedMoments& m) {
-    const auto* p = reinterpret_cast<const __m128i*>(&m);
-    for (int l = 0; l < 5; ++l) v[l] = _mm_loadu_si128(p + l);
-  }
-};
-void addToEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
-  const Lanes lanes(m);
-  for (std::size_t c = 0; c < count; ++c) {
-    auto* p = reinterpret_cast<__m128i*>(cells + c);
-    for (int l = 0; l < 5; ++l) _mm_storeu_si128(p + l, _mm_add_epi64(_mm_loadu_si128(p + l), lanes.v[l]));
-  }
-}
-void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
-  const Lanes lanes(m);
-  for (std::size_t c = 0; c < count; ++c) {
-    auto* p = reinterpret_cast<__m128i*>(cells + c);
-    for (int l = 0; l < 5; ++l) _mm_storeu_si128(p + l, _mm_sub_epi64(_mm_loadu_si128(p + l), lanes.v[l]));
-  }
-}
-#else
-void addToEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
-  for (std::size_t c = 0; c < count; ++c) cells[c] += m;
-}
-void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) {
-  for (std::size_t c = 0; c < count; ++c) cells[c] -= m;
-}
-#endif
-static_assert(sizeof(FixedMoments) == 80, "FixedMoments is five 128-bit lanes");
 
 /// Layers [firstLayer, lastLayer) of the grid: their rows and voxels in sorted order.
 struct LayerSpan {
@@ -158,7 +120,7 @@ class BandSweep {
   /// Writes the sums of the band's target voxels into sums; returns the reads.
   std::uint64_t run(const BandRange& band, std::vector<FixedMoments>& sums, TaskContext& task) {
     const std::uint32_t cells = numberCells(band);
-    const std::uint64_t reads = listReadCells(band, cells);
+    const std::uint64_t reads = listReadCells(band);
     sortEvents(band);
     prepareRunning(cells);
     sweep(sums, task);
@@ -170,8 +132,7 @@ class BandSweep {
     return row + 1 < m_rows.size() ? m_rows[row + 1].begin : m_order.size();
   }
 
-  /// Numbers the dilated cells of the source rows; returns their count (the shared zero cell
-  /// gets that number).
+  /// Numbers the dilated cells of the source rows; returns their count.
   std::uint32_t numberCells(const BandRange& band) {
     m_intervals.clear();
     m_work.cellBase.resize(band.sourceLast - band.sourceFirst);
@@ -193,19 +154,22 @@ class BandSweep {
     return next;
   }
 
-  /// For each target row the cells (j, k + dk), dk = -h..h; returns the reads they will cost.
-  std::uint64_t listReadCells(const BandRange& band, std::uint32_t zeroCell) {
+  /// For each target row the cells (j, k + dk), dk = -h..h, that some row reaches (the others
+  /// stay zero: a flat ground reads 2 or 3 of them whatever k); returns the reads they cost.
+  std::uint64_t listReadCells(const BandRange& band) {
     const std::size_t targets = band.targetLast - band.targetFirst;
     const auto width = static_cast<std::size_t>(m_width);
-    resizeHuge(m_work.readCells, targets * width);
+    std::vector<std::uint32_t>& cells = m_work.readCells;
+    reserveHuge(cells, targets * width);
+    cells.clear();
+    resizeHuge(m_work.readStart, targets + 1);
     // One cursor per dk over the intervals; target rows come in (k, j) order, so each moves
     // forward only.
     m_cursors.assign(width, 0);
     std::uint64_t reads = 0;
     for (std::size_t t = 0; t < targets; ++t) {
       const SweepRow& row = m_rows[band.targetFirst + t];
-      std::uint32_t* out = m_work.readCells.data() + t * width;
-      std::uint64_t found = 0;
+      m_work.readStart[t] = static_cast<std::uint32_t>(cells.size());
       for (std::size_t d = 0; d < width; ++d) {
         const std::uint32_t k = row.k + static_cast<std::uint32_t>(d) - static_cast<std::uint32_t>(m_h);
         std::size_t& c = m_cursors[d];
@@ -213,13 +177,14 @@ class BandSweep {
                (m_intervals[c].k < k || (m_intervals[c].k == k && m_intervals[c].jLast < row.j))) {
           ++c;
         }
-        const bool hit = c < m_intervals.size() && m_intervals[c].k == k && m_intervals[c].jFirst <= row.j;
-        out[d] = hit ? m_intervals[c].base + (row.j - m_intervals[c].jFirst) : zeroCell;
-        found += hit ? 1 : 0;
+        if (c < m_intervals.size() && m_intervals[c].k == k && m_intervals[c].jFirst <= row.j) {
+          cells.push_back(m_intervals[c].base + (row.j - m_intervals[c].jFirst));
+        }
       }
       const std::size_t r = band.targetFirst + t;
-      reads += found * (voxelEnd(r) - m_rows[r].begin);
+      reads += (cells.size() - m_work.readStart[t]) * (voxelEnd(r) - m_rows[r].begin);
     }
+    m_work.readStart[targets] = static_cast<std::uint32_t>(cells.size());
     return reads;
   }
 
@@ -264,8 +229,8 @@ class BandSweep {
       std::fill(running.begin(), running.end(), FixedMoments{});
       m_work.runningClean = true;
     }
-    if (running.size() < std::size_t{cells} + 1) {
-      resizeHuge(running, std::size_t{cells} + 1);  // new cells are zero
+    if (running.size() < cells) {
+      resizeHuge(running, cells);  // new cells are zero
     }
   }
 
@@ -273,6 +238,7 @@ class BandSweep {
     const std::vector<SweepEvent>& events = m_work.events;
     FixedMoments* running = m_work.running.data();
     const std::uint32_t* readCells = m_work.readCells.data();
+    const std::uint32_t* readStart = m_work.readStart.data();
     const std::size_t count = events.size();
     const std::size_t width = static_cast<std::size_t>(m_width);
     const auto update = [&](const SweepEvent& e, bool add) {
@@ -322,12 +288,8 @@ class BandSweep {
         if (e.readRow == kNotTarget) {
           continue;
         }
-        const std::uint32_t* cells = readCells + std::size_t{e.readRow} * width;
-        FixedMoments sum = running[cells[0]];
-        for (std::size_t d = 1; d < width; ++d) {
-          sum += running[cells[d]];
-        }
-        sums[e.voxel] = sum;
+        const std::uint32_t first = readStart[e.readRow];
+        sumAt(running, readCells + first, readStart[e.readRow + 1] - first, sums[e.voxel]);
         ++written;
       }
     }

@@ -58,7 +58,8 @@ struct SweepEvent {
 /// Scratch of one layer band of the fast method (see FastSupport.cpp).
 struct SweepBand {
   std::vector<std::uint32_t> cellBase;   ///< per source row: running-sum cell of (j - h, k)
-  std::vector<std::uint32_t> readCells;  ///< per target row, 2h + 1 cells: (j, k + dk)
+  std::vector<std::uint32_t> readCells;  ///< per target row, its cells (j, k + dk) that rows reach
+  std::vector<std::uint32_t> readStart;  ///< per target row, its first entry in readCells
   std::vector<SweepEvent> events;        ///< the band's voxels sorted by x
   std::vector<std::uint32_t> histogram;  ///< counting sort by x
   /// Running sums; all zero between runs (every voxel added is subtracted again), so a warm run

@@ -15,6 +15,7 @@ add_executable(core_tests
   SyntheticSurfacesTest.cpp
   PointCloudTest.cpp
   SupportSumsTest.cpp
+  MomentKernelsTest.cpp
   TaskContextTest.cpp
   VoxelGridTest.cpp
 )
