@@ -39,6 +39,8 @@ add_library(lidarscope_core STATIC
   analysis/Quantiles.cpp
   analysis/SyntheticSurfaces.cpp
   features/EigenFeatures.cpp
+  features/SymmetricEigen3.cpp
+  features/SymmetricEigen3Avx2.cpp
   features/FeatureFields.cpp
   grid/FixedMoments.cpp
   grid/Moments.cpp
@@ -81,5 +83,10 @@ target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)
 
+# The four-lane eigen solver: AVX2 only in this file, chosen at run time (no FMA: products are
+# rounded as in the scalar path, so both give the same bits).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(features/SymmetricEigen3Avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+endif()
 set_source_files_properties(common/Resources.cpp PROPERTIES COMPILE_DEFINITIONS
                             LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

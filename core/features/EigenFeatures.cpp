@@ -1,11 +1,11 @@
 #include "core/features/EigenFeatures.h"
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
+#include "core/features/SymmetricEigen3.h"
 
 namespace lidarscope::core {
 
@@ -62,20 +62,22 @@ float featureValue(const EigenFeature& f, Feature feature) noexcept {
   return static_cast<float>(value);
 }
 
-EigenFeature decompose(const Eigen::Matrix3d& covariance) {
-  // Closed form in double: about 10x faster than the iterative solver and, with l0 / l2 below
-  // ~1e8 (a 2 m wire with 1 cm noise is 3e3), accurate to far better than the data.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(covariance);
-  const Eigen::Vector3d values = solver.eigenvalues();  // ascending
+namespace {
+
+SymmetricMatrix3 upperTriangle(const Eigen::Matrix3d& c) {
+  return {c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2), c(2, 2)};
+}
+
+/// The feature record of a solved covariance: eigenvalues clamped to >= 0, vectors oriented so
+/// results do not flip between runs or methods (normals up, +z; tangents towards +x; ties broken
+/// by the next axis).
+EigenFeature featureOf(const SymmetricEigen3& solved) {
   EigenFeature f;
   for (int i = 0; i < 3; ++i) {
-    f.lambda[i] = static_cast<float>(std::max(0.0, values[2 - i]));
+    f.lambda[i] = static_cast<float>(std::max(0.0, solved.values[i]));
   }
-  f.e0 = solver.eigenvectors().col(2).cast<float>();
-  f.e2 = solver.eigenvectors().col(0).cast<float>();
-  // A sign convention so results do not flip between runs or methods: normals point up (+z),
-  // tangents towards +x, ties broken by the next axis.
+  f.e0 = Eigen::Vector3d(solved.e0[0], solved.e0[1], solved.e0[2]).cast<float>();
+  f.e2 = Eigen::Vector3d(solved.e2[0], solved.e2[1], solved.e2[2]).cast<float>();
   const auto orient = [](Eigen::Vector3f& v, int axis) {
     const float lead = v[axis] != 0.0F ? v[axis] : (v[(axis + 1) % 3] != 0.0F ? v[(axis + 1) % 3] : v[(axis + 2) % 3]);
     if (lead < 0.0F) {
@@ -88,11 +90,14 @@ EigenFeature decompose(const Eigen::Matrix3d& covariance) {
   return f;
 }
 
+}  // namespace
+
+EigenFeature decompose(const Eigen::Matrix3d& covariance) {
+  return featureOf(decomposeSymmetric3(upperTriangle(covariance)));
+}
+
 float smallestEigenvalue(const Eigen::Matrix3d& covariance) {
-  // The same closed form as decompose, without the eigenvectors: the same value, bit for bit.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(covariance, Eigen::EigenvaluesOnly);
-  return static_cast<float>(std::max(0.0, solver.eigenvalues()[0]));
+  return decompose(covariance).lambda[2];
 }
 
 void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
@@ -102,6 +107,24 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
   resizeHuge(out, count);
   parallelChunks(count, 8192, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
+    // Covariances in batches, solved four at a time (the solver is latency bound one by one).
+    constexpr std::size_t kBatch = 64;
+    SymmetricMatrix3 matrices[kBatch];
+    SymmetricEigen3 solved[kBatch];
+    std::uint32_t voxels[kBatch];
+    std::size_t pending = 0;
+    const auto flush = [&] {
+      decomposeSymmetric3(matrices, solved, pending);
+      for (std::size_t b = 0; b < pending; ++b) {
+        const std::uint32_t v = voxels[b];
+        const std::uint32_t n = out[v].supportPoints;
+        const Eigen::Vector3f mean = out[v].mean;
+        out[v] = featureOf(solved[b]);
+        out[v].supportPoints = n;
+        out[v].mean = mean;
+      }
+      pending = 0;
+    };
     for (std::size_t v = begin; v < end; ++v) {
       const Moments m = grid.decode(support.sums[v], grid.key(v));
       if (m.n < static_cast<double>(minSupportPoints)) {
@@ -109,11 +132,15 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
         out[v].supportPoints = static_cast<std::uint32_t>(m.n);
         continue;
       }
-      EigenFeature f = decompose(m.covariance());
-      f.supportPoints = static_cast<std::uint32_t>(m.n);
-      f.mean = (grid.centre(grid.key(v)) + m.mean()).cast<float>();
-      out[v] = f;
+      out[v].supportPoints = static_cast<std::uint32_t>(m.n);
+      out[v].mean = (grid.centre(grid.key(v)) + m.mean()).cast<float>();
+      matrices[pending] = upperTriangle(m.covariance());
+      voxels[pending++] = static_cast<std::uint32_t>(v);
+      if (pending == kBatch) {
+        flush();
+      }
     }
+    flush();
   });
 }
 

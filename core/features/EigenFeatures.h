@@ -47,7 +47,8 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
 
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);
-/// decompose(covariance).lambda[2] without the eigenvectors (bit for bit the same).
+/// decompose(covariance).lambda[2] (no cheaper: the solver finds two of the eigenvalues from the
+/// eigenvector of the third).
 float smallestEigenvalue(const Eigen::Matrix3d& covariance);
 
 }  // namespace lidarscope::core

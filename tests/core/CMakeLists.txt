@@ -16,6 +16,7 @@ add_executable(core_tests
   PointCloudTest.cpp
   SupportSumsTest.cpp
   MomentKernelsTest.cpp
+  SymmetricEigen3Test.cpp
   TaskContextTest.cpp
   VoxelGridTest.cpp
 )
