@@ -1,10 +1,12 @@
 #include "core/grid/VoxelGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/common/Error.h"
 #include "core/common/HugePages.h"
+#include "core/common/Parallel.h"
 #include "core/grid/RadixSort.h"
 
 namespace lidarscope::core {
@@ -99,7 +101,7 @@ void VoxelGrid::ensureIndex() const {
   });
 }
 
-void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
+void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
   clear();
   const std::size_t count = cloud.size();
   if (count > UINT32_MAX) {
@@ -112,27 +114,43 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
   const float* x = cloud.x().data();
   const float* y = cloud.y().data();
   const float* z = cloud.z().data();
+  constexpr std::size_t kGrain = std::size_t{1} << 16;
   // Pass 1: float bounds; keys are monotonic in the coordinates, so the corner keys bound all
   // (and quantize() validates the range and NaN there once).
-  float lo[3] = {x[0], y[0], z[0]};
-  float hi[3] = {x[0], y[0], z[0]};
-  bool finite = true;
-  for (std::size_t p = 0; p < count; ++p) {
-    finite = finite && std::isfinite(x[p] + y[p] + z[p]);
-    lo[0] = std::min(lo[0], x[p]);
-    lo[1] = std::min(lo[1], y[p]);
-    lo[2] = std::min(lo[2], z[p]);
-    hi[0] = std::max(hi[0], x[p]);
-    hi[1] = std::max(hi[1], y[p]);
-    hi[2] = std::max(hi[2], z[p]);
+  struct PointBounds {
+    float lo[3];
+    float hi[3];
+    bool finite;
+  };
+  std::vector<PointBounds> chunkBounds((count + kGrain - 1) / kGrain);
+  parallelChunks(count, kGrain, threads, [&](std::size_t begin, std::size_t end) {
+    PointBounds b{{x[begin], y[begin], z[begin]}, {x[begin], y[begin], z[begin]}, true};
+    for (std::size_t p = begin; p < end; ++p) {
+      b.finite = b.finite && std::isfinite(x[p] + y[p] + z[p]);
+      b.lo[0] = std::min(b.lo[0], x[p]);
+      b.lo[1] = std::min(b.lo[1], y[p]);
+      b.lo[2] = std::min(b.lo[2], z[p]);
+      b.hi[0] = std::max(b.hi[0], x[p]);
+      b.hi[1] = std::max(b.hi[1], y[p]);
+      b.hi[2] = std::max(b.hi[2], z[p]);
+    }
+    chunkBounds[begin / kGrain] = b;
+  });
+  PointBounds all = chunkBounds[0];
+  for (const PointBounds& b : chunkBounds) {
+    all.finite = all.finite && b.finite;
+    for (int a = 0; a < 3; ++a) {
+      all.lo[a] = std::min(all.lo[a], b.lo[a]);
+      all.hi[a] = std::max(all.hi[a], b.hi[a]);
+    }
   }
-  if (!finite) {
+  if (!all.finite) {
     for (std::size_t p = 0; p < count; ++p) {
       keyOf({x[p], y[p], z[p]});  // throws naming the offending coordinate
     }
   }
-  const VoxelKey low = keyOf({lo[0], lo[1], lo[2]});
-  const VoxelKey high = keyOf({hi[0], hi[1], hi[2]});
+  const VoxelKey low = keyOf({all.lo[0], all.lo[1], all.lo[2]});
+  const VoxelKey high = keyOf({all.hi[0], all.hi[1], all.hi[2]});
   const int bitsI = bitsFor(static_cast<std::uint64_t>(high.i - low.i) + 1);
   const int bitsJ = bitsFor(static_cast<std::uint64_t>(high.j - low.j) + 1);
   const int bitsK = bitsFor(static_cast<std::uint64_t>(high.k - low.k) + 1);
@@ -149,56 +167,87 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task) {
   resizeHuge(m_sortItems, count);
   const std::array<std::int64_t, 3> base = {std::int64_t{low.i}, std::int64_t{low.j},
                                             std::int64_t{low.k}};
-  for (std::size_t p = 0; p < count; ++p) {
-    const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
-    const std::uint64_t linear =
-        (static_cast<std::uint64_t>(key.k - base[2]) << (bitsI + bitsJ)) |
-        (static_cast<std::uint64_t>(key.j - base[1]) << bitsI) |
-        static_cast<std::uint64_t>(key.i - base[0]);
-    m_sortItems[p] = (linear << indexBits) | p;
-  }
+  parallelChunks(count, kGrain, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
+      const std::uint64_t linear =
+          (static_cast<std::uint64_t>(key.k - base[2]) << (bitsI + bitsJ)) |
+          (static_cast<std::uint64_t>(key.j - base[1]) << bitsI) |
+          static_cast<std::uint64_t>(key.i - base[0]);
+      m_sortItems[p] = (linear << indexBits) | p;
+    }
+  });
   task.reportProgress(0.3, "voxelize");
   radixSortByBits(m_sortItems, m_sortScratch, indexBits, keyBits);
   task.checkCancelled();
   task.reportProgress(0.6, "voxelize");
-  // Pass 3: one voxel per run of equal keys; moments from the quantised coordinates.
+  // Pass 3: one voxel per run of equal keys; moments from the quantised coordinates. The sorted
+  // items are cut into parts that start where a voxel starts, so each part writes whole voxels:
+  // count a part's voxels, then fill them from its first voxel index on.
   resizeHuge(m_pointVoxel, count);
-  const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
-  std::uint64_t previous = ~std::uint64_t{0};
-  std::size_t voxels = 0;
-  for (const std::uint64_t item : m_sortItems) {
-    voxels += (item >> indexBits) != previous ? 1 : 0;
-    previous = item >> indexBits;
-  }
-  reserveHugeToFill(m_keys, voxels);
-  reserveHugeToFill(m_moments, voxels);
-  previous = ~std::uint64_t{0};
-  FixedMoments sums;  // the current voxel's, written once when its run ends
-  constexpr std::size_t kPrefetchAhead = 16;
-  for (std::size_t s = 0; s < count; ++s) {
-    const std::uint64_t item = m_sortItems[s];
-    if (s + kPrefetchAhead < count) {
-      // Sorted order visits the points at random: fetch coordinates ahead of use.
-      const auto ahead = static_cast<std::uint32_t>(m_sortItems[s + kPrefetchAhead] & indexMask);
-      __builtin_prefetch(x + ahead);
-      __builtin_prefetch(y + ahead);
-      __builtin_prefetch(z + ahead);
-      __builtin_prefetch(m_pointVoxel.data() + ahead, 1);
+  const std::uint64_t* items = m_sortItems.data();
+  const auto startsVoxel = [&](std::size_t s) {
+    return s == 0 || (items[s] >> indexBits) != (items[s - 1] >> indexBits);
+  };
+  const std::size_t parts = std::clamp<std::size_t>(count / kGrain, 1, 16);
+  std::vector<std::size_t> partStart(parts + 1, count);
+  for (std::size_t c = 0; c < parts; ++c) {
+    std::size_t s = count * c / parts;
+    while (s < count && !startsVoxel(s)) {
+      ++s;
     }
-    const auto point = static_cast<std::uint32_t>(item & indexMask);
-    const auto q = quantizeUnchecked(x[point], y[point], z[point]);
-    if ((item >> indexBits) != previous) {
-      if (previous != ~std::uint64_t{0}) {
-        m_moments.push_back(sums);
-        sums = FixedMoments{};
+    partStart[c] = std::max(s, c > 0 ? partStart[c - 1] : 0);
+  }
+  std::vector<std::size_t> firstVoxel(parts + 1, 0);
+  parallelChunks(parts, 1, threads, [&](std::size_t first, std::size_t last) {
+    for (std::size_t c = first; c < last; ++c) {
+      std::size_t voxels = 0;
+      for (std::size_t s = partStart[c]; s < partStart[c + 1]; ++s) {
+        voxels += startsVoxel(s) ? 1 : 0;
       }
-      previous = item >> indexBits;
-      m_keys.push_back(keyOfQuanta(q));
+      firstVoxel[c + 1] = voxels;
     }
-    sums.add(q);
-    m_pointVoxel[point] = static_cast<std::uint32_t>(m_keys.size() - 1);
+  });
+  for (std::size_t c = 0; c < parts; ++c) {
+    firstVoxel[c + 1] += firstVoxel[c];
   }
-  m_moments.push_back(sums);
+  resizeHuge(m_keys, firstVoxel[parts]);
+  resizeHuge(m_moments, firstVoxel[parts]);
+  const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
+  parallelChunks(parts, 1, threads, [&](std::size_t first, std::size_t last) {
+    for (std::size_t c = first; c < last; ++c) {
+      task.checkCancelled();
+      const std::size_t end = partStart[c + 1];
+      std::size_t voxel = firstVoxel[c];
+      FixedMoments sums;  // the current voxel's, written once when its run ends
+      constexpr std::size_t kPrefetchAhead = 16;
+      for (std::size_t s = partStart[c]; s < end; ++s) {
+        const std::uint64_t item = items[s];
+        if (s + kPrefetchAhead < end) {
+          // Sorted order visits the points at random: fetch coordinates ahead of use.
+          const auto ahead = static_cast<std::uint32_t>(items[s + kPrefetchAhead] & indexMask);
+          __builtin_prefetch(x + ahead);
+          __builtin_prefetch(y + ahead);
+          __builtin_prefetch(z + ahead);
+          __builtin_prefetch(m_pointVoxel.data() + ahead, 1);
+        }
+        const auto point = static_cast<std::uint32_t>(item & indexMask);
+        const auto q = quantizeUnchecked(x[point], y[point], z[point]);
+        if (s > partStart[c] && startsVoxel(s)) {
+          m_moments[voxel++] = sums;
+          sums = FixedMoments{};
+        }
+        if (sums.n == 0) {
+          m_keys[voxel] = keyOfQuanta(q);
+        }
+        sums.add(q);
+        m_pointVoxel[point] = static_cast<std::uint32_t>(voxel);
+      }
+      if (end > partStart[c]) {
+        m_moments[voxel] = sums;
+      }
+    }
+  });
   task.reportProgress(1.0, "voxelize");
 }
 

@@ -46,8 +46,10 @@ class VoxelGrid {
   std::size_t voxelCount() const noexcept { return m_keys.size(); }
   std::size_t pointCount() const noexcept { return m_pointVoxel.size(); }
 
-  /// Clears the grid and inserts every point of cloud (batch voxelisation, sort-based).
-  void build(const PointCloud& cloud, TaskContext& task = TaskContext::none());
+  /// Clears the grid and inserts every point of cloud (batch voxelisation, sort-based), on
+  /// `threads` workers (0: all cores) for everything but the radix sort; the same grid with any
+  /// thread count.
+  void build(const PointCloud& cloud, TaskContext& task = TaskContext::none(), int threads = 0);
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
   /// index of the first voxel this call created.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,

@@ -25,7 +25,7 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
     m_grid = std::make_shared<VoxelGrid>(settings.voxelSize);
   }
   const auto start = std::chrono::steady_clock::now();
-  m_grid->build(cloud, task);
+  m_grid->build(cloud, task, settings.threads);
   m_timings.voxelizeSeconds = secondsSince(start);
   rerunSupport(settings, task);
 }

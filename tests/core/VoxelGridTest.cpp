@@ -67,6 +67,31 @@ TEST(VoxelGrid, MomentsMatchABruteForceGrouping) {
   }
 }
 
+TEST(VoxelGrid, BuildInPartsOnTwoThreadsEqualsBruteForce) {
+  // 300,000 points: the sorted points are cut into four parts, many voxels straddle a cut.
+  const PointCloud cloud = test::uniformBall(300000, 1.0, 12);
+  VoxelGrid one(0.05);
+  one.build(cloud, TaskContext::none(), 1);
+  VoxelGrid two(0.05);
+  two.build(cloud, TaskContext::none(), 2);
+  std::map<std::uint64_t, FixedMoments> expected;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const auto q = one.quantize(cloud.localPoint(i));
+    expected[VoxelGrid::keyOfQuanta(q).packed()].add(q);
+  }
+  ASSERT_EQ(two.voxelCount(), expected.size());
+  ASSERT_EQ(one.voxelCount(), expected.size());
+  for (std::size_t w = 0; w < two.voxelCount(); ++w) {
+    ASSERT_EQ(two.fixedMoments(w), expected.at(two.key(w).packed())) << "voxel " << w;
+    ASSERT_EQ(two.key(w), one.key(w));
+    ASSERT_EQ(two.fixedMoments(w), one.fixedMoments(w));
+  }
+  ASSERT_EQ(two.pointVoxel(), one.pointVoxel());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    ASSERT_EQ(two.key(two.pointVoxel()[i]), two.keyOf(cloud.localPoint(i)));
+  }
+}
+
 TEST(VoxelGrid, IncrementalBatchesEqualOneBatch) {
   const PointCloud cloud = test::flatGround(10000, 5.0, 5.0, 0.02, 12);
   VoxelGrid whole(0.1);
