@@ -100,47 +100,69 @@ float smallestEigenvalue(const Eigen::Matrix3d& covariance) {
   return decompose(covariance).lambda[2];
 }
 
+namespace {
+
+/// The features of `count` voxels: voxelAt(i) names the i-th, out[i] receives its record. The
+/// covariances are collected in batches and solved four at a time (one by one the solver is
+/// latency bound).
+template <typename VoxelAt>
+void featuresOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
+                      int minSupportPoints, std::size_t count, VoxelAt voxelAt, EigenFeature* out) {
+  constexpr std::size_t kBatch = 64;
+  SymmetricMatrix3 matrices[kBatch] = {};  // (zeroed: GCC cannot see that only filled ones are read)
+  SymmetricEigen3 solved[kBatch];
+  std::size_t slots[kBatch];
+  std::size_t pending = 0;
+  const auto flush = [&] {
+    decomposeSymmetric3(matrices, solved, pending);
+    for (std::size_t b = 0; b < pending; ++b) {
+      EigenFeature& f = out[slots[b]];
+      const std::uint32_t n = f.supportPoints;
+      const Eigen::Vector3f mean = f.mean;
+      f = featureOf(solved[b]);
+      f.supportPoints = n;
+      f.mean = mean;
+    }
+    pending = 0;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t v = voxelAt(i);
+    const Moments m = grid.decode(sums[v], grid.key(v));
+    out[i] = EigenFeature{};
+    out[i].supportPoints = static_cast<std::uint32_t>(m.n);
+    if (m.n < static_cast<double>(minSupportPoints)) {
+      continue;
+    }
+    out[i].mean = (grid.centre(grid.key(v)) + m.mean()).cast<float>();
+    matrices[pending] = upperTriangle(m.covariance());
+    slots[pending++] = i;
+    if (pending == kBatch) {
+      flush();
+    }
+  }
+  flush();
+}
+
+}  // namespace
+
 void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
                           int minSupportPoints, int threads, std::vector<EigenFeature>& out,
                           TaskContext& task) {
-  const std::size_t count = grid.voxelCount();
-  resizeHuge(out, count);
-  parallelChunks(count, 8192, threads, [&](std::size_t begin, std::size_t end) {
+  resizeHuge(out, grid.voxelCount());
+  parallelChunks(grid.voxelCount(), 8192, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
-    // Covariances in batches, solved four at a time (the solver is latency bound one by one).
-    constexpr std::size_t kBatch = 64;
-    SymmetricMatrix3 matrices[kBatch];
-    SymmetricEigen3 solved[kBatch];
-    std::uint32_t voxels[kBatch];
-    std::size_t pending = 0;
-    const auto flush = [&] {
-      decomposeSymmetric3(matrices, solved, pending);
-      for (std::size_t b = 0; b < pending; ++b) {
-        const std::uint32_t v = voxels[b];
-        const std::uint32_t n = out[v].supportPoints;
-        const Eigen::Vector3f mean = out[v].mean;
-        out[v] = featureOf(solved[b]);
-        out[v].supportPoints = n;
-        out[v].mean = mean;
-      }
-      pending = 0;
-    };
-    for (std::size_t v = begin; v < end; ++v) {
-      const Moments m = grid.decode(support.sums[v], grid.key(v));
-      if (m.n < static_cast<double>(minSupportPoints)) {
-        out[v] = EigenFeature{};
-        out[v].supportPoints = static_cast<std::uint32_t>(m.n);
-        continue;
-      }
-      out[v].supportPoints = static_cast<std::uint32_t>(m.n);
-      out[v].mean = (grid.centre(grid.key(v)) + m.mean()).cast<float>();
-      matrices[pending] = upperTriangle(m.covariance());
-      voxels[pending++] = static_cast<std::uint32_t>(v);
-      if (pending == kBatch) {
-        flush();
-      }
-    }
-    flush();
+    featuresOfVoxels(grid, support.sums, minSupportPoints, end - begin,
+                     [begin](std::size_t i) { return begin + i; }, out.data() + begin);
+  });
+}
+
+void computeEigenFeaturesOf(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
+                            const std::vector<std::uint32_t>& voxels, int minSupportPoints,
+                            int threads, std::size_t grain, std::vector<EigenFeature>& out) {
+  out.resize(voxels.size());
+  parallelChunks(voxels.size(), grain, threads, [&](std::size_t begin, std::size_t end) {
+    featuresOfVoxels(grid, sums, minSupportPoints, end - begin,
+                     [&](std::size_t i) { return std::size_t{voxels[begin + i]}; }, out.data() + begin);
   });
 }
 

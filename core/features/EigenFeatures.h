@@ -45,6 +45,12 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
                           int minSupportPoints, int threads, std::vector<EigenFeature>& out,
                           TaskContext& task = TaskContext::none());
 
+/// The features of the listed voxels from their support sums (indexed by voxel): out[i] for
+/// voxels[i], the same records computeEigenFeatures gives them; parallel in chunks of `grain`.
+void computeEigenFeaturesOf(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
+                            const std::vector<std::uint32_t>& voxels, int minSupportPoints,
+                            int threads, std::size_t grain, std::vector<EigenFeature>& out);
+
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);
 /// decompose(covariance).lambda[2] (no cheaper: the solver finds two of the eigenvalues from the

@@ -585,24 +585,14 @@ void StreamingClassifier::fastSums() {
 void StreamingClassifier::updateFeatures() {
   const auto started = std::chrono::steady_clock::now();
   const auto& dirty = m_update.dirty;
-  m_scratchFeatures.resize(dirty.size());
   // Each voxel on its own, so any split over threads gives the same result; small chunks stay on
   // the calling thread, where handing work over would cost more than it saves.
   const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
-  parallelChunks(dirty.size(), kParallelDirtyVoxels / 2, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t d = begin; d < end; ++d) {
-      const std::uint32_t v = dirty[d];
-      const Moments m = m_grid.decode(m_sums[v], m_grid.key(v));
-      EigenFeature f;
-      if (m.n >= static_cast<double>(m_settings.minSupportPoints)) {
-        f = decompose(m.covariance());
-        f.mean = (m_grid.centre(m_grid.key(v)) + m.mean()).cast<float>();
-      }
-      f.supportPoints = static_cast<std::uint32_t>(m.n);
-      m_features[v] = f;
-      m_scratchFeatures[d] = f;
-    }
-  });
+  computeEigenFeaturesOf(m_grid, m_sums, dirty, m_settings.minSupportPoints, threads,
+                         kParallelDirtyVoxels / 2, m_scratchFeatures);
+  for (std::size_t d = 0; d < dirty.size(); ++d) {
+    m_features[dirty[d]] = m_scratchFeatures[d];
+  }
   const auto featured = std::chrono::steady_clock::now();
   m_update.seconds.features = std::chrono::duration<double>(featured - started).count();
   classifyByMixtures(m_model, m_scratchFeatures, m_model.usePriors, threads, m_scratchClasses);
