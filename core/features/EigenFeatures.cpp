@@ -97,7 +97,7 @@ EigenFeature decompose(const Eigen::Matrix3d& covariance) {
 }
 
 float smallestEigenvalue(const Eigen::Matrix3d& covariance) {
-  return decompose(covariance).lambda[2];
+  return static_cast<float>(std::max(0.0, smallestEigenvalueSymmetric3(upperTriangle(covariance))));
 }
 
 namespace {

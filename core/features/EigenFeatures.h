@@ -53,8 +53,8 @@ void computeEigenFeaturesOf(const VoxelGrid& grid, const std::vector<FixedMoment
 
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);
-/// decompose(covariance).lambda[2] (no cheaper: the solver finds two of the eigenvalues from the
-/// eigenvector of the third).
+/// decompose(covariance).lambda[2] without the eigenvectors: cheaper, and the same to within about
+/// 1e-9 of lambda[0] (see smallestEigenvalueSymmetric3).
 float smallestEigenvalue(const Eigen::Matrix3d& covariance);
 
 }  // namespace lidarscope::core

@@ -41,6 +41,10 @@ SymmetricEigen3 decomposeSymmetric3(const SymmetricMatrix3& a) noexcept {
           {r.e2.x.v, r.e2.y.v, r.e2.z.v}};
 }
 
+double smallestEigenvalueSymmetric3(const SymmetricMatrix3& a) noexcept {
+  return lanes::smallestValue(lanes::Matrix<Lane1>{a.xx, a.xy, a.xz, a.yy, a.yz, a.zz}).v;
+}
+
 void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::size_t count) noexcept {
   std::size_t i = 0;
   if (detail::cpuHasAvx2()) {

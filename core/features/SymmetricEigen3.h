@@ -30,6 +30,11 @@ struct SymmetricEigen3 {
 
 SymmetricEigen3 decomposeSymmetric3(const SymmetricMatrix3& a) noexcept;
 
+/// The smallest eigenvalue without the vectors (cheaper): exact to rounding when it is the
+/// separated one, else within about 1e-9 of l0 (the accuracy of Eigen's closed form); so not
+/// always decomposeSymmetric3's bits.
+double smallestEigenvalueSymmetric3(const SymmetricMatrix3& a) noexcept;
+
 /// out[i] = decomposeSymmetric3(in[i]) for i < count, bit for bit, four at a time where the CPU
 /// has AVX2.
 void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::size_t count) noexcept;

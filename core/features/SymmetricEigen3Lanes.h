@@ -99,11 +99,17 @@ Vec3<V> orthogonalTo(const Vec3<V>& v) {
   return {select(useXy, first, V(0.0)), select(useXy, second, first), select(useXy, V(0.0), second)};
 }
 
+/// The shifted, scaled problem: A = q I + p B with B's eigenvalues the roots x0 >= x1 >= x2 of
+/// x^3 - 3x - 2r = 0; spread is false when A = q I (then p and the roots are placeholders).
+template <typename V, typename M>
+struct Cubic {
+  V q, p, x0, x1, x2;
+  M spread;
+  M firstSeparated;  ///< x0 is farther from x1 than x2 is (else x2 is the separated root)
+};
+
 template <typename V>
-Result<V> decompose(const Matrix<V>& a) {
-  Result<V> out;
-  // Shift by the mean eigenvalue q and scale by p: the shifted matrix's eigenvalues are
-  // p times the roots of x^3 - 3x - 2r.
+auto cubicOf(const Matrix<V>& a) {
   const V q = (a.xx + a.yy + a.zz) / V(3.0);
   const V b0 = a.xx - q;
   const V b1 = a.yy - q;
@@ -115,15 +121,32 @@ Result<V> decompose(const Matrix<V>& a) {
   const V det = b0 * (b1 * b2 - a.yz * a.yz) - a.xy * (a.xy * b2 - a.yz * a.xz) + a.xz * (a.xy * a.yz - b1 * a.xz);
   const V r = minOf(V(1.0), maxOf(V(-1.0), det / (V(2.0) * safeP2 * p)));
   // The root far from the other two is simple and converges fast; which end it is follows from
-  // the sign of r.
+  // the sign of r. The other two come from the quadratic left after dividing it out.
   const V y = largestRoot(absOf(r));
   const V s = sqrtOf(maxOf(V(0.0), V(12.0) - V(3.0) * y * y));
   const auto positive = r >= V(0.0);
   const V x0 = select(positive, y, V(0.5) * (y + s));
   const V x1 = select(positive, V(0.5) * (s - y), V(0.5) * (y - s));
   const V x2 = select(positive, V(0.0) - V(0.5) * (s + y), V(0.0) - y);
-  const auto firstSeparated = (x0 - x1) >= (x1 - x2);
-  const V separated = q + p * select(firstSeparated, x0, x2);
+  return Cubic<V, decltype(spread)>{q, p, x0, x1, x2, spread, (x0 - x1) >= (x1 - x2)};
+}
+
+/// The smallest eigenvalue alone, from the cubic: exact to rounding when it is the separated
+/// one; else a deflated root, as accurate as Eigen's closed form (about 1e-9 of l0 at worst).
+template <typename V>
+V smallestValue(const Matrix<V>& a) {
+  const auto c = cubicOf(a);
+  return select(c.spread, c.q + c.p * c.x2, c.q);
+}
+
+template <typename V>
+Result<V> decompose(const Matrix<V>& a) {
+  Result<V> out;
+  const auto c = cubicOf(a);
+  const V& q = c.q;
+  const auto& spread = c.spread;
+  const auto& firstSeparated = c.firstSeparated;
+  const V separated = q + c.p * select(firstSeparated, c.x0, c.x2);
   const Vec3<V> v = kernelOf(a, separated);
   // The other two from A restricted to the plane orthogonal to v (basis u, w).
   const Vec3<V> u = orthogonalTo(v);

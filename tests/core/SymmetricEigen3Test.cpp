@@ -37,6 +37,9 @@ void expectSolves(const Eigen::Matrix3d& a, const char* what) {
   ASSERT_NEAR(e0.dot(e2), 0.0, 1e-9) << what;
   ASSERT_LT((a * e0 - s.values[0] * e0).norm(), 1e-9 * scale) << what << ", e0";
   ASSERT_LT((a * e2 - s.values[2] * e2).norm(), 1e-9 * scale) << what << ", e2";
+  // Without the vectors: the cubic's deflated root where the smallest is not the separated one.
+  const double smallest = smallestEigenvalueSymmetric3({a(0, 0), a(0, 1), a(0, 2), a(1, 1), a(1, 2), a(2, 2)});
+  ASSERT_NEAR(smallest, reference.eigenvalues()[0], 1e-8 * scale) << what << ", smallest alone";
 }
 
 TEST(SymmetricEigen3, MatchesTheIterativeSolverOnRandomCovariances) {
