@@ -39,18 +39,10 @@ constexpr std::uint32_t kNotTarget = std::numeric_limits<std::uint32_t>::max();
 
 std::uint32_t biased(std::int32_t c) { return static_cast<std::uint32_t>(c) ^ 0x80000000U; }
 
-/// Layers [firstLayer, lastLayer) of the grid: their rows and voxels in sorted order.
+/// One z layer: its rows [firstRow, lastRow) in (k, j) order.
 struct LayerSpan {
   std::size_t firstRow;
   std::size_t lastRow;
-};
-
-/// The occupied j-intervals of one layer after dilation by h, and their first cell.
-struct CellInterval {
-  std::uint32_t k;
-  std::uint32_t jFirst;
-  std::uint32_t jLast;
-  std::uint32_t base;
 };
 
 /// A band: its target rows [targetFirst, targetLast) and the source rows [sourceFirst,
@@ -84,7 +76,7 @@ std::vector<BandRange> layerBands(const std::vector<SweepRow>& rows, std::size_t
   for (std::size_t b = 0; b < bands && layer < layers.size(); ++b) {
     const std::size_t firstLayer = layer;
     const std::size_t goal = voxels * (b + 1) / bands;
-    layer = std::max(layer + minLayers, layer + 1);
+    layer += minLayers;
     while (layer < layers.size() && (b + 1 == bands || voxelsBefore(layers[layer].firstRow) < goal)) {
       ++layer;
     }
@@ -310,7 +302,7 @@ class BandSweep {
   const int m_width;
   SweepBand& m_work;
   std::atomic<std::size_t>& m_done;
-  std::vector<CellInterval> m_intervals;
+  std::vector<CellInterval>& m_intervals{m_work.intervals};
   std::vector<std::size_t> m_cursors;
 };
 

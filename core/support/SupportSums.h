@@ -55,8 +55,17 @@ struct SweepEvent {
   std::uint32_t voxel;
 };
 
+/// The occupied j-intervals of one z layer after dilation by h, and their first running-sum cell.
+struct CellInterval {
+  std::uint32_t k;
+  std::uint32_t jFirst;
+  std::uint32_t jLast;
+  std::uint32_t base;
+};
+
 /// Scratch of one layer band of the fast method (see FastSupport.cpp).
 struct SweepBand {
+  std::vector<CellInterval> intervals;   ///< of the band's source rows, in (k, j) order
   std::vector<std::uint32_t> cellBase;   ///< per source row: running-sum cell of (j - h, k)
   std::vector<std::uint32_t> readCells;  ///< per target row, its cells (j, k + dk) that rows reach
   std::vector<std::uint32_t> readStart;  ///< per target row, its first entry in readCells
