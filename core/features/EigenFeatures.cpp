@@ -68,11 +68,10 @@ SymmetricMatrix3 upperTriangle(const Eigen::Matrix3d& c) {
   return {c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2), c(2, 2)};
 }
 
-/// The feature record of a solved covariance: eigenvalues clamped to >= 0, vectors oriented so
-/// results do not flip between runs or methods (normals up, +z; tangents towards +x; ties broken
-/// by the next axis).
-EigenFeature featureOf(const SymmetricEigen3& solved) {
-  EigenFeature f;
+/// Writes a solved covariance into f (its support count and mean are left as they are):
+/// eigenvalues clamped to >= 0, vectors oriented so results do not flip between runs or methods
+/// (normals up, +z; tangents towards +x; ties broken by the next axis).
+void setSolution(const SymmetricEigen3& solved, EigenFeature& f) {
   for (int i = 0; i < 3; ++i) {
     f.lambda[i] = static_cast<float>(std::max(0.0, solved.values[i]));
   }
@@ -87,13 +86,14 @@ EigenFeature featureOf(const SymmetricEigen3& solved) {
   orient(f.e2, 2);
   orient(f.e0, 0);
   f.valid = true;
-  return f;
 }
 
 }  // namespace
 
 EigenFeature decompose(const Eigen::Matrix3d& covariance) {
-  return featureOf(decomposeSymmetric3(upperTriangle(covariance)));
+  EigenFeature f;
+  setSolution(decomposeSymmetric3(upperTriangle(covariance)), f);
+  return f;
 }
 
 float smallestEigenvalue(const Eigen::Matrix3d& covariance) {
@@ -116,12 +116,7 @@ void featuresOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& su
   const auto flush = [&] {
     decomposeSymmetric3(matrices, solved, pending);
     for (std::size_t b = 0; b < pending; ++b) {
-      EigenFeature& f = out[slots[b]];
-      const std::uint32_t n = f.supportPoints;
-      const Eigen::Vector3f mean = f.mean;
-      f = featureOf(solved[b]);
-      f.supportPoints = n;
-      f.mean = mean;
+      setSolution(solved[b], out[slots[b]]);
     }
     pending = 0;
   };
