@@ -73,7 +73,7 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
     options.repeat = arguments->repeat;
     options.validate(base.voxelSize);
     auto task = makeTask(arguments->common);
-    const auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    const auto read = readInputCloud(arguments->input, arguments->common, task);
     core::VoxelGrid grid(base.voxelSize);
     grid.build(read.cloud, task);
     const std::vector<core::SupportTiming> timings = core::timeSupportMethods(grid, options, task);

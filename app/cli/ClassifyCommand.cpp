@@ -74,7 +74,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     arguments->classifier.prepare(arguments->analysis, settings);
     auto task = makeTask(arguments->common);
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     core::VoxelClasses classes;  // per voxel, or per point for a model trained at selected scales
     core::VoxelGrouping grouping;
     std::vector<std::size_t> perClass;

@@ -61,6 +61,15 @@ core::io::ReadOptions readOptionsFrom(const CommonOptions& options) {
   return read;
 }
 
+core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
+                                    core::TaskContext& task) {
+  core::io::ReadResult read = core::io::readCloud(path, readOptionsFrom(options), task);
+  for (const auto& warning : read.report.warnings) {
+    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), warning.c_str());
+  }
+  return read;
+}
+
 core::CancelToken& cancelToken() {
   static core::CancelToken token;
   return token;

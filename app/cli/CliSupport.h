@@ -51,6 +51,11 @@ void addCommonFlags(CLI::App& command, CommonOptions& options);
 /// Adds --columns and --non-finite (reading options).
 void addReadFlags(CLI::App& command, CommonOptions& options);
 core::io::ReadOptions readOptionsFrom(const CommonOptions& options);
+/// Reads an input cloud with the --columns / --non-finite options and prints the reader's
+/// warnings (points dropped for NaN/Inf coordinates, ignored properties) on stderr, so no command
+/// works on a silently shortened cloud.
+core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
+                                    core::TaskContext& task);
 
 /// The process-wide cancel token (set by SIGINT/SIGTERM).
 core::CancelToken& cancelToken();

@@ -34,7 +34,7 @@ CommandRunner addCompareSupportCommand(CLI::App& cli) {
   return [arguments]() {
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     auto task = makeTask(arguments->common);
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     core::FeatureRun run;
     run.run(read.cloud, settings, task);
     const auto start = std::chrono::steady_clock::now();

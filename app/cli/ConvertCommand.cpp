@@ -36,7 +36,7 @@ CommandRunner addConvertCommand(CLI::App& cli) {
                               " is not supported (write .pcd, .ply, .las or text)");
     }
     const auto start = std::chrono::steady_clock::now();
-    const auto result = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    const auto result = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
     const auto writeStart = std::chrono::steady_clock::now();
     core::io::writeCloud(arguments->output, result.cloud, task);
@@ -53,9 +53,6 @@ CommandRunner addConvertCommand(CLI::App& cli) {
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("wrote %zu points to %s\n", result.cloud.size(), arguments->output.c_str());
-    }
-    for (const auto& warning : result.report.warnings) {
-      std::fprintf(stderr, "warning: %s: %s\n", arguments->input.c_str(), warning.c_str());
     }
     return 0;
   };

@@ -83,7 +83,7 @@ CommandRunner addEvalCommand(CLI::App& cli) {
     core::VoxelClasses classes;
     core::VoxelClasses baselineClasses;
     for (const std::string& input : arguments->inputs) {
-      auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+      auto read = readInputCloud(input, arguments->common, task);
       requireLabels(read.cloud, input);
       arguments->classifier.classifyPoints(read.cloud, settings, run, scales, classes, task);
       evaluation.addPerPoint(read.cloud, classes, map);

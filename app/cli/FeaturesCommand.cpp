@@ -38,7 +38,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     auto task = makeTask(arguments->common);
     const auto start = std::chrono::steady_clock::now();
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
     core::FeatureRun run;
     run.run(read.cloud, settings, task);

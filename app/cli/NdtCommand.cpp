@@ -58,7 +58,7 @@ CommandRunner addNdtCommand(CLI::App& cli) {
     arguments->ndt.octreeRootSize = std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
     arguments->ndt.validate();
     auto task = makeTask(arguments->common);
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     const auto start = std::chrono::steady_clock::now();
     std::size_t cells = 0;
     double buildSeconds = 0.0;

@@ -72,7 +72,7 @@ CommandRunner addNdtEvalCommand(CLI::App& cli) {
     options.validate();
     auto task = makeTask(arguments->common);
     const auto start = std::chrono::steady_clock::now();
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     Eigen::Vector3d origin;
     if (!arguments->origin.empty()) {
       origin = parsePoint(arguments->origin, "--origin");

@@ -48,7 +48,7 @@ int playFrames(const PlaybackArguments& arguments, const core::PlaybackOptions& 
   core::FramePlayer player(options.settings, model);
   for (std::size_t f = 0; f < arguments.inputs.size(); ++f) {
     task.checkCancelled();
-    const auto read = core::io::readCloud(arguments.inputs[f], readOptionsFrom(arguments.common), task);
+    const auto read = readInputCloud(arguments.inputs[f], arguments.common, task);
     const core::FrameTiming frame = player.play(read.cloud);
     seconds.push_back(frame.seconds);
     late += frame.seconds > period ? 1 : 0;
@@ -172,7 +172,7 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
       throw core::ParameterError("playback takes one cloud (or frames with --frame-rate HZ)");
     }
     const std::string& input = arguments->inputs.front();
-    auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(input, arguments->common, task);
     if (arguments->findRate) {
       return findRate(*arguments, options, model, read.cloud, task);
     }

@@ -83,7 +83,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       arguments->ndt.validate();
     }
     auto task = makeTask(arguments->common);
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     core::PointCloud& cloud = read.cloud;
     const std::string& by = arguments->color;
     core::FeatureRun run;

@@ -85,7 +85,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
   return [arguments]() {
     const std::vector<Candidate> candidates = candidatesFrom(*arguments);
     auto task = makeTask(arguments->common);
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     nlohmann::json results = nlohmann::json::object();
     std::string best;
     double bestMean = 1e300;

@@ -57,7 +57,7 @@ CommandRunner addScalesCommand(CLI::App& cli) {
     }
     auto task = makeTask(arguments->common);
     const auto start = std::chrono::steady_clock::now();
-    auto read = core::io::readCloud(arguments->input, readOptionsFrom(arguments->common), task);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
     if (!parameters.sensorOrigin && read.cloud.sensorOrigin) {
       parameters.sensorOrigin = read.cloud.sensorOrigin;  // the file's viewpoint
     }

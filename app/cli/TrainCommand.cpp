@@ -86,7 +86,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       scaleParameters->refineByPredictedError = arguments->refineScales;
     }
     for (const std::string& input : arguments->inputs) {
-      auto read = core::io::readCloud(input, readOptionsFrom(arguments->common), task);
+      auto read = readInputCloud(input, arguments->common, task);
       requireLabels(read.cloud, input);
       if (scaleParameters) {
         training.addPerPoint(read.cloud, core::selectScales(read.cloud, *scaleParameters, task).features);

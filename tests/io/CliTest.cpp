@@ -100,6 +100,23 @@ TEST(Cli, FeaturesWritesPerPointFieldsAndTimings) {
   EXPECT_NE(cloud.findField("planarity"), nullptr);
 }
 
+TEST(Cli, DroppedNonFinitePointsAreReportedByEveryReadingCommand) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  {
+    std::ofstream text(dir + "/nan.xyz");
+    text << "0 0 0\nnan 1 2\n0.05 0.02 0.01\n0.03 0.01 inf\n";
+  }
+  for (const std::string command : {"features", "classify --allow-mismatch", "scales"}) {
+    const CliRun run = runCli(command + " " + dir + "/nan.xyz " + dir + "/out.ply");
+    EXPECT_NE(run.err.find("warning: " + dir + "/nan.xyz: dropped 2 points with NaN or infinite coordinates"),
+              std::string::npos)
+        << command << ": " << run.err;
+  }
+  const CliRun reject = runCli("features --non-finite reject " + dir + "/nan.xyz " + dir + "/reject.ply");
+  EXPECT_EQ(reject.exitCode, 1);
+  EXPECT_NE(reject.err.find("point 1: non-finite coordinate"), std::string::npos) << reject.err;
+}
+
 TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
   const CliRun radius = runCli("features --radius -1 /nonexistent.pcd /tmp/x.ply");
   EXPECT_EQ(radius.exitCode, 1);
