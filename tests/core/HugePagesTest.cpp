@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/HugePages.h"
@@ -96,6 +97,34 @@ TEST(HugePages, AVectorToBeFilledHasItsPagesMappedBeforeItIsWritten) {
   EXPECT_LT(resident(reserved.data(), n * sizeof(std::uint64_t)), pages / 2) << "reserved only: not yet mapped";
   filled.resize(n, 7U);
   EXPECT_EQ(filled[n - 1], 7U);
+}
+
+/// The whole 4 KB pages inside [data, data + bytes): how many, and how many are resident.
+std::pair<std::size_t, std::size_t> residentPages(const void* data, std::size_t bytes) {
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + 4095) & ~std::uintptr_t{4095};
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~std::uintptr_t{4095};
+  std::vector<unsigned char> flags((end - begin) / 4096);
+  EXPECT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
+  const auto resident = std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; });
+  return {flags.size(), static_cast<std::size_t>(resident)};
+}
+
+TEST(HugePages, ALargeUnalignedRangeIsMappedInFullInPiecesOnEveryCore) {
+  if (!PagePrefaulter::supported()) {
+    GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14+)";
+  }
+  std::vector<unsigned char> buffer;
+  reserveHuge(buffer, std::size_t{64} << 20);  // address space only
+  const std::size_t offset = 12345;  // neither page nor 2 MB aligned, and an odd length
+  const std::size_t length = (std::size_t{19} << 20) + 54321;
+  unsigned char* range = buffer.data() + offset;
+  populatePages(range, length);
+  const auto [pages, resident] = residentPages(range, length);
+  EXPECT_GT(pages, 4000U);
+  EXPECT_EQ(resident, pages) << "every whole page of the range";
+  // Beyond the 2 MB page that holds the range's end nothing was asked for.
+  unsigned char* beyond = range + length + (std::size_t{4} << 20);
+  EXPECT_EQ(residentPages(beyond, std::size_t{16} << 20).second, 0U);
 }
 
 TEST(HugePages, AdvisedBufferIsBackedByHugePagesWhereTheKernelOffersThem) {
