@@ -147,36 +147,72 @@ class BandSweep {
   }
 
   /// For each target row the cells (j, k + dk), dk = -h..h, that some row reaches (the others
-  /// stay zero: a flat ground reads 2 or 3 of them whatever k); returns the reads they cost.
+  /// stay zero: a flat ground reads 2 or 3 of them whatever k); returns the reads they cost. The
+  /// cells are listed column by column (j), each column in layer order, so a row's cells are the
+  /// consecutive entries of its column with layers in [k - h, k + h]: two cursors per column find
+  /// them as the target rows come in (k, j) order, in time linear in the cells and rows (a cursor
+  /// per dk over the intervals, before, cost (2h + 1) steps per row: 8.4 ms of 60 at h = 10).
   std::uint64_t listReadCells(const BandRange& band) {
+    std::uint32_t jLow = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t jHigh = 0;
+    for (const CellInterval& interval : m_intervals) {
+      jLow = std::min(jLow, interval.jFirst);
+      jHigh = std::max(jHigh, interval.jLast);
+    }
+    const std::size_t columns = std::size_t{jHigh - jLow} + 1;
+    // Entries per column from a difference array over the intervals, then their starts.
+    std::vector<std::uint32_t>& start = m_work.columnStart;
+    start.assign(columns + 2, 0);
+    for (const CellInterval& interval : m_intervals) {
+      ++start[interval.jFirst - jLow + 1];
+      --start[interval.jLast - jLow + 2];
+    }
+    for (std::size_t c = 1; c <= columns; ++c) {
+      start[c] += start[c - 1];  // now the entries of column c - 1
+    }
+    start[0] = 0;
+    for (std::size_t c = 1; c <= columns; ++c) {
+      start[c] += start[c - 1];  // now the first entry of column c
+    }
+    const std::size_t cells = start[columns];
+    resizeHuge(m_work.columnCells, cells);
+    resizeHuge(m_work.columnLayer, cells);
+    m_work.columnLow.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
+    std::vector<std::uint32_t>& fill = m_work.columnHigh;
+    fill.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
+    for (const CellInterval& interval : m_intervals) {  // (k, j) order: each column fills in k order
+      for (std::uint32_t j = interval.jFirst; j <= interval.jLast; ++j) {
+        const std::uint32_t at = fill[j - jLow]++;
+        m_work.columnCells[at] = interval.base + (j - interval.jFirst);
+        m_work.columnLayer[at] = interval.k;
+      }
+    }
+    fill.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
+    std::vector<std::uint32_t>& low = m_work.columnLow;
+    std::vector<std::uint32_t>& high = m_work.columnHigh;
+    const std::uint32_t* layer = m_work.columnLayer.data();
+    const auto h = static_cast<std::uint32_t>(m_h);
     const std::size_t targets = band.targetLast - band.targetFirst;
-    const auto width = static_cast<std::size_t>(m_width);
-    std::vector<std::uint32_t>& cells = m_work.readCells;
-    reserveHuge(cells, targets * width);
-    cells.clear();
-    resizeHuge(m_work.readStart, targets + 1);
-    // One cursor per dk over the intervals; target rows come in (k, j) order, so each moves
-    // forward only.
-    m_cursors.assign(width, 0);
+    resizeHuge(m_work.readWindows, targets);
     std::uint64_t reads = 0;
     for (std::size_t t = 0; t < targets; ++t) {
-      const SweepRow& row = m_rows[band.targetFirst + t];
-      m_work.readStart[t] = static_cast<std::uint32_t>(cells.size());
-      for (std::size_t d = 0; d < width; ++d) {
-        const std::uint32_t k = row.k + static_cast<std::uint32_t>(d) - static_cast<std::uint32_t>(m_h);
-        std::size_t& c = m_cursors[d];
-        while (c < m_intervals.size() &&
-               (m_intervals[c].k < k || (m_intervals[c].k == k && m_intervals[c].jLast < row.j))) {
-          ++c;
-        }
-        if (c < m_intervals.size() && m_intervals[c].k == k && m_intervals[c].jFirst <= row.j) {
-          cells.push_back(m_intervals[c].base + (row.j - m_intervals[c].jFirst));
-        }
-      }
       const std::size_t r = band.targetFirst + t;
-      reads += (cells.size() - m_work.readStart[t]) * (voxelEnd(r) - m_rows[r].begin);
+      const SweepRow& row = m_rows[r];
+      const std::size_t c = row.j - jLow;
+      const std::uint32_t end = start[c + 1];
+      std::uint32_t first = low[c];
+      while (first < end && layer[first] + h < row.k) {
+        ++first;
+      }
+      std::uint32_t last = std::max(high[c], first);
+      while (last < end && layer[last] <= row.k + h) {
+        ++last;
+      }
+      low[c] = first;
+      high[c] = last;
+      m_work.readWindows[t] = {first, last};
+      reads += std::uint64_t{last - first} * (voxelEnd(r) - row.begin);
     }
-    m_work.readStart[targets] = static_cast<std::uint32_t>(cells.size());
     return reads;
   }
 
@@ -229,8 +265,8 @@ class BandSweep {
   void sweep(std::vector<FixedMoments>& sums, TaskContext& task) {
     const std::vector<SweepEvent>& events = m_work.events;
     FixedMoments* running = m_work.running.data();
-    const std::uint32_t* readCells = m_work.readCells.data();
-    const std::uint32_t* readStart = m_work.readStart.data();
+    const std::uint32_t* columnCells = m_work.columnCells.data();
+    const ReadWindow* readWindows = m_work.readWindows.data();
     const std::size_t count = events.size();
     const std::size_t width = static_cast<std::size_t>(m_width);
     const auto update = [&](const SweepEvent& e, bool add) {
@@ -280,8 +316,8 @@ class BandSweep {
         if (e.readRow == kNotTarget) {
           continue;
         }
-        const std::uint32_t first = readStart[e.readRow];
-        sumAt(running, readCells + first, readStart[e.readRow + 1] - first, sums[e.voxel]);
+        const ReadWindow window = readWindows[e.readRow];
+        sumAt(running, columnCells + window.first, window.last - window.first, sums[e.voxel]);
         ++written;
       }
     }
@@ -303,7 +339,6 @@ class BandSweep {
   SweepBand& m_work;
   std::atomic<std::size_t>& m_done;
   std::vector<CellInterval>& m_intervals{m_work.intervals};
-  std::vector<std::size_t> m_cursors;
 };
 
 }  // namespace

@@ -63,12 +63,24 @@ struct CellInterval {
   std::uint32_t base;
 };
 
+/// The entries [first, last) of a column's cells: what a target row's sum gathers.
+struct ReadWindow {
+  std::uint32_t first;
+  std::uint32_t last;
+};
+
 /// Scratch of one layer band of the fast method (see FastSupport.cpp).
 struct SweepBand {
   std::vector<CellInterval> intervals;   ///< of the band's source rows, in (k, j) order
   std::vector<std::uint32_t> cellBase;   ///< per source row: running-sum cell of (j - h, k)
-  std::vector<std::uint32_t> readCells;  ///< per target row, its cells (j, k + dk) that rows reach
-  std::vector<std::uint32_t> readStart;  ///< per target row, its first entry in readCells
+  /// The running-sum cells column by column (j), each column in layer (k) order, with their
+  /// layers; a target row reads the window of its column with layers k - h..k + h.
+  std::vector<std::uint32_t> columnCells;
+  std::vector<std::uint32_t> columnLayer;
+  std::vector<std::uint32_t> columnStart;  ///< per column (j - lowest j), its first entry
+  std::vector<std::uint32_t> columnLow;    ///< per column, cursors over its entries
+  std::vector<std::uint32_t> columnHigh;
+  std::vector<ReadWindow> readWindows;     ///< per target row, [first, last) in columnCells
   std::vector<SweepEvent> events;        ///< the band's voxels sorted by x
   std::vector<std::uint32_t> histogram;  ///< counting sort by x
   /// Running sums; all zero between runs (every voxel added is subtracted again), so a warm run
