@@ -121,15 +121,24 @@ Bounds PointCloud::bounds() const {
 }
 
 std::size_t PointCloud::removeNonFinitePoints() {
-  std::vector<unsigned char> keep(size());
+  const auto finite = [this](std::size_t i) {
+    return std::isfinite(m_x[i]) && std::isfinite(m_y[i]) && std::isfinite(m_z[i]);
+  };
+  // Clean clouds, the usual case, need no mask (a fresh 1 MB costs about 3 ms in page faults).
+  std::size_t first = 0;
+  while (first < size() && finite(first)) {
+    ++first;
+  }
+  if (first == size()) {
+    return 0;
+  }
+  std::vector<unsigned char> keep(size(), 1);
   std::size_t removed = 0;
-  for (std::size_t i = 0; i < size(); ++i) {
-    keep[i] = std::isfinite(m_x[i]) && std::isfinite(m_y[i]) && std::isfinite(m_z[i]);
+  for (std::size_t i = first; i < size(); ++i) {
+    keep[i] = finite(i) ? 1 : 0;
     removed += keep[i] ? 0 : 1;
   }
-  if (removed > 0) {
-    compact(keep);
-  }
+  compact(keep);
   return removed;
 }
 

@@ -55,7 +55,7 @@ bool mapPagesNow(const void* data, std::size_t bytes) noexcept {
 }
 
 void populatePages(const void* data, std::size_t bytes) noexcept {
-  if (bytes < kHugePageAdviceBytes) {
+  if (bytes < kPopulateBytes) {
     return;
   }
   // Advice only: without the call the pages fault in as they are written. Large ranges are
@@ -85,7 +85,9 @@ void populatePages(const void* data, std::size_t bytes) noexcept {
 
 void* HugePageBlocks::allocate(std::size_t bytes) {
   if (bytes < kHugePageAdviceBytes) {
-    return ::operator new(bytes);
+    void* data = ::operator new(bytes);
+    populatePages(data, bytes);  // written soon too, and a fault per 4 KB page costs more
+    return data;
   }
   const std::size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
   void* data = std::aligned_alloc(kHugePage, rounded);

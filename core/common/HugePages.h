@@ -24,8 +24,13 @@ void adviseHugePages(const void* data, std::size_t bytes) noexcept;
 /// just gets nothing done.
 bool mapPagesNow(const void* data, std::size_t bytes) noexcept;
 
-/// mapPagesNow for ranges of kHugePageAdviceBytes or more that are about to be written in full:
-/// one system call instead of a fault per page. Smaller ranges are left to fault in.
+/// Ranges below this fault their few pages in as they are written.
+inline constexpr std::size_t kPopulateBytes = std::size_t{64} << 10;
+
+/// mapPagesNow for ranges of kPopulateBytes or more that are about to be written in full: one
+/// system call instead of a fault per page. On this kind of virtual machine a 4 KB page fault
+/// costs about 11 us (2.8 ms per MB) and populating the same pages 0.2 ms per MB, so buffers too
+/// small for 2 MB pages are populated too.
 void populatePages(const void* data, std::size_t bytes) noexcept;
 
 /// v.reserve(n), growing at least twofold (as push_back would), with huge-page advice on the new

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "core/common/HugePages.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/ReaderSupport.h"
 
@@ -45,7 +46,7 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
   out.write(header);
   constexpr std::size_t kChunk = 1 << 14;
   std::vector<unsigned char> buffer;
-  buffer.reserve(kChunk * rowBytes);
+  reserveHugeToFill(buffer, std::min(kChunk, cloud.size()) * rowBytes);  // mapped at once, reused
   for (std::size_t start = 0; start < cloud.size(); start += kChunk) {
     task.checkCancelled();
     task.reportProgress(static_cast<double>(start) / static_cast<double>(cloud.size()), "write");

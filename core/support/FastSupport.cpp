@@ -127,7 +127,8 @@ class BandSweep {
   /// Numbers the dilated cells of the source rows; returns their count.
   std::uint32_t numberCells(const BandRange& band) {
     m_intervals.clear();
-    m_work.cellBase.resize(band.sourceLast - band.sourceFirst);
+    reserveHugeToFill(m_intervals, band.sourceLast - band.sourceFirst);  // at most one per row
+    resizeHuge(m_work.cellBase, band.sourceLast - band.sourceFirst);
     const auto h = static_cast<std::uint32_t>(m_h);
     std::uint32_t next = 0;
     for (std::size_t r = band.sourceFirst; r < band.sourceLast; ++r) {
@@ -347,12 +348,26 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
   const std::size_t count = grid.voxelCount();
   SupportWorkspace& work = out.workspace;
   scanOrder(grid, ScanAxis::X, work.order, work.sortItems);  // (k, j, i): batch grids already are
-  std::vector<SweepRow>& rows = work.rows;
-  rows.clear();
-  for (std::size_t s = 0; s < count; ++s) {
+  // The rows are counted first and their buffer sized once: grown by push_back it was copied
+  // and faulted in 4 KB pages, about 1,100 faults (13 ms) on Oakland in a one-shot run.
+  const auto startsRow = [&](std::size_t s) {
+    if (s == 0) {
+      return true;
+    }
     const VoxelKey& key = grid.key(work.order[s]);
-    if (rows.empty() || rows.back().k != biased(key.k) || rows.back().j != biased(key.j)) {
-      rows.push_back({biased(key.k), biased(key.j), static_cast<std::uint32_t>(s)});
+    const VoxelKey& before = grid.key(work.order[s - 1]);
+    return key.k != before.k || key.j != before.j;
+  };
+  std::size_t rowCount = 0;
+  for (std::size_t s = 0; s < count; ++s) {
+    rowCount += startsRow(s) ? 1 : 0;
+  }
+  std::vector<SweepRow>& rows = work.rows;
+  resizeHuge(rows, rowCount);
+  for (std::size_t s = 0, r = 0; s < count; ++s) {
+    if (startsRow(s)) {
+      const VoxelKey& key = grid.key(work.order[s]);
+      rows[r++] = {biased(key.k), biased(key.j), static_cast<std::uint32_t>(s)};
     }
   }
   out.stats.reads = 2 * std::uint64_t{count};

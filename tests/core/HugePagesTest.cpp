@@ -127,6 +127,30 @@ TEST(HugePages, ALargeUnalignedRangeIsMappedInFullInPiecesOnEveryCore) {
   EXPECT_EQ(residentPages(beyond, std::size_t{16} << 20).second, 0U);
 }
 
+TEST(HugePages, ARangeTooSmallForHugePagesIsPopulatedToo) {
+  if (!PagePrefaulter::supported()) {
+    GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux 5.14+)";
+  }
+  // 512 KB of a fresh mapping (malloc might hand out heap pages already mapped): below 2 MB
+  // pages, and still populated, since a fault per 4 KB page costs about 14x what one
+  // populating call does here.
+  const std::size_t bytes = std::size_t{512} << 10;
+  void* fresh = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(fresh, MAP_FAILED);
+  EXPECT_EQ(residentPages(fresh, bytes).second, 0U) << "nothing mapped before";
+  populatePages(fresh, bytes);
+  const auto [pages, resident] = residentPages(fresh, bytes);
+  EXPECT_EQ(pages, bytes / 4096);
+  EXPECT_EQ(resident, pages) << "populated before any write";
+  // Below kPopulateBytes the pages are left to fault in.
+  void* small = mmap(nullptr, kPopulateBytes / 2, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(small, MAP_FAILED);
+  populatePages(small, kPopulateBytes / 2);
+  EXPECT_EQ(residentPages(small, kPopulateBytes / 2).second, 0U);
+  munmap(fresh, bytes);
+  munmap(small, kPopulateBytes / 2);
+}
+
 TEST(HugePages, AdvisedBufferIsBackedByHugePagesWhereTheKernelOffersThem) {
   std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;

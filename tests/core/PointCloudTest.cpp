@@ -39,7 +39,10 @@ TEST(PointCloud, RemoveNonFiniteCompactsEveryField) {
   EXPECT_EQ(cloud.removeNonFinitePoints(), 2U);
   ASSERT_EQ(cloud.size(), 2U);
   EXPECT_EQ(cloud.field("id").data<std::uint16_t>()[1], 2);
+  EXPECT_EQ(cloud.x()[0], 0.0F);  // before the first bad point: kept
   EXPECT_EQ(cloud.x()[1], 2.0F);
+  EXPECT_EQ(cloud.removeNonFinitePoints(), 0U);  // clean now: nothing moves
+  EXPECT_EQ(cloud.size(), 2U);
 }
 
 TEST(PointCloud, AppendKeepsWorldCoordinates) {
