@@ -1,7 +1,9 @@
 // PCD writer: binary, every field. Positions are float when the cloud's origin is zero and double
 // world coordinates otherwise (float would lose centimetres at UTM magnitudes).
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "core/common/HugePages.h"
 #include "core/io/AtomicFile.h"
@@ -10,6 +12,29 @@
 namespace lidarscope::core::io::detail {
 
 namespace {
+/// Copies count elements of `size` bytes, packed in source, to destination + i * stride.
+template <std::size_t Size>
+void copyAtStride(const unsigned char* source, std::size_t count, unsigned char* destination,
+                  std::size_t stride) {
+  for (std::size_t i = 0; i < count; ++i) {
+    std::memcpy(destination + i * stride, source + i * Size, Size);
+  }
+}
+
+void copyAtStride(const unsigned char* source, std::size_t size, std::size_t count,
+                  unsigned char* destination, std::size_t stride) {
+  switch (size) {
+    case 1: copyAtStride<1>(source, count, destination, stride); return;
+    case 2: copyAtStride<2>(source, count, destination, stride); return;
+    case 4: copyAtStride<4>(source, count, destination, stride); return;
+    case 8: copyAtStride<8>(source, count, destination, stride); return;
+    default:
+      for (std::size_t i = 0; i < count; ++i) {
+        std::memcpy(destination + i * stride, source + i * size, size);
+      }
+  }
+}
+
 char pcdTypeLetter(ScalarType type) {
   if (isFloatingPoint(type)) {
     return 'F';
@@ -44,32 +69,38 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
                              viewpointLine + "POINTS " + count + "\nDATA binary\n";
   AtomicFile out(path);
   out.write(header);
+  // Rows are assembled column by column: each field's elements are copied to their place at the
+  // row stride, a fixed-size copy each, instead of appended point by point and field by field
+  // (which cost about 3 s of the 5 s a 10M-point, 1 GB file took).
   constexpr std::size_t kChunk = 1 << 14;
   std::vector<unsigned char> buffer;
-  reserveHugeToFill(buffer, std::min(kChunk, cloud.size()) * rowBytes);  // mapped at once, reused
+  resizeHuge(buffer, std::min(kChunk, cloud.size()) * rowBytes);  // mapped at once, reused
   for (std::size_t start = 0; start < cloud.size(); start += kChunk) {
     task.checkCancelled();
     task.reportProgress(static_cast<double>(start) / static_cast<double>(cloud.size()), "write");
-    buffer.clear();
-    const std::size_t end = std::min(cloud.size(), start + kChunk);
-    for (std::size_t i = start; i < end; ++i) {
-      if (worldDoubles) {
-        const Eigen::Vector3d world = cloud.worldPoint(i);
-        storeLittle(buffer, world.x());
-        storeLittle(buffer, world.y());
-        storeLittle(buffer, world.z());
-      } else {
-        storeLittle(buffer, cloud.x()[i]);
-        storeLittle(buffer, cloud.y()[i]);
-        storeLittle(buffer, cloud.z()[i]);
+    const std::size_t points = std::min(cloud.size(), start + kChunk) - start;
+    unsigned char* rows = buffer.data();
+    std::size_t offset = 0;
+    if (worldDoubles) {
+      for (std::size_t i = 0; i < points; ++i) {
+        const Eigen::Vector3d world = cloud.worldPoint(start + i);
+        std::memcpy(rows + i * rowBytes, world.data(), 3 * sizeof(double));
       }
-      for (const auto& field : cloud.fields()) {
-        const auto* bytes = reinterpret_cast<const unsigned char*>(field.bytes());
-        buffer.insert(buffer.end(), bytes + i * field.elementSize(),
-                      bytes + (i + 1) * field.elementSize());
+      offset = 3 * sizeof(double);
+    } else {
+      for (const std::vector<float>* column : {&cloud.x(), &cloud.y(), &cloud.z()}) {
+        copyAtStride(reinterpret_cast<const unsigned char*>(column->data() + start), sizeof(float), points,
+                     rows + offset, rowBytes);
+        offset += sizeof(float);
       }
     }
-    out.write(buffer.data(), buffer.size());
+    for (const auto& field : cloud.fields()) {
+      const std::size_t size = field.elementSize();
+      copyAtStride(reinterpret_cast<const unsigned char*>(field.bytes()) + start * size, size, points,
+                   rows + offset, rowBytes);
+      offset += size;
+    }
+    out.write(rows, points * rowBytes);
   }
   out.commit();
 }
