@@ -179,7 +179,7 @@ class BandSweep {
     resizeHuge(m_work.columnCells, cells);
     resizeHuge(m_work.columnLayer, cells);
     m_work.columnLow.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
-    std::vector<std::uint32_t>& fill = m_work.columnHigh;
+    std::vector<std::uint32_t>& fill = m_work.columnHigh;  // the high cursors' buffer, lent
     fill.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
     for (const CellInterval& interval : m_intervals) {  // (k, j) order: each column fills in k order
       for (std::uint32_t j = interval.jFirst; j <= interval.jLast; ++j) {
