@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
@@ -22,44 +23,70 @@ std::string_view featureName(Feature feature) noexcept {
   return kNames[static_cast<std::size_t>(feature)];
 }
 
-float featureValue(const EigenFeature& f, Feature feature) noexcept {
-  const double l0 = f.lambda[0];
-  const double l1 = f.lambda[1];
-  const double l2 = f.lambda[2];
-  const double sum = l0 + l1 + l2;
-  const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-  double value = 0.0;
-  switch (feature) {
-    case Feature::Lambda0: value = l0; break;
-    case Feature::Lambda1: value = l1; break;
-    case Feature::Lambda2: value = l2; break;
-    case Feature::Linearity: value = ratio(l0 - l1, l0); break;
-    case Feature::Planarity: value = ratio(l1 - l2, l0); break;
-    case Feature::Scattering: value = ratio(l2, l0); break;
-    case Feature::Omnivariance:
-      value = sum > 0 ? std::cbrt((l0 / sum) * (l1 / sum) * (l2 / sum)) : 0.0;
-      break;
-    case Feature::Anisotropy: value = ratio(l0 - l2, l0); break;
-    case Feature::Eigenentropy:
-      for (double l : {l0, l1, l2}) {
-        const double e = ratio(l, sum);
-        value -= e > 0 ? e * std::log(e) : 0.0;  // 0 ln 0 := 0
-      }
-      break;
-    case Feature::EigenSum: value = sum; break;
-    case Feature::SurfaceVariation: value = ratio(l2, sum); break;
-    case Feature::Verticality: value = f.valid ? 1.0 - std::fabs(f.e2.z()) : 0.0; break;
-    case Feature::SaliencyScatter: value = l2; break;
-    case Feature::SaliencyLinear: value = l0 - l1; break;
-    case Feature::SaliencySurface: value = l1 - l2; break;
-    case Feature::NormalX: value = f.e2.x(); break;
-    case Feature::NormalY: value = f.e2.y(); break;
-    case Feature::NormalZ: value = f.e2.z(); break;
-    case Feature::TangentX: value = f.e0.x(); break;
-    case Feature::TangentY: value = f.e0.y(); break;
-    case Feature::TangentZ: value = f.e0.z(); break;
+namespace {
+
+/// One record's eigenvalues and their sum, shared by all its features.
+struct FeatureInputs {
+  explicit FeatureInputs(const EigenFeature& record)
+      : f(record), l0(record.lambda[0]), l1(record.lambda[1]), l2(record.lambda[2]), sum(l0 + l1 + l2) {}
+
+  double value(Feature feature) const noexcept {
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    double result = 0.0;
+    switch (feature) {
+      case Feature::Lambda0: result = l0; break;
+      case Feature::Lambda1: result = l1; break;
+      case Feature::Lambda2: result = l2; break;
+      case Feature::Linearity: result = ratio(l0 - l1, l0); break;
+      case Feature::Planarity: result = ratio(l1 - l2, l0); break;
+      case Feature::Scattering: result = ratio(l2, l0); break;
+      case Feature::Omnivariance:
+        result = sum > 0 ? std::cbrt((l0 / sum) * (l1 / sum) * (l2 / sum)) : 0.0;
+        break;
+      case Feature::Anisotropy: result = ratio(l0 - l2, l0); break;
+      case Feature::Eigenentropy:
+        for (double l : {l0, l1, l2}) {
+          const double e = ratio(l, sum);
+          result -= e > 0 ? e * std::log(e) : 0.0;  // 0 ln 0 := 0
+        }
+        break;
+      case Feature::EigenSum: result = sum; break;
+      case Feature::SurfaceVariation: result = ratio(l2, sum); break;
+      case Feature::Verticality: result = f.valid ? 1.0 - std::fabs(f.e2.z()) : 0.0; break;
+      case Feature::SaliencyScatter: result = l2; break;
+      case Feature::SaliencyLinear: result = l0 - l1; break;
+      case Feature::SaliencySurface: result = l1 - l2; break;
+      case Feature::NormalX: result = f.e2.x(); break;
+      case Feature::NormalY: result = f.e2.y(); break;
+      case Feature::NormalZ: result = f.e2.z(); break;
+      case Feature::TangentX: result = f.e0.x(); break;
+      case Feature::TangentY: result = f.e0.y(); break;
+      case Feature::TangentZ: result = f.e0.z(); break;
+    }
+    return result;
   }
-  return static_cast<float>(value);
+
+  const EigenFeature& f;
+  const double l0;
+  const double l1;
+  const double l2;
+  const double sum;
+};
+
+template <std::size_t... Index>
+void allValues(const FeatureInputs& inputs, float* out, std::index_sequence<Index...>) noexcept {
+  // Unrolled: each feature's case is chosen at compile time.
+  ((out[Index] = static_cast<float>(inputs.value(static_cast<Feature>(Index)))), ...);
+}
+
+}  // namespace
+
+float featureValue(const EigenFeature& f, Feature feature) noexcept {
+  return static_cast<float>(FeatureInputs(f).value(feature));
+}
+
+void featureValues(const EigenFeature& f, float* out) noexcept {
+  allValues(FeatureInputs(f), out, std::make_index_sequence<kFeatureCount>{});
 }
 
 namespace {

@@ -39,6 +39,9 @@ enum class Feature {
 constexpr int kFeatureCount = 21;
 std::string_view featureName(Feature feature) noexcept;
 float featureValue(const EigenFeature& f, Feature feature) noexcept;
+/// Every feature of f at once, out[i] = featureValue(f, Feature(i)) for i < kFeatureCount (the
+/// shared terms computed once).
+void featureValues(const EigenFeature& f, float* out) noexcept;
 
 /// Decomposes every voxel's support sums (parallel, deterministic). `out` is reused.
 void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,

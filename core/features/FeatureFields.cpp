@@ -24,13 +24,24 @@ void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& feat
     columns[static_cast<std::size_t>(f)] = cloud.findField(std::string(featureName(static_cast<Feature>(f))))->data<float>();
   }
   // Points first, features inside: each point's voxel record is fetched once (they lie in voxel
-  // order, the points in acquisition order, so every fetch is a cache miss), not once per field.
+  // order, the points in acquisition order, so every fetch is a cache miss), not once per field,
+  // and its values are computed once for a run of points in the same voxel (29 % of Oakland's
+  // points follow one of their own voxel).
   parallelChunks(cloud.size(), 1 << 14, threads, [&](std::size_t begin, std::size_t end) {
+    std::array<float, kFeatureCount> values{};
+    const EigenFeature* previous = nullptr;
     for (std::size_t p = begin; p < end; ++p) {
       const EigenFeature& source = features[pointToFeature != nullptr ? (*pointToFeature)[p] : p];
-      for (int f = 0; f < kFeatureCount; ++f) {
-        columns[static_cast<std::size_t>(f)][p] =
-            source.valid ? featureValue(source, static_cast<Feature>(f)) : std::nanf("");
+      if (&source != previous) {
+        previous = &source;
+        if (source.valid) {
+          featureValues(source, values.data());
+        } else {
+          values.fill(std::nanf(""));
+        }
+      }
+      for (std::size_t f = 0; f < values.size(); ++f) {
+        columns[f][p] = values[f];
       }
     }
   });

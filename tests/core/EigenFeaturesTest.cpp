@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/features/EigenFeatures.h"
+#include "core/features/FeatureFields.h"
 #include "core/grid/Moments.h"
 #include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -63,6 +64,41 @@ TEST(EigenFeatures, DegenerateSupportsDoNotProduceNaN) {
   const EigenFeature zero = decompose(Eigen::Matrix3d::Zero());
   for (int f = 0; f < kFeatureCount; ++f) {
     EXPECT_TRUE(std::isfinite(featureValue(zero, static_cast<Feature>(f)))) << featureName(static_cast<Feature>(f));
+  }
+}
+
+TEST(EigenFeatures, AllValuesAtOnceEqualOneByOne) {
+  const EigenFeature records[] = {featuresOf(test::noisySegment(2000, 2.0, 0.01, 64)),
+                                  featuresOf(test::noisySquare(2000, 0.005, 65)),
+                                  featuresOf(test::uniformBall(2000, 0.5, 66)), decompose(Eigen::Matrix3d::Zero())};
+  for (const EigenFeature& f : records) {
+    float all[kFeatureCount];
+    featureValues(f, all);
+    for (int i = 0; i < kFeatureCount; ++i) {
+      EXPECT_EQ(all[i], featureValue(f, static_cast<Feature>(i))) << featureName(static_cast<Feature>(i));
+    }
+  }
+}
+
+TEST(FeatureFields, EveryPointGetsItsOwnVoxelsValuesWhateverTheOrder) {
+  // Runs of points in one voxel reuse its values: the runs here change voxel at every length.
+  std::vector<EigenFeature> features = {featuresOf(test::noisySegment(2000, 2.0, 0.01, 67)),
+                                        featuresOf(test::noisySquare(2000, 0.005, 68)), EigenFeature{}};
+  const std::vector<std::uint32_t> voxelOf = {0, 0, 1, 0, 2, 2, 1, 1, 1, 0};
+  PointCloud cloud;
+  cloud.resize(voxelOf.size());
+  writeFeatureFields(cloud, features, &voxelOf, 2);
+  for (int i = 0; i < kFeatureCount; ++i) {
+    const auto feature = static_cast<Feature>(i);
+    const float* column = cloud.field(std::string(featureName(feature))).data<float>();
+    for (std::size_t p = 0; p < voxelOf.size(); ++p) {
+      const EigenFeature& own = features[voxelOf[p]];
+      if (own.valid) {
+        EXPECT_EQ(column[p], featureValue(own, feature)) << featureName(feature) << " point " << p;
+      } else {
+        EXPECT_TRUE(std::isnan(column[p])) << featureName(feature) << " point " << p;
+      }
+    }
   }
 }
 
