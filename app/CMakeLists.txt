@@ -1,19 +1,26 @@
 find_package(CLI11 REQUIRED)
 
+# What every command-line executable shares: option groups, reading clouds, errors, signals.
+add_library(lidarscope_cli_common STATIC
+  cli/CliSupport.cpp
+  cli/ClassifierChoice.cpp
+  cli/ModelOptions.cpp
+  cli/ScaleOptions.cpp
+)
+target_link_libraries(lidarscope_cli_common PUBLIC lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+lidarscope_warnings(lidarscope_cli_common)
+
 add_executable(lidarscope-cli
   cli/main.cpp
-  cli/CliSupport.cpp
+  cli/RenderDelegate.cpp
   cli/InfoCommand.cpp
   cli/ConvertCommand.cpp
   cli/FeaturesCommand.cpp
   cli/BenchSupportCommand.cpp
   cli/CompareSupportCommand.cpp
-  cli/ClassifierChoice.cpp
   cli/ClassifyCommand.cpp
   cli/EvalCommand.cpp
-  cli/ModelOptions.cpp
   cli/TrainCommand.cpp
-  cli/ScaleOptions.cpp
   cli/ScalesCommand.cpp
   cli/ScaleEvalCommand.cpp
   cli/SyntheticCommand.cpp
@@ -21,12 +28,15 @@ add_executable(lidarscope-cli
   cli/NdtEvalCommand.cpp
   cli/PlaybackCommand.cpp
 )
-target_link_libraries(lidarscope-cli PRIVATE lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(lidarscope-cli PRIVATE lidarscope_cli_common)
 lidarscope_warnings(lidarscope-cli)
 if(LIDARSCOPE_BUILD_UI)
-  target_sources(lidarscope-cli PRIVATE cli/RenderCommand.cpp)
-  target_link_libraries(lidarscope-cli PRIVATE lidarscope_render)
-  target_compile_definitions(lidarscope-cli PRIVATE LIDARSCOPE_WITH_RENDER)
+  # `lidarscope-cli render` runs this executable beside it: only rendering loads VTK (its 70-odd
+  # shared libraries cost every other command about 60 ms of start-up).
+  add_executable(lidarscope-render cli/RenderMain.cpp cli/RenderCommand.cpp)
+  target_link_libraries(lidarscope-render PRIVATE lidarscope_cli_common lidarscope_render)
+  lidarscope_warnings(lidarscope-render)
+  add_dependencies(lidarscope-cli lidarscope-render)
 endif()
 if(LIDARSCOPE_BUILD_UI)
   add_executable(lidarscope gui/main.cpp)

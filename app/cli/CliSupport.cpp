@@ -1,5 +1,7 @@
 #include "app/cli/CliSupport.h"
 
+#include "app/cli/Commands.h"
+
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -111,6 +113,26 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 nlohmann::json boundsJson(const core::Bounds& bounds) {
   return {{"min", {bounds.min.x(), bounds.min.y(), bounds.min.z()}},
           {"max", {bounds.max.x(), bounds.max.y(), bounds.max.z()}}};
+}
+
+int runCommandLine(CLI::App& cli, const std::map<std::string, CommandRunner>& runners, int argc,
+                   char** argv) {
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return cli.exit(error);
+  }
+  installSignalHandlers();
+  const std::string name = cli.get_subcommands().front()->get_name();
+  try {
+    return runners.at(name)();
+  } catch (const core::CancelledError& error) {
+    std::fprintf(stderr, "lidarscope-cli %s: cancelled; no output written\n", name.c_str());
+    return 130;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "lidarscope-cli %s: %s\n", name.c_str(), error.what());
+    return 1;
+  }
 }
 
 }  // namespace lidarscope::app

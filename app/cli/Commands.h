@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
+#include <string>
 
 namespace lidarscope::app {
 
@@ -22,8 +24,17 @@ CommandRunner addSyntheticCommand(CLI::App& cli);
 CommandRunner addNdtCommand(CLI::App& cli);
 CommandRunner addNdtEvalCommand(CLI::App& cli);
 CommandRunner addPlaybackCommand(CLI::App& cli);
-#ifdef LIDARSCOPE_WITH_RENDER
-CommandRunner addRenderCommand(CLI::App& cli);
-#endif
+CommandRunner addRenderCommand(CLI::App& cli);  ///< in lidarscope-render only
+
+/// lidarscope-cli's `render`: listed among its commands, run by lidarscope-render.
+void listRenderCommand(CLI::App& cli);
+/// Replaces this process by lidarscope-render (beside this executable) with the same arguments;
+/// returns only when that fails, with exit code 1 after saying why.
+int runRenderExecutable(char** argv);
+
+/// Parses the command line, installs the signal handlers, runs the chosen command and turns its
+/// errors into one line on stderr and an exit code (1; 130 when cancelled).
+int runCommandLine(CLI::App& cli, const std::map<std::string, CommandRunner>& runners, int argc,
+                   char** argv);
 
 }  // namespace lidarscope::app

@@ -1,14 +1,16 @@
 // lidarscope-cli: every core capability headless (../shared/docs/cli.md is the contract).
 
-#include <cstdio>
 #include <map>
+#include <string_view>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
-#include "core/common/Error.h"
 
 int main(int argc, char** argv) {
   using namespace lidarscope;
+  if (argc > 1 && std::string_view(argv[1]) == "render") {
+    return app::runRenderExecutable(argv);
+  }
   CLI::App cli("LidarScope: look inside lidar point clouds", "lidarscope-cli");
   cli.require_subcommand(1);
   std::map<std::string, app::CommandRunner> runners;
@@ -26,23 +28,6 @@ int main(int argc, char** argv) {
   runners["ndt"] = app::addNdtCommand(cli);
   runners["ndt-eval"] = app::addNdtEvalCommand(cli);
   runners["playback"] = app::addPlaybackCommand(cli);
-#ifdef LIDARSCOPE_WITH_RENDER
-  runners["render"] = app::addRenderCommand(cli);
-#endif
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return cli.exit(error);
-  }
-  app::installSignalHandlers();
-  const std::string name = cli.get_subcommands().front()->get_name();
-  try {
-    return runners.at(name)();
-  } catch (const core::CancelledError& error) {
-    std::fprintf(stderr, "lidarscope-cli %s: cancelled; no output written\n", name.c_str());
-    return 130;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "lidarscope-cli %s: %s\n", name.c_str(), error.what());
-    return 1;
-  }
+  app::listRenderCommand(cli);
+  return app::runCommandLine(cli, runners, argc, argv);
 }

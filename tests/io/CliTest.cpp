@@ -64,6 +64,20 @@ TEST(Cli, ConvertKeepsEveryField) {
   EXPECT_TRUE(lidarscope::core::io::readCloud(dir + "/out.xyz").cloud.sameContent(cloud));
 }
 
+TEST(Cli, RenderIsListedAndRunByTheRendererBesideTheCli) {
+  EXPECT_NE(runCli("--help").out.find("render"), std::string::npos);
+  const std::string dir = lidarscope::test::makeTempDir();
+  const CliRun missing = runCli("render /nonexistent/cloud.pcd --out " + dir + "/x.png");
+  EXPECT_EQ(missing.exitCode, 1);
+#ifdef LIDARSCOPE_CLI_HAS_RENDER
+  // lidarscope-render took over the process: the same one-line error as every command.
+  EXPECT_EQ(missing.err, "lidarscope-cli render: /nonexistent/cloud.pcd: cannot open: No such file or directory\n");
+#else
+  EXPECT_NE(missing.err.find("cannot run"), std::string::npos) << missing.err;
+#endif
+  EXPECT_FALSE(std::ifstream(dir + "/x.png").good());
+}
+
 TEST(Cli, FailuresExitNonZeroWithOneLineNamingTheFile) {
   const CliRun missing = runCli("info /nonexistent/cloud.pcd");
   EXPECT_EQ(missing.exitCode, 1);
