@@ -1,12 +1,11 @@
 #include "app/cli/CliSupport.h"
 
-#include "app/cli/Commands.h"
-
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <sstream>
 
+#include "app/cli/Commands.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::app {

@@ -3,7 +3,6 @@
 #include <map>
 #include <string_view>
 
-#include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 
 int main(int argc, char** argv) {
