@@ -13,6 +13,7 @@
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
 #include "ui/render/OffscreenRender.h"
+#include "ui/render/XDisplay.h"
 
 namespace lidarscope::app {
 
@@ -84,6 +85,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     }
     auto task = makeTask(arguments->common);
     auto read = readInputCloud(arguments->input, arguments->common, task);
+    ui::requireXDisplay();  // after the input is known good, before the features and classes
     core::PointCloud& cloud = read.cloud;
     const std::string& by = arguments->color;
     core::FeatureRun run;

@@ -15,11 +15,18 @@
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <string>
 
 #include "ui/MainWindow.h"
 #include "ui/TaskRunner.h"
+#include "ui/render/XDisplay.h"
 
 int main(int argc, char** argv) {
+  // Without an X server Qt's xcb platform and VTK abort the process; say so and fail instead.
+  if (const std::string problem = lidarscope::ui::xDisplayProblem(); !problem.empty()) {
+    std::fprintf(stderr, "lidarscope: %s\n", problem.c_str());
+    return 1;
+  }
   // VTK needs its OpenGL format before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);

@@ -20,9 +20,10 @@ struct CliRun {
   std::string err;
 };
 
-CliRun runCli(const std::string& arguments) {
+/// Runs the CLI with `arguments`; `prefix` goes before it (an environment change).
+CliRun runCli(const std::string& arguments, const std::string& prefix = "") {
   const std::string dir = lidarscope::test::makeTempDir();
-  const std::string command = std::string(LIDARSCOPE_CLI_PATH) + " " + arguments + " >" + dir +
+  const std::string command = prefix + std::string(LIDARSCOPE_CLI_PATH) + " " + arguments + " >" + dir +
                               "/out 2>" + dir + "/err";
   CliRun run;
   const int status = std::system(command.c_str());
@@ -77,6 +78,18 @@ TEST(Cli, RenderIsListedAndRunByTheRendererBesideTheCli) {
 #endif
   EXPECT_FALSE(std::ifstream(dir + "/x.png").good());
 }
+
+#ifdef LIDARSCOPE_CLI_HAS_RENDER
+TEST(Cli, RenderWithoutADisplayFailsWithOneLineInsteadOfAborting) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/in.pcd", lidarscope::test::flatGround(500, 2, 2, 0.01, 44));
+  const CliRun run = runCli("render " + dir + "/in.pcd --out " + dir + "/x.png", "env -u DISPLAY ");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_EQ(run.err, "lidarscope-cli render: no X display: DISPLAY is unset (VTK draws through X; on a "
+                     "server run under xvfb-run -a)\n");
+  EXPECT_FALSE(std::ifstream(dir + "/x.png").good());
+}
+#endif
 
 TEST(Cli, FailuresExitNonZeroWithOneLineNamingTheFile) {
   const CliRun missing = runCli("info /nonexistent/cloud.pcd");

@@ -4,11 +4,13 @@ add_library(lidarscope_render STATIC
   EllipsoidGlyphs.cpp
   OffscreenRender.cpp
   PointColoring.cpp
+  XDisplay.cpp
 )
+find_package(X11 REQUIRED)  # the display check (libx11-dev comes with libvtk9-dev)
 target_link_libraries(lidarscope_render
   PUBLIC lidarscope_core VTK::CommonCore VTK::RenderingCore
   PRIVATE VTK::CommonDataModel VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation
-          VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::InteractionStyle)
+          VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::InteractionStyle X11::X11)
 vtk_module_autoinit(TARGETS lidarscope_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
                     VTK::RenderingUI VTK::InteractionStyle)
 lidarscope_warnings(lidarscope_render)

@@ -16,6 +16,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "core/common/Error.h"
+#include "ui/render/XDisplay.h"
 
 namespace lidarscope::ui {
 
@@ -23,6 +24,7 @@ double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames) {
   if (frames < 1) {
     throw core::ParameterError("frames must be at least 1");
   }
+  requireXDisplay();
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -47,6 +49,7 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
     throw core::ParameterError("image size must be 16..16384 pixels per side, got " + std::to_string(width) +
                                "x" + std::to_string(height));
   }
+  requireXDisplay();
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);

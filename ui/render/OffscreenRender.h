@@ -16,7 +16,8 @@ struct RgbImage {
   std::vector<std::uint8_t> rgb;  ///< rows bottom to top (VTK's order), 3 bytes per pixel
 };
 
-/// Renders `scene` at width x height (multisampling off, so images repeat exactly).
+/// Renders `scene` at width x height (multisampling off, so images repeat exactly). Throws
+/// std::runtime_error, naming the display, when no X display opens (VTK would abort).
 RgbImage renderOffscreen(CloudScene& scene, int width, int height);
 
 /// Interaction cost: renders `scene` once (upload), then `frames` times while orbiting the camera
