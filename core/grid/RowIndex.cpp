@@ -62,22 +62,31 @@ const RowIndex::Row& RowIndex::row(int a, std::int32_t first, std::int32_t secon
 }
 
 void RowIndex::window(int a, std::int32_t first, std::int32_t second, int h, std::vector<const Row*>& out) const {
+  rectangle(a, first - h, first + h, second - h, second + h, out);
+}
+
+void RowIndex::rectangle(int a, std::int32_t first0, std::int32_t first1, std::int32_t second0, std::int32_t second1,
+                         std::vector<const Row*>& out) const {
   const Axis& axis = kept(a);
-  const std::int32_t width = 2 * h + 1;
-  out.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(width), nullptr);
-  // Tile by tile over the window: each tile's hash lookup serves all its rows inside.
-  for (std::int32_t s0 = second - h; s0 <= second + h; s0 = ((s0 >> kTileBits) + 1) * kTileEdge) {
-    const std::int32_t s1 = std::min(second + h, s0 | kTileMask);
-    for (std::int32_t f0 = first - h; f0 <= first + h; f0 = ((f0 >> kTileBits) + 1) * kTileEdge) {
-      const std::int32_t f1 = std::min(first + h, f0 | kTileMask);
-      const Tile* tile = findTile(axis, f0, s0);
+  const std::size_t width = static_cast<std::size_t>(static_cast<std::int64_t>(first1) - first0 + 1);
+  const std::size_t height = static_cast<std::size_t>(static_cast<std::int64_t>(second1) - second0 + 1);
+  out.assign(width * height, nullptr);
+  // Tile by tile over the rectangle: each tile's hash lookup serves all its rows inside.
+  for (std::int64_t s0 = second0; s0 <= second1; s0 = ((s0 >> kTileBits) + 1) * kTileEdge) {
+    const auto s1 = std::min<std::int64_t>(second1, s0 | kTileMask);
+    for (std::int64_t f0 = first0; f0 <= first1; f0 = ((f0 >> kTileBits) + 1) * kTileEdge) {
+      const auto f1 = std::min<std::int64_t>(first1, f0 | kTileMask);
+      const Tile* tile = findTile(axis, static_cast<std::int32_t>(f0), static_cast<std::int32_t>(s0));
       if (tile == nullptr) {
         continue;
       }
-      for (std::int32_t s = s0; s <= s1; ++s) {
-        for (std::int32_t f = f0; f <= f1; ++f) {
-          if (const std::uint32_t number = (*tile)[slot(f, s)]; number != 0) {
-            out[static_cast<std::size_t>((s - second + h) * width + (f - first + h))] = &axis.rows[number - 1];
+      for (auto s = s0; s <= s1; ++s) {
+        for (auto f = f0; f <= f1; ++f) {
+          const auto fi = static_cast<std::int32_t>(f);
+          const auto si = static_cast<std::int32_t>(s);
+          if (const std::uint32_t number = (*tile)[slot(fi, si)]; number != 0) {
+            out[static_cast<std::size_t>(s - second0) * width + static_cast<std::size_t>(f - first0)] =
+                &axis.rows[number - 1];
           }
         }
       }

@@ -259,25 +259,45 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
   if (firstPoint + count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }
+  // Every point is checked before the grid changes: one out of range throws and leaves the grid
+  // as it was; the passes below need no checks.
+  for (std::size_t p = 0; p < count; ++p) {
+    static_cast<void>(quantize({x[p], y[p], z[p]}));
+  }
   resizeHuge(m_pointVoxel, firstPoint + count);
   // Consecutive lidar points often share a voxel: remember the last one to skip the hash.
   std::uint64_t lastPacked = ~0ULL;
   std::uint32_t lastVoxel = 0;
+  // The hash slots and the moments of a growing grid are scattered over memory: the voxels of a
+  // block of points are found first, with the slot of the point kAhead on fetched ahead, then
+  // their moments are summed, with the moments kAhead on fetched ahead.
+  constexpr std::size_t kAhead = 8;
   constexpr std::size_t kBlock = 1 << 16;
+  std::uint32_t* const pointVoxel = m_pointVoxel.data() + firstPoint;
   for (std::size_t start = 0; start < count; start += kBlock) {
     task.checkCancelled();
     task.reportProgress(static_cast<double>(start) / static_cast<double>(count), "voxelize");
     const std::size_t end = std::min(count, start + kBlock);
     for (std::size_t p = start; p < end; ++p) {
-      const auto q = quantize({x[p], y[p], z[p]});
-      const VoxelKey key = keyOfQuanta(q);
+      if (p + kAhead < end) {
+        const std::size_t a = p + kAhead;
+        m_index.prefetch(keyOfQuanta(quantizeUnchecked(x[a], y[a], z[a])).packed());
+      }
+      const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
       const std::uint64_t packed = key.packed();
       if (packed != lastPacked) {
         lastVoxel = voxelFor(key);
         lastPacked = packed;
       }
-      m_pointVoxel[firstPoint + p] = lastVoxel;
-      m_moments[lastVoxel].add(q);
+      pointVoxel[p] = lastVoxel;
+    }
+    for (std::size_t p = start; p < end; ++p) {
+      if (p + kAhead < end) {
+        const auto* ahead = reinterpret_cast<const char*>(&m_moments[pointVoxel[p + kAhead]]);
+        __builtin_prefetch(ahead, 1);
+        __builtin_prefetch(ahead + sizeof(FixedMoments) - 1, 1);
+      }
+      m_moments[pointVoxel[p]].add(quantizeUnchecked(x[p], y[p], z[p]));
     }
   }
   task.reportProgress(1.0, "voxelize");

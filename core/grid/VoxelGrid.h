@@ -51,7 +51,8 @@ class VoxelGrid {
   /// thread count.
   void build(const PointCloud& cloud, TaskContext& task = TaskContext::none(), int threads = 0);
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
-  /// index of the first voxel this call created.
+  /// index of the first voxel this call created. A point outside the grid's range (or NaN)
+  /// throws ParameterError before any point of the batch is added.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,
                            TaskContext& task = TaskContext::none());
   /// Address space for at least `voxels` voxels and `points` points, so that insertPoints() grows

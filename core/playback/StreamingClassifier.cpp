@@ -19,6 +19,9 @@ namespace lidarscope::core {
 namespace {
 /// Dirty voxels from which features and classes are computed on all the settings' threads.
 constexpr std::size_t kParallelDirtyVoxels = 4096;
+/// The incremental method's blocks of touched voxels: 2^4 = 16 voxels along each axis.
+constexpr int kBlockBits = 4;
+constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
 
 // The first cell of `row` at or after `at`.
 RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
@@ -326,69 +329,80 @@ void StreamingClassifier::listRuns(std::size_t count, KeyOf&& keyOf) {
 }
 
 void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
-  // Each touched voxel's moment change, sorted into rows along x: the cubes of a run of touched
-  // voxels in one row share their cells, so each occupied cell of the
-  // run's (2h+1)^2 neighbouring rows (from the row index: one lookup per row, no probes of empty
-  // cells) is visited once, and a window over the run's prefix sums gives the change it
-  // receives. New voxels sum their own cubes from the same cells (prefix sums along each row).
-  // Rows along x, as for the other methods. Choosing per chunk the axis that leaves the fewest runs
-  // read 25 % fewer cells on Oakland (17.1M against 22.5M) but its three sorts cost more: 10 %
-  // slower, and it needed a row index along all three axes.
+  // Each touched voxel's moment change, grouped by block of 16^3 voxels. A block copies the
+  // occupied cells of its reach once (one row lookup per row of its box grown by h, from the row
+  // index's tiles, and one read of each cell's moments); then each touched voxel of the block sums
+  // its cube (if new) and adds its change to the old cells in it (exact in FixedMoments) from that
+  // copy, (2h + 1) contiguous ranges of cells per voxel. On Oakland in 16,000-point chunks the
+  // touched voxels are 2.1 per run along x: runs read each neighbouring row about ten times over,
+  // blocks of 16^3 three times fewer rows and five times fewer cells.
   std::vector<TouchedVoxel>& items = m_touchedItems;
   items.clear();
   for (std::uint32_t t : touched) {
     const bool isNew = t >= firstNew;
     items.push_back({m_grid.key(t), t, isNew, isNew ? m_grid.fixedMoments(t) : m_deltas[m_deltaSlot[t]]});
   }
-  std::sort(items.begin(), items.end(), [](const TouchedVoxel& p, const TouchedVoxel& q) {
-    return std::tie(p.key.k, p.key.j, p.key.i) < std::tie(q.key.k, q.key.j, q.key.i);
+  const auto blockOf = [](const VoxelKey& key) {
+    // Arithmetic shifts: floor division, so negative coordinates block the same way.
+    return std::array<std::int32_t, 3>{key.i >> kBlockBits, key.j >> kBlockBits, key.k >> kBlockBits};
+  };
+  std::sort(items.begin(), items.end(), [&](const TouchedVoxel& p, const TouchedVoxel& q) {
+    const auto a = blockOf(p.key);
+    const auto b = blockOf(q.key);
+    return std::tie(a[2], a[1], a[0], p.voxel) < std::tie(b[2], b[1], b[0], q.voxel);
   });
-  listRuns(items.size(), [&](std::size_t q) -> const VoxelKey& { return items[q].key; });
-  const std::size_t runs = m_runBounds.size() - 1;
-  std::vector<std::uint32_t>& order = m_slabRuns;
-  order.resize(runs);
-  for (std::size_t r = 0; r < runs; ++r) {
-    order[r] = static_cast<std::uint32_t>(r);
+  m_blockBounds.clear();
+  for (std::size_t q = 0; q < items.size(); ++q) {
+    if (q == 0 || blockOf(items[q].key) != blockOf(items[q - 1].key)) {
+      m_blockBounds.push_back(static_cast<std::uint32_t>(q));
+    }
+  }
+  m_blockBounds.push_back(static_cast<std::uint32_t>(items.size()));
+  const std::size_t blocks = m_blockBounds.size() - 1;
+  std::vector<std::uint32_t>& order = m_slabBlocks;
+  order.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    order[b] = static_cast<std::uint32_t>(b);
   }
   if (items.size() < kParallelDirtyVoxels) {
-    updateRuns(order.data(), runs, firstNew, m_scratch);
+    updateBlocks(order.data(), blocks, firstNew, m_scratch);
     m_update.dirty.swap(m_scratch.dirty);
     m_scratch.dirty.clear();
     m_update.reads += m_scratch.reads;
     m_scratch.reads = 0;
     return;
   }
-  // Big chunks: slabs of 2h + 1 layers (along y or z, whichever the runs spread over more). A run
-  // writes only to cells within h layers of its own, so slabs two apart never write the same
-  // cell: the even slabs run in parallel, then the odd ones. The split depends on the chunk alone,
-  // so 1 and 2 threads give the same result, the dirty voxels listed in slab order.
-  const std::int32_t width = 2 * m_halfWidth + 1;
+  // Big chunks: slabs of block layers (along y or z, whichever the blocks spread over more), at
+  // least 2h + 1 voxel layers thick. A block writes only to cells within h of its own, so slabs
+  // two apart never write the same cell: the even slabs run in parallel, then the odd ones. The
+  // split depends on the chunk alone, so 1 and 2 threads give the same result, the dirty voxels
+  // listed in slab order.
+  const std::int32_t blocksPerSlab = (2 * m_halfWidth + 1 + kBlockEdge - 1) / kBlockEdge;
   std::int32_t low[2] = {INT32_MAX, INT32_MAX};
   std::int32_t high[2] = {INT32_MIN, INT32_MIN};
-  for (std::size_t r = 0; r < runs; ++r) {
-    const VoxelKey& key = items[m_runBounds[r]].key;
-    low[0] = std::min(low[0], key.j);
-    high[0] = std::max(high[0], key.j);
-    low[1] = std::min(low[1], key.k);
-    high[1] = std::max(high[1], key.k);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto block = blockOf(items[m_blockBounds[b]].key);
+    for (int a = 0; a < 2; ++a) {
+      low[a] = std::min(low[a], block[1 + a]);
+      high[a] = std::max(high[a], block[1 + a]);
+    }
   }
   const int axis = static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0] ? 1 : 0;
-  const auto slabOf = [&](std::uint32_t r) {
-    const VoxelKey& key = items[m_runBounds[r]].key;
-    return ((axis == 1 ? key.k : key.j) - static_cast<std::int64_t>(low[axis])) / width;
+  const auto slabOf = [&](std::uint32_t b) {
+    return (blockOf(items[m_blockBounds[b]].key)[1 + axis] - static_cast<std::int64_t>(low[axis])) / blocksPerSlab;
   };
-  // Runs grouped by slab, each slab keeping the runs' (k, j, i) order; only occupied slabs are
-  // listed (a far outlier leaves empty slabs between, which cost nothing).
+  // Blocks grouped by slab, each slab keeping the blocks' order; only occupied slabs are listed (a
+  // far outlier leaves empty slabs between, which cost nothing).
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return slabOf(a) < slabOf(b); });
   m_slabStart.clear();
   m_slabId.clear();
-  for (std::size_t q = 0; q < runs; ++q) {
+  for (std::size_t q = 0; q < blocks; ++q) {
     if (q == 0 || slabOf(order[q]) != m_slabId.back()) {
       m_slabStart.push_back(static_cast<std::uint32_t>(q));
       m_slabId.push_back(slabOf(order[q]));
     }
   }
-  m_slabStart.push_back(static_cast<std::uint32_t>(runs));
+  m_slabStart.push_back(static_cast<std::uint32_t>(blocks));
   const std::size_t slabs = m_slabId.size();
   m_update.slabs = slabs;
   if (m_slabScratch.size() < slabs) {
@@ -405,7 +419,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     parallelChunks(m_slabsOfParity.size(), 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c) {
         const std::size_t s = m_slabsOfParity[c];
-        updateRuns(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s], firstNew, m_slabScratch[s]);
+        updateBlocks(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s], firstNew, m_slabScratch[s]);
       }
     });
     for (const std::uint32_t s : m_slabsOfParity) {
@@ -418,57 +432,92 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   }
 }
 
-void StreamingClassifier::updateRuns(const std::uint32_t* runs, std::size_t count, std::uint32_t firstNew,
-                                     RunScratch& scratch) {
+void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew,
+                                       RunScratch& scratch) {
   const int h = m_halfWidth;
   const std::vector<TouchedVoxel>& items = m_touchedItems;
-  std::vector<FixedMoments>& prefix = scratch.prefix;
-  std::vector<FixedMoments>& own = scratch.own;
+  BlockCells& cells = scratch.block;
   for (std::size_t c = 0; c < count; ++c) {
-    const std::size_t r0 = m_runBounds[runs[c]];
-    const std::size_t r1 = m_runBounds[runs[c] + 1];
-    const std::size_t m = r1 - r0;
-    prefix.assign(m + 1, FixedMoments{});
-    bool anyNew = false;
-    for (std::size_t q = 0; q < m; ++q) {
-      prefix[q + 1] = prefix[q];
-      prefix[q + 1] += items[r0 + q].delta;
-      anyNew = anyNew || items[r0 + q].isNew;
+    const std::size_t r0 = m_blockBounds[blocks[c]];
+    const std::size_t r1 = m_blockBounds[blocks[c] + 1];
+    // The box of the block's touched voxels, grown by h: every cell any of their cubes holds.
+    VoxelKey lo = items[r0].key;
+    VoxelKey hi = lo;
+    for (std::size_t q = r0 + 1; q < r1; ++q) {
+      const VoxelKey& key = items[q].key;
+      lo = {std::min(lo.i, key.i), std::min(lo.j, key.j), std::min(lo.k, key.k)};
+      hi = {std::max(hi.i, key.i), std::max(hi.j, key.j), std::max(hi.k, key.k)};
     }
-    const std::int32_t lo = items[r0].key.i - h;
-    const std::int32_t hi = items[r1 - 1].key.i + h;
-    own.assign(anyNew ? m : 0, FixedMoments{});
-    forCellsInReach(items[r0].key, lo, hi, scratch, [&](const RowIndex::Entry* begin, std::size_t n) {
-      const RowIndex::Entry* const end = begin + n;
-      std::size_t a = 0;  // window of run items with |row_t - row_u| <= h: [a, e)
-      std::size_t e = 0;
-      for (const RowIndex::Entry* cell = begin; cell != end; ++cell) {
-        while (a < m && items[r0 + a].key.i < cell->at - h) {
-          ++a;
+    const std::int32_t j0 = lo.j - h;
+    const std::int32_t k0 = lo.k - h;
+    m_rows.rectangle(0, j0, hi.j + h, k0, hi.k + h, scratch.window);
+    const auto width = static_cast<std::size_t>(hi.j - lo.j + 2 * h + 1);
+    scratch.reads += scratch.window.size();
+    const std::size_t slots = scratch.window.size();
+    cells.slotStart.resize(slots + 1);
+    cells.at.clear();
+    cells.voxel.clear();
+    // Rows and moments are scattered over memory: both are fetched a few ahead of their use.
+    constexpr std::size_t kAhead = 8;
+    for (std::size_t s = 0; s < slots; ++s) {
+      if (s + kAhead < slots && scratch.window[s + kAhead] != nullptr) {
+        __builtin_prefetch(scratch.window[s + kAhead]);
+      }
+      cells.slotStart[s] = static_cast<std::uint32_t>(cells.at.size());
+      if (const RowIndex::Row* row = scratch.window[s]; row != nullptr) {
+        for (auto e = lowerBound(*row, lo.i - h); e != row->end() && e->at <= hi.i + h; ++e) {
+          cells.at.push_back(e->at);
+          cells.voxel.push_back(e->voxel);
         }
-        while (e < m && items[r0 + e].key.i <= cell->at + h) {
-          ++e;
-        }
-        if (a < e) {
-          if (cell->voxel < firstNew) {
-            FixedMoments change = prefix[e];
-            change -= prefix[a];
-            m_sums[cell->voxel] += change;
+      }
+    }
+    const std::size_t n = cells.at.size();
+    cells.slotStart[slots] = static_cast<std::uint32_t>(n);
+    scratch.reads += n;
+    cells.moments.resize(n);
+    for (std::size_t e = 0; e < n; ++e) {
+      if (e + kAhead < n) {
+        const auto* ahead = reinterpret_cast<const char*>(&m_grid.fixedMoments(cells.voxel[e + kAhead]));
+        __builtin_prefetch(ahead);
+        __builtin_prefetch(ahead + sizeof(FixedMoments) - 1);
+      }
+      cells.moments[e] = m_grid.fixedMoments(cells.voxel[e]);
+    }
+    cells.change.assign(n, FixedMoments{});
+    cells.reached.assign(n, 0);
+    for (std::size_t q = r0; q < r1; ++q) {
+      const TouchedVoxel& t = items[q];
+      FixedMoments own;
+      // Per layer k + dk, the slots j - h .. j + h are consecutive: one range of cells.
+      for (std::int32_t dk = -h; dk <= h; ++dk) {
+        const std::size_t first = static_cast<std::size_t>(t.key.k + dk - k0) * width +
+                                  static_cast<std::size_t>(t.key.j - h - j0);
+        const std::uint32_t end = cells.slotStart[first + static_cast<std::size_t>(2 * h + 1)];
+        for (std::uint32_t e = cells.slotStart[first]; e < end; ++e) {
+          if (cells.at[e] < t.key.i - h || cells.at[e] > t.key.i + h) {
+            continue;
           }
-          if (mark(cell->voxel)) {
-            scratch.dirty.push_back(cell->voxel);
+          cells.reached[e] = 1;
+          if (t.isNew) {
+            own += cells.moments[e];
+          }
+          if (cells.voxel[e] < firstNew) {
+            cells.change[e] += t.delta;
           }
         }
       }
-      if (anyNew) {
-        // New voxels sum their cubes from the same cells.
-        sweepRow(begin, n, m, [&](std::size_t q) { return items[r0 + q].key.i; },
-                 [&](std::size_t q) { return items[r0 + q].isNew; }, own.data(), scratch.cellPrefix);
+      if (t.isNew) {
+        m_sums[t.voxel] = own;  // new voxels sum their whole cube
       }
-    });
-    for (std::size_t q = 0; q < own.size(); ++q) {
-      if (items[r0 + q].isNew) {
-        m_sums[items[r0 + q].voxel] = own[q];
+    }
+    for (std::size_t e = 0; e < n; ++e) {
+      if (cells.reached[e] != 0) {
+        if (cells.voxel[e] < firstNew) {
+          m_sums[cells.voxel[e]] += cells.change[e];
+        }
+        if (mark(cells.voxel[e])) {
+          scratch.dirty.push_back(cells.voxel[e]);
+        }
       }
     }
   }

@@ -89,13 +89,24 @@ class StreamingClassifier {
   void updateFeatures();
   /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
   void scanSums();
-  /// What one worker needs to process runs of voxels: the row window, prefix sums, the voxels it
-  /// marked dirty and its reads.
+  /// The incremental method's copy of the occupied cells around one block of touched voxels:
+  /// the rows of the block's reach, slot by slot (j fastest, then k), each slot's cells sorted
+  /// along x.
+  struct BlockCells {
+    std::vector<std::uint32_t> slotStart;  ///< cells of slot s: [slotStart[s], slotStart[s + 1])
+    std::vector<std::int32_t> at;          ///< x of each cell
+    std::vector<std::uint32_t> voxel;
+    std::vector<FixedMoments> moments;     ///< the cell's own moments (read once from the grid)
+    std::vector<FixedMoments> change;      ///< what the block's touched voxels add to its sums
+    std::vector<std::uint8_t> reached;     ///< within the cube of a touched voxel: dirty
+  };
+  /// What one worker needs to process runs or blocks of voxels: the row window, prefix sums,
+  /// the voxels it marked dirty and its reads.
   struct RunScratch {
     std::vector<const RowIndex::Row*> window;
     std::vector<FixedMoments> cellPrefix;
-    std::vector<FixedMoments> prefix;
     std::vector<FixedMoments> own;
+    BlockCells block;
     std::vector<std::uint32_t> dirty;
     std::uint64_t reads = 0;
   };
@@ -114,10 +125,12 @@ class StreamingClassifier {
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>
   void visitCube(const VoxelKey& centre, RunScratch& scratch, OnVoxel&& onVoxel) const;
-  /// Incremental method: updates the sums of old voxels and sums new ones (row runs).
+  /// Incremental method: updates the sums of old voxels and sums new ones (blocks of touched
+  /// voxels).
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
-  /// The incremental update of the runs [r0, r1) of m_touchedItems listed in `runs`.
-  void updateRuns(const std::uint32_t* runs, std::size_t count, std::uint32_t firstNew, RunScratch& scratch);
+  /// The incremental update of the blocks of m_touchedItems numbered in `blocks` (their items
+  /// are [m_blockBounds[b], m_blockBounds[b + 1])).
+  void updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew, RunScratch& scratch);
   /// Marks dirty every occupied voxel within the cube of a touched one (all methods but
   /// Incremental, which marks while it updates).
   void markAround(const std::vector<std::uint32_t>& touched);
@@ -161,14 +174,15 @@ class StreamingClassifier {
   /// Keeps the pages of the growing per-voxel and per-point arrays populated ahead of the stream.
   /// Declared after every buffer it populates, so that its thread stops before they are freed.
   PagePrefaulter m_prefaulter;
-  // Incremental method: the chunk's touched voxels sorted into runs along x rows (start and end
-  // in m_touchedItems; the fast method's runs of dirty voxels use m_runBounds too), and per slab
-  // of layers its runs and scratch (big chunks run in parallel).
+  // Incremental method: the chunk's touched voxels grouped by block of 16^3 voxels (the starts of
+  // the blocks in m_touchedItems), and per slab of block layers its blocks and scratch (big
+  // chunks run in parallel). The fast method's runs of dirty voxels along x: m_runBounds.
   std::vector<TouchedVoxel> m_touchedItems;
+  std::vector<std::uint32_t> m_blockBounds;
   std::vector<std::uint32_t> m_runBounds;
-  std::vector<std::uint32_t> m_slabRuns;
+  std::vector<std::uint32_t> m_slabBlocks;
   std::vector<std::uint32_t> m_slabStart;
-  std::vector<std::int64_t> m_slabId;  ///< layer / (2h + 1), from the chunk's lowest
+  std::vector<std::int64_t> m_slabId;  ///< block layer / blocks per slab, from the chunk's lowest
   std::vector<std::uint32_t> m_slabsOfParity;
   std::vector<RunScratch> m_slabScratch;
   std::vector<std::uint32_t> m_runOrder;

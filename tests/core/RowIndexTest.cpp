@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -81,6 +82,35 @@ TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
             }
           }
         }
+      }
+    }
+  }
+}
+
+TEST(RowIndex, ARectangleHoldsItsRowsInRowMajorOrderAcrossTiles) {
+  std::mt19937 random(6);
+  std::uniform_int_distribution<std::int32_t> coordinate(-40, 40);
+  RowIndex index({true, false, false});
+  std::set<std::tuple<int, int, int>> keys;
+  while (keys.size() < 3000) {
+    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
+  }
+  std::uint32_t voxel = 0;
+  for (const auto& [i, j, k] : keys) {
+    index.insert({i, j, k}, voxel++);
+  }
+  std::vector<const RowIndex::Row*> rows;
+  // Wide, tall, one row, and rectangles over tile edges (16) on both sides of zero.
+  for (const auto& [f0, f1, s0, s1] : {std::array{-20, 20, 3, 5}, std::array{7, 7, -33, 31}, std::array{0, 0, 0, 0},
+                                      std::array{15, 16, -17, -15}, std::array{-41, -30, 30, 41}}) {
+    index.rectangle(0, f0, f1, s0, s1, rows);
+    const auto width = static_cast<std::size_t>(f1 - f0 + 1);
+    ASSERT_EQ(rows.size(), width * static_cast<std::size_t>(s1 - s0 + 1));
+    for (int s = s0; s <= s1; ++s) {
+      for (int f = f0; f <= f1; ++f) {
+        const RowIndex::Row& expected = index.row(0, f, s);
+        const RowIndex::Row* got = rows[static_cast<std::size_t>(s - s0) * width + static_cast<std::size_t>(f - f0)];
+        EXPECT_EQ(got, expected.empty() ? nullptr : &expected) << f << " " << s;
       }
     }
   }

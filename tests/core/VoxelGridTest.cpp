@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <cstdint>
-
+#include <limits>
 #include <map>
+#include <tuple>
+#include <vector>
 
 #include "core/common/Error.h"
 #include "core/grid/VoxelGrid.h"
-
-#include <tuple>
 #include "tests/support/SyntheticClouds.h"
 
 namespace lidarscope::core {
@@ -113,6 +113,23 @@ TEST(VoxelGrid, IncrementalBatchesEqualOneBatch) {
   }
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     ASSERT_EQ(streamed.key(streamed.pointVoxel()[i]), whole.key(whole.pointVoxel()[i]));
+  }
+}
+
+TEST(VoxelGrid, ABatchWithAPointOutOfRangeAddsNothing) {
+  const PointCloud cloud = test::flatGround(3000, 5.0, 5.0, 0.02, 14);
+  VoxelGrid grid(0.1);
+  grid.insertPoints(cloud.x().data(), cloud.y().data(), cloud.z().data(), 1000);
+  const std::vector<FixedMoments> before = grid.allFixedMoments();
+  const std::size_t voxels = grid.voxelCount();
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), 1e9F}) {
+    // The bad point comes late in the batch, after points that would create voxels.
+    std::vector<float> x(cloud.x().begin() + 1000, cloud.x().end());
+    x[1500] = bad;
+    EXPECT_THROW(grid.insertPoints(x.data(), cloud.y().data() + 1000, cloud.z().data() + 1000, 2000), ParameterError);
+    EXPECT_EQ(grid.voxelCount(), voxels);
+    EXPECT_EQ(grid.pointCount(), 1000U);
+    EXPECT_EQ(grid.allFixedMoments(), before);
   }
 }
 
