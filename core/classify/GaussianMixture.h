@@ -49,11 +49,12 @@ class GaussianMixture {
   bool converged() const { return m_converged; }
   /// Mean log-likelihood of the training samples under the fit.
   double meanLogLikelihood() const { return m_meanLogLikelihood; }
+  /// terms[c] = log w_c + log N(x | mu_c, S_c) for each component c, for x of dimension()
+  /// values: logLikelihood(x) is their log-sum-exp.
+  void componentLogDensities(const double* x, double* terms) const;
 
  private:
   void prepare();  // caches Cholesky factors and log-normalisers
-  /// terms[c] = log w_c + log N(x | mu_c, S_c), for x of dimension() values.
-  void componentLogDensities(const double* x, double* terms) const;
   static GaussianMixture fitOnce(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
                                  std::uint64_t seed, std::vector<double>* trace);
 

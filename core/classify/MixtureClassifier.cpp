@@ -1,5 +1,6 @@
 #include "core/classify/MixtureClassifier.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -187,9 +188,19 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
       logPrior[c] = std::log(std::max(model.priors[c], 1e-300));
     }
   }
+  // The posterior from the components' terms directly: with t_cm = log prior_c + log w_cm N_cm(x)
+  // and T the largest of them, class c scores sum_m exp(t_cm - T) (its prior times likelihood,
+  // over exp(T)); the best score over their total is the confidence. One exp per component and
+  // no log, where log-sum-exp per class and then over classes took 2 exps and 2 logs more per
+  // class. Terms more than 40 below T (e^-40 = 4e-18) add nothing a double could hold.
+  std::size_t componentsAtMost = 0;
+  for (const GaussianMixture& mixture : model.mixtures) {
+    componentsAtMost = std::max(componentsAtMost, mixture.components().size());
+  }
   parallelChunks(features.size(), 4096, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
     Eigen::VectorXd x;
+    std::vector<double> terms(classes * componentsAtMost);
     std::vector<double> score(classes);
     for (std::size_t v = begin; v < end; ++v) {
       if (!features[v].valid) {
@@ -198,21 +209,33 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
         continue;
       }
       vector.evaluate(features[v], x);
-      std::size_t best = 0;
+      double top = -std::numeric_limits<double>::infinity();
       for (std::size_t c = 0; c < classes; ++c) {
-        score[c] = model.mixtures[c].logLikelihood(x) + logPrior[c];
-        if (score[c] > score[best]) {
+        double* t = terms.data() + c * componentsAtMost;
+        model.mixtures[c].componentLogDensities(x.data(), t);
+        for (std::size_t m = 0; m < model.mixtures[c].components().size(); ++m) {
+          t[m] += logPrior[c];
+          top = std::max(top, t[m]);
+        }
+      }
+      std::size_t best = 0;
+      double total = 0.0;
+      for (std::size_t c = 0; c < classes; ++c) {
+        const double* t = terms.data() + c * componentsAtMost;
+        double sum = 0.0;
+        for (std::size_t m = 0; m < model.mixtures[c].components().size(); ++m) {
+          if (const double d = t[m] - top; d > -40.0) {
+            sum += std::exp(d);
+          }
+        }
+        score[c] = sum;
+        total += sum;
+        if (sum > score[best]) {
           best = c;
         }
       }
-      double total = 0.0;
-      for (std::size_t c = 0; c < classes; ++c) {
-        if (const double d = score[c] - score[best]; d > -40.0) {  // as in logSumExp
-          total += std::exp(d);
-        }
-      }
       out.label[v] = static_cast<std::uint8_t>(best);
-      out.confidence[v] = static_cast<float>(1.0 / total);
+      out.confidence[v] = static_cast<float>(score[best] / total);
     }
   });
 }

@@ -23,6 +23,14 @@ constexpr std::size_t kParallelDirtyVoxels = 4096;
 constexpr int kBlockBits = 4;
 constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
 
+// Block coordinates (i, j, k) packed so that keys ascend in (k, j, i) order; each fits in 17
+// bits (voxel keys have 21).
+std::uint64_t blockSortKey(const std::array<std::int32_t, 3>& block) noexcept {
+  constexpr std::int32_t kOffset = VoxelKey::kRange >> kBlockBits;
+  return (static_cast<std::uint64_t>(block[2] + kOffset) << 34) | (static_cast<std::uint64_t>(block[1] + kOffset) << 17) |
+         static_cast<std::uint64_t>(block[0] + kOffset);
+}
+
 // The first cell of `row` at or after `at`.
 RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
   return std::lower_bound(row.begin(), row.end(), at,
@@ -336,24 +344,25 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   // copy, (2h + 1) contiguous ranges of cells per voxel. On Oakland in 16,000-point chunks the
   // touched voxels are 2.1 per run along x: runs read each neighbouring row about ten times over,
   // blocks of 16^3 three times fewer rows and five times fewer cells.
-  std::vector<TouchedVoxel>& items = m_touchedItems;
-  items.clear();
-  for (std::uint32_t t : touched) {
-    const bool isNew = t >= firstNew;
-    items.push_back({m_grid.key(t), t, isNew, isNew ? m_grid.fixedMoments(t) : m_deltas[m_deltaSlot[t]]});
-  }
   const auto blockOf = [](const VoxelKey& key) {
     // Arithmetic shifts: floor division, so negative coordinates block the same way.
     return std::array<std::int32_t, 3>{key.i >> kBlockBits, key.j >> kBlockBits, key.k >> kBlockBits};
   };
-  std::sort(items.begin(), items.end(), [&](const TouchedVoxel& p, const TouchedVoxel& q) {
-    const auto a = blockOf(p.key);
-    const auto b = blockOf(q.key);
-    return std::tie(a[2], a[1], a[0], p.voxel) < std::tie(b[2], b[1], b[0], q.voxel);
-  });
+  // Sorted by block (k, j, i), then by voxel: small pairs sort faster than the items would.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>>& byBlock = m_touchedByBlock;
+  byBlock.clear();
+  for (const std::uint32_t t : touched) {
+    byBlock.emplace_back(blockSortKey(blockOf(m_grid.key(t))), t);
+  }
+  std::sort(byBlock.begin(), byBlock.end());
+  std::vector<TouchedVoxel>& items = m_touchedItems;
+  items.clear();
   m_blockBounds.clear();
-  for (std::size_t q = 0; q < items.size(); ++q) {
-    if (q == 0 || blockOf(items[q].key) != blockOf(items[q - 1].key)) {
+  for (std::size_t q = 0; q < byBlock.size(); ++q) {
+    const std::uint32_t t = byBlock[q].second;
+    const bool isNew = t >= firstNew;
+    items.push_back({m_grid.key(t), t, isNew, isNew ? m_grid.fixedMoments(t) : m_deltas[m_deltaSlot[t]]});
+    if (q == 0 || byBlock[q].first != byBlock[q - 1].first) {
       m_blockBounds.push_back(static_cast<std::uint32_t>(q));
     }
   }
@@ -484,9 +493,14 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
       cells.moments[e] = m_grid.fixedMoments(cells.voxel[e]);
     }
     cells.change.assign(n, FixedMoments{});
-    cells.reached.assign(n, 0);
+    const std::int32_t* const at = cells.at.data();
+    const std::uint32_t* const voxel = cells.voxel.data();
+    const FixedMoments* const moments = cells.moments.data();
+    FixedMoments* const change = cells.change.data();
+    const auto reach = static_cast<std::uint32_t>(2 * h);
     for (std::size_t q = r0; q < r1; ++q) {
       const TouchedVoxel& t = items[q];
+      const std::int32_t iLow = t.key.i - h;
       FixedMoments own;
       // Per layer k + dk, the slots j - h .. j + h are consecutive: one range of cells.
       for (std::int32_t dk = -h; dk <= h; ++dk) {
@@ -494,29 +508,31 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
                                   static_cast<std::size_t>(t.key.j - h - j0);
         const std::uint32_t end = cells.slotStart[first + static_cast<std::size_t>(2 * h + 1)];
         for (std::uint32_t e = cells.slotStart[first]; e < end; ++e) {
-          if (cells.at[e] < t.key.i - h || cells.at[e] > t.key.i + h) {
-            continue;
+          if (static_cast<std::uint32_t>(at[e] - iLow) > reach) {
+            continue;  // outside [i - h, i + h]
           }
-          cells.reached[e] = 1;
           if (t.isNew) {
-            own += cells.moments[e];
+            own += moments[e];
           }
-          if (cells.voxel[e] < firstNew) {
-            cells.change[e] += t.delta;
+          if (voxel[e] < firstNew) {
+            change[e] += t.delta;
           }
         }
       }
       if (t.isNew) {
         m_sums[t.voxel] = own;  // new voxels sum their whole cube
+        // New voxels are dirty through their own block (each is in its own cube); old ones
+        // below, once they received a change (every change counts at least one point).
+        if (mark(t.voxel)) {
+          scratch.dirty.push_back(t.voxel);
+        }
       }
     }
     for (std::size_t e = 0; e < n; ++e) {
-      if (cells.reached[e] != 0) {
-        if (cells.voxel[e] < firstNew) {
-          m_sums[cells.voxel[e]] += cells.change[e];
-        }
-        if (mark(cells.voxel[e])) {
-          scratch.dirty.push_back(cells.voxel[e]);
+      if (change[e].n != 0) {
+        m_sums[voxel[e]] += change[e];
+        if (mark(voxel[e])) {
+          scratch.dirty.push_back(voxel[e]);
         }
       }
     }

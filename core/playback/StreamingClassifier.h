@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/classify/MixtureClassifier.h"
@@ -98,7 +99,6 @@ class StreamingClassifier {
     std::vector<std::uint32_t> voxel;
     std::vector<FixedMoments> moments;     ///< the cell's own moments (read once from the grid)
     std::vector<FixedMoments> change;      ///< what the block's touched voxels add to its sums
-    std::vector<std::uint8_t> reached;     ///< within the cube of a touched voxel: dirty
   };
   /// What one worker needs to process runs or blocks of voxels: the row window, prefix sums,
   /// the voxels it marked dirty and its reads.
@@ -178,6 +178,7 @@ class StreamingClassifier {
   // the blocks in m_touchedItems), and per slab of block layers its blocks and scratch (big
   // chunks run in parallel). The fast method's runs of dirty voxels along x: m_runBounds.
   std::vector<TouchedVoxel> m_touchedItems;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> m_touchedByBlock;  ///< (block, voxel), sorted
   std::vector<std::uint32_t> m_blockBounds;
   std::vector<std::uint32_t> m_runBounds;
   std::vector<std::uint32_t> m_slabBlocks;

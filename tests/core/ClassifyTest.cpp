@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "core/classify/Grouping.h"
 #include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
+#include "core/classify/ModelFeatures.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/classify/Training.h"
 #include "core/io/CloudIo.h"
@@ -363,6 +365,56 @@ TEST(DefaultModel, BeatsThePeerOnOaklandAm) {
     const auto linear = static_cast<std::size_t>(
         std::find(map.classes().begin(), map.classes().end(), "linear") - map.classes().begin());
     EXPECT_GT(evaluation.score(linear).f1, 0.22) << (priors ? "MAP" : "ML");
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::core
+
+namespace lidarscope::core {
+namespace {
+
+// The classifier's posterior is computed from the components' terms directly; it must be the
+// class posterior of the mixtures' own log-likelihoods (and the priors), voxel by voxel.
+TEST(MixtureClassifier, LabelAndConfidenceAreTheClassPosterior) {
+  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  PointCloud cloud = test::flatGround(4000, 6.0, 6.0, 0.02, 71);
+  cloud.append(test::noisySegment(1500, 3.0, 0.01, 72));
+  cloud.append(test::uniformBall(2000, 0.8, 73));
+  FeatureRun run;
+  run.run(cloud, model.trainedSettings());
+  const ModelFeatures vector(model.features);
+  for (const bool priors : {false, true}) {
+    VoxelClasses classes;
+    classifyByMixtures(model, run.features(), priors, 2, classes);
+    std::size_t valid = 0;
+    std::vector<std::size_t> perClass(model.classNames.size(), 0);
+    for (std::size_t v = 0; v < run.features().size(); ++v) {
+      const EigenFeature& f = run.features()[v];
+      if (!f.valid) {
+        EXPECT_EQ(classes.label[v], kUnknownClass);
+        continue;
+      }
+      ++valid;
+      Eigen::VectorXd x;
+      vector.evaluate(f, x);
+      std::vector<double> score;
+      for (std::size_t c = 0; c < model.classNames.size(); ++c) {
+        score.push_back(model.mixtures[c].logLikelihood(x) + (priors ? std::log(model.priors[c]) : 0.0));
+      }
+      const auto best = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+      double total = 0.0;
+      for (const double s : score) {
+        total += std::exp(s - score[best]);
+      }
+      ASSERT_EQ(classes.label[v], best) << "voxel " << v;
+      EXPECT_NEAR(classes.confidence[v], 1.0 / total, 1e-6) << "voxel " << v;
+      ++perClass[best];
+    }
+    EXPECT_GT(valid, 1000U);
+    for (const std::size_t n : perClass) {
+      EXPECT_GT(n, 0U) << "every class is chosen somewhere, so the argmax is really tested";
+    }
   }
 }
 
