@@ -12,6 +12,7 @@
 #include "core/common/Error.h"
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
+#include "core/grid/RadixSort.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
@@ -22,6 +23,8 @@ constexpr std::size_t kParallelDirtyVoxels = 4096;
 /// The incremental method's blocks of touched voxels: 2^4 = 16 voxels along each axis.
 constexpr int kBlockBits = 4;
 constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
+
+int bitWidth(std::uint32_t value) noexcept { return value == 0 ? 0 : 32 - __builtin_clz(value); }
 
 // Block coordinates (i, j, k) packed so that keys ascend in (k, j, i) order; each fits in 17
 // bits (voxel keys have 21).
@@ -348,32 +351,69 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
     // Arithmetic shifts: floor division, so negative coordinates block the same way.
     return std::array<std::int32_t, 3>{key.i >> kBlockBits, key.j >> kBlockBits, key.k >> kBlockBits};
   };
-  // Sorted by block (k, j, i), then by voxel: small pairs sort faster than the items would.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>>& byBlock = m_touchedByBlock;
-  byBlock.clear();
+  // Sorted by block in (k, j, i) order: the block relative to the chunk's lowest, packed above
+  // the voxel in one 64-bit item, radix sorted (stable: a block's voxels keep the touched order).
+  // A chunk spread too far for 32 bits of block coordinates (points kilometres apart) takes
+  // std::sort instead.
+  std::array<std::int32_t, 3> lowBlock = {INT32_MAX, INT32_MAX, INT32_MAX};
+  std::array<std::int32_t, 3> highBlock = {INT32_MIN, INT32_MIN, INT32_MIN};
   for (const std::uint32_t t : touched) {
-    byBlock.emplace_back(blockSortKey(blockOf(m_grid.key(t))), t);
+    const auto block = blockOf(m_grid.key(t));
+    for (std::size_t a = 0; a < 3; ++a) {
+      lowBlock[a] = std::min(lowBlock[a], block[a]);
+      highBlock[a] = std::max(highBlock[a], block[a]);
+    }
   }
-  std::sort(byBlock.begin(), byBlock.end());
-  std::vector<TouchedVoxel>& items = m_touchedItems;
-  items.clear();
+  std::array<int, 3> bits{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    bits[a] = bitWidth(static_cast<std::uint32_t>(highBlock[a] - lowBlock[a]));
+  }
+  const int keyBits = bits[0] + bits[1] + bits[2];
+  std::vector<std::uint64_t>& sorted = m_blockSortItems;
+  sorted.resize(touched.size());
+  if (keyBits <= 32) {
+    for (std::size_t q = 0; q < touched.size(); ++q) {
+      const auto block = blockOf(m_grid.key(touched[q]));
+      const std::uint64_t relative =
+          (static_cast<std::uint64_t>(block[2] - lowBlock[2]) << (bits[0] + bits[1])) |
+          (static_cast<std::uint64_t>(block[1] - lowBlock[1]) << bits[0]) | static_cast<std::uint64_t>(block[0] - lowBlock[0]);
+      sorted[q] = (relative << 32) | touched[q];
+    }
+    if (keyBits > 0) {
+      radixSortByBits(sorted, m_blockSortScratch, 32, keyBits);
+    }
+  } else {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>>& byBlock = m_touchedByBlock;
+    byBlock.clear();
+    for (const std::uint32_t t : touched) {
+      byBlock.emplace_back(blockSortKey(blockOf(m_grid.key(t))), t);
+    }
+    std::stable_sort(byBlock.begin(), byBlock.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t q = 0; q < byBlock.size(); ++q) {
+      // The block's rank as the key: equal blocks stay together, in order.
+      const bool sameBlock = q > 0 && byBlock[q].first == byBlock[q - 1].first;
+      const std::uint64_t rank = q == 0 ? 0 : (sorted[q - 1] >> 32) + (sameBlock ? 0 : 1);
+      sorted[q] = (rank << 32) | byBlock[q].second;
+    }
+  }
+  std::vector<std::uint32_t>& voxels = m_blockVoxels;
+  voxels.resize(sorted.size());
   m_blockBounds.clear();
-  for (std::size_t q = 0; q < byBlock.size(); ++q) {
-    const std::uint32_t t = byBlock[q].second;
-    const bool isNew = t >= firstNew;
-    items.push_back({m_grid.key(t), t, isNew, isNew ? m_grid.fixedMoments(t) : m_deltas[m_deltaSlot[t]]});
-    if (q == 0 || byBlock[q].first != byBlock[q - 1].first) {
+  for (std::size_t q = 0; q < sorted.size(); ++q) {
+    voxels[q] = static_cast<std::uint32_t>(sorted[q]);
+    if (q == 0 || (sorted[q] >> 32) != (sorted[q - 1] >> 32)) {
       m_blockBounds.push_back(static_cast<std::uint32_t>(q));
     }
   }
-  m_blockBounds.push_back(static_cast<std::uint32_t>(items.size()));
+  m_blockBounds.push_back(static_cast<std::uint32_t>(voxels.size()));
   const std::size_t blocks = m_blockBounds.size() - 1;
   std::vector<std::uint32_t>& order = m_slabBlocks;
   order.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
     order[b] = static_cast<std::uint32_t>(b);
   }
-  if (items.size() < kParallelDirtyVoxels) {
+  if (voxels.size() < kParallelDirtyVoxels) {
     updateBlocks(order.data(), blocks, firstNew, m_scratch);
     m_update.dirty.swap(m_scratch.dirty);
     m_scratch.dirty.clear();
@@ -390,7 +430,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   std::int32_t low[2] = {INT32_MAX, INT32_MAX};
   std::int32_t high[2] = {INT32_MIN, INT32_MIN};
   for (std::size_t b = 0; b < blocks; ++b) {
-    const auto block = blockOf(items[m_blockBounds[b]].key);
+    const auto block = blockOf(m_grid.key(voxels[m_blockBounds[b]]));
     for (int a = 0; a < 2; ++a) {
       low[a] = std::min(low[a], block[1 + a]);
       high[a] = std::max(high[a], block[1 + a]);
@@ -398,7 +438,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   }
   const int axis = static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0] ? 1 : 0;
   const auto slabOf = [&](std::uint32_t b) {
-    return (blockOf(items[m_blockBounds[b]].key)[1 + axis] - static_cast<std::int64_t>(low[axis])) / blocksPerSlab;
+    return (blockOf(m_grid.key(voxels[m_blockBounds[b]]))[1 + axis] - static_cast<std::int64_t>(low[axis])) / blocksPerSlab;
   };
   // Blocks grouped by slab, each slab keeping the blocks' order; only occupied slabs are listed (a
   // far outlier leaves empty slabs between, which cost nothing).
@@ -444,16 +484,16 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
 void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew,
                                        RunScratch& scratch) {
   const int h = m_halfWidth;
-  const std::vector<TouchedVoxel>& items = m_touchedItems;
+  const std::vector<std::uint32_t>& voxels = m_blockVoxels;
   BlockCells& cells = scratch.block;
   for (std::size_t c = 0; c < count; ++c) {
     const std::size_t r0 = m_blockBounds[blocks[c]];
     const std::size_t r1 = m_blockBounds[blocks[c] + 1];
     // The box of the block's touched voxels, grown by h: every cell any of their cubes holds.
-    VoxelKey lo = items[r0].key;
+    VoxelKey lo = m_grid.key(voxels[r0]);
     VoxelKey hi = lo;
     for (std::size_t q = r0 + 1; q < r1; ++q) {
-      const VoxelKey& key = items[q].key;
+      const VoxelKey& key = m_grid.key(voxels[q]);
       lo = {std::min(lo.i, key.i), std::min(lo.j, key.j), std::min(lo.k, key.k)};
       hi = {std::max(hi.i, key.i), std::max(hi.j, key.j), std::max(hi.k, key.k)};
     }
@@ -499,32 +539,36 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
     FixedMoments* const change = cells.change.data();
     const auto reach = static_cast<std::uint32_t>(2 * h);
     for (std::size_t q = r0; q < r1; ++q) {
-      const TouchedVoxel& t = items[q];
-      const std::int32_t iLow = t.key.i - h;
+      const std::uint32_t v = voxels[q];
+      const VoxelKey& key = m_grid.key(v);
+      const bool isNew = v >= firstNew;
+      // Its moment change: all of a new voxel's moments, the chunk's points of an old one.
+      const FixedMoments& delta = isNew ? m_grid.fixedMoments(v) : m_deltas[m_deltaSlot[v]];
+      const std::int32_t iLow = key.i - h;
       FixedMoments own;
       // Per layer k + dk, the slots j - h .. j + h are consecutive: one range of cells.
       for (std::int32_t dk = -h; dk <= h; ++dk) {
-        const std::size_t first = static_cast<std::size_t>(t.key.k + dk - k0) * width +
-                                  static_cast<std::size_t>(t.key.j - h - j0);
+        const std::size_t first = static_cast<std::size_t>(key.k + dk - k0) * width +
+                                  static_cast<std::size_t>(key.j - h - j0);
         const std::uint32_t end = cells.slotStart[first + static_cast<std::size_t>(2 * h + 1)];
         for (std::uint32_t e = cells.slotStart[first]; e < end; ++e) {
           if (static_cast<std::uint32_t>(at[e] - iLow) > reach) {
             continue;  // outside [i - h, i + h]
           }
-          if (t.isNew) {
+          if (isNew) {
             own += moments[e];
           }
           if (voxel[e] < firstNew) {
-            change[e] += t.delta;
+            change[e] += delta;
           }
         }
       }
-      if (t.isNew) {
-        m_sums[t.voxel] = own;  // new voxels sum their whole cube
+      if (isNew) {
+        m_sums[v] = own;  // new voxels sum their whole cube
         // New voxels are dirty through their own block (each is in its own cube); old ones
         // below, once they received a change (every change counts at least one point).
-        if (mark(t.voxel)) {
-          scratch.dirty.push_back(t.voxel);
+        if (mark(v)) {
+          scratch.dirty.push_back(v);
         }
       }
     }

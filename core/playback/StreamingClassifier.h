@@ -110,13 +110,6 @@ class StreamingClassifier {
     std::vector<std::uint32_t> dirty;
     std::uint64_t reads = 0;
   };
-  /// A touched voxel of the incremental method: its key, whether it is new, its moment change.
-  struct TouchedVoxel {
-    VoxelKey key;
-    std::uint32_t voxel;
-    bool isNew;
-    FixedMoments delta;
-  };
   /// onCells(cells, n) for the occupied cells within [lo, hi] (along x) of each of the (2h+1)^2 x
   /// rows around `centre` that has any; counts each row and cell as a read.
   template <typename OnCells>
@@ -128,8 +121,8 @@ class StreamingClassifier {
   /// Incremental method: updates the sums of old voxels and sums new ones (blocks of touched
   /// voxels).
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
-  /// The incremental update of the blocks of m_touchedItems numbered in `blocks` (their items
-  /// are [m_blockBounds[b], m_blockBounds[b + 1])).
+  /// The incremental update of the blocks numbered in `blocks` (block b's touched voxels are
+  /// m_blockVoxels[m_blockBounds[b]] up to m_blockBounds[b + 1]).
   void updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew, RunScratch& scratch);
   /// Marks dirty every occupied voxel within the cube of a touched one (all methods but
   /// Incremental, which marks while it updates).
@@ -174,12 +167,13 @@ class StreamingClassifier {
   /// Keeps the pages of the growing per-voxel and per-point arrays populated ahead of the stream.
   /// Declared after every buffer it populates, so that its thread stops before they are freed.
   PagePrefaulter m_prefaulter;
-  // Incremental method: the chunk's touched voxels grouped by block of 16^3 voxels (the starts of
-  // the blocks in m_touchedItems), and per slab of block layers its blocks and scratch (big
+  // Incremental method: the chunk's touched voxels grouped by block of 16^3 voxels, and per slab of block layers its blocks and scratch (big
   // chunks run in parallel). The fast method's runs of dirty voxels along x: m_runBounds.
-  std::vector<TouchedVoxel> m_touchedItems;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> m_touchedByBlock;  ///< (block, voxel), sorted
+  std::vector<std::uint32_t> m_blockVoxels;   ///< the touched voxels, block by block
   std::vector<std::uint32_t> m_blockBounds;
+  std::vector<std::uint64_t> m_blockSortItems;  ///< (block relative to the chunk's lowest, voxel)
+  std::vector<std::uint64_t> m_blockSortScratch;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> m_touchedByBlock;  ///< chunks spread too far
   std::vector<std::uint32_t> m_runBounds;
   std::vector<std::uint32_t> m_slabBlocks;
   std::vector<std::uint32_t> m_slabStart;

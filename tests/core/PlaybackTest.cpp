@@ -129,6 +129,18 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
   const std::size_t slabs = expectSameAsBatch(withOutlier, StreamingMethod::Incremental, withOutlier.size(), 2);
   EXPECT_GT(slabs, 1U);
   EXPECT_LT(slabs, 100U);
+  // Points 30 km out along each axis: the chunk's blocks span more than 32 bits of coordinates,
+  // which the radix sort of blocks cannot pack (the other sort takes them).
+  PointCloud farApart = scene();
+  for (const Eigen::Vector3d& out : {Eigen::Vector3d(3e4, 0, 0), Eigen::Vector3d(0, 3e4, 0), Eigen::Vector3d(0, 0, 3e4)}) {
+    const std::size_t at = farApart.size();
+    farApart.resize(at + 1);
+    farApart.setWorldPoint(at, farApart.worldPoint(0) + out);
+  }
+  for (int threads : {1, 2}) {
+    expectSameAsBatch(farApart, StreamingMethod::Incremental, farApart.size(), threads);
+  }
+  expectSameAsBatch(farApart, StreamingMethod::Incremental, 1000);
 }
 
 TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
