@@ -1,5 +1,9 @@
 #include "core/common/PagePrefaulter.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
 
@@ -68,6 +72,11 @@ std::size_t PagePrefaulter::populatedBytes() const {
 }
 
 void PagePrefaulter::run() {
+  // The lowest priority: populating ahead uses idle time and does not take a core from the
+  // workers when every core is busy (they then fault in the pages they touch themselves, and
+  // only those). Nice 19 rather than SCHED_IDLE, so that the helper still progresses and never
+  // holds the address-space lock for long while starved.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
   std::unique_lock<std::mutex> lock(m_mutex);
   for (;;) {
     m_wake.wait(lock, [this] { return m_stop || !m_pending.empty(); });

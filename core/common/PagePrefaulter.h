@@ -1,7 +1,8 @@
 #pragma once
 // First-touch page faults off the critical path: a helper thread populates (Linux
 // madvise(MADV_POPULATE_WRITE)) the reserved pages just beyond the used part of growing buffers,
-// so that a stream appending to them does not stop on faults (about 2.5 ms per MB here). The
+// so that a stream appending to them does not stop on faults (about 2.5 ms per MB here). It runs
+// at the lowest priority: in idle time, not on a core the stream's workers need. The
 // kernel maps the pages without changing their contents, so this is safe while the owner writes
 // the buffer; where the call is unsupported the helper does nothing.
 
@@ -31,12 +32,13 @@ class PagePrefaulter {
     using T = typename V::value_type;
     request(v.data(), v.size() * sizeof(T), v.capacity() * sizeof(T), aheadElements * sizeof(T));
   }
-  /// For a buffer that just grew by `grown` elements: three such steps ahead, at least one 2 MB
-  /// page, so the next steps find their pages mapped.
+  /// For a buffer that just grew by `grown` elements: one such step ahead, at least one 2 MB
+  /// page, so the next step finds its pages mapped. (Three steps populated up to 60 MB that a
+  /// stream of big chunks never used.)
   template <typename V>
   void keepAhead(const V& v, std::size_t grown) {
     using T = typename V::value_type;
-    requestAhead(v, std::max(3 * grown, (std::size_t{2} << 20) / sizeof(T)));
+    requestAhead(v, std::max(grown, (std::size_t{2} << 20) / sizeof(T)));
   }
   /// Waits until every request so far is done (for tests and measurements).
   void flush();
