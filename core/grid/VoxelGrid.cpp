@@ -12,6 +12,9 @@
 namespace lidarscope::core {
 
 namespace {
+/// Quantised coordinates lie in [-kQuantaLimit, kQuantaLimit): keys in [-kRange, kRange).
+constexpr double kQuantaLimit = static_cast<double>(VoxelKey::kRange) * static_cast<double>(FixedMoments::kQuantaPerVoxel);
+
 int bitsFor(std::uint64_t values) {
   int bits = 0;
   while (bits < 64 && (std::uint64_t{1} << bits) < values) {
@@ -32,13 +35,11 @@ VoxelGrid::VoxelGrid(double voxelSize)
 }
 
 std::array<std::int64_t, 3> VoxelGrid::quantize(const Eigen::Vector3f& position) const {
-  constexpr double kLimit =
-      static_cast<double>(VoxelKey::kRange) * static_cast<double>(FixedMoments::kQuantaPerVoxel);
   std::array<std::int64_t, 3> q{};
   for (int axis = 0; axis < 3; ++axis) {
     // Nearest step; the voxel follows from the quantised value, so the two always agree.
     const double steps = std::floor(static_cast<double>(position[axis]) * m_quantaPerMetre + 0.5);
-    if (!(steps >= -kLimit && steps < kLimit)) {
+    if (!(steps >= -kQuantaLimit && steps < kQuantaLimit)) {
       throw ParameterError("point at " + std::to_string(position[axis]) + " m on " +
                            std::string(1, char('x' + axis)) +
                            " lies outside the voxel grid's range of +-2^20 voxels of " +
@@ -260,9 +261,20 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }
   // Every point is checked before the grid changes: one out of range throws and leaves the grid
-  // as it was; the passes below need no checks.
+  // as it was; the passes below need no checks. floor(v) lies in [-L, L) exactly when v does
+  // (L an integer), so the check needs no floor and vectorises; quantize() names a bad point.
+  const auto inRange = [&](float value) {
+    const double steps = static_cast<double>(value) * m_quantaPerMetre + 0.5;
+    return steps >= -kQuantaLimit && steps < kQuantaLimit;  // false for NaN
+  };
+  std::size_t bad = 0;
   for (std::size_t p = 0; p < count; ++p) {
-    static_cast<void>(quantize({x[p], y[p], z[p]}));
+    bad += (inRange(x[p]) && inRange(y[p]) && inRange(z[p])) ? 0 : 1;
+  }
+  if (bad != 0) {
+    for (std::size_t p = 0; p < count; ++p) {
+      static_cast<void>(quantize({x[p], y[p], z[p]}));
+    }
   }
   resizeHuge(m_pointVoxel, firstPoint + count);
   // Consecutive lidar points often share a voxel: remember the last one to skip the hash.
