@@ -175,67 +175,72 @@ AnalysisSettings MixtureModel::trainedSettings(AnalysisSettings base) const {
   return base;
 }
 
-void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,
-                        bool usePriors, int threads, VoxelClasses& out, TaskContext& task) {
-  const ModelFeatures vector(model.features);
-  const std::size_t classes = model.classNames.size();
-  out.names = model.classNames;
-  resizeHuge(out.label, features.size());
-  resizeHuge(out.confidence, features.size());
-  std::vector<double> logPrior(classes, 0.0);
+MixturePosterior::MixturePosterior(const MixtureModel& model, bool usePriors)
+    : m_model(model), m_vector(model.features), m_logPrior(model.classNames.size(), 0.0), m_score(model.classNames.size()) {
   if (usePriors) {
-    for (std::size_t c = 0; c < classes; ++c) {
-      logPrior[c] = std::log(std::max(model.priors[c], 1e-300));
+    for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
+      m_logPrior[c] = std::log(std::max(model.priors[c], 1e-300));
     }
+  }
+  for (const GaussianMixture& mixture : model.mixtures) {
+    m_componentsAtMost = std::max(m_componentsAtMost, mixture.components().size());
+  }
+  m_terms.resize(m_logPrior.size() * m_componentsAtMost);
+}
+
+void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label, float& confidence) {
+  if (!feature.valid) {
+    label = kUnknownClass;
+    confidence = 0.0F;
+    return;
   }
   // The posterior from the components' terms directly: with t_cm = log prior_c + log w_cm N_cm(x)
   // and T the largest of them, class c scores sum_m exp(t_cm - T) (its prior times likelihood,
   // over exp(T)); the best score over their total is the confidence. One exp per component and
   // no log, where log-sum-exp per class and then over classes took 2 exps and 2 logs more per
   // class. Terms more than 40 below T (e^-40 = 4e-18) add nothing a double could hold.
-  std::size_t componentsAtMost = 0;
-  for (const GaussianMixture& mixture : model.mixtures) {
-    componentsAtMost = std::max(componentsAtMost, mixture.components().size());
+  m_vector.evaluate(feature, m_x);
+  const std::size_t classes = m_logPrior.size();
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < classes; ++c) {
+    double* t = m_terms.data() + c * m_componentsAtMost;
+    m_model.mixtures[c].componentLogDensities(m_x.data(), t);
+    for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
+      t[m] += m_logPrior[c];
+      top = std::max(top, t[m]);
+    }
   }
+  std::size_t best = 0;
+  double total = 0.0;
+  for (std::size_t c = 0; c < classes; ++c) {
+    const double* t = m_terms.data() + c * m_componentsAtMost;
+    double sum = 0.0;
+    for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
+      if (const double d = t[m] - top; d > -40.0) {
+        sum += std::exp(d);
+      }
+    }
+    m_score[c] = sum;
+    total += sum;
+    if (sum > m_score[best]) {
+      best = c;
+    }
+  }
+  label = static_cast<std::uint8_t>(best);
+  confidence = static_cast<float>(m_score[best] / total);
+}
+
+void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,
+                        bool usePriors, int threads, VoxelClasses& out, TaskContext& task) {
+  out.names = model.classNames;
+  resizeHuge(out.label, features.size());
+  resizeHuge(out.confidence, features.size());
+  const MixturePosterior posterior(model, usePriors);
   parallelChunks(features.size(), 4096, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
-    Eigen::VectorXd x;
-    std::vector<double> terms(classes * componentsAtMost);
-    std::vector<double> score(classes);
+    MixturePosterior own = posterior;  // its scratch is its own
     for (std::size_t v = begin; v < end; ++v) {
-      if (!features[v].valid) {
-        out.label[v] = kUnknownClass;
-        out.confidence[v] = 0.0F;
-        continue;
-      }
-      vector.evaluate(features[v], x);
-      double top = -std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < classes; ++c) {
-        double* t = terms.data() + c * componentsAtMost;
-        model.mixtures[c].componentLogDensities(x.data(), t);
-        for (std::size_t m = 0; m < model.mixtures[c].components().size(); ++m) {
-          t[m] += logPrior[c];
-          top = std::max(top, t[m]);
-        }
-      }
-      std::size_t best = 0;
-      double total = 0.0;
-      for (std::size_t c = 0; c < classes; ++c) {
-        const double* t = terms.data() + c * componentsAtMost;
-        double sum = 0.0;
-        for (std::size_t m = 0; m < model.mixtures[c].components().size(); ++m) {
-          if (const double d = t[m] - top; d > -40.0) {
-            sum += std::exp(d);
-          }
-        }
-        score[c] = sum;
-        total += sum;
-        if (sum > score[best]) {
-          best = c;
-        }
-      }
-      out.label[v] = static_cast<std::uint8_t>(best);
-      out.confidence[v] = static_cast<float>(score[best] / total);
+      own.classify(features[v], out.label[v], out.confidence[v]);
     }
   });
 }

@@ -4,6 +4,7 @@
 // frequencies as priors); confidence = the class posterior. Saved as versioned JSON with what it
 // needs to be used correctly: features, voxel size, radius, minimum support, class names.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,25 @@ struct MixtureModel {
   std::vector<std::string> mismatches(const AnalysisSettings& settings) const;
   /// The analysis settings the model was trained with (method, threads left to the caller).
   AnalysisSettings trainedSettings(AnalysisSettings base = {}) const;
+};
+
+/// One voxel at a time: the class of the largest posterior and that posterior (what
+/// classifyByMixtures gives every voxel). Holds its own scratch: one per thread.
+class MixturePosterior {
+ public:
+  /// `model` must outlive it.
+  MixturePosterior(const MixtureModel& model, bool usePriors);
+  /// kUnknownClass and 0 for features that are not valid.
+  void classify(const EigenFeature& feature, std::uint8_t& label, float& confidence);
+
+ private:
+  const MixtureModel& m_model;
+  ModelFeatures m_vector;
+  std::vector<double> m_logPrior;
+  std::size_t m_componentsAtMost = 0;
+  Eigen::VectorXd m_x;
+  std::vector<double> m_terms;  ///< per class, its components' terms
+  std::vector<double> m_score;
 };
 
 /// Classifies every voxel (parallel, deterministic).

@@ -178,14 +178,10 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
   });
 }
 
-void computeEigenFeaturesOf(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
-                            const std::vector<std::uint32_t>& voxels, int minSupportPoints,
-                            int threads, std::size_t grain, std::vector<EigenFeature>& out) {
-  out.resize(voxels.size());
-  parallelChunks(voxels.size(), grain, threads, [&](std::size_t begin, std::size_t end) {
-    featuresOfVoxels(grid, sums, minSupportPoints, end - begin,
-                     [&](std::size_t i) { return std::size_t{voxels[begin + i]}; }, out.data() + begin);
-  });
+void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums, const std::uint32_t* voxels,
+                           std::size_t count, int minSupportPoints, EigenFeature* out) {
+  featuresOfVoxels(grid, sums, minSupportPoints, count, [voxels](std::size_t i) { return std::size_t{voxels[i]}; },
+                   out);
 }
 
 }  // namespace lidarscope::core

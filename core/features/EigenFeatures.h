@@ -48,11 +48,10 @@ void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
                           int minSupportPoints, int threads, std::vector<EigenFeature>& out,
                           TaskContext& task = TaskContext::none());
 
-/// The features of the listed voxels from their support sums (indexed by voxel): out[i] for
-/// voxels[i], the same records computeEigenFeatures gives them; parallel in chunks of `grain`.
-void computeEigenFeaturesOf(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
-                            const std::vector<std::uint32_t>& voxels, int minSupportPoints,
-                            int threads, std::size_t grain, std::vector<EigenFeature>& out);
+/// The features of the listed voxels from their support sums (indexed by voxel), on the calling
+/// thread: out[i] for voxels[i], the same records computeEigenFeatures gives them.
+void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums, const std::uint32_t* voxels,
+                           std::size_t count, int minSupportPoints, EigenFeature* out);
 
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);

@@ -15,12 +15,18 @@ void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
     Axis& axis = m_axes[a];
     const std::int32_t first = xyz[(a + 1) % 3];
     const std::int32_t second = xyz[(a + 2) % 3];
-    const auto [tile, newTile] = axis.tileOf.try_emplace(tileKey(first, second), static_cast<std::uint32_t>(axis.tiles.size()));
-    if (newTile) {
-      axis.tiles.emplace_back();
-      axis.tiles.back().fill(0);
+    // Voxels created one after the other mostly share a tile: the last one spares the hash.
+    const std::uint64_t tileId = tileKey(first, second);
+    if (axis.lastTile == kNoTile || tileId != axis.lastTileKey) {
+      const auto [tile, newTile] = axis.tileOf.try_emplace(tileId, static_cast<std::uint32_t>(axis.tiles.size()));
+      if (newTile) {
+        axis.tiles.emplace_back();
+        axis.tiles.back().fill(0);
+      }
+      axis.lastTileKey = tileId;
+      axis.lastTile = tile->second;
     }
-    std::uint32_t& number = axis.tiles[tile->second][slot(first, second)];
+    std::uint32_t& number = axis.tiles[axis.lastTile][slot(first, second)];
     if (number == 0) {
       axis.rows.emplace_back();
       number = static_cast<std::uint32_t>(axis.rows.size());

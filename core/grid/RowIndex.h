@@ -59,12 +59,15 @@ class RowIndex {
   static constexpr std::int32_t kTileMask = kTileEdge - 1;
   /// Row number + 1 of each of the tile's rows (0: none), second coordinate major.
   using Tile = std::array<std::uint32_t, kTileEdge * kTileEdge>;
+  static constexpr std::uint32_t kNoTile = UINT32_MAX;
   struct Axis {
     absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>, std::equal_to<std::uint64_t>,
                         HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>
         tileOf;
     std::vector<Tile> tiles;
     std::vector<Row> rows;
+    std::uint64_t lastTileKey = 0;  ///< the tile of the last insert, and its number
+    std::uint32_t lastTile = kNoTile;
   };
   static std::uint64_t tileKey(std::int32_t first, std::int32_t second) noexcept {
     // Arithmetic shifts: floor division, so negative coordinates tile the same way.

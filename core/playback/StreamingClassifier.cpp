@@ -97,7 +97,11 @@ void StreamingClassifier::visitCube(const VoxelKey& c, RunScratch& scratch, OnVo
 
 StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method,
                                          const MixtureModel& model)
-    : m_settings(settings), m_method(method), m_model(model), m_grid((settings.validate(), settings.voxelSize)) {
+    : m_settings(settings),
+      m_method(method),
+      m_model(model),
+      m_posterior(model, model.usePriors),
+      m_grid((settings.validate(), settings.voxelSize)) {
   m_halfWidth = supportHalfWidth(settings.supportRadius, settings.voxelSize);
   m_classes.names = model.classNames;
   // Every method reads cubes as rows along x; the scans' slabs are rows along the next axis.
@@ -694,24 +698,46 @@ void StreamingClassifier::fastSums() {
 void StreamingClassifier::updateFeatures() {
   const auto started = std::chrono::steady_clock::now();
   const auto& dirty = m_update.dirty;
-  // Each voxel on its own, so any split over threads gives the same result; small chunks stay on
-  // the calling thread, where handing work over would cost more than it saves.
-  const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
-  computeEigenFeaturesOf(m_grid, m_sums, dirty, m_settings.minSupportPoints, threads,
-                         kParallelDirtyVoxels / 2, m_scratchFeatures);
-  for (std::size_t d = 0; d < dirty.size(); ++d) {
-    m_features[dirty[d]] = m_scratchFeatures[d];
-  }
-  const auto featured = std::chrono::steady_clock::now();
-  m_update.seconds.features = std::chrono::duration<double>(featured - started).count();
-  classifyByMixtures(m_model, m_scratchFeatures, m_model.usePriors, threads, m_scratchClasses);
   m_update.classified.resize(dirty.size());
-  for (std::size_t d = 0; d < dirty.size(); ++d) {
-    m_classes.label[dirty[d]] = m_scratchClasses.label[d];
-    m_classes.confidence[dirty[d]] = m_scratchClasses.confidence[d];
-    m_update.classified[d] = m_scratchClasses.label[d] != kUnknownClass ? 1 : 0;
-  }
-  m_update.seconds.classes = std::chrono::duration<double>(std::chrono::steady_clock::now() - featured).count();
+  // Features and class of each dirty voxel in one pass, written straight to the voxel. Each voxel
+  // on its own, so any split over threads gives the same result; small chunks stay on the calling
+  // thread, where handing work over would cost more than it saves. The pass's wall time is split
+  // between the two phases as the workers' own time was.
+  const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
+  std::atomic<std::int64_t> featureNanoseconds{0};
+  std::atomic<std::int64_t> classNanoseconds{0};
+  parallelChunks(dirty.size(), kParallelDirtyVoxels / 2, threads, [&](std::size_t begin, std::size_t end) {
+    using Clock = std::chrono::steady_clock;
+    const auto nanoseconds = [](Clock::time_point from, Clock::time_point to) {
+      return std::chrono::duration_cast<std::chrono::nanoseconds>(to - from).count();
+    };
+    constexpr std::size_t kBatch = 256;
+    EigenFeature batch[kBatch];
+    MixturePosterior posterior = m_posterior;  // its scratch is its own
+    std::int64_t featureTime = 0;
+    std::int64_t classTime = 0;
+    for (std::size_t first = begin; first < end; first += kBatch) {
+      const std::size_t n = std::min(kBatch, end - first);
+      const Clock::time_point t0 = Clock::now();
+      eigenFeaturesOfVoxels(m_grid, m_sums, dirty.data() + first, n, m_settings.minSupportPoints, batch);
+      const Clock::time_point t1 = Clock::now();
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t v = dirty[first + i];
+        m_features[v] = batch[i];
+        posterior.classify(batch[i], m_classes.label[v], m_classes.confidence[v]);
+        m_update.classified[first + i] = m_classes.label[v] != kUnknownClass ? 1 : 0;
+      }
+      featureTime += nanoseconds(t0, t1);
+      classTime += nanoseconds(t1, Clock::now());
+    }
+    featureNanoseconds += featureTime;
+    classNanoseconds += classTime;
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const auto both = static_cast<double>(featureNanoseconds + classNanoseconds);
+  const double featureShare = both > 0.0 ? static_cast<double>(featureNanoseconds) / both : 0.5;
+  m_update.seconds.features = wall * featureShare;
+  m_update.seconds.classes = wall - m_update.seconds.features;
 }
 
 }  // namespace lidarscope::core

@@ -148,6 +148,7 @@ class StreamingClassifier {
   AnalysisSettings m_settings;
   StreamingMethod m_method;
   const MixtureModel& m_model;
+  MixturePosterior m_posterior;  ///< the model's classifier, copied by each worker
   int m_halfWidth = 0;
   VoxelGrid m_grid;
   /// The grid's occupied cells by row: the cube sweeps skip empty cells without probing them.
@@ -181,8 +182,6 @@ class StreamingClassifier {
   std::vector<std::uint32_t> m_slabsOfParity;
   std::vector<RunScratch> m_slabScratch;
   std::vector<std::uint32_t> m_runOrder;
-  std::vector<EigenFeature> m_scratchFeatures;
-  VoxelClasses m_scratchClasses;
 };
 
 }  // namespace lidarscope::core
