@@ -16,6 +16,21 @@
 namespace lidarscope::core {
 namespace {
 
+/// `count` distinct random keys in [-40, 40]^3 (both sides of zero, over several 16 x 16 tiles),
+/// voxels numbered in key order.
+void insertRandomKeys(RowIndex& index, std::size_t count, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<std::int32_t> coordinate(-40, 40);
+  std::set<std::tuple<int, int, int>> keys;
+  while (keys.size() < count) {
+    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
+  }
+  std::uint32_t voxel = 0;
+  for (const auto& [i, j, k] : keys) {
+    index.insert({i, j, k}, voxel++);
+  }
+}
+
 TEST(RowIndex, EveryRowHoldsItsVoxelsSortedAlongIt) {
   std::mt19937 random(11);
   std::uniform_int_distribution<std::int32_t> coordinate(-12, 12);
@@ -53,17 +68,8 @@ TEST(RowIndex, EveryRowHoldsItsVoxelsSortedAlongIt) {
 
 TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
   // Keys on both sides of zero and far apart: windows straddle 16 x 16 tiles, negative ones too.
-  std::mt19937 random(5);
-  std::uniform_int_distribution<std::int32_t> coordinate(-40, 40);
   RowIndex index;
-  std::set<std::tuple<int, int, int>> keys;
-  while (keys.size() < 4000) {
-    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
-  }
-  std::uint32_t voxel = 0;
-  for (const auto& [i, j, k] : keys) {
-    index.insert({i, j, k}, voxel++);
-  }
+  insertRandomKeys(index, 4000, 5);
   std::vector<const RowIndex::Row*> window;
   for (int axis = 0; axis < 3; ++axis) {
     for (const int h : {1, 4, 9}) {
@@ -88,17 +94,8 @@ TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
 }
 
 TEST(RowIndex, ARectangleHoldsItsRowsInRowMajorOrderAcrossTiles) {
-  std::mt19937 random(6);
-  std::uniform_int_distribution<std::int32_t> coordinate(-40, 40);
   RowIndex index({true, false, false});
-  std::set<std::tuple<int, int, int>> keys;
-  while (keys.size() < 3000) {
-    keys.insert({coordinate(random), coordinate(random), coordinate(random)});
-  }
-  std::uint32_t voxel = 0;
-  for (const auto& [i, j, k] : keys) {
-    index.insert({i, j, k}, voxel++);
-  }
+  insertRandomKeys(index, 3000, 6);
   std::vector<const RowIndex::Row*> rows;
   // Wide, tall, one row, and rectangles over tile edges (16) on both sides of zero.
   for (const auto& [f0, f1, s0, s1] : {std::array{-20, 20, 3, 5}, std::array{7, 7, -33, 31}, std::array{0, 0, 0, 0},
