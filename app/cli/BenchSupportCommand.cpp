@@ -49,7 +49,7 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
   command->add_option("--histograms", arguments->histogramOutput,
                       "CSV of the gap-to-previous histograms (method,radius,axis,gap,count)");
   command->add_option("--repeat", arguments->repeat, "Runs per method and radius; the median is kept")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);

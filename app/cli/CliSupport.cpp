@@ -1,6 +1,7 @@
 #include "app/cli/CliSupport.h"
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <sstream>
@@ -10,11 +11,31 @@
 
 namespace lidarscope::app {
 
+namespace {
+CLI::Validator numberAbove(double low, bool lowIncluded, const std::string& name) {
+  const std::string rule = std::string(lowIncluded ? ">= " : "> ") + (low == 0.0 ? "0" : std::to_string(low));
+  return CLI::Validator(
+      [low, lowIncluded, rule](std::string& text) -> std::string {
+        double value = 0.0;
+        std::istringstream in(text);
+        in >> value;
+        if (in.fail() || !in.eof() || !std::isfinite(value) || value < low || (!lowIncluded && value == low)) {
+          return "must be a number " + rule + ", got '" + text + "'";
+        }
+        return {};
+      },
+      name);
+}
+}  // namespace
+
+const CLI::Validator kPositive = numberAbove(0.0, false, "POSITIVE");
+const CLI::Validator kNonNegative = numberAbove(0.0, true, "NONNEGATIVE");
+
 void addCommonFlags(CLI::App& command, CommonOptions& options) {
   command.add_flag("--json", options.json, "Print one JSON summary of the run on stdout");
   command.add_flag("--progress", options.progress, "Show progress on stderr");
   command.add_option("--threads", options.threads, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
 }
 
 void addReadFlags(CLI::App& command, CommonOptions& options) {
@@ -118,8 +139,18 @@ int runCommandLine(CLI::App& cli, const std::map<std::string, CommandRunner>& ru
                    char** argv) {
   try {
     cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& request) {
+    return cli.exit(request);
+  } catch (const CLI::CallForAllHelp& request) {
+    return cli.exit(request);
+  } catch (const CLI::CallForVersion& request) {
+    return cli.exit(request);
   } catch (const CLI::ParseError& error) {
-    return cli.exit(error);
+    // A usage error: one line, as every other failure, and exit 2 (CLI11's own codes are 100+).
+    const auto parsed = cli.get_subcommands();
+    const std::string name = parsed.empty() ? "" : " " + parsed.front()->get_name();
+    std::fprintf(stderr, "lidarscope-cli%s: %s (see --help)\n", name.c_str(), error.what());
+    return 2;
   }
   installSignalHandlers();
   const std::string name = cli.get_subcommands().front()->get_name();

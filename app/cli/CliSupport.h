@@ -46,6 +46,11 @@ void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);
 /// Settings from the flags; throws ParameterError for invalid combinations.
 core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common);
 
+/// Option checks whose message names the rule and the value ("must be a number > 0, got -1"):
+/// CLI11's own PositiveNumber and NonNegativeNumber print the range up to the largest double.
+extern const CLI::Validator kPositive;
+extern const CLI::Validator kNonNegative;
+
 /// Adds --json --progress --threads to a subcommand.
 void addCommonFlags(CLI::App& command, CommonOptions& options);
 /// Adds --columns and --non-finite (reading options).

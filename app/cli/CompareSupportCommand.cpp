@@ -27,7 +27,7 @@ CommandRunner addCompareSupportCommand(CLI::App& cli) {
       "compare-support", "Voxel-cube support against exact per-point balls: eigenvalues, normals, saliency");
   command->add_option("input", arguments->input, "Input cloud")->required();
   command->add_option("--stride", arguments->stride, "Compare every N-th point (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);

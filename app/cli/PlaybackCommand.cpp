@@ -133,11 +133,11 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
   command->add_option("--frame-rate", arguments->frameRate,
                       "Frame by frame: each input is a frame arriving at this rate in Hz (KITTI: 10), "
                       "voxelized, featured and classified on its own in the sensor frame")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command->add_option("--rate", arguments->options.rate, "Points per second (default 100000; 0: as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command->add_option("--chunk", arguments->options.chunkPoints, "Points per chunk (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command->add_flag("--adaptive", arguments->options.adaptiveChunks,
                     "Each update takes every point that arrived while the previous one ran (at least --chunk): "
                     "a live system's way with a backlog");

@@ -70,7 +70,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       ->check(CLI::Range(1, 10000));
   command->add_option("--cell", arguments->ndt.cellSize, "NDT cell size in metres (default 1)");
   command->add_option("--sigma", arguments->sigma, "Ellipsoid semi-axes in standard deviations (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   addClassifierFlags(*command, arguments->classifier);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);

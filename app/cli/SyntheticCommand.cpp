@@ -26,9 +26,9 @@ CommandRunner addSyntheticCommand(CLI::App& cli) {
       ->required()
       ->check(CLI::IsMember({"plane", "sphere", "cylinder", "crease", "junction"}));
   command->add_option("output", arguments->output, "Output cloud (normal_x/y/z and face fields)")->required();
-  command->add_option("--points", arguments->options.points, "Points (default 20000)")->check(CLI::PositiveNumber);
+  command->add_option("--points", arguments->options.points, "Points (default 20000)")->check(kPositive);
   command->add_option("--noise", arguments->options.noise, "Gaussian noise sigma in metres (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command->add_option("--density-ratio", arguments->options.densityRatio,
                       "Density at low x over density at high x, exponential falloff (default 1)")
       ->check(CLI::Range(1.0, 1e6));

@@ -38,7 +38,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       ->check(CLI::Range(1, 64));
   command->add_option("--max-samples", arguments->training.maxSamplesPerClass,
                       "Samples per class kept for fitting (strided; default 20000)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command->add_option("--features", arguments->features,
                       "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
                       "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");

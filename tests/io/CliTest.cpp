@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -152,6 +153,24 @@ TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
   EXPECT_NE(method.exitCode, 0);
   const CliRun spherical = runCli("features --spherical --method fast a.pcd b.ply");
   EXPECT_NE(spherical.err.find("direct method only"), std::string::npos) << spherical.err;
+}
+
+TEST(Cli, AnOptionOutOfRangeIsOneLineNamingTheOptionAndTheRule) {
+  // CLI11's own range checks printed the range up to the largest double, over two lines, with
+  // exit code 105.
+  for (const auto& [arguments, expected] :
+       {std::pair{"playback a.pcd --rate -1", "--rate: must be a number >= 0, got '-1'"},
+        std::pair{"playback a.pcd --chunk 0", "--chunk: must be a number > 0, got '0'"},
+        std::pair{"features a.pcd b.ply --threads x", "--threads: must be a number >= 0, got 'x'"}}) {
+    const CliRun run = runCli(arguments);
+    EXPECT_EQ(run.exitCode, 2) << arguments;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_LT(run.err.size(), 200U) << run.err;
+  }
+  const CliRun help = runCli("playback --help");
+  EXPECT_EQ(help.exitCode, 0);
+  EXPECT_NE(help.out.find("--rate"), std::string::npos);
 }
 
 TEST(Cli, BenchSupportWritesTheContractCsv) {
