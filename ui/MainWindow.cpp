@@ -135,6 +135,7 @@ void MainWindow::buildDocks() {
   connect(m_samples, &QListWidget::itemActivated, this,
           [this](QListWidgetItem* item) { openFile(QDir(samplesDir()).filePath(item->text())); });
   auto* model = new QFileSystemModel(this);
+  m_fileModel = model;
   model->setNameFilters(kCloudPatterns);
   model->setNameFilterDisables(false);
   model->setRootPath(QDir::homePath());
@@ -367,10 +368,26 @@ bool MainWindow::openFile(const QString& path) {
       m_inspector->setText(tr("Click a point to inspect it"));
       m_view->scene().setBox(std::nullopt);
       rememberRecent(QString::fromStdString(m_loaded->path));
+      showInFileTree(QString::fromStdString(m_loaded->path));
       setWindowTitle(tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
       recolor(std::exchange(m_restoreColorBy, QString()));
     });
   });
+}
+
+void MainWindow::showInFileTree(const QString& path) {
+  // The tree shows the folder above the cloud's, that folder open and the cloud selected: the
+  // dataset's other files (blocks, frames) and its neighbouring datasets are one click away.
+  const QFileInfo file(path);
+  const QString folder = file.absolutePath();
+  QDir above(folder);
+  const QString root = above.cdUp() ? above.absolutePath() : folder;
+  m_fileModel->setRootPath(root);
+  m_files->setRootIndex(m_fileModel->index(root));
+  const QModelIndex cloud = m_fileModel->index(file.absoluteFilePath());
+  m_files->expand(m_fileModel->index(folder));
+  m_files->setCurrentIndex(cloud);
+  m_files->scrollTo(cloud);
 }
 
 bool MainWindow::loadModelFile(const QString& path) {

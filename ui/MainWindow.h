@@ -18,6 +18,7 @@
 class QComboBox;
 class QDockWidget;
 class QDoubleSpinBox;
+class QFileSystemModel;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -115,6 +116,8 @@ class MainWindow : public QMainWindow {
   void reclassifyNow();
   void showError(const QString& what, const QString& message);
   void rememberRecent(const QString& path);
+  /// Roots the file tree at the folder above `path`'s, opens its folder and selects it.
+  void showInFileTree(const QString& path);
   void refreshRecentMenu();
   void loadSettings();
   void saveSettings() const;
@@ -142,6 +145,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_status;
   QListWidget* m_samples;
   QTreeView* m_files;
+  QFileSystemModel* m_fileModel = nullptr;
   QMenu* m_recentMenu = nullptr;
   EllipsoidControls* m_ellipsoidControls;
   /// The ellipsoids last built (sigma 1, class colours), restyled without a rebuild.

@@ -5,11 +5,14 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QFileSystemModel>
 #include <QRadioButton>
 #include <QEventLoop>
 #include <QSettings>
 #include <QSlider>
 #include <QTimer>
+#include <QTreeView>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -51,6 +54,15 @@ TEST(MainWindow, OpensAFileAndSummarisesIt) {
   EXPECT_TRUE(window.infoText().contains("30000 points")) << window.infoText().toStdString();
   EXPECT_TRUE(window.infoText().contains("density")) << window.infoText().toStdString();
   EXPECT_EQ(window.colorBy(), "elevation");
+  // The file tree shows the folder above the cloud's, with the cloud selected.
+  auto* tree = window.findChild<QTreeView*>();
+  ASSERT_NE(tree, nullptr);
+  auto* files = qobject_cast<QFileSystemModel*>(tree->model());
+  ASSERT_NE(files, nullptr);
+  const QFileInfo opened(QString::fromStdString(path));
+  EXPECT_EQ(files->filePath(tree->currentIndex()), opened.absoluteFilePath());
+  EXPECT_EQ(files->filePath(tree->rootIndex()), QFileInfo(opened.absolutePath()).absolutePath());
+  EXPECT_TRUE(tree->isExpanded(files->index(opened.absolutePath())));
 }
 
 TEST(MainWindow, TheLastSessionsCloudAndColouringComeBack) {
