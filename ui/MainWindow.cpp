@@ -376,16 +376,15 @@ bool MainWindow::openFile(const QString& path) {
 }
 
 void MainWindow::showInFileTree(const QString& path) {
-  // The tree shows the folder above the cloud's, that folder open and the cloud selected: the
-  // dataset's other files (blocks, frames) and its neighbouring datasets are one click away.
+  // The tree shows the cloud's folder with the cloud selected: the dataset's other files (blocks,
+  // frames) are one click away. Not the folder above: the model watches the folders it shows and
+  // refreshes on the GUI thread whenever one changes, and a busy parent such as /tmp stalled the
+  // event loop for 200 ms while a job ran.
   const QFileInfo file(path);
   const QString folder = file.absolutePath();
-  QDir above(folder);
-  const QString root = above.cdUp() ? above.absolutePath() : folder;
-  m_fileModel->setRootPath(root);
-  m_files->setRootIndex(m_fileModel->index(root));
+  m_fileModel->setRootPath(folder);
+  m_files->setRootIndex(m_fileModel->index(folder));
   const QModelIndex cloud = m_fileModel->index(file.absoluteFilePath());
-  m_files->expand(m_fileModel->index(folder));
   m_files->setCurrentIndex(cloud);
   m_files->scrollTo(cloud);
 }

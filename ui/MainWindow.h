@@ -116,7 +116,7 @@ class MainWindow : public QMainWindow {
   void reclassifyNow();
   void showError(const QString& what, const QString& message);
   void rememberRecent(const QString& path);
-  /// Roots the file tree at the folder above `path`'s, opens its folder and selects it.
+  /// Roots the file tree at `path`'s folder and selects it.
   void showInFileTree(const QString& path);
   void refreshRecentMenu();
   void loadSettings();
