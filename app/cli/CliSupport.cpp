@@ -12,14 +12,15 @@
 namespace lidarscope::app {
 
 namespace {
-CLI::Validator numberAbove(double low, bool lowIncluded, const std::string& name) {
-  const std::string rule = std::string(lowIncluded ? ">= " : "> ") + (low == 0.0 ? "0" : std::to_string(low));
+/// A number above zero, or from zero on when `zeroAllowed`.
+CLI::Validator numberFromZero(bool zeroAllowed, const std::string& name) {
+  const std::string rule = zeroAllowed ? ">= 0" : "> 0";
   return CLI::Validator(
-      [low, lowIncluded, rule](std::string& text) -> std::string {
+      [zeroAllowed, rule](std::string& text) -> std::string {
         double value = 0.0;
         std::istringstream in(text);
         in >> value;
-        if (in.fail() || !in.eof() || !std::isfinite(value) || value < low || (!lowIncluded && value == low)) {
+        if (in.fail() || !in.eof() || !std::isfinite(value) || value < 0.0 || (!zeroAllowed && value == 0.0)) {
           return "must be a number " + rule + ", got '" + text + "'";
         }
         return {};
@@ -28,8 +29,8 @@ CLI::Validator numberAbove(double low, bool lowIncluded, const std::string& name
 }
 }  // namespace
 
-const CLI::Validator kPositive = numberAbove(0.0, false, "POSITIVE");
-const CLI::Validator kNonNegative = numberAbove(0.0, true, "NONNEGATIVE");
+const CLI::Validator kPositive = numberFromZero(false, "POSITIVE");
+const CLI::Validator kNonNegative = numberFromZero(true, "NONNEGATIVE");
 
 void addCommonFlags(CLI::App& command, CommonOptions& options) {
   command.add_flag("--json", options.json, "Print one JSON summary of the run on stdout");

@@ -7,6 +7,14 @@
 
 namespace lidarscope::core {
 
+int bitsFor(std::uint64_t values) noexcept {
+  int bits = 0;
+  while (bits < 64 && (std::uint64_t{1} << bits) < values) {
+    ++bits;
+  }
+  return bits;
+}
+
 void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
                      int lowBit, int keyBits) {
   constexpr int kDigitBits = 11;

@@ -7,6 +7,9 @@
 
 namespace lidarscope::core {
 
+/// The bits that hold `values` distinct values (0 for one): the key width for a radix sort.
+int bitsFor(std::uint64_t values) noexcept;
+
 /// Sorts items stably by bits [lowBit, lowBit + keyBits); scratch is resized to items.size().
 void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
                      int lowBit, int keyBits);

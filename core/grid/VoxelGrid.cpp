@@ -14,14 +14,6 @@ namespace lidarscope::core {
 namespace {
 /// Quantised coordinates lie in [-kQuantaLimit, kQuantaLimit): keys in [-kRange, kRange).
 constexpr double kQuantaLimit = static_cast<double>(VoxelKey::kRange) * static_cast<double>(FixedMoments::kQuantaPerVoxel);
-
-int bitsFor(std::uint64_t values) {
-  int bits = 0;
-  while (bits < 64 && (std::uint64_t{1} << bits) < values) {
-    ++bits;
-  }
-  return bits;
-}
 }  // namespace
 
 VoxelGrid::VoxelGrid(double voxelSize)

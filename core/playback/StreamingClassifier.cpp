@@ -24,8 +24,6 @@ constexpr std::size_t kParallelDirtyVoxels = 4096;
 constexpr int kBlockBits = 4;
 constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
 
-int bitWidth(std::uint32_t value) noexcept { return value == 0 ? 0 : 32 - __builtin_clz(value); }
-
 // Block coordinates (i, j, k) packed so that keys ascend in (k, j, i) order; each fits in 17
 // bits (voxel keys have 21).
 std::uint64_t blockSortKey(const std::array<std::int32_t, 3>& block) noexcept {
@@ -370,7 +368,7 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   }
   std::array<int, 3> bits{};
   for (std::size_t a = 0; a < 3; ++a) {
-    bits[a] = bitWidth(static_cast<std::uint32_t>(highBlock[a] - lowBlock[a]));
+    bits[a] = bitsFor(static_cast<std::uint64_t>(highBlock[a] - lowBlock[a]) + 1);
   }
   const int keyBits = bits[0] + bits[1] + bits[2];
   std::vector<std::uint64_t>& sorted = m_blockSortItems;
