@@ -1,5 +1,6 @@
 # lidarscope_core: the engine. Never links Qt or VTK (tests/core/CoreIsolationTest checks).
 add_library(lidarscope_core STATIC
+  common/Cpu.cpp
   common/Error.cpp
   common/HugePages.cpp
   common/PagePrefaulter.cpp
@@ -9,6 +10,7 @@ add_library(lidarscope_core STATIC
   common/TaskContext.cpp
   classify/Evaluation.cpp
   classify/GaussianMixture.cpp
+  classify/MahalanobisAvx2.cpp
   classify/Grouping.cpp
   classify/LabelMap.cpp
   classify/MixtureClassifier.cpp
@@ -83,10 +85,11 @@ target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 lidarscope_warnings(lidarscope_core)
 
-# The four-lane eigen solver: AVX2 only in this file, chosen at run time (no FMA: products are
-# rounded as in the scalar path, so both give the same bits).
+# The four-lane eigen solver and mixture distances: AVX2 only in these files, chosen at run time
+# (no FMA: products are rounded as in the scalar path, so both give the same bits).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(features/SymmetricEigen3Avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set_source_files_properties(features/SymmetricEigen3Avx2.cpp classify/MahalanobisAvx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 endif()
 set_source_files_properties(common/Resources.cpp PROPERTIES COMPILE_DEFINITIONS
                             LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/classify/MahalanobisLanes.h"
+#include "core/common/Cpu.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {
@@ -122,49 +124,39 @@ void GaussianMixture::prepare() {
   }
 }
 
-namespace {
-
-/// Squared Mahalanobis distances of x to each component: forward substitution with the packed
-/// lower Cholesky factor (rows, the diagonal as its reciprocal) followed by the mean. D > 0 is the
-/// dimension known at compile time (loops unrolled), D = 0 reads it from `d`.
-template <int D>
-void mahalanobis(const double* x, const double* packed, std::size_t components, Eigen::Index d, double* squaredOut) {
-  const Eigen::Index n = D > 0 ? D : d;
-  double z[GaussianMixture::kMaxDimension];
-  for (std::size_t c = 0; c < components; ++c) {
-    const double* lower = packed;
-    const double* mean = packed + n * (n + 1) / 2;
-    double squared = 0.0;
-    for (Eigen::Index r = 0; r < n; ++r) {
-      double value = x[r] - mean[r];
-      for (Eigen::Index k = 0; k < r; ++k) {
-        value -= lower[k] * z[k];
-      }
-      z[r] = value * lower[r];  // the reciprocal of the diagonal entry
-      squared += z[r] * z[r];
-      lower += r + 1;
-    }
-    squaredOut[c] = squared;
-    packed = mean + n;
-  }
-}
-
-}  // namespace
 
 void GaussianMixture::componentLogDensities(const double* x, double* terms) const {
   // Runs once per sample (or voxel): the models' usual dimensions get unrolled loops.
-  const Eigen::Index d = m_components.empty() ? 0 : m_components[0].mean.size();
+  const int d = dimension();
   const std::size_t k = m_components.size();
-  switch (d) {
-    case 2: mahalanobis<2>(x, m_packed.data(), k, d, terms); break;
-    case 3: mahalanobis<3>(x, m_packed.data(), k, d, terms); break;
-    case 4: mahalanobis<4>(x, m_packed.data(), k, d, terms); break;
-    case 5: mahalanobis<5>(x, m_packed.data(), k, d, terms); break;
-    case 6: mahalanobis<6>(x, m_packed.data(), k, d, terms); break;
-    default: mahalanobis<0>(x, m_packed.data(), k, d, terms); break;
+  lanes::withDimension(d, [&](auto dimension) {
+    lanes::squaredMahalanobis<decltype(dimension)::value, kMaxDimension>(
+        x, m_packed.data(), k, d, [&](std::size_t c, double squared) { terms[c] = m_logNormaliser[c] - 0.5 * squared; });
+  });
+}
+
+void GaussianMixture::componentLogDensities4(const double* x4, double* terms4) const {
+  const int d = dimension();
+  const std::size_t k = m_components.size();
+  if (cpuHasAvx2()) {
+    detail::squaredMahalanobisx4Avx2(x4, m_packed.data(), k, d, terms4);
+    for (std::size_t c = 0; c < k; ++c) {
+      for (int s = 0; s < 4; ++s) {
+        terms4[4 * c + s] = m_logNormaliser[c] - 0.5 * terms4[4 * c + s];
+      }
+    }
+    return;
   }
-  for (std::size_t c = 0; c < k; ++c) {
-    terms[c] = m_logNormaliser[c] - 0.5 * terms[c];
+  double x[kMaxDimension];
+  double terms[kMaxComponents];
+  for (int s = 0; s < 4; ++s) {
+    for (int r = 0; r < d; ++r) {
+      x[r] = x4[4 * r + s];
+    }
+    componentLogDensities(x, terms);
+    for (std::size_t c = 0; c < k; ++c) {
+      terms4[4 * c + s] = terms[c];
+    }
   }
 }
 

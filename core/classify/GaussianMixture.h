@@ -52,6 +52,9 @@ class GaussianMixture {
   /// terms[c] = log w_c + log N(x | mu_c, S_c) for each component c, for x of dimension()
   /// values: logLikelihood(x) is their log-sum-exp.
   void componentLogDensities(const double* x, double* terms) const;
+  /// componentLogDensities of four samples at once, bit for bit: x4[4 r + s] is value r of sample
+  /// s, terms4[4 c + s] the term of component c for sample s. AVX2 where the CPU has it.
+  void componentLogDensities4(const double* x4, double* terms4) const;
 
  private:
   void prepare();  // caches Cholesky factors and log-normalisers
@@ -68,5 +71,12 @@ class GaussianMixture {
   int m_iterations = 0;
   bool m_converged = false;
 };
+
+namespace detail {
+/// The four-lane AVX2 distances of componentLogDensities4 (call only when the CPU has AVX2);
+/// squared4[4 c + s] for component c and sample s.
+void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_t components, int d,
+                              double* squared4) noexcept;
+}  // namespace detail
 
 }  // namespace lidarscope::core

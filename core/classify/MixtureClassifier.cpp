@@ -186,6 +186,8 @@ MixturePosterior::MixturePosterior(const MixtureModel& model, bool usePriors)
     m_componentsAtMost = std::max(m_componentsAtMost, mixture.components().size());
   }
   m_terms.resize(m_logPrior.size() * m_componentsAtMost);
+  m_terms4.resize(4 * m_terms.size());
+  m_x4.resize(4 * static_cast<std::size_t>(m_vector.dimension()));
 }
 
 void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label, float& confidence) {
@@ -194,29 +196,73 @@ void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label
     confidence = 0.0F;
     return;
   }
+  m_vector.evaluate(feature, m_x);
+  for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
+    m_model.mixtures[c].componentLogDensities(m_x.data(), m_terms.data() + c * m_componentsAtMost);
+  }
+  decide(m_terms.data(), 1, label, confidence);
+}
+
+void MixturePosterior::classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels,
+                                float* confidences) {
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    classify4(features + i, labels + i, confidences + i);
+  }
+  for (; i < count; ++i) {
+    classify(features[i], labels[i], confidences[i]);
+  }
+}
+
+void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* labels, float* confidences) {
+  // The model features of the four voxels side by side (an invalid voxel's are zeros, and its
+  // result is dropped), then each class's component terms for all four at once.
+  const auto d = static_cast<std::size_t>(m_vector.dimension());
+  for (std::size_t s = 0; s < 4; ++s) {
+    if (features[s].valid) {
+      m_vector.evaluate(features[s], m_x);
+    } else {
+      m_x.setZero(static_cast<Eigen::Index>(d));
+    }
+    for (std::size_t r = 0; r < d; ++r) {
+      m_x4[4 * r + s] = m_x[static_cast<Eigen::Index>(r)];
+    }
+  }
+  for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
+    m_model.mixtures[c].componentLogDensities4(m_x4.data(), m_terms4.data() + 4 * c * m_componentsAtMost);
+  }
+  for (std::size_t s = 0; s < 4; ++s) {
+    if (features[s].valid) {
+      decide(m_terms4.data() + s, 4, labels[s], confidences[s]);
+    } else {
+      labels[s] = kUnknownClass;
+      confidences[s] = 0.0F;
+    }
+  }
+}
+
+void MixturePosterior::decide(const double* terms, std::size_t stride, std::uint8_t& label, float& confidence) {
   // The posterior from the components' terms directly: with t_cm = log prior_c + log w_cm N_cm(x)
   // and T the largest of them, class c scores sum_m exp(t_cm - T) (its prior times likelihood,
   // over exp(T)); the best score over their total is the confidence. One exp per component and
   // no log, where log-sum-exp per class and then over classes took 2 exps and 2 logs more per
   // class. Terms more than 40 below T (e^-40 = 4e-18) add nothing a double could hold.
-  m_vector.evaluate(feature, m_x);
   const std::size_t classes = m_logPrior.size();
+  const auto term = [&](std::size_t c, std::size_t m) {
+    return terms[(c * m_componentsAtMost + m) * stride] + m_logPrior[c];
+  };
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < classes; ++c) {
-    double* t = m_terms.data() + c * m_componentsAtMost;
-    m_model.mixtures[c].componentLogDensities(m_x.data(), t);
     for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
-      t[m] += m_logPrior[c];
-      top = std::max(top, t[m]);
+      top = std::max(top, term(c, m));
     }
   }
   std::size_t best = 0;
   double total = 0.0;
   for (std::size_t c = 0; c < classes; ++c) {
-    const double* t = m_terms.data() + c * m_componentsAtMost;
     double sum = 0.0;
     for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
-      if (const double d = t[m] - top; d > -40.0) {
+      if (const double d = term(c, m) - top; d > -40.0) {
         sum += std::exp(d);
       }
     }
@@ -239,9 +285,7 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
   parallelChunks(features.size(), 4096, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
     MixturePosterior own = posterior;  // its scratch is its own
-    for (std::size_t v = begin; v < end; ++v) {
-      own.classify(features[v], out.label[v], out.confidence[v]);
-    }
+    own.classify(features.data() + begin, end - begin, out.label.data() + begin, out.confidence.data() + begin);
   });
 }
 

@@ -62,14 +62,25 @@ class MixturePosterior {
   MixturePosterior(const MixtureModel& model, bool usePriors);
   /// kUnknownClass and 0 for features that are not valid.
   void classify(const EigenFeature& feature, std::uint8_t& label, float& confidence);
+  /// classify() of each of `count` features into labels[i] and confidences[i], the same bits,
+  /// four voxels at a time (one AVX2 lane each, where the CPU has it).
+  void classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels, float* confidences);
 
  private:
+  /// The class of the largest posterior and that posterior, from the terms log prior_c + log
+  /// w_cm N_cm(x): term (c, m) at terms[(c * m_componentsAtMost + m) * stride].
+  void decide(const double* terms, std::size_t stride, std::uint8_t& label, float& confidence);
+  /// Four voxels (invalid ones get kUnknownClass and 0).
+  void classify4(const EigenFeature* features, std::uint8_t* labels, float* confidences);
+
   const MixtureModel& m_model;
   ModelFeatures m_vector;
   std::vector<double> m_logPrior;
   std::size_t m_componentsAtMost = 0;
   Eigen::VectorXd m_x;
-  std::vector<double> m_terms;  ///< per class, its components' terms
+  std::vector<double> m_terms;   ///< per class, its components' terms
+  std::vector<double> m_x4;      ///< four voxels' model features, value r of voxel s at 4 r + s
+  std::vector<double> m_terms4;  ///< m_terms of four voxels, four to a term
   std::vector<double> m_score;
 };
 

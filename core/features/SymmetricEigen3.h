@@ -42,7 +42,6 @@ void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::
 namespace detail {
 /// The four-lane AVX2 path (call only when the CPU has AVX2); exposed for the tests.
 void decomposeSymmetric3x4Avx2(const SymmetricMatrix3* in, SymmetricEigen3* out) noexcept;
-bool cpuHasAvx2() noexcept;
 }  // namespace detail
 
 }  // namespace lidarscope::core

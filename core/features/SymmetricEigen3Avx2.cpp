@@ -5,35 +5,14 @@
 
 #if defined(__x86_64__) && defined(__AVX2__)
 
-#include <immintrin.h>
-
+#include "core/common/Lane4Avx2.h"
 #include "core/features/SymmetricEigen3Lanes.h"
 
 namespace lidarscope::core::detail {
 
 namespace {
 
-struct Mask4 {
-  __m256d m;
-};
-struct Lane4 {
-  __m256d v;
-  Lane4() : v(_mm256_setzero_pd()) {}
-  Lane4(double value) : v(_mm256_set1_pd(value)) {}  // NOLINT: V(double) is part of the lane interface
-  Lane4(__m256d value) : v(value) {}                 // NOLINT
-};
-Lane4 operator+(Lane4 a, Lane4 b) { return _mm256_add_pd(a.v, b.v); }
-Lane4 operator-(Lane4 a, Lane4 b) { return _mm256_sub_pd(a.v, b.v); }
-Lane4 operator*(Lane4 a, Lane4 b) { return _mm256_mul_pd(a.v, b.v); }
-Lane4 operator/(Lane4 a, Lane4 b) { return _mm256_div_pd(a.v, b.v); }
-Mask4 operator>(Lane4 a, Lane4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
-Mask4 operator>=(Lane4 a, Lane4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
-Mask4 operator<(Lane4 a, Lane4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
-Lane4 sqrtOf(Lane4 a) { return _mm256_sqrt_pd(a.v); }
-Lane4 absOf(Lane4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
-Lane4 minOf(Lane4 a, Lane4 b) { return _mm256_min_pd(a.v, b.v); }  // a < b ? a : b
-Lane4 maxOf(Lane4 a, Lane4 b) { return _mm256_max_pd(a.v, b.v); }  // a > b ? a : b
-Lane4 select(Mask4 m, Lane4 a, Lane4 b) { return _mm256_blendv_pd(b.v, a.v, m.m); }
+using lanes::Lane4;
 
 Lane4 gather(const SymmetricMatrix3* in, double SymmetricMatrix3::*field) {
   return _mm256_set_pd(in[3].*field, in[2].*field, in[1].*field, in[0].*field);

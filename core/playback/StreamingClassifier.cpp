@@ -711,6 +711,8 @@ void StreamingClassifier::updateFeatures() {
     };
     constexpr std::size_t kBatch = 256;
     EigenFeature batch[kBatch];
+    std::uint8_t labels[kBatch];
+    float confidences[kBatch];
     MixturePosterior posterior = m_posterior;  // its scratch is its own
     std::int64_t featureTime = 0;
     std::int64_t classTime = 0;
@@ -719,11 +721,13 @@ void StreamingClassifier::updateFeatures() {
       const Clock::time_point t0 = Clock::now();
       eigenFeaturesOfVoxels(m_grid, m_sums, dirty.data() + first, n, m_settings.minSupportPoints, batch);
       const Clock::time_point t1 = Clock::now();
+      posterior.classify(batch, n, labels, confidences);
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t v = dirty[first + i];
         m_features[v] = batch[i];
-        posterior.classify(batch[i], m_classes.label[v], m_classes.confidence[v]);
-        m_update.classified[first + i] = m_classes.label[v] != kUnknownClass ? 1 : 0;
+        m_classes.label[v] = labels[i];
+        m_classes.confidence[v] = confidences[i];
+        m_update.classified[first + i] = labels[i] != kUnknownClass ? 1 : 0;
       }
       featureTime += nanoseconds(t0, t1);
       classTime += nanoseconds(t1, Clock::now());

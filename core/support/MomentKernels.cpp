@@ -4,6 +4,8 @@
 #include <immintrin.h>
 #endif
 
+#include "core/common/Cpu.h"
+
 namespace lidarscope::core::detail {
 
 #if defined(__x86_64__)
@@ -83,7 +85,7 @@ void sumAtSse2(const FixedMoments* cells, const std::uint32_t* indices, std::siz
   for (int l = 0; l < 5; ++l) _mm_storeu_si128(q + l, s[l]);
 }
 
-const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+const bool kHasAvx2 = cpuHasAvx2();  // once, at load: these kernels run per row
 
 }  // namespace
 

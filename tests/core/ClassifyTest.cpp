@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iostream>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +19,7 @@
 #include "core/classify/ThresholdClassifier.h"
 #include "core/classify/Training.h"
 #include "core/io/CloudIo.h"
+#include "core/common/Cpu.h"
 #include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "tests/support/SyntheticClouds.h"
@@ -92,6 +95,45 @@ TEST(GaussianMixture, SameSeedSameFitAndClearErrors) {
   Eigen::MatrixXd bad = x;
   bad(0, 5) = std::nan("");
   EXPECT_THROW(GaussianMixture::fit(bad, MixtureFitOptions{}), ParameterError);
+}
+
+TEST(GaussianMixture, FourSamplesAtATimeGiveTheSameBitsAsOne) {
+  // The four-lane path (AVX2 here when the CPU has it) against the one-sample path, for the
+  // unrolled dimensions and the generic one: the same operations in the same order, so equal bits.
+  if (!cpuHasAvx2()) {
+    std::cout << "note: no AVX2 on this CPU, so this compares the lane-by-lane fallback\n";
+  }
+  for (const int d : {2, 4, 6, 7}) {
+    test::Rng rng(static_cast<std::uint64_t>(90 + d));
+    Eigen::MatrixXd samples(d, 400);
+    for (Eigen::Index i = 0; i < samples.cols(); ++i) {
+      for (int r = 0; r < d; ++r) {
+        samples(r, i) = static_cast<double>(i % 3) * 4.0 + (r + 1) * rng.normal();
+      }
+    }
+    MixtureFitOptions options;
+    options.restarts = 1;
+    const GaussianMixture mixture = GaussianMixture::fit(samples, options);
+    const std::size_t k = mixture.components().size();
+    for (Eigen::Index first = 0; first + 4 <= samples.cols(); first += 4) {
+      std::vector<double> x4(4 * static_cast<std::size_t>(d));
+      for (int s = 0; s < 4; ++s) {
+        for (int r = 0; r < d; ++r) {
+          x4[static_cast<std::size_t>(4 * r + s)] = samples(r, first + s);
+        }
+      }
+      std::vector<double> terms4(4 * k);
+      mixture.componentLogDensities4(x4.data(), terms4.data());
+      for (int s = 0; s < 4; ++s) {
+        std::vector<double> terms(k);
+        mixture.componentLogDensities(samples.col(first + s).data(), terms.data());
+        for (std::size_t c = 0; c < k; ++c) {
+          ASSERT_EQ(terms4[4 * c + static_cast<std::size_t>(s)], terms[c])
+              << "dimension " << d << ", sample " << first + s << ", component " << c;
+        }
+      }
+    }
+  }
 }
 
 TEST(GaussianMixture, DuplicatedSamplesStayFiniteThanksToTheFloor) {
@@ -414,6 +456,42 @@ TEST(MixtureClassifier, LabelAndConfidenceAreTheClassPosterior) {
     EXPECT_GT(valid, 1000U);
     for (const std::size_t n : perClass) {
       EXPECT_GT(n, 0U) << "every class is chosen somewhere, so the argmax is really tested";
+    }
+  }
+}
+
+TEST(MixtureClassifier, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
+  // The batch (four voxels per AVX2 lane) against one voxel at a time, on real features with
+  // invalid voxels among them and counts that leave a remainder of 0 to 3.
+  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  PointCloud cloud = test::flatGround(3000, 6.0, 6.0, 0.02, 81);
+  cloud.append(test::noisySegment(1000, 3.0, 0.01, 82));
+  cloud.append(test::uniformBall(1500, 0.8, 83));
+  PointCloud lone;  // points 3 m apart: voxels below the minimum support, so invalid features
+  lone.resize(13);
+  for (std::size_t i = 0; i < lone.size(); ++i) {
+    lone.setWorldPoint(i, Eigen::Vector3d(20.0 + 3.0 * static_cast<double>(i), -5.0, 1.0));
+  }
+  cloud.append(lone);
+  FeatureRun run;
+  run.run(cloud, model.trainedSettings());
+  const std::vector<EigenFeature>& features = run.features();
+  const auto invalid = std::count_if(features.begin(), features.end(), [](const EigenFeature& f) { return !f.valid; });
+  ASSERT_GT(invalid, 0) << "the batch must meet invalid voxels too";
+  for (const bool priors : {false, true}) {
+    MixturePosterior one(model, priors);
+    MixturePosterior many(model, priors);
+    for (const std::size_t count : {features.size(), std::size_t{5}, std::size_t{6}, std::size_t{7}}) {
+      std::vector<std::uint8_t> labels(count);
+      std::vector<float> confidences(count);
+      many.classify(features.data(), count, labels.data(), confidences.data());
+      for (std::size_t v = 0; v < count; ++v) {
+        std::uint8_t label = 0;
+        float confidence = 0.0F;
+        one.classify(features[v], label, confidence);
+        ASSERT_EQ(labels[v], label) << "voxel " << v << " of " << count;
+        ASSERT_EQ(std::memcmp(&confidences[v], &confidence, sizeof(float)), 0) << "voxel " << v << " of " << count;
+      }
     }
   }
 }

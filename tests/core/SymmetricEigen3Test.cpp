@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/common/Cpu.h"
 #include "core/features/SymmetricEigen3.h"
 #include "tests/support/SyntheticClouds.h"
 
@@ -65,7 +66,7 @@ TEST(SymmetricEigen3, DegenerateShapes) {
 }
 
 TEST(SymmetricEigen3, FourLanesGiveTheScalarBits) {
-  if (!detail::cpuHasAvx2()) {
+  if (!cpuHasAvx2()) {
     GTEST_SKIP() << "this CPU has no AVX2: only the scalar path runs";
   }
   test::Rng rng(33);

@@ -1,0 +1,10 @@
+#pragma once
+// What the CPU can run, checked once: the AVX2 paths (four doubles per instruction) are built
+// into their own files and chosen at run time, so one binary runs on any x86-64.
+
+namespace lidarscope::core {
+
+/// True when the CPU runs AVX2 (false off x86-64).
+bool cpuHasAvx2() noexcept;
+
+}  // namespace lidarscope::core
