@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <thread>
@@ -39,6 +40,26 @@ void parallelChunks(std::size_t count, std::size_t grain, int threads,
                           body(c * grain, std::min(count, (c + 1) * grain));
                         }
                       });
+  });
+}
+
+void runBeside(const std::function<void()>& main, const std::function<void()>& beside, int threads) {
+  if (effectiveThreads(threads) == 1) {
+    main();
+    beside();
+    return;
+  }
+  tbb::task_arena arena(2);
+  arena.execute([&] {
+    tbb::task_group group;
+    group.run(beside);  // taken by the arena's other worker, or run here by wait()
+    try {
+      main();
+    } catch (...) {
+      group.wait();
+      throw;
+    }
+    group.wait();
   });
 }
 

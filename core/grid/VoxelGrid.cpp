@@ -253,21 +253,8 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }
   // Every point is checked before the grid changes: one out of range throws and leaves the grid
-  // as it was; the passes below need no checks. floor(v) lies in [-L, L) exactly when v does
-  // (L an integer), so the check needs no floor and vectorises; quantize() names a bad point.
-  const auto inRange = [&](float value) {
-    const double steps = static_cast<double>(value) * m_quantaPerMetre + 0.5;
-    return steps >= -kQuantaLimit && steps < kQuantaLimit;  // false for NaN
-  };
-  std::size_t bad = 0;
-  for (std::size_t p = 0; p < count; ++p) {
-    bad += (inRange(x[p]) && inRange(y[p]) && inRange(z[p])) ? 0 : 1;
-  }
-  if (bad != 0) {
-    for (std::size_t p = 0; p < count; ++p) {
-      static_cast<void>(quantize({x[p], y[p], z[p]}));
-    }
-  }
+  // as it was; the passes below need no checks.
+  checkPoints(x, y, z, count);
   resizeHuge(m_pointVoxel, firstPoint + count);
   // Consecutive lidar points often share a voxel: remember the last one to skip the hash.
   std::uint64_t lastPacked = ~0ULL;
@@ -306,6 +293,24 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
   }
   task.reportProgress(1.0, "voxelize");
   return firstNewVoxel;
+}
+
+void VoxelGrid::checkPoints(const float* x, const float* y, const float* z, std::size_t count) const {
+  // floor(v) lies in [-L, L) exactly when v does (L an integer), so the check needs no floor and
+  // vectorises; quantize() names a bad point.
+  const auto inRange = [&](float value) {
+    const double steps = static_cast<double>(value) * m_quantaPerMetre + 0.5;
+    return steps >= -kQuantaLimit && steps < kQuantaLimit;  // false for NaN
+  };
+  std::size_t bad = 0;
+  for (std::size_t p = 0; p < count; ++p) {
+    bad += (inRange(x[p]) && inRange(y[p]) && inRange(z[p])) ? 0 : 1;
+  }
+  if (bad != 0) {
+    for (std::size_t p = 0; p < count; ++p) {
+      static_cast<void>(quantize({x[p], y[p], z[p]}));
+    }
+  }
 }
 
 void VoxelGrid::removePoint(std::size_t pointIndex, const Eigen::Vector3f& position) {

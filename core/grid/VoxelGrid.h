@@ -55,6 +55,10 @@ class VoxelGrid {
   /// throws ParameterError before any point of the batch is added.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,
                            TaskContext& task = TaskContext::none());
+  /// Throws what insertPoints() would for these points (ParameterError naming the first one
+  /// outside the grid's range, or NaN), without changing anything: a caller that inserts a
+  /// batch in parts checks it whole first.
+  void checkPoints(const float* x, const float* y, const float* z, std::size_t count) const;
   /// Address space for at least `voxels` voxels and `points` points, so that insertPoints() grows
   /// in place (a stream's growth by copying would touch every page again).
   void reserve(std::size_t voxels, std::size_t points);

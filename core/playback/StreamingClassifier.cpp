@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "core/common/Error.h"
@@ -20,6 +21,10 @@ namespace lidarscope::core {
 namespace {
 /// Dirty voxels from which features and classes are computed on all the settings' threads.
 constexpr std::size_t kParallelDirtyVoxels = 4096;
+/// Chunks from which the grid's hash and the row index are built side by side, and the parts
+/// the grid takes them in (each part's new voxels go to the row index while the next is hashed).
+constexpr std::size_t kOverlappedInsertPoints = 8192;
+constexpr std::size_t kOverlappedInsertPart = 2048;
 /// The incremental method's blocks of touched voxels: 2^4 = 16 voxels along each axis.
 constexpr int kBlockBits = 4;
 constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
@@ -132,6 +137,53 @@ bool StreamingClassifier::mark(std::uint32_t v) {
   return true;
 }
 
+std::size_t StreamingClassifier::insertIntoGridAndRows(const float* x, const float* y, const float* z,
+                                                       std::size_t count) {
+  const std::size_t firstNew = m_grid.voxelCount();
+  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2) {
+    m_grid.insertPoints(x, y, z, count);
+    for (std::size_t v = firstNew; v < m_grid.voxelCount(); ++v) {
+      m_rows.insert(m_grid.key(v), static_cast<std::uint32_t>(v));
+    }
+    return firstNew;
+  }
+  // The grid's hash and the row index are each serial, so they run side by side: the grid takes
+  // the chunk in parts and publishes its voxel count after each, the row index follows on the
+  // other worker. The whole chunk is checked first, so a bad point still changes nothing; the
+  // keys are read through their storage, which the reservation above keeps in place.
+  m_grid.checkPoints(x, y, z, count);
+  std::atomic<std::size_t> published{firstNew};
+  std::atomic<bool> gridDone{false};
+  const VoxelKey* const keys = m_grid.keys().data();
+  const auto grid = [&] {
+    struct Finish {
+      std::atomic<bool>& done;
+      ~Finish() { done.store(true, std::memory_order_release); }  // also when a part throws
+    } finish{gridDone};
+    for (std::size_t start = 0; start < count; start += kOverlappedInsertPart) {
+      const std::size_t n = std::min(kOverlappedInsertPart, count - start);
+      m_grid.insertPoints(x + start, y + start, z + start, n);
+      published.store(m_grid.voxelCount(), std::memory_order_release);
+    }
+  };
+  const auto rows = [&] {
+    std::size_t next = firstNew;
+    for (;;) {
+      const bool last = gridDone.load(std::memory_order_acquire);
+      const std::size_t upto = published.load(std::memory_order_acquire);
+      for (; next < upto; ++next) {
+        m_rows.insert(keys[next], static_cast<std::uint32_t>(next));
+      }
+      if (last) {
+        return;  // `upto` was read after the grid's last part: nothing more will come
+      }
+      std::this_thread::yield();
+    }
+  };
+  runBeside(grid, rows, m_settings.threads);
+  return firstNew;
+}
+
 const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, const float* z, std::size_t count) {
   m_update = ChunkUpdate{};
   m_update.points = count;
@@ -161,11 +213,8 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
     m_rows.reserve(room);
   }
-  const auto firstNew = static_cast<std::uint32_t>(m_grid.insertPoints(x, y, z, count));
+  const auto firstNew = static_cast<std::uint32_t>(insertIntoGridAndRows(x, y, z, count));
   const std::size_t voxels = m_grid.voxelCount();
-  for (auto v = firstNew; v < voxels; ++v) {
-    m_rows.insert(m_grid.key(v), v);
-  }
   m_sums.resize(voxels);
   m_features.resize(voxels);
   m_classes.label.resize(voxels, kUnknownClass);

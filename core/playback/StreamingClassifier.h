@@ -83,6 +83,9 @@ class StreamingClassifier {
   PagePrefaulter& prefaulter() noexcept { return m_prefaulter; }
 
  private:
+  /// The chunk into the grid and its new voxels into the row index (side by side on two workers
+  /// for big chunks); returns the first new voxel.
+  std::size_t insertIntoGridAndRows(const float* x, const float* y, const float* z, std::size_t count);
   /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   /// Asks the prefaulter for the pages the next chunks will grow the arrays into.

@@ -7,6 +7,7 @@ add_executable(core_tests
   NearestBlocksTest.cpp
   NdtTest.cpp
   PagePrefaulterTest.cpp
+  ParallelTest.cpp
   PlaybackTest.cpp
   RowIndexTest.cpp
   PointIndexTest.cpp

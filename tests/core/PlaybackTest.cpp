@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/classify/MixtureClassifier.h"
 #include "core/common/Resources.h"
@@ -141,6 +142,45 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
     expectSameAsBatch(farApart, StreamingMethod::Incremental, farApart.size(), threads);
   }
   expectSameAsBatch(farApart, StreamingMethod::Incremental, 1000);
+}
+
+TEST(Streaming, ABadPointLateInABigChunkChangesNothing) {
+  // Big chunks on two workers are hashed in parts beside the row index; a bad point in the last
+  // part must still throw before the first part is inserted, and the stream go on as if the
+  // chunk had never come.
+  PointCloud cloud = test::flatGround(24000, 12, 12, 0.02, 64);
+  cloud.append(test::noisySegment(2000, 3.0, 0.01, 65));
+  AnalysisSettings settings;
+  settings.supportRadius = 0.3;
+  settings.threads = 2;
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  StreamingClassifier stream(settings, StreamingMethod::Incremental, model);
+  const std::size_t half = 2000;  // then a chunk of several parts
+  stream.ingest(cloud.x().data(), cloud.y().data(), cloud.z().data(), half);
+  const std::size_t voxels = stream.grid().voxelCount();
+  const std::size_t points = stream.grid().pointCount();
+  std::vector<float> x(cloud.x().begin() + static_cast<std::ptrdiff_t>(half), cloud.x().end());
+  std::vector<float> y(cloud.y().begin() + static_cast<std::ptrdiff_t>(half), cloud.y().end());
+  std::vector<float> z(cloud.z().begin() + static_cast<std::ptrdiff_t>(half), cloud.z().end());
+  const float keep = z.back();
+  z.back() = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(stream.ingest(x.data(), y.data(), z.data(), x.size()), ParameterError);
+  EXPECT_EQ(stream.grid().voxelCount(), voxels);
+  EXPECT_EQ(stream.grid().pointCount(), points);
+  z.back() = keep;
+  stream.ingest(x.data(), y.data(), z.data(), x.size());
+  VoxelGrid batch(settings.voxelSize);
+  batch.build(cloud);
+  ASSERT_EQ(stream.grid().voxelCount(), batch.voxelCount());
+  SupportParameters support;
+  support.radius = settings.supportRadius;
+  SupportResult sums;
+  computeSupportSums(batch, support, sums);
+  for (std::size_t v = 0; v < batch.voxelCount(); ++v) {
+    const auto s = stream.grid().find(batch.key(v));
+    ASSERT_TRUE(s);
+    ASSERT_EQ(stream.supportSums()[*s], sums.sums[v]) << "voxel " << v;
+  }
 }
 
 TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
