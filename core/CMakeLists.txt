@@ -10,7 +10,7 @@ add_library(lidarscope_core STATIC
   common/TaskContext.cpp
   classify/Evaluation.cpp
   classify/GaussianMixture.cpp
-  classify/MahalanobisAvx2.cpp
+  classify/MixtureAvx2.cpp
   classify/Grouping.cpp
   classify/LabelMap.cpp
   classify/MixtureClassifier.cpp
@@ -88,7 +88,7 @@ lidarscope_warnings(lidarscope_core)
 # The four-lane eigen solver and mixture distances: AVX2 only in these files, chosen at run time
 # (no FMA: products are rounded as in the scalar path, so both give the same bits).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(features/SymmetricEigen3Avx2.cpp classify/MahalanobisAvx2.cpp
+  set_source_files_properties(features/SymmetricEigen3Avx2.cpp classify/MixtureAvx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 endif()
 set_source_files_properties(common/Resources.cpp PROPERTIES COMPILE_DEFINITIONS

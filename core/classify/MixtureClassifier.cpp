@@ -7,6 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/classify/PosteriorLanes.h"
+#include "core/common/Cpu.h"
+#include "core/common/Lane1.h"
 #include "core/common/Error.h"
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
@@ -176,17 +179,15 @@ AnalysisSettings MixtureModel::trainedSettings(AnalysisSettings base) const {
 }
 
 MixturePosterior::MixturePosterior(const MixtureModel& model, bool usePriors)
-    : m_model(model), m_vector(model.features), m_logPrior(model.classNames.size(), 0.0), m_score(model.classNames.size()) {
-  if (usePriors) {
-    for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
-      m_logPrior[c] = std::log(std::max(model.priors[c], 1e-300));
-    }
+    : m_model(model), m_vector(model.features) {
+  m_classStart.push_back(0);
+  for (std::size_t c = 0; c < model.mixtures.size(); ++c) {
+    const std::size_t components = model.mixtures[c].components().size();
+    m_classStart.push_back(m_classStart.back() + components);
+    m_termPrior.insert(m_termPrior.end(), components, usePriors ? std::log(std::max(model.priors[c], 1e-300)) : 0.0);
   }
-  for (const GaussianMixture& mixture : model.mixtures) {
-    m_componentsAtMost = std::max(m_componentsAtMost, mixture.components().size());
-  }
-  m_terms.resize(m_logPrior.size() * m_componentsAtMost);
-  m_terms4.resize(4 * m_terms.size());
+  m_terms.resize(m_termPrior.size());
+  m_terms4.resize(4 * m_termPrior.size());
   m_x4.resize(4 * static_cast<std::size_t>(m_vector.dimension()));
 }
 
@@ -197,10 +198,16 @@ void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label
     return;
   }
   m_vector.evaluate(feature, m_x);
-  for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
-    m_model.mixtures[c].componentLogDensities(m_x.data(), m_terms.data() + c * m_componentsAtMost);
+  const std::size_t classes = m_model.mixtures.size();
+  for (std::size_t c = 0; c < classes; ++c) {
+    m_model.mixtures[c].componentLogDensities(m_x.data(), m_terms.data() + m_classStart[c]);
   }
-  decide(m_terms.data(), 1, label, confidence);
+  lanes::Lane1 best;
+  lanes::Lane1 posterior;
+  lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms[t] + m_termPrior[t]); }, m_classStart.data(),
+                        classes, best, posterior);
+  label = static_cast<std::uint8_t>(best.v);
+  confidence = static_cast<float>(posterior.v);
 }
 
 void MixturePosterior::classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels,
@@ -216,7 +223,7 @@ void MixturePosterior::classify(const EigenFeature* features, std::size_t count,
 
 void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* labels, float* confidences) {
   // The model features of the four voxels side by side (an invalid voxel's are zeros, and its
-  // result is dropped), then each class's component terms for all four at once.
+  // result is dropped), each class's component terms for all four at once, then the posterior.
   const auto d = static_cast<std::size_t>(m_vector.dimension());
   for (std::size_t s = 0; s < 4; ++s) {
     if (features[s].valid) {
@@ -228,52 +235,33 @@ void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* lab
       m_x4[4 * r + s] = m_x[static_cast<Eigen::Index>(r)];
     }
   }
-  for (std::size_t c = 0; c < m_logPrior.size(); ++c) {
-    m_model.mixtures[c].componentLogDensities4(m_x4.data(), m_terms4.data() + 4 * c * m_componentsAtMost);
+  const std::size_t classes = m_model.mixtures.size();
+  for (std::size_t c = 0; c < classes; ++c) {
+    m_model.mixtures[c].componentLogDensities4(m_x4.data(), m_terms4.data() + 4 * m_classStart[c]);
+  }
+  for (std::size_t t = 0; t < m_termPrior.size(); ++t) {
+    for (std::size_t s = 0; s < 4; ++s) {
+      m_terms4[4 * t + s] += m_termPrior[t];
+    }
+  }
+  double best[4];
+  double posterior[4];
+  if (cpuHasAvx2()) {
+    detail::classPosteriorx4Avx2(m_terms4.data(), m_classStart.data(), classes, best, posterior);
+  } else {
+    for (std::size_t s = 0; s < 4; ++s) {
+      lanes::Lane1 b;
+      lanes::Lane1 p;
+      lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms4[4 * t + s]); }, m_classStart.data(),
+                            classes, b, p);
+      best[s] = b.v;
+      posterior[s] = p.v;
+    }
   }
   for (std::size_t s = 0; s < 4; ++s) {
-    if (features[s].valid) {
-      decide(m_terms4.data() + s, 4, labels[s], confidences[s]);
-    } else {
-      labels[s] = kUnknownClass;
-      confidences[s] = 0.0F;
-    }
+    labels[s] = features[s].valid ? static_cast<std::uint8_t>(best[s]) : kUnknownClass;
+    confidences[s] = features[s].valid ? static_cast<float>(posterior[s]) : 0.0F;
   }
-}
-
-void MixturePosterior::decide(const double* terms, std::size_t stride, std::uint8_t& label, float& confidence) {
-  // The posterior from the components' terms directly: with t_cm = log prior_c + log w_cm N_cm(x)
-  // and T the largest of them, class c scores sum_m exp(t_cm - T) (its prior times likelihood,
-  // over exp(T)); the best score over their total is the confidence. One exp per component and
-  // no log, where log-sum-exp per class and then over classes took 2 exps and 2 logs more per
-  // class. Terms more than 40 below T (e^-40 = 4e-18) add nothing a double could hold.
-  const std::size_t classes = m_logPrior.size();
-  const auto term = [&](std::size_t c, std::size_t m) {
-    return terms[(c * m_componentsAtMost + m) * stride] + m_logPrior[c];
-  };
-  double top = -std::numeric_limits<double>::infinity();
-  for (std::size_t c = 0; c < classes; ++c) {
-    for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
-      top = std::max(top, term(c, m));
-    }
-  }
-  std::size_t best = 0;
-  double total = 0.0;
-  for (std::size_t c = 0; c < classes; ++c) {
-    double sum = 0.0;
-    for (std::size_t m = 0; m < m_model.mixtures[c].components().size(); ++m) {
-      if (const double d = term(c, m) - top; d > -40.0) {
-        sum += std::exp(d);
-      }
-    }
-    m_score[c] = sum;
-    total += sum;
-    if (sum > m_score[best]) {
-      best = c;
-    }
-  }
-  label = static_cast<std::uint8_t>(best);
-  confidence = static_cast<float>(m_score[best] / total);
 }
 
 void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,

@@ -67,22 +67,26 @@ class MixturePosterior {
   void classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels, float* confidences);
 
  private:
-  /// The class of the largest posterior and that posterior, from the terms log prior_c + log
-  /// w_cm N_cm(x): term (c, m) at terms[(c * m_componentsAtMost + m) * stride].
-  void decide(const double* terms, std::size_t stride, std::uint8_t& label, float& confidence);
   /// Four voxels (invalid ones get kUnknownClass and 0).
   void classify4(const EigenFeature* features, std::uint8_t* labels, float* confidences);
 
   const MixtureModel& m_model;
   ModelFeatures m_vector;
-  std::vector<double> m_logPrior;
-  std::size_t m_componentsAtMost = 0;
+  /// Class c's component terms are [m_classStart[c], m_classStart[c + 1]), class by class.
+  std::vector<std::size_t> m_classStart;
+  std::vector<double> m_termPrior;  ///< log prior of each term's class (0 for maximum likelihood)
   Eigen::VectorXd m_x;
-  std::vector<double> m_terms;   ///< per class, its components' terms
+  std::vector<double> m_terms;   ///< one voxel's terms
   std::vector<double> m_x4;      ///< four voxels' model features, value r of voxel s at 4 r + s
-  std::vector<double> m_terms4;  ///< m_terms of four voxels, four to a term
-  std::vector<double> m_score;
+  std::vector<double> m_terms4;  ///< four voxels' terms, term t of voxel s at 4 t + s
 };
+
+namespace detail {
+/// lanes::classPosterior on four voxels' terms (terms4[4 t + s]) in four-double AVX2 lanes (call
+/// only when the CPU has AVX2): best4[s] and confidence4[s].
+void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
+                          double* confidence4);
+}  // namespace detail
 
 /// Classifies every voxel (parallel, deterministic).
 void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeature>& features,

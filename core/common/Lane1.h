@@ -4,6 +4,8 @@
 // including min/max's operand order (a < b ? a : b), so the two paths agree bit for bit.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace lidarscope::core::lanes {
 
@@ -27,5 +29,14 @@ inline Lane1 absOf(Lane1 a) { return std::fabs(a.v); }
 inline Lane1 minOf(Lane1 a, Lane1 b) { return a.v < b.v ? a.v : b.v; }
 inline Lane1 maxOf(Lane1 a, Lane1 b) { return a.v > b.v ? a.v : b.v; }
 inline Lane1 select(Mask1 m, Lane1 a, Lane1 b) { return m.on ? a : b; }
+/// Nearest integer, ties to even (the default rounding mode, as _mm256_round_pd is told to).
+inline Lane1 roundOf(Lane1 a) { return std::nearbyint(a.v); }
+/// 2^n for an integral n in [-1022, 1023], from its bits.
+inline Lane1 powerOfTwo(Lane1 n) {
+  const auto bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(n.v) + 1023) << 52;
+  double value;
+  std::memcpy(&value, &bits, sizeof(value));
+  return value;
+}
 
 }  // namespace lidarscope::core::lanes

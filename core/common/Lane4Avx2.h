@@ -32,5 +32,12 @@ inline Lane4 absOf(Lane4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)
 inline Lane4 minOf(Lane4 a, Lane4 b) { return _mm256_min_pd(a.v, b.v); }  // a < b ? a : b
 inline Lane4 maxOf(Lane4 a, Lane4 b) { return _mm256_max_pd(a.v, b.v); }  // a > b ? a : b
 inline Lane4 select(Mask4 m, Lane4 a, Lane4 b) { return _mm256_blendv_pd(b.v, a.v, m.m); }
+/// Nearest integer, ties to even.
+inline Lane4 roundOf(Lane4 a) { return _mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+/// 2^n for an integral n in [-1022, 1023], from its bits.
+inline Lane4 powerOfTwo(Lane4 n) {
+  const __m256i biased = _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(n.v)), _mm256_set1_epi64x(1023));
+  return _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52));
+}
 
 }  // namespace lidarscope::core::lanes

@@ -1,12 +1,14 @@
-// The four-lane path of GaussianMixture::componentLogDensities4, built with -mavx2 and no FMA
-// (products rounded as in the scalar path, so both give the same bits). Called only when the
-// CPU has AVX2.
+// The four-lane paths of the mixture classifier (GaussianMixture::componentLogDensities4 and
+// MixturePosterior's posterior), built with -mavx2 and no FMA (products rounded as in the
+// scalar path, so both give the same bits). Called only when the CPU has AVX2.
 
 #include "core/classify/GaussianMixture.h"
+#include "core/classify/MixtureClassifier.h"
 
 #if defined(__x86_64__) && defined(__AVX2__)
 
 #include "core/classify/MahalanobisLanes.h"
+#include "core/classify/PosteriorLanes.h"
 #include "core/common/Lane4Avx2.h"
 
 namespace lidarscope::core::detail {
@@ -25,11 +27,24 @@ void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_
   });
 }
 
+void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
+                          double* confidence4) {
+  using lanes::Lane4;
+  Lane4 best;
+  Lane4 confidence;
+  lanes::classPosterior([&](std::size_t t) { return Lane4(_mm256_loadu_pd(terms4 + 4 * t)); }, classStart, classes,
+                        best, confidence);
+  _mm256_storeu_pd(best4, best.v);
+  _mm256_storeu_pd(confidence4, confidence.v);
+}
+
 }  // namespace lidarscope::core::detail
 
 #else  // no AVX2 build (cpuHasAvx2 is false off x86-64): lane by lane
 
 #include "core/classify/MahalanobisLanes.h"
+#include "core/classify/PosteriorLanes.h"
+#include "core/common/Lane1.h"
 
 namespace lidarscope::core::detail {
 void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_t components, int d,
@@ -39,6 +54,17 @@ void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_
     for (int r = 0; r < d; ++r) x[r] = x4[4 * r + lane];
     lanes::squaredMahalanobis<0, GaussianMixture::kMaxDimension>(
         x, packed, components, d, [&](std::size_t c, double squared) { squared4[4 * c + lane] = squared; });
+  }
+}
+void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
+                          double* confidence4) {
+  for (std::size_t lane = 0; lane < 4; ++lane) {
+    lanes::Lane1 best;
+    lanes::Lane1 confidence;
+    lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(terms4[4 * t + lane]); }, classStart, classes, best,
+                          confidence);
+    best4[lane] = best.v;
+    confidence4[lane] = confidence.v;
   }
 }
 }  // namespace lidarscope::core::detail
