@@ -3,6 +3,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp
   HugePagesTest.cpp
+  LaneMathTest.cpp
   MomentsTest.cpp
   NearestBlocksTest.cpp
   NdtTest.cpp
