@@ -7,6 +7,9 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 namespace lidarscope::core {
@@ -17,6 +20,24 @@ int effectiveThreads(int threads) {
   }
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
+
+namespace {
+
+/// One arena per worker count, kept for the process: creating one per call cost 50-300 us here
+/// (its threads join it), persistent ones under 3 us; a playback makes several calls per chunk.
+/// Never destroyed: workers may still be leaving them at exit.
+tbb::task_arena& arenaFor(int workers) {
+  static std::mutex mutex;
+  static auto* arenas = new std::map<int, std::unique_ptr<tbb::task_arena>>();
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = (*arenas)[workers];
+  if (!arena) {
+    arena = std::make_unique<tbb::task_arena>(workers);
+  }
+  return *arena;
+}
+
+}  // namespace
 
 void parallelChunks(std::size_t count, std::size_t grain, int threads,
                     const std::function<void(std::size_t, std::size_t)>& body) {
@@ -32,8 +53,7 @@ void parallelChunks(std::size_t count, std::size_t grain, int threads,
     }
     return;
   }
-  tbb::task_arena arena(workers);
-  arena.execute([&] {
+  arenaFor(workers).execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t c = range.begin(); c != range.end(); ++c) {
@@ -49,12 +69,13 @@ void runBeside(const std::function<void()>& main, const std::function<void()>& b
     beside();
     return;
   }
-  tbb::task_arena arena(2);
-  arena.execute([&] {
+  arenaFor(2).execute([&] {
     tbb::task_group group;
     group.run(beside);  // taken by the arena's other worker, or run here by wait()
     try {
-      main();
+      // Isolated: while `main` waits for parallel work of its own, this thread must not take
+      // `beside`, which may wait for `main`.
+      tbb::this_task_arena::isolate(main);
     } catch (...) {
       group.wait();
       throw;
