@@ -40,33 +40,13 @@ void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, s
 
 }  // namespace lidarscope::core::detail
 
-#else  // no AVX2 build (cpuHasAvx2 is false off x86-64): lane by lane
+#else  // no AVX2 build: never called (cpuHasAvx2 is false off x86-64; the callers go lane by lane)
 
-#include "core/classify/MahalanobisLanes.h"
-#include "core/classify/PosteriorLanes.h"
-#include "core/common/Lane1.h"
+#include <cstdlib>
 
 namespace lidarscope::core::detail {
-void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_t components, int d,
-                              double* squared4) noexcept {
-  for (int lane = 0; lane < 4; ++lane) {
-    double x[GaussianMixture::kMaxDimension];
-    for (int r = 0; r < d; ++r) x[r] = x4[4 * r + lane];
-    lanes::squaredMahalanobis<0, GaussianMixture::kMaxDimension>(
-        x, packed, components, d, [&](std::size_t c, double squared) { squared4[4 * c + lane] = squared; });
-  }
-}
-void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
-                          double* confidence4) {
-  for (std::size_t lane = 0; lane < 4; ++lane) {
-    lanes::Lane1 best;
-    lanes::Lane1 confidence;
-    lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(terms4[4 * t + lane]); }, classStart, classes, best,
-                          confidence);
-    best4[lane] = best.v;
-    confidence4[lane] = confidence.v;
-  }
-}
+void squaredMahalanobisx4Avx2(const double*, const double*, std::size_t, int, double*) noexcept { std::abort(); }
+void classPosteriorx4Avx2(const double*, const std::size_t*, std::size_t, double*, double*) { std::abort(); }
 }  // namespace lidarscope::core::detail
 
 #endif

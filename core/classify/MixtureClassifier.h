@@ -54,8 +54,8 @@ struct MixtureModel {
   AnalysisSettings trainedSettings(AnalysisSettings base = {}) const;
 };
 
-/// One voxel at a time: the class of the largest posterior and that posterior (what
-/// classifyByMixtures gives every voxel). Holds its own scratch: one per thread.
+/// The class of the largest posterior and that posterior (what classifyByMixtures gives every
+/// voxel), one voxel or a batch at a time. Holds its own scratch: one per thread.
 class MixturePosterior {
  public:
   /// `model` must outlive it.

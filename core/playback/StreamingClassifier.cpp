@@ -140,7 +140,10 @@ bool StreamingClassifier::mark(std::uint32_t v) {
 std::size_t StreamingClassifier::insertIntoGridAndRows(const float* x, const float* y, const float* z,
                                                        std::size_t count) {
   const std::size_t firstNew = m_grid.voxelCount();
-  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2) {
+  // Side by side only when the keys cannot move (the row index reads them through their storage
+  // while the grid appends: at most one new voxel per point).
+  const bool keysStay = m_grid.keys().capacity() >= firstNew + count;
+  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2 || !keysStay) {
     m_grid.insertPoints(x, y, z, count);
     for (std::size_t v = firstNew; v < m_grid.voxelCount(); ++v) {
       m_rows.insert(m_grid.key(v), static_cast<std::uint32_t>(v));
@@ -149,8 +152,7 @@ std::size_t StreamingClassifier::insertIntoGridAndRows(const float* x, const flo
   }
   // The grid's hash and the row index are each serial, so they run side by side: the grid takes
   // the chunk in parts and publishes its voxel count after each, the row index follows on the
-  // other worker. The whole chunk is checked first, so a bad point still changes nothing; the
-  // keys are read through their storage, which the reservation above keeps in place.
+  // other worker. The whole chunk is checked first, so a bad point still changes nothing.
   m_grid.checkPoints(x, y, z, count);
   std::atomic<std::size_t> published{firstNew};
   std::atomic<bool> gridDone{false};
