@@ -9,10 +9,11 @@ if(LIDARSCOPE_BUILD_TESTS)
   add_subdirectory(core)
   add_subdirectory(io)
   if(LIDARSCOPE_BUILD_UI)
-    # One CTest entry per binary, run under a private X server (xvfb-run -a) with software GL.
-    find_program(XVFB_RUN xvfb-run REQUIRED)
+    # One CTest entry per binary, run under a private X server (tests/support/with-xvfb.sh: Xvfb
+    # with -displayfd, no race for the display or its readiness) with software GL.
+    find_program(XVFB Xvfb REQUIRED)
     function(lidarscope_add_display_test target)
-      add_test(NAME ${target} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${target}>)
+      add_test(NAME ${target} COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with-xvfb.sh $<TARGET_FILE:${target}>)
       set_tests_properties(${target} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp")
     endfunction()

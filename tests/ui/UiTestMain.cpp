@@ -1,5 +1,5 @@
 // GoogleTest main with a QApplication (the window tests need an event loop and, for the VTK view,
-// an X display: ctest runs this binary under xvfb-run).
+// an X display: ctest runs this binary on a private Xvfb, tests/support/with-xvfb.sh).
 
 #include <gtest/gtest.h>
 
