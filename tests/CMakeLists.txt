@@ -10,7 +10,7 @@ if(LIDARSCOPE_BUILD_TESTS)
   add_subdirectory(io)
   if(LIDARSCOPE_BUILD_UI)
     # One CTest entry per binary, run under a private X server (tests/support/with-xvfb.sh: Xvfb
-    # with -displayfd, no race for the display or its readiness) with software GL.
+    # with -displayfd, no race for the display number or its readiness) with software GL.
     find_program(XVFB Xvfb REQUIRED)
     function(lidarscope_add_display_test target)
       add_test(NAME ${target} COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with-xvfb.sh $<TARGET_FILE:${target}>)

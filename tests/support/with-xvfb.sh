@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Runs a command on a private Xvfb, for the render and window tests. The server is started with
 # -displayfd: it takes a free display number itself and writes it only once it accepts
-# connections, so there is no race for the number and none for readiness (xvfb-run -a once
-# started a test against a server that did not answer: "bad X server connection").
+# connections, so there is no race for the number and none for readiness. It keeps Xvfb's
+# default reset when the last client leaves (no -noreset), as xvfb-run does for users: the reset
+# drops a client that connected meanwhile, which made VTK abort half the time after the display
+# check had closed its connection ("bad X server connection", now fixed in ui/render/XDisplay.cpp;
+# the render tests catch it coming back).
 # Usage: tests/support/with-xvfb.sh COMMAND [ARGS...]
 set -euo pipefail
 dir=$(mktemp -d)

@@ -8,18 +8,31 @@
 
 namespace lidarscope::ui {
 
-std::string xDisplayProblem() {
+namespace {
+
+/// Opens $DISPLAY, or says why not (and what to do) in `problem`.
+Display* openDisplay(std::string& problem) {
   const char* name = std::getenv("DISPLAY");
   if (name == nullptr || *name == '\0') {
-    return "no X display: DISPLAY is unset (VTK draws through X; on a server run under xvfb-run -a)";
+    problem = "no X display: DISPLAY is unset (VTK draws through X; on a server run under xvfb-run -a)";
+    return nullptr;
   }
   Display* display = XOpenDisplay(name);
   if (display == nullptr) {
-    return "cannot open the X display '" + std::string(name) +
-           "' (VTK draws through X; on a server run under xvfb-run -a)";
+    problem = "cannot open the X display '" + std::string(name) +
+              "' (VTK draws through X; on a server run under xvfb-run -a)";
   }
-  XCloseDisplay(display);
-  return {};
+  return display;
+}
+
+}  // namespace
+
+std::string xDisplayProblem() {
+  std::string problem;
+  if (Display* display = openDisplay(problem); display != nullptr) {
+    XCloseDisplay(display);
+  }
+  return problem;
 }
 
 void requireXDisplay() {
@@ -27,10 +40,13 @@ void requireXDisplay() {
   if (opened) {
     return;
   }
-  const std::string problem = xDisplayProblem();
-  if (!problem.empty()) {
+  std::string problem;
+  if (openDisplay(problem) == nullptr) {
     throw std::runtime_error(problem);
   }
+  // The connection stays open for the process: an X server (xvfb-run's, by default) resets when
+  // its last client leaves, and the reset drops a client that connected meanwhile, so closing it
+  // here with VTK connecting right after made VTK abort now and then ("bad X server connection").
   opened = true;
 }
 
