@@ -90,6 +90,8 @@ lidarscope_warnings(lidarscope_core)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(features/SymmetricEigen3Avx2.cpp classify/MixtureAvx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  # cpuHasAvx2() answers true only where these files were built for AVX2.
+  set_source_files_properties(common/Cpu.cpp PROPERTIES COMPILE_DEFINITIONS LIDARSCOPE_AVX2_FILES=1)
 endif()
 set_source_files_properties(common/Resources.cpp PROPERTIES COMPILE_DEFINITIONS
                             LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

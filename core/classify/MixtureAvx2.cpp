@@ -40,7 +40,7 @@ void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, s
 
 }  // namespace lidarscope::core::detail
 
-#else  // no AVX2 build: never called (cpuHasAvx2 is false off x86-64; the callers go lane by lane)
+#else  // not built for AVX2: never called (cpuHasAvx2 is then false; the callers go lane by lane)
 
 #include <cstdlib>
 

@@ -3,7 +3,7 @@
 namespace lidarscope::core {
 
 bool cpuHasAvx2() noexcept {
-#if defined(__x86_64__)
+#if defined(__x86_64__) && defined(LIDARSCOPE_AVX2_FILES)
   static const bool has = __builtin_cpu_supports("avx2");
   return has;
 #else

@@ -4,7 +4,8 @@
 
 namespace lidarscope::core {
 
-/// True when the CPU runs AVX2 (false off x86-64).
+/// True when the CPU runs AVX2 and the AVX2 files were built for it (core/CMakeLists.txt);
+/// false off x86-64.
 bool cpuHasAvx2() noexcept;
 
 }  // namespace lidarscope::core

@@ -42,7 +42,7 @@ void decomposeSymmetric3x4Avx2(const SymmetricMatrix3* in, SymmetricEigen3* out)
 
 }  // namespace lidarscope::core::detail
 
-#else  // no AVX2 build: never called (cpuHasAvx2 is false off x86-64)
+#else  // not built for AVX2: never called (cpuHasAvx2 is then false)
 
 namespace lidarscope::core::detail {
 void decomposeSymmetric3x4Avx2(const SymmetricMatrix3* in, SymmetricEigen3* out) noexcept {
