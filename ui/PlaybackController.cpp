@@ -117,11 +117,9 @@ void PlaybackController::tick() {
 
 void PlaybackController::startWork(std::size_t target, bool restart, bool timed) {
   core::PlaybackSession* session = m_session.get();
-  std::unique_ptr<core::PlaybackSession> fresh;
   if (restart) {
-    fresh = std::make_unique<core::PlaybackSession>(*m_cloud, m_options, m_model);
-    session = fresh.get();
-    m_session.swap(fresh);  // the old session is idle (no worker runs): drop it here
+    // The session is idle (no worker runs): replayed in place, its buffers' pages already mapped.
+    session->restart(m_options.rate);
   }
   m_working = true;
   m_watcher.setFuture(QtConcurrent::run([this, session, target, timed]() -> QString {

@@ -25,6 +25,8 @@ struct PlaybackArguments {
   std::string output;
   std::string method = "incremental";
   bool findRate = false;
+  bool coldProbes = false;
+  int repeat = 1;
   core::PlaybackOptions options;
   ModelOptions model;
   CommonOptions common;
@@ -89,7 +91,9 @@ int playFrames(const PlaybackArguments& arguments, const core::PlaybackOptions& 
 // --find-rate: adaptive playbacks at rising rates, the highest with bounded latency.
 int findRate(const PlaybackArguments& arguments, const core::PlaybackOptions& options, const core::MixtureModel& model,
              const core::PointCloud& cloud, core::TaskContext& task) {
-  const core::SustainableRate found = core::findSustainableRate(cloud, options, model, 100000.0, 5, task);
+  const core::ProbeEngine engine = arguments.coldProbes ? core::ProbeEngine::Cold : core::ProbeEngine::Warm;
+  const core::SustainableRate found = core::findSustainableRate(cloud, options, model, 100000.0, 5, engine, task);
+  const char* engineName = arguments.coldProbes ? "cold" : "warm";
   if (arguments.common.json) {
     nlohmann::json probes = nlohmann::json::array();
     for (const core::RateProbe& p : found.probes) {
@@ -105,6 +109,7 @@ int findRate(const PlaybackArguments& arguments, const core::PlaybackOptions& op
                                     {"streaming", arguments.method},
                                     {"points", cloud.size()},
                                     {"min_chunk", options.chunkPoints},
+                                    {"engine", engineName},
                                     {"sustainable_rate", found.rate},
                                     {"probes", probes}};
     std::printf("%s\n", summary.dump(2).c_str());
@@ -116,8 +121,8 @@ int findRate(const PlaybackArguments& arguments, const core::PlaybackOptions& op
       std::printf("%12.0f points/s: t90 %.1f ms (second quarter %.1f, last %.1f), largest chunk %zu: %s\n", p.rate,
                   1000.0 * p.t90, 1000.0 * p.t90Early, 1000.0 * p.t90Late, p.largestChunk, verdict);
     }
-    std::printf("highest sustainable rate (%s, adaptive chunks of at least %zu points): %.3g points/s\n",
-                arguments.method.c_str(), options.chunkPoints, found.rate);
+    std::printf("highest sustainable rate (%s, adaptive chunks of at least %zu points, %s engine): %.3g points/s\n",
+                arguments.method.c_str(), options.chunkPoints, engineName, found.rate);
   }
   return 0;
 }
@@ -144,7 +149,13 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
   command->add_flag("--find-rate", arguments->findRate,
                     "Find the highest rate with bounded latency: adaptive playbacks from 100,000 points/s, "
                     "doubling, then bisection (t90 of the last quarter within 1.5x that of the second + 10 ms; a rate "
-                    "that falls behind is tried twice)");
+                    "that falls behind is tried twice). The probes replay one engine, its buffers kept (warm)");
+  command->add_flag("--cold", arguments->coldProbes,
+                    "With --find-rate: a new engine per probe, its pages first touched during the stream");
+  command
+      ->add_option("--repeat", arguments->repeat,
+                   "Also time N-1 warm replays in the same engine (buffers reused); JSON gets their medians")
+      ->check(CLI::Range(1, 1000));
   command->add_option("--streaming", arguments->method,
                       "Support update: incremental (default), direct, default (the seed's scan along --scan-axis), "
                       "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels)")
@@ -162,8 +173,15 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     options.method = core::parseStreamingMethod(arguments->method);
     options.validate();
     auto task = makeTask(arguments->common);
-    if (arguments->findRate && (arguments->frameRate > 0.0 || !arguments->output.empty())) {
-      throw core::ParameterError("--find-rate plays one cloud many times and writes no --out; drop --frame-rate / --out");
+    if (arguments->findRate && (arguments->frameRate > 0.0 || !arguments->output.empty() || arguments->repeat > 1)) {
+      throw core::ParameterError(
+          "--find-rate plays one cloud many times and writes no --out; drop --frame-rate / --out / --repeat");
+    }
+    if (arguments->coldProbes && !arguments->findRate) {
+      throw core::ParameterError("--cold applies to --find-rate only");
+    }
+    if (arguments->repeat > 1 && arguments->frameRate > 0.0) {
+      throw core::ParameterError("--repeat replays one cloud; frames (--frame-rate) reuse their buffers already");
     }
     if (arguments->frameRate > 0.0) {
       return playFrames(*arguments, options, model, task);
@@ -176,12 +194,27 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     if (arguments->findRate) {
       return findRate(*arguments, options, model, read.cloud, task);
     }
-    const core::PlaybackReport report = core::playBack(read.cloud, options, model, task);
+    core::PlaybackSession session(read.cloud, options, model);
+    task.reportProgress(0.0, "playback");
+    session.advanceTo(read.cloud.size(), task);
+    const core::PlaybackReport report = session.report();  // the first run: cold
+    std::vector<double> warmCompute;
+    std::vector<double> warmPhases[4];
+    for (int r = 1; r < arguments->repeat; ++r) {
+      session.restart(options.rate);
+      session.advanceTo(read.cloud.size(), task);
+      const double phases[4] = {session.phases().insert, session.phases().support, session.phases().features,
+                                session.phases().classes};
+      warmCompute.push_back(session.computeSeconds());
+      for (int k = 0; k < 4; ++k) {
+        warmPhases[k].push_back(phases[k]);
+      }
+    }
     if (!arguments->output.empty()) {
       writeVoxelTimes(arguments->output, report);
     }
     if (arguments->common.json) {
-      const nlohmann::json summary = {{"input", input},
+      nlohmann::json summary = {{"input", input},
                                       {"streaming", arguments->method},
                                       {"rate", options.rate},
                                       {"chunk", options.chunkPoints},
@@ -202,6 +235,15 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                                         {"support", report.phases.support},
                                         {"features", report.phases.features},
                                         {"classes", report.phases.classes}}}};
+      if (!warmCompute.empty()) {
+        summary["warm"] = {{"runs", warmCompute.size()},
+                           {"compute_s", median(warmCompute)},
+                           {"phase_s",
+                            {{"insert", median(warmPhases[0])},
+                             {"support", median(warmPhases[1])},
+                             {"features", median(warmPhases[2])},
+                             {"classes", median(warmPhases[3])}}}};
+      }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       const std::string chunks = options.adaptiveChunks
@@ -213,6 +255,10 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                   report.points, chunks.c_str(), options.rate, arguments->method.c_str(), report.voxels,
                   report.classifiedVoxels, 1000.0 * report.t50, 1000.0 * report.t90, report.computeSeconds,
                   report.sustainableRate);
+      if (!warmCompute.empty()) {
+        std::printf("%zu warm replays (the engine's buffers reused): compute %.3f s median\n", warmCompute.size(),
+                    median(warmCompute));
+      }
     }
     return 0;
   };

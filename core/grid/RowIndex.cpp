@@ -39,6 +39,15 @@ void RowIndex::insert(const VoxelKey& key, std::uint32_t voxel) {
   }
 }
 
+void RowIndex::reset() {
+  for (Axis& axis : m_axes) {
+    axis.tileOf.erase(axis.tileOf.begin(), axis.tileOf.end());  // clear() would free the table
+    axis.tiles.clear();
+    axis.rows.clear();
+    axis.lastTile = kNoTile;
+  }
+}
+
 void RowIndex::reserve(std::size_t rows) {
   for (std::size_t a = 0; a < 3; ++a) {
     if (m_kept[a]) {

@@ -36,6 +36,9 @@ class RowIndex {
   /// Adds `voxel` at `key` to its row along each kept axis (a key must be inserted once).
   /// Invalidates the rows handed out before.
   void insert(const VoxelKey& key, std::uint32_t voxel);
+  /// Removes every voxel, keeping the memory of the rows, tiles and tile table (a replay touches
+  /// no fresh pages for them).
+  void reset();
   /// Address space for `rows` rows per axis, so that inserting does not move the rows (a stream
   /// reserves ahead; pages are touched only as rows are added).
   void reserve(std::size_t rows);

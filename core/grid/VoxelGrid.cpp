@@ -79,6 +79,16 @@ void VoxelGrid::clear() {
   m_indexState = std::make_unique<IndexState>();
 }
 
+void VoxelGrid::reset() {
+  m_keys.clear();
+  m_moments.clear();
+  m_pointVoxel.clear();
+  // Erased one by one the table keeps its slots (clear() frees any table above 127 slots); the
+  // marks erasing leaves are dropped in place the first time the table would grow.
+  m_index.erase(m_index.begin(), m_index.end());
+  m_indexState = std::make_unique<IndexState>();
+}
+
 void VoxelGrid::ensureIndex() const {
   std::call_once(m_indexState->once, [this] {
     if (m_index.size() == m_keys.size()) {

@@ -62,6 +62,9 @@ class VoxelGrid {
   /// Address space for at least `voxels` voxels and `points` points, so that insertPoints() grows
   /// in place (a stream's growth by copying would touch every page again).
   void reserve(std::size_t voxels, std::size_t points);
+  /// Empties the grid for a new stream, keeping its buffers and its hash table's memory: a replay
+  /// grows into pages already mapped instead of first-touching them (about 2.5 ms per MB here).
+  void reset();
   /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
 

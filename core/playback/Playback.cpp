@@ -49,6 +49,21 @@ PlaybackSession::PlaybackSession(const PointCloud& cloud, const PlaybackOptions&
 
 PlaybackSession::~PlaybackSession() { m_engine.prefaulter().flush(); }
 
+void PlaybackSession::restart(double rate) {
+  PlaybackOptions options = m_options;
+  options.rate = rate;
+  options.validate();
+  m_options = options;
+  m_engine.reset();
+  std::vector<VoxelTimes> times = std::move(m_report.times);
+  times.clear();
+  m_report = PlaybackReport{};
+  m_report.points = m_cloud.size();
+  m_report.times = std::move(times);
+  m_position = 0;
+  m_previousFinish = 0.0;
+}
+
 bool PlaybackSession::step() {
   if (finished()) {
     return false;

@@ -60,6 +60,10 @@ class PlaybackSession {
   PlaybackSession(const PlaybackSession&) = delete;
   PlaybackSession& operator=(const PlaybackSession&) = delete;
 
+  /// Back to the start of the cloud, to play it again at `rate` points/s (the other options as
+  /// before; throws ParameterError as the constructor does). The engine and the per-voxel times
+  /// keep their memory: a replay touches no fresh pages where the first run did.
+  void restart(double rate);
   /// Ingests the next chunk; false when every point has arrived.
   bool step();
   /// Steps until at least `points` points have arrived or the cloud ends (cancellable, progress
@@ -74,6 +78,8 @@ class PlaybackSession {
   const std::vector<VoxelTimes>& times() const noexcept { return m_report.times; }
   /// Sum of the chunks' measured compute times so far.
   double computeSeconds() const noexcept { return m_report.computeSeconds; }
+  /// The chunks' compute seconds so far, by phase.
+  const ChunkPhases& phases() const noexcept { return m_report.phases; }
   /// Points in the largest chunk so far (adaptive chunks grow when the engine falls behind).
   std::size_t largestChunk() const noexcept { return m_report.largestChunk; }
   /// The report of the points played so far (quantiles over the voxels classified so far).

@@ -117,12 +117,41 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Strea
   m_rows = RowIndex(axes);
 }
 
+void StreamingClassifier::reset() {
+  m_grid.reset();
+  m_rows.reset();
+  m_sums.clear();
+  m_classes.label.clear();
+  m_classes.confidence.clear();
+  m_stamp.clear();  // regrown with zeros, below every generation to come
+  m_touched.clear();
+  m_deltas.clear();
+  m_deltaSlot.clear();
+  clearUpdate();
+}
+
+void StreamingClassifier::clearUpdate() {
+  // The lists keep their memory from chunk to chunk.
+  std::vector<std::uint32_t> dirty = std::move(m_update.dirty);
+  std::vector<std::uint8_t> classified = std::move(m_update.classified);
+  m_update = ChunkUpdate{};
+  m_update.dirty = std::move(dirty);
+  m_update.dirty.clear();
+  m_update.classified = std::move(classified);
+  m_update.classified.clear();
+}
+
+EigenFeature StreamingClassifier::feature(std::uint32_t voxel) const {
+  EigenFeature out;
+  eigenFeaturesOfVoxels(m_grid, m_sums, &voxel, 1, m_settings.minSupportPoints, &out);
+  return out;
+}
+
 void StreamingClassifier::prefaultAhead(std::size_t newVoxels, std::size_t newPoints) {
   m_prefaulter.keepAhead(m_grid.keys(), newVoxels);
   m_prefaulter.keepAhead(m_grid.allFixedMoments(), newVoxels);
   m_prefaulter.keepAhead(m_grid.pointVoxel(), newPoints);
   m_prefaulter.keepAhead(m_sums, newVoxels);
-  m_prefaulter.keepAhead(m_features, newVoxels);
   m_prefaulter.keepAhead(m_classes.label, newVoxels);
   m_prefaulter.keepAhead(m_classes.confidence, newVoxels);
   m_prefaulter.keepAhead(m_stamp, newVoxels);
@@ -187,7 +216,7 @@ std::size_t StreamingClassifier::insertIntoGridAndRows(const float* x, const flo
 }
 
 const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, const float* z, std::size_t count) {
-  m_update = ChunkUpdate{};
+  clearUpdate();
   m_update.points = count;
   if (count == 0) {
     return m_update;
@@ -206,7 +235,6 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     const std::size_t room = std::max<std::size_t>(most * 2, std::size_t{1} << 22);
     m_grid.reserve(room, std::max<std::size_t>((firstPoint + count) * 2, std::size_t{1} << 23));
     reserveHuge(m_sums, room);
-    reserveHuge(m_features, room);
     reserveHuge(m_classes.label, room);
     reserveHuge(m_classes.confidence, room);
     reserveHuge(m_stamp, room);
@@ -218,7 +246,6 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   const auto firstNew = static_cast<std::uint32_t>(insertIntoGridAndRows(x, y, z, count));
   const std::size_t voxels = m_grid.voxelCount();
   m_sums.resize(voxels);
-  m_features.resize(voxels);
   m_classes.label.resize(voxels, kUnknownClass);
   m_classes.confidence.resize(voxels, 0.0F);
   m_stamp.resize(voxels, 0);
@@ -775,7 +802,6 @@ void StreamingClassifier::updateFeatures() {
       posterior.classify(batch, n, labels, confidences);
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t v = dirty[first + i];
-        m_features[v] = batch[i];
         m_classes.label[v] = labels[i];
         m_classes.confidence[v] = confidences[i];
         m_update.classified[first + i] = labels[i] != kUnknownClass ? 1 : 0;

@@ -71,12 +71,18 @@ class StreamingClassifier {
   /// `model` must outlive the classifier. Throws ParameterError for bad settings.
   StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method, const MixtureModel& model);
 
+  /// Empties the engine for a new stream with the same settings, keeping the memory of every
+  /// buffer (a replay, or the next probe of a rate search, touches no fresh pages).
+  void reset();
+
   /// Inserts points (local frame) and updates everything that depends on them.
   const ChunkUpdate& ingest(const float* x, const float* y, const float* z, std::size_t count);
 
   const VoxelGrid& grid() const noexcept { return m_grid; }
   const std::vector<FixedMoments>& supportSums() const noexcept { return m_sums; }
-  const std::vector<EigenFeature>& features() const noexcept { return m_features; }
+  /// The features of `voxel` from its support sums: the record its class was computed from (not
+  /// stored: 56 bytes per voxel that the stream never reads again).
+  EigenFeature feature(std::uint32_t voxel) const;
   const VoxelClasses& classes() const noexcept { return m_classes; }
   /// The helper that populates pages ahead of the stream; callers may add their own growing
   /// buffers (the playback's per-voxel times).
@@ -86,7 +92,9 @@ class StreamingClassifier {
   /// The chunk into the grid and its new voxels into the row index (side by side on two workers
   /// for big chunks); returns the first new voxel.
   std::size_t insertIntoGridAndRows(const float* x, const float* y, const float* z, std::size_t count);
-  /// Marks voxel v for this chunk; false when it already was.
+  /// m_update emptied for the next chunk, its lists keeping their memory.
+  void clearUpdate();
+    /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   /// Asks the prefaulter for the pages the next chunks will grow the arrays into.
   void prefaultAhead(std::size_t newVoxels, std::size_t newPoints);
@@ -157,7 +165,6 @@ class StreamingClassifier {
   /// The grid's occupied cells by row: the cube sweeps skip empty cells without probing them.
   RowIndex m_rows;
   std::vector<FixedMoments> m_sums;
-  std::vector<EigenFeature> m_features;
   VoxelClasses m_classes;
   // Per chunk: generation stamps for de-duplication.
   std::vector<std::uint32_t> m_stamp;

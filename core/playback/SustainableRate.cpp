@@ -1,6 +1,7 @@
 #include "core/playback/SustainableRate.h"
 
 #include <cmath>
+#include <memory>
 
 #include "core/common/Error.h"
 
@@ -8,11 +9,8 @@ namespace lidarscope::core {
 
 namespace {
 
-RateProbe probe(const PointCloud& cloud, PlaybackOptions options, const MixtureModel& model, double rate,
-                TaskContext& task) {
-  options.rate = rate;
-  options.adaptiveChunks = true;
-  PlaybackSession session(cloud, options, model);
+/// Plays the whole cloud in `session` (just constructed or restarted at the probe's rate).
+RateProbe probe(PlaybackSession& session, const PointCloud& cloud, double rate, TaskContext& task) {
   session.advanceTo(cloud.size(), task);
   const PlaybackReport report = session.report();
   const double duration = static_cast<double>(cloud.size() - 1) / rate;  // last arrival
@@ -66,21 +64,35 @@ SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)
 }
 
 SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                                    double lowest, int refinements, TaskContext& task) {
+                                    double lowest, int refinements, ProbeEngine engine, TaskContext& task) {
   if (cloud.size() < 2) {
     throw ParameterError("sustainable rate: the cloud needs at least two points");
   }
+  PlaybackOptions adaptive = options;
+  adaptive.adaptiveChunks = true;
+  adaptive.rate = lowest;
+  std::unique_ptr<PlaybackSession> session;  // kept from probe to probe when warm
+  const auto play = [&](double rate) {
+    if (session == nullptr || engine == ProbeEngine::Cold) {
+      adaptive.rate = rate;
+      session.reset();  // the old engine's memory goes before the new one's is touched
+      session = std::make_unique<PlaybackSession>(cloud, adaptive, model);
+    } else {
+      session->restart(rate);
+    }
+    return probe(*session, cloud, rate, task);
+  };
   const double most = 24.0 + refinements;
   std::size_t played = 0;
   return searchSustainableRate(
       [&](double rate) {
         task.reportProgress(static_cast<double>(played++) / most, "sustainable rate");
-        const RateProbe first = probe(cloud, options, model, rate, task);
+        const RateProbe first = play(rate);
         if (first.bounded) {
           return first;
         }
         // This machine stalls now and then; a rate counts as too fast only if it falls behind twice.
-        const RateProbe again = probe(cloud, options, model, rate, task);
+        const RateProbe again = play(rate);
         return again.bounded || again.t90Late < first.t90Late ? again : first;
       },
       lowest, refinements);

@@ -39,12 +39,22 @@ bool latencyBounded(const RateProbe& probe);
 SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
                                       int refinements);
 
+/// Where the search's probes get their engine.
+enum class ProbeEngine {
+  /// One engine replayed from probe to probe (PlaybackSession::restart): its buffers stay mapped,
+  /// as in a long-running process that has its memory. The first probe is cold.
+  Warm,
+  /// A new engine per probe: every page of its buffers is first touched during the stream (about
+  /// 2.5 ms per MB on this kind of virtual machine, charged to the chunks that touch them).
+  Cold,
+};
+
 /// The search over adaptive playbacks of `cloud` (options.rate ignored, adaptive chunks forced);
 /// a rate that falls behind is played once more and counts as bounded if the second run is (one
 /// stall of a noisy machine would otherwise end the search low). Cancellable, progress
 /// "sustainable rate".
 SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
                                     double lowest = 100000.0, int refinements = 5,
-                                    TaskContext& task = TaskContext::none());
+                                    ProbeEngine engine = ProbeEngine::Warm, TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -83,12 +83,12 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, s
     const auto s = stream.grid().find(batch.key(v));
     EXPECT_TRUE(s);
     if (!s || stream.grid().fixedMoments(*s) != batch.fixedMoments(v) || stream.supportSums()[*s] != sums.sums[v] ||
-        stream.features()[*s].valid != features[v].valid) {
+        stream.feature(*s).valid != features[v].valid) {
       ADD_FAILURE() << streamingMethodName(method) << ": voxel " << v << " differs from the batch result";
       return slabs;
     }
     if (features[v].valid) {
-      EXPECT_EQ(stream.features()[*s].lambda[0], features[v].lambda[0]);
+      EXPECT_EQ(stream.feature(*s).lambda[0], features[v].lambda[0]);
       EXPECT_EQ(stream.classes().label[*s], classes.label[v]);
     }
   }
@@ -303,6 +303,42 @@ TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
   EXPECT_LT(first.engine().grid().voxelCount(), stepped.voxels);
 }
 
+// A replay in the same session (the window's seek back, the rate search's next probe) is a fresh
+// playback at the new rate, in the memory of the first run.
+TEST(Playback, ARestartedSessionReplaysAsANewOneInItsOldMemory) {
+  const PointCloud cloud = scene();
+  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  PlaybackSession session(cloud, sceneOptions(100000.0, 700), model);  // fixed chunks: the same reads
+  session.advanceTo(cloud.size());
+  const FixedMoments* sums = session.engine().supportSums().data();
+  const VoxelKey* keys = session.engine().grid().keys().data();
+  EXPECT_THROW(session.restart(-1.0), ParameterError);
+  EXPECT_TRUE(session.finished()) << "a refused restart changes nothing";
+  for (const double rate : {300000.0, 50000.0}) {
+    session.restart(rate);  // from the end, then from part way
+    EXPECT_EQ(session.position(), 0U);
+    EXPECT_TRUE(session.times().empty());
+    session.advanceTo(2000);
+    session.restart(rate);
+    session.advanceTo(cloud.size());
+    PlaybackSession fresh(cloud, sceneOptions(rate, 700), model);
+    fresh.advanceTo(cloud.size());
+    const PlaybackReport replayed = session.report();
+    const PlaybackReport expected = fresh.report();
+    EXPECT_EQ(replayed.voxels, expected.voxels);
+    EXPECT_EQ(replayed.classifiedVoxels, expected.classifiedVoxels);
+    EXPECT_EQ(replayed.reads, expected.reads);
+    EXPECT_EQ(session.engine().supportSums(), fresh.engine().supportSums());
+    EXPECT_EQ(session.engine().classes().label, fresh.engine().classes().label);
+    ASSERT_EQ(replayed.times.size(), expected.times.size());
+    for (std::size_t v = 0; v < replayed.times.size(); ++v) {
+      ASSERT_EQ(replayed.times[v].created, expected.times[v].created) << "voxel " << v << " at " << rate;
+    }
+  }
+  EXPECT_EQ(session.engine().supportSums().data(), sums) << "the sums grew into their old buffer";
+  EXPECT_EQ(session.engine().grid().keys().data(), keys);
+}
+
 // Frame by frame: the reused buffers carry nothing from one frame into the next.
 TEST(Playback, AFramePlayerGivesEachFrameItsOwnClasses) {
   const MixtureModel model = MixtureModel::load(defaultModelPath());
@@ -384,20 +420,23 @@ TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
   const PlaybackOptions options = sceneOptions(100000.0, 200);
-  const SustainableRate found = findSustainableRate(cloud, options, model, 1e5, 2);
-  // The rate itself depends on the machine's load; the search's bookkeeping does not.
-  ASSERT_FALSE(found.probes.empty());
-  EXPECT_EQ(found.probes.front().rate, 1e5);
-  bool sawBounded = found.rate == 0.0;
-  for (const RateProbe& p : found.probes) {
-    EXPECT_GE(p.largestChunk, 200U);
-    EXPECT_GE(p.t90, 0.0);
-    EXPECT_EQ(p.points, cloud.size());
-    sawBounded = sawBounded || (p.rate == found.rate && p.bounded);
+  for (const ProbeEngine engine : {ProbeEngine::Warm, ProbeEngine::Cold}) {
+    SCOPED_TRACE(engine == ProbeEngine::Warm ? "warm" : "cold");
+    const SustainableRate found = findSustainableRate(cloud, options, model, 1e5, 2, engine);
+    // The rate itself depends on the machine's load; the search's bookkeeping does not.
+    ASSERT_FALSE(found.probes.empty());
+    EXPECT_EQ(found.probes.front().rate, 1e5);
+    bool sawBounded = found.rate == 0.0;
+    for (const RateProbe& p : found.probes) {
+      EXPECT_GE(p.largestChunk, 200U);
+      EXPECT_GE(p.t90, 0.0);
+      EXPECT_EQ(p.points, cloud.size());
+      sawBounded = sawBounded || (p.rate == found.rate && p.bounded);
+    }
+    EXPECT_TRUE(sawBounded);
+    EXPECT_FALSE(found.probes.back().rate > found.rate && found.probes.back().bounded);
+    EXPECT_LT(found.rate, 1e9) << "a rate at which the stream arrives in a few chunks is not sustained";
   }
-  EXPECT_TRUE(sawBounded);
-  EXPECT_FALSE(found.probes.back().rate > found.rate && found.probes.back().bounded);
-  EXPECT_LT(found.rate, 1e9) << "a rate at which the stream arrives in a few chunks is not sustained";
 }
 
 }  // namespace
