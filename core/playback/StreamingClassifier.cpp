@@ -14,6 +14,7 @@
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
 #include "core/grid/RadixSort.h"
+#include "core/support/MomentKernels.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
@@ -603,6 +604,8 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
     const std::size_t n = cells.at.size();
     cells.slotStart[slots] = static_cast<std::uint32_t>(n);
     scratch.reads += n;
+    cells.at.resize(n + detail::kBlockCubePadding, 0);  // read past the last cell, never used
+    cells.voxel.resize(n + detail::kBlockCubePadding, 0);
     cells.moments.resize(n);
     for (std::size_t e = 0; e < n; ++e) {
       if (e + kAhead < n) {
@@ -613,36 +616,20 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
       cells.moments[e] = m_grid.fixedMoments(cells.voxel[e]);
     }
     cells.change.assign(n, FixedMoments{});
-    const std::int32_t* const at = cells.at.data();
     const std::uint32_t* const voxel = cells.voxel.data();
-    const FixedMoments* const moments = cells.moments.data();
     FixedMoments* const change = cells.change.data();
-    const auto reach = static_cast<std::uint32_t>(2 * h);
+    const detail::BlockCube cube{cells.at.data(), voxel, cells.moments.data(), change, cells.slotStart.data(), width};
     for (std::size_t q = r0; q < r1; ++q) {
       const std::uint32_t v = voxels[q];
       const VoxelKey& key = m_grid.key(v);
       const bool isNew = v >= firstNew;
       // Its moment change: all of a new voxel's moments, the chunk's points of an old one.
       const FixedMoments& delta = isNew ? m_grid.fixedMoments(v) : m_deltas[m_deltaSlot[v]];
-      const std::int32_t iLow = key.i - h;
       FixedMoments own;
       // Per layer k + dk, the slots j - h .. j + h are consecutive: one range of cells.
-      for (std::int32_t dk = -h; dk <= h; ++dk) {
-        const std::size_t first = static_cast<std::size_t>(key.k + dk - k0) * width +
-                                  static_cast<std::size_t>(key.j - h - j0);
-        const std::uint32_t end = cells.slotStart[first + static_cast<std::size_t>(2 * h + 1)];
-        for (std::uint32_t e = cells.slotStart[first]; e < end; ++e) {
-          if (static_cast<std::uint32_t>(at[e] - iLow) > reach) {
-            continue;  // outside [i - h, i + h]
-          }
-          if (isNew) {
-            own += moments[e];
-          }
-          if (voxel[e] < firstNew) {
-            change[e] += delta;
-          }
-        }
-      }
+      const std::size_t firstSlot =
+          static_cast<std::size_t>(key.k - h - k0) * width + static_cast<std::size_t>(key.j - h - j0);
+      detail::gatherAndSpread(cube, firstSlot, h, key.i - h, firstNew, delta, isNew ? &own : nullptr);
       if (isNew) {
         m_sums[v] = own;  // new voxels sum their whole cube
         // New voxels are dirty through their own block (each is in its own cube); old ones
