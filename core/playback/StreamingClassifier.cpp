@@ -585,27 +585,47 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
     scratch.reads += scratch.window.size();
     const std::size_t slots = scratch.window.size();
     cells.slotStart.resize(slots + 1);
-    cells.at.clear();
-    cells.voxel.clear();
     // Rows and moments are scattered over memory: both are fetched a few ahead of their use.
     constexpr std::size_t kAhead = 8;
+    // Written by index into buffers grown ahead of each row (most rows hold one to three cells:
+    // a short one is scanned, a long one searched).
+    std::size_t n = 0;
+    const std::int32_t xLow = lo.i - h;
+    const std::int32_t xHigh = hi.i + h;
     for (std::size_t s = 0; s < slots; ++s) {
       if (s + kAhead < slots && scratch.window[s + kAhead] != nullptr) {
         __builtin_prefetch(scratch.window[s + kAhead]);
       }
-      cells.slotStart[s] = static_cast<std::uint32_t>(cells.at.size());
-      if (const RowIndex::Row* row = scratch.window[s]; row != nullptr) {
-        for (auto e = lowerBound(*row, lo.i - h); e != row->end() && e->at <= hi.i + h; ++e) {
-          cells.at.push_back(e->at);
-          cells.voxel.push_back(e->voxel);
+      cells.slotStart[s] = static_cast<std::uint32_t>(n);
+      const RowIndex::Row* row = scratch.window[s];
+      if (row == nullptr) {
+        continue;
+      }
+      const RowIndex::Entry* entry = row->data();
+      const RowIndex::Entry* const end = entry + row->size();
+      if (end - entry > 8) {
+        entry = &*lowerBound(*row, xLow);
+      } else {
+        while (entry != end && entry->at < xLow) {
+          ++entry;
         }
       }
+      if (const auto most = n + static_cast<std::size_t>(end - entry) + detail::kBlockCubePadding;
+          most > cells.at.size()) {
+        cells.at.resize(std::max(most, 2 * cells.at.size()));
+        cells.voxel.resize(cells.at.size());
+      }
+      for (; entry != end && entry->at <= xHigh; ++entry, ++n) {
+        cells.at[n] = entry->at;
+        cells.voxel[n] = entry->voxel;
+      }
     }
-    const std::size_t n = cells.at.size();
     cells.slotStart[slots] = static_cast<std::uint32_t>(n);
     scratch.reads += n;
-    cells.at.resize(n + detail::kBlockCubePadding, 0);  // read past the last cell, never used
-    cells.voxel.resize(n + detail::kBlockCubePadding, 0);
+    if (cells.at.size() < n + detail::kBlockCubePadding) {  // the kernel reads that far past the last cell
+      cells.at.resize(n + detail::kBlockCubePadding);
+      cells.voxel.resize(cells.at.size());
+    }
     cells.moments.resize(n);
     for (std::size_t e = 0; e < n; ++e) {
       if (e + kAhead < n) {
