@@ -256,53 +256,78 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
 
 std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float* z,
                                     std::size_t count, TaskContext& task) {
+  const std::size_t firstNewVoxel = m_keys.size();
+  if (m_pointVoxel.size() + count > UINT32_MAX) {
+    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
+  }
+  // Every point is checked before the grid changes: one out of range throws and leaves the grid
+  // as it was; the halves below need no checks.
+  checkPoints(x, y, z, count);
+  constexpr std::size_t kBlock = 1 << 16;
+  for (std::size_t start = 0; start < count; start += kBlock) {
+    task.checkCancelled();
+    task.reportProgress(static_cast<double>(start) / static_cast<double>(count), "voxelize");
+    const std::size_t n = std::min(kBlock, count - start);
+    const std::size_t firstPoint = m_pointVoxel.size();
+    assignVoxels(x + start, y + start, z + start, n);
+    addMoments(x + start, y + start, z + start, firstPoint, n);
+  }
+  task.reportProgress(1.0, "voxelize");
+  return firstNewVoxel;
+}
+
+std::size_t VoxelGrid::assignVoxels(const float* x, const float* y, const float* z, std::size_t count) {
   ensureIndex();
   const std::size_t firstNewVoxel = m_keys.size();
   const std::size_t firstPoint = m_pointVoxel.size();
   if (firstPoint + count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }
-  // Every point is checked before the grid changes: one out of range throws and leaves the grid
-  // as it was; the passes below need no checks.
-  checkPoints(x, y, z, count);
   resizeHuge(m_pointVoxel, firstPoint + count);
+  std::uint32_t* const pointVoxel = m_pointVoxel.data() + firstPoint;
   // Consecutive lidar points often share a voxel: remember the last one to skip the hash.
   std::uint64_t lastPacked = ~0ULL;
   std::uint32_t lastVoxel = 0;
-  // The hash slots and the moments of a growing grid are scattered over memory: the voxels of a
-  // block of points are found first, with the slot of the point kAhead on fetched ahead, then
-  // their moments are summed, with the moments kAhead on fetched ahead.
+  // The hash slots of a growing grid are scattered over memory: the keys of a few hundred points
+  // are computed first (each point quantised once), then looked up with the slot of the key
+  // kAhead on fetched ahead.
   constexpr std::size_t kAhead = 8;
-  constexpr std::size_t kBlock = 1 << 16;
-  std::uint32_t* const pointVoxel = m_pointVoxel.data() + firstPoint;
-  for (std::size_t start = 0; start < count; start += kBlock) {
-    task.checkCancelled();
-    task.reportProgress(static_cast<double>(start) / static_cast<double>(count), "voxelize");
-    const std::size_t end = std::min(count, start + kBlock);
-    for (std::size_t p = start; p < end; ++p) {
-      if (p + kAhead < end) {
-        const std::size_t a = p + kAhead;
-        m_index.prefetch(keyOfQuanta(quantizeUnchecked(x[a], y[a], z[a])).packed());
+  constexpr std::size_t kKeys = 512;
+  VoxelKey keys[kKeys];
+  for (std::size_t start = 0; start < count; start += kKeys) {
+    const std::size_t n = std::min(kKeys, count - start);
+    for (std::size_t p = 0; p < n; ++p) {
+      keys[p] = keyOfQuanta(quantizeUnchecked(x[start + p], y[start + p], z[start + p]));
+    }
+    for (std::size_t p = 0; p < n; ++p) {
+      if (p + kAhead < n) {
+        m_index.prefetch(keys[p + kAhead].packed());
       }
-      const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
-      const std::uint64_t packed = key.packed();
+      const std::uint64_t packed = keys[p].packed();
       if (packed != lastPacked) {
-        lastVoxel = voxelFor(key);
+        lastVoxel = voxelFor(keys[p]);
         lastPacked = packed;
       }
-      pointVoxel[p] = lastVoxel;
-    }
-    for (std::size_t p = start; p < end; ++p) {
-      if (p + kAhead < end) {
-        const auto* ahead = reinterpret_cast<const char*>(&m_moments[pointVoxel[p + kAhead]]);
-        __builtin_prefetch(ahead, 1);
-        __builtin_prefetch(ahead + sizeof(FixedMoments) - 1, 1);
-      }
-      m_moments[pointVoxel[p]].add(quantizeUnchecked(x[p], y[p], z[p]));
+      pointVoxel[start + p] = lastVoxel;
     }
   }
-  task.reportProgress(1.0, "voxelize");
   return firstNewVoxel;
+}
+
+void VoxelGrid::addMoments(const float* x, const float* y, const float* z, std::size_t firstPoint,
+                           std::size_t count) {
+  // The moments are scattered over memory too: the one kAhead on is fetched ahead.
+  constexpr std::size_t kAhead = 8;
+  const std::uint32_t* const pointVoxel = m_pointVoxel.data() + firstPoint;
+  FixedMoments* const moments = m_moments.data();  // no reallocation: the voxels exist
+  for (std::size_t p = 0; p < count; ++p) {
+    if (p + kAhead < count) {
+      const auto* ahead = reinterpret_cast<const char*>(moments + pointVoxel[p + kAhead]);
+      __builtin_prefetch(ahead, 1);
+      __builtin_prefetch(ahead + sizeof(FixedMoments) - 1, 1);
+    }
+    moments[pointVoxel[p]].add(quantizeUnchecked(x[p], y[p], z[p]));
+  }
 }
 
 void VoxelGrid::checkPoints(const float* x, const float* y, const float* z, std::size_t count) const {

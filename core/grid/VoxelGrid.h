@@ -55,6 +55,15 @@ class VoxelGrid {
   /// throws ParameterError before any point of the batch is added.
   std::size_t insertPoints(const float* x, const float* y, const float* z, std::size_t count,
                            TaskContext& task = TaskContext::none());
+  /// The two halves of insertPoints(), for a caller that runs them apart (the streaming engine
+  /// finds voxels on one worker and sums moments on the other). assignVoxels() appends the points'
+  /// voxel indices, creating voxels with zero moments, and returns the first it created;
+  /// addMoments() then adds the moments of the points from `firstPoint` on (x, y, z pointing at
+  /// that point). Neither checks the points: the caller runs checkPoints() on them first, and
+  /// adds the moments of every assigned point before the grid is read. addMoments() may run
+  /// beside a later assignVoxels() when the grid's reserve() holds both calls' voxels and points.
+  std::size_t assignVoxels(const float* x, const float* y, const float* z, std::size_t count);
+  void addMoments(const float* x, const float* y, const float* z, std::size_t firstPoint, std::size_t count);
   /// Throws what insertPoints() would for these points (ParameterError naming the first one
   /// outside the grid's range, or NaN), without changing anything: a caller that inserts a
   /// batch in parts checks it whole first.

@@ -167,52 +167,107 @@ bool StreamingClassifier::mark(std::uint32_t v) {
   return true;
 }
 
-std::size_t StreamingClassifier::insertIntoGridAndRows(const float* x, const float* y, const float* z,
-                                                       std::size_t count) {
-  const std::size_t firstNew = m_grid.voxelCount();
-  // Side by side only when the keys cannot move (the row index reads them through their storage
-  // while the grid appends: at most one new voxel per point).
-  const bool keysStay = m_grid.keys().capacity() >= firstNew + count;
-  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2 || !keysStay) {
-    m_grid.insertPoints(x, y, z, count);
-    for (std::size_t v = firstNew; v < m_grid.voxelCount(); ++v) {
-      m_rows.insert(m_grid.key(v), static_cast<std::uint32_t>(v));
-    }
-    return firstNew;
+void StreamingClassifier::followInsert(const float* x, const float* y, const float* z, std::size_t chunkFirstPoint,
+                                       std::size_t fromPoint, std::size_t toPoint, std::size_t fromVoxel,
+                                       std::size_t toVoxel, std::uint32_t firstNew, const InsertView& view) {
+  for (std::size_t v = fromVoxel; v < toVoxel; ++v) {
+    m_rows.insert(view.keys[v], static_cast<std::uint32_t>(v));
   }
-  // The grid's hash and the row index are each serial, so they run side by side: the grid takes
-  // the chunk in parts and publishes its voxel count after each, the row index follows on the
-  // other worker. The whole chunk is checked first, so a bad point still changes nothing.
+  m_sums.resize(toVoxel);
+  m_classes.label.resize(toVoxel, kUnknownClass);
+  m_classes.confidence.resize(toVoxel, 0.0F);
+  m_stamp.resize(toVoxel, 0);
+  // Touched voxels: every voxel that received a point (new ones included). The incremental
+  // method keeps each old one's moments from before the chunk: its change is what the grid has
+  // after the chunk minus that (ring arithmetic: exact).
+  const bool incremental = m_method == StreamingMethod::Incremental;
+  for (std::size_t p = fromPoint; p < toPoint; ++p) {
+    const std::uint32_t v = view.pointVoxel[p];
+    if (mark(v)) {
+      m_touched.push_back(v);
+      if (incremental && v < firstNew) {
+        m_deltaSlot[v] = static_cast<std::uint32_t>(m_deltas.size());
+        m_deltas.push_back(m_grid.fixedMoments(v));  // no point of this chunk added yet
+      }
+    }
+  }
+  const std::size_t offset = fromPoint - chunkFirstPoint;
+  m_grid.addMoments(x + offset, y + offset, z + offset, fromPoint, toPoint - fromPoint);
+}
+
+std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, const float* z, std::size_t count) {
+  // Every point is checked first, so a bad one changes nothing.
   m_grid.checkPoints(x, y, z, count);
-  std::atomic<std::size_t> published{firstNew};
-  std::atomic<bool> gridDone{false};
-  const VoxelKey* const keys = m_grid.keys().data();
-  const auto grid = [&] {
-    struct Finish {
-      std::atomic<bool>& done;
-      ~Finish() { done.store(true, std::memory_order_release); }  // also when a part throws
-    } finish{gridDone};
-    for (std::size_t start = 0; start < count; start += kOverlappedInsertPart) {
-      const std::size_t n = std::min(kOverlappedInsertPart, count - start);
-      m_grid.insertPoints(x + start, y + start, z + start, n);
-      published.store(m_grid.voxelCount(), std::memory_order_release);
-    }
-  };
-  const auto rows = [&] {
-    std::size_t next = firstNew;
-    for (;;) {
-      const bool last = gridDone.load(std::memory_order_acquire);
-      const std::size_t upto = published.load(std::memory_order_acquire);
-      for (; next < upto; ++next) {
-        m_rows.insert(keys[next], static_cast<std::uint32_t>(next));
+  const auto firstNew = static_cast<std::uint32_t>(m_grid.voxelCount());
+  const std::size_t firstPoint = m_grid.pointCount();
+  ++m_generation;
+  m_touched.clear();
+  m_deltas.clear();
+  if (m_method == StreamingMethod::Incremental) {
+    m_deltaSlot.resize(firstNew);
+  }
+  // Side by side only when nothing the follower reads can move while the grid appends (at most
+  // one new voxel per point).
+  const bool staysInPlace = m_grid.keys().capacity() >= firstNew + count &&
+                            m_grid.allFixedMoments().capacity() >= firstNew + count &&
+                            m_grid.pointVoxel().capacity() >= firstPoint + count;
+  const InsertView view{m_grid.keys().data(), m_grid.pointVoxel().data()};
+  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2 || !staysInPlace) {
+    m_grid.assignVoxels(x, y, z, count);
+    const InsertView grown{m_grid.keys().data(), m_grid.pointVoxel().data()};
+    followInsert(x, y, z, firstPoint, firstPoint, m_grid.pointCount(), firstNew, m_grid.voxelCount(), firstNew, grown);
+  } else {
+    // Finding the points' voxels (the grid's hash) is serial, so the rest follows on the other
+    // worker: the grid takes the chunk in parts and publishes its point and voxel counts after
+    // each; the follower inserts the new voxels into the row index, lists the touched ones and
+    // adds the moments.
+    std::atomic<std::size_t> publishedPoints{firstPoint};
+    std::atomic<std::size_t> publishedVoxels{firstNew};
+    std::atomic<bool> gridDone{false};
+    const auto grid = [&] {
+      struct Finish {
+        std::atomic<bool>& done;
+        ~Finish() { done.store(true, std::memory_order_release); }  // also when a part throws
+      } finish{gridDone};
+      for (std::size_t start = 0; start < count; start += kOverlappedInsertPart) {
+        const std::size_t n = std::min(kOverlappedInsertPart, count - start);
+        m_grid.assignVoxels(x + start, y + start, z + start, n);
+        publishedVoxels.store(m_grid.voxelCount(), std::memory_order_release);
+        publishedPoints.store(firstPoint + start + n, std::memory_order_release);
       }
-      if (last) {
-        return;  // `upto` was read after the grid's last part: nothing more will come
+    };
+    const auto follow = [&] {
+      std::size_t points = firstPoint;
+      std::size_t voxels = firstNew;
+      for (;;) {
+        const bool last = gridDone.load(std::memory_order_acquire);
+        const std::size_t pointsUpto = publishedPoints.load(std::memory_order_acquire);
+        const std::size_t voxelsUpto = publishedVoxels.load(std::memory_order_acquire);
+        if (pointsUpto > points) {
+          followInsert(x, y, z, firstPoint, points, pointsUpto, voxels, voxelsUpto, firstNew, view);
+          points = pointsUpto;
+          voxels = voxelsUpto;
+        }
+        if (last) {
+          return;  // the counts were read after the grid's last part: nothing more will come
+        }
+        if (pointsUpto == points) {
+          std::this_thread::yield();
+        }
       }
-      std::this_thread::yield();
+    };
+    runBeside(grid, follow, m_settings.threads);
+  }
+  if (m_method == StreamingMethod::Incremental) {
+    for (const std::uint32_t v : m_touched) {
+      if (v < firstNew) {  // an old voxel's change over the chunk: after minus before
+        FixedMoments& change = m_deltas[m_deltaSlot[v]];
+        FixedMoments after = m_grid.fixedMoments(v);
+        after -= change;
+        change = after;
+      }
     }
-  };
-  runBeside(grid, rows, m_settings.threads);
+  }
   return firstNew;
 }
 
@@ -244,40 +299,11 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     }
     m_rows.reserve(room);
   }
-  const auto firstNew = static_cast<std::uint32_t>(insertIntoGridAndRows(x, y, z, count));
+  const std::uint32_t firstNew = insertChunk(x, y, z, count);
   const std::size_t voxels = m_grid.voxelCount();
-  m_sums.resize(voxels);
-  m_classes.label.resize(voxels, kUnknownClass);
-  m_classes.confidence.resize(voxels, 0.0F);
-  m_stamp.resize(voxels, 0);
   m_update.newVoxels = voxels - firstNew;
-
-  // Touched voxels: every voxel that received a point (new ones included). The incremental
-  // method also sums the chunk's points of each old one: its moment change, exactly what the
-  // grid added (the same quantised points, ring arithmetic).
-  ++m_generation;
-  std::vector<std::uint32_t>& touched = m_touched;
-  touched.clear();
-  m_deltas.clear();
-  const bool incremental = m_method == StreamingMethod::Incremental;
-  if (incremental) {
-    m_deltaSlot.resize(voxels);
-  }
-  for (std::size_t p = firstPoint; p < m_grid.pointCount(); ++p) {
-    const std::uint32_t v = m_grid.pointVoxel()[p];
-    if (mark(v)) {
-      touched.push_back(v);
-      if (incremental && v < firstNew) {
-        m_deltaSlot[v] = static_cast<std::uint32_t>(m_deltas.size());
-        m_deltas.emplace_back();
-      }
-    }
-    if (incremental && v < firstNew) {
-      const std::size_t q = p - firstPoint;
-      m_deltas[m_deltaSlot[v]].add(m_grid.quantize({x[q], y[q], z[q]}));
-    }
-  }
-  m_update.touchedVoxels = touched.size();
+  m_update.touchedVoxels = m_touched.size();
+  const std::vector<std::uint32_t>& touched = m_touched;
 
   prefaultAhead(voxels - firstNew, count);
   const Clock::time_point inserted = Clock::now();

@@ -89,9 +89,22 @@ class StreamingClassifier {
   PagePrefaulter& prefaulter() noexcept { return m_prefaulter; }
 
  private:
-  /// The chunk into the grid and its new voxels into the row index (side by side on two workers
-  /// for big chunks); returns the first new voxel.
-  std::size_t insertIntoGridAndRows(const float* x, const float* y, const float* z, std::size_t count);
+  /// The chunk into the grid, its new voxels into the row index and the per-voxel arrays, its
+  /// touched voxels listed (m_touched) with the old ones' change (m_deltas, incremental): the
+  /// grid's hash on one worker and the rest following on the other for big chunks. Returns the
+  /// first new voxel.
+  std::uint32_t insertChunk(const float* x, const float* y, const float* z, std::size_t count);
+  /// Where the follower reads the grid's keys and point voxels (captured before the grid grows:
+  /// reserved, they stay in place).
+  struct InsertView {
+    const VoxelKey* keys;
+    const std::uint32_t* pointVoxel;
+  };
+  /// insertChunk's follower for the points [fromPoint, toPoint) and voxels [fromVoxel, toVoxel)
+  /// the grid has assigned: row index, per-voxel arrays, touched voxels, then their moments.
+  void followInsert(const float* x, const float* y, const float* z, std::size_t chunkFirstPoint, std::size_t fromPoint,
+                    std::size_t toPoint, std::size_t fromVoxel, std::size_t toVoxel, std::uint32_t firstNew,
+                    const InsertView& view);
   /// m_update emptied for the next chunk, its lists keeping their memory.
   void clearUpdate();
     /// Marks voxel v for this chunk; false when it already was.
