@@ -196,10 +196,13 @@ void StreamingClassifier::followInsert(const float* x, const float* y, const flo
 }
 
 std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, const float* z, std::size_t count) {
-  // Every point is checked first, so a bad one changes nothing.
+  // Every point is checked first, and the count, so a bad chunk changes nothing.
+  const std::size_t firstPoint = m_grid.pointCount();
+  if (firstPoint + count > UINT32_MAX) {
+    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
+  }
   m_grid.checkPoints(x, y, z, count);
   const auto firstNew = static_cast<std::uint32_t>(m_grid.voxelCount());
-  const std::size_t firstPoint = m_grid.pointCount();
   ++m_generation;
   m_touched.clear();
   m_deltas.clear();
