@@ -157,19 +157,29 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                    "Also time N-1 warm replays in the same engine (buffers reused); JSON gets their medians")
       ->check(CLI::Range(1, 1000));
   command->add_option("--streaming", arguments->method,
-                      "Support update: incremental (default), direct, default (the seed's scan along --scan-axis), "
-                      "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels)")
+                      "Support update: incremental (default), direct, default (the seed's scan along --axis), "
+                      "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels); "
+                      "--method M picks the same on a cloud")
       ->check(CLI::IsMember({"incremental", "direct", "default", "optimized", "fast"}));
   command->add_option("--out", arguments->output, "CSV per voxel: creation, first and last classification times");
   addModelFlags(*command, arguments->model);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
-  return [arguments]() {
+  return [arguments, command]() {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     const core::MixtureModel model = loadModel(arguments->model, arguments->analysis, settings);
     core::PlaybackOptions options = arguments->options;
     options.settings = settings;
+    // A cloud streams with --streaming; --method names the same four methods (the one the frames
+    // of --frame-rate use in batch), so on a cloud it picks the streaming method too.
+    if (arguments->frameRate == 0.0 && command->count("--method") > 0) {
+      if (command->count("--streaming") > 0 && arguments->method != arguments->analysis.method) {
+        throw core::ParameterError("--method " + arguments->analysis.method + " and --streaming " + arguments->method +
+                                   " disagree: give one");
+      }
+      arguments->method = arguments->analysis.method;
+    }
     options.method = core::parseStreamingMethod(arguments->method);
     options.validate();
     auto task = makeTask(arguments->common);

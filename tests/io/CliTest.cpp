@@ -478,6 +478,34 @@ TEST(Cli, PlaybackReportsLatencyPerVoxel) {
   const CliRun two = runCli("playback " + dir + "/ground.pcd " + dir + "/ground.pcd");
   EXPECT_NE(two.exitCode, 0) << "several clouds need --frame-rate";
   EXPECT_NE(two.err.find("--frame-rate"), std::string::npos) << two.err;
+  // --method names the streaming method on a cloud (issue 8's `playback IN --rate R --method M`).
+  const CliRun direct = runCli("playback --json --rate 50000 --method direct " + dir + "/ground.pcd");
+  ASSERT_EQ(direct.exitCode, 0) << direct.err;
+  EXPECT_EQ(nlohmann::json::parse(direct.out)["streaming"], "direct");
+  const CliRun both = runCli("playback --method direct --streaming fast " + dir + "/ground.pcd");
+  EXPECT_NE(both.exitCode, 0);
+  EXPECT_NE(both.err.find("disagree"), std::string::npos) << both.err;
+}
+
+TEST(Cli, PlaybackRepeatsWarmInTheSameEngine) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(4000, 6, 6, 0.01, 74));
+  const CliRun run = runCli("playback --json --rate 0 --chunk 500 --repeat 3 " + dir + "/ground.pcd");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(summary.contains("warm"));
+  EXPECT_EQ(summary["warm"]["runs"], 2);
+  EXPECT_GT(summary["warm"]["compute_s"].get<double>(), 0.0);
+  EXPECT_EQ(summary["voxels"], nlohmann::json::parse(runCli("playback --json --rate 0 " + dir + "/ground.pcd").out)["voxels"]);
+  const CliRun cold = runCli("playback --cold " + dir + "/ground.pcd");
+  EXPECT_NE(cold.exitCode, 0);
+  EXPECT_NE(cold.err.find("--cold"), std::string::npos) << cold.err;
+  const CliRun searchRepeat = runCli("playback --find-rate --repeat 2 " + dir + "/ground.pcd");
+  EXPECT_NE(searchRepeat.exitCode, 0);
+  EXPECT_NE(searchRepeat.err.find("--repeat"), std::string::npos) << searchRepeat.err;
+  const CliRun coldSearch = runCli("playback --json --find-rate --cold --chunk 200 " + dir + "/ground.pcd");
+  ASSERT_EQ(coldSearch.exitCode, 0) << coldSearch.err;
+  EXPECT_EQ(nlohmann::json::parse(coldSearch.out)["engine"], "cold");
 }
 
 TEST(Cli, PlaybackFindsTheHighestSustainableRate) {
