@@ -209,17 +209,18 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     session.advanceTo(read.cloud.size(), task);
     const core::PlaybackReport report = session.report();  // the first run: cold
     std::vector<double> warmCompute;
-    std::vector<double> warmPhases[4];
+    std::vector<core::ChunkPhases> warmPhases;
     for (int r = 1; r < arguments->repeat; ++r) {
       session.restart(options.rate);
       session.advanceTo(read.cloud.size(), task);
-      const double phases[4] = {session.phases().insert, session.phases().support, session.phases().features,
-                                session.phases().classes};
       warmCompute.push_back(session.computeSeconds());
-      for (int k = 0; k < 4; ++k) {
-        warmPhases[k].push_back(phases[k]);
-      }
+      warmPhases.push_back(session.phases());
     }
+    const auto warmMedian = [&](double core::ChunkPhases::*phase) {
+      std::vector<double> values;
+      for (const core::ChunkPhases& p : warmPhases) values.push_back(p.*phase);
+      return median(values);
+    };
     if (!arguments->output.empty()) {
       writeVoxelTimes(arguments->output, report);
     }
@@ -249,10 +250,10 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
         summary["warm"] = {{"runs", warmCompute.size()},
                            {"compute_s", median(warmCompute)},
                            {"phase_s",
-                            {{"insert", median(warmPhases[0])},
-                             {"support", median(warmPhases[1])},
-                             {"features", median(warmPhases[2])},
-                             {"classes", median(warmPhases[3])}}}};
+                            {{"insert", warmMedian(&core::ChunkPhases::insert)},
+                             {"support", warmMedian(&core::ChunkPhases::support)},
+                             {"features", warmMedian(&core::ChunkPhases::features)},
+                             {"classes", warmMedian(&core::ChunkPhases::classes)}}}};
       }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {

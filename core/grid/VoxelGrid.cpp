@@ -71,14 +71,6 @@ std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
   return it->second;
 }
 
-void VoxelGrid::clear() {
-  m_keys.clear();
-  m_moments.clear();
-  m_pointVoxel.clear();
-  m_index.clear();
-  m_indexState = std::make_unique<IndexState>();
-}
-
 void VoxelGrid::reset() {
   m_keys.clear();
   m_moments.clear();
@@ -105,7 +97,7 @@ void VoxelGrid::ensureIndex() const {
 }
 
 void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
-  clear();
+  reset();
   const std::size_t count = cloud.size();
   if (count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
@@ -257,11 +249,8 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
 std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float* z,
                                     std::size_t count, TaskContext& task) {
   const std::size_t firstNewVoxel = m_keys.size();
-  if (m_pointVoxel.size() + count > UINT32_MAX) {
-    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
-  }
-  // Every point is checked before the grid changes: one out of range throws and leaves the grid
-  // as it was; the halves below need no checks.
+  // Every point (and their count) is checked before the grid changes: a bad one throws and leaves
+  // the grid as it was; the halves below need no checks.
   checkPoints(x, y, z, count);
   constexpr std::size_t kBlock = 1 << 16;
   for (std::size_t start = 0; start < count; start += kBlock) {
@@ -331,6 +320,9 @@ void VoxelGrid::addMoments(const float* x, const float* y, const float* z, std::
 }
 
 void VoxelGrid::checkPoints(const float* x, const float* y, const float* z, std::size_t count) const {
+  if (m_pointVoxel.size() + count > UINT32_MAX) {
+    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
+  }
   // floor(v) lies in [-L, L) exactly when v does (L an integer), so the check needs no floor and
   // vectorises; quantize() names a bad point.
   const auto inRange = [&](float value) {

@@ -65,14 +65,16 @@ class VoxelGrid {
   std::size_t assignVoxels(const float* x, const float* y, const float* z, std::size_t count);
   void addMoments(const float* x, const float* y, const float* z, std::size_t firstPoint, std::size_t count);
   /// Throws what insertPoints() would for these points (ParameterError naming the first one
-  /// outside the grid's range, or NaN), without changing anything: a caller that inserts a
+  /// outside the grid's range, or NaN, or for more points than the grid can index), without
+  /// changing anything: a caller that inserts a
   /// batch in parts checks it whole first.
   void checkPoints(const float* x, const float* y, const float* z, std::size_t count) const;
   /// Address space for at least `voxels` voxels and `points` points, so that insertPoints() grows
   /// in place (a stream's growth by copying would touch every page again).
   void reserve(std::size_t voxels, std::size_t points);
-  /// Empties the grid for a new stream, keeping its buffers and its hash table's memory: a replay
-  /// grows into pages already mapped instead of first-touching them (about 2.5 ms per MB here).
+  /// Empties the grid, keeping its buffers and its hash table's memory: a rebuild or a replayed
+  /// stream grows into pages already mapped instead of first-touching them (about 2.5 ms per MB
+  /// here).
   void reset();
   /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
@@ -133,7 +135,6 @@ class VoxelGrid {
   }
   /// Builds the key -> voxel hash map on first use (build() does not need it).
   void ensureIndex() const;
-  void clear();
 
   double m_voxelSize;
   double m_quantum;

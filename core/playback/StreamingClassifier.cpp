@@ -22,8 +22,9 @@ namespace lidarscope::core {
 namespace {
 /// Dirty voxels from which features and classes are computed on all the settings' threads.
 constexpr std::size_t kParallelDirtyVoxels = 4096;
-/// Chunks from which the grid's hash and the row index are built side by side, and the parts
-/// the grid takes them in (each part's new voxels go to the row index while the next is hashed).
+/// Chunks from which the insert runs on two workers, and the parts the grid's hash takes them in
+/// (the follower takes each part's row index entries, touched voxels and moments while the next is
+/// hashed).
 constexpr std::size_t kOverlappedInsertPoints = 8192;
 constexpr std::size_t kOverlappedInsertPart = 2048;
 /// The incremental method's blocks of touched voxels: 2^4 = 16 voxels along each axis.
@@ -196,12 +197,9 @@ void StreamingClassifier::followInsert(const float* x, const float* y, const flo
 }
 
 std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, const float* z, std::size_t count) {
-  // Every point is checked first, and the count, so a bad chunk changes nothing.
-  const std::size_t firstPoint = m_grid.pointCount();
-  if (firstPoint + count > UINT32_MAX) {
-    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
-  }
+  // The whole chunk is checked first (its points and their count), so a bad one changes nothing.
   m_grid.checkPoints(x, y, z, count);
+  const std::size_t firstPoint = m_grid.pointCount();
   const auto firstNew = static_cast<std::uint32_t>(m_grid.voxelCount());
   ++m_generation;
   m_touched.clear();
