@@ -26,6 +26,8 @@ find_package(absl REQUIRED)
 find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
 find_package(nanoflann REQUIRED)
+# Coordinate reference systems (EPSG codes to WKT) for LAS/LAZ output.
+find_package(PROJ REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

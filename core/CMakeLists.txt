@@ -24,8 +24,19 @@ add_library(lidarscope_core STATIC
   io/AtomicFile.cpp
   io/CloudFormat.cpp
   io/CloudIo.cpp
+  io/CoordinateSystem.cpp
+  io/LasClasses.cpp
   io/LasReader.cpp
   io/LasWriter.cpp
+  io/laz/ArithmeticModel.cpp
+  io/laz/ChunkCodec.cpp
+  io/laz/Companion14Codecs.cpp
+  io/laz/GpsTimeCodec.cpp
+  io/laz/IntegerCoder.cpp
+  io/laz/LaszipVlr.cpp
+  io/laz/LazPointData.cpp
+  io/laz/Point10Codec.cpp
+  io/laz/Point14Codec.cpp
   io/Lzf.cpp
   io/MappedFile.cpp
   io/PcdReader.cpp
@@ -79,7 +90,7 @@ add_library(lidarscope_core STATIC
 )
 target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads
-                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
+                      PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json PROJ::proj ${OCTOMAP_LIBRARIES})
 target_include_directories(lidarscope_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_features(lidarscope_core PUBLIC cxx_std_17)
 set_target_properties(lidarscope_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -8,6 +8,7 @@ add_library(lidarscope_ui STATIC
   CloudView.cpp
   Descriptions.cpp
   EllipsoidControls.cpp
+  ExportDialog.cpp
   MainWindow.cpp
   MainWindowAnalysis.cpp
   ParametersPanel.cpp

@@ -31,6 +31,7 @@
 #include "core/common/ParsePoint.h"
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
+#include "core/io/LasClasses.h"
 #include "ui/CloudView.h"
 #include "ui/PlaybackController.h"
 #include "ui/PlaybackPanel.h"
@@ -44,7 +45,7 @@
 namespace lidarscope::ui {
 
 namespace {
-const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.xyz", "*.txt", "*.asc", "*.csv",
+const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz", "*.txt", "*.asc", "*.csv",
                                     "*.pts", "*.xyz_label_conf", "*.bin"};
 
 QString samplesDir() { return QString::fromStdString(core::resourcePath("../samples")); }
@@ -263,10 +264,25 @@ void MainWindow::buildMenus() {
   });
   file->addSeparator();
   file->addAction(tr("&Export cloud..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the cloud with its fields"), QString(),
-                                                      tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;Text (*.xyz)"));
-    if (!path.isEmpty()) {
-      exportCloud(path);
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the cloud with its fields"), QString(),
+        tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;LAZ (*.laz);;Text (*.xyz)"));
+    const core::PointCloud* cloud = shownCloud();
+    if (path.isEmpty() || cloud == nullptr) {
+      if (!path.isEmpty()) {
+        exportCloud(path);  // says there is nothing to export
+      }
+      return;
+    }
+    QStringList fields;
+    for (const auto& field : cloud->fields()) {
+      fields << QString::fromStdString(field.name());
+    }
+    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
+                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
+    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes.names.empty(), this);
+    if (dialog.exec() == QDialog::Accepted) {
+      exportCloud(path, dialog.choices());
     }
   });
   file->addAction(tr("Save &screenshot..."), this, [this]() {
@@ -557,12 +573,45 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
 }
 
 void MainWindow::exportCloud(const QString& path) {
-  const core::PointCloud* cloud = shownCloud();
-  if (cloud == nullptr) {
+  ExportChoices everything;
+  if (const core::PointCloud* cloud = shownCloud()) {
+    for (const auto& field : cloud->fields()) {
+      everything.fields << QString::fromStdString(field.name());
+    }
+  }
+  exportCloud(path, everything);
+}
+
+void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) {
+  const core::PointCloud* shown = shownCloud();
+  if (shown == nullptr) {
     showError(tr("Export"), tr("Nothing to export: open a cloud first."));
     return;
   }
   try {
+    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
+                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
+    const bool mapClasses = las && choices.classesToLasClassification && m_analysis.has_value() &&
+                            !m_analysis->classes.names.empty();
+    const bool allFields = static_cast<std::size_t>(choices.fields.size()) == shown->fields().size();
+    const core::PointCloud* cloud = shown;
+    core::PointCloud edited;
+    if (mapClasses || !allFields) {
+      edited = *shown;
+      if (mapClasses) {
+        core::io::classesToClassification(edited, m_analysis->classes.names,
+                                          core::io::LasClassMap::defaults());
+      }
+      std::vector<std::string> keep;
+      for (const QString& name : choices.fields) {
+        keep.push_back(name.toStdString());
+      }
+      if (mapClasses) {
+        keep.push_back("classification");  // the field the classes were just mapped into
+      }
+      edited.keepOnlyFields(keep);
+      cloud = &edited;
+    }
     core::io::writeCloud(path.toStdString(), *cloud);
     m_status->setText(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
   } catch (const std::exception& error) {

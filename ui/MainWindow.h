@@ -14,6 +14,7 @@
 #include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
 #include "ui/EllipsoidControls.h"
+#include "ui/ExportDialog.h"
 
 class QComboBox;
 class QDockWidget;
@@ -81,7 +82,10 @@ class MainWindow : public QMainWindow {
   bool showEllipsoids(const EllipsoidRequest& request);
   EllipsoidControls& ellipsoidControls() { return *m_ellipsoidControls; }
   /// Writes the shown cloud with every computed field (format by extension). Synchronous.
+  /// Writes the shown cloud with every field (classes into the LAS classification field for
+  /// .las/.laz), or with the choices of the export dialog.
   void exportCloud(const QString& path);
+  void exportCloud(const QString& path, const ExportChoices& choices);
   void saveScreenshot(const QString& path, int width, int height);
   void setColorBy(const QString& field);
 

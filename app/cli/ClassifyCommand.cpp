@@ -18,6 +18,7 @@ struct ClassifyArguments {
   std::string output;
   ClassifierChoice classifier;
   CommonOptions common;
+  OutputOptions writing;
   AnalysisOptions analysis;
   bool group = false;
   std::string componentsCsv;
@@ -67,6 +68,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
                       "With --group: CSV of the components (id, class, voxels, points, extent, direction)");
   command->add_option("--group-min", arguments->grouping.minVoxels, "Grouping: fewest voxels per component (default 5)");
   addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
   return [arguments]() {
@@ -74,6 +76,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     arguments->classifier.prepare(arguments->analysis, settings);
     auto task = makeTask(arguments->common);
+    validateOutputOptions(arguments->writing);
     auto read = readInputCloud(arguments->input, arguments->common, task);
     core::VoxelClasses classes;  // per voxel, or per point for a model trained at selected scales
     core::VoxelGrouping grouping;
@@ -117,7 +120,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       }
       perClass = pointsPerClass(classes, &run.grid().pointVoxel(), read.cloud.size());
     }
-    core::io::writeCloud(arguments->output, read.cloud, task);
+    writeOutputCloud(arguments->output, read.cloud, arguments->writing, classes.names, task);
     if (arguments->common.json) {
       nlohmann::json counts = nlohmann::json::object();
       for (std::size_t c = 0; c < classes.names.size(); ++c) {

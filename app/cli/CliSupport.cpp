@@ -4,10 +4,14 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "app/cli/Commands.h"
 #include "core/common/Error.h"
+#include "core/io/CoordinateSystem.h"
+#include "core/io/LasClasses.h"
 
 namespace lidarscope::app {
 
@@ -48,15 +52,17 @@ void addReadFlags(CLI::App& command, CommonOptions& options) {
 }
 
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
-  options.voxelFlag = command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)");
-  options.radiusFlag = command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)");
+  options.voxelFlag =
+      command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)")->check(kPositive);
+  options.radiusFlag =
+      command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)")->check(kPositive);
   command.add_option("--method", options.method, "Support method: direct|default|optimized|fast")
       ->check(CLI::IsMember({"direct", "default", "optimized", "fast"}));
   command.add_option("--axis", options.axis, "Scan axis of the default method: x|y|z")
       ->check(CLI::IsMember({"x", "y", "z"}));
   command.add_flag("--spherical", options.spherical, "Direct method: ball instead of cube");
   options.minSupportFlag = command.add_option("--min-support", options.minSupport,
-                     "Fewest support points for features (default 5)");
+                     "Fewest support points for features (default 5)")->check(kNonNegative);
 }
 
 core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common) {
@@ -91,6 +97,74 @@ core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions
     std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), warning.c_str());
   }
   return read;
+}
+
+void addWriteFlags(CLI::App& command, OutputOptions& options) {
+  command.add_option("--fields", options.fields,
+                     "Write only these fields (comma-separated; x, y, z always), default all");
+  command.add_option("--las-classes", options.lasClasses,
+                     "LAS/LAZ output: class codes for the classification field, NAME=CODE,... "
+                     "(default scatter=5,linear=14,surface=2,unknown=1 and the ASPRS codes of "
+                     "the Oakland classes)");
+  command.add_option("--crs", options.crs,
+                     "LAS/LAZ output: coordinate reference system, EPSG:N or WKT (text or a file)");
+}
+
+namespace {
+std::string crsSpec(const std::string& crs) {
+  std::ifstream file(crs);
+  if (crs.find('[') == std::string::npos && file) {
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  }
+  return crs;
+}
+bool writesLas(const std::string& path) {
+  const auto format = core::io::formatFromPath(path);
+  return format == core::io::CloudFormat::Las || format == core::io::CloudFormat::Laz;
+}
+}  // namespace
+
+void validateOutputOptions(const OutputOptions& options) {
+  if (!options.lasClasses.empty()) {
+    core::io::LasClassMap::parse(options.lasClasses);
+  }
+  if (!options.crs.empty()) {
+    core::PointCloud probe;
+    core::io::setCrs(probe, crsSpec(options.crs));
+  }
+}
+
+void writeOutputCloud(const std::string& path, core::PointCloud& cloud, const OutputOptions& options,
+                      const std::vector<std::string>& classNames, core::TaskContext& task) {
+  if (!options.crs.empty()) {
+    core::io::setCrs(cloud, crsSpec(options.crs));
+  }
+  const bool mapClasses = writesLas(path) && !classNames.empty() && cloud.findField("class") != nullptr;
+  if (mapClasses) {
+    const auto map = options.lasClasses.empty() ? core::io::LasClassMap::defaults()
+                                                : core::io::LasClassMap::parse(options.lasClasses);
+    core::io::classesToClassification(cloud, classNames, map);
+  }
+  if (!options.fields.empty()) {
+    // The classification field the classes were just mapped into stays, listed or not.
+    std::vector<std::string> keep;
+    if (mapClasses) {
+      keep.push_back("classification");
+    }
+    std::stringstream list(options.fields);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      if (name != "x" && name != "y" && name != "z" && !name.empty()) {
+        keep.push_back(name);
+      }
+    }
+    try {
+      cloud.keepOnlyFields(keep);
+    } catch (const std::invalid_argument& error) {
+      throw core::ParameterError(std::string("--fields: ") + error.what());
+    }
+  }
+  core::io::writeCloud(path, cloud, task);
 }
 
 core::CancelToken& cancelToken() {

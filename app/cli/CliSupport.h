@@ -62,6 +62,22 @@ core::io::ReadOptions readOptionsFrom(const CommonOptions& options);
 core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
                                     core::TaskContext& task);
 
+/// How a command writes its output cloud (cli.md: --fields, --las-classes, --crs).
+struct OutputOptions {
+  std::string fields;      ///< comma-separated field names to write (x, y, z always); "" = all
+  std::string lasClasses;  ///< NAME=CODE,... over the default ASPRS codes
+  std::string crs;         ///< EPSG:N, WKT text or a file holding WKT; "" = the input's
+};
+/// Adds --fields --las-classes --crs to a command that writes a cloud.
+void addWriteFlags(CLI::App& command, OutputOptions& options);
+/// Checks the output flags before any work (a bad --crs fails in a second, not after the run).
+void validateOutputOptions(const OutputOptions& options);
+/// Writes `cloud` to `path` as the flags say: the CRS set, classes (the "class" field, indices into
+/// classNames) into the LAS classification field when the output is LAS or LAZ, only the fields
+/// asked for (the others are removed from `cloud`). Throws ParameterError for an unknown field.
+void writeOutputCloud(const std::string& path, core::PointCloud& cloud, const OutputOptions& options,
+                      const std::vector<std::string>& classNames, core::TaskContext& task);
+
 /// The process-wide cancel token (set by SIGINT/SIGTERM).
 core::CancelToken& cancelToken();
 void installSignalHandlers();

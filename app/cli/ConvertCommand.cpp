@@ -14,6 +14,7 @@ struct ConvertArguments {
   std::string input;
   std::string output;
   CommonOptions common;
+  OutputOptions writing;
 };
 }  // namespace
 
@@ -22,24 +23,26 @@ CommandRunner addConvertCommand(CLI::App& cli) {
   CLI::App* command = cli.add_subcommand("convert", "Convert a cloud to another format");
   command->add_option("input", arguments->input, "Input cloud")->required();
   command->add_option("output", arguments->output,
-                      "Output cloud (.pcd .ply .las or text .xyz/.txt/.asc/.csv)")
+                      "Output cloud (.pcd .ply .las .laz or text .xyz/.txt/.asc/.csv)")
       ->required();
   addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   return [arguments]() {
     auto task = makeTask(arguments->common);
+    validateOutputOptions(arguments->writing);
     // Refuse an unwritable format before spending time on reading.
     const auto outputFormat = core::io::formatFromPath(arguments->output);
     if (!core::io::canWrite(outputFormat)) {
       throw core::IoError(arguments->output, "",
                           "writing " + std::string(core::io::formatName(outputFormat)) +
-                              " is not supported (write .pcd, .ply, .las or text)");
+                              " is not supported (write .pcd, .ply, .las, .laz or text)");
     }
     const auto start = std::chrono::steady_clock::now();
-    const auto result = readInputCloud(arguments->input, arguments->common, task);
+    auto result = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
     const auto writeStart = std::chrono::steady_clock::now();
-    core::io::writeCloud(arguments->output, result.cloud, task);
+    writeOutputCloud(arguments->output, result.cloud, arguments->writing, {}, task);
     const double writeSeconds = secondsSince(writeStart);
     if (arguments->common.json) {
       const nlohmann::json summary = {{"input", arguments->input},

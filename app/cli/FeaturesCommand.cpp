@@ -16,6 +16,7 @@ struct FeaturesArguments {
   std::string input;
   std::string output;
   CommonOptions common;
+  OutputOptions writing;
   AnalysisOptions analysis;
   int repeat = 1;
 };
@@ -28,6 +29,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   command->add_option("input", arguments->input, "Input cloud")->required();
   command->add_option("output", arguments->output, "Output cloud with the feature fields")->required();
   addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
   command
@@ -37,6 +39,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   return [arguments]() {
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     auto task = makeTask(arguments->common);
+    validateOutputOptions(arguments->writing);
     const auto start = std::chrono::steady_clock::now();
     auto read = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
@@ -58,7 +61,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     run.attachToPoints(read.cloud);
     const double attachSeconds = secondsSince(attachStart);
     const auto writeStart = std::chrono::steady_clock::now();
-    core::io::writeCloud(arguments->output, read.cloud, task);
+    writeOutputCloud(arguments->output, read.cloud, arguments->writing, {}, task);
     const double writeSeconds = secondsSince(writeStart);
     std::size_t withFeatures = 0;
     for (const auto& f : run.features()) {

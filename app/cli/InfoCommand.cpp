@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/CliSupport.h"
+#include "core/io/CoordinateSystem.h"
 #include "app/cli/Commands.h"
 
 namespace lidarscope::app {
@@ -41,6 +42,23 @@ nlohmann::json describe(const std::string& path, const core::io::ReadResult& res
       {"read_s", seconds},
       {"warnings", result.report.warnings},
   };
+  // LAS/LAZ: the coordinate reference system the file declares (null when none), and the records
+  // kept for writing again.
+  const auto format = result.report.format;
+  if (format == core::io::CloudFormat::Las || format == core::io::CloudFormat::Laz) {
+    const auto crs = cloud.las ? core::io::describeCrs(cloud.las->records) : std::nullopt;
+    entry["crs"] = crs ? nlohmann::json(*crs) : nlohmann::json(nullptr);
+    nlohmann::json records = nlohmann::json::array();
+    if (cloud.las) {
+      for (const auto& record : cloud.las->records) {
+        records.push_back({{"user_id", record.userId},
+                           {"record_id", record.recordId},
+                           {"bytes", record.data.size()},
+                           {"extended", record.extended}});
+      }
+    }
+    entry["las_records"] = records;
+  }
   if (cloud.sensorOrigin) {
     entry["sensor_origin"] = {cloud.sensorOrigin->x(), cloud.sensorOrigin->y(),
                               cloud.sensorOrigin->z()};
@@ -68,6 +86,10 @@ void printHuman(const nlohmann::json& entry) {
               low[2].get<double>(), high[2].get<double>());
   std::printf("  density  %.1f points/m^2 (XY bounding box)\n",
               entry["density_xy_per_m2"].get<double>());
+  if (entry.contains("crs")) {
+    std::printf("  crs      %s\n",
+                entry["crs"].is_null() ? "none declared" : entry["crs"].get<std::string>().c_str());
+  }
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct ScalesArguments {
   std::string output;
   std::string select = "mitra";
   CommonOptions common;
+  OutputOptions writing;
   ScaleOptions scale;
   std::vector<std::uint32_t> trace;
   std::string traceOutput;
@@ -47,6 +48,7 @@ CommandRunner addScalesCommand(CLI::App& cli) {
   command->add_option("--trace-out", arguments->traceOutput, "CSV of the traced iterations");
   addScaleFlags(*command, arguments->scale);
   addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   return [arguments]() {
     core::ScaleParameters parameters = scaleParametersFrom(
@@ -56,6 +58,7 @@ CommandRunner addScalesCommand(CLI::App& cli) {
       throw core::ParameterError("--trace needs --trace-out CSV");
     }
     auto task = makeTask(arguments->common);
+    validateOutputOptions(arguments->writing);
     const auto start = std::chrono::steady_clock::now();
     auto read = readInputCloud(arguments->input, arguments->common, task);
     if (!parameters.sensorOrigin && read.cloud.sensorOrigin) {
@@ -69,7 +72,7 @@ CommandRunner addScalesCommand(CLI::App& cli) {
     if (!arguments->traceOutput.empty()) {
       writeTraces(arguments->traceOutput, arguments->trace, result);
     }
-    core::io::writeCloud(arguments->output, read.cloud, task);
+    writeOutputCloud(arguments->output, read.cloud, arguments->writing, {}, task);
     std::vector<double> radii;
     std::vector<double> ks;
     for (const core::PointScale& s : result.scales) {

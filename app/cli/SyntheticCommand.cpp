@@ -16,6 +16,7 @@ struct SyntheticArguments {
   std::string output;
   core::SyntheticOptions options;
   CommonOptions common;
+  OutputOptions writing;
 };
 }  // namespace
 
@@ -34,11 +35,13 @@ CommandRunner addSyntheticCommand(CLI::App& cli) {
       ->check(CLI::Range(1.0, 1e6));
   command->add_option("--seed", arguments->options.seed, "Random seed (default 1)");
   addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
   return [arguments]() {
     arguments->options.shape = core::parseSyntheticShape(arguments->shape);
-    const core::PointCloud cloud = core::makeSyntheticSurface(arguments->options);
+    core::PointCloud cloud = core::makeSyntheticSurface(arguments->options);
     auto task = makeTask(arguments->common);
-    core::io::writeCloud(arguments->output, cloud, task);
+    validateOutputOptions(arguments->writing);
+    writeOutputCloud(arguments->output, cloud, arguments->writing, {}, task);
     if (arguments->common.json) {
       const nlohmann::json summary = {{"shape", arguments->shape}, {"points", cloud.size()},
                                       {"noise", arguments->options.noise},

@@ -1,5 +1,7 @@
 #include "core/cloud/PointCloud.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -82,6 +84,25 @@ const PointField& PointCloud::field(std::string_view name) const {
 
 PointField& PointCloud::field(std::string_view name) {
   return const_cast<PointField&>(static_cast<const PointCloud*>(this)->field(name));
+}
+
+void PointCloud::keepOnlyFields(const std::vector<std::string>& names) {
+  for (const auto& name : names) {
+    if (findField(name) == nullptr) {
+      std::string available;
+      for (const auto& field : m_fields) {
+        available += (available.empty() ? "" : ", ") + field.name();
+      }
+      throw std::invalid_argument("the cloud has no field '" + name + "' (it has " +
+                                  (available.empty() ? std::string("none") : available) + ")");
+    }
+  }
+  m_fields.erase(std::remove_if(m_fields.begin(), m_fields.end(),
+                                [&names](const PointField& field) {
+                                  return std::find(names.begin(), names.end(), field.name()) ==
+                                         names.end();
+                                }),
+                 m_fields.end());
 }
 
 bool PointCloud::removeField(std::string_view name) {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/cloud/LasMetadata.h"
 #include "core/cloud/PointField.h"
 
 namespace lidarscope::core {
@@ -77,6 +78,9 @@ class PointCloud {
   const PointField& field(std::string_view name) const;
   PointField& field(std::string_view name);
   bool removeField(std::string_view name);
+  /// Removes every field not named (x, y, z are not fields and always stay). Throws
+  /// std::invalid_argument naming a name the cloud lacks, and the fields it has.
+  void keepOnlyFields(const std::vector<std::string>& names);
   const std::vector<PointField>& fields() const noexcept { return m_fields; }
   std::vector<PointField>& fields() noexcept { return m_fields; }
 
@@ -94,6 +98,8 @@ class PointCloud {
   std::optional<Eigen::Vector3d> sensorOrigin;
   /// Quantisation of the LAS file this cloud came from, reused when writing LAS.
   std::optional<Quantization> quantization;
+  /// Records and point format of the LAS/LAZ file this cloud came from, kept when writing LAS/LAZ.
+  std::optional<LasMetadata> las;
 
   /// Same world coordinates bit for bit and identical fields (order included).
   bool sameContent(const PointCloud& other) const;

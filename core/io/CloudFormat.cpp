@@ -35,7 +35,7 @@ CloudFormat formatFromPath(const std::string& path) {
     return CloudFormat::Las;
   }
   if (endsWith(lower, ".laz")) {
-    throw IoError(path, "", "LAZ (compressed LAS) is not supported: decompress it to .las first");
+    return CloudFormat::Laz;
   }
   constexpr std::array<std::string_view, 6> kTextEndings{".xyz", ".txt", ".asc",
                                                          ".csv", ".pts", ".xyz_label_conf"};
@@ -45,7 +45,7 @@ CloudFormat formatFromPath(const std::string& path) {
     }
   }
   throw IoError(path, "",
-                "unknown point cloud format (supported: .pcd .ply .las .xyz .txt .asc .csv .pts "
+                "unknown point cloud format (supported: .pcd .ply .las .laz .xyz .txt .asc .csv .pts "
                 ".xyz_label_conf .bin .pcd.bin)");
 }
 
@@ -54,6 +54,7 @@ std::string_view formatName(CloudFormat format) noexcept {
     case CloudFormat::Pcd: return "pcd";
     case CloudFormat::Ply: return "ply";
     case CloudFormat::Las: return "las";
+    case CloudFormat::Laz: return "laz";
     case CloudFormat::Text: return "text";
     case CloudFormat::KittiBin: return "kitti-bin";
     case CloudFormat::NuScenesBin: return "nuscenes-bin";
@@ -63,7 +64,7 @@ std::string_view formatName(CloudFormat format) noexcept {
 
 bool canWrite(CloudFormat format) noexcept {
   return format == CloudFormat::Pcd || format == CloudFormat::Ply || format == CloudFormat::Las ||
-         format == CloudFormat::Text;
+         format == CloudFormat::Laz || format == CloudFormat::Text;
 }
 
 }  // namespace lidarscope::core::io

@@ -7,14 +7,13 @@
 
 namespace lidarscope::core::io {
 
-enum class CloudFormat { Pcd, Ply, Las, Text, KittiBin, NuScenesBin };
+enum class CloudFormat { Pcd, Ply, Las, Laz, Text, KittiBin, NuScenesBin };
 
-/// From the file name's ending (case-insensitive): .pcd .ply .las .xyz .txt .asc .csv .pts
-/// .xyz_label_conf .bin (KITTI) .pcd.bin (nuScenes). Throws IoError for anything else (.laz
-/// included, with the reason).
+/// From the file name's ending (case-insensitive): .pcd .ply .las .laz .xyz .txt .asc .csv .pts
+/// .xyz_label_conf .bin (KITTI) .pcd.bin (nuScenes). Throws IoError for anything else.
 CloudFormat formatFromPath(const std::string& path);
 std::string_view formatName(CloudFormat format) noexcept;
-/// Formats with a writer: PCD, PLY, LAS, text.
+/// Formats with a writer: PCD, PLY, LAS, LAZ, text.
 bool canWrite(CloudFormat format) noexcept;
 
 }  // namespace lidarscope::core::io

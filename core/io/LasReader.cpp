@@ -1,18 +1,26 @@
-// LAS 1.2-1.4 reader, uncompressed point formats 0-3 and 6-8, with scale/offset, classification
-// and extra-bytes fields (ASPRS LAS specification 1.4 R15). Written here: Debian 12 packages no
-// LAS library.
+// LAS 1.0-1.4 and LAZ reader, point formats 0-3 and 6-8, with scale/offset, classification and
+// extra-bytes fields (ASPRS LAS specification 1.4 R15; LAZ chunks decoded by core/io/laz). Written
+// here: Debian 12 packages no LAS or LAZ library.
 //
 // Fields produced: intensity (u16), return_number, number_of_returns, classification,
 // classification_flags (synthetic/key-point/withheld/overlap bits), user_data (u8), scan_angle
 // (f32, degrees), point_source_id (u16), time (f64, GPS time) when the format has it, rgb (u32
 // 0x00RRGGBB, 8 bits per channel; 16-bit colours are scaled down) and nir (u16) when present,
-// then one field per extra-bytes descriptor (scaled values become f64). Scanner channel, scan
-// direction and edge-of-flight-line bits are not kept.
+// then one field per extra-bytes descriptor (scaled values become f64). What else the records
+// hold is kept only where it is not all zero, so that writing LAS again reproduces the records:
+// red, green, blue (u16, the exact colour, when rgb * 257 is not it), scan_direction,
+// edge_of_flight_line and scanner_channel (u8). Every VLR and EVLR but those the writer makes
+// itself is kept in PointCloud::las.
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdio>
 
+#include "core/common/Parallel.h"
 #include "core/io/LasLayout.h"
 #include "core/io/ReaderSupport.h"
+#include "core/io/laz/LazPointData.h"
 
 namespace lidarscope::core::io::detail {
 
@@ -52,6 +60,67 @@ std::string fixedString(const unsigned char* at, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(at), length);
 }
 
+Eigen::Vector3d worldOf(const unsigned char* record, const Eigen::Vector3d& scale,
+                        const Eigen::Vector3d& offset) {
+  return {loadLittle<std::int32_t>(record) * scale.x() + offset.x(),
+          loadLittle<std::int32_t>(record + 4) * scale.y() + offset.y(),
+          loadLittle<std::int32_t>(record + 8) * scale.z() + offset.z()};
+}
+
+LasRecord keptRecord(const unsigned char* header, const std::string& userId,
+                     std::uint16_t recordId, const unsigned char* body, std::size_t length,
+                     bool extended) {
+  LasRecord record;
+  record.userId = userId;
+  record.recordId = recordId;
+  record.description = fixedString(header + (extended ? 28 : 22), 32);
+  record.data.assign(body, body + length);
+  record.extended = extended;
+  return record;
+}
+
+/// Records whose bytes describe this file's own layout, which a rewrite would make wrong.
+bool describesLayout(const std::string& userId) {
+  return userId == "copc" || userId == laz::LaszipVlr::kUserId;
+}
+
+/// LAS 1.4's extended records after the points (coordinate systems too large for a VLR, COPC's
+/// hierarchy, waveform data): kept like VLRs, but for those that describe the file's layout.
+void readExtendedRecords(const std::string& path, const unsigned char* data, std::size_t size,
+                         unsigned minor, std::size_t headerSize, std::size_t pointOffset,
+                         std::vector<LasRecord>& kept) {
+  if (minor < 4 || headerSize < las::kHeaderSize14) {
+    return;
+  }
+  const auto start = loadLittle<std::uint64_t>(data + las::kEvlrStart);
+  const auto count = loadLittle<std::uint32_t>(data + las::kEvlrCount);
+  if (count == 0 || start == 0) {
+    return;
+  }
+  constexpr std::size_t kEvlrHeaderSize = 60;
+  std::uint64_t at = start;
+  for (std::uint32_t e = 0; e < count; ++e) {
+    if (at < pointOffset || at > size || size - at < kEvlrHeaderSize) {
+      throw IoError(path, "byte " + std::to_string(at),
+                    "EVLR " + std::to_string(e) + " of " + std::to_string(count) +
+                        " lies outside the file of " + std::to_string(size) + " bytes");
+    }
+    const std::string userId = fixedString(data + at + 2, 16);
+    const auto recordId = loadLittle<std::uint16_t>(data + at + 18);
+    const auto length = loadLittle<std::uint64_t>(data + at + 20);
+    if (length > size - at - kEvlrHeaderSize) {
+      throw IoError(path, "byte " + std::to_string(at),
+                    "EVLR " + std::to_string(e) + " of " + std::to_string(length) +
+                        " bytes runs past the end of the file");
+    }
+    if (!describesLayout(userId)) {
+      kept.push_back(keptRecord(data + at, userId, recordId, data + at + kEvlrHeaderSize,
+                                static_cast<std::size_t>(length), true));
+    }
+    at += kEvlrHeaderSize + length;
+  }
+}
+
 }  // namespace
 
 PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task) {
@@ -83,14 +152,20 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
                                        " lies outside the file of " + std::to_string(size) +
                                        " bytes");
   }
-  if ((rawFormat & 0xC0U) != 0) {
-    throw IoError(path, "byte 104", "LAZ-compressed points (format bit 6/7 set) are not supported");
+  // LAZ sets bit 7 of the format (bit 6 alone or both: an old compression nobody writes now).
+  const bool compressed = (rawFormat & 0xC0U) == 0x80U;
+  if ((rawFormat & 0xC0U) != 0 && !compressed) {
+    throw IoError(path, "byte 104", "point format byte " + std::to_string(rawFormat) +
+                                        " marks an obsolete compression (only LAZ is supported)");
   }
-  const unsigned format = rawFormat;
+  const unsigned format = rawFormat & 0x3FU;
   const std::size_t base = las::baseRecordSize(format);
   if (base == 0) {
-    throw IoError(path, "byte 104", "point data format " + std::to_string(format) +
-                                        " is not supported (formats 0-3 and 6-8 are)");
+    throw IoError(path, "byte 104",
+                  "point data format " + std::to_string(format) +
+                      (format == 4 || format == 5 || format == 9 || format == 10
+                           ? " carries waveforms, which are not supported (formats 0-3 and 6-8 are)"
+                           : " is not supported (formats 0-3 and 6-8 are)"));
   }
   if (recordLength < base) {
     throw IoError(path, "byte 105", "point record length " + std::to_string(recordLength) +
@@ -113,9 +188,23 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
       throw IoError(path, "byte " + std::to_string(las::kScale + 8 * axis),
                     std::string("invalid ") + char('x' + axis) + " scale or offset");
     }
+    // Coordinates beyond 1e30 m are no place on Earth, and beyond a float's range (3.4e38) the
+    // cloud could not hold them: refused as such, not later dropped as non-finite.
+    const double reach = std::abs(scale[axis]) * 2147483648.0 + std::abs(offset[axis]);
+    if (!(reach <= 1e30)) {
+      char text[128];
+      std::snprintf(text, sizeof(text), "%c scale %g and offset %g reach %g m: coordinates out of range",
+                    'x' + axis, scale[axis], offset[axis], reach);
+      throw IoError(path, "byte " + std::to_string(las::kScale + 8 * axis), text);
+    }
   }
 
-  // Variable length records: extra-bytes descriptors and our own field list.
+  // Variable length records: extra-bytes descriptors, our own field list, LASzip's; the rest kept.
+  LasMetadata metadata;
+  metadata.pointFormat = format;
+  metadata.globalEncoding = loadLittle<std::uint16_t>(data + 6);
+  metadata.fileSourceId = loadLittle<std::uint16_t>(data + 4);
+  std::optional<laz::LaszipVlr> laszip;
   std::vector<ExtraBytesField> extras;
   std::optional<std::vector<std::string>> writtenFields;
   std::size_t vlrPos = headerSize;
@@ -182,23 +271,47 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
       for (auto word : splitWords(std::string_view(reinterpret_cast<const char*>(data + body), length))) {
         writtenFields->emplace_back(word);
       }
+    } else if (userId == laz::LaszipVlr::kUserId && recordId == laz::LaszipVlr::kRecordId) {
+      try {
+        laszip = laz::LaszipVlr::parse(data + body, length);
+      } catch (const std::runtime_error& error) {
+        throw IoError(path, "byte " + std::to_string(body), error.what());
+      }
+    } else if (!describesLayout(userId)) {
+      metadata.records.push_back(keptRecord(data + vlrPos, userId, recordId, data + body, length, false));
     }
     vlrPos = body + length;
   }
-  requireRecordsFit(path, count, recordLength, size - pointOffset, pointOffset, "the LAS header");
+  readExtendedRecords(path, data, size, minor, headerSize, pointOffset, metadata.records);
+  if (compressed && !laszip) {
+    throw IoError(path, "byte 104", "point format says LAZ but the file has no LASzip VLR");
+  }
+  if (!compressed) {
+    requireRecordsFit(path, count, recordLength, size - pointOffset, pointOffset, "the LAS header");
+  }
+  if (laszip) {
+    try {
+      laszip->requireSupported(format, recordLength);
+    } catch (const std::runtime_error& error) {
+      throw IoError(path, "LASzip VLR", error.what());
+    }
+  }
+  // LASzip compresses lidar 5-20 times; a header claiming over 1024 times the file's size in
+  // records is a lie that must not reach an allocation.
+  constexpr std::uint64_t kMaxCompression = 1024;
+  if (compressed && count > kMaxCompression * size / recordLength) {
+    throw IoError(path, "byte 107", "header declares " + std::to_string(count) + " points of " +
+                                        std::to_string(recordLength) + " bytes, more than a " +
+                                        describeBytes(size) + " LAZ file can hold");
+  }
 
   // Undescribed trailing bytes are kept as u8 columns as well.
   std::size_t described = base;
   for (const auto& extra : extras) {
     described = std::max(described, extra.offset + scalarSize(extra.type));
   }
-  constexpr std::size_t kMaxExtraColumns = 1024;
-  if (extras.size() + (recordLength - described) > kMaxExtraColumns) {
-    throw IoError(path, "byte " + std::to_string(las::kRecordLength),
-                  std::to_string(extras.size() + (recordLength - described)) +
-                      " extra-bytes columns per point exceed the limit of " +
-                      std::to_string(kMaxExtraColumns) + " (corrupt header?)");
-  }
+  requireFieldLimit(path, "byte " + std::to_string(las::kRecordLength),
+                    extras.size() + (recordLength - described), "extra-bytes columns");
   for (std::size_t b = described; b < recordLength; ++b) {
     extras.push_back({"extra_byte_" + std::to_string(b - base), ScalarType::UInt8, b});
   }
@@ -269,96 +382,157 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   PointField* rgb = las::hasRgb(format) ? column("rgb") : nullptr;
   PointField* nir = las::hasNir(format) ? column("nir") : nullptr;
 
-  // 16-bit colours are the norm; some writers store 8-bit values: scale down only if needed.
-  bool colourIs16Bit = false;
-  if (rgb != nullptr) {
-    for (std::uint64_t i = 0; i < count && !colourIs16Bit; ++i) {
-      const unsigned char* at = data + pointOffset + i * recordLength + las::rgbOffset(format);
-      for (int c = 0; c < 3; ++c) {
-        colourIs16Bit = colourIs16Bit || loadLittle<std::uint16_t>(at + 2 * c) > 255;
-      }
-    }
-  }
+  // The bits the fields above leave out, and the exact colour: kept below where not all zero.
+  std::vector<std::uint8_t> scanDirection(count), edgeOfFlightLine(count), scannerChannel(count);
+  std::vector<std::uint16_t> colour16(rgb != nullptr ? 3 * count : 0);
   const bool legacy = las::isLegacy(format);
-  for (std::uint64_t i = 0; i < count; ++i) {
-    const unsigned char* record = data + pointOffset + i * recordLength;
-    const Eigen::Vector3d world(loadLittle<std::int32_t>(record) * scale.x() + offset.x(),
-                                loadLittle<std::int32_t>(record + 4) * scale.y() + offset.y(),
-                                loadLittle<std::int32_t>(record + 8) * scale.z() + offset.z());
-    if (i == 0) {
-      cloud.setOrigin(PointCloud::chooseOrigin(world));
-    }
-    cloud.setWorldPoint(i, world);
-    const auto put8 = [i](PointField* field, unsigned value) {
-      if (field != nullptr) {
-        field->data<std::uint8_t>()[i] = static_cast<std::uint8_t>(value);
-      }
-    };
-    const auto put16 = [i](PointField* field, unsigned value) {
-      if (field != nullptr) {
-        field->data<std::uint16_t>()[i] = static_cast<std::uint16_t>(value);
-      }
-    };
-    put16(intensity, loadLittle<std::uint16_t>(record + 12));
-    float angle = 0;
-    if (legacy) {
-      const unsigned returns = record[14];
-      put8(returnNumber, returns & 0x07U);
-      put8(returnCount, (returns >> 3) & 0x07U);
-      put8(classification, record[15] & 0x1FU);
-      put8(classFlags, record[15] >> 5);
-      angle = static_cast<float>(static_cast<std::int8_t>(record[16]));
-      put8(userData, record[17]);
-      put16(sourceId, loadLittle<std::uint16_t>(record + 18));
-      if (gpsTime != nullptr) {
-        gpsTime->data<double>()[i] = loadLittle<double>(record + 20);
-      }
-    } else {
-      put8(returnNumber, record[14] & 0x0FU);
-      put8(returnCount, record[14] >> 4);
-      put8(classFlags, record[15] & 0x0FU);
-      put8(classification, record[16]);
-      put8(userData, record[17]);
-      angle = static_cast<float>(loadLittle<std::int16_t>(record + 18) * 0.006);
-      put16(sourceId, loadLittle<std::uint16_t>(record + 20));
-      if (gpsTime != nullptr) {
-        gpsTime->data<double>()[i] = loadLittle<double>(record + 22);
-      }
-    }
-    if (scanAngle != nullptr) {
-      scanAngle->data<float>()[i] = angle;
-    }
-    if (rgb != nullptr) {
-      const unsigned char* at = record + las::rgbOffset(format);
-      std::uint32_t packed = 0;
-      for (int c = 0; c < 3; ++c) {
-        unsigned value = loadLittle<std::uint16_t>(at + 2 * c);
-        value = colourIs16Bit ? value >> 8 : value;
-        packed |= (value & 0xFFU) << (16 - 8 * c);
-      }
-      rgb->data<std::uint32_t>()[i] = packed;
-    }
-    if (nir != nullptr) {
-      put16(nir, loadLittle<std::uint16_t>(record + 36));
-    }
-    for (const auto& extra : extras) {
-      PointField& field = cloud.fields()[extra.fieldIndex];
-      if (extra.scaled) {
-        const double raw = visitScalarType(extra.type, [&](auto tag) {
-          return static_cast<double>(loadLittle<decltype(tag)>(record + extra.offset));
-        });
-        field.data<double>()[i] = raw * extra.scale + extra.offsetValue;
+  // Records [first, first + n) into the cloud; runs on several workers at once (disjoint ranges).
+  const auto convert = [&](std::uint64_t first, const unsigned char* records, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first + k;
+      const unsigned char* record = records + k * recordLength;
+      cloud.setWorldPoint(i, worldOf(record, scale, offset));
+      const auto put8 = [i](PointField* field, unsigned value) {
+        if (field != nullptr) {
+          field->data<std::uint8_t>()[i] = static_cast<std::uint8_t>(value);
+        }
+      };
+      const auto put16 = [i](PointField* field, unsigned value) {
+        if (field != nullptr) {
+          field->data<std::uint16_t>()[i] = static_cast<std::uint16_t>(value);
+        }
+      };
+      put16(intensity, loadLittle<std::uint16_t>(record + 12));
+      float angle = 0;
+      if (legacy) {
+        const unsigned returns = record[14];
+        put8(returnNumber, returns & 0x07U);
+        put8(returnCount, (returns >> 3) & 0x07U);
+        scanDirection[i] = static_cast<std::uint8_t>((returns >> 6) & 1U);
+        edgeOfFlightLine[i] = static_cast<std::uint8_t>(returns >> 7);
+        put8(classification, record[15] & 0x1FU);
+        put8(classFlags, record[15] >> 5);
+        angle = static_cast<float>(static_cast<std::int8_t>(record[16]));
+        put8(userData, record[17]);
+        put16(sourceId, loadLittle<std::uint16_t>(record + 18));
+        if (gpsTime != nullptr) {
+          gpsTime->data<double>()[i] = loadLittle<double>(record + 20);
+        }
       } else {
-        std::memcpy(field.bytes() + i * field.elementSize(), record + extra.offset,
-                    field.elementSize());
+        put8(returnNumber, record[14] & 0x0FU);
+        put8(returnCount, record[14] >> 4);
+        put8(classFlags, record[15] & 0x0FU);
+        scannerChannel[i] = static_cast<std::uint8_t>((record[15] >> 4) & 3U);
+        scanDirection[i] = static_cast<std::uint8_t>((record[15] >> 6) & 1U);
+        edgeOfFlightLine[i] = static_cast<std::uint8_t>(record[15] >> 7);
+        put8(classification, record[16]);
+        put8(userData, record[17]);
+        angle = static_cast<float>(loadLittle<std::int16_t>(record + 18) * 0.006);
+        put16(sourceId, loadLittle<std::uint16_t>(record + 20));
+        if (gpsTime != nullptr) {
+          gpsTime->data<double>()[i] = loadLittle<double>(record + 22);
+        }
+      }
+      if (scanAngle != nullptr) {
+        scanAngle->data<float>()[i] = angle;
+      }
+      if (rgb != nullptr) {
+        std::memcpy(&colour16[3 * i], record + las::rgbOffset(format), 6);
+      }
+      if (nir != nullptr) {
+        put16(nir, loadLittle<std::uint16_t>(record + 36));
+      }
+      for (const auto& extra : extras) {
+        PointField& field = cloud.fields()[extra.fieldIndex];
+        if (extra.scaled) {
+          const double raw = visitScalarType(extra.type, [&](auto tag) {
+            return static_cast<double>(loadLittle<decltype(tag)>(record + extra.offset));
+          });
+          field.data<double>()[i] = raw * extra.scale + extra.offsetValue;
+        } else {
+          std::memcpy(field.bytes() + i * field.elementSize(), record + extra.offset,
+                      field.elementSize());
+        }
       }
     }
-    recordProgress(task, i, count, "read");
+  };
+
+  if (!compressed) {
+    const unsigned char* records = data + pointOffset;
+    if (count > 0) {
+      cloud.setOrigin(PointCloud::chooseOrigin(worldOf(records, scale, offset)));
+    }
+    constexpr std::size_t kGrain = 1 << 16;
+    std::atomic<std::size_t> done{0};
+    parallelChunks(count, kGrain, 0, [&](std::size_t begin, std::size_t end) {
+      task.checkCancelled();
+      convert(begin, records + begin * recordLength, end - begin);
+      const std::size_t total = done += end - begin;
+      task.reportProgress(static_cast<double>(total) / static_cast<double>(count), "read");
+    });
+  } else {
+    try {
+      const laz::PointDataLayout layout =
+          laz::locateChunks(data, size, pointOffset, count, *laszip, report.warnings);
+      if (count > 0) {
+        // Every chunk starts with a raw point: the first one fixes the origin before the workers.
+        const std::uint64_t first = layout.chunks.front().offset;
+        if (first > size || size - first < recordLength) {
+          throw laz::CorruptChunk("the first chunk starts past the file's end",
+                                  "byte " + std::to_string(first));
+        }
+        cloud.setOrigin(PointCloud::chooseOrigin(worldOf(data + first, scale, offset)));
+      }
+      laz::decodeChunks(data, size, layout, *laszip, 0, task, convert);
+    } catch (const laz::CorruptChunk& error) {
+      throw IoError(path, error.position(), error.what());
+    }
   }
+
+  // Colour: 8 bits per channel in rgb; the exact 16-bit values too where rgb * 257 is not them.
+  if (rgb != nullptr) {
+    // 16-bit colours are the norm; some writers store 8-bit values: scale down only if needed.
+    const bool colourIs16Bit =
+        std::any_of(colour16.begin(), colour16.end(), [](std::uint16_t v) { return v > 255; });
+    bool exact = true;
+    auto* packed = rgb->data<std::uint32_t>();
+    for (std::size_t i = 0; i < count; ++i) {
+      std::uint32_t value = 0;
+      for (int c = 0; c < 3; ++c) {
+        const unsigned channel = colour16[3 * i + c];
+        const unsigned byte = colourIs16Bit ? channel >> 8 : channel;
+        exact = exact && byte * 257U == channel;
+        value |= (byte & 0xFFU) << (16 - 8 * c);
+      }
+      packed[i] = value;
+    }
+    if (!exact) {
+      for (int c = 0; c < 3; ++c) {
+        const char* name = c == 0 ? "red" : c == 1 ? "green" : "blue";
+        if (cloud.findField(name) == nullptr) {
+          auto* values = cloud.addField(name, ScalarType::UInt16).data<std::uint16_t>();
+          for (std::size_t i = 0; i < count; ++i) {
+            values[i] = colour16[3 * i + c];
+          }
+        }
+      }
+    }
+  }
+  const auto keepIfUsed = [&](const char* name, const std::vector<std::uint8_t>& values) {
+    if (cloud.findField(name) == nullptr &&
+        std::any_of(values.begin(), values.end(), [](std::uint8_t v) { return v != 0; })) {
+      std::memcpy(cloud.addField(name, ScalarType::UInt8).data<std::uint8_t>(), values.data(),
+                  values.size());
+    }
+  };
+  keepIfUsed("scan_direction", scanDirection);
+  keepIfUsed("edge_of_flight_line", edgeOfFlightLine);
+  keepIfUsed("scanner_channel", scannerChannel);
   Quantization quantization;
   quantization.scale = scale;
   quantization.offset = offset;
   cloud.quantization = quantization;
+  cloud.las = std::move(metadata);
   if (count == 0) {
     report.warnings.push_back("LAS header declares no points");
   }

@@ -8,7 +8,11 @@ namespace lidarscope::core::io::detail {
 std::string describeBytes(std::uint64_t bytes) {
   char text[32];
   const double value = static_cast<double>(bytes);
-  if (bytes >= (1ULL << 30)) {
+  if (bytes >= (1ULL << 50)) {
+    std::snprintf(text, sizeof(text), "%.1f PB", value / double(1ULL << 50));
+  } else if (bytes >= (1ULL << 40)) {
+    std::snprintf(text, sizeof(text), "%.1f TB", value / double(1ULL << 40));
+  } else if (bytes >= (1ULL << 30)) {
     std::snprintf(text, sizeof(text), "%.1f GB", value / double(1ULL << 30));
   } else if (bytes >= (1ULL << 20)) {
     std::snprintf(text, sizeof(text), "%.1f MB", value / double(1ULL << 20));
@@ -33,6 +37,15 @@ void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint
                       " points of " + std::to_string(recordBytes) + " bytes (" +
                       describeBytes(need) + ") but only " + describeBytes(available) +
                       " follow byte " + std::to_string(offset));
+  }
+}
+
+void requireFieldLimit(const std::string& path, const std::string& position, std::size_t fields,
+                       std::string_view what) {
+  if (fields > kMaxFields) {
+    throw IoError(path, position, std::to_string(fields) + " " + std::string(what) +
+                                      " exceed the limit of " + std::to_string(kMaxFields) +
+                                      " fields per point");
   }
 }
 

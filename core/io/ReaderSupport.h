@@ -11,30 +11,27 @@
 #include "core/common/Error.h"
 #include "core/common/TaskContext.h"
 #include "core/io/CloudIo.h"
+#include "core/io/LittleEndian.h"
 #include "core/io/MappedFile.h"
 
 namespace lidarscope::core::io::detail {
 
 static_assert(sizeof(float) == 4 && sizeof(double) == 8, "IEEE 754 floats expected");
 
-/// Little-endian load from an unaligned address (the host is little-endian x86-64 / arm64).
-template <typename T>
-inline T loadLittle(const unsigned char* at) {
-  T value;
-  std::memcpy(&value, at, sizeof(T));
-  return value;
-}
-
-template <typename T>
-inline void storeLittle(std::vector<unsigned char>& out, T value) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
-  out.insert(out.end(), bytes, bytes + sizeof(T));
-}
+using io::loadLittle;
+using io::storeLittle;
 
 /// Throws IoError unless `records` records of `recordBytes` fit in `available` bytes starting at
 /// byte `offset`. Runs before any allocation, so a header claiming 10 GB costs nothing.
 void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint64_t recordBytes,
                        std::uint64_t available, std::uint64_t offset, std::string_view what);
+
+/// The most fields a reader gives a cloud: more is a corrupt or hostile header, and each field is
+/// a column of the whole cloud.
+constexpr std::size_t kMaxFields = 1024;
+/// Throws IoError at `position` when a file declares more than kMaxFields fields.
+void requireFieldLimit(const std::string& path, const std::string& position, std::size_t fields,
+                       std::string_view what);
 
 /// Splits text on spaces and tabs (and commas when commaToo).
 std::vector<std::string_view> splitWords(std::string_view line, bool commaToo = false);
@@ -72,6 +69,7 @@ PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport&
 void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& task);
 void writePly(const std::string& path, const PointCloud& cloud, TaskContext& task);
 void writeText(const std::string& path, const PointCloud& cloud, TaskContext& task);
-void writeLas(const std::string& path, const PointCloud& cloud, TaskContext& task);
+/// LAS, or LAZ when compressed (the same records in LASzip chunks).
+void writeLas(const std::string& path, const PointCloud& cloud, bool compressed, TaskContext& task);
 
 }  // namespace lidarscope::core::io::detail

@@ -73,3 +73,24 @@ TEST(PointCloud, SetFromDoubleSaturatesIntegers) {
 
 }  // namespace
 }  // namespace lidarscope::core
+
+namespace lidarscope::core {
+namespace {
+
+TEST(PointCloud, KeepOnlyFieldsKeepsTheNamedAndRefusesAnUnknownNameChangingNothing) {
+  PointCloud cloud;
+  cloud.resize(3);
+  cloud.addField("a", ScalarType::UInt8);
+  cloud.addField("b", ScalarType::Float32);
+  cloud.addField("c", ScalarType::Int32);
+  EXPECT_THROW(cloud.keepOnlyFields({"a", "nope"}), std::invalid_argument);
+  EXPECT_EQ(cloud.fields().size(), 3U);
+  cloud.keepOnlyFields({"c", "a"});
+  ASSERT_EQ(cloud.fields().size(), 2U);
+  EXPECT_EQ(cloud.fields()[0].name(), "a");
+  EXPECT_EQ(cloud.fields()[1].name(), "c");
+  EXPECT_EQ(cloud.size(), 3U);
+}
+
+}  // namespace
+}  // namespace lidarscope::core

@@ -147,8 +147,23 @@ TEST(Cli, DroppedNonFinitePointsAreReportedByEveryReadingCommand) {
 
 TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
   const CliRun radius = runCli("features --radius -1 /nonexistent.pcd /tmp/x.ply");
-  EXPECT_EQ(radius.exitCode, 1);
-  EXPECT_NE(radius.err.find("support radius must be a positive number"), std::string::npos) << radius.err;
+  EXPECT_EQ(radius.exitCode, 2);
+  EXPECT_NE(radius.err.find("--radius: must be a number > 0"), std::string::npos) << radius.err;
+  for (const char* option : {"--radius 0", "--voxel 0", "--min-support -5"}) {
+    const CliRun bad = runCli(std::string("features ") + option + " /nonexistent.pcd /tmp/x.ply");
+    EXPECT_EQ(bad.exitCode, 2) << option;
+    EXPECT_NE(bad.err.find(std::string(option).substr(0, std::string(option).find(' '))),
+              std::string::npos) << bad.err;
+  }
+  // A radius too large for the voxel grid is refused at every size (3e9 once wrapped to k = 3),
+  // and one under half a voxel too, each before the input is read.
+  for (const char* huge : {"2.2e8", "3e9", "1e10", "1e300"}) {
+    const CliRun bad = runCli(std::string("features --radius ") + huge + " /nonexistent.pcd /tmp/x.ply");
+    EXPECT_EQ(bad.exitCode, 1) << huge;
+    EXPECT_NE(bad.err.find("at most 127 voxels"), std::string::npos) << bad.err;
+  }
+  const CliRun tiny = runCli("features --radius 1e-9 /nonexistent.pcd /tmp/x.ply");
+  EXPECT_NE(tiny.err.find("under half a voxel"), std::string::npos) << tiny.err;
   const CliRun method = runCli("features --method quick a.pcd b.ply");
   EXPECT_NE(method.exitCode, 0);
   const CliRun spherical = runCli("features --spherical --method fast a.pcd b.ply");
@@ -550,6 +565,83 @@ TEST(Cli, PlaybackFrameByFrameTimesEachFrame) {
   EXPECT_GT(summary["voxels"].get<int>(), 0);
   EXPECT_LE(summary["frame_ms_median"].get<double>(), summary["frame_ms_max"].get<double>());
   EXPECT_LE(summary["late_frames"].get<int>(), 2);
+}
+
+TEST(Cli, CrsOfTheLaspyFilesSurvivesEveryCommandThatWritesLasOrLaz) {
+  const std::string autzen = lidarscope::test::sharedFile("las/laspy_autzen_geo_proj.las");
+  const std::string nebraska =
+      lidarscope::test::sharedFile("las/laspy_file_with_both_wkt_and_geotiff_vlrs.las");
+  LIDARSCOPE_REQUIRE_SHARED(nebraska);
+  const std::string dir = lidarscope::test::makeTempDir();
+  const auto crsOf = [](const std::string& path) {
+    const CliRun run = runCli("info --json " + path);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    return nlohmann::json::parse(run.out)["files"][0]["crs"];
+  };
+  EXPECT_EQ(crsOf(autzen), "EPSG:2994");   // the WKT's own authority
+  EXPECT_EQ(crsOf(nebraska), "EPSG:32104");  // WKT without one: the GeoTIFF projected key
+  for (const std::string& source : {autzen, nebraska}) {
+    const auto expected = lidarscope::core::io::readCloud(source).cloud.las->records;
+    const std::pair<std::string, std::string> commands[] = {
+        {"convert " + source + " " + dir + "/c.laz", dir + "/c.laz"},
+        {"convert " + dir + "/c.laz " + dir + "/c.las", dir + "/c.las"},
+        {"features " + source + " " + dir + "/f.laz --radius 2 --voxel 0.5", dir + "/f.laz"},
+        {"classify " + source + " " + dir + "/k.las --thresholds 0.6,0.4 --radius 2 --voxel 0.5",
+         dir + "/k.las"},
+    };
+    for (const auto& [command, out] : commands) {
+      SCOPED_TRACE(command);
+      const CliRun run = runCli(command);
+      ASSERT_EQ(run.exitCode, 0) << run.err;
+      const auto written = lidarscope::core::io::readCloud(out).cloud;
+      ASSERT_TRUE(written.las.has_value());
+      for (const auto& record : expected) {
+        EXPECT_NE(std::find(written.las->records.begin(), written.las->records.end(), record),
+                  written.las->records.end())
+            << record.userId << " " << record.recordId << " lost";
+      }
+    }
+  }
+}
+
+TEST(Cli, ClassesGoIntoTheLasClassificationFieldByAMapping) {
+  const std::string sample = std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  const std::string dir = lidarscope::test::makeTempDir();
+  ASSERT_EQ(runCli("classify " + sample + " " + dir + "/a.laz").exitCode, 0);
+  const CliRun mapped = runCli("classify " + sample + " " + dir + "/b.las --las-classes scatter=3,surface=40 "
+                               "--fields class");
+  ASSERT_EQ(mapped.exitCode, 0) << mapped.err;
+  const auto a = lidarscope::core::io::readCloud(dir + "/a.laz").cloud;
+  const auto b = lidarscope::core::io::readCloud(dir + "/b.las").cloud;
+  ASSERT_EQ(b.fields().size(), 2U) << "the field asked for and the classification it was mapped into";
+  const auto* classA = a.field("class").data<std::uint8_t>();
+  const auto* codeA = a.field("classification").data<std::uint8_t>();
+  const auto* codeB = b.field("classification").data<std::uint8_t>();
+  // The bundled model's classes: 0 scatter, 1 linear, 2 surface.
+  const std::uint8_t defaults[] = {5, 14, 2};
+  const std::uint8_t custom[] = {3, 14, 40};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const unsigned c = classA[i];
+    ASSERT_EQ(codeA[i], c < 3 ? defaults[c] : 1) << "point " << i;
+    ASSERT_EQ(codeB[i], c < 3 ? custom[c] : 1) << "point " << i;
+  }
+  // The lookup VLR names the codes.
+  const auto lookup = std::find_if(a.las->records.begin(), a.las->records.end(),
+                                   [](const auto& r) { return r.userId == "LASF_Spec" && r.recordId == 0; });
+  ASSERT_NE(lookup, a.las->records.end());
+  const std::string names(lookup->data.begin(), lookup->data.end());
+  EXPECT_NE(names.find("scatter"), std::string::npos);
+  EXPECT_NE(names.find("linear"), std::string::npos);
+  // Bad flags name the option before any work.
+  EXPECT_NE(runCli("classify " + sample + " " + dir + "/c.las --las-classes scatter").err.find("--las-classes"),
+            std::string::npos);
+  EXPECT_NE(runCli("convert " + sample + " " + dir + "/c.las --fields nope").err.find("--fields"),
+            std::string::npos);
+  EXPECT_NE(runCli("convert " + sample + " " + dir + "/c.las --crs EPSG:0").err.find("--crs"),
+            std::string::npos);
+  ASSERT_EQ(runCli("convert " + sample + " " + dir + "/d.laz --crs EPSG:32617").exitCode, 0);
+  const CliRun info = runCli("info --json " + dir + "/d.laz");
+  EXPECT_EQ(nlohmann::json::parse(info.out)["files"][0]["crs"], "EPSG:32617");
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "tests/support/TestData.h"
 
+#include <fstream>
+#include <iterator>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +44,11 @@ std::vector<std::string> oaklandBlocks() {
 
 std::string fixture(const std::string& relative) {
   return (fs::path(LIDARSCOPE_TEST_DATA_DIR) / relative).string();
+}
+
+std::vector<unsigned char> readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string makeTempDir() {

@@ -15,6 +15,8 @@ std::string sharedFile(const std::string& relative);
 std::vector<std::string> oaklandBlocks();
 /// tests/data/<relative>.
 std::string fixture(const std::string& relative);
+/// A file's bytes ("" contents when it cannot be read).
+std::vector<unsigned char> readFileBytes(const std::string& path);
 /// A fresh empty directory under the system temp dir, unique per call.
 std::string makeTempDir();
 

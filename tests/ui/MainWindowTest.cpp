@@ -23,6 +23,7 @@
 #include "core/classify/MixtureClassifier.h"
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
+#include "core/io/LasClasses.h"
 #include "core/ndt/NdtOctree.h"
 #include "core/scale/ScaleSelection.h"
 #include "tests/support/SyntheticClouds.h"
@@ -321,6 +322,20 @@ TEST(MainWindow, ExportsFieldsAndScreenshots) {
   const core::PointCloud exported = core::io::readCloud(dir + "/labelled.pcd").cloud;
   for (const char* field : {"class", "confidence", "component", "planarity"}) {
     EXPECT_NE(exported.findField(field), nullptr) << field;
+  }
+  // LAZ with a choice of fields: the classes also land in the LAS classification field.
+  ExportChoices some;
+  some.fields = QStringList{QStringLiteral("class"), QStringLiteral("confidence")};
+  window.exportCloud(QString::fromStdString(dir + "/labelled.laz"), some);
+  const core::PointCloud laz = core::io::readCloud(dir + "/labelled.laz").cloud;
+  ASSERT_EQ(laz.size(), exported.size());
+  ASSERT_EQ(laz.fields().size(), 3U) << "class, confidence and classification";
+  const auto* classes = laz.field("class").data<std::uint8_t>();
+  const auto* codes = laz.field("classification").data<std::uint8_t>();
+  const auto& names = window.analysis()->classes.names;
+  const auto map = core::io::LasClassMap::defaults();
+  for (std::size_t i = 0; i < laz.size(); ++i) {
+    ASSERT_EQ(codes[i], classes[i] < names.size() ? map.codeFor(names[classes[i]]) : map.codeFor("unknown"));
   }
   window.saveScreenshot(QString::fromStdString(dir + "/shot.png"), 640, 360);
   const RgbImage shot = readPng(dir + "/shot.png");
