@@ -41,6 +41,10 @@ GaussianMixture mixtureFromJson(const nlohmann::json& json, std::size_t dimensio
   for (const auto& item : json) {
     MixtureComponent c;
     c.weight = item.at("weight").get<double>();
+    if (!(c.weight > 0.0) || !std::isfinite(c.weight)) {
+      throw std::runtime_error("component " + std::to_string(components.size() + 1) + ": weight " +
+                               std::to_string(c.weight) + " must be a number > 0");
+    }
     const auto mean = item.at("mean").get<std::vector<double>>();
     const auto covariance = item.at("covariance").get<std::vector<std::vector<double>>>();
     if (mean.size() != dimension || covariance.size() != dimension) {
@@ -55,6 +59,12 @@ GaussianMixture mixtureFromJson(const nlohmann::json& json, std::size_t dimensio
       for (std::size_t col = 0; col < dimension; ++col) {
         c.covariance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(col)) = covariance[r][col];
       }
+    }
+    // A covariance is symmetric; one that is not was edited or corrupted.
+    const double scale = c.covariance.cwiseAbs().maxCoeff();
+    if (!((c.covariance - c.covariance.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
+      throw std::runtime_error("component " + std::to_string(components.size() + 1) +
+                               ": the covariance is not symmetric");
     }
     components.push_back(std::move(c));
   }
@@ -99,6 +109,8 @@ MixtureModel MixtureModel::load(const std::string& path) {
     json = nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::parse_error& error) {
     throw IoError(path, "byte " + std::to_string(error.byte), "not a JSON model file");
+  } catch (const nlohmann::json::exception&) {
+    throw IoError(path, "", "a number in the model is out of range (beyond a double)");
   }
   try {
     if (!json.is_object() || json.value("format", "") != kFormat) {
@@ -112,8 +124,21 @@ MixtureModel MixtureModel::load(const std::string& path) {
     MixtureModel model;
     model.features = json.at("features").get<std::vector<std::string>>();
     ModelFeatures check(model.features);  // unknown names throw ParameterError
+    for (std::size_t f = 0; f < model.features.size(); ++f) {
+      for (std::size_t g = 0; g < f; ++g) {
+        if (model.features[f] == model.features[g]) {
+          throw std::runtime_error("feature \"" + model.features[f] + "\" is listed twice");
+        }
+      }
+    }
     model.voxelSize = json.at("voxel").get<double>();
     model.supportRadius = json.at("radius").get<double>();
+    if (!(model.voxelSize > 0.0) || !std::isfinite(model.voxelSize) || !(model.supportRadius > 0.0) ||
+        !std::isfinite(model.supportRadius)) {
+      throw std::runtime_error("the model's voxel (" + std::to_string(model.voxelSize) +
+                               " m) and radius (" + std::to_string(model.supportRadius) +
+                               " m) must be positive");
+    }
     model.minSupportPoints = json.at("min_support").get<int>();
     model.trainingSamples = json.value("training_samples", std::size_t{0});
     if (json.contains("scale_selection")) {
@@ -132,9 +157,22 @@ MixtureModel MixtureModel::load(const std::string& path) {
     }
     model.usePriors = decision == "map";
     for (const auto& item : json.at("classes")) {
-      model.classNames.push_back(item.at("name").get<std::string>());
-      model.priors.push_back(item.at("prior").get<double>());
-      model.mixtures.push_back(mixtureFromJson(item.at("components"), model.features.size()));
+      const std::string name = item.at("name").get<std::string>();
+      if (std::find(model.classNames.begin(), model.classNames.end(), name) != model.classNames.end()) {
+        throw std::runtime_error("class \"" + name + "\" appears twice");
+      }
+      const double prior = item.at("prior").get<double>();
+      if (!(prior >= 0.0) || !std::isfinite(prior)) {
+        throw std::runtime_error("class \"" + name + "\": prior " + std::to_string(prior) +
+                                 " must be a number >= 0");
+      }
+      model.classNames.push_back(name);
+      model.priors.push_back(prior);
+      try {
+        model.mixtures.push_back(mixtureFromJson(item.at("components"), model.features.size()));
+      } catch (const std::exception& error) {
+        throw std::runtime_error("class \"" + name + "\": " + error.what());
+      }
     }
     if (model.features.size() > static_cast<std::size_t>(GaussianMixture::kMaxDimension)) {
       throw std::runtime_error("more than " + std::to_string(GaussianMixture::kMaxDimension) + " features");

@@ -1,6 +1,9 @@
 #include "core/cloud/ScalarType.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace lidarscope::core {
@@ -48,6 +51,19 @@ std::optional<ScalarType> scalarFromName(std::string_view name) noexcept {
     }
   }
   return std::nullopt;
+}
+
+bool fitsScalar(ScalarType type, double value) noexcept {
+  return visitScalarType(type, [value](auto tag) {
+    using T = decltype(tag);
+    if constexpr (std::is_floating_point_v<T>) {
+      return true;
+    } else {
+      return value == std::floor(value) &&
+             value >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
+             value <= static_cast<double>(std::numeric_limits<T>::max());
+    }
+  });
 }
 
 }  // namespace lidarscope::core

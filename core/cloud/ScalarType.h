@@ -25,6 +25,8 @@ enum class ScalarType : std::uint8_t {
 /// Bytes one element occupies.
 std::size_t scalarSize(ScalarType type) noexcept;
 bool isFloatingPoint(ScalarType type) noexcept;
+/// True when value is an integer within type's range (always true for floating-point types).
+bool fitsScalar(ScalarType type, double value) noexcept;
 bool isSigned(ScalarType type) noexcept;
 /// Short stable name used in file headers we write ("u8", "i32", "f64", ...).
 std::string_view scalarName(ScalarType type) noexcept;

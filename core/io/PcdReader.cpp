@@ -33,6 +33,7 @@ struct PcdHeader {
   std::vector<PcdElement> elements;
   std::uint64_t width = 0;
   std::uint64_t height = 1;
+  bool hasWidth = false;
   std::optional<std::uint64_t> points;
   std::string data;
   std::optional<Eigen::Vector3d> viewpoint;
@@ -115,6 +116,7 @@ PcdHeader parseHeader(const MappedFile& file) {
       continue;
     }
     if (keyword == "FIELDS" || keyword == "COLUMNS") {
+      requireFieldLimit(path, at, words.size() - 1, "FIELDS");
       for (std::size_t i = 1; i < words.size(); ++i) {
         names.emplace_back(words[i]);
       }
@@ -143,6 +145,7 @@ PcdHeader parseHeader(const MappedFile& file) {
       }
     } else if (keyword == "WIDTH") {
       header.width = parseCount(path, lineNumber, words.size() > 1 ? words[1] : "", "WIDTH");
+      header.hasWidth = true;
     } else if (keyword == "HEIGHT") {
       header.height = parseCount(path, lineNumber, words.size() > 1 ? words[1] : "", "HEIGHT");
     } else if (keyword == "POINTS") {
@@ -186,10 +189,14 @@ PcdHeader parseHeader(const MappedFile& file) {
                       std::to_string(sizes.size()) + " SIZE, " + std::to_string(types.size()) +
                       " TYPE and " + std::to_string(counts.size()) + " COUNT entries");
   }
-  const std::uint64_t declared = header.width * header.height;
+  std::uint64_t declared = 0;
+  if (__builtin_mul_overflow(header.width, header.height, &declared)) {
+    throw IoError(path, at, "WIDTH x HEIGHT = " + std::to_string(header.width) + " x " +
+                                std::to_string(header.height) + " does not fit 64 bits");
+  }
   if (!header.points) {
     header.points = declared;
-  } else if (header.width != 0 && *header.points != declared) {
+  } else if (header.hasWidth && *header.points != declared) {
     throw IoError(path, at,
                   "header POINTS " + std::to_string(*header.points) + " disagrees with WIDTH x HEIGHT = " +
                       std::to_string(declared));
@@ -406,6 +413,13 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
       throw IoError(path, at,
                     "truncated: compressed block of " + std::to_string(compressedSize) +
                         " bytes, only " + std::to_string(available - 8) + " present");
+    }
+    // Checked before allocating: LZF cannot unpack more than 88 bytes per byte.
+    if (uncompressedSize > kLzfMaxExpansion * std::uint64_t{compressedSize}) {
+      throw IoError(path, at,
+                    "binary_compressed block of " + std::to_string(compressedSize) +
+                        " bytes claims to unpack to " + std::to_string(uncompressedSize) +
+                        ", more than LZF's 88-fold expansion allows");
     }
     std::vector<unsigned char> unpacked(uncompressedSize);
     if (!lzfDecompress(file.data() + header.dataOffset + 8, compressedSize, unpacked.data(),

@@ -195,6 +195,7 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
         throw IoError(path, at, "malformed property line");
       }
       elements.back().properties.push_back(std::move(property));
+      requireFieldLimit(path, at, elements.back().properties.size(), "properties");
     } else {
       throw IoError(path, at, "unexpected PLY header line '" + std::string(words[0]) + "'");
     }
@@ -322,6 +323,13 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
           if (result.ec != std::errc() || result.ptr != words[w].data() + words[w].size()) {
             throw IoError(path, at + ", column " + std::to_string(w + 1),
                           "'" + std::string(words[w]) + "' is not a number");
+          }
+          const ScalarType type = vertex.properties[p].type;
+          if (!isFloatingPoint(type) && !fitsScalar(type, value)) {
+            throw IoError(path, at + ", column " + std::to_string(w + 1),
+                          std::string(words[w]) + " does not fit the " +
+                              std::string(scalarName(type)) + " property '" +
+                              vertex.properties[p].name + "'");
           }
           values[p] = value;
         }

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
+#include <type_traits>
 
 #include "core/io/ReaderSupport.h"
 
@@ -22,10 +25,32 @@ struct TextColumn {
   std::optional<ScalarType> type;  // from our typed header; else chosen by name
 };
 
+/// The word as a number, as strtod reads it: a leading '+' allowed, values too small for the type
+/// underflow to zero or a subnormal and too large ones become infinite (then dropped as
+/// non-finite coordinates), where from_chars refuses all three.
+template <typename T>
+bool parseNumber(std::string_view word, T& value) {
+  const char* begin = word.data();
+  const char* end = begin + word.size();
+  if (begin != end && *begin == '+' && begin + 1 != end && begin[1] != '-' && begin[1] != '+') {
+    ++begin;
+  }
+  const auto result = std::from_chars(begin, end, value);
+  if (result.ptr != end) {
+    return false;
+  }
+  if (result.ec == std::errc::result_out_of_range) {
+    const std::string copy(begin, end);
+    value = std::is_same_v<T, float> ? static_cast<T>(std::strtof(copy.c_str(), nullptr))
+                                     : static_cast<T>(std::strtod(copy.c_str(), nullptr));
+    return true;
+  }
+  return result.ec == std::errc();
+}
+
 bool isNumber(std::string_view word) {
   double value = 0;
-  const auto result = std::from_chars(word.data(), word.data() + word.size(), value);
-  return result.ec == std::errc() && result.ptr == word.data() + word.size();
+  return parseNumber(word, value);
 }
 
 ScalarType defaultTypeFor(const std::string& name) {
@@ -77,14 +102,21 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
   }
   bool namesFromFile = false;
 
-  // Pass over leading comments and the first data line to settle the columns.
-  std::size_t pos = 0;
+  // Pass over leading comments and the first data line to settle the columns (after a UTF-8
+  // byte order mark, which editors on Windows put first).
+  std::size_t pos = size >= 3 && std::memcmp(text, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
   std::size_t lineNumber = 0;
   std::size_t firstDataPos = size;
   std::size_t firstDataLine = 0;
+  // Lines end at '\n' (a '\r' before it is blank space), or at '\r' in files with carriage
+  // returns and no line feed in their first 64 KB (classic Mac OS text), which would otherwise
+  // read as one point with thousands of columns.
+  const char terminator =
+      std::memchr(text, '\n', probe) == nullptr && std::memchr(text, '\r', probe) != nullptr ? '\r'
+                                                                                           : '\n';
   while (pos < size) {
     std::size_t end = pos;
-    while (end < size && text[end] != '\n') {
+    while (end < size && text[end] != terminator) {
       ++end;
     }
     ++lineNumber;
@@ -114,6 +146,9 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
     const auto words = splitWords(line, true);
     if (words.empty()) {
       continue;  // only separators (",,;") count as a blank line
+    }
+    if (columns.empty()) {
+      requireFieldLimit(path, "line " + std::to_string(lineNumber), words.size(), "columns");
     }
     if (!isNumber(words[0])) {
       if (!columns.empty() || namesFromFile) {
@@ -189,7 +224,7 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
 
   // Parse the data lines.
   const std::size_t firstLineBytes =
-      std::max<std::size_t>(1, std::string_view(text + firstDataPos, size - firstDataPos).find('\n'));
+      std::max<std::size_t>(1, std::string_view(text + firstDataPos, size - firstDataPos).find(terminator));
   cloud.reserve(std::min<std::size_t>((size - firstDataPos) / firstLineBytes + 16, 1 << 26));
   pos = firstDataPos;
   lineNumber = firstDataLine;
@@ -200,7 +235,7 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
   const std::size_t expected = columns.size();
   while (pos < size) {
     std::size_t end = pos;
-    const void* newline = std::memchr(text + pos, '\n', size - pos);
+    const void* newline = std::memchr(text + pos, terminator, size - pos);
     end = newline != nullptr ? static_cast<std::size_t>(static_cast<const char*>(newline) - text)
                              : size;
     ++lineNumber;
@@ -242,19 +277,16 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
         continue;
       }
       const auto word = words[c];
-      const char* wordEnd = word.data() + word.size();
       bool ok = false;
       if (role == kField && cloud.fields()[fieldOf[c]].type() == ScalarType::Float32) {
         float value = 0;
-        const auto result = std::from_chars(word.data(), wordEnd, value);
-        ok = result.ec == std::errc() && result.ptr == wordEnd;
+        ok = parseNumber(word, value);
         if (ok) {
           cloud.fields()[fieldOf[c]].data<float>()[point] = value;
         }
       } else {
         double value = 0;
-        const auto result = std::from_chars(word.data(), wordEnd, value);
-        ok = result.ec == std::errc() && result.ptr == wordEnd;
+        ok = parseNumber(word, value);
         if (ok && role == kField) {
           cloud.fields()[fieldOf[c]].setFromDouble(point, value);
         } else if (ok) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/common/Error.h"
@@ -14,15 +15,24 @@ int supportHalfWidth(double radius, double voxelSize) {
     throw ParameterError("support radius must be a positive number of metres (got " +
                          std::to_string(radius) + ")");
   }
-  // A tiny tolerance so 0.4 / 0.1 = 4.000000000000001 counts as 4, not 5.
+  // A tiny tolerance so 0.4 / 0.1 = 4.000000000000001 counts as 4, not 5. The range is checked
+  // on the double, before any conversion (3e9 voxels would wrap an int into a tiny support).
   const double ratio = radius / voxelSize;
-  const int h = static_cast<int>(std::ceil(ratio - 1e-9));
-  if (h > 127) {
-    throw ParameterError("support radius " + std::to_string(radius) + " m is " +
-                         std::to_string(h) + " voxels: at most 127 voxels are supported; use a "
-                         "larger voxel size");
+  const double voxels = std::ceil(ratio - 1e-9);
+  char text[96];
+  if (!(voxels <= 127.0)) {
+    std::snprintf(text, sizeof(text), "support radius %g m is %.4g voxels of %g m", radius, voxels,
+                  voxelSize);
+    throw ParameterError(std::string(text) +
+                         ": at most 127 voxels are supported; use a larger voxel size");
   }
-  return std::max(h, 1);
+  if (ratio < 0.5) {
+    std::snprintf(text, sizeof(text), "support radius %g m is under half a voxel of %g m", radius,
+                  voxelSize);
+    throw ParameterError(std::string(text) +
+                         ": the support cannot be smaller than one voxel; use a smaller voxel size");
+  }
+  return std::max(static_cast<int>(voxels), 1);
 }
 
 void computeSupportSums(const VoxelGrid& grid, const SupportParameters& parameters,

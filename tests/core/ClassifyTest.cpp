@@ -8,6 +8,7 @@
 #include <cstring>
 #include <iostream>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/classify/Evaluation.h"
@@ -265,6 +266,40 @@ TEST(MixtureModel, BadModelFilesNameTheProblem) {
                 .find("nope"),
             std::string::npos);
   EXPECT_NE(message(dir + "/missing.json").find("cannot open"), std::string::npos);
+
+  // The bundled model, each time with one thing an edit or corruption could do to it.
+  std::ifstream in(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const nlohmann::json good = nlohmann::json::parse(in);
+  ASSERT_EQ(message(write("good.json", good.dump())), "no error");
+  const auto mutated = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json json = good;
+    edit(json);
+    return message(write(name, json.dump()));
+  };
+  const auto expectIn = [](const std::string& text, const std::string& part) {
+    EXPECT_NE(text.find(part), std::string::npos) << text;
+  };
+  expectIn(mutated("dup.json", [](nlohmann::json& j) { j["classes"][1]["name"] = j["classes"][0]["name"]; }),
+           "appears twice");
+  expectIn(mutated("prior.json", [](nlohmann::json& j) { j["classes"][0]["prior"] = -0.5; }),
+           "prior -0.500000 must be a number >= 0");
+  expectIn(mutated("weight.json",
+                   [](nlohmann::json& j) { j["classes"][0]["components"][0]["weight"] = -0.5; }),
+           "weight -0.500000 must be a number > 0");
+  expectIn(mutated("asym.json",
+                   [](nlohmann::json& j) {
+                     j["classes"][0]["components"][0]["covariance"][0][1] = 0.5;
+                     j["classes"][0]["components"][0]["covariance"][1][0] = -0.5;
+                   }),
+           "not symmetric");
+  expectIn(mutated("feat.json", [](nlohmann::json& j) { j["features"][1] = j["features"][0]; }),
+           "listed twice");
+  expectIn(mutated("voxel.json", [](nlohmann::json& j) { j["voxel"] = 0; }), "must be positive");
+  std::string huge = good.dump();
+  huge.replace(huge.find("\"voxel\":") + 8, 0, "1e999,\"unused\":");
+  const std::string overflow = message(write("huge.json", huge));
+  expectIn(overflow, dir + "/huge.json");
+  expectIn(overflow, "out of range");
 }
 
 TEST(LabelMap, ReadsTheOaklandMapAndRejectsBadLines) {

@@ -2,6 +2,8 @@
 // writer leaves a half-written file behind.
 
 #include <gtest/gtest.h>
+#include <cmath>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <fstream>
@@ -153,7 +155,7 @@ TEST_F(BadInput, DirectoryAndMissingFile) {
   EXPECT_CONTAINS(errorOf(dir), "is a directory");
   EXPECT_CONTAINS(errorOf(m_dir + "/absent.ply"), "cannot open: No such file");
   EXPECT_CONTAINS(errorOf(write("cloud.foo", "1 2 3\n")), "unknown point cloud format");
-  EXPECT_CONTAINS(errorOf(write("cloud.laz", "LASF")), "LAZ");
+  EXPECT_CONTAINS(errorOf(write("cloud.laz", "LASF")), "shorter than a LAS header");
 }
 
 TEST_F(BadInput, BinaryFileThatIsNotACloud) {
@@ -179,6 +181,10 @@ TEST_F(BadInput, TenGigabyteHeaderClaimFailsBeforeAllocating) {
   const std::string binary = errorOf(write("huge.pcd", header + "DATA binary\n" + std::string(24, '\0')));
   EXPECT_CONTAINS(binary, "declares 900000000 points");
   EXPECT_CONTAINS(binary, "10.1 GB");
+  // 2^63 points: the size in a unit that reads (it printed as 17179869184.0 GB).
+  const std::string exa = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 9223372036854775808\nHEIGHT 1\n"
+                          "POINTS 9223372036854775808\n";
+  EXPECT_CONTAINS(errorOf(write("exa.pcd", exa + "DATA binary\n" + std::string(24, '\0'))), "16384.0 PB");
   EXPECT_CONTAINS(errorOf(write("huge_ascii.pcd", header + "DATA ascii\n1 2 3\n")), "truncated");
   EXPECT_CONTAINS(errorOf(write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
                                             "900000000\nproperty float x\nproperty float y\n"
@@ -218,13 +224,103 @@ TEST_F(BadInput, CorruptLasHeaders) {
   std::string las = readBytes(validFile(".las", 10));
   std::string format = las;
   format[104] = 5;
-  EXPECT_CONTAINS(errorOf(write("format.las", format)), "point data format 5 is not supported");
+  EXPECT_CONTAINS(errorOf(write("format.las", format)), "point data format 5 carries waveforms");
+  format[104] = 11;
+  EXPECT_CONTAINS(errorOf(write("format.las", format)), "point data format 11 is not supported");
   std::string compressed = las;
-  compressed[104] = static_cast<char>(0x86);
-  EXPECT_CONTAINS(errorOf(write("laz.las", compressed)), "LAZ-compressed");
+  compressed[104] = static_cast<char>(0x80 | las[104]);
+  EXPECT_CONTAINS(errorOf(write("laz.las", compressed)), "says LAZ but the file has no LASzip VLR");
+  compressed[104] = static_cast<char>(0x40 | las[104]);
+  EXPECT_CONTAINS(errorOf(write("laz.las", compressed)), "obsolete compression");
   std::string scale = las;
   std::memset(scale.data() + 131, 0, 8);
   EXPECT_CONTAINS(errorOf(write("scale.las", scale)), "invalid x scale");
+  const double huge = 1e300;
+  std::memcpy(scale.data() + 131, &huge, 8);
+  EXPECT_CONTAINS(errorOf(write("scale.las", scale)), "coordinates out of range");
+}
+
+TEST_F(BadInput, ACompressedPcdClaimingMoreThanLzfCanHoldFailsBeforeAllocating) {
+  const std::string milk = test::sharedFile("pcl_tutorials/milk.pcd");
+  LIDARSCOPE_REQUIRE_SHARED(milk);
+  std::string bytes = readBytes(milk);
+  // The campaign's reproducer: WIDTH and POINTS 268435455, the LZF block's claim 16 bytes each.
+  const auto replaceLine = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = bytes.find("\n" + key + " ");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = bytes.find('\n', at + 1);
+    bytes.replace(at + 1, end - at - 1, key + " " + value);
+  };
+  replaceLine("WIDTH", "268435455");
+  replaceLine("HEIGHT", "1");
+  replaceLine("POINTS", "268435455");
+  const std::size_t data = bytes.find("DATA binary_compressed\n") + 23;
+  const std::uint32_t claim = 268435455U * 16U;
+  std::memcpy(bytes.data() + data + 4, &claim, 4);
+  struct rusage before {};
+  getrusage(RUSAGE_SELF, &before);
+  EXPECT_CONTAINS(errorOf(write("huge.pcd", bytes)), "more than LZF's 88-fold expansion allows");
+  struct rusage after {};
+  getrusage(RUSAGE_SELF, &after);
+  // Peak memory (kB) grew by less than 100 MB: the 4.2 GB claim was never allocated.
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024);
+}
+
+TEST_F(BadInput, FilesWithTensOfThousandsOfFieldsAreRefusedByTheLimit) {
+  std::string longLine;
+  for (int i = 0; i < 200000; ++i) {
+    longLine += "1 ";
+  }
+  EXPECT_CONTAINS(errorOf(write("long.xyz", longLine + "\n")),
+                  "200000 columns exceed the limit of 1024 fields per point");
+  std::string pcd = "VERSION 0.7\nFIELDS";
+  for (int i = 0; i < 40000; ++i) {
+    pcd += " f" + std::to_string(i);
+  }
+  EXPECT_CONTAINS(errorOf(write("wide.pcd", pcd + "\nSIZE 4\n")), "40000 FIELDS exceed the limit");
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\n";
+  for (int i = 0; i < 2000; ++i) {
+    ply += "property float p" + std::to_string(i) + "\n";
+  }
+  EXPECT_CONTAINS(errorOf(write("wide.ply", ply + "end_header\n")), "1025 properties exceed the limit");
+}
+
+TEST_F(BadInput, PcdWidthTimesHeightThatWrapsOrIsZeroIsRefused) {
+  const std::string tail = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  EXPECT_CONTAINS(errorOf(write("wrap.pcd", "VERSION 0.7\n" + tail +
+                                                "WIDTH 9223372036854775809\nHEIGHT 2\nPOINTS 2\nDATA ascii\n"
+                                                "1 2 3\n4 5 6\n")),
+                  "does not fit 64 bits");
+  EXPECT_CONTAINS(errorOf(write("zero.pcd", "VERSION 0.7\n" + tail +
+                                                "WIDTH 0\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+                  "disagrees with WIDTH x HEIGHT = 0");
+}
+
+TEST_F(BadInput, PlyAsciiValueOutsideItsIntegerTypeIsRefused) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  EXPECT_CONTAINS(errorOf(write("red.ply", ply + "1 2 3 300 0 0\n")),
+                  "300 does not fit the u8 property 'red'");
+  EXPECT_CONTAINS(errorOf(write("half.ply", ply + "1 2 3 1.5 0 0\n")), "does not fit");
+}
+
+TEST_F(BadInput, TextNumbersAsStrtodReadsThemAndAByteOrderMark) {
+  const std::string path = write("plus.xyz", "\xEF\xBB\xBFx y z intensity\n+5 1e-400 -0.5 1e400\n2 3 4 5\n");
+  const ReadResult read = readCloud(path);
+  ASSERT_EQ(read.cloud.size(), 2U);
+  EXPECT_EQ(read.cloud.worldPoint(0), Eigen::Vector3d(5, 0, -0.5));
+  EXPECT_TRUE(std::isinf(read.cloud.field("intensity").data<float>()[0]));
+  EXPECT_CONTAINS(errorOf(write("plusminus.xyz", "1 2 3\n+-5 1 2\n")), "line 2, column 1");
+  // Carriage returns alone end lines too (they read as one point of 600 columns before).
+  std::string mac;
+  for (int i = 0; i < 200; ++i) {
+    mac += std::to_string(i) + " 1 2\r";
+  }
+  const ReadResult classic = readCloud(write("mac.xyz", mac));
+  EXPECT_EQ(classic.cloud.size(), 200U);
+  EXPECT_EQ(classic.cloud.fields().size(), 0U);
+  EXPECT_EQ(readCloud(write("dos.xyz", "1 2 3\r\n4 5 6\r\n")).cloud.size(), 2U);
 }
 
 TEST_F(BadInput, CorruptCompressedPcd) {
