@@ -37,6 +37,7 @@ add_library(lidarscope_core STATIC
   io/laz/LazPointData.cpp
   io/laz/Point10Codec.cpp
   io/laz/Point14Codec.cpp
+  io/laz/Pointwise10V1Codecs.cpp
   io/Lzf.cpp
   io/MappedFile.cpp
   io/PcdReader.cpp

@@ -6,6 +6,8 @@
 
 #include <cstring>
 #include <filesystem>
+#include <optional>
+#include <utility>
 #include <fstream>
 #include <algorithm>
 #include <cmath>
@@ -142,6 +144,58 @@ TEST(Laz, EveryPairReadsAsTheSameCloudAsItsLasTwin) {
   }
 }
 
+/// LASzip's item version 1 (LASzip 1.x), written by LASzip itself from the LAS files of
+/// ../shared/data/laz (tests/data/README.md says how): decoded, they are the LAS twin's records;
+/// encoded again by our version 1 coder, they are LASzip's compressed bytes.
+TEST(Laz, Version1FilesOfLaszipDecodeToTheirTwinsAndReencodeToTheirBytes) {
+  const std::string twins = test::sharedDataDir().empty() ? "" : test::sharedDataDir() + "/laz";
+  LIDARSCOPE_REQUIRE_SHARED(twins.empty() ? std::string() : twins + "/laspy_simple.las");
+  const std::string dir = std::string(LIDARSCOPE_SOURCE_DIR) + "/tests/data/laz_v1";
+  const std::pair<const char*, const char*> files[] = {
+      {"lazperf_point-color-time.v1.laz", "lazperf_point-color-time.las"},
+      {"lazperf_extrabytes.v1.laz", "lazperf_extrabytes.las"},
+      {"laspy_simple.v1-pointwise.laz", "laspy_simple.las"}};
+  for (const auto& [lazName, lasName] : files) {
+    SCOPED_TRACE(lazName);
+    const auto lazFile = test::readFileBytes(dir + "/" + lazName);
+    const auto lasFile = test::readFileBytes(twins + "/" + lasName);
+    const Header h = header(lazFile);
+    const Header twin = header(lasFile);
+    ASSERT_TRUE(h.laszip.has_value());
+    for (const auto& item : h.laszip->items) {
+      EXPECT_EQ(item.version, 1U);
+    }
+    const std::vector<std::uint8_t> expected(
+        lasFile.begin() + twin.pointOffset,
+        lasFile.begin() + twin.pointOffset + twin.count * twin.recordLength);
+    for (int threads : {1, 2}) {
+      EXPECT_TRUE(decodeRecords(lazFile, h, threads) == expected) << "records differ from the twin";
+    }
+    // One chunk of 1065 points: after the table offset for chunked files, straight after the
+    // header for the pointwise compressor, whose stream runs to the file's end.
+    const bool chunked = h.laszip->compressor == laz::Compressor::PointwiseChunked;
+    std::uint64_t end = lazFile.size();
+    if (chunked) {
+      std::memcpy(&end, lazFile.data() + h.pointOffset, 8);
+    }
+    const std::vector<std::uint8_t> stream(lazFile.begin() + h.pointOffset + (chunked ? 8 : 0),
+                                           lazFile.begin() + static_cast<std::ptrdiff_t>(end));
+    std::vector<std::uint8_t> encoded;
+    laz::ChunkEncoder(*h.laszip).encode(expected.data(), h.count, encoded);
+    EXPECT_TRUE(encoded == stream) << "our version 1 bytes differ from LASzip's";
+    EXPECT_TRUE(readCloud(dir + "/" + lazName).cloud.sameContent(readCloud(twins + "/" + lasName).cloud));
+  }
+  // Versions 1 and 2 in one file are not a layout LASzip writes: refused, naming the item.
+  laz::LaszipVlr mixed = laz::LaszipVlr::forPointFormat(1, 0);
+  mixed.items[1].version = 1;
+  try {
+    mixed.requireSupported(1, mixed.recordLength());
+    ADD_FAILURE() << "mixed item versions accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("GPSTIME11 v1"), std::string::npos) << error.what();
+  }
+}
+
 /// Records with the structure lidar has (slowly moving coordinates, repeated attributes, runs of
 /// equal times and jumps between time sequences, channel switches) and random bytes elsewhere, so
 /// that every branch of the items' coders runs.
@@ -186,10 +240,17 @@ std::vector<std::uint8_t> syntheticRecords(unsigned format, std::size_t extraByt
 }
 
 TEST(Laz, ChunksRoundTripEveryFormatAndItem) {
-  for (unsigned format : {0U, 1U, 2U, 3U, 6U, 7U, 8U}) {
+  // Formats 0-3 also in item version 1 (format + 100 below).
+  for (unsigned format : {0U, 1U, 2U, 3U, 6U, 7U, 8U, 100U, 101U, 102U, 103U}) {
+    const bool version1 = format >= 100;
+    format %= 100;
     for (std::size_t extra : {std::size_t{0}, std::size_t{5}}) {
-      SCOPED_TRACE("format " + std::to_string(format) + ", " + std::to_string(extra) + " extra bytes");
-      const laz::LaszipVlr vlr = laz::LaszipVlr::forPointFormat(format, extra);
+      SCOPED_TRACE("format " + std::to_string(format) + (version1 ? " v1, " : ", ") +
+                   std::to_string(extra) + " extra bytes");
+      laz::LaszipVlr vlr = laz::LaszipVlr::forPointFormat(format, extra);
+      for (auto& item : vlr.items) {
+        item.version = version1 ? 1 : item.version;
+      }
       vlr.requireSupported(format, vlr.recordLength());
       laz::ChunkEncoder encoder(vlr);
       laz::ChunkDecoder decoder(vlr);
@@ -352,21 +413,34 @@ TEST(Laz, BadFilesGetOneLineErrorsNamingChunkOrByte) {
   std::uint64_t table;
   std::memcpy(&table, good.data() + h.pointOffset, 8);
 
-  // Truncated inside the last chunk (the table is gone with it): found by walking, then short.
+  // Truncated inside the last chunk, the table gone with it: its offset is past the end.
   auto truncated = good;
   truncated.resize(table - 1000);
-  EXPECT_NE(lazError(dir + "/t.laz", truncated).find("chunk 3 at byte"), std::string::npos)
+  EXPECT_NE(lazError(dir + "/t.laz", truncated).find("past the file's end"), std::string::npos)
       << lazError(dir + "/t.laz", truncated);
-  // A chunk table offset past the file: the points are all there, so they are read by walking
-  // the chunks (each one's end checked), and the report says so.
+  // A chunk table offset past the file, the points all there: still an error naming the byte.
   auto pastEnd = good;
   const std::uint64_t beyond = good.size() + 100;
   std::memcpy(pastEnd.data() + h.pointOffset, &beyond, 8);
-  ASSERT_EQ(lazError(dir + "/p.laz", pastEnd), "");
-  const ReadResult walked = readCloud(dir + "/p.laz");
+  const std::string pastError = lazError(dir + "/p.laz", pastEnd);
+  EXPECT_NE(pastError.find("chunk table offset " + std::to_string(beyond)), std::string::npos)
+      << pastError;
+  EXPECT_NE(pastError.find("byte " + std::to_string(h.pointOffset)), std::string::npos) << pastError;
+  // A writer interrupted before its table (the offset points at itself, as LASzip leaves it):
+  // the chunks are found by walking them, each one's end checked, and the report says so.
+  auto interrupted = good;
+  const std::uint64_t itself = h.pointOffset;
+  std::memcpy(interrupted.data() + h.pointOffset, &itself, 8);
+  interrupted.resize(table);
+  ASSERT_EQ(lazError(dir + "/i.laz", interrupted), "");
+  const ReadResult walked = readCloud(dir + "/i.laz");
   EXPECT_TRUE(walked.cloud.sameContent(readCloud(dir + "/good.laz").cloud));
   ASSERT_EQ(walked.report.warnings.size(), 1U);
   EXPECT_NE(walked.report.warnings[0].find("chunk table missing"), std::string::npos);
+  // Truncated inside the last chunk of such a file: found by walking, then short.
+  interrupted.resize(table - 1000);
+  EXPECT_NE(lazError(dir + "/s3.laz", interrupted).find("chunk 3 at byte"), std::string::npos)
+      << lazError(dir + "/s3.laz", interrupted);
   // A table whose chunk sizes run past the point data is corrupt, not missing.
   auto lying = good;
   lying[table + 8] ^= 0x40;

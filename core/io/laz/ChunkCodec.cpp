@@ -10,6 +10,7 @@
 #include "core/io/laz/GpsTimeCodec.h"
 #include "core/io/laz/Point10Codec.h"
 #include "core/io/laz/Point14Codec.h"
+#include "core/io/laz/Pointwise10V1Codecs.h"
 #include "core/io/laz/RgbCodec.h"
 
 namespace lidarscope::core::io::laz {
@@ -180,10 +181,18 @@ std::string bytesText(std::size_t n) { return std::to_string(n) + (n == 1 ? " by
 
 }  // namespace
 
+namespace {
+/// Version 1 of the point10 items (LASzip 1.x); LaszipVlr::requireSupported lets no file mix
+/// versions.
+bool isVersion1(const LaszipVlr& vlr) noexcept { return vlr.items.front().version == 1; }
+}  // namespace
+
 struct ChunkDecoder::Impl {
   explicit Impl(const LaszipVlr& vlr) : recordLength(vlr.recordLength()) {
     if (vlr.compressor == Compressor::LayeredChunked) {
       layered.emplace(vlr);
+    } else if (isVersion1(vlr)) {
+      pointwiseV1.emplace(vlr);
     } else {
       pointwise.emplace(vlr);
     }
@@ -199,16 +208,22 @@ struct ChunkDecoder::Impl {
                          bytesText(recordLength) + ")");
     }
     std::memcpy(out, begin, recordLength);
-    return pointwise ? decodePointwise(begin, available, points, out, exactEnd)
-                     : decodeLayered(begin, available, points, out);
+    if (pointwise) {
+      return decodePointwise(*pointwise, begin, available, points, out, exactEnd);
+    }
+    if (pointwiseV1) {
+      return decodePointwise(*pointwiseV1, begin, available, points, out, exactEnd);
+    }
+    return decodeLayered(begin, available, points, out);
   }
 
-  std::size_t decodePointwise(const std::uint8_t* begin, std::size_t available, std::size_t points,
-                              std::uint8_t* out, bool exactEnd) {
-    pointwise->start(out);
+  template <class Items>
+  std::size_t decodePointwise(Items& items, const std::uint8_t* begin, std::size_t available,
+                              std::size_t points, std::uint8_t* out, bool exactEnd) {
+    items.start(out);
     decoder.start(begin + recordLength, begin + available, true);
     for (std::size_t i = 1; i < points; ++i) {
-      pointwise->code(decoder, nullptr, out + i * recordLength);
+      items.code(decoder, nullptr, out + i * recordLength);
     }
     const std::size_t used = recordLength + decoder.consumed();
     if (decoder.overran() || (exactEnd && used != available)) {
@@ -267,6 +282,7 @@ struct ChunkDecoder::Impl {
 
   std::size_t recordLength;
   std::optional<PointwiseItems<ArithmeticDecoder>> pointwise;
+  std::optional<PointwiseV1Items<ArithmeticDecoder>> pointwiseV1;
   std::optional<LayeredItems<ArithmeticDecoder>> layered;
   ArithmeticDecoder decoder;
   std::vector<std::uint32_t> layerSizes;
@@ -291,21 +307,33 @@ struct ChunkEncoder::Impl {
   explicit Impl(const LaszipVlr& vlr) : recordLength(vlr.recordLength()) {
     if (vlr.compressor == Compressor::LayeredChunked) {
       layered.emplace(vlr);
+    } else if (isVersion1(vlr)) {
+      pointwiseV1.emplace(vlr);
     } else {
       pointwise.emplace(vlr);
     }
   }
 
+  template <class Items>
+  void encodePointwise(Items& items, const std::uint8_t* records, std::size_t points,
+                       std::vector<std::uint8_t>& out) {
+    items.start(records);
+    encoder.start();
+    for (std::size_t i = 1; i < points; ++i) {
+      items.code(encoder, records + i * recordLength, nullptr);
+    }
+    encoder.finish();
+    out.insert(out.end(), encoder.bytes().begin(), encoder.bytes().end());
+  }
+
   void encode(const std::uint8_t* records, std::size_t points, std::vector<std::uint8_t>& out) {
     out.assign(records, records + recordLength);
     if (pointwise) {
-      pointwise->start(records);
-      encoder.start();
-      for (std::size_t i = 1; i < points; ++i) {
-        pointwise->code(encoder, records + i * recordLength, nullptr);
-      }
-      encoder.finish();
-      out.insert(out.end(), encoder.bytes().begin(), encoder.bytes().end());
+      encodePointwise(*pointwise, records, points, out);
+      return;
+    }
+    if (pointwiseV1) {
+      encodePointwise(*pointwiseV1, records, points, out);
       return;
     }
     layered->start(records);
@@ -329,6 +357,7 @@ struct ChunkEncoder::Impl {
 
   std::size_t recordLength;
   std::optional<PointwiseItems<ArithmeticEncoder>> pointwise;
+  std::optional<PointwiseV1Items<ArithmeticEncoder>> pointwiseV1;
   std::optional<LayeredItems<ArithmeticEncoder>> layered;
   ArithmeticEncoder encoder;
 };

@@ -138,13 +138,16 @@ void LaszipVlr::requireSupported(unsigned pointFormat, std::size_t length) const
   }
   for (std::size_t i = 0; i < items.size(); ++i) {
     const LazItem& item = items[i];
+    const bool point10Version =
+        (item.version == 1 || item.version == 2) && item.version == items.front().version;
     bool known = false;
     std::size_t expectedSize = item.size;
     switch (item.type) {
-      case ItemType::Point10: known = item.version == 2 && i == 0; expectedSize = 20; break;
-      case ItemType::GpsTime11: known = item.version == 2; expectedSize = 8; break;
-      case ItemType::Rgb12: known = item.version == 2; expectedSize = 6; break;
-      case ItemType::Byte: known = item.version == 2 && item.size > 0; break;
+      // Version 1 or 2, the same for every item (LASzip never mixes them).
+      case ItemType::Point10: known = point10Version && i == 0; expectedSize = 20; break;
+      case ItemType::GpsTime11: known = point10Version; expectedSize = 8; break;
+      case ItemType::Rgb12: known = point10Version; expectedSize = 6; break;
+      case ItemType::Byte: known = point10Version && item.size > 0; break;
       case ItemType::Point14: known = item.version == 3 && i == 0; expectedSize = 30; break;
       case ItemType::Rgb14: known = item.version == 3; expectedSize = 6; break;
       case ItemType::RgbNir14: known = item.version == 3; expectedSize = 8; break;
@@ -157,8 +160,8 @@ void LaszipVlr::requireSupported(unsigned pointFormat, std::size_t length) const
     if (!known || item.size != expectedSize) {
       throw std::runtime_error(itemText(item) + " of " + std::to_string(item.size) +
                                " bytes as item " + std::to_string(i + 1) +
-                               " is not supported (POINT10, GPSTIME11, RGB12, BYTE v2 and "
-                               "POINT14, RGB14, RGBNIR14, BYTE14 v3 are)");
+                               " is not supported (POINT10, GPSTIME11, RGB12, BYTE v1 or v2, all of one "
+                               "version, and POINT14, RGB14, RGBNIR14, BYTE14 v3 are)");
     }
     const bool itemLayered = item.type == ItemType::Point14 || item.type == ItemType::Rgb14 ||
                              item.type == ItemType::RgbNir14 || item.type == ItemType::Byte14;

@@ -138,6 +138,12 @@ PointDataLayout locateChunks(const std::uint8_t* file, std::size_t fileSize,
     // Written to a stream: the offset is in the file's last 8 bytes.
     std::memcpy(&tableOffset, file + fileSize - 8, 8);
   }
+  if (tableOffset > 0 && static_cast<std::uint64_t>(tableOffset) > fileSize - 8) {
+    throw CorruptChunk("chunk table offset " + std::to_string(tableOffset) +
+                           " is past the file's end at " + std::to_string(fileSize) +
+                           ": the file is truncated or the offset corrupt",
+                       "byte " + std::to_string(pointOffset));
+  }
   if (tableOffset > 0 &&
       readTable(file, fileSize, static_cast<std::uint64_t>(tableOffset), pointOffset, pointCount,
                 vlr, layout)) {
