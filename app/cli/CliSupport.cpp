@@ -90,8 +90,14 @@ core::io::ReadOptions readOptionsFrom(const CommonOptions& options) {
   return read;
 }
 
+namespace {
+// The cloud the command read last: an error about its points (GridRangeError) names it.
+std::string g_lastInput;
+}  // namespace
+
 core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
                                     core::TaskContext& task) {
+  g_lastInput = path;
   core::io::ReadResult read = core::io::readCloud(path, readOptionsFrom(options), task);
   for (const auto& warning : read.report.warnings) {
     std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), warning.c_str());
@@ -234,6 +240,10 @@ int runCommandLine(CLI::App& cli, const std::map<std::string, CommandRunner>& ru
   } catch (const core::CancelledError& error) {
     std::fprintf(stderr, "lidarscope-cli %s: cancelled; no output written\n", name.c_str());
     return 130;
+  } catch (const core::GridRangeError& error) {
+    std::fprintf(stderr, "lidarscope-cli %s: %s%s\n", name.c_str(),
+                 g_lastInput.empty() ? "" : (g_lastInput + ": ").c_str(), error.what());
+    return 1;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "lidarscope-cli %s: %s\n", name.c_str(), error.what());
     return 1;

@@ -41,6 +41,7 @@ nlohmann::json describe(const std::string& path, const core::io::ReadResult& res
       {"bytes_per_point", cloud.bytesPerPoint()},
       {"read_s", seconds},
       {"warnings", result.report.warnings},
+      {"notes", result.report.notes},
   };
   // LAS/LAZ: the coordinate reference system the file declares (null when none), and the records
   // kept for writing again.
@@ -89,6 +90,9 @@ void printHuman(const nlohmann::json& entry) {
   if (entry.contains("crs")) {
     std::printf("  crs      %s\n",
                 entry["crs"].is_null() ? "none declared" : entry["crs"].get<std::string>().c_str());
+  }
+  for (const auto& note : entry["notes"]) {
+    std::printf("  note     %s\n", note.get<std::string>().c_str());
   }
 }
 

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "app/cli/Commands.h"
+#include "core/io/AtomicFile.h"
 
 int main(int argc, char** argv) {
   using namespace lidarscope;
@@ -12,6 +13,10 @@ int main(int argc, char** argv) {
   }
   CLI::App cli("LidarScope: look inside lidar point clouds", "lidarscope-cli");
   cli.require_subcommand(1);
+  // Global, after any command: an option a command does not know falls through to here.
+  cli.fallthrough();
+  cli.add_flag_callback("--force", [] { core::io::AtomicFile::setReplaceWriteProtected(true); },
+                        "Replace output files that are write-protected");
   std::map<std::string, app::CommandRunner> runners;
   runners["info"] = app::addInfoCommand(cli);
   runners["convert"] = app::addConvertCommand(cli);

@@ -29,6 +29,13 @@ class ParameterError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// A point the voxel grid cannot index (too far from the cloud's origin for the voxel size): a
+/// property of the data, which callers name (the file) when they report it.
+class GridRangeError : public ParameterError {
+ public:
+  using ParameterError::ParameterError;
+};
+
 /// Thrown by TaskContext::checkCancelled when the user asked to stop; callers keep the previous
 /// result and write no output.
 class CancelledError : public std::runtime_error {

@@ -97,8 +97,13 @@ SymmetricMatrix3 upperTriangle(const Eigen::Matrix3d& c) {
 
 /// Writes a solved covariance into f (its support count and mean are left as they are):
 /// eigenvalues clamped to >= 0, vectors oriented so results do not flip between runs or methods
-/// (normals up, +z; tangents towards +x; ties broken by the next axis).
-void setSolution(const SymmetricEigen3& solved, EigenFeature& f) {
+/// (normals up, +z; tangents towards +x; ties broken by the next axis). A support whose largest
+/// eigenvalue is below degenerateBelow has no shape (coincident points): it stays invalid, as a
+/// support with too few points does, rather than get ratios of rounding noise.
+void setSolution(const SymmetricEigen3& solved, EigenFeature& f, double degenerateBelow = 0.0) {
+  if (!(solved.values[0] >= degenerateBelow)) {
+    return;
+  }
   for (int i = 0; i < 3; ++i) {
     f.lambda[i] = static_cast<float>(std::max(0.0, solved.values[i]));
   }
@@ -140,10 +145,13 @@ void featuresOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& su
   SymmetricEigen3 solved[kBatch];
   std::size_t slots[kBatch];
   std::size_t pending = 0;
+  // Coordinates are multiples of the grid's quantum: points that do not all coincide spread by
+  // at least one quantum, a variance of order quantum^2 / n, far above this bound.
+  const double degenerateBelow = kDegenerateVariance * grid.quantum() * grid.quantum();
   const auto flush = [&] {
     decomposeSymmetric3(matrices, solved, pending);
     for (std::size_t b = 0; b < pending; ++b) {
-      setSolution(solved[b], out[slots[b]]);
+      setSolution(solved[b], out[slots[b]], degenerateBelow);
     }
     pending = 0;
   };

@@ -15,7 +15,8 @@ namespace lidarscope::core {
 
 /// One voxel's support geometry. Eigenvalues of the unbiased covariance (m^2), descending,
 /// tiny negatives clamped to 0; e0 the principal (tangent) direction, e2 the normal, unit length.
-/// valid is false when the support holds fewer than the minimum points (then all values are 0).
+/// valid is false when the support holds fewer than the minimum points, or when its points
+/// coincide (largest eigenvalue below kDegenerateVariance quantum^2): then all values are 0.
 struct EigenFeature {
   float lambda[3] = {0, 0, 0};
   Eigen::Vector3f e0 = Eigen::Vector3f::Zero();
@@ -42,6 +43,9 @@ float featureValue(const EigenFeature& f, Feature feature) noexcept;
 /// Every feature of f at once, out[i] = featureValue(f, Feature(i)) for i < kFeatureCount (the
 /// shared terms computed once).
 void featureValues(const EigenFeature& f, float* out) noexcept;
+
+/// A support whose largest eigenvalue is below this many squared grid quanta is degenerate.
+constexpr double kDegenerateVariance = 1e-4;
 
 /// Decomposes every voxel's support sums (parallel, deterministic). `out` is reused.
 void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,

@@ -32,7 +32,7 @@ std::array<std::int64_t, 3> VoxelGrid::quantize(const Eigen::Vector3f& position)
     // Nearest step; the voxel follows from the quantised value, so the two always agree.
     const double steps = std::floor(static_cast<double>(position[axis]) * m_quantaPerMetre + 0.5);
     if (!(steps >= -kQuantaLimit && steps < kQuantaLimit)) {
-      throw ParameterError("point at " + std::to_string(position[axis]) + " m on " +
+      throw GridRangeError("point at " + std::to_string(position[axis]) + " m on " +
                            std::string(1, char('x' + axis)) +
                            " lies outside the voxel grid's range of +-2^20 voxels of " +
                            std::to_string(m_voxelSize) + " m: use a larger voxel size");

@@ -1,16 +1,58 @@
 #include "core/io/AtomicFile.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "core/common/Error.h"
 
 namespace lidarscope::core::io {
 
-AtomicFile::AtomicFile(std::string path) : m_path(std::move(path)) {
-  m_temporaryPath = m_path + ".partial-" + std::to_string(::getpid());
+namespace {
+
+std::atomic<bool> g_replaceWriteProtected{false};
+
+/// path with its symbolic links followed (a dangling link gives the file it would create).
+std::string followLinks(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path target = path;
+  std::error_code error;
+  for (int hop = 0; hop < 40 && fs::is_symlink(target, error); ++hop) {
+    const fs::path link = fs::read_symlink(target, error);
+    if (error) {
+      break;
+    }
+    target = link.is_absolute() ? link : target.parent_path() / link;
+  }
+  return target.string();
+}
+
+/// Whether an existing file refuses writing: no write permission for us, and for root (whom
+/// access() always lets through) no write bit at all, as rm and cp treat it.
+bool writeProtected(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) {
+    return false;
+  }
+  if (::geteuid() == 0) {
+    return (status.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0;
+  }
+  return ::access(path.c_str(), W_OK) != 0;
+}
+
+}  // namespace
+
+void AtomicFile::setReplaceWriteProtected(bool allowed) noexcept { g_replaceWriteProtected = allowed; }
+
+AtomicFile::AtomicFile(std::string path) : m_path(std::move(path)), m_targetPath(followLinks(m_path)) {
+  if (!g_replaceWriteProtected && writeProtected(m_targetPath)) {
+    throw IoError(m_path, "", "is write-protected: not replaced (make it writable, or pass --force)");
+  }
+  m_temporaryPath = m_targetPath + ".partial-" + std::to_string(::getpid());
   m_file = std::fopen(m_temporaryPath.c_str(), "wb");
   if (m_file == nullptr) {
     throw IoError(m_path, "", std::string("cannot create output: ") + std::strerror(errno));
@@ -62,7 +104,7 @@ void AtomicFile::commit() {
     fail("close failed");
   }
   m_file = nullptr;
-  if (std::rename(m_temporaryPath.c_str(), m_path.c_str()) != 0) {
+  if (std::rename(m_temporaryPath.c_str(), m_targetPath.c_str()) != 0) {
     fail("rename into place failed");
   }
   m_committed = true;

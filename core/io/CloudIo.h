@@ -29,6 +29,9 @@ struct ReadReport {
   std::size_t recordsInFile = 0;     ///< points the file holds (before dropping)
   std::size_t droppedNonFinite = 0;  ///< removed under NonFinitePolicy::Drop
   std::vector<std::string> warnings;
+  /// Choices the reader made that change what the cloud is, for `info` to show (a first line
+  /// taken as column names, say).
+  std::vector<std::string> notes;
 };
 
 struct ReadResult {

@@ -83,7 +83,6 @@ std::string lowered(std::string_view word) {
 
 PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadReport& report,
                     TaskContext& task) {
-  static_cast<void>(report);
   const std::string& path = file.path();
   if (file.size() == 0) {
     throw IoError(path, "", "empty file");
@@ -101,6 +100,7 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
     columns.push_back({name, std::nullopt});
   }
   bool namesFromFile = false;
+  std::string namesLine;  // "line N ...: names" when a first line named the columns
 
   // Pass over leading comments and the first data line to settle the columns (after a UTF-8
   // byte order mark, which editors on Windows put first).
@@ -155,14 +155,19 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
         throw IoError(path, "line " + std::to_string(lineNumber) + ", column 1",
                       "'" + std::string(words[0]) + "' is not a number");
       }
+      std::string names;
       for (auto word : words) {
         std::string name(word);
         const std::string lower = lowered(word);
         if (lower == "x" || lower == "y" || lower == "z") {
           name = lower;
         }
+        names += (names.empty() ? "" : " ") + name;
         columns.push_back({name, std::nullopt});
       }
+      report.notes.push_back("line " + std::to_string(lineNumber) + " taken as column names (" +
+                             names + "); --columns names them otherwise");
+      namesLine = "line " + std::to_string(lineNumber) + " was taken as column names: " + names;
       namesFromFile = true;
       continue;
     }
@@ -217,8 +222,9 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
   }
   for (int axis = 0; axis < 3; ++axis) {
     if (!hasAxis[axis]) {
-      throw IoError(path, "", std::string("no '") + char('x' + axis) +
-                                  "' column (name the columns with --columns x,y,z,...)");
+      throw IoError(path, "", std::string("no '") + char('x' + axis) + "' column (" +
+                                  (namesLine.empty() ? "" : namesLine + "; ") +
+                                  "name the columns with --columns x,y,z,...)");
     }
   }
 

@@ -133,6 +133,32 @@ TEST(FeaturePipeline, WallVoxelsGetHorizontalNormalsAndSparseOnesNone) {
   EXPECT_NEAR(std::fabs(wall.field("normal_x").data<float>()[0]), 1.0, 0.01);
 }
 
+TEST(FeaturePipeline, CoincidentPointsHaveUndefinedFeaturesNotRoundingNoise) {
+  // 1,000 points at one spot (a sensor's repeated return) beside a real wall.
+  PointCloud cloud = test::noisySquare(5000, 0.002, 66);
+  const std::size_t wallPoints = cloud.size();
+  cloud.resize(wallPoints + 1000);
+  for (std::size_t i = wallPoints; i < cloud.size(); ++i) {
+    cloud.setWorldPoint(i, {5.0, 5.0, 5.0});
+  }
+  AnalysisSettings settings;
+  FeatureRun run;
+  run.run(cloud, settings);
+  run.attachToPoints(cloud);
+  const std::size_t spot = cloud.size() - 1;
+  EXPECT_EQ(cloud.field("support_points").data<std::uint32_t>()[spot], 1000U);
+  for (const char* name : {"lambda0", "linearity", "anisotropy", "normal_x"}) {
+    EXPECT_TRUE(std::isnan(cloud.field(name).data<float>()[spot])) << name;
+  }
+  EXPECT_FALSE(std::isnan(cloud.field("linearity").data<float>()[0])) << "the wall keeps its features";
+  // One point a single quantum off is a shape again (the bound is far below it).
+  cloud.setWorldPoint(spot, {5.0 + run.grid().quantum(), 5.0, 5.0});
+  FeatureRun again;
+  again.run(cloud, settings);
+  again.attachToPoints(cloud);
+  EXPECT_FALSE(std::isnan(cloud.field("lambda0").data<float>()[spot]));
+}
+
 TEST(FeaturePipeline, RerunWithAnotherRadiusKeepsTheGrid) {
   const PointCloud cloud = test::flatGround(5000, 3, 3, 0.01, 65);
   AnalysisSettings settings;

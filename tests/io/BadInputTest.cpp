@@ -323,6 +323,16 @@ TEST_F(BadInput, TextNumbersAsStrtodReadsThemAndAByteOrderMark) {
   EXPECT_EQ(readCloud(write("dos.xyz", "1 2 3\r\n4 5 6\r\n")).cloud.size(), 2U);
 }
 
+TEST_F(BadInput, AFirstLineOfNamesIsReportedAsTakenForColumnNames) {
+  const ReadResult read = readCloud(write("names.txt", "# survey\nX Y Z amplitude\n1 2 3 4\n"));
+  ASSERT_EQ(read.report.notes.size(), 1U);
+  EXPECT_CONTAINS(read.report.notes[0], "line 2 taken as column names (x y z amplitude)");
+  EXPECT_TRUE(readCloud(write("plain.xyz", "1 2 3\n")).report.notes.empty());
+  // A first line that is a title, not names: the error says what it was taken for.
+  EXPECT_CONTAINS(errorOf(write("title.txt", "station 4 7\n1 2 3\n")),
+                  "no 'x' column (line 1 was taken as column names: station 4 7;");
+}
+
 TEST_F(BadInput, CorruptCompressedPcd) {
   const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA binary_compressed\n";
   std::string sizes(8, '\0');

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
@@ -110,6 +112,49 @@ TEST(Cli, FailuresExitNonZeroWithOneLineNamingTheFile) {
 }  // namespace
 
 namespace {
+
+TEST(Cli, APointOutsideTheGridsRangeIsAnErrorNamingTheFile) {
+  // 200 km apart: beyond +-2^20 voxels of 0.1 m from the cloud's origin.
+  const std::string dir = lidarscope::test::makeTempDir();
+  std::ofstream(dir + "/far.xyz") << "0 0 0\n0.1 0 0\n200000 0 0\n";
+  const CliRun run = runCli("features " + dir + "/far.xyz " + dir + "/out.ply");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find("features: " + dir + "/far.xyz: point at"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("outside the voxel grid's range"), std::string::npos) << run.err;
+}
+
+TEST(Cli, OutputsFollowSymlinksAndLeaveWriteProtectedFilesUnlessForced) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  std::ofstream(dir + "/in.xyz") << "0 0 0\n1 0 0\n0 1 0\n";
+  std::ofstream(dir + "/target.xyz") << "old\n";
+  ASSERT_EQ(::symlink("target.xyz", (dir + "/link.xyz").c_str()), 0);
+  CliRun run = runCli("convert " + dir + "/in.xyz " + dir + "/link.xyz");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  struct stat status {};
+  ASSERT_EQ(::lstat((dir + "/link.xyz").c_str(), &status), 0);
+  EXPECT_TRUE(S_ISLNK(status.st_mode)) << "the user's link stays a link";
+  EXPECT_EQ(lidarscope::core::io::readCloud(dir + "/target.xyz").cloud.size(), 3U);
+
+  std::ofstream(dir + "/kept.xyz") << "old\n";
+  ASSERT_EQ(::chmod((dir + "/kept.xyz").c_str(), 0444), 0);
+  run = runCli("convert " + dir + "/in.xyz " + dir + "/kept.xyz");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find("kept.xyz: is write-protected: not replaced"), std::string::npos) << run.err;
+  std::ifstream kept(dir + "/kept.xyz");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "old\n");
+  run = runCli("convert " + dir + "/in.xyz " + dir + "/kept.xyz --force");
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(lidarscope::core::io::readCloud(dir + "/kept.xyz").cloud.size(), 3U);
+}
+
+TEST(Cli, InfoSaysWhenAFirstLineWasTakenForColumnNames) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  std::ofstream(dir + "/named.txt") << "X Y Z amplitude\n1 2 3 4\n";
+  const CliRun run = runCli("info " + dir + "/named.txt");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("note     line 1 taken as column names (x y z amplitude)"), std::string::npos)
+      << run.out;
+}
 
 TEST(Cli, FeaturesWritesPerPointFieldsAndTimings) {
   const std::string dir = lidarscope::test::makeTempDir();
