@@ -91,6 +91,9 @@ void printHuman(const nlohmann::json& entry) {
     std::printf("  crs      %s\n",
                 entry["crs"].is_null() ? "none declared" : entry["crs"].get<std::string>().c_str());
   }
+  for (const auto& warning : entry["warnings"]) {
+    std::printf("  warning  %s\n", warning.get<std::string>().c_str());
+  }
   for (const auto& note : entry["notes"]) {
     std::printf("  note     %s\n", note.get<std::string>().c_str());
   }

@@ -104,9 +104,13 @@ MixtureModel MixtureModel::load(const std::string& path) {
   }
   std::stringstream text;
   text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+MixtureModel MixtureModel::parse(const std::string& text, const std::string& path) {
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text.str());
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& error) {
     throw IoError(path, "byte " + std::to_string(error.byte), "not a JSON model file");
   } catch (const nlohmann::json::exception&) {

@@ -46,6 +46,8 @@ struct MixtureModel {
   /// Throws IoError naming the file and what is wrong (not JSON, other format or version,
   /// missing key, inconsistent sizes).
   static MixtureModel load(const std::string& path);
+  /// The model in `text` (a file's content); errors name `path`.
+  static MixtureModel parse(const std::string& text, const std::string& path);
 
   /// Ways in which `settings` differ from the training settings ("voxel 0.2 m, model 0.1 m"); empty
   /// when they match. Callers warn or refuse.

@@ -2,6 +2,7 @@
 // Reads the "vertex" element; other elements are skipped. red/green/blue(/alpha) become one
 // packed "rgb" field (0xAARRGGBB), as PCD stores colour.
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 
@@ -98,24 +99,31 @@ void skipBinaryElement(Cursor& cursor, const PlyElement& element, bool bigEndian
     cursor.pos += element.count * recordBytes;
     return;
   }
+  const std::size_t size = cursor.file.size();
   for (std::uint64_t r = 0; r < element.count; ++r) {
     for (const auto& property : element.properties) {
-      std::size_t items = 1;
+      // Positions reported are where the record or list starts, always inside the file.
+      const std::size_t start = cursor.pos;
+      std::uint64_t items = 1;
       if (property.isList) {
-        if (cursor.pos + scalarSize(property.listCountType) > cursor.file.size()) {
-          throw IoError(path, "byte " + std::to_string(cursor.pos),
-                        "truncated inside element '" + element.name + "'");
+        if (scalarSize(property.listCountType) > size - cursor.pos) {
+          throw IoError(path, "byte " + std::to_string(start),
+                        "truncated inside element '" + element.name + "' record " +
+                            std::to_string(r) + " (the file ends at byte " + std::to_string(size) + ")");
         }
-        items = static_cast<std::size_t>(
+        items = static_cast<std::uint64_t>(
             loadScalar(cursor.file.data() + cursor.pos, property.listCountType, bigEndian));
         cursor.pos += scalarSize(property.listCountType);
       }
-      cursor.pos += items * scalarSize(property.type);
-      if (cursor.pos > cursor.file.size()) {
-        throw IoError(path, "byte " + std::to_string(cursor.pos),
-                      "truncated inside element '" + element.name + "' record " +
-                          std::to_string(r));
+      const std::uint64_t bytes = items * scalarSize(property.type);  // items < 2^32: no overflow
+      if (bytes > size - cursor.pos) {
+        throw IoError(path, "byte " + std::to_string(start),
+                      "element '" + element.name + "' record " + std::to_string(r) +
+                          (property.isList ? " lists " + std::to_string(items) + " items, which run"
+                                           : " runs") +
+                          " past the file's end at byte " + std::to_string(size));
       }
+      cursor.pos += static_cast<std::size_t>(bytes);
     }
   }
 }
@@ -144,7 +152,7 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
     }
     ++cursor.line;
     const auto words = splitWords(std::string_view(text + cursor.pos, end - cursor.pos));
-    cursor.pos = end + 1;
+    cursor.pos = std::min(end + 1, file.size());  // a header without its last newline ends here
     const auto at = "line " + std::to_string(cursor.line);
     if (words.empty() || words[0] == "comment" || words[0] == "obj_info" || words[0] == "ply") {
       continue;

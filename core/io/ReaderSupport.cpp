@@ -1,6 +1,8 @@
 #include "core/io/ReaderSupport.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 namespace lidarscope::core::io::detail {
@@ -104,6 +106,27 @@ void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& 
     }
     report.warnings.push_back("dropped " + std::to_string(report.droppedNonFinite) +
                               " points with NaN or infinite coordinates");
+  }
+  warnOfCoarsePositions(cloud, report);
+}
+
+void warnOfCoarsePositions(const PointCloud& cloud, ReadReport& report) {
+  // Positions are floats relative to the origin: their rounding grows with the distance.
+  float reach = 0.0F;
+  for (const std::vector<float>* axis : {&cloud.x(), &cloud.y(), &cloud.z()}) {
+    for (const float v : *axis) {
+      reach = std::max(reach, std::fabs(v));
+    }
+  }
+  const double halfStep =
+      0.5 * (static_cast<double>(std::nextafter(reach, std::numeric_limits<float>::infinity())) - reach);
+  if (halfStep > kCoarsePositionMetres) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "points reach %.0f m from the cloud's origin, where positions are held to "
+                  "+-%.1f mm (32-bit floats); crop or tile the cloud for finer positions",
+                  static_cast<double>(reach), halfStep * 1000.0);
+    report.warnings.push_back(text);
   }
 }
 

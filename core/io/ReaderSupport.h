@@ -33,6 +33,13 @@ constexpr std::size_t kMaxFields = 1024;
 void requireFieldLimit(const std::string& path, const std::string& position, std::size_t fields,
                        std::string_view what);
 
+/// Rounding of a position (half a float step) above which a read warns: 0.5 mm, from 16 km
+/// from the origin on.
+constexpr double kCoarsePositionMetres = 0.0005;
+/// Adds a warning to report when the cloud's farthest local coordinate is held coarser than
+/// kCoarsePositionMetres.
+void warnOfCoarsePositions(const PointCloud& cloud, ReadReport& report);
+
 /// Splits text on spaces and tabs (and commas when commaToo).
 std::vector<std::string_view> splitWords(std::string_view line, bool commaToo = false);
 

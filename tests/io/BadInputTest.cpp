@@ -220,6 +220,20 @@ TEST_F(BadInput, FailedWriteLeavesNoFile) {
   EXPECT_EQ(readBytes(keep), before);
 }
 
+TEST_F(BadInput, CancellationReachesEveryReader) {
+  // Ctrl-C in the CLI and Cancel in the window set the task's token: every reader stops on it.
+  const PointCloud cloud = test::uniformBall(70000, 1.0, 34);
+  CancelToken token;
+  token.requestCancel();
+  TaskContext cancelled({}, &token);
+  for (const char* name : {"c.pcd", "c.ply", "c.las", "c.laz", "c.xyz"}) {
+    writeCloud(m_dir + "/" + name, cloud);
+    EXPECT_THROW(readCloud(m_dir + "/" + name, {}, cancelled), CancelledError) << name;
+  }
+  std::string kitti(70000 * 16, '\0');
+  EXPECT_THROW(readCloud(write("c.bin", kitti), {}, cancelled), CancelledError) << "KITTI";
+}
+
 TEST_F(BadInput, CorruptLasHeaders) {
   std::string las = readBytes(validFile(".las", 10));
   std::string format = las;
@@ -321,6 +335,33 @@ TEST_F(BadInput, TextNumbersAsStrtodReadsThemAndAByteOrderMark) {
   EXPECT_EQ(classic.cloud.size(), 200U);
   EXPECT_EQ(classic.cloud.fields().size(), 0U);
   EXPECT_EQ(readCloud(write("dos.xyz", "1 2 3\r\n4 5 6\r\n")).cloud.size(), 2U);
+}
+
+TEST_F(BadInput, PointsFarFromTheOriginAreReadWithAWarningOfTheirPrecision) {
+  // 100 km from the first point a float position is held to +-3.9 mm: said, not silent.
+  const ReadResult far = readCloud(write("far.xyz", "0 0 0\n100000.0012 0 0\n"));
+  ASSERT_EQ(far.report.warnings.size(), 1U);
+  EXPECT_CONTAINS(far.report.warnings[0], "points reach 100000 m from the cloud's origin");
+  EXPECT_CONTAINS(far.report.warnings[0], "+-3.9 mm");
+  EXPECT_TRUE(readCloud(write("near.xyz", "0 0 0\n1000.0012 0 0\n")).report.warnings.empty());
+}
+
+TEST_F(BadInput, PlyErrorPositionsLieInsideTheFile) {
+  // A face list claiming 2^32 - 1 indices before the vertices: the error is at the list's record.
+  std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar uint vertex_indices\n"
+      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  std::string faces = header;
+  faces += std::string("\xff", 1) + std::string(12, '\0');  // uchar count 255, 3 indices present
+  const std::string listError = errorOf(write("faces.ply", faces));
+  EXPECT_CONTAINS(listError, "byte " + std::to_string(header.size()));
+  EXPECT_CONTAINS(listError, "lists 255 items");
+  // A header whose end_header has no newline, then nothing: the position is the file's end.
+  const std::string cut = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header";
+  const std::string cutError = errorOf(write("cut.ply", cut));
+  EXPECT_EQ(cutError.find("byte " + std::to_string(cut.size() + 1)), std::string::npos) << cutError;
+  EXPECT_CONTAINS(cutError, std::to_string(cut.size()));
 }
 
 TEST_F(BadInput, AFirstLineOfNamesIsReportedAsTakenForColumnNames) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -145,6 +146,19 @@ TEST(Cli, OutputsFollowSymlinksAndLeaveWriteProtectedFilesUnlessForced) {
   run = runCli("convert " + dir + "/in.xyz " + dir + "/kept.xyz --force");
   EXPECT_EQ(run.exitCode, 0) << run.err;
   EXPECT_EQ(lidarscope::core::io::readCloud(dir + "/kept.xyz").cloud.size(), 3U);
+}
+
+TEST(Cli, InterruptedCommandsExit130WithinASecondAndWriteNothing) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::io::writeCloud(dir + "/big.las", lidarscope::test::flatGround(2000000, 60, 60, 0.02, 43));
+  // SIGINT 0.3 s in (reading or computing), then SIGKILL 1 s later if the CLI has not stopped.
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun run = runCli("features " + dir + "/big.las " + dir + "/out.las", "timeout --preserve-status -s INT -k 1 0.3 ");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.exitCode, 130) << run.err;
+  EXPECT_NE(run.err.find("cancelled; no output written"), std::string::npos) << run.err;
+  EXPECT_LT(seconds, 1.3);
+  EXPECT_FALSE(std::ifstream(dir + "/out.las").good());
 }
 
 TEST(Cli, InfoSaysWhenAFirstLineWasTakenForColumnNames) {
