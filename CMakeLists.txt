@@ -46,6 +46,10 @@ if(NOT LIDARSCOPE_BUILD_FUZZERS)
   add_subdirectory(app)
 endif()
 
+if(NOT LIDARSCOPE_BUILD_FUZZERS)
+  include(Install)
+endif()
+
 if(LIDARSCOPE_BUILD_TESTS OR LIDARSCOPE_BUILD_BENCHMARKS OR LIDARSCOPE_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(tests)

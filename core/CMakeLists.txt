@@ -89,7 +89,10 @@ add_library(lidarscope_core STATIC
   support/SupportMethod.cpp
   support/SupportSums.cpp
 )
-target_include_directories(lidarscope_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lidarscope_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# The name another project uses (find_package(LidarScope) exports the same).
+set_target_properties(lidarscope_core PROPERTIES EXPORT_NAME core)
+add_library(LidarScope::core ALIAS lidarscope_core)
 target_link_libraries(lidarscope_core PUBLIC Eigen3::Eigen absl::flat_hash_map TBB::tbb Threads::Threads
                       PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json PROJ::proj ${OCTOMAP_LIBRARIES})
 target_include_directories(lidarscope_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -45,6 +45,7 @@ case "$mode" in
   test)
     build strict
     ctest --preset strict -j "$(nproc)"
+    scripts/package-test.sh build/strict
     scripts/fuzz.sh 20
     ;;
   *)

@@ -21,6 +21,13 @@ if(LIDARSCOPE_BUILD_TESTS)
     add_subdirectory(ui)
   endif()
 endif()
+if(LIDARSCOPE_BUILD_TESTS)
+  # Another project builds against the installed package and computes features with it.
+  add_test(NAME InstalledPackage.ExampleConsumerBuildsAndComputesFeatures
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(InstalledPackage.ExampleConsumerBuildsAndComputesFeatures PROPERTIES
+                       TIMEOUT 300 PASS_REGULAR_EXPRESSION "points 112586 defined [0-9]+ surface [1-9]")
+endif()
 if(LIDARSCOPE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -48,7 +48,7 @@ namespace {
 const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz", "*.txt", "*.asc", "*.csv",
                                     "*.pts", "*.xyz_label_conf", "*.bin"};
 
-QString samplesDir() { return QString::fromStdString(core::resourcePath("../samples")); }
+QString samplesDir() { return QString::fromStdString(core::samplePath("")); }
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -114,7 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_modelError = QString::fromUtf8(error.what());
   }
   try {
-    m_oaklandNames = core::LabelMap::read(core::resourcePath("../samples/oakland_classes.csv"), "name");
+    m_oaklandNames = core::LabelMap::read(core::samplePath("oakland_classes.csv"), "name");
   } catch (const std::exception&) {
     // Without it the label legend shows the bare codes.
   }

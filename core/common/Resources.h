@@ -1,13 +1,19 @@
 #pragma once
-// Where the bundled resources (the default classifier model, colour tables) are:
-// $LIDARSCOPE_RESOURCES if set, else the source tree's resources/ (set at build time).
+// Where the bundled resources (the default classifier model, colour tables) and samples are. The
+// first that exists: $LIDARSCOPE_RESOURCES; ../share/lidarscope/resources beside the running
+// executable (an installed or packaged LidarScope, wherever its prefix is); the source tree's
+// resources/ (a build run in place). Samples are in the folder beside the resources.
 
 #include <string>
 
 namespace lidarscope::core {
 
+/// The resources folder (see above), without a trailing slash.
+std::string resourceDir();
 /// resources/<relative>.
 std::string resourcePath(const std::string& relative);
+/// samples/<relative>, the folder beside the resources.
+std::string samplePath(const std::string& relative);
 /// The bundled Oakland-trained scatter / linear / surface model.
 inline std::string defaultModelPath() { return resourcePath("models/oakland_geometric.json"); }
 

@@ -47,7 +47,7 @@ const PlotSeries& seriesNamed(const Plot& plot, const std::string& name) {
   throw std::runtime_error("no series " + name + " in " + plot.id);
 }
 
-std::string sample(const std::string& name) { return core::resourcePath("../samples/" + name); }
+std::string sample(const std::string& name) { return core::samplePath(name); }
 
 TEST(AnalysisViews, SupportTimingPlotsShowTheCoresReadsAndGaps) {
   MainWindow window;
