@@ -394,8 +394,8 @@ bool MainWindow::openFile(const QString& path) {
 void MainWindow::showInFileTree(const QString& path) {
   // The tree shows the cloud's folder with the cloud selected: the dataset's other files (blocks,
   // frames) are one click away. Not the folder above: the model watches the folders it shows and
-  // refreshes on the GUI thread whenever one changes, and a busy parent such as /tmp stalled the
-  // event loop for 200 ms while a job ran.
+  // refreshes on the GUI thread whenever one changes, and a busy parent such as /tmp would stall
+  // the event loop while a job runs.
   const QFileInfo file(path);
   const QString folder = file.absolutePath();
   m_fileModel->setRootPath(folder);

@@ -64,7 +64,7 @@ class MainWindow : public QMainWindow {
   bool showNdtCells(double cell = 0.5, bool octree = true);
   /// Times the support-region methods on the current grid over `radii` (default 0.1..1.0 m,
   /// those the voxel size allows) and plots time and reads per voxel, reuse and the gap
-  /// histograms (the seed's figures; the same table as lidarscope-cli bench-support).
+  /// histograms (Lalonde et al.'s figures; the same table as lidarscope-cli bench-support).
   bool benchmarkSupport(std::vector<double> radii = {});
   /// Cross-validated accuracy of the NDT maps against OctoMap on the shown cloud, the sensor at
   /// `origin` (world frame; default the file's viewpoint), and plots ROC, accuracy and precision

@@ -37,8 +37,8 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_rate->setSingleStep(10000);
   m_rate->setValue(100000);
   m_rate->setSuffix(tr(" points/s"));
-  m_rate->setToolTip(tr("The sensor rate played at 1x (the seed's ladar: 100,000 points/s)"));
-  m_method->addItem(tr("incremental (ours)"), static_cast<int>(core::StreamingMethod::Incremental));
+  m_rate->setToolTip(tr("The sensor rate played at 1x (Lalonde et al.'s ladar: 100,000 points/s)"));
+  m_method->addItem(tr("incremental (LidarScope's)"), static_cast<int>(core::StreamingMethod::Incremental));
   m_method->addItem(tr("direct"), static_cast<int>(core::StreamingMethod::Direct));
   m_method->addItem(tr("default scan"), static_cast<int>(core::StreamingMethod::DefaultScan));
   m_method->addItem(tr("optimized scan"), static_cast<int>(core::StreamingMethod::OptimizedScan));

@@ -1,5 +1,5 @@
 // lidarscope-cli bench-support IN --radii LIST --methods LIST --out CSV: time per voxel vs radius
-// per method (the seed's figure), with reads, reuse and the gap histograms.
+// per method (Lalonde et al.'s figure), with reads, reuse and the gap histograms.
 
 #include <cstdio>
 #include <memory>

@@ -20,7 +20,8 @@ struct EvalArguments {
   AnalysisOptions analysis;
 };
 /// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
-/// one fixes, and how many new ones it makes (the seed's "30 % of the misclassified points fixed").
+/// one fixes, and how many new ones it makes (as Lalonde et al. report the fraction of
+/// misclassified points a filter fixes).
 struct Comparison {
   std::size_t baselineWrong = 0;
   std::size_t fixed = 0;

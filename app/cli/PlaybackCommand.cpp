@@ -157,7 +157,7 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                    "Also time N-1 warm replays in the same engine (buffers reused); JSON gets their medians")
       ->check(CLI::Range(1, 1000));
   command->add_option("--streaming", arguments->method,
-                      "Support update: incremental (default), direct, default (the seed's scan along --axis), "
+                      "Support update: incremental (default), direct, default (Lalonde et al.'s scan along --axis), "
                       "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels); "
                       "--method M picks the same on a cloud")
       ->check(CLI::IsMember({"incremental", "direct", "default", "optimized", "fast"}));

@@ -1,6 +1,6 @@
 // `lidarscope-cli render` runs lidarscope-render, built beside this executable, with the same
-// arguments: only rendering loads VTK, whose shared libraries cost every other command about
-// 60 ms of start-up and 1,600 page faults.
+// arguments: only rendering loads VTK, whose many shared libraries would slow every other
+// command's start-up.
 
 #include <unistd.h>
 

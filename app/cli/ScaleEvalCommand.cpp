@@ -41,13 +41,13 @@ std::vector<Candidate> candidatesFrom(const ScaleEvalArguments& a) {
     const bool unrefined = name == "mitra-unrefined";
     core::ScaleParameters p = scaleParametersFrom(
         a.scale, core::parseScaleMethod(undamped || seed || unrefined ? "mitra" : name), a.common.threads);
-    if (unrefined || undamped || seed) {  // the iteration's k as it stands (the seed's method)
+    if (unrefined || undamped || seed) {  // the iteration's k as it stands (Lalonde et al.'s method)
       p.refineByPredictedError = false;
     }
-    if (undamped) {  // the seed's iteration without dampening
+    if (undamped) {  // Lalonde et al.'s iteration without dampening
       p.dampening = 1.0;
     }
-    if (undamped || seed) {  // the seed's fixed gamma
+    if (undamped || seed) {  // Lalonde et al.'s fixed gamma
       p.adaptiveDampening = false;
     }
     candidates.push_back({name, p});
@@ -74,7 +74,7 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
       "scale-eval", "Normal error of scale selections and fixed scales against ground-truth normals");
   command->add_option("input", arguments->input, "Cloud with normal_x, normal_y, normal_z")->required();
   command->add_option("--select", arguments->select,
-                      "Selections: mitra (ours: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (the seed: fixed gamma, unrefined), mitra-undamped (gamma 1, unrefined), eigenentropy, dimensionality")
+                      "Selections: mitra (LidarScope's: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (Lalonde et al.: fixed gamma, unrefined), mitra-undamped (gamma 1, unrefined), eigenentropy, dimensionality")
       ->delimiter(',')
       ->check(CLI::IsMember({"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"}));
   command->add_option("--fixed", arguments->fixedRadii, "Fixed radii to compare (m)")->delimiter(',');

@@ -13,7 +13,7 @@ void addScaleFlags(CLI::App& command, ScaleOptions& options) {
   command.add_option("--c2", p.mitra.c2, "Mitra's constant c2 (default 1)");
   command.add_option("--gamma", p.dampening, "Dampening gamma in (0, 1]; 1 = none (default 0.5)");
   command.add_flag("!--fixed-gamma", p.adaptiveDampening,
-                   "Keep gamma fixed (the seed's rule) instead of halving it when a step reverses");
+                   "Keep gamma fixed (Lalonde et al.'s rule) instead of halving it when a step reverses");
   command.add_flag("!--no-refine", p.refineByPredictedError,
                    "Mitra: keep the iteration's k instead of refining it by the predicted normal error");
   command.add_option("--k0", p.k0, "Starting neighbour count (default 15)");

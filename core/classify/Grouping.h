@@ -1,5 +1,5 @@
 #pragma once
-// The seed's grouping: connected components of voxels of one class, joined when they are within
+// Lalonde et al.'s grouping: connected components of voxels of one class, joined when they are within
 // `maxGapVoxels` (1: the 26 neighbours) and, for linear and surface classes, when their
 // directions agree (|e0 . e0'| >= cos angle for linear, |e2 . e2'| for surface). Components
 // smaller than minVoxels get id 0 ("no component").

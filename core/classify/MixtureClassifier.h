@@ -1,5 +1,5 @@
 #pragma once
-// The seed's classifier: one Gaussian mixture per class over the model's features; label =
+// Lalonde et al.'s classifier: one Gaussian mixture per class over the model's features; label =
 // argmax log p(F | c) (maximum likelihood) or argmax log p(F | c) + log P(c) (MAP, the training
 // frequencies as priors); confidence = the class posterior. Saved as versioned JSON with what it
 // needs to be used correctly: features, voxel size, radius, minimum support, class names.
@@ -23,7 +23,7 @@ struct MixtureModel {
   std::vector<double> priors;             ///< training frequency per class (sums to 1)
   std::vector<std::string> features;      ///< ModelFeatures names
   /// The decision rule the model recommends: MAP (with priors) or maximum likelihood. MAP is the
-  /// default: on Oakland's 73 % surface / 1 % linear balance it is clearly better on every block.
+  /// default: lidar classes are far from balanced (surfaces dominate, linear things are rare).
   bool usePriors = true;
   double voxelSize = 0.1;
   double supportRadius = 0.4;

@@ -14,7 +14,7 @@ class ModelFeatures {
  public:
   /// Throws ParameterError naming an unknown feature.
   explicit ModelFeatures(std::vector<std::string> names);
-  /// The seed's three saliencies (in log) plus verticality, which separates poles from wires and
+  /// Lalonde et al.'s three saliencies (in log) plus verticality, which separates poles from wires and
   /// facades from ground: on Oakland (train an, validate am) macro-F1 0.617 -> 0.646.
   static std::vector<std::string> defaultNames();
 

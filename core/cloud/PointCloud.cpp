@@ -145,7 +145,7 @@ std::size_t PointCloud::removeNonFinitePoints() {
   const auto finite = [this](std::size_t i) {
     return std::isfinite(m_x[i]) && std::isfinite(m_y[i]) && std::isfinite(m_z[i]);
   };
-  // Clean clouds, the usual case, need no mask (a fresh 1 MB costs about 3 ms in page faults).
+  // Clean clouds, the usual case, need no mask (and pay no first touch of one).
   std::size_t first = 0;
   while (first < size() && finite(first)) {
     ++first;

@@ -59,9 +59,9 @@ void populatePages(const void* data, std::size_t bytes) noexcept {
     return;
   }
   // Advice only: without the call the pages fault in as they are written. Large ranges are
-  // mapped by all cores at once in 2 MB-aligned pieces: on this kind of virtual machine a fresh
-  // page costs the host's first touch too, and two cores map 64 MB about 25 % faster than one
-  // (1.3 against 1.75 ms per MB); recycled pages cost little either way.
+  // mapped by all cores at once in 2 MB-aligned pieces: on a virtual machine a fresh page costs
+  // the host's first touch too, which cores pay in parallel; recycled pages cost little either
+  // way.
   const auto begin = reinterpret_cast<std::uintptr_t>(data);
   const std::uintptr_t end = begin + bytes;
   const std::size_t pieces = bytes / kParallelPopulatePiece;

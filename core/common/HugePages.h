@@ -1,8 +1,8 @@
 #pragma once
-// Large buffers backed by 2 MB pages. Memory here costs about 10 us per fresh 4 KB page on first
-// touch (2.5 ms per MB) and about 1.6 ms per MB when the kernel maps 2 MB pages at once, which
-// Linux does in its default "madvise" mode only for ranges that ask for it. A one-shot run of
-// the pipeline touches a few hundred MB of fresh buffers, so the big ones ask.
+// Large buffers backed by 2 MB pages. A fresh 4 KB page is slow to touch the first time, and less
+// so per byte when the kernel maps 2 MB pages at once, which Linux does in its default "madvise"
+// mode only for ranges that ask for it. A one-shot run of the pipeline touches a few hundred MB of
+// fresh buffers, so the big ones ask (docs/benchmarks.md has the costs measured here).
 
 #include <algorithm>
 #include <cstddef>
@@ -28,9 +28,8 @@ bool mapPagesNow(const void* data, std::size_t bytes) noexcept;
 inline constexpr std::size_t kPopulateBytes = std::size_t{64} << 10;
 
 /// mapPagesNow for ranges of kPopulateBytes or more that are about to be written in full: one
-/// system call instead of a fault per page. On this kind of virtual machine a 4 KB page fault
-/// costs about 11 us (2.8 ms per MB) and populating the same pages 0.2 ms per MB, so buffers too
-/// small for 2 MB pages are populated too.
+/// system call instead of a fault per page, far cheaper per page, so buffers too small for 2 MB
+/// pages are populated too.
 void populatePages(const void* data, std::size_t bytes) noexcept;
 
 /// v.reserve(n), growing at least twofold (as push_back would), with huge-page advice on the new

@@ -1,7 +1,8 @@
 #pragma once
 // First-touch page faults off the critical path: a helper thread populates (Linux
 // madvise(MADV_POPULATE_WRITE)) the reserved pages just beyond the used part of growing buffers,
-// so that a stream appending to them does not stop on faults (about 2.5 ms per MB here). It runs
+// so that a stream appending to them does not stop on faults (a fresh page's first touch is
+// slow on virtual machines). It runs
 // at the lowest priority: in idle time, not on a core the stream's workers need. The
 // kernel maps the pages without changing their contents, so this is safe while the owner writes
 // the buffer; where the call is unsupported the helper does nothing.

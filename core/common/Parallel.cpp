@@ -23,8 +23,8 @@ int effectiveThreads(int threads) {
 
 namespace {
 
-/// One arena per worker count, kept for the process: creating one per call cost 50-300 us here
-/// (its threads join it), persistent ones under 3 us; a playback makes several calls per chunk.
+/// One arena per worker count, kept for the process: creating one per call makes its threads
+/// join it each time, and a playback makes several calls per chunk.
 /// Never destroyed: workers may still be leaving them at exit.
 tbb::task_arena& arenaFor(int workers) {
   static std::mutex mutex;

@@ -25,8 +25,8 @@ void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& feat
   }
   // Points first, features inside: each point's voxel record is fetched once (they lie in voxel
   // order, the points in acquisition order, so every fetch is a cache miss), not once per field,
-  // and its values are computed once for a run of points in the same voxel (29 % of Oakland's
-  // points follow one of their own voxel).
+  // and its values are computed once for a run of points in the same voxel (scans often put
+  // consecutive points in one voxel).
   parallelChunks(cloud.size(), 1 << 14, threads, [&](std::size_t begin, std::size_t end) {
     std::array<float, kFeatureCount> values{};
     const EigenFeature* previous = nullptr;

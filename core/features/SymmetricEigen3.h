@@ -4,9 +4,8 @@
 // same order (core/features/SymmetricEigen3Lanes.h), so a voxel's features do not depend on
 // which path computed them.
 //
-// Why our own: it runs once per voxel (373,000 times per Oakland pass) and was the pipeline's
-// largest stage with Eigen's computeDirect (about 170 ns per matrix, latency bound: a scalar
-// chain of divisions and square roots that four lanes share here). The separated eigenvalue
+// Why our own: it runs once per voxel, and Eigen's computeDirect is a latency-bound scalar chain
+// of divisions and square roots, which four lanes share here. The separated eigenvalue
 // comes from the depressed cubic x^3 - 3x - 2r = 0 of the shifted, scaled matrix (a quadratic
 // start, two Halley steps); its eigenvector is the longest cross product of two rows of
 // A - l I; the other two eigenvalues and vectors come from the 2x2 problem in the plane

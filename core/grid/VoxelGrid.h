@@ -73,8 +73,7 @@ class VoxelGrid {
   /// in place (a stream's growth by copying would touch every page again).
   void reserve(std::size_t voxels, std::size_t points);
   /// Empties the grid, keeping its buffers and its hash table's memory: a rebuild or a replayed
-  /// stream grows into pages already mapped instead of first-touching them (about 2.5 ms per MB
-  /// here).
+  /// stream grows into pages already mapped instead of first-touching them.
   void reset();
   /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
@@ -147,8 +146,8 @@ class VoxelGrid {
                                     std::equal_to<std::uint64_t>,
                                     HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>;
   mutable Index m_index;
-  // Lazy index: built once by the first find(); `ready` spares later finds the call_once (which
-  // was 10 % of a playback run). Behind a pointer so that the grid stays movable.
+  // Lazy index: built once by the first find(); `ready` spares later finds the call_once, which
+  // a playback calls per voxel. Behind a pointer so that the grid stays movable.
   struct IndexState {
     std::once_flag once;
     std::atomic<bool> ready{false};

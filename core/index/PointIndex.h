@@ -5,7 +5,7 @@
 //
 // The tree reads a private copy of the positions, interleaved and in Morton (Z-curve) order:
 // a leaf's points then share cache lines instead of costing three misses each in the cloud's
-// structure-of-arrays, which made 100-nearest queries on Oakland 1.6x faster. Callers that loop
+// structure-of-arrays. Callers that loop
 // over every point do best to visit them in that order too (sortedPosition / originalIndex).
 
 #include <Eigen/Core>

@@ -12,8 +12,8 @@ NdtGrid::NdtGrid(const PointCloud& cloud, const NdtOptions& options, int threads
   m_grid.build(cloud, task);
   const std::size_t voxels = m_grid.voxelCount();
   // Cells per fixed chunk of voxels, joined in chunk order: deterministic, and no per-voxel
-  // record for the many voxels below minPoints (a full optional<NdtCell> array was 2/3 of the
-  // build on a KITTI frame, in first-touch page faults alone).
+  // record for the many voxels below minPoints (a full per-voxel array would cost more in
+  // first-touch page faults than the cells' computation).
   constexpr std::size_t kGrain = 4096;
   std::vector<std::vector<std::pair<std::uint32_t, NdtCell>>> chunks((voxels + kGrain - 1) / kGrain);
   parallelChunks(voxels, kGrain, threads, [&](std::size_t begin, std::size_t end) {

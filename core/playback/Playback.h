@@ -18,7 +18,7 @@ struct PlaybackOptions {
   AnalysisSettings settings;
   StreamingMethod method = StreamingMethod::Incremental;
   double rate = 100000.0;         ///< points per second; 0 = as fast as possible
-  std::size_t chunkPoints = 1000;  ///< 10 ms of the seed's 100,000 points/s ladar
+  std::size_t chunkPoints = 1000;  ///< 10 ms of Lalonde et al.'s 100,000 points/s ladar
   /// Each update takes every point that arrived while the previous one ran (at least
   /// chunkPoints): what a live system does with a backlog, instead of queueing fixed chunks.
   /// Needs a rate (at 0 every point has arrived at the start).

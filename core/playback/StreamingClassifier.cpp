@@ -285,8 +285,8 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   const Clock::time_point started = Clock::now();
   const std::size_t firstPoint = m_grid.pointCount();
   // Address space for a few million voxels and points up front (at most one new voxel per point):
-  // growing by copying would touch every page again (about 2.5 ms per MB here); reserved pages
-  // cost nothing until written.
+  // growing by copying would first-touch every page again; reserved pages cost nothing until
+  // written.
   if (const std::size_t most = m_grid.voxelCount() + count;
       m_sums.capacity() < most || m_grid.pointVoxel().capacity() < firstPoint + count) {
     const std::size_t room = std::max<std::size_t>(most * 2, std::size_t{1} << 22);
@@ -421,7 +421,7 @@ void StreamingClassifier::scanSums() {
       }
     }
     if (axis < 3) {
-      // The seed's rule: the previous sums minus the d slabs that left, plus the d that entered.
+      // Lalonde et al.'s rule: the previous sums minus the d slabs that left, plus the d that entered.
       const std::int32_t base = c[axis] - gap;
       FixedMoments sums = m_sums[from];
       for (std::int32_t t = 1; t <= gap; ++t) {

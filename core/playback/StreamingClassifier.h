@@ -1,5 +1,5 @@
 #pragma once
-// The seed's dynamic setting (algorithms.md §6): points arrive in chunks with no bounds known in
+// Lalonde et al.'s dynamic setting (algorithms.md §6): points arrive in chunks with no bounds known in
 // advance; each chunk is inserted into the voxel grid and only the voxels whose support cube holds
 // a changed voxel get new support sums, features and classes.
 
@@ -20,15 +20,15 @@ namespace lidarscope::core {
 
 /// How the dirty voxels' support sums are brought up to date.
 enum class StreamingMethod {
-  Direct,       ///< every cell of each dirty voxel's cube again (the seed's baseline)
-  /// The seed's default scan over the dirty voxels: in rows along the settings' scan axis, a
+  Direct,       ///< every cell of each dirty voxel's cube again (Lalonde et al.'s baseline)
+  /// Lalonde et al.'s default scan over the dirty voxels: in rows along the settings' scan axis, a
   /// dirty voxel within h cells of the previous one takes its sums and swaps the slabs that left
   /// and entered; others sum their cube
   DefaultScan,
-  /// The seed's optimized scan: the nearest already computed dirty voxel within h cells behind
+  /// Lalonde et al.'s optimized scan: the nearest already computed dirty voxel within h cells behind
   /// along any of the three axes is reused the same way
   OptimizedScan,
-  Incremental,  ///< ours: add each changed voxel's moment change to the sums that contain it
+  Incremental,  ///< LidarScope's: add each changed voxel's moment change to the sums that contain it
                 ///< (exact in FixedMoments); new voxels sum their cube once
   /// The batch fast method over the dirty voxels: runs of them along x rows, each swept once
   /// against the prefix sums of its (2h+1)^2 neighbouring rows

@@ -44,8 +44,8 @@ enum class ProbeEngine {
   /// One engine replayed from probe to probe (PlaybackSession::restart): its buffers stay mapped,
   /// as in a long-running process that has its memory. The first probe is cold.
   Warm,
-  /// A new engine per probe: every page of its buffers is first touched during the stream (about
-  /// 2.5 ms per MB on this kind of virtual machine, charged to the chunks that touch them).
+  /// A new engine per probe: every page of its buffers is first touched during the stream,
+  /// charged to the chunks that touch them.
   Cold,
 };
 

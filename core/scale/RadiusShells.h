@@ -1,7 +1,7 @@
 #pragma once
 // One query point's neighbours up to the largest of a list of radii, binned by that list: the
 // moments within each radius come from one tree query and no sort (Demantke's selection tries
-// every radius; sorting thousands of neighbours per point was 40x slower).
+// every radius; sorting thousands of neighbours per point would dominate).
 
 #include <Eigen/Core>
 #include <cstdint>

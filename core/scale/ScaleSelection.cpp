@@ -67,7 +67,7 @@ struct Selector {
   RadiusShells shells;
   PredictedErrorRefinement refinement;
 
-  /// Mitra et al. as the seed iterates it, trace optional.
+  /// Mitra et al. as Lalonde et al. iterate it, trace optional.
   void mitra(std::uint32_t position, PointScale& scale, EigenFeature& feature, std::vector<ScaleIteration>* trace) {
     const int kHigh = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.kMax), index.size()));
     if (kHigh < kMinimumNeighbours) {

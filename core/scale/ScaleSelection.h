@@ -1,6 +1,6 @@
 #pragma once
 // Per-point scale selection (algorithms.md §4): which neighbourhood each point's normal and
-// features should be computed over. The seed's Mitra iteration with dampening, Weinmann's
+// features should be computed over. Lalonde et al.'s Mitra iteration with dampening, Weinmann's
 // eigenentropy and Demantke's dimensionality beside it, and fixed scales as the baseline.
 
 #include <Eigen/Core>
@@ -49,12 +49,12 @@ struct ScaleParameters {
   MitraConstants mitra;
   CurvatureEstimate curvature = CurvatureEstimate::NormalVariance;
   double dampening = 0.5;
-  /// Halve gamma for a point each time its step reverses direction (ours, not the seed's): with a
+  /// Halve gamma for a point each time its step reverses direction (LidarScope's addition, not Lalonde et al.'s): with a
   /// fixed gamma the iteration can cycle for ever between a k whose curvature reads as noise (go
   /// large) and one where it does not (go small); halving makes the steps shrink geometrically.
   bool adaptiveDampening = true;
   /// After the iteration, move k to the one whose PCA normal has the least predicted error under a
-  /// local quadric fit (ours; PredictedErrorRefinement.h): Mitra's bound charges every
+  /// local quadric fit (LidarScope's; PredictedErrorRefinement.h): Mitra's bound charges every
   /// neighbourhood the worst-case bias of a one-sided one.
   bool refineByPredictedError = true;
   int k0 = 15;

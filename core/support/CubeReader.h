@@ -1,5 +1,5 @@
 #pragma once
-// Hash-probing reads of cells around a voxel: the access pattern of the seed's methods.
+// Hash-probing reads of cells around a voxel: the access pattern of Lalonde et al.'s methods.
 
 #include <cstdint>
 

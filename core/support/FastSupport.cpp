@@ -1,4 +1,4 @@
-// Fast: a separable sweep along x with running sums, our own method.
+// Fast: a separable sweep along x with running sums, LidarScope's own method (in neither paper).
 //
 // The cube sum S(i, j, k) = sum over dk, dj, di in [-h, h] of M(i + di, j + dj, k + dk) is taken
 // one axis at a time. Voxels are visited in x order. While the sweep stands at slab x, every
@@ -7,8 +7,7 @@
 // R(j, k) = sum over dj, di of M(x + di, j + dj, k): the x and y stages at once. A voxel's cube
 // sum is then the cells R(j, k + dk): at most 2h + 1 reads. Per voxel the work is 2 (2h + 1) cell
 // updates over consecutive memory and those reads, with no search, whatever the grid's sparsity
-// (the row sweep this replaced visited 42 neighbour rows per target row on Oakland at 0.4 m, 64 %
-// of them one voxel long).
+// (a sweep over neighbour rows would visit many rows holding a single voxel).
 //
 // R lives only where it can be non-zero: the occupied (j, k) rows dilated by h along j, numbered
 // in (k, j) order, so that the 2h + 1 cells a voxel updates are consecutive; a voxel reads only
@@ -152,7 +151,7 @@ class BandSweep {
   /// cells are listed column by column (j), each column in layer order, so a row's cells are the
   /// consecutive entries of its column with layers in [k - h, k + h]: two cursors per column find
   /// them as the target rows come in (k, j) order, in time linear in the cells and rows (a cursor
-  /// per dk over the intervals, before, cost (2h + 1) steps per row: 8.4 ms of 60 at h = 10).
+  /// per dk would cost 2h + 1 steps per row).
   std::uint64_t listReadCells(const BandRange& band) {
     std::uint32_t jLow = std::numeric_limits<std::uint32_t>::max();
     std::uint32_t jHigh = 0;
@@ -348,8 +347,8 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
   const std::size_t count = grid.voxelCount();
   SupportWorkspace& work = out.workspace;
   scanOrder(grid, ScanAxis::X, work.order, work.sortItems);  // (k, j, i): batch grids already are
-  // The rows are counted first and their buffer sized once: grown by push_back it was copied
-  // and faulted in 4 KB pages, about 1,100 faults (13 ms) on Oakland in a one-shot run.
+  // The rows are counted first and their buffer sized once: grown by push_back it would be copied
+  // and faulted in page by page.
   const auto startsRow = [&](std::size_t s) {
     if (s == 0) {
       return true;

@@ -1,4 +1,4 @@
-// The seed's scan methods (Lalonde et al.): visit voxels row by row and, when the previous result
+// Lalonde et al.'s scan methods (Lalonde et al.): visit voxels row by row and, when the previous result
 // lies within d < k/2 voxels along the row, move it: subtract the d slabs that left the cube and
 // add the d slabs that entered (2 d k^2 reads instead of k^3).
 

@@ -9,9 +9,9 @@ namespace lidarscope::core {
 
 enum class SupportMethod {
   Direct,         ///< every cell of the k^3 cube, one hash probe each
-  DefaultScan,    ///< the seed's scan along one user-chosen axis, reusing the previous result
-  OptimizedScan,  ///< the seed's scan reusing the closest previous result along any axis
-  Fast            ///< ours: row prefix sums swept against neighbouring rows, no hashing
+  DefaultScan,    ///< Lalonde et al.'s scan along one user-chosen axis, reusing the previous result
+  OptimizedScan,  ///< Lalonde et al.'s scan reusing the closest previous result along any axis
+  Fast            ///< LidarScope's: row prefix sums swept against neighbouring rows, no hashing
 };
 
 enum class ScanAxis { X = 0, Y = 1, Z = 2 };

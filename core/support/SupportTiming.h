@@ -1,5 +1,5 @@
 #pragma once
-// Times the support-region methods over a list of radii on one grid: the seed's figure of time per
+// Times the support-region methods over a list of radii on one grid: Lalonde et al.'s figure of time per
 // voxel against the radius, with reads, reuse and the gap histograms. Shared by
 // `lidarscope-cli bench-support` and the window's timing plots, so both show the same numbers.
 

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
+#include <vector>
 #include <unistd.h>
 
 namespace lidarscope::test {
@@ -51,6 +53,39 @@ std::vector<unsigned char> readFileBytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+namespace {
+
+/// The directories this process made, removed when it exits (LIDARSCOPE_KEEP_TEST_DIRS=1 keeps
+/// them to look at a failure).
+class TempDirs {
+ public:
+  ~TempDirs() {
+    const char* keep = std::getenv("LIDARSCOPE_KEEP_TEST_DIRS");
+    if (keep != nullptr && *keep != '\0' && *keep != '0') {
+      return;
+    }
+    std::error_code ignored;
+    for (const auto& dir : m_dirs) {
+      fs::remove_all(dir, ignored);
+    }
+  }
+  void add(const fs::path& dir) {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_dirs.push_back(dir);
+  }
+
+ private:
+  std::mutex m_mutex;
+  std::vector<fs::path> m_dirs;
+};
+
+TempDirs& tempDirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+
+}  // namespace
+
 std::string makeTempDir() {
   static std::atomic<int> counter{0};
   const fs::path dir = fs::temp_directory_path() /
@@ -58,6 +93,7 @@ std::string makeTempDir() {
                         std::to_string(counter.fetch_add(1)));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  tempDirs().add(dir);
   return dir.string();
 }
 

@@ -17,7 +17,8 @@ std::vector<std::string> oaklandBlocks();
 std::string fixture(const std::string& relative);
 /// A file's bytes ("" contents when it cannot be read).
 std::vector<unsigned char> readFileBytes(const std::string& path);
-/// A fresh empty directory under the system temp dir, unique per call.
+/// A fresh empty directory under the system temp dir, unique per call; removed with its contents
+/// when the test process exits.
 std::string makeTempDir();
 
 }  // namespace lidarscope::test

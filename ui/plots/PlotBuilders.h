@@ -1,6 +1,6 @@
 #pragma once
 // The analysis plots, built from the CLI's report tables (core/report/ReportTables) or straight
-// from the core's results: support timing (the seed's figure), gap histograms, NDT ROC / accuracy /
+// from the core's results: support timing (Lalonde et al.'s figure), gap histograms, NDT ROC / accuracy /
 // precision, playback latency, the chosen scales and the Mitra convergence trace.
 
 #include <vector>
@@ -25,7 +25,7 @@ std::vector<Plot> gapHistogramPlots(const CsvTable& table, double radius = 0.0);
 Plot rocPlot(const CsvTable& table);
 /// `column` ("accuracy" or "precision") against the threshold, one series per model and cell size.
 Plot thresholdPlot(const CsvTable& table, const std::string& column);
-/// Cumulative % of all voxels classified against latency (ms): the seed's playback figure.
+/// Cumulative % of all voxels classified against latency (ms): Lalonde et al.'s playback figure.
 Plot latencyPlot(const CsvTable& table);
 /// The same from latencies in ms of the classified voxels among `voxels` created ones.
 Plot latencyPlot(std::vector<double> latenciesMs, std::size_t voxels);

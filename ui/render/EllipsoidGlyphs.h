@@ -74,7 +74,7 @@ class EllipsoidLayer {
   std::size_t count() const noexcept { return m_count; }
   std::size_t drawnCount() const noexcept { return m_drawn; }
   void setMaxDrawn(std::size_t maxDrawn) { m_maxDrawn = maxDrawn; }
-  /// Triangles drawn at most (default 1.5M: about 150 ms a frame in software OpenGL); 0: no limit.
+  /// Triangles drawn at most (the default keeps software OpenGL interactive); 0: no limit.
   void setTriangleBudget(std::size_t triangles) { m_triangleBudget = triangles; }
   std::size_t trianglesPerGlyph() const noexcept { return m_trianglesPerGlyph; }
   /// The semi-axes and colour of the i-th drawn ellipsoid (what the glyphs read; tests).
