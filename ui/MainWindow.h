@@ -73,7 +73,7 @@ class MainWindow : public QMainWindow {
                    std::optional<Eigen::Vector3d> origin = std::nullopt);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.
-  bool startPlayback(double rate = 100000.0, core::StreamingMethod method = core::StreamingMethod::Incremental,
+  bool startPlayback(double rate = 100000.0, core::SupportMethod method = core::SupportMethod::Incremental,
                      bool adaptiveChunks = false);
   /// Ends the playback and shows the whole cloud again.
   void stopPlayback();

@@ -164,7 +164,7 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional
   });
 }
 
-bool MainWindow::startPlayback(double rate, core::StreamingMethod method, bool adaptiveChunks) {
+bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool adaptiveChunks) {
   if (!m_loaded) {
     showError(tr("Playback"), tr("Open a cloud first."));
     return false;
@@ -213,7 +213,7 @@ bool MainWindow::startPlayback(double rate, core::StreamingMethod method, bool a
   m_playback->play();
   m_status->setText(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
                         .arg(rate)
-                        .arg(QString::fromUtf8(core::streamingMethodName(method).data()))
+                        .arg(QString::fromStdString(std::string(core::methodName(method))))
                         .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
   return true;
 }

@@ -38,7 +38,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   m_voxel = spin(0.01, 5.0, 0.05, 2, " m");
   m_radius = spin(0.01, 12.0, 0.1, 2, " m");
   m_method = new QComboBox;
-  m_method->addItems({"fast", "direct", "default", "optimized"});
+  for (const auto method : core::supportMethods(false)) {
+    m_method->addItem(QString::fromStdString(std::string(core::methodName(method))));
+  }
   m_axis = new QComboBox;
   m_axis->addItems({"x", "y", "z"});
   m_minSupport = new QSpinBox;
@@ -100,7 +102,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   connect(m_priors, &QCheckBox::toggled, this, &ParametersPanel::classifierChanged);
   connect(m_groupAngle, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ParametersPanel::classifierChanged);
   connect(m_method, &QComboBox::currentTextChanged, this,
-          [this](const QString& method) { m_axis->setEnabled(method == "default"); });
+          [this](const QString& method) {
+            m_axis->setEnabled(core::methodFromName(method.toStdString()) == core::SupportMethod::DefaultScan);
+          });
   m_axis->setEnabled(false);
 }
 
@@ -122,7 +126,7 @@ core::AnalysisSettings ParametersPanel::analysisSettings() const {
   core::AnalysisSettings s;
   s.voxelSize = m_voxel->value();
   s.supportRadius = m_radius->value();
-  s.method = *core::methodFromName(m_method->currentText().toStdString());
+  s.method = core::methodFromName(m_method->currentText().toStdString()).value_or(core::SupportMethod::Fast);
   s.scanAxis = *core::axisFromName(m_axis->currentText().toStdString());
   s.minSupportPoints = m_minSupport->value();
   return s;

@@ -38,11 +38,11 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_rate->setValue(100000);
   m_rate->setSuffix(tr(" points/s"));
   m_rate->setToolTip(tr("The sensor rate played at 1x (Lalonde et al.'s ladar: 100,000 points/s)"));
-  m_method->addItem(tr("incremental (LidarScope's)"), static_cast<int>(core::StreamingMethod::Incremental));
-  m_method->addItem(tr("direct"), static_cast<int>(core::StreamingMethod::Direct));
-  m_method->addItem(tr("default scan"), static_cast<int>(core::StreamingMethod::DefaultScan));
-  m_method->addItem(tr("optimized scan"), static_cast<int>(core::StreamingMethod::OptimizedScan));
-  m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::StreamingMethod::Fast));
+  m_method->addItem(tr("incremental (LidarScope's)"), static_cast<int>(core::SupportMethod::Incremental));
+  m_method->addItem(tr("direct"), static_cast<int>(core::SupportMethod::Direct));
+  m_method->addItem(tr("default scan"), static_cast<int>(core::SupportMethod::DefaultScan));
+  m_method->addItem(tr("optimized scan"), static_cast<int>(core::SupportMethod::OptimizedScan));
+  m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::SupportMethod::Fast));
   m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
   m_adaptive->setToolTip(tr("Each update takes every point that arrived while the previous one ran (at least 1,000), "
                             "as a live system drains its backlog; off: fixed chunks of 1,000 points queue up"));
@@ -138,8 +138,8 @@ double PlaybackPanel::rate() const { return m_rate->value(); }
 
 bool PlaybackPanel::adaptiveChunks() const { return m_adaptive->isChecked(); }
 
-core::StreamingMethod PlaybackPanel::method() const {
-  return static_cast<core::StreamingMethod>(m_method->currentData().toInt());
+core::SupportMethod PlaybackPanel::method() const {
+  return static_cast<core::SupportMethod>(m_method->currentData().toInt());
 }
 
 }  // namespace lidarscope::ui

@@ -29,7 +29,7 @@ class PlaybackPanel : public QWidget {
   QString statusText() const;
   /// The sensor rate (points/s) and support update the next playback starts with.
   double rate() const;
-  core::StreamingMethod method() const;
+  core::SupportMethod method() const;
   /// Whether each update takes the whole backlog (core PlaybackOptions::adaptiveChunks).
   bool adaptiveChunks() const;
   /// The speeds offered (multiples of the sensor rate; 0 = as fast as possible).

@@ -18,7 +18,7 @@ namespace {
 struct BenchArguments {
   std::string input;
   std::string radii = "0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1.0";
-  std::string methods = "direct,default,optimized,fast";
+  std::string methods = "direct,default-scan,optimized-scan,fast";
   std::string output;
   std::string histogramOutput;
   int repeat = 1;
@@ -58,11 +58,7 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
     core::SupportTimingOptions options;
     options.methods.clear();
     for (const auto& name : splitList(arguments->methods)) {
-      const auto method = core::methodFromName(name);
-      if (!method) {
-        throw core::ParameterError("unknown method '" + name + "' (direct, default, optimized, fast)");
-      }
-      options.methods.push_back(*method);
+      options.methods.push_back(core::parseSupportMethod(name, false));
     }
     options.radii.clear();
     for (const auto& text : splitList(arguments->radii)) {

@@ -33,6 +33,19 @@ CLI::Validator numberFromZero(bool zeroAllowed, const std::string& name) {
 }
 }  // namespace
 
+CLI::Validator supportMethodValidator(bool streaming) {
+  return CLI::Validator(
+      [streaming](std::string& text) -> std::string {
+        try {
+          core::parseSupportMethod(text, streaming);
+        } catch (const core::ParameterError& error) {
+          return error.what();
+        }
+        return {};
+      },
+      "METHOD");
+}
+
 const CLI::Validator kPositive = numberFromZero(false, "POSITIVE");
 const CLI::Validator kNonNegative = numberFromZero(true, "NONNEGATIVE");
 
@@ -56,9 +69,13 @@ void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
       command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)")->check(kPositive);
   options.radiusFlag =
       command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)")->check(kPositive);
-  command.add_option("--method", options.method, "Support method: direct|default|optimized|fast")
-      ->check(CLI::IsMember({"direct", "default", "optimized", "fast"}));
-  command.add_option("--axis", options.axis, "Scan axis of the default method: x|y|z")
+  command.add_option("--method", options.method,
+                     "Support method: " + core::supportMethodNames(false) +
+                         " (fast: row prefix sums; direct: every cell; default-scan and optimized-scan: "
+                         "Lalonde et al.'s scans reusing the previous voxel's sums along --axis or "
+                         "the nearest along any axis)")
+      ->check(supportMethodValidator(false));
+  command.add_option("--axis", options.axis, "Scan axis of default-scan: x|y|z")
       ->check(CLI::IsMember({"x", "y", "z"}));
   command.add_flag("--spherical", options.spherical, "Direct method: ball instead of cube");
   options.minSupportFlag = command.add_option("--min-support", options.minSupport,
@@ -69,7 +86,7 @@ core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const Common
   core::AnalysisSettings settings;
   settings.voxelSize = options.voxel;
   settings.supportRadius = options.radius;
-  settings.method = *core::methodFromName(options.method);
+  settings.method = core::parseSupportMethod(options.method, false);
   settings.scanAxis = *core::axisFromName(options.axis);
   settings.sphericalDirect = options.spherical;
   settings.minSupportPoints = options.minSupport;

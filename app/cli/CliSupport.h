@@ -42,6 +42,8 @@ struct AnalysisOptions {
 };
 
 /// Adds --voxel --radius --method --axis --spherical --min-support.
+/// Accepts a support method name (earlier names too); streaming also accepts incremental.
+CLI::Validator supportMethodValidator(bool streaming);
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);
 /// Settings from the flags; throws ParameterError for invalid combinations.
 core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common);

@@ -157,10 +157,11 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
                    "Also time N-1 warm replays in the same engine (buffers reused); JSON gets their medians")
       ->check(CLI::Range(1, 1000));
   command->add_option("--streaming", arguments->method,
-                      "Support update: incremental (default), direct, default (Lalonde et al.'s scan along --axis), "
-                      "optimized (its scan reusing along any axis) or fast (row prefix sums over the dirty voxels); "
-                      "--method M picks the same on a cloud")
-      ->check(CLI::IsMember({"incremental", "direct", "default", "optimized", "fast"}));
+                      "Support update: incremental (default: each changed voxel's moments added to the sums "
+                      "containing it), direct, default-scan (Lalonde et al.'s scan along --axis), "
+                      "optimized-scan (its scan reusing along any axis) or fast (row prefix sums over the "
+                      "dirty voxels); --method M picks the same on a cloud")
+      ->check(supportMethodValidator(true));
   command->add_option("--out", arguments->output, "CSV per voxel: creation, first and last classification times");
   addModelFlags(*command, arguments->model);
   addCommonFlags(*command, arguments->common);
@@ -174,13 +175,14 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
     // A cloud streams with --streaming; --method names the same four methods (the one the frames
     // of --frame-rate use in batch), so on a cloud it picks the streaming method too.
     if (arguments->frameRate == 0.0 && command->count("--method") > 0) {
-      if (command->count("--streaming") > 0 && arguments->method != arguments->analysis.method) {
+      if (command->count("--streaming") > 0 && core::parseSupportMethod(arguments->method, true) !=
+                                                   core::parseSupportMethod(arguments->analysis.method, true)) {
         throw core::ParameterError("--method " + arguments->analysis.method + " and --streaming " + arguments->method +
                                    " disagree: give one");
       }
       arguments->method = arguments->analysis.method;
     }
-    options.method = core::parseStreamingMethod(arguments->method);
+    options.method = core::parseSupportMethod(arguments->method, true);
     options.validate();
     auto task = makeTask(arguments->common);
     if (arguments->findRate && (arguments->frameRate > 0.0 || !arguments->output.empty() || arguments->repeat > 1)) {

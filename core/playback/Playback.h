@@ -16,7 +16,7 @@ namespace lidarscope::core {
 
 struct PlaybackOptions {
   AnalysisSettings settings;
-  StreamingMethod method = StreamingMethod::Incremental;
+  SupportMethod method = SupportMethod::Incremental;
   double rate = 100000.0;         ///< points per second; 0 = as fast as possible
   std::size_t chunkPoints = 1000;  ///< 10 ms of Lalonde et al.'s 100,000 points/s ladar
   /// Each update takes every point that arrived while the previous one ran (at least

@@ -46,28 +46,6 @@ RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t 
 }
 }  // namespace
 
-std::string_view streamingMethodName(StreamingMethod method) noexcept {
-  switch (method) {
-    case StreamingMethod::Direct: return "direct";
-    case StreamingMethod::DefaultScan: return "default";
-    case StreamingMethod::OptimizedScan: return "optimized";
-    case StreamingMethod::Incremental: return "incremental";
-    case StreamingMethod::Fast: return "fast";
-  }
-  return "?";
-}
-
-StreamingMethod parseStreamingMethod(std::string_view name) {
-  for (const auto method : {StreamingMethod::Direct, StreamingMethod::DefaultScan, StreamingMethod::OptimizedScan,
-                            StreamingMethod::Incremental, StreamingMethod::Fast}) {
-    if (name == streamingMethodName(method)) {
-      return method;
-    }
-  }
-  throw ParameterError("unknown streaming method '" + std::string(name) +
-                       "' (direct, default, optimized, incremental, fast)");
-}
-
 template <typename OnCells>
 void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, RunScratch& scratch,
                                           OnCells&& onCells) const {
@@ -100,7 +78,7 @@ void StreamingClassifier::visitCube(const VoxelKey& c, RunScratch& scratch, OnVo
   });
 }
 
-StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method,
+StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, SupportMethod method,
                                          const MixtureModel& model)
     : m_settings(settings),
       m_method(method),
@@ -111,9 +89,9 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Strea
   m_classes.names = model.classNames;
   // Every method reads cubes as rows along x; the scans' slabs are rows along the next axis.
   std::array<bool, 3> axes = {true, false, false};
-  if (method == StreamingMethod::DefaultScan) {
+  if (method == SupportMethod::DefaultScan) {
     axes[(static_cast<std::size_t>(settings.scanAxis) + 1) % 3] = true;
-  } else if (method == StreamingMethod::OptimizedScan) {
+  } else if (method == SupportMethod::OptimizedScan) {
     axes = {true, true, true};
   }
   m_rows = RowIndex(axes);
@@ -181,7 +159,7 @@ void StreamingClassifier::followInsert(const float* x, const float* y, const flo
   // Touched voxels: every voxel that received a point (new ones included). The incremental
   // method keeps each old one's moments from before the chunk: its change is what the grid has
   // after the chunk minus that (ring arithmetic: exact).
-  const bool incremental = m_method == StreamingMethod::Incremental;
+  const bool incremental = m_method == SupportMethod::Incremental;
   for (std::size_t p = fromPoint; p < toPoint; ++p) {
     const std::uint32_t v = view.pointVoxel[p];
     if (mark(v)) {
@@ -204,7 +182,7 @@ std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, c
   ++m_generation;
   m_touched.clear();
   m_deltas.clear();
-  if (m_method == StreamingMethod::Incremental) {
+  if (m_method == SupportMethod::Incremental) {
     m_deltaSlot.resize(firstNew);
   }
   // Side by side only when nothing the follower reads can move while the grid appends (at most
@@ -259,7 +237,7 @@ std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, c
     };
     runBeside(grid, follow, m_settings.threads);
   }
-  if (m_method == StreamingMethod::Incremental) {
+  if (m_method == SupportMethod::Incremental) {
     for (const std::uint32_t v : m_touched) {
       if (v < firstNew) {  // an old voxel's change over the chunk: after minus before
         FixedMoments& change = m_deltas[m_deltaSlot[v]];
@@ -295,7 +273,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
     reserveHuge(m_classes.label, room);
     reserveHuge(m_classes.confidence, room);
     reserveHuge(m_stamp, room);
-    if (m_method == StreamingMethod::Incremental) {
+    if (m_method == SupportMethod::Incremental) {
       reserveHuge(m_deltaSlot, room);
     }
     m_rows.reserve(room);
@@ -311,13 +289,13 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   m_update.seconds.insert = seconds(started, inserted);
   // Dirty voxels: occupied voxels whose cube holds a touched voxel (the cube is symmetric).
   ++m_generation;
-  if (m_method == StreamingMethod::Incremental) {
+  if (m_method == SupportMethod::Incremental) {
     incrementalUpdate(touched, firstNew);
   } else {
     markAround(touched);
-    if (m_method == StreamingMethod::DefaultScan || m_method == StreamingMethod::OptimizedScan) {
+    if (m_method == SupportMethod::DefaultScan || m_method == SupportMethod::OptimizedScan) {
       scanSums();
-    } else if (m_method == StreamingMethod::Fast) {
+    } else if (m_method == SupportMethod::Fast) {
       fastSums();
     } else {
       // Each dirty voxel writes only its own sums: big chunks on every thread.
@@ -347,7 +325,7 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
 
 void StreamingClassifier::scanSums() {
   const int h = m_halfWidth;
-  const bool optimized = m_method == StreamingMethod::OptimizedScan;
+  const bool optimized = m_method == SupportMethod::OptimizedScan;
   // Default: rows along the settings' scan axis. Optimized: (z, y, x) order, x fastest, and the
   // nearest computed dirty voxel behind along any axis.
   const auto s = optimized ? std::size_t{0} : static_cast<std::size_t>(m_settings.scanAxis);

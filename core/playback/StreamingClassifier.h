@@ -15,27 +15,16 @@
 #include "core/grid/RowIndex.h"
 #include "core/grid/VoxelGrid.h"
 #include "core/settings/AnalysisSettings.h"
+#include "core/support/SupportMethod.h"
 
 namespace lidarscope::core {
 
-/// How the dirty voxels' support sums are brought up to date.
-enum class StreamingMethod {
-  Direct,       ///< every cell of each dirty voxel's cube again (Lalonde et al.'s baseline)
-  /// Lalonde et al.'s default scan over the dirty voxels: in rows along the settings' scan axis, a
-  /// dirty voxel within h cells of the previous one takes its sums and swaps the slabs that left
-  /// and entered; others sum their cube
-  DefaultScan,
-  /// Lalonde et al.'s optimized scan: the nearest already computed dirty voxel within h cells behind
-  /// along any of the three axes is reused the same way
-  OptimizedScan,
-  Incremental,  ///< LidarScope's: add each changed voxel's moment change to the sums that contain it
-                ///< (exact in FixedMoments); new voxels sum their cube once
-  /// The batch fast method over the dirty voxels: runs of them along x rows, each swept once
-  /// against the prefix sums of its (2h+1)^2 neighbouring rows
-  Fast,
-};
-std::string_view streamingMethodName(StreamingMethod method) noexcept;
-StreamingMethod parseStreamingMethod(std::string_view name);
+// How the dirty voxels' support sums are brought up to date: any SupportMethod. Direct sums each
+// dirty voxel's cube again; the scans take them in rows (along the settings' scan axis, or the
+// nearest computed dirty voxel within h cells behind along any axis) and swap the slabs that left
+// and entered; Fast sweeps runs of dirty voxels along x rows against the prefix sums of their
+// (2h+1)^2 neighbouring rows; Incremental adds each changed voxel's moment change to the sums
+// that contain it, and new voxels sum their cube once.
 
 /// Wall seconds of a chunk's phases (what the playback report sums up).
 struct ChunkPhases {
@@ -69,7 +58,7 @@ struct ChunkUpdate {
 class StreamingClassifier {
  public:
   /// `model` must outlive the classifier. Throws ParameterError for bad settings.
-  StreamingClassifier(const AnalysisSettings& settings, StreamingMethod method, const MixtureModel& model);
+  StreamingClassifier(const AnalysisSettings& settings, SupportMethod method, const MixtureModel& model);
 
   /// Empties the engine for a new stream with the same settings, keeping the memory of every
   /// buffer (a replay, or the next probe of a rate search, touches no fresh pages).
@@ -170,7 +159,7 @@ class StreamingClassifier {
                 FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const;
 
   AnalysisSettings m_settings;
-  StreamingMethod m_method;
+  SupportMethod m_method;
   const MixtureModel& m_model;
   MixturePosterior m_posterior;  ///< the model's classifier, copied by each worker
   int m_halfWidth = 0;

@@ -1,25 +1,64 @@
 #include "core/support/SupportMethod.h"
 
+#include "core/common/Error.h"
+
 namespace lidarscope::core {
 
 std::string_view methodName(SupportMethod method) noexcept {
   switch (method) {
     case SupportMethod::Direct: return "direct";
-    case SupportMethod::DefaultScan: return "default";
-    case SupportMethod::OptimizedScan: return "optimized";
+    case SupportMethod::DefaultScan: return "default-scan";
+    case SupportMethod::OptimizedScan: return "optimized-scan";
     case SupportMethod::Fast: return "fast";
+    case SupportMethod::Incremental: return "incremental";
   }
   return "?";
 }
 
 std::optional<SupportMethod> methodFromName(std::string_view name) noexcept {
-  for (auto method : {SupportMethod::Direct, SupportMethod::DefaultScan,
-                      SupportMethod::OptimizedScan, SupportMethod::Fast}) {
+  // The earlier names stay accepted: scripts, saved window settings and papers' readers use them.
+  if (name == "default") {
+    return SupportMethod::DefaultScan;
+  }
+  if (name == "optimized") {
+    return SupportMethod::OptimizedScan;
+  }
+  for (auto method : supportMethods(true)) {
     if (methodName(method) == name) {
       return method;
     }
   }
   return std::nullopt;
+}
+
+SupportMethod parseSupportMethod(std::string_view name, bool streaming) {
+  const auto method = methodFromName(name);
+  if (!method) {
+    throw ParameterError("unknown support method '" + std::string(name) + "' (" +
+                         supportMethodNames(streaming) + ")");
+  }
+  if (*method == SupportMethod::Incremental && !streaming) {
+    throw ParameterError("support method 'incremental' updates a stream's sums: playback only (" +
+                         supportMethodNames(false) + " compute a whole grid)");
+  }
+  return *method;
+}
+
+std::vector<SupportMethod> supportMethods(bool streaming) {
+  if (streaming) {
+    return {SupportMethod::Incremental, SupportMethod::Fast, SupportMethod::Direct,
+            SupportMethod::DefaultScan, SupportMethod::OptimizedScan};
+  }
+  return {SupportMethod::Fast, SupportMethod::Direct, SupportMethod::DefaultScan,
+          SupportMethod::OptimizedScan};
+}
+
+std::string supportMethodNames(bool streaming) {
+  std::string names;
+  for (auto method : supportMethods(streaming)) {
+    names += (names.empty() ? "" : ", ") + std::string(methodName(method));
+  }
+  return names;
 }
 
 std::string_view axisName(ScanAxis axis) noexcept {

@@ -38,6 +38,10 @@ int supportHalfWidth(double radius, double voxelSize) {
 void computeSupportSums(const VoxelGrid& grid, const SupportParameters& parameters,
                         SupportResult& out, TaskContext& task) {
   const int h = supportHalfWidth(parameters.radius, grid.voxelSize());
+  if (parameters.method == SupportMethod::Incremental) {
+    throw ParameterError("support method 'incremental' updates a stream's sums: playback only (" +
+                         supportMethodNames(false) + " compute a whole grid)");
+  }
   if (parameters.spherical && parameters.method != SupportMethod::Direct) {
     throw ParameterError("a spherical support is available with the direct method only");
   }
@@ -56,6 +60,7 @@ void computeSupportSums(const VoxelGrid& grid, const SupportParameters& paramete
       break;
     case SupportMethod::OptimizedScan: detail::optimizedScanSums(grid, h, out, task); break;
     case SupportMethod::Fast: detail::fastSums(grid, h, parameters.threads, out, task); break;
+    case SupportMethod::Incremental: break;  // refused above
   }
   out.stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,6 +16,7 @@ add_executable(core_tests
   ScaleSelectionTest.cpp
   SyntheticSurfacesTest.cpp
   PointCloudTest.cpp
+  SupportMethodTest.cpp
   SupportSumsTest.cpp
   MomentKernelsTest.cpp
   SymmetricEigen3Test.cpp

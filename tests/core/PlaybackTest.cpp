@@ -51,7 +51,7 @@ PlaybackOptions sceneOptions(double rate, std::size_t chunk, bool adaptive = fal
 
 /// Streams `cloud` in chunks and compares everything with the batch result; returns the most
 /// slabs a chunk was split into.
-std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, std::size_t chunk, int threads = 0) {
+std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std::size_t chunk, int threads = 0) {
   AnalysisSettings settings;
   settings.voxelSize = 0.1;
   settings.supportRadius = 0.3;
@@ -84,7 +84,7 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, s
     EXPECT_TRUE(s);
     if (!s || stream.grid().fixedMoments(*s) != batch.fixedMoments(v) || stream.supportSums()[*s] != sums.sums[v] ||
         stream.feature(*s).valid != features[v].valid) {
-      ADD_FAILURE() << streamingMethodName(method) << ": voxel " << v << " differs from the batch result";
+      ADD_FAILURE() << methodName(method) << ": voxel " << v << " differs from the batch result";
       return slabs;
     }
     if (features[v].valid) {
@@ -97,8 +97,8 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, StreamingMethod method, s
 
 TEST(Streaming, IncrementalEqualsBatch) {
   const PointCloud cloud = scene();
-  for (StreamingMethod method : {StreamingMethod::Incremental, StreamingMethod::Direct, StreamingMethod::DefaultScan,
-                                 StreamingMethod::OptimizedScan, StreamingMethod::Fast}) {
+  for (SupportMethod method : {SupportMethod::Incremental, SupportMethod::Direct, SupportMethod::DefaultScan,
+                                 SupportMethod::OptimizedScan, SupportMethod::Fast}) {
     for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
       SCOPED_TRACE("chunk " + std::to_string(chunk));
       expectSameAsBatch(cloud, method, chunk);
@@ -112,11 +112,11 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
   for (const PointCloud& cloud : {scene(), wallScene()}) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE("threads " + std::to_string(threads));
-      EXPECT_GT(expectSameAsBatch(cloud, StreamingMethod::Incremental, cloud.size(), threads), 1U);
-      expectSameAsBatch(cloud, StreamingMethod::Incremental, 5000, threads);
+      EXPECT_GT(expectSameAsBatch(cloud, SupportMethod::Incremental, cloud.size(), threads), 1U);
+      expectSameAsBatch(cloud, SupportMethod::Incremental, 5000, threads);
       // Fast and direct write only their own dirty voxels' sums: big chunks on every thread.
-      expectSameAsBatch(cloud, StreamingMethod::Fast, cloud.size(), threads);
-      expectSameAsBatch(cloud, StreamingMethod::Direct, cloud.size(), threads);
+      expectSameAsBatch(cloud, SupportMethod::Fast, cloud.size(), threads);
+      expectSameAsBatch(cloud, SupportMethod::Direct, cloud.size(), threads);
     }
     VoxelGrid grid(0.1);
     grid.build(cloud);
@@ -127,7 +127,7 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
   const std::size_t last = withOutlier.size();
   withOutlier.resize(last + 1);
   withOutlier.setWorldPoint(last, withOutlier.worldPoint(0) + Eigen::Vector3d(0.0, 0.0, 2000.0));
-  const std::size_t slabs = expectSameAsBatch(withOutlier, StreamingMethod::Incremental, withOutlier.size(), 2);
+  const std::size_t slabs = expectSameAsBatch(withOutlier, SupportMethod::Incremental, withOutlier.size(), 2);
   EXPECT_GT(slabs, 1U);
   EXPECT_LT(slabs, 100U);
   // Points 30 km out along each axis: the chunk's blocks span more than 32 bits of coordinates,
@@ -139,9 +139,9 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
     farApart.setWorldPoint(at, farApart.worldPoint(0) + out);
   }
   for (int threads : {1, 2}) {
-    expectSameAsBatch(farApart, StreamingMethod::Incremental, farApart.size(), threads);
+    expectSameAsBatch(farApart, SupportMethod::Incremental, farApart.size(), threads);
   }
-  expectSameAsBatch(farApart, StreamingMethod::Incremental, 1000);
+  expectSameAsBatch(farApart, SupportMethod::Incremental, 1000);
 }
 
 TEST(Streaming, ABadPointLateInABigChunkChangesNothing) {
@@ -154,7 +154,7 @@ TEST(Streaming, ABadPointLateInABigChunkChangesNothing) {
   settings.supportRadius = 0.3;
   settings.threads = 2;
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  StreamingClassifier stream(settings, StreamingMethod::Incremental, model);
+  StreamingClassifier stream(settings, SupportMethod::Incremental, model);
   const std::size_t half = 2000;  // then a chunk of several parts
   stream.ingest(cloud.x().data(), cloud.y().data(), cloud.z().data(), half);
   const std::size_t voxels = stream.grid().voxelCount();
@@ -187,11 +187,11 @@ TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   const std::string path = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
   LIDARSCOPE_REQUIRE_SHARED(path);
   const PointCloud cloud = io::readCloud(path).cloud;
-  expectSameAsBatch(cloud, StreamingMethod::Incremental, 1000);
-  EXPECT_GT(expectSameAsBatch(cloud, StreamingMethod::Incremental, 30000, 2), 1U);  // slabs in parallel
-  expectSameAsBatch(cloud, StreamingMethod::DefaultScan, 1000);
-  expectSameAsBatch(cloud, StreamingMethod::OptimizedScan, 1000);
-  expectSameAsBatch(cloud, StreamingMethod::Fast, 1000);
+  expectSameAsBatch(cloud, SupportMethod::Incremental, 1000);
+  EXPECT_GT(expectSameAsBatch(cloud, SupportMethod::Incremental, 30000, 2), 1U);  // slabs in parallel
+  expectSameAsBatch(cloud, SupportMethod::DefaultScan, 1000);
+  expectSameAsBatch(cloud, SupportMethod::OptimizedScan, 1000);
+  expectSameAsBatch(cloud, SupportMethod::Fast, 1000);
 }
 
 TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
@@ -200,26 +200,26 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   AnalysisSettings settings;
   settings.supportRadius = 0.3;
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  StreamingClassifier scan(settings, StreamingMethod::DefaultScan, model);
+  StreamingClassifier scan(settings, SupportMethod::DefaultScan, model);
   const ChunkUpdate& update = scan.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
   EXPECT_GT(update.reused, update.dirtyVoxels * 9 / 10) << "most dirty voxels reuse the previous one";
   const std::uint64_t scanReads = update.reads;
-  StreamingClassifier direct(settings, StreamingMethod::Direct, model);
+  StreamingClassifier direct(settings, SupportMethod::Direct, model);
   const std::uint64_t directReads =
       direct.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size()).reads;
   EXPECT_LT(scanReads, directReads) << "a slab swap reads fewer rows than a cube";
   const std::size_t defaultReused = update.reused;
-  StreamingClassifier optimized(settings, StreamingMethod::OptimizedScan, model);
+  StreamingClassifier optimized(settings, SupportMethod::OptimizedScan, model);
   const ChunkUpdate& o = optimized.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
   EXPECT_GE(o.reused, defaultReused) << "reuse along any axis finds at least what one axis does";
-  EXPECT_EQ(parseStreamingMethod("default"), StreamingMethod::DefaultScan);
-  EXPECT_EQ(parseStreamingMethod("optimized"), StreamingMethod::OptimizedScan);
-  EXPECT_EQ(parseStreamingMethod("fast"), StreamingMethod::Fast);
-  EXPECT_THROW(parseStreamingMethod("quick"), ParameterError);
+  EXPECT_EQ(parseSupportMethod("default", true), SupportMethod::DefaultScan);
+  EXPECT_EQ(parseSupportMethod("optimized", true), SupportMethod::OptimizedScan);
+  EXPECT_EQ(parseSupportMethod("fast", true), SupportMethod::Fast);
+  EXPECT_THROW(parseSupportMethod("quick", true), ParameterError);
   // The fast method reads each neighbouring row once per run of dirty voxels along x, and each of
   // its cells once, where direct reads them again for every voxel of the run. (Both find the
   // dirty voxels the same way, by runs of touched ones.)
-  StreamingClassifier fast(settings, StreamingMethod::Fast, model);
+  StreamingClassifier fast(settings, SupportMethod::Fast, model);
   const ChunkUpdate& f = fast.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
   EXPECT_EQ(f.dirtyVoxels, o.dirtyVoxels);
   EXPECT_LT(f.reads * 3, directReads) << "fast " << f.reads << " direct " << directReads;

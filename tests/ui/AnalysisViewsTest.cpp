@@ -191,7 +191,7 @@ TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
   // The colours are the classes of a streaming classifier fed the same chunks.
   const core::PointCloud& cloud = *window.loaded()->cloud;
   core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
-  core::StreamingClassifier engine(window.parameters().analysisSettings(), core::StreamingMethod::Incremental, model);
+  core::StreamingClassifier engine(window.parameters().analysisSettings(), core::SupportMethod::Incremental, model);
   for (std::size_t begin = 0; begin < total; begin += 1000) {
     const std::size_t n = std::min<std::size_t>(1000, total - begin);
     engine.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, n);
@@ -231,7 +231,7 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   }
   ASSERT_NE(method, nullptr);
   method->setCurrentIndex(method->findText(QStringLiteral("default scan")));
-  EXPECT_EQ(panel.method(), core::StreamingMethod::DefaultScan);
+  EXPECT_EQ(panel.method(), core::SupportMethod::DefaultScan);
   QPushButton* start = nullptr;
   for (auto* button : panel.findChildren<QPushButton*>()) {
     if (button->text() == QStringLiteral("Start")) start = button;
@@ -239,7 +239,7 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   ASSERT_NE(start, nullptr);
   start->click();
   ASSERT_NE(window.playback(), nullptr) << window.statusText().toStdString();
-  EXPECT_TRUE(window.statusText().contains("(default update)")) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("(default-scan update)")) << window.statusText().toStdString();
   EXPECT_FALSE(start->isEnabled()) << "one playback at a time";
   window.playback()->setSpeed(0.0);
   ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
