@@ -69,6 +69,7 @@ add_library(lidarscope_core STATIC
   ndt/OccupancyEvaluation.cpp
   ndt/OccupancyModel.cpp
   ndt/OctomapOccupancy.cpp
+  pipeline/ClassificationPipeline.cpp
   pipeline/FeaturePipeline.cpp
   playback/Playback.cpp
   playback/SustainableRate.cpp

@@ -1,6 +1,7 @@
 #include "ui/Analysis.h"
 
 #include "core/common/Error.h"
+#include "core/pipeline/ClassificationPipeline.h"
 
 namespace lidarscope::ui {
 
@@ -45,19 +46,18 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const 
   if (!analysis.run || !analysis.cloud) {
     return;
   }
-  const core::FeatureRun& run = *analysis.run;
-  if (classifier.useModel) {
-    if (model == nullptr) {
-      throw core::ParameterError("no classification model loaded");
-    }
-    core::classifyByMixtures(*model, run.features(), classifier.usePriors, analysis.settings.threads,
-                             analysis.classes);
-  } else {
-    core::classifyByThresholds(run.features(), classifier.thresholds, analysis.settings.threads, analysis.classes);
+  if (classifier.useModel && model == nullptr) {
+    throw core::ParameterError("no classification model loaded");
   }
-  core::groupVoxels(run.grid(), run.features(), analysis.classes, classifier.grouping, analysis.grouping);
-  core::attachClassesToPoints(run.grid(), analysis.classes, *analysis.cloud);
-  core::attachComponentsToPoints(run.grid(), analysis.grouping, *analysis.cloud);
+  core::VoxelClassifier voxelClassifier;
+  voxelClassifier.model = classifier.useModel ? model : nullptr;
+  voxelClassifier.usePriors = classifier.usePriors;
+  voxelClassifier.thresholds = classifier.thresholds;
+  core::ClassifiedVoxels classified;
+  core::classifyGroupAndAttach(*analysis.run, voxelClassifier, &classifier.grouping, analysis.settings.threads,
+                               *analysis.cloud, classified);
+  analysis.classes = std::move(classified.classes);
+  analysis.grouping = std::move(classified.grouping);
 }
 
 }  // namespace lidarscope::ui

@@ -28,16 +28,16 @@ void ClassifierChoice::prepare(const AnalysisOptions& analysis, core::AnalysisSe
   m_mixtures = loadModel(model, analysis, settings);
 }
 
+core::VoxelClassifier ClassifierChoice::voxelClassifier() const {
+  core::VoxelClassifier classifier;
+  classifier.model = m_useThresholds ? nullptr : &m_mixtures;
+  classifier.usePriors = m_mixtures.usePriors;
+  classifier.thresholds = m_thresholds;
+  return classifier;
+}
+
 void ClassifierChoice::classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const {
-  if (!m_useThresholds && !scaleSelection().empty()) {
-    throw core::ParameterError("this model classifies points at " + scaleSelection() +
-                               " scales, not voxel features (use classify or eval)");
-  }
-  if (m_useThresholds) {
-    core::classifyByThresholds(run.features(), m_thresholds, threads, out);
-  } else {
-    core::classifyByMixtures(m_mixtures, run.features(), m_mixtures.usePriors, threads, out);
-  }
+  core::classifyVoxels(run, voxelClassifier(), threads, out);
 }
 
 core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {

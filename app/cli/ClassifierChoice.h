@@ -6,6 +6,7 @@
 
 #include "app/cli/ModelOptions.h"
 #include "core/classify/ThresholdClassifier.h"
+#include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "core/scale/ScaleSelection.h"
 
@@ -18,6 +19,8 @@ struct ClassifierChoice {
   /// Settles the settings (a model's own unless overridden) and prepares the classifier.
   void prepare(const AnalysisOptions& analysis, core::AnalysisSettings& settings);
   void classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const;
+  /// The chosen classifier for the voxel use case (core/pipeline/ClassificationPipeline).
+  core::VoxelClassifier voxelClassifier() const;
   std::string describe() const;
 
   const core::MixtureModel& mixtures() const { return m_mixtures; }

@@ -7,6 +7,7 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "core/classify/Grouping.h"
+#include "core/pipeline/ClassificationPipeline.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
 
@@ -103,19 +104,19 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       core::FeatureRun run;
       run.run(read.cloud, settings, task);
       featuresSeconds = run.timings().totalSeconds();
-      const auto classifyStart = std::chrono::steady_clock::now();
-      arguments->classifier.classify(run, settings.threads, classes);
-      classifySeconds = secondsSince(classifyStart);
-      run.attachToPoints(read.cloud);
-      core::attachClassesToPoints(run.grid(), classes, read.cloud);
-      if (arguments->group) {
-        core::groupVoxels(run.grid(), run.features(), classes, arguments->grouping, grouping, task);
-        core::attachComponentsToPoints(run.grid(), grouping, read.cloud);
+      if (!arguments->componentsCsv.empty() && !arguments->group) {
+        throw core::ParameterError("--components-out needs --group");
       }
+      run.attachToPoints(read.cloud);
+      const auto classifyStart = std::chrono::steady_clock::now();
+      core::ClassifiedVoxels classified;
+      core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),
+                                   arguments->group ? &arguments->grouping : nullptr, settings.threads,
+                                   read.cloud, classified, task);
+      classifySeconds = secondsSince(classifyStart);
+      classes = std::move(classified.classes);
+      grouping = std::move(classified.grouping);
       if (!arguments->componentsCsv.empty()) {
-        if (!arguments->group) {
-          throw core::ParameterError("--components-out needs --group");
-        }
         writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
       }
       perClass = pointsPerClass(classes, &run.grid().pointVoxel(), read.cloud.size());

@@ -1,4 +1,5 @@
 add_executable(core_tests
+  ClassificationPipelineTest.cpp
   ClassifyTest.cpp
   CoreIsolationTest.cpp
   EigenFeaturesTest.cpp

@@ -1,0 +1,39 @@
+#pragma once
+// The use case the CLI's classify and the window share: label the voxels of a feature run with a
+// classifier, group them into components when asked, and attach class, confidence (and component)
+// to the cloud's points. One home, so both front ends give the same fields for the same inputs.
+
+#include "core/classify/Grouping.h"
+#include "core/classify/MixtureClassifier.h"
+#include "core/classify/ThresholdClassifier.h"
+#include "core/classify/VoxelClasses.h"
+#include "core/common/TaskContext.h"
+#include "core/pipeline/FeaturePipeline.h"
+
+namespace lidarscope::core {
+
+/// Which classifier labels voxels: a mixture model (with or without its priors), or Lalonde et
+/// al.'s saliency thresholds when there is no model.
+struct VoxelClassifier {
+  const MixtureModel* model = nullptr;  ///< not owned; null: the thresholds
+  bool usePriors = true;
+  SaliencyThresholds thresholds;
+};
+
+/// Classes of every voxel of `run`. Throws ParameterError for a model whose features come from
+/// per-point scale selection (it classifies points, not voxels).
+void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads, VoxelClasses& out,
+                    TaskContext& task = TaskContext::none());
+
+struct ClassifiedVoxels {
+  VoxelClasses classes;
+  VoxelGrouping grouping;  ///< empty unless grouping was asked for
+};
+
+/// classifyVoxels, then groupVoxels when `grouping` is not null, then the per-point fields:
+/// `class` and `confidence` (and `component`) on `cloud`, which must be the run's cloud.
+void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classifier,
+                            const GroupingOptions* grouping, int threads, PointCloud& cloud,
+                            ClassifiedVoxels& out, TaskContext& task = TaskContext::none());
+
+}  // namespace lidarscope::core
