@@ -20,7 +20,7 @@ endif()
 install(TARGETS ${lidarscope_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The core as a library another project links: headers keep their core/... paths.
-install(TARGETS lidarscope_core EXPORT LidarScopeTargets
+install(TARGETS lidarscope_core ${LIDARSCOPE_CORE_PARTS} EXPORT LidarScopeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarscope)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarscope

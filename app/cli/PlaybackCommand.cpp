@@ -9,7 +9,7 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "app/cli/ModelOptions.h"
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
 #include "core/playback/Playback.h"

@@ -9,6 +9,7 @@
 #include "app/cli/ModelOptions.h"
 #include "app/cli/ScaleOptions.h"
 #include "core/classify/Training.h"
+#include "core/pipeline/FeaturePipeline.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::app {
@@ -92,7 +93,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
         training.addPerPoint(read.cloud, core::selectScales(read.cloud, *scaleParameters, task).features);
       } else {
         run.run(read.cloud, settings, task);
-        training.add(read.cloud, run);
+        training.add(read.cloud, run.features(), run.grid().pointVoxel());
       }
     }
     core::MixtureModel model = training.fit(settings, task);

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 #include "core/cloud/PointCloud.h"
 #include "core/common/TaskContext.h"
 #include "core/pipeline/FeaturePipeline.h"

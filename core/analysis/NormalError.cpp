@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {

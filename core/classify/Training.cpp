@@ -11,11 +11,12 @@ TrainingSet::TrainingSet(const LabelMap& map, const TrainingOptions& options)
     : m_map(map), m_options(options), m_features(options.features),
       m_samples(map.classes().size()), m_counts(map.classes().size(), 0) {}
 
-void TrainingSet::add(const PointCloud& cloud, const FeatureRun& run) {
-  if (run.grid().pointVoxel().size() != cloud.size()) {
+void TrainingSet::add(const PointCloud& cloud, const std::vector<EigenFeature>& voxelFeatures,
+                      const std::vector<std::uint32_t>& pointVoxel) {
+  if (pointVoxel.size() != cloud.size()) {
     throw ParameterError("the features were computed for another cloud");
   }
-  addMapped(cloud, run.features(), &run.grid().pointVoxel());
+  addMapped(cloud, voxelFeatures, &pointVoxel);
 }
 
 void TrainingSet::addPerPoint(const PointCloud& cloud, const std::vector<EigenFeature>& features) {

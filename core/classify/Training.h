@@ -9,7 +9,10 @@
 #include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/ModelFeatures.h"
-#include "core/pipeline/FeaturePipeline.h"
+#include "core/cloud/PointCloud.h"
+#include "core/common/TaskContext.h"
+#include "core/features/EigenFeatures.h"
+#include "core/settings/AnalysisSettings.h"
 
 namespace lidarscope::core {
 
@@ -23,9 +26,11 @@ struct TrainingOptions {
 class TrainingSet {
  public:
   TrainingSet(const LabelMap& map, const TrainingOptions& options);
-  /// Adds the labelled points of `cloud` (whose features `run` computed). Throws ParameterError when
-  /// the cloud has no label field.
-  void add(const PointCloud& cloud, const FeatureRun& run);
+  /// Adds the labelled points of `cloud`, point p with the features of voxel pointVoxel[p] (a
+  /// FeatureRun's features() and grid().pointVoxel()). Throws ParameterError when the cloud has no
+  /// label field or pointVoxel is another cloud's.
+  void add(const PointCloud& cloud, const std::vector<EigenFeature>& voxelFeatures,
+           const std::vector<std::uint32_t>& pointVoxel);
   /// The same with one feature per point (features at a selected scale).
   void addPerPoint(const PointCloud& cloud, const std::vector<EigenFeature>& features);
   /// Samples seen per class (before the cap).

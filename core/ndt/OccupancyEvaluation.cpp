@@ -7,7 +7,7 @@
 #include <numeric>
 #include <random>
 
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"

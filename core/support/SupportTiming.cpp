@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {

@@ -195,7 +195,7 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   settings.supportRadius = 0.3;
   for (const PointCloud& cloud : clouds) {
     run.run(cloud, settings);
-    training.add(cloud, run);
+    training.add(cloud, run.features(), run.grid().pointVoxel());
   }
   const MixtureModel model = training.fit(settings);
   const std::string path = test::makeTempDir() + "/model.json";
@@ -397,7 +397,7 @@ TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
   FeatureRun run;
   const AnalysisSettings settings = bundled.trainedSettings();
   run.run(read.cloud, settings);
-  training.add(read.cloud, run);
+  training.add(read.cloud, run.features(), run.grid().pointVoxel());
   const MixtureModel retrained = training.fit(settings);
   ASSERT_EQ(retrained.classNames, bundled.classNames);
   EXPECT_TRUE(bundled.usePriors) << "the bundled model recommends MAP";

@@ -1,4 +1,4 @@
-#include "core/analysis/Quantiles.h"
+#include "core/common/Quantiles.h"
 
 #include <algorithm>
 
