@@ -9,12 +9,14 @@ if(LIDARSCOPE_BUILD_TESTS)
   add_subdirectory(core)
   add_subdirectory(io)
   if(LIDARSCOPE_BUILD_UI)
-    # One CTest entry per binary, run under a private X server (tests/support/with-xvfb.sh: Xvfb
-    # with -displayfd, no race for the display number or its readiness) with software GL.
+    # One CTest entry per test case, each run (and listed, when CTest starts) under a private X
+    # server (tests/support/with-xvfb.sh: Xvfb with -displayfd, no race for the display number or
+    # its readiness) with software GL; serial, since software GL takes both cores.
     find_program(XVFB Xvfb REQUIRED)
     function(lidarscope_add_display_test target)
-      add_test(NAME ${target} COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with-xvfb.sh $<TARGET_FILE:${target}>)
-      set_tests_properties(${target} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+      set_target_properties(${target} PROPERTIES CROSSCOMPILING_EMULATOR ${PROJECT_SOURCE_DIR}/tests/support/with-xvfb.sh)
+      gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
+                           PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp")
     endfunction()
     add_subdirectory(render)
