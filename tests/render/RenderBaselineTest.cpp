@@ -1,6 +1,5 @@
-// Offscreen images against baselines (style.md): fixed size and camera, multisampling off, strict
-// per-pixel comparison. A missing baseline or a mismatch writes the image (and a diff) beside the
-// test binary and fails; LIDARSCOPE_UPDATE_BASELINES=1 writes new baselines into tests/render.
+// Offscreen images against baselines (style.md): fixed size and camera, multisampling off, compared
+// by tests/support/ImageComparison (its tolerance, its actual and diff images on failure).
 
 #include <gtest/gtest.h>
 
@@ -8,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -18,6 +18,7 @@
 #include "core/classify/VoxelClasses.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/scale/ScaleSelection.h"
+#include "tests/support/ImageComparison.h"
 #include "tests/support/SyntheticClouds.h"
 #include "ui/render/OffscreenRender.h"
 
@@ -50,39 +51,39 @@ core::PointCloud classifiedScene() {
 }
 
 void compareWithBaseline(const RgbImage& image, const std::string& name) {
-  const std::filesystem::path baseline = std::filesystem::path(LIDARSCOPE_BASELINE_DIR) / (name + ".png");
-  const std::filesystem::path actual = std::filesystem::current_path() / (name + ".actual.png");
-  if (std::getenv("LIDARSCOPE_UPDATE_BASELINES") != nullptr) {
-    writePng(image, baseline.string());
-    GTEST_SKIP() << "baseline written: " << baseline;
-  }
-  if (!std::filesystem::exists(baseline)) {
-    writePng(image, actual.string());
-    FAIL() << "no baseline " << baseline << "; the rendered image is at " << actual;
-  }
-  const RgbImage expected = readPng(baseline.string());
-  ASSERT_EQ(expected.width, image.width);
-  ASSERT_EQ(expected.height, image.height);
-  // Strict: a pixel differs when any channel is off by more than 2; at most 0.05 % may differ
-  // (software GL rounding at a few edges), so a changed colour or point size fails.
-  RgbImage diff = image;
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
-    bool off = false;
-    for (std::size_t c = 0; c < 3; ++c) {
-      off |= std::abs(int(image.rgb[i + c]) - int(expected.rgb[i + c])) > 2;
+  test::PngIo png;
+  png.read = [](const std::string& path) -> std::optional<test::Rgb8Image> {
+    if (!std::filesystem::exists(path)) {
+      return std::nullopt;
     }
-    differing += off ? 1 : 0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      diff.rgb[i + c] = off ? (c == 0 ? 255 : 0) : static_cast<std::uint8_t>(image.rgb[i + c] / 4);
+    const RgbImage read = readPng(path);
+    return test::Rgb8Image{read.width, read.height, read.rgb};
+  };
+  png.write = [](const test::Rgb8Image& out, const std::string& path) {
+    writePng(RgbImage{out.width, out.height, out.rgb}, path);
+  };
+  test::expectMatchesBaseline({image.width, image.height, image.rgb}, LIDARSCOPE_BASELINE_DIR, name, png);
+}
+
+TEST(ImageComparison, ToleratesRoundingAndCatchesAChangedRegion) {
+  test::Rgb8Image base{100, 100, std::vector<std::uint8_t>(100 * 100 * 3, 128)};
+  test::Rgb8Image rounded = base;
+  for (std::size_t i = 0; i < rounded.rgb.size(); i += 7) {
+    rounded.rgb[i] = static_cast<std::uint8_t>(rounded.rgb[i] + test::kChannelTolerance);
+  }
+  EXPECT_TRUE(test::compareImages(rounded, base).matches()) << "rounding within the tolerance";
+  test::Rgb8Image changed = base;
+  for (int y = 40; y < 45; ++y) {  // a 5 x 5 block: a point drawn larger, a label moved
+    for (int x = 40; x < 45; ++x) {
+      changed.rgb[static_cast<std::size_t>(3 * (y * 100 + x))] = 255;
     }
   }
-  const std::size_t pixels = image.rgb.size() / 3;
-  if (differing * 2000 > pixels) {
-    writePng(image, actual.string());
-    writePng(diff, (std::filesystem::current_path() / (name + ".diff.png")).string());
-    FAIL() << differing << " of " << pixels << " pixels differ from " << baseline << "; see " << actual;
-  }
+  const test::ImageDifference difference = test::compareImages(changed, base);
+  EXPECT_EQ(difference.differing, 25U);
+  EXPECT_FALSE(difference.matches());
+  EXPECT_EQ(difference.diff.rgb[static_cast<std::size_t>(3 * (42 * 100 + 42))], 255) << "marked red";
+  EXPECT_THROW(test::compareImages(test::Rgb8Image{10, 10, std::vector<std::uint8_t>(300)}, base),
+               std::invalid_argument);
 }
 
 TEST(RenderBaseline, ClassColoursAndLegend) {

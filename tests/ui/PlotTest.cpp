@@ -13,12 +13,14 @@
 #include <filesystem>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include "core/common/Error.h"
 #include "core/grid/VoxelGrid.h"
 #include "core/ndt/OccupancyEvaluation.h"
 #include "core/report/ReportTables.h"
 #include "core/support/SupportTiming.h"
+#include "tests/support/ImageComparison.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
 #include "ui/plots/CsvTable.h"
@@ -239,31 +241,28 @@ TEST(PlotChart, ExportsPngSvgAndCsvAndRefusesOtherFormats) {
 // Baselines of each plot type (lines, log axis, bars, steps, ROC) drawn at a fixed size. Text is
 // drawn by the system's fonts: a missing or different font shows up here as a failure with the
 // image written beside the test binary (LIDARSCOPE_UPDATE_BASELINES=1 rewrites them).
+test::Rgb8Image rgbOf(const QImage& image) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+  test::Rgb8Image out{rgb.width(), rgb.height(), {}};
+  out.rgb.reserve(static_cast<std::size_t>(rgb.width()) * static_cast<std::size_t>(rgb.height()) * 3);
+  for (int y = 0; y < rgb.height(); ++y) {
+    const auto* line = rgb.constScanLine(y);
+    out.rgb.insert(out.rgb.end(), line, line + 3 * rgb.width());
+  }
+  return out;
+}
+
 void compareWithBaseline(const QImage& image, const std::string& name) {
-  const std::filesystem::path baseline = std::filesystem::path(LIDARSCOPE_PLOT_BASELINE_DIR) / (name + ".png");
-  const std::filesystem::path actual = std::filesystem::current_path() / (name + ".actual.png");
-  if (std::getenv("LIDARSCOPE_UPDATE_BASELINES") != nullptr) {
-    image.save(QString::fromStdString(baseline.string()));
-    GTEST_SKIP() << "baseline written: " << baseline;
-  }
-  const QImage expected(QString::fromStdString(baseline.string()));
-  if (expected.isNull()) {
-    image.save(QString::fromStdString(actual.string()));
-    FAIL() << "no baseline " << baseline << "; the image is at " << actual;
-  }
-  ASSERT_EQ(expected.size(), image.size());
-  const QImage a = expected.convertToFormat(QImage::Format_RGB32);
-  const QImage b = image.convertToFormat(QImage::Format_RGB32);
-  std::size_t differing = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width(); ++x) {
-      differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-    }
-  }
-  if (differing > 0) {
-    image.save(QString::fromStdString(actual.string()));
-  }
-  EXPECT_EQ(differing, 0U) << name << ": differing pixels; the image is at " << actual;
+  test::PngIo png;
+  png.read = [](const std::string& path) -> std::optional<test::Rgb8Image> {
+    const QImage read(QString::fromStdString(path));
+    return read.isNull() ? std::nullopt : std::optional<test::Rgb8Image>(rgbOf(read));
+  };
+  png.write = [](const test::Rgb8Image& out, const std::string& path) {
+    QImage(out.rgb.data(), out.width, out.height, 3 * out.width, QImage::Format_RGB888)
+        .save(QString::fromStdString(path));
+  };
+  test::expectMatchesBaseline(rgbOf(image), LIDARSCOPE_PLOT_BASELINE_DIR, name, png);
 }
 
 TEST(PlotBaseline, EachPlotTypeDrawsAsItsBaseline) {
