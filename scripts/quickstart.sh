@@ -43,6 +43,7 @@ case "$mode" in
       build/release/app/lidarscope "$sample" --compute --screenshot build/release/lidarscope-window.png
     ;;
   test)
+    scripts/check-format.sh
     build strict
     ctest --preset strict -j "$(nproc)"
     scripts/package-test.sh build/strict

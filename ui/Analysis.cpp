@@ -42,7 +42,8 @@ bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settin
          previous.run->grid().voxelCount() > 0;
 }
 
-void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const core::MixtureModel* model) {
+void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
+                const core::MixtureModel* model) {
   if (!analysis.run || !analysis.cloud) {
     return;
   }
@@ -54,8 +55,8 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const 
   voxelClassifier.usePriors = classifier.usePriors;
   voxelClassifier.thresholds = classifier.thresholds;
   core::ClassifiedVoxels classified;
-  core::classifyGroupAndAttach(*analysis.run, voxelClassifier, &classifier.grouping, analysis.settings.threads,
-                               *analysis.cloud, classified);
+  core::classifyGroupAndAttach(*analysis.run, voxelClassifier, &classifier.grouping,
+                               analysis.settings.threads, *analysis.cloud, classified);
   analysis.classes = std::move(classified.classes);
   analysis.grouping = std::move(classified.grouping);
 }

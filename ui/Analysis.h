@@ -50,6 +50,7 @@ bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settin
 
 /// New classes and components from the same features (a threshold moved): milliseconds, no
 /// features recomputed. Updates the class, confidence and component fields in place.
-void reclassify(Analysis& analysis, const ClassifierSettings& classifier, const core::MixtureModel* model);
+void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
+                const core::MixtureModel* model);
 
 }  // namespace lidarscope::ui

@@ -1,10 +1,11 @@
 #include "ui/CloudView.h"
 
-#include <QMouseEvent>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPointPicker.h>
 #include <vtkRenderer.h>
+
+#include <QMouseEvent>
 
 #include "ui/render/OffscreenRender.h"
 

@@ -3,6 +3,7 @@
 // screenshots at any resolution rendered by the same scene.
 
 #include <QVTKOpenGLNativeWidget.h>
+
 #include <optional>
 
 #include "ui/render/CloudScene.h"

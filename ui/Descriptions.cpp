@@ -44,12 +44,14 @@ std::string describeCloud(const LoadedCloud& loaded) {
   text += "\nextent " + num(extent.x()) + " x " + num(extent.y()) + " x " + num(extent.z()) + " m";
   const double area = extent.x() * extent.y();
   if (area > 0) {
-    text += "\ndensity " + num(static_cast<double>(cloud.size()) / area, 1) + " points/m\u00b2 (xy)";
+    text +=
+        "\ndensity " + num(static_cast<double>(cloud.size()) / area, 1) + " points/m\u00b2 (xy)";
   }
   return text;
 }
 
-std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Analysis& analysis, std::size_t point) {
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Analysis& analysis,
+                                                                       std::size_t point) {
   if (!analysis.run || point >= analysis.run->grid().pointVoxel().size()) {
     return std::nullopt;
   }
@@ -58,7 +60,8 @@ std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Ana
   const double v = grid.voxelSize();
   const double reach = (core::supportHalfWidth(analysis.settings.supportRadius, v) + 0.5) * v;
   const Eigen::Vector3d centre = grid.centre(key);
-  return std::make_pair(Eigen::Vector3d(centre.array() - reach), Eigen::Vector3d(centre.array() + reach));
+  return std::make_pair(Eigen::Vector3d(centre.array() - reach),
+                        Eigen::Vector3d(centre.array() + reach));
 }
 
 std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, std::size_t point) {
@@ -67,7 +70,8 @@ std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, s
     return "no point";
   }
   const Eigen::Vector3d world = cloud.worldPoint(point);
-  std::string text = "point " + std::to_string(point) + "\n" + triple(world.x(), world.y(), world.z(), 3);
+  std::string text =
+      "point " + std::to_string(point) + "\n" + triple(world.x(), world.y(), world.z(), 3);
   if (analysis == nullptr || !analysis->run) {
     return text + "\n(compute features to inspect its support)";
   }
@@ -76,21 +80,27 @@ std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, s
   const core::VoxelKey key = grid.key(voxel);
   const core::EigenFeature& f = analysis->run->features()[voxel];
   const int k = 2 * core::supportHalfWidth(analysis->settings.supportRadius, grid.voxelSize()) + 1;
-  text += "\nvoxel (" + std::to_string(key.i) + ", " + std::to_string(key.j) + ", " + std::to_string(key.k) + "), " +
-          std::to_string(grid.fixedMoments(voxel).n) + " points";
-  text += "\nsupport " + std::to_string(k) + "\u00b3 voxels, " + std::to_string(f.supportPoints) + " points";
+  text += "\nvoxel (" + std::to_string(key.i) + ", " + std::to_string(key.j) + ", " +
+          std::to_string(key.k) + "), " + std::to_string(grid.fixedMoments(voxel).n) + " points";
+  text += "\nsupport " + std::to_string(k) + "\u00b3 voxels, " + std::to_string(f.supportPoints) +
+          " points";
   if (!f.valid) {
-    return text + "\nclass unknown (support below " + std::to_string(analysis->settings.minSupportPoints) + " points)";
+    return text + "\nclass unknown (support below " +
+           std::to_string(analysis->settings.minSupportPoints) + " points)";
   }
-  text += "\n\u03bb " + num(f.lambda[0], 3, true) + "  " + num(f.lambda[1], 3, true) + "  " + num(f.lambda[2], 3, true) + " m\u00b2";
-  text += "\nlinearity " + num(core::featureValue(f, core::Feature::Linearity)) +
-          "  planarity " + num(core::featureValue(f, core::Feature::Planarity)) +
-          "  scattering " + num(core::featureValue(f, core::Feature::Scattering));
+  text += "\n\u03bb " + num(f.lambda[0], 3, true) + "  " + num(f.lambda[1], 3, true) + "  " +
+          num(f.lambda[2], 3, true) + " m\u00b2";
+  text += "\nlinearity " + num(core::featureValue(f, core::Feature::Linearity)) + "  planarity " +
+          num(core::featureValue(f, core::Feature::Planarity)) + "  scattering " +
+          num(core::featureValue(f, core::Feature::Scattering));
   text += "\nnormal " + triple(f.e2.x(), f.e2.y(), f.e2.z());
   text += "\nverticality " + num(core::featureValue(f, core::Feature::Verticality));
-  const std::uint8_t label = analysis->classes.label.empty() ? core::kUnknownClass : analysis->classes.label[voxel];
-  text += "\nclass " + analysis->classes.nameOf(label) + " (confidence " + num(analysis->classes.confidence[voxel]) + ")";
-  const std::uint32_t component = analysis->grouping.voxelComponent.empty() ? 0 : analysis->grouping.voxelComponent[voxel];
+  const std::uint8_t label =
+      analysis->classes.label.empty() ? core::kUnknownClass : analysis->classes.label[voxel];
+  text += "\nclass " + analysis->classes.nameOf(label) + " (confidence " +
+          num(analysis->classes.confidence[voxel]) + ")";
+  const std::uint32_t component =
+      analysis->grouping.voxelComponent.empty() ? 0 : analysis->grouping.voxelComponent[voxel];
   if (component != 0) {
     text += "\ncomponent " + std::to_string(component) + " (" +
             std::to_string(analysis->grouping.components[component - 1].voxels) + " voxels)";

@@ -14,6 +14,7 @@ std::string describeCloud(const LoadedCloud& loaded);
 /// The picked point's voxel, its support cube, eigenvalues, main features, class and confidence.
 std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, std::size_t point);
 /// The support cube of the picked point's voxel (local frame), when features were computed.
-std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Analysis& analysis, std::size_t point);
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Analysis& analysis,
+                                                                       std::size_t point);
 
 }  // namespace lidarscope::ui

@@ -9,10 +9,15 @@
 namespace lidarscope::ui {
 
 EllipsoidControls::EllipsoidControls(QWidget* parent)
-    : QWidget(parent), m_source(new QComboBox), m_cell(new QDoubleSpinBox), m_sigma(new QDoubleSpinBox),
+    : QWidget(parent),
+      m_source(new QComboBox),
+      m_cell(new QDoubleSpinBox),
+      m_sigma(new QDoubleSpinBox),
       m_colour(new QComboBox) {
-  m_source->addItems({tr("none"), tr("NDT-Octree cells"), tr("NDT-Grid cells"), tr("voxel covariances")});
-  m_source->setToolTip(tr("Draw a 3D-NDT map's cells, or each voxel's support covariance, as ellipsoids"));
+  m_source->addItems(
+      {tr("none"), tr("NDT-Octree cells"), tr("NDT-Grid cells"), tr("voxel covariances")});
+  m_source->setToolTip(
+      tr("Draw a 3D-NDT map's cells, or each voxel's support covariance, as ellipsoids"));
   m_cell->setRange(0.05, 8.0);
   m_cell->setSingleStep(0.25);
   m_cell->setValue(0.5);
@@ -26,7 +31,8 @@ EllipsoidControls::EllipsoidControls(QWidget* parent)
   for (const EllipsoidValue value : ellipsoidValues()) {
     m_colour->addItem(QString::fromUtf8(ellipsoidValueName(value).data()).replace('-', ' '));
   }
-  m_colour->setToolTip(tr("Orientation class: horizontal green, vertical cyan, inclined blue, rough red"));
+  m_colour->setToolTip(
+      tr("Orientation class: horizontal green, vertical cyan, inclined blue, rough red"));
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(new QLabel(tr(" Ellipsoids ")));
@@ -37,11 +43,13 @@ EllipsoidControls::EllipsoidControls(QWidget* parent)
   connect(m_source, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           &EllipsoidControls::rebuildRequested);
   connect(m_cell, &QDoubleSpinBox::editingFinished, this, [this]() {
-    if (request().source == EllipsoidSource::NdtOctree || request().source == EllipsoidSource::NdtGrid) {
+    if (request().source == EllipsoidSource::NdtOctree ||
+        request().source == EllipsoidSource::NdtGrid) {
       emit rebuildRequested();
     }
   });
-  connect(m_sigma, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &EllipsoidControls::restyleRequested);
+  connect(m_sigma, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+          &EllipsoidControls::restyleRequested);
   connect(m_colour, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           &EllipsoidControls::restyleRequested);
 }
@@ -61,7 +69,8 @@ void EllipsoidControls::setRequest(const EllipsoidRequest& request) {
   m_cell->setValue(request.cell);
   m_sigma->setValue(request.sigma);
   const auto& values = ellipsoidValues();
-  m_colour->setCurrentIndex(static_cast<int>(std::find(values.begin(), values.end(), request.colour) - values.begin()));
+  m_colour->setCurrentIndex(
+      static_cast<int>(std::find(values.begin(), values.end(), request.colour) - values.begin()));
 }
 
 }  // namespace lidarscope::ui

@@ -10,7 +10,8 @@
 
 namespace lidarscope::ui {
 
-ExportDialog::ExportDialog(const QStringList& fields, bool lasOutput, bool hasClasses, QWidget* parent)
+ExportDialog::ExportDialog(const QStringList& fields, bool lasOutput, bool hasClasses,
+                           QWidget* parent)
     : QDialog(parent), m_fields(new QListWidget(this)), m_classes(new QCheckBox(this)) {
   setWindowTitle(tr("Export cloud"));
   auto* layout = new QVBoxLayout(this);
@@ -35,8 +36,9 @@ ExportDialog::ExportDialog(const QStringList& fields, bool lasOutput, bool hasCl
   toggles->addWidget(none);
   toggles->addStretch();
   layout->addLayout(toggles);
-  m_classes->setText(tr("Classes into the LAS classification field (ASPRS codes: scatter 5, "
-                        "linear 14, surface 2)"));
+  m_classes->setText(
+      tr("Classes into the LAS classification field (ASPRS codes: scatter 5, "
+         "linear 14, surface 2)"));
   m_classes->setChecked(lasOutput && hasClasses);
   m_classes->setEnabled(lasOutput && hasClasses);
   m_classes->setVisible(lasOutput);

@@ -12,7 +12,7 @@ class QListWidget;
 namespace lidarscope::ui {
 
 struct ExportChoices {
-  QStringList fields;              ///< fields to write (x, y, z always)
+  QStringList fields;  ///< fields to write (x, y, z always)
   bool classesToLasClassification = true;
 };
 
@@ -21,7 +21,8 @@ class ExportDialog : public QDialog {
  public:
   /// fields: the cloud's fields; lasOutput: the path is .las or .laz; hasClasses: the cloud has
   /// computed classes to map.
-  ExportDialog(const QStringList& fields, bool lasOutput, bool hasClasses, QWidget* parent = nullptr);
+  ExportDialog(const QStringList& fields, bool lasOutput, bool hasClasses,
+               QWidget* parent = nullptr);
   ExportChoices choices() const;
 
  private:

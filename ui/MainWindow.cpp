@@ -33,20 +33,21 @@
 #include "core/io/CloudIo.h"
 #include "core/io/LasClasses.h"
 #include "ui/CloudView.h"
-#include "ui/PlaybackController.h"
-#include "ui/PlaybackPanel.h"
-#include "ui/plots/PlotsPanel.h"
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/ParametersPanel.h"
+#include "ui/PlaybackController.h"
+#include "ui/PlaybackPanel.h"
 #include "ui/TaskRunner.h"
+#include "ui/plots/PlotsPanel.h"
 #include "ui/render/PointColoring.h"
 
 namespace lidarscope::ui {
 
 namespace {
-const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz", "*.txt", "*.asc", "*.csv",
-                                    "*.pts", "*.xyz_label_conf", "*.bin"};
+const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz",
+                                    "*.txt", "*.asc", "*.csv", "*.pts", "*.xyz_label_conf",
+                                    "*.bin"};
 
 QString samplesDir() { return QString::fromStdString(core::samplePath("")); }
 }  // namespace
@@ -197,10 +198,10 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
   m_playbackDock->hide();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
-  connect(m_playbackPanel, &PlaybackPanel::startRequested, this,
-          [this]() {
-            startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(), m_playbackPanel->adaptiveChunks());
-          });
+  connect(m_playbackPanel, &PlaybackPanel::startRequested, this, [this]() {
+    startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(),
+                  m_playbackPanel->adaptiveChunks());
+  });
 
   auto* ellipsoidBar = addToolBar(tr("Ellipsoids"));
   ellipsoidBar->setObjectName("ellipsoids");
@@ -208,7 +209,8 @@ void MainWindow::buildDocks() {
   ellipsoidBar->addWidget(m_ellipsoidControls);
   connect(m_ellipsoidControls, &EllipsoidControls::rebuildRequested, this,
           [this]() { showEllipsoids(m_ellipsoidControls->request()); });
-  connect(m_ellipsoidControls, &EllipsoidControls::restyleRequested, this, &MainWindow::restyleEllipsoids);
+  connect(m_ellipsoidControls, &EllipsoidControls::restyleRequested, this,
+          &MainWindow::restyleEllipsoids);
 
   auto* toolbar = addToolBar(tr("View"));
   toolbar->setObjectName("view");
@@ -247,17 +249,22 @@ void MainWindow::buildDocks() {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open..."), this, [this]() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud"), QString(),
-                                                      tr("Point clouds (%1);;All files (*)").arg(kCloudPatterns.join(' ')));
-    if (!path.isEmpty()) {
-      openFile(path);
-    }
-  }, QKeySequence::Open);
+  file->addAction(
+      tr("&Open..."), this,
+      [this]() {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open a point cloud"), QString(),
+            tr("Point clouds (%1);;All files (*)").arg(kCloudPatterns.join(' ')));
+        if (!path.isEmpty()) {
+          openFile(path);
+        }
+      },
+      QKeySequence::Open);
   m_recentMenu = file->addMenu(tr("Open &recent"));
   file->addAction(tr("Load classifier &model..."), this, [this]() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
-                                                      tr("Models (*.json);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
+                                     tr("Models (*.json);;All files (*)"));
     if (!path.isEmpty()) {
       loadModelFile(path);
     }
@@ -280,22 +287,26 @@ void MainWindow::buildMenus() {
     }
     const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
                      path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes.names.empty(), this);
+    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes.names.empty(),
+                        this);
     if (dialog.exec() == QDialog::Accepted) {
       exportCloud(path, dialog.choices());
     }
   });
   file->addAction(tr("Save &screenshot..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"), QStringLiteral("lidarscope.png"), tr("PNG (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Screenshot"), QStringLiteral("lidarscope.png"), tr("PNG (*.png)"));
     if (path.isEmpty()) {
       return;
     }
     bool ok = false;
-    const int width = QInputDialog::getInt(this, tr("Screenshot"), tr("Width (pixels)"), 1920, 16, 16384, 1, &ok);
+    const int width =
+        QInputDialog::getInt(this, tr("Screenshot"), tr("Width (pixels)"), 1920, 16, 16384, 1, &ok);
     if (!ok) {
       return;
     }
-    const int height = QInputDialog::getInt(this, tr("Screenshot"), tr("Height (pixels)"), 1080, 16, 16384, 1, &ok);
+    const int height = QInputDialog::getInt(this, tr("Screenshot"), tr("Height (pixels)"), 1080, 16,
+                                            16384, 1, &ok);
     if (ok) {
       saveScreenshot(path, width, height);
     }
@@ -307,31 +318,37 @@ void MainWindow::buildMenus() {
     docks->addAction(dock->toggleViewAction());
   }
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
-  analysis->addAction(tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
+  analysis->addAction(
+      tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
   analysis->addAction(
       tr("Select &scales per point (Mitra)..."), this,
       [this]() {
         // The sensor noise sets Mitra's radius more than anything else: ask, offering the last one.
         bool ok = false;
-        const double noise = QInputDialog::getDouble(this, tr("Select scales"), tr("Sensor noise sigma_n (m)"),
-                                                     scaleNoise(), 0.0001, 10.0, 4, &ok);
+        const double noise =
+            QInputDialog::getDouble(this, tr("Select scales"), tr("Sensor noise sigma_n (m)"),
+                                    scaleNoise(), 0.0001, 10.0, 4, &ok);
         if (ok) {
           selectScales(noise);
         }
       },
       QKeySequence(Qt::Key_F6));
-  analysis->addAction(tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
-                      QKeySequence(Qt::Key_F7));
+  analysis->addAction(
+      tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
+      QKeySequence(Qt::Key_F7));
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
   analysis->addSeparator();
-  analysis->addAction(tr("&Play back in acquisition order"), this,
-                      [this]() {
-            startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(), m_playbackPanel->adaptiveChunks());
-          },
-                      QKeySequence(Qt::Key_F8));
+  analysis->addAction(
+      tr("&Play back in acquisition order"), this,
+      [this]() {
+        startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(),
+                      m_playbackPanel->adaptiveChunks());
+      },
+      QKeySequence(Qt::Key_F8));
   analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
   analysis->addSeparator();
-  analysis->addAction(tr("&Time the support methods (plots)"), this, [this]() { benchmarkSupport(); });
+  analysis->addAction(tr("&Time the support methods (plots)"), this,
+                      [this]() { benchmarkSupport(); });
   analysis->addAction(tr("&Evaluate NDT accuracy against OctoMap (plots)"), this, [this]() {
     const core::PointCloud* cloud = shownCloud();
     if (cloud == nullptr || cloud->sensorOrigin) {
@@ -340,9 +357,9 @@ void MainWindow::buildMenus() {
     }
     // No viewpoint in the file: ask where the sensor stood (world frame).
     bool ok = false;
-    const QString text = QInputDialog::getText(this, tr("NDT accuracy"),
-                                               tr("The file gives no sensor position. Sensor at X,Y,Z (m):"),
-                                               QLineEdit::Normal, QStringLiteral("0,0,0"), &ok);
+    const QString text = QInputDialog::getText(
+        this, tr("NDT accuracy"), tr("The file gives no sensor position. Sensor at X,Y,Z (m):"),
+        QLineEdit::Normal, QStringLiteral("0,0,0"), &ok);
     if (!ok) {
       return;
     }
@@ -353,7 +370,8 @@ void MainWindow::buildMenus() {
     }
   });
   analysis->addAction(tr("&Open a plot table..."), this, [this]() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"), QString(), tr("CSV (*.csv)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"),
+                                                      QString(), tr("CSV (*.csv)"));
     if (path.isEmpty()) {
       return;
     }
@@ -372,23 +390,25 @@ void MainWindow::buildMenus() {
 
 bool MainWindow::openFile(const QString& path) {
   const std::string file = path.toStdString();
-  return m_tasks->start(tr("Loading %1").arg(QFileInfo(path).fileName()), [this, file](core::TaskContext& task) {
-    auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
-    return TaskRunner::Apply([this, loaded]() {
-      m_loaded = std::move(*loaded);
-      m_scaledCloud.reset();
-      m_scaleProbe.reset();
-      m_analysis.reset();
-      m_view->scene().setCloud(*m_loaded->cloud);
-      m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
-      m_inspector->setText(tr("Click a point to inspect it"));
-      m_view->scene().setBox(std::nullopt);
-      rememberRecent(QString::fromStdString(m_loaded->path));
-      showInFileTree(QString::fromStdString(m_loaded->path));
-      setWindowTitle(tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
-      recolor(std::exchange(m_restoreColorBy, QString()));
-    });
-  });
+  return m_tasks->start(
+      tr("Loading %1").arg(QFileInfo(path).fileName()), [this, file](core::TaskContext& task) {
+        auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
+        return TaskRunner::Apply([this, loaded]() {
+          m_loaded = std::move(*loaded);
+          m_scaledCloud.reset();
+          m_scaleProbe.reset();
+          m_analysis.reset();
+          m_view->scene().setCloud(*m_loaded->cloud);
+          m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
+          m_inspector->setText(tr("Click a point to inspect it"));
+          m_view->scene().setBox(std::nullopt);
+          rememberRecent(QString::fromStdString(m_loaded->path));
+          showInFileTree(QString::fromStdString(m_loaded->path));
+          setWindowTitle(tr("LidarScope - %1")
+                             .arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
+          recolor(std::exchange(m_restoreColorBy, QString()));
+        });
+      });
 }
 
 void MainWindow::showInFileTree(const QString& path) {
@@ -409,9 +429,10 @@ bool MainWindow::loadModelFile(const QString& path) {
   try {
     core::MixtureModel model = core::MixtureModel::load(path.toStdString());
     if (!model.scaleSelection.empty()) {
-      showError(tr("Model"), tr("%1 classifies points at %2 scales; the window classifies voxels. Use "
-                                "lidarscope-cli classify or eval with it.")
-                                 .arg(QFileInfo(path).fileName(), QString::fromStdString(model.scaleSelection)));
+      showError(tr("Model"),
+                tr("%1 classifies points at %2 scales; the window classifies voxels. Use "
+                   "lidarscope-cli classify or eval with it.")
+                    .arg(QFileInfo(path).fileName(), QString::fromStdString(model.scaleSelection)));
       return false;
     }
     m_model = std::move(model);
@@ -443,16 +464,19 @@ bool MainWindow::compute() {
   const core::AnalysisSettings settings = m_parameters->analysisSettings();
   const ClassifierSettings classifier = m_parameters->classifierSettings();
   if (classifier.useModel && !m_model) {
-    showError(tr("Compute"), tr("The bundled model could not be loaded (%1); use the thresholds.").arg(m_modelError));
+    showError(
+        tr("Compute"),
+        tr("The bundled model could not be loaded (%1); use the thresholds.").arg(m_modelError));
     return false;
   }
   if (classifier.useModel) {
     // A model fits only the settings it was trained with: say so rather than mislabel.
     const auto differences = m_model->mismatches(settings);
     if (!differences.empty()) {
-      showError(tr("Compute"), tr("The classifier model was trained with other settings: %1. Use its settings "
-                                  "(Reset parameters) or the threshold classifier.")
-                                   .arg(QString::fromStdString(differences.front())));
+      showError(tr("Compute"),
+                tr("The classifier model was trained with other settings: %1. Use its settings "
+                   "(Reset parameters) or the threshold classifier.")
+                    .arg(QString::fromStdString(differences.front())));
       return false;
     }
   }
@@ -463,10 +487,13 @@ bool MainWindow::compute() {
   if (m_analysis) {
     previous.run = m_analysis->run;
   }
-  const QString label = m_analysis && canReuseGrid(previous, settings) ? tr("Support, features and classes")
-                                                                        : tr("Features and classes");
-  return m_tasks->start(label, [this, loaded, settings, classifier, model, previous](core::TaskContext& task) {
-    auto result = std::make_shared<Analysis>(analyse(loaded, settings, classifier, model, task, &previous));
+  const QString label = m_analysis && canReuseGrid(previous, settings)
+                            ? tr("Support, features and classes")
+                            : tr("Features and classes");
+  return m_tasks->start(label, [this, loaded, settings, classifier, model,
+                                previous](core::TaskContext& task) {
+    auto result =
+        std::make_shared<Analysis>(analyse(loaded, settings, classifier, model, task, &previous));
     return TaskRunner::Apply([this, result, path = loaded.path]() {
       if (!m_loaded || m_loaded->path != path) {
         return;  // another cloud was opened meanwhile
@@ -593,7 +620,8 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
                      path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
     const bool mapClasses = las && choices.classesToLasClassification && m_analysis.has_value() &&
                             !m_analysis->classes.names.empty();
-    const bool allFields = static_cast<std::size_t>(choices.fields.size()) == shown->fields().size();
+    const bool allFields =
+        static_cast<std::size_t>(choices.fields.size()) == shown->fields().size();
     const core::PointCloud* cloud = shown;
     core::PointCloud edited;
     if (mapClasses || !allFields) {
@@ -680,7 +708,8 @@ void MainWindow::loadSettings() {
   core::AnalysisSettings analysis = m_parameters->analysisSettings();
   analysis.voxelSize = settings.value("analysis/voxel", analysis.voxelSize).toDouble();
   analysis.supportRadius = settings.value("analysis/radius", analysis.supportRadius).toDouble();
-  analysis.minSupportPoints = settings.value("analysis/minSupport", analysis.minSupportPoints).toInt();
+  analysis.minSupportPoints =
+      settings.value("analysis/minSupport", analysis.minSupportPoints).toInt();
   try {
     analysis.validate();
     m_parameters->setAnalysisSettings(analysis);

@@ -73,7 +73,8 @@ class MainWindow : public QMainWindow {
                    std::optional<Eigen::Vector3d> origin = std::nullopt);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.
-  bool startPlayback(double rate = 100000.0, core::SupportMethod method = core::SupportMethod::Incremental,
+  bool startPlayback(double rate = 100000.0,
+                     core::SupportMethod method = core::SupportMethod::Incremental,
                      bool adaptiveChunks = false);
   /// Ends the playback and shows the whole cloud again.
   void stopPlayback();
@@ -172,7 +173,8 @@ class MainWindow : public QMainWindow {
   QString m_restoreColorBy;
   /// Names of the Oakland label codes (samples/oakland_classes.csv) for the legend of "label".
   std::optional<core::LabelMap> m_oaklandNames;
-  std::vector<std::string> m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
+  std::vector<std::string>
+      m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
 };
 
 }  // namespace lidarscope::ui

@@ -28,7 +28,9 @@
 
 namespace lidarscope::ui {
 
-double MainWindow::scaleNoise() const { return QSettings().value("scales/sensorNoise", 0.05).toDouble(); }
+double MainWindow::scaleNoise() const {
+  return QSettings().value("scales/sensorNoise", 0.05).toDouble();
+}
 
 bool MainWindow::selectScales(double noise) {
   if (!m_loaded) {
@@ -45,7 +47,8 @@ bool MainWindow::selectScales(double noise) {
   core::ScaleParameters parameters;
   parameters.mitra.sensorNoise = noise;
   parameters.sensorOrigin = shown->sensorOrigin;
-  return m_tasks->start(tr("Scale selection"), [this, shown, parameters, path = m_loaded->path](core::TaskContext& task) {
+  return m_tasks->start(tr("Scale selection"), [this, shown, parameters,
+                                                path = m_loaded->path](core::TaskContext& task) {
     auto scaled = std::make_shared<core::PointCloud>(*shown);
     // One index for the whole selection and, later, the picked points' probes.
     auto probe = std::make_shared<const core::ScaleProbe>(*scaled, parameters);
@@ -101,10 +104,12 @@ bool MainWindow::benchmarkSupport(std::vector<double> radii) {
   }
   // The current run's grid when it has the same voxel size; otherwise a new one.
   std::shared_ptr<const core::FeatureRun> run =
-      m_analysis && m_analysis->run && m_analysis->run->settings().voxelSize == settings.voxelSize ? m_analysis->run
-                                                                                                     : nullptr;
+      m_analysis && m_analysis->run && m_analysis->run->settings().voxelSize == settings.voxelSize
+          ? m_analysis->run
+          : nullptr;
   const LoadedCloud loaded = *m_loaded;
-  return m_tasks->start(tr("Support timing"), [this, run, loaded, settings, options](core::TaskContext& task) {
+  return m_tasks->start(tr("Support timing"), [this, run, loaded, settings,
+                                               options](core::TaskContext& task) {
     std::optional<core::VoxelGrid> own;
     const core::VoxelGrid* grid = run ? &run->grid() : nullptr;
     if (grid == nullptr) {
@@ -116,7 +121,8 @@ bool MainWindow::benchmarkSupport(std::vector<double> radii) {
     // Through the CLI's tables: the plots show what bench-support would write.
     auto plots = std::make_shared<std::vector<Plot>>(
         supportTimingPlots(CsvTable::parse(core::supportTimingCsv(timings), "support timing")));
-    for (Plot& plot : gapHistogramPlots(CsvTable::parse(core::gapHistogramCsv(timings), "gap histograms"))) {
+    for (Plot& plot :
+         gapHistogramPlots(CsvTable::parse(core::gapHistogramCsv(timings), "gap histograms"))) {
       plots->push_back(std::move(plot));
     }
     return TaskRunner::Apply([this, plots]() {
@@ -126,7 +132,8 @@ bool MainWindow::benchmarkSupport(std::vector<double> radii) {
   });
 }
 
-bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional<Eigen::Vector3d> origin) {
+bool MainWindow::evaluateNdt(std::vector<double> cells, int folds,
+                             std::optional<Eigen::Vector3d> origin) {
   if (!m_loaded) {
     showError(tr("NDT accuracy"), tr("Open a cloud first."));
     return false;
@@ -136,9 +143,10 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional
     origin = shown->sensorOrigin;
   }
   if (!origin) {
-    showError(tr("NDT accuracy"), tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example): "
-                                     "give it as X,Y,Z.")
-                                      .arg(QString::fromStdString(m_loaded->path)));
+    showError(tr("NDT accuracy"),
+              tr("%1 says nothing about the sensor position (a PCD VIEWPOINT, for example): "
+                 "give it as X,Y,Z.")
+                  .arg(QString::fromStdString(m_loaded->path)));
     return false;
   }
   core::OccupancyEvaluationOptions options;
@@ -151,12 +159,15 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds, std::optional
     showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
     return false;
   }
-  return m_tasks->start(tr("NDT accuracy"), [this, shown, options, sensor = *origin](core::TaskContext& task) {
+  return m_tasks->start(tr("NDT accuracy"), [this, shown, options,
+                                             sensor = *origin](core::TaskContext& task) {
     const core::OccupancyEvaluation report = core::evaluateOccupancy(*shown, sensor, options, task);
     auto plots = std::make_shared<std::vector<Plot>>();
     plots->push_back(rocPlot(CsvTable::parse(core::rocCsv(report), "roc")));
-    plots->push_back(thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy"), "accuracy"));
-    plots->push_back(thresholdPlot(CsvTable::parse(core::precisionCsv(report), "precision"), "precision"));
+    plots->push_back(
+        thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy"), "accuracy"));
+    plots->push_back(
+        thresholdPlot(CsvTable::parse(core::precisionCsv(report), "precision"), "precision"));
     return TaskRunner::Apply([this, plots]() {
       m_plots->showPlots(*plots);
       showPlotsDock();
@@ -174,7 +185,8 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
     return false;
   }
   if (!m_model) {
-    showError(tr("Playback"), tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+    showError(tr("Playback"),
+              tr("The classifier model could not be loaded (%1).").arg(m_modelError));
     return false;
   }
   core::PlaybackOptions options;
@@ -184,8 +196,10 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   options.adaptiveChunks = adaptiveChunks;
   const auto differences = m_model->mismatches(options.settings);
   if (!differences.empty()) {
-    showError(tr("Playback"), tr("The classifier model was trained with other settings: %1. Reset parameters first.")
-                                  .arg(QString::fromStdString(differences.front())));
+    showError(
+        tr("Playback"),
+        tr("The classifier model was trained with other settings: %1. Reset parameters first.")
+            .arg(QString::fromStdString(differences.front())));
     return false;
   }
   stopPlayback();
@@ -211,10 +225,11 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
-  m_status->setText(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
-                        .arg(rate)
-                        .arg(QString::fromStdString(std::string(core::methodName(method))))
-                        .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
+  m_status->setText(
+      tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
+          .arg(rate)
+          .arg(QString::fromStdString(std::string(core::methodName(method))))
+          .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
   return true;
 }
 
@@ -245,7 +260,9 @@ void MainWindow::stopPlayback() {
 
 bool MainWindow::showNdtCells(double cell, bool octree) {
   EllipsoidRequest request = m_ellipsoidControls->request();
-  request.source = cell <= 0.0 ? EllipsoidSource::None : octree ? EllipsoidSource::NdtOctree : EllipsoidSource::NdtGrid;
+  request.source = cell <= 0.0 ? EllipsoidSource::None
+                   : octree    ? EllipsoidSource::NdtOctree
+                               : EllipsoidSource::NdtGrid;
   request.cell = cell > 0.0 ? cell : request.cell;
   m_ellipsoidControls->setRequest(request);
   return showEllipsoids(request);
@@ -265,7 +282,8 @@ bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
   const std::shared_ptr<const core::PointCloud> shown = sharedShownCloud();
   const std::string path = m_loaded->path;
   // Built at sigma 1 and coloured by class; restyleEllipsoids scales and recolours them.
-  const auto deliver = [this, path, source = request.source](std::shared_ptr<std::vector<Ellipsoid>> built) {
+  const auto deliver = [this, path,
+                        source = request.source](std::shared_ptr<std::vector<Ellipsoid>> built) {
     return TaskRunner::Apply([this, built, path, source]() {
       if (!m_loaded || m_loaded->path != path) {
         return;
@@ -277,20 +295,24 @@ bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
   };
   if (request.source == EllipsoidSource::VoxelCovariances) {
     if (!m_analysis) {
-      showError(tr("Ellipsoids"), tr("Compute features first (F5): the covariances are the voxels' supports."));
+      showError(tr("Ellipsoids"),
+                tr("Compute features first (F5): the covariances are the voxels' supports."));
       return false;
     }
     // The features are read-only once computed: no worker needed for a copy into glyphs.
-    deliver(std::make_shared<std::vector<Ellipsoid>>(featureEllipsoids(m_analysis->run->features())))();
-    m_status->setText(tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
+    deliver(
+        std::make_shared<std::vector<Ellipsoid>>(featureEllipsoids(m_analysis->run->features())))();
+    m_status->setText(
+        tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
     return true;
   }
   core::NdtOptions options;
   options.cellSize = request.cell;
   options.octreeRootSize = std::max(options.octreeRootSize, request.cell);
   const bool octree = request.source == EllipsoidSource::NdtOctree;
-  const QString label = octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
-                               : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
+  const QString label =
+      octree ? tr("NDT-Octree cells (horizontal green, vertical cyan, inclined blue, rough red)")
+             : tr("NDT-Grid cells (horizontal green, vertical cyan, inclined blue, rough red)");
   return m_tasks->start(label, [shown, options, octree, deliver](core::TaskContext& task) {
     auto cells = std::make_shared<std::vector<Ellipsoid>>(
         octree ? ndtEllipsoids(core::NdtOctree(*shown, options, 0, task).cells())
@@ -309,8 +331,9 @@ void MainWindow::restyleEllipsoids() {
     e.radii *= request.sigma;
   }
   const core::PointCloud* cloud = shownCloud();
-  if (request.colour == EllipsoidValue::PointColours && m_ellipsoidSource == EllipsoidSource::VoxelCovariances &&
-      m_analysis && cloud != nullptr && cloud->size() == m_analysis->run->grid().pointCount()) {
+  if (request.colour == EllipsoidValue::PointColours &&
+      m_ellipsoidSource == EllipsoidSource::VoxelCovariances && m_analysis && cloud != nullptr &&
+      cloud->size() == m_analysis->run->grid().pointCount()) {
     // Each voxel's ellipsoid in the mean colour of its points: any field the points show; the
     // points' legend explains it.
     try {
@@ -322,7 +345,9 @@ void MainWindow::restyleEllipsoids() {
     m_view->scene().setEllipsoids(styled);
   } else {
     if (request.colour == EllipsoidValue::PointColours) {
-      m_status->setText(tr("NDT cells keep their orientation classes: the points' colours apply to voxel covariances"));
+      m_status->setText(
+          tr("NDT cells keep their orientation classes: the points' colours apply to voxel "
+             "covariances"));
     }
     m_view->scene().setEllipsoids(styled, colourEllipsoids(styled, request.colour));
   }
@@ -335,7 +360,8 @@ void MainWindow::showPlotsDock() {
   }
   m_plotsDock->show();
   // After the dock's first layout, or the main window keeps its old split.
-  QTimer::singleShot(0, this, [this]() { resizeDocks({m_plotsDock}, {height() * 2 / 5}, Qt::Vertical); });
+  QTimer::singleShot(0, this,
+                     [this]() { resizeDocks({m_plotsDock}, {height() * 2 / 5}, Qt::Vertical); });
 }
 
 void MainWindow::inspectScale(std::size_t point) {
@@ -356,7 +382,8 @@ void MainWindow::inspectScale(std::size_t point) {
                            .arg(probe.scale.iterations)
                            .arg(probe.scale.converged ? QString() : tr(" (not converged)")));
   if (!probe.trace.empty()) {
-    m_plots->showPlots({scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace, probe.scale.k)});
+    m_plots->showPlots(
+        {scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace, probe.scale.k)});
     showPlotsDock();
   }
 }

@@ -100,11 +100,12 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     emit classifierChanged();
   });
   connect(m_priors, &QCheckBox::toggled, this, &ParametersPanel::classifierChanged);
-  connect(m_groupAngle, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ParametersPanel::classifierChanged);
-  connect(m_method, &QComboBox::currentTextChanged, this,
-          [this](const QString& method) {
-            m_axis->setEnabled(core::methodFromName(method.toStdString()) == core::SupportMethod::DefaultScan);
-          });
+  connect(m_groupAngle, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &ParametersPanel::classifierChanged);
+  connect(m_method, &QComboBox::currentTextChanged, this, [this](const QString& method) {
+    m_axis->setEnabled(core::methodFromName(method.toStdString()) ==
+                       core::SupportMethod::DefaultScan);
+  });
   m_axis->setEnabled(false);
 }
 
@@ -126,7 +127,8 @@ core::AnalysisSettings ParametersPanel::analysisSettings() const {
   core::AnalysisSettings s;
   s.voxelSize = m_voxel->value();
   s.supportRadius = m_radius->value();
-  s.method = core::methodFromName(m_method->currentText().toStdString()).value_or(core::SupportMethod::Fast);
+  s.method = core::methodFromName(m_method->currentText().toStdString())
+                 .value_or(core::SupportMethod::Fast);
   s.scanAxis = *core::axisFromName(m_axis->currentText().toStdString());
   s.minSupportPoints = m_minSupport->value();
   return s;

@@ -38,8 +38,8 @@ void buildFrame(const core::PlaybackSession& session, PlaybackFrame& frame) {
   frame.t90 = core::latencyQuantile(session.times(), 0.9);
   frame.latency = latencyPlot(std::move(latencies), frame.voxels);
   char title[96];
-  std::snprintf(title, sizeof title, "Playback latency (t50 %.1f ms, t90 %.1f ms)", 1000.0 * frame.t50,
-                1000.0 * frame.t90);
+  std::snprintf(title, sizeof title, "Playback latency (t50 %.1f ms, t90 %.1f ms)",
+                1000.0 * frame.t50, 1000.0 * frame.t90);
   frame.latency.title = title;
   // Classes of every arrived point from its voxel; the buffer is reused from two frames ago.
   frame.colors.legend = classLegend();
@@ -55,8 +55,8 @@ void buildFrame(const core::PlaybackSession& session, PlaybackFrame& frame) {
 }  // namespace
 
 PlaybackController::PlaybackController(std::shared_ptr<const core::PointCloud> cloud,
-                                       const core::PlaybackOptions& options, core::MixtureModel model,
-                                       QObject* parent)
+                                       const core::PlaybackOptions& options,
+                                       core::MixtureModel model, QObject* parent)
     : QObject(parent), m_cloud(std::move(cloud)), m_options(options), m_model(std::move(model)) {
   m_session = std::make_unique<core::PlaybackSession>(*m_cloud, m_options, m_model);
   buildFrame(*m_session, m_frame);

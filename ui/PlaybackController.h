@@ -28,16 +28,17 @@ struct PlaybackFrame {
   double t90 = 0.0;
   double computeSeconds = 0.0;
   std::size_t largestChunk = 0;  ///< points
-  PointColors colors;  ///< every point of the cloud; those not yet arrived are not drawn
-  Plot latency;        ///< cumulative % of voxels classified against latency
+  PointColors colors;            ///< every point of the cloud; those not yet arrived are not drawn
+  Plot latency;                  ///< cumulative % of voxels classified against latency
 };
 
 class PlaybackController : public QObject {
   Q_OBJECT
  public:
   /// `options.rate` is the sensor rate played at speed 1. Throws ParameterError for bad options.
-  PlaybackController(std::shared_ptr<const core::PointCloud> cloud, const core::PlaybackOptions& options,
-                     core::MixtureModel model, QObject* parent = nullptr);
+  PlaybackController(std::shared_ptr<const core::PointCloud> cloud,
+                     const core::PlaybackOptions& options, core::MixtureModel model,
+                     QObject* parent = nullptr);
   /// Stops the worker and waits for it.
   ~PlaybackController() override;
 
@@ -85,7 +86,7 @@ class PlaybackController : public QObject {
   // be lost).
   bool m_working = false;
   double m_speed = 1.0;
-  double m_owed = 0.0;  // points due at the current speed that have not been streamed yet
+  double m_owed = 0.0;       // points due at the current speed that have not been streamed yet
   std::size_t m_target = 0;  // what the running step was asked to reach (paced steps)
 };
 

@@ -38,18 +38,21 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_rate->setValue(100000);
   m_rate->setSuffix(tr(" points/s"));
   m_rate->setToolTip(tr("The sensor rate played at 1x (Lalonde et al.'s ladar: 100,000 points/s)"));
-  m_method->addItem(tr("incremental (LidarScope's)"), static_cast<int>(core::SupportMethod::Incremental));
+  m_method->addItem(tr("incremental (LidarScope's)"),
+                    static_cast<int>(core::SupportMethod::Incremental));
   m_method->addItem(tr("direct"), static_cast<int>(core::SupportMethod::Direct));
   m_method->addItem(tr("default scan"), static_cast<int>(core::SupportMethod::DefaultScan));
   m_method->addItem(tr("optimized scan"), static_cast<int>(core::SupportMethod::OptimizedScan));
   m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::SupportMethod::Fast));
   m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
-  m_adaptive->setToolTip(tr("Each update takes every point that arrived while the previous one ran (at least 1,000), "
-                            "as a live system drains its backlog; off: fixed chunks of 1,000 points queue up"));
+  m_adaptive->setToolTip(
+      tr("Each update takes every point that arrived while the previous one ran (at least 1,000), "
+         "as a live system drains its backlog; off: fixed chunks of 1,000 points queue up"));
   m_start->setToolTip(tr("Stream the loaded cloud in acquisition order (F8)"));
   m_play->setToolTip(tr("Play or pause the stream (Space in the panel)"));
   m_stop->setToolTip(tr("End the playback and show the whole cloud again"));
-  m_seek->setToolTip(tr("Drag to jump: forward streams there as fast as possible, backward replays from the start"));
+  m_seek->setToolTip(tr(
+      "Drag to jump: forward streams there as fast as possible, backward replays from the start"));
   m_status->setWordWrap(true);
   // Room for the four lines of figures, so that the dock never clips the last one.
   m_status->setMinimumHeight(4 * m_status->fontMetrics().lineSpacing() + 4);
@@ -80,7 +83,8 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   connect(m_stop, &QPushButton::clicked, this, &PlaybackPanel::stopRequested);
   connect(m_start, &QPushButton::clicked, this, &PlaybackPanel::startRequested);
   connect(m_speed, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int index) {
-    if (m_controller != nullptr && index >= 0) m_controller->setSpeed(speeds()[static_cast<std::size_t>(index)]);
+    if (m_controller != nullptr && index >= 0)
+      m_controller->setSpeed(speeds()[static_cast<std::size_t>(index)]);
   });
   // Seek when the slider is let go (or moved by keys), not on every pixel of a drag.
   connect(m_seek, &QSlider::sliderReleased, this, [this]() {
@@ -117,19 +121,20 @@ void PlaybackPanel::showFrame() {
     const QSignalBlocker block(m_seek);
     m_seek->setValue(static_cast<int>(f.position));
   }
-  m_status->setText(tr("%1 of %2 points (sensor time %3 s)\n%4 voxels, %5 classified\n"
-                       "latency t50 %6 ms, t90 %7 ms\n"
-                       "keeps up with %8 points/s; largest chunk %9")
-                        .arg(f.position)
-                        .arg(f.total)
-                        .arg(f.simulatedSeconds, 0, 'f', 2)
-                        .arg(f.voxels)
-                        .arg(f.classifiedVoxels)
-                        .arg(1000.0 * f.t50, 0, 'f', 1)
-                        .arg(1000.0 * f.t90, 0, 'f', 1)
-                        .arg(f.computeSeconds > 0.0 ? static_cast<double>(f.position) / f.computeSeconds : 0.0, 0,
-                             'g', 3)
-                        .arg(f.largestChunk));
+  m_status->setText(
+      tr("%1 of %2 points (sensor time %3 s)\n%4 voxels, %5 classified\n"
+         "latency t50 %6 ms, t90 %7 ms\n"
+         "keeps up with %8 points/s; largest chunk %9")
+          .arg(f.position)
+          .arg(f.total)
+          .arg(f.simulatedSeconds, 0, 'f', 2)
+          .arg(f.voxels)
+          .arg(f.classifiedVoxels)
+          .arg(1000.0 * f.t50, 0, 'f', 1)
+          .arg(1000.0 * f.t90, 0, 'f', 1)
+          .arg(f.computeSeconds > 0.0 ? static_cast<double>(f.position) / f.computeSeconds : 0.0, 0,
+               'g', 3)
+          .arg(f.largestChunk));
 }
 
 QString PlaybackPanel::statusText() const { return m_status->text(); }

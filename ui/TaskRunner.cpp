@@ -41,7 +41,8 @@ bool TaskRunner::start(const QString& label, Work work) {
         [self](double fraction, const std::string& stage) {
           const QString name = QString::fromStdString(stage);
           QMetaObject::invokeMethod(
-              self.data(), [self, fraction, name]() {
+              self.data(),
+              [self, fraction, name]() {
                 if (self) {
                   emit self->progress(fraction, name);
                 }
@@ -59,7 +60,8 @@ bool TaskRunner::start(const QString& label, Work work) {
     } catch (...) {
       outcome.error = QStringLiteral("unknown error");
     }
-    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    outcome.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return outcome;
   }));
   return true;

@@ -48,7 +48,8 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
   command->add_option("--out", arguments->output, "CSV of the timings")->required();
   command->add_option("--histograms", arguments->histogramOutput,
                       "CSV of the gap-to-previous histograms (method,radius,axis,gap,count)");
-  command->add_option("--repeat", arguments->repeat, "Runs per method and radius; the median is kept")
+  command
+      ->add_option("--repeat", arguments->repeat, "Runs per method and radius; the median is kept")
       ->check(kPositive);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -85,15 +86,18 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
     if (arguments->common.json) {
       nlohmann::json runs = nlohmann::json::array();
       for (const core::SupportTiming& t : timings) {
-        runs.push_back({{"method", std::string(core::methodName(t.method))}, {"radius", t.radius},
-                        {"k", t.stats.k}, {"seconds", t.seconds}, {"reads_per_voxel", t.stats.readsPerVoxel()},
+        runs.push_back({{"method", std::string(core::methodName(t.method))},
+                        {"radius", t.radius},
+                        {"k", t.stats.k},
+                        {"seconds", t.seconds},
+                        {"reads_per_voxel", t.stats.readsPerVoxel()},
                         {"reuse_fraction", t.stats.reuseFraction()}});
       }
-      std::printf("%s\n", nlohmann::json{{"points", read.cloud.size()},
-                                         {"voxels", grid.voxelCount()},
-                                         {"runs", runs}}
-                                .dump(2)
-                                .c_str());
+      std::printf("%s\n",
+                  nlohmann::json{
+                      {"points", read.cloud.size()}, {"voxels", grid.voxelCount()}, {"runs", runs}}
+                      .dump(2)
+                      .c_str());
     } else {
       std::fprintf(stderr, "%s", csv.c_str());
     }

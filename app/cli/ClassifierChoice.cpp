@@ -18,8 +18,10 @@ void ClassifierChoice::prepare(const AnalysisOptions& analysis, core::AnalysisSe
     double linear = 0.0;
     double surface = 0.0;
     char comma = 0;
-    if (std::sscanf(thresholds.c_str(), "%lf%c%lf", &linear, &comma, &surface) != 3 || comma != ',') {
-      throw core::ParameterError("--thresholds wants LINEARITY,PLANARITY such as 0.6,0.4, got '" + thresholds + "'");
+    if (std::sscanf(thresholds.c_str(), "%lf%c%lf", &linear, &comma, &surface) != 3 ||
+        comma != ',') {
+      throw core::ParameterError("--thresholds wants LINEARITY,PLANARITY such as 0.6,0.4, got '" +
+                                 thresholds + "'");
     }
     m_thresholds = {linear, surface};
     m_thresholds.validate();
@@ -36,7 +38,8 @@ core::VoxelClassifier ClassifierChoice::voxelClassifier() const {
   return classifier;
 }
 
-void ClassifierChoice::classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const {
+void ClassifierChoice::classify(const core::FeatureRun& run, int threads,
+                                core::VoxelClasses& out) const {
   core::classifyVoxels(run, voxelClassifier(), threads, out);
 }
 
@@ -51,12 +54,14 @@ core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {
   return p;
 }
 
-void ClassifierChoice::classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings,
-                                      core::FeatureRun& run, core::ScaleResult& scales, core::VoxelClasses& out,
+void ClassifierChoice::classifyPoints(const core::PointCloud& cloud,
+                                      const core::AnalysisSettings& settings, core::FeatureRun& run,
+                                      core::ScaleResult& scales, core::VoxelClasses& out,
                                       core::TaskContext& task) const {
   if (!m_useThresholds && !scaleSelection().empty()) {
     scales = core::selectScales(cloud, scaleParameters(settings.threads), task);
-    core::classifyByMixtures(m_mixtures, scales.features, m_mixtures.usePriors, settings.threads, out, task);
+    core::classifyByMixtures(m_mixtures, scales.features, m_mixtures.usePriors, settings.threads,
+                             out, task);
     return;
   }
   run.run(cloud, settings, task);
@@ -76,7 +81,8 @@ std::string ClassifierChoice::describe() const {
   if (m_useThresholds) {
     return "thresholds " + thresholds;
   }
-  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) + (m_mixtures.usePriors ? " (MAP)" : " (ML)") +
+  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) +
+         (m_mixtures.usePriors ? " (MAP)" : " (ML)") +
          (scaleSelection().empty() ? "" : ", features at " + scaleSelection() + " scales");
 }
 

@@ -31,8 +31,9 @@ struct ClassifierChoice {
   core::ScaleParameters scaleParameters(int threads) const;
   /// One class per point, whatever features the model needs (voxel support computed into `run`,
   /// or per-point scales into `scales`); `out` is indexed by point.
-  void classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings, core::FeatureRun& run,
-                      core::ScaleResult& scales, core::VoxelClasses& out, core::TaskContext& task) const;
+  void classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings,
+                      core::FeatureRun& run, core::ScaleResult& scales, core::VoxelClasses& out,
+                      core::TaskContext& task) const;
 
  private:
   bool m_useThresholds = false;

@@ -7,9 +7,9 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "core/classify/Grouping.h"
-#include "core/pipeline/ClassificationPipeline.h"
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
+#include "core/pipeline/ClassificationPipeline.h"
 
 namespace lidarscope::app {
 
@@ -36,16 +36,18 @@ void writeComponentsCsv(const std::string& path, const core::VoxelGrouping& grou
     const core::VoxelComponent& k = grouping.components[c];
     const Eigen::Vector3d low = k.min + origin;
     const Eigen::Vector3d high = k.max + origin;
-    std::snprintf(line, sizeof(line), "%zu,%s,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f\n", c + 1,
-                  classes.nameOf(k.classLabel).c_str(), k.voxels, k.points, low.x(), low.y(), low.z(),
-                  high.x(), high.y(), high.z(), k.direction.x(), k.direction.y(), k.direction.z());
+    std::snprintf(
+        line, sizeof(line), "%zu,%s,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f\n", c + 1,
+        classes.nameOf(k.classLabel).c_str(), k.voxels, k.points, low.x(), low.y(), low.z(),
+        high.x(), high.y(), high.z(), k.direction.x(), k.direction.y(), k.direction.z());
     file.write(line);
   }
   file.commit();
 }
 /// Points per class (last entry: unknown); classes indexed by pointToClass[p], or by p when null.
 std::vector<std::size_t> pointsPerClass(const core::VoxelClasses& classes,
-                                        const std::vector<std::uint32_t>* pointToClass, std::size_t points) {
+                                        const std::vector<std::uint32_t>* pointToClass,
+                                        std::size_t points) {
   std::vector<std::size_t> counts(classes.names.size() + 1, 0);
   for (std::size_t p = 0; p < points; ++p) {
     const std::uint8_t label = classes.label[pointToClass != nullptr ? (*pointToClass)[p] : p];
@@ -57,17 +59,24 @@ std::vector<std::size_t> pointsPerClass(const core::VoxelClasses& classes,
 
 CommandRunner addClassifyCommand(CLI::App& cli) {
   auto arguments = std::make_shared<ClassifyArguments>();
-  CLI::App* command = cli.add_subcommand("classify", "Features and scatter / linear / surface classes per point");
+  CLI::App* command =
+      cli.add_subcommand("classify", "Features and scatter / linear / surface classes per point");
   command->add_option("input", arguments->input, "Input cloud")->required();
-  command->add_option("output", arguments->output, "Output cloud with class, confidence and features")->required();
+  command
+      ->add_option("output", arguments->output, "Output cloud with class, confidence and features")
+      ->required();
   addClassifierFlags(*command, arguments->classifier);
-  command->add_flag("--group", arguments->group, "Also group voxels into components (per-point 'component')");
+  command->add_flag("--group", arguments->group,
+                    "Also group voxels into components (per-point 'component')");
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
                       "Grouping: largest direction difference in degrees (default 20; 90 = none)");
-  command->add_option("--group-gap", arguments->grouping.maxGapVoxels, "Grouping: largest gap in voxels (default 1)");
-  command->add_option("--components-out", arguments->componentsCsv,
-                      "With --group: CSV of the components (id, class, voxels, points, extent, direction)");
-  command->add_option("--group-min", arguments->grouping.minVoxels, "Grouping: fewest voxels per component (default 5)");
+  command->add_option("--group-gap", arguments->grouping.maxGapVoxels,
+                      "Grouping: largest gap in voxels (default 1)");
+  command->add_option(
+      "--components-out", arguments->componentsCsv,
+      "With --group: CSV of the components (id, class, voxels, points, extent, direction)");
+  command->add_option("--group-min", arguments->grouping.minVoxels,
+                      "Grouping: fewest voxels per component (default 5)");
   addCommonFlags(*command, arguments->common);
   addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
@@ -86,16 +95,17 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     double classifySeconds = 0.0;
     if (!arguments->classifier.scaleSelection().empty()) {
       if (arguments->group || !arguments->componentsCsv.empty()) {
-        throw core::ParameterError("--group needs voxel features; this model classifies points at " +
-                                   arguments->classifier.scaleSelection() + " scales");
+        throw core::ParameterError(
+            "--group needs voxel features; this model classifies points at " +
+            arguments->classifier.scaleSelection() + " scales");
       }
       const auto featuresStart = std::chrono::steady_clock::now();
-      const core::ScaleResult scales =
-          core::selectScales(read.cloud, arguments->classifier.scaleParameters(settings.threads), task);
+      const core::ScaleResult scales = core::selectScales(
+          read.cloud, arguments->classifier.scaleParameters(settings.threads), task);
       featuresSeconds = secondsSince(featuresStart);
       const auto classifyStart = std::chrono::steady_clock::now();
-      core::classifyByMixtures(arguments->classifier.mixtures(), scales.features, arguments->classifier.usesPriors(),
-                               settings.threads, classes, task);
+      core::classifyByMixtures(arguments->classifier.mixtures(), scales.features,
+                               arguments->classifier.usesPriors(), settings.threads, classes, task);
       classifySeconds = secondsSince(classifyStart);
       core::attachScales(read.cloud, scales, settings.threads);
       core::attachClassesToPoints(nullptr, classes, read.cloud);
@@ -111,8 +121,8 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       const auto classifyStart = std::chrono::steady_clock::now();
       core::ClassifiedVoxels classified;
       core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),
-                                   arguments->group ? &arguments->grouping : nullptr, settings.threads,
-                                   read.cloud, classified, task);
+                                   arguments->group ? &arguments->grouping : nullptr,
+                                   settings.threads, read.cloud, classified, task);
       classifySeconds = secondsSince(classifyStart);
       classes = std::move(classified.classes);
       grouping = std::move(classified.grouping);
@@ -128,15 +138,21 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
         counts[classes.names[c]] = perClass[c];
       }
       counts["unknown"] = perClass.back();
-      const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
-                                      {"points", read.cloud.size()}, {"classifier", arguments->classifier.describe()},
-                                      {"voxel", settings.voxelSize}, {"radius", settings.supportRadius},
-                                      {"classes", counts}, {"components", grouping.components.size()},
+      const nlohmann::json summary = {{"input", arguments->input},
+                                      {"output", arguments->output},
+                                      {"points", read.cloud.size()},
+                                      {"classifier", arguments->classifier.describe()},
+                                      {"voxel", settings.voxelSize},
+                                      {"radius", settings.supportRadius},
+                                      {"classes", counts},
+                                      {"components", grouping.components.size()},
                                       {"features_s", featuresSeconds},
-                                      {"classify_s", classifySeconds}, {"total_s", secondsSince(start)}};
+                                      {"classify_s", classifySeconds},
+                                      {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points classified (%s):", read.cloud.size(), arguments->classifier.describe().c_str());
+      std::printf("%zu points classified (%s):", read.cloud.size(),
+                  arguments->classifier.describe().c_str());
       for (std::size_t c = 0; c < classes.names.size(); ++c) {
         std::printf(" %s %zu,", classes.names[c].c_str(), perClass[c]);
       }

@@ -24,7 +24,8 @@ CLI::Validator numberFromZero(bool zeroAllowed, const std::string& name) {
         double value = 0.0;
         std::istringstream in(text);
         in >> value;
-        if (in.fail() || !in.eof() || !std::isfinite(value) || value < 0.0 || (!zeroAllowed && value == 0.0)) {
+        if (in.fail() || !in.eof() || !std::isfinite(value) || value < 0.0 ||
+            (!zeroAllowed && value == 0.0)) {
           return "must be a number " + rule + ", got '" + text + "'";
         }
         return {};
@@ -59,27 +60,34 @@ void addCommonFlags(CLI::App& command, CommonOptions& options) {
 void addReadFlags(CLI::App& command, CommonOptions& options) {
   command.add_option("--columns", options.columns,
                      "Text files: column names in order, e.g. x,y,z,label,confidence ('_' skips)");
-  command.add_option("--non-finite", options.nonFinite,
-                     "Points with NaN/Inf coordinates: drop (and report) or reject")
+  command
+      .add_option("--non-finite", options.nonFinite,
+                  "Points with NaN/Inf coordinates: drop (and report) or reject")
       ->check(CLI::IsMember({"drop", "reject"}));
 }
 
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
   options.voxelFlag =
-      command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)")->check(kPositive);
+      command.add_option("--voxel", options.voxel, "Voxel edge in metres (default 0.1)")
+          ->check(kPositive);
   options.radiusFlag =
-      command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)")->check(kPositive);
-  command.add_option("--method", options.method,
-                     "Support method: " + core::supportMethodNames(false) +
-                         " (fast: row prefix sums; direct: every cell; default-scan and optimized-scan: "
-                         "Lalonde et al.'s scans reusing the previous voxel's sums along --axis or "
-                         "the nearest along any axis)")
+      command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)")
+          ->check(kPositive);
+  command
+      .add_option(
+          "--method", options.method,
+          "Support method: " + core::supportMethodNames(false) +
+              " (fast: row prefix sums; direct: every cell; default-scan and optimized-scan: "
+              "Lalonde et al.'s scans reusing the previous voxel's sums along --axis or "
+              "the nearest along any axis)")
       ->check(supportMethodValidator(false));
   command.add_option("--axis", options.axis, "Scan axis of default-scan: x|y|z")
       ->check(CLI::IsMember({"x", "y", "z"}));
   command.add_flag("--spherical", options.spherical, "Direct method: ball instead of cube");
-  options.minSupportFlag = command.add_option("--min-support", options.minSupport,
-                     "Fewest support points for features (default 5)")->check(kNonNegative);
+  options.minSupportFlag = command
+                               .add_option("--min-support", options.minSupport,
+                                           "Fewest support points for features (default 5)")
+                               ->check(kNonNegative);
 }
 
 core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const CommonOptions& common) {
@@ -157,12 +165,14 @@ void validateOutputOptions(const OutputOptions& options) {
   }
 }
 
-void writeOutputCloud(const std::string& path, core::PointCloud& cloud, const OutputOptions& options,
-                      const std::vector<std::string>& classNames, core::TaskContext& task) {
+void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
+                      const OutputOptions& options, const std::vector<std::string>& classNames,
+                      core::TaskContext& task) {
   if (!options.crs.empty()) {
     core::io::setCrs(cloud, crsSpec(options.crs));
   }
-  const bool mapClasses = writesLas(path) && !classNames.empty() && cloud.findField("class") != nullptr;
+  const bool mapClasses =
+      writesLas(path) && !classNames.empty() && cloud.findField("class") != nullptr;
   if (mapClasses) {
     const auto map = options.lasClasses.empty() ? core::io::LasClassMap::defaults()
                                                 : core::io::LasClassMap::parse(options.lasClasses);

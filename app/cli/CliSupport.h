@@ -11,8 +11,8 @@
 
 #include "core/common/ParsePoint.h"
 #include "core/common/TaskContext.h"
-#include "core/settings/AnalysisSettings.h"
 #include "core/io/CloudIo.h"
+#include "core/settings/AnalysisSettings.h"
 
 namespace lidarscope::app {
 
@@ -77,8 +77,9 @@ void validateOutputOptions(const OutputOptions& options);
 /// Writes `cloud` to `path` as the flags say: the CRS set, classes (the "class" field, indices into
 /// classNames) into the LAS classification field when the output is LAS or LAZ, only the fields
 /// asked for (the others are removed from `cloud`). Throws ParameterError for an unknown field.
-void writeOutputCloud(const std::string& path, core::PointCloud& cloud, const OutputOptions& options,
-                      const std::vector<std::string>& classNames, core::TaskContext& task);
+void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
+                      const OutputOptions& options, const std::vector<std::string>& classNames,
+                      core::TaskContext& task);
 
 /// The process-wide cancel token (set by SIGINT/SIGTERM).
 core::CancelToken& cancelToken();

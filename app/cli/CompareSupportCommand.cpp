@@ -24,7 +24,8 @@ nlohmann::json toJson(const core::Quantiles& q) { return {{"median", q.median}, 
 CommandRunner addCompareSupportCommand(CLI::App& cli) {
   auto arguments = std::make_shared<CompareArguments>();
   CLI::App* command = cli.add_subcommand(
-      "compare-support", "Voxel-cube support against exact per-point balls: eigenvalues, normals, saliency");
+      "compare-support",
+      "Voxel-cube support against exact per-point balls: eigenvalues, normals, saliency");
   command->add_option("input", arguments->input, "Input cloud")->required();
   command->add_option("--stride", arguments->stride, "Compare every N-th point (default 10)")
       ->check(kPositive);
@@ -57,15 +58,17 @@ CommandRunner addCompareSupportCommand(CLI::App& cli) {
           {"ball_s", seconds}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points compared at r = %g m (cube holds %.2fx the ball's points, spread %.2fx):\n"
-                  "  |e_i(cube) - e_i(ball)|, e_i = l_i / sum l, median (p90): l0 %.4f (%.4f), l1 %.4f (%.4f), l2 %.4f (%.4f)\n"
-                  "  normal angle median %.2f deg (p90 %.2f); same dominant saliency %.1f %%\n",
-                  report.sampled, settings.supportRadius, report.cubeToBallPoints, report.spreadRatio,
-                  report.eigenvalueDifference[0].median, report.eigenvalueDifference[0].p90,
-                  report.eigenvalueDifference[1].median, report.eigenvalueDifference[1].p90,
-                  report.eigenvalueDifference[2].median, report.eigenvalueDifference[2].p90,
-                  report.normalAngleDegrees.median, report.normalAngleDegrees.p90,
-                  100.0 * report.saliencyAgreement);
+      std::printf(
+          "%zu points compared at r = %g m (cube holds %.2fx the ball's points, spread %.2fx):\n"
+          "  |e_i(cube) - e_i(ball)|, e_i = l_i / sum l, median (p90): l0 %.4f (%.4f), l1 %.4f "
+          "(%.4f), l2 %.4f (%.4f)\n"
+          "  normal angle median %.2f deg (p90 %.2f); same dominant saliency %.1f %%\n",
+          report.sampled, settings.supportRadius, report.cubeToBallPoints, report.spreadRatio,
+          report.eigenvalueDifference[0].median, report.eigenvalueDifference[0].p90,
+          report.eigenvalueDifference[1].median, report.eigenvalueDifference[1].p90,
+          report.eigenvalueDifference[2].median, report.eigenvalueDifference[2].p90,
+          report.normalAngleDegrees.median, report.normalAngleDegrees.p90,
+          100.0 * report.saliencyAgreement);
     }
     return 0;
   };

@@ -22,8 +22,9 @@ CommandRunner addConvertCommand(CLI::App& cli) {
   auto arguments = std::make_shared<ConvertArguments>();
   CLI::App* command = cli.add_subcommand("convert", "Convert a cloud to another format");
   command->add_option("input", arguments->input, "Input cloud")->required();
-  command->add_option("output", arguments->output,
-                      "Output cloud (.pcd .ply .las .laz or text .xyz/.txt/.asc/.csv)")
+  command
+      ->add_option("output", arguments->output,
+                   "Output cloud (.pcd .ply .las .laz or text .xyz/.txt/.asc/.csv)")
       ->required();
   addCommonFlags(*command, arguments->common);
   addWriteFlags(*command, arguments->writing);

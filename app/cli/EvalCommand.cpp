@@ -57,8 +57,9 @@ CommandRunner addEvalCommand(CLI::App& cli) {
   CLI::App* command = cli.add_subcommand("eval", "Score the classifier against labelled clouds");
   command->add_option("inputs", arguments->inputs, "Labelled test clouds")->required();
   addClassifierFlags(*command, arguments->classifier);
-  command->add_option("--baseline", arguments->baselineModel,
-                      "Second model scored on the same points: which of its errors this classifier fixes");
+  command->add_option(
+      "--baseline", arguments->baselineModel,
+      "Second model scored on the same points: which of its errors this classifier fixes");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -105,38 +106,44 @@ CommandRunner addEvalCommand(CLI::App& cli) {
       nlohmann::json columns = evaluation.names();
       columns.push_back("unknown");
       nlohmann::json summary = {{"classifier", arguments->classifier.describe()},
-                                      {"points", evaluation.scored()},
-                                      {"accuracy", evaluation.accuracy()},
-                                      {"macro_f1", evaluation.macroF1()},
-                                      {"per_class", perClass},
-                                      {"confusion", {{"rows", evaluation.names()}, {"columns", columns},
-                                                     {"counts", evaluation.confusion()}}},
-                                      {"seconds", seconds}};
+                                {"points", evaluation.scored()},
+                                {"accuracy", evaluation.accuracy()},
+                                {"macro_f1", evaluation.macroF1()},
+                                {"per_class", perClass},
+                                {"confusion",
+                                 {{"rows", evaluation.names()},
+                                  {"columns", columns},
+                                  {"counts", evaluation.confusion()}}},
+                                {"seconds", seconds}};
       if (!arguments->baselineModel.empty()) {
-        summary["baseline"] = {{"classifier", baseline.describe()},
-                               {"accuracy", baselineEvaluation.accuracy()},
-                               {"macro_f1", baselineEvaluation.macroF1()},
-                               {"baseline_wrong", comparison.baselineWrong},
-                               {"fixed", comparison.fixed},
-                               {"fixed_fraction", fraction(comparison.fixed, comparison.baselineWrong)},
-                               {"broken", comparison.broken},
-                               {"broken_fraction", fraction(comparison.broken, comparison.baselineWrong)}};
+        summary["baseline"] = {
+            {"classifier", baseline.describe()},
+            {"accuracy", baselineEvaluation.accuracy()},
+            {"macro_f1", baselineEvaluation.macroF1()},
+            {"baseline_wrong", comparison.baselineWrong},
+            {"fixed", comparison.fixed},
+            {"fixed_fraction", fraction(comparison.fixed, comparison.baselineWrong)},
+            {"broken", comparison.broken},
+            {"broken_fraction", fraction(comparison.broken, comparison.baselineWrong)}};
       }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("%zu points scored (%s): accuracy %.3f, macro-F1 %.3f\n", evaluation.scored(),
-                  arguments->classifier.describe().c_str(), evaluation.accuracy(), evaluation.macroF1());
+                  arguments->classifier.describe().c_str(), evaluation.accuracy(),
+                  evaluation.macroF1());
       for (std::size_t c = 0; c < evaluation.classCount(); ++c) {
         const core::ClassScore s = evaluation.score(c);
-        std::printf("  %-10s precision %.3f recall %.3f F1 %.3f (%zu points)\n", evaluation.names()[c].c_str(),
-                    s.precision, s.recall, s.f1, s.support);
+        std::printf("  %-10s precision %.3f recall %.3f F1 %.3f (%zu points)\n",
+                    evaluation.names()[c].c_str(), s.precision, s.recall, s.f1, s.support);
       }
       if (!arguments->baselineModel.empty()) {
-        std::printf("baseline (%s): accuracy %.3f, macro-F1 %.3f; of its %zu errors this fixes %zu (%.1f %%) "
-                    "and makes %zu new ones\n",
-                    baseline.describe().c_str(), baselineEvaluation.accuracy(), baselineEvaluation.macroF1(),
-                    comparison.baselineWrong, comparison.fixed, 100.0 * fraction(comparison.fixed, comparison.baselineWrong),
-                    comparison.broken);
+        std::printf(
+            "baseline (%s): accuracy %.3f, macro-F1 %.3f; of its %zu errors this fixes %zu (%.1f "
+            "%%) "
+            "and makes %zu new ones\n",
+            baseline.describe().c_str(), baselineEvaluation.accuracy(),
+            baselineEvaluation.macroF1(), comparison.baselineWrong, comparison.fixed,
+            100.0 * fraction(comparison.fixed, comparison.baselineWrong), comparison.broken);
       }
     }
     return 0;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <vector>
 #include <memory>
+#include <vector>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
@@ -27,14 +27,16 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   CLI::App* command =
       cli.add_subcommand("features", "Per-point eigen features from voxel support regions");
   command->add_option("input", arguments->input, "Input cloud")->required();
-  command->add_option("output", arguments->output, "Output cloud with the feature fields")->required();
+  command->add_option("output", arguments->output, "Output cloud with the feature fields")
+      ->required();
   addCommonFlags(*command, arguments->common);
   addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
   command
-      ->add_option("--repeat", arguments->repeat,
-                   "Also time N-1 warm reruns in the same process (buffers reused); JSON gets the medians")
+      ->add_option(
+          "--repeat", arguments->repeat,
+          "Also time N-1 warm reruns in the same process (buffers reused); JSON gets the medians")
       ->check(CLI::Range(1, 1000));
   return [arguments]() {
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
@@ -97,12 +99,13 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
       }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points, %zu voxels (%zu with features), %s support r = %g m: "
-                  "voxelize %.3f s, support %.3f s, features %.3f s; wrote %s\n",
-                  read.cloud.size(), run.grid().voxelCount(), withFeatures,
-                  std::string(core::methodName(settings.method)).c_str(), settings.supportRadius,
-                  timings.voxelizeSeconds, timings.supportSeconds, timings.featuresSeconds,
-                  arguments->output.c_str());
+      std::printf(
+          "%zu points, %zu voxels (%zu with features), %s support r = %g m: "
+          "voxelize %.3f s, support %.3f s, features %.3f s; wrote %s\n",
+          read.cloud.size(), run.grid().voxelCount(), withFeatures,
+          std::string(core::methodName(settings.method)).c_str(), settings.supportRadius,
+          timings.voxelizeSeconds, timings.supportSeconds, timings.featuresSeconds,
+          arguments->output.c_str());
     }
     return 0;
   };

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/cli/CliSupport.h"
-#include "core/io/CoordinateSystem.h"
 #include "app/cli/Commands.h"
+#include "core/io/CoordinateSystem.h"
 
 namespace lidarscope::app {
 
@@ -24,7 +24,8 @@ nlohmann::json describe(const std::string& path, const core::io::ReadResult& res
   const double area = extent.x() * extent.y();
   nlohmann::json fields = nlohmann::json::array();
   for (const auto& field : cloud.fields()) {
-    fields.push_back({{"name", field.name()}, {"type", std::string(core::scalarName(field.type()))}});
+    fields.push_back(
+        {{"name", field.name()}, {"type", std::string(core::scalarName(field.type()))}});
   }
   nlohmann::json entry = {
       {"file", path},

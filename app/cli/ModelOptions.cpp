@@ -9,8 +9,10 @@ namespace lidarscope::app {
 
 void addModelFlags(CLI::App& command, ModelOptions& options) {
   command.add_option("--model", options.model, "Model JSON (default: the bundled Oakland model)");
-  command.add_option("--decision", options.decision,
-                     "ml: argmax likelihood; map: with the training class frequencies as priors (default: the model's)")
+  command
+      .add_option("--decision", options.decision,
+                  "ml: argmax likelihood; map: with the training class frequencies as priors "
+                  "(default: the model's)")
       ->check(CLI::IsMember({"ml", "map"}));
   command.add_flag("--allow-mismatch", options.allowMismatch,
                    "Use the model even at other voxel / radius / min-support settings (warns)");
@@ -18,7 +20,8 @@ void addModelFlags(CLI::App& command, ModelOptions& options) {
 
 core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings) {
-  core::MixtureModel model = core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);
+  core::MixtureModel model =
+      core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);
   if (!options.decision.empty()) {
     model.usePriors = options.decision == "map";
   }
@@ -43,17 +46,22 @@ core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions&
 }
 
 void addMapFlags(CLI::App& command, MapOptions& options) {
-  command.add_option("--map", options.map, "CSV: label code -> class (first column the code)")->required();
-  command.add_option("--class-column", options.classColumn, "Class column of the map (default: the last)");
+  command.add_option("--map", options.map, "CSV: label code -> class (first column the code)")
+      ->required();
+  command.add_option("--class-column", options.classColumn,
+                     "Class column of the map (default: the last)");
 }
 
 void requireLabels(const core::PointCloud& cloud, const std::string& file) {
   if (cloud.findField("label") == nullptr) {
-    throw core::ParameterError(file + ": no 'label' field to train on or score against (text files: "
+    throw core::ParameterError(file +
+                               ": no 'label' field to train on or score against (text files: "
                                "--columns x,y,z,label,...)");
   }
 }
 
-core::LabelMap readMap(const MapOptions& options) { return core::LabelMap::read(options.map, options.classColumn); }
+core::LabelMap readMap(const MapOptions& options) {
+  return core::LabelMap::read(options.map, options.classColumn);
+}
 
 }  // namespace lidarscope::app

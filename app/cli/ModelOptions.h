@@ -12,7 +12,7 @@
 namespace lidarscope::app {
 
 struct ModelOptions {
-  std::string model;  ///< empty: the bundled default
+  std::string model;     ///< empty: the bundled default
   std::string decision;  ///< "ml", "map" or empty: the model's own
   bool allowMismatch = false;
 };

@@ -48,18 +48,26 @@ void writeCurves(const std::string& dir, const core::OccupancyEvaluation& report
 CommandRunner addNdtEvalCommand(CLI::App& cli) {
   auto arguments = std::make_shared<NdtEvalArguments>();
   CLI::App* command = cli.add_subcommand(
-      "ndt-eval", "Cross-validated accuracy of NDT-Grid / Octree / Interpolated against OctoMap (ICRA 2011)");
+      "ndt-eval",
+      "Cross-validated accuracy of NDT-Grid / Octree / Interpolated against OctoMap (ICRA 2011)");
   command->add_option("input", arguments->input, "One scan taken from one position")->required();
-  command->add_option("--origin", arguments->origin, "Sensor position X,Y,Z (default: the file's viewpoint)");
-  command->add_option("--cells", arguments->options.cellSizes, "Cell sizes in metres (default 0.5,1,2,4)")
+  command->add_option("--origin", arguments->origin,
+                      "Sensor position X,Y,Z (default: the file's viewpoint)");
+  command
+      ->add_option("--cells", arguments->options.cellSizes,
+                   "Cell sizes in metres (default 0.5,1,2,4)")
       ->delimiter(',');
-  command->add_option("--models", arguments->models, "ndt-grid,ndt-octree,ndt-interp,octomap (default all)")
+  command
+      ->add_option("--models", arguments->models,
+                   "ndt-grid,ndt-octree,ndt-interp,octomap (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"ndt-grid", "ndt-octree", "ndt-interp", "octomap"}));
   command->add_option("--folds", arguments->options.folds, "Cross-validation folds (default 10)");
   command->add_option("--seed", arguments->options.seed, "Fold and negative seed (default 1)");
-  command->add_option("--ndt-threshold", arguments->options.ndtThreshold, "NDT operating threshold (default 0.1)");
-  command->add_option("--out", arguments->outputDir, "Folder for roc.csv, accuracy.csv, precision.csv");
+  command->add_option("--ndt-threshold", arguments->options.ndtThreshold,
+                      "NDT operating threshold (default 0.1)");
+  command->add_option("--out", arguments->outputDir,
+                      "Folder for roc.csv, accuracy.csv, precision.csv");
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   return [arguments]() {
@@ -79,9 +87,11 @@ CommandRunner addNdtEvalCommand(CLI::App& cli) {
     } else if (read.cloud.sensorOrigin) {
       origin = *read.cloud.sensorOrigin;
     } else {
-      throw core::ParameterError(arguments->input + " says nothing about the sensor position: give --origin X,Y,Z");
+      throw core::ParameterError(arguments->input +
+                                 " says nothing about the sensor position: give --origin X,Y,Z");
     }
-    const core::OccupancyEvaluation report = core::evaluateOccupancy(read.cloud, origin, options, task);
+    const core::OccupancyEvaluation report =
+        core::evaluateOccupancy(read.cloud, origin, options, task);
     if (!arguments->outputDir.empty()) {
       writeCurves(arguments->outputDir, report);
     }
@@ -89,23 +99,28 @@ CommandRunner addNdtEvalCommand(CLI::App& cli) {
       nlohmann::json models = nlohmann::json::object();
       for (const core::OccupancyModelResult& r : report.results) {
         models[std::string(core::occupancyModelName(r.model))][cellName(r.cellSize)] = {
-            {"auc", r.auc},           {"accuracy", r.accuracy},         {"precision", r.precision},
-            {"threshold", r.threshold}, {"build_s", r.buildSeconds},    {"queries_per_s", r.queriesPerSecond},
+            {"auc", r.auc},
+            {"accuracy", r.accuracy},
+            {"precision", r.precision},
+            {"threshold", r.threshold},
+            {"build_s", r.buildSeconds},
+            {"queries_per_s", r.queriesPerSecond},
             {"cells", r.cells}};
       }
-      const nlohmann::json summary = {{"input", arguments->input}, {"points", report.points},
-                                      {"folds", options.folds},    {"origin", {origin.x(), origin.y(), origin.z()}},
-                                      {"models", models},          {"total_s", secondsSince(start)}};
+      const nlohmann::json summary = {
+          {"input", arguments->input}, {"points", report.points},
+          {"folds", options.folds},    {"origin", {origin.x(), origin.y(), origin.z()}},
+          {"models", models},          {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points, %d folds, sensor at (%g, %g, %g):\n", report.points, options.folds, origin.x(), origin.y(),
-                  origin.z());
-      std::printf("  %-11s %6s %7s %9s %10s %9s %12s\n", "model", "cell", "AUC", "accuracy", "precision", "build ms",
-                  "queries/s");
+      std::printf("%zu points, %d folds, sensor at (%g, %g, %g):\n", report.points, options.folds,
+                  origin.x(), origin.y(), origin.z());
+      std::printf("  %-11s %6s %7s %9s %10s %9s %12s\n", "model", "cell", "AUC", "accuracy",
+                  "precision", "build ms", "queries/s");
       for (const core::OccupancyModelResult& r : report.results) {
         std::printf("  %-11s %6g %7.4f %9.4f %10.4f %9.2f %12.3g\n",
-                    std::string(core::occupancyModelName(r.model)).c_str(), r.cellSize, r.auc, r.accuracy, r.precision,
-                    1000.0 * r.buildSeconds, r.queriesPerSecond);
+                    std::string(core::occupancyModelName(r.model)).c_str(), r.cellSize, r.auc,
+                    r.accuracy, r.precision, 1000.0 * r.buildSeconds, r.queriesPerSecond);
       }
     }
     return 0;

@@ -39,7 +39,9 @@ struct RenderArguments {
 };
 
 ui::CameraPreset presetFrom(const std::string& name) {
-  return name == "top" ? ui::CameraPreset::Top : name == "side" ? ui::CameraPreset::Side : ui::CameraPreset::Iso;
+  return name == "top"    ? ui::CameraPreset::Top
+         : name == "side" ? ui::CameraPreset::Side
+                          : ui::CameraPreset::Iso;
 }
 }  // namespace
 
@@ -48,28 +50,37 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   CLI::App* command = cli.add_subcommand("render", "Offscreen PNG of a cloud coloured by a field");
   command->add_option("input", arguments->input, "Input cloud")->required();
   command->add_option("--out", arguments->output, "PNG to write")->required();
-  command->add_option("--color", arguments->color,
-                      "elevation, class, confidence, component, any feature or any field of the file");
+  command->add_option(
+      "--color", arguments->color,
+      "elevation, class, confidence, component, any feature or any field of the file");
   command->add_option("--width", arguments->width, "Image width in pixels (default 1280)");
   command->add_option("--height", arguments->height, "Image height in pixels (default 800)");
   command->add_option("--camera", arguments->camera, "top|side|iso (default iso)")
       ->check(CLI::IsMember({"top", "side", "iso"}));
   command->add_option("--point-size", arguments->pointSize, "Point size in pixels (default 2)");
   command->add_flag("--edl", arguments->eyeDome, "Eye-dome lighting");
-  command->add_option("--ellipsoids", arguments->ellipsoids,
-                      "Draw ellipsoids: NDT cells (grid|octree, --cell) or the voxels' support covariances "
-                      "(voxels), --sigma, --ellipsoid-color")
+  command
+      ->add_option(
+          "--ellipsoids", arguments->ellipsoids,
+          "Draw ellipsoids: NDT cells (grid|octree, --cell) or the voxels' support covariances "
+          "(voxels), --sigma, --ellipsoid-color")
       ->check(CLI::IsMember({"grid", "octree", "voxels"}));
-  command->add_option("--max-ellipsoids", arguments->maxEllipsoids,
-                      "Level of detail: above this many every n-th ellipsoid is drawn (default 200000; 0: all)");
-  command->add_option("--ellipsoid-color", arguments->ellipsoidColor,
-                      "orientation-class (default), points, linearity, planarity, scattering, verticality, "
-                      "point-colours (voxels: the mean colour of each voxel's points, as --color paints them)");
-  command->add_option("--frames", arguments->frames,
-                      "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
+  command->add_option(
+      "--max-ellipsoids", arguments->maxEllipsoids,
+      "Level of detail: above this many every n-th ellipsoid is drawn (default 200000; 0: all)");
+  command->add_option(
+      "--ellipsoid-color", arguments->ellipsoidColor,
+      "orientation-class (default), points, linearity, planarity, scattering, verticality, "
+      "point-colours (voxels: the mean colour of each voxel's points, as --color paints them)");
+  command
+      ->add_option(
+          "--frames", arguments->frames,
+          "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
       ->check(CLI::Range(1, 10000));
   command->add_option("--cell", arguments->ndt.cellSize, "NDT cell size in metres (default 1)");
-  command->add_option("--sigma", arguments->sigma, "Ellipsoid semi-axes in standard deviations (default 1)")
+  command
+      ->add_option("--sigma", arguments->sigma,
+                   "Ellipsoid semi-axes in standard deviations (default 1)")
       ->check(kPositive);
   addClassifierFlags(*command, arguments->classifier);
   addCommonFlags(*command, arguments->common);
@@ -80,7 +91,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     const ui::EllipsoidValue ellipsoidColor = ui::parseEllipsoidValue(arguments->ellipsoidColor);
     if (!arguments->ellipsoids.empty()) {
-      arguments->ndt.octreeRootSize = std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
+      arguments->ndt.octreeRootSize =
+          std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
       arguments->ndt.validate();
     }
     auto task = makeTask(arguments->common);
@@ -93,7 +105,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       run.run(cloud, settings, task);
     }
     if (by != "elevation" && cloud.findField(by) == nullptr) {
-      // Compute what the colour needs: features, classes (bundled model unless told) and components.
+      // Compute what the colour needs: features, classes (bundled model unless told) and
+      // components.
       arguments->classifier.prepare(arguments->analysis, settings);
       if (arguments->ellipsoids != "voxels") {
         run.run(cloud, settings, task);
@@ -103,7 +116,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       arguments->classifier.classify(run, settings.threads, classes);
       core::attachClassesToPoints(run.grid(), classes, cloud);
       core::VoxelGrouping grouping;
-      core::groupVoxels(run.grid(), run.features(), classes, core::GroupingOptions{}, grouping, task);
+      core::groupVoxels(run.grid(), run.features(), classes, core::GroupingOptions{}, grouping,
+                        task);
       core::attachComponentsToPoints(run.grid(), grouping, cloud);
     }
     ui::CloudScene scene;
@@ -113,16 +127,20 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     scene.setEyeDomeLighting(arguments->eyeDome);
     std::vector<ui::Ellipsoid> glyphs;
     if (arguments->ellipsoids == "octree") {
-      glyphs = ui::ndtEllipsoids(core::NdtOctree(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
+      glyphs = ui::ndtEllipsoids(
+          core::NdtOctree(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
     } else if (arguments->ellipsoids == "grid") {
-      glyphs = ui::ndtEllipsoids(core::NdtGrid(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
+      glyphs = ui::ndtEllipsoids(
+          core::NdtGrid(cloud, arguments->ndt, settings.threads, task).cells(), arguments->sigma);
     } else if (arguments->ellipsoids == "voxels") {
       glyphs = ui::featureEllipsoids(run.features(), arguments->sigma);
     }
     scene.ellipsoids().setMaxDrawn(arguments->maxEllipsoids);
     if (ellipsoidColor == ui::EllipsoidValue::PointColours) {
       if (arguments->ellipsoids != "voxels") {
-        throw core::ParameterError("--ellipsoid-color point-colours needs --ellipsoids voxels (NDT cells keep their classes)");
+        throw core::ParameterError(
+            "--ellipsoid-color point-colours needs --ellipsoids voxels (NDT cells keep their "
+            "classes)");
       }
       ui::colourEllipsoidsByPoints(glyphs, run.grid().pointVoxel(), ui::colorPoints(cloud, by));
       scene.setEllipsoids(glyphs);  // the points' legend explains the colours
@@ -133,17 +151,23 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     scene.setCamera(presetFrom(arguments->camera));
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
     const double frameSeconds =
-        arguments->frames > 0 ? ui::orbitFrameSeconds(scene, arguments->width, arguments->height, arguments->frames) : 0.0;
+        arguments->frames > 0
+            ? ui::orbitFrameSeconds(scene, arguments->width, arguments->height, arguments->frames)
+            : 0.0;
     ui::writePng(image, arguments->output);
     if (arguments->common.json) {
-      const nlohmann::json summary = {{"input", arguments->input}, {"output", arguments->output},
-                                      {"points", cloud.size()}, {"color", by},
-                                      {"width", image.width}, {"height", image.height},
-                                      {"ellipsoids", ellipsoids},
-                                      {"drawn_ellipsoids", scene.drawnEllipsoidCount()},
-                                      {"drawn_points", (cloud.size() + scene.drawnStride() - 1) / scene.drawnStride()},
-                                      {"frame_ms", 1000.0 * frameSeconds},
-                                      {"total_s", secondsSince(start)}};
+      const nlohmann::json summary = {
+          {"input", arguments->input},
+          {"output", arguments->output},
+          {"points", cloud.size()},
+          {"color", by},
+          {"width", image.width},
+          {"height", image.height},
+          {"ellipsoids", ellipsoids},
+          {"drawn_ellipsoids", scene.drawnEllipsoidCount()},
+          {"drawn_points", (cloud.size() + scene.drawnStride() - 1) / scene.drawnStride()},
+          {"frame_ms", 1000.0 * frameSeconds},
+          {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("rendered %zu points coloured by %s to %s (%dx%d)\n", cloud.size(), by.c_str(),

@@ -34,8 +34,10 @@ int runRenderExecutable(char** argv) {
   }
   ::execv(path.c_str(), argv);  // returns only on failure
   const int error = errno;
-  std::fprintf(stderr, "lidarscope-cli render: cannot run %s (%s); it is built with the UI "
-                       "(LIDARSCOPE_BUILD_UI)\n", path.c_str(), std::strerror(error));
+  std::fprintf(stderr,
+               "lidarscope-cli render: cannot run %s (%s); it is built with the UI "
+               "(LIDARSCOPE_BUILD_UI)\n",
+               path.c_str(), std::strerror(error));
   return 1;
 }
 

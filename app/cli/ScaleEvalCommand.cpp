@@ -15,7 +15,8 @@ namespace lidarscope::app {
 namespace {
 struct ScaleEvalArguments {
   std::string input;
-  std::vector<std::string> select = {"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"};
+  std::vector<std::string> select = {"mitra",          "mitra-unrefined", "mitra-seed",
+                                     "mitra-undamped", "eigenentropy",    "dimensionality"};
   std::vector<double> fixedRadii;
   std::vector<int> fixedCounts;
   CommonOptions common;
@@ -40,8 +41,10 @@ std::vector<Candidate> candidatesFrom(const ScaleEvalArguments& a) {
     const bool seed = name == "mitra-seed";
     const bool unrefined = name == "mitra-unrefined";
     core::ScaleParameters p = scaleParametersFrom(
-        a.scale, core::parseScaleMethod(undamped || seed || unrefined ? "mitra" : name), a.common.threads);
-    if (unrefined || undamped || seed) {  // the iteration's k as it stands (Lalonde et al.'s method)
+        a.scale, core::parseScaleMethod(undamped || seed || unrefined ? "mitra" : name),
+        a.common.threads);
+    if (unrefined || undamped ||
+        seed) {  // the iteration's k as it stands (Lalonde et al.'s method)
       p.refineByPredictedError = false;
     }
     if (undamped) {  // Lalonde et al.'s iteration without dampening
@@ -53,13 +56,15 @@ std::vector<Candidate> candidatesFrom(const ScaleEvalArguments& a) {
     candidates.push_back({name, p});
   }
   for (double radius : a.fixedRadii) {
-    core::ScaleParameters p = scaleParametersFrom(a.scale, core::ScaleMethod::FixedRadius, a.common.threads);
+    core::ScaleParameters p =
+        scaleParametersFrom(a.scale, core::ScaleMethod::FixedRadius, a.common.threads);
     p.fixedRadius = radius;
     p.validate();
     candidates.push_back({"fixed:" + formatNumber(radius), p});
   }
   for (int k : a.fixedCounts) {
-    core::ScaleParameters p = scaleParametersFrom(a.scale, core::ScaleMethod::FixedCount, a.common.threads);
+    core::ScaleParameters p =
+        scaleParametersFrom(a.scale, core::ScaleMethod::FixedCount, a.common.threads);
     p.fixedCount = k;
     p.validate();
     candidates.push_back({"knn:" + std::to_string(k), p});
@@ -71,14 +76,23 @@ std::vector<Candidate> candidatesFrom(const ScaleEvalArguments& a) {
 CommandRunner addScaleEvalCommand(CLI::App& cli) {
   auto arguments = std::make_shared<ScaleEvalArguments>();
   CLI::App* command = cli.add_subcommand(
-      "scale-eval", "Normal error of scale selections and fixed scales against ground-truth normals");
-  command->add_option("input", arguments->input, "Cloud with normal_x, normal_y, normal_z")->required();
-  command->add_option("--select", arguments->select,
-                      "Selections: mitra (LidarScope's: gamma halved on reversal, k refined by predicted error), mitra-unrefined (without the refinement), mitra-seed (Lalonde et al.: fixed gamma, unrefined), mitra-undamped (gamma 1, unrefined), eigenentropy, dimensionality")
+      "scale-eval",
+      "Normal error of scale selections and fixed scales against ground-truth normals");
+  command->add_option("input", arguments->input, "Cloud with normal_x, normal_y, normal_z")
+      ->required();
+  command
+      ->add_option(
+          "--select", arguments->select,
+          "Selections: mitra (LidarScope's: gamma halved on reversal, k refined by predicted "
+          "error), mitra-unrefined (without the refinement), mitra-seed (Lalonde et al.: fixed "
+          "gamma, unrefined), mitra-undamped (gamma 1, unrefined), eigenentropy, dimensionality")
       ->delimiter(',')
-      ->check(CLI::IsMember({"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped", "eigenentropy", "dimensionality"}));
-  command->add_option("--fixed", arguments->fixedRadii, "Fixed radii to compare (m)")->delimiter(',');
-  command->add_option("--fixed-k", arguments->fixedCounts, "Fixed neighbour counts to compare")->delimiter(',');
+      ->check(CLI::IsMember({"mitra", "mitra-unrefined", "mitra-seed", "mitra-undamped",
+                             "eigenentropy", "dimensionality"}));
+  command->add_option("--fixed", arguments->fixedRadii, "Fixed radii to compare (m)")
+      ->delimiter(',');
+  command->add_option("--fixed-k", arguments->fixedCounts, "Fixed neighbour counts to compare")
+      ->delimiter(',');
   addScaleFlags(*command, arguments->scale);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -100,25 +114,25 @@ CommandRunner addScaleEvalCommand(CLI::App& cli) {
           radii.push_back(s.radius);
         }
       }
-      results[candidate.name] = {{"mean_deg", error.meanDegrees},
-                                 {"median_deg", error.medianDegrees},
-                                 {"p90_deg", error.p90Degrees},
-                                 {"missing", error.missing},
-                                 {"median_radius", median(radii)},
-                                 {"select_s", seconds}};
+      results[candidate.name] = {
+          {"mean_deg", error.meanDegrees},  {"median_deg", error.medianDegrees},
+          {"p90_deg", error.p90Degrees},    {"missing", error.missing},
+          {"median_radius", median(radii)}, {"select_s", seconds}};
       if (error.meanDegrees < bestMean) {
         bestMean = error.meanDegrees;
         best = candidate.name;
       }
       if (!arguments->common.json) {
-        std::printf("%-16s mean %6.2f deg  median %6.2f  p90 %6.2f  radius %.3f m  %.2f s\n", candidate.name.c_str(),
-                    error.meanDegrees, error.medianDegrees, error.p90Degrees, median(radii),
-                    seconds);
+        std::printf("%-16s mean %6.2f deg  median %6.2f  p90 %6.2f  radius %.3f m  %.2f s\n",
+                    candidate.name.c_str(), error.meanDegrees, error.medianDegrees,
+                    error.p90Degrees, median(radii), seconds);
       }
     }
     if (arguments->common.json) {
-      const nlohmann::json summary = {
-          {"input", arguments->input}, {"points", read.cloud.size()}, {"results", results}, {"best", best}};
+      const nlohmann::json summary = {{"input", arguments->input},
+                                      {"points", read.cloud.size()},
+                                      {"results", results},
+                                      {"best", best}};
       std::printf("%s\n", summary.dump(2).c_str());
     }
     return 0;

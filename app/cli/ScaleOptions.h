@@ -18,6 +18,7 @@ struct ScaleOptions {
 /// --curvature --origin (selection method flags are the command's own).
 void addScaleFlags(CLI::App& command, ScaleOptions& options);
 /// Validated parameters for `method` (ParameterError on bad values).
-core::ScaleParameters scaleParametersFrom(const ScaleOptions& options, core::ScaleMethod method, int threads);
+core::ScaleParameters scaleParametersFrom(const ScaleOptions& options, core::ScaleMethod method,
+                                          int threads);
 
 }  // namespace lidarscope::app

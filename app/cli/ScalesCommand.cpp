@@ -36,14 +36,21 @@ void writeTraces(const std::string& path, const std::vector<std::uint32_t>& poin
 
 CommandRunner addScalesCommand(CLI::App& cli) {
   auto arguments = std::make_shared<ScalesArguments>();
-  CLI::App* command = cli.add_subcommand("scales", "Per-point scale selection (Mitra with dampening, eigenentropy, dimensionality)");
+  CLI::App* command = cli.add_subcommand(
+      "scales", "Per-point scale selection (Mitra with dampening, eigenentropy, dimensionality)");
   command->add_option("input", arguments->input, "Input cloud")->required();
-  command->add_option("output", arguments->output, "Output cloud with the scale and feature fields")->required();
-  command->add_option("--select", arguments->select, "mitra|eigenentropy|dimensionality|fixed-radius|fixed-count")
-      ->check(CLI::IsMember({"mitra", "eigenentropy", "dimensionality", "fixed-radius", "fixed-count"}));
-  command->add_option("--fixed-radius", arguments->scale.parameters.fixedRadius, "Radius of fixed-radius (m)");
+  command->add_option("output", arguments->output, "Output cloud with the scale and feature fields")
+      ->required();
+  command
+      ->add_option("--select", arguments->select,
+                   "mitra|eigenentropy|dimensionality|fixed-radius|fixed-count")
+      ->check(CLI::IsMember(
+          {"mitra", "eigenentropy", "dimensionality", "fixed-radius", "fixed-count"}));
+  command->add_option("--fixed-radius", arguments->scale.parameters.fixedRadius,
+                      "Radius of fixed-radius (m)");
   command->add_option("--fixed-count", arguments->scale.parameters.fixedCount, "k of fixed-count");
-  command->add_option("--trace", arguments->trace, "Point indices whose Mitra iterations are recorded")
+  command
+      ->add_option("--trace", arguments->trace, "Point indices whose Mitra iterations are recorded")
       ->delimiter(',');
   command->add_option("--trace-out", arguments->traceOutput, "CSV of the traced iterations");
   addScaleFlags(*command, arguments->scale);
@@ -83,7 +90,9 @@ CommandRunner addScalesCommand(CLI::App& cli) {
     }
     const double totalSeconds = secondsSince(start);
     const double convergedFraction =
-        result.scales.empty() ? 0.0 : static_cast<double>(result.converged) / static_cast<double>(result.scales.size());
+        result.scales.empty()
+            ? 0.0
+            : static_cast<double>(result.converged) / static_cast<double>(result.scales.size());
     if (arguments->common.json) {
       const nlohmann::json summary = {{"input", arguments->input},
                                       {"output", arguments->output},
@@ -99,10 +108,13 @@ CommandRunner addScalesCommand(CLI::App& cli) {
                                       {"total_s", totalSeconds}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("%zu points, %s: median radius %.3f m (k %.0f), %.1f %% converged in %.1f iterations on average; "
-                  "%.3f s; wrote %s\n",
-                  read.cloud.size(), arguments->select.c_str(), median(radii), median(ks), 100.0 * convergedFraction,
-                  result.meanIterations, selectSeconds, arguments->output.c_str());
+      std::printf(
+          "%zu points, %s: median radius %.3f m (k %.0f), %.1f %% converged in %.1f iterations on "
+          "average; "
+          "%.3f s; wrote %s\n",
+          read.cloud.size(), arguments->select.c_str(), median(radii), median(ks),
+          100.0 * convergedFraction, result.meanIterations, selectSeconds,
+          arguments->output.c_str());
     }
     return 0;
   };

@@ -9,8 +9,8 @@
 #include "app/cli/ModelOptions.h"
 #include "app/cli/ScaleOptions.h"
 #include "core/classify/Training.h"
-#include "core/pipeline/FeaturePipeline.h"
 #include "core/common/Error.h"
+#include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::app {
 
@@ -32,23 +32,33 @@ struct TrainArguments {
 
 CommandRunner addTrainCommand(CLI::App& cli) {
   auto arguments = std::make_shared<TrainArguments>();
-  CLI::App* command = cli.add_subcommand("train", "Fit one Gaussian mixture per class from labelled clouds");
+  CLI::App* command =
+      cli.add_subcommand("train", "Fit one Gaussian mixture per class from labelled clouds");
   command->add_option("inputs", arguments->inputs, "Labelled training clouds")->required();
   command->add_option("--out", arguments->output, "Model JSON to write")->required();
-  command->add_option("--components", arguments->training.fit.components, "Components per class (default 3)")
+  command
+      ->add_option("--components", arguments->training.fit.components,
+                   "Components per class (default 3)")
       ->check(CLI::Range(1, 64));
-  command->add_option("--max-samples", arguments->training.maxSamplesPerClass,
-                      "Samples per class kept for fitting (strided; default 20000)")
+  command
+      ->add_option("--max-samples", arguments->training.maxSamplesPerClass,
+                   "Samples per class kept for fitting (strided; default 20000)")
       ->check(kPositive);
-  command->add_option("--features", arguments->features,
-                      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
-                      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
-  command->add_option("--decision", arguments->decision, "Decision rule stored in the model: map (default) or ml")
+  command->add_option(
+      "--features", arguments->features,
+      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
+      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
+  command
+      ->add_option("--decision", arguments->decision,
+                   "Decision rule stored in the model: map (default) or ml")
       ->check(CLI::IsMember({"ml", "map"}));
   command->add_option("--seed", arguments->training.fit.seed, "EM initialisation seed (default 1)");
-  command->add_option("--scales", arguments->scales,
-                      "Train on per-point features at the scale this selects (mitra|eigenentropy|dimensionality, or "
-                      "fixed-radius: exact balls of --radius) instead of the voxel support at --radius")
+  command
+      ->add_option(
+          "--scales", arguments->scales,
+          "Train on per-point features at the scale this selects "
+          "(mitra|eigenentropy|dimensionality, or "
+          "fixed-radius: exact balls of --radius) instead of the voxel support at --radius")
       ->check(CLI::IsMember({"mitra", "eigenentropy", "dimensionality", "fixed-radius"}));
   // The model records the method and the noise; the other selection parameters stay at their
   // defaults so that eval and classify reproduce the training features exactly.
@@ -56,8 +66,9 @@ CommandRunner addTrainCommand(CLI::App& cli) {
                       "With --scales mitra: sensor noise sigma_n in metres (default 0.01)");
   // Off by default for classes, unlike `scales`: the refinement picks the k with the best normal,
   // and on the Oakland blocks the classes at those scales were worse (docs/benchmarks.md).
-  command->add_flag("--refine", arguments->refineScales,
-                    "With --scales mitra: refine k by the predicted normal error, as `scales` does");
+  command->add_flag(
+      "--refine", arguments->refineScales,
+      "With --scales mitra: refine k by the predicted normal error, as `scales` does");
   addMapFlags(*command, arguments->map);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
@@ -73,7 +84,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       }
     }
     if (arguments->refineScales && arguments->scales != "mitra") {
-      throw core::ParameterError("--refine refines the mitra scale selection: give --scales mitra with it");
+      throw core::ParameterError(
+          "--refine refines the mitra scale selection: give --scales mitra with it");
     }
     const core::LabelMap map = readMap(arguments->map);
     auto task = makeTask(arguments->common);
@@ -81,8 +93,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
     core::FeatureRun run;
     std::optional<core::ScaleParameters> scaleParameters;
     if (!arguments->scales.empty()) {
-      scaleParameters = scaleParametersFrom(arguments->scale, core::parseScaleMethod(arguments->scales),
-                                            arguments->common.threads);
+      scaleParameters = scaleParametersFrom(
+          arguments->scale, core::parseScaleMethod(arguments->scales), arguments->common.threads);
       scaleParameters->fixedRadius = settings.supportRadius;
       scaleParameters->refineByPredictedError = arguments->refineScales;
     }
@@ -90,7 +102,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       auto read = readInputCloud(input, arguments->common, task);
       requireLabels(read.cloud, input);
       if (scaleParameters) {
-        training.addPerPoint(read.cloud, core::selectScales(read.cloud, *scaleParameters, task).features);
+        training.addPerPoint(read.cloud,
+                             core::selectScales(read.cloud, *scaleParameters, task).features);
       } else {
         run.run(read.cloud, settings, task);
         training.add(read.cloud, run.features(), run.grid().pointVoxel());
@@ -111,13 +124,16 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       for (std::size_t c = 0; c < model.classNames.size(); ++c) {
         classes[model.classNames[c]] = training.counts()[c];
       }
-      const nlohmann::json summary = {{"model", arguments->output}, {"classes", classes},
-                                      {"samples", model.trainingSamples}, {"features", model.features},
+      const nlohmann::json summary = {{"model", arguments->output},
+                                      {"classes", classes},
+                                      {"samples", model.trainingSamples},
+                                      {"features", model.features},
                                       {"seconds", seconds}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
-      std::printf("trained %zu classes on %zu samples in %.2f s; wrote %s\n", model.classNames.size(),
-                  model.trainingSamples, seconds, arguments->output.c_str());
+      std::printf("trained %zu classes on %zu samples in %.2f s; wrote %s\n",
+                  model.classNames.size(), model.trainingSamples, seconds,
+                  arguments->output.c_str());
     }
     return 0;
   };

@@ -15,8 +15,9 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   // Global, after any command: an option a command does not know falls through to here.
   cli.fallthrough();
-  cli.add_flag_callback("--force", [] { core::io::AtomicFile::setReplaceWriteProtected(true); },
-                        "Replace output files that are write-protected");
+  cli.add_flag_callback(
+      "--force", [] { core::io::AtomicFile::setReplaceWriteProtected(true); },
+      "Replace output files that are write-protected");
   std::map<std::string, app::CommandRunner> runners;
   runners["info"] = app::addInfoCommand(cli);
   runners["convert"] = app::addConvertCommand(cli);

@@ -7,11 +7,12 @@
 //       and a picked point's support sphere and trace: --pick N), ellipsoids (the voxels' support
 //       covariances, after --compute), playback (mid-stream after --playback-ms).
 
+#include <QVTKOpenGLNativeWidget.h>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -37,19 +38,22 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addPositionalArgument("cloud", "Point cloud to open");
   const QCommandLineOption compute("compute", "Compute features and classes after opening");
-  const QCommandLineOption view("view", "Open an analysis view: timing, ndt-eval, scales, ellipsoids or playback",
-                                "VIEW");
+  const QCommandLineOption view(
+      "view", "Open an analysis view: timing, ndt-eval, scales, ellipsoids or playback", "VIEW");
   const QCommandLineOption pick("pick", "Scales view: the point to inspect (default 0)", "N", "0");
-  const QCommandLineOption playbackMs("playback-ms", "Playback view: screenshot after this long (default 1500)",
-                                      "MS", "1500");
+  const QCommandLineOption playbackMs(
+      "playback-ms", "Playback view: screenshot after this long (default 1500)", "MS", "1500");
   const QCommandLineOption color("color", "Colour the view by FIELD", "FIELD");
   const QCommandLineOption screenshot("screenshot", "Save the window as PNG and quit", "PNG");
-  const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900)", "WxH", "1400x900");
+  const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900)", "WxH",
+                                "1400x900");
   parser.addOptions({compute, view, pick, playbackMs, color, screenshot, size});
   parser.process(app);
   const QString viewName = parser.value(view);
-  if (!viewName.isEmpty() && !QStringList{"timing", "ndt-eval", "scales", "ellipsoids", "playback"}.contains(viewName)) {
-    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, ellipsoids, playback)\n", qPrintable(viewName));
+  if (!viewName.isEmpty() &&
+      !QStringList{"timing", "ndt-eval", "scales", "ellipsoids", "playback"}.contains(viewName)) {
+    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, ellipsoids, playback)\n",
+                 qPrintable(viewName));
     return 2;
   }
 
@@ -106,11 +110,13 @@ int main(int argc, char** argv) {
     // Give the view its deferred paint, then grab the whole window.
     QTimer::singleShot(screenshotDelayMs, &window, [&]() {
       const bool saved = window.grab().save(parser.value(screenshot));
-      std::fprintf(stderr, "%s %s\n", saved ? "saved" : "could not save", qPrintable(parser.value(screenshot)));
+      std::fprintf(stderr, "%s %s\n", saved ? "saved" : "could not save",
+                   qPrintable(parser.value(screenshot)));
       QApplication::exit(saved && !failed ? 0 : 1);
     });
   };
-  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::failed, [&failed]() { failed = true; });
+  QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::failed,
+                   [&failed]() { failed = true; });
   QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::idle, &window, [&]() {
     while (!steps.empty() && !failed) {
       const auto step = std::move(steps.front());

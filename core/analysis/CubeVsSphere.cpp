@@ -59,7 +59,8 @@ CubeVsSphereReport compareCubeWithSphere(const PointCloud& cloud, const FeatureR
       const EigenFeature exact = decompose(moments.covariance());
       Sample& sample = samples[s];
       sample.ratio = static_cast<double>(cube.supportPoints) / static_cast<double>(ball.size());
-      const double ballSum = static_cast<double>(exact.lambda[0]) + exact.lambda[1] + exact.lambda[2];
+      const double ballSum =
+          static_cast<double>(exact.lambda[0]) + exact.lambda[1] + exact.lambda[2];
       const double cubeSum = static_cast<double>(cube.lambda[0]) + cube.lambda[1] + cube.lambda[2];
       if (ballSum <= 0 || cubeSum <= 0) {
         continue;

@@ -24,6 +24,7 @@ struct NormalErrorSummary {
 NormalErrorSummary normalError(const PointCloud& truth, const std::vector<EigenFeature>& estimated);
 
 /// The per-point angles (degrees) the summary is made of.
-std::vector<double> normalAngles(const PointCloud& truth, const std::vector<EigenFeature>& estimated);
+std::vector<double> normalAngles(const PointCloud& truth,
+                                 const std::vector<EigenFeature>& estimated);
 
 }  // namespace lidarscope::core

@@ -79,37 +79,50 @@ Sample sampleShape(SyntheticShape shape, Random& random) {
 
 double lowestX(SyntheticShape shape) {
   switch (shape) {
-    case SyntheticShape::Sphere: return -1.0;
-    case SyntheticShape::Cylinder: return -1.5;
-    case SyntheticShape::Junction: return 0.0;
-    default: return -2.0;
+    case SyntheticShape::Sphere:
+      return -1.0;
+    case SyntheticShape::Cylinder:
+      return -1.5;
+    case SyntheticShape::Junction:
+      return 0.0;
+    default:
+      return -2.0;
   }
 }
 
 double xExtent(SyntheticShape shape) {
   switch (shape) {
-    case SyntheticShape::Sphere: return 2.0;
-    case SyntheticShape::Cylinder: return 3.0;
-    case SyntheticShape::Junction: return 2.0;
-    default: return 4.0;
+    case SyntheticShape::Sphere:
+      return 2.0;
+    case SyntheticShape::Cylinder:
+      return 3.0;
+    case SyntheticShape::Junction:
+      return 2.0;
+    default:
+      return 4.0;
   }
 }
 }  // namespace
 
 std::string_view syntheticShapeName(SyntheticShape shape) noexcept {
   switch (shape) {
-    case SyntheticShape::Plane: return "plane";
-    case SyntheticShape::Sphere: return "sphere";
-    case SyntheticShape::Cylinder: return "cylinder";
-    case SyntheticShape::Crease: return "crease";
-    case SyntheticShape::Junction: return "junction";
+    case SyntheticShape::Plane:
+      return "plane";
+    case SyntheticShape::Sphere:
+      return "sphere";
+    case SyntheticShape::Cylinder:
+      return "cylinder";
+    case SyntheticShape::Crease:
+      return "crease";
+    case SyntheticShape::Junction:
+      return "junction";
   }
   return "?";
 }
 
 std::vector<SyntheticShape> allSyntheticShapes() {
-  return {SyntheticShape::Plane, SyntheticShape::Sphere, SyntheticShape::Cylinder, SyntheticShape::Crease,
-          SyntheticShape::Junction};
+  return {SyntheticShape::Plane, SyntheticShape::Sphere, SyntheticShape::Cylinder,
+          SyntheticShape::Crease, SyntheticShape::Junction};
 }
 
 SyntheticShape parseSyntheticShape(std::string_view name) {

@@ -23,8 +23,8 @@ void Evaluation::add(const PointCloud& cloud, const VoxelGrid& grid, const Voxel
   addMapped(cloud, &grid.pointVoxel(), classes, map, labelField);
 }
 
-void Evaluation::addPerPoint(const PointCloud& cloud, const VoxelClasses& classes, const LabelMap& map,
-                             const std::string& labelField) {
+void Evaluation::addPerPoint(const PointCloud& cloud, const VoxelClasses& classes,
+                             const LabelMap& map, const std::string& labelField) {
   if (classes.label.size() != cloud.size()) {
     throw ParameterError("the classes were computed for another cloud");
   }
@@ -32,7 +32,8 @@ void Evaluation::addPerPoint(const PointCloud& cloud, const VoxelClasses& classe
 }
 
 void Evaluation::addMapped(const PointCloud& cloud, const std::vector<std::uint32_t>* pointToClass,
-                           const VoxelClasses& classes, const LabelMap& map, const std::string& labelField) {
+                           const VoxelClasses& classes, const LabelMap& map,
+                           const std::string& labelField) {
   const PointField* labels = cloud.findField(labelField);
   if (labels == nullptr) {
     throw ParameterError("the cloud to score has no '" + labelField + "' field");

@@ -21,8 +21,9 @@ struct ClassScore {
 class Evaluation {
  public:
   explicit Evaluation(std::vector<std::string> classNames);
-  /// Adds the points of `cloud`: truth from its label field through `map`, prediction from `classes`
-  /// (whose names must be the evaluation's classes, in any order). Throws ParameterError otherwise.
+  /// Adds the points of `cloud`: truth from its label field through `map`, prediction from
+  /// `classes` (whose names must be the evaluation's classes, in any order). Throws ParameterError
+  /// otherwise.
   void add(const PointCloud& cloud, const VoxelGrid& grid, const VoxelClasses& classes,
            const LabelMap& map, const std::string& labelField = "label");
   /// The same with per-point classes (classes.label[p] for point p).

@@ -124,14 +124,14 @@ void GaussianMixture::prepare() {
   }
 }
 
-
 void GaussianMixture::componentLogDensities(const double* x, double* terms) const {
   // Runs once per sample (or voxel): the models' usual dimensions get unrolled loops.
   const int d = dimension();
   const std::size_t k = m_components.size();
   lanes::withDimension(d, [&](auto dimension) {
     lanes::squaredMahalanobis<decltype(dimension)::value, kMaxDimension>(
-        x, m_packed.data(), k, d, [&](std::size_t c, double squared) { terms[c] = m_logNormaliser[c] - 0.5 * squared; });
+        x, m_packed.data(), k, d,
+        [&](std::size_t c, double squared) { terms[c] = m_logNormaliser[c] - 0.5 * squared; });
   });
 }
 
@@ -166,8 +166,8 @@ double GaussianMixture::logLikelihood(const Eigen::VectorXd& x) const {
   return logSumExp(terms, static_cast<int>(m_components.size()));
 }
 
-GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
-                                     std::vector<double>* trace) {
+GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples,
+                                     const MixtureFitOptions& options, std::vector<double>* trace) {
   if (options.restarts < 1) {
     throw ParameterError("mixture restarts must be at least 1");
   }
@@ -175,7 +175,8 @@ GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples, const Mixtu
   std::vector<double> bestTrace;
   for (int r = 0; r < options.restarts; ++r) {
     std::vector<double> runTrace;
-    GaussianMixture candidate = fitOnce(samples, options, options.seed + static_cast<std::uint64_t>(r), &runTrace);
+    GaussianMixture candidate =
+        fitOnce(samples, options, options.seed + static_cast<std::uint64_t>(r), &runTrace);
     if (r == 0 || candidate.m_meanLogLikelihood > best.m_meanLogLikelihood) {
       best = std::move(candidate);
       bestTrace = std::move(runTrace);
@@ -187,8 +188,9 @@ GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples, const Mixtu
   return best;
 }
 
-GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
-                                         std::uint64_t seed, std::vector<double>* trace) {
+GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples,
+                                         const MixtureFitOptions& options, std::uint64_t seed,
+                                         std::vector<double>* trace) {
   const int k = options.components;
   const Eigen::Index n = samples.cols();
   const Eigen::Index d = samples.rows();
@@ -216,7 +218,8 @@ GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const M
   }
   const Eigen::VectorXd globalMean = samples.rowwise().mean();
   const Eigen::MatrixXd centred = samples.colwise() - globalMean;
-  const Eigen::MatrixXd globalCovariance = centred * centred.transpose() / static_cast<double>(n) + floor;
+  const Eigen::MatrixXd globalCovariance =
+      centred * centred.transpose() / static_cast<double>(n) + floor;
 
   GaussianMixture model;
   double previous = -std::numeric_limits<double>::infinity();
@@ -229,7 +232,8 @@ GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples, const M
       if (mass < 1e-9) {
         // An emptied component restarts on the global spread around a random sample.
         comp.weight = 1.0 / static_cast<double>(n);
-        comp.mean = samples.col(static_cast<Eigen::Index>(random.uniform() * static_cast<double>(n)));
+        comp.mean =
+            samples.col(static_cast<Eigen::Index>(random.uniform() * static_cast<double>(n)));
         comp.covariance = globalCovariance;
         continue;
       }

@@ -43,7 +43,9 @@ class GaussianMixture {
 
   /// log p(x) = log sum_c w_c N(x | mu_c, S_c).
   double logLikelihood(const Eigen::VectorXd& x) const;
-  int dimension() const { return m_components.empty() ? 0 : static_cast<int>(m_components[0].mean.size()); }
+  int dimension() const {
+    return m_components.empty() ? 0 : static_cast<int>(m_components[0].mean.size());
+  }
   const std::vector<MixtureComponent>& components() const { return m_components; }
   int iterations() const { return m_iterations; }
   bool converged() const { return m_converged; }

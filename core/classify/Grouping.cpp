@@ -39,7 +39,8 @@ enum class DirectionTest { None, Tangent, Normal };
 
 void GroupingOptions::validate() const {
   if (!(angleDegrees >= 0.0 && angleDegrees <= 90.0)) {
-    throw ParameterError("grouping angle must be in [0, 90] degrees, got " + std::to_string(angleDegrees));
+    throw ParameterError("grouping angle must be in [0, 90] degrees, got " +
+                         std::to_string(angleDegrees));
   }
   if (maxGapVoxels < 1 || maxGapVoxels > 4) {
     throw ParameterError("grouping gap must be 1..4 voxels, got " + std::to_string(maxGapVoxels));
@@ -57,7 +58,7 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
   std::vector<DirectionTest> test(classes.names.size(), DirectionTest::None);
   const bool directions = options.angleDegrees < 90.0;
   for (std::size_t c = 0; c < classes.names.size() && directions; ++c) {
-    test[c] = classes.names[c] == "linear" ? DirectionTest::Tangent
+    test[c] = classes.names[c] == "linear"    ? DirectionTest::Tangent
               : classes.names[c] == "surface" ? DirectionTest::Normal
                                               : DirectionTest::None;
   }
@@ -82,12 +83,14 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
     for (int dk = 0; dk <= g; ++dk) {
       for (int dj = dk == 0 ? 0 : -g; dj <= g; ++dj) {
         for (int di = (dk == 0 && dj == 0) ? 1 : -g; di <= g; ++di) {
-          const std::optional<std::uint32_t> other = grid.find({key.i + di, key.j + dj, key.k + dk});
+          const std::optional<std::uint32_t> other =
+              grid.find({key.i + di, key.j + dj, key.k + dk});
           if (!other || classes.label[*other] != label) {
             continue;
           }
           const DirectionTest t = test[label];
-          if (t != DirectionTest::None && std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
+          if (t != DirectionTest::None &&
+              std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
             continue;
           }
           sets.join(static_cast<std::uint32_t>(v), *other);
@@ -146,7 +149,8 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
   }
 }
 
-void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& grouping, PointCloud& cloud) {
+void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& grouping,
+                              PointCloud& cloud) {
   const auto& pointVoxel = grid.pointVoxel();
   if (pointVoxel.size() != cloud.size() || grouping.voxelComponent.size() != grid.voxelCount()) {
     throw ParameterError("the components were computed for another cloud");

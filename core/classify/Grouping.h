@@ -1,6 +1,6 @@
 #pragma once
-// Lalonde et al.'s grouping: connected components of voxels of one class, joined when they are within
-// `maxGapVoxels` (1: the 26 neighbours) and, for linear and surface classes, when their
+// Lalonde et al.'s grouping: connected components of voxels of one class, joined when they are
+// within `maxGapVoxels` (1: the 26 neighbours) and, for linear and surface classes, when their
 // directions agree (|e0 . e0'| >= cos angle for linear, |e2 . e2'| for surface). Components
 // smaller than minVoxels get id 0 ("no component").
 
@@ -28,7 +28,8 @@ struct VoxelComponent {
   std::size_t points = 0;
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< extent, local frame, voxel boundaries
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
-  Eigen::Vector3f direction = Eigen::Vector3f::Zero();  ///< main e0 (linear) or e2 (surface); 0 otherwise
+  Eigen::Vector3f direction =
+      Eigen::Vector3f::Zero();  ///< main e0 (linear) or e2 (surface); 0 otherwise
 };
 
 struct VoxelGrouping {
@@ -41,6 +42,7 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
                  TaskContext& task = TaskContext::none());
 
 /// Adds (or overwrites) the per-point field "component" (u32, 0 = none).
-void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& grouping, PointCloud& cloud);
+void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& grouping,
+                              PointCloud& cloud);
 
 }  // namespace lidarscope::core

@@ -65,11 +65,13 @@ LabelMap LabelMap::read(const std::string& path, const std::string& classColumn)
     const std::vector<std::string> cells = splitCsv(line);
     const std::string where = "line " + std::to_string(number);
     if (cells.size() <= column) {
-      throw IoError(path, where, "expected " + std::to_string(header.size()) + " columns, found " +
-                                     std::to_string(cells.size()));
+      throw IoError(path, where,
+                    "expected " + std::to_string(header.size()) + " columns, found " +
+                        std::to_string(cells.size()));
     }
     std::int64_t code = 0;
-    const auto [end, error] = std::from_chars(cells[0].data(), cells[0].data() + cells[0].size(), code);
+    const auto [end, error] =
+        std::from_chars(cells[0].data(), cells[0].data() + cells[0].size(), code);
     if (error != std::errc() || end != cells[0].data() + cells[0].size()) {
       throw IoError(path, where, "label code '" + cells[0] + "' is not an integer");
     }
@@ -101,8 +103,9 @@ void LabelMap::putGeometricClassesFirst() {
   }
   for (auto& [code, index] : m_codes) {
     if (index >= 0) {
-      index = static_cast<int>(std::find(ordered.begin(), ordered.end(), m_classes[static_cast<std::size_t>(index)]) -
-                               ordered.begin());
+      index = static_cast<int>(
+          std::find(ordered.begin(), ordered.end(), m_classes[static_cast<std::size_t>(index)]) -
+          ordered.begin());
     }
   }
   m_classes = std::move(ordered);

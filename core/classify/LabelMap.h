@@ -1,6 +1,6 @@
 #pragma once
-// Label code -> class name, read from a CSV such as ../shared/data/oakland/classes.csv (first column
-// the code, one column the class). The class "ignore" is left out of training and scoring.
+// Label code -> class name, read from a CSV such as ../shared/data/oakland/classes.csv (first
+// column the code, one column the class). The class "ignore" is left out of training and scoring.
 
 #include <cstdint>
 #include <optional>

@@ -14,7 +14,8 @@ namespace lidarscope::core::lanes {
 /// reciprocal) followed by the mean. D > 0 is the dimension known at compile time (loops
 /// unrolled, scratch of D lanes), D = 0 reads it from `d` (at most MaxD).
 template <int D, int MaxD, typename V, typename Store>
-void squaredMahalanobis(const V* x, const double* packed, std::size_t components, int d, Store&& store) {
+void squaredMahalanobis(const V* x, const double* packed, std::size_t components, int d,
+                        Store&& store) {
   const int n = D > 0 ? D : d;
   V z[D > 0 ? D : MaxD];
   for (std::size_t c = 0; c < components; ++c) {
@@ -40,12 +41,24 @@ void squaredMahalanobis(const V* x, const double* packed, std::size_t components
 template <typename Body>
 void withDimension(int d, Body&& body) {
   switch (d) {
-    case 2: body(std::integral_constant<int, 2>{}); break;
-    case 3: body(std::integral_constant<int, 3>{}); break;
-    case 4: body(std::integral_constant<int, 4>{}); break;
-    case 5: body(std::integral_constant<int, 5>{}); break;
-    case 6: body(std::integral_constant<int, 6>{}); break;
-    default: body(std::integral_constant<int, 0>{}); break;
+    case 2:
+      body(std::integral_constant<int, 2>{});
+      break;
+    case 3:
+      body(std::integral_constant<int, 3>{});
+      break;
+    case 4:
+      body(std::integral_constant<int, 4>{});
+      break;
+    case 5:
+      body(std::integral_constant<int, 5>{});
+      break;
+    case 6:
+      body(std::integral_constant<int, 6>{});
+      break;
+    default:
+      body(std::integral_constant<int, 0>{});
+      break;
   }
 }
 

@@ -23,17 +23,18 @@ void squaredMahalanobisx4Avx2(const double* x4, const double* packed, std::size_
       x[r] = _mm256_loadu_pd(x4 + 4 * r);
     }
     lanes::squaredMahalanobis<D, GaussianMixture::kMaxDimension>(
-        x, packed, components, d, [&](std::size_t c, Lane4 squared) { _mm256_storeu_pd(squared4 + 4 * c, squared.v); });
+        x, packed, components, d,
+        [&](std::size_t c, Lane4 squared) { _mm256_storeu_pd(squared4 + 4 * c, squared.v); });
   });
 }
 
-void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
-                          double* confidence4) {
+void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes,
+                          double* best4, double* confidence4) {
   using lanes::Lane4;
   Lane4 best;
   Lane4 confidence;
-  lanes::classPosterior([&](std::size_t t) { return Lane4(_mm256_loadu_pd(terms4 + 4 * t)); }, classStart, classes,
-                        best, confidence);
+  lanes::classPosterior([&](std::size_t t) { return Lane4(_mm256_loadu_pd(terms4 + 4 * t)); },
+                        classStart, classes, best, confidence);
   _mm256_storeu_pd(best4, best.v);
   _mm256_storeu_pd(confidence4, confidence.v);
 }
@@ -45,8 +46,12 @@ void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, s
 #include <cstdlib>
 
 namespace lidarscope::core::detail {
-void squaredMahalanobisx4Avx2(const double*, const double*, std::size_t, int, double*) noexcept { std::abort(); }
-void classPosteriorx4Avx2(const double*, const std::size_t*, std::size_t, double*, double*) { std::abort(); }
+void squaredMahalanobisx4Avx2(const double*, const double*, std::size_t, int, double*) noexcept {
+  std::abort();
+}
+void classPosteriorx4Avx2(const double*, const std::size_t*, std::size_t, double*, double*) {
+  std::abort();
+}
 }  // namespace lidarscope::core::detail
 
 #endif

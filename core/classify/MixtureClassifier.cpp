@@ -9,9 +9,9 @@
 
 #include "core/classify/PosteriorLanes.h"
 #include "core/common/Cpu.h"
-#include "core/common/Lane1.h"
 #include "core/common/Error.h"
 #include "core/common/HugePages.h"
+#include "core/common/Lane1.h"
 #include "core/common/Parallel.h"
 #include "core/io/AtomicFile.h"
 
@@ -57,7 +57,8 @@ GaussianMixture mixtureFromJson(const nlohmann::json& json, std::size_t dimensio
         throw std::runtime_error("a covariance row has the wrong length");
       }
       for (std::size_t col = 0; col < dimension; ++col) {
-        c.covariance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(col)) = covariance[r][col];
+        c.covariance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(col)) =
+            covariance[r][col];
       }
     }
     // A covariance is symmetric; one that is not was edited or corrupted.
@@ -78,19 +79,24 @@ GaussianMixture mixtureFromJson(const nlohmann::json& json, std::size_t dimensio
 void MixtureModel::save(const std::string& path) const {
   nlohmann::json classes = nlohmann::json::array();
   for (std::size_t c = 0; c < classNames.size(); ++c) {
-    classes.push_back({{"name", classNames[c]}, {"prior", priors[c]}, {"components", mixtureToJson(mixtures[c])}});
+    classes.push_back({{"name", classNames[c]},
+                       {"prior", priors[c]},
+                       {"components", mixtureToJson(mixtures[c])}});
   }
   nlohmann::json json = {{"format", kFormat},
-                               {"version", kFormatVersion},
-                               {"features", features},
-                               {"voxel", voxelSize},
-                               {"radius", supportRadius},
-                               {"min_support", minSupportPoints},
-                               {"decision", usePriors ? "map" : "ml"},
-                               {"training_samples", trainingSamples},
-                               {"classes", classes}};
+                         {"version", kFormatVersion},
+                         {"features", features},
+                         {"voxel", voxelSize},
+                         {"radius", supportRadius},
+                         {"min_support", minSupportPoints},
+                         {"decision", usePriors ? "map" : "ml"},
+                         {"training_samples", trainingSamples},
+                         {"classes", classes}};
   if (!scaleSelection.empty()) {
-    json["scale_selection"] = {{"method", scaleSelection}, {"sensor_noise", sensorNoise}, {"refine", refineScales}, {"k_max", scaleKMax}};
+    json["scale_selection"] = {{"method", scaleSelection},
+                               {"sensor_noise", sensorNoise},
+                               {"refine", refineScales},
+                               {"k_max", scaleKMax}};
   }
   io::AtomicFile file(path);
   file.write(json.dump(1) + "\n");
@@ -137,8 +143,8 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
     }
     model.voxelSize = json.at("voxel").get<double>();
     model.supportRadius = json.at("radius").get<double>();
-    if (!(model.voxelSize > 0.0) || !std::isfinite(model.voxelSize) || !(model.supportRadius > 0.0) ||
-        !std::isfinite(model.supportRadius)) {
+    if (!(model.voxelSize > 0.0) || !std::isfinite(model.voxelSize) ||
+        !(model.supportRadius > 0.0) || !std::isfinite(model.supportRadius)) {
       throw std::runtime_error("the model's voxel (" + std::to_string(model.voxelSize) +
                                " m) and radius (" + std::to_string(model.supportRadius) +
                                " m) must be positive");
@@ -162,7 +168,8 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
     model.usePriors = decision == "map";
     for (const auto& item : json.at("classes")) {
       const std::string name = item.at("name").get<std::string>();
-      if (std::find(model.classNames.begin(), model.classNames.end(), name) != model.classNames.end()) {
+      if (std::find(model.classNames.begin(), model.classNames.end(), name) !=
+          model.classNames.end()) {
         throw std::runtime_error("class \"" + name + "\" appears twice");
       }
       const double prior = item.at("prior").get<double>();
@@ -179,7 +186,8 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
       }
     }
     if (model.features.size() > static_cast<std::size_t>(GaussianMixture::kMaxDimension)) {
-      throw std::runtime_error("more than " + std::to_string(GaussianMixture::kMaxDimension) + " features");
+      throw std::runtime_error("more than " + std::to_string(GaussianMixture::kMaxDimension) +
+                               " features");
     }
     if (model.classNames.empty() || model.classNames.size() >= kUnknownClass) {
       throw std::runtime_error("a model needs 1 to 254 classes");
@@ -194,7 +202,9 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
 
 std::vector<std::string> MixtureModel::mismatches(const AnalysisSettings& settings) const {
   std::vector<std::string> differences;
-  const auto differ = [](double a, double b) { return std::fabs(a - b) > 1e-9 * std::max(1.0, std::fabs(b)); };
+  const auto differ = [](double a, double b) {
+    return std::fabs(a - b) > 1e-9 * std::max(1.0, std::fabs(b));
+  };
   std::ostringstream text;
   if (differ(settings.voxelSize, voxelSize)) {
     text << "voxel " << settings.voxelSize << " m, model trained at " << voxelSize << " m";
@@ -207,7 +217,8 @@ std::vector<std::string> MixtureModel::mismatches(const AnalysisSettings& settin
     text.str("");
   }
   if (settings.minSupportPoints != minSupportPoints) {
-    text << "minimum support " << settings.minSupportPoints << " points, model trained with " << minSupportPoints;
+    text << "minimum support " << settings.minSupportPoints << " points, model trained with "
+         << minSupportPoints;
     differences.push_back(text.str());
   }
   return differences;
@@ -226,14 +237,16 @@ MixturePosterior::MixturePosterior(const MixtureModel& model, bool usePriors)
   for (std::size_t c = 0; c < model.mixtures.size(); ++c) {
     const std::size_t components = model.mixtures[c].components().size();
     m_classStart.push_back(m_classStart.back() + components);
-    m_termPrior.insert(m_termPrior.end(), components, usePriors ? std::log(std::max(model.priors[c], 1e-300)) : 0.0);
+    m_termPrior.insert(m_termPrior.end(), components,
+                       usePriors ? std::log(std::max(model.priors[c], 1e-300)) : 0.0);
   }
   m_terms.resize(m_termPrior.size());
   m_terms4.resize(4 * m_termPrior.size());
   m_x4.resize(4 * static_cast<std::size_t>(m_vector.dimension()));
 }
 
-void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label, float& confidence) {
+void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label,
+                                float& confidence) {
   if (!feature.valid) {
     label = kUnknownClass;
     confidence = 0.0F;
@@ -246,14 +259,14 @@ void MixturePosterior::classify(const EigenFeature& feature, std::uint8_t& label
   }
   lanes::Lane1 best;
   lanes::Lane1 posterior;
-  lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms[t] + m_termPrior[t]); }, m_classStart.data(),
-                        classes, best, posterior);
+  lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms[t] + m_termPrior[t]); },
+                        m_classStart.data(), classes, best, posterior);
   label = static_cast<std::uint8_t>(best.v);
   confidence = static_cast<float>(posterior.v);
 }
 
-void MixturePosterior::classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels,
-                                float* confidences) {
+void MixturePosterior::classify(const EigenFeature* features, std::size_t count,
+                                std::uint8_t* labels, float* confidences) {
   std::size_t i = 0;
   for (; i + 4 <= count; i += 4) {
     classify4(features + i, labels + i, confidences + i);
@@ -263,7 +276,8 @@ void MixturePosterior::classify(const EigenFeature* features, std::size_t count,
   }
 }
 
-void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* labels, float* confidences) {
+void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* labels,
+                                 float* confidences) {
   // The model features of the four voxels side by side (an invalid voxel's are zeros, and its
   // result is dropped), each class's component terms for all four at once, then the posterior.
   const auto d = static_cast<std::size_t>(m_vector.dimension());
@@ -294,8 +308,8 @@ void MixturePosterior::classify4(const EigenFeature* features, std::uint8_t* lab
     for (std::size_t s = 0; s < 4; ++s) {
       lanes::Lane1 b;
       lanes::Lane1 p;
-      lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms4[4 * t + s]); }, m_classStart.data(),
-                            classes, b, p);
+      lanes::classPosterior([&](std::size_t t) { return lanes::Lane1(m_terms4[4 * t + s]); },
+                            m_classStart.data(), classes, b, p);
       best[s] = b.v;
       posterior[s] = p.v;
     }
@@ -315,7 +329,8 @@ void classifyByMixtures(const MixtureModel& model, const std::vector<EigenFeatur
   parallelChunks(features.size(), 4096, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
     MixturePosterior own = posterior;  // its scratch is its own
-    own.classify(features.data() + begin, end - begin, out.label.data() + begin, out.confidence.data() + begin);
+    own.classify(features.data() + begin, end - begin, out.label.data() + begin,
+                 out.confidence.data() + begin);
   });
 }
 

@@ -66,7 +66,8 @@ class MixturePosterior {
   void classify(const EigenFeature& feature, std::uint8_t& label, float& confidence);
   /// classify() of each of `count` features into labels[i] and confidences[i], the same bits,
   /// four voxels at a time (one AVX2 lane each, where the CPU has it).
-  void classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels, float* confidences);
+  void classify(const EigenFeature* features, std::size_t count, std::uint8_t* labels,
+                float* confidences);
 
  private:
   /// Four voxels (invalid ones get kUnknownClass and 0).
@@ -86,8 +87,8 @@ class MixturePosterior {
 namespace detail {
 /// lanes::classPosterior on four voxels' terms (terms4[4 t + s]) in four-double AVX2 lanes (call
 /// only when the CPU has AVX2): best4[s] and confidence4[s].
-void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes, double* best4,
-                          double* confidence4);
+void classPosteriorx4Avx2(const double* terms4, const std::size_t* classStart, std::size_t classes,
+                          double* best4, double* confidence4);
 }  // namespace detail
 
 /// Classifies every voxel (parallel, deterministic).

@@ -43,7 +43,8 @@ void ModelFeatures::evaluate(const EigenFeature& feature, Eigen::VectorXd& out) 
   out.resize(dimension());
   for (std::size_t i = 0; i < m_features.size(); ++i) {
     const double value = featureValue(feature, m_features[i]);
-    out[static_cast<Eigen::Index>(i)] = m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value;
+    out[static_cast<Eigen::Index>(i)] =
+        m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value;
   }
 }
 

@@ -14,8 +14,8 @@ class ModelFeatures {
  public:
   /// Throws ParameterError naming an unknown feature.
   explicit ModelFeatures(std::vector<std::string> names);
-  /// Lalonde et al.'s three saliencies (in log) plus verticality, which separates poles from wires and
-  /// facades from ground: on Oakland (train an, validate am) macro-F1 0.617 -> 0.646.
+  /// Lalonde et al.'s three saliencies (in log) plus verticality, which separates poles from wires
+  /// and facades from ground: on Oakland (train an, validate am) macro-F1 0.617 -> 0.646.
   static std::vector<std::string> defaultNames();
 
   const std::vector<std::string>& names() const { return m_names; }

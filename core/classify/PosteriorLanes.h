@@ -11,13 +11,14 @@
 namespace lidarscope::core::lanes {
 
 /// term(t) = log prior_c + log w_cm N_cm(x) as a lane, class by class: class c's components are
-/// [classStart[c], classStart[c + 1]) (read twice, so a cheap load). With T the largest term, class c scores the sum of
-/// e^(t - T) over its components (its prior times likelihood, over e^T); `best` is the first
-/// class of the highest score (as a lane value) and `confidence` that score over their total.
-/// One exp per component and no log. Terms more than 40 below T (e^-40 = 4e-18) add nothing a
-/// double could hold, so they add zero.
+/// [classStart[c], classStart[c + 1]) (read twice, so a cheap load). With T the largest term, class
+/// c scores the sum of e^(t - T) over its components (its prior times likelihood, over e^T); `best`
+/// is the first class of the highest score (as a lane value) and `confidence` that score over their
+/// total. One exp per component and no log. Terms more than 40 below T (e^-40 = 4e-18) add nothing
+/// a double could hold, so they add zero.
 template <typename V, typename Term>
-void classPosterior(Term&& term, const std::size_t* classStart, std::size_t classes, V& best, V& confidence) {
+void classPosterior(Term&& term, const std::size_t* classStart, std::size_t classes, V& best,
+                    V& confidence) {
   V top = V(-std::numeric_limits<double>::infinity());
   for (std::size_t t = 0; t < classStart[classes]; ++t) {
     const V value = term(t);

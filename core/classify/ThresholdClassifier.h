@@ -20,7 +20,7 @@ struct SaliencyThresholds {
 };
 
 /// Classes "scatter", "linear", "surface" (in that order, as the class palette).
-void classifyByThresholds(const std::vector<EigenFeature>& features, const SaliencyThresholds& thresholds,
-                          int threads, VoxelClasses& out);
+void classifyByThresholds(const std::vector<EigenFeature>& features,
+                          const SaliencyThresholds& thresholds, int threads, VoxelClasses& out);
 
 }  // namespace lidarscope::core

@@ -8,8 +8,11 @@
 namespace lidarscope::core {
 
 TrainingSet::TrainingSet(const LabelMap& map, const TrainingOptions& options)
-    : m_map(map), m_options(options), m_features(options.features),
-      m_samples(map.classes().size()), m_counts(map.classes().size(), 0) {}
+    : m_map(map),
+      m_options(options),
+      m_features(options.features),
+      m_samples(map.classes().size()),
+      m_counts(map.classes().size(), 0) {}
 
 void TrainingSet::add(const PointCloud& cloud, const std::vector<EigenFeature>& voxelFeatures,
                       const std::vector<std::uint32_t>& pointVoxel) {
@@ -81,7 +84,8 @@ MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& tas
         const std::size_t source = s * count / kept;
         for (Eigen::Index d = 0; d < dimension; ++d) {
           x(d, static_cast<Eigen::Index>(s)) =
-              m_samples[c][source * static_cast<std::size_t>(dimension) + static_cast<std::size_t>(d)];
+              m_samples[c]
+                       [source * static_cast<std::size_t>(dimension) + static_cast<std::size_t>(d)];
         }
       }
       model.mixtures[c] = GaussianMixture::fit(x, m_options.fit);

@@ -11,13 +11,15 @@ void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, P
   attachClassesToPoints(&grid.pointVoxel(), classes, cloud);
 }
 
-void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass, const VoxelClasses& classes,
-                           PointCloud& cloud) {
+void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass,
+                           const VoxelClasses& classes, PointCloud& cloud) {
   if ((pointToClass == nullptr && classes.label.size() != cloud.size()) ||
       (pointToClass != nullptr && pointToClass->size() != cloud.size())) {
     throw ParameterError("the classes were computed for another cloud");
   }
-  const auto at = [pointToClass](std::size_t p) { return pointToClass != nullptr ? (*pointToClass)[p] : p; };
+  const auto at = [pointToClass](std::size_t p) {
+    return pointToClass != nullptr ? (*pointToClass)[p] : p;
+  };
   for (const char* name : {"class", "confidence"}) {
     if (cloud.findField(name) != nullptr) {
       cloud.removeField(name);

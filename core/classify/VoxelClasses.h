@@ -14,9 +14,10 @@ namespace lidarscope::core {
 constexpr std::uint8_t kUnknownClass = 255;
 
 struct VoxelClasses {
-  std::vector<std::string> names;       ///< class index -> name
-  std::vector<std::uint8_t> label;      ///< per voxel: class index or kUnknownClass
-  std::vector<float> confidence;        ///< per voxel: posterior (GMM) or margin (thresholds), 0 for unknown
+  std::vector<std::string> names;   ///< class index -> name
+  std::vector<std::uint8_t> label;  ///< per voxel: class index or kUnknownClass
+  std::vector<float>
+      confidence;  ///< per voxel: posterior (GMM) or margin (thresholds), 0 for unknown
 
   std::string nameOf(std::uint8_t index) const {
     return index < names.size() ? names[index] : std::string("unknown");
@@ -28,7 +29,7 @@ struct VoxelClasses {
 void attachClassesToPoints(const VoxelGrid& grid, const VoxelClasses& classes, PointCloud& cloud);
 /// The same for classes indexed by pointToClass[p], or by p itself when it is null (per-point
 /// classes, e.g. from features at a selected scale).
-void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass, const VoxelClasses& classes,
-                           PointCloud& cloud);
+void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass,
+                           const VoxelClasses& classes, PointCloud& cloud);
 
 }  // namespace lidarscope::core

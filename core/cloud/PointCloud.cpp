@@ -1,7 +1,6 @@
 #include "core/cloud/PointCloud.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstring>
 #include <stdexcept>

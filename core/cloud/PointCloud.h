@@ -18,7 +18,9 @@ struct Bounds {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
   bool empty = true;
-  Eigen::Vector3d extent() const { return empty ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min); }
+  Eigen::Vector3d extent() const {
+    return empty ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min);
+  }
 };
 
 /// LAS integer quantisation (world = integer * scale + offset), kept so that LAS -> cloud -> LAS

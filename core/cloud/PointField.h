@@ -64,7 +64,8 @@ class PointField {
 
   std::string m_name;
   ScalarType m_type;
-  std::vector<std::byte, HugePageAllocator<std::byte>> m_bytes;  // one 2.4 MB column per million floats
+  std::vector<std::byte, HugePageAllocator<std::byte>>
+      m_bytes;  // one 2.4 MB column per million floats
 };
 
 }  // namespace lidarscope::core

@@ -35,9 +35,9 @@ std::optional<ScalarType> scalarFromName(std::string_view name) noexcept;
 /// Maps a C++ type to its ScalarType (compile-time).
 template <typename T>
 struct ScalarTypeOf;
-#define LIDARSCOPE_SCALAR_OF(T, E) \
-  template <>                      \
-  struct ScalarTypeOf<T> {         \
+#define LIDARSCOPE_SCALAR_OF(T, E)                     \
+  template <>                                          \
+  struct ScalarTypeOf<T> {                             \
     static constexpr ScalarType value = ScalarType::E; \
   };
 LIDARSCOPE_SCALAR_OF(std::int8_t, Int8)
@@ -56,16 +56,26 @@ LIDARSCOPE_SCALAR_OF(double, Float64)
 template <typename F>
 decltype(auto) visitScalarType(ScalarType type, F&& f) {
   switch (type) {
-    case ScalarType::Int8: return f(std::int8_t{});
-    case ScalarType::UInt8: return f(std::uint8_t{});
-    case ScalarType::Int16: return f(std::int16_t{});
-    case ScalarType::UInt16: return f(std::uint16_t{});
-    case ScalarType::Int32: return f(std::int32_t{});
-    case ScalarType::UInt32: return f(std::uint32_t{});
-    case ScalarType::Int64: return f(std::int64_t{});
-    case ScalarType::UInt64: return f(std::uint64_t{});
-    case ScalarType::Float32: return f(float{});
-    case ScalarType::Float64: break;
+    case ScalarType::Int8:
+      return f(std::int8_t{});
+    case ScalarType::UInt8:
+      return f(std::uint8_t{});
+    case ScalarType::Int16:
+      return f(std::int16_t{});
+    case ScalarType::UInt16:
+      return f(std::uint16_t{});
+    case ScalarType::Int32:
+      return f(std::int32_t{});
+    case ScalarType::UInt32:
+      return f(std::uint32_t{});
+    case ScalarType::Int64:
+      return f(std::int64_t{});
+    case ScalarType::UInt64:
+      return f(std::uint64_t{});
+    case ScalarType::Float32:
+      return f(float{});
+    case ScalarType::Float64:
+      break;
   }
   return f(double{});
 }

@@ -46,7 +46,8 @@ bool mapPagesNow(const void* data, std::size_t bytes) noexcept {
   if (data == nullptr || end <= begin) {
     return true;
   }
-  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0 || errno != EINVAL;
+  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0 ||
+         errno != EINVAL;
 #else
   static_cast<void>(data);
   static_cast<void>(bytes);
@@ -72,9 +73,11 @@ void populatePages(const void* data, std::size_t bytes) noexcept {
   try {
     parallelChunks(pieces, 1, 0, [&](std::size_t first, std::size_t last) {
       for (std::size_t piece = first; piece < last; ++piece) {
-        const std::uintptr_t from = piece == 0 ? begin : (begin + piece * kParallelPopulatePiece) & ~(kHugePage - 1);
+        const std::uintptr_t from =
+            piece == 0 ? begin : (begin + piece * kParallelPopulatePiece) & ~(kHugePage - 1);
         const std::uintptr_t to =
-            piece + 1 == pieces ? end : (begin + (piece + 1) * kParallelPopulatePiece) & ~(kHugePage - 1);
+            piece + 1 == pieces ? end
+                                : (begin + (piece + 1) * kParallelPopulatePiece) & ~(kHugePage - 1);
         static_cast<void>(mapPagesNow(reinterpret_cast<const void*>(from), to - from));
       }
     });

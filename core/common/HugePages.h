@@ -85,9 +85,13 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(HugePageBlocks::allocate(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) noexcept { HugePageBlocks::release(p, n * sizeof(T)); }
   template <typename U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
   template <typename U>
-  bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
+  bool operator!=(const HugePageAllocator<U>&) const noexcept {
+    return false;
+  }
 };
 
 }  // namespace lidarscope::core

@@ -17,8 +17,9 @@ struct Mask4 {
 struct Lane4 {
   __m256d v;
   Lane4() : v(_mm256_setzero_pd()) {}
-  Lane4(double value) : v(_mm256_set1_pd(value)) {}  // NOLINT: V(double) is part of the lane interface
-  Lane4(__m256d value) : v(value) {}                 // NOLINT
+  Lane4(double value)
+      : v(_mm256_set1_pd(value)) {}   // NOLINT: V(double) is part of the lane interface
+  Lane4(__m256d value) : v(value) {}  // NOLINT
 };
 inline Lane4 operator+(Lane4 a, Lane4 b) { return _mm256_add_pd(a.v, b.v); }
 inline Lane4 operator-(Lane4 a, Lane4 b) { return _mm256_sub_pd(a.v, b.v); }
@@ -33,10 +34,13 @@ inline Lane4 minOf(Lane4 a, Lane4 b) { return _mm256_min_pd(a.v, b.v); }  // a <
 inline Lane4 maxOf(Lane4 a, Lane4 b) { return _mm256_max_pd(a.v, b.v); }  // a > b ? a : b
 inline Lane4 select(Mask4 m, Lane4 a, Lane4 b) { return _mm256_blendv_pd(b.v, a.v, m.m); }
 /// Nearest integer, ties to even.
-inline Lane4 roundOf(Lane4 a) { return _mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+inline Lane4 roundOf(Lane4 a) {
+  return _mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
 /// 2^n for an integral n in [-1022, 1023], from its bits.
 inline Lane4 powerOfTwo(Lane4 n) {
-  const __m256i biased = _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(n.v)), _mm256_set1_epi64x(1023));
+  const __m256i biased =
+      _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(n.v)), _mm256_set1_epi64x(1023));
   return _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52));
 }
 

@@ -52,7 +52,8 @@ void PagePrefaulter::request(const void* data, std::size_t usedBytes, std::size_
   {
     std::lock_guard<std::mutex> lock(m_mutex);
     const auto done = m_done.find(data);
-    const std::size_t from = std::max(usedBytes, done == m_done.end() ? std::size_t{0} : done->second);
+    const std::size_t from =
+        std::max(usedBytes, done == m_done.end() ? std::size_t{0} : done->second);
     if (from >= to) {
       return;
     }

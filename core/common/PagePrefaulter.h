@@ -26,7 +26,8 @@ class PagePrefaulter {
 
   /// Asks for [data + used, data + used + ahead) to be populated, clamped to the capacity. Does
   /// not wait; a newer request for the same buffer replaces an older one.
-  void request(const void* data, std::size_t usedBytes, std::size_t capacityBytes, std::size_t aheadBytes);
+  void request(const void* data, std::size_t usedBytes, std::size_t capacityBytes,
+               std::size_t aheadBytes);
   /// The same for a vector: `ahead` elements past its size, within its capacity.
   template <typename V>
   void requestAhead(const V& v, std::size_t aheadElements) {

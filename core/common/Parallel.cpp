@@ -63,7 +63,8 @@ void parallelChunks(std::size_t count, std::size_t grain, int threads,
   });
 }
 
-void runBeside(const std::function<void()>& main, const std::function<void()>& beside, int threads) {
+void runBeside(const std::function<void()>& main, const std::function<void()>& beside,
+               int threads) {
   if (effectiveThreads(threads) == 1) {
     main();
     beside();

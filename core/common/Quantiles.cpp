@@ -11,7 +11,8 @@ Quantiles quantiles(std::vector<double>& values) {
   }
   const auto at = [&values](double fraction) {
     const auto index = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index), values.end());
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index),
+                     values.end());
     return values[index];
   };
   q.median = at(0.5);

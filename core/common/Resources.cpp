@@ -17,8 +17,8 @@ std::string installedResources() {
     return {};
   }
   self[length] = '\0';
-  const std::filesystem::path dir =
-      std::filesystem::path(self).parent_path().parent_path() / "share" / "lidarscope" / "resources";
+  const std::filesystem::path dir = std::filesystem::path(self).parent_path().parent_path() /
+                                    "share" / "lidarscope" / "resources";
   std::error_code error;
   return std::filesystem::is_directory(dir, error) ? dir.string() : std::string();
 }
@@ -36,6 +36,8 @@ std::string resourceDir() {
 
 std::string resourcePath(const std::string& relative) { return resourceDir() + "/" + relative; }
 
-std::string samplePath(const std::string& relative) { return resourceDir() + "/../samples/" + relative; }
+std::string samplePath(const std::string& relative) {
+  return resourceDir() + "/../samples/" + relative;
+}
 
 }  // namespace lidarscope::core

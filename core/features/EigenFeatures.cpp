@@ -12,10 +12,10 @@ namespace lidarscope::core {
 
 namespace {
 constexpr std::array<std::string_view, kFeatureCount> kNames = {
-    "lambda0",      "lambda1",     "lambda2",     "linearity",         "planarity",
-    "scattering",   "omnivariance", "anisotropy", "eigenentropy",      "eigen_sum",
-    "surface_variation", "verticality", "saliency_scatter", "saliency_linear", "saliency_surface",
-    "normal_x",     "normal_y",    "normal_z",    "tangent_x",         "tangent_y",
+    "lambda0",           "lambda1",      "lambda2",          "linearity",       "planarity",
+    "scattering",        "omnivariance", "anisotropy",       "eigenentropy",    "eigen_sum",
+    "surface_variation", "verticality",  "saliency_scatter", "saliency_linear", "saliency_surface",
+    "normal_x",          "normal_y",     "normal_z",         "tangent_x",       "tangent_y",
     "tangent_z"};
 }  // namespace
 
@@ -28,40 +28,82 @@ namespace {
 /// One record's eigenvalues and their sum, shared by all its features.
 struct FeatureInputs {
   explicit FeatureInputs(const EigenFeature& record)
-      : f(record), l0(record.lambda[0]), l1(record.lambda[1]), l2(record.lambda[2]), sum(l0 + l1 + l2) {}
+      : f(record),
+        l0(record.lambda[0]),
+        l1(record.lambda[1]),
+        l2(record.lambda[2]),
+        sum(l0 + l1 + l2) {}
 
   double value(Feature feature) const noexcept {
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     double result = 0.0;
     switch (feature) {
-      case Feature::Lambda0: result = l0; break;
-      case Feature::Lambda1: result = l1; break;
-      case Feature::Lambda2: result = l2; break;
-      case Feature::Linearity: result = ratio(l0 - l1, l0); break;
-      case Feature::Planarity: result = ratio(l1 - l2, l0); break;
-      case Feature::Scattering: result = ratio(l2, l0); break;
+      case Feature::Lambda0:
+        result = l0;
+        break;
+      case Feature::Lambda1:
+        result = l1;
+        break;
+      case Feature::Lambda2:
+        result = l2;
+        break;
+      case Feature::Linearity:
+        result = ratio(l0 - l1, l0);
+        break;
+      case Feature::Planarity:
+        result = ratio(l1 - l2, l0);
+        break;
+      case Feature::Scattering:
+        result = ratio(l2, l0);
+        break;
       case Feature::Omnivariance:
         result = sum > 0 ? std::cbrt((l0 / sum) * (l1 / sum) * (l2 / sum)) : 0.0;
         break;
-      case Feature::Anisotropy: result = ratio(l0 - l2, l0); break;
+      case Feature::Anisotropy:
+        result = ratio(l0 - l2, l0);
+        break;
       case Feature::Eigenentropy:
         for (double l : {l0, l1, l2}) {
           const double e = ratio(l, sum);
           result -= e > 0 ? e * std::log(e) : 0.0;  // 0 ln 0 := 0
         }
         break;
-      case Feature::EigenSum: result = sum; break;
-      case Feature::SurfaceVariation: result = ratio(l2, sum); break;
-      case Feature::Verticality: result = f.valid ? 1.0 - std::fabs(f.e2.z()) : 0.0; break;
-      case Feature::SaliencyScatter: result = l2; break;
-      case Feature::SaliencyLinear: result = l0 - l1; break;
-      case Feature::SaliencySurface: result = l1 - l2; break;
-      case Feature::NormalX: result = f.e2.x(); break;
-      case Feature::NormalY: result = f.e2.y(); break;
-      case Feature::NormalZ: result = f.e2.z(); break;
-      case Feature::TangentX: result = f.e0.x(); break;
-      case Feature::TangentY: result = f.e0.y(); break;
-      case Feature::TangentZ: result = f.e0.z(); break;
+      case Feature::EigenSum:
+        result = sum;
+        break;
+      case Feature::SurfaceVariation:
+        result = ratio(l2, sum);
+        break;
+      case Feature::Verticality:
+        result = f.valid ? 1.0 - std::fabs(f.e2.z()) : 0.0;
+        break;
+      case Feature::SaliencyScatter:
+        result = l2;
+        break;
+      case Feature::SaliencyLinear:
+        result = l0 - l1;
+        break;
+      case Feature::SaliencySurface:
+        result = l1 - l2;
+        break;
+      case Feature::NormalX:
+        result = f.e2.x();
+        break;
+      case Feature::NormalY:
+        result = f.e2.y();
+        break;
+      case Feature::NormalZ:
+        result = f.e2.z();
+        break;
+      case Feature::TangentX:
+        result = f.e0.x();
+        break;
+      case Feature::TangentY:
+        result = f.e0.y();
+        break;
+      case Feature::TangentZ:
+        result = f.e0.z();
+        break;
     }
     return result;
   }
@@ -110,7 +152,9 @@ void setSolution(const SymmetricEigen3& solved, EigenFeature& f, double degenera
   f.e0 = Eigen::Vector3d(solved.e0[0], solved.e0[1], solved.e0[2]).cast<float>();
   f.e2 = Eigen::Vector3d(solved.e2[0], solved.e2[1], solved.e2[2]).cast<float>();
   const auto orient = [](Eigen::Vector3f& v, int axis) {
-    const float lead = v[axis] != 0.0F ? v[axis] : (v[(axis + 1) % 3] != 0.0F ? v[(axis + 1) % 3] : v[(axis + 2) % 3]);
+    const float lead = v[axis] != 0.0F
+                           ? v[axis]
+                           : (v[(axis + 1) % 3] != 0.0F ? v[(axis + 1) % 3] : v[(axis + 2) % 3]);
     if (lead < 0.0F) {
       v = -v;
     }
@@ -141,7 +185,8 @@ template <typename VoxelAt>
 void featuresOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
                       int minSupportPoints, std::size_t count, VoxelAt voxelAt, EigenFeature* out) {
   constexpr std::size_t kBatch = 64;
-  SymmetricMatrix3 matrices[kBatch] = {};  // (zeroed: GCC cannot see that only filled ones are read)
+  SymmetricMatrix3 matrices[kBatch] =
+      {};  // (zeroed: GCC cannot see that only filled ones are read)
   SymmetricEigen3 solved[kBatch];
   std::size_t slots[kBatch];
   std::size_t pending = 0;
@@ -175,21 +220,23 @@ void featuresOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& su
 
 }  // namespace
 
-void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
-                          int minSupportPoints, int threads, std::vector<EigenFeature>& out,
-                          TaskContext& task) {
+void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support, int minSupportPoints,
+                          int threads, std::vector<EigenFeature>& out, TaskContext& task) {
   resizeHuge(out, grid.voxelCount());
   parallelChunks(grid.voxelCount(), 8192, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
-    featuresOfVoxels(grid, support.sums, minSupportPoints, end - begin,
-                     [begin](std::size_t i) { return begin + i; }, out.data() + begin);
+    featuresOfVoxels(
+        grid, support.sums, minSupportPoints, end - begin,
+        [begin](std::size_t i) { return begin + i; }, out.data() + begin);
   });
 }
 
-void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums, const std::uint32_t* voxels,
-                           std::size_t count, int minSupportPoints, EigenFeature* out) {
-  featuresOfVoxels(grid, sums, minSupportPoints, count, [voxels](std::size_t i) { return std::size_t{voxels[i]}; },
-                   out);
+void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
+                           const std::uint32_t* voxels, std::size_t count, int minSupportPoints,
+                           EigenFeature* out) {
+  featuresOfVoxels(
+      grid, sums, minSupportPoints, count,
+      [voxels](std::size_t i) { return std::size_t{voxels[i]}; }, out);
 }
 
 }  // namespace lidarscope::core

@@ -33,9 +33,27 @@ struct EigenFeature {
 /// verticality 1 - |n . z|. Saliency (Lalonde/Vandapel, raw m^2): scatter l2, linear l0 - l1,
 /// surface l1 - l2.
 enum class Feature {
-  Lambda0, Lambda1, Lambda2, Linearity, Planarity, Scattering, Omnivariance, Anisotropy,
-  Eigenentropy, EigenSum, SurfaceVariation, Verticality, SaliencyScatter, SaliencyLinear,
-  SaliencySurface, NormalX, NormalY, NormalZ, TangentX, TangentY, TangentZ
+  Lambda0,
+  Lambda1,
+  Lambda2,
+  Linearity,
+  Planarity,
+  Scattering,
+  Omnivariance,
+  Anisotropy,
+  Eigenentropy,
+  EigenSum,
+  SurfaceVariation,
+  Verticality,
+  SaliencyScatter,
+  SaliencyLinear,
+  SaliencySurface,
+  NormalX,
+  NormalY,
+  NormalZ,
+  TangentX,
+  TangentY,
+  TangentZ
 };
 constexpr int kFeatureCount = 21;
 std::string_view featureName(Feature feature) noexcept;
@@ -48,14 +66,15 @@ void featureValues(const EigenFeature& f, float* out) noexcept;
 constexpr double kDegenerateVariance = 1e-4;
 
 /// Decomposes every voxel's support sums (parallel, deterministic). `out` is reused.
-void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support,
-                          int minSupportPoints, int threads, std::vector<EigenFeature>& out,
+void computeEigenFeatures(const VoxelGrid& grid, const SupportResult& support, int minSupportPoints,
+                          int threads, std::vector<EigenFeature>& out,
                           TaskContext& task = TaskContext::none());
 
 /// The features of the listed voxels from their support sums (indexed by voxel), on the calling
 /// thread: out[i] for voxels[i], the same records computeEigenFeatures gives them.
-void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums, const std::uint32_t* voxels,
-                           std::size_t count, int minSupportPoints, EigenFeature* out);
+void eigenFeaturesOfVoxels(const VoxelGrid& grid, const std::vector<FixedMoments>& sums,
+                           const std::uint32_t* voxels, std::size_t count, int minSupportPoints,
+                           EigenFeature* out);
 
 /// The decomposition of one covariance (descending; exposed for tests and per-point analyses).
 EigenFeature decompose(const Eigen::Matrix3d& covariance);

@@ -22,7 +22,8 @@ double smallestEigenvalueSymmetric3(const SymmetricMatrix3& a) noexcept {
   return lanes::smallestValue(lanes::Matrix<Lane1>{a.xx, a.xy, a.xz, a.yy, a.yz, a.zz}).v;
 }
 
-void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::size_t count) noexcept {
+void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out,
+                         std::size_t count) noexcept {
   std::size_t i = 0;
   if (cpuHasAvx2()) {
     for (; i + 4 <= count; i += 4) {
@@ -33,6 +34,5 @@ void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::
     out[i] = decomposeSymmetric3(in[i]);
   }
 }
-
 
 }  // namespace lidarscope::core

@@ -36,7 +36,8 @@ double smallestEigenvalueSymmetric3(const SymmetricMatrix3& a) noexcept;
 
 /// out[i] = decomposeSymmetric3(in[i]) for i < count, bit for bit, four at a time where the CPU
 /// has AVX2.
-void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out, std::size_t count) noexcept;
+void decomposeSymmetric3(const SymmetricMatrix3* in, SymmetricEigen3* out,
+                         std::size_t count) noexcept;
 
 namespace detail {
 /// The four-lane AVX2 path (call only when the CPU has AVX2); exposed for the tests.

@@ -27,9 +27,10 @@ void scatter(Lane4 lane, SymmetricEigen3* out, double (SymmetricEigen3::*field)[
 }  // namespace
 
 void decomposeSymmetric3x4Avx2(const SymmetricMatrix3* in, SymmetricEigen3* out) noexcept {
-  const lanes::Matrix<Lane4> m{gather(in, &SymmetricMatrix3::xx), gather(in, &SymmetricMatrix3::xy),
-                               gather(in, &SymmetricMatrix3::xz), gather(in, &SymmetricMatrix3::yy),
-                               gather(in, &SymmetricMatrix3::yz), gather(in, &SymmetricMatrix3::zz)};
+  const lanes::Matrix<Lane4> m{
+      gather(in, &SymmetricMatrix3::xx), gather(in, &SymmetricMatrix3::xy),
+      gather(in, &SymmetricMatrix3::xz), gather(in, &SymmetricMatrix3::yy),
+      gather(in, &SymmetricMatrix3::yz), gather(in, &SymmetricMatrix3::zz)};
   const lanes::Result<Lane4> r = lanes::decompose(m);
   for (int i = 0; i < 3; ++i) scatter(r.values[i], out, &SymmetricEigen3::values, i);
   scatter(r.e0.x, out, &SymmetricEigen3::e0, 0);

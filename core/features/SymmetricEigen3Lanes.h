@@ -96,7 +96,8 @@ Vec3<V> orthogonalTo(const Vec3<V>& v) {
   const V scale = V(1.0) / sqrtOf(a * a + b * b);
   const V first = V(0.0) - b * scale;
   const V second = a * scale;
-  return {select(useXy, first, V(0.0)), select(useXy, second, first), select(useXy, V(0.0), second)};
+  return {select(useXy, first, V(0.0)), select(useXy, second, first),
+          select(useXy, V(0.0), second)};
 }
 
 /// The shifted, scaled problem: A = q I + p B with B's eigenvalues the roots x0 >= x1 >= x2 of
@@ -114,11 +115,13 @@ auto cubicOf(const Matrix<V>& a) {
   const V b0 = a.xx - q;
   const V b1 = a.yy - q;
   const V b2 = a.zz - q;
-  const V p2 = (b0 * b0 + b1 * b1 + b2 * b2 + V(2.0) * (a.xy * a.xy + a.xz * a.xz + a.yz * a.yz)) / V(6.0);
+  const V p2 =
+      (b0 * b0 + b1 * b1 + b2 * b2 + V(2.0) * (a.xy * a.xy + a.xz * a.xz + a.yz * a.yz)) / V(6.0);
   const auto spread = p2 > V(0.0);
   const V safeP2 = select(spread, p2, V(1.0));
   const V p = sqrtOf(safeP2);
-  const V det = b0 * (b1 * b2 - a.yz * a.yz) - a.xy * (a.xy * b2 - a.yz * a.xz) + a.xz * (a.xy * a.yz - b1 * a.xz);
+  const V det = b0 * (b1 * b2 - a.yz * a.yz) - a.xy * (a.xy * b2 - a.yz * a.xz) +
+                a.xz * (a.xy * a.yz - b1 * a.xz);
   const V r = minOf(V(1.0), maxOf(V(-1.0), det / (V(2.0) * safeP2 * p)));
   // The root far from the other two is simple and converges fast; which end it is follows from
   // the sign of r. The other two come from the quadratic left after dividing it out.

@@ -31,7 +31,8 @@ void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_
   }
   for (const std::uint64_t item : items) {
     for (int p = 0; p < passes; ++p) {
-      ++histograms[static_cast<std::size_t>(p)][(item >> (lowBit + p * kDigitBits)) & (kBuckets - 1)];
+      ++histograms[static_cast<std::size_t>(p)]
+                  [(item >> (lowBit + p * kDigitBits)) & (kBuckets - 1)];
     }
   }
   std::uint64_t* source = items.data();

@@ -48,13 +48,16 @@ class RowIndex {
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;
   /// The rows (first + d1, second + d2) along `axis` for d1, d2 in [-h, h], into
   /// out[(d2 + h) (2h + 1) + d1 + h]; nullptr where no voxel lies.
-  void window(int axis, std::int32_t first, std::int32_t second, int h, std::vector<const Row*>& out) const;
+  void window(int axis, std::int32_t first, std::int32_t second, int h,
+              std::vector<const Row*>& out) const;
   /// The rows (f, s) along `axis` for f in [first0, first1] and s in [second0, second1] (a
   /// non-empty rectangle), into out[(s - second0) (first1 - first0 + 1) + f - first0]; nullptr
   /// where no voxel lies. Each 16 x 16 tile it overlaps costs one hash lookup.
-  void rectangle(int axis, std::int32_t first0, std::int32_t first1, std::int32_t second0, std::int32_t second1,
-                 std::vector<const Row*>& out) const;
-  std::size_t rowCount(int axis) const { return m_axes[static_cast<std::size_t>(axis)].rows.size(); }
+  void rectangle(int axis, std::int32_t first0, std::int32_t first1, std::int32_t second0,
+                 std::int32_t second1, std::vector<const Row*>& out) const;
+  std::size_t rowCount(int axis) const {
+    return m_axes[static_cast<std::size_t>(axis)].rows.size();
+  }
 
  private:
   static constexpr int kTileBits = 4;
@@ -64,7 +67,8 @@ class RowIndex {
   using Tile = std::array<std::uint32_t, kTileEdge * kTileEdge>;
   static constexpr std::uint32_t kNoTile = UINT32_MAX;
   struct Axis {
-    absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>, std::equal_to<std::uint64_t>,
+    absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>,
+                        std::equal_to<std::uint64_t>,
                         HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>
         tileOf;
     std::vector<Tile> tiles;

@@ -13,7 +13,8 @@ namespace lidarscope::core {
 
 namespace {
 /// Quantised coordinates lie in [-kQuantaLimit, kQuantaLimit): keys in [-kRange, kRange).
-constexpr double kQuantaLimit = static_cast<double>(VoxelKey::kRange) * static_cast<double>(FixedMoments::kQuantaPerVoxel);
+constexpr double kQuantaLimit =
+    static_cast<double>(VoxelKey::kRange) * static_cast<double>(FixedMoments::kQuantaPerVoxel);
 }  // namespace
 
 VoxelGrid::VoxelGrid(double voxelSize)
@@ -265,7 +266,8 @@ std::size_t VoxelGrid::insertPoints(const float* x, const float* y, const float*
   return firstNewVoxel;
 }
 
-std::size_t VoxelGrid::assignVoxels(const float* x, const float* y, const float* z, std::size_t count) {
+std::size_t VoxelGrid::assignVoxels(const float* x, const float* y, const float* z,
+                                    std::size_t count) {
   ensureIndex();
   const std::size_t firstNewVoxel = m_keys.size();
   const std::size_t firstPoint = m_pointVoxel.size();
@@ -319,7 +321,8 @@ void VoxelGrid::addMoments(const float* x, const float* y, const float* z, std::
   }
 }
 
-void VoxelGrid::checkPoints(const float* x, const float* y, const float* z, std::size_t count) const {
+void VoxelGrid::checkPoints(const float* x, const float* y, const float* z,
+                            std::size_t count) const {
   if (m_pointVoxel.size() + count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
   }

@@ -63,7 +63,8 @@ class VoxelGrid {
   /// adds the moments of every assigned point before the grid is read. addMoments() may run
   /// beside a later assignVoxels() when the grid's reserve() holds both calls' voxels and points.
   std::size_t assignVoxels(const float* x, const float* y, const float* z, std::size_t count);
-  void addMoments(const float* x, const float* y, const float* z, std::size_t firstPoint, std::size_t count);
+  void addMoments(const float* x, const float* y, const float* z, std::size_t firstPoint,
+                  std::size_t count);
   /// Throws what insertPoints() would for these points (ParameterError naming the first one
   /// outside the grid's range, or NaN, or for more points than the grid can index), without
   /// changing anything: a caller that inserts a
@@ -101,7 +102,8 @@ class VoxelGrid {
   /// The voxel centre in quanta: the reference that makes a voxel's or a support's sums small.
   static std::array<std::int64_t, 3> centreQuanta(const VoxelKey& key) noexcept {
     constexpr std::int64_t half = FixedMoments::kQuantaPerVoxel / 2;
-    return {key.i * FixedMoments::kQuantaPerVoxel + half, key.j * FixedMoments::kQuantaPerVoxel + half,
+    return {key.i * FixedMoments::kQuantaPerVoxel + half,
+            key.j * FixedMoments::kQuantaPerVoxel + half,
             key.k * FixedMoments::kQuantaPerVoxel + half};
   }
   Eigen::Vector3d centre(const VoxelKey& key) const {
@@ -142,9 +144,10 @@ class VoxelGrid {
   std::vector<FixedMoments> m_moments;
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
-  using Index = absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>,
-                                    std::equal_to<std::uint64_t>,
-                                    HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>;
+  using Index =
+      absl::flat_hash_map<std::uint64_t, std::uint32_t, absl::Hash<std::uint64_t>,
+                          std::equal_to<std::uint64_t>,
+                          HugePageAllocator<std::pair<const std::uint64_t, std::uint32_t>>>;
   mutable Index m_index;
   // Lazy index: built once by the first find(); `ready` spares later finds the call_once, which
   // a playback calls per voxel. Behind a pointer so that the grid stays movable.

@@ -23,11 +23,14 @@ inline float keyDistance(std::uint64_t key) {
   return squaredDistance;
 }
 
-inline std::uint32_t keyIndex(std::uint64_t key) { return static_cast<std::uint32_t>(key & 0xFFFFFFFFU); }
+inline std::uint32_t keyIndex(std::uint64_t key) {
+  return static_cast<std::uint32_t>(key & 0xFFFFFFFFU);
+}
 
 /// The first `count` keys as indices and squared distances (the vectors are resized to `count`).
 inline void unpackDistanceKeys(const std::vector<std::uint64_t>& keys, std::size_t count,
-                               std::vector<std::uint32_t>& indices, std::vector<float>& squaredDistances) {
+                               std::vector<std::uint32_t>& indices,
+                               std::vector<float>& squaredDistances) {
   indices.resize(count);
   squaredDistances.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

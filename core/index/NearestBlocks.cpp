@@ -21,7 +21,8 @@ void NearestBlocks::gatherBlock(const PointIndex& index, std::uint32_t position,
   // Consecutive points while they stay within `reach` of the first (the Morton curve jumps at
   // cell borders; a block across a jump would need a far larger gather).
   const Eigen::Vector3f first = index.sortedPoint(position);
-  const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(index.size(), std::size_t{position} + kBlockPoints));
+  const auto last = static_cast<std::uint32_t>(
+      std::min<std::size_t>(index.size(), std::size_t{position} + kBlockPoints));
   Eigen::Vector3f low = first;
   Eigen::Vector3f high = first;
   std::uint32_t end = position + 1;
@@ -57,7 +58,8 @@ void NearestBlocks::sortKeys(float rhoSquared) {
   // Several times faster than std::sort on a few hundred keys.
   const std::size_t count = m_keys.size();
   const std::size_t buckets = std::clamp<std::size_t>(count, 16, 1024);
-  const float scale = static_cast<float>(buckets) / std::max(rhoSquared, std::numeric_limits<float>::min());
+  const float scale =
+      static_cast<float>(buckets) / std::max(rhoSquared, std::numeric_limits<float>::min());
   m_bucketStart.assign(buckets + 1, 0);
   m_bucketOf.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -84,8 +86,9 @@ void NearestBlocks::sortKeys(float rhoSquared) {
   m_keys.swap(m_sorted);
 }
 
-bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std::size_t k, float reach,
-                            std::vector<std::uint32_t>& positions, std::vector<float>& squaredDistances) {
+bool NearestBlocks::nearest(const PointIndex& index, std::uint32_t position, std::size_t k,
+                            float reach, std::vector<std::uint32_t>& positions,
+                            std::vector<float>& squaredDistances) {
   if (k == 0 || !(reach > 0.0F) || !std::isfinite(reach)) {
     return false;
   }

@@ -40,7 +40,8 @@ class NearestBlocks {
   std::vector<std::uint32_t> m_candidates;
   std::vector<float> m_x, m_y, m_z;  // candidates' coordinates, for a vectorised distance loop
   std::vector<float> m_distance;
-  std::vector<std::uint64_t> m_keys;  // (distance bits, position) of the candidates in a point's ball
+  std::vector<std::uint64_t>
+      m_keys;  // (distance bits, position) of the candidates in a point's ball
   std::vector<std::uint64_t> m_sorted;
   std::vector<std::uint32_t> m_bucketOf;
   std::vector<std::uint32_t> m_bucketStart;

@@ -14,15 +14,18 @@ namespace {
 struct SortedPointsAdaptor {
   const std::vector<float>* points;
   std::size_t kdtree_get_point_count() const { return points->size() / 3; }
-  float kdtree_get_pt(std::size_t index, std::size_t dim) const { return (*points)[3 * index + dim]; }
+  float kdtree_get_pt(std::size_t index, std::size_t dim) const {
+    return (*points)[3 * index + dim];
+  }
   template <class Box>
   bool kdtree_get_bbox(Box& /*box*/) const {
     return false;  // let nanoflann compute it
   }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, SortedPointsAdaptor>,
-                                                   SortedPointsAdaptor, 3, std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, SortedPointsAdaptor>,
+                                        SortedPointsAdaptor, 3, std::uint32_t>;
 
 // Collects what `pack` makes of each point within the radius: indices only (the distances are
 // not needed, and pairs would double the memory), or distance keys (DistanceKey.h).
@@ -78,7 +81,8 @@ std::vector<std::uint32_t> mortonOrder(const PointCloud& cloud) {
     const auto cell = [scale](float value, float low) {
       return static_cast<std::uint64_t>(std::clamp((value - low) * scale, 0.0F, 1023.0F));
     };
-    const std::uint64_t key = spreadBits(cell(cloud.x()[i], *xMin)) | (spreadBits(cell(cloud.y()[i], *yMin)) << 1) |
+    const std::uint64_t key = spreadBits(cell(cloud.x()[i], *xMin)) |
+                              (spreadBits(cell(cloud.y()[i], *yMin)) << 1) |
                               (spreadBits(cell(cloud.z()[i], *zMin)) << 2);
     items[i] = (key << 32) | i;
   }
@@ -113,7 +117,8 @@ PointIndex::PointIndex(const PointCloud& cloud) : m_cloud(cloud), m_original(mor
 
 PointIndex::~PointIndex() = default;
 
-void PointIndex::radiusSorted(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& positions) const {
+void PointIndex::radiusSorted(const Eigen::Vector3f& query, float radius,
+                              std::vector<std::uint32_t>& positions) const {
   // <= radius: nanoflann's callback compares strictly, so pad by one ulp-ish relative step.
   RadiusCollector collector(radius * radius * (1.0F + 1e-6F), positions,
                             [](float /*distance*/, std::uint32_t index) { return index; });
@@ -130,7 +135,8 @@ void PointIndex::radiusSortedByDistance(const Eigen::Vector3f& query, float radi
   unpackDistanceKeys(keys, keys.size(), positions, squaredDistances);
 }
 
-void PointIndex::nearestSorted(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& positions,
+void PointIndex::nearestSorted(const Eigen::Vector3f& query, std::size_t k,
+                               std::vector<std::uint32_t>& positions,
                                std::vector<float>& squaredDistances, float boundSquared) const {
   // nanoflann's KNNResultSet keeps the list sorted by insertion: nearest first on return.
   k = std::min(k, size());
@@ -153,14 +159,16 @@ void PointIndex::nearestSorted(const Eigen::Vector3f& query, std::size_t k, std:
   squaredDistances.resize(found);
 }
 
-void PointIndex::radius(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& out) const {
+void PointIndex::radius(const Eigen::Vector3f& query, float radius,
+                        std::vector<std::uint32_t>& out) const {
   radiusSorted(query, radius, out);
   for (std::uint32_t& i : out) {
     i = m_original[i];
   }
 }
 
-void PointIndex::nearest(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& out) const {
+void PointIndex::nearest(const Eigen::Vector3f& query, std::size_t k,
+                         std::vector<std::uint32_t>& out) const {
   std::vector<float> distances;
   nearestSorted(query, k, out, distances);
   for (std::uint32_t& i : out) {

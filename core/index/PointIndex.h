@@ -35,14 +35,16 @@ class PointIndex {
   /// The k nearest, nearest first, with their squared distances. `boundSquared`, when finite,
   /// must be at least the squared distance of the k-th nearest (e.g. from a nearby query's
   /// neighbours): the search then prunes with it from the start. The answer is the same.
-  void nearestSorted(const Eigen::Vector3f& query, std::size_t k, std::vector<std::uint32_t>& positions,
-                     std::vector<float>& squaredDistances,
+  void nearestSorted(const Eigen::Vector3f& query, std::size_t k,
+                     std::vector<std::uint32_t>& positions, std::vector<float>& squaredDistances,
                      float boundSquared = std::numeric_limits<float>::infinity()) const;
   /// Within `radius`, nearest first (ties by position), with their squared distances.
-  void radiusSortedByDistance(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& positions,
+  void radiusSortedByDistance(const Eigen::Vector3f& query, float radius,
+                              std::vector<std::uint32_t>& positions,
                               std::vector<float>& squaredDistances) const;
   /// Within `radius`, unsorted.
-  void radiusSorted(const Eigen::Vector3f& query, float radius, std::vector<std::uint32_t>& positions) const;
+  void radiusSorted(const Eigen::Vector3f& query, float radius,
+                    std::vector<std::uint32_t>& positions) const;
   Eigen::Vector3f sortedPoint(std::uint32_t position) const {
     return Eigen::Vector3f::Map(&m_points[3 * static_cast<std::size_t>(position)]);
   }

@@ -46,11 +46,15 @@ bool writeProtected(const std::string& path) {
 
 }  // namespace
 
-void AtomicFile::setReplaceWriteProtected(bool allowed) noexcept { g_replaceWriteProtected = allowed; }
+void AtomicFile::setReplaceWriteProtected(bool allowed) noexcept {
+  g_replaceWriteProtected = allowed;
+}
 
-AtomicFile::AtomicFile(std::string path) : m_path(std::move(path)), m_targetPath(followLinks(m_path)) {
+AtomicFile::AtomicFile(std::string path)
+    : m_path(std::move(path)), m_targetPath(followLinks(m_path)) {
   if (!g_replaceWriteProtected && writeProtected(m_targetPath)) {
-    throw IoError(m_path, "", "is write-protected: not replaced (make it writable, or pass --force)");
+    throw IoError(m_path, "",
+                  "is write-protected: not replaced (make it writable, or pass --force)");
   }
   m_temporaryPath = m_targetPath + ".partial-" + std::to_string(::getpid());
   m_file = std::fopen(m_temporaryPath.c_str(), "wb");

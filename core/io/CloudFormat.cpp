@@ -44,20 +44,28 @@ CloudFormat formatFromPath(const std::string& path) {
       return CloudFormat::Text;
     }
   }
-  throw IoError(path, "",
-                "unknown point cloud format (supported: .pcd .ply .las .laz .xyz .txt .asc .csv .pts "
-                ".xyz_label_conf .bin .pcd.bin)");
+  throw IoError(
+      path, "",
+      "unknown point cloud format (supported: .pcd .ply .las .laz .xyz .txt .asc .csv .pts "
+      ".xyz_label_conf .bin .pcd.bin)");
 }
 
 std::string_view formatName(CloudFormat format) noexcept {
   switch (format) {
-    case CloudFormat::Pcd: return "pcd";
-    case CloudFormat::Ply: return "ply";
-    case CloudFormat::Las: return "las";
-    case CloudFormat::Laz: return "laz";
-    case CloudFormat::Text: return "text";
-    case CloudFormat::KittiBin: return "kitti-bin";
-    case CloudFormat::NuScenesBin: return "nuscenes-bin";
+    case CloudFormat::Pcd:
+      return "pcd";
+    case CloudFormat::Ply:
+      return "ply";
+    case CloudFormat::Las:
+      return "las";
+    case CloudFormat::Laz:
+      return "laz";
+    case CloudFormat::Text:
+      return "text";
+    case CloudFormat::KittiBin:
+      return "kitti-bin";
+    case CloudFormat::NuScenesBin:
+      return "nuscenes-bin";
   }
   return "?";
 }

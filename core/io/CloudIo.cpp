@@ -12,8 +12,12 @@ ReadResult readCloud(const std::string& path, const ReadOptions& options, TaskCo
   result.report.format = format;
   task.reportProgress(0.0, "read");
   switch (format) {
-    case CloudFormat::Pcd: result.cloud = detail::readPcd(file, result.report, task); break;
-    case CloudFormat::Ply: result.cloud = detail::readPly(file, result.report, task); break;
+    case CloudFormat::Pcd:
+      result.cloud = detail::readPcd(file, result.report, task);
+      break;
+    case CloudFormat::Ply:
+      result.cloud = detail::readPly(file, result.report, task);
+      break;
     case CloudFormat::Las:
     case CloudFormat::Laz:  // the header says which; a .las that is LAZ inside reads too
       result.cloud = detail::readLas(file, result.report, task);
@@ -37,16 +41,28 @@ ReadResult readCloud(const std::string& path, const ReadOptions& options, TaskCo
 void writeCloud(const std::string& path, const PointCloud& cloud, TaskContext& task) {
   const CloudFormat format = formatFromPath(path);
   switch (format) {
-    case CloudFormat::Pcd: detail::writePcd(path, cloud, task); return;
-    case CloudFormat::Ply: detail::writePly(path, cloud, task); return;
-    case CloudFormat::Las: detail::writeLas(path, cloud, false, task); return;
-    case CloudFormat::Laz: detail::writeLas(path, cloud, true, task); return;
-    case CloudFormat::Text: detail::writeText(path, cloud, task); return;
+    case CloudFormat::Pcd:
+      detail::writePcd(path, cloud, task);
+      return;
+    case CloudFormat::Ply:
+      detail::writePly(path, cloud, task);
+      return;
+    case CloudFormat::Las:
+      detail::writeLas(path, cloud, false, task);
+      return;
+    case CloudFormat::Laz:
+      detail::writeLas(path, cloud, true, task);
+      return;
+    case CloudFormat::Text:
+      detail::writeText(path, cloud, task);
+      return;
     case CloudFormat::KittiBin:
-    case CloudFormat::NuScenesBin: break;
+    case CloudFormat::NuScenesBin:
+      break;
   }
-  throw IoError(path, "", std::string("writing ") + std::string(formatName(format)) +
-                              " is not supported (write .pcd, .ply, .las, .laz or text)");
+  throw IoError(path, "",
+                std::string("writing ") + std::string(formatName(format)) +
+                    " is not supported (write .pcd, .ply, .las, .laz or text)");
 }
 
 }  // namespace lidarscope::core::io

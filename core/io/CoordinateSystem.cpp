@@ -62,7 +62,8 @@ WktSummary summarise(const std::string& wkt) {
         const std::string keyword = wkt.substr(start, i - start);
         if (keyword == "AUTHORITY" || keyword == "ID") {
           const std::size_t end = wkt.find_first_of("])", i);
-          std::string inside = wkt.substr(i + 1, end == std::string::npos ? std::string::npos : end - i - 1);
+          std::string inside =
+              wkt.substr(i + 1, end == std::string::npos ? std::string::npos : end - i - 1);
           inside.erase(std::remove(inside.begin(), inside.end(), '"'), inside.end());
           const std::size_t comma = inside.find(',');
           if (comma != std::string::npos && inside.substr(0, comma) == "EPSG") {
@@ -80,7 +81,9 @@ WktSummary summarise(const std::string& wkt) {
 
 std::optional<std::uint16_t> geoKey(const LasRecord& directory, std::uint16_t wanted) {
   const std::size_t shorts = directory.data.size() / 2;
-  const auto at = [&](std::size_t i) { return loadLittle<std::uint16_t>(directory.data.data() + 2 * i); };
+  const auto at = [&](std::size_t i) {
+    return loadLittle<std::uint16_t>(directory.data.data() + 2 * i);
+  };
   if (shorts < 4) {
     return std::nullopt;
   }
@@ -98,8 +101,9 @@ std::optional<std::uint16_t> geoKey(const LasRecord& directory, std::uint16_t wa
 
 bool isCrsRecord(const LasRecord& record) {
   const bool projectionUser = record.userId == "LASF_Projection" || record.userId == "liblas";
-  return projectionUser && (record.recordId == kWktRecord || record.recordId == kGeoKeyDirectory ||
-                            record.recordId == kGeoDoubleParams || record.recordId == kGeoAsciiParams);
+  return projectionUser &&
+         (record.recordId == kWktRecord || record.recordId == kGeoKeyDirectory ||
+          record.recordId == kGeoDoubleParams || record.recordId == kGeoAsciiParams);
 }
 
 std::optional<std::string> describeCrs(const std::vector<LasRecord>& records) {

@@ -15,9 +15,9 @@ constexpr std::uint8_t kFirstUserCode = 65;
 
 LasClassMap LasClassMap::defaults() {
   LasClassMap map;
-  map.m_codes = {{"scatter", 5}, {"vegetation", 5}, {"linear", 14}, {"wire", 14},
-                 {"surface", 2}, {"ground", 2},     {"facade", 6},  {"pole", 64},
-                 {"unknown", kUnclassified}};
+  map.m_codes = {{"scatter", 5}, {"vegetation", 5}, {"linear", 14},
+                 {"wire", 14},   {"surface", 2},    {"ground", 2},
+                 {"facade", 6},  {"pole", 64},      {"unknown", kUnclassified}};
   return map;
 }
 
@@ -30,8 +30,9 @@ LasClassMap LasClassMap::parse(const std::string& text) {
     const std::size_t equals = entry.find('=');
     const std::string name = entry.substr(0, equals);
     const std::string code = equals == std::string::npos ? "" : entry.substr(equals + 1);
-    const bool digits = !code.empty() && code.size() <= 3 &&
-                        std::all_of(code.begin(), code.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const bool digits =
+        !code.empty() && code.size() <= 3 &&
+        std::all_of(code.begin(), code.end(), [](char c) { return c >= '0' && c <= '9'; });
     if (name.empty() || !digits || std::stoi(code) > 255) {
       throw ParameterError("--las-classes: '" + entry +
                            "' is not NAME=CODE with a code of 0-255 (e.g. scatter=5,linear=14)");

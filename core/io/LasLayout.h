@@ -28,24 +28,35 @@ constexpr std::size_t kCountByReturn14 = 255;  // 15 x u64
 constexpr std::size_t kHeaderSize12 = 227;
 constexpr std::size_t kHeaderSize14 = 375;
 
-constexpr std::size_t kVlrHeaderSize = 54;  // reserved 2, user id 16, record id 2, length 2, text 32
+constexpr std::size_t kVlrHeaderSize =
+    54;  // reserved 2, user id 16, record id 2, length 2, text 32
 constexpr std::size_t kExtraBytesDescriptorSize = 192;
 
 /// Size of the standard part of a point record for formats 0-3 and 6-8 (0 if unsupported).
 constexpr std::size_t baseRecordSize(unsigned format) {
   switch (format) {
-    case 0: return 20;
-    case 1: return 28;
-    case 2: return 26;
-    case 3: return 34;
-    case 6: return 30;
-    case 7: return 36;
-    case 8: return 38;
-    default: return 0;
+    case 0:
+      return 20;
+    case 1:
+      return 28;
+    case 2:
+      return 26;
+    case 3:
+      return 34;
+    case 6:
+      return 30;
+    case 7:
+      return 36;
+    case 8:
+      return 38;
+    default:
+      return 0;
   }
 }
 constexpr bool hasGpsTime(unsigned format) { return format == 1 || format == 3 || format >= 6; }
-constexpr bool hasRgb(unsigned format) { return format == 2 || format == 3 || format == 7 || format == 8; }
+constexpr bool hasRgb(unsigned format) {
+  return format == 2 || format == 3 || format == 7 || format == 8;
+}
 constexpr bool hasNir(unsigned format) { return format == 8; }
 constexpr bool isLegacy(unsigned format) { return format <= 5; }
 /// Byte of the first colour word inside the record.

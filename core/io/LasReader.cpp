@@ -38,17 +38,28 @@ struct ExtraBytesField {
 
 std::optional<ScalarType> extraBytesType(unsigned code) {
   switch (code) {
-    case 1: return ScalarType::UInt8;
-    case 2: return ScalarType::Int8;
-    case 3: return ScalarType::UInt16;
-    case 4: return ScalarType::Int16;
-    case 5: return ScalarType::UInt32;
-    case 6: return ScalarType::Int32;
-    case 7: return ScalarType::UInt64;
-    case 8: return ScalarType::Int64;
-    case 9: return ScalarType::Float32;
-    case 10: return ScalarType::Float64;
-    default: return std::nullopt;
+    case 1:
+      return ScalarType::UInt8;
+    case 2:
+      return ScalarType::Int8;
+    case 3:
+      return ScalarType::UInt16;
+    case 4:
+      return ScalarType::Int16;
+    case 5:
+      return ScalarType::UInt32;
+    case 6:
+      return ScalarType::Int32;
+    case 7:
+      return ScalarType::UInt64;
+    case 8:
+      return ScalarType::Int64;
+    case 9:
+      return ScalarType::Float32;
+    case 10:
+      return ScalarType::Float64;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -67,9 +78,8 @@ Eigen::Vector3d worldOf(const unsigned char* record, const Eigen::Vector3d& scal
           loadLittle<std::int32_t>(record + 8) * scale.z() + offset.z()};
 }
 
-LasRecord keptRecord(const unsigned char* header, const std::string& userId,
-                     std::uint16_t recordId, const unsigned char* body, std::size_t length,
-                     bool extended) {
+LasRecord keptRecord(const unsigned char* header, const std::string& userId, std::uint16_t recordId,
+                     const unsigned char* body, std::size_t length, bool extended) {
   LasRecord record;
   record.userId = userId;
   record.recordId = recordId;
@@ -131,15 +141,17 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
     throw IoError(path, "", "empty file");
   }
   if (size < las::kHeaderSize12 || std::memcmp(data, "LASF", 4) != 0) {
-    throw IoError(path, "byte 0", size < 4 || std::memcmp(data, "LASF", 4) != 0
-                                      ? "no LASF signature (not a LAS file)"
-                                      : "truncated: shorter than a LAS header");
+    throw IoError(path, "byte 0",
+                  size < 4 || std::memcmp(data, "LASF", 4) != 0
+                      ? "no LASF signature (not a LAS file)"
+                      : "truncated: shorter than a LAS header");
   }
   const unsigned major = data[las::kVersionMajor];
   const unsigned minor = data[las::kVersionMinor];
   if (major != 1 || minor > 4) {
-    throw IoError(path, "byte 24", "LAS version " + std::to_string(major) + "." +
-                                       std::to_string(minor) + " is not 1.0-1.4");
+    throw IoError(
+        path, "byte 24",
+        "LAS version " + std::to_string(major) + "." + std::to_string(minor) + " is not 1.0-1.4");
   }
   const auto headerSize = loadLittle<std::uint16_t>(data + las::kHeaderSize);
   const auto pointOffset = loadLittle<std::uint32_t>(data + las::kOffsetToPoints);
@@ -147,16 +159,17 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   const unsigned rawFormat = data[las::kPointFormat];
   const auto recordLength = loadLittle<std::uint16_t>(data + las::kRecordLength);
   if (headerSize > size || pointOffset > size || pointOffset < headerSize) {
-    throw IoError(path, "byte 94", "header size " + std::to_string(headerSize) +
-                                       " or point offset " + std::to_string(pointOffset) +
-                                       " lies outside the file of " + std::to_string(size) +
-                                       " bytes");
+    throw IoError(path, "byte 94",
+                  "header size " + std::to_string(headerSize) + " or point offset " +
+                      std::to_string(pointOffset) + " lies outside the file of " +
+                      std::to_string(size) + " bytes");
   }
   // LAZ sets bit 7 of the format (bit 6 alone or both: an old compression nobody writes now).
   const bool compressed = (rawFormat & 0xC0U) == 0x80U;
   if ((rawFormat & 0xC0U) != 0 && !compressed) {
-    throw IoError(path, "byte 104", "point format byte " + std::to_string(rawFormat) +
-                                        " marks an obsolete compression (only LAZ is supported)");
+    throw IoError(path, "byte 104",
+                  "point format byte " + std::to_string(rawFormat) +
+                      " marks an obsolete compression (only LAZ is supported)");
   }
   const unsigned format = rawFormat & 0x3FU;
   const std::size_t base = las::baseRecordSize(format);
@@ -168,9 +181,10 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
                            : " is not supported (formats 0-3 and 6-8 are)"));
   }
   if (recordLength < base) {
-    throw IoError(path, "byte 105", "point record length " + std::to_string(recordLength) +
-                                        " is shorter than format " + std::to_string(format) +
-                                        "'s " + std::to_string(base) + " bytes");
+    throw IoError(path, "byte 105",
+                  "point record length " + std::to_string(recordLength) +
+                      " is shorter than format " + std::to_string(format) + "'s " +
+                      std::to_string(base) + " bytes");
   }
   std::uint64_t count = loadLittle<std::uint32_t>(data + las::kLegacyPointCount);
   if (minor >= 4 && headerSize >= las::kHeaderSize14) {
@@ -193,8 +207,9 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
     const double reach = std::abs(scale[axis]) * 2147483648.0 + std::abs(offset[axis]);
     if (!(reach <= 1e30)) {
       char text[128];
-      std::snprintf(text, sizeof(text), "%c scale %g and offset %g reach %g m: coordinates out of range",
-                    'x' + axis, scale[axis], offset[axis], reach);
+      std::snprintf(text, sizeof(text),
+                    "%c scale %g and offset %g reach %g m: coordinates out of range", 'x' + axis,
+                    scale[axis], offset[axis], reach);
       throw IoError(path, "byte " + std::to_string(las::kScale + 8 * axis), text);
     }
   }
@@ -253,7 +268,8 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
           extra.offset = recordOffset;
           extra.scaled = scaled;
           if (scaled) {
-            extra.scale = (options & 0x08U) != 0 ? loadLittle<double>(descriptor + 112 + 8 * e) : 1.0;
+            extra.scale =
+                (options & 0x08U) != 0 ? loadLittle<double>(descriptor + 112 + 8 * e) : 1.0;
             extra.offsetValue =
                 (options & 0x10U) != 0 ? loadLittle<double>(descriptor + 136 + 8 * e) : 0.0;
           }
@@ -268,7 +284,8 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
       }
     } else if (userId == las::kLidarScopeUserId && recordId == las::kLidarScopeFieldsRecord) {
       writtenFields = std::vector<std::string>();
-      for (auto word : splitWords(std::string_view(reinterpret_cast<const char*>(data + body), length))) {
+      for (auto word :
+           splitWords(std::string_view(reinterpret_cast<const char*>(data + body), length))) {
         writtenFields->emplace_back(word);
       }
     } else if (userId == laz::LaszipVlr::kUserId && recordId == laz::LaszipVlr::kRecordId) {
@@ -278,7 +295,8 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
         throw IoError(path, "byte " + std::to_string(body), error.what());
       }
     } else if (!describesLayout(userId)) {
-      metadata.records.push_back(keptRecord(data + vlrPos, userId, recordId, data + body, length, false));
+      metadata.records.push_back(
+          keptRecord(data + vlrPos, userId, recordId, data + body, length, false));
     }
     vlrPos = body + length;
   }
@@ -300,9 +318,10 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   // records is a lie that must not reach an allocation.
   constexpr std::uint64_t kMaxCompression = 1024;
   if (compressed && count > kMaxCompression * size / recordLength) {
-    throw IoError(path, "byte 107", "header declares " + std::to_string(count) + " points of " +
-                                        std::to_string(recordLength) + " bytes, more than a " +
-                                        describeBytes(size) + " LAZ file can hold");
+    throw IoError(path, "byte 107",
+                  "header declares " + std::to_string(count) + " points of " +
+                      std::to_string(recordLength) + " bytes, more than a " + describeBytes(size) +
+                      " LAZ file can hold");
   }
 
   // Undescribed trailing bytes are kept as u8 columns as well.

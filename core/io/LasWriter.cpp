@@ -25,30 +25,48 @@ struct StandardField {
   ScalarType type;
 };
 constexpr StandardField kStandardFields[] = {
-    {"intensity", ScalarType::UInt16},        {"return_number", ScalarType::UInt8},
-    {"number_of_returns", ScalarType::UInt8}, {"classification", ScalarType::UInt8},
-    {"classification_flags", ScalarType::UInt8}, {"scan_angle", ScalarType::Float32},
-    {"user_data", ScalarType::UInt8},         {"point_source_id", ScalarType::UInt16},
-    {"time", ScalarType::Float64},            {"rgb", ScalarType::UInt32},
+    {"intensity", ScalarType::UInt16},
+    {"return_number", ScalarType::UInt8},
+    {"number_of_returns", ScalarType::UInt8},
+    {"classification", ScalarType::UInt8},
+    {"classification_flags", ScalarType::UInt8},
+    {"scan_angle", ScalarType::Float32},
+    {"user_data", ScalarType::UInt8},
+    {"point_source_id", ScalarType::UInt16},
+    {"time", ScalarType::Float64},
+    {"rgb", ScalarType::UInt32},
     {"nir", ScalarType::UInt16},
     // Kept by the reader where the source used them.
-    {"red", ScalarType::UInt16},              {"green", ScalarType::UInt16},
-    {"blue", ScalarType::UInt16},             {"scan_direction", ScalarType::UInt8},
-    {"edge_of_flight_line", ScalarType::UInt8}, {"scanner_channel", ScalarType::UInt8},
+    {"red", ScalarType::UInt16},
+    {"green", ScalarType::UInt16},
+    {"blue", ScalarType::UInt16},
+    {"scan_direction", ScalarType::UInt8},
+    {"edge_of_flight_line", ScalarType::UInt8},
+    {"scanner_channel", ScalarType::UInt8},
 };
 
 unsigned extraBytesCode(ScalarType type) {
   switch (type) {
-    case ScalarType::UInt8: return 1;
-    case ScalarType::Int8: return 2;
-    case ScalarType::UInt16: return 3;
-    case ScalarType::Int16: return 4;
-    case ScalarType::UInt32: return 5;
-    case ScalarType::Int32: return 6;
-    case ScalarType::UInt64: return 7;
-    case ScalarType::Int64: return 8;
-    case ScalarType::Float32: return 9;
-    case ScalarType::Float64: break;
+    case ScalarType::UInt8:
+      return 1;
+    case ScalarType::Int8:
+      return 2;
+    case ScalarType::UInt16:
+      return 3;
+    case ScalarType::Int16:
+      return 4;
+    case ScalarType::UInt32:
+      return 5;
+    case ScalarType::Int32:
+      return 6;
+    case ScalarType::UInt64:
+      return 7;
+    case ScalarType::Int64:
+      return 8;
+    case ScalarType::Float32:
+      return 9;
+    case ScalarType::Float64:
+      break;
   }
   return 10;
 }
@@ -84,7 +102,8 @@ bool fitsLegacyFormat(Get get) {
       return true;
     }
     const auto* values = field->data<std::uint8_t>();
-    return std::all_of(values, values + field->size(), [limit](std::uint8_t v) { return v <= limit; });
+    return std::all_of(values, values + field->size(),
+                       [limit](std::uint8_t v) { return v <= limit; });
   };
   if (!allAtMost(get("return_number"), 7) || !allAtMost(get("number_of_returns"), 7) ||
       !allAtMost(get("classification"), 31) || !allAtMost(get("classification_flags"), 7) ||
@@ -93,16 +112,16 @@ bool fitsLegacyFormat(Get get) {
   }
   if (const PointField* angle = get("scan_angle")) {
     const float* values = angle->data<float>();
-    return std::all_of(values, values + angle->size(), [](float a) {
-      return a >= -128.0F && a <= 127.0F && a == std::floor(a);
-    });
+    return std::all_of(values, values + angle->size(),
+                       [](float a) { return a >= -128.0F && a <= 127.0F && a == std::floor(a); });
   }
   return true;
 }
 
 }  // namespace
 
-void writeLas(const std::string& path, const PointCloud& cloud, bool compressed, TaskContext& task) {
+void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
+              TaskContext& task) {
   // Which fields are standard LAS attributes (right name and type) and which become extra bytes.
   const PointField* standard[std::size(kStandardFields)] = {};
   std::vector<const PointField*> extras;
@@ -139,15 +158,18 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
   const bool sourceWasModern = cloud.las && cloud.las->pointFormat >= 6;
   const bool legacy = nir == nullptr && !sourceWasModern && fitsLegacyFormat(get);
   const unsigned format = legacy ? (gpsTime != nullptr ? (hasColour ? 3 : 1) : (hasColour ? 2 : 0))
-                                 : (hasColour && nir != nullptr ? 8 : hasColour ? 7 : 6);
+                                 : (hasColour && nir != nullptr ? 8
+                                    : hasColour                 ? 7
+                                                                : 6);
   const std::size_t base = las::baseRecordSize(format);
   std::size_t recordLength = base;
   for (const auto* extra : extras) {
     recordLength += extra->elementSize();
   }
   if (recordLength > 65535) {
-    throw IoError(path, "", "too many fields for a LAS point record (" +
-                                std::to_string(recordLength) + " bytes)");
+    throw IoError(
+        path, "",
+        "too many fields for a LAS point record (" + std::to_string(recordLength) + " bytes)");
   }
 
   // Quantisation.
@@ -157,18 +179,19 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
     quantization = *cloud.quantization;
   } else {
     quantization.scale = Eigen::Vector3d::Constant(1e-4);
-    quantization.offset = bounds.empty ? Eigen::Vector3d::Zero()
-                                       : Eigen::Vector3d(bounds.min.array().floor());
+    quantization.offset =
+        bounds.empty ? Eigen::Vector3d::Zero() : Eigen::Vector3d(bounds.min.array().floor());
   }
   const auto quantize = [&](const Eigen::Vector3d& world, std::int32_t out[3]) {
     for (int axis = 0; axis < 3; ++axis) {
-      const double steps = std::round((world[axis] - quantization.offset[axis]) /
-                                      quantization.scale[axis]);
+      const double steps =
+          std::round((world[axis] - quantization.offset[axis]) / quantization.scale[axis]);
       if (!(steps >= -2147483648.0 && steps <= 2147483647.0)) {
-        throw IoError(path, "", std::string("coordinate ") + char('x' + axis) + " = " +
-                                    std::to_string(world[axis]) +
-                                    " does not fit LAS's 32-bit integers at scale " +
-                                    std::to_string(quantization.scale[axis]));
+        throw IoError(path, "",
+                      std::string("coordinate ") + char('x' + axis) + " = " +
+                          std::to_string(world[axis]) +
+                          " does not fit LAS's 32-bit integers at scale " +
+                          std::to_string(quantization.scale[axis]));
       }
       out[axis] = static_cast<std::int32_t>(steps);
     }
@@ -236,7 +259,7 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
   storeLittle<std::uint16_t>(header, cloud.las ? cloud.las->fileSourceId : 0);
   // Global encoding: the WKT bit, which formats 6+ require and a WKT record implies.
   storeLittle<std::uint16_t>(header, !legacy || hasWkt ? 0x10 : 0);
-  putFixedString(header, "", 16);             // GUID
+  putFixedString(header, "", 16);  // GUID
   header.push_back(1);
   header.push_back(4);
   putFixedString(header, "LidarScope", 32);

@@ -45,8 +45,9 @@ struct PcdHeader {
 std::optional<ScalarType> pcdScalarType(char type, unsigned size) {
   switch (type) {
     case 'F':
-      return size == 4 ? std::optional(ScalarType::Float32)
-                       : size == 8 ? std::optional(ScalarType::Float64) : std::nullopt;
+      return size == 4   ? std::optional(ScalarType::Float32)
+             : size == 8 ? std::optional(ScalarType::Float64)
+                         : std::nullopt;
     case 'I':
       return size == 1   ? std::optional(ScalarType::Int8)
              : size == 2 ? std::optional(ScalarType::Int16)
@@ -130,7 +131,8 @@ PcdHeader parseHeader(const MappedFile& file) {
       }
     } else if (keyword == "TYPE") {
       for (std::size_t i = 1; i < words.size(); ++i) {
-        if (words[i].size() != 1 || std::string_view("FIU").find(words[i][0]) == std::string::npos) {
+        if (words[i].size() != 1 ||
+            std::string_view("FIU").find(words[i][0]) == std::string::npos) {
           throw IoError(path, at, "TYPE '" + std::string(words[i]) + "' is not F, I or U");
         }
         types.push_back(words[i][0]);
@@ -154,8 +156,8 @@ PcdHeader parseHeader(const MappedFile& file) {
       if (words.size() >= 4) {
         Eigen::Vector3d viewpoint;
         for (int i = 0; i < 3; ++i) {
-          viewpoint[i] = std::strtod(std::string(words[static_cast<std::size_t>(i) + 1]).c_str(),
-                                     nullptr);
+          viewpoint[i] =
+              std::strtod(std::string(words[static_cast<std::size_t>(i) + 1]).c_str(), nullptr);
         }
         header.viewpoint = viewpoint;
       }
@@ -173,8 +175,7 @@ PcdHeader parseHeader(const MappedFile& file) {
   }
   const auto at = "line " + std::to_string(header.dataLine);
   if (header.data != "ascii" && header.data != "binary" && header.data != "binary_compressed") {
-    throw IoError(path, at,
-                  "DATA '" + header.data + "' is not ascii, binary or binary_compressed");
+    throw IoError(path, at, "DATA '" + header.data + "' is not ascii, binary or binary_compressed");
   }
   if (names.empty()) {
     throw IoError(path, at, "header has no FIELDS line");
@@ -191,15 +192,16 @@ PcdHeader parseHeader(const MappedFile& file) {
   }
   std::uint64_t declared = 0;
   if (__builtin_mul_overflow(header.width, header.height, &declared)) {
-    throw IoError(path, at, "WIDTH x HEIGHT = " + std::to_string(header.width) + " x " +
-                                std::to_string(header.height) + " does not fit 64 bits");
+    throw IoError(path, at,
+                  "WIDTH x HEIGHT = " + std::to_string(header.width) + " x " +
+                      std::to_string(header.height) + " does not fit 64 bits");
   }
   if (!header.points) {
     header.points = declared;
   } else if (header.hasWidth && *header.points != declared) {
     throw IoError(path, at,
-                  "header POINTS " + std::to_string(*header.points) + " disagrees with WIDTH x HEIGHT = " +
-                      std::to_string(declared));
+                  "header POINTS " + std::to_string(*header.points) +
+                      " disagrees with WIDTH x HEIGHT = " + std::to_string(declared));
   }
   std::size_t rowOffset = 0;
   std::size_t columnOffset = 0;
@@ -243,9 +245,9 @@ void bindElements(const std::string& path, PcdHeader& header, PointCloud& cloud)
     }
     auto type = pcdScalarType(element.type, element.size);
     if (!type) {
-      throw IoError(path, at, "field '" + element.name + "' has TYPE " + element.type +
-                                  " with SIZE " + std::to_string(element.size) +
-                                  ", which PCD does not define");
+      throw IoError(path, at,
+                    "field '" + element.name + "' has TYPE " + element.type + " with SIZE " +
+                        std::to_string(element.size) + ", which PCD does not define");
     }
     std::string name = element.name;
     if ((name == "rgb" || name == "rgba") && element.size == 4) {
@@ -290,8 +292,8 @@ void copyBinary(const unsigned char* base, const PcdHeader& header, PointCloud& 
     const auto axis = static_cast<std::size_t>(element.destination);
     for (std::size_t i = 0; i < count; ++i) {
       const unsigned char* at = base + offsetOf(element, i);
-      world[3 * i + axis] = element.size == 4 ? static_cast<double>(loadLittle<float>(at))
-                                              : loadLittle<double>(at);
+      world[3 * i + axis] =
+          element.size == 4 ? static_cast<double>(loadLittle<float>(at)) : loadLittle<double>(at);
     }
     task.checkCancelled();
   }
@@ -326,8 +328,7 @@ void readAscii(const MappedFile& file, const PcdHeader& header, PointCloud& clou
     }
     const auto at = "line " + std::to_string(lineNumber);
     if (point == count) {
-      throw IoError(path, at,
-                    "more data lines than the header's POINTS " + std::to_string(count));
+      throw IoError(path, at, "more data lines than the header's POINTS " + std::to_string(count));
     }
     if (point == cloud.size()) {
       cloud.resize(point + 1);  // cannot happen for well-formed lines; kept as a guard
@@ -391,11 +392,12 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
     requireRecordsFit(path, points, header.rowBytes, available, header.dataOffset, "the header");
     cloud.resize(points);
     const auto rowBytes = header.rowBytes;
-    copyBinary(file.data() + header.dataOffset, header, cloud, points,
-               [rowBytes](const PcdElement& element, std::size_t i) {
-                 return i * rowBytes + element.rowOffset;
-               },
-               task);
+    copyBinary(
+        file.data() + header.dataOffset, header, cloud, points,
+        [rowBytes](const PcdElement& element, std::size_t i) {
+          return i * rowBytes + element.rowOffset;
+        },
+        task);
   } else {
     const auto at = "byte " + std::to_string(header.dataOffset);
     if (available < 8) {
@@ -427,12 +429,13 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
       throw IoError(path, at, "corrupt binary_compressed (LZF) data");
     }
     cloud.resize(points);
-    copyBinary(unpacked.data(), header, cloud, points,
-               [points](const PcdElement& element, std::size_t i) {
-                 return points * element.columnOffset +
-                        (i * element.columnCount + element.indexInColumn) * element.size;
-               },
-               task);
+    copyBinary(
+        unpacked.data(), header, cloud, points,
+        [points](const PcdElement& element, std::size_t i) {
+          return points * element.columnOffset +
+                 (i * element.columnCount + element.indexInColumn) * element.size;
+        },
+        task);
   }
   if (header.viewpoint) {
     cloud.sensorOrigin = header.viewpoint;

@@ -24,10 +24,18 @@ void copyAtStride(const unsigned char* source, std::size_t count, unsigned char*
 void copyAtStride(const unsigned char* source, std::size_t size, std::size_t count,
                   unsigned char* destination, std::size_t stride) {
   switch (size) {
-    case 1: copyAtStride<1>(source, count, destination, stride); return;
-    case 2: copyAtStride<2>(source, count, destination, stride); return;
-    case 4: copyAtStride<4>(source, count, destination, stride); return;
-    case 8: copyAtStride<8>(source, count, destination, stride); return;
+    case 1:
+      copyAtStride<1>(source, count, destination, stride);
+      return;
+    case 2:
+      copyAtStride<2>(source, count, destination, stride);
+      return;
+    case 4:
+      copyAtStride<4>(source, count, destination, stride);
+      return;
+    case 8:
+      copyAtStride<8>(source, count, destination, stride);
+      return;
     default:
       for (std::size_t i = 0; i < count; ++i) {
         std::memcpy(destination + i * stride, source + i * size, size);
@@ -63,10 +71,11 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
   std::snprintf(viewpointLine, sizeof(viewpointLine), "VIEWPOINT %.17g %.17g %.17g 1 0 0 0\n",
                 viewpoint.x(), viewpoint.y(), viewpoint.z());
   const std::string count = std::to_string(cloud.size());
-  const std::string header = "# .PCD v0.7 - Point Cloud Data file format (written by LidarScope)\n"
-                             "VERSION 0.7\nFIELDS " + names + "\nSIZE " + sizes + "\nTYPE " +
-                             types + "\nCOUNT " + counts + "\nWIDTH " + count + "\nHEIGHT 1\n" +
-                             viewpointLine + "POINTS " + count + "\nDATA binary\n";
+  const std::string header =
+      "# .PCD v0.7 - Point Cloud Data file format (written by LidarScope)\n"
+      "VERSION 0.7\nFIELDS " +
+      names + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts + "\nWIDTH " + count +
+      "\nHEIGHT 1\n" + viewpointLine + "POINTS " + count + "\nDATA binary\n";
   AtomicFile out(path);
   out.write(header);
   // Rows are assembled column by column: each field's elements are copied to their place at the
@@ -89,15 +98,15 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
       offset = 3 * sizeof(double);
     } else {
       for (const std::vector<float>* column : {&cloud.x(), &cloud.y(), &cloud.z()}) {
-        copyAtStride(reinterpret_cast<const unsigned char*>(column->data() + start), sizeof(float), points,
-                     rows + offset, rowBytes);
+        copyAtStride(reinterpret_cast<const unsigned char*>(column->data() + start), sizeof(float),
+                     points, rows + offset, rowBytes);
         offset += sizeof(float);
       }
     }
     for (const auto& field : cloud.fields()) {
       const std::size_t size = field.elementSize();
-      copyAtStride(reinterpret_cast<const unsigned char*>(field.bytes()) + start * size, size, points,
-                   rows + offset, rowBytes);
+      copyAtStride(reinterpret_cast<const unsigned char*>(field.bytes()) + start * size, size,
+                   points, rows + offset, rowBytes);
       offset += size;
     }
     out.write(rows, points * rowBytes);

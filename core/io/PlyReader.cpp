@@ -30,13 +30,13 @@ struct PlyElement {
 
 std::optional<ScalarType> plyType(std::string_view name) {
   static const std::pair<std::string_view, ScalarType> kTypes[] = {
-      {"char", ScalarType::Int8},     {"int8", ScalarType::Int8},
-      {"uchar", ScalarType::UInt8},   {"uint8", ScalarType::UInt8},
-      {"short", ScalarType::Int16},   {"int16", ScalarType::Int16},
-      {"ushort", ScalarType::UInt16}, {"uint16", ScalarType::UInt16},
-      {"int", ScalarType::Int32},     {"int32", ScalarType::Int32},
-      {"uint", ScalarType::UInt32},   {"uint32", ScalarType::UInt32},
-      {"float", ScalarType::Float32}, {"float32", ScalarType::Float32},
+      {"char", ScalarType::Int8},      {"int8", ScalarType::Int8},
+      {"uchar", ScalarType::UInt8},    {"uint8", ScalarType::UInt8},
+      {"short", ScalarType::Int16},    {"int16", ScalarType::Int16},
+      {"ushort", ScalarType::UInt16},  {"uint16", ScalarType::UInt16},
+      {"int", ScalarType::Int32},      {"int32", ScalarType::Int32},
+      {"uint", ScalarType::UInt32},    {"uint32", ScalarType::UInt32},
+      {"float", ScalarType::Float32},  {"float32", ScalarType::Float32},
       {"double", ScalarType::Float64}, {"float64", ScalarType::Float64},
   };
   for (const auto& [candidate, type] : kTypes) {
@@ -94,8 +94,8 @@ void skipBinaryElement(Cursor& cursor, const PlyElement& element, bool bigEndian
     recordBytes += scalarSize(property.type);
   }
   if (fixed) {
-    requireRecordsFit(path, element.count, recordBytes, cursor.file.size() - cursor.pos,
-                      cursor.pos, ("element '" + element.name + "'").c_str());
+    requireRecordsFit(path, element.count, recordBytes, cursor.file.size() - cursor.pos, cursor.pos,
+                      ("element '" + element.name + "'").c_str());
     cursor.pos += element.count * recordBytes;
     return;
   }
@@ -109,7 +109,8 @@ void skipBinaryElement(Cursor& cursor, const PlyElement& element, bool bigEndian
         if (scalarSize(property.listCountType) > size - cursor.pos) {
           throw IoError(path, "byte " + std::to_string(start),
                         "truncated inside element '" + element.name + "' record " +
-                            std::to_string(r) + " (the file ends at byte " + std::to_string(size) + ")");
+                            std::to_string(r) + " (the file ends at byte " + std::to_string(size) +
+                            ")");
         }
         items = static_cast<std::uint64_t>(
             loadScalar(cursor.file.data() + cursor.pos, property.listCountType, bigEndian));
@@ -282,7 +283,8 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
     // (found by the fuzzer).
     if (cloud.findField("rgb") != nullptr) {
       throw IoError(path, "line " + std::to_string(vertex.line),
-                    "vertex has both an 'rgb' property and red/green/blue, which LidarScope packs into 'rgb'");
+                    "vertex has both an 'rgb' property and red/green/blue, which LidarScope packs "
+                    "into 'rgb'");
     }
     cloud.addField("rgb", ScalarType::UInt32);
   }
@@ -299,8 +301,9 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
   }
   // Never allocate more points than the remaining bytes could hold (two bytes per ascii value,
   // one per binary record at the very least); parsing reports any shortfall with its position.
-  const std::uint64_t possible =
-      *encoding == PlyEncoding::Ascii ? available / (2 * vertex.properties.size()) + 1 : available + 1;
+  const std::uint64_t possible = *encoding == PlyEncoding::Ascii
+                                     ? available / (2 * vertex.properties.size()) + 1
+                                     : available + 1;
   cloud.resize(std::min(count, possible));
   std::vector<double> values(vertex.properties.size());
   for (std::uint64_t i = 0; i < count; ++i) {
@@ -317,13 +320,15 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
           if (w >= words.size()) {
             throw IoError(path, at, "too few values for the vertex properties");
           }
-          items = static_cast<std::size_t>(std::strtoull(std::string(words[w]).c_str(), nullptr, 10));
+          items =
+              static_cast<std::size_t>(std::strtoull(std::string(words[w]).c_str(), nullptr, 10));
           ++w;
         }
         for (std::size_t k = 0; k < items; ++k, ++w) {
           if (w >= words.size()) {
-            throw IoError(path, at,
-                          std::to_string(words.size()) + " values, too few for the vertex properties");
+            throw IoError(
+                path, at,
+                std::to_string(words.size()) + " values, too few for the vertex properties");
           }
           double value = 0;
           const auto result =
@@ -343,8 +348,8 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
         }
       }
       if (w != words.size()) {
-        throw IoError(path, at, std::to_string(words.size()) + " values, expected " +
-                                    std::to_string(w));
+        throw IoError(path, at,
+                      std::to_string(words.size()) + " values, expected " + std::to_string(w));
       }
     } else {
       for (std::size_t p = 0; p < vertex.properties.size(); ++p) {
@@ -352,9 +357,9 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
         std::size_t items = 1;
         if (property.isList) {
           if (cursor.pos + scalarSize(property.listCountType) > file.size()) {
-            throw IoError(path, "vertex " + std::to_string(i) + " (byte " +
-                                    std::to_string(cursor.pos) + ")",
-                          "truncated vertex data");
+            throw IoError(
+                path, "vertex " + std::to_string(i) + " (byte " + std::to_string(cursor.pos) + ")",
+                "truncated vertex data");
           }
           items = static_cast<std::size_t>(
               loadScalar(file.data() + cursor.pos, property.listCountType, bigEndian));
@@ -362,9 +367,9 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
         }
         const std::size_t bytes = items * scalarSize(property.type);
         if (cursor.pos + bytes > file.size()) {
-          throw IoError(path, "vertex " + std::to_string(i) + " (byte " +
-                                  std::to_string(cursor.pos) + ")",
-                        "truncated vertex data");
+          throw IoError(
+              path, "vertex " + std::to_string(i) + " (byte " + std::to_string(cursor.pos) + ")",
+              "truncated vertex data");
         }
         if (!property.isList) {
           values[p] = loadScalar(file.data() + cursor.pos, property.type, bigEndian);
@@ -379,13 +384,26 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
       switch (roles[p]) {
         case X:
         case Y:
-        case Z: world[roles[p]] = value; break;
-        case Red: rgb |= static_cast<std::uint32_t>(value) << 16; break;
-        case Green: rgb |= static_cast<std::uint32_t>(value) << 8; break;
-        case Blue: rgb |= static_cast<std::uint32_t>(value); break;
-        case Alpha: rgb |= static_cast<std::uint32_t>(value) << 24; break;
-        case Field: cloud.fields()[fieldIndex[p]].setFromDouble(i, value); break;
-        case Ignore: break;
+        case Z:
+          world[roles[p]] = value;
+          break;
+        case Red:
+          rgb |= static_cast<std::uint32_t>(value) << 16;
+          break;
+        case Green:
+          rgb |= static_cast<std::uint32_t>(value) << 8;
+          break;
+        case Blue:
+          rgb |= static_cast<std::uint32_t>(value);
+          break;
+        case Alpha:
+          rgb |= static_cast<std::uint32_t>(value) << 24;
+          break;
+        case Field:
+          cloud.fields()[fieldIndex[p]].setFromDouble(i, value);
+          break;
+        case Ignore:
+          break;
       }
     }
     if (i == 0) {

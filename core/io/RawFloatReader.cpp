@@ -20,11 +20,11 @@ PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport&
   const char* layout = nuScenes ? "nuScenes x,y,z,intensity,ring" : "KITTI x,y,z,intensity";
   if (file.size() % recordBytes != 0) {
     const std::size_t whole = file.size() / recordBytes;
-    throw IoError(path, "record " + std::to_string(whole) + " (byte " +
-                            std::to_string(whole * recordBytes) + ")",
-                  "truncated: file size " + std::to_string(file.size()) +
-                      " is not a multiple of the " + std::to_string(recordBytes) + "-byte " +
-                      layout + " record");
+    throw IoError(
+        path,
+        "record " + std::to_string(whole) + " (byte " + std::to_string(whole * recordBytes) + ")",
+        "truncated: file size " + std::to_string(file.size()) + " is not a multiple of the " +
+            std::to_string(recordBytes) + "-byte " + layout + " record");
   }
   const std::size_t count = file.size() / recordBytes;
   PointCloud cloud;
@@ -48,7 +48,8 @@ PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport&
     intensities[i] = loadLittle<float>(record + 12);
     if (rings != nullptr) {
       const float ring = loadLittle<float>(record + 16);
-      rings[i] = std::isfinite(ring) && ring >= 0 && ring < 65536 ? static_cast<std::uint16_t>(ring) : 0;
+      rings[i] =
+          std::isfinite(ring) && ring >= 0 && ring < 65536 ? static_cast<std::uint16_t>(ring) : 0;
     }
     // A sensor-frame scan has no point kilometres away: many such records mean "not a scan".
     const bool plausible = std::fabs(x) < 1e4F && std::fabs(y) < 1e4F && std::fabs(z) < 1e4F;
@@ -56,9 +57,10 @@ PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport&
     recordProgress(task, i, count, "read");
   }
   if (implausible * 10 > count) {
-    throw IoError(path, "", std::to_string(implausible) + " of " + std::to_string(count) +
-                                " records are NaN or beyond 10 km from the sensor: not a " +
-                                layout + " scan");
+    throw IoError(path, "",
+                  std::to_string(implausible) + " of " + std::to_string(count) +
+                      " records are NaN or beyond 10 km from the sensor: not a " + layout +
+                      " scan");
   }
   cloud.sensorOrigin = Eigen::Vector3d::Zero();
   return cloud;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 
 namespace lidarscope::core::io::detail {
 
@@ -33,8 +33,9 @@ void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint
   if (records > fullRecords) {
     const std::uint64_t need =
         records > UINT64_MAX / recordBytes ? UINT64_MAX : records * recordBytes;
-    throw IoError(path, "record " + std::to_string(fullRecords) + " (byte " +
-                            std::to_string(offset + fullRecords * recordBytes) + ")",
+    throw IoError(path,
+                  "record " + std::to_string(fullRecords) + " (byte " +
+                      std::to_string(offset + fullRecords * recordBytes) + ")",
                   "truncated: " + std::string(what) + " declares " + std::to_string(records) +
                       " points of " + std::to_string(recordBytes) + " bytes (" +
                       describeBytes(need) + ") but only " + describeBytes(available) +
@@ -45,9 +46,9 @@ void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint
 void requireFieldLimit(const std::string& path, const std::string& position, std::size_t fields,
                        std::string_view what) {
   if (fields > kMaxFields) {
-    throw IoError(path, position, std::to_string(fields) + " " + std::string(what) +
-                                      " exceed the limit of " + std::to_string(kMaxFields) +
-                                      " fields per point");
+    throw IoError(path, position,
+                  std::to_string(fields) + " " + std::string(what) + " exceed the limit of " +
+                      std::to_string(kMaxFields) + " fields per point");
   }
 }
 
@@ -75,8 +76,8 @@ std::vector<std::string_view> splitWords(std::string_view line, bool commaToo) {
 std::string sanitizeFieldName(std::string_view name) {
   std::string clean;
   for (char c : name) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '_';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     clean.push_back(keep ? c : '_');
   }
   return clean.empty() ? std::string("field") : clean;
@@ -101,8 +102,9 @@ void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& 
   report.droppedNonFinite = cloud.removeNonFinitePoints();
   if (report.droppedNonFinite > 0) {
     if (cloud.empty()) {
-      throw IoError(path, "", "all " + std::to_string(report.recordsInFile) +
-                                  " points have NaN or infinite coordinates");
+      throw IoError(path, "",
+                    "all " + std::to_string(report.recordsInFile) +
+                        " points have NaN or infinite coordinates");
     }
     report.warnings.push_back("dropped " + std::to_string(report.droppedNonFinite) +
                               " points with NaN or infinite coordinates");
@@ -119,7 +121,8 @@ void warnOfCoarsePositions(const PointCloud& cloud, ReadReport& report) {
     }
   }
   const double halfStep =
-      0.5 * (static_cast<double>(std::nextafter(reach, std::numeric_limits<float>::infinity())) - reach);
+      0.5 *
+      (static_cast<double>(std::nextafter(reach, std::numeric_limits<float>::infinity())) - reach);
   if (halfStep > kCoarsePositionMetres) {
     char text[200];
     std::snprintf(text, sizeof(text),

@@ -113,7 +113,7 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
   // read as one point with thousands of columns.
   const char terminator =
       std::memchr(text, '\n', probe) == nullptr && std::memchr(text, '\r', probe) != nullptr ? '\r'
-                                                                                           : '\n';
+                                                                                             : '\n';
   while (pos < size) {
     std::size_t end = pos;
     while (end < size && text[end] != terminator) {
@@ -181,8 +181,9 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
         }
       } else {
         for (std::size_t c = 0; c < words.size(); ++c) {
-          std::string name = c < 3 ? std::string(1, char('x' + c))
-                                   : (words.size() == 4 ? "intensity" : "column_" + std::to_string(c));
+          std::string name =
+              c < 3 ? std::string(1, char('x' + c))
+                    : (words.size() == 4 ? "intensity" : "column_" + std::to_string(c));
           columns.push_back({name, std::nullopt});
         }
       }
@@ -222,15 +223,16 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
   }
   for (int axis = 0; axis < 3; ++axis) {
     if (!hasAxis[axis]) {
-      throw IoError(path, "", std::string("no '") + char('x' + axis) + "' column (" +
-                                  (namesLine.empty() ? "" : namesLine + "; ") +
-                                  "name the columns with --columns x,y,z,...)");
+      throw IoError(path, "",
+                    std::string("no '") + char('x' + axis) + "' column (" +
+                        (namesLine.empty() ? "" : namesLine + "; ") +
+                        "name the columns with --columns x,y,z,...)");
     }
   }
 
   // Parse the data lines.
-  const std::size_t firstLineBytes =
-      std::max<std::size_t>(1, std::string_view(text + firstDataPos, size - firstDataPos).find(terminator));
+  const std::size_t firstLineBytes = std::max<std::size_t>(
+      1, std::string_view(text + firstDataPos, size - firstDataPos).find(terminator));
   cloud.reserve(std::min<std::size_t>((size - firstDataPos) / firstLineBytes + 16, 1 << 26));
   pos = firstDataPos;
   lineNumber = firstDataLine;
@@ -300,7 +302,8 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
         }
       }
       if (!ok) {
-        throw IoError(path, "line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1),
+        throw IoError(path,
+                      "line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1),
                       "'" + std::string(word) + "' is not a number");
       }
     }

@@ -10,25 +10,32 @@ namespace lidarscope::core {
 
 std::string_view ndtCellClassName(NdtCellClass cellClass) noexcept {
   switch (cellClass) {
-    case NdtCellClass::Horizontal: return "horizontal";
-    case NdtCellClass::Vertical: return "vertical";
-    case NdtCellClass::Inclined: return "inclined";
-    case NdtCellClass::Rough: return "rough";
+    case NdtCellClass::Horizontal:
+      return "horizontal";
+    case NdtCellClass::Vertical:
+      return "vertical";
+    case NdtCellClass::Inclined:
+      return "inclined";
+    case NdtCellClass::Rough:
+      return "rough";
   }
   return "?";
 }
 
 void NdtOptions::validate() const {
   const auto fail = [](const std::string& what) { throw ParameterError("NDT: " + what); };
-  if (!(cellSize > 0.0) || !std::isfinite(cellSize)) fail("cell size must be a positive number of metres");
+  if (!(cellSize > 0.0) || !std::isfinite(cellSize))
+    fail("cell size must be a positive number of metres");
   if (minPoints < 3) fail("cells need at least 3 points for a covariance");
-  if (!(eigenvalueFloor > 0.0 && eigenvalueFloor < 1.0)) fail("the eigenvalue floor must be in (0, 1)");
+  if (!(eigenvalueFloor > 0.0 && eigenvalueFloor < 1.0))
+    fail("the eigenvalue floor must be in (0, 1)");
   if (!(roughness > 0.0)) fail("the roughness threshold must be > 0");
   if (!(octreeRootSize >= cellSize)) fail("the octree's root cells must be at least the cell size");
   if (octreeMaxPoints < 1) fail("the octree's split size must be >= 1");
 }
 
-std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d& reference, const NdtOptions& options) {
+std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d& reference,
+                                   const NdtOptions& options) {
   if (moments.n < options.minPoints) {
     return std::nullopt;
   }
@@ -49,7 +56,8 @@ std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d
   }
   const Eigen::Matrix3d& v = cell.axes;
   cell.inverse = v * cell.eigenvalues.cwiseInverse().asDiagonal() * v.transpose();
-  cell.cellClass = orientationClass(ascending[0] / ascending.sum(), std::fabs(v(2, 2)), options.roughness);
+  cell.cellClass =
+      orientationClass(ascending[0] / ascending.sum(), std::fabs(v(2, 2)), options.roughness);
   return cell;
 }
 

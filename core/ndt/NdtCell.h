@@ -37,10 +37,11 @@ struct NdtOptions {
 };
 
 struct NdtCell {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();        ///< local frame
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  ///< local frame
   Eigen::Matrix3d inverse = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< of the regularised covariance, descending
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();     ///< columns e0, e1, e2 (e2 the normal)
+  Eigen::Vector3d eigenvalues =
+      Eigen::Vector3d::Zero();  ///< of the regularised covariance, descending
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< columns e0, e1, e2 (e2 the normal)
   std::uint32_t points = 0;
   NdtCellClass cellClass = NdtCellClass::Rough;
 
@@ -56,6 +57,7 @@ struct NdtCell {
 
 /// The cell of `moments` (relative to `reference`), or nothing when it holds fewer than
 /// options.minPoints points or all of them coincide.
-std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d& reference, const NdtOptions& options);
+std::optional<NdtCell> makeNdtCell(const Moments& moments, const Eigen::Vector3d& reference,
+                                   const NdtOptions& options);
 
 }  // namespace lidarscope::core

@@ -15,7 +15,8 @@ NdtGrid::NdtGrid(const PointCloud& cloud, const NdtOptions& options, int threads
   // record for the many voxels below minPoints (a full per-voxel array would cost more in
   // first-touch page faults than the cells' computation).
   constexpr std::size_t kGrain = 4096;
-  std::vector<std::vector<std::pair<std::uint32_t, NdtCell>>> chunks((voxels + kGrain - 1) / kGrain);
+  std::vector<std::vector<std::pair<std::uint32_t, NdtCell>>> chunks((voxels + kGrain - 1) /
+                                                                     kGrain);
   parallelChunks(voxels, kGrain, threads, [&](std::size_t begin, std::size_t end) {
     task.checkCancelled();
     auto& made = chunks[begin / kGrain];
@@ -40,7 +41,8 @@ NdtGrid::NdtGrid(const PointCloud& cloud, const NdtOptions& options, int threads
       m_cells.push_back(cell);
     }
   }
-  m_grid.find(VoxelKey{});  // builds the lookup index now: part of the build, not of the first query
+  m_grid.find(
+      VoxelKey{});  // builds the lookup index now: part of the build, not of the first query
 }
 
 std::array<std::int64_t, 3> NdtGrid::indexOf(const Eigen::Vector3d& point) const {
@@ -51,7 +53,9 @@ std::array<std::int64_t, 3> NdtGrid::indexOf(const Eigen::Vector3d& point) const
 }
 
 Eigen::Vector3d NdtGrid::centreOf(std::int64_t i, std::int64_t j, std::int64_t k) const {
-  return (Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)).array() + 0.5)
+  return (Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k))
+              .array() +
+          0.5)
              .matrix() *
          m_grid.voxelSize();
 }
@@ -61,8 +65,8 @@ const NdtCell* NdtGrid::cellAt(std::int64_t i, std::int64_t j, std::int64_t k) c
   if (i < -range || i >= range || j < -range || j >= range || k < -range || k >= range) {
     return nullptr;
   }
-  const auto voxel = m_grid.find(
-      VoxelKey{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int32_t>(k)});
+  const auto voxel = m_grid.find(VoxelKey{
+      static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int32_t>(k)});
   if (!voxel || m_cellOfVoxel[*voxel] < 0) {
     return nullptr;
   }
@@ -78,7 +82,8 @@ double NdtGrid::score(const Eigen::Vector3d& point) const {
   return cell != nullptr ? cell->score(point) : 0.0;
 }
 
-std::array<NdtInterpolated::Neighbour, 8> NdtInterpolated::neighbours(const Eigen::Vector3d& point) const {
+std::array<NdtInterpolated::Neighbour, 8> NdtInterpolated::neighbours(
+    const Eigen::Vector3d& point) const {
   // The cell centres at or below the point in each axis, and the fraction of the way to the next.
   const double size = m_grid.cellSize();
   std::array<std::int64_t, 3> low{};

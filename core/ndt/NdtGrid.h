@@ -16,7 +16,8 @@ namespace lidarscope::core {
 class NdtGrid : public OccupancyModel {
  public:
   /// Builds the cells of `cloud` (parallel over cells). Throws ParameterError for bad options.
-  NdtGrid(const PointCloud& cloud, const NdtOptions& options, int threads = 0, TaskContext& task = TaskContext::none());
+  NdtGrid(const PointCloud& cloud, const NdtOptions& options, int threads = 0,
+          TaskContext& task = TaskContext::none());
 
   double score(const Eigen::Vector3d& point) const override;
   std::size_t cellCount() const override { return m_cells.size(); }
@@ -32,8 +33,8 @@ class NdtGrid : public OccupancyModel {
 
  private:
   VoxelGrid m_grid;
-  std::vector<NdtCell> m_cells;              // cells with a Gaussian
-  std::vector<std::int32_t> m_cellOfVoxel;   // voxel -> m_cells index or -1
+  std::vector<NdtCell> m_cells;             // cells with a Gaussian
+  std::vector<std::int32_t> m_cellOfVoxel;  // voxel -> m_cells index or -1
 };
 
 /// NDT-Interpolated: s(x) = sum over the 8 cells whose centres surround x of w_c p_c(x), with

@@ -19,13 +19,15 @@ std::uint64_t rootKey(const Eigen::Vector3d& point, double rootSize) {
 }
 }  // namespace
 
-NdtOctree::NdtOctree(const PointCloud& cloud, const NdtOptions& options, int /*threads*/, TaskContext& task)
+NdtOctree::NdtOctree(const PointCloud& cloud, const NdtOptions& options, int /*threads*/,
+                     TaskContext& task)
     : m_rootSize(options.octreeRootSize) {
   options.validate();
   // Points grouped by root cell: sort indices by packed root key.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    keyed[i] = {rootKey(cloud.localPoint(i).cast<double>(), m_rootSize), static_cast<std::uint32_t>(i)};
+    keyed[i] = {rootKey(cloud.localPoint(i).cast<double>(), m_rootSize),
+                static_cast<std::uint32_t>(i)};
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> indices(keyed.size());
@@ -49,8 +51,8 @@ NdtOctree::NdtOctree(const PointCloud& cloud, const NdtOptions& options, int /*t
   }
 }
 
-void NdtOctree::split(std::size_t node, std::vector<std::uint32_t>& indices, std::size_t begin, std::size_t end,
-                      const PointCloud& cloud, const NdtOptions& options) {
+void NdtOctree::split(std::size_t node, std::vector<std::uint32_t>& indices, std::size_t begin,
+                      std::size_t end, const PointCloud& cloud, const NdtOptions& options) {
   const std::size_t count = end - begin;
   // Split while over the point budget and above the smallest size (with a little slack so that
   // 4 m / 2^k lands on the requested cell size despite rounding).
@@ -71,7 +73,8 @@ void NdtOctree::split(std::size_t node, std::vector<std::uint32_t>& indices, std
     }
     const auto octantOf = [&](std::uint32_t i) {
       const Eigen::Vector3f p = cloud.localPoint(i);
-      return (p.x() >= middle.x() ? 1 : 0) | (p.y() >= middle.y() ? 2 : 0) | (p.z() >= middle.z() ? 4 : 0);
+      return (p.x() >= middle.x() ? 1 : 0) | (p.y() >= middle.y() ? 2 : 0) |
+             (p.z() >= middle.z() ? 4 : 0);
     };
     // Partition the range into the 8 octants (stable counting sort), then recurse.
     std::vector<std::uint32_t> sorted(count);
@@ -90,12 +93,14 @@ void NdtOctree::split(std::size_t node, std::vector<std::uint32_t>& indices, std
     std::copy(sorted.begin(), sorted.end(), indices.begin() + static_cast<std::ptrdiff_t>(begin));
     for (int o = 0; o < 8; ++o) {
       if (starts[o + 1] > starts[o]) {
-        split(static_cast<std::size_t>(first + o), indices, begin + starts[o], begin + starts[o + 1], cloud, options);
+        split(static_cast<std::size_t>(first + o), indices, begin + starts[o],
+              begin + starts[o + 1], cloud, options);
       }
     }
     return;
   }
-  const Eigen::Vector3d reference = m_nodes[node].low + Eigen::Vector3d::Constant(m_nodes[node].size / 2.0);
+  const Eigen::Vector3d reference =
+      m_nodes[node].low + Eigen::Vector3d::Constant(m_nodes[node].size / 2.0);
   Moments moments;
   for (std::size_t s = begin; s < end; ++s) {
     moments.add(cloud.localPoint(indices[s]).cast<double>() - reference);
@@ -109,7 +114,8 @@ void NdtOctree::split(std::size_t node, std::vector<std::uint32_t>& indices, std
 
 const NdtOctree::Node* NdtOctree::leafOf(const Eigen::Vector3d& point) const {
   const std::uint64_t key = rootKey(point, m_rootSize);
-  const auto found = std::lower_bound(m_roots.begin(), m_roots.end(), std::make_pair(key, std::int32_t{-1}));
+  const auto found =
+      std::lower_bound(m_roots.begin(), m_roots.end(), std::make_pair(key, std::int32_t{-1}));
   if (found == m_roots.end() || found->first != key) {
     return nullptr;
   }
@@ -128,14 +134,17 @@ double NdtOctree::score(const Eigen::Vector3d& point) const {
     return 0.0;
   }
   const Node* leaf = leafOf(point);
-  return leaf != nullptr && leaf->cell >= 0 ? m_cells[static_cast<std::size_t>(leaf->cell)].score(point) : 0.0;
+  return leaf != nullptr && leaf->cell >= 0
+             ? m_cells[static_cast<std::size_t>(leaf->cell)].score(point)
+             : 0.0;
 }
 
 std::vector<std::size_t> NdtOctree::leavesPerDepth() const {
   std::vector<std::size_t> counts;
   for (const Node& node : m_nodes) {
     if (node.firstChild < 0) {
-      counts.resize(std::max<std::size_t>(counts.size(), static_cast<std::size_t>(node.depth) + 1), 0);
+      counts.resize(std::max<std::size_t>(counts.size(), static_cast<std::size_t>(node.depth) + 1),
+                    0);
       ++counts[static_cast<std::size_t>(node.depth)];
     }
   }

@@ -14,7 +14,8 @@ namespace lidarscope::core {
 
 class NdtOctree : public OccupancyModel {
  public:
-  NdtOctree(const PointCloud& cloud, const NdtOptions& options, int threads = 0, TaskContext& task = TaskContext::none());
+  NdtOctree(const PointCloud& cloud, const NdtOptions& options, int threads = 0,
+            TaskContext& task = TaskContext::none());
 
   double score(const Eigen::Vector3d& point) const override;
   std::size_t cellCount() const override { return m_cells.size(); }
@@ -27,14 +28,14 @@ class NdtOctree : public OccupancyModel {
 
  private:
   struct Node {
-    Eigen::Vector3d low;          // corner, local frame
+    Eigen::Vector3d low;  // corner, local frame
     double size = 0.0;
     std::int32_t firstChild = -1;  // 8 consecutive nodes, or -1 for a leaf
     std::int32_t cell = -1;        // index into m_cells for a leaf with a Gaussian
     std::int32_t depth = 0;
   };
-  void split(std::size_t node, std::vector<std::uint32_t>& indices, std::size_t begin, std::size_t end,
-             const PointCloud& cloud, const NdtOptions& options);
+  void split(std::size_t node, std::vector<std::uint32_t>& indices, std::size_t begin,
+             std::size_t end, const PointCloud& cloud, const NdtOptions& options);
   const Node* leafOf(const Eigen::Vector3d& point) const;
 
   std::vector<Node> m_nodes;

@@ -7,8 +7,8 @@
 #include <numeric>
 #include <random>
 
-#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
+#include "core/common/Quantiles.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
 #include "core/ndt/OctomapOccupancy.h"
@@ -21,13 +21,17 @@ double seconds(std::chrono::steady_clock::time_point start) {
 }
 
 std::unique_ptr<OccupancyModel> buildModel(OccupancyModelKind kind, const PointCloud& cloud,
-                                           const Eigen::Vector3d& sensorLocal, const NdtOptions& ndt, int threads,
-                                           TaskContext& task) {
+                                           const Eigen::Vector3d& sensorLocal,
+                                           const NdtOptions& ndt, int threads, TaskContext& task) {
   switch (kind) {
-    case OccupancyModelKind::NdtGrid: return std::make_unique<NdtGrid>(cloud, ndt, threads, task);
-    case OccupancyModelKind::NdtOctree: return std::make_unique<NdtOctree>(cloud, ndt, threads, task);
-    case OccupancyModelKind::NdtInterpolated: return std::make_unique<NdtInterpolated>(cloud, ndt, threads, task);
-    case OccupancyModelKind::Octomap: return std::make_unique<OctomapOccupancy>(cloud, sensorLocal, ndt.cellSize);
+    case OccupancyModelKind::NdtGrid:
+      return std::make_unique<NdtGrid>(cloud, ndt, threads, task);
+    case OccupancyModelKind::NdtOctree:
+      return std::make_unique<NdtOctree>(cloud, ndt, threads, task);
+    case OccupancyModelKind::NdtInterpolated:
+      return std::make_unique<NdtInterpolated>(cloud, ndt, threads, task);
+    case OccupancyModelKind::Octomap:
+      return std::make_unique<OctomapOccupancy>(cloud, sensorLocal, ndt.cellSize);
   }
   throw ParameterError("unknown occupancy model");
 }
@@ -35,17 +39,21 @@ std::unique_ptr<OccupancyModel> buildModel(OccupancyModelKind kind, const PointC
 
 std::string_view occupancyModelName(OccupancyModelKind kind) noexcept {
   switch (kind) {
-    case OccupancyModelKind::NdtGrid: return "ndt-grid";
-    case OccupancyModelKind::NdtOctree: return "ndt-octree";
-    case OccupancyModelKind::NdtInterpolated: return "ndt-interp";
-    case OccupancyModelKind::Octomap: return "octomap";
+    case OccupancyModelKind::NdtGrid:
+      return "ndt-grid";
+    case OccupancyModelKind::NdtOctree:
+      return "ndt-octree";
+    case OccupancyModelKind::NdtInterpolated:
+      return "ndt-interp";
+    case OccupancyModelKind::Octomap:
+      return "octomap";
   }
   return "?";
 }
 
 std::vector<OccupancyModelKind> allOccupancyModels() {
-  return {OccupancyModelKind::NdtGrid, OccupancyModelKind::NdtOctree, OccupancyModelKind::NdtInterpolated,
-          OccupancyModelKind::Octomap};
+  return {OccupancyModelKind::NdtGrid, OccupancyModelKind::NdtOctree,
+          OccupancyModelKind::NdtInterpolated, OccupancyModelKind::Octomap};
 }
 
 OccupancyModelKind parseOccupancyModel(std::string_view name) {
@@ -54,13 +62,15 @@ OccupancyModelKind parseOccupancyModel(std::string_view name) {
       return kind;
     }
   }
-  throw ParameterError("unknown map model '" + std::string(name) + "' (ndt-grid, ndt-octree, ndt-interp, octomap)");
+  throw ParameterError("unknown map model '" + std::string(name) +
+                       "' (ndt-grid, ndt-octree, ndt-interp, octomap)");
 }
 
 double areaUnderRoc(const ScoredSamples& samples) {
   std::vector<std::size_t> order(samples.scores.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return samples.scores[a] < samples.scores[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return samples.scores[a] < samples.scores[b]; });
   // Mann-Whitney: sum over positives of (negatives below + half the negatives tied).
   double below = 0.0;  // negatives with a strictly lower score
   double pairs = 0.0;
@@ -73,13 +83,15 @@ double areaUnderRoc(const ScoredSamples& samples) {
       (samples.positive[order[j]] != 0 ? tiedPositives : tiedNegatives) += 1;
       ++j;
     }
-    pairs += static_cast<double>(tiedPositives) * (below + 0.5 * static_cast<double>(tiedNegatives));
+    pairs +=
+        static_cast<double>(tiedPositives) * (below + 0.5 * static_cast<double>(tiedNegatives));
     below += static_cast<double>(tiedNegatives);
     positives += tiedPositives;
     i = j;
   }
   const double negatives = below;
-  return positives == 0 || negatives == 0 ? 0.5 : pairs / (static_cast<double>(positives) * negatives);
+  return positives == 0 || negatives == 0 ? 0.5
+                                          : pairs / (static_cast<double>(positives) * negatives);
 }
 
 std::vector<double> defaultThresholds() {
@@ -90,7 +102,8 @@ std::vector<double> defaultThresholds() {
   return t;
 }
 
-std::vector<ThresholdPoint> thresholdCurve(const ScoredSamples& samples, const std::vector<double>& thresholds) {
+std::vector<ThresholdPoint> thresholdCurve(const ScoredSamples& samples,
+                                           const std::vector<double>& thresholds) {
   // Sorted scores per label; counts above a threshold by binary search.
   std::vector<double> positive;
   std::vector<double> negative;
@@ -119,7 +132,8 @@ std::vector<ThresholdPoint> thresholdCurve(const ScoredSamples& samples, const s
   return curve;
 }
 
-Eigen::Vector3d negativeOnBeam(const Eigen::Vector3d& point, const Eigen::Vector3d& sensor, double distance) {
+Eigen::Vector3d negativeOnBeam(const Eigen::Vector3d& point, const Eigen::Vector3d& sensor,
+                               double distance) {
   const Eigen::Vector3d beam = point - sensor;
   const double length = beam.norm();
   if (!(length > 0.0)) {
@@ -151,11 +165,12 @@ void OccupancyEvaluationOptions::validate() const {
 }
 
 OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vector3d& sensorWorld,
-                                      const OccupancyEvaluationOptions& options, TaskContext& task) {
+                                      const OccupancyEvaluationOptions& options,
+                                      TaskContext& task) {
   options.validate();
   if (cloud.size() < static_cast<std::size_t>(options.folds)) {
-    throw ParameterError("ndt-eval: the cloud has " + std::to_string(cloud.size()) + " points, fewer than the " +
-                         std::to_string(options.folds) + " folds");
+    throw ParameterError("ndt-eval: the cloud has " + std::to_string(cloud.size()) +
+                         " points, fewer than the " + std::to_string(options.folds) + " folds");
   }
   const Eigen::Vector3d sensor = sensorWorld - cloud.origin();
   // Random partition into folds and one negative per point, both from the seed.
@@ -168,8 +183,9 @@ OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vect
   std::vector<Eigen::Vector3d> negatives(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const double u = static_cast<double>(random() >> 11) * 0x1.0p-53;
-    negatives[i] = negativeOnBeam(cloud.localPoint(i).cast<double>(), sensor,
-                                  options.negativeMin + u * (options.negativeMax - options.negativeMin));
+    negatives[i] =
+        negativeOnBeam(cloud.localPoint(i).cast<double>(), sensor,
+                       options.negativeMin + u * (options.negativeMax - options.negativeMin));
   }
   const auto folds = static_cast<std::size_t>(options.folds);
   std::vector<int> foldOf(cloud.size());
@@ -208,7 +224,8 @@ OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vect
         task.checkCancelled();
         const std::size_t run = c * options.models.size() + m;
         const auto buildStart = std::chrono::steady_clock::now();
-        const auto model = buildModel(options.models[m], trainingCloud, sensor, ndt, options.threads, task);
+        const auto model =
+            buildModel(options.models[m], trainingCloud, sensor, ndt, options.threads, task);
         buildTimes[run].push_back(seconds(buildStart));
         cellCounts[run].push_back(static_cast<double>(model->cellCount()));
         const auto queryStart = std::chrono::steady_clock::now();
@@ -229,14 +246,16 @@ OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vect
       result.cellSize = options.cellSizes[c];
       result.auc = areaUnderRoc(samples[run]);
       result.curve = thresholdCurve(samples[run], thresholds);
-      result.threshold = result.model == OccupancyModelKind::Octomap ? options.occupancyThreshold : options.ndtThreshold;
+      result.threshold = result.model == OccupancyModelKind::Octomap ? options.occupancyThreshold
+                                                                     : options.ndtThreshold;
       const ThresholdPoint operating = thresholdCurve(samples[run], {result.threshold}).front();
       result.accuracy = operating.accuracy;
       result.precision = operating.precision;
       result.buildSeconds = quantiles(buildTimes[run]).median;
       result.cells = static_cast<std::size_t>(quantiles(cellCounts[run]).median);
       result.queriesPerSecond =
-          queryTime[run] > 0.0 ? static_cast<double>(samples[run].scores.size()) / queryTime[run] : 0.0;
+          queryTime[run] > 0.0 ? static_cast<double>(samples[run].scores.size()) / queryTime[run]
+                               : 0.0;
       report.results.push_back(std::move(result));
     }
   }

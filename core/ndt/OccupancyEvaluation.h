@@ -17,7 +17,8 @@
 namespace lidarscope::core {
 
 enum class OccupancyModelKind { NdtGrid, NdtOctree, NdtInterpolated, Octomap };
-std::string_view occupancyModelName(OccupancyModelKind kind) noexcept;  ///< ndt-grid, ndt-octree, ndt-interp, octomap
+std::string_view occupancyModelName(
+    OccupancyModelKind kind) noexcept;  ///< ndt-grid, ndt-octree, ndt-interp, octomap
 OccupancyModelKind parseOccupancyModel(std::string_view name);
 std::vector<OccupancyModelKind> allOccupancyModels();
 
@@ -33,19 +34,21 @@ double areaUnderRoc(const ScoredSamples& samples);
 
 struct ThresholdPoint {
   double threshold = 0.0;
-  double truePositiveRate = 0.0;   ///< occupied when score > threshold
+  double truePositiveRate = 0.0;  ///< occupied when score > threshold
   double falsePositiveRate = 0.0;
   double accuracy = 0.0;
   double precision = 1.0;  ///< 1 when nothing is called occupied
 };
 /// The curve at each threshold (ascending).
-std::vector<ThresholdPoint> thresholdCurve(const ScoredSamples& samples, const std::vector<double>& thresholds);
+std::vector<ThresholdPoint> thresholdCurve(const ScoredSamples& samples,
+                                           const std::vector<double>& thresholds);
 /// 0, 1e-6 .. 1e-2 in decades, then 0.01 steps to 1: fine where NDT scores crowd near 0.
 std::vector<double> defaultThresholds();
 
 /// A negative for `point`: moved toward `sensor` by `distance`, stopping short of the sensor (at
 /// most 95 % of the way) so that it stays on the beam.
-Eigen::Vector3d negativeOnBeam(const Eigen::Vector3d& point, const Eigen::Vector3d& sensor, double distance);
+Eigen::Vector3d negativeOnBeam(const Eigen::Vector3d& point, const Eigen::Vector3d& sensor,
+                               double distance);
 
 struct OccupancyEvaluationOptions {
   std::vector<double> cellSizes = {0.5, 1.0, 2.0, 4.0};  ///< octree levels below 4 m roots
@@ -54,8 +57,8 @@ struct OccupancyEvaluationOptions {
   std::uint64_t seed = 1;
   double negativeMin = 1.0;  ///< metres toward the sensor
   double negativeMax = 3.0;
-  NdtOptions ndt;  ///< cellSize is taken from cellSizes
-  double ndtThreshold = 0.1;       ///< the paper's operating threshold for NDT
+  NdtOptions ndt;                   ///< cellSize is taken from cellSizes
+  double ndtThreshold = 0.1;        ///< the paper's operating threshold for NDT
   double occupancyThreshold = 0.5;  ///< and for OctoMap
   int threads = 0;
   void validate() const;
@@ -83,6 +86,7 @@ struct OccupancyEvaluation {
 
 /// Runs the protocol on `cloud` with the sensor at `sensorWorld` (world frame). Progress "folds".
 OccupancyEvaluation evaluateOccupancy(const PointCloud& cloud, const Eigen::Vector3d& sensorWorld,
-                                      const OccupancyEvaluationOptions& options, TaskContext& task = TaskContext::none());
+                                      const OccupancyEvaluationOptions& options,
+                                      TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -13,7 +13,8 @@ struct OctomapOccupancy::Tree {
   octomap::OcTree tree;
 };
 
-OctomapOccupancy::OctomapOccupancy(const PointCloud& cloud, const Eigen::Vector3d& sensor, double resolution) {
+OctomapOccupancy::OctomapOccupancy(const PointCloud& cloud, const Eigen::Vector3d& sensor,
+                                   double resolution) {
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
     throw ParameterError("OctoMap: the resolution must be a positive number of metres");
   }

@@ -4,8 +4,8 @@
 
 namespace lidarscope::core {
 
-void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads, VoxelClasses& out,
-                    TaskContext& task) {
+void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads,
+                    VoxelClasses& out, TaskContext& task) {
   if (classifier.model == nullptr) {
     classifyByThresholds(run.features(), classifier.thresholds, threads, out);
     return;
@@ -21,8 +21,9 @@ void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classi
                             const GroupingOptions* grouping, int threads, PointCloud& cloud,
                             ClassifiedVoxels& out, TaskContext& task) {
   if (cloud.size() != run.grid().pointCount()) {
-    throw ParameterError("the cloud is not the feature run's cloud (" + std::to_string(cloud.size()) +
-                         " points, the run has " + std::to_string(run.grid().pointCount()) + ")");
+    throw ParameterError("the cloud is not the feature run's cloud (" +
+                         std::to_string(cloud.size()) + " points, the run has " +
+                         std::to_string(run.grid().pointCount()) + ")");
   }
   classifyVoxels(run, classifier, threads, out.classes, task);
   task.checkCancelled();

@@ -22,8 +22,8 @@ struct VoxelClassifier {
 
 /// Classes of every voxel of `run`. Throws ParameterError for a model whose features come from
 /// per-point scale selection (it classifies points, not voxels).
-void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads, VoxelClasses& out,
-                    TaskContext& task = TaskContext::none());
+void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads,
+                    VoxelClasses& out, TaskContext& task = TaskContext::none());
 
 struct ClassifiedVoxels {
   VoxelClasses classes;

@@ -67,7 +67,8 @@ void FeatureRun::attachToPoints(PointCloud& cloud) const {
     throw ParameterError("the features were computed for another cloud");
   }
   writeFeatureFields(cloud, m_features, &pointVoxel, m_settings.threads);
-  auto* support = replaceOrAddField(cloud, "support_points", ScalarType::UInt32).data<std::uint32_t>();
+  auto* support =
+      replaceOrAddField(cloud, "support_points", ScalarType::UInt32).data<std::uint32_t>();
   auto* voxels = replaceOrAddField(cloud, "voxel", ScalarType::UInt32).data<std::uint32_t>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     support[p] = m_features[pointVoxel[p]].supportPoints;

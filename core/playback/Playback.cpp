@@ -12,18 +12,21 @@ namespace lidarscope::core {
 void PlaybackOptions::validate() const {
   settings.validate();
   if (!(rate >= 0.0) || !std::isfinite(rate)) {
-    throw ParameterError("playback: the rate must be >= 0 points per second (0: as fast as possible)");
+    throw ParameterError(
+        "playback: the rate must be >= 0 points per second (0: as fast as possible)");
   }
   if (chunkPoints == 0) {
     throw ParameterError("playback: chunks need at least one point");
   }
   if (adaptiveChunks && rate == 0.0) {
-    throw ParameterError("playback: adaptive chunks need a rate (at rate 0 every point has arrived at the start)");
+    throw ParameterError(
+        "playback: adaptive chunks need a rate (at rate 0 every point has arrived at the start)");
   }
 }
 
 double latencyQuantile(const std::vector<VoxelTimes>& times, double q) {
-  return latencyQuantile(times, q, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  return latencyQuantile(times, q, -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity());
 }
 
 double latencyQuantile(const std::vector<VoxelTimes>& times, double q, double from, double to) {
@@ -36,14 +39,18 @@ double latencyQuantile(const std::vector<VoxelTimes>& times, double q, double fr
   if (latencies.empty()) {
     return 0.0;
   }
-  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(latencies.size()))) ;
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(latencies.size())));
   const std::size_t index = std::min(latencies.size() - 1, k == 0 ? 0 : k - 1);
-  std::nth_element(latencies.begin(), latencies.begin() + static_cast<std::ptrdiff_t>(index), latencies.end());
+  std::nth_element(latencies.begin(), latencies.begin() + static_cast<std::ptrdiff_t>(index),
+                   latencies.end());
   return latencies[index];
 }
 
-PlaybackSession::PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model)
-    : m_cloud(cloud), m_options((options.validate(), options)), m_engine(options.settings, options.method, model) {
+PlaybackSession::PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options,
+                                 const MixtureModel& model)
+    : m_cloud(cloud),
+      m_options((options.validate(), options)),
+      m_engine(options.settings, options.method, model) {
   m_report.points = cloud.size();
 }
 
@@ -79,14 +86,18 @@ bool PlaybackSession::step() {
     }
   }
   // Arrival of point p: p / rate; as fast as possible: the chunk arrives when the engine is free.
-  const auto arrival = [&](std::size_t p) { return rate > 0.0 ? static_cast<double>(p) / rate : m_previousFinish; };
+  const auto arrival = [&](std::size_t p) {
+    return rate > 0.0 ? static_cast<double>(p) / rate : m_previousFinish;
+  };
   const double ready = arrival(end - 1);
   const std::size_t firstNewVoxel = m_engine.grid().voxelCount();
   const std::size_t firstPoint = m_engine.grid().pointCount();
   const auto start = std::chrono::steady_clock::now();
   const ChunkUpdate& update =
-      m_engine.ingest(m_cloud.x().data() + begin, m_cloud.y().data() + begin, m_cloud.z().data() + begin, end - begin);
-  const double compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      m_engine.ingest(m_cloud.x().data() + begin, m_cloud.y().data() + begin,
+                      m_cloud.z().data() + begin, end - begin);
+  const double compute =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double finish = std::max(ready, m_previousFinish) + compute;
   m_report.computeSeconds += compute;
   m_report.reads += update.reads;
@@ -95,12 +106,14 @@ bool PlaybackSession::step() {
   m_report.largestChunk = std::max(m_report.largestChunk, end - begin);
   if (m_report.times.capacity() < m_engine.grid().voxelCount()) {
     // As the engine's arrays: reserved address space instead of copies that touch every page.
-    m_report.times.reserve(std::max<std::size_t>(2 * m_engine.grid().voxelCount(), std::size_t{1} << 22));
+    m_report.times.reserve(
+        std::max<std::size_t>(2 * m_engine.grid().voxelCount(), std::size_t{1} << 22));
   }
   const std::size_t grown = m_engine.grid().voxelCount() - m_report.times.size();
   m_report.times.resize(m_engine.grid().voxelCount());
   m_engine.prefaulter().keepAhead(m_report.times, grown);
-  // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to it).
+  // Creation: the arrival of the voxel's first point (the first point of the chunk that maps to
+  // it).
   m_dated.assign(m_engine.grid().voxelCount() - firstNewVoxel, 0);
   for (std::size_t p = firstPoint; p < m_engine.grid().pointCount(); ++p) {
     const std::uint32_t v = m_engine.grid().pointVoxel()[p];
@@ -158,13 +171,14 @@ FrameTiming FramePlayer::play(const PointCloud& frame) {
   timing.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.points = frame.size();
   timing.voxels = m_run.grid().voxelCount();
-  timing.classifiedVoxels = static_cast<std::size_t>(std::count_if(
-      m_classes.label.begin(), m_classes.label.end(), [](std::uint8_t c) { return c != kUnknownClass; }));
+  timing.classifiedVoxels =
+      static_cast<std::size_t>(std::count_if(m_classes.label.begin(), m_classes.label.end(),
+                                             [](std::uint8_t c) { return c != kUnknownClass; }));
   return timing;
 }
 
-PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                        TaskContext& task) {
+PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options,
+                        const MixtureModel& model, TaskContext& task) {
   PlaybackSession session(cloud, options, model);
   task.reportProgress(0.0, "playback");
   session.advanceTo(cloud.size(), task);

@@ -17,7 +17,7 @@ namespace lidarscope::core {
 struct PlaybackOptions {
   AnalysisSettings settings;
   SupportMethod method = SupportMethod::Incremental;
-  double rate = 100000.0;         ///< points per second; 0 = as fast as possible
+  double rate = 100000.0;          ///< points per second; 0 = as fast as possible
   std::size_t chunkPoints = 1000;  ///< 10 ms of Lalonde et al.'s 100,000 points/s ladar
   /// Each update takes every point that arrived while the previous one ran (at least
   /// chunkPoints): what a live system does with a backlog, instead of queueing fixed chunks.
@@ -27,8 +27,8 @@ struct PlaybackOptions {
 };
 
 struct VoxelTimes {
-  double created = 0.0;               ///< seconds from the start
-  double firstClassified = -1.0;      ///< -1: never classified (support stayed too small)
+  double created = 0.0;           ///< seconds from the start
+  double firstClassified = -1.0;  ///< -1: never classified (support stayed too small)
   double lastClassified = -1.0;
 };
 
@@ -45,7 +45,7 @@ struct PlaybackReport {
   std::uint64_t reads = 0;
   ChunkPhases phases;  ///< the chunks' compute seconds by phase
   std::size_t chunks = 0;
-  std::size_t largestChunk = 0;  ///< points
+  std::size_t largestChunk = 0;   ///< points
   std::vector<VoxelTimes> times;  ///< per voxel of the final grid
 };
 
@@ -54,7 +54,8 @@ struct PlaybackReport {
 class PlaybackSession {
  public:
   /// Throws ParameterError for bad options.
-  PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model);
+  PlaybackSession(const PointCloud& cloud, const PlaybackOptions& options,
+                  const MixtureModel& model);
   /// Lets the engine's prefaulter finish with the times before they are freed.
   ~PlaybackSession();
   PlaybackSession(const PlaybackSession&) = delete;
@@ -96,8 +97,8 @@ class PlaybackSession {
 };
 
 /// Plays `cloud` (acquisition order) through a new StreamingClassifier. Progress "playback".
-PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                        TaskContext& task = TaskContext::none());
+PlaybackReport playBack(const PointCloud& cloud, const PlaybackOptions& options,
+                        const MixtureModel& model, TaskContext& task = TaskContext::none());
 
 /// Frame-by-frame playback (KITTI: one sweep per frame in the sensor frame, no poses): each frame
 /// is voxelized, featured and classified on its own, and must be done before the next arrives.

@@ -35,20 +35,22 @@ constexpr std::int32_t kBlockEdge = 1 << kBlockBits;
 // bits (voxel keys have 21).
 std::uint64_t blockSortKey(const std::array<std::int32_t, 3>& block) noexcept {
   constexpr std::int32_t kOffset = VoxelKey::kRange >> kBlockBits;
-  return (static_cast<std::uint64_t>(block[2] + kOffset) << 34) | (static_cast<std::uint64_t>(block[1] + kOffset) << 17) |
+  return (static_cast<std::uint64_t>(block[2] + kOffset) << 34) |
+         (static_cast<std::uint64_t>(block[1] + kOffset) << 17) |
          static_cast<std::uint64_t>(block[0] + kOffset);
 }
 
 // The first cell of `row` at or after `at`.
 RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
-  return std::lower_bound(row.begin(), row.end(), at,
-                          [](const RowIndex::Entry& e, std::int32_t value) { return e.at < value; });
+  return std::lower_bound(
+      row.begin(), row.end(), at,
+      [](const RowIndex::Entry& e, std::int32_t value) { return e.at < value; });
 }
 }  // namespace
 
 template <typename OnCells>
-void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, RunScratch& scratch,
-                                          OnCells&& onCells) const {
+void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi,
+                                          RunScratch& scratch, OnCells&& onCells) const {
   m_rows.window(0, centre.j, centre.k, m_halfWidth, scratch.window);
   for (const RowIndex::Row* row : scratch.window) {
     ++scratch.reads;
@@ -69,7 +71,8 @@ void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t l
 }
 
 template <typename OnVoxel>
-void StreamingClassifier::visitCube(const VoxelKey& c, RunScratch& scratch, OnVoxel&& onVoxel) const {
+void StreamingClassifier::visitCube(const VoxelKey& c, RunScratch& scratch,
+                                    OnVoxel&& onVoxel) const {
   const int h = m_halfWidth;
   forCellsInReach(c, c.i - h, c.i + h, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
     for (std::size_t q = 0; q < n; ++q) {
@@ -146,9 +149,11 @@ bool StreamingClassifier::mark(std::uint32_t v) {
   return true;
 }
 
-void StreamingClassifier::followInsert(const float* x, const float* y, const float* z, std::size_t chunkFirstPoint,
-                                       std::size_t fromPoint, std::size_t toPoint, std::size_t fromVoxel,
-                                       std::size_t toVoxel, std::uint32_t firstNew, const InsertView& view) {
+void StreamingClassifier::followInsert(const float* x, const float* y, const float* z,
+                                       std::size_t chunkFirstPoint, std::size_t fromPoint,
+                                       std::size_t toPoint, std::size_t fromVoxel,
+                                       std::size_t toVoxel, std::uint32_t firstNew,
+                                       const InsertView& view) {
   for (std::size_t v = fromVoxel; v < toVoxel; ++v) {
     m_rows.insert(view.keys[v], static_cast<std::uint32_t>(v));
   }
@@ -174,7 +179,8 @@ void StreamingClassifier::followInsert(const float* x, const float* y, const flo
   m_grid.addMoments(x + offset, y + offset, z + offset, fromPoint, toPoint - fromPoint);
 }
 
-std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, const float* z, std::size_t count) {
+std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, const float* z,
+                                               std::size_t count) {
   // The whole chunk is checked first (its points and their count), so a bad one changes nothing.
   m_grid.checkPoints(x, y, z, count);
   const std::size_t firstPoint = m_grid.pointCount();
@@ -191,10 +197,12 @@ std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, c
                             m_grid.allFixedMoments().capacity() >= firstNew + count &&
                             m_grid.pointVoxel().capacity() >= firstPoint + count;
   const InsertView view{m_grid.keys().data(), m_grid.pointVoxel().data()};
-  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2 || !staysInPlace) {
+  if (count < kOverlappedInsertPoints || effectiveThreads(m_settings.threads) < 2 ||
+      !staysInPlace) {
     m_grid.assignVoxels(x, y, z, count);
     const InsertView grown{m_grid.keys().data(), m_grid.pointVoxel().data()};
-    followInsert(x, y, z, firstPoint, firstPoint, m_grid.pointCount(), firstNew, m_grid.voxelCount(), firstNew, grown);
+    followInsert(x, y, z, firstPoint, firstPoint, m_grid.pointCount(), firstNew,
+                 m_grid.voxelCount(), firstNew, grown);
   } else {
     // Finding the points' voxels (the grid's hash) is serial, so the rest follows on the other
     // worker: the grid takes the chunk in parts and publishes its point and voxel counts after
@@ -250,7 +258,8 @@ std::uint32_t StreamingClassifier::insertChunk(const float* x, const float* y, c
   return firstNew;
 }
 
-const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, const float* z, std::size_t count) {
+const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, const float* z,
+                                               std::size_t count) {
   clearUpdate();
   m_update.points = count;
   if (count == 0) {
@@ -306,7 +315,8 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
         RunScratch scratch;
         for (std::size_t d = begin; d < end; ++d) {
           FixedMoments sums;
-          visitCube(m_grid.key(dirty[d]), scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
+          visitCube(m_grid.key(dirty[d]), scratch,
+                    [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
           m_sums[dirty[d]] = sums;
         }
         reads += scratch.reads;
@@ -352,14 +362,16 @@ void StreamingClassifier::scanSums() {
   // The cells at coordinate `at` along `axis` within h of the centre in the other two: 2h+1 rows
   // along the next axis (whose own coordinates are the one after it and `axis`, the row index's
   // order).
-  const auto addSlab = [&](std::size_t axis, std::int32_t at, const std::array<std::int32_t, 3>& centre,
-                           FixedMoments& sums, bool subtract) {
+  const auto addSlab = [&](std::size_t axis, std::int32_t at,
+                           const std::array<std::int32_t, 3>& centre, FixedMoments& sums,
+                           bool subtract) {
     const std::size_t along = (axis + 1) % 3;
     const std::size_t other = (axis + 2) % 3;
     for (std::int32_t d = -h; d <= h; ++d) {
       ++m_update.reads;
       const RowIndex::Row& row = m_rows.row(static_cast<int>(along), centre[other] + d, at);
-      for (auto it = lowerBound(row, centre[along] - h); it != row.end() && it->at <= centre[along] + h; ++it) {
+      for (auto it = lowerBound(row, centre[along] - h);
+           it != row.end() && it->at <= centre[along] + h; ++it) {
         ++m_update.reads;
         if (subtract) {
           sums -= m_grid.fixedMoments(it->voxel);
@@ -399,7 +411,8 @@ void StreamingClassifier::scanSums() {
       }
     }
     if (axis < 3) {
-      // Lalonde et al.'s rule: the previous sums minus the d slabs that left, plus the d that entered.
+      // Lalonde et al.'s rule: the previous sums minus the d slabs that left, plus the d that
+      // entered.
       const std::int32_t base = c[axis] - gap;
       FixedMoments sums = m_sums[from];
       for (std::int32_t t = 1; t <= gap; ++t) {
@@ -425,7 +438,8 @@ void StreamingClassifier::listRuns(std::size_t count, KeyOf&& keyOf) {
   m_runBounds.push_back(static_cast<std::uint32_t>(count));
 }
 
-void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew) {
+void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& touched,
+                                            std::uint32_t firstNew) {
   // Each touched voxel's moment change, grouped by block of 16^3 voxels. A block copies the
   // occupied cells of its reach once (one row lookup per row of its box grown by h, from the row
   // index's tiles, and one read of each cell's moments); then each touched voxel of the block sums
@@ -435,7 +449,8 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   // blocks of 16^3 three times fewer rows and five times fewer cells.
   const auto blockOf = [](const VoxelKey& key) {
     // Arithmetic shifts: floor division, so negative coordinates block the same way.
-    return std::array<std::int32_t, 3>{key.i >> kBlockBits, key.j >> kBlockBits, key.k >> kBlockBits};
+    return std::array<std::int32_t, 3>{key.i >> kBlockBits, key.j >> kBlockBits,
+                                       key.k >> kBlockBits};
   };
   // Sorted by block in (k, j, i) order: the block relative to the chunk's lowest, packed above
   // the voxel in one 64-bit item, radix sorted (stable: a block's voxels keep the touched order).
@@ -462,7 +477,8 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       const auto block = blockOf(m_grid.key(touched[q]));
       const std::uint64_t relative =
           (static_cast<std::uint64_t>(block[2] - lowBlock[2]) << (bits[0] + bits[1])) |
-          (static_cast<std::uint64_t>(block[1] - lowBlock[1]) << bits[0]) | static_cast<std::uint64_t>(block[0] - lowBlock[0]);
+          (static_cast<std::uint64_t>(block[1] - lowBlock[1]) << bits[0]) |
+          static_cast<std::uint64_t>(block[0] - lowBlock[0]);
       sorted[q] = (relative << 32) | touched[q];
     }
     if (keyBits > 0) {
@@ -522,13 +538,19 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
       high[a] = std::max(high[a], block[1 + a]);
     }
   }
-  const int axis = static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0] ? 1 : 0;
+  const int axis =
+      static_cast<std::int64_t>(high[1]) - low[1] >= static_cast<std::int64_t>(high[0]) - low[0]
+          ? 1
+          : 0;
   const auto slabOf = [&](std::uint32_t b) {
-    return (blockOf(m_grid.key(voxels[m_blockBounds[b]]))[1 + axis] - static_cast<std::int64_t>(low[axis])) / blocksPerSlab;
+    return (blockOf(m_grid.key(voxels[m_blockBounds[b]]))[1 + axis] -
+            static_cast<std::int64_t>(low[axis])) /
+           blocksPerSlab;
   };
   // Blocks grouped by slab, each slab keeping the blocks' order; only occupied slabs are listed (a
   // far outlier leaves empty slabs between, which cost nothing).
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return slabOf(a) < slabOf(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return slabOf(a) < slabOf(b); });
   m_slabStart.clear();
   m_slabId.clear();
   for (std::size_t q = 0; q < blocks; ++q) {
@@ -551,12 +573,14 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
         m_slabsOfParity.push_back(static_cast<std::uint32_t>(s));
       }
     }
-    parallelChunks(m_slabsOfParity.size(), 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t c = begin; c < end; ++c) {
-        const std::size_t s = m_slabsOfParity[c];
-        updateBlocks(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s], firstNew, m_slabScratch[s]);
-      }
-    });
+    parallelChunks(
+        m_slabsOfParity.size(), 1, m_settings.threads, [&](std::size_t begin, std::size_t end) {
+          for (std::size_t c = begin; c < end; ++c) {
+            const std::size_t s = m_slabsOfParity[c];
+            updateBlocks(order.data() + m_slabStart[s], m_slabStart[s + 1] - m_slabStart[s],
+                         firstNew, m_slabScratch[s]);
+          }
+        });
     for (const std::uint32_t s : m_slabsOfParity) {
       RunScratch& scratch = m_slabScratch[s];
       m_update.dirty.insert(m_update.dirty.end(), scratch.dirty.begin(), scratch.dirty.end());
@@ -567,8 +591,8 @@ void StreamingClassifier::incrementalUpdate(const std::vector<std::uint32_t>& to
   }
 }
 
-void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew,
-                                       RunScratch& scratch) {
+void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t count,
+                                       std::uint32_t firstNew, RunScratch& scratch) {
   const int h = m_halfWidth;
   const std::vector<std::uint32_t>& voxels = m_blockVoxels;
   BlockCells& cells = scratch.block;
@@ -627,14 +651,16 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
     }
     cells.slotStart[slots] = static_cast<std::uint32_t>(n);
     scratch.reads += n;
-    if (cells.at.size() < n + detail::kBlockCubePadding) {  // the kernel reads that far past the last cell
+    if (cells.at.size() <
+        n + detail::kBlockCubePadding) {  // the kernel reads that far past the last cell
       cells.at.resize(n + detail::kBlockCubePadding);
       cells.voxel.resize(cells.at.size());
     }
     cells.moments.resize(n);
     for (std::size_t e = 0; e < n; ++e) {
       if (e + kAhead < n) {
-        const auto* ahead = reinterpret_cast<const char*>(&m_grid.fixedMoments(cells.voxel[e + kAhead]));
+        const auto* ahead =
+            reinterpret_cast<const char*>(&m_grid.fixedMoments(cells.voxel[e + kAhead]));
         __builtin_prefetch(ahead);
         __builtin_prefetch(ahead + sizeof(FixedMoments) - 1);
       }
@@ -643,7 +669,8 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
     cells.change.assign(n, FixedMoments{});
     const std::uint32_t* const voxel = cells.voxel.data();
     FixedMoments* const change = cells.change.data();
-    const detail::BlockCube cube{cells.at.data(), voxel, cells.moments.data(), change, cells.slotStart.data(), width};
+    const detail::BlockCube cube{cells.at.data(),        voxel, cells.moments.data(), change,
+                                 cells.slotStart.data(), width};
     for (std::size_t q = r0; q < r1; ++q) {
       const std::uint32_t v = voxels[q];
       const VoxelKey& key = m_grid.key(v);
@@ -652,9 +679,10 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
       const FixedMoments& delta = isNew ? m_grid.fixedMoments(v) : m_deltas[m_deltaSlot[v]];
       FixedMoments own;
       // Per layer k + dk, the slots j - h .. j + h are consecutive: one range of cells.
-      const std::size_t firstSlot =
-          static_cast<std::size_t>(key.k - h - k0) * width + static_cast<std::size_t>(key.j - h - j0);
-      detail::gatherAndSpread(cube, firstSlot, h, key.i - h, firstNew, delta, isNew ? &own : nullptr);
+      const std::size_t firstSlot = static_cast<std::size_t>(key.k - h - k0) * width +
+                                    static_cast<std::size_t>(key.j - h - j0);
+      detail::gatherAndSpread(cube, firstSlot, h, key.i - h, firstNew, delta,
+                              isNew ? &own : nullptr);
       if (isNew) {
         m_sums[v] = own;  // new voxels sum their whole cube
         // New voxels are dirty through their own block (each is in its own cube); old ones
@@ -676,8 +704,9 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
 }
 
 template <typename Centre, typename Wanted>
-void StreamingClassifier::sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre,
-                                   Wanted&& wanted, FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const {
+void StreamingClassifier::sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m,
+                                   Centre&& centre, Wanted&& wanted, FixedMoments* sums,
+                                   std::vector<FixedMoments>& cellPrefix) const {
   const int h = m_halfWidth;
   cellPrefix.resize(n + 1);
   cellPrefix[0] = FixedMoments{};
@@ -709,7 +738,8 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
   std::vector<std::uint32_t>& order = m_runOrder;
   sortRowMajor(touched, order);
   for (std::size_t r0 = 0; r0 < order.size();) {
-    const std::size_t r1 = runEnd(order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
+    const std::size_t r1 = runEnd(
+        order.size(), r0, [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
     const VoxelKey& first = m_grid.key(order[r0]);
     const std::int32_t lo = first.i - h;
     const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
@@ -728,7 +758,8 @@ void StreamingClassifier::markAround(const std::vector<std::uint32_t>& touched) 
   }
 }
 
-void StreamingClassifier::sortRowMajor(const std::vector<std::uint32_t>& voxels, std::vector<std::uint32_t>& order) const {
+void StreamingClassifier::sortRowMajor(const std::vector<std::uint32_t>& voxels,
+                                       std::vector<std::uint32_t>& order) const {
   order = voxels;
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     const VoxelKey& p = m_grid.key(a);
@@ -759,27 +790,29 @@ void StreamingClassifier::fastSums() {
   listRuns(order.size(), [&](std::size_t q) -> const VoxelKey& { return m_grid.key(order[q]); });
   std::atomic<std::uint64_t> reads{0};
   const int threads = order.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
-  parallelChunks(m_runBounds.size() - 1, 64, threads, [&](std::size_t firstRun, std::size_t lastRun) {
-    RunScratch scratch;
-    std::vector<FixedMoments>& sums = scratch.own;
-    for (std::size_t run = firstRun; run < lastRun; ++run) {
-      const std::size_t r0 = m_runBounds[run];
-      const std::size_t r1 = m_runBounds[run + 1];
-      const std::size_t m = r1 - r0;
-      sums.assign(m, FixedMoments{});
-      const VoxelKey& first = m_grid.key(order[r0]);
-      const std::int32_t lo = first.i - h;
-      const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
-      forCellsInReach(first, lo, hi, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
-        sweepRow(cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
-                 [](std::size_t) { return true; }, sums.data(), scratch.cellPrefix);
+  parallelChunks(
+      m_runBounds.size() - 1, 64, threads, [&](std::size_t firstRun, std::size_t lastRun) {
+        RunScratch scratch;
+        std::vector<FixedMoments>& sums = scratch.own;
+        for (std::size_t run = firstRun; run < lastRun; ++run) {
+          const std::size_t r0 = m_runBounds[run];
+          const std::size_t r1 = m_runBounds[run + 1];
+          const std::size_t m = r1 - r0;
+          sums.assign(m, FixedMoments{});
+          const VoxelKey& first = m_grid.key(order[r0]);
+          const std::int32_t lo = first.i - h;
+          const std::int32_t hi = m_grid.key(order[r1 - 1]).i + h;
+          forCellsInReach(first, lo, hi, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
+            sweepRow(
+                cells, n, m, [&](std::size_t q) { return m_grid.key(order[r0 + q]).i; },
+                [](std::size_t) { return true; }, sums.data(), scratch.cellPrefix);
+          });
+          for (std::size_t q = 0; q < m; ++q) {
+            m_sums[order[r0 + q]] = sums[q];
+          }
+        }
+        reads += scratch.reads;
       });
-      for (std::size_t q = 0; q < m; ++q) {
-        m_sums[order[r0 + q]] = sums[q];
-      }
-    }
-    reads += scratch.reads;
-  });
   m_update.reads += reads;
 }
 
@@ -794,37 +827,40 @@ void StreamingClassifier::updateFeatures() {
   const int threads = dirty.size() < kParallelDirtyVoxels ? 1 : m_settings.threads;
   std::atomic<std::int64_t> featureNanoseconds{0};
   std::atomic<std::int64_t> classNanoseconds{0};
-  parallelChunks(dirty.size(), kParallelDirtyVoxels / 2, threads, [&](std::size_t begin, std::size_t end) {
-    using Clock = std::chrono::steady_clock;
-    const auto nanoseconds = [](Clock::time_point from, Clock::time_point to) {
-      return std::chrono::duration_cast<std::chrono::nanoseconds>(to - from).count();
-    };
-    constexpr std::size_t kBatch = 256;
-    EigenFeature batch[kBatch];
-    std::uint8_t labels[kBatch];
-    float confidences[kBatch];
-    MixturePosterior posterior = m_posterior;  // its scratch is its own
-    std::int64_t featureTime = 0;
-    std::int64_t classTime = 0;
-    for (std::size_t first = begin; first < end; first += kBatch) {
-      const std::size_t n = std::min(kBatch, end - first);
-      const Clock::time_point t0 = Clock::now();
-      eigenFeaturesOfVoxels(m_grid, m_sums, dirty.data() + first, n, m_settings.minSupportPoints, batch);
-      const Clock::time_point t1 = Clock::now();
-      posterior.classify(batch, n, labels, confidences);
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t v = dirty[first + i];
-        m_classes.label[v] = labels[i];
-        m_classes.confidence[v] = confidences[i];
-        m_update.classified[first + i] = labels[i] != kUnknownClass ? 1 : 0;
-      }
-      featureTime += nanoseconds(t0, t1);
-      classTime += nanoseconds(t1, Clock::now());
-    }
-    featureNanoseconds += featureTime;
-    classNanoseconds += classTime;
-  });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  parallelChunks(dirty.size(), kParallelDirtyVoxels / 2, threads,
+                 [&](std::size_t begin, std::size_t end) {
+                   using Clock = std::chrono::steady_clock;
+                   const auto nanoseconds = [](Clock::time_point from, Clock::time_point to) {
+                     return std::chrono::duration_cast<std::chrono::nanoseconds>(to - from).count();
+                   };
+                   constexpr std::size_t kBatch = 256;
+                   EigenFeature batch[kBatch];
+                   std::uint8_t labels[kBatch];
+                   float confidences[kBatch];
+                   MixturePosterior posterior = m_posterior;  // its scratch is its own
+                   std::int64_t featureTime = 0;
+                   std::int64_t classTime = 0;
+                   for (std::size_t first = begin; first < end; first += kBatch) {
+                     const std::size_t n = std::min(kBatch, end - first);
+                     const Clock::time_point t0 = Clock::now();
+                     eigenFeaturesOfVoxels(m_grid, m_sums, dirty.data() + first, n,
+                                           m_settings.minSupportPoints, batch);
+                     const Clock::time_point t1 = Clock::now();
+                     posterior.classify(batch, n, labels, confidences);
+                     for (std::size_t i = 0; i < n; ++i) {
+                       const std::uint32_t v = dirty[first + i];
+                       m_classes.label[v] = labels[i];
+                       m_classes.confidence[v] = confidences[i];
+                       m_update.classified[first + i] = labels[i] != kUnknownClass ? 1 : 0;
+                     }
+                     featureTime += nanoseconds(t0, t1);
+                     classTime += nanoseconds(t1, Clock::now());
+                   }
+                   featureNanoseconds += featureTime;
+                   classNanoseconds += classTime;
+                 });
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto both = static_cast<double>(featureNanoseconds + classNanoseconds);
   const double featureShare = both > 0.0 ? static_cast<double>(featureNanoseconds) / both : 0.5;
   m_update.seconds.features = wall * featureShare;

@@ -1,7 +1,7 @@
 #pragma once
-// Lalonde et al.'s dynamic setting (algorithms.md §6): points arrive in chunks with no bounds known in
-// advance; each chunk is inserted into the voxel grid and only the voxels whose support cube holds
-// a changed voxel get new support sums, features and classes.
+// Lalonde et al.'s dynamic setting (algorithms.md §6): points arrive in chunks with no bounds known
+// in advance; each chunk is inserted into the voxel grid and only the voxels whose support cube
+// holds a changed voxel get new support sums, features and classes.
 
 #include <cstdint>
 #include <string_view>
@@ -48,7 +48,7 @@ struct ChunkUpdate {
   std::size_t dirtyVoxels = 0;    ///< voxels whose features were recomputed
   std::uint64_t reads = 0;        ///< row lookups plus occupied cells visited
   std::size_t reused = 0;         ///< scans: dirty voxels whose sums came from a computed neighbour
-  std::size_t slabs = 0;          ///< incremental: slabs of layers updated in parallel (0: one pass)
+  std::size_t slabs = 0;  ///< incremental: slabs of layers updated in parallel (0: one pass)
   ChunkPhases seconds;
   /// Dirty voxels, and for each whether it now has a class (support >= min points).
   std::vector<std::uint32_t> dirty;
@@ -58,7 +58,8 @@ struct ChunkUpdate {
 class StreamingClassifier {
  public:
   /// `model` must outlive the classifier. Throws ParameterError for bad settings.
-  StreamingClassifier(const AnalysisSettings& settings, SupportMethod method, const MixtureModel& model);
+  StreamingClassifier(const AnalysisSettings& settings, SupportMethod method,
+                      const MixtureModel& model);
 
   /// Empties the engine for a new stream with the same settings, keeping the memory of every
   /// buffer (a replay, or the next probe of a rate search, touches no fresh pages).
@@ -91,12 +92,12 @@ class StreamingClassifier {
   };
   /// insertChunk's follower for the points [fromPoint, toPoint) and voxels [fromVoxel, toVoxel)
   /// the grid has assigned: row index, per-voxel arrays, touched voxels, then their moments.
-  void followInsert(const float* x, const float* y, const float* z, std::size_t chunkFirstPoint, std::size_t fromPoint,
-                    std::size_t toPoint, std::size_t fromVoxel, std::size_t toVoxel, std::uint32_t firstNew,
-                    const InsertView& view);
+  void followInsert(const float* x, const float* y, const float* z, std::size_t chunkFirstPoint,
+                    std::size_t fromPoint, std::size_t toPoint, std::size_t fromVoxel,
+                    std::size_t toVoxel, std::uint32_t firstNew, const InsertView& view);
   /// m_update emptied for the next chunk, its lists keeping their memory.
   void clearUpdate();
-    /// Marks voxel v for this chunk; false when it already was.
+  /// Marks voxel v for this chunk; false when it already was.
   bool mark(std::uint32_t v);
   /// Asks the prefaulter for the pages the next chunks will grow the arrays into.
   void prefaultAhead(std::size_t newVoxels, std::size_t newPoints);
@@ -110,8 +111,8 @@ class StreamingClassifier {
     std::vector<std::uint32_t> slotStart;  ///< cells of slot s: [slotStart[s], slotStart[s + 1])
     std::vector<std::int32_t> at;          ///< x of each cell
     std::vector<std::uint32_t> voxel;
-    std::vector<FixedMoments> moments;     ///< the cell's own moments (read once from the grid)
-    std::vector<FixedMoments> change;      ///< what the block's touched voxels add to its sums
+    std::vector<FixedMoments> moments;  ///< the cell's own moments (read once from the grid)
+    std::vector<FixedMoments> change;   ///< what the block's touched voxels add to its sums
   };
   /// What one worker needs to process runs or blocks of voxels: the row window, prefix sums,
   /// the voxels it marked dirty and its reads.
@@ -126,8 +127,8 @@ class StreamingClassifier {
   /// onCells(cells, n) for the occupied cells within [lo, hi] (along x) of each of the (2h+1)^2 x
   /// rows around `centre` that has any; counts each row and cell as a read.
   template <typename OnCells>
-  void forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi, RunScratch& scratch,
-                       OnCells&& onCells) const;
+  void forCellsInReach(const VoxelKey& centre, std::int32_t lo, std::int32_t hi,
+                       RunScratch& scratch, OnCells&& onCells) const;
   /// Every occupied cell of the cube around `centre` (rows along x through the row index).
   template <typename OnVoxel>
   void visitCube(const VoxelKey& centre, RunScratch& scratch, OnVoxel&& onVoxel) const;
@@ -136,12 +137,14 @@ class StreamingClassifier {
   void incrementalUpdate(const std::vector<std::uint32_t>& touched, std::uint32_t firstNew);
   /// The incremental update of the blocks numbered in `blocks` (block b's touched voxels are
   /// m_blockVoxels[m_blockBounds[b]] up to m_blockBounds[b + 1]).
-  void updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew, RunScratch& scratch);
+  void updateBlocks(const std::uint32_t* blocks, std::size_t count, std::uint32_t firstNew,
+                    RunScratch& scratch);
   /// Marks dirty every occupied voxel within the cube of a touched one (all methods but
   /// Incremental, which marks while it updates).
   void markAround(const std::vector<std::uint32_t>& touched);
   /// `voxels` in (k, j, i) order: runs along x rows.
-  void sortRowMajor(const std::vector<std::uint32_t>& voxels, std::vector<std::uint32_t>& order) const;
+  void sortRowMajor(const std::vector<std::uint32_t>& voxels,
+                    std::vector<std::uint32_t>& order) const;
   /// One past the run of keys keyOf(r0), keyOf(r0 + 1), ... (sorted, fewer than count): one x
   /// row, gaps of at most 2h + 1.
   template <typename KeyOf>
@@ -155,8 +158,8 @@ class StreamingClassifier {
   /// lie within h of centre(q), for the q in [0, m) with wanted(q); centres ascend with q. One
   /// pass: prefix sums over the cells and a window that only moves forward.
   template <typename Centre, typename Wanted>
-  void sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre, Wanted&& wanted,
-                FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const;
+  void sweepRow(const RowIndex::Entry* begin, std::size_t n, std::size_t m, Centre&& centre,
+                Wanted&& wanted, FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) const;
 
   AnalysisSettings m_settings;
   SupportMethod m_method;
@@ -180,9 +183,10 @@ class StreamingClassifier {
   /// Keeps the pages of the growing per-voxel and per-point arrays populated ahead of the stream.
   /// Declared after every buffer it populates, so that its thread stops before they are freed.
   PagePrefaulter m_prefaulter;
-  // Incremental method: the chunk's touched voxels grouped by block of 16^3 voxels, and per slab of block layers its blocks and scratch (big
-  // chunks run in parallel). The fast method's runs of dirty voxels along x: m_runBounds.
-  std::vector<std::uint32_t> m_blockVoxels;   ///< the touched voxels, block by block
+  // Incremental method: the chunk's touched voxels grouped by block of 16^3 voxels, and per slab of
+  // block layers its blocks and scratch (big chunks run in parallel). The fast method's runs of
+  // dirty voxels along x: m_runBounds.
+  std::vector<std::uint32_t> m_blockVoxels;  ///< the touched voxels, block by block
   std::vector<std::uint32_t> m_blockBounds;
   std::vector<std::uint64_t> m_blockSortItems;  ///< (block relative to the chunk's lowest, voxel)
   std::vector<std::uint64_t> m_blockSortScratch;

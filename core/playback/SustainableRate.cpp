@@ -32,10 +32,11 @@ bool latencyBounded(const RateProbe& probe) {
   return probe.t90Late <= 1.5 * probe.t90Early + 0.010 && 8 * probe.largestChunk <= probe.points;
 }
 
-SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
-                                      int refinements) {
+SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play,
+                                      double lowest, int refinements) {
   if (!(lowest > 0.0) || !std::isfinite(lowest) || refinements < 0) {
-    throw ParameterError("sustainable rate: the lowest rate must be positive and the refinements >= 0");
+    throw ParameterError(
+        "sustainable rate: the lowest rate must be positive and the refinements >= 0");
   }
   SustainableRate result;
   const auto bounded = [&](double rate) {
@@ -63,8 +64,9 @@ SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)
   return result;
 }
 
-SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                                    double lowest, int refinements, ProbeEngine engine, TaskContext& task) {
+SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options,
+                                    const MixtureModel& model, double lowest, int refinements,
+                                    ProbeEngine engine, TaskContext& task) {
   if (cloud.size() < 2) {
     throw ParameterError("sustainable rate: the cloud needs at least two points");
   }
@@ -91,7 +93,8 @@ SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptio
         if (first.bounded) {
           return first;
         }
-        // This machine stalls now and then; a rate counts as too fast only if it falls behind twice.
+        // This machine stalls now and then; a rate counts as too fast only if it falls behind
+        // twice.
         const RateProbe again = play(rate);
         return again.bounded || again.t90Late < first.t90Late ? again : first;
       },

@@ -24,7 +24,7 @@ struct RateProbe {
 };
 
 struct SustainableRate {
-  double rate = 0.0;  ///< the highest bounded rate probed (0: even the lowest was not)
+  double rate = 0.0;              ///< the highest bounded rate probed (0: even the lowest was not)
   std::vector<RateProbe> probes;  ///< in the order played
 };
 
@@ -36,8 +36,8 @@ bool latencyBounded(const RateProbe& probe);
 
 /// The search: `play(rate)` from `lowest` up, doubling while bounded (at most 24 times), then
 /// `refinements` bisection steps (geometric means) between the last bounded and the first not.
-SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play, double lowest,
-                                      int refinements);
+SustainableRate searchSustainableRate(const std::function<RateProbe(double rate)>& play,
+                                      double lowest, int refinements);
 
 /// Where the search's probes get their engine.
 enum class ProbeEngine {
@@ -53,8 +53,9 @@ enum class ProbeEngine {
 /// a rate that falls behind is played once more and counts as bounded if the second run is (one
 /// stall of a noisy machine would otherwise end the search low). Cancellable, progress
 /// "sustainable rate".
-SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options, const MixtureModel& model,
-                                    double lowest = 100000.0, int refinements = 5,
-                                    ProbeEngine engine = ProbeEngine::Warm, TaskContext& task = TaskContext::none());
+SustainableRate findSustainableRate(const PointCloud& cloud, const PlaybackOptions& options,
+                                    const MixtureModel& model, double lowest = 100000.0,
+                                    int refinements = 5, ProbeEngine engine = ProbeEngine::Warm,
+                                    TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -36,8 +36,8 @@ std::string supportTimingCsv(const std::vector<SupportTiming>& timings) {
     const std::string name(methodName(t.method));
     appendLine(csv, "%s,%g,%d,%llu,%.6f,%.4f,%.2f,%.4f\n", name.c_str(), t.radius, t.stats.k,
                static_cast<unsigned long long>(t.stats.voxels), t.seconds,
-               t.stats.voxels ? 1e6 * t.seconds / static_cast<double>(t.stats.voxels) : 0.0, t.stats.readsPerVoxel(),
-               t.stats.reuseFraction());
+               t.stats.voxels ? 1e6 * t.seconds / static_cast<double>(t.stats.voxels) : 0.0,
+               t.stats.readsPerVoxel(), t.stats.reuseFraction());
   }
   return csv;
 }
@@ -64,8 +64,8 @@ std::string gapHistogramCsv(const std::vector<SupportTiming>& timings) {
 std::string rocCsv(const OccupancyEvaluation& report) {
   return curveCsv(report, "model,cell,threshold,tpr,fpr\n",
                   [](std::string& out, const char* model, double cell, const ThresholdPoint& p) {
-                    appendLine(out, "%s,%g,%g,%.6f,%.6f\n", model, cell, p.threshold, p.truePositiveRate,
-                               p.falsePositiveRate);
+                    appendLine(out, "%s,%g,%g,%.6f,%.6f\n", model, cell, p.threshold,
+                               p.truePositiveRate, p.falsePositiveRate);
                   });
 }
 
@@ -88,8 +88,8 @@ std::string voxelTimesCsv(const std::vector<VoxelTimes>& times) {
   for (std::size_t v = 0; v < times.size(); ++v) {
     const VoxelTimes& t = times[v];
     if (t.firstClassified >= 0.0) {
-      appendLine(csv, "%zu,%.6f,%.6f,%.6f,%.3f\n", v, t.created, t.firstClassified, t.lastClassified,
-                 1000.0 * (t.firstClassified - t.created));
+      appendLine(csv, "%zu,%.6f,%.6f,%.6f,%.3f\n", v, t.created, t.firstClassified,
+                 t.lastClassified, 1000.0 * (t.firstClassified - t.created));
     } else {
       appendLine(csv, "%zu,%.6f,,,\n", v, t.created);
     }
@@ -103,8 +103,8 @@ std::string scaleTraceCsv(const std::vector<std::uint32_t>& points,
   for (std::size_t t = 0; t < points.size() && t < traces.size(); ++t) {
     int iteration = 0;
     for (const ScaleIteration& step : traces[t]) {
-      appendLine(csv, "%u,%d,%d,%.6g,%.6g,%.6g,%d\n", points[t], ++iteration, step.k, step.curvature, step.density,
-                 step.optimalRadius, step.targetK);
+      appendLine(csv, "%u,%d,%d,%.6g,%.6g,%.6g,%d\n", points[t], ++iteration, step.k,
+                 step.curvature, step.density, step.optimalRadius, step.targetK);
     }
   }
   return csv;

@@ -12,7 +12,8 @@ double noiseTerm(double density, const MitraConstants& c) {
 }
 }  // namespace
 
-double mitraErrorBound(double radius, double curvature, double density, const MitraConstants& constants) {
+double mitraErrorBound(double radius, double curvature, double density,
+                       const MitraConstants& constants) {
   return curvature * radius + noiseTerm(density, constants) / (2.0 * radius * radius);
 }
 

@@ -19,7 +19,8 @@ struct MitraConstants {
 
 /// The error bound B(r) = kappa r + (c1 sigma_n / sqrt(eps rho) + c2 sigma_n^2) / (2 r^2) for
 /// curvature kappa (1/m) and surface density rho (points/m^2).
-double mitraErrorBound(double radius, double curvature, double density, const MitraConstants& constants);
+double mitraErrorBound(double radius, double curvature, double density,
+                       const MitraConstants& constants);
 
 /// r* = [(c1 sigma_n / sqrt(eps rho) + c2 sigma_n^2) / kappa]^(1/3), the minimiser of the bound.
 /// Returns 0 when sigma_n = 0 (no noise: the smallest neighbourhood is best) and +infinity when

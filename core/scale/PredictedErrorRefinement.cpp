@@ -56,9 +56,9 @@ struct QuadricSums {
   /// the fit is singular.
   bool fit(Eigen::Matrix<double, kQuadricTerms, 1>& coefficients, double& residualVariance) const {
     Eigen::Matrix<double, kQuadricTerms, kQuadricTerms> normal;
-    normal << n, u, v, uu, uv, vv,  //
-        u, uu, uv, uuu, uuv, uvv,   //
-        v, uv, vv, uuv, uvv, vvv,   //
+    normal << n, u, v, uu, uv, vv,       //
+        u, uu, uv, uuu, uuv, uvv,        //
+        v, uv, vv, uuv, uvv, vvv,        //
         uu, uuu, uuv, uuuu, uuuv, uuvv,  //
         uv, uuv, uvv, uuuv, uuvv, uvvv,  //
         vv, uvv, vvv, uuvv, uvvv, vvvv;
@@ -78,7 +78,8 @@ struct QuadricSums {
 /// Whether the quadric's curved part explains more than noise: under a flat surface the drop from
 /// the plane's residual to the quadric's, over sigma^2, is chi-square with 3 degrees of freedom;
 /// 11.34 is its 99th percentile.
-bool curvatureIsSignificant(const QuadricSums& s, const Eigen::Matrix<double, kQuadricTerms, 1>& quadric,
+bool curvatureIsSignificant(const QuadricSums& s,
+                            const Eigen::Matrix<double, kQuadricTerms, 1>& quadric,
                             double noiseVariance) {
   Eigen::Matrix3d normal;
   normal << s.n, s.u, s.v, s.u, s.uu, s.uv, s.v, s.uv, s.vv;
@@ -97,8 +98,9 @@ bool fitsWithinNoise(double residualVariance, double noiseVariance, double dof) 
 }
 }  // namespace
 
-int PredictedErrorRefinement::refine(const std::vector<Eigen::Vector3f>& offsets, int kStart, int kLow, int kTop,
-                                     const RefinementFrame& frame, double sensorNoise) {
+int PredictedErrorRefinement::refine(const std::vector<Eigen::Vector3f>& offsets, int kStart,
+                                     int kLow, int kTop, const RefinementFrame& frame,
+                                     double sensorNoise) {
   kTop = std::min<int>(kTop, static_cast<int>(offsets.size()));
   kLow = std::max(kLow, 3);
   if (!(sensorNoise > 0.0) || kStart < kFewestForQuadric || kTop < kStart || kLow > kStart) {

@@ -1,5 +1,6 @@
 #pragma once
-// Refines a scale by the PCA normal's predicted error at every k (LidarScope's, beside Mitra et al.).
+// Refines a scale by the PCA normal's predicted error at every k (LidarScope's, beside Mitra et
+// al.).
 //
 // Mitra's bound charges a neighbourhood of radius r a curvature bias of kappa r: the worst case,
 // a one-sided neighbourhood. A plane fitted to a curved surface tilts by the curvature times the

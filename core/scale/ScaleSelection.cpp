@@ -48,7 +48,8 @@ double curvatureOf(SortedNeighbourhood& nb, std::size_t k, const EigenFeature& f
   }
   const double noise = p.mitra.sensorNoise * p.mitra.sensorNoise;
   const double dof = std::max(1.0, static_cast<double>(k) - 1.0);
-  const double excess = static_cast<double>(fit.lambda[2]) - noise * (1.0 + 2.0 * std::sqrt(2.0 / dof));
+  const double excess =
+      static_cast<double>(fit.lambda[2]) - noise * (1.0 + 2.0 * std::sqrt(2.0 / dof));
   const double spread = nb.squaredDistanceVariance(k);
   return excess > 0.0 && spread > 0.0 ? 2.0 * std::sqrt(excess / spread) : 0.0;
 }
@@ -68,8 +69,10 @@ struct Selector {
   PredictedErrorRefinement refinement;
 
   /// Mitra et al. as Lalonde et al. iterate it, trace optional.
-  void mitra(std::uint32_t position, PointScale& scale, EigenFeature& feature, std::vector<ScaleIteration>* trace) {
-    const int kHigh = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.kMax), index.size()));
+  void mitra(std::uint32_t position, PointScale& scale, EigenFeature& feature,
+             std::vector<ScaleIteration>* trace) {
+    const int kHigh =
+        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.kMax), index.size()));
     if (kHigh < kMinimumNeighbours) {
       return;
     }
@@ -77,7 +80,8 @@ struct Selector {
     // Up to 320 neighbours one k-nearest gather is cheapest (block-shared, NearestBlocks: k_max 250
     // on 1M dense points 15 s -> 4.4 s); beyond, start small and let smooth regions grow the list
     // by radius queries only when the iteration asks.
-    nb.gatherNearest(index, position, static_cast<std::size_t>(kHigh <= 320 ? kHigh : std::max(2 * p.k0, kLow)));
+    nb.gatherNearest(index, position,
+                     static_cast<std::size_t>(kHigh <= 320 ? kHigh : std::max(2 * p.k0, kLow)));
     double k = std::clamp(p.k0, kLow, static_cast<int>(nb.size()));
     int used = static_cast<int>(std::lround(k));
     int iteration = 0;
@@ -123,11 +127,13 @@ struct Selector {
     // Flat within the noise at the iteration's k (its curvature reads 0, so it went to the largest
     // k there is): no quadric tilts the plane, nothing to refine.
     if (p.refineByPredictedError && feature.valid && curvature > 0.0) {
-      nb.extendTo(index, position, std::numeric_limits<double>::infinity(), static_cast<std::size_t>(kHigh));
+      nb.extendTo(index, position, std::numeric_limits<double>::infinity(),
+                  static_cast<std::size_t>(kHigh));
       const Eigen::Vector3d normal = feature.e2.cast<double>();
       const Eigen::Vector3d tangent = feature.e0.cast<double>();
       const RefinementFrame frame{tangent, normal.cross(tangent), normal};
-      const int refined = refinement.refine(nb.offsets(), used, kLow, kHigh, frame, p.mitra.sensorNoise);
+      const int refined =
+          refinement.refine(nb.offsets(), used, kLow, kHigh, frame, p.mitra.sensorNoise);
       if (refined != used) {
         used = refined;
         feature = featureAt(nb, static_cast<std::size_t>(used));
@@ -148,7 +154,8 @@ struct Selector {
     const auto available = static_cast<int>(nb.size());
     int best = 0;
     double bestEntropy = std::numeric_limits<double>::infinity();
-    for (int k = std::max(p.kMin, kMinimumNeighbours); k <= std::min(p.kMax, available); k += p.kStep) {
+    for (int k = std::max(p.kMin, kMinimumNeighbours); k <= std::min(p.kMax, available);
+         k += p.kStep) {
       const Eigen::Vector3d l = eigenvaluesDescending(nb.covariance(static_cast<std::size_t>(k)));
       const double sum = l.sum();
       if (!(sum > 0.0)) {
@@ -201,7 +208,8 @@ struct Selector {
     scale.density = static_cast<float>(m.n / (M_PI * p.radii[best] * p.radii[best]));
   }
 
-  void select(std::uint32_t position, PointScale& scale, EigenFeature& feature, std::vector<ScaleIteration>* trace) {
+  void select(std::uint32_t position, PointScale& scale, EigenFeature& feature,
+              std::vector<ScaleIteration>* trace) {
     scale = PointScale{};
     feature = EigenFeature{};
     int k = 0;
@@ -244,11 +252,16 @@ void orientNormal(EigenFeature& f, const Eigen::Vector3f& point, const Eigen::Ve
 
 std::string_view scaleMethodName(ScaleMethod method) noexcept {
   switch (method) {
-    case ScaleMethod::Mitra: return "mitra";
-    case ScaleMethod::Eigenentropy: return "eigenentropy";
-    case ScaleMethod::Dimensionality: return "dimensionality";
-    case ScaleMethod::FixedRadius: return "fixed-radius";
-    case ScaleMethod::FixedCount: return "fixed-count";
+    case ScaleMethod::Mitra:
+      return "mitra";
+    case ScaleMethod::Eigenentropy:
+      return "eigenentropy";
+    case ScaleMethod::Dimensionality:
+      return "dimensionality";
+    case ScaleMethod::FixedRadius:
+      return "fixed-radius";
+    case ScaleMethod::FixedCount:
+      return "fixed-count";
   }
   return "?";
 }
@@ -275,12 +288,16 @@ CurvatureEstimate parseCurvatureEstimate(std::string_view name) {
   if (name == "normal-variance") {
     return CurvatureEstimate::NormalVariance;
   }
-  throw ParameterError("unknown curvature estimate '" + std::string(name) + "' (gumhold, normal-variance)");
+  throw ParameterError("unknown curvature estimate '" + std::string(name) +
+                       "' (gumhold, normal-variance)");
 }
 
 void ScaleParameters::validate() const {
-  const auto fail = [](const std::string& what) { throw ParameterError("scale selection: " + what); };
-  if (!(mitra.sensorNoise >= 0.0) || !std::isfinite(mitra.sensorNoise)) fail("sensor noise must be >= 0 m");
+  const auto fail = [](const std::string& what) {
+    throw ParameterError("scale selection: " + what);
+  };
+  if (!(mitra.sensorNoise >= 0.0) || !std::isfinite(mitra.sensorNoise))
+    fail("sensor noise must be >= 0 m");
   if (!(mitra.epsilon > 0.0 && mitra.epsilon < 1.0)) fail("eps must be in (0, 1)");
   if (!(mitra.c1 >= 0.0) || !(mitra.c2 >= 0.0)) fail("c1 and c2 must be >= 0");
   if (!(dampening > 0.0 && dampening <= 1.0)) fail("dampening gamma must be in (0, 1]");
@@ -297,8 +314,8 @@ void ScaleParameters::validate() const {
 
 namespace {
 // Every point's selection against `index` (of `cloud`).
-ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const ScaleParameters& parameters,
-                       TaskContext& task) {
+ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud,
+                       const ScaleParameters& parameters, TaskContext& task) {
   ScaleResult result;
   const std::size_t count = cloud.size();
   result.scales.resize(count);
@@ -310,8 +327,8 @@ ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const S
   std::vector<std::pair<std::uint32_t, std::size_t>> traced;  // point -> trace slot, sorted
   for (std::size_t t = 0; t < parameters.tracePoints.size(); ++t) {
     if (parameters.tracePoints[t] >= count) {
-      throw ParameterError("trace point " + std::to_string(parameters.tracePoints[t]) + " is beyond the cloud's " +
-                           std::to_string(count) + " points");
+      throw ParameterError("trace point " + std::to_string(parameters.tracePoints[t]) +
+                           " is beyond the cloud's " + std::to_string(count) + " points");
     }
     traced.emplace_back(parameters.tracePoints[t], t);
   }
@@ -328,7 +345,8 @@ ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const S
     for (std::size_t s = begin; s < end; ++s) {
       const auto position = static_cast<std::uint32_t>(s);
       const std::uint32_t point = index.originalIndex(position);
-      const auto slot = std::lower_bound(traced.begin(), traced.end(), std::make_pair(point, std::size_t{0}));
+      const auto slot =
+          std::lower_bound(traced.begin(), traced.end(), std::make_pair(point, std::size_t{0}));
       std::vector<ScaleIteration>* trace =
           slot != traced.end() && slot->first == point ? &result.traces[slot->second] : nullptr;
       selector.select(position, result.scales[point], result.features[point], trace);
@@ -349,7 +367,8 @@ ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud, const S
 }
 }  // namespace
 
-ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters, TaskContext& task) {
+ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters,
+                         TaskContext& task) {
   parameters.validate();
   task.reportProgress(0.0, "scales");
   if (cloud.size() == 0) {
@@ -408,8 +427,10 @@ void attachScaleFields(PointCloud& cloud, const ScaleResult& result) {
   }
   float* radius = replaceOrAddField(cloud, "scale_radius", ScalarType::Float32).data<float>();
   auto* k = replaceOrAddField(cloud, "scale_k", ScalarType::UInt16).data<std::uint16_t>();
-  auto* iterations = replaceOrAddField(cloud, "scale_iterations", ScalarType::UInt8).data<std::uint8_t>();
-  auto* converged = replaceOrAddField(cloud, "scale_converged", ScalarType::UInt8).data<std::uint8_t>();
+  auto* iterations =
+      replaceOrAddField(cloud, "scale_iterations", ScalarType::UInt8).data<std::uint8_t>();
+  auto* converged =
+      replaceOrAddField(cloud, "scale_converged", ScalarType::UInt8).data<std::uint8_t>();
   float* curvature = replaceOrAddField(cloud, "curvature", ScalarType::Float32).data<float>();
   float* density = replaceOrAddField(cloud, "density", ScalarType::Float32).data<float>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {

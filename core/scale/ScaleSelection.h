@@ -49,9 +49,10 @@ struct ScaleParameters {
   MitraConstants mitra;
   CurvatureEstimate curvature = CurvatureEstimate::NormalVariance;
   double dampening = 0.5;
-  /// Halve gamma for a point each time its step reverses direction (LidarScope's addition, not Lalonde et al.'s): with a
-  /// fixed gamma the iteration can cycle for ever between a k whose curvature reads as noise (go
-  /// large) and one where it does not (go small); halving makes the steps shrink geometrically.
+  /// Halve gamma for a point each time its step reverses direction (LidarScope's addition, not
+  /// Lalonde et al.'s): with a fixed gamma the iteration can cycle for ever between a k whose
+  /// curvature reads as noise (go large) and one where it does not (go small); halving makes the
+  /// steps shrink geometrically.
   bool adaptiveDampening = true;
   /// After the iteration, move k to the one whose PCA normal has the least predicted error under a
   /// local quadric fit (LidarScope's; PredictedErrorRefinement.h): Mitra's bound charges every
@@ -121,7 +122,7 @@ class ScaleProbe {
  public:
   struct Result {
     PointScale scale;
-    EigenFeature feature;  ///< e2 oriented as selectScales orients it
+    EigenFeature feature;               ///< e2 oriented as selectScales orients it
     std::vector<ScaleIteration> trace;  ///< Mitra only
   };
   /// Builds the index (O(n log n)); `cloud` must outlive the probe. Throws ParameterError.

@@ -6,12 +6,14 @@
 
 namespace lidarscope::core {
 
-void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t position, std::size_t maxCount) {
+void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t position,
+                                        std::size_t maxCount) {
   const Eigen::Vector3f query = index.sortedPoint(position);
   // The previous query's k-th distance guesses this one's (the points come in Morton order, so it
   // was near): the block gather answers with it when it can guarantee the answer.
   if (m_index == &index && maxCount > 0 && m_squared.size() >= maxCount &&
-      m_blocks.nearest(index, position, maxCount, std::sqrt(m_squared[maxCount - 1]), m_position, m_squared)) {
+      m_blocks.nearest(index, position, maxCount, std::sqrt(m_squared[maxCount - 1]), m_position,
+                       m_squared)) {
     prepare(index, query);
     m_completeRadius = distance(size());
     return;
@@ -33,17 +35,20 @@ void SortedNeighbourhood::gatherNearest(const PointIndex& index, std::uint32_t p
     // sorted by (distance, position), so that both paths give one list and a single point's probe
     // equals the whole selection.
     // (Padded a little: the k found lie strictly inside, whatever the rounding of the root.)
-    index.radiusSortedByDistance(query, std::sqrt(m_squared.back()) * (1.0F + 1e-5F), m_position, m_squared);
+    index.radiusSortedByDistance(query, std::sqrt(m_squared.back()) * (1.0F + 1e-5F), m_position,
+                                 m_squared);
     m_position.resize(maxCount);
     m_squared.resize(maxCount);
   }
   prepare(index, query);
-  // Everything nearer than the farthest returned is in the list (all of the cloud if it is smaller).
+  // Everything nearer than the farthest returned is in the list (all of the cloud if it is
+  // smaller).
   m_completeRadius = m_position.size() < maxCount ? std::numeric_limits<double>::infinity()
                                                   : (m_squared.empty() ? 0.0 : distance(size()));
 }
 
-void SortedNeighbourhood::gatherWithin(const PointIndex& index, std::uint32_t position, float radius) {
+void SortedNeighbourhood::gatherWithin(const PointIndex& index, std::uint32_t position,
+                                       float radius) {
   const Eigen::Vector3f query = index.sortedPoint(position);
   index.radiusSortedByDistance(query, radius, m_position, m_squared);
   prepare(index, query);
@@ -59,7 +64,8 @@ void SortedNeighbourhood::extendTo(const PointIndex& index, std::uint32_t positi
   // Radius for maxCount at the density seen so far, 20 % over; grown until enough.
   double guess = radius;
   if (!m_squared.empty() && m_squared.back() > 0.0F) {
-    guess = distance(size()) * std::sqrt(static_cast<double>(maxCount) / static_cast<double>(size())) * 1.2;
+    guess = distance(size()) *
+            std::sqrt(static_cast<double>(maxCount) / static_cast<double>(size())) * 1.2;
   }
   double r = std::min(radius, guess);
   for (int attempt = 0; attempt < 64; ++attempt) {
@@ -80,11 +86,14 @@ void SortedNeighbourhood::prepare(const PointIndex& index, const Eigen::Vector3f
   m_cursor = RunningSums{};
 }
 
-double SortedNeighbourhood::distance(std::size_t k) const { return std::sqrt(static_cast<double>(m_squared[k - 1])); }
+double SortedNeighbourhood::distance(std::size_t k) const {
+  return std::sqrt(static_cast<double>(m_squared[k - 1]));
+}
 
 std::size_t SortedNeighbourhood::countWithin(double radius) const {
   const auto squared = static_cast<float>(radius * radius);
-  return static_cast<std::size_t>(std::upper_bound(m_squared.begin(), m_squared.end(), squared) - m_squared.begin());
+  return static_cast<std::size_t>(std::upper_bound(m_squared.begin(), m_squared.end(), squared) -
+                                  m_squared.begin());
 }
 
 const SortedNeighbourhood::RunningSums& SortedNeighbourhood::advanceTo(std::size_t k) {

@@ -25,7 +25,8 @@ class SortedNeighbourhood {
   /// Makes sure the list holds every neighbour within `radius` or at least the `maxCount` nearest,
   /// whichever is fewer, by radius queries that start from a density guess (no-op when it does).
   /// Cheaper than a k-nearest query for large k: nanoflann's k-list insertion is O(k) per point.
-  void extendTo(const PointIndex& index, std::uint32_t position, double radius, std::size_t maxCount);
+  void extendTo(const PointIndex& index, std::uint32_t position, double radius,
+                std::size_t maxCount);
   /// The list holds every neighbour closer than this (countWithin is exact up to it).
   double completeRadius() const noexcept { return m_completeRadius; }
 
@@ -48,7 +49,9 @@ class SortedNeighbourhood {
   /// Mean of the k nearest, relative to the query point.
   Eigen::Vector3d mean(std::size_t k) { return moments(k).mean(); }
   /// Mean squared distance of the k nearest to the query point.
-  double meanSquaredDistance(std::size_t k) { return advanceTo(k).squared / static_cast<double>(k); }
+  double meanSquaredDistance(std::size_t k) {
+    return advanceTo(k).squared / static_cast<double>(k);
+  }
   /// Variance of the squared distances of the k nearest (the spread of rho^2 in curvature fits).
   double squaredDistanceVariance(std::size_t k);
   /// Surface density of the k nearest: k / (pi r_k^2), points per m^2.
@@ -68,7 +71,7 @@ class SortedNeighbourhood {
   Eigen::Vector3d m_query = Eigen::Vector3d::Zero();
   double m_completeRadius = 0.0;
   std::vector<std::uint32_t> m_position;
-  std::vector<float> m_squared;  // squared distances, ascending
+  std::vector<float> m_squared;         // squared distances, ascending
   const PointIndex* m_index = nullptr;  // of the last gather (its distances bound the next query)
   std::vector<Eigen::Vector3f> m_offset;
   RunningSums m_cursor;

@@ -17,8 +17,9 @@ void AnalysisSettings::validate() const {
     throw ParameterError("a spherical support is available with the direct method only");
   }
   if (minSupportPoints < 3) {
-    throw ParameterError("minimum support points must be at least 3 (a covariance needs them), got " +
-                         std::to_string(minSupportPoints));
+    throw ParameterError(
+        "minimum support points must be at least 3 (a covariance needs them), got " +
+        std::to_string(minSupportPoints));
   }
   if (threads < 0) {
     throw ParameterError("threads must be 0 (all cores) or more");

@@ -76,7 +76,8 @@ std::vector<BandRange> layerBands(const std::vector<SweepRow>& rows, std::size_t
     const std::size_t firstLayer = layer;
     const std::size_t goal = voxels * (b + 1) / bands;
     layer += minLayers;
-    while (layer < layers.size() && (b + 1 == bands || voxelsBefore(layers[layer].firstRow) < goal)) {
+    while (layer < layers.size() &&
+           (b + 1 == bands || voxelsBefore(layers[layer].firstRow) < goal)) {
       ++layer;
     }
     layer = std::min(layer, layers.size());
@@ -104,8 +105,14 @@ class BandSweep {
  public:
   /// done counts the voxels whose sums are written, over all bands (for progress).
   BandSweep(const VoxelGrid& grid, const std::vector<std::uint32_t>& order,
-            const std::vector<SweepRow>& rows, int h, SweepBand& work, std::atomic<std::size_t>& done)
-      : m_grid(grid), m_order(order), m_rows(rows), m_h(h), m_width(2 * h + 1), m_work(work),
+            const std::vector<SweepRow>& rows, int h, SweepBand& work,
+            std::atomic<std::size_t>& done)
+      : m_grid(grid),
+        m_order(order),
+        m_rows(rows),
+        m_h(h),
+        m_width(2 * h + 1),
+        m_work(work),
         m_done(done) {}
 
   /// Writes the sums of the band's target voxels into sums; returns the reads.
@@ -134,7 +141,8 @@ class BandSweep {
       const SweepRow& row = m_rows[r];
       const std::uint32_t low = row.j - h;
       const std::uint32_t high = row.j + h;
-      if (m_intervals.empty() || m_intervals.back().k != row.k || low > m_intervals.back().jLast + 1) {
+      if (m_intervals.empty() || m_intervals.back().k != row.k ||
+          low > m_intervals.back().jLast + 1) {
         m_intervals.push_back({row.k, low, high, next});
       } else {
         m_intervals.back().jLast = high;  // rows come in j order: the interval grows at its end
@@ -180,7 +188,8 @@ class BandSweep {
     m_work.columnLow.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
     std::vector<std::uint32_t>& fill = m_work.columnHigh;  // the high cursors' buffer, lent
     fill.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(columns));
-    for (const CellInterval& interval : m_intervals) {  // (k, j) order: each column fills in k order
+    for (const CellInterval& interval :
+         m_intervals) {  // (k, j) order: each column fills in k order
       for (std::uint32_t j = interval.jFirst; j <= interval.jLast; ++j) {
         const std::uint32_t at = fill[j - jLow]++;
         m_work.columnCells[at] = interval.base + (j - interval.jFirst);
@@ -282,7 +291,8 @@ class BandSweep {
     constexpr std::size_t kAhead = 16;
     const auto fetchAhead = [&](std::size_t e) {
       if (e + kAhead < count) {
-        const auto* m = reinterpret_cast<const char*>(&m_grid.fixedMoments(events[e + kAhead].voxel));
+        const auto* m =
+            reinterpret_cast<const char*>(&m_grid.fixedMoments(events[e + kAhead].voxel));
         __builtin_prefetch(m);
         __builtin_prefetch(m + sizeof(FixedMoments) - 1);
       }
@@ -292,7 +302,8 @@ class BandSweep {
     std::size_t leaving = 0;
     std::size_t written = 0;
     const auto reportWritten = [&] {
-      const double fraction = static_cast<double>(m_done += written) / static_cast<double>(m_order.size());
+      const double fraction =
+          static_cast<double>(m_done += written) / static_cast<double>(m_order.size());
       written = 0;
       task.reportProgress(std::min(fraction, 1.0), "support");
     };

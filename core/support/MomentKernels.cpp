@@ -14,7 +14,8 @@ namespace {
 
 // Cell by cell (CPUs without AVX2, and the reference the tests hold the AVX2 kernel to).
 void plainGatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
-                          std::uint32_t firstNew, const FixedMoments& delta, FixedMoments* own) noexcept {
+                          std::uint32_t firstNew, const FixedMoments& delta,
+                          FixedMoments* own) noexcept {
   const auto reach = static_cast<std::uint32_t>(2 * h);
   const auto span = static_cast<std::size_t>(2 * h + 1);
   FixedMoments sum;
@@ -98,10 +99,12 @@ Wide addWide(const Wide& x, const Wide& y) {
 // Eight cells at a time: which lie in the cube's x range and which are old, as bit masks, then
 // the adds for the set bits only (about half the cells a layer's range holds are outside).
 template <bool kOwn>
-__attribute__((target("avx2"))) void gatherAndSpreadAvx2(const BlockCube& cube, std::size_t firstSlot, int h,
+__attribute__((target("avx2"))) void gatherAndSpreadAvx2(const BlockCube& cube,
+                                                         std::size_t firstSlot, int h,
                                                          std::int32_t iLow, std::uint32_t firstNew,
-                                                         const FixedMoments& delta, FixedMoments* own) {
-  const __m256i below = _mm256_set1_epi32(iLow - 1);        // in range: x > iLow - 1
+                                                         const FixedMoments& delta,
+                                                         FixedMoments* own) {
+  const __m256i below = _mm256_set1_epi32(iLow - 1);          // in range: x > iLow - 1
   const __m256i above = _mm256_set1_epi32(iLow + 2 * h + 1);  // and x < iLow + 2h + 1
   const __m256i bias = _mm256_set1_epi32(INT32_MIN);          // unsigned order as signed
   const __m256i newFrom = _mm256_set1_epi32(static_cast<std::int32_t>(firstNew ^ 0x80000000U));
@@ -113,7 +116,8 @@ __attribute__((target("avx2"))) void gatherAndSpreadAvx2(const BlockCube& cube, 
     const std::uint32_t end = cube.slotStart[slot + span];
     for (std::uint32_t e = cube.slotStart[slot]; e < end; e += 8) {
       const __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cube.at + e));
-      const __m256i in = _mm256_and_si256(_mm256_cmpgt_epi32(x, below), _mm256_cmpgt_epi32(above, x));
+      const __m256i in =
+          _mm256_and_si256(_mm256_cmpgt_epi32(x, below), _mm256_cmpgt_epi32(above, x));
       auto mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(in)));
       if (end - e < 8) {
         mask &= (1U << (end - e)) - 1U;
@@ -121,9 +125,10 @@ __attribute__((target("avx2"))) void gatherAndSpreadAvx2(const BlockCube& cube, 
       if (mask == 0) {
         continue;
       }
-      const __m256i v =
-          _mm256_xor_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(cube.voxel + e)), bias);
-      unsigned old = mask & static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(newFrom, v))));
+      const __m256i v = _mm256_xor_si256(
+          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cube.voxel + e)), bias);
+      unsigned old = mask & static_cast<unsigned>(_mm256_movemask_ps(
+                                _mm256_castsi256_ps(_mm256_cmpgt_epi32(newFrom, v))));
       if (kOwn) {
         for (unsigned m = mask; m != 0; m &= m - 1) {
           sum = addWide(sum, loadWide(cube.moments[e + static_cast<unsigned>(__builtin_ctz(m))]));
@@ -169,7 +174,6 @@ void sumAtSse2(const FixedMoments* cells, const std::uint32_t* indices, std::siz
 
 const bool kHasAvx2 = cpuHasAvx2();  // once, at load: these kernels run per row
 
-
 }  // namespace
 
 namespace sse2 {
@@ -183,8 +187,9 @@ void sumAt(const FixedMoments* cells, const std::uint32_t* indices, std::size_t 
            FixedMoments& out) noexcept {
   sumAtSse2(cells, indices, count, out);
 }
-void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow, std::uint32_t firstNew,
-                     const FixedMoments& delta, FixedMoments* own) noexcept {
+void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
+                     std::uint32_t firstNew, const FixedMoments& delta,
+                     FixedMoments* own) noexcept {
   plainGatherAndSpread(cube, firstSlot, h, iLow, firstNew, delta, own);
 }
 }  // namespace sse2
@@ -202,8 +207,9 @@ void sumAt(const FixedMoments* cells, const std::uint32_t* indices, std::size_t 
   kHasAvx2 ? sumAtAvx2(cells, indices, count, out) : sse2::sumAt(cells, indices, count, out);
 }
 
-void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow, std::uint32_t firstNew,
-                     const FixedMoments& delta, FixedMoments* own) noexcept {
+void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
+                     std::uint32_t firstNew, const FixedMoments& delta,
+                     FixedMoments* own) noexcept {
   if (!kHasAvx2) {
     plainGatherAndSpread(cube, firstSlot, h, iLow, firstNew, delta, own);
   } else if (own != nullptr) {
@@ -229,8 +235,9 @@ void sumAt(const FixedMoments* cells, const std::uint32_t* indices, std::size_t 
   for (std::size_t i = 0; i < count; ++i) out += cells[indices[i]];
 }
 
-void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow, std::uint32_t firstNew,
-                     const FixedMoments& delta, FixedMoments* own) noexcept {
+void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
+                     std::uint32_t firstNew, const FixedMoments& delta,
+                     FixedMoments* own) noexcept {
   plainGatherAndSpread(cube, firstSlot, h, iLow, firstNew, delta, own);
 }
 

@@ -38,8 +38,8 @@ inline constexpr std::size_t kBlockCubePadding = 8;
 /// `firstSlot` on (layer r starts at slot firstSlot + r width), their cells with x in
 /// [iLow, iLow + 2h]. Adds those cells' moments to *own (unless null) and `delta` to the change
 /// of those that are old (voxel < firstNew).
-void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow, std::uint32_t firstNew,
-                     const FixedMoments& delta, FixedMoments* own) noexcept;
+void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
+                     std::uint32_t firstNew, const FixedMoments& delta, FixedMoments* own) noexcept;
 
 #if defined(__x86_64__)
 /// The SSE2 versions a CPU without AVX2 runs (exposed for the tests).
@@ -48,8 +48,8 @@ void addToEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) no
 void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments& m) noexcept;
 void sumAt(const FixedMoments* cells, const std::uint32_t* indices, std::size_t count,
            FixedMoments& out) noexcept;
-void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow, std::uint32_t firstNew,
-                     const FixedMoments& delta, FixedMoments* own) noexcept;
+void gatherAndSpread(const BlockCube& cube, std::size_t firstSlot, int h, std::int32_t iLow,
+                     std::uint32_t firstNew, const FixedMoments& delta, FixedMoments* own) noexcept;
 }  // namespace sse2
 #endif
 

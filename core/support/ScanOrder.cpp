@@ -13,11 +13,16 @@ bool scanOrder(const VoxelGrid& grid, ScanAxis axis, std::vector<std::uint32_t>&
   const std::size_t count = grid.voxelCount();
   // 21 bits per biased coordinate: slowest, middle, fastest (the scan axis).
   const auto packed = [axis](const VoxelKey& key) {
-    const auto bias = [](std::int32_t c) { return static_cast<std::uint64_t>(c + VoxelKey::kRange); };
+    const auto bias = [](std::int32_t c) {
+      return static_cast<std::uint64_t>(c + VoxelKey::kRange);
+    };
     switch (axis) {
-      case ScanAxis::X: return (bias(key.k) << 42) | (bias(key.j) << 21) | bias(key.i);
-      case ScanAxis::Y: return (bias(key.k) << 42) | (bias(key.i) << 21) | bias(key.j);
-      case ScanAxis::Z: break;
+      case ScanAxis::X:
+        return (bias(key.k) << 42) | (bias(key.j) << 21) | bias(key.i);
+      case ScanAxis::Y:
+        return (bias(key.k) << 42) | (bias(key.i) << 21) | bias(key.j);
+      case ScanAxis::Z:
+        break;
     }
     return (bias(key.j) << 42) | (bias(key.i) << 21) | bias(key.k);
   };

@@ -1,6 +1,6 @@
-// Lalonde et al.'s scan methods (Lalonde et al.): visit voxels row by row and, when the previous result
-// lies within d < k/2 voxels along the row, move it: subtract the d slabs that left the cube and
-// add the d slabs that entered (2 d k^2 reads instead of k^3).
+// Lalonde et al.'s scan methods (Lalonde et al.): visit voxels row by row and, when the previous
+// result lies within d < k/2 voxels along the row, move it: subtract the d slabs that left the cube
+// and add the d slabs that entered (2 d k^2 reads instead of k^3).
 
 #include <absl/container/flat_hash_map.h>
 
@@ -32,10 +32,18 @@ std::uint64_t slideCube(const VoxelGrid& grid, const VoxelKey& from, int axis, i
     VoxelKey leaveHi = hi;
     VoxelKey enterLo = lo;
     VoxelKey enterHi = hi;
-    std::int32_t* coordinates[4] = {axis == 0 ? &leaveLo.i : axis == 1 ? &leaveLo.j : &leaveLo.k,
-                                    axis == 0 ? &leaveHi.i : axis == 1 ? &leaveHi.j : &leaveHi.k,
-                                    axis == 0 ? &enterLo.i : axis == 1 ? &enterLo.j : &enterLo.k,
-                                    axis == 0 ? &enterHi.i : axis == 1 ? &enterHi.j : &enterHi.k};
+    std::int32_t* coordinates[4] = {axis == 0   ? &leaveLo.i
+                                    : axis == 1 ? &leaveLo.j
+                                                : &leaveLo.k,
+                                    axis == 0   ? &leaveHi.i
+                                    : axis == 1 ? &leaveHi.j
+                                                : &leaveHi.k,
+                                    axis == 0   ? &enterLo.i
+                                    : axis == 1 ? &enterLo.j
+                                                : &enterLo.k,
+                                    axis == 0   ? &enterHi.i
+                                    : axis == 1 ? &enterHi.j
+                                                : &enterHi.k};
     const std::int32_t centre = along(from, axis);
     *coordinates[0] = *coordinates[1] = centre - h + t;
     *coordinates[2] = *coordinates[3] = centre + h + 1 + t;
@@ -129,7 +137,8 @@ void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskCon
         ++stats.gapHistogram[axis][noGap];
         continue;
       }
-      const int d = along(key, axis) - along(grid.key(static_cast<std::size_t>(candidate[axis])), axis);
+      const int d =
+          along(key, axis) - along(grid.key(static_cast<std::size_t>(candidate[axis])), axis);
       ++stats.gapHistogram[axis][std::min<std::size_t>(static_cast<std::size_t>(d), noGap)];
       if (bestAxis < 0 || d < bestGap) {
         bestAxis = axis;

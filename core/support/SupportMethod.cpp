@@ -6,11 +6,16 @@ namespace lidarscope::core {
 
 std::string_view methodName(SupportMethod method) noexcept {
   switch (method) {
-    case SupportMethod::Direct: return "direct";
-    case SupportMethod::DefaultScan: return "default-scan";
-    case SupportMethod::OptimizedScan: return "optimized-scan";
-    case SupportMethod::Fast: return "fast";
-    case SupportMethod::Incremental: return "incremental";
+    case SupportMethod::Direct:
+      return "direct";
+    case SupportMethod::DefaultScan:
+      return "default-scan";
+    case SupportMethod::OptimizedScan:
+      return "optimized-scan";
+    case SupportMethod::Fast:
+      return "fast";
+    case SupportMethod::Incremental:
+      return "incremental";
   }
   return "?";
 }

@@ -10,13 +10,13 @@
 namespace lidarscope::core {
 
 enum class SupportMethod {
-  Direct,         ///< every cell of the k^3 cube, one hash probe each (Lalonde et al.'s baseline)
+  Direct,  ///< every cell of the k^3 cube, one hash probe each (Lalonde et al.'s baseline)
   /// Lalonde et al.'s default scan: voxels row by row along one user-chosen axis, each reusing the
   /// previous voxel's sums by swapping the slabs that left and entered
   DefaultScan,
   /// Lalonde et al.'s optimized scan: each voxel reuses the closest computed voxel along any axis
   OptimizedScan,
-  Fast,         ///< LidarScope's: row prefix sums swept against neighbouring rows, no hashing
+  Fast,  ///< LidarScope's: row prefix sums swept against neighbouring rows, no hashing
   /// LidarScope's streaming update: each changed voxel's moment change is added to the sums that
   /// contain it (exact in FixedMoments); streams only, a batch grid has nothing to update
   Incremental,

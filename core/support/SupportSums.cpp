@@ -29,8 +29,9 @@ int supportHalfWidth(double radius, double voxelSize) {
   if (ratio < 0.5) {
     std::snprintf(text, sizeof(text), "support radius %g m is under half a voxel of %g m", radius,
                   voxelSize);
-    throw ParameterError(std::string(text) +
-                         ": the support cannot be smaller than one voxel; use a smaller voxel size");
+    throw ParameterError(
+        std::string(text) +
+        ": the support cannot be smaller than one voxel; use a smaller voxel size");
   }
   return std::max(static_cast<int>(voxels), 1);
 }
@@ -58,9 +59,14 @@ void computeSupportSums(const VoxelGrid& grid, const SupportParameters& paramete
     case SupportMethod::DefaultScan:
       detail::defaultScanSums(grid, h, parameters.scanAxis, out, task);
       break;
-    case SupportMethod::OptimizedScan: detail::optimizedScanSums(grid, h, out, task); break;
-    case SupportMethod::Fast: detail::fastSums(grid, h, parameters.threads, out, task); break;
-    case SupportMethod::Incremental: break;  // refused above
+    case SupportMethod::OptimizedScan:
+      detail::optimizedScanSums(grid, h, out, task);
+      break;
+    case SupportMethod::Fast:
+      detail::fastSums(grid, h, parameters.threads, out, task);
+      break;
+    case SupportMethod::Incremental:
+      break;  // refused above
   }
   out.stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -27,13 +27,13 @@ struct SupportParameters {
 
 /// What the UI plots about a run.
 struct SupportStats {
-  int k = 0;                     ///< cube edge in voxels
-  std::uint64_t voxels = 0;      ///< occupied voxels processed
+  int k = 0;                 ///< cube edge in voxels
+  std::uint64_t voxels = 0;  ///< occupied voxels processed
   /// Cell reads: hash probes (direct, scans); for Fast, each voxel's moments twice (entering and
   /// leaving the sweep's window) plus the non-empty running-sum cells its own sum gathers.
   std::uint64_t reads = 0;
-  std::uint64_t reused = 0;      ///< voxels whose sum came from a previous result
-  double seconds = 0.0;          ///< wall time of the support sums
+  std::uint64_t reused = 0;  ///< voxels whose sum came from a previous result
+  double seconds = 0.0;      ///< wall time of the support sums
   /// Scans: histogram of the gap d (voxels) to the previous result, per axis; index d, the last
   /// bin collects d >= k and "no previous result in the row".
   std::vector<std::uint64_t> gapHistogram[3];
@@ -71,8 +71,8 @@ struct ReadWindow {
 
 /// Scratch of one layer band of the fast method (see FastSupport.cpp).
 struct SweepBand {
-  std::vector<CellInterval> intervals;   ///< of the band's source rows, in (k, j) order
-  std::vector<std::uint32_t> cellBase;   ///< per source row: running-sum cell of (j - h, k)
+  std::vector<CellInterval> intervals;  ///< of the band's source rows, in (k, j) order
+  std::vector<std::uint32_t> cellBase;  ///< per source row: running-sum cell of (j - h, k)
   /// The running-sum cells column by column (j), each column in layer (k) order, with their
   /// layers; a target row reads the window of its column with layers k - h..k + h.
   std::vector<std::uint32_t> columnCells;
@@ -80,7 +80,7 @@ struct SweepBand {
   std::vector<std::uint32_t> columnStart;  ///< per column (j - lowest j), its first entry
   std::vector<std::uint32_t> columnLow;    ///< per column, cursors over its entries
   std::vector<std::uint32_t> columnHigh;
-  std::vector<ReadWindow> readWindows;     ///< per target row, [first, last) in columnCells
+  std::vector<ReadWindow> readWindows;   ///< per target row, [first, last) in columnCells
   std::vector<SweepEvent> events;        ///< the band's voxels sorted by x
   std::vector<std::uint32_t> histogram;  ///< counting sort by x
   /// Running sums; all zero between runs (every voxel added is subtracted again), so a warm run

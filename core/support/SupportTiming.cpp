@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "core/common/Quantiles.h"
 #include "core/common/Error.h"
+#include "core/common/Quantiles.h"
 
 namespace lidarscope::core {
 
@@ -19,7 +19,8 @@ void SupportTimingOptions::validate(double voxelSize) const {
   }
 }
 
-std::vector<SupportTiming> timeSupportMethods(const VoxelGrid& grid, const SupportTimingOptions& options,
+std::vector<SupportTiming> timeSupportMethods(const VoxelGrid& grid,
+                                              const SupportTimingOptions& options,
                                               TaskContext& task) {
   options.validate(grid.voxelSize());
   grid.find({0, 0, 0});  // the hash index is built outside the timings

@@ -1,6 +1,6 @@
 #pragma once
-// Times the support-region methods over a list of radii on one grid: Lalonde et al.'s figure of time per
-// voxel against the radius, with reads, reuse and the gap histograms. Shared by
+// Times the support-region methods over a list of radii on one grid: Lalonde et al.'s figure of
+// time per voxel against the radius, with reads, reuse and the gap histograms. Shared by
 // `lidarscope-cli bench-support` and the window's timing plots, so both show the same numbers.
 
 #include <vector>
@@ -29,7 +29,8 @@ struct SupportTimingOptions {
 };
 
 /// Every method at every radius (radius-major order). Progress "support timing"; cancellable.
-std::vector<SupportTiming> timeSupportMethods(const VoxelGrid& grid, const SupportTimingOptions& options,
+std::vector<SupportTiming> timeSupportMethods(const VoxelGrid& grid,
+                                              const SupportTimingOptions& options,
                                               TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

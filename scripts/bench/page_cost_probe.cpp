@@ -4,7 +4,8 @@
 // 64 MB of 2 MB pages populated by one thread and by two. Repeated: the figures change when the
 // host already backs the pages the guest hands out.
 //
-//   g++ -O2 -pthread scripts/bench/page_cost_probe.cpp -o /tmp/page_cost_probe && /tmp/page_cost_probe
+//   g++ -O2 -pthread scripts/bench/page_cost_probe.cpp -o /tmp/page_cost_probe &&
+//   /tmp/page_cost_probe
 
 #include <sys/mman.h>
 
@@ -60,7 +61,8 @@ int main() {
       std::vector<std::thread> workers;
       const std::size_t part = bytes / static_cast<std::size_t>(threads);
       for (int t = 0; t < threads; ++t) {
-        workers.emplace_back([=] { madvise(p + static_cast<std::size_t>(t) * part, part, MADV_POPULATE_WRITE); });
+        workers.emplace_back(
+            [=] { madvise(p + static_cast<std::size_t>(t) * part, part, MADV_POPULATE_WRITE); });
       }
       for (std::thread& worker : workers) {
         worker.join();

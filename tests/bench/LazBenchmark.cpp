@@ -66,16 +66,19 @@ core::PointCloud tiledOakland(std::uint64_t target, unsigned format) {
   auto* intensity = cloud.addField("intensity", core::ScalarType::UInt16).data<std::uint16_t>();
   auto* returns = cloud.addField("return_number", core::ScalarType::UInt8).data<std::uint8_t>();
   auto* count = cloud.addField("number_of_returns", core::ScalarType::UInt8).data<std::uint8_t>();
-  auto* classification = cloud.addField("classification", core::ScalarType::UInt8).data<std::uint8_t>();
+  auto* classification =
+      cloud.addField("classification", core::ScalarType::UInt8).data<std::uint8_t>();
   auto* time = cloud.addField("time", core::ScalarType::Float64).data<double>();
-  std::uint32_t* rgb = format == 3 ? cloud.addField("rgb", core::ScalarType::UInt32).data<std::uint32_t>() : nullptr;
+  std::uint32_t* rgb =
+      format == 3 ? cloud.addField("rgb", core::ScalarType::UInt32).data<std::uint32_t>() : nullptr;
   std::uint64_t i = 0;
   for (std::uint64_t copy = 0; i < target; ++copy) {
     for (const auto& block : blocks) {
       const auto* labels = block.field("label").data<std::int32_t>();
       const auto* confidence = block.field("confidence").data<float>();
       for (std::size_t p = 0; p < block.size() && i < target; ++p, ++i) {
-        cloud.setWorldPoint(i, block.worldPoint(p) + Eigen::Vector3d(width * static_cast<double>(copy), 0, 0));
+        cloud.setWorldPoint(
+            i, block.worldPoint(p) + Eigen::Vector3d(width * static_cast<double>(copy), 0, 0));
         intensity[i] = static_cast<std::uint16_t>(std::lround(std::abs(confidence[p]) * 1000));
         returns[i] = 1;
         count[i] = 1;
@@ -140,16 +143,16 @@ void decode(benchmark::State& state, unsigned format) {
                                                   c.points, c.vlr, warnings);
   std::uint64_t checksum = 0;
   for (auto _ : state) {
-    core::io::laz::decodeChunks(c.laz.data(), c.laz.size(), layout, c.vlr, threads,
-                                core::TaskContext::none(),
-                                [&](std::uint64_t, const std::uint8_t* records, std::size_t) {
-                                  checksum += records[0];
-                                });
+    core::io::laz::decodeChunks(
+        c.laz.data(), c.laz.size(), layout, c.vlr, threads, core::TaskContext::none(),
+        [&](std::uint64_t, const std::uint8_t* records, std::size_t) { checksum += records[0]; });
   }
   benchmark::DoNotOptimize(checksum);
-  state.counters["points_per_s"] = benchmark::Counter(
-      static_cast<double>(c.points) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["ratio"] = static_cast<double>(c.records.size()) / static_cast<double>(c.laz.size());
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(c.points) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["ratio"] =
+      static_cast<double>(c.records.size()) / static_cast<double>(c.laz.size());
 }
 
 void encode(benchmark::State& state, unsigned format) {
@@ -168,17 +171,35 @@ void encode(benchmark::State& state, unsigned format) {
         [&](std::uint64_t first, std::size_t n, std::uint8_t* out) {
           std::memcpy(out, c.records.data() + first * length, n * length);
         },
-        threads, core::TaskContext::none(), [&](const std::uint8_t*, std::size_t size) { bytes += size; });
+        threads, core::TaskContext::none(),
+        [&](const std::uint8_t*, std::size_t size) { bytes += size; });
   }
   benchmark::DoNotOptimize(bytes);
-  state.counters["points_per_s"] = benchmark::Counter(
-      static_cast<double>(c.points) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(c.points) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(decode, format3, 3U)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(decode, format6, 6U)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(encode, format3, 3U)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(encode, format6, 6U)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(decode, format3, 3U)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(decode, format6, 6U)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(encode, format3, 3U)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(encode, format6, 6U)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace lidarscope

@@ -1,5 +1,6 @@
 // Support sums on the Oakland blocks (614,627 points, 0.1 m voxels) per method and radius.
-// Run: build/release/tests/bench/bench_support --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/release/tests/bench/bench_support --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
@@ -13,7 +14,7 @@ namespace {
 using namespace lidarscope::core;
 
 const VoxelGrid* oaklandGrid() {
-  static const VoxelGrid* grid = [] () -> const VoxelGrid* {
+  static const VoxelGrid* grid = []() -> const VoxelGrid* {
     PointCloud all;
     for (const auto& block : lidarscope::test::oaklandBlocks()) {
       all.append(io::readCloud(block).cloud);
@@ -50,11 +51,24 @@ void support(benchmark::State& state, SupportMethod method, int threads) {
   state.counters["reuse"] = result.stats.reuseFraction();
 }
 
-BENCHMARK_CAPTURE(support, fast_1thread, SupportMethod::Fast, 1)->DenseRange(1, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(support, fast_2threads, SupportMethod::Fast, 2)->DenseRange(1, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(support, direct_1thread, SupportMethod::Direct, 1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(support, default_x, SupportMethod::DefaultScan, 1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(support, optimized, SupportMethod::OptimizedScan, 1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(support, fast_1thread, SupportMethod::Fast, 1)
+    ->DenseRange(1, 10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(support, fast_2threads, SupportMethod::Fast, 2)
+    ->DenseRange(1, 10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(support, direct_1thread, SupportMethod::Direct, 1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(support, default_x, SupportMethod::DefaultScan, 1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(support, optimized, SupportMethod::OptimizedScan, 1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // Voxelisation speed: the seven Oakland part3 blocks concatenated (614,627 points) and a
-// synthetic 5M-point street in scan order (and shuffled, the worst case), 0.1 m voxels. Run: build/release/tests/bench/bench_voxelize
+// synthetic 5M-point street in scan order (and shuffled, the worst case), 0.1 m voxels. Run:
+// build/release/tests/bench/bench_voxelize
 // --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
@@ -109,7 +110,8 @@ BENCHMARK_CAPTURE(voxelizeCold, oakland_cold, oakland())->Unit(benchmark::kMilli
 BENCHMARK_CAPTURE(voxelize, street5M_warm, street5M())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(voxelizeCold, street5M_cold, street5M())->Unit(benchmark::kMillisecond);
 // Worst case: the same points in random order (every point a cache miss).
-BENCHMARK_CAPTURE(voxelize, street5M_shuffled_warm, street5MShuffled())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(voxelize, street5M_shuffled_warm, street5MShuffled())
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -24,7 +24,8 @@ PointCloud scene() {
     cloud.setWorldPoint(ground + i, {10.0 + p.y(), 2.0 + p.z(), 1.5 + p.x()});
   }
   for (std::size_t i = 0; i < ball.size(); ++i) {
-    cloud.setWorldPoint(ground + pole.size() + i, ball.worldPoint(i) + Eigen::Vector3d(-5.0, 3.0, 1.0));
+    cloud.setWorldPoint(ground + pole.size() + i,
+                        ball.worldPoint(i) + Eigen::Vector3d(-5.0, 3.0, 1.0));
   }
   return cloud;
 }
@@ -79,7 +80,8 @@ TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
   // Another cloud than the run's is refused before anything is attached.
   PointCloud other = test::flatGround(100, 1, 1, 0.01, 74);
   ClassifiedVoxels out;
-  EXPECT_THROW(classifyGroupAndAttach(run, VoxelClassifier{}, nullptr, 2, other, out), ParameterError);
+  EXPECT_THROW(classifyGroupAndAttach(run, VoxelClassifier{}, nullptr, 2, other, out),
+               ParameterError);
   EXPECT_EQ(other.findField("class"), nullptr);
 }
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <iostream>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "core/classify/Evaluation.h"
@@ -19,9 +19,9 @@
 #include "core/classify/ModelFeatures.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/classify/Training.h"
-#include "core/io/CloudIo.h"
 #include "core/common/Cpu.h"
 #include "core/common/Error.h"
+#include "core/io/CloudIo.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
@@ -144,7 +144,8 @@ TEST(GaussianMixture, DuplicatedSamplesStayFiniteThanksToTheFloor) {
   EXPECT_TRUE(std::isfinite(mixture.logLikelihood(Eigen::Vector3d(1, 1, 1))));
 }
 
-std::vector<EigenFeature> featuresOfVoxels(const PointCloud& cloud, FeatureRun& run, double radius) {
+std::vector<EigenFeature> featuresOfVoxels(const PointCloud& cloud, FeatureRun& run,
+                                           double radius) {
   AnalysisSettings settings;
   settings.supportRadius = radius;
   run.run(cloud, settings);
@@ -163,12 +164,15 @@ TEST(ThresholdClassifier, SegmentSquareBallAndLiveThresholds) {
     }
     return static_cast<int>(std::max_element(counts, counts + 3) - counts);
   };
-  classifyByThresholds(featuresOfVoxels(test::noisySegment(20000, 4.0, 0.01, 84), run, 0.3), {}, 1, classes);
+  classifyByThresholds(featuresOfVoxels(test::noisySegment(20000, 4.0, 0.01, 84), run, 0.3), {}, 1,
+                       classes);
   EXPECT_EQ(majority(), 1) << "segment -> linear";
-  classifyByThresholds(featuresOfVoxels(test::noisySquare(20000, 0.005, 85), run, 0.3), {}, 1, classes);
+  classifyByThresholds(featuresOfVoxels(test::noisySquare(20000, 0.005, 85), run, 0.3), {}, 1,
+                       classes);
   EXPECT_EQ(majority(), 2) << "square -> surface";
   // A big ball, so that most voxels are inside it (near its boundary the support is a half-cube).
-  classifyByThresholds(featuresOfVoxels(test::uniformBall(60000, 2.0, 86), run, 0.2), {}, 1, classes);
+  classifyByThresholds(featuresOfVoxels(test::uniformBall(60000, 2.0, 86), run, 0.2), {}, 1,
+                       classes);
   EXPECT_EQ(majority(), 0) << "ball -> scatter";
   // Moving a threshold reclassifies from the same features: a planarity threshold above 1 is
   // refused, one at 0 makes every non-linear voxel a surface.
@@ -179,7 +183,8 @@ TEST(ThresholdClassifier, SegmentSquareBallAndLiveThresholds) {
 
 TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   // Train on a segment, a square and a ball; classify each.
-  const LabelMap map = LabelMap::fromPairs({{1, "scatter"}, {2, "linear"}, {3, "surface"}, {9, "ignore"}});
+  const LabelMap map =
+      LabelMap::fromPairs({{1, "scatter"}, {2, "linear"}, {3, "surface"}, {9, "ignore"}});
   TrainingOptions options;
   TrainingSet training(map, options);
   FeatureRun run;
@@ -240,7 +245,8 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
     EXPECT_EQ(fromModel.label, fromFile.label) << "the file holds the model exactly";
     Evaluation evaluation(map.classes());
     evaluation.add(clouds[c], run.grid(), fromModel, map);
-    EXPECT_GT(evaluation.score(static_cast<std::size_t>(c)).recall, 0.9) << map.classes()[static_cast<std::size_t>(c)];
+    EXPECT_GT(evaluation.score(static_cast<std::size_t>(c)).recall, 0.9)
+        << map.classes()[static_cast<std::size_t>(c)];
   }
 }
 
@@ -260,18 +266,21 @@ TEST(MixtureModel, BadModelFilesNameTheProblem) {
   };
   EXPECT_NE(message(write("a.json", "{not json")).find("not a JSON model"), std::string::npos);
   EXPECT_NE(message(write("b.json", R"({"format":"other"})")).find("format"), std::string::npos);
-  EXPECT_NE(message(write("c.json", R"({"format":"lidarscope-gmm","version":99})")).find("version 99"),
-            std::string::npos);
-  EXPECT_NE(message(write("d.json", R"({"format":"lidarscope-gmm","version":1,"features":["nope"]})"))
-                .find("nope"),
-            std::string::npos);
+  EXPECT_NE(
+      message(write("c.json", R"({"format":"lidarscope-gmm","version":99})")).find("version 99"),
+      std::string::npos);
+  EXPECT_NE(
+      message(write("d.json", R"({"format":"lidarscope-gmm","version":1,"features":["nope"]})"))
+          .find("nope"),
+      std::string::npos);
   EXPECT_NE(message(dir + "/missing.json").find("cannot open"), std::string::npos);
 
   // The bundled model, each time with one thing an edit or corruption could do to it.
   std::ifstream in(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
   const nlohmann::json good = nlohmann::json::parse(in);
   ASSERT_EQ(message(write("good.json", good.dump())), "no error");
-  const auto mutated = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  const auto mutated = [&](const std::string& name,
+                           const std::function<void(nlohmann::json&)>& edit) {
     nlohmann::json json = good;
     edit(json);
     return message(write(name, json.dump()));
@@ -279,7 +288,8 @@ TEST(MixtureModel, BadModelFilesNameTheProblem) {
   const auto expectIn = [](const std::string& text, const std::string& part) {
     EXPECT_NE(text.find(part), std::string::npos) << text;
   };
-  expectIn(mutated("dup.json", [](nlohmann::json& j) { j["classes"][1]["name"] = j["classes"][0]["name"]; }),
+  expectIn(mutated("dup.json",
+                   [](nlohmann::json& j) { j["classes"][1]["name"] = j["classes"][0]["name"]; }),
            "appears twice");
   expectIn(mutated("prior.json", [](nlohmann::json& j) { j["classes"][0]["prior"] = -0.5; }),
            "prior -0.500000 must be a number >= 0");
@@ -379,8 +389,9 @@ TEST(Grouping, CrossingWiresSplitOnlyWithTheDirectionTest) {
   const VoxelComponent& alongX = grouping.components[componentAt(1.5F, 0.0F) - 1];
   EXPECT_GT(std::fabs(alongX.direction.x()), 0.99F);
   EXPECT_NEAR(alongX.max.x() - alongX.min.x(), 4.0, 0.25);
-  EXPECT_THROW(groupVoxels(run.grid(), run.features(), classes, GroupingOptions{120.0, 1, 5}, grouping),
-               ParameterError);
+  EXPECT_THROW(
+      groupVoxels(run.grid(), run.features(), classes, GroupingOptions{120.0, 1, 5}, grouping),
+      ParameterError);
 }
 
 TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
@@ -388,7 +399,8 @@ TEST(DefaultModel, RetrainingOnOaklandAnReproducesTheBundledModel) {
   const std::string mapPath = test::sharedFile("oakland/classes.csv");
   LIDARSCOPE_REQUIRE_SHARED(train);
   LIDARSCOPE_REQUIRE_SHARED(mapPath);
-  const MixtureModel bundled = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const MixtureModel bundled =
+      MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
   const LabelMap map = LabelMap::read(mapPath);
   TrainingOptions options;
   options.features = bundled.features;
@@ -428,7 +440,8 @@ TEST(DefaultModel, BeatsThePeerOnOaklandAm) {
   const std::string mapPath = test::sharedFile("oakland/classes.csv");
   LIDARSCOPE_REQUIRE_SHARED(block);
   LIDARSCOPE_REQUIRE_SHARED(mapPath);
-  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const MixtureModel model =
+      MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
   const LabelMap map = LabelMap::read(mapPath);
   const auto read = io::readCloud(block);
   FeatureRun run;
@@ -454,7 +467,8 @@ namespace {
 // The classifier's posterior is computed from the components' terms directly; it must be the
 // class posterior of the mixtures' own log-likelihoods (and the priors), voxel by voxel.
 TEST(MixtureClassifier, LabelAndConfidenceAreTheClassPosterior) {
-  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const MixtureModel model =
+      MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
   PointCloud cloud = test::flatGround(4000, 6.0, 6.0, 0.02, 71);
   cloud.append(test::noisySegment(1500, 3.0, 0.01, 72));
   cloud.append(test::uniformBall(2000, 0.8, 73));
@@ -477,9 +491,11 @@ TEST(MixtureClassifier, LabelAndConfidenceAreTheClassPosterior) {
       vector.evaluate(f, x);
       std::vector<double> score;
       for (std::size_t c = 0; c < model.classNames.size(); ++c) {
-        score.push_back(model.mixtures[c].logLikelihood(x) + (priors ? std::log(model.priors[c]) : 0.0));
+        score.push_back(model.mixtures[c].logLikelihood(x) +
+                        (priors ? std::log(model.priors[c]) : 0.0));
       }
-      const auto best = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+      const auto best =
+          static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
       double total = 0.0;
       for (const double s : score) {
         total += std::exp(s - score[best]);
@@ -498,7 +514,8 @@ TEST(MixtureClassifier, LabelAndConfidenceAreTheClassPosterior) {
 TEST(MixtureClassifier, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
   // The batch (four voxels per AVX2 lane) against one voxel at a time, on real features with
   // invalid voxels among them and counts that leave a remainder of 0 to 3.
-  const MixtureModel model = MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
+  const MixtureModel model =
+      MixtureModel::load(std::string(LIDARSCOPE_RESOURCE_DIR) + "/models/oakland_geometric.json");
   PointCloud cloud = test::flatGround(3000, 6.0, 6.0, 0.02, 81);
   cloud.append(test::noisySegment(1000, 3.0, 0.01, 82));
   cloud.append(test::uniformBall(1500, 0.8, 83));
@@ -511,12 +528,14 @@ TEST(MixtureClassifier, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
   FeatureRun run;
   run.run(cloud, model.trainedSettings());
   const std::vector<EigenFeature>& features = run.features();
-  const auto invalid = std::count_if(features.begin(), features.end(), [](const EigenFeature& f) { return !f.valid; });
+  const auto invalid = std::count_if(features.begin(), features.end(),
+                                     [](const EigenFeature& f) { return !f.valid; });
   ASSERT_GT(invalid, 0) << "the batch must meet invalid voxels too";
   for (const bool priors : {false, true}) {
     MixturePosterior one(model, priors);
     MixturePosterior many(model, priors);
-    for (const std::size_t count : {features.size(), std::size_t{5}, std::size_t{6}, std::size_t{7}}) {
+    for (const std::size_t count :
+         {features.size(), std::size_t{5}, std::size_t{6}, std::size_t{7}}) {
       std::vector<std::uint8_t> labels(count);
       std::vector<float> confidences(count);
       many.classify(features.data(), count, labels.data(), confidences.data());
@@ -525,7 +544,8 @@ TEST(MixtureClassifier, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
         float confidence = 0.0F;
         one.classify(features[v], label, confidence);
         ASSERT_EQ(labels[v], label) << "voxel " << v << " of " << count;
-        ASSERT_EQ(std::memcmp(&confidences[v], &confidence, sizeof(float)), 0) << "voxel " << v << " of " << count;
+        ASSERT_EQ(std::memcmp(&confidences[v], &confidence, sizeof(float)), 0)
+            << "voxel " << v << " of " << count;
       }
     }
   }

@@ -10,7 +10,8 @@
 namespace {
 
 TEST(CoreIsolation, NoCoreFileIncludesQtOrVtk) {
-  const std::regex forbidden(R"(^\s*#\s*include\s*[<"](Q[A-Za-z]+|vtk[A-Za-z0-9_]*|QVTK\w*|pcl/visualization)[^>"]*[>"])");
+  const std::regex forbidden(
+      R"(^\s*#\s*include\s*[<"](Q[A-Za-z]+|vtk[A-Za-z0-9_]*|QVTK\w*|pcl/visualization)[^>"]*[>"])");
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(LIDARSCOPE_CORE_DIR)) {
     if (!entry.is_regular_file()) {

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
+#include "core/common/Error.h"
 #include "core/features/EigenFeatures.h"
 #include "core/features/FeatureFields.h"
 #include "core/grid/Moments.h"
-#include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "tests/support/SyntheticClouds.h"
 
@@ -63,19 +63,22 @@ TEST(EigenFeatures, UniformBallIsScatterWithEntropyLn3) {
 TEST(EigenFeatures, DegenerateSupportsDoNotProduceNaN) {
   const EigenFeature zero = decompose(Eigen::Matrix3d::Zero());
   for (int f = 0; f < kFeatureCount; ++f) {
-    EXPECT_TRUE(std::isfinite(featureValue(zero, static_cast<Feature>(f)))) << featureName(static_cast<Feature>(f));
+    EXPECT_TRUE(std::isfinite(featureValue(zero, static_cast<Feature>(f))))
+        << featureName(static_cast<Feature>(f));
   }
 }
 
 TEST(EigenFeatures, AllValuesAtOnceEqualOneByOne) {
   const EigenFeature records[] = {featuresOf(test::noisySegment(2000, 2.0, 0.01, 64)),
                                   featuresOf(test::noisySquare(2000, 0.005, 65)),
-                                  featuresOf(test::uniformBall(2000, 0.5, 66)), decompose(Eigen::Matrix3d::Zero())};
+                                  featuresOf(test::uniformBall(2000, 0.5, 66)),
+                                  decompose(Eigen::Matrix3d::Zero())};
   for (const EigenFeature& f : records) {
     float all[kFeatureCount];
     featureValues(f, all);
     for (int i = 0; i < kFeatureCount; ++i) {
-      EXPECT_EQ(all[i], featureValue(f, static_cast<Feature>(i))) << featureName(static_cast<Feature>(i));
+      EXPECT_EQ(all[i], featureValue(f, static_cast<Feature>(i)))
+          << featureName(static_cast<Feature>(i));
     }
   }
 }
@@ -83,7 +86,8 @@ TEST(EigenFeatures, AllValuesAtOnceEqualOneByOne) {
 TEST(FeatureFields, EveryPointGetsItsOwnVoxelsValuesWhateverTheOrder) {
   // Runs of points in one voxel reuse its values: the runs here change voxel at every length.
   std::vector<EigenFeature> features = {featuresOf(test::noisySegment(2000, 2.0, 0.01, 67)),
-                                        featuresOf(test::noisySquare(2000, 0.005, 68)), EigenFeature{}};
+                                        featuresOf(test::noisySquare(2000, 0.005, 68)),
+                                        EigenFeature{}};
   const std::vector<std::uint32_t> voxelOf = {0, 0, 1, 0, 2, 2, 1, 1, 1, 0};
   PointCloud cloud;
   cloud.resize(voxelOf.size());
@@ -150,7 +154,8 @@ TEST(FeaturePipeline, CoincidentPointsHaveUndefinedFeaturesNotRoundingNoise) {
   for (const char* name : {"lambda0", "linearity", "anisotropy", "normal_x"}) {
     EXPECT_TRUE(std::isnan(cloud.field(name).data<float>()[spot])) << name;
   }
-  EXPECT_FALSE(std::isnan(cloud.field("linearity").data<float>()[0])) << "the wall keeps its features";
+  EXPECT_FALSE(std::isnan(cloud.field("linearity").data<float>()[0]))
+      << "the wall keeps its features";
   // One point a single quantum off is a shape again (the bound is far below it).
   cloud.setWorldPoint(spot, {5.0 + run.grid().quantum(), 5.0, 5.0});
   FeatureRun again;

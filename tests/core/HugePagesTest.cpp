@@ -6,7 +6,6 @@
 #include <sys/mman.h>
 
 #include <algorithm>
-
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -90,11 +89,14 @@ TEST(HugePages, AVectorToBeFilledHasItsPagesMappedBeforeItIsWritten) {
     const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~std::uintptr_t{4095};
     std::vector<unsigned char> flags((end - begin) / 4096);
     EXPECT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
-    return static_cast<std::size_t>(std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; }));
+    return static_cast<std::size_t>(
+        std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; }));
   };
   const std::size_t pages = (n * sizeof(std::uint64_t)) / 4096 - 1;
-  EXPECT_GE(resident(filled.data(), n * sizeof(std::uint64_t)), pages) << "populated before any write";
-  EXPECT_LT(resident(reserved.data(), n * sizeof(std::uint64_t)), pages / 2) << "reserved only: not yet mapped";
+  EXPECT_GE(resident(filled.data(), n * sizeof(std::uint64_t)), pages)
+      << "populated before any write";
+  EXPECT_LT(resident(reserved.data(), n * sizeof(std::uint64_t)), pages / 2)
+      << "reserved only: not yet mapped";
   filled.resize(n, 7U);
   EXPECT_EQ(filled[n - 1], 7U);
 }
@@ -105,7 +107,8 @@ std::pair<std::size_t, std::size_t> residentPages(const void* data, std::size_t 
   const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~std::uintptr_t{4095};
   std::vector<unsigned char> flags((end - begin) / 4096);
   EXPECT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
-  const auto resident = std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; });
+  const auto resident =
+      std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; });
   return {flags.size(), static_cast<std::size_t>(resident)};
 }
 
@@ -115,7 +118,7 @@ TEST(HugePages, ALargeUnalignedRangeIsMappedInFullInPiecesOnEveryCore) {
   }
   std::vector<unsigned char> buffer;
   reserveHuge(buffer, std::size_t{64} << 20);  // address space only
-  const std::size_t offset = 12345;  // neither page nor 2 MB aligned, and an odd length
+  const std::size_t offset = 12345;            // neither page nor 2 MB aligned, and an odd length
   const std::size_t length = (std::size_t{19} << 20) + 54321;
   unsigned char* range = buffer.data() + offset;
   populatePages(range, length);
@@ -143,7 +146,8 @@ TEST(HugePages, ARangeTooSmallForHugePagesIsPopulatedToo) {
   EXPECT_EQ(pages, bytes / 4096);
   EXPECT_EQ(resident, pages) << "populated before any write";
   // Below kPopulateBytes the pages are left to fault in.
-  void* small = mmap(nullptr, kPopulateBytes / 2, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* small =
+      mmap(nullptr, kPopulateBytes / 2, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   ASSERT_NE(small, MAP_FAILED);
   populatePages(small, kPopulateBytes / 2);
   EXPECT_EQ(residentPages(small, kPopulateBytes / 2).second, 0U);

@@ -15,14 +15,16 @@ namespace {
 FixedMoments randomMoments(test::Rng& rng) {
   FixedMoments m;
   for (int p = 0; p < 3; ++p) {  // a few quantised points, large enough to wrap the squares
-    m.add({static_cast<std::int64_t>(rng.uniform(-3e9, 3e9)), static_cast<std::int64_t>(rng.uniform(-3e9, 3e9)),
+    m.add({static_cast<std::int64_t>(rng.uniform(-3e9, 3e9)),
+           static_cast<std::int64_t>(rng.uniform(-3e9, 3e9)),
            static_cast<std::int64_t>(rng.uniform(-3e9, 3e9))});
   }
   return m;
 }
 
 using Update = void (*)(FixedMoments*, std::size_t, const FixedMoments&) noexcept;
-using Gather = void (*)(const FixedMoments*, const std::uint32_t*, std::size_t, FixedMoments&) noexcept;
+using Gather = void (*)(const FixedMoments*, const std::uint32_t*, std::size_t,
+                        FixedMoments&) noexcept;
 
 void expectKernelsMatch(Update add, Update subtract, Gather sum) {
   test::Rng rng(21);
@@ -57,8 +59,8 @@ TEST(MomentKernels, Sse2KernelsEqualPlainArithmetic) {
 }
 #endif
 
-using GatherAndSpread = void (*)(const BlockCube&, std::size_t, int, std::int32_t, std::uint32_t, const FixedMoments&,
-                                 FixedMoments*) noexcept;
+using GatherAndSpread = void (*)(const BlockCube&, std::size_t, int, std::int32_t, std::uint32_t,
+                                 const FixedMoments&, FixedMoments*) noexcept;
 
 // A block's cells: 6 layers of 7 slots, 0-19 cells per slot (ranges that end anywhere in a group
 // of eight, and empty ones) sorted along x in [-4, 12]; voxels 0-99, the old ones below 50.
@@ -74,7 +76,8 @@ void expectCubeKernelMatches(GatherAndSpread kernel) {
     slotStart.push_back(static_cast<std::uint32_t>(at.size()));
     const auto cells = static_cast<int>(rng.uniform(0.0, 20.0));
     std::vector<std::int32_t> xs;
-    for (int c = 0; c < cells; ++c) xs.push_back(static_cast<std::int32_t>(rng.uniform(-4.0, 13.0)));
+    for (int c = 0; c < cells; ++c)
+      xs.push_back(static_cast<std::int32_t>(rng.uniform(-4.0, 13.0)));
     std::sort(xs.begin(), xs.end());
     for (const std::int32_t x : xs) {
       at.push_back(x);
@@ -104,9 +107,11 @@ void expectCubeKernelMatches(GatherAndSpread kernel) {
               if (voxel[e] < kFirstNew) expectedChange[e] += delta;
             }
           }
-          const BlockCube cube{at.data(), voxel.data(), moments.data(), change.data(), slotStart.data(), kWidth};
+          const BlockCube cube{at.data(),     voxel.data(),     moments.data(),
+                               change.data(), slotStart.data(), kWidth};
           kernel(cube, firstSlot, h, iLow, kFirstNew, delta, wantOwn ? &own : nullptr);
-          ASSERT_EQ(change, expectedChange) << "h " << h << ", slot " << firstSlot << ", x from " << iLow;
+          ASSERT_EQ(change, expectedChange)
+              << "h " << h << ", slot " << firstSlot << ", x from " << iLow;
           ASSERT_EQ(own, expectedOwn) << "h " << h << ", slot " << firstSlot << ", x from " << iLow;
         }
       }

@@ -81,7 +81,9 @@ TEST(Moments, UtmSizedTranslationKeepsCovariance) {
   test::Rng rng(6);
   std::vector<Eigen::Vector3d> cluster;
   for (int i = 0; i < 500; ++i) {
-    const auto lattice = [&](double sigma) { return std::round(rng.normal() * sigma * 4096.0) / 4096.0; };
+    const auto lattice = [&](double sigma) {
+      return std::round(rng.normal() * sigma * 4096.0) / 4096.0;
+    };
     cluster.emplace_back(0.3 + lattice(0.01), 0.2 + lattice(0.005), 0.1 + lattice(0.002));
   }
   const auto covarianceOf = [&](const Eigen::Vector3d& translation) {

@@ -9,12 +9,12 @@
 #include <random>
 
 #include "core/common/Error.h"
+#include "core/io/CloudIo.h"
 #include "core/ndt/NdtCell.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
 #include "core/ndt/OccupancyEvaluation.h"
 #include "core/ndt/OctomapOccupancy.h"
-#include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
 
@@ -29,11 +29,13 @@ Moments momentsOf(const std::vector<Eigen::Vector3d>& points) {
   return m;
 }
 
-std::vector<Eigen::Vector3d> gaussianBlob(std::size_t n, const Eigen::Vector3d& sigma, std::uint64_t seed) {
+std::vector<Eigen::Vector3d> gaussianBlob(std::size_t n, const Eigen::Vector3d& sigma,
+                                          std::uint64_t seed) {
   test::Rng rng(seed);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < n; ++i) {
-    points.emplace_back(sigma.x() * rng.normal(), sigma.y() * rng.normal(), sigma.z() * rng.normal());
+    points.emplace_back(sigma.x() * rng.normal(), sigma.y() * rng.normal(),
+                        sigma.z() * rng.normal());
   }
   return points;
 }
@@ -56,7 +58,8 @@ TEST(NdtCell, ScoreIsOneAtTheMeanAndExpMinusHalfAtOneSigma) {
   ASSERT_TRUE(cell);
   EXPECT_DOUBLE_EQ(cell->score(cell->mean), 1.0);
   for (int axis = 0; axis < 3; ++axis) {
-    const Eigen::Vector3d x = cell->mean + std::sqrt(cell->eigenvalues[axis]) * cell->axes.col(axis);
+    const Eigen::Vector3d x =
+        cell->mean + std::sqrt(cell->eigenvalues[axis]) * cell->axes.col(axis);
     EXPECT_NEAR(cell->score(x), std::exp(-0.5), 1e-12) << "axis " << axis;
   }
   EXPECT_NEAR(cell->mean.x(), 10.0, 0.05);
@@ -77,7 +80,8 @@ TEST(NdtCell, FlatCellsAreRegularisedAndSmallOnesRefused) {
   EXPECT_TRUE((cell->covariance() * cell->inverse).isIdentity(1e-9));
   EXPECT_EQ(cell->cellClass, NdtCellClass::Horizontal);
   flat.resize(4);
-  EXPECT_FALSE(makeNdtCell(momentsOf(flat), Eigen::Vector3d::Zero(), NdtOptions{}));  // below 5 points
+  EXPECT_FALSE(
+      makeNdtCell(momentsOf(flat), Eigen::Vector3d::Zero(), NdtOptions{}));  // below 5 points
   const std::vector<Eigen::Vector3d> same(8, Eigen::Vector3d(1, 2, 3));
   EXPECT_FALSE(makeNdtCell(momentsOf(same), Eigen::Vector3d::Zero(), NdtOptions{}));
 }
@@ -85,7 +89,8 @@ TEST(NdtCell, FlatCellsAreRegularisedAndSmallOnesRefused) {
 TEST(NdtCell, FloorIsGreenWallCyanSlopeBlueBallRed) {
   const auto classOf = [](const Eigen::Vector3d& sigma, double tilt) {
     auto points = gaussianBlob(500, sigma, 9);
-    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d rotation =
+        Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
     for (auto& p : points) {
       p = rotation * p;
     }
@@ -234,12 +239,15 @@ TEST(OccupancyEvaluation, ReproducesThePapersFindingsOnKitti) {
     }
     return OccupancyModelResult{};
   };
-  EXPECT_LT(result(OccupancyModelKind::NdtGrid, 0.25).auc, result(OccupancyModelKind::NdtGrid, 1.0).auc - 0.05);
+  EXPECT_LT(result(OccupancyModelKind::NdtGrid, 0.25).auc,
+            result(OccupancyModelKind::NdtGrid, 1.0).auc - 0.05);
   for (double cell : {0.25, 1.0}) {
-    EXPECT_GE(result(OccupancyModelKind::NdtInterpolated, cell).auc, result(OccupancyModelKind::NdtGrid, cell).auc);
+    EXPECT_GE(result(OccupancyModelKind::NdtInterpolated, cell).auc,
+              result(OccupancyModelKind::NdtGrid, cell).auc);
     EXPECT_GT(result(OccupancyModelKind::NdtOctree, cell).auc, 0.9);
   }
-  EXPECT_GT(result(OccupancyModelKind::Octomap, 0.25).precision, result(OccupancyModelKind::Octomap, 1.0).precision + 0.1);
+  EXPECT_GT(result(OccupancyModelKind::Octomap, 0.25).precision,
+            result(OccupancyModelKind::Octomap, 1.0).precision + 0.1);
   EXPECT_EQ(report.positives, cloud.size());
 }
 

@@ -31,7 +31,8 @@ std::size_t residentPages(const void* data, std::size_t bytes) {
   if (mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()) != 0) {
     return 0;
   }
-  return static_cast<std::size_t>(std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; }));
+  return static_cast<std::size_t>(
+      std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return f & 1; }));
 }
 
 TEST(PagePrefaulter, PopulatesAheadOfTheUsedPartAndNoFurther) {
@@ -54,7 +55,8 @@ TEST(PagePrefaulter, PopulatesAheadOfTheUsedPartAndNoFurther) {
   EXPECT_GE(prefaulter.populatedBytes(), (std::size_t{4} << 20) - 4000);
   const std::size_t wanted = ahead * sizeof(std::uint32_t);
   // [4000, 4000 + 4 MB) was asked for: every page inside it is mapped.
-  EXPECT_EQ(residentPages(base + page, wanted - 2 * page), spannedPages(base + page, wanted - 2 * page))
+  EXPECT_EQ(residentPages(base + page, wanted - 2 * page),
+            spannedPages(base + page, wanted - 2 * page))
       << "every requested page is mapped";
   EXPECT_EQ(residentPages(base + farOffset, 4 * page), 0U) << "nothing far beyond the request";
   // Contents are unchanged, and the buffer grows into the populated pages as usual.
@@ -69,8 +71,8 @@ TEST(PagePrefaulter, PopulatesAheadOfTheUsedPartAndNoFurther) {
   prefaulter.request(base, 4000, buffer.capacity() * sizeof(std::uint32_t), wanted - 4000);
   prefaulter.flush();
   EXPECT_EQ(prefaulter.populatedBytes(), before);
-  prefaulter.request(base, buffer.capacity() * sizeof(std::uint32_t) - page, buffer.capacity() * sizeof(std::uint32_t),
-                     std::size_t{1} << 30);
+  prefaulter.request(base, buffer.capacity() * sizeof(std::uint32_t) - page,
+                     buffer.capacity() * sizeof(std::uint32_t), std::size_t{1} << 30);
   prefaulter.flush();
   EXPECT_EQ(prefaulter.populatedBytes(), before + page);
 }

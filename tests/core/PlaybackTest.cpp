@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "core/classify/MixtureClassifier.h"
-#include "core/common/Resources.h"
 #include "core/common/Error.h"
+#include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
 #include "core/playback/Playback.h"
 #include "core/playback/StreamingClassifier.h"
@@ -51,7 +51,8 @@ PlaybackOptions sceneOptions(double rate, std::size_t chunk, bool adaptive = fal
 
 /// Streams `cloud` in chunks and compares everything with the batch result; returns the most
 /// slabs a chunk was split into.
-std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std::size_t chunk, int threads = 0) {
+std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std::size_t chunk,
+                              int threads = 0) {
   AnalysisSettings settings;
   settings.voxelSize = 0.1;
   settings.supportRadius = 0.3;
@@ -61,8 +62,10 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std
   std::size_t slabs = 0;
   for (std::size_t begin = 0; begin < cloud.size(); begin += chunk) {
     const std::size_t n = std::min(chunk, cloud.size() - begin);
-    slabs = std::max(slabs, stream.ingest(cloud.x().data() + begin, cloud.y().data() + begin,
-                                          cloud.z().data() + begin, n).slabs);
+    slabs = std::max(slabs, stream
+                                .ingest(cloud.x().data() + begin, cloud.y().data() + begin,
+                                        cloud.z().data() + begin, n)
+                                .slabs);
   }
   VoxelGrid batch(settings.voxelSize);
   batch.build(cloud);
@@ -82,8 +85,8 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std
   for (std::size_t v = 0; v < batch.voxelCount(); ++v) {
     const auto s = stream.grid().find(batch.key(v));
     EXPECT_TRUE(s);
-    if (!s || stream.grid().fixedMoments(*s) != batch.fixedMoments(v) || stream.supportSums()[*s] != sums.sums[v] ||
-        stream.feature(*s).valid != features[v].valid) {
+    if (!s || stream.grid().fixedMoments(*s) != batch.fixedMoments(v) ||
+        stream.supportSums()[*s] != sums.sums[v] || stream.feature(*s).valid != features[v].valid) {
       ADD_FAILURE() << methodName(method) << ": voxel " << v << " differs from the batch result";
       return slabs;
     }
@@ -97,8 +100,9 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std
 
 TEST(Streaming, IncrementalEqualsBatch) {
   const PointCloud cloud = scene();
-  for (SupportMethod method : {SupportMethod::Incremental, SupportMethod::Direct, SupportMethod::DefaultScan,
-                                 SupportMethod::OptimizedScan, SupportMethod::Fast}) {
+  for (SupportMethod method :
+       {SupportMethod::Incremental, SupportMethod::Direct, SupportMethod::DefaultScan,
+        SupportMethod::OptimizedScan, SupportMethod::Fast}) {
     for (std::size_t chunk : {1U, 37U, 1000U, 100000U}) {
       SCOPED_TRACE("chunk " + std::to_string(chunk));
       expectSameAsBatch(cloud, method, chunk);
@@ -127,13 +131,15 @@ TEST(Streaming, BigChunksUpdateSlabsInParallelAndStillEqualBatch) {
   const std::size_t last = withOutlier.size();
   withOutlier.resize(last + 1);
   withOutlier.setWorldPoint(last, withOutlier.worldPoint(0) + Eigen::Vector3d(0.0, 0.0, 2000.0));
-  const std::size_t slabs = expectSameAsBatch(withOutlier, SupportMethod::Incremental, withOutlier.size(), 2);
+  const std::size_t slabs =
+      expectSameAsBatch(withOutlier, SupportMethod::Incremental, withOutlier.size(), 2);
   EXPECT_GT(slabs, 1U);
   EXPECT_LT(slabs, 100U);
   // Points 30 km out along each axis: the chunk's blocks span more than 32 bits of coordinates,
   // which the radix sort of blocks cannot pack (the other sort takes them).
   PointCloud farApart = scene();
-  for (const Eigen::Vector3d& out : {Eigen::Vector3d(3e4, 0, 0), Eigen::Vector3d(0, 3e4, 0), Eigen::Vector3d(0, 0, 3e4)}) {
+  for (const Eigen::Vector3d& out :
+       {Eigen::Vector3d(3e4, 0, 0), Eigen::Vector3d(0, 3e4, 0), Eigen::Vector3d(0, 0, 3e4)}) {
     const std::size_t at = farApart.size();
     farApart.resize(at + 1);
     farApart.setWorldPoint(at, farApart.worldPoint(0) + out);
@@ -188,7 +194,8 @@ TEST(Streaming, OaklandInAcquisitionOrderEqualsBatch) {
   LIDARSCOPE_REQUIRE_SHARED(path);
   const PointCloud cloud = io::readCloud(path).cloud;
   expectSameAsBatch(cloud, SupportMethod::Incremental, 1000);
-  EXPECT_GT(expectSameAsBatch(cloud, SupportMethod::Incremental, 30000, 2), 1U);  // slabs in parallel
+  EXPECT_GT(expectSameAsBatch(cloud, SupportMethod::Incremental, 30000, 2),
+            1U);  // slabs in parallel
   expectSameAsBatch(cloud, SupportMethod::DefaultScan, 1000);
   expectSameAsBatch(cloud, SupportMethod::OptimizedScan, 1000);
   expectSameAsBatch(cloud, SupportMethod::Fast, 1000);
@@ -201,8 +208,10 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   settings.supportRadius = 0.3;
   const MixtureModel model = MixtureModel::load(defaultModelPath());
   StreamingClassifier scan(settings, SupportMethod::DefaultScan, model);
-  const ChunkUpdate& update = scan.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
-  EXPECT_GT(update.reused, update.dirtyVoxels * 9 / 10) << "most dirty voxels reuse the previous one";
+  const ChunkUpdate& update =
+      scan.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  EXPECT_GT(update.reused, update.dirtyVoxels * 9 / 10)
+      << "most dirty voxels reuse the previous one";
   const std::uint64_t scanReads = update.reads;
   StreamingClassifier direct(settings, SupportMethod::Direct, model);
   const std::uint64_t directReads =
@@ -210,7 +219,8 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   EXPECT_LT(scanReads, directReads) << "a slab swap reads fewer rows than a cube";
   const std::size_t defaultReused = update.reused;
   StreamingClassifier optimized(settings, SupportMethod::OptimizedScan, model);
-  const ChunkUpdate& o = optimized.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  const ChunkUpdate& o =
+      optimized.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
   EXPECT_GE(o.reused, defaultReused) << "reuse along any axis finds at least what one axis does";
   EXPECT_EQ(parseSupportMethod("default", true), SupportMethod::DefaultScan);
   EXPECT_EQ(parseSupportMethod("optimized", true), SupportMethod::OptimizedScan);
@@ -220,7 +230,8 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   // its cells once, where direct reads them again for every voxel of the run. (Both find the
   // dirty voxels the same way, by runs of touched ones.)
   StreamingClassifier fast(settings, SupportMethod::Fast, model);
-  const ChunkUpdate& f = fast.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
+  const ChunkUpdate& f =
+      fast.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
   EXPECT_EQ(f.dirtyVoxels, o.dirtyVoxels);
   EXPECT_LT(f.reads * 3, directReads) << "fast " << f.reads << " direct " << directReads;
 }
@@ -290,7 +301,8 @@ TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
   EXPECT_EQ(stepped.reads, oneShot.reads);
   ASSERT_EQ(stepped.times.size(), oneShot.times.size());
   for (std::size_t v = 0; v < stepped.times.size(); ++v) {
-    EXPECT_EQ(stepped.times[v].created, oneShot.times[v].created) << "creation depends on the rate only";
+    EXPECT_EQ(stepped.times[v].created, oneShot.times[v].created)
+        << "creation depends on the rate only";
     EXPECT_EQ(stepped.times[v].firstClassified >= 0.0, oneShot.times[v].firstClassified >= 0.0);
   }
   // Seeking back replays from the start: the same classes at the same point count.
@@ -308,7 +320,8 @@ TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
 TEST(Playback, ARestartedSessionReplaysAsANewOneInItsOldMemory) {
   const PointCloud cloud = scene();
   const MixtureModel model = MixtureModel::load(defaultModelPath());
-  PlaybackSession session(cloud, sceneOptions(100000.0, 700), model);  // fixed chunks: the same reads
+  PlaybackSession session(cloud, sceneOptions(100000.0, 700),
+                          model);  // fixed chunks: the same reads
   session.advanceTo(cloud.size());
   const FixedMoments* sums = session.engine().supportSums().data();
   const VoxelKey* keys = session.engine().grid().keys().data();
@@ -332,7 +345,8 @@ TEST(Playback, ARestartedSessionReplaysAsANewOneInItsOldMemory) {
     EXPECT_EQ(session.engine().classes().label, fresh.engine().classes().label);
     ASSERT_EQ(replayed.times.size(), expected.times.size());
     for (std::size_t v = 0; v < replayed.times.size(); ++v) {
-      ASSERT_EQ(replayed.times[v].created, expected.times[v].created) << "voxel " << v << " at " << rate;
+      ASSERT_EQ(replayed.times[v].created, expected.times[v].created)
+          << "voxel " << v << " at " << rate;
     }
   }
   EXPECT_EQ(session.engine().supportSums().data(), sums) << "the sums grew into their old buffer";
@@ -372,7 +386,8 @@ TEST(Playback, LatencyQuantilesOfKnownTimes) {
   times.push_back({6.0, 6.2, 6.2});
   EXPECT_NEAR(latencyQuantile(times, 1.0, 4.0, 7.0), 0.5, 1e-12);
   EXPECT_NEAR(latencyQuantile(times, 0.5, 4.0, 7.0), 0.2, 1e-12);
-  EXPECT_NEAR(latencyQuantile(times, 1.0, 0.0, 5.0), 0.10, 1e-12) << "created at 5.0 is outside [0, 5)";
+  EXPECT_NEAR(latencyQuantile(times, 1.0, 0.0, 5.0), 0.10, 1e-12)
+      << "created at 5.0 is outside [0, 5)";
   EXPECT_EQ(latencyQuantile(times, 0.9, 7.0, 8.0), 0.0) << "none created then";
 }
 
@@ -391,8 +406,8 @@ TEST(SustainableRate, BoundedMeansTheLateLatencyDidNotGrow) {
   EXPECT_FALSE(latencyBounded(probe));
 }
 
-// The search against a fake engine that keeps up to 731,000 points/s: doubling from 100,000 brackets
-// it in [400,000, 800,000), each bisection halves the bracket's log-ratio.
+// The search against a fake engine that keeps up to 731,000 points/s: doubling from 100,000
+// brackets it in [400,000, 800,000), each bisection halves the bracket's log-ratio.
 TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
   const double limit = 731000.0;
   const auto fake = [&](double rate) {
@@ -409,8 +424,12 @@ TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
   EXPECT_FALSE(found.probes[3].bounded);
   EXPECT_DOUBLE_EQ(found.probes[3].rate, 800000.0);
   // Nothing sustained: rate 0; everything: stops after 24 doublings.
-  EXPECT_EQ(searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, false}; }, 1e5, 5).rate, 0.0);
-  const SustainableRate all = searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, true}; }, 1e5, 0);
+  EXPECT_EQ(
+      searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, false}; }, 1e5, 5)
+          .rate,
+      0.0);
+  const SustainableRate all =
+      searchSustainableRate([](double r) { return RateProbe{r, 0, 0, 0, 0, 0, 0, true}; }, 1e5, 0);
   EXPECT_EQ(all.probes.size(), 24U);
   EXPECT_THROW(searchSustainableRate(fake, 0.0, 5), ParameterError);
 }
@@ -435,7 +454,8 @@ TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
     }
     EXPECT_TRUE(sawBounded);
     EXPECT_FALSE(found.probes.back().rate > found.rate && found.probes.back().bounded);
-    EXPECT_LT(found.rate, 1e9) << "a rate at which the stream arrives in a few chunks is not sustained";
+    EXPECT_LT(found.rate, 1e9)
+        << "a rate at which the stream arrives in a few chunks is not sustained";
   }
 }
 

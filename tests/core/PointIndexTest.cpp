@@ -11,7 +11,8 @@
 namespace lidarscope::core {
 namespace {
 
-std::vector<std::uint32_t> bruteForceBall(const PointCloud& cloud, const Eigen::Vector3f& q, float r) {
+std::vector<std::uint32_t> bruteForceBall(const PointCloud& cloud, const Eigen::Vector3f& q,
+                                          float r) {
   std::vector<std::uint32_t> inside;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     if ((cloud.localPoint(i) - q).squaredNorm() <= r * r) {
@@ -29,7 +30,8 @@ TEST(PointIndex, RadiusSearchEqualsBruteForce) {
     for (float r : {0.05F, 0.2F, 0.6F}) {
       index.radius(cloud.localPoint(p), r, found);
       std::sort(found.begin(), found.end());
-      EXPECT_EQ(found, bruteForceBall(cloud, cloud.localPoint(p), r)) << "point " << p << " r " << r;
+      EXPECT_EQ(found, bruteForceBall(cloud, cloud.localPoint(p), r))
+          << "point " << p << " r " << r;
     }
   }
 }
@@ -72,7 +74,8 @@ TEST(CubeVsSphere, FlatGroundAgreesOnNormalAndClass) {
   run.run(ground, settings);
   const CubeVsSphereReport report = compareCubeWithSphere(ground, run, 7);
   EXPECT_GT(report.sampled, 5000U);
-  EXPECT_GT(report.cubeToBallPoints, 1.0) << "the cube (half-width 0.35 m) holds more than the 0.3 m ball";
+  EXPECT_GT(report.cubeToBallPoints, 1.0)
+      << "the cube (half-width 0.35 m) holds more than the 0.3 m ball";
   EXPECT_LT(report.normalAngleDegrees.median, 2.0);
   // Only near the border, where ball and cube see different half-discs, may they disagree.
   EXPECT_GT(report.saliencyAgreement, 0.97);

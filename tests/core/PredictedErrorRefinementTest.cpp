@@ -18,8 +18,8 @@ namespace {
 /// `count` points uniform on the square [-half, half]^2 with height surface(u, v) plus Gaussian
 /// noise, as offsets from the origin (the query point, kept noise-free), nearest first.
 template <typename Surface>
-std::vector<Eigen::Vector3f> sortedSamples(std::size_t count, double half, double noise, Surface surface,
-                                           std::uint32_t seed = 3) {
+std::vector<Eigen::Vector3f> sortedSamples(std::size_t count, double half, double noise,
+                                           Surface surface, std::uint32_t seed = 3) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> uniform(-half, half);
   std::normal_distribution<double> gaussian(0.0, noise);
@@ -27,11 +27,13 @@ std::vector<Eigen::Vector3f> sortedSamples(std::size_t count, double half, doubl
   for (std::size_t i = 1; i < count; ++i) {
     const double u = uniform(random);
     const double v = uniform(random);
-    offsets.emplace_back(static_cast<float>(u), static_cast<float>(v),
-                         static_cast<float>(surface(u, v) + (noise > 0.0 ? gaussian(random) : 0.0)));
+    offsets.emplace_back(
+        static_cast<float>(u), static_cast<float>(v),
+        static_cast<float>(surface(u, v) + (noise > 0.0 ? gaussian(random) : 0.0)));
   }
-  std::sort(offsets.begin(), offsets.end(),
-            [](const Eigen::Vector3f& a, const Eigen::Vector3f& b) { return a.squaredNorm() < b.squaredNorm(); });
+  std::sort(offsets.begin(), offsets.end(), [](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+    return a.squaredNorm() < b.squaredNorm();
+  });
   return offsets;
 }
 
@@ -65,10 +67,12 @@ TEST(PredictedErrorRefinement, OnAQuadricItFindsTheBestKOfBruteForce) {
   // A saddle-free paraboloid with unequal curvatures, barely noisy: the quadric is the surface,
   // so the predicted tilt is the true one and the choice should be (near) the best actual k.
   const double noise = 1e-4;
-  const auto offsets = sortedSamples(400, 0.5, noise, [](double u, double v) { return u * u + 0.25 * v * v; });
+  const auto offsets =
+      sortedSamples(400, 0.5, noise, [](double u, double v) { return u * u + 0.25 * v * v; });
   const int kStart = 40, kLow = 10, kTop = 150;
   PredictedErrorRefinement refinement;
-  const int chosen = refinement.refine(offsets, kStart, kLow, kTop, frameAt(offsets, kStart), noise);
+  const int chosen =
+      refinement.refine(offsets, kStart, kLow, kTop, frameAt(offsets, kStart), noise);
   ASSERT_GE(chosen, kLow);
   ASSERT_LE(chosen, kTop);
   std::vector<double> errors;
@@ -99,7 +103,8 @@ TEST(PredictedErrorRefinement, KeepsTheStartWithoutNoiseOrAFit) {
   const auto offsets = sortedSamples(300, 1.0, 0.01, [](double, double) { return 0.0; });
   PredictedErrorRefinement refinement;
   EXPECT_EQ(refinement.refine(offsets, 30, 10, 200, frameAt(offsets, 30), 0.0), 30);  // sigma_n = 0
-  EXPECT_EQ(refinement.refine(offsets, 8, 5, 200, frameAt(offsets, 8), 0.01), 8);    // too few for a quadric
+  EXPECT_EQ(refinement.refine(offsets, 8, 5, 200, frameAt(offsets, 8), 0.01),
+            8);  // too few for a quadric
   // The noise is ten times what sigma_n claims: no quadric fits, the start stands.
   EXPECT_EQ(refinement.refine(offsets, 30, 10, 200, frameAt(offsets, 30), 0.001), 30);
 }
@@ -110,9 +115,8 @@ TEST(PredictedErrorRefinement, DoesNotReachAcrossACrease) {
   // stays (nearly) on the near face, where a plane has no bias at all.
   const double noise = 0.005;
   const double slope = std::tan(30.0 * M_PI / 180.0);
-  const auto offsets = sortedSamples(1500, 1.0, noise, [slope](double u, double) {
-    return u < 0.3 ? 0.0 : -slope * (u - 0.3);
-  });
+  const auto offsets = sortedSamples(
+      1500, 1.0, noise, [slope](double u, double) { return u < 0.3 ? 0.0 : -slope * (u - 0.3); });
   PredictedErrorRefinement refinement;
   const int chosen = refinement.refine(offsets, 30, 10, 600, frameAt(offsets, 30), noise);
   const double reach = offsets[static_cast<std::size_t>(chosen - 1)].norm();

@@ -50,8 +50,9 @@ TEST(RowIndex, EveryRowHoldsItsVoxelsSortedAlongIt) {
       for (int second = -13; second <= 13; ++second) {
         const RowIndex::Row& row = index.row(axis, first, second);
         listed += row.size();
-        EXPECT_TRUE(std::is_sorted(row.begin(), row.end(),
-                                   [](const RowIndex::Entry& a, const RowIndex::Entry& b) { return a.at < b.at; }));
+        EXPECT_TRUE(std::is_sorted(
+            row.begin(), row.end(),
+            [](const RowIndex::Entry& a, const RowIndex::Entry& b) { return a.at < b.at; }));
         for (const RowIndex::Entry& e : row) {
           const VoxelKey& key = voxels[e.voxel];
           const std::array<std::int32_t, 3> xyz = {key.i, key.j, key.k};
@@ -73,13 +74,15 @@ TEST(RowIndex, AWindowHoldsTheRowsAroundItsCentreAcrossTiles) {
   std::vector<const RowIndex::Row*> window;
   for (int axis = 0; axis < 3; ++axis) {
     for (const int h : {1, 4, 9}) {
-      for (const auto& [first, second] : {std::pair{0, 0}, std::pair{-17, 15}, std::pair{33, -1}, std::pair{-40, -40}}) {
+      for (const auto& [first, second] :
+           {std::pair{0, 0}, std::pair{-17, 15}, std::pair{33, -1}, std::pair{-40, -40}}) {
         index.window(axis, first, second, h, window);
         ASSERT_EQ(window.size(), static_cast<std::size_t>((2 * h + 1) * (2 * h + 1)));
         for (int d2 = -h; d2 <= h; ++d2) {
           for (int d1 = -h; d1 <= h; ++d1) {
             const RowIndex::Row& expected = index.row(axis, first + d1, second + d2);
-            const RowIndex::Row* got = window[static_cast<std::size_t>((d2 + h) * (2 * h + 1) + d1 + h)];
+            const RowIndex::Row* got =
+                window[static_cast<std::size_t>((d2 + h) * (2 * h + 1) + d1 + h)];
             if (expected.empty()) {
               EXPECT_EQ(got, nullptr);
             } else {
@@ -98,15 +101,17 @@ TEST(RowIndex, ARectangleHoldsItsRowsInRowMajorOrderAcrossTiles) {
   insertRandomKeys(index, 3000, 6);
   std::vector<const RowIndex::Row*> rows;
   // Wide, tall, one row, and rectangles over tile edges (16) on both sides of zero.
-  for (const auto& [f0, f1, s0, s1] : {std::array{-20, 20, 3, 5}, std::array{7, 7, -33, 31}, std::array{0, 0, 0, 0},
-                                      std::array{15, 16, -17, -15}, std::array{-41, -30, 30, 41}}) {
+  for (const auto& [f0, f1, s0, s1] :
+       {std::array{-20, 20, 3, 5}, std::array{7, 7, -33, 31}, std::array{0, 0, 0, 0},
+        std::array{15, 16, -17, -15}, std::array{-41, -30, 30, 41}}) {
     index.rectangle(0, f0, f1, s0, s1, rows);
     const auto width = static_cast<std::size_t>(f1 - f0 + 1);
     ASSERT_EQ(rows.size(), width * static_cast<std::size_t>(s1 - s0 + 1));
     for (int s = s0; s <= s1; ++s) {
       for (int f = f0; f <= f1; ++f) {
         const RowIndex::Row& expected = index.row(0, f, s);
-        const RowIndex::Row* got = rows[static_cast<std::size_t>(s - s0) * width + static_cast<std::size_t>(f - f0)];
+        const RowIndex::Row* got =
+            rows[static_cast<std::size_t>(s - s0) * width + static_cast<std::size_t>(f - f0)];
         EXPECT_EQ(got, expected.empty() ? nullptr : &expected) << f << " " << s;
       }
     }

@@ -31,8 +31,8 @@ MitraConstants unitConstants(double sigma) {
   return c;
 }
 
-PointCloud synthetic(SyntheticShape shape, std::size_t points, double noise, double densityRatio = 1.0,
-                     std::uint64_t seed = 1) {
+PointCloud synthetic(SyntheticShape shape, std::size_t points, double noise,
+                     double densityRatio = 1.0, std::uint64_t seed = 1) {
   SyntheticOptions options;
   options.shape = shape;
   options.points = points;
@@ -53,7 +53,8 @@ TEST(MitraRadius, MinimisesTheBound) {
       const MitraConstants c = unitConstants(0.02);
       const double r = mitraOptimalRadius(kappa, rho, c);
       const double h = 1e-6 * r;
-      const double slope = (mitraErrorBound(r + h, kappa, rho, c) - mitraErrorBound(r - h, kappa, rho, c)) / (2 * h);
+      const double slope =
+          (mitraErrorBound(r + h, kappa, rho, c) - mitraErrorBound(r - h, kappa, rho, c)) / (2 * h);
       EXPECT_NEAR(slope, 0.0, 1e-6 * kappa) << "kappa " << kappa << " rho " << rho;
       EXPECT_LT(mitraErrorBound(r, kappa, rho, c), mitraErrorBound(0.9 * r, kappa, rho, c));
       EXPECT_LT(mitraErrorBound(r, kappa, rho, c), mitraErrorBound(1.1 * r, kappa, rho, c));
@@ -86,7 +87,8 @@ TEST(ScaleSelection, NoNoiseChoosesKMinAndFlatChoosesKMax) {
 
 // Both estimates read 1/R on spheres of radius 1 and 2 (no noise, 40 nearest).
 TEST(ScaleSelection, CurvatureOfASphereTendsToOneOverR) {
-  for (CurvatureEstimate estimate : {CurvatureEstimate::Gumhold, CurvatureEstimate::NormalVariance}) {
+  for (CurvatureEstimate estimate :
+       {CurvatureEstimate::Gumhold, CurvatureEstimate::NormalVariance}) {
     for (double radius : {1.0, 2.0}) {
       PointCloud cloud = synthetic(SyntheticShape::Sphere, 40000, 0.0);
       for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -136,7 +138,8 @@ TEST(ScaleSelection, DiscNormalErrorMatchesTheory) {
 int bruteForceCount(const PointCloud& cloud, std::size_t query, double radius) {
   int count = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    count += (cloud.localPoint(i) - cloud.localPoint(query)).squaredNorm() <= radius * radius ? 1 : 0;
+    count +=
+        (cloud.localPoint(i) - cloud.localPoint(query)).squaredNorm() <= radius * radius ? 1 : 0;
   }
   return count;
 }
@@ -164,10 +167,12 @@ TEST(ScaleSelection, TracesFollowTheDampenedIteration) {
     for (std::size_t i = 0; i < trace.size(); ++i) {
       const ScaleIteration& step = trace[i];
       EXPECT_EQ(step.k, std::lround(k));
-      EXPECT_DOUBLE_EQ(step.optimalRadius, mitraOptimalRadius(step.curvature, step.density, p.mitra));
+      EXPECT_DOUBLE_EQ(step.optimalRadius,
+                       mitraOptimalRadius(step.curvature, step.density, p.mitra));
       // 1e-5 relative: the tree compares float distances.
       const int within = bruteForceCount(cloud, p.tracePoints[t], step.optimalRadius * (1 - 1e-5));
-      const int withinOuter = bruteForceCount(cloud, p.tracePoints[t], step.optimalRadius * (1 + 1e-5));
+      const int withinOuter =
+          bruteForceCount(cloud, p.tracePoints[t], step.optimalRadius * (1 + 1e-5));
       EXPECT_GE(step.targetK, std::clamp(within, p.kMin, p.kMax));
       EXPECT_LE(step.targetK, std::clamp(withinOuter, p.kMin, p.kMax));
       const double move = step.targetK - k;
@@ -222,7 +227,8 @@ TEST(ScaleSelection, AProbeOfOnePointIsWhatTheWholeSelectionChose) {
   const ScaleResult again = probe.selectAll();
   ASSERT_EQ(again.scales.size(), all.scales.size());
   for (std::size_t i = 0; i < all.scales.size(); i += 97) {
-    EXPECT_EQ(again.scales[i].radius, all.scales[i].radius) << "selectAll on the probe's index is selectScales";
+    EXPECT_EQ(again.scales[i].radius, all.scales[i].radius)
+        << "selectAll on the probe's index is selectScales";
   }
 }
 
@@ -263,8 +269,8 @@ std::vector<std::size_t> byDistance(const PointCloud& cloud, std::size_t query) 
   return order;
 }
 
-Eigen::Vector3d eigenvaluesOf(const PointCloud& cloud, const std::vector<std::size_t>& order, std::size_t k,
-                              std::size_t query) {
+Eigen::Vector3d eigenvaluesOf(const PointCloud& cloud, const std::vector<std::size_t>& order,
+                              std::size_t k, std::size_t query) {
   Moments m;
   for (std::size_t i = 0; i < k; ++i) {
     m.add((cloud.localPoint(order[i]) - cloud.localPoint(query)).cast<double>());
@@ -287,7 +293,8 @@ TEST(ScaleSelection, EigenentropyIsTheArgminOverK) {
     double bestEntropy = std::numeric_limits<double>::infinity();
     std::vector<double> entropies(61, 0.0);
     for (int k = 10; k <= 60; ++k) {
-      entropies[k] = entropyOfNormalised(eigenvaluesOf(cloud, order, static_cast<std::size_t>(k), q));
+      entropies[k] =
+          entropyOfNormalised(eigenvaluesOf(cloud, order, static_cast<std::size_t>(k), q));
       if (entropies[k] < bestEntropy) {
         bestEntropy = entropies[k];
         best = k;
@@ -348,7 +355,8 @@ TEST(SortedNeighbourhood, ExtendingEqualsOneLargeQuery) {
 
 TEST(ScaleSelection, SameResultWithOneOrTwoThreads) {
   const PointCloud cloud = synthetic(SyntheticShape::Junction, 6000, 0.02, 10.0);
-  for (ScaleMethod method : {ScaleMethod::Mitra, ScaleMethod::Eigenentropy, ScaleMethod::Dimensionality}) {
+  for (ScaleMethod method :
+       {ScaleMethod::Mitra, ScaleMethod::Eigenentropy, ScaleMethod::Dimensionality}) {
     ScaleParameters p;
     p.method = method;
     p.threads = 1;
@@ -412,7 +420,7 @@ TEST(ScaleSelection, AttachWritesTheScaleFields) {
 
 // Issue 6's quality targets on one seed of the benchmark's sets (100 points/m^2, 2 cm noise).
 struct Errors {
-  double mitra = 0.0;      ///< ours: dampened, gamma halved on reversal, k refined by predicted error
+  double mitra = 0.0;  ///< ours: dampened, gamma halved on reversal, k refined by predicted error
   double unrefined = 0.0;  ///< the same iteration, its k as it stands
   double undamped = 0.0;   ///< the seed's iteration with gamma = 1
   double bestFixed = std::numeric_limits<double>::infinity();
@@ -433,13 +441,15 @@ Errors errorsOn(const PointCloud& cloud, double c1, int kMax = ScaleParameters{}
   p.method = ScaleMethod::FixedRadius;
   for (double r : {0.2, 0.3, 0.4, 0.5, 0.6, 0.8}) {
     p.fixedRadius = r;
-    e.bestFixed = std::min(e.bestFixed, normalError(cloud, selectScales(cloud, p).features).meanDegrees);
+    e.bestFixed =
+        std::min(e.bestFixed, normalError(cloud, selectScales(cloud, p).features).meanDegrees);
   }
   return e;
 }
 
 TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusWhereDensityVaries) {
-  for (auto [shape, area] : {std::pair{SyntheticShape::Crease, 18.475}, std::pair{SyntheticShape::Junction, 12.0}}) {
+  for (auto [shape, area] :
+       {std::pair{SyntheticShape::Crease, 18.475}, std::pair{SyntheticShape::Junction, 12.0}}) {
     const PointCloud cloud = synthetic(shape, static_cast<std::size_t>(100 * area), 0.02, 30.0);
     const Errors e = errorsOn(cloud, 10.0);
     EXPECT_LT(e.mitra, e.bestFixed) << syntheticShapeName(shape);
@@ -450,15 +460,18 @@ TEST(ScaleSelectionQuality, BeatsEveryFixedRadiusOnEveryUniformShape) {
   // The smooth closed shapes are where Mitra's worst-case bias term alone loses to a fixed radius
   // chosen with hindsight; the refinement wins there. The plane needs the default k_max (200):
   // the best fixed radius, 0.8 m, holds about 200 points here.
-  const std::pair<SyntheticShape, double> sets[] = {{SyntheticShape::Plane, 16.0},   {SyntheticShape::Sphere, 12.566},
-                                                    {SyntheticShape::Cylinder, 9.425}, {SyntheticShape::Crease, 18.475},
+  const std::pair<SyntheticShape, double> sets[] = {{SyntheticShape::Plane, 16.0},
+                                                    {SyntheticShape::Sphere, 12.566},
+                                                    {SyntheticShape::Cylinder, 9.425},
+                                                    {SyntheticShape::Crease, 18.475},
                                                     {SyntheticShape::Junction, 12.0}};
   for (auto [shape, area] : sets) {
     const PointCloud cloud = synthetic(shape, static_cast<std::size_t>(100 * area), 0.02);
     const Errors e = errorsOn(cloud, 10.0);
     EXPECT_LT(e.mitra, e.bestFixed) << syntheticShapeName(shape);
     if (shape == SyntheticShape::Sphere || shape == SyntheticShape::Cylinder) {
-      EXPECT_LT(e.mitra, 0.9 * e.unrefined) << syntheticShapeName(shape);  // what the refinement adds
+      EXPECT_LT(e.mitra, 0.9 * e.unrefined)
+          << syntheticShapeName(shape);  // what the refinement adds
     }
   }
 }

@@ -27,7 +27,8 @@ TEST(SupportMethod, UnknownNamesAndIncrementalOnAGridAreRefusedWithTheChoices) {
     parseSupportMethod("quick", true);
     ADD_FAILURE() << "'quick' accepted";
   } catch (const ParameterError& error) {
-    EXPECT_NE(std::string(error.what()).find("incremental, fast, direct"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("incremental, fast, direct"), std::string::npos)
+        << error.what();
   }
   EXPECT_THROW(parseSupportMethod("incremental", false), ParameterError);
   // The batch computation itself refuses it too, whoever builds the parameters.

@@ -98,7 +98,8 @@ TEST(SupportSums, ScanReadCountersFollowTwoDkSquared) {
       grid.build(cloud);
       const SupportResult scan = run(grid, SupportMethod::DefaultScan, 0.4, axis);
       const std::uint64_t k = 9;
-      const std::uint64_t second2 = 2 * static_cast<std::uint64_t>(d) < k ? 2 * d * k * k : k * k * k;
+      const std::uint64_t second2 =
+          2 * static_cast<std::uint64_t>(d) < k ? 2 * d * k * k : k * k * k;
       EXPECT_EQ(scan.stats.reads, k * k * k + second2) << "axis " << a << " gap " << d;
       EXPECT_EQ(scan.stats.reused, 2 * static_cast<std::uint64_t>(d) < k ? 1U : 0U);
       expectSameSums(scan, run(grid, SupportMethod::Direct, 0.4), "two voxels");

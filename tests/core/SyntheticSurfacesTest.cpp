@@ -29,16 +29,25 @@ TEST(SyntheticSurfaces, PointsLieOnTheShapeWithUnitNormals) {
       const Eigen::Vector3d n = trueNormal(cloud, i);
       ASSERT_NEAR(n.norm(), 1.0, 1e-6);
       switch (shape) {
-        case SyntheticShape::Plane: ASSERT_EQ(p.z(), 0.0); break;
-        case SyntheticShape::Sphere: ASSERT_NEAR(p.norm(), 1.0, 1e-6); ASSERT_GT(n.dot(p), 0.999); break;
-        case SyntheticShape::Cylinder: ASSERT_NEAR(std::hypot(p.y(), p.z()), 0.5, 1e-6); break;
+        case SyntheticShape::Plane:
+          ASSERT_EQ(p.z(), 0.0);
+          break;
+        case SyntheticShape::Sphere:
+          ASSERT_NEAR(p.norm(), 1.0, 1e-6);
+          ASSERT_GT(n.dot(p), 0.999);
+          break;
+        case SyntheticShape::Cylinder:
+          ASSERT_NEAR(std::hypot(p.y(), p.z()), 0.5, 1e-6);
+          break;
         case SyntheticShape::Crease: {
           // On the face's plane through the ridge (0, y, 2 tan 30).
           const Eigen::Vector3d ridge(0.0, p.y(), 2.0 * std::tan(M_PI / 6.0));
           ASSERT_NEAR((p - ridge).dot(n), 0.0, 1e-5);
           break;
         }
-        case SyntheticShape::Junction: ASSERT_NEAR(p.dot(n), 0.0, 1e-6); break;
+        case SyntheticShape::Junction:
+          ASSERT_NEAR(p.dot(n), 0.0, 1e-6);
+          break;
       }
     }
   }
@@ -74,9 +83,9 @@ TEST(NormalError, UnorientedAnglesAndMissingCountAsNinety) {
     f.valid = true;
   }
   estimates[0].e2 = Eigen::Vector3f(0, 0, 1);
-  estimates[1].e2 = Eigen::Vector3f(0, 0, -1);                                // flipped: 0
-  estimates[2].e2 = Eigen::Vector3f(std::sin(0.1F), 0, std::cos(0.1F));        // 0.1 rad
-  estimates[3].valid = false;                                                 // 90
+  estimates[1].e2 = Eigen::Vector3f(0, 0, -1);                           // flipped: 0
+  estimates[2].e2 = Eigen::Vector3f(std::sin(0.1F), 0, std::cos(0.1F));  // 0.1 rad
+  estimates[3].valid = false;                                            // 90
   const std::vector<double> angles = normalAngles(plane, estimates);
   EXPECT_NEAR(angles[0], 0.0, 1e-9);
   EXPECT_NEAR(angles[1], 0.0, 1e-9);

@@ -126,7 +126,9 @@ TEST(VoxelGrid, ABatchWithAPointOutOfRangeAddsNothing) {
     // The bad point comes late in the batch, after points that would create voxels.
     std::vector<float> x(cloud.x().begin() + 1000, cloud.x().end());
     x[1500] = bad;
-    EXPECT_THROW(grid.insertPoints(x.data(), cloud.y().data() + 1000, cloud.z().data() + 1000, 2000), ParameterError);
+    EXPECT_THROW(
+        grid.insertPoints(x.data(), cloud.y().data() + 1000, cloud.z().data() + 1000, 2000),
+        ParameterError);
     EXPECT_EQ(grid.voxelCount(), voxels);
     EXPECT_EQ(grid.pointCount(), 1000U);
     EXPECT_EQ(grid.allFixedMoments(), before);
@@ -176,12 +178,15 @@ TEST(VoxelGrid, ReservingLeavesThePagesUnmapped) {
   const auto& moments = grid.allFixedMoments();
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
   const auto begin = (reinterpret_cast<std::uintptr_t>(moments.data()) + page - 1) & ~(page - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(moments.data() + moments.capacity())) & ~(page - 1);
+  const auto end =
+      (reinterpret_cast<std::uintptr_t>(moments.data() + moments.capacity())) & ~(page - 1);
   ASSERT_GT(end, begin);
   std::vector<unsigned char> flags((end - begin) / page);
   ASSERT_EQ(mincore(reinterpret_cast<void*>(begin), end - begin, flags.data()), 0);
-  const auto resident = std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return (f & 1) != 0; });
-  EXPECT_LT(static_cast<std::size_t>(resident), flags.size() / 10) << "of " << flags.size() << " pages";
+  const auto resident =
+      std::count_if(flags.begin(), flags.end(), [](unsigned char f) { return (f & 1) != 0; });
+  EXPECT_LT(static_cast<std::size_t>(resident), flags.size() / 10)
+      << "of " << flags.size() << " pages";
 }
 
 TEST(VoxelGrid, CancelledBuildThrows) {

@@ -5,7 +5,6 @@
 
 #include <cstddef>
 #include <cstdint>
-
 #include <string>
 
 #include "core/classify/MixtureClassifier.h"
@@ -42,15 +41,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const MappedFile file("fuzz-input", body, bodySize);
   try {
     switch (data[0] % 8) {
-      case 0: io::detail::readPcd(file, report, TaskContext::none()); break;
-      case 1: io::detail::readPly(file, report, TaskContext::none()); break;
-      case 2: io::detail::readLas(file, report, TaskContext::none()); break;
-      case 3: io::detail::readText(file, options, report, TaskContext::none()); break;
-      case 4: io::detail::readRawFloats(file, CloudFormat::KittiBin, report, TaskContext::none()); break;
-      case 5: io::detail::readRawFloats(file, CloudFormat::NuScenesBin, report, TaskContext::none()); break;
-      case 6: io::detail::readText(file, options, report, TaskContext::none()); break;
+      case 0:
+        io::detail::readPcd(file, report, TaskContext::none());
+        break;
+      case 1:
+        io::detail::readPly(file, report, TaskContext::none());
+        break;
+      case 2:
+        io::detail::readLas(file, report, TaskContext::none());
+        break;
+      case 3:
+        io::detail::readText(file, options, report, TaskContext::none());
+        break;
+      case 4:
+        io::detail::readRawFloats(file, CloudFormat::KittiBin, report, TaskContext::none());
+        break;
+      case 5:
+        io::detail::readRawFloats(file, CloudFormat::NuScenesBin, report, TaskContext::none());
+        break;
+      case 6:
+        io::detail::readText(file, options, report, TaskContext::none());
+        break;
       default:
-        MixtureModel::parse(std::string(reinterpret_cast<const char*>(body), bodySize), "fuzz-model");
+        MixtureModel::parse(std::string(reinterpret_cast<const char*>(body), bodySize),
+                            "fuzz-model");
         break;
     }
   } catch (const IoError&) {

@@ -2,9 +2,9 @@
 // writer leaves a half-written file behind.
 
 #include <gtest/gtest.h>
-#include <cmath>
 #include <sys/resource.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -55,14 +55,16 @@ const std::string kPcdHeader =
     "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
     "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n";
 
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE((text).find(part), std::string::npos) << "message: " << (text) << "\nexpected: " << (part)
+#define EXPECT_CONTAINS(text, part)               \
+  EXPECT_NE((text).find(part), std::string::npos) \
+      << "message: " << (text) << "\nexpected: " << (part)
 
 TEST_F(BadInput, TruncatedBinaryFilesNameTheRecord) {
   for (const char* extension : {".pcd", ".ply", ".las"}) {
     const std::string path = validFile(extension);
     const std::string bytes = readBytes(path);
-    const std::string cut = write(std::string("cut") + extension, bytes.substr(0, bytes.size() - 7));
+    const std::string cut =
+        write(std::string("cut") + extension, bytes.substr(0, bytes.size() - 7));
     const std::string message = errorOf(cut);
     EXPECT_CONTAINS(message, "truncated");
     EXPECT_TRUE(message.find("record 99") != std::string::npos ||
@@ -73,7 +75,8 @@ TEST_F(BadInput, TruncatedBinaryFilesNameTheRecord) {
   const std::string message = errorOf(kitti);
   EXPECT_CONTAINS(message, "record 3 (byte 48)");
   EXPECT_CONTAINS(message, "not a multiple of the 16-byte");
-  EXPECT_CONTAINS(errorOf(write("sweep.pcd.bin", std::string(20 * 2 + 3, '\0'))), "20-byte nuScenes");
+  EXPECT_CONTAINS(errorOf(write("sweep.pcd.bin", std::string(20 * 2 + 3, '\0'))),
+                  "20-byte nuScenes");
 }
 
 TEST_F(BadInput, TextCutMidLine) {
@@ -90,15 +93,17 @@ TEST_F(BadInput, HeaderThatLiesAboutTheCount) {
   disagree.replace(disagree.find("POINTS 3"), 8, "POINTS 4");
   EXPECT_CONTAINS(errorOf(write("disagree.pcd", disagree + "1 2 3\n")),
                   "POINTS 4 disagrees with WIDTH x HEIGHT = 3");
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                          "property float y\nproperty float z\nend_header\n1 2 3\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n1 2 3\n";
   EXPECT_CONTAINS(errorOf(write("few.ply", ply)), "truncated: file ends inside the vertex element");
 }
 
 TEST_F(BadInput, UnknownOrMissingFields) {
   std::string unknownType = kPcdHeader;
   unknownType.replace(unknownType.find("TYPE F F F"), 10, "TYPE F F Q");
-  EXPECT_CONTAINS(errorOf(write("type.pcd", unknownType + "1 2 3\n")), "line 4: TYPE 'Q' is not F, I or U");
+  EXPECT_CONTAINS(errorOf(write("type.pcd", unknownType + "1 2 3\n")),
+                  "line 4: TYPE 'Q' is not F, I or U");
   std::string noZ = "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n";
   EXPECT_CONTAINS(errorOf(write("noz.pcd", noZ)), "line 6: missing field 'z'");
   EXPECT_CONTAINS(errorOf(write("keyword.pcd", "VERSION 0.7\nFIELDZ x y z\n")),
@@ -106,13 +111,15 @@ TEST_F(BadInput, UnknownOrMissingFields) {
   ReadOptions columns;
   columns.columns = {"a", "y", "z"};
   EXPECT_CONTAINS(errorOf(write("cols.xyz", "1 2 3\n"), columns), "no 'x' column");
-  EXPECT_CONTAINS(errorOf(write("novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n")),
-                  "no vertex element");
+  EXPECT_CONTAINS(
+      errorOf(write("novertex.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n")),
+      "no vertex element");
 }
 
 TEST_F(BadInput, PlyRgbPropertyBesideRedGreenBlueIsRefused) {  // found by fuzz_readers
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                          "property float z\nproperty uchar rgb\nproperty uchar green\nend_header\n1 2 3 4 5\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar rgb\nproperty uchar green\nend_header\n1 2 3 4 5\n";
   EXPECT_CONTAINS(errorOf(write("rgb.ply", ply)), "both an 'rgb' property and red/green/blue");
 }
 
@@ -178,17 +185,22 @@ TEST_F(BadInput, BinaryFileThatIsNotACloud) {
 TEST_F(BadInput, TenGigabyteHeaderClaimFailsBeforeAllocating) {
   const std::string header =
       "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 900000000\nHEIGHT 1\nPOINTS 900000000\n";
-  const std::string binary = errorOf(write("huge.pcd", header + "DATA binary\n" + std::string(24, '\0')));
+  const std::string binary =
+      errorOf(write("huge.pcd", header + "DATA binary\n" + std::string(24, '\0')));
   EXPECT_CONTAINS(binary, "declares 900000000 points");
   EXPECT_CONTAINS(binary, "10.1 GB");
   // 2^63 points: the size in a unit that reads (it printed as 17179869184.0 GB).
-  const std::string exa = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 9223372036854775808\nHEIGHT 1\n"
-                          "POINTS 9223372036854775808\n";
-  EXPECT_CONTAINS(errorOf(write("exa.pcd", exa + "DATA binary\n" + std::string(24, '\0'))), "16384.0 PB");
+  const std::string exa =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 9223372036854775808\nHEIGHT 1\n"
+      "POINTS 9223372036854775808\n";
+  EXPECT_CONTAINS(errorOf(write("exa.pcd", exa + "DATA binary\n" + std::string(24, '\0'))),
+                  "16384.0 PB");
   EXPECT_CONTAINS(errorOf(write("huge_ascii.pcd", header + "DATA ascii\n1 2 3\n")), "truncated");
-  EXPECT_CONTAINS(errorOf(write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
-                                            "900000000\nproperty float x\nproperty float y\n"
-                                            "property float z\nend_header\n" + std::string(12, '\0'))),
+  EXPECT_CONTAINS(errorOf(write("huge.ply",
+                                "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                "900000000\nproperty float x\nproperty float y\n"
+                                "property float z\nend_header\n" +
+                                    std::string(12, '\0'))),
                   "truncated");
   std::string las = readBytes(validFile(".las", 10));
   const std::uint64_t claim = 900000000ULL;
@@ -296,31 +308,36 @@ TEST_F(BadInput, FilesWithTensOfThousandsOfFieldsAreRefusedByTheLimit) {
   for (int i = 0; i < 2000; ++i) {
     ply += "property float p" + std::to_string(i) + "\n";
   }
-  EXPECT_CONTAINS(errorOf(write("wide.ply", ply + "end_header\n")), "1025 properties exceed the limit");
+  EXPECT_CONTAINS(errorOf(write("wide.ply", ply + "end_header\n")),
+                  "1025 properties exceed the limit");
 }
 
 TEST_F(BadInput, PcdWidthTimesHeightThatWrapsOrIsZeroIsRefused) {
   const std::string tail = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
-  EXPECT_CONTAINS(errorOf(write("wrap.pcd", "VERSION 0.7\n" + tail +
-                                                "WIDTH 9223372036854775809\nHEIGHT 2\nPOINTS 2\nDATA ascii\n"
-                                                "1 2 3\n4 5 6\n")),
-                  "does not fit 64 bits");
-  EXPECT_CONTAINS(errorOf(write("zero.pcd", "VERSION 0.7\n" + tail +
-                                                "WIDTH 0\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
-                  "disagrees with WIDTH x HEIGHT = 0");
+  EXPECT_CONTAINS(
+      errorOf(write("wrap.pcd", "VERSION 0.7\n" + tail +
+                                    "WIDTH 9223372036854775809\nHEIGHT 2\nPOINTS 2\nDATA ascii\n"
+                                    "1 2 3\n4 5 6\n")),
+      "does not fit 64 bits");
+  EXPECT_CONTAINS(
+      errorOf(write("zero.pcd",
+                    "VERSION 0.7\n" + tail + "WIDTH 0\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+      "disagrees with WIDTH x HEIGHT = 0");
 }
 
 TEST_F(BadInput, PlyAsciiValueOutsideItsIntegerTypeIsRefused) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+      "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar "
+      "blue\nend_header\n";
   EXPECT_CONTAINS(errorOf(write("red.ply", ply + "1 2 3 300 0 0\n")),
                   "300 does not fit the u8 property 'red'");
   EXPECT_CONTAINS(errorOf(write("half.ply", ply + "1 2 3 1.5 0 0\n")), "does not fit");
 }
 
 TEST_F(BadInput, TextNumbersAsStrtodReadsThemAndAByteOrderMark) {
-  const std::string path = write("plus.xyz", "\xEF\xBB\xBFx y z intensity\n+5 1e-400 -0.5 1e400\n2 3 4 5\n");
+  const std::string path =
+      write("plus.xyz", "\xEF\xBB\xBFx y z intensity\n+5 1e-400 -0.5 1e400\n2 3 4 5\n");
   const ReadResult read = readCloud(path);
   ASSERT_EQ(read.cloud.size(), 2U);
   EXPECT_EQ(read.cloud.worldPoint(0), Eigen::Vector3d(5, 0, -0.5));
@@ -349,7 +366,8 @@ TEST_F(BadInput, PointsFarFromTheOriginAreReadWithAWarningOfTheirPrecision) {
 TEST_F(BadInput, PlyErrorPositionsLieInsideTheFile) {
   // A face list claiming 2^32 - 1 indices before the vertices: the error is at the list's record.
   std::string header =
-      "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar uint vertex_indices\n"
+      "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar uint "
+      "vertex_indices\n"
       "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   std::string faces = header;
   faces += std::string("\xff", 1) + std::string(12, '\0');  // uchar count 255, 3 indices present
@@ -357,8 +375,9 @@ TEST_F(BadInput, PlyErrorPositionsLieInsideTheFile) {
   EXPECT_CONTAINS(listError, "byte " + std::to_string(header.size()));
   EXPECT_CONTAINS(listError, "lists 255 items");
   // A header whose end_header has no newline, then nothing: the position is the file's end.
-  const std::string cut = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
-                          "property float y\nproperty float z\nend_header";
+  const std::string cut =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+      "property float y\nproperty float z\nend_header";
   const std::string cutError = errorOf(write("cut.ply", cut));
   EXPECT_EQ(cutError.find("byte " + std::to_string(cut.size() + 1)), std::string::npos) << cutError;
   EXPECT_CONTAINS(cutError, std::to_string(cut.size()));
@@ -375,7 +394,8 @@ TEST_F(BadInput, AFirstLineOfNamesIsReportedAsTakenForColumnNames) {
 }
 
 TEST_F(BadInput, CorruptCompressedPcd) {
-  const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA binary_compressed\n";
+  const std::string header =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA binary_compressed\n";
   std::string sizes(8, '\0');
   const std::uint32_t compressed = 4;
   const std::uint32_t raw = 24;

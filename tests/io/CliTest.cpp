@@ -1,16 +1,16 @@
 // lidarscope-cli as a user runs it: exit codes, one-line errors, the JSON contract of cli.md.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <sstream>
 
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
@@ -27,8 +27,8 @@ struct CliRun {
 /// Runs the CLI with `arguments`; `prefix` goes before it (an environment change).
 CliRun runCli(const std::string& arguments, const std::string& prefix = "") {
   const std::string dir = lidarscope::test::makeTempDir();
-  const std::string command = prefix + std::string(LIDARSCOPE_CLI_PATH) + " " + arguments + " >" + dir +
-                              "/out 2>" + dir + "/err";
+  const std::string command = prefix + std::string(LIDARSCOPE_CLI_PATH) + " " + arguments + " >" +
+                              dir + "/out 2>" + dir + "/err";
   CliRun run;
   const int status = std::system(command.c_str());
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -76,7 +76,9 @@ TEST(Cli, RenderIsListedAndRunByTheRendererBesideTheCli) {
   EXPECT_EQ(missing.exitCode, 1);
 #ifdef LIDARSCOPE_CLI_HAS_RENDER
   // lidarscope-render took over the process: the same one-line error as every command.
-  EXPECT_EQ(missing.err, "lidarscope-cli render: /nonexistent/cloud.pcd: cannot open: No such file or directory\n");
+  EXPECT_EQ(
+      missing.err,
+      "lidarscope-cli render: /nonexistent/cloud.pcd: cannot open: No such file or directory\n");
 #else
   EXPECT_NE(missing.err.find("cannot run"), std::string::npos) << missing.err;
 #endif
@@ -86,11 +88,13 @@ TEST(Cli, RenderIsListedAndRunByTheRendererBesideTheCli) {
 #ifdef LIDARSCOPE_CLI_HAS_RENDER
 TEST(Cli, RenderWithoutADisplayFailsWithOneLineInsteadOfAborting) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/in.pcd", lidarscope::test::flatGround(500, 2, 2, 0.01, 44));
+  lidarscope::core::io::writeCloud(dir + "/in.pcd",
+                                   lidarscope::test::flatGround(500, 2, 2, 0.01, 44));
   const CliRun run = runCli("render " + dir + "/in.pcd --out " + dir + "/x.png", "env -u DISPLAY ");
   EXPECT_EQ(run.exitCode, 1);
-  EXPECT_EQ(run.err, "lidarscope-cli render: no X display: DISPLAY is unset (VTK draws through X; on a "
-                     "server run under xvfb-run -a)\n");
+  EXPECT_EQ(run.err,
+            "lidarscope-cli render: no X display: DISPLAY is unset (VTK draws through X; on a "
+            "server run under xvfb-run -a)\n");
   EXPECT_FALSE(std::ifstream(dir + "/x.png").good());
 }
 #endif
@@ -98,12 +102,15 @@ TEST(Cli, RenderWithoutADisplayFailsWithOneLineInsteadOfAborting) {
 TEST(Cli, FailuresExitNonZeroWithOneLineNamingTheFile) {
   const CliRun missing = runCli("info /nonexistent/cloud.pcd");
   EXPECT_EQ(missing.exitCode, 1);
-  EXPECT_EQ(missing.err, "lidarscope-cli info: /nonexistent/cloud.pcd: cannot open: No such file or directory\n");
+  EXPECT_EQ(
+      missing.err,
+      "lidarscope-cli info: /nonexistent/cloud.pcd: cannot open: No such file or directory\n");
   const std::string dir = lidarscope::test::makeTempDir();
   std::ofstream(dir + "/bad.xyz") << "1 2 3\n4 five 6\n";
   const CliRun bad = runCli("convert " + dir + "/bad.xyz " + dir + "/out.ply");
   EXPECT_EQ(bad.exitCode, 1);
-  EXPECT_NE(bad.err.find("bad.xyz: line 2, column 2: 'five' is not a number"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("bad.xyz: line 2, column 2: 'five' is not a number"), std::string::npos)
+      << bad.err;
   std::ifstream out(dir + "/out.ply");
   EXPECT_FALSE(out.good()) << "no output after a failed read";
   EXPECT_NE(runCli("frobnicate").exitCode, 0);
@@ -140,7 +147,8 @@ TEST(Cli, OutputsFollowSymlinksAndLeaveWriteProtectedFilesUnlessForced) {
   ASSERT_EQ(::chmod((dir + "/kept.xyz").c_str(), 0444), 0);
   run = runCli("convert " + dir + "/in.xyz " + dir + "/kept.xyz");
   EXPECT_EQ(run.exitCode, 1);
-  EXPECT_NE(run.err.find("kept.xyz: is write-protected: not replaced"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("kept.xyz: is write-protected: not replaced"), std::string::npos)
+      << run.err;
   std::ifstream kept(dir + "/kept.xyz");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "old\n");
   run = runCli("convert " + dir + "/in.xyz " + dir + "/kept.xyz --force");
@@ -150,11 +158,14 @@ TEST(Cli, OutputsFollowSymlinksAndLeaveWriteProtectedFilesUnlessForced) {
 
 TEST(Cli, InterruptedCommandsExit130WithinASecondAndWriteNothing) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/big.las", lidarscope::test::flatGround(2000000, 60, 60, 0.02, 43));
+  lidarscope::core::io::writeCloud(dir + "/big.las",
+                                   lidarscope::test::flatGround(2000000, 60, 60, 0.02, 43));
   // SIGINT 0.3 s in (reading or computing), then SIGKILL 1 s later if the CLI has not stopped.
   const auto start = std::chrono::steady_clock::now();
-  const CliRun run = runCli("features " + dir + "/big.las " + dir + "/out.las", "timeout --preserve-status -s INT -k 1 0.3 ");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const CliRun run = runCli("features " + dir + "/big.las " + dir + "/out.las",
+                            "timeout --preserve-status -s INT -k 1 0.3 ");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(run.exitCode, 130) << run.err;
   EXPECT_NE(run.err.find("cancelled; no output written"), std::string::npos) << run.err;
   EXPECT_LT(seconds, 1.3);
@@ -166,14 +177,17 @@ TEST(Cli, InfoSaysWhenAFirstLineWasTakenForColumnNames) {
   std::ofstream(dir + "/named.txt") << "X Y Z amplitude\n1 2 3 4\n";
   const CliRun run = runCli("info " + dir + "/named.txt");
   ASSERT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_NE(run.out.find("note     line 1 taken as column names (x y z amplitude)"), std::string::npos)
+  EXPECT_NE(run.out.find("note     line 1 taken as column names (x y z amplitude)"),
+            std::string::npos)
       << run.out;
 }
 
 TEST(Cli, FeaturesWritesPerPointFieldsAndTimings) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(20000, 4, 4, 0.01, 44));
-  const CliRun run = runCli("features --json --radius 0.3 " + dir + "/ground.pcd " + dir + "/out.ply");
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(20000, 4, 4, 0.01, 44));
+  const CliRun run =
+      runCli("features --json --radius 0.3 " + dir + "/ground.pcd " + dir + "/out.ply");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   for (const char* key : {"points", "voxels", "voxelize_s", "support_s", "features_s", "total_s"}) {
@@ -195,11 +209,13 @@ TEST(Cli, DroppedNonFinitePointsAreReportedByEveryReadingCommand) {
   }
   for (const std::string command : {"features", "classify --allow-mismatch", "scales"}) {
     const CliRun run = runCli(command + " " + dir + "/nan.xyz " + dir + "/out.ply");
-    EXPECT_NE(run.err.find("warning: " + dir + "/nan.xyz: dropped 2 points with NaN or infinite coordinates"),
+    EXPECT_NE(run.err.find("warning: " + dir +
+                           "/nan.xyz: dropped 2 points with NaN or infinite coordinates"),
               std::string::npos)
         << command << ": " << run.err;
   }
-  const CliRun reject = runCli("features --non-finite reject " + dir + "/nan.xyz " + dir + "/reject.ply");
+  const CliRun reject =
+      runCli("features --non-finite reject " + dir + "/nan.xyz " + dir + "/reject.ply");
   EXPECT_EQ(reject.exitCode, 1);
   EXPECT_NE(reject.err.find("point 1: non-finite coordinate"), std::string::npos) << reject.err;
 }
@@ -212,12 +228,14 @@ TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
     const CliRun bad = runCli(std::string("features ") + option + " /nonexistent.pcd /tmp/x.ply");
     EXPECT_EQ(bad.exitCode, 2) << option;
     EXPECT_NE(bad.err.find(std::string(option).substr(0, std::string(option).find(' '))),
-              std::string::npos) << bad.err;
+              std::string::npos)
+        << bad.err;
   }
   // A radius too large for the voxel grid is refused at every size (3e9 once wrapped to k = 3),
   // and one under half a voxel too, each before the input is read.
   for (const char* huge : {"2.2e8", "3e9", "1e10", "1e300"}) {
-    const CliRun bad = runCli(std::string("features --radius ") + huge + " /nonexistent.pcd /tmp/x.ply");
+    const CliRun bad =
+        runCli(std::string("features --radius ") + huge + " /nonexistent.pcd /tmp/x.ply");
     EXPECT_EQ(bad.exitCode, 1) << huge;
     EXPECT_NE(bad.err.find("at most 127 voxels"), std::string::npos) << bad.err;
   }
@@ -235,7 +253,8 @@ TEST(Cli, AnOptionOutOfRangeIsOneLineNamingTheOptionAndTheRule) {
   for (const auto& [arguments, expected] :
        {std::pair{"playback a.pcd --rate -1", "--rate: must be a number >= 0, got '-1'"},
         std::pair{"playback a.pcd --chunk 0", "--chunk: must be a number > 0, got '0'"},
-        std::pair{"features a.pcd b.ply --threads x", "--threads: must be a number >= 0, got 'x'"}}) {
+        std::pair{"features a.pcd b.ply --threads x",
+                  "--threads: must be a number >= 0, got 'x'"}}) {
     const CliRun run = runCli(arguments);
     EXPECT_EQ(run.exitCode, 2) << arguments;
     EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
@@ -249,9 +268,11 @@ TEST(Cli, AnOptionOutOfRangeIsOneLineNamingTheOptionAndTheRule) {
 
 TEST(Cli, BenchSupportWritesTheContractCsv) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/g.pcd", lidarscope::test::flatGround(5000, 3, 3, 0.01, 45));
-  const CliRun run = runCli("bench-support " + dir + "/g.pcd --radii 0.1,0.2 --methods direct,default,fast --out " +
-                            dir + "/t.csv --histograms " + dir + "/h.csv --json");
+  lidarscope::core::io::writeCloud(dir + "/g.pcd",
+                                   lidarscope::test::flatGround(5000, 3, 3, 0.01, 45));
+  const CliRun run = runCli("bench-support " + dir +
+                            "/g.pcd --radii 0.1,0.2 --methods direct,default,fast --out " + dir +
+                            "/t.csv --histograms " + dir + "/h.csv --json");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   std::ifstream csv(dir + "/t.csv");
   std::string header;
@@ -272,7 +293,8 @@ TEST(Cli, BenchSupportWritesTheContractCsv) {
 // Writes ball (code 1), segment (2), square (3) clouds with labels, and a map naming them.
 std::string writeLabelledScene(const std::string& dir) {
   using lidarscope::core::ScalarType;
-  const auto write = [&dir](lidarscope::core::PointCloud cloud, std::int32_t code, const std::string& name) {
+  const auto write = [&dir](lidarscope::core::PointCloud cloud, std::int32_t code,
+                            const std::string& name) {
     auto* label = cloud.fieldOrAdd("label", ScalarType::Int32).data<std::int32_t>();
     std::fill(label, label + cloud.size(), code);
     lidarscope::core::io::writeCloud(dir + "/" + name, cloud);
@@ -287,14 +309,16 @@ std::string writeLabelledScene(const std::string& dir) {
 TEST(Cli, TrainClassifyEvalRoundTrip) {
   const std::string dir = lidarscope::test::makeTempDir();
   const std::string scene = writeLabelledScene(dir);
-  const CliRun train = runCli("train --json --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/m.json " + scene);
+  const CliRun train = runCli("train --json --radius 0.3 --map " + dir + "/map.csv --out " + dir +
+                              "/m.json " + scene);
   ASSERT_EQ(train.exitCode, 0) << train.err;
   const auto trained = nlohmann::json::parse(train.out);
   EXPECT_EQ(trained["classes"].size(), 3U);
   EXPECT_GT(trained["samples"].get<int>(), 1000);
 
-  const CliRun classify = runCli("classify --json --group --components-out " + dir + "/c.csv --model " + dir +
-                                 "/m.json " + dir + "/segment.ply " + dir + "/out.pcd");
+  const CliRun classify =
+      runCli("classify --json --group --components-out " + dir + "/c.csv --model " + dir +
+             "/m.json " + dir + "/segment.ply " + dir + "/out.pcd");
   ASSERT_EQ(classify.exitCode, 0) << classify.err;
   const auto classified = nlohmann::json::parse(classify.out);
   EXPECT_EQ(classified["radius"], 0.3) << "the model's radius applies when none is given";
@@ -320,7 +344,8 @@ TEST(Cli, TrainClassifyEvalRoundTrip) {
   EXPECT_NEAR(std::stod(cells[7]) - std::stod(cells[4]), 4.0, 0.3);
   EXPECT_GT(std::fabs(std::stod(cells[10])), 0.99);
 
-  const CliRun eval = runCli("eval --json --model " + dir + "/m.json --map " + dir + "/map.csv " + scene);
+  const CliRun eval =
+      runCli("eval --json --model " + dir + "/m.json --map " + dir + "/map.csv " + scene);
   ASSERT_EQ(eval.exitCode, 0) << eval.err;
   const auto scores = nlohmann::json::parse(eval.out);
   EXPECT_GT(scores["macro_f1"].get<double>(), 0.8);
@@ -334,14 +359,18 @@ TEST(Cli, TrainClassifyEvalRoundTrip) {
 TEST(Cli, ModelUsedAtOtherSettingsIsRefusedOrWarned) {
   const std::string dir = lidarscope::test::makeTempDir();
   const std::string scene = writeLabelledScene(dir);
-  ASSERT_EQ(runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/m.json " + scene).exitCode, 0);
-  const CliRun refused = runCli("classify --radius 0.5 --model " + dir + "/m.json " + dir + "/ball.ply " + dir + "/o.ply");
+  ASSERT_EQ(runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/m.json " + scene)
+                .exitCode,
+            0);
+  const CliRun refused = runCli("classify --radius 0.5 --model " + dir + "/m.json " + dir +
+                                "/ball.ply " + dir + "/o.ply");
   EXPECT_NE(refused.exitCode, 0);
-  EXPECT_NE(refused.err.find("radius 0.5 m, model trained at 0.3 m"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("radius 0.5 m, model trained at 0.3 m"), std::string::npos)
+      << refused.err;
   std::ifstream none(dir + "/o.ply");
   EXPECT_FALSE(none.good()) << "nothing written";
-  const CliRun warned = runCli("classify --allow-mismatch --radius 0.5 --model " + dir + "/m.json " + dir +
-                               "/ball.ply " + dir + "/o.ply");
+  const CliRun warned = runCli("classify --allow-mismatch --radius 0.5 --model " + dir +
+                               "/m.json " + dir + "/ball.ply " + dir + "/o.ply");
   EXPECT_EQ(warned.exitCode, 0) << warned.err;
   EXPECT_NE(warned.err.find("warning"), std::string::npos);
 }
@@ -352,16 +381,20 @@ TEST(Cli, ClassifyWorksOutOfTheBoxWithTheBundledModel) {
   const CliRun run = runCli("classify --json " + dir + "/square.ply " + dir + "/o.ply");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
-  EXPECT_NE(json["classifier"].get<std::string>().find("oakland_geometric.json"), std::string::npos);
+  EXPECT_NE(json["classifier"].get<std::string>().find("oakland_geometric.json"),
+            std::string::npos);
   EXPECT_GT(json["classes"]["surface"].get<int>(), 15000) << "a flat square is surface";
-  const CliRun thresholds = runCli("classify --thresholds 0.6,2 " + dir + "/square.ply " + dir + "/p.ply");
+  const CliRun thresholds =
+      runCli("classify --thresholds 0.6,2 " + dir + "/square.ply " + dir + "/p.ply");
   EXPECT_NE(thresholds.exitCode, 0);
-  EXPECT_NE(thresholds.err.find("surface threshold must be in [0, 1]"), std::string::npos) << thresholds.err;
+  EXPECT_NE(thresholds.err.find("surface threshold must be in [0, 1]"), std::string::npos)
+      << thresholds.err;
 }
 
 TEST(Cli, ScoringACloudWithoutLabelsNamesTheFile) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/plain.ply", lidarscope::test::flatGround(2000, 2, 2, 0.01, 49));
+  lidarscope::core::io::writeCloud(dir + "/plain.ply",
+                                   lidarscope::test::flatGround(2000, 2, 2, 0.01, 49));
   writeLabelledScene(dir);
   const CliRun run = runCli("eval --map " + dir + "/map.csv " + dir + "/plain.ply");
   EXPECT_NE(run.exitCode, 0);
@@ -374,19 +407,21 @@ namespace {
 
 TEST(Cli, SyntheticScalesAndScaleEvalFollowTheContract) {
   const std::string dir = lidarscope::test::makeTempDir();
-  const CliRun made = runCli("synthetic crease " + dir + "/crease.ply --points 2000 --noise 0.02 --json");
+  const CliRun made =
+      runCli("synthetic crease " + dir + "/crease.ply --points 2000 --noise 0.02 --json");
   ASSERT_EQ(made.exitCode, 0) << made.err;
   EXPECT_EQ(nlohmann::json::parse(made.out)["points"], 2000);
 
-  const CliRun scales = runCli("scales --json --noise 0.02 --trace 0,7 --trace-out " + dir + "/trace.csv " + dir +
-                               "/crease.ply " + dir + "/scales.ply");
+  const CliRun scales = runCli("scales --json --noise 0.02 --trace 0,7 --trace-out " + dir +
+                               "/trace.csv " + dir + "/crease.ply " + dir + "/scales.ply");
   ASSERT_EQ(scales.exitCode, 0) << scales.err;
   const auto summary = nlohmann::json::parse(scales.out);
   EXPECT_EQ(summary["points"], 2000);
   EXPECT_TRUE(summary.contains("total_s"));
   EXPECT_GT(summary["converged_fraction"].get<double>(), 0.99);
   const auto cloud = lidarscope::core::io::readCloud(dir + "/scales.ply").cloud;
-  for (const char* field : {"scale_radius", "scale_k", "scale_iterations", "curvature", "density", "planarity"}) {
+  for (const char* field :
+       {"scale_radius", "scale_k", "scale_iterations", "curvature", "density", "planarity"}) {
     EXPECT_NE(cloud.findField(field), nullptr) << field;
   }
   std::ifstream trace(dir + "/trace.csv");
@@ -397,8 +432,9 @@ TEST(Cli, SyntheticScalesAndScaleEvalFollowTheContract) {
   std::getline(trace, first);
   EXPECT_EQ(first.rfind("0,1,15,", 0), 0U) << first;  // point 0, iteration 1 starts at k0 = 15
 
-  const CliRun eval = runCli("scale-eval --json --noise 0.02 --select mitra,eigenentropy --fixed 0.3 " + dir +
-                             "/crease.ply");
+  const CliRun eval =
+      runCli("scale-eval --json --noise 0.02 --select mitra,eigenentropy --fixed 0.3 " + dir +
+             "/crease.ply");
   ASSERT_EQ(eval.exitCode, 0) << eval.err;
   const auto results = nlohmann::json::parse(eval.out)["results"];
   for (const char* method : {"mitra", "eigenentropy", "fixed:0.3"}) {
@@ -412,7 +448,8 @@ TEST(Cli, SyntheticScalesAndScaleEvalFollowTheContract) {
 
 TEST(Cli, ScaleCommandsNameWhatIsWrong) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(500, 2, 2, 0.01, 45));
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(500, 2, 2, 0.01, 45));
   const CliRun noTruth = runCli("scale-eval " + dir + "/ground.pcd");
   EXPECT_EQ(noTruth.exitCode, 1);
   EXPECT_NE(noTruth.err.find("ground-truth normals"), std::string::npos) << noTruth.err;
@@ -434,54 +471,66 @@ namespace {
 TEST(Cli, VariableScaleModelsAndTheBaselineComparison) {
   const std::string dir = lidarscope::test::makeTempDir();
   const std::string scene = writeLabelledScene(dir);
-  ASSERT_EQ(runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/voxel.json " + scene).exitCode, 0);
-  const CliRun train = runCli("train --scales mitra --noise 0.01 --map " + dir + "/map.csv --out " + dir +
-                              "/mitra.json " + scene);
+  ASSERT_EQ(
+      runCli("train --radius 0.3 --map " + dir + "/map.csv --out " + dir + "/voxel.json " + scene)
+          .exitCode,
+      0);
+  const CliRun train = runCli("train --scales mitra --noise 0.01 --map " + dir + "/map.csv --out " +
+                              dir + "/mitra.json " + scene);
   ASSERT_EQ(train.exitCode, 0) << train.err;
   std::ifstream model(dir + "/mitra.json");
   const auto saved = nlohmann::json::parse(model);
   EXPECT_EQ(saved["scale_selection"]["method"], "mitra");
   EXPECT_EQ(saved["scale_selection"]["sensor_noise"], 0.01);
-  EXPECT_EQ(saved["scale_selection"]["refine"], false);  // classes: the iteration's k unless --refine
-  ASSERT_EQ(runCli("train --scales mitra --refine --noise 0.01 --map " + dir + "/map.csv --out " + dir +
-                   "/refined.json " + scene).exitCode, 0);
+  EXPECT_EQ(saved["scale_selection"]["refine"],
+            false);  // classes: the iteration's k unless --refine
+  ASSERT_EQ(runCli("train --scales mitra --refine --noise 0.01 --map " + dir + "/map.csv --out " +
+                   dir + "/refined.json " + scene)
+                .exitCode,
+            0);
   std::ifstream refinedModel(dir + "/refined.json");
   EXPECT_EQ(nlohmann::json::parse(refinedModel)["scale_selection"]["refine"], true);
-  const CliRun stray = runCli("train --refine --map " + dir + "/map.csv --out " + dir + "/stray.json " + scene);
+  const CliRun stray =
+      runCli("train --refine --map " + dir + "/map.csv --out " + dir + "/stray.json " + scene);
   EXPECT_NE(stray.exitCode, 0);
-  EXPECT_NE(stray.err.find("--refine refines the mitra scale selection"), std::string::npos) << stray.err;
+  EXPECT_NE(stray.err.find("--refine refines the mitra scale selection"), std::string::npos)
+      << stray.err;
 
-  const CliRun eval = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/voxel.json --map " +
-                             dir + "/map.csv " + scene);
+  const CliRun eval = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir +
+                             "/voxel.json --map " + dir + "/map.csv " + scene);
   ASSERT_EQ(eval.exitCode, 0) << eval.err;
   const auto scores = nlohmann::json::parse(eval.out);
   EXPECT_GT(scores["macro_f1"].get<double>(), 0.7);
   const auto& baseline = scores["baseline"];
   const double wrong = baseline["baseline_wrong"];
-  const double thisWrong = (1.0 - scores["accuracy"].get<double>()) * scores["points"].get<double>();
+  const double thisWrong =
+      (1.0 - scores["accuracy"].get<double>()) * scores["points"].get<double>();
   EXPECT_LE(baseline["fixed"].get<double>(), wrong);
   // Errors move between the two: this one's = the baseline's - fixed + broken.
-  EXPECT_NEAR(thisWrong, wrong - baseline["fixed"].get<double>() + baseline["broken"].get<double>(), 1e-6);
+  EXPECT_NEAR(thisWrong, wrong - baseline["fixed"].get<double>() + baseline["broken"].get<double>(),
+              1e-6);
   if (wrong > 0) {
-    EXPECT_NEAR(baseline["fixed_fraction"].get<double>(), baseline["fixed"].get<double>() / wrong, 1e-12);
+    EXPECT_NEAR(baseline["fixed_fraction"].get<double>(), baseline["fixed"].get<double>() / wrong,
+                1e-12);
   }
-  EXPECT_NEAR(1.0 - baseline["accuracy"].get<double>(), wrong / scores["points"].get<double>(), 1e-9);
+  EXPECT_NEAR(1.0 - baseline["accuracy"].get<double>(), wrong / scores["points"].get<double>(),
+              1e-9);
 
   // classify uses the model's per-point scales; grouping (a voxel notion) is refused.
-  const CliRun classify = runCli("classify --json --model " + dir + "/mitra.json " + dir + "/segment.ply " + dir +
-                                 "/segment_classes.ply");
+  const CliRun classify = runCli("classify --json --model " + dir + "/mitra.json " + dir +
+                                 "/segment.ply " + dir + "/segment_classes.ply");
   ASSERT_EQ(classify.exitCode, 0) << classify.err;
   EXPECT_GT(nlohmann::json::parse(classify.out)["classes"]["linear"].get<int>(), 15000);
   const auto classified = lidarscope::core::io::readCloud(dir + "/segment_classes.ply").cloud;
   EXPECT_NE(classified.findField("scale_radius"), nullptr);
   EXPECT_NE(classified.findField("class"), nullptr);
-  const CliRun grouped = runCli("classify --group --model " + dir + "/mitra.json " + dir + "/segment.ply " + dir +
-                                "/g.ply");
+  const CliRun grouped = runCli("classify --group --model " + dir + "/mitra.json " + dir +
+                                "/segment.ply " + dir + "/g.ply");
   EXPECT_NE(grouped.err.find("--group needs voxel features"), std::string::npos) << grouped.err;
 
   // Against itself nothing is fixed or broken.
-  const CliRun self = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir + "/mitra.json --map " +
-                             dir + "/map.csv " + scene);
+  const CliRun self = runCli("eval --json --model " + dir + "/mitra.json --baseline " + dir +
+                             "/mitra.json --map " + dir + "/map.csv " + scene);
   ASSERT_EQ(self.exitCode, 0) << self.err;
   const auto same = nlohmann::json::parse(self.out)["baseline"];
   EXPECT_EQ(same["fixed"], 0);
@@ -494,8 +543,10 @@ namespace {
 
 TEST(Cli, NdtCellsAndTheEvaluationFollowTheContract) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(8000, 10, 10, 0.01, 51));
-  const CliRun cells = runCli("ndt --json --variant octree --cell 0.5 " + dir + "/ground.pcd " + dir + "/cells.csv");
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(8000, 10, 10, 0.01, 51));
+  const CliRun cells =
+      runCli("ndt --json --variant octree --cell 0.5 " + dir + "/ground.pcd " + dir + "/cells.csv");
   ASSERT_EQ(cells.exitCode, 0) << cells.err;
   const auto summary = nlohmann::json::parse(cells.out);
   EXPECT_GT(summary["cells"].get<int>(), 100);
@@ -505,8 +556,8 @@ TEST(Cli, NdtCellsAndTheEvaluationFollowTheContract) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("x,y,z,points,class,cell_size,l0,l1,l2,", 0), 0U) << header;
 
-  const CliRun eval = runCli("ndt-eval --json --origin 0,0,2 --cells 0.5,1 --folds 3 --out " + dir + "/curves " + dir +
-                             "/ground.pcd");
+  const CliRun eval = runCli("ndt-eval --json --origin 0,0,2 --cells 0.5,1 --folds 3 --out " + dir +
+                             "/curves " + dir + "/ground.pcd");
   ASSERT_EQ(eval.exitCode, 0) << eval.err;
   const auto models = nlohmann::json::parse(eval.out)["models"];
   for (const char* model : {"ndt-grid", "ndt-octree", "ndt-interp", "octomap"}) {
@@ -523,7 +574,8 @@ TEST(Cli, NdtCellsAndTheEvaluationFollowTheContract) {
   }
   const CliRun noOrigin = runCli("ndt-eval " + dir + "/ground.xyz");
   EXPECT_NE(noOrigin.exitCode, 0);
-  lidarscope::core::io::writeCloud(dir + "/ground.ply", lidarscope::test::flatGround(100, 2, 2, 0.01, 52));
+  lidarscope::core::io::writeCloud(dir + "/ground.ply",
+                                   lidarscope::test::flatGround(100, 2, 2, 0.01, 52));
   const CliRun unknownOrigin = runCli("ndt-eval " + dir + "/ground.ply");
   EXPECT_NE(unknownOrigin.err.find("give --origin"), std::string::npos) << unknownOrigin.err;
 }
@@ -534,8 +586,10 @@ namespace {
 
 TEST(Cli, PlaybackReportsLatencyPerVoxel) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(5000, 6, 6, 0.01, 71));
-  const CliRun run = runCli("playback --json --rate 50000 --chunk 500 --out " + dir + "/times.csv " + dir + "/ground.pcd");
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(5000, 6, 6, 0.01, 71));
+  const CliRun run = runCli("playback --json --rate 50000 --chunk 500 --out " + dir +
+                            "/times.csv " + dir + "/ground.pcd");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
   for (const char* key : {"points", "voxels", "t50_ms", "t90_ms", "wall_s", "sustainable_rate"}) {
@@ -553,7 +607,8 @@ TEST(Cli, PlaybackReportsLatencyPerVoxel) {
   EXPECT_NE(two.exitCode, 0) << "several clouds need --frame-rate";
   EXPECT_NE(two.err.find("--frame-rate"), std::string::npos) << two.err;
   // --method names the streaming method on a cloud (issue 8's `playback IN --rate R --method M`).
-  const CliRun direct = runCli("playback --json --rate 50000 --method direct " + dir + "/ground.pcd");
+  const CliRun direct =
+      runCli("playback --json --rate 50000 --method direct " + dir + "/ground.pcd");
   ASSERT_EQ(direct.exitCode, 0) << direct.err;
   EXPECT_EQ(nlohmann::json::parse(direct.out)["streaming"], "direct");
   const CliRun both = runCli("playback --method direct --streaming fast " + dir + "/ground.pcd");
@@ -563,28 +618,34 @@ TEST(Cli, PlaybackReportsLatencyPerVoxel) {
 
 TEST(Cli, PlaybackRepeatsWarmInTheSameEngine) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(4000, 6, 6, 0.01, 74));
-  const CliRun run = runCli("playback --json --rate 0 --chunk 500 --repeat 3 " + dir + "/ground.pcd");
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(4000, 6, 6, 0.01, 74));
+  const CliRun run =
+      runCli("playback --json --rate 0 --chunk 500 --repeat 3 " + dir + "/ground.pcd");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
   ASSERT_TRUE(summary.contains("warm"));
   EXPECT_EQ(summary["warm"]["runs"], 2);
   EXPECT_GT(summary["warm"]["compute_s"].get<double>(), 0.0);
-  EXPECT_EQ(summary["voxels"], nlohmann::json::parse(runCli("playback --json --rate 0 " + dir + "/ground.pcd").out)["voxels"]);
+  EXPECT_EQ(summary["voxels"],
+            nlohmann::json::parse(
+                runCli("playback --json --rate 0 " + dir + "/ground.pcd").out)["voxels"]);
   const CliRun cold = runCli("playback --cold " + dir + "/ground.pcd");
   EXPECT_NE(cold.exitCode, 0);
   EXPECT_NE(cold.err.find("--cold"), std::string::npos) << cold.err;
   const CliRun searchRepeat = runCli("playback --find-rate --repeat 2 " + dir + "/ground.pcd");
   EXPECT_NE(searchRepeat.exitCode, 0);
   EXPECT_NE(searchRepeat.err.find("--repeat"), std::string::npos) << searchRepeat.err;
-  const CliRun coldSearch = runCli("playback --json --find-rate --cold --chunk 200 " + dir + "/ground.pcd");
+  const CliRun coldSearch =
+      runCli("playback --json --find-rate --cold --chunk 200 " + dir + "/ground.pcd");
   ASSERT_EQ(coldSearch.exitCode, 0) << coldSearch.err;
   EXPECT_EQ(nlohmann::json::parse(coldSearch.out)["engine"], "cold");
 }
 
 TEST(Cli, PlaybackFindsTheHighestSustainableRate) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/ground.pcd", lidarscope::test::flatGround(3000, 5, 5, 0.01, 73));
+  lidarscope::core::io::writeCloud(dir + "/ground.pcd",
+                                   lidarscope::test::flatGround(3000, 5, 5, 0.01, 73));
   const CliRun run = runCli("playback --json --find-rate --chunk 200 " + dir + "/ground.pcd");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
@@ -600,21 +661,26 @@ TEST(Cli, PlaybackFindsTheHighestSustainableRate) {
   }
   EXPECT_TRUE(found) << "the rate reported is a bounded probe's";
   EXPECT_LT(rate, 1e9) << "at such rates the stream arrives in a few chunks: not evidence";
-  const CliRun adaptive = runCli("playback --json --adaptive --rate 1e9 --chunk 200 " + dir + "/ground.pcd");
+  const CliRun adaptive =
+      runCli("playback --json --adaptive --rate 1e9 --chunk 200 " + dir + "/ground.pcd");
   ASSERT_EQ(adaptive.exitCode, 0) << adaptive.err;
-  EXPECT_EQ(nlohmann::json::parse(adaptive.out)["chunks"], 2) << "the second chunk takes the backlog";
+  EXPECT_EQ(nlohmann::json::parse(adaptive.out)["chunks"], 2)
+      << "the second chunk takes the backlog";
   const CliRun noRate = runCli("playback --adaptive --rate 0 " + dir + "/ground.pcd");
   EXPECT_NE(noRate.exitCode, 0);
   EXPECT_NE(noRate.err.find("rate"), std::string::npos) << noRate.err;
-  const CliRun withOut = runCli("playback --find-rate --out " + dir + "/t.csv " + dir + "/ground.pcd");
+  const CliRun withOut =
+      runCli("playback --find-rate --out " + dir + "/t.csv " + dir + "/ground.pcd");
   EXPECT_NE(withOut.exitCode, 0);
   EXPECT_NE(withOut.err.find("--out"), std::string::npos) << withOut.err;
 }
 
 TEST(Cli, PlaybackFrameByFrameTimesEachFrame) {
   const std::string dir = lidarscope::test::makeTempDir();
-  lidarscope::core::io::writeCloud(dir + "/a.pcd", lidarscope::test::flatGround(4000, 6, 6, 0.01, 72));
-  lidarscope::core::io::writeCloud(dir + "/b.pcd", lidarscope::test::flatGround(6000, 6, 6, 0.01, 73));
+  lidarscope::core::io::writeCloud(dir + "/a.pcd",
+                                   lidarscope::test::flatGround(4000, 6, 6, 0.01, 72));
+  lidarscope::core::io::writeCloud(dir + "/b.pcd",
+                                   lidarscope::test::flatGround(6000, 6, 6, 0.01, 73));
   const CliRun run = runCli("playback --json --frame-rate 10 " + dir + "/a.pcd " + dir + "/b.pcd");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
@@ -637,7 +703,7 @@ TEST(Cli, CrsOfTheLaspyFilesSurvivesEveryCommandThatWritesLasOrLaz) {
     EXPECT_EQ(run.exitCode, 0) << run.err;
     return nlohmann::json::parse(run.out)["files"][0]["crs"];
   };
-  EXPECT_EQ(crsOf(autzen), "EPSG:2994");   // the WKT's own authority
+  EXPECT_EQ(crsOf(autzen), "EPSG:2994");     // the WKT's own authority
   EXPECT_EQ(crsOf(nebraska), "EPSG:32104");  // WKT without one: the GeoTIFF projected key
   for (const std::string& source : {autzen, nebraska}) {
     const auto expected = lidarscope::core::io::readCloud(source).cloud.las->records;
@@ -664,15 +730,18 @@ TEST(Cli, CrsOfTheLaspyFilesSurvivesEveryCommandThatWritesLasOrLaz) {
 }
 
 TEST(Cli, ClassesGoIntoTheLasClassificationFieldByAMapping) {
-  const std::string sample = std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
   const std::string dir = lidarscope::test::makeTempDir();
   ASSERT_EQ(runCli("classify " + sample + " " + dir + "/a.laz").exitCode, 0);
-  const CliRun mapped = runCli("classify " + sample + " " + dir + "/b.las --las-classes scatter=3,surface=40 "
+  const CliRun mapped = runCli("classify " + sample + " " + dir +
+                               "/b.las --las-classes scatter=3,surface=40 "
                                "--fields class");
   ASSERT_EQ(mapped.exitCode, 0) << mapped.err;
   const auto a = lidarscope::core::io::readCloud(dir + "/a.laz").cloud;
   const auto b = lidarscope::core::io::readCloud(dir + "/b.las").cloud;
-  ASSERT_EQ(b.fields().size(), 2U) << "the field asked for and the classification it was mapped into";
+  ASSERT_EQ(b.fields().size(), 2U)
+      << "the field asked for and the classification it was mapped into";
   const auto* classA = a.field("class").data<std::uint8_t>();
   const auto* codeA = a.field("classification").data<std::uint8_t>();
   const auto* codeB = b.field("classification").data<std::uint8_t>();
@@ -685,14 +754,16 @@ TEST(Cli, ClassesGoIntoTheLasClassificationFieldByAMapping) {
     ASSERT_EQ(codeB[i], c < 3 ? custom[c] : 1) << "point " << i;
   }
   // The lookup VLR names the codes.
-  const auto lookup = std::find_if(a.las->records.begin(), a.las->records.end(),
-                                   [](const auto& r) { return r.userId == "LASF_Spec" && r.recordId == 0; });
+  const auto lookup = std::find_if(a.las->records.begin(), a.las->records.end(), [](const auto& r) {
+    return r.userId == "LASF_Spec" && r.recordId == 0;
+  });
   ASSERT_NE(lookup, a.las->records.end());
   const std::string names(lookup->data.begin(), lookup->data.end());
   EXPECT_NE(names.find("scatter"), std::string::npos);
   EXPECT_NE(names.find("linear"), std::string::npos);
   // Bad flags name the option before any work.
-  EXPECT_NE(runCli("classify " + sample + " " + dir + "/c.las --las-classes scatter").err.find("--las-classes"),
+  EXPECT_NE(runCli("classify " + sample + " " + dir + "/c.las --las-classes scatter")
+                .err.find("--las-classes"),
             std::string::npos);
   EXPECT_NE(runCli("convert " + sample + " " + dir + "/c.las --fields nope").err.find("--fields"),
             std::string::npos);

@@ -4,14 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <filesystem>
-#include <optional>
-#include <utility>
-#include <fstream>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "core/common/Error.h"
 #include "core/io/CloudIo.h"
@@ -23,7 +23,6 @@
 
 namespace lidarscope::core::io {
 namespace {
-
 
 /// The header fields this test needs, read here independently of the reader under test.
 struct Header {
@@ -125,7 +124,6 @@ TEST(Laz, EveryPairDecodesToItsLasRecordsByteForByte) {
   }
 }
 
-
 TEST(Laz, EveryPairReadsAsTheSameCloudAsItsLasTwin) {
   const auto pairs = lazPairs();
   LIDARSCOPE_REQUIRE_SHARED(pairs.empty() ? std::string() : pairs.front().laz);
@@ -183,7 +181,8 @@ TEST(Laz, Version1FilesOfLaszipDecodeToTheirTwinsAndReencodeToTheirBytes) {
     std::vector<std::uint8_t> encoded;
     laz::ChunkEncoder(*h.laszip).encode(expected.data(), h.count, encoded);
     EXPECT_TRUE(encoded == stream) << "our version 1 bytes differ from LASzip's";
-    EXPECT_TRUE(readCloud(dir + "/" + lazName).cloud.sameContent(readCloud(twins + "/" + lasName).cloud));
+    EXPECT_TRUE(
+        readCloud(dir + "/" + lazName).cloud.sameContent(readCloud(twins + "/" + lasName).cloud));
   }
   // Versions 1 and 2 in one file are not a layout LASzip writes: refused, naming the item.
   laz::LaszipVlr mixed = laz::LaszipVlr::forPointFormat(1, 0);
@@ -255,7 +254,8 @@ TEST(Laz, ChunksRoundTripEveryFormatAndItem) {
       laz::ChunkEncoder encoder(vlr);
       laz::ChunkDecoder decoder(vlr);
       for (std::size_t points : {std::size_t{1}, std::size_t{2}, std::size_t{5000}}) {
-        const auto records = syntheticRecords(format, extra, points, static_cast<unsigned>(format * 31 + points));
+        const auto records =
+            syntheticRecords(format, extra, points, static_cast<unsigned>(format * 31 + points));
         std::vector<std::uint8_t> chunk;
         encoder.encode(records.data(), points, chunk);
         std::vector<std::uint8_t> decoded(records.size());
@@ -283,7 +283,9 @@ TEST(Laz, ChunkSizeAndChunkTableRoundTrip) {
           std::memcpy(out, records.data() + first * length, n * length);
         },
         2, TaskContext::none(),
-        [&](const std::uint8_t* bytes, std::size_t size) { file.insert(file.end(), bytes, bytes + size); });
+        [&](const std::uint8_t* bytes, std::size_t size) {
+          file.insert(file.end(), bytes, bytes + size);
+        });
     std::memcpy(file.data() + 100, &table, 8);
     std::vector<std::string> warnings;
     const auto layout = laz::locateChunks(file.data(), file.size(), 100, count, vlr, warnings);
@@ -319,7 +321,9 @@ TEST(Laz, VariableChunkTablesAsCopcWritesThemRoundTrip) {
         std::memcpy(out, records.data() + first * length, n * length);
       },
       2, TaskContext::none(),
-      [&](const std::uint8_t* bytes, std::size_t size) { file.insert(file.end(), bytes, bytes + size); });
+      [&](const std::uint8_t* bytes, std::size_t size) {
+        file.insert(file.end(), bytes, bytes + size);
+      });
   file.erase(file.begin(), file.begin() + 8);
   std::memcpy(file.data(), &table, 8);
   std::vector<std::string> warnings;
@@ -334,7 +338,8 @@ TEST(Laz, VariableChunkTablesAsCopcWritesThemRoundTrip) {
   EXPECT_TRUE(decoded == records);
   // Variable chunks cannot be walked: without the table the file is an error, not a guess.
   std::memset(file.data(), 0, 8);
-  EXPECT_THROW(laz::locateChunks(file.data(), file.size(), 0, count, vlr, warnings), laz::CorruptChunk);
+  EXPECT_THROW(laz::locateChunks(file.data(), file.size(), 0, count, vlr, warnings),
+               laz::CorruptChunk);
 }
 
 std::vector<std::uint8_t> pointRecords(const std::string& path) {
@@ -347,8 +352,9 @@ TEST(Laz, LasSamplesRoundTripThroughLazAndLasRecordForRecord) {
   const std::string dir = test::sharedDataDir();
   LIDARSCOPE_REQUIRE_SHARED(test::sharedFile("las/simple.las"));
   const std::string out = test::makeTempDir();
-  for (const char* name : {"simple.las", "simple1_4.las", "extrabytes.las", "laspy_autzen_geo_proj.las",
-                           "laspy_file_with_both_wkt_and_geotiff_vlrs.las"}) {
+  for (const char* name :
+       {"simple.las", "simple1_4.las", "extrabytes.las", "laspy_autzen_geo_proj.las",
+        "laspy_file_with_both_wkt_and_geotiff_vlrs.las"}) {
     SCOPED_TRACE(name);
     const std::string source = dir + "/las/" + name;
     const ReadResult original = readCloud(source);
@@ -380,12 +386,12 @@ TEST(Laz, RealCloudsRoundTripEveryField) {
   }
 }
 
-
 /// The reader's one-line error for a LAZ file, or "" when it reads.
 std::string lazError(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   {
     std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   }
   try {
     readCloud(path);
@@ -425,7 +431,8 @@ TEST(Laz, BadFilesGetOneLineErrorsNamingChunkOrByte) {
   const std::string pastError = lazError(dir + "/p.laz", pastEnd);
   EXPECT_NE(pastError.find("chunk table offset " + std::to_string(beyond)), std::string::npos)
       << pastError;
-  EXPECT_NE(pastError.find("byte " + std::to_string(h.pointOffset)), std::string::npos) << pastError;
+  EXPECT_NE(pastError.find("byte " + std::to_string(h.pointOffset)), std::string::npos)
+      << pastError;
   // A writer interrupted before its table (the offset points at itself, as LASzip leaves it):
   // the chunks are found by walking them, each one's end checked, and the report says so.
   auto interrupted = good;
@@ -458,7 +465,8 @@ TEST(Laz, BadFilesGetOneLineErrorsNamingChunkOrByte) {
   ASSERT_NE(vlrAt, 0U);
   auto compressor = good;
   compressor[vlrAt] = 9;
-  EXPECT_NE(lazError(dir + "/c.laz", compressor).find("compressor 9 is unknown"), std::string::npos);
+  EXPECT_NE(lazError(dir + "/c.laz", compressor).find("compressor 9 is unknown"),
+            std::string::npos);
   auto version = good;
   version[vlrAt + 34 + 4] = 7;  // the first item's version
   EXPECT_NE(lazError(dir + "/v.laz", version).find("v7"), std::string::npos)

@@ -29,8 +29,8 @@ class RoundTrip : public ::testing::TestWithParam<std::tuple<std::string, bool>>
 
 TEST_P(RoundTrip, ReadOfWriteIsTheSameCloud) {
   const auto& [extension, utm] = GetParam();
-  const PointCloud cloud = richCloud(utm ? Eigen::Vector3d(500000.0, 4000000.0, 100.0)
-                                         : Eigen::Vector3d::Zero());
+  const PointCloud cloud =
+      richCloud(utm ? Eigen::Vector3d(500000.0, 4000000.0, 100.0) : Eigen::Vector3d::Zero());
   const std::string path = test::makeTempDir() + "/cloud" + extension;
   writeCloud(path, cloud);
   const ReadResult back = readCloud(path);
@@ -106,8 +106,8 @@ TEST(RoundTripLas, StandardLasFieldsBothFormatFamilies) {
       EXPECT_EQ(back.field(name), cloud.field(name)) << name;
     }
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-      ASSERT_NEAR(back.field("scan_angle").data<float>()[i], cloud.field("scan_angle").data<float>()[i],
-                  legacy ? 0.0 : 1e-4);
+      ASSERT_NEAR(back.field("scan_angle").data<float>()[i],
+                  cloud.field("scan_angle").data<float>()[i], legacy ? 0.0 : 1e-4);
     }
   }
 }

@@ -58,8 +58,8 @@ TEST(SharedData, KittiFramesMatchTheirHeaderPointsDespitePadding) {
 }
 
 TEST(SharedData, NuScenesSweepHas34688Points) {
-  const std::string path =
-      test::sharedFile("nuscenes/n015-2018-07-24-11-22-45+0800__LIDAR_TOP__1532402927647951.pcd.bin");
+  const std::string path = test::sharedFile(
+      "nuscenes/n015-2018-07-24-11-22-45+0800__LIDAR_TOP__1532402927647951.pcd.bin");
   LIDARSCOPE_REQUIRE_SHARED(path);
   const ReadResult result = readCloud(path);
   EXPECT_EQ(result.cloud.size(), 34688U);
@@ -98,7 +98,8 @@ TEST(SharedData, LasFilesFromTheSpecificationFamilies) {
   EXPECT_EQ(extra.field("Time").type(), ScalarType::UInt64);
   EXPECT_NE(extra.findField("Reserved_6"), nullptr);
   for (std::size_t i = 0; i < extra.size(); ++i) {
-    ASSERT_EQ(extra.field("Intensity").data<std::uint32_t>()[i], extra.field("intensity").data<std::uint16_t>()[i]);
+    ASSERT_EQ(extra.field("Intensity").data<std::uint32_t>()[i],
+              extra.field("intensity").data<std::uint16_t>()[i]);
     ASSERT_EQ(extra.field("Colors_0").data<std::uint16_t>()[i] >> 0,
               (extra.field("rgb").data<std::uint32_t>()[i] >> 16) & 0xFF);
   }
@@ -109,8 +110,10 @@ TEST(SharedData, PclTutorialCloudsIncludingCompressedAndOrganised) {
     const char* file;
     std::size_t records;
   } expected[] = {
-      {"pcl_tutorials/lamppost.pcd", 1771},          {"pcl_tutorials/milk.pcd", 12575},
-      {"pcl_tutorials/room_scan1.pcd", 112586},      {"pcl_tutorials/room_scan2.pcd", 112624},
+      {"pcl_tutorials/lamppost.pcd", 1771},
+      {"pcl_tutorials/milk.pcd", 12575},
+      {"pcl_tutorials/room_scan1.pcd", 112586},
+      {"pcl_tutorials/room_scan2.pcd", 112624},
       {"pcl_tutorials/min_cut_segmentation_tutorial.pcd", 9311},
       {"pcl_tutorials/table_scene_mug_stereo_textured.pcd", 307200},
   };
@@ -122,7 +125,8 @@ TEST(SharedData, PclTutorialCloudsIncludingCompressedAndOrganised) {
     EXPECT_EQ(result.cloud.size() + result.report.droppedNonFinite, item.records);
   }
   // The organised table scene (640 x 480) has NaN where the stereo camera saw nothing.
-  const ReadResult table = readCloud(test::sharedFile("pcl_tutorials/table_scene_mug_stereo_textured.pcd"));
+  const ReadResult table =
+      readCloud(test::sharedFile("pcl_tutorials/table_scene_mug_stereo_textured.pcd"));
   EXPECT_GT(table.report.droppedNonFinite, 0U);
   EXPECT_EQ(table.cloud.size(), 307200U - table.report.droppedNonFinite);
 }

@@ -34,7 +34,8 @@ TEST(PointColoring, ClassesUseTheFixedPaletteAndUnknownIsGrey) {
   const PointColors colors = colorPoints(cloud, "class");
   for (std::size_t p = 0; p < 4; ++p) {
     const Rgb expected = classColor(label[p]);
-    EXPECT_EQ((Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]}), expected) << p;
+    EXPECT_EQ((Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]}), expected)
+        << p;
   }
   EXPECT_EQ(classColor(255), kMissingColor);
   EXPECT_TRUE(colors.legend.categorical);
@@ -52,14 +53,17 @@ TEST(PointColoring, FewValuedIntegerFieldsAreCategories) {
   ASSERT_TRUE(colors.legend.categorical);
   ASSERT_EQ(colors.legend.categories.size(), 3U);
   EXPECT_EQ(colors.legend.categories[0].first, "1004");
-  const auto rgbOf = [&colors](std::size_t p) { return Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]}; };
+  const auto rgbOf = [&colors](std::size_t p) {
+    return Rgb{colors.rgb[3 * p], colors.rgb[3 * p + 1], colors.rgb[3 * p + 2]};
+  };
   EXPECT_EQ(rgbOf(0), rgbOf(3)) << "same code, same colour";
   EXPECT_NE(rgbOf(0), rgbOf(1));
   EXPECT_NE(rgbOf(1), rgbOf(2));
   EXPECT_EQ(rgbOf(2), colors.legend.categories[0].second);
   // Named categories keep their colours and show "name (code)"; unnamed ones the bare code.
-  const PointColors named = colorPoints(cloud, "label", std::nullopt,
-                                        [](std::int64_t code) { return code == 1400 ? std::string("facade") : std::string(); });
+  const PointColors named = colorPoints(cloud, "label", std::nullopt, [](std::int64_t code) {
+    return code == 1400 ? std::string("facade") : std::string();
+  });
   EXPECT_EQ(named.legend.categories[2].first, "facade (1400)");
   EXPECT_EQ(named.legend.categories[0].first, "1004");
   EXPECT_EQ(named.rgb, colors.rgb);

@@ -2,6 +2,8 @@
 // by tests/support/ImageComparison (its tolerance, its actual and diff images on failure).
 
 #include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,14 +11,11 @@
 #include <filesystem>
 #include <optional>
 
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
-
 #include "core/classify/ThresholdClassifier.h"
-#include "core/common/Error.h"
-#include "core/pipeline/FeaturePipeline.h"
 #include "core/classify/VoxelClasses.h"
+#include "core/common/Error.h"
 #include "core/ndt/NdtGrid.h"
+#include "core/pipeline/FeaturePipeline.h"
 #include "core/scale/ScaleSelection.h"
 #include "tests/support/ImageComparison.h"
 #include "tests/support/SyntheticClouds.h"
@@ -62,7 +61,8 @@ void compareWithBaseline(const RgbImage& image, const std::string& name) {
   png.write = [](const test::Rgb8Image& out, const std::string& path) {
     writePng(RgbImage{out.width, out.height, out.rgb}, path);
   };
-  test::expectMatchesBaseline({image.width, image.height, image.rgb}, LIDARSCOPE_BASELINE_DIR, name, png);
+  test::expectMatchesBaseline({image.width, image.height, image.rgb}, LIDARSCOPE_BASELINE_DIR, name,
+                              png);
 }
 
 TEST(ImageComparison, ToleratesRoundingAndCatchesAChangedRegion) {
@@ -81,7 +81,8 @@ TEST(ImageComparison, ToleratesRoundingAndCatchesAChangedRegion) {
   const test::ImageDifference difference = test::compareImages(changed, base);
   EXPECT_EQ(difference.differing, 25U);
   EXPECT_FALSE(difference.matches());
-  EXPECT_EQ(difference.diff.rgb[static_cast<std::size_t>(3 * (42 * 100 + 42))], 255) << "marked red";
+  EXPECT_EQ(difference.diff.rgb[static_cast<std::size_t>(3 * (42 * 100 + 42))], 255)
+      << "marked red";
   EXPECT_THROW(test::compareImages(test::Rgb8Image{10, 10, std::vector<std::uint8_t>(300)}, base),
                std::invalid_argument);
 }
@@ -187,8 +188,10 @@ TEST(RenderBaseline, OrbitFramesTurnTheCameraAndAreTimed) {
   // 18 frames of 5 degrees: the camera has swung 90 degrees about the focal point.
   double focal[3];
   camera->GetFocalPoint(focal);
-  const Eigen::Vector3d a = Eigen::Vector3d(before[0], before[1], before[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
-  const Eigen::Vector3d b = Eigen::Vector3d(after[0], after[1], after[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
+  const Eigen::Vector3d a = Eigen::Vector3d(before[0], before[1], before[2]) -
+                            Eigen::Vector3d(focal[0], focal[1], focal[2]);
+  const Eigen::Vector3d b =
+      Eigen::Vector3d(after[0], after[1], after[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
   EXPECT_NEAR(std::acos(a.normalized().dot(b.normalized())) * 180.0 / M_PI, 90.0, 30.0);
   EXPECT_THROW(orbitFrameSeconds(view, 160, 120, 0), core::ParameterError);
 }
@@ -215,7 +218,8 @@ TEST(EllipsoidGlyphs, VoxelCovariancesOfGroundAreFlatHorizontalDiscs) {
   EXPECT_GT(horizontal, discs.size() * 95 / 100);
   const core::EigenFeature& f = *std::find_if(run.features().begin(), run.features().end(),
                                               [](const core::EigenFeature& x) { return x.valid; });
-  EXPECT_NEAR(discs[0].radii.x(), 2.0 * std::sqrt(f.lambda[0]), 1e-6) << "sigma 2: twice the standard deviation";
+  EXPECT_NEAR(discs[0].radii.x(), 2.0 * std::sqrt(f.lambda[0]), 1e-6)
+      << "sigma 2: twice the standard deviation";
   EXPECT_GT(ellipsoidValue(discs[0], EllipsoidValue::Planarity), 0.5);
   EXPECT_LT(ellipsoidValue(discs[0], EllipsoidValue::Verticality), 0.1);
   EXPECT_EQ(ellipsoidValue(discs[0], EllipsoidValue::Points), f.supportPoints);
@@ -232,7 +236,8 @@ TEST(EllipsoidGlyphs, PointColoursAreAveragedPerVoxel) {
   two[0].source = 3;
   two[1].source = 7;
   PointColors colours;
-  colours.rgb = {10, 20, 30, 30, 40, 50, 200, 0, 0, 1, 1, 1};  // points 0, 1 in voxel 3; 2 in 7; 3 elsewhere
+  colours.rgb = {10,  20, 30, 30, 40, 50,
+                 200, 0,  0,  1,  1,  1};  // points 0, 1 in voxel 3; 2 in 7; 3 elsewhere
   colourEllipsoidsByPoints(two, {3, 3, 7, 5}, colours);
   EXPECT_EQ(two[0].rgb, (std::array<std::uint8_t, 3>{20, 30, 40}));
   EXPECT_EQ(two[1].rgb, (std::array<std::uint8_t, 3>{200, 0, 0}));
@@ -242,7 +247,8 @@ TEST(EllipsoidGlyphs, PointColoursAreAveragedPerVoxel) {
 TEST(EllipsoidGlyphs, ManyEllipsoidsAreThinnedToTheLevelOfDetail) {
   std::vector<Ellipsoid> many(250000);
   for (std::size_t i = 0; i < many.size(); ++i) {
-    many[i].centre = Eigen::Vector3d(static_cast<double>(i % 500), static_cast<double>(i / 500), 0.0);
+    many[i].centre =
+        Eigen::Vector3d(static_cast<double>(i % 500), static_cast<double>(i / 500), 0.0);
     many[i].radii = Eigen::Vector3d(0.3, 0.2, 0.1 + 1e-6 * static_cast<double>(i));
   }
   CloudScene view;
@@ -251,7 +257,8 @@ TEST(EllipsoidGlyphs, ManyEllipsoidsAreThinnedToTheLevelOfDetail) {
   // 1.5M triangles: the 16-triangle sphere on every 3rd (83,334 drawn).
   EXPECT_EQ(view.ellipsoids().trianglesPerGlyph(), 16U);
   EXPECT_EQ(view.drawnEllipsoidCount(), 83334U);
-  EXPECT_NEAR(view.ellipsoids().drawnRadii(1).z(), many[3].radii.z(), 1e-6) << "the 2nd drawn is the 4th given";
+  EXPECT_NEAR(view.ellipsoids().drawnRadii(1).z(), many[3].radii.z(), 1e-6)
+      << "the 2nd drawn is the 4th given";
   many.resize(10000);
   view.setEllipsoids(many);
   EXPECT_EQ(view.drawnEllipsoidCount(), 10000U);

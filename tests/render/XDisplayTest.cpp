@@ -47,7 +47,8 @@ TEST(XDisplay, NamesAMissingOrUnreachableDisplayAndPassesAWorkingOne) {
   }
   {
     const DisplayOverride unreachable(":987");
-    EXPECT_NE(xDisplayProblem().find("cannot open the X display ':987'"), std::string::npos) << xDisplayProblem();
+    EXPECT_NE(xDisplayProblem().find("cannot open the X display ':987'"), std::string::npos)
+        << xDisplayProblem();
   }
   EXPECT_EQ(xDisplayProblem(), "");
 }

@@ -30,7 +30,7 @@ constexpr double kDifferingShare = 0.0005;
 struct ImageDifference {
   std::size_t differing = 0;  ///< pixels off by more than kChannelTolerance
   std::size_t pixels = 0;
-  Rgb8Image diff;             ///< differing pixels red, the rest darkened
+  Rgb8Image diff;  ///< differing pixels red, the rest darkened
   bool matches() const noexcept;
 };
 
@@ -43,7 +43,7 @@ struct PngIo {
 };
 
 /// The gtest assertion: `image` against baselineDir/name.png (see above).
-void expectMatchesBaseline(const Rgb8Image& image, const std::string& baselineDir, const std::string& name,
-                           const PngIo& png);
+void expectMatchesBaseline(const Rgb8Image& image, const std::string& baselineDir,
+                           const std::string& name, const PngIo& png);
 
 }  // namespace lidarscope::test

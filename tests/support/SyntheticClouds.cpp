@@ -44,45 +44,58 @@ core::PointCloud fromGenerator(std::size_t count, std::uint64_t seed,
 
 core::PointCloud noisySegment(std::size_t count, double length, double sigma, std::uint64_t seed) {
   const double args[2] = {length, sigma};
-  return fromGenerator(count, seed, [](Rng& rng, const double* a) {
-    return Eigen::Vector3d(rng.uniform(-a[0] / 2, a[0] / 2), a[1] * rng.normal(), a[1] * rng.normal());
-  }, args);
+  return fromGenerator(
+      count, seed,
+      [](Rng& rng, const double* a) {
+        return Eigen::Vector3d(rng.uniform(-a[0] / 2, a[0] / 2), a[1] * rng.normal(),
+                               a[1] * rng.normal());
+      },
+      args);
 }
 
 core::PointCloud noisySquare(std::size_t count, double sigma, std::uint64_t seed) {
   const double args[1] = {sigma};
-  return fromGenerator(count, seed, [](Rng& rng, const double* a) {
-    return Eigen::Vector3d(rng.uniform(), rng.uniform(), a[0] * rng.normal());
-  }, args);
+  return fromGenerator(
+      count, seed,
+      [](Rng& rng, const double* a) {
+        return Eigen::Vector3d(rng.uniform(), rng.uniform(), a[0] * rng.normal());
+      },
+      args);
 }
 
 core::PointCloud uniformBall(std::size_t count, double radius, std::uint64_t seed) {
   const double args[1] = {radius};
-  return fromGenerator(count, seed, [](Rng& rng, const double* a) {
-    Eigen::Vector3d p;
-    do {
-      p = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    } while (p.squaredNorm() > 1.0);
-    return Eigen::Vector3d(a[0] * p);
-  }, args);
+  return fromGenerator(
+      count, seed,
+      [](Rng& rng, const double* a) {
+        Eigen::Vector3d p;
+        do {
+          p = Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        } while (p.squaredNorm() > 1.0);
+        return Eigen::Vector3d(a[0] * p);
+      },
+      args);
 }
 
 core::PointCloud flatGround(std::size_t count, double width, double depth, double sigma,
                             std::uint64_t seed) {
   const double args[3] = {width, depth, sigma};
-  return fromGenerator(count, seed, [](Rng& rng, const double* a) {
-    return Eigen::Vector3d(rng.uniform(0, a[0]), rng.uniform(0, a[1]), a[2] * rng.normal());
-  }, args);
+  return fromGenerator(
+      count, seed,
+      [](Rng& rng, const double* a) {
+        return Eigen::Vector3d(rng.uniform(0, a[0]), rng.uniform(0, a[1]), a[2] * rng.normal());
+      },
+      args);
 }
 
 void addEveryFieldType(core::PointCloud& cloud, std::uint64_t seed) {
   using core::ScalarType;
   Rng rng(seed);
   const std::pair<const char*, ScalarType> kinds[] = {
-      {"f_i8", ScalarType::Int8},       {"f_u8", ScalarType::UInt8},
-      {"f_i16", ScalarType::Int16},     {"f_u16", ScalarType::UInt16},
-      {"f_i32", ScalarType::Int32},     {"label", ScalarType::UInt32},
-      {"f_i64", ScalarType::Int64},     {"f_u64", ScalarType::UInt64},
+      {"f_i8", ScalarType::Int8},         {"f_u8", ScalarType::UInt8},
+      {"f_i16", ScalarType::Int16},       {"f_u16", ScalarType::UInt16},
+      {"f_i32", ScalarType::Int32},       {"label", ScalarType::UInt32},
+      {"f_i64", ScalarType::Int64},       {"f_u64", ScalarType::UInt64},
       {"intensity", ScalarType::Float32}, {"time", ScalarType::Float64},
   };
   for (const auto& [name, type] : kinds) {

@@ -1,14 +1,14 @@
 #include "tests/support/TestData.h"
 
-#include <fstream>
-#include <iterator>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <vector>
-#include <unistd.h>
 
 namespace lidarscope::test {
 
@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 std::string sharedDataDir() {
   const char* override = std::getenv("LIDARSCOPE_SHARED_DATA");
-  const fs::path dir = override != nullptr ? fs::path(override) : fs::path(LIDARSCOPE_SHARED_DATA_DIR);
+  const fs::path dir =
+      override != nullptr ? fs::path(override) : fs::path(LIDARSCOPE_SHARED_DATA_DIR);
   std::error_code error;
   return fs::is_directory(dir, error) ? dir.string() : std::string();
 }
@@ -88,9 +89,9 @@ TempDirs& tempDirs() {
 
 std::string makeTempDir() {
   static std::atomic<int> counter{0};
-  const fs::path dir = fs::temp_directory_path() /
-                       ("lidarscope-test-" + std::to_string(::getpid()) + "-" +
-                        std::to_string(counter.fetch_add(1)));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lidarscope-test-" + std::to_string(::getpid()) + "-" +
+                                   std::to_string(counter.fetch_add(1)));
   fs::remove_all(dir);
   fs::create_directories(dir);
   tempDirs().add(dir);

@@ -24,10 +24,10 @@ std::string makeTempDir();
 }  // namespace lidarscope::test
 
 /// Skips the current test unless `path` (from sharedFile) exists.
-#define LIDARSCOPE_REQUIRE_SHARED(path)                                                         \
-  do {                                                                                          \
-    if ((path).empty()) {                                                                       \
+#define LIDARSCOPE_REQUIRE_SHARED(path)                                                       \
+  do {                                                                                        \
+    if ((path).empty()) {                                                                     \
       GTEST_SKIP() << "shared data missing: expected ../shared/data beside the project (set " \
-                      "LIDARSCOPE_SHARED_DATA to its location)";                                \
-    }                                                                                           \
+                      "LIDARSCOPE_SHARED_DATA to its location)";                              \
+    }                                                                                         \
   } while (false)

@@ -6,10 +6,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QSpinBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTimer>
 #include <algorithm>
 #include <numeric>
@@ -76,7 +76,8 @@ TEST(AnalysisViews, NdtAccuracyCurvesComeFromTheEvaluation) {
   ASSERT_TRUE(openScene(window));
   EXPECT_FALSE(window.evaluateNdt({1.0}, 3)) << "a PLY without a sensor position";
   EXPECT_TRUE(window.statusText().contains("sensor position")) << window.statusText().toStdString();
-  ASSERT_TRUE(window.evaluateNdt({2.0}, 3, Eigen::Vector3d(4, 4, 2))) << "a sensor position given instead";
+  ASSERT_TRUE(window.evaluateNdt({2.0}, 3, Eigen::Vector3d(4, 4, 2)))
+      << "a sensor position given instead";
   ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, 120000));
   ASSERT_NE(window.plots().findPlot("ndt-roc"), nullptr);
   ASSERT_TRUE(window.openFile(QString::fromStdString(sample("room_scan1.pcd"))));
@@ -116,7 +117,8 @@ TEST(AnalysisViews, ScalesGetAHistogramAndAPickedPointItsSphereAndTrace) {
 
   window.inspectPoint(100);
   EXPECT_TRUE(window.view().scene().supportSphereVisible());
-  EXPECT_TRUE(window.inspectorText().contains("Chosen scale: radius")) << window.inspectorText().toStdString();
+  EXPECT_TRUE(window.inspectorText().contains("Chosen scale: radius"))
+      << window.inspectorText().toStdString();
   const Plot* trace = window.plots().currentPlot();
   ASSERT_NE(trace, nullptr);
   ASSERT_EQ(trace->id, "scale-trace");
@@ -143,8 +145,8 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
   ASSERT_TRUE(computeWithThresholds(window));
   ASSERT_TRUE(window.showEllipsoids(request));
   const auto& features = window.analysis()->run->features();
-  const auto valid = static_cast<std::size_t>(
-      std::count_if(features.begin(), features.end(), [](const core::EigenFeature& f) { return f.valid; }));
+  const auto valid = static_cast<std::size_t>(std::count_if(
+      features.begin(), features.end(), [](const core::EigenFeature& f) { return f.valid; }));
   const CloudScene& scene = window.view().scene();
   ASSERT_EQ(scene.ellipsoidCount(), valid);
   const Eigen::Vector3d before = scene.ellipsoids().drawnRadii(0);
@@ -164,8 +166,8 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
   // Point colours: each voxel's ellipsoid takes its points' mean colour, here their class.
   window.setColorBy(QStringLiteral("class"));
   colour->setCurrentText(QStringLiteral("point colours"));
-  const core::EigenFeature* first = &*std::find_if(features.begin(), features.end(),
-                                                   [](const core::EigenFeature& f) { return f.valid; });
+  const core::EigenFeature* first = &*std::find_if(
+      features.begin(), features.end(), [](const core::EigenFeature& f) { return f.valid; });
   const auto voxel = static_cast<std::size_t>(first - features.data());
   const auto& labels = window.analysis()->classes.label;
   EXPECT_EQ(scene.ellipsoids().drawnColour(0), classColor(labels[voxel]))
@@ -178,20 +180,23 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
 TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
   MainWindow window;
   window.show();
-  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(
+      window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
   ASSERT_TRUE(waitIdle(window));
   ASSERT_TRUE(window.startPlayback()) << window.statusText().toStdString();
   PlaybackController* playback = window.playback();
   ASSERT_NE(playback, nullptr);
   playback->setSpeed(0.0);  // as fast as possible
   const std::size_t total = window.loaded()->cloud->size();
-  ASSERT_TRUE(waitUntil([&]() { return playback->frame().position == total && !playback->busy(); }, 60000));
+  ASSERT_TRUE(
+      waitUntil([&]() { return playback->frame().position == total && !playback->busy(); }, 60000));
   EXPECT_EQ(window.view().scene().visiblePoints(), total);
   EXPECT_FALSE(playback->playing()) << "stops at the end";
   // The colours are the classes of a streaming classifier fed the same chunks.
   const core::PointCloud& cloud = *window.loaded()->cloud;
   core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
-  core::StreamingClassifier engine(window.parameters().analysisSettings(), core::SupportMethod::Incremental, model);
+  core::StreamingClassifier engine(window.parameters().analysisSettings(),
+                                   core::SupportMethod::Incremental, model);
   for (std::size_t begin = 0; begin < total; begin += 1000) {
     const std::size_t n = std::min<std::size_t>(1000, total - begin);
     engine.ingest(cloud.x().data() + begin, cloud.y().data() + begin, cloud.z().data() + begin, n);
@@ -200,18 +205,22 @@ TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
   std::size_t mismatched = 0;
   for (std::size_t p = 0; p < total; ++p) {
     const Rgb c = classColor(engine.classes().label[engine.grid().pointVoxel()[p]]);
-    mismatched += std::equal(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * p)) ? 0 : 1;
+    mismatched +=
+        std::equal(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * p)) ? 0 : 1;
   }
   EXPECT_EQ(mismatched, 0U);
   const Plot* latency = window.plots().findPlot("latency");
   ASSERT_NE(latency, nullptr);
   EXPECT_NEAR(latency->series[0].y.back(),
-              100.0 * static_cast<double>(playback->frame().classifiedVoxels) / static_cast<double>(playback->frame().voxels),
+              100.0 * static_cast<double>(playback->frame().classifiedVoxels) /
+                  static_cast<double>(playback->frame().voxels),
               1e-9);
-  EXPECT_TRUE(window.playbackPanel().statusText().contains("t90")) << window.playbackPanel().statusText().toStdString();
+  EXPECT_TRUE(window.playbackPanel().statusText().contains("t90"))
+      << window.playbackPanel().statusText().toStdString();
 
   playback->seek(10000);  // backward: replays from the start
-  ASSERT_TRUE(waitUntil([&]() { return !playback->busy() && playback->frame().position == 10000; }));
+  ASSERT_TRUE(
+      waitUntil([&]() { return !playback->busy() && playback->frame().position == 10000; }));
   EXPECT_EQ(window.view().scene().visiblePoints(), 10000U);
   EXPECT_LT(playback->frame().voxels, engine.grid().voxelCount());
   window.stopPlayback();
@@ -222,7 +231,8 @@ TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
 TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   MainWindow window;
   window.show();
-  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(
+      window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
   ASSERT_TRUE(waitIdle(window));
   PlaybackPanel& panel = window.playbackPanel();
   QComboBox* method = nullptr;
@@ -239,10 +249,12 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   ASSERT_NE(start, nullptr);
   start->click();
   ASSERT_NE(window.playback(), nullptr) << window.statusText().toStdString();
-  EXPECT_TRUE(window.statusText().contains("(default-scan update)")) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("(default-scan update)"))
+      << window.statusText().toStdString();
   EXPECT_FALSE(start->isEnabled()) << "one playback at a time";
   window.playback()->setSpeed(0.0);
-  ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
+  ASSERT_TRUE(waitUntil(
+      [&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
   EXPECT_EQ(window.playback()->frame().largestChunk, 1000U) << "fixed chunks";
   window.stopPlayback();
   EXPECT_TRUE(start->isEnabled());
@@ -257,7 +269,8 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   EXPECT_TRUE(window.statusText().contains("adaptive chunks")) << window.statusText().toStdString();
   EXPECT_FALSE(adaptive->isEnabled());
   window.playback()->setSpeed(0.0);
-  ASSERT_TRUE(waitUntil([&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
+  ASSERT_TRUE(waitUntil(
+      [&]() { return window.playback()->frame().position == window.loaded()->cloud->size(); }));
   EXPECT_GT(window.playback()->frame().largestChunk, 1000U);
   EXPECT_TRUE(panel.statusText().contains("largest chunk")) << panel.statusText().toStdString();
   window.stopPlayback();
@@ -266,7 +279,8 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
 TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
   MainWindow window;
   window.show();
-  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
+  ASSERT_TRUE(
+      window.openFile(QString::fromStdString(sample("oakland_part3_am_excerpt.xyz_label_conf"))));
   ASSERT_TRUE(waitIdle(window));
   QElapsedTimer settle;
   settle.start();
@@ -289,9 +303,12 @@ TEST(AnalysisViews, EventLoopStaysResponsiveWhilePlaybackStreams) {
   // Real time: the sensor's points are due from Play on, a stall included. Slack of three
   // 1,000-point chunks: steps end on chunk boundaries and a frame lands up to a tick late.
   const double due = 25.0 * static_cast<double>(sincePlay.elapsed());
-  std::printf("playback: %zu points after %lld ms at 25,000 points/s (due %.0f), worst event-loop gap %lld ms\n",
-              position, static_cast<long long>(sincePlay.elapsed()), due, static_cast<long long>(worstGap));
-  EXPECT_GT(static_cast<double>(position), std::min(0.6 * due, 25000.0)) << "the stream kept up with the rate";
+  std::printf(
+      "playback: %zu points after %lld ms at 25,000 points/s (due %.0f), worst event-loop gap %lld "
+      "ms\n",
+      position, static_cast<long long>(sincePlay.elapsed()), due, static_cast<long long>(worstGap));
+  EXPECT_GT(static_cast<double>(position), std::min(0.6 * due, 25000.0))
+      << "the stream kept up with the rate";
   EXPECT_LT(static_cast<double>(position), due + 3000.0) << "and went no faster";
   EXPECT_LT(worstGap, 150) << "longest event-loop stall (ms) while streaming (typically 40-70)";
 }

@@ -5,10 +5,10 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QFileSystemModel>
 #include <QRadioButton>
-#include <QEventLoop>
 #include <QSettings>
 #include <QSlider>
 #include <QTimer>
@@ -116,7 +116,8 @@ TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
 TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
   MainWindow window;
   window.show();
-  const std::string sample = std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
   ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
   ASSERT_TRUE(waitIdle(window));
   window.setColorBy("label");
@@ -163,7 +164,8 @@ TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
   window.parameters().setAnalysisSettings(settings);
   window.compute();
   ASSERT_TRUE(waitIdle(window));
-  EXPECT_EQ(window.analysis()->run->grid().voxelSize(), 0.2) << "a new voxel size builds a new grid";
+  EXPECT_EQ(window.analysis()->run->grid().voxelSize(), 0.2)
+      << "a new voxel size builds a new grid";
 }
 
 TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
@@ -198,9 +200,11 @@ TEST(MainWindow, NdtCellsAreDrawnAsEllipsoidsAndHidden) {
     o.cellSize = 0.5;
     return o;
   }());
-  EXPECT_EQ(window.view().scene().ellipsoidCount(), direct.cellCount()) << "the core's cells, one each";
+  EXPECT_EQ(window.view().scene().ellipsoidCount(), direct.cellCount())
+      << "the core's cells, one each";
   EXPECT_GT(direct.cellCount(), 10U);
-  EXPECT_TRUE(window.statusText().contains("NDT-Octree cells")) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("NDT-Octree cells"))
+      << window.statusText().toStdString();
   window.showNdtCells(0.0);
   EXPECT_EQ(window.view().scene().ellipsoidCount(), 0U);
 }
@@ -210,7 +214,8 @@ TEST(MainWindow, InspectorShowsTheSupportOfAPickedPoint) {
   window.show();
   ASSERT_TRUE(openScene(window));
   window.inspectPoint(0);
-  EXPECT_TRUE(window.inspectorText().contains("compute features")) << window.inspectorText().toStdString();
+  EXPECT_TRUE(window.inspectorText().contains("compute features"))
+      << window.inspectorText().toStdString();
   window.compute();
   ASSERT_TRUE(waitIdle(window));
   window.inspectPoint(100);  // a ground point
@@ -262,15 +267,18 @@ TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
   ASSERT_TRUE(waitIdle(window));
   meter.stop();
   const qint64 applyMs = meter.elapsed() - jobMs;
-  std::printf("1M-point job %lld ms, worst event-loop gap %lld ms (ending at %lld ms), result applied in %lld ms\n",
-              static_cast<long long>(jobMs), static_cast<long long>(worstGap),
-              static_cast<long long>(meter.worstGapEnd()), static_cast<long long>(applyMs));
+  std::printf(
+      "1M-point job %lld ms, worst event-loop gap %lld ms (ending at %lld ms), result applied in "
+      "%lld ms\n",
+      static_cast<long long>(jobMs), static_cast<long long>(worstGap),
+      static_cast<long long>(meter.worstGapEnd()), static_cast<long long>(applyMs));
   EXPECT_GT(jobMs, 50) << "the job ran long enough to measure";
   // Typically 15-40 ms; on this VM the worker's first-touch page faults can hold the GUI thread
   // for up to ~100 ms now and then (seen 79-102 ms; 104-129 ms on a slow day, 160 ms with the
   // other tests running beside it), hence the margin: half the job's time, at least 150 ms. A
   // job run on the GUI thread would stall it for the whole job.
-  EXPECT_LT(worstGap, std::max<qint64>(150, jobMs / 2)) << "longest event-loop stall (ms) while the job ran";
+  EXPECT_LT(worstGap, std::max<qint64>(150, jobMs / 2))
+      << "longest event-loop stall (ms) while the job ran";
 }
 
 TEST(MainWindow, ClosingDuringAJobStopsItFirst) {
@@ -289,8 +297,9 @@ TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {
   const std::string dir = test::makeTempDir();
   window.openFile(QString::fromStdString(writeScene(dir)));
   ASSERT_TRUE(waitIdle(window));
-  std::ofstream(dir + "/broken.pcd") << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                                        "WIDTH 5\nHEIGHT 1\nPOINTS 5\nDATA ascii\n1 2 3\n4 5\n";
+  std::ofstream(dir + "/broken.pcd")
+      << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+         "WIDTH 5\nHEIGHT 1\nPOINTS 5\nDATA ascii\n1 2 3\n4 5\n";
   window.openFile(QString::fromStdString(dir + "/broken.pcd"));
   ASSERT_TRUE(waitIdle(window));
   EXPECT_TRUE(window.statusText().contains("broken.pcd")) << window.statusText().toStdString();
@@ -306,7 +315,8 @@ TEST(MainWindow, ModelAtOtherSettingsIsRefusedClearly) {
   settings.supportRadius = 0.7;
   window.parameters().setAnalysisSettings(settings);
   EXPECT_FALSE(window.compute());
-  EXPECT_TRUE(window.statusText().contains("radius 0.7 m, model trained at 0.4 m")) << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("radius 0.7 m, model trained at 0.4 m"))
+      << window.statusText().toStdString();
   EXPECT_EQ(window.analysis(), nullptr);
 }
 
@@ -335,7 +345,8 @@ TEST(MainWindow, ExportsFieldsAndScreenshots) {
   const auto& names = window.analysis()->classes.names;
   const auto map = core::io::LasClassMap::defaults();
   for (std::size_t i = 0; i < laz.size(); ++i) {
-    ASSERT_EQ(codes[i], classes[i] < names.size() ? map.codeFor(names[classes[i]]) : map.codeFor("unknown"));
+    ASSERT_EQ(codes[i],
+              classes[i] < names.size() ? map.codeFor(names[classes[i]]) : map.codeFor("unknown"));
   }
   window.saveScreenshot(QString::fromStdString(dir + "/shot.png"), 640, 360);
   const RgbImage shot = readPng(dir + "/shot.png");

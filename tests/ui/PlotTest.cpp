@@ -93,10 +93,13 @@ TEST(PlotBuilders, SupportPlotsCarryTheTimingRunsNumbers) {
   EXPECT_EQ(bars.name.rfind("default", 0), 0U);
   double shown = 0.0;
   for (std::size_t i = 0; i < bars.x.size(); ++i) {
-    EXPECT_NEAR(bars.y[i], 100.0 * static_cast<double>(bins[static_cast<std::size_t>(bars.x[i])]) / total, 1e-9);
+    EXPECT_NEAR(bars.y[i],
+                100.0 * static_cast<double>(bins[static_cast<std::size_t>(bars.x[i])]) / total,
+                1e-9);
     shown += bars.y[i];
   }
-  EXPECT_NEAR(shown + 100.0 * static_cast<double>(bins.back()) / total, 100.0, 1e-9) << "every voxel in a bar or 'none'";
+  EXPECT_NEAR(shown + 100.0 * static_cast<double>(bins.back()) / total, 100.0, 1e-9)
+      << "every voxel in a bar or 'none'";
 }
 
 TEST(PlotBuilders, RocAndThresholdCurvesAreTheEvaluationsCurves) {
@@ -110,7 +113,8 @@ TEST(PlotBuilders, RocAndThresholdCurvesAreTheEvaluationsCurves) {
   ASSERT_EQ(roc.series.size(), 4U) << "two models x two cells";
   for (const core::OccupancyModelResult& r : report.results) {
     char name[64];
-    std::snprintf(name, sizeof name, "%s %g m", std::string(core::occupancyModelName(r.model)).c_str(), r.cellSize);
+    std::snprintf(name, sizeof name, "%s %g m",
+                  std::string(core::occupancyModelName(r.model)).c_str(), r.cellSize);
     const PlotSeries& s = seriesNamed(roc, name);
     ASSERT_EQ(s.x.size(), r.curve.size() + 2) << "the curve and its corners (0, 0) and (1, 1)";
     // The curve sorted by false-positive rate; its area (trapezoids) is the reported AUC.
@@ -121,7 +125,8 @@ TEST(PlotBuilders, RocAndThresholdCurvesAreTheEvaluationsCurves) {
     }
     EXPECT_NEAR(area, r.auc, 0.02) << name;
   }
-  const Plot accuracy = thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy.csv"), "accuracy");
+  const Plot accuracy =
+      thresholdPlot(CsvTable::parse(core::accuracyCsv(report), "accuracy.csv"), "accuracy");
   const PlotSeries& first = accuracy.series[0];
   const core::OccupancyModelResult& r0 = report.results[0];
   EXPECT_EQ(first.x.size(), r0.curve.size());
@@ -159,9 +164,11 @@ TEST(PlotBuilders, ScaleHistogramCountsEveryChosenRadiusAndTheTraceItsIterations
   radii.push_back(0.0F);  // no scale: not counted
   const Plot histogram = scaleHistogramPlot(radii, 12);
   ASSERT_EQ(histogram.series[0].y.size(), 12U);
-  EXPECT_DOUBLE_EQ(std::accumulate(histogram.series[0].y.begin(), histogram.series[0].y.end(), 0.0), 300.0);
+  EXPECT_DOUBLE_EQ(std::accumulate(histogram.series[0].y.begin(), histogram.series[0].y.end(), 0.0),
+                   300.0);
   EXPECT_NEAR(histogram.binWidth, 0.6 / 12, 1e-7);
-  const std::vector<core::ScaleIteration> trace = {{15, 2.0, 100, 0.3, 40}, {27, 1.5, 110, 0.35, 42}, {34, 1.4, 112, 0.36, 43}};
+  const std::vector<core::ScaleIteration> trace = {
+      {15, 2.0, 100, 0.3, 40}, {27, 1.5, 110, 0.35, 42}, {34, 1.4, 112, 0.36, 43}};
   const Plot plot = scaleTracePlot(7, trace);
   const PlotSeries& used = seriesNamed(plot, "k used, point 7");
   EXPECT_EQ(used.y, (std::vector<double>{15, 27, 34}));
@@ -179,10 +186,14 @@ Plot fixedTimingPlot() {
   // Fixed numbers in the shape of the seed's figure (a real run's times vary).
   const char* table =
       "method,radius,k,voxels,seconds,us_per_voxel,reads_per_voxel,reuse_fraction\n"
-      "direct,0.2,5,1000,0,0.8,125,0\ndefault,0.2,5,1000,0,0.7,85,0.58\noptimized,0.2,5,1000,0,0.9,77,0.70\n"
-      "fast,0.2,5,1000,0,0.38,8.8,0\ndirect,0.4,9,1000,0,3.2,729,0\ndefault,0.4,9,1000,0,2.1,403,0.64\n"
-      "optimized,0.4,9,1000,0,1.9,336,0.76\nfast,0.4,9,1000,0,0.25,18.7,0\ndirect,0.8,17,1000,0,21,4913,0\n"
-      "default,0.8,17,1000,0,9.8,1800,0.7\noptimized,0.8,17,1000,0,8.1,1500,0.8\nfast,0.8,17,1000,0,0.3,20,0\n";
+      "direct,0.2,5,1000,0,0.8,125,0\ndefault,0.2,5,1000,0,0.7,85,0.58\noptimized,0.2,5,1000,0,0.9,"
+      "77,0.70\n"
+      "fast,0.2,5,1000,0,0.38,8.8,0\ndirect,0.4,9,1000,0,3.2,729,0\ndefault,0.4,9,1000,0,2.1,403,0."
+      "64\n"
+      "optimized,0.4,9,1000,0,1.9,336,0.76\nfast,0.4,9,1000,0,0.25,18.7,0\ndirect,0.8,17,1000,0,21,"
+      "4913,0\n"
+      "default,0.8,17,1000,0,9.8,1800,0.7\noptimized,0.8,17,1000,0,8.1,1500,0.8\nfast,0.8,17,1000,"
+      "0,0.3,20,0\n";
   return supportTimingPlots(CsvTable::parse(table, "fixed"))[0];
 }
 
@@ -198,8 +209,10 @@ TEST(PlotChart, TheChartDrawsThePlotsPoints) {
     const auto points = line->pointsVector();
     ASSERT_EQ(points.size(), 3);
     for (int j = 0; j < 3; ++j) {
-      EXPECT_DOUBLE_EQ(points[j].x(), plot.series[static_cast<std::size_t>(i)].x[static_cast<std::size_t>(j)]);
-      EXPECT_DOUBLE_EQ(points[j].y(), plot.series[static_cast<std::size_t>(i)].y[static_cast<std::size_t>(j)]);
+      EXPECT_DOUBLE_EQ(points[j].x(),
+                       plot.series[static_cast<std::size_t>(i)].x[static_cast<std::size_t>(j)]);
+      EXPECT_DOUBLE_EQ(points[j].y(),
+                       plot.series[static_cast<std::size_t>(i)].y[static_cast<std::size_t>(j)]);
     }
   }
   const Plot histogram = scaleHistogramPlot({0.1F, 0.2F, 0.2F, 0.3F}, 3);
@@ -244,7 +257,8 @@ TEST(PlotChart, ExportsPngSvgAndCsvAndRefusesOtherFormats) {
 test::Rgb8Image rgbOf(const QImage& image) {
   const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
   test::Rgb8Image out{rgb.width(), rgb.height(), {}};
-  out.rgb.reserve(static_cast<std::size_t>(rgb.width()) * static_cast<std::size_t>(rgb.height()) * 3);
+  out.rgb.reserve(static_cast<std::size_t>(rgb.width()) * static_cast<std::size_t>(rgb.height()) *
+                  3);
   for (int y = 0; y < rgb.height(); ++y) {
     const auto* line = rgb.constScanLine(y);
     out.rgb.insert(out.rgb.end(), line, line + 3 * rgb.width());
@@ -266,21 +280,24 @@ void compareWithBaseline(const QImage& image, const std::string& name) {
 }
 
 TEST(PlotBaseline, EachPlotTypeDrawsAsItsBaseline) {
-  const auto timing = supportTimingPlots(CsvTable::parse(
-      "method,radius,k,voxels,seconds,us_per_voxel,reads_per_voxel,reuse_fraction\n"
-      "direct,0.2,5,1,0,0.8,125,0\nfast,0.2,5,1,0,0.38,8.8,0\ndirect,0.4,9,1,0,3.2,729,0\nfast,0.4,9,1,0,0.25,18.7,0\n",
-      "fixed"));
+  const auto timing = supportTimingPlots(
+      CsvTable::parse("method,radius,k,voxels,seconds,us_per_voxel,reads_per_voxel,reuse_fraction\n"
+                      "direct,0.2,5,1,0,0.8,125,0\nfast,0.2,5,1,0,0.38,8.8,0\ndirect,0.4,9,1,0,3.2,"
+                      "729,0\nfast,0.4,9,1,0,0.25,18.7,0\n",
+                      "fixed"));
   compareWithBaseline(renderPlot(timing[0], 480, 320), "plot_support_time");
   compareWithBaseline(renderPlot(timing[1], 480, 320), "plot_support_reads_log");
   std::vector<float> radii;
-  for (int i = 0; i < 500; ++i) radii.push_back(0.05F + 0.5F * static_cast<float>((i * 37) % 100) / 100.0F);
+  for (int i = 0; i < 500; ++i)
+    radii.push_back(0.05F + 0.5F * static_cast<float>((i * 37) % 100) / 100.0F);
   compareWithBaseline(renderPlot(scaleHistogramPlot(radii, 20), 480, 320), "plot_scale_histogram");
   std::vector<core::VoxelTimes> times(200);
   for (std::size_t v = 0; v < times.size(); ++v) {
     times[v].firstClassified = 0.0002 * static_cast<double>((v * 53) % 200);
   }
-  compareWithBaseline(renderPlot(latencyPlot(CsvTable::parse(core::voxelTimesCsv(times), "t")), 480, 320),
-                      "plot_latency");
+  compareWithBaseline(
+      renderPlot(latencyPlot(CsvTable::parse(core::voxelTimesCsv(times), "t")), 480, 320),
+      "plot_latency");
   const Plot roc = rocPlot(CsvTable::parse(
       "model,cell,threshold,tpr,fpr\nndt-grid,1,0,1,1\nndt-grid,1,0.5,0.8,0.2\nndt-grid,1,1,0,0\n"
       "octomap,1,0,1,1\noctomap,1,0.5,0.6,0.3\noctomap,1,1,0,0\n",

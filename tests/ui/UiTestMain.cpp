@@ -1,11 +1,11 @@
 // GoogleTest main with a QApplication (the window tests need an event loop and, for the VTK view,
 // an X display: ctest runs this binary on a private Xvfb, tests/support/with-xvfb.sh).
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 int main(int argc, char** argv) {
   qputenv("LIDARSCOPE_NO_DIALOGS", "1");

@@ -44,7 +44,9 @@ void EventLoopGapMeter::start() {
   m_ticker.start(5);
 }
 
-qint64 EventLoopGapMeter::worstGapSoFar() const { return std::max(m_worst, m_clock.elapsed() - m_last); }
+qint64 EventLoopGapMeter::worstGapSoFar() const {
+  return std::max(m_worst, m_clock.elapsed() - m_last);
+}
 
 bool waitIdle(MainWindow& window) {
   return waitUntil([&window]() { return !window.tasks().busy(); });

@@ -17,7 +17,8 @@ std::vector<std::string> splitRow(std::string_view line) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = line.find(',', begin);
-    cells.emplace_back(line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin));
+    cells.emplace_back(line.substr(
+        begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin));
     if (comma == std::string_view::npos) {
       return cells;
     }
@@ -94,9 +95,11 @@ double CsvTable::number(std::size_t row, std::size_t column) const {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(value)) {
+  if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE ||
+      !std::isfinite(value)) {
     // +2: the header is line 1 (blank lines are not counted here).
-    throw core::IoError(m_source, "row " + std::to_string(row + 2) + ", column '" + m_header[column] + "'",
+    throw core::IoError(m_source,
+                        "row " + std::to_string(row + 2) + ", column '" + m_header[column] + "'",
                         "'" + cell + "' is not a number");
   }
   return value;

@@ -31,7 +31,7 @@ struct Plot {
   PlotStyle style = PlotStyle::Lines;
   bool logY = false;
   bool fractionY = false;  ///< y is a rate: the axis spans exactly 0..1
-  double binWidth = 0.0;  ///< Bars
+  double binWidth = 0.0;   ///< Bars
   std::vector<PlotSeries> series;
 
   bool empty() const;

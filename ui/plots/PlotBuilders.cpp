@@ -33,7 +33,8 @@ class SeriesByName {
 void sortByX(PlotSeries& s) {
   std::vector<std::size_t> order(s.x.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
   PlotSeries sorted = s;
   sorted.x.clear();
   sorted.y.clear();
@@ -44,12 +45,14 @@ void sortByX(PlotSeries& s) {
   s = std::move(sorted);
 }
 
-std::string modelCellName(const CsvTable& table, std::size_t row, std::size_t model, std::size_t cell) {
+std::string modelCellName(const CsvTable& table, std::size_t row, std::size_t model,
+                          std::size_t cell) {
   return table.text(row, model) + " " + table.text(row, cell) + " m";
 }
 
 // Colour by model, dash by cell size, in first-seen order: twelve curves stay distinguishable.
-void styleByModelAndCell(const CsvTable& table, std::size_t model, std::size_t cell, std::vector<PlotSeries>& series) {
+void styleByModelAndCell(const CsvTable& table, std::size_t model, std::size_t cell,
+                         std::vector<PlotSeries>& series) {
   std::vector<std::string> models;
   std::vector<std::string> cells;
   const auto indexOf = [](std::vector<std::string>& seen, const std::string& value) {
@@ -69,8 +72,8 @@ void styleByModelAndCell(const CsvTable& table, std::size_t model, std::size_t c
   }
 }
 
-Plot supportPlot(const CsvTable& table, const char* id, const char* title, const char* yTitle, const char* column,
-                 bool logY) {
+Plot supportPlot(const CsvTable& table, const char* id, const char* title, const char* yTitle,
+                 const char* column, bool logY) {
   const std::size_t method = table.column("method");
   const std::size_t radius = table.column("radius");
   const std::size_t value = table.column(column);
@@ -80,28 +83,32 @@ Plot supportPlot(const CsvTable& table, const char* id, const char* title, const
     s.x.push_back(table.number(r, radius));
     s.y.push_back(table.number(r, value));
   }
-  Plot plot{id, title, "support radius (m)", yTitle, PlotStyle::Lines, logY, false, 0.0, series.take()};
+  Plot plot{id,    title, "support radius (m)", yTitle, PlotStyle::Lines, logY,
+            false, 0.0,   series.take()};
   for (PlotSeries& s : plot.series) sortByX(s);
   return plot;
 }
 }  // namespace
 
 ReportTable detectTable(const CsvTable& table) {
-  if (table.hasColumns({"method", "radius", "us_per_voxel", "reads_per_voxel"})) return ReportTable::SupportTiming;
-  if (table.hasColumns({"method", "radius", "axis", "gap", "count"})) return ReportTable::GapHistogram;
+  if (table.hasColumns({"method", "radius", "us_per_voxel", "reads_per_voxel"}))
+    return ReportTable::SupportTiming;
+  if (table.hasColumns({"method", "radius", "axis", "gap", "count"}))
+    return ReportTable::GapHistogram;
   if (table.hasColumns({"model", "cell", "threshold", "tpr", "fpr"})) return ReportTable::Roc;
   if (table.hasColumns({"model", "cell", "threshold", "accuracy"})) return ReportTable::Accuracy;
   if (table.hasColumns({"model", "cell", "threshold", "precision"})) return ReportTable::Precision;
-  if (table.hasColumns({"voxel", "created_s", "first_classified_s", "latency_ms"})) return ReportTable::VoxelTimes;
+  if (table.hasColumns({"voxel", "created_s", "first_classified_s", "latency_ms"}))
+    return ReportTable::VoxelTimes;
   if (table.hasColumns({"point", "iteration", "k", "target_k"})) return ReportTable::ScaleTrace;
   return ReportTable::Unknown;
 }
 
 std::vector<Plot> supportTimingPlots(const CsvTable& table) {
-  return {supportPlot(table, "support-time", "Support sums: time per voxel", "time per voxel (us)", "us_per_voxel",
-                      false),
-          supportPlot(table, "support-reads", "Support sums: cell reads per voxel", "reads per voxel",
-                      "reads_per_voxel", true),
+  return {supportPlot(table, "support-time", "Support sums: time per voxel", "time per voxel (us)",
+                      "us_per_voxel", false),
+          supportPlot(table, "support-reads", "Support sums: cell reads per voxel",
+                      "reads per voxel", "reads_per_voxel", true),
           supportPlot(table, "support-reuse", "Support sums: voxels reusing a previous result",
                       "fraction of voxels", "reuse_fraction", false)};
 }
@@ -135,7 +142,8 @@ std::vector<Plot> gapHistogramPlots(const CsvTable& table, double radius) {
         continue;
       }
       const std::string& method = table.text(r, methodColumn);
-      if (std::find(methods.begin(), methods.end(), method) == methods.end()) methods.push_back(method);
+      if (std::find(methods.begin(), methods.end(), method) == methods.end())
+        methods.push_back(method);
       const double count = table.number(r, countColumn);
       total[method] += count;
       if (table.text(r, gapColumn) == "none") {
@@ -148,8 +156,17 @@ std::vector<Plot> gapHistogramPlots(const CsvTable& table, double radius) {
       continue;
     }
     char title[128];
-    std::snprintf(title, sizeof title, "Gap to the previous result along %c (r = %g m)", axis, radius);
-    Plot plot{std::string("gaps-") + axis, title, "gap (voxels)", "% of voxels", PlotStyle::Bars, false, false, 1.0, {}};
+    std::snprintf(title, sizeof title, "Gap to the previous result along %c (r = %g m)", axis,
+                  radius);
+    Plot plot{std::string("gaps-") + axis,
+              title,
+              "gap (voxels)",
+              "% of voxels",
+              PlotStyle::Bars,
+              false,
+              false,
+              1.0,
+              {}};
     for (const std::string& method : methods) {
       char name[128];
       std::snprintf(name, sizeof name, "%s (none in reach: %.0f %%)", method.c_str(),
@@ -177,8 +194,15 @@ Plot rocPlot(const CsvTable& table) {
     s.x.push_back(table.number(r, fpr));
     s.y.push_back(table.number(r, tpr));
   }
-  Plot plot{"ndt-roc", "Occupancy ROC (cross-validated)", "false positive rate", "true positive rate",
-            PlotStyle::Lines, false, true, 0.0, series.take()};
+  Plot plot{"ndt-roc",
+            "Occupancy ROC (cross-validated)",
+            "false positive rate",
+            "true positive rate",
+            PlotStyle::Lines,
+            false,
+            true,
+            0.0,
+            series.take()};
   styleByModelAndCell(table, model, cell, plot.series);
   for (PlotSeries& s : plot.series) {
     // The corners every ROC curve runs between (threshold above every score, and below): the
@@ -203,16 +227,30 @@ Plot thresholdPlot(const CsvTable& table, const std::string& column) {
     s.x.push_back(table.number(r, threshold));
     s.y.push_back(table.number(r, value));
   }
-  Plot plot{"ndt-" + column, "Occupancy " + column + " against the threshold", "occupancy threshold", column,
-            PlotStyle::Lines, false, true, 0.0, series.take()};
+  Plot plot{"ndt-" + column,
+            "Occupancy " + column + " against the threshold",
+            "occupancy threshold",
+            column,
+            PlotStyle::Lines,
+            false,
+            true,
+            0.0,
+            series.take()};
   styleByModelAndCell(table, model, cell, plot.series);
   for (PlotSeries& s : plot.series) sortByX(s);
   return plot;
 }
 
 Plot latencyPlot(std::vector<double> latenciesMs, std::size_t voxels) {
-  Plot plot{"latency", "Creation to classification", "latency (ms)", "% of voxels classified", PlotStyle::Steps,
-            false, false, 0.0, {}};
+  Plot plot{"latency",
+            "Creation to classification",
+            "latency (ms)",
+            "% of voxels classified",
+            PlotStyle::Steps,
+            false,
+            false,
+            0.0,
+            {}};
   PlotSeries s{"voxels", {}, {}, -1, 0};
   std::sort(latenciesMs.begin(), latenciesMs.end());
   // At most 512 steps: the curve at evenly spaced ranks, and always its last point.
@@ -255,11 +293,19 @@ Plot scaleTracePlot(const CsvTable& table) {
     implied.x.push_back(table.number(r, iteration));
     implied.y.push_back(table.number(r, target));
   }
-  return {"scale-trace", "Mitra iteration: scale against iteration", "iteration", "neighbours k",
-          PlotStyle::Lines, false, false, 0.0, series.take()};
+  return {"scale-trace",
+          "Mitra iteration: scale against iteration",
+          "iteration",
+          "neighbours k",
+          PlotStyle::Lines,
+          false,
+          false,
+          0.0,
+          series.take()};
 }
 
-Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace, int chosenK) {
+Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace,
+                    int chosenK) {
   Plot plot = scaleTracePlot(CsvTable::parse(core::scaleTraceCsv({point}, {trace}), "trace"));
   if (chosenK > 0 && !trace.empty() && chosenK != trace.back().k) {
     const auto last = static_cast<double>(trace.size());
@@ -277,7 +323,15 @@ Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {
   for (const float r : radii) {
     if (std::isfinite(r)) largest = std::max(largest, r);
   }
-  Plot plot{"scale-histogram", "Chosen support radius", "radius (m)", "points", PlotStyle::Bars, false, false, 0.0, {}};
+  Plot plot{"scale-histogram",
+            "Chosen support radius",
+            "radius (m)",
+            "points",
+            PlotStyle::Bars,
+            false,
+            false,
+            0.0,
+            {}};
   if (largest <= 0.0F || bins < 1) {
     return plot;
   }
@@ -300,18 +354,27 @@ Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {
 
 std::vector<Plot> plotsFromTable(const CsvTable& table) {
   switch (detectTable(table)) {
-    case ReportTable::SupportTiming: return supportTimingPlots(table);
-    case ReportTable::GapHistogram: return gapHistogramPlots(table);
-    case ReportTable::Roc: return {rocPlot(table)};
-    case ReportTable::Accuracy: return {thresholdPlot(table, "accuracy")};
-    case ReportTable::Precision: return {thresholdPlot(table, "precision")};
-    case ReportTable::VoxelTimes: return {latencyPlot(table)};
-    case ReportTable::ScaleTrace: return {scaleTracePlot(table)};
-    case ReportTable::Unknown: break;
+    case ReportTable::SupportTiming:
+      return supportTimingPlots(table);
+    case ReportTable::GapHistogram:
+      return gapHistogramPlots(table);
+    case ReportTable::Roc:
+      return {rocPlot(table)};
+    case ReportTable::Accuracy:
+      return {thresholdPlot(table, "accuracy")};
+    case ReportTable::Precision:
+      return {thresholdPlot(table, "precision")};
+    case ReportTable::VoxelTimes:
+      return {latencyPlot(table)};
+    case ReportTable::ScaleTrace:
+      return {scaleTracePlot(table)};
+    case ReportTable::Unknown:
+      break;
   }
-  throw core::IoError(table.source(), "header",
-                      "not one of lidarscope-cli's tables (bench-support, --histograms, ndt-eval, playback, "
-                      "scales --trace-out)");
+  throw core::IoError(
+      table.source(), "header",
+      "not one of lidarscope-cli's tables (bench-support, --histograms, ndt-eval, playback, "
+      "scales --trace-out)");
 }
 
 }  // namespace lidarscope::ui

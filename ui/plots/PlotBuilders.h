@@ -1,7 +1,7 @@
 #pragma once
 // The analysis plots, built from the CLI's report tables (core/report/ReportTables) or straight
-// from the core's results: support timing (Lalonde et al.'s figure), gap histograms, NDT ROC / accuracy /
-// precision, playback latency, the chosen scales and the Mitra convergence trace.
+// from the core's results: support timing (Lalonde et al.'s figure), gap histograms, NDT ROC /
+// accuracy / precision, playback latency, the chosen scales and the Mitra convergence trace.
 
 #include <vector>
 
@@ -11,7 +11,16 @@
 
 namespace lidarscope::ui {
 
-enum class ReportTable { SupportTiming, GapHistogram, Roc, Accuracy, Precision, VoxelTimes, ScaleTrace, Unknown };
+enum class ReportTable {
+  SupportTiming,
+  GapHistogram,
+  Roc,
+  Accuracy,
+  Precision,
+  VoxelTimes,
+  ScaleTrace,
+  Unknown
+};
 
 /// Which of the CLI's tables this is, by its columns.
 ReportTable detectTable(const CsvTable& table);
@@ -33,7 +42,8 @@ Plot latencyPlot(std::vector<double> latenciesMs, std::size_t voxels);
 Plot scaleTracePlot(const CsvTable& table);
 /// With `chosenK` > 0 and not the iteration's last k, one more step from there to it: the
 /// refinement by predicted error.
-Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace, int chosenK = 0);
+Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace,
+                    int chosenK = 0);
 /// Histogram of the chosen radii (m), `bins` equal bins from 0 to the largest.
 Plot scaleHistogramPlot(const std::vector<float>& radii, int bins = 30);
 

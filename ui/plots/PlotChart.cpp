@@ -64,7 +64,8 @@ QLineSeries* lineSeries(const PlotSeries& s, bool steps) {
 void writeAtomically(const QString& path, const std::function<bool(QSaveFile&)>& write) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly) || !write(file) || !file.commit()) {
-    throw core::IoError(path.toStdString(), "", "cannot be written: " + file.errorString().toStdString());
+    throw core::IoError(path.toStdString(), "",
+                        "cannot be written: " + file.errorString().toStdString());
   }
 }
 }  // namespace
@@ -140,11 +141,13 @@ QChart* buildChart(const Plot& plot) {
       QPen pen = line->pen();
       pen.setWidthF(2.0);
       if (s.colorIndex >= 0) {
-        static const QColor kFamily[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
-                                         QColor(148, 103, 189), QColor(255, 127, 14), QColor(140, 86, 75)};
+        static const QColor kFamily[] = {QColor(31, 119, 180), QColor(214, 39, 40),
+                                         QColor(44, 160, 44),  QColor(148, 103, 189),
+                                         QColor(255, 127, 14), QColor(140, 86, 75)};
         pen.setColor(kFamily[static_cast<std::size_t>(s.colorIndex) % std::size(kFamily)]);
       }
-      static const Qt::PenStyle kDash[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+      static const Qt::PenStyle kDash[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
+                                           Qt::DashDotLine};
       pen.setStyle(kDash[static_cast<std::size_t>(s.dashIndex) % std::size(kDash)]);
       line->setPen(pen);
     }
@@ -188,7 +191,8 @@ void exportPlot(const Plot& plot, const QString& path, int width, int height) {
   } else if (lower.endsWith(".csv")) {
     const std::string csv = plotCsv(plot);
     writeAtomically(path, [&](QSaveFile& file) {
-      return file.write(csv.data(), static_cast<qint64>(csv.size())) == static_cast<qint64>(csv.size());
+      return file.write(csv.data(), static_cast<qint64>(csv.size())) ==
+             static_cast<qint64>(csv.size());
     });
   } else {
     throw core::IoError(path.toStdString(), "", "unknown plot format (use .png, .svg or .csv)");

@@ -15,9 +15,14 @@
 namespace lidarscope::ui {
 
 PlotsPanel::PlotsPanel(QWidget* parent)
-    : QWidget(parent), m_choice(new QComboBox), m_view(new QtCharts::QChartView), m_export(new QPushButton("Export…")) {
+    : QWidget(parent),
+      m_choice(new QComboBox),
+      m_view(new QtCharts::QChartView),
+      m_export(new QPushButton("Export…")) {
   auto* open = new QPushButton("Open table…");
-  open->setToolTip("Plot a CSV from lidarscope-cli: bench-support, --histograms, ndt-eval, playback, scales --trace-out");
+  open->setToolTip(
+      "Plot a CSV from lidarscope-cli: bench-support, --histograms, ndt-eval, playback, scales "
+      "--trace-out");
   m_export->setToolTip("Save the shown plot as PNG, SVG or CSV");
   m_export->setEnabled(false);
   m_choice->setPlaceholderText("No plots yet: run an analysis or open a table");
@@ -31,7 +36,8 @@ PlotsPanel::PlotsPanel(QWidget* parent)
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(buttons);
   layout->addWidget(m_view, 1);
-  connect(m_choice, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &PlotsPanel::showIndex);
+  connect(m_choice, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          &PlotsPanel::showIndex);
   connect(open, &QPushButton::clicked, this, &PlotsPanel::chooseAndOpen);
   connect(m_export, &QPushButton::clicked, this, &PlotsPanel::chooseAndExport);
 }
@@ -83,7 +89,8 @@ void PlotsPanel::showIndex(int index) {
   m_shown = index >= 0 && index < static_cast<int>(m_plots.size()) ? index : -1;
   m_export->setEnabled(m_shown >= 0);
   QtCharts::QChart* old = m_view->chart();
-  m_view->setChart(m_shown >= 0 ? buildChart(m_plots[static_cast<std::size_t>(m_shown)]) : new QtCharts::QChart);
+  m_view->setChart(m_shown >= 0 ? buildChart(m_plots[static_cast<std::size_t>(m_shown)])
+                                : new QtCharts::QChart);
   delete old;  // setChart releases the previous chart without deleting it
 }
 
@@ -98,7 +105,8 @@ void PlotsPanel::exportCurrent(const QString& path) const {
 }
 
 void PlotsPanel::chooseAndOpen() {
-  const QString path = QFileDialog::getOpenFileName(this, "Open a lidarscope-cli table", QString(), "CSV (*.csv)");
+  const QString path =
+      QFileDialog::getOpenFileName(this, "Open a lidarscope-cli table", QString(), "CSV (*.csv)");
   if (path.isEmpty()) return;
   try {
     openTable(path);
@@ -110,8 +118,9 @@ void PlotsPanel::chooseAndOpen() {
 void PlotsPanel::chooseAndExport() {
   const Plot* plot = currentPlot();
   if (plot == nullptr) return;
-  const QString path = QFileDialog::getSaveFileName(this, "Export plot", QString::fromStdString(plot->id) + ".png",
-                                                    "PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)");
+  const QString path =
+      QFileDialog::getSaveFileName(this, "Export plot", QString::fromStdString(plot->id) + ".png",
+                                   "PNG image (*.png);;SVG drawing (*.svg);;CSV data (*.csv)");
   if (path.isEmpty()) return;
   try {
     exportCurrent(path);

@@ -1,7 +1,5 @@
 #include "ui/render/CloudScene.h"
 
-#include <algorithm>
-#include <vector>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -23,6 +21,9 @@
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace lidarscope::ui {
 
@@ -93,7 +94,8 @@ vtkRenderer* CloudScene::renderer() const { return m_renderer; }
 
 void CloudScene::setCloud(const core::PointCloud& cloud) {
   m_points = cloud.size();
-  m_stride = m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (cloud.size() + m_maxDrawn - 1) / m_maxDrawn);
+  m_stride =
+      m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (cloud.size() + m_maxDrawn - 1) / m_maxDrawn);
   const auto count = static_cast<vtkIdType>((cloud.size() + m_stride - 1) / m_stride);
   vtkNew<vtkFloatArray> xyz;
   xyz->SetNumberOfComponents(3);
@@ -140,7 +142,8 @@ void CloudScene::setCloud(const core::PointCloud& cloud) {
     }
     const auto at = [&sample](double q) {
       const auto i = static_cast<std::size_t>(q * static_cast<double>(sample.size() - 1));
-      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(i), sample.end());
+      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(i),
+                       sample.end());
       return static_cast<double>(sample[i]);
     };
     m_focus[2 * a] = at(0.01);
@@ -234,7 +237,8 @@ void CloudScene::setCamera(CameraPreset preset) {
   m_renderer->ResetCameraClippingRange();
 }
 
-void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids, const std::optional<ColorLegend>& legend) {
+void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids,
+                               const std::optional<ColorLegend>& legend) {
   m_ellipsoids.set(ellipsoids);
   m_ellipsoidLegend->SetVisibility(false);
   if (legend && !ellipsoids.empty()) {

@@ -4,10 +4,11 @@
 // renderer share one CloudScene, so a screenshot and a test image are what the window shows.
 // GUI thread only (VTK objects).
 
-#include <Eigen/Core>
-#include <optional>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+
+#include <Eigen/Core>
+#include <optional>
 
 #include "core/cloud/PointCloud.h"
 #include "ui/render/EllipsoidGlyphs.h"

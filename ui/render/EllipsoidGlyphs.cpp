@@ -11,22 +11,26 @@
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "core/common/Error.h"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <tuple>
 
+#include "core/common/Error.h"
+
 namespace lidarscope::ui {
 
 std::array<std::uint8_t, 3> ndtClassColour(core::NdtCellClass cellClass) noexcept {
   switch (cellClass) {
-    case core::NdtCellClass::Horizontal: return {60, 200, 60};
-    case core::NdtCellClass::Vertical: return {40, 210, 220};
-    case core::NdtCellClass::Inclined: return {50, 90, 230};
-    case core::NdtCellClass::Rough: return {225, 50, 40};
+    case core::NdtCellClass::Horizontal:
+      return {60, 200, 60};
+    case core::NdtCellClass::Vertical:
+      return {40, 210, 220};
+    case core::NdtCellClass::Inclined:
+      return {50, 90, 230};
+    case core::NdtCellClass::Rough:
+      return {225, 50, 40};
   }
   return {200, 200, 200};
 }
@@ -47,8 +51,8 @@ std::vector<Ellipsoid> ndtEllipsoids(const std::vector<core::NdtCell>& cells, do
   return out;
 }
 
-std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features, double sigma,
-                                         double roughness) {
+std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features,
+                                         double sigma, double roughness) {
   std::vector<Ellipsoid> out;
   out.reserve(features.size());
   for (std::size_t v = 0; v < features.size(); ++v) {
@@ -66,7 +70,8 @@ std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& 
     const Eigen::Vector3d lambda(f.lambda[0], f.lambda[1], f.lambda[2]);
     e.radii = sigma * lambda.cwiseMax(0.0).cwiseSqrt();
     const double sum = lambda.sum();
-    e.rgb = ndtClassColour(core::orientationClass(sum > 0.0 ? lambda[2] / sum : 1.0, std::fabs(e2.z()), roughness));
+    e.rgb = ndtClassColour(
+        core::orientationClass(sum > 0.0 ? lambda[2] / sum : 1.0, std::fabs(e2.z()), roughness));
     e.points = f.supportPoints;
     e.source = static_cast<std::uint32_t>(v);
     out.push_back(e);
@@ -76,22 +81,29 @@ std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& 
 
 std::string_view ellipsoidValueName(EllipsoidValue value) noexcept {
   switch (value) {
-    case EllipsoidValue::OrientationClass: return "orientation-class";
-    case EllipsoidValue::Points: return "points";
-    case EllipsoidValue::Linearity: return "linearity";
-    case EllipsoidValue::Planarity: return "planarity";
-    case EllipsoidValue::Scattering: return "scattering";
-    case EllipsoidValue::Verticality: return "verticality";
-    case EllipsoidValue::PointColours: return "point-colours";
+    case EllipsoidValue::OrientationClass:
+      return "orientation-class";
+    case EllipsoidValue::Points:
+      return "points";
+    case EllipsoidValue::Linearity:
+      return "linearity";
+    case EllipsoidValue::Planarity:
+      return "planarity";
+    case EllipsoidValue::Scattering:
+      return "scattering";
+    case EllipsoidValue::Verticality:
+      return "verticality";
+    case EllipsoidValue::PointColours:
+      return "point-colours";
   }
   return "?";
 }
 
 const std::vector<EllipsoidValue>& ellipsoidValues() {
-  static const std::vector<EllipsoidValue> values = {EllipsoidValue::OrientationClass, EllipsoidValue::Points,
-                                                     EllipsoidValue::Linearity,        EllipsoidValue::Planarity,
-                                                     EllipsoidValue::Scattering,       EllipsoidValue::Verticality,
-                                                     EllipsoidValue::PointColours};
+  static const std::vector<EllipsoidValue> values = {
+      EllipsoidValue::OrientationClass, EllipsoidValue::Points,     EllipsoidValue::Linearity,
+      EllipsoidValue::Planarity,        EllipsoidValue::Scattering, EllipsoidValue::Verticality,
+      EllipsoidValue::PointColours};
   return values;
 }
 
@@ -101,8 +113,9 @@ EllipsoidValue parseEllipsoidValue(std::string_view name) {
       return value;
     }
   }
-  throw core::ParameterError("unknown ellipsoid colouring '" + std::string(name) +
-                             "' (orientation-class, points, linearity, planarity, scattering, verticality)");
+  throw core::ParameterError(
+      "unknown ellipsoid colouring '" + std::string(name) +
+      "' (orientation-class, points, linearity, planarity, scattering, verticality)");
 }
 
 double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
@@ -111,10 +124,14 @@ double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
   std::sort(l.data(), l.data() + 3, std::greater<>());
   const double l0 = l[0] > 0.0 ? l[0] : 1.0;
   switch (value) {
-    case EllipsoidValue::Points: return e.points;
-    case EllipsoidValue::Linearity: return (l[0] - l[1]) / l0;
-    case EllipsoidValue::Planarity: return (l[1] - l[2]) / l0;
-    case EllipsoidValue::Scattering: return l[2] / l0;
+    case EllipsoidValue::Points:
+      return e.points;
+    case EllipsoidValue::Linearity:
+      return (l[0] - l[1]) / l0;
+    case EllipsoidValue::Planarity:
+      return (l[1] - l[2]) / l0;
+    case EllipsoidValue::Scattering:
+      return l[2] / l0;
     case EllipsoidValue::Verticality: {
       // The axis of the smallest radius is the normal.
       int smallest = 0;
@@ -122,12 +139,14 @@ double ellipsoidValue(const Ellipsoid& e, EllipsoidValue value) noexcept {
       return 1.0 - std::fabs(e.axes.col(smallest).normalized().z());
     }
     case EllipsoidValue::OrientationClass:
-    case EllipsoidValue::PointColours: break;
+    case EllipsoidValue::PointColours:
+      break;
   }
   return 0.0;
 }
 
-void colourEllipsoidsByPoints(std::vector<Ellipsoid>& ellipsoids, const std::vector<std::uint32_t>& pointSource,
+void colourEllipsoidsByPoints(std::vector<Ellipsoid>& ellipsoids,
+                              const std::vector<std::uint32_t>& pointSource,
                               const PointColors& colours) {
   std::uint32_t sources = 0;
   for (const Ellipsoid& e : ellipsoids) {
@@ -159,8 +178,8 @@ ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue 
   if (value == EllipsoidValue::OrientationClass || value == EllipsoidValue::PointColours) {
     legend.title = "orientation";
     legend.categorical = true;
-    for (const auto c : {core::NdtCellClass::Horizontal, core::NdtCellClass::Vertical, core::NdtCellClass::Inclined,
-                         core::NdtCellClass::Rough}) {
+    for (const auto c : {core::NdtCellClass::Horizontal, core::NdtCellClass::Vertical,
+                         core::NdtCellClass::Inclined, core::NdtCellClass::Rough}) {
       legend.categories.emplace_back(std::string(core::ndtCellClassName(c)), ndtClassColour(c));
     }
     return legend;  // the builders colour by class already
@@ -222,7 +241,9 @@ void EllipsoidLayer::set(const std::vector<Ellipsoid>& ellipsoids) {
     int theta, phi;
   };
   constexpr Glyph kGlyphs[] = {{10, 6}, {6, 4}, {4, 3}};
-  const auto triangles = [](const Glyph& g) { return static_cast<std::size_t>(2 * g.theta * (g.phi - 1)); };
+  const auto triangles = [](const Glyph& g) {
+    return static_cast<std::size_t>(2 * g.theta * (g.phi - 1));
+  };
   std::size_t cap = m_maxDrawn == 0 ? ellipsoids.size() : std::min(ellipsoids.size(), m_maxDrawn);
   Glyph glyph = kGlyphs[2];
   bool fits = false;
@@ -236,7 +257,8 @@ void EllipsoidLayer::set(const std::vector<Ellipsoid>& ellipsoids) {
   if (!fits) {
     cap = std::max<std::size_t>(1, m_triangleBudget / triangles(glyph));
   }
-  const std::size_t stride = cap == 0 ? 1 : std::max<std::size_t>(1, (ellipsoids.size() + cap - 1) / cap);
+  const std::size_t stride =
+      cap == 0 ? 1 : std::max<std::size_t>(1, (ellipsoids.size() + cap - 1) / cap);
   m_drawn = (ellipsoids.size() + stride - 1) / stride;
   m_trianglesPerGlyph = triangles(glyph);
   m_sphere->SetThetaResolution(glyph.theta);

@@ -22,9 +22,9 @@ class vtkSphereSource;
 namespace lidarscope::ui {
 
 struct Ellipsoid {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();             ///< local frame
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();           ///< unit columns
-  Eigen::Vector3d radii = Eigen::Vector3d::Ones();              ///< along each column (m)
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();    ///< local frame
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< unit columns
+  Eigen::Vector3d radii = Eigen::Vector3d::Ones();     ///< along each column (m)
   std::array<std::uint8_t, 3> rgb = {200, 200, 200};
   std::uint32_t points = 0;  ///< points the covariance was estimated from
   std::uint32_t source = 0;  ///< the voxel (voxel covariances) or cell (NDT) it was built from
@@ -32,7 +32,12 @@ struct Ellipsoid {
 
 /// What an ellipsoid can be coloured by besides its orientation class.
 enum class EllipsoidValue {
-  OrientationClass, Points, Linearity, Planarity, Scattering, Verticality,
+  OrientationClass,
+  Points,
+  Linearity,
+  Planarity,
+  Scattering,
+  Verticality,
   PointColours,  ///< the mean colour of its points as they are coloured (any field); voxels only
 };
 std::string_view ellipsoidValueName(EllipsoidValue value) noexcept;
@@ -49,14 +54,15 @@ std::array<std::uint8_t, 3> ndtClassColour(core::NdtCellClass cellClass) noexcep
 std::vector<Ellipsoid> ndtEllipsoids(const std::vector<core::NdtCell>& cells, double sigma = 1.0);
 /// One ellipsoid per valid voxel: its support covariance (centre the support mean, axes e0,
 /// e0 x e2, e2, radii sigma * sqrt(lambda)), coloured by the same orientation classes.
-std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features, double sigma = 1.0,
-                                         double roughness = 0.1);
+std::vector<Ellipsoid> featureEllipsoids(const std::vector<core::EigenFeature>& features,
+                                         double sigma = 1.0, double roughness = 0.1);
 /// Recolours by `value` (the colour map over the 2nd..98th percentile, or the class colours) and
 /// returns the legend that explains the colours. PointColours is colourEllipsoidsByPoints'.
 ColorLegend colourEllipsoids(std::vector<Ellipsoid>& ellipsoids, EllipsoidValue value);
 /// Each ellipsoid the mean colour of its points: pointSource[p] is the Ellipsoid::source (voxel)
 /// point p belongs to, `colours` the points' colours (the view's legend explains them).
-void colourEllipsoidsByPoints(std::vector<Ellipsoid>& ellipsoids, const std::vector<std::uint32_t>& pointSource,
+void colourEllipsoidsByPoints(std::vector<Ellipsoid>& ellipsoids,
+                              const std::vector<std::uint32_t>& pointSource,
                               const PointColors& colours);
 
 class EllipsoidLayer {

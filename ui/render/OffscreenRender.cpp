@@ -1,9 +1,5 @@
 #include "ui/render/OffscreenRender.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -14,6 +10,11 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
 
 #include "core/common/Error.h"
 #include "ui/render/XDisplay.h"
@@ -37,17 +38,19 @@ double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames) {
     const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->WaitForCompletion();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   window->RemoveRenderer(scene.renderer());
-  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
+                   times.end());
   return times[times.size() / 2];
 }
 
 RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   if (width < 16 || height < 16 || width > 16384 || height > 16384) {
-    throw core::ParameterError("image size must be 16..16384 pixels per side, got " + std::to_string(width) +
-                               "x" + std::to_string(height));
+    throw core::ParameterError("image size must be 16..16384 pixels per side, got " +
+                               std::to_string(width) + "x" + std::to_string(height));
   }
   requireXDisplay();
   vtkNew<vtkRenderWindow> window;
@@ -77,7 +80,8 @@ void writePng(const RgbImage& image, const std::string& path) {
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(image.rgb.begin(), image.rgb.end(), static_cast<std::uint8_t*>(data->GetScalarPointer()));
+  std::copy(image.rgb.begin(), image.rgb.end(),
+            static_cast<std::uint8_t*>(data->GetScalarPointer()));
   const std::string temporary = path + ".partial";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(temporary.c_str());
@@ -113,7 +117,8 @@ RgbImage readPng(const std::string& path) {
   const auto* source = static_cast<const std::uint8_t*>(image->GetScalarPointer());
   for (int i = 0; i < out.width * out.height; ++i) {
     for (int c = 0; c < 3; ++c) {
-      out.rgb[static_cast<std::size_t>(3 * i + c)] = source[i * components + std::min(c, components - 1)];
+      out.rgb[static_cast<std::size_t>(3 * i + c)] =
+          source[i * components + std::min(c, components - 1)];
     }
   }
   return out;

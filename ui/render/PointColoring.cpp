@@ -21,9 +21,8 @@ constexpr std::array<Rgb, 9> kStops = {{{68, 1, 84},
 
 constexpr std::size_t kMaxCategories = 32;
 
-const std::array<std::pair<const char*, Rgb>, 3> kClasses = {{{"scatter", {46, 160, 67}},
-                                                               {"linear", {230, 85, 13}},
-                                                               {"surface", {70, 130, 180}}}};
+const std::array<std::pair<const char*, Rgb>, 3> kClasses = {
+    {{"scatter", {46, 160, 67}}, {"linear", {230, 85, 13}}, {"surface", {70, 130, 180}}}};
 
 }  // namespace
 
@@ -42,7 +41,8 @@ std::pair<double, double> robustRange(const std::vector<double>& values) {
   }
   const auto at = [&finite](double q) {
     const auto index = static_cast<std::size_t>(q * static_cast<double>(finite.size() - 1));
-    std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(index), finite.end());
+    std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(index),
+                     finite.end());
     return finite[index];
   };
   double low = at(0.02);
@@ -59,8 +59,9 @@ Rgb colorMap(double t) {
   const double f = t - static_cast<double>(i);
   Rgb out{};
   for (int c = 0; c < 3; ++c) {
-    out[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(
-        std::lround((1.0 - f) * kStops[i][static_cast<std::size_t>(c)] + f * kStops[i + 1][static_cast<std::size_t>(c)]));
+    out[static_cast<std::size_t>(c)] =
+        static_cast<std::uint8_t>(std::lround((1.0 - f) * kStops[i][static_cast<std::size_t>(c)] +
+                                              f * kStops[i + 1][static_cast<std::size_t>(c)]));
   }
   return out;
 }
@@ -89,7 +90,8 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
 }
 
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
-                        std::optional<std::pair<double, double>> range, const CategoryNamer& categoryName) {
+                        std::optional<std::pair<double, double>> range,
+                        const CategoryNamer& categoryName) {
   PointColors out;
   out.rgb.resize(cloud.size() * 3);
   const auto paint = [&out](std::size_t p, const Rgb& color) {
@@ -117,13 +119,15 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     for (std::size_t p = 0; p < cloud.size(); ++p) {
       const auto id = static_cast<std::uint64_t>(field->valueAsDouble(p));
       // A golden-ratio walk around the map: neighbouring ids get distant colours.
-      paint(p, id == 0 ? kMissingColor : colorMap(std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0)));
+      paint(p, id == 0 ? kMissingColor
+                       : colorMap(std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0)));
     }
     return out;
   }
   // Integer fields with few distinct values (label codes, rings, LAS classifications) are
   // categories: one colour per value, listed in the legend.
-  if (const core::PointField* field = cloud.findField(by); field != nullptr && !core::isFloatingPoint(field->type())) {
+  if (const core::PointField* field = cloud.findField(by);
+      field != nullptr && !core::isFloatingPoint(field->type())) {
     std::vector<std::int64_t> distinct;
     for (std::size_t p = 0; p < cloud.size() && distinct.size() <= kMaxCategories; ++p) {
       const auto value = static_cast<std::int64_t>(field->valueAsDouble(p));
@@ -136,13 +140,15 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
       out.legend.title = by;
       out.legend.categorical = true;
       const auto colorOf = [&distinct](std::int64_t value) {
-        const auto index = std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin();
+        const auto index =
+            std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin();
         return colorMap(std::fmod(static_cast<double>(index) * 0.618033988749895, 1.0));
       };
       for (std::int64_t value : distinct) {
         const std::string name = categoryName ? categoryName(value) : std::string();
         out.legend.categories.emplace_back(
-            name.empty() ? std::to_string(value) : name + " (" + std::to_string(value) + ")", colorOf(value));
+            name.empty() ? std::to_string(value) : name + " (" + std::to_string(value) + ")",
+            colorOf(value));
       }
       for (std::size_t p = 0; p < cloud.size(); ++p) {
         paint(p, colorOf(static_cast<std::int64_t>(field->valueAsDouble(p))));

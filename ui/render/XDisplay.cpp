@@ -14,7 +14,8 @@ namespace {
 Display* openDisplay(std::string& problem) {
   const char* name = std::getenv("DISPLAY");
   if (name == nullptr || *name == '\0') {
-    problem = "no X display: DISPLAY is unset (VTK draws through X; on a server run under xvfb-run -a)";
+    problem =
+        "no X display: DISPLAY is unset (VTK draws through X; on a server run under xvfb-run -a)";
     return nullptr;
   }
   Display* display = XOpenDisplay(name);

@@ -12,9 +12,9 @@ namespace lidarscope::core::io::laz {
 // The coder's interval limits and the models' precision (fixed by the format).
 constexpr std::uint32_t kMinLength = 0x01000000U;  ///< renormalise below this
 constexpr std::uint32_t kMaxLength = 0xFFFFFFFFU;
-constexpr unsigned kBitLengthShift = 13;             ///< bit probabilities in 1/8192
+constexpr unsigned kBitLengthShift = 13;  ///< bit probabilities in 1/8192
 constexpr std::uint32_t kBitMaxCount = 1U << kBitLengthShift;
-constexpr unsigned kSymbolLengthShift = 15;          ///< symbol distributions in 1/32768
+constexpr unsigned kSymbolLengthShift = 15;  ///< symbol distributions in 1/32768
 constexpr std::uint32_t kSymbolMaxCount = 1U << kSymbolLengthShift;
 
 /// Adaptive model of one of `symbols` (2..2048) values.

@@ -69,7 +69,8 @@ class PointwiseItems {
       m_point.store(out);
     }
     if (m_gpsTime) {
-      const std::uint64_t time = m_gpsTime->code(coder, Coder::kEncoding ? loadLittle<std::uint64_t>(in + m_gpsOffset) : 0);
+      const std::uint64_t time = m_gpsTime->code(
+          coder, Coder::kEncoding ? loadLittle<std::uint64_t>(in + m_gpsOffset) : 0);
       if constexpr (!Coder::kEncoding) {
         storeLittle<std::uint64_t>(out + m_gpsOffset, time);
       }
@@ -229,7 +230,8 @@ struct ChunkDecoder::Impl {
     if (decoder.overran() || (exactEnd && used != available)) {
       throw CorruptChunk("compressed stream of " + bytesText(available) + " holds " +
                          (decoder.overran() ? "fewer" : "other") + " than " +
-                         std::to_string(points) + " points (decoding used " + bytesText(used) + ")");
+                         std::to_string(points) + " points (decoding used " + bytesText(used) +
+                         ")");
     }
     return used;
   }
@@ -346,7 +348,8 @@ struct ChunkEncoder::Impl {
       if (layer->changed) {
         layer->coder.finish();
       }
-      storeLittle<std::uint32_t>(out, layer->changed ? static_cast<std::uint32_t>(layer->coder.bytes().size()) : 0U);
+      storeLittle<std::uint32_t>(
+          out, layer->changed ? static_cast<std::uint32_t>(layer->coder.bytes().size()) : 0U);
     }
     for (auto* layer : layers) {
       if (layer->changed) {

@@ -28,7 +28,8 @@ template <class Coder>
 Rgb14Codec<Coder>::Rgb14Codec(bool withNir) : m_withNir(withNir), m_contexts(!Coder::kEncoding) {}
 
 template <class Coder>
-typename Rgb14Codec<Coder>::Value Rgb14Codec<Coder>::load(const std::uint8_t* record) const noexcept {
+typename Rgb14Codec<Coder>::Value Rgb14Codec<Coder>::load(
+    const std::uint8_t* record) const noexcept {
   Value value;
   for (int c = 0; c < 3; ++c) {
     value.rgb[c] = loadLittle<std::uint16_t>(record + 2 * c);
@@ -82,11 +83,13 @@ void Rgb14Codec<Coder>::code(unsigned channel, const std::uint8_t* record) {
     unsigned high = lastNir >> 8;
     if (sym & 1U) {
       low = (low + layer.coder.symbol(context.nirDiff[0],
-                                      static_cast<std::uint8_t>((item.nir & 0xFFU) - low))) & 0xFFU;
+                                      static_cast<std::uint8_t>((item.nir & 0xFFU) - low))) &
+            0xFFU;
     }
     if (sym & 2U) {
       high = (high + layer.coder.symbol(context.nirDiff[1],
-                                        static_cast<std::uint8_t>((item.nir >> 8) - high))) & 0xFFU;
+                                        static_cast<std::uint8_t>((item.nir >> 8) - high))) &
+             0xFFU;
     }
     value.nir = static_cast<std::uint16_t>(low | (high << 8));
   }

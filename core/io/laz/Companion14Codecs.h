@@ -23,8 +23,8 @@ template <class Context>
 class ChannelContexts {
  public:
   template <typename... Args>
-  explicit ChannelContexts(const Args&... args) : m_contexts{Context(args...), Context(args...),
-                                                            Context(args...), Context(args...)} {}
+  explicit ChannelContexts(const Args&... args)
+      : m_contexts{Context(args...), Context(args...), Context(args...), Context(args...)} {}
   template <class Value>
   void start(unsigned channel, const Value& first) {
     for (auto& context : m_contexts) {

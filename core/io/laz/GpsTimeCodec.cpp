@@ -9,8 +9,8 @@ namespace {
 
 // Symbols in version 3 numbering (version 2 adds one from kCodeFull on, and to every zero-diff
 // symbol).
-constexpr int kMulti = 500;        // largest multiplier coded as itself
-constexpr int kMultiMinus = -10;   // smallest negative multiplier
+constexpr int kMulti = 500;          // largest multiplier coded as itself
+constexpr int kMultiMinus = -10;     // smallest negative multiplier
 constexpr unsigned kCodeFull = 511;  // a full 64-bit time; kCodeFull + i: switch to sequence +i
 
 bool fits32(std::int64_t v) noexcept { return v == static_cast<std::int32_t>(v); }
@@ -98,8 +98,8 @@ void GpsTimeCodec::encode(Coder& coder, std::int64_t time) {
         const float ratio = static_cast<float>(diff) / static_cast<float>(last);
         int multi = ratio >= static_cast<float>(kMulti)        ? kMulti
                     : ratio <= static_cast<float>(kMultiMinus) ? kMultiMinus
-                    : ratio >= 0.0F ? static_cast<int>(ratio + 0.5F)
-                                    : static_cast<int>(ratio - 0.5F);
+                    : ratio >= 0.0F                            ? static_cast<int>(ratio + 0.5F)
+                                                               : static_cast<int>(ratio - 0.5F);
         if (multi == 1) {
           coder.symbol(m_multi, 1);
           m_diff.code(coder, last, diff, 1);

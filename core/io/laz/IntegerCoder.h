@@ -22,7 +22,8 @@ class IntegerCoder {
 
   /// Codes `real` (encoder) or decodes it (decoder) against `predicted`; returns the value.
   template <class Coder>
-  [[gnu::always_inline]] std::int32_t code(Coder& coder, std::int32_t predicted, std::int32_t real, unsigned context) {
+  [[gnu::always_inline]] std::int32_t code(Coder& coder, std::int32_t predicted, std::int32_t real,
+                                           unsigned context) {
     if constexpr (Coder::kEncoding) {
       std::int64_t corrector = static_cast<std::int64_t>(real) - predicted;
       if (corrector < m_correctorMin) {
@@ -35,8 +36,9 @@ class IntegerCoder {
     } else {
       // predicted + corrector wrapped into [0, 2^bits): the range is a power of two, so a mask
       // does what LASzip's add-or-subtract of the range does, without a branch on the sign.
-      const std::uint32_t value = static_cast<std::uint32_t>(predicted) +
-                                  static_cast<std::uint32_t>(readCorrector(coder, m_kModels[context]));
+      const std::uint32_t value =
+          static_cast<std::uint32_t>(predicted) +
+          static_cast<std::uint32_t>(readCorrector(coder, m_kModels[context]));
       return static_cast<std::int32_t>(value & m_valueMask);
     }
   }
@@ -48,8 +50,8 @@ class IntegerCoder {
   template <class Coder>
   void writeCorrector(Coder& coder, std::int32_t c, ArithmeticModel& kModel) {
     // k: the bit length of c's magnitude (c <= 0 counts -c, c > 0 counts c - 1).
-    std::uint32_t magnitude = c <= 0 ? 0U - static_cast<std::uint32_t>(c)
-                                     : static_cast<std::uint32_t>(c) - 1U;
+    std::uint32_t magnitude =
+        c <= 0 ? 0U - static_cast<std::uint32_t>(c) : static_cast<std::uint32_t>(c) - 1U;
     m_k = 0;
     while (magnitude != 0) {
       magnitude >>= 1;
@@ -103,7 +105,7 @@ class IntegerCoder {
   std::int64_t m_correctorRange;  // 2^bits, or 0 for 32-bit values
   std::int32_t m_correctorMin;
   std::int32_t m_correctorMax;
-  std::uint32_t m_valueMask;      // 2^bits - 1 (all ones for 32-bit values)
+  std::uint32_t m_valueMask;                       // 2^bits - 1 (all ones for 32-bit values)
   std::vector<ArithmeticModel> m_kModels;          // one per context, corrBits + 1 symbols
   std::vector<ArithmeticModel> m_correctorModels;  // for k = 1 .. corrBits
   ArithmeticBitModel m_zeroModel;                  // k = 0: the difference is 0 or 1

@@ -11,23 +11,34 @@ namespace {
 
 const char* itemName(ItemType type) {
   switch (type) {
-    case ItemType::Byte: return "BYTE";
-    case ItemType::Point10: return "POINT10";
-    case ItemType::GpsTime11: return "GPSTIME11";
-    case ItemType::Rgb12: return "RGB12";
-    case ItemType::WavePacket13: return "WAVEPACKET13";
-    case ItemType::Point14: return "POINT14";
-    case ItemType::Rgb14: return "RGB14";
-    case ItemType::RgbNir14: return "RGBNIR14";
-    case ItemType::WavePacket14: return "WAVEPACKET14";
-    case ItemType::Byte14: return "BYTE14";
+    case ItemType::Byte:
+      return "BYTE";
+    case ItemType::Point10:
+      return "POINT10";
+    case ItemType::GpsTime11:
+      return "GPSTIME11";
+    case ItemType::Rgb12:
+      return "RGB12";
+    case ItemType::WavePacket13:
+      return "WAVEPACKET13";
+    case ItemType::Point14:
+      return "POINT14";
+    case ItemType::Rgb14:
+      return "RGB14";
+    case ItemType::RgbNir14:
+      return "RGBNIR14";
+    case ItemType::WavePacket14:
+      return "WAVEPACKET14";
+    case ItemType::Byte14:
+      return "BYTE14";
   }
   return nullptr;
 }
 
 std::string itemText(const LazItem& item) {
   const char* name = itemName(item.type);
-  return (name != nullptr ? std::string(name) : "item type " + std::to_string(static_cast<unsigned>(item.type))) +
+  return (name != nullptr ? std::string(name)
+                          : "item type " + std::to_string(static_cast<unsigned>(item.type))) +
          " v" + std::to_string(item.version);
 }
 
@@ -123,7 +134,8 @@ void LaszipVlr::requireSupported(unsigned pointFormat, std::size_t length) const
                              " is unknown (0, arithmetic, is the only one)");
   }
   const bool layered = compressor == Compressor::LayeredChunked;
-  if (compressor != Compressor::Pointwise && compressor != Compressor::PointwiseChunked && !layered) {
+  if (compressor != Compressor::Pointwise && compressor != Compressor::PointwiseChunked &&
+      !layered) {
     throw std::runtime_error("LASzip compressor " +
                              std::to_string(static_cast<unsigned>(compressor)) +
                              " is unknown (1-3 are defined)");
@@ -144,24 +156,47 @@ void LaszipVlr::requireSupported(unsigned pointFormat, std::size_t length) const
     std::size_t expectedSize = item.size;
     switch (item.type) {
       // Version 1 or 2, the same for every item (LASzip never mixes them).
-      case ItemType::Point10: known = point10Version && i == 0; expectedSize = 20; break;
-      case ItemType::GpsTime11: known = point10Version; expectedSize = 8; break;
-      case ItemType::Rgb12: known = point10Version; expectedSize = 6; break;
-      case ItemType::Byte: known = point10Version && item.size > 0; break;
-      case ItemType::Point14: known = item.version == 3 && i == 0; expectedSize = 30; break;
-      case ItemType::Rgb14: known = item.version == 3; expectedSize = 6; break;
-      case ItemType::RgbNir14: known = item.version == 3; expectedSize = 8; break;
-      case ItemType::Byte14: known = item.version == 3 && item.size > 0; break;
+      case ItemType::Point10:
+        known = point10Version && i == 0;
+        expectedSize = 20;
+        break;
+      case ItemType::GpsTime11:
+        known = point10Version;
+        expectedSize = 8;
+        break;
+      case ItemType::Rgb12:
+        known = point10Version;
+        expectedSize = 6;
+        break;
+      case ItemType::Byte:
+        known = point10Version && item.size > 0;
+        break;
+      case ItemType::Point14:
+        known = item.version == 3 && i == 0;
+        expectedSize = 30;
+        break;
+      case ItemType::Rgb14:
+        known = item.version == 3;
+        expectedSize = 6;
+        break;
+      case ItemType::RgbNir14:
+        known = item.version == 3;
+        expectedSize = 8;
+        break;
+      case ItemType::Byte14:
+        known = item.version == 3 && item.size > 0;
+        break;
       case ItemType::WavePacket13:
       case ItemType::WavePacket14:
         throw std::runtime_error("waveform items (" + itemText(item) +
                                  ") are not supported: point formats 4, 5, 9 and 10 carry them");
     }
     if (!known || item.size != expectedSize) {
-      throw std::runtime_error(itemText(item) + " of " + std::to_string(item.size) +
-                               " bytes as item " + std::to_string(i + 1) +
-                               " is not supported (POINT10, GPSTIME11, RGB12, BYTE v1 or v2, all of one "
-                               "version, and POINT14, RGB14, RGBNIR14, BYTE14 v3 are)");
+      throw std::runtime_error(
+          itemText(item) + " of " + std::to_string(item.size) + " bytes as item " +
+          std::to_string(i + 1) +
+          " is not supported (POINT10, GPSTIME11, RGB12, BYTE v1 or v2, all of one "
+          "version, and POINT14, RGB14, RGBNIR14, BYTE14 v3 are)");
     }
     const bool itemLayered = item.type == ItemType::Point14 || item.type == ItemType::Rgb14 ||
                              item.type == ItemType::RgbNir14 || item.type == ItemType::Byte14;

@@ -27,7 +27,12 @@ struct LazItem {
   std::uint16_t version = 0;
 };
 
-enum class Compressor : std::uint16_t { None = 0, Pointwise = 1, PointwiseChunked = 2, LayeredChunked = 3 };
+enum class Compressor : std::uint16_t {
+  None = 0,
+  Pointwise = 1,
+  PointwiseChunked = 2,
+  LayeredChunked = 3
+};
 
 struct LaszipVlr {
   static constexpr const char* kUserId = "laszip encoded";

@@ -69,12 +69,14 @@ bool readTable(const std::uint8_t* file, std::size_t fileSize, std::uint64_t tab
   for (std::size_t c = 0; c < count; ++c) {
     ChunkSpan span;
     if (variable) {
-      lastCount = static_cast<std::uint32_t>(coder.code(decoder, static_cast<std::int32_t>(lastCount), 0, 0));
+      lastCount = static_cast<std::uint32_t>(
+          coder.code(decoder, static_cast<std::int32_t>(lastCount), 0, 0));
       span.points = lastCount;
     } else {
       span.points = fixedChunkPoints(vlr, pointCount, c);
     }
-    lastBytes = static_cast<std::uint32_t>(coder.code(decoder, static_cast<std::int32_t>(lastBytes), 0, 1));
+    lastBytes =
+        static_cast<std::uint32_t>(coder.code(decoder, static_cast<std::int32_t>(lastBytes), 0, 1));
     span.bytes = lastBytes;
     span.offset = offset;
     span.firstPoint = first;
@@ -144,15 +146,15 @@ PointDataLayout locateChunks(const std::uint8_t* file, std::size_t fileSize,
                            ": the file is truncated or the offset corrupt",
                        "byte " + std::to_string(pointOffset));
   }
-  if (tableOffset > 0 &&
-      readTable(file, fileSize, static_cast<std::uint64_t>(tableOffset), pointOffset, pointCount,
-                vlr, layout)) {
+  if (tableOffset > 0 && readTable(file, fileSize, static_cast<std::uint64_t>(tableOffset),
+                                   pointOffset, pointCount, vlr, layout)) {
     return layout;
   }
   if (vlr.chunkSize == LaszipVlr::kVariableChunkSize || vlr.chunkSize == 0) {
-    throw CorruptChunk("the chunk table is missing and the chunks have variable sizes: their "
-                       "points cannot be found",
-                       "byte " + std::to_string(pointOffset));
+    throw CorruptChunk(
+        "the chunk table is missing and the chunks have variable sizes: their "
+        "points cannot be found",
+        "byte " + std::to_string(pointOffset));
   }
   warnings.push_back("LAZ chunk table missing: chunks found by decoding them in order");
   layout.sequential = true;
@@ -182,7 +184,8 @@ void decodeChunks(const std::uint8_t* file, std::size_t fileSize, const PointDat
         throw CorruptChunk("the file ends before this chunk", at(c, offset));
       }
       try {
-        offset += decoder.decodeCounting(file + offset, fileSize - offset, span.points, records.data());
+        offset +=
+            decoder.decodeCounting(file + offset, fileSize - offset, span.points, records.data());
       } catch (const CorruptChunk& error) {
         throw CorruptChunk(error.what(), at(c, offset));
       }
@@ -269,11 +272,14 @@ std::uint64_t encodeChunks(const LaszipVlr& vlr, std::uint64_t pointCount,
   std::uint32_t lastCount = 0;
   for (std::size_t c = 0; c < sizes.size(); ++c) {
     if (variable) {
-      const auto count = static_cast<std::uint32_t>(std::min(chunkSize, pointCount - c * chunkSize));
-      coder.code(encoder, static_cast<std::int32_t>(lastCount), static_cast<std::int32_t>(count), 0);
+      const auto count =
+          static_cast<std::uint32_t>(std::min(chunkSize, pointCount - c * chunkSize));
+      coder.code(encoder, static_cast<std::int32_t>(lastCount), static_cast<std::int32_t>(count),
+                 0);
       lastCount = count;
     }
-    coder.code(encoder, static_cast<std::int32_t>(lastBytes), static_cast<std::int32_t>(sizes[c]), 1);
+    coder.code(encoder, static_cast<std::int32_t>(lastBytes), static_cast<std::int32_t>(sizes[c]),
+               1);
     lastBytes = sizes[c];
   }
   encoder.finish();

@@ -35,8 +35,8 @@ PointDataLayout locateChunks(const std::uint8_t* file, std::size_t fileSize,
                              const LaszipVlr& vlr, std::vector<std::string>& warnings);
 
 /// Called on a worker with each decoded chunk's records (valid during the call only).
-using ChunkSink = std::function<void(std::uint64_t firstPoint, const std::uint8_t* records,
-                                     std::size_t points)>;
+using ChunkSink =
+    std::function<void(std::uint64_t firstPoint, const std::uint8_t* records, std::size_t points)>;
 
 /// Decodes every chunk (in parallel where the table gives their ends) and passes each to sink.
 /// Throws CorruptChunk with the chunk and its byte; CancelledError when the task is cancelled.
@@ -48,8 +48,9 @@ void decodeChunks(const std::uint8_t* file, std::size_t fileSize, const PointDat
 /// count) into the buffer it is given. Returns the table's file offset, for the caller to patch
 /// in at pointOffset.
 using RecordSource = std::function<void(std::uint64_t first, std::size_t count, std::uint8_t* out)>;
-std::uint64_t encodeChunks(const LaszipVlr& vlr, std::uint64_t pointCount, std::uint64_t pointOffset,
-                  const RecordSource& records, int threads, TaskContext& task,
-                  const std::function<void(const std::uint8_t*, std::size_t)>& write);
+std::uint64_t encodeChunks(const LaszipVlr& vlr, std::uint64_t pointCount,
+                           std::uint64_t pointOffset, const RecordSource& records, int threads,
+                           TaskContext& task,
+                           const std::function<void(const std::uint8_t*, std::size_t)>& write);
 
 }  // namespace lidarscope::core::io::laz

@@ -10,22 +10,28 @@ namespace lidarscope::core::io::laz {
 namespace {
 
 // Context of x and y by number of returns n (row) and return r (column): the format's table.
-constexpr std::uint8_t kReturnMap[16][16] = {
-    {0, 1, 2, 3, 4, 5, 3, 4, 4, 5, 5, 5, 5, 5, 5, 5}, {1, 0, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3},
-    {2, 1, 2, 4, 4, 4, 4, 4, 4, 4, 4, 3, 3, 3, 3, 3}, {3, 3, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4},
-    {4, 3, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4}, {5, 3, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4},
-    {3, 3, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4}, {4, 3, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4},
-    {4, 3, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4}, {5, 3, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4},
-    {5, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4}, {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 4, 4, 4},
-    {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4, 4}, {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4},
-    {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5}, {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5}};
+constexpr std::uint8_t kReturnMap[16][16] = {{0, 1, 2, 3, 4, 5, 3, 4, 4, 5, 5, 5, 5, 5, 5, 5},
+                                             {1, 0, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3},
+                                             {2, 1, 2, 4, 4, 4, 4, 4, 4, 4, 4, 3, 3, 3, 3, 3},
+                                             {3, 3, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4},
+                                             {4, 3, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4},
+                                             {5, 3, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4},
+                                             {3, 3, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4},
+                                             {4, 3, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4},
+                                             {4, 3, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4},
+                                             {5, 3, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4},
+                                             {5, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4},
+                                             {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 4, 4, 4},
+                                             {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4, 4},
+                                             {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4},
+                                             {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5},
+                                             {5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5}};
 
 // Context of z: |n - r|, at most 7.
 constexpr unsigned returnLevel(unsigned n, unsigned r) {
   const unsigned level = n > r ? n - r : r - n;
   return level < 7 ? level : 7;
 }
-
 
 }  // namespace
 
@@ -111,7 +117,8 @@ void Point14Codec<Coder>::store(std::uint8_t* record) const noexcept {
   storeLittle(record + 8, p.z);
   storeLittle(record + 12, p.intensity);
   record[14] = static_cast<std::uint8_t>(p.returnNumber | (p.numberOfReturns << 4));
-  record[15] = static_cast<std::uint8_t>((p.flags & 0x0FU) | (p.channel << 4) | ((p.flags & 0x30U) << 2));
+  record[15] =
+      static_cast<std::uint8_t>((p.flags & 0x0FU) | (p.channel << 4) | ((p.flags & 0x30U) << 2));
   record[16] = p.classification;
   record[17] = p.userData;
   storeLittle(record + 18, p.scanAngle);
@@ -207,11 +214,13 @@ void Point14Codec<Coder>::code(const std::uint8_t* record) {
     return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
   };
   const unsigned xyContext = (unsigned{kReturnMap[n][r]} << 1) | unsigned{gpsChanged};
-  std::int32_t diff = c.dx.code(xy, c.xDiffMedian[xyContext].median(), wrapDiff(item.x, c.last.x), single);
+  std::int32_t diff =
+      c.dx.code(xy, c.xDiffMedian[xyContext].median(), wrapDiff(item.x, c.last.x), single);
   c.last.x = wrapAdd(c.last.x, diff);
   c.xDiffMedian[xyContext].add(diff);
   unsigned kBits = std::min(c.dx.k(), 20U) & ~1U;
-  diff = c.dy.code(xy, c.yDiffMedian[xyContext].median(), wrapDiff(item.y, c.last.y), kBits | single);
+  diff =
+      c.dy.code(xy, c.yDiffMedian[xyContext].median(), wrapDiff(item.y, c.last.y), kBits | single);
   c.last.y = wrapAdd(c.last.y, diff);
   c.yDiffMedian[xyContext].add(diff);
 
@@ -232,7 +241,8 @@ void Point14Codec<Coder>::code(const std::uint8_t* record) {
     c.last.flags = static_cast<std::uint8_t>(layer.coder.symbol(c.flags[c.last.flags], item.flags));
   }
   if (auto& layer = m_layers[4]; layer.present) {
-    const unsigned context = unsigned{gpsChanged} | (unsigned{r >= n} << 1) | (unsigned{r == 1} << 2);
+    const unsigned context =
+        unsigned{gpsChanged} | (unsigned{r >= n} << 1) | (unsigned{r == 1} << 2);
     layer.note(item.intensity != c.last.intensity);
     c.last.intensity = static_cast<std::uint16_t>(
         c.intensity.code(layer.coder, c.lastIntensity[context], item.intensity, context >> 1));

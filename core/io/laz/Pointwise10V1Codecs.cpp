@@ -164,8 +164,8 @@ void GpsTime11V1Codec::start(std::uint64_t timeBits) {
 template <class Coder>
 std::uint64_t GpsTime11V1Codec::code(Coder& coder, std::uint64_t timeBits) {
   const auto time = static_cast<std::int64_t>(timeBits);
-  const std::int64_t diff64 =
-      static_cast<std::int64_t>(static_cast<std::uint64_t>(time) - static_cast<std::uint64_t>(m_time));
+  const std::int64_t diff64 = static_cast<std::int64_t>(static_cast<std::uint64_t>(time) -
+                                                        static_cast<std::uint64_t>(m_time));
   const auto full = [&] {
     // The 64 bits raw, low half first.
     const std::uint32_t low = coder.int32(static_cast<std::uint32_t>(timeBits));
@@ -263,8 +263,8 @@ void Rgb12V1Codec::code(Coder& coder, const std::uint8_t* in, std::uint8_t* out)
   // Bytes in record order (red low, red high, green low, ...), context = byte index.
   for (unsigned b = 0; b < 6; ++b) {
     if (used & (1U << b)) {
-      m_last[b] = static_cast<std::uint8_t>(
-          m_byte.code(coder, m_last[b], in == nullptr ? 0 : in[b], b));
+      m_last[b] =
+          static_cast<std::uint8_t>(m_byte.code(coder, m_last[b], in == nullptr ? 0 : in[b], b));
     }
   }
   if constexpr (!Coder::kEncoding) {

@@ -17,10 +17,12 @@ using Colour = std::array<std::uint16_t, 3>;
 class RgbCodec {
  public:
   explicit RgbCodec(bool withDecoderTables)
-      : m_byteUsed(128, withDecoderTables),
-        m_diff{ArithmeticModel(256, withDecoderTables), ArithmeticModel(256, withDecoderTables),
-               ArithmeticModel(256, withDecoderTables), ArithmeticModel(256, withDecoderTables),
-               ArithmeticModel(256, withDecoderTables), ArithmeticModel(256, withDecoderTables)} {}
+      : m_byteUsed(128, withDecoderTables), m_diff{ArithmeticModel(256, withDecoderTables),
+                                                   ArithmeticModel(256, withDecoderTables),
+                                                   ArithmeticModel(256, withDecoderTables),
+                                                   ArithmeticModel(256, withDecoderTables),
+                                                   ArithmeticModel(256, withDecoderTables),
+                                                   ArithmeticModel(256, withDecoderTables)} {}
 
   void reset() {
     m_byteUsed.reset();
@@ -34,7 +36,9 @@ class RgbCodec {
   Colour code(Coder& coder, const Colour& last, const Colour& item) {
     unsigned sym = 0;
     if constexpr (Coder::kEncoding) {
-      const auto changed = [](unsigned a, unsigned b, unsigned mask) { return ((a ^ b) & mask) != 0; };
+      const auto changed = [](unsigned a, unsigned b, unsigned mask) {
+        return ((a ^ b) & mask) != 0;
+      };
       sym = (unsigned{changed(last[0], item[0], 0x00FF)} << 0) |
             (unsigned{changed(last[0], item[0], 0xFF00)} << 1) |
             (unsigned{changed(last[1], item[1], 0x00FF)} << 2) |
@@ -51,7 +55,8 @@ class RgbCodec {
       if ((sym & (1U << bit)) == 0) {
         return lastByte;
       }
-      const unsigned corr = coder.symbol(model, static_cast<std::uint8_t>(static_cast<int>(actual) - predicted));
+      const unsigned corr =
+          coder.symbol(model, static_cast<std::uint8_t>(static_cast<int>(actual) - predicted));
       return static_cast<std::uint8_t>(corr + static_cast<unsigned>(predicted));
     };
     const auto low = [](unsigned v) { return static_cast<int>(v & 0xFFU); };
@@ -66,9 +71,11 @@ class RgbCodec {
       return colour;
     }
     int diff = low(colour[0]) - low(last[0]);
-    const unsigned green = byteOf(2, m_diff[2], clampByte(diff + low(last[1])), item[1] & 0xFFU, last[1] & 0xFFU);
+    const unsigned green =
+        byteOf(2, m_diff[2], clampByte(diff + low(last[1])), item[1] & 0xFFU, last[1] & 0xFFU);
     diff = (diff + static_cast<int>(green) - low(last[1])) / 2;
-    const unsigned blue = byteOf(4, m_diff[4], clampByte(diff + low(last[2])), item[2] & 0xFFU, last[2] & 0xFFU);
+    const unsigned blue =
+        byteOf(4, m_diff[4], clampByte(diff + low(last[2])), item[2] & 0xFFU, last[2] & 0xFFU);
     diff = high(colour[0]) - high(last[0]);
     const unsigned greenHigh =
         byteOf(3, m_diff[3], clampByte(diff + high(last[1])), item[1] >> 8, last[1] >> 8);
