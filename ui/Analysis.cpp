@@ -1,5 +1,9 @@
 #include "ui/Analysis.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
 #include "core/common/Error.h"
 #include "core/pipeline/ClassificationPipeline.h"
 
@@ -11,7 +15,34 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
   loaded.path = path;
   loaded.droppedNonFinite = read.report.droppedNonFinite;
   loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
+  if (loaded.cloud->findField("label") != nullptr) {
+    loaded.labelNames = labelTableBeside(path);
+  }
   return loaded;
+}
+
+std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  std::vector<fs::path> tables;
+  for (const auto& entry : fs::directory_iterator(fs::path(cloudPath).parent_path().empty()
+                                                      ? fs::path(".")
+                                                      : fs::path(cloudPath).parent_path(),
+                                                  error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() >= 11 && name.compare(name.size() - 11, 11, "classes.csv") == 0) {
+      tables.push_back(entry.path());
+    }
+  }
+  std::sort(tables.begin(), tables.end());
+  for (const auto& table : tables) {
+    try {
+      return core::LabelMap::read(table.string(), "name");
+    } catch (const std::exception&) {
+      // Not a code/name table: the next one, or bare codes in the legend.
+    }
+  }
+  return std::nullopt;
 }
 
 Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,

@@ -4,9 +4,11 @@
 // Building a new Analysis never touches the current one, so a cancelled run loses nothing.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/classify/Grouping.h"
+#include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/io/CloudIo.h"
@@ -18,6 +20,9 @@ struct LoadedCloud {
   std::string path;
   std::shared_ptr<const core::PointCloud> cloud;  ///< as read: positions and the file's fields
   std::size_t droppedNonFinite = 0;
+  /// Names of the `label` codes, from the dataset's own table beside the cloud (a file whose name
+  /// ends in classes.csv, with code and name columns), when there is one.
+  std::optional<core::LabelMap> labelNames;
 };
 
 struct ClassifierSettings {
@@ -36,7 +41,11 @@ struct Analysis {
   std::shared_ptr<core::PointCloud> cloud;
 };
 
+/// Reads the cloud, and the label table beside it if there is one.
 LoadedCloud loadCloud(const std::string& path, core::TaskContext& task);
+/// The code names of the first readable *classes.csv (with a `name` column) in `cloudPath`'s
+/// folder, in name order; nullopt when there is none.
+std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath);
 
 /// Features, classes and components of `loaded` (worker thread). `model` may be null when the
 /// thresholds are used.

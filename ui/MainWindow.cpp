@@ -114,11 +114,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   } catch (const std::exception& error) {
     m_modelError = QString::fromUtf8(error.what());
   }
-  try {
-    m_oaklandNames = core::LabelMap::read(core::samplePath("oakland_classes.csv"), "name");
-  } catch (const std::exception&) {
-    // Without it the label legend shows the bare codes.
-  }
   loadSettings();
   resize(1400, 900);
 }
@@ -549,12 +544,13 @@ void MainWindow::recolor(const QString& preferred) {
   m_colorBy->blockSignals(false);
   try {
     const std::string by = m_colorBy->currentText().toStdString();
-    // Oakland's label codes get their class names in the legend when every code is one of them.
+    // Label codes get the names of the dataset's own table in the legend, when it has one.
     CategoryNamer names;
-    if (by == "label" && m_oaklandNames) {
-      names = [this](std::int64_t code) {
-        const auto index = m_oaklandNames->classOf(code);
-        return index ? m_oaklandNames->classes()[static_cast<std::size_t>(*index)] : std::string();
+    if (by == "label" && m_loaded && m_loaded->labelNames) {
+      const core::LabelMap& table = *m_loaded->labelNames;
+      names = [&table](std::int64_t code) {
+        const auto index = table.classOf(code);
+        return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
       };
     }
     const PointColors colors = colorPoints(*cloud, by, std::nullopt, names);

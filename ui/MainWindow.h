@@ -171,8 +171,6 @@ class MainWindow : public QMainWindow {
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;
-  /// Names of the Oakland label codes (samples/oakland_classes.csv) for the legend of "label".
-  std::optional<core::LabelMap> m_oaklandNames;
   std::vector<std::string>
       m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
 };

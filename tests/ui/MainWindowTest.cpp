@@ -127,6 +127,31 @@ TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
       << "first entry: " << entries.front();
 }
 
+TEST(MainWindow, LabelNamesComeFromTheTableBesideTheCloud) {
+  // Any dataset: its own code table (a *classes.csv beside the cloud) names the legend's labels.
+  const std::string dir = test::makeTempDir();
+  std::ofstream(dir + "/cloud.xyz") << "x y z label\n0 0 0 7\n1 0 0 7\n0 1 0 9\n";
+  std::ofstream(dir + "/survey_classes.csv") << "code,name\n7,kerb\n9,hedge\n";
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(dir + "/cloud.xyz")));
+  ASSERT_TRUE(waitIdle(window));
+  window.setColorBy("label");
+  std::vector<std::string> entries = window.legendEntries();
+  EXPECT_NE(std::find(entries.begin(), entries.end(), "kerb (7)"), entries.end())
+      << entries.front();
+  EXPECT_NE(std::find(entries.begin(), entries.end(), "hedge (9)"), entries.end());
+  // Without a table the codes stand alone.
+  const std::string bare = test::makeTempDir();
+  std::ofstream(bare + "/cloud.xyz") << "x y z label\n0 0 0 7\n1 0 0 7\n0 1 0 9\n";
+  ASSERT_TRUE(window.openFile(QString::fromStdString(bare + "/cloud.xyz")));
+  ASSERT_TRUE(waitIdle(window));
+  window.setColorBy("label");
+  entries = window.legendEntries();
+  EXPECT_EQ(std::find(entries.begin(), entries.end(), "kerb (7)"), entries.end());
+  EXPECT_FALSE(entries.empty());
+}
+
 TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
   MainWindow window;
   window.show();
