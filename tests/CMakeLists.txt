@@ -9,7 +9,7 @@ endif()
 add_subdirectory(support)
 if(LIDARSCOPE_BUILD_TESTS)
   add_subdirectory(core)
-  add_subdirectory(io)
+  add_subdirectory(app)
   if(LIDARSCOPE_BUILD_UI)
     # One CTest entry per test case, each run (and listed, when CTest starts) under a private X
     # server (tests/support/with-xvfb.sh: Xvfb with -displayfd, no race for the display number or
@@ -21,7 +21,6 @@ if(LIDARSCOPE_BUILD_TESTS)
                            PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=/tmp")
     endfunction()
-    add_subdirectory(render)
     add_subdirectory(ui)
   endif()
 endif()

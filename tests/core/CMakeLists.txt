@@ -1,28 +1,29 @@
+# Tests mirror core/: tests/core/<folder>/<Unit>Test.cpp, one binary per layer of concern.
 add_executable(core_tests
-  ClassificationPipelineTest.cpp
-  ClassifyTest.cpp
   CoreIsolationTest.cpp
-  EigenFeaturesTest.cpp
-  HugePagesTest.cpp
-  LaneMathTest.cpp
-  MomentsTest.cpp
-  NearestBlocksTest.cpp
-  NdtTest.cpp
-  PagePrefaulterTest.cpp
-  ParallelTest.cpp
-  PlaybackTest.cpp
-  RowIndexTest.cpp
-  PointIndexTest.cpp
-  PredictedErrorRefinementTest.cpp
-  ScaleSelectionTest.cpp
-  SyntheticSurfacesTest.cpp
-  PointCloudTest.cpp
-  SupportMethodTest.cpp
-  SupportSumsTest.cpp
-  MomentKernelsTest.cpp
-  SymmetricEigen3Test.cpp
-  TaskContextTest.cpp
-  VoxelGridTest.cpp
+  analysis/SyntheticSurfacesTest.cpp
+  classify/ClassifyTest.cpp
+  cloud/PointCloudTest.cpp
+  common/HugePagesTest.cpp
+  common/LaneMathTest.cpp
+  common/PagePrefaulterTest.cpp
+  common/ParallelTest.cpp
+  common/TaskContextTest.cpp
+  features/EigenFeaturesTest.cpp
+  features/SymmetricEigen3Test.cpp
+  grid/MomentsTest.cpp
+  grid/RowIndexTest.cpp
+  grid/VoxelGridTest.cpp
+  index/NearestBlocksTest.cpp
+  index/PointIndexTest.cpp
+  ndt/NdtTest.cpp
+  pipeline/ClassificationPipelineTest.cpp
+  playback/PlaybackTest.cpp
+  scale/PredictedErrorRefinementTest.cpp
+  scale/ScaleSelectionTest.cpp
+  support/MomentKernelsTest.cpp
+  support/SupportMethodTest.cpp
+  support/SupportSumsTest.cpp
 )
 target_link_libraries(core_tests PRIVATE lidarscope_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # What the core libraries link, for CoreIsolationTest (generator expressions resolve at build time).
@@ -41,3 +42,16 @@ target_compile_definitions(core_tests PRIVATE
   LIDARSCOPE_CORE_LINKS="${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt")
 lidarscope_warnings(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# The readers and writers (core/io), against files from other projects and hostile ones.
+add_executable(io_tests
+  io/BadInputTest.cpp
+  io/LazTest.cpp
+  io/LzfTest.cpp
+  io/RoundTripTest.cpp
+  io/SharedDataTest.cpp
+)
+target_link_libraries(io_tests PRIVATE lidarscope_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(io_tests PRIVATE LIDARSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lidarscope_warnings(io_tests)
+gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60)

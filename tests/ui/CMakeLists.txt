@@ -4,3 +4,4 @@ target_compile_definitions(ui_tests PRIVATE LIDARSCOPE_SOURCE_DIR="${PROJECT_SOU
                                             LIDARSCOPE_PLOT_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 lidarscope_warnings(ui_tests)
 lidarscope_add_display_test(ui_tests)
+add_subdirectory(render)
