@@ -23,8 +23,9 @@ install(TARGETS ${lidarscope_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 install(TARGETS lidarscope_core ${LIDARSCOPE_CORE_PARTS} EXPORT LidarScopeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarscope)
+# The public headers; detail/ folders hold implementation types no public header includes.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lidarscope
-        COMPONENT development FILES_MATCHING PATTERN "*.h")
+        COMPONENT development FILES_MATCHING PATTERN "*.h" PATTERN "detail" EXCLUDE)
 install(EXPORT LidarScopeTargets NAMESPACE LidarScope:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/LidarScope
         COMPONENT development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/LidarScopeConfig.cmake.in

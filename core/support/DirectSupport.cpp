@@ -7,6 +7,7 @@
 #include "core/common/Parallel.h"
 #include "core/support/CubeReader.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
 

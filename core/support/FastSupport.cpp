@@ -29,6 +29,7 @@
 #include "core/support/MomentKernels.h"
 #include "core/support/ScanOrder.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
 
@@ -356,7 +357,7 @@ class BandSweep {
 
 void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, TaskContext& task) {
   const std::size_t count = grid.voxelCount();
-  SupportWorkspace& work = out.workspace;
+  SupportWorkspace& work = out.workspace.get();
   scanOrder(grid, ScanAxis::X, work.order, work.sortItems);  // (k, j, i): batch grids already are
   // The rows are counted first and their buffer sized once: grown by push_back it would be copied
   // and faulted in page by page.

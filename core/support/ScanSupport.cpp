@@ -9,6 +9,7 @@
 #include "core/support/CubeReader.h"
 #include "core/support/ScanOrder.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
 
@@ -60,8 +61,8 @@ void defaultScanSums(const VoxelGrid& grid, int h, ScanAxis scanAxis, SupportRes
   SupportStats& stats = out.stats;
   resetHistograms(stats);
   const int axis = static_cast<int>(scanAxis);
-  auto& order = out.workspace.order;
-  scanOrder(grid, scanAxis, order, out.workspace.sortItems);
+  auto& order = out.workspace.get().order;
+  scanOrder(grid, scanAxis, order, out.workspace.get().sortItems);
   grid.find({0, 0, 0});  // build the hash index
   const std::size_t noGap = static_cast<std::size_t>(stats.k);
   for (std::size_t s = 0; s < order.size(); ++s) {
@@ -99,8 +100,8 @@ void defaultScanSums(const VoxelGrid& grid, int h, ScanAxis scanAxis, SupportRes
 void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskContext& task) {
   SupportStats& stats = out.stats;
   resetHistograms(stats);
-  auto& order = out.workspace.order;  // (k, j, i): y- and z-rows come back later
-  scanOrder(grid, ScanAxis::X, order, out.workspace.sortItems);
+  auto& order = out.workspace.get().order;  // (k, j, i): y- and z-rows come back later
+  scanOrder(grid, ScanAxis::X, order, out.workspace.get().sortItems);
   grid.find({0, 0, 0});
   // Last visited voxel of each y-row (same i, k) and z-row (same i, j).
   const auto rowKey = [](std::int32_t a, std::int32_t b) {

@@ -7,8 +7,22 @@
 
 #include "core/common/Error.h"
 #include "core/common/HugePages.h"
+#include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core {
+
+SupportScratch::SupportScratch() noexcept = default;
+SupportScratch::~SupportScratch() = default;
+SupportScratch::SupportScratch(const SupportScratch&) noexcept {}
+SupportScratch::SupportScratch(SupportScratch&&) noexcept = default;
+SupportScratch& SupportScratch::operator=(SupportScratch&&) noexcept = default;
+
+detail::SupportWorkspace& SupportScratch::get() {
+  if (!m_workspace) {
+    m_workspace = std::make_unique<detail::SupportWorkspace>();
+  }
+  return *m_workspace;
+}
 
 int supportHalfWidth(double radius, double voxelSize) {
   if (!(radius > 0.0) || !std::isfinite(radius)) {

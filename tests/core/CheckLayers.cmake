@@ -1,5 +1,6 @@
 # Checks that every core file includes only its own folder and the folders its library depends
-# on (directly or through them), as core/CMakeLists.txt declares them. Run by CTest:
+# on (directly or through them), as core/CMakeLists.txt declares them, and that no public header
+# includes a detail/ one (those are not installed). Run by CTest:
 #   cmake -DCORE_DIR=<repo>/core -DLAYERS="common:;cloud:common;..." -P CheckLayers.cmake
 # Fails with one line per include that goes the wrong way.
 cmake_minimum_required(VERSION 3.22)
@@ -34,6 +35,15 @@ foreach(folder IN LISTS folders)
   foreach(source IN LISTS sources)
     math(EXPR checked "${checked} + 1")
     file(STRINGS "${source}" includes REGEX "^#include \"core/[a-z]+/")
+    # Public headers (installed) never include a detail/ header (not installed).
+    if(source MATCHES "\\.h$" AND NOT source MATCHES "/detail/")
+      file(STRINGS "${source}" private REGEX "^#include \"core/.*/detail/")
+      if(private)
+        file(RELATIVE_PATH shown "${CORE_DIR}/.." "${source}")
+        message(SEND_ERROR "${shown}: a public header includes a detail/ header (${private})")
+        math(EXPR wrong "${wrong} + 1")
+      endif()
+    endif()
     foreach(line IN LISTS includes)
       string(REGEX REPLACE "^#include \"core/([a-z]+)/.*" "\\1" target "${line}")
       if(NOT target STREQUAL folder AND NOT target IN_LIST reach_${folder})
