@@ -15,6 +15,7 @@
 #include "core/common/Parallel.h"
 #include "core/grid/RadixSort.h"
 #include "core/support/MomentKernels.h"
+#include "core/support/ScanRule.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
@@ -359,66 +360,68 @@ void StreamingClassifier::scanSums() {
       position.emplace(m_grid.key(order[q]).packed(), static_cast<std::uint32_t>(q));
     }
   }
-  // The cells at coordinate `at` along `axis` within h of the centre in the other two: 2h+1 rows
-  // along the next axis (whose own coordinates are the one after it and `axis`, the row index's
-  // order).
-  const auto addSlab = [&](std::size_t axis, std::int32_t at,
-                           const std::array<std::int32_t, 3>& centre, FixedMoments& sums,
-                           bool subtract) {
-    const std::size_t along = (axis + 1) % 3;
-    const std::size_t other = (axis + 2) % 3;
-    for (std::int32_t d = -h; d <= h; ++d) {
-      ++m_update.reads;
-      const RowIndex::Row& row = m_rows.row(static_cast<int>(along), centre[other] + d, at);
-      for (auto it = lowerBound(row, centre[along] - h);
-           it != row.end() && it->at <= centre[along] + h; ++it) {
-        ++m_update.reads;
-        if (subtract) {
-          sums -= m_grid.fixedMoments(it->voxel);
-        } else {
-          sums += m_grid.fixedMoments(it->voxel);
-        }
-      }
-    }
-  };
   for (std::size_t q = 0; q < order.size(); ++q) {
     const std::uint32_t u = order[q];
     const auto c = coords(u);
-    // The computed voxel to reuse: the nearest behind along an axis, within h (d < k / 2).
-    std::size_t axis = 3;
-    std::int32_t gap = h + 1;
+    // The computed dirty voxel to reuse (ScanRule.h): the previous one in its row (default), or
+    // the nearest behind along any axis (optimized).
+    ScanNeighbour neighbour;
     std::uint32_t from = 0;
     if (optimized) {
+      std::array<int, 3> gaps = {0, 0, 0};
+      std::array<std::uint32_t, 3> found = {0, 0, 0};
+      int bound = h + 1;  // a later axis only matters when nearer
       for (std::size_t a = 0; a < 3; ++a) {
-        for (std::int32_t d = 1; d < gap; ++d) {
+        for (std::int32_t d = 1; d < bound; ++d) {
           std::array<std::int32_t, 3> behind = c;
           behind[a] -= d;
           const auto it = position.find(VoxelKey{behind[0], behind[1], behind[2]}.packed());
           if (it != position.end() && it->second < q) {
-            axis = a;
-            gap = d;
-            from = order[it->second];
+            gaps[a] = d;
+            found[a] = order[it->second];
+            bound = d;
             break;
           }
         }
       }
+      neighbour = nearestScanNeighbour(gaps, h);
+      if (neighbour.axis >= 0) {
+        from = found[static_cast<std::size_t>(neighbour.axis)];
+      }
     } else if (q > 0) {
       const auto p = coords(order[q - 1]);
-      if (p[o1] == c[o1] && p[o2] == c[o2] && c[s] - p[s] <= h) {
-        axis = s;
-        gap = c[s] - p[s];
+      if (p[o1] == c[o1] && p[o2] == c[o2] && scanReuses(c[s] - p[s], h)) {
+        neighbour = {static_cast<int>(s), c[s] - p[s]};
         from = order[q - 1];
       }
     }
-    if (axis < 3) {
-      // Lalonde et al.'s rule: the previous sums minus the d slabs that left, plus the d that
-      // entered.
-      const std::int32_t base = c[axis] - gap;
+    if (neighbour.axis >= 0) {
+      // The cells at coordinate `at` along the slab's axis within h of the centre in the other
+      // two: 2h+1 rows along the next axis (whose own coordinates are the one after it and the
+      // slab's axis, the row index's order).
+      const auto addSlab = [&](int axis, std::int32_t at, bool subtract, FixedMoments& sums) {
+        const std::size_t along = (static_cast<std::size_t>(axis) + 1) % 3;
+        const std::size_t other = (static_cast<std::size_t>(axis) + 2) % 3;
+        std::uint64_t reads = 0;
+        for (std::int32_t d = -h; d <= h; ++d) {
+          ++reads;
+          const RowIndex::Row& row = m_rows.row(static_cast<int>(along), c[other] + d, at);
+          for (auto it = lowerBound(row, c[along] - h); it != row.end() && it->at <= c[along] + h;
+               ++it) {
+            ++reads;
+            if (subtract) {
+              sums -= m_grid.fixedMoments(it->voxel);
+            } else {
+              sums += m_grid.fixedMoments(it->voxel);
+            }
+          }
+        }
+        return reads;
+      };
+      const auto axis = static_cast<std::size_t>(neighbour.axis);
       FixedMoments sums = m_sums[from];
-      for (std::int32_t t = 1; t <= gap; ++t) {
-        addSlab(axis, base - h + t - 1, c, sums, true);
-        addSlab(axis, base + h + t, c, sums, false);
-      }
+      m_update.reads +=
+          slideCubeSums(neighbour.axis, c[axis] - neighbour.gap, neighbour.gap, h, sums, addSlab);
       m_sums[u] = sums;
       ++m_update.reused;
       continue;

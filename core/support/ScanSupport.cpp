@@ -1,13 +1,14 @@
-// Lalonde et al.'s scan methods (Lalonde et al.): visit voxels row by row and, when the previous
-// result lies within d < k/2 voxels along the row, move it: subtract the d slabs that left the cube
-// and add the d slabs that entered (2 d k^2 reads instead of k^3).
+// Lalonde et al.'s scans over a whole grid: voxels row by row, each reusing a computed neighbour
+// by the rule of ScanRule.h, the cells read through the grid's hash.
 
 #include <absl/container/flat_hash_map.h>
 
 #include <algorithm>
+#include <array>
 
 #include "core/support/CubeReader.h"
 #include "core/support/ScanOrder.h"
+#include "core/support/ScanRule.h"
 #include "core/support/SupportSums.h"
 #include "core/support/detail/SupportWorkspace.h"
 
@@ -21,37 +22,19 @@ void resetHistograms(SupportStats& stats) {
   }
 }
 
-/// Moves the cube sum `sums` of `from` along axis by d > 0 voxels to `to`; returns reads.
+/// The slab rule (ScanRule.h) over the grid's hash: `sums` of the cube around `from` move d
+/// voxels along axis; returns the reads.
 std::uint64_t slideCube(const VoxelGrid& grid, const VoxelKey& from, int axis, int d, int h,
                         FixedMoments& sums) {
-  std::uint64_t reads = 0;
-  for (int t = 0; t < d; ++t) {
+  const auto addSlab = [&](int slabAxis, std::int32_t at, bool subtract, FixedMoments& into) {
     VoxelKey lo{from.i - h, from.j - h, from.k - h};
     VoxelKey hi{from.i + h, from.j + h, from.k + h};
-    // Leaving slab at from - h + t, entering slab at from + h + 1 + t (along axis).
-    VoxelKey leaveLo = lo;
-    VoxelKey leaveHi = hi;
-    VoxelKey enterLo = lo;
-    VoxelKey enterHi = hi;
-    std::int32_t* coordinates[4] = {axis == 0   ? &leaveLo.i
-                                    : axis == 1 ? &leaveLo.j
-                                                : &leaveLo.k,
-                                    axis == 0   ? &leaveHi.i
-                                    : axis == 1 ? &leaveHi.j
-                                                : &leaveHi.k,
-                                    axis == 0   ? &enterLo.i
-                                    : axis == 1 ? &enterLo.j
-                                                : &enterLo.k,
-                                    axis == 0   ? &enterHi.i
-                                    : axis == 1 ? &enterHi.j
-                                                : &enterHi.k};
-    const std::int32_t centre = along(from, axis);
-    *coordinates[0] = *coordinates[1] = centre - h + t;
-    *coordinates[2] = *coordinates[3] = centre + h + 1 + t;
-    reads += accumulateBox(grid, leaveLo, leaveHi, true, sums);
-    reads += accumulateBox(grid, enterLo, enterHi, false, sums);
-  }
-  return reads;
+    std::int32_t& low = slabAxis == 0 ? lo.i : slabAxis == 1 ? lo.j : lo.k;
+    std::int32_t& high = slabAxis == 0 ? hi.i : slabAxis == 1 ? hi.j : hi.k;
+    low = high = at;
+    return accumulateBox(grid, lo, hi, subtract, into);
+  };
+  return slideCubeSums(axis, along(from, axis), d, h, sums, addSlab);
 }
 
 }  // namespace
@@ -81,7 +64,7 @@ void defaultScanSums(const VoxelGrid& grid, int h, ScanAxis scanAxis, SupportRes
       if (sameRow(before, key, axis)) {
         const int d = along(key, axis) - along(before, axis);
         bin = std::min<std::size_t>(static_cast<std::size_t>(d), noGap);
-        if (2 * d < stats.k) {
+        if (scanReuses(d, h)) {
           sums = out.sums[previous];
           stats.reads += slideCube(grid, before, axis, d, h, sums);
           reused = true;
@@ -131,8 +114,7 @@ void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskCon
     const bool hadZ = zEntry != 0;
     if (hadY) candidate[1] = yEntry - 1;  // stored + 1 so that 0 means "none"
     if (hadZ) candidate[2] = zEntry - 1;
-    int bestAxis = -1;
-    int bestGap = 0;
+    std::array<int, 3> gaps = {0, 0, 0};
     for (int axis = 0; axis < 3; ++axis) {
       if (candidate[axis] < 0) {
         ++stats.gapHistogram[axis][noGap];
@@ -141,18 +123,16 @@ void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskCon
       const int d =
           along(key, axis) - along(grid.key(static_cast<std::size_t>(candidate[axis])), axis);
       ++stats.gapHistogram[axis][std::min<std::size_t>(static_cast<std::size_t>(d), noGap)];
-      if (bestAxis < 0 || d < bestGap) {
-        bestAxis = axis;
-        bestGap = d;
-      }
+      gaps[static_cast<std::size_t>(axis)] = d;
     }
     FixedMoments sums;
-    if (bestAxis >= 0 && 2 * bestGap < stats.k) {
-      const auto previous = static_cast<std::uint32_t>(candidate[bestAxis]);
+    const ScanNeighbour best = nearestScanNeighbour(gaps, h);
+    if (best.axis >= 0) {
+      const auto previous = static_cast<std::uint32_t>(candidate[best.axis]);
       sums = out.sums[previous];
-      stats.reads += slideCube(grid, grid.key(previous), bestAxis, bestGap, h, sums);
+      stats.reads += slideCube(grid, grid.key(previous), best.axis, best.gap, h, sums);
       ++stats.reused;
-      ++stats.reusedAlong[bestAxis];
+      ++stats.reusedAlong[best.axis];
     } else {
       stats.reads += accumulateCube(grid, key, h, sums);
     }

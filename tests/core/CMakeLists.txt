@@ -22,6 +22,7 @@ add_executable(core_tests
   scale/PredictedErrorRefinementTest.cpp
   scale/ScaleSelectionTest.cpp
   support/MomentKernelsTest.cpp
+  support/ScanRuleTest.cpp
   support/SupportMethodTest.cpp
   support/SupportSumsTest.cpp
 )
