@@ -65,7 +65,7 @@ class PointField {
   std::string m_name;
   ScalarType m_type;
   std::vector<std::byte, HugePageAllocator<std::byte>>
-      m_bytes;  // one 2.4 MB column per million floats
+      m_bytes;  // the column, in 2 MB pages when large
 };
 
 }  // namespace lidarscope::core
