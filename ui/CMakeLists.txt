@@ -11,6 +11,9 @@ add_library(lidarscope_ui STATIC
   ExportDialog.cpp
   MainWindow.cpp
   MainWindowAnalysis.cpp
+  MainWindowDocks.cpp
+  MainWindowExport.cpp
+  MainWindowSession.cpp
   ParametersPanel.cpp
   PlaybackController.cpp
   PlaybackPanel.cpp

@@ -1,3 +1,7 @@
+// MainWindow: construction, the task status, loading a cloud, computing, colouring, inspecting.
+// Its docks and menus, export and remembered session are in MainWindowDocks, MainWindowExport
+// and MainWindowSession; the analysis views in MainWindowAnalysis.
+
 #include "ui/MainWindow.h"
 
 #include <QAction>
@@ -43,14 +47,6 @@
 #include "ui/render/PointColoring.h"
 
 namespace lidarscope::ui {
-
-namespace {
-const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz",
-                                    "*.txt", "*.asc", "*.csv", "*.pts", "*.xyz_label_conf",
-                                    "*.bin"};
-
-QString samplesDir() { return QString::fromStdString(core::samplePath("")); }
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("LidarScope"));
@@ -121,268 +117,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 // The worker reads the model and the loaded cloud: stop it before they go.
 MainWindow::~MainWindow() { m_tasks->cancelAndWait(); }
 
-void MainWindow::buildDocks() {
-  // Dataset browser: the bundled samples and a folder tree filtered to cloud files.
-  m_samples = new QListWidget;
-  QStringList samplePatterns = kCloudPatterns;
-  samplePatterns.removeAll("*.csv");  // samples/ keeps label maps as CSV beside the clouds
-  for (const QString& name : QDir(samplesDir()).entryList(samplePatterns, QDir::Files)) {
-    m_samples->addItem(name);
-  }
-  connect(m_samples, &QListWidget::itemActivated, this,
-          [this](QListWidgetItem* item) { openFile(QDir(samplesDir()).filePath(item->text())); });
-  auto* model = new QFileSystemModel(this);
-  m_fileModel = model;
-  model->setNameFilters(kCloudPatterns);
-  model->setNameFilterDisables(false);
-  model->setRootPath(QDir::homePath());
-  m_files = new QTreeView;
-  m_files->setModel(model);
-  m_files->setRootIndex(model->index(QDir::currentPath()));
-  for (int column = 1; column < model->columnCount(); ++column) {
-    m_files->hideColumn(column);
-  }
-  m_files->header()->hide();
-  connect(m_files, &QTreeView::activated, this, [this, model](const QModelIndex& index) {
-    if (!model->isDir(index)) {
-      openFile(model->filePath(index));
-    }
-  });
-  auto* browser = new QWidget;
-  auto* browserLayout = new QVBoxLayout(browser);
-  browserLayout->addWidget(new QLabel(tr("Samples")));
-  browserLayout->addWidget(m_samples, 1);
-  browserLayout->addWidget(new QLabel(tr("Files")));
-  browserLayout->addWidget(m_files, 3);
-  m_info = new QLabel(tr("No cloud"));
-  m_info->setWordWrap(true);
-  m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  browserLayout->addWidget(m_info);
-  auto* browserDock = new QDockWidget(tr("Data"), this);
-  browserDock->setObjectName("data");
-  browserDock->setWidget(browser);
-  addDockWidget(Qt::LeftDockWidgetArea, browserDock);
-
-  m_parameters = new ParametersPanel;
-  auto* parametersDock = new QDockWidget(tr("Parameters"), this);
-  parametersDock->setObjectName("parameters");
-  parametersDock->setWidget(m_parameters);
-  addDockWidget(Qt::RightDockWidgetArea, parametersDock);
-
-  m_inspector = new QLabel(tr("Click a point to inspect it"));
-  m_inspector->setWordWrap(true);
-  m_inspector->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  m_inspector->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* inspectorDock = new QDockWidget(tr("Inspector"), this);
-  inspectorDock->setObjectName("inspector");
-  inspectorDock->setWidget(m_inspector);
-  addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
-
-  m_plots = new PlotsPanel;
-  m_plotsDock = new QDockWidget(tr("Plots"), this);
-  m_plotsDock->setObjectName("plots");
-  m_plotsDock->setWidget(m_plots);
-  addDockWidget(Qt::BottomDockWidgetArea, m_plotsDock);
-  m_plotsDock->hide();  // until there is something to plot
-  connect(m_plots, &PlotsPanel::failed, this, &MainWindow::showError);
-
-  m_playbackPanel = new PlaybackPanel;
-  m_playbackDock = new QDockWidget(tr("Playback"), this);
-  m_playbackDock->setObjectName("playback");
-  m_playbackDock->setWidget(m_playbackPanel);
-  addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
-  m_playbackDock->hide();
-  connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
-  connect(m_playbackPanel, &PlaybackPanel::startRequested, this, [this]() {
-    startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(),
-                  m_playbackPanel->adaptiveChunks());
-  });
-
-  auto* ellipsoidBar = addToolBar(tr("Ellipsoids"));
-  ellipsoidBar->setObjectName("ellipsoids");
-  m_ellipsoidControls = new EllipsoidControls;
-  ellipsoidBar->addWidget(m_ellipsoidControls);
-  connect(m_ellipsoidControls, &EllipsoidControls::rebuildRequested, this,
-          [this]() { showEllipsoids(m_ellipsoidControls->request()); });
-  connect(m_ellipsoidControls, &EllipsoidControls::restyleRequested, this,
-          &MainWindow::restyleEllipsoids);
-
-  auto* toolbar = addToolBar(tr("View"));
-  toolbar->setObjectName("view");
-  toolbar->addWidget(new QLabel(tr(" Colour by ")));
-  m_colorBy = new QComboBox;
-  m_colorBy->setMinimumContentsLength(16);
-  m_colorBy->addItem("elevation");
-  connect(m_colorBy, &QComboBox::currentTextChanged, this, [this]() { recolor(); });
-  toolbar->addWidget(m_colorBy);
-  toolbar->addWidget(new QLabel(tr(" Point size ")));
-  m_pointSize = new QDoubleSpinBox;
-  m_pointSize->setRange(1.0, 12.0);
-  m_pointSize->setValue(2.0);
-  connect(m_pointSize, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double size) {
-    m_view->scene().setPointSize(static_cast<float>(size));
-    m_view->refresh();
-  });
-  toolbar->addWidget(m_pointSize);
-  toolbar->addSeparator();
-  const auto camera = [this, toolbar](const QString& name, CameraPreset preset) {
-    toolbar->addAction(name, this, [this, preset]() {
-      m_view->scene().setCamera(preset);
-      m_view->refresh();
-    });
-  };
-  camera(tr("Top"), CameraPreset::Top);
-  camera(tr("Side"), CameraPreset::Side);
-  camera(tr("Iso"), CameraPreset::Iso);
-  QAction* edl = toolbar->addAction(tr("Eye-dome lighting"));
-  edl->setCheckable(true);
-  connect(edl, &QAction::toggled, this, [this](bool on) {
-    m_view->scene().setEyeDomeLighting(on);
-    m_view->refresh();
-  });
-}
-
-void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(
-      tr("&Open..."), this,
-      [this]() {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Open a point cloud"), QString(),
-            tr("Point clouds (%1);;All files (*)").arg(kCloudPatterns.join(' ')));
-        if (!path.isEmpty()) {
-          openFile(path);
-        }
-      },
-      QKeySequence::Open);
-  m_recentMenu = file->addMenu(tr("Open &recent"));
-  file->addAction(tr("Load classifier &model..."), this, [this]() {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
-                                     tr("Models (*.json);;All files (*)"));
-    if (!path.isEmpty()) {
-      loadModelFile(path);
-    }
-  });
-  file->addSeparator();
-  file->addAction(tr("&Export cloud..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the cloud with its fields"), QString(),
-        tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;LAZ (*.laz);;Text (*.xyz)"));
-    const core::PointCloud* cloud = shownCloud();
-    if (path.isEmpty() || cloud == nullptr) {
-      if (!path.isEmpty()) {
-        exportCloud(path);  // says there is nothing to export
-      }
-      return;
-    }
-    QStringList fields;
-    for (const auto& field : cloud->fields()) {
-      fields << QString::fromStdString(field.name());
-    }
-    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
-                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes.names.empty(),
-                        this);
-    if (dialog.exec() == QDialog::Accepted) {
-      exportCloud(path, dialog.choices());
-    }
-  });
-  file->addAction(tr("Save &screenshot..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Screenshot"), QStringLiteral("lidarscope.png"), tr("PNG (*.png)"));
-    if (path.isEmpty()) {
-      return;
-    }
-    bool ok = false;
-    const int width =
-        QInputDialog::getInt(this, tr("Screenshot"), tr("Width (pixels)"), 1920, 16, 16384, 1, &ok);
-    if (!ok) {
-      return;
-    }
-    const int height = QInputDialog::getInt(this, tr("Screenshot"), tr("Height (pixels)"), 1080, 16,
-                                            16384, 1, &ok);
-    if (ok) {
-      saveScreenshot(path, width, height);
-    }
-  });
-  file->addSeparator();
-  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
-  QMenu* docks = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : findChildren<QDockWidget*>()) {
-    docks->addAction(dock->toggleViewAction());
-  }
-  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
-  analysis->addAction(
-      tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));
-  analysis->addAction(
-      tr("Select &scales per point (Mitra)..."), this,
-      [this]() {
-        // The sensor noise sets Mitra's radius more than anything else: ask, offering the last one.
-        bool ok = false;
-        const double noise =
-            QInputDialog::getDouble(this, tr("Select scales"), tr("Sensor noise sigma_n (m)"),
-                                    scaleNoise(), 0.0001, 10.0, 4, &ok);
-        if (ok) {
-          selectScales(noise);
-        }
-      },
-      QKeySequence(Qt::Key_F6));
-  analysis->addAction(
-      tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
-      QKeySequence(Qt::Key_F7));
-  analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
-  analysis->addSeparator();
-  analysis->addAction(
-      tr("&Play back in acquisition order"), this,
-      [this]() {
-        startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(),
-                      m_playbackPanel->adaptiveChunks());
-      },
-      QKeySequence(Qt::Key_F8));
-  analysis->addAction(tr("S&top playback"), this, &MainWindow::stopPlayback);
-  analysis->addSeparator();
-  analysis->addAction(tr("&Time the support methods (plots)"), this,
-                      [this]() { benchmarkSupport(); });
-  analysis->addAction(tr("&Evaluate NDT accuracy against OctoMap (plots)"), this, [this]() {
-    const core::PointCloud* cloud = shownCloud();
-    if (cloud == nullptr || cloud->sensorOrigin) {
-      evaluateNdt();
-      return;
-    }
-    // No viewpoint in the file: ask where the sensor stood (world frame).
-    bool ok = false;
-    const QString text = QInputDialog::getText(
-        this, tr("NDT accuracy"), tr("The file gives no sensor position. Sensor at X,Y,Z (m):"),
-        QLineEdit::Normal, QStringLiteral("0,0,0"), &ok);
-    if (!ok) {
-      return;
-    }
-    try {
-      evaluateNdt({0.5, 1.0, 2.0}, 10, core::parsePoint(text.toStdString(), "the sensor position"));
-    } catch (const std::exception& error) {
-      showError(tr("NDT accuracy"), QString::fromUtf8(error.what()));
-    }
-  });
-  analysis->addAction(tr("&Open a plot table..."), this, [this]() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("A table from lidarscope-cli"),
-                                                      QString(), tr("CSV (*.csv)"));
-    if (path.isEmpty()) {
-      return;
-    }
-    try {
-      m_plots->openTable(path);
-      showPlotsDock();
-    } catch (const std::exception& error) {
-      showError(tr("Plot"), QString::fromUtf8(error.what()));
-    }
-  });
-  analysis->addSeparator();
-  analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
-  analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
-  refreshRecentMenu();
-}
-
 bool MainWindow::openFile(const QString& path) {
   const std::string file = path.toStdString();
   return m_tasks->start(
@@ -439,16 +173,6 @@ bool MainWindow::loadModelFile(const QString& path) {
     showError(tr("Model"), QString::fromUtf8(error.what()));
     return false;
   }
-}
-
-bool MainWindow::restoreLastSession() {
-  QSettings settings;
-  const QStringList recent = settings.value("recentFiles").toStringList();
-  if (recent.isEmpty() || !QFileInfo::exists(recent.front())) {
-    return false;
-  }
-  m_restoreColorBy = settings.value("view/colorBy").toString();
-  return openFile(recent.front());
 }
 
 bool MainWindow::compute() {
@@ -595,63 +319,6 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
   m_view->refresh();
 }
 
-void MainWindow::exportCloud(const QString& path) {
-  ExportChoices everything;
-  if (const core::PointCloud* cloud = shownCloud()) {
-    for (const auto& field : cloud->fields()) {
-      everything.fields << QString::fromStdString(field.name());
-    }
-  }
-  exportCloud(path, everything);
-}
-
-void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) {
-  const core::PointCloud* shown = shownCloud();
-  if (shown == nullptr) {
-    showError(tr("Export"), tr("Nothing to export: open a cloud first."));
-    return;
-  }
-  try {
-    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
-                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    const bool mapClasses = las && choices.classesToLasClassification && m_analysis.has_value() &&
-                            !m_analysis->classes.names.empty();
-    const bool allFields =
-        static_cast<std::size_t>(choices.fields.size()) == shown->fields().size();
-    const core::PointCloud* cloud = shown;
-    core::PointCloud edited;
-    if (mapClasses || !allFields) {
-      edited = *shown;
-      if (mapClasses) {
-        core::io::classesToClassification(edited, m_analysis->classes.names,
-                                          core::io::LasClassMap::defaults());
-      }
-      std::vector<std::string> keep;
-      for (const QString& name : choices.fields) {
-        keep.push_back(name.toStdString());
-      }
-      if (mapClasses) {
-        keep.push_back("classification");  // the field the classes were just mapped into
-      }
-      edited.keepOnlyFields(keep);
-      cloud = &edited;
-    }
-    core::io::writeCloud(path.toStdString(), *cloud);
-    m_status->setText(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
-  } catch (const std::exception& error) {
-    showError(tr("Export"), QString::fromUtf8(error.what()));
-  }
-}
-
-void MainWindow::saveScreenshot(const QString& path, int width, int height) {
-  try {
-    m_view->saveScreenshot(path.toStdString(), width, height);
-    m_status->setText(tr("Saved %1 (%2 x %3)").arg(path).arg(width).arg(height));
-  } catch (const std::exception& error) {
-    showError(tr("Screenshot"), QString::fromUtf8(error.what()));
-  }
-}
-
 void MainWindow::showError(const QString& what, const QString& message) {
   m_status->setText(what + QStringLiteral(": ") + message);
   // Tests and scripted runs set LIDARSCOPE_NO_DIALOGS: the status line carries the message.
@@ -675,56 +342,6 @@ void MainWindow::dropEvent(QDropEvent* event) {
   if (!urls.isEmpty() && urls.front().isLocalFile()) {
     openFile(urls.front().toLocalFile());
   }
-}
-
-void MainWindow::rememberRecent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value("recentFiles").toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  settings.setValue("recentFiles", QVariant(recent.mid(0, 10)));
-  refreshRecentMenu();
-}
-
-void MainWindow::refreshRecentMenu() {
-  if (m_recentMenu == nullptr) {
-    return;
-  }
-  m_recentMenu->clear();
-  for (const QString& path : QSettings().value("recentFiles").toStringList()) {
-    m_recentMenu->addAction(path, this, [this, path]() { openFile(path); });
-  }
-  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
-}
-
-void MainWindow::loadSettings() {
-  QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
-  core::AnalysisSettings analysis = m_parameters->analysisSettings();
-  analysis.voxelSize = settings.value("analysis/voxel", analysis.voxelSize).toDouble();
-  analysis.supportRadius = settings.value("analysis/radius", analysis.supportRadius).toDouble();
-  analysis.minSupportPoints =
-      settings.value("analysis/minSupport", analysis.minSupportPoints).toInt();
-  try {
-    analysis.validate();
-    m_parameters->setAnalysisSettings(analysis);
-  } catch (const std::exception&) {
-    m_parameters->resetToDefaults();  // a stored bad value must not lock the user out
-  }
-  m_pointSize->setValue(settings.value("view/pointSize", 2.0).toDouble());
-}
-
-void MainWindow::saveSettings() const {
-  QSettings settings;
-  settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
-  const core::AnalysisSettings analysis = m_parameters->analysisSettings();
-  settings.setValue("analysis/voxel", analysis.voxelSize);
-  settings.setValue("analysis/radius", analysis.supportRadius);
-  settings.setValue("analysis/minSupport", analysis.minSupportPoints);
-  settings.setValue("view/pointSize", m_pointSize->value());
-  settings.setValue("view/colorBy", m_colorBy->currentText());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

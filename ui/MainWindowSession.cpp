@@ -1,0 +1,105 @@
+// MainWindow: what it remembers between runs (settings, recent files, the last cloud).
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileSystemModel>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QTreeView>
+#include <QVBoxLayout>
+#include <utility>
+
+#include "core/common/ParsePoint.h"
+#include "core/common/Resources.h"
+#include "core/io/CloudIo.h"
+#include "core/io/LasClasses.h"
+#include "ui/CloudView.h"
+#include "ui/Descriptions.h"
+#include "ui/EllipsoidControls.h"
+#include "ui/ExportDialog.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/PlaybackController.h"
+#include "ui/PlaybackPanel.h"
+#include "ui/TaskRunner.h"
+#include "ui/plots/PlotsPanel.h"
+#include "ui/render/PointColoring.h"
+
+namespace lidarscope::ui {
+
+bool MainWindow::restoreLastSession() {
+  QSettings settings;
+  const QStringList recent = settings.value("recentFiles").toStringList();
+  if (recent.isEmpty() || !QFileInfo::exists(recent.front())) {
+    return false;
+  }
+  m_restoreColorBy = settings.value("view/colorBy").toString();
+  return openFile(recent.front());
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  settings.setValue("recentFiles", QVariant(recent.mid(0, 10)));
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  if (m_recentMenu == nullptr) {
+    return;
+  }
+  m_recentMenu->clear();
+  for (const QString& path : QSettings().value("recentFiles").toStringList()) {
+    m_recentMenu->addAction(path, this, [this, path]() { openFile(path); });
+  }
+  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::loadSettings() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  core::AnalysisSettings analysis = m_parameters->analysisSettings();
+  analysis.voxelSize = settings.value("analysis/voxel", analysis.voxelSize).toDouble();
+  analysis.supportRadius = settings.value("analysis/radius", analysis.supportRadius).toDouble();
+  analysis.minSupportPoints =
+      settings.value("analysis/minSupport", analysis.minSupportPoints).toInt();
+  try {
+    analysis.validate();
+    m_parameters->setAnalysisSettings(analysis);
+  } catch (const std::exception&) {
+    m_parameters->resetToDefaults();  // a stored bad value must not lock the user out
+  }
+  m_pointSize->setValue(settings.value("view/pointSize", 2.0).toDouble());
+}
+
+void MainWindow::saveSettings() const {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  const core::AnalysisSettings analysis = m_parameters->analysisSettings();
+  settings.setValue("analysis/voxel", analysis.voxelSize);
+  settings.setValue("analysis/radius", analysis.supportRadius);
+  settings.setValue("analysis/minSupport", analysis.minSupportPoints);
+  settings.setValue("view/pointSize", m_pointSize->value());
+  settings.setValue("view/colorBy", m_colorBy->currentText());
+}
+
+}  // namespace lidarscope::ui
