@@ -86,7 +86,6 @@ StreamingClassifier::StreamingClassifier(const AnalysisSettings& settings, Suppo
                                          const MixtureModel& model)
     : m_settings(settings),
       m_method(method),
-      m_model(model),
       m_posterior(model, model.usePriors),
       m_grid((settings.validate(), settings.voxelSize)) {
   m_halfWidth = supportHalfWidth(settings.supportRadius, settings.voxelSize);

@@ -163,7 +163,6 @@ class StreamingClassifier {
 
   AnalysisSettings m_settings;
   SupportMethod m_method;
-  const MixtureModel& m_model;
   MixturePosterior m_posterior;  ///< the model's classifier, copied by each worker
   int m_halfWidth = 0;
   VoxelGrid m_grid;
