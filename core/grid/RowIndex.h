@@ -11,6 +11,7 @@
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/inlined_vector.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -45,6 +46,11 @@ class RowIndex {
   /// The row along `axis` (0 x, 1 y, 2 z; a kept one, else std::logic_error) whose other
   /// coordinates are `first` (axis + 1) and `second` (axis + 2), sorted by `at`; empty when no
   /// voxel lies on it.
+  /// The first cell of `row` at or after `at` along it (rows are sorted).
+  static Row::const_iterator lowerBound(const Row& row, std::int32_t at) {
+    return std::lower_bound(row.begin(), row.end(), at,
+                            [](const Entry& e, std::int32_t value) { return e.at < value; });
+  }
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;
   /// The rows (first + d1, second + d2) along `axis` for d1, d2 in [-h, h], into
   /// out[(d2 + h) (2h + 1) + d1 + h]; nullptr where no voxel lies.

@@ -15,7 +15,7 @@
 #include "core/common/Parallel.h"
 #include "core/grid/RadixSort.h"
 #include "core/support/MomentKernels.h"
-#include "core/support/ScanRule.h"
+#include "core/support/ScanSupport.h"
 #include "core/support/SupportSums.h"
 
 namespace lidarscope::core {
@@ -41,12 +41,6 @@ std::uint64_t blockSortKey(const std::array<std::int32_t, 3>& block) noexcept {
          static_cast<std::uint64_t>(block[0] + kOffset);
 }
 
-// The first cell of `row` at or after `at`.
-RowIndex::Row::const_iterator lowerBound(const RowIndex::Row& row, std::int32_t at) {
-  return std::lower_bound(
-      row.begin(), row.end(), at,
-      [](const RowIndex::Entry& e, std::int32_t value) { return e.at < value; });
-}
 }  // namespace
 
 template <typename OnCells>
@@ -58,7 +52,7 @@ void StreamingClassifier::forCellsInReach(const VoxelKey& centre, std::int32_t l
     if (row == nullptr) {
       continue;
     }
-    const auto begin = lowerBound(*row, lo);
+    const auto begin = RowIndex::lowerBound(*row, lo);
     auto end = begin;
     while (end != row->end() && end->at <= hi) {
       ++end;
@@ -303,7 +297,19 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   } else {
     markAround(touched);
     if (m_method == SupportMethod::DefaultScan || m_method == SupportMethod::OptimizedScan) {
-      scanSums();
+      ScanCounters counters;
+      scanDirtySums(
+          m_grid, m_rows, m_halfWidth, m_method == SupportMethod::OptimizedScan,
+          m_settings.scanAxis, m_update.dirty, m_sums,
+          [this](std::uint32_t v) {
+            FixedMoments sums;
+            visitCube(m_grid.key(v), m_scratch,
+                      [&](std::uint32_t cell) { sums += m_grid.fixedMoments(cell); });
+            return sums;
+          },
+          counters);
+      m_update.reads += counters.reads;
+      m_update.reused += counters.reused;
     } else if (m_method == SupportMethod::Fast) {
       fastSums();
     } else {
@@ -331,104 +337,6 @@ const ChunkUpdate& StreamingClassifier::ingest(const float* x, const float* y, c
   m_update.seconds.support = seconds(inserted, Clock::now());
   updateFeatures();
   return m_update;
-}
-
-void StreamingClassifier::scanSums() {
-  const int h = m_halfWidth;
-  const bool optimized = m_method == SupportMethod::OptimizedScan;
-  // Default: rows along the settings' scan axis. Optimized: (z, y, x) order, x fastest, and the
-  // nearest computed dirty voxel behind along any axis.
-  const auto s = optimized ? std::size_t{0} : static_cast<std::size_t>(m_settings.scanAxis);
-  const std::size_t o1 = (s + 1) % 3;
-  const std::size_t o2 = (s + 2) % 3;
-  const auto coords = [&](std::uint32_t v) {
-    const VoxelKey& k = m_grid.key(v);
-    return std::array<std::int32_t, 3>{k.i, k.j, k.k};
-  };
-  std::vector<std::uint32_t> order = m_update.dirty;
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto p = coords(a);
-    const auto q = coords(b);
-    return std::tie(p[o2], p[o1], p[s]) < std::tie(q[o2], q[o1], q[s]);
-  });
-  // Optimized: where each dirty voxel sits in `order`, to find computed ones behind it.
-  absl::flat_hash_map<std::uint64_t, std::uint32_t> position;
-  if (optimized) {
-    position.reserve(order.size());
-    for (std::size_t q = 0; q < order.size(); ++q) {
-      position.emplace(m_grid.key(order[q]).packed(), static_cast<std::uint32_t>(q));
-    }
-  }
-  for (std::size_t q = 0; q < order.size(); ++q) {
-    const std::uint32_t u = order[q];
-    const auto c = coords(u);
-    // The computed dirty voxel to reuse (ScanRule.h): the previous one in its row (default), or
-    // the nearest behind along any axis (optimized).
-    ScanNeighbour neighbour;
-    std::uint32_t from = 0;
-    if (optimized) {
-      std::array<int, 3> gaps = {0, 0, 0};
-      std::array<std::uint32_t, 3> found = {0, 0, 0};
-      int bound = h + 1;  // a later axis only matters when nearer
-      for (std::size_t a = 0; a < 3; ++a) {
-        for (std::int32_t d = 1; d < bound; ++d) {
-          std::array<std::int32_t, 3> behind = c;
-          behind[a] -= d;
-          const auto it = position.find(VoxelKey{behind[0], behind[1], behind[2]}.packed());
-          if (it != position.end() && it->second < q) {
-            gaps[a] = d;
-            found[a] = order[it->second];
-            bound = d;
-            break;
-          }
-        }
-      }
-      neighbour = nearestScanNeighbour(gaps, h);
-      if (neighbour.axis >= 0) {
-        from = found[static_cast<std::size_t>(neighbour.axis)];
-      }
-    } else if (q > 0) {
-      const auto p = coords(order[q - 1]);
-      if (p[o1] == c[o1] && p[o2] == c[o2] && scanReuses(c[s] - p[s], h)) {
-        neighbour = {static_cast<int>(s), c[s] - p[s]};
-        from = order[q - 1];
-      }
-    }
-    if (neighbour.axis >= 0) {
-      // The cells at coordinate `at` along the slab's axis within h of the centre in the other
-      // two: 2h+1 rows along the next axis (whose own coordinates are the one after it and the
-      // slab's axis, the row index's order).
-      const auto addSlab = [&](int axis, std::int32_t at, bool subtract, FixedMoments& sums) {
-        const std::size_t along = (static_cast<std::size_t>(axis) + 1) % 3;
-        const std::size_t other = (static_cast<std::size_t>(axis) + 2) % 3;
-        std::uint64_t reads = 0;
-        for (std::int32_t d = -h; d <= h; ++d) {
-          ++reads;
-          const RowIndex::Row& row = m_rows.row(static_cast<int>(along), c[other] + d, at);
-          for (auto it = lowerBound(row, c[along] - h); it != row.end() && it->at <= c[along] + h;
-               ++it) {
-            ++reads;
-            if (subtract) {
-              sums -= m_grid.fixedMoments(it->voxel);
-            } else {
-              sums += m_grid.fixedMoments(it->voxel);
-            }
-          }
-        }
-        return reads;
-      };
-      const auto axis = static_cast<std::size_t>(neighbour.axis);
-      FixedMoments sums = m_sums[from];
-      m_update.reads +=
-          slideCubeSums(neighbour.axis, c[axis] - neighbour.gap, neighbour.gap, h, sums, addSlab);
-      m_sums[u] = sums;
-      ++m_update.reused;
-      continue;
-    }
-    FixedMoments sums;
-    visitCube(m_grid.key(u), m_scratch, [&](std::uint32_t v) { sums += m_grid.fixedMoments(v); });
-    m_sums[u] = sums;
-  }
 }
 
 template <typename KeyOf>
@@ -635,7 +543,7 @@ void StreamingClassifier::updateBlocks(const std::uint32_t* blocks, std::size_t 
       const RowIndex::Entry* entry = row->data();
       const RowIndex::Entry* const end = entry + row->size();
       if (end - entry > 8) {
-        entry = &*lowerBound(*row, xLow);
+        entry = &*RowIndex::lowerBound(*row, xLow);
       } else {
         while (entry != end && entry->at < xLow) {
           ++entry;

@@ -102,8 +102,6 @@ class StreamingClassifier {
   /// Asks the prefaulter for the pages the next chunks will grow the arrays into.
   void prefaultAhead(std::size_t newVoxels, std::size_t newPoints);
   void updateFeatures();
-  /// DefaultScan / OptimizedScan: the sums of the dirty voxels, reusing a computed neighbour.
-  void scanSums();
   /// The incremental method's copy of the occupied cells around one block of touched voxels:
   /// the rows of the block's reach, slot by slot (j fastest, then k), each slot's cells sorted
   /// along x.

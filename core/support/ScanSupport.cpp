@@ -1,10 +1,14 @@
-// Lalonde et al.'s scans over a whole grid: voxels row by row, each reusing a computed neighbour
-// by the rule of ScanRule.h, the cells read through the grid's hash.
+// Lalonde et al.'s scans, the one home of the default and optimized scan methods: over a whole
+// grid (voxels row by row, cells through the grid's hash) and over a stream's dirty voxels (cells
+// through its row index), each voxel reusing a computed neighbour by the rule of ScanRule.h.
+
+#include "core/support/ScanSupport.h"
 
 #include <absl/container/flat_hash_map.h>
 
 #include <algorithm>
 #include <array>
+#include <tuple>
 
 #include "core/support/CubeReader.h"
 #include "core/support/ScanOrder.h"
@@ -143,3 +147,105 @@ void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskCon
 }
 
 }  // namespace lidarscope::core::detail
+
+namespace lidarscope::core {
+
+void scanDirtySums(const VoxelGrid& grid, const RowIndex& rows, int h, bool optimized,
+                   ScanAxis scanAxis, const std::vector<std::uint32_t>& dirty,
+                   std::vector<FixedMoments>& sums,
+                   const std::function<FixedMoments(std::uint32_t)>& cubeSum,
+                   ScanCounters& counters) {
+  // Default: rows along the settings' scan axis. Optimized: (z, y, x) order, x fastest, and the
+  // nearest computed dirty voxel behind along any axis.
+  const auto s = optimized ? std::size_t{0} : static_cast<std::size_t>(scanAxis);
+  const std::size_t o1 = (s + 1) % 3;
+  const std::size_t o2 = (s + 2) % 3;
+  const auto coords = [&](std::uint32_t v) {
+    const VoxelKey& k = grid.key(v);
+    return std::array<std::int32_t, 3>{k.i, k.j, k.k};
+  };
+  std::vector<std::uint32_t> order = dirty;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto p = coords(a);
+    const auto q = coords(b);
+    return std::tie(p[o2], p[o1], p[s]) < std::tie(q[o2], q[o1], q[s]);
+  });
+  // Optimized: where each dirty voxel sits in `order`, to find computed ones behind it.
+  absl::flat_hash_map<std::uint64_t, std::uint32_t> position;
+  if (optimized) {
+    position.reserve(order.size());
+    for (std::size_t q = 0; q < order.size(); ++q) {
+      position.emplace(grid.key(order[q]).packed(), static_cast<std::uint32_t>(q));
+    }
+  }
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    const std::uint32_t u = order[q];
+    const auto c = coords(u);
+    // The computed dirty voxel to reuse (ScanRule.h): the previous one in its row (default), or
+    // the nearest behind along any axis (optimized).
+    ScanNeighbour neighbour;
+    std::uint32_t from = 0;
+    if (optimized) {
+      std::array<int, 3> gaps = {0, 0, 0};
+      std::array<std::uint32_t, 3> found = {0, 0, 0};
+      int bound = h + 1;  // a later axis only matters when nearer
+      for (std::size_t a = 0; a < 3; ++a) {
+        for (std::int32_t d = 1; d < bound; ++d) {
+          std::array<std::int32_t, 3> behind = c;
+          behind[a] -= d;
+          const auto it = position.find(VoxelKey{behind[0], behind[1], behind[2]}.packed());
+          if (it != position.end() && it->second < q) {
+            gaps[a] = d;
+            found[a] = order[it->second];
+            bound = d;
+            break;
+          }
+        }
+      }
+      neighbour = nearestScanNeighbour(gaps, h);
+      if (neighbour.axis >= 0) {
+        from = found[static_cast<std::size_t>(neighbour.axis)];
+      }
+    } else if (q > 0) {
+      const auto p = coords(order[q - 1]);
+      if (p[o1] == c[o1] && p[o2] == c[o2] && scanReuses(c[s] - p[s], h)) {
+        neighbour = {static_cast<int>(s), c[s] - p[s]};
+        from = order[q - 1];
+      }
+    }
+    if (neighbour.axis >= 0) {
+      // The cells at coordinate `at` along the slab's axis within h of the centre in the other
+      // two: 2h+1 rows along the next axis (whose own coordinates are the one after it and the
+      // slab's axis, the row index's order).
+      const auto addSlab = [&](int axis, std::int32_t at, bool subtract, FixedMoments& into) {
+        const std::size_t along = (static_cast<std::size_t>(axis) + 1) % 3;
+        const std::size_t other = (static_cast<std::size_t>(axis) + 2) % 3;
+        std::uint64_t reads = 0;
+        for (std::int32_t d = -h; d <= h; ++d) {
+          ++reads;
+          const RowIndex::Row& row = rows.row(static_cast<int>(along), c[other] + d, at);
+          for (auto it = RowIndex::lowerBound(row, c[along] - h);
+               it != row.end() && it->at <= c[along] + h; ++it) {
+            ++reads;
+            if (subtract) {
+              into -= grid.fixedMoments(it->voxel);
+            } else {
+              into += grid.fixedMoments(it->voxel);
+            }
+          }
+        }
+        return reads;
+      };
+      const auto axis = static_cast<std::size_t>(neighbour.axis);
+      FixedMoments moved = sums[from];
+      counters.reads +=
+          slideCubeSums(neighbour.axis, c[axis] - neighbour.gap, neighbour.gap, h, moved, addSlab);
+      sums[u] = moved;
+      ++counters.reused;
+      continue;
+    }
+    sums[u] = cubeSum(u);
+  }
+}
+
+}  // namespace lidarscope::core
