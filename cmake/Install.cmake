@@ -11,7 +11,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION ${LIDARSCOPE_DATA
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION ${LIDARSCOPE_DATA_DIR}/samples
         COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/user-guide.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+        DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/lidarscope COMPONENT runtime)
 
 set(lidarscope_programs lidarscope-cli)
 if(LIDARSCOPE_BUILD_UI)

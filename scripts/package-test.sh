@@ -17,6 +17,8 @@ dpkg-deb --field "$deb" Package Version Depends
 sudo=(); [ "$(id -u)" -eq 0 ] || sudo=(sudo)
 "${sudo[@]}" apt-get install --simulate -qq "$deb" >/dev/null
 dpkg-deb -x "$deb" "$root"
+test -f "$root/usr/share/doc/lidarscope/user-guide.md"
+test -x "$root/usr/bin/lidarscope" -a -x "$root/usr/bin/lidarscope-render"
 cli="$root/usr/bin/lidarscope-cli"
 sample="$root/usr/share/lidarscope/samples/oakland_part3_am_excerpt.xyz_label_conf"
 env -u LIDARSCOPE_RESOURCES "$cli" info "$sample" | grep -q "points"
