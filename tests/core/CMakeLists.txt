@@ -2,7 +2,13 @@
 add_executable(core_tests
   CoreIsolationTest.cpp
   analysis/SyntheticSurfacesTest.cpp
-  classify/ClassifyTest.cpp
+  classify/EvaluationTest.cpp
+  classify/GaussianMixtureTest.cpp
+  classify/GroupingTest.cpp
+  classify/LabelMapTest.cpp
+  classify/MixtureClassifierTest.cpp
+  classify/ThresholdClassifierTest.cpp
+  classify/TrainingTest.cpp
   cloud/PointCloudTest.cpp
   common/HugePagesTest.cpp
   common/LaneMathTest.cpp
