@@ -58,17 +58,35 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
     const core::AnalysisSettings base = settingsFrom(arguments->analysis, arguments->common);
     core::SupportTimingOptions options;
     options.methods.clear();
-    for (const auto& name : splitList(arguments->methods)) {
-      options.methods.push_back(core::parseSupportMethod(name, false));
+    try {
+      for (const auto& name : splitList(arguments->methods)) {
+        options.methods.push_back(core::parseSupportMethod(name, false));
+      }
+    } catch (const core::ParameterError& error) {
+      throw UsageError("--methods " + arguments->methods + ": " + error.what());
     }
     options.radii.clear();
     for (const auto& text : splitList(arguments->radii)) {
-      options.radii.push_back(std::stod(text));
+      std::size_t used = 0;
+      double radius = 0.0;
+      try {
+        radius = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != text.size()) {
+        throw UsageError("--radii " + arguments->radii + ": '" + text + "' is not a number");
+      }
+      options.radii.push_back(radius);
     }
     options.scanAxis = base.scanAxis;
     options.threads = base.threads;
     options.repeat = arguments->repeat;
-    options.validate(base.voxelSize);
+    try {
+      options.validate(base.voxelSize);
+    } catch (const core::ParameterError& error) {
+      throw UsageError("--radii " + arguments->radii + ": " + error.what());
+    }
     auto task = makeTask(arguments->common);
     const auto read = readInputCloud(arguments->input, arguments->common, task);
     core::VoxelGrid grid(base.voxelSize);

@@ -99,7 +99,23 @@ core::AnalysisSettings settingsFrom(const AnalysisOptions& options, const Common
   settings.sphericalDirect = options.spherical;
   settings.minSupportPoints = options.minSupport;
   settings.threads = common.threads;
-  settings.validate();
+  try {
+    settings.validate();
+  } catch (const core::ParameterError& error) {
+    // Each option alone passed its own check: their combination (a radius of too many voxels,
+    // say) is still the command line's fault, so it is a usage error naming them.
+    std::string given;
+    const auto name = [&](const CLI::Option* option) {
+      if (option != nullptr && option->count() > 0) {
+        // As the user typed it.
+        given += (given.empty() ? "" : ", ") + option->get_name() + " " + option->results().back();
+      }
+    };
+    name(options.radiusFlag);
+    name(options.voxelFlag);
+    name(options.minSupportFlag);
+    throw UsageError((given.empty() ? std::string() : given + ": ") + error.what());
+  }
   return settings;
 }
 
@@ -267,6 +283,9 @@ int runCommandLine(CLI::App& cli, const std::map<std::string, CommandRunner>& ru
   } catch (const core::CancelledError& error) {
     std::fprintf(stderr, "lidarscope-cli %s: cancelled; no output written\n", name.c_str());
     return 130;
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "lidarscope-cli %s: %s (see --help)\n", name.c_str(), error.what());
+    return 2;
   } catch (const core::GridRangeError& error) {
     std::fprintf(stderr, "lidarscope-cli %s: %s%s\n", name.c_str(),
                  g_lastInput.empty() ? "" : (g_lastInput + ": ").c_str(), error.what());

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct AnalysisOptions {
 };
 
 /// Adds --voxel --radius --method --axis --spherical --min-support.
+/// A command line whose options pass one by one but not together (exit 2, as a parse error).
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Accepts a support method name (earlier names too); streaming also accepts incremental.
 CLI::Validator supportMethodValidator(bool streaming);
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);

@@ -232,15 +232,31 @@ TEST(Cli, FeaturesRefusesBadParametersBeforeReading) {
         << bad.err;
   }
   // A radius too large for the voxel grid is refused at every size (3e9 once wrapped to k = 3),
-  // and one under half a voxel too, each before the input is read.
+  // and one under half a voxel too, each before the input is read: a usage error (exit 2)
+  // naming the option as typed, for features, classify and bench-support alike.
   for (const char* huge : {"2.2e8", "3e9", "1e10", "1e300"}) {
     const CliRun bad =
         runCli(std::string("features --radius ") + huge + " /nonexistent.pcd /tmp/x.ply");
-    EXPECT_EQ(bad.exitCode, 1) << huge;
+    EXPECT_EQ(bad.exitCode, 2) << huge;
+    EXPECT_NE(bad.err.find(std::string("--radius ") + huge + ": "), std::string::npos) << bad.err;
     EXPECT_NE(bad.err.find("at most 127 voxels"), std::string::npos) << bad.err;
   }
   const CliRun tiny = runCli("features --radius 1e-9 /nonexistent.pcd /tmp/x.ply");
+  EXPECT_EQ(tiny.exitCode, 2);
+  EXPECT_NE(tiny.err.find("--radius 1e-9: "), std::string::npos) << tiny.err;
   EXPECT_NE(tiny.err.find("under half a voxel"), std::string::npos) << tiny.err;
+  const CliRun classify = runCli("classify --radius 3e9 /nonexistent.pcd /tmp/x.ply");
+  EXPECT_EQ(classify.exitCode, 2) << classify.err;
+  for (const char* radii : {"3e9", "0.2,abc", "0.2,1e-9"}) {
+    const CliRun bench =
+        runCli(std::string("bench-support /nonexistent.pcd --out /tmp/x.csv --radii ") + radii);
+    EXPECT_EQ(bench.exitCode, 2) << radii;
+    EXPECT_NE(bench.err.find(std::string("--radii ") + radii + ": "), std::string::npos)
+        << bench.err;
+  }
+  const CliRun minimum = runCli("features --min-support 2 /nonexistent.pcd /tmp/x.ply");
+  EXPECT_EQ(minimum.exitCode, 2);
+  EXPECT_NE(minimum.err.find("--min-support 2: "), std::string::npos) << minimum.err;
   const CliRun method = runCli("features --method quick a.pcd b.ply");
   EXPECT_NE(method.exitCode, 0);
   const CliRun spherical = runCli("features --spherical --method fast a.pcd b.ply");
