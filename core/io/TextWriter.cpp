@@ -1,6 +1,8 @@
 // Text writer: a typed header comment ("# lidarscope columns: x:f64 ... label:i32") and one line
-// per point, every number in its shortest exact form, so reading the file back is lossless.
+// per point, every number in the shortest form that reads back to the value stored, so reading
+// the file back is lossless.
 
+#include <algorithm>
 #include <charconv>
 
 #include "core/io/AtomicFile.h"
@@ -15,6 +17,46 @@ void appendNumber(std::string& line, T value) {
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   line.append(buffer, result.ptr);
 }
+
+/// A coordinate stored as origin + local (a float): the shortest decimal that a reader turns back
+/// into the same float (as PointCloud::setWorldPoint does), not every digit of origin + local,
+/// whose tail is the float's rounding ("600010.0012", not "600010.0011997223").
+void appendCoordinate(std::string& line, double origin, float local) {
+  if (origin == 0.0) {
+    appendNumber(line, local);  // the float's own shortest form
+    return;
+  }
+  const double world = origin + static_cast<double>(local);
+  // Fixed notation (coordinates read best so) with the fewest decimals that read back to the
+  // same float. The float's own shortest fixed form usually has just as many: start there, then
+  // drop decimals while the value still reads back (or add up to two when it does not yet).
+  char buffer[64];
+  const auto fixed =
+      std::to_chars(buffer, buffer + sizeof(buffer), local, std::chars_format::fixed);
+  const char* dot = std::find(buffer, fixed.ptr, '.');
+  const int decimals = dot == fixed.ptr ? 0 : static_cast<int>(fixed.ptr - dot - 1);
+  const auto readsBack = [&](int places) {
+    const auto result =
+        std::to_chars(buffer, buffer + sizeof(buffer), world, std::chars_format::fixed, places);
+    double parsed = 0.0;
+    std::from_chars(buffer, result.ptr, parsed);
+    return static_cast<float>(parsed - origin) == local;
+  };
+  int places = decimals;
+  while (places <= decimals + 2 && !readsBack(places)) {
+    ++places;
+  }
+  if (places <= decimals + 2) {
+    while (places > 0 && readsBack(places - 1)) {
+      --places;
+    }
+    const auto result =
+        std::to_chars(buffer, buffer + sizeof(buffer), world, std::chars_format::fixed, places);
+    line.append(buffer, result.ptr);
+    return;
+  }
+  appendNumber(line, world);
+}
 }  // namespace
 
 void writeText(const std::string& path, const PointCloud& cloud, TaskContext& task) {
@@ -28,12 +70,11 @@ void writeText(const std::string& path, const PointCloud& cloud, TaskContext& ta
   out.write(header);
   std::string chunk;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3d world = cloud.worldPoint(i);
-    appendNumber(chunk, world.x());
+    appendCoordinate(chunk, cloud.origin().x(), cloud.x()[i]);
     chunk.push_back(' ');
-    appendNumber(chunk, world.y());
+    appendCoordinate(chunk, cloud.origin().y(), cloud.y()[i]);
     chunk.push_back(' ');
-    appendNumber(chunk, world.z());
+    appendCoordinate(chunk, cloud.origin().z(), cloud.z()[i]);
     for (const auto& field : cloud.fields()) {
       chunk.push_back(' ');
       visitScalarType(field.type(), [&](auto tag) {

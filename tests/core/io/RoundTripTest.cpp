@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
@@ -121,6 +124,26 @@ TEST(RoundTripLas, SharedLasFilesSurviveAWriteUnchanged) {
     writeCloud(out, original);
     EXPECT_TRUE(readCloud(out).cloud.sameContent(original)) << name;
   }
+}
+
+TEST(TextWriter, UtmCoordinatesComeBackAsTheUserWroteThemAndReadBackTheSame) {
+  // Positions are floats relative to the origin: the text gives the shortest decimal that reads
+  // back to the stored float, so a surveyor's millimetres survive a convert digit for digit.
+  const std::string dir = test::makeTempDir();
+  const std::string in = dir + "/utm.xyz";
+  std::ofstream(in) << "600000.0012 4000000.0034 12.0056\n600010.0012 4000005.0034 13.0056\n";
+  const ReadResult read = readCloud(in);
+  writeCloud(dir + "/out.xyz", read.cloud);
+  std::ifstream out(dir + "/out.xyz");
+  std::string header;
+  std::string first;
+  std::string second;
+  std::getline(out, header);
+  std::getline(out, first);
+  std::getline(out, second);
+  EXPECT_EQ(first, "600000.0012 4000000.0034 12.0056");
+  EXPECT_EQ(second, "600010.0012 4000005.0034 13.0056");
+  EXPECT_TRUE(readCloud(dir + "/out.xyz").cloud.sameContent(read.cloud));
 }
 
 }  // namespace
