@@ -40,6 +40,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   m_method = new QComboBox;
   for (const auto method : core::supportMethods(false)) {
     m_method->addItem(QString::fromStdString(std::string(core::methodName(method))));
+    m_method->setItemData(m_method->count() - 1,
+                          QString::fromStdString(std::string(core::methodSummary(method))),
+                          Qt::ToolTipRole);
   }
   m_axis = new QComboBox;
   m_axis->addItems({"x", "y", "z"});

@@ -38,12 +38,14 @@ PlaybackPanel::PlaybackPanel(QWidget* parent)
   m_rate->setValue(100000);
   m_rate->setSuffix(tr(" points/s"));
   m_rate->setToolTip(tr("The sensor rate played at 1x (Lalonde et al.'s ladar: 100,000 points/s)"));
-  m_method->addItem(tr("incremental (LidarScope's)"),
-                    static_cast<int>(core::SupportMethod::Incremental));
-  m_method->addItem(tr("direct"), static_cast<int>(core::SupportMethod::Direct));
-  m_method->addItem(tr("default scan"), static_cast<int>(core::SupportMethod::DefaultScan));
-  m_method->addItem(tr("optimized scan"), static_cast<int>(core::SupportMethod::OptimizedScan));
-  m_method->addItem(tr("fast (row prefix sums)"), static_cast<int>(core::SupportMethod::Fast));
+  // The names the CLI and the Parameters panel use; what each does in its tool tip.
+  for (const auto method : core::supportMethods(true)) {
+    m_method->addItem(QString::fromStdString(std::string(core::methodName(method))),
+                      static_cast<int>(method));
+    m_method->setItemData(m_method->count() - 1,
+                          QString::fromStdString(std::string(core::methodSummary(method))),
+                          Qt::ToolTipRole);
+  }
   m_method->setToolTip(tr("How the dirty voxels' support sums are brought up to date"));
   m_adaptive->setToolTip(
       tr("Each update takes every point that arrived while the previous one ran (at least 1,000), "

@@ -34,6 +34,15 @@ CLI::Validator numberFromZero(bool zeroAllowed, const std::string& name) {
 }
 }  // namespace
 
+std::string supportMethodHelp(bool streaming) {
+  std::string help;
+  for (const auto method : core::supportMethods(streaming)) {
+    help += (help.empty() ? "" : "; ") + std::string(core::methodName(method)) + ": " +
+            std::string(core::methodSummary(method));
+  }
+  return help;
+}
+
 CLI::Validator supportMethodValidator(bool streaming) {
   return CLI::Validator(
       [streaming](std::string& text) -> std::string {
@@ -74,12 +83,8 @@ void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
       command.add_option("--radius", options.radius, "Support radius in metres (default 0.4)")
           ->check(kPositive);
   command
-      .add_option(
-          "--method", options.method,
-          "Support method: " + core::supportMethodNames(false) +
-              " (fast: row prefix sums; direct: every cell; default-scan and optimized-scan: "
-              "Lalonde et al.'s scans reusing the previous voxel's sums along --axis or "
-              "the nearest along any axis)")
+      .add_option("--method", options.method,
+                  "Support method (default fast): " + supportMethodHelp(false))
       ->check(supportMethodValidator(false));
   command.add_option("--axis", options.axis, "Scan axis of default-scan: x|y|z")
       ->check(CLI::IsMember({"x", "y", "z"}));

@@ -49,6 +49,8 @@ class UsageError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// "name: what it does; ..." for every method a batch grid (or a stream) runs.
+std::string supportMethodHelp(bool streaming);
 /// Accepts a support method name (earlier names too); streaming also accepts incremental.
 CLI::Validator supportMethodValidator(bool streaming);
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options);

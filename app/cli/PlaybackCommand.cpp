@@ -178,12 +178,9 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
           "Also time N-1 warm replays in the same engine (buffers reused); JSON gets their medians")
       ->check(CLI::Range(1, 1000));
   command
-      ->add_option(
-          "--streaming", arguments->method,
-          "Support update: incremental (default: each changed voxel's moments added to the sums "
-          "containing it), direct, default-scan (Lalonde et al.'s scan along --axis), "
-          "optimized-scan (its scan reusing along any axis) or fast (row prefix sums over the "
-          "dirty voxels); --method M picks the same on a cloud")
+      ->add_option("--streaming", arguments->method,
+                   "Support update (default incremental; --method M picks the same on a cloud): " +
+                       supportMethodHelp(true))
       ->check(supportMethodValidator(true));
   command->add_option("--out", arguments->output,
                       "CSV per voxel: creation, first and last classification times");

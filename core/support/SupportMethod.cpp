@@ -20,6 +20,22 @@ std::string_view methodName(SupportMethod method) noexcept {
   return "?";
 }
 
+std::string_view methodSummary(SupportMethod method) noexcept {
+  switch (method) {
+    case SupportMethod::Direct:
+      return "every cell of each voxel's cube";
+    case SupportMethod::DefaultScan:
+      return "Lalonde et al.'s scan: each voxel moves the previous one's sums along the scan axis";
+    case SupportMethod::OptimizedScan:
+      return "Lalonde et al.'s scan reusing the nearest computed voxel along any axis";
+    case SupportMethod::Fast:
+      return "row prefix sums swept against the neighbouring rows";
+    case SupportMethod::Incremental:
+      return "each changed voxel's moments added to the sums that contain it (streams only)";
+  }
+  return "";
+}
+
 std::optional<SupportMethod> methodFromName(std::string_view name) noexcept {
   // The earlier names stay accepted: scripts, saved window settings and papers' readers use them.
   if (name == "default") {

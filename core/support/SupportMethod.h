@@ -26,6 +26,8 @@ enum class ScanAxis { X = 0, Y = 1, Z = 2 };
 
 /// "direct", "default-scan", "optimized-scan", "fast", "incremental".
 std::string_view methodName(SupportMethod method) noexcept;
+/// One line saying what the method does, for help texts and tool tips.
+std::string_view methodSummary(SupportMethod method) noexcept;
 /// The method a name (or the earlier names "default" and "optimized") gives; nullopt otherwise.
 std::optional<SupportMethod> methodFromName(std::string_view name) noexcept;
 /// methodFromName, throwing ParameterError that lists the choices; a batch computation

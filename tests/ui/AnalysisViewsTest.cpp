@@ -237,10 +237,10 @@ TEST(AnalysisViews, ThePlaybackDockStartsWithItsRateAndUpdateMethod) {
   PlaybackPanel& panel = window.playbackPanel();
   QComboBox* method = nullptr;
   for (auto* combo : panel.findChildren<QComboBox*>()) {
-    if (combo->findText(QStringLiteral("default scan")) >= 0) method = combo;
+    if (combo->findText(QStringLiteral("default-scan")) >= 0) method = combo;
   }
   ASSERT_NE(method, nullptr);
-  method->setCurrentIndex(method->findText(QStringLiteral("default scan")));
+  method->setCurrentIndex(method->findText(QStringLiteral("default-scan")));
   EXPECT_EQ(panel.method(), core::SupportMethod::DefaultScan);
   QPushButton* start = nullptr;
   for (auto* button : panel.findChildren<QPushButton*>()) {
