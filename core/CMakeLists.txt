@@ -99,6 +99,8 @@ lidarscope_core_part(support
     support/SupportTiming.cpp
     support/ScanOrder.cpp
     support/ScanSupport.cpp
+    support/IncrementalSupport.cpp
+    support/StreamingSupport.cpp
     support/SupportMethod.cpp
     support/SupportSums.cpp
   DEPENDS grid

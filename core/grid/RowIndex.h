@@ -2,7 +2,7 @@
 // The occupied voxels of every row along each axis, sorted along it. A sweep over a support cube
 // reads its (2h+1)^2 rows and visits only the occupied cells in each, where probing every cell
 // of the k^3 cube costs a hash probe each (most of them empty on a sparse lidar grid). The
-// streaming engine keeps one beside its grid.
+// streaming support (core/support/StreamingSupport) keeps one beside its grid.
 //
 // Rows are grouped into tiles of 16 x 16 neighbouring rows, found by one hash lookup each: the
 // (2h+1)^2 rows of a cube (81 at h = 4) come from two to four tile lookups instead of 81 row
@@ -43,14 +43,14 @@ class RowIndex {
   /// Address space for `rows` rows per axis, so that inserting does not move the rows (a stream
   /// reserves ahead; pages are touched only as rows are added).
   void reserve(std::size_t rows);
-  /// The row along `axis` (0 x, 1 y, 2 z; a kept one, else std::logic_error) whose other
-  /// coordinates are `first` (axis + 1) and `second` (axis + 2), sorted by `at`; empty when no
-  /// voxel lies on it.
   /// The first cell of `row` at or after `at` along it (rows are sorted).
   static Row::const_iterator lowerBound(const Row& row, std::int32_t at) {
     return std::lower_bound(row.begin(), row.end(), at,
                             [](const Entry& e, std::int32_t value) { return e.at < value; });
   }
+  /// The row along `axis` (0 x, 1 y, 2 z; a kept one, else std::logic_error) whose other
+  /// coordinates are `first` (axis + 1) and `second` (axis + 2), sorted by `at`; empty when no
+  /// voxel lies on it.
   const Row& row(int axis, std::int32_t first, std::int32_t second) const;
   /// The rows (first + d1, second + d2) along `axis` for d1, d2 in [-h, h], into
   /// out[(d2 + h) (2h + 1) + d1 + h]; nullptr where no voxel lies.

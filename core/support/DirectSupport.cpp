@@ -1,12 +1,14 @@
-// Direct: every cell of the cube (or ball) around every occupied voxel, one hash probe per cell.
+// Direct: every cell of the cube (or ball) around every occupied voxel, one hash probe per cell;
+// over a stream's dirty voxels, every occupied cell of the cube through the row index.
 
 #include <array>
 #include <atomic>
 #include <vector>
 
 #include "core/common/Parallel.h"
-#include "core/support/CubeReader.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/CubeReader.h"
+#include "core/support/detail/StreamingMethods.h"
 #include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
@@ -51,6 +53,22 @@ void directSums(const VoxelGrid& grid, int h, bool spherical, int threads, Suppo
                         "support");
   });
   out.stats.reads = reads;
+}
+
+void directDirtySums(const VoxelGrid& grid, const RowIndex& rows, int h,
+                     const std::vector<std::uint32_t>& dirty, int threads,
+                     std::vector<FixedMoments>& sums, DirtySumsCounters& counters) {
+  // Each dirty voxel writes only its own sums: big lists on every thread.
+  std::atomic<std::uint64_t> reads{0};
+  const int workers = dirty.size() < kParallelDirtyVoxels ? 1 : threads;
+  parallelChunks(dirty.size(), 256, workers, [&](std::size_t begin, std::size_t end) {
+    RowScratch scratch;
+    for (std::size_t d = begin; d < end; ++d) {
+      sums[dirty[d]] = cubeSumThroughRows(grid, rows, grid.key(dirty[d]), h, scratch);
+    }
+    reads += scratch.reads;
+  });
+  counters.reads += reads;
 }
 
 }  // namespace lidarscope::core::detail

@@ -26,9 +26,10 @@
 
 #include "core/common/HugePages.h"
 #include "core/common/Parallel.h"
-#include "core/support/MomentKernels.h"
-#include "core/support/ScanOrder.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/MomentKernels.h"
+#include "core/support/detail/ScanOrder.h"
+#include "core/support/detail/StreamingMethods.h"
 #include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
@@ -399,6 +400,80 @@ void fastSums(const VoxelGrid& grid, int h, int threads, SupportResult& out, Tas
     }
   });
   out.stats.reads += reads;
+}
+
+// Over a stream's dirty voxels the sweep runs along x rows instead: the dirty voxels in (k, j, i)
+// order form runs whose gaps stay within the cube's width; a run reads each of its (2h+1)^2
+// neighbouring rows once, from one row lookup, and takes every voxel's share of that row from
+// prefix sums over the row's cells with a window that only moves forward. Runs write only their
+// own voxels' sums, so big lists run on every thread.
+
+namespace {
+
+/// Adds to sums[q] the moments of the cells [begin, begin + n) of a row (sorted along it) that lie
+/// within h of centre(q), for q in [0, m); centres ascend with q.
+template <typename Centre>
+void sweepRow(const VoxelGrid& grid, const RowIndex::Entry* begin, std::size_t n, std::size_t m,
+              int h, Centre&& centre, FixedMoments* sums, std::vector<FixedMoments>& cellPrefix) {
+  cellPrefix.resize(n + 1);
+  cellPrefix[0] = FixedMoments{};
+  for (std::size_t i = 0; i < n; ++i) {
+    cellPrefix[i + 1] = cellPrefix[i];
+    cellPrefix[i + 1] += grid.fixedMoments(begin[i].voxel);
+  }
+  std::size_t j0 = 0;  // cells within h of the centre: [j0, j1)
+  std::size_t j1 = 0;
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::int32_t at = centre(q);
+    while (j0 < n && begin[j0].at < at - h) {
+      ++j0;
+    }
+    while (j1 < n && begin[j1].at <= at + h) {
+      ++j1;
+    }
+    sums[q] += cellPrefix[j1];
+    sums[q] -= cellPrefix[j0];
+  }
+}
+
+}  // namespace
+
+void fastDirtySums(const VoxelGrid& grid, const RowIndex& rows, int h,
+                   const std::vector<std::uint32_t>& dirty, int threads,
+                   std::vector<FixedMoments>& sums, std::vector<std::uint32_t>& order,
+                   std::vector<std::uint32_t>& runStarts, DirtySumsCounters& counters) {
+  sortRowMajor(grid, dirty, order);
+  runStarts.clear();
+  for (std::size_t r0 = 0; r0 < order.size(); r0 = runEnd(grid, order, r0, h)) {
+    runStarts.push_back(static_cast<std::uint32_t>(r0));
+  }
+  runStarts.push_back(static_cast<std::uint32_t>(order.size()));
+  std::atomic<std::uint64_t> reads{0};
+  const int workers = order.size() < kParallelDirtyVoxels ? 1 : threads;
+  parallelChunks(runStarts.size() - 1, 64, workers, [&](std::size_t firstRun, std::size_t lastRun) {
+    RowScratch scratch;
+    std::vector<FixedMoments>& runSums = scratch.own;
+    for (std::size_t run = firstRun; run < lastRun; ++run) {
+      const std::size_t r0 = runStarts[run];
+      const std::size_t r1 = runStarts[run + 1];
+      const std::size_t m = r1 - r0;
+      runSums.assign(m, FixedMoments{});
+      const VoxelKey& first = grid.key(order[r0]);
+      const std::int32_t lo = first.i - h;
+      const std::int32_t hi = grid.key(order[r1 - 1]).i + h;
+      forCellsInReach(
+          rows, first, h, lo, hi, scratch, [&](const RowIndex::Entry* cells, std::size_t n) {
+            sweepRow(
+                grid, cells, n, m, h, [&](std::size_t q) { return grid.key(order[r0 + q]).i; },
+                runSums.data(), scratch.cellPrefix);
+          });
+      for (std::size_t q = 0; q < m; ++q) {
+        sums[order[r0 + q]] = runSums[q];
+      }
+    }
+    reads += scratch.reads;
+  });
+  counters.reads += reads;
 }
 
 }  // namespace lidarscope::core::detail

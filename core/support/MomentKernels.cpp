@@ -1,4 +1,4 @@
-#include "core/support/MomentKernels.h"
+#include "core/support/detail/MomentKernels.h"
 
 #include <climits>
 

@@ -1,4 +1,4 @@
-#include "core/support/ScanOrder.h"
+#include "core/support/detail/ScanOrder.h"
 
 #include <algorithm>
 #include <numeric>

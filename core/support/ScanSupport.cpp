@@ -2,18 +2,17 @@
 // grid (voxels row by row, cells through the grid's hash) and over a stream's dirty voxels (cells
 // through its row index), each voxel reusing a computed neighbour by the rule of ScanRule.h.
 
-#include "core/support/ScanSupport.h"
-
 #include <absl/container/flat_hash_map.h>
 
 #include <algorithm>
 #include <array>
 #include <tuple>
 
-#include "core/support/CubeReader.h"
-#include "core/support/ScanOrder.h"
-#include "core/support/ScanRule.h"
 #include "core/support/SupportSums.h"
+#include "core/support/detail/CubeReader.h"
+#include "core/support/detail/ScanOrder.h"
+#include "core/support/detail/ScanRule.h"
+#include "core/support/detail/StreamingMethods.h"
 #include "core/support/detail/SupportWorkspace.h"
 
 namespace lidarscope::core::detail {
@@ -146,15 +145,10 @@ void optimizedScanSums(const VoxelGrid& grid, int h, SupportResult& out, TaskCon
   }
 }
 
-}  // namespace lidarscope::core::detail
-
-namespace lidarscope::core {
-
 void scanDirtySums(const VoxelGrid& grid, const RowIndex& rows, int h, bool optimized,
                    ScanAxis scanAxis, const std::vector<std::uint32_t>& dirty,
-                   std::vector<FixedMoments>& sums,
-                   const std::function<FixedMoments(std::uint32_t)>& cubeSum,
-                   ScanCounters& counters) {
+                   std::vector<FixedMoments>& sums, RowScratch& scratch,
+                   DirtySumsCounters& counters) {
   // Default: rows along the settings' scan axis. Optimized: (z, y, x) order, x fastest, and the
   // nearest computed dirty voxel behind along any axis.
   const auto s = optimized ? std::size_t{0} : static_cast<std::size_t>(scanAxis);
@@ -244,8 +238,8 @@ void scanDirtySums(const VoxelGrid& grid, const RowIndex& rows, int h, bool opti
       ++counters.reused;
       continue;
     }
-    sums[u] = cubeSum(u);
+    sums[u] = cubeSumThroughRows(grid, rows, grid.key(u), h, scratch);
   }
 }
 
-}  // namespace lidarscope::core
+}  // namespace lidarscope::core::detail

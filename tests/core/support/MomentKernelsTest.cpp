@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/support/MomentKernels.h"
+#include "core/support/detail/MomentKernels.h"
 #include "tests/support/SyntheticClouds.h"
 
 namespace lidarscope::core::detail {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/support/ScanRule.h"
+#include "core/support/detail/ScanRule.h"
 
 namespace lidarscope::core {
 namespace {

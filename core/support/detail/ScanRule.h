@@ -1,7 +1,7 @@
 #pragma once
 // Lalonde et al.'s scan rule, the one home of what the default and optimized scans share, for
 // the batch grid (ScanSupport.cpp, cells through the voxel hash) and the streaming engine
-// (StreamingClassifier, cells through its row index): a voxel whose computed neighbour lies
+// (StreamingSupport, cells through its row index): a voxel whose computed neighbour lies
 // d <= h voxels behind along an axis (2 d < k) takes that neighbour's cube sums and moves them,
 // subtracting the d slabs that left the cube and adding the d that entered (2 d k^2 reads
 // instead of k^3); the optimized scan takes the nearest such neighbour along any axis.

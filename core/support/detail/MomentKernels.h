@@ -20,7 +20,7 @@ void subtractFromEach(FixedMoments* cells, std::size_t count, const FixedMoments
 void sumAt(const FixedMoments* cells, const std::uint32_t* indices, std::size_t count,
            FixedMoments& out) noexcept;
 
-/// The streaming engine's block update (StreamingClassifier::updateBlocks): one block's copy of
+/// The incremental update of a block (IncrementalUpdate::updateBlocks): one block's copy of
 /// the occupied cells around its touched voxels, slot by slot (a slot is one row along x, `width`
 /// slots per layer), each slot's cells sorted along x. `at` and `voxel` stay readable for
 /// kBlockCubePadding entries past the last cell (the AVX2 kernel reads eight at a time).
