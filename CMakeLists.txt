@@ -19,6 +19,7 @@ option(LIDARSCOPE_BUILD_UI "Build the Qt/VTK application and the render command"
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Ccache)
 include(Warnings)
+include(IncludeRoot)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

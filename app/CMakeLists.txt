@@ -8,6 +8,7 @@ add_library(lidarscope_cli_common STATIC
   cli/ScaleOptions.cpp
 )
 target_link_libraries(lidarscope_cli_common PUBLIC lidarscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+lidarscope_include_root(lidarscope_cli_common app/cli)
 lidarscope_warnings(lidarscope_cli_common)
 
 add_executable(lidarscope-cli

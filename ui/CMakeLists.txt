@@ -24,4 +24,5 @@ target_link_libraries(lidarscope_ui
   PRIVATE Qt5::Concurrent VTK::RenderingOpenGL2 VTK::InteractionStyle)
 # Qt and VTK headers dominate the compile time of these few files.
 target_precompile_headers(lidarscope_ui PRIVATE <QtWidgets> <QVTKOpenGLNativeWidget.h>)
+lidarscope_include_root(lidarscope_ui ui)
 lidarscope_warnings(lidarscope_ui)

@@ -31,6 +31,7 @@ add_executable(core_tests
   support/ScanRuleTest.cpp
   support/SupportMethodTest.cpp
   support/SupportSumsTest.cpp
+  support/StreamingSupportTest.cpp
 )
 target_link_libraries(core_tests PRIVATE lidarscope_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 # What the core libraries link, for CoreIsolationTest (generator expressions resolve at build time).
@@ -43,6 +44,22 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/core_link_libraries.txt CONTENT
 add_test(NAME CoreLayers.EveryIncludeFollowsTheDeclaredDependencies
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DLAYERS=${LIDARSCOPE_CORE_LAYERS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayers.cmake)
+# The compiler enforces the layering: core/support's include roots reach core/grid but neither
+# core/analysis (above it) nor ui/.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/support_include_roots.txt
+     CONTENT "$<JOIN:$<TARGET_PROPERTY:lidarscope_core_support,INCLUDE_DIRECTORIES>,\n>\n")
+foreach(probe IN ITEMS "core/grid/VoxelGrid.h:pass:ReachesItsDependencies"
+                       "core/analysis/CubeVsSphere.h:missing:CannotReachALayerAbove"
+                       "ui/MainWindow.h:missing:CannotReachTheWindow")
+  string(REPLACE ":" ";" probe "${probe}")
+  list(GET probe 0 header)
+  list(GET probe 1 expect)
+  list(GET probe 2 name)
+  add_test(NAME CoreLayers.Support${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+                   -DINCLUDES_FILE=${CMAKE_CURRENT_BINARY_DIR}/support_include_roots.txt
+                   -DHEADER=${header} -DEXPECT=${expect} -P ${CMAKE_CURRENT_SOURCE_DIR}/CompileProbe.cmake)
+endforeach()
 target_compile_definitions(core_tests PRIVATE
   LIDARSCOPE_CORE_DIR="${PROJECT_SOURCE_DIR}/core"
   LIDARSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

@@ -1,6 +1,7 @@
 # Checks that every core file includes only its own folder and the folders its library depends
-# on (directly or through them), as core/CMakeLists.txt declares them, and that no public header
-# includes a detail/ one (those are not installed). Run by CTest:
+# on (directly or through them), as core/CMakeLists.txt declares them, that no public header
+# includes a detail/ one (those are not installed), and that a folder's detail/ headers are
+# included from that folder only (its implementation's own types). Run by CTest:
 #   cmake -DCORE_DIR=<repo>/core -DLAYERS="common:;cloud:common;..." -P CheckLayers.cmake
 # Fails with one line per include that goes the wrong way.
 cmake_minimum_required(VERSION 3.22)
@@ -46,7 +47,11 @@ foreach(folder IN LISTS folders)
     endif()
     foreach(line IN LISTS includes)
       string(REGEX REPLACE "^#include \"core/([a-z]+)/.*" "\\1" target "${line}")
-      if(NOT target STREQUAL folder AND NOT target IN_LIST reach_${folder})
+      if(line MATCHES "/detail/" AND NOT target STREQUAL folder)
+        file(RELATIVE_PATH shown "${CORE_DIR}/.." "${source}")
+        message(SEND_ERROR "${shown}: includes a detail/ header of core/${target} (${line})")
+        math(EXPR wrong "${wrong} + 1")
+      elseif(NOT target STREQUAL folder AND NOT target IN_LIST reach_${folder})
         file(RELATIVE_PATH shown "${CORE_DIR}/.." "${source}")
         message(SEND_ERROR "${shown}: includes core/${target}, which core/${folder} does not depend on (${line})")
         math(EXPR wrong "${wrong} + 1")

@@ -10,4 +10,5 @@ add_library(lidarscope_plots STATIC
 )
 target_link_libraries(lidarscope_plots PUBLIC lidarscope_core Qt5::Widgets Qt5::Charts PRIVATE Qt5::Svg)
 target_precompile_headers(lidarscope_plots PRIVATE <QtWidgets> <QtCharts/QChart>)
+lidarscope_include_root(lidarscope_plots ui/plots)
 lidarscope_warnings(lidarscope_plots)

@@ -13,4 +13,5 @@ target_link_libraries(lidarscope_render
           VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingUI VTK::InteractionStyle X11::X11)
 vtk_module_autoinit(TARGETS lidarscope_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
                     VTK::RenderingUI VTK::InteractionStyle)
+lidarscope_include_root(lidarscope_render ui/render)
 lidarscope_warnings(lidarscope_render)
