@@ -1,6 +1,6 @@
 # Helpers every test and benchmark shares: synthetic clouds from a fixed-seed generator and
 # access to ../shared/data.
-add_library(lidarscope_test_support STATIC SyntheticClouds.cpp TestData.cpp)
+add_library(lidarscope_test_support STATIC SyntheticClouds.cpp TestData.cpp TiledOakland.cpp)
 target_include_directories(lidarscope_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lidarscope_test_support PUBLIC lidarscope_core)
 get_filename_component(LIDARSCOPE_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
