@@ -112,12 +112,13 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       perClass = pointsPerClass(classes, nullptr, read.cloud.size());
     } else {
       core::FeatureRun run;
+      run.setBufferPolicy(core::BufferPolicy::Release);
       run.run(read.cloud, settings, task);
       featuresSeconds = run.timings().totalSeconds();
       if (!arguments->componentsCsv.empty() && !arguments->group) {
         throw core::ParameterError("--components-out needs --group");
       }
-      run.attachToPoints(read.cloud);
+      run.attachToPoints(read.cloud, core::FieldStorage::Computed);
       const auto classifyStart = std::chrono::steady_clock::now();
       core::ClassifiedVoxels classified;
       core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),

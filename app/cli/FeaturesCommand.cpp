@@ -46,6 +46,9 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     auto read = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
     core::FeatureRun run;
+    // One run frees its scratch as it goes; warm reruns keep it (they measure the reuse).
+    run.setBufferPolicy(arguments->repeat > 1 ? core::BufferPolicy::Reuse
+                                              : core::BufferPolicy::Release);
     run.run(read.cloud, settings, task);
     const core::FeatureTimings cold = run.timings();
     std::vector<double> warmVoxelize;
@@ -60,7 +63,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
       warmCompute.push_back(run.timings().totalSeconds());
     }
     const auto attachStart = std::chrono::steady_clock::now();
-    run.attachToPoints(read.cloud);
+    run.attachToPoints(read.cloud, core::FieldStorage::Computed);
     const double attachSeconds = secondsSince(attachStart);
     const auto writeStart = std::chrono::steady_clock::now();
     writeOutputCloud(arguments->output, read.cloud, arguments->writing, {}, task);

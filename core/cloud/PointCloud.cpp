@@ -61,6 +61,19 @@ PointField& PointCloud::fieldOrAdd(const std::string& name, ScalarType type) {
   return addField(name, type);
 }
 
+PointField& PointCloud::putField(PointField field) {
+  if (field.size() != size()) {
+    throw std::invalid_argument("field '" + field.name() + "' has " + std::to_string(field.size()) +
+                                " elements for " + std::to_string(size()) + " points");
+  }
+  if (PointField* existing = findField(field.name())) {
+    *existing = std::move(field);
+    return *existing;
+  }
+  m_fields.push_back(std::move(field));
+  return m_fields.back();
+}
+
 PointField* PointCloud::findField(std::string_view name) noexcept {
   for (auto& field : m_fields) {
     if (field.name() == name) {

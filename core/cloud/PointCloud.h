@@ -74,6 +74,9 @@ class PointCloud {
   PointField& addField(const std::string& name, ScalarType type);
   /// Returns the field, adding it (zero-filled) if absent; throws if it exists with another type.
   PointField& fieldOrAdd(const std::string& name, ScalarType type);
+  /// Adds `field` (a column or a computed field of the cloud's size), replacing a field of that
+  /// name in its place; throws std::invalid_argument when its size differs.
+  PointField& putField(PointField field);
   PointField* findField(std::string_view name) noexcept;
   const PointField* findField(std::string_view name) const noexcept;
   /// Throws std::out_of_range naming the missing field.

@@ -1,5 +1,6 @@
 #include "core/cloud/PointField.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,16 +11,78 @@ PointField::PointField(std::string name, ScalarType type, std::size_t size)
   resizeHuge(m_bytes, size * scalarSize(type));
 }
 
+PointField PointField::computed(std::string name, ScalarType type, std::size_t size,
+                                std::shared_ptr<const FieldSource> source) {
+  if (!source) {
+    throw std::logic_error("computed field '" + name + "' needs a source");
+  }
+  PointField field(std::move(name), type);
+  field.m_source = std::move(source);
+  field.m_computedSize = size;
+  return field;
+}
+
+const std::byte* PointField::range(std::size_t first, std::size_t count,
+                                   std::vector<std::byte>& scratch) const {
+  if (!m_source) {
+    return m_bytes.data() + first * elementSize();
+  }
+  scratch.resize(std::max<std::size_t>(count, 1) * elementSize());
+  m_source->fill(first, count, scratch.data());
+  return scratch.data();
+}
+
+void PointField::materialize() {
+  if (!m_source) {
+    return;
+  }
+  std::vector<std::byte, HugePageAllocator<std::byte>> column;
+  resizeHuge(column, m_computedSize * elementSize());
+  // Chunk by chunk, as the writers read it: a source may be tuned to ranges of that size.
+  constexpr std::size_t kChunk = 1 << 16;
+  for (std::size_t first = 0; first < m_computedSize; first += kChunk) {
+    m_source->fill(first, std::min(kChunk, m_computedSize - first),
+                   column.data() + first * elementSize());
+  }
+  m_bytes = std::move(column);
+  m_source.reset();
+  m_computedSize = 0;
+}
+
+bool PointField::operator==(const PointField& other) const {
+  if (m_name != other.m_name || m_type != other.m_type || size() != other.size()) {
+    return false;
+  }
+  if (!m_source && !other.m_source) {
+    return m_bytes == other.m_bytes;
+  }
+  constexpr std::size_t kChunk = 1 << 16;
+  std::vector<std::byte> mine;
+  std::vector<std::byte> theirs;
+  for (std::size_t first = 0; first < size(); first += kChunk) {
+    const std::size_t count = std::min(kChunk, size() - first);
+    if (std::memcmp(range(first, count, mine), other.range(first, count, theirs),
+                    count * elementSize()) != 0) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double PointField::valueAsDouble(std::size_t index) const {
+  std::vector<std::byte> scratch;
+  const std::byte* element =
+      m_source ? range(index, 1, scratch) : m_bytes.data() + index * elementSize();
   return visitScalarType(m_type, [&](auto tag) {
     using T = decltype(tag);
     T value;
-    std::memcpy(&value, m_bytes.data() + index * sizeof(T), sizeof(T));
+    std::memcpy(&value, element, sizeof(T));
     return static_cast<double>(value);
   });
 }
 
 void PointField::setFromDouble(std::size_t index, double value) {
+  requireColumn();
   visitScalarType(m_type, [&](auto tag) {
     using T = decltype(tag);
     T converted;
@@ -44,6 +107,7 @@ void PointField::setFromDouble(std::size_t index, double value) {
 }
 
 void PointField::compact(const std::vector<unsigned char>& keep) {
+  materialize();
   const std::size_t width = elementSize();
   std::size_t out = 0;
   for (std::size_t i = 0; i < keep.size(); ++i) {

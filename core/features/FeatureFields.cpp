@@ -1,7 +1,9 @@
 #include "core/features/FeatureFields.h"
 
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 
 #include "core/common/Parallel.h"
 
@@ -48,6 +50,93 @@ void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& feat
       }
     }
   });
+}
+
+namespace {
+
+/// Every feature of a range of points, computed once for all the fields a writer reads in turn
+/// for that range: each thread keeps its last range (a writer fills one chunk's fields on one
+/// thread; LAZ encodes several chunks on several threads at once).
+class FeatureValues {
+ public:
+  FeatureValues(std::shared_ptr<const std::vector<EigenFeature>> features,
+                std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature)
+      : m_features(std::move(features)),
+        m_pointToFeature(std::move(pointToFeature)),
+        m_serial(nextSerial()) {}
+
+  /// values[k * kFeatureCount + f] for the points first + k, k < count.
+  const float* range(std::size_t first, std::size_t count) const {
+    struct Cache {
+      std::uint64_t serial = 0;
+      std::size_t first = 0;
+      std::size_t count = 0;
+      std::vector<float> values;
+    };
+    thread_local Cache cache;
+    if (cache.serial == m_serial && cache.first == first && cache.count == count) {
+      return cache.values.data();
+    }
+    cache.values.resize(count * kFeatureCount);
+    const EigenFeature* previous = nullptr;
+    float* out = cache.values.data();
+    std::array<float, kFeatureCount> values{};
+    for (std::size_t k = 0; k < count; ++k, out += kFeatureCount) {
+      const EigenFeature& source = (*m_features)[(*m_pointToFeature)[first + k]];
+      if (&source != previous) {  // consecutive points often share a voxel
+        previous = &source;
+        if (source.valid) {
+          featureValues(source, values.data());
+        } else {
+          values.fill(std::nanf(""));
+        }
+      }
+      std::memcpy(out, values.data(), sizeof(values));
+    }
+    cache = Cache{m_serial, first, count, std::move(cache.values)};
+    return cache.values.data();
+  }
+
+ private:
+  /// A serial per object, so that a cache never mistakes a new object at a freed address.
+  static std::uint64_t nextSerial() {
+    static std::atomic<std::uint64_t> serial{0};
+    return ++serial;
+  }
+
+  std::shared_ptr<const std::vector<EigenFeature>> m_features;
+  std::shared_ptr<const std::vector<std::uint32_t>> m_pointToFeature;
+  std::uint64_t m_serial;
+};
+
+class FeatureFieldSource : public FieldSource {
+ public:
+  FeatureFieldSource(std::shared_ptr<const FeatureValues> values, std::size_t feature)
+      : m_values(std::move(values)), m_feature(feature) {}
+  void fill(std::size_t first, std::size_t count, std::byte* out) const override {
+    const float* values = m_values->range(first, count);
+    for (std::size_t k = 0; k < count; ++k) {
+      std::memcpy(out + k * sizeof(float), values + k * kFeatureCount + m_feature, sizeof(float));
+    }
+  }
+
+ private:
+  std::shared_ptr<const FeatureValues> m_values;
+  std::size_t m_feature;
+};
+
+}  // namespace
+
+void attachComputedFeatureFields(PointCloud& cloud,
+                                 std::shared_ptr<const std::vector<EigenFeature>> features,
+                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature) {
+  const auto values = std::make_shared<const FeatureValues>(features, pointToFeature);
+  for (int f = 0; f < kFeatureCount; ++f) {
+    const std::string name(featureName(static_cast<Feature>(f)));
+    cloud.putField(PointField::computed(
+        name, ScalarType::Float32, cloud.size(),
+        std::make_shared<FeatureFieldSource>(values, static_cast<std::size_t>(f))));
+  }
 }
 
 }  // namespace lidarscope::core

@@ -3,6 +3,7 @@
 // per-voxel or per-point EigenFeatures. NaN where a feature is invalid.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,12 @@ PointField& replaceOrAddField(PointCloud& cloud, const std::string& name, Scalar
 /// null) to point p.
 void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& features,
                         const std::vector<std::uint32_t>* pointToFeature, int threads);
+
+/// The same fields as computed ones (PointField::computed): point p's values come from
+/// features[pointToFeature[p]] when a writer reads them, chunk by chunk, so the cloud holds no
+/// column for them. Both vectors are shared, not copied.
+void attachComputedFeatureFields(PointCloud& cloud,
+                                 std::shared_ptr<const std::vector<EigenFeature>> features,
+                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature);
 
 }  // namespace lidarscope::core

@@ -72,6 +72,11 @@ std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
   return it->second;
 }
 
+void VoxelGrid::releaseBuildScratch() noexcept {
+  std::vector<std::uint64_t>().swap(m_sortItems);
+  std::vector<std::uint64_t>().swap(m_sortScratch);
+}
+
 void VoxelGrid::reset() {
   m_keys.clear();
   m_moments.clear();

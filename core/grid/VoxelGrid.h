@@ -76,6 +76,9 @@ class VoxelGrid {
   /// Empties the grid, keeping its buffers and its hash table's memory: a rebuild or a replayed
   /// stream grows into pages already mapped instead of first-touching them.
   void reset();
+  /// Frees the sort buffers build() keeps for the next build (16 bytes per point): a one-shot
+  /// pipeline does not rebuild.
+  void releaseBuildScratch() noexcept;
   /// Subtracts an earlier-inserted point's contribution from its voxel (exact).
   void removePoint(std::size_t pointIndex, const Eigen::Vector3f& position);
 

@@ -326,6 +326,13 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
   const bool useExactColour = exactColour[0] && exactColour[1] && exactColour[2];
   // Records [first, first + count) into out; called from several workers at once for LAZ.
   const auto fillRecords = [&](std::uint64_t first, std::size_t count, unsigned char* outRecord) {
+    // The extra fields' values for these records (computed fields are filled here, per chunk).
+    std::vector<std::vector<std::byte>> scratch(extras.size());
+    std::vector<const unsigned char*> extraValues(extras.size());
+    for (std::size_t e = 0; e < extras.size(); ++e) {
+      extraValues[e] =
+          reinterpret_cast<const unsigned char*>(extras[e]->range(first, count, scratch[e]));
+    }
     for (std::size_t k = 0; k < count; ++k, outRecord += recordLength) {
       const std::size_t i = first + k;
       unsigned char* r = outRecord;
@@ -379,10 +386,10 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
         put16(r + 36, value16(nir, i));
       }
       unsigned char* at = r + base;
-      for (const auto* extra : extras) {
-        const auto* bytes = reinterpret_cast<const unsigned char*>(extra->bytes());
-        std::memcpy(at, bytes + i * extra->elementSize(), extra->elementSize());
-        at += extra->elementSize();
+      for (std::size_t e = 0; e < extras.size(); ++e) {
+        const std::size_t size = extras[e]->elementSize();
+        std::memcpy(at, extraValues[e] + k * size, size);
+        at += size;
       }
     }
   };

@@ -84,6 +84,7 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
   constexpr std::size_t kChunk = 1 << 14;
   std::vector<unsigned char> buffer;
   resizeHuge(buffer, std::min(kChunk, cloud.size()) * rowBytes);  // mapped at once, reused
+  std::vector<std::byte> scratch;  // a computed field's values for one chunk
   for (std::size_t start = 0; start < cloud.size(); start += kChunk) {
     task.checkCancelled();
     task.reportProgress(static_cast<double>(start) / static_cast<double>(cloud.size()), "write");
@@ -105,8 +106,8 @@ void writePcd(const std::string& path, const PointCloud& cloud, TaskContext& tas
     }
     for (const auto& field : cloud.fields()) {
       const std::size_t size = field.elementSize();
-      copyAtStride(reinterpret_cast<const unsigned char*>(field.bytes()) + start * size, size,
-                   points, rows + offset, rowBytes);
+      copyAtStride(reinterpret_cast<const unsigned char*>(field.range(start, points, scratch)),
+                   size, points, rows + offset, rowBytes);
       offset += size;
     }
     out.write(rows, points * rowBytes);

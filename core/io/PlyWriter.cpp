@@ -41,8 +41,16 @@ void writePly(const std::string& path, const PointCloud& cloud, TaskContext& tas
   }
   bool alpha = false;
   if (rgb != nullptr) {
-    for (std::size_t i = 0; i < cloud.size() && !alpha; ++i) {
-      alpha = (rgb->data<std::uint32_t>()[i] >> 24) != 0;
+    std::vector<std::byte> colours;
+    constexpr std::size_t kChunk = 1 << 16;
+    for (std::size_t first = 0; first < cloud.size() && !alpha; first += kChunk) {
+      const std::size_t count = std::min(kChunk, cloud.size() - first);
+      const std::byte* packed = rgb->range(first, count, colours);
+      for (std::size_t i = 0; i < count && !alpha; ++i) {
+        std::uint32_t colour;
+        std::memcpy(&colour, packed + 4 * i, 4);
+        alpha = (colour >> 24) != 0;
+      }
     }
   }
   std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by LidarScope\n";
@@ -67,12 +75,21 @@ void writePly(const std::string& path, const PointCloud& cloud, TaskContext& tas
   out.write(header);
   std::vector<unsigned char> buffer;
   constexpr std::size_t kChunk = 1 << 14;
+  const std::vector<PointField>& fields = cloud.fields();
+  std::vector<std::vector<std::byte>> scratch(fields.size());
+  std::vector<const unsigned char*> values(fields.size());
   for (std::size_t start = 0; start < cloud.size(); start += kChunk) {
     task.checkCancelled();
     task.reportProgress(static_cast<double>(start) / static_cast<double>(cloud.size()), "write");
     buffer.clear();
     const std::size_t end = std::min(cloud.size(), start + kChunk);
+    // Each field's values for the chunk (a computed field is filled here).
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      values[f] =
+          reinterpret_cast<const unsigned char*>(fields[f].range(start, end - start, scratch[f]));
+    }
     for (std::size_t i = start; i < end; ++i) {
+      const std::size_t k = i - start;
       if (worldDoubles) {
         const Eigen::Vector3d world = cloud.worldPoint(i);
         storeLittle(buffer, world.x());
@@ -83,21 +100,28 @@ void writePly(const std::string& path, const PointCloud& cloud, TaskContext& tas
         storeLittle(buffer, cloud.y()[i]);
         storeLittle(buffer, cloud.z()[i]);
       }
-      for (const auto& field : cloud.fields()) {
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        const PointField& field = fields[f];
+        const unsigned char* value = values[f] + k * field.elementSize();
         if (&field == rgb) {
-          const std::uint32_t colour = rgb->data<std::uint32_t>()[i];
+          std::uint32_t colour;
+          std::memcpy(&colour, value, 4);
           buffer.push_back(static_cast<unsigned char>(colour >> 16));
           buffer.push_back(static_cast<unsigned char>(colour >> 8));
           buffer.push_back(static_cast<unsigned char>(colour));
           if (alpha) {
             buffer.push_back(static_cast<unsigned char>(colour >> 24));
           }
-        } else if (field.type() == ScalarType::Int64 || field.type() == ScalarType::UInt64) {
-          storeLittle(buffer, field.valueAsDouble(i));
+        } else if (field.type() == ScalarType::Int64) {
+          std::int64_t wide;
+          std::memcpy(&wide, value, 8);
+          storeLittle(buffer, static_cast<double>(wide));
+        } else if (field.type() == ScalarType::UInt64) {
+          std::uint64_t wide;
+          std::memcpy(&wide, value, 8);
+          storeLittle(buffer, static_cast<double>(wide));
         } else {
-          const auto* bytes = reinterpret_cast<const unsigned char*>(field.bytes());
-          buffer.insert(buffer.end(), bytes + i * field.elementSize(),
-                        bytes + (i + 1) * field.elementSize());
+          buffer.insert(buffer.end(), value, value + field.elementSize());
         }
       }
     }

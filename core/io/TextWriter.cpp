@@ -69,32 +69,45 @@ void writeText(const std::string& path, const PointCloud& cloud, TaskContext& ta
   AtomicFile out(path);
   out.write(header);
   std::string chunk;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    appendCoordinate(chunk, cloud.origin().x(), cloud.x()[i]);
-    chunk.push_back(' ');
-    appendCoordinate(chunk, cloud.origin().y(), cloud.y()[i]);
-    chunk.push_back(' ');
-    appendCoordinate(chunk, cloud.origin().z(), cloud.z()[i]);
-    for (const auto& field : cloud.fields()) {
+  const std::vector<PointField>& fields = cloud.fields();
+  std::vector<std::vector<std::byte>> scratch(fields.size());
+  std::vector<const std::byte*> values(fields.size());
+  constexpr std::size_t kPoints = 1 << 14;
+  for (std::size_t start = 0; start < cloud.size(); start += kPoints) {
+    const std::size_t end = std::min(cloud.size(), start + kPoints);
+    // Each field's values for the chunk (a computed field is filled here).
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      values[f] = fields[f].range(start, end - start, scratch[f]);
+    }
+    for (std::size_t i = start; i < end; ++i) {
+      appendCoordinate(chunk, cloud.origin().x(), cloud.x()[i]);
       chunk.push_back(' ');
-      visitScalarType(field.type(), [&](auto tag) {
-        using T = decltype(tag);
-        T value;
-        std::memcpy(&value, field.bytes() + i * sizeof(T), sizeof(T));
-        if constexpr (sizeof(T) == 1) {
-          appendNumber(chunk, static_cast<int>(value));
-        } else {
-          appendNumber(chunk, value);
-        }
-      });
+      appendCoordinate(chunk, cloud.origin().y(), cloud.y()[i]);
+      chunk.push_back(' ');
+      appendCoordinate(chunk, cloud.origin().z(), cloud.z()[i]);
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        chunk.push_back(' ');
+        visitScalarType(fields[f].type(), [&](auto tag) {
+          using T = decltype(tag);
+          T value;
+          std::memcpy(&value, values[f] + (i - start) * sizeof(T), sizeof(T));
+          if constexpr (sizeof(T) == 1) {
+            appendNumber(chunk, static_cast<int>(value));
+          } else {
+            appendNumber(chunk, value);
+          }
+        });
+      }
+      chunk.push_back('\n');
+      if (chunk.size() > (1 << 20)) {
+        out.write(chunk);
+        chunk.clear();
+      }
     }
-    chunk.push_back('\n');
-    if (chunk.size() > (1 << 20) || (i & 0x3FFF) == 0) {
-      out.write(chunk);
-      chunk.clear();
-      task.checkCancelled();
-      task.reportProgress(static_cast<double>(i) / static_cast<double>(cloud.size()), "write");
-    }
+    out.write(chunk);
+    chunk.clear();
+    task.checkCancelled();
+    task.reportProgress(static_cast<double>(end) / static_cast<double>(cloud.size()), "write");
   }
   out.write(chunk);
   out.commit();

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "core/common/Error.h"
 #include "core/common/Parallel.h"
@@ -13,6 +14,28 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+/// A point's voxel index, or its voxel's support point count, as a computed field.
+class VoxelGather : public FieldSource {
+ public:
+  enum What { VoxelIndex, SupportPoints };
+  VoxelGather(std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint,
+              std::shared_ptr<const std::vector<EigenFeature>> features, What what)
+      : m_voxelOfPoint(std::move(voxelOfPoint)), m_features(std::move(features)), m_what(what) {}
+  void fill(std::size_t first, std::size_t count, std::byte* out) const override {
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint32_t voxel = (*m_voxelOfPoint)[first + k];
+      const std::uint32_t value = m_what == VoxelIndex ? voxel : (*m_features)[voxel].supportPoints;
+      std::memcpy(out + k * sizeof(value), &value, sizeof(value));
+    }
+  }
+
+ private:
+  std::shared_ptr<const std::vector<std::uint32_t>> m_voxelOfPoint;
+  std::shared_ptr<const std::vector<EigenFeature>> m_features;
+  What m_what;
+};
+
 }  // namespace
 
 void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, TaskContext& task) {
@@ -26,6 +49,9 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
   }
   const auto start = std::chrono::steady_clock::now();
   m_grid->build(cloud, task, settings.threads);
+  if (m_bufferPolicy == BufferPolicy::Release) {
+    m_grid->releaseBuildScratch();
+  }
   m_timings.voxelizeSeconds = secondsSince(start);
   rerunSupport(settings, task);
 }
@@ -43,11 +69,20 @@ void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& tas
   parameters.threads = settings.threads;
   auto start = std::chrono::steady_clock::now();
   computeSupportSums(*m_grid, parameters, m_support, task);
+  if (m_bufferPolicy == BufferPolicy::Release) {
+    m_support.workspace = SupportScratch{};  // the sweep's running sums and bands
+  }
   m_timings.supportSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   task.reportProgress(0.0, "features");
-  computeEigenFeatures(*m_grid, m_support, settings.minSupportPoints, settings.threads, m_features,
+  if (m_features.use_count() > 1) {  // computed fields read the old ones
+    m_features = std::make_shared<std::vector<EigenFeature>>();
+  }
+  computeEigenFeatures(*m_grid, m_support, settings.minSupportPoints, settings.threads, *m_features,
                        task);
+  if (m_bufferPolicy == BufferPolicy::Release) {
+    std::vector<FixedMoments>().swap(m_support.sums);
+  }
   task.reportProgress(1.0, "features");
   m_timings.featuresSeconds = secondsSince(start);
   m_settings = settings;
@@ -61,17 +96,30 @@ FeatureRun FeatureRun::sharingGrid() const {
   return run;
 }
 
-void FeatureRun::attachToPoints(PointCloud& cloud) const {
+void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage) const {
   const auto& pointVoxel = m_grid->pointVoxel();
   if (pointVoxel.size() != cloud.size()) {
     throw ParameterError("the features were computed for another cloud");
   }
-  writeFeatureFields(cloud, m_features, &pointVoxel, m_settings.threads);
+  if (storage == FieldStorage::Computed) {
+    // The point-to-voxel map lives in the grid: shared with it (an aliasing pointer).
+    const std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint(m_grid, &pointVoxel);
+    attachComputedFeatureFields(cloud, m_features, voxelOfPoint);
+    cloud.putField(PointField::computed(
+        "support_points", ScalarType::UInt32, cloud.size(),
+        std::make_shared<VoxelGather>(voxelOfPoint, m_features, VoxelGather::SupportPoints)));
+    cloud.putField(PointField::computed(
+        "voxel", ScalarType::UInt32, cloud.size(),
+        std::make_shared<VoxelGather>(voxelOfPoint, m_features, VoxelGather::VoxelIndex)));
+    return;
+  }
+  const std::vector<EigenFeature>& features = *m_features;
+  writeFeatureFields(cloud, features, &pointVoxel, m_settings.threads);
   auto* support =
       replaceOrAddField(cloud, "support_points", ScalarType::UInt32).data<std::uint32_t>();
   auto* voxels = replaceOrAddField(cloud, "voxel", ScalarType::UInt32).data<std::uint32_t>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
-    support[p] = m_features[pointVoxel[p]].supportPoints;
+    support[p] = features[pointVoxel[p]].supportPoints;
     voxels[p] = pointVoxel[p];
   }
 }

@@ -15,6 +15,19 @@
 
 namespace lidarscope::core {
 
+/// How attachToPoints stores the per-point fields.
+enum class FieldStorage {
+  Columns,  ///< a column per field (what the window colours by)
+  Computed  ///< computed fields (PointField::computed): filled as a writer reads them, no column
+};
+
+/// What a run keeps between runs.
+enum class BufferPolicy {
+  Reuse,   ///< every buffer, so that a rerun touches no fresh pages (the window, --repeat)
+  Release  ///< only the results: the grid's sort buffers and the support sums are freed as soon
+           ///< as they are used (a one-shot command on a big cloud)
+};
+
 struct FeatureTimings {
   double voxelizeSeconds = 0.0;
   double supportSeconds = 0.0;
@@ -36,22 +49,29 @@ class FeatureRun {
   /// builds a fresh grid instead of touching the shared one.
   FeatureRun sharingGrid() const;
   const AnalysisSettings& lastSettings() const { return m_settings; }
+  /// Reuse unless told otherwise. With Release, support().sums is empty after a run.
+  void setBufferPolicy(BufferPolicy policy) noexcept { m_bufferPolicy = policy; }
 
   const VoxelGrid& grid() const { return *m_grid; }
   const SupportResult& support() const { return m_support; }
-  const std::vector<EigenFeature>& features() const { return m_features; }
+  const std::vector<EigenFeature>& features() const { return *m_features; }
   const FeatureTimings& timings() const { return m_timings; }
   const AnalysisSettings& settings() const { return m_settings; }
 
   /// Adds (or overwrites) per-point fields: every Feature, plus support_points (u32) and
   /// voxel (u32, the voxel index). Points of voxels without features get NaN feature values.
-  void attachToPoints(PointCloud& cloud) const;
+  /// Computed fields share this run's grid and features, which a later run() then leaves alone
+  /// (it builds new ones), so the fields stay valid for as long as the cloud keeps them.
+  void attachToPoints(PointCloud& cloud, FieldStorage storage = FieldStorage::Columns) const;
 
  private:
   AnalysisSettings m_settings;
+  BufferPolicy m_bufferPolicy = BufferPolicy::Reuse;
   std::shared_ptr<VoxelGrid> m_grid = std::make_shared<VoxelGrid>(0.1);
   SupportResult m_support;
-  std::vector<EigenFeature> m_features;
+  /// Shared with the computed fields attachToPoints made (a run then starts a new vector).
+  std::shared_ptr<std::vector<EigenFeature>> m_features =
+      std::make_shared<std::vector<EigenFeature>>();
   FeatureTimings m_timings;
 };
 

@@ -10,6 +10,7 @@ add_executable(core_tests
   classify/ThresholdClassifierTest.cpp
   classify/TrainingTest.cpp
   cloud/PointCloudTest.cpp
+  cloud/PointFieldTest.cpp
   common/HugePagesTest.cpp
   common/LaneMathTest.cpp
   common/PagePrefaulterTest.cpp
@@ -24,6 +25,7 @@ add_executable(core_tests
   index/PointIndexTest.cpp
   ndt/NdtTest.cpp
   pipeline/ClassificationPipelineTest.cpp
+  pipeline/FeatureExportTest.cpp
   playback/PlaybackTest.cpp
   scale/PredictedErrorRefinementTest.cpp
   scale/ScaleSelectionTest.cpp
