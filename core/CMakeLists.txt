@@ -33,6 +33,7 @@ lidarscope_core_part(common
     common/Resources.cpp
     common/TaskContext.cpp
     common/Quantiles.cpp
+    common/MemoryAvailable.cpp
   PUBLIC_LIBS Eigen3::Eigen TBB::tbb Threads::Threads
 )
 lidarscope_core_part(cloud

@@ -381,6 +381,7 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
     cloud.addField(extra.name, extra.scaled ? ScalarType::Float64 : extra.type);
     extra.fieldIndex = cloud.fields().size() - 1;
   }
+  requireMemoryForPoints(path, cloud, count);
   cloud.resize(count);
   // Pointers after every addField (fields() may reallocate).
   // Only standard columns: an extra-bytes field may carry a standard name with another type.

@@ -386,10 +386,12 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
     // An ascii point needs at least two bytes per element: a larger claim cannot be met, so
     // allocate only what the file could hold and let parsing report the shortfall.
     const std::uint64_t possible = available / (2 * header.elements.size()) + 1;
+    requireMemoryForPoints(path, cloud, std::min(points, possible));
     cloud.resize(std::min(points, possible));
     readAscii(file, header, cloud, points, task);
   } else if (header.data == "binary") {
     requireRecordsFit(path, points, header.rowBytes, available, header.dataOffset, "the header");
+    requireMemoryForPoints(path, cloud, points);
     cloud.resize(points);
     const auto rowBytes = header.rowBytes;
     copyBinary(
@@ -423,6 +425,7 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
                         " bytes claims to unpack to " + std::to_string(uncompressedSize) +
                         ", more than LZF's 88-fold expansion allows");
     }
+    requireMemoryForPoints(path, cloud, points);
     std::vector<unsigned char> unpacked(uncompressedSize);
     if (!lzfDecompress(file.data() + header.dataOffset + 8, compressedSize, unpacked.data(),
                        unpacked.size())) {

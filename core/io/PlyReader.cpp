@@ -304,6 +304,7 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
   const std::uint64_t possible = *encoding == PlyEncoding::Ascii
                                      ? available / (2 * vertex.properties.size()) + 1
                                      : available + 1;
+  requireMemoryForPoints(path, cloud, std::min(count, possible));
   cloud.resize(std::min(count, possible));
   std::vector<double> values(vertex.properties.size());
   for (std::uint64_t i = 0; i < count; ++i) {

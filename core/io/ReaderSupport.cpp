@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+
+#include "core/common/MemoryAvailable.h"
 
 namespace lidarscope::core::io::detail {
 
@@ -22,6 +25,32 @@ std::string describeBytes(std::uint64_t bytes) {
     std::snprintf(text, sizeof(text), "%llu bytes", static_cast<unsigned long long>(bytes));
   }
   return text;
+}
+
+void requireMemoryForPoints(const std::string& path, const PointCloud& cloud,
+                            std::uint64_t points) {
+  const std::optional<std::uint64_t> available = memoryAvailableBytes();
+  const std::uint64_t perPoint = cloud.bytesPerPoint();
+  // The readers' own temporaries (decoded chunks, dropped-point masks) and the worker threads'
+  // stacks come on top of the cloud.
+  constexpr std::uint64_t kReaderBytesPerPoint = 16;
+  constexpr std::uint64_t kReaderSlack = std::uint64_t{64} << 20;
+  if (!available || points == 0) {
+    return;
+  }
+  const std::uint64_t usable = *available > kReaderSlack ? *available - kReaderSlack : 0;
+  if (points <= usable / (perPoint + kReaderBytesPerPoint)) {
+    return;
+  }
+  char count[32];
+  std::snprintf(count, sizeof(count), "%llu", static_cast<unsigned long long>(points));
+  const std::uint64_t needed = points * (perPoint + kReaderBytesPerPoint) + kReaderSlack;
+  throw IoError(path, "",
+                "reading it needs about " + describeBytes(needed) + " (" + count + " points of " +
+                    std::to_string(perPoint) +
+                    " bytes, and the reader's working memory) and this process can take " +
+                    describeBytes(*available) +
+                    ": read it on a machine with more memory, or split it into tiles");
 }
 
 void requireRecordsFit(const std::string& path, std::uint64_t records, std::uint64_t recordBytes,

@@ -63,6 +63,11 @@ inline void recordProgress(TaskContext& task, std::size_t done, std::size_t tota
 /// A human-readable byte size for messages ("16.0 GB").
 std::string describeBytes(std::uint64_t bytes);
 
+/// Throws IoError when `points` points of the cloud's fields (PointCloud::bytesPerPoint) need
+/// more memory than this process can still take (memoryAvailableBytes): before the reader
+/// allocates them, so a cloud too big for the machine fails at once, naming both sizes.
+void requireMemoryForPoints(const std::string& path, const PointCloud& cloud, std::uint64_t points);
+
 // Format readers: each parses a whole mapped file or throws IoError.
 PointCloud readPcd(const MappedFile& file, ReadReport& report, TaskContext& task);
 PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task);

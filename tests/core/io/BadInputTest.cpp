@@ -7,8 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "core/common/Error.h"
+#include "core/common/MemoryAvailable.h"
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
@@ -206,6 +208,30 @@ TEST_F(BadInput, TenGigabyteHeaderClaimFailsBeforeAllocating) {
   const std::uint64_t claim = 900000000ULL;
   std::memcpy(las.data() + 247, &claim, 8);  // LAS 1.4 64-bit point count
   EXPECT_CONTAINS(errorOf(write("huge.las", las)), "declares 900000000 points");
+}
+
+TEST_F(BadInput, ACloudBiggerThanTheMemoryLeftFailsBeforeItIsRead) {
+  // A complete LAS of five billion points, sparse on disk: its records are all there (no
+  // truncation), but they need more memory than this machine has.
+  std::string las = readBytes(validFile(".las", 10));
+  const std::uint64_t claim = 5000000000ULL;
+  const std::optional<std::uint64_t> available = memoryAvailableBytes();
+  if (!available || *available / 16 > claim) {
+    GTEST_SKIP() << "this machine has memory for five billion points";
+  }
+  std::memcpy(las.data() + 247, &claim, 8);  // LAS 1.4 64-bit point count
+  const std::uint32_t legacy = 0;            // above 2^32 - 1: the 32-bit count is 0
+  std::memcpy(las.data() + 107, &legacy, 4);
+  std::uint32_t pointOffset;
+  std::uint16_t recordLength;
+  std::memcpy(&pointOffset, las.data() + 96, 4);
+  std::memcpy(&recordLength, las.data() + 105, 2);
+  const std::string path = write("five_billion.las", las.substr(0, pointOffset));
+  std::filesystem::resize_file(path, pointOffset + claim * recordLength);
+  const std::string error = errorOf(path);
+  EXPECT_CONTAINS(error, "5000000000 points");
+  EXPECT_CONTAINS(error, "this process can take");
+  std::filesystem::remove(path);
 }
 
 TEST_F(BadInput, FailedWriteLeavesNoFile) {
