@@ -25,8 +25,8 @@ class FieldSource {
 /// A typed column stored as raw bytes, so readers and writers move it with memcpy and keep the
 /// file's type. Typed access checks the type and throws std::logic_error on a mismatch.
 ///
-/// A computed field holds no column, only its source: a 100M-point cloud's twenty feature fields
-/// cost the per-voxel records they come from, not 8 GB of columns. Writers read every field in
+/// A computed field holds no column, only its source: the feature fields of a big cloud cost the
+/// per-voxel records they come from, not a column each. Writers read every field in
 /// ranges (range()), which fills a computed one chunk by chunk; column access (bytes(), data(),
 /// resize) throws std::logic_error on it until materialize() makes it a column.
 class PointField {
