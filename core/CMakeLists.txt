@@ -158,6 +158,7 @@ lidarscope_core_part(pipeline
   SOURCES
     pipeline/ClassificationPipeline.cpp
     pipeline/FeaturePipeline.cpp
+    pipeline/TiledRun.cpp
   DEPENDS classify
 )
 lidarscope_core_part(analysis

@@ -113,6 +113,9 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     } else {
       core::FeatureRun run;
       run.setBufferPolicy(core::BufferPolicy::Release);
+      if (!arguments->group) {  // grouping walks the whole grid's moments
+        run.setTiling(core::kOneShotPointsPerTile);
+      }
       run.run(read.cloud, settings, task);
       featuresSeconds = run.timings().totalSeconds();
       if (!arguments->componentsCsv.empty() && !arguments->group) {

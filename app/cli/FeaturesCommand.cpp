@@ -46,9 +46,12 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     auto read = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);
     core::FeatureRun run;
-    // One run frees its scratch as it goes; warm reruns keep it (they measure the reuse).
-    run.setBufferPolicy(arguments->repeat > 1 ? core::BufferPolicy::Reuse
-                                              : core::BufferPolicy::Release);
+    // One run frees its scratch as it goes and holds a tile's grid at a time; warm reruns keep
+    // the whole grid and its buffers (they measure the reuse).
+    if (arguments->repeat == 1) {
+      run.setBufferPolicy(core::BufferPolicy::Release);
+      run.setTiling(core::kOneShotPointsPerTile);
+    }
     run.run(read.cloud, settings, task);
     const core::FeatureTimings cold = run.timings();
     std::vector<double> warmVoxelize;

@@ -68,6 +68,7 @@ std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
   if (inserted) {
     m_keys.push_back(key);
     m_moments.emplace_back();
+    m_keysSorted = false;  // numbered in order of arrival
   }
   return it->second;
 }
@@ -78,6 +79,7 @@ void VoxelGrid::releaseBuildScratch() noexcept {
 }
 
 void VoxelGrid::reset() {
+  m_keysSorted = true;
   m_keys.clear();
   m_moments.clear();
   m_pointVoxel.clear();
@@ -102,8 +104,9 @@ void VoxelGrid::ensureIndex() const {
   });
 }
 
-void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
+void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, Contents contents) {
   reset();
+  const bool withMoments = contents == Contents::Moments;
   const std::size_t count = cloud.size();
   if (count > UINT32_MAX) {
     throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
@@ -213,7 +216,9 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
     firstVoxel[c + 1] += firstVoxel[c];
   }
   resizeHuge(m_keys, firstVoxel[parts]);
-  resizeHuge(m_moments, firstVoxel[parts]);
+  if (withMoments) {
+    resizeHuge(m_moments, firstVoxel[parts]);
+  }
   const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
   parallelChunks(parts, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t c = first; c < last; ++c) {
@@ -235,7 +240,10 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
         const auto point = static_cast<std::uint32_t>(item & indexMask);
         const auto q = quantizeUnchecked(x[point], y[point], z[point]);
         if (s > partStart[c] && startsVoxel(s)) {
-          m_moments[voxel++] = sums;
+          if (withMoments) {
+            m_moments[voxel] = sums;
+          }
+          ++voxel;
           sums = FixedMoments{};
         }
         if (sums.n == 0) {
@@ -244,7 +252,7 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads) {
         sums.add(q);
         m_pointVoxel[point] = static_cast<std::uint32_t>(voxel);
       }
-      if (end > partStart[c]) {
+      if (end > partStart[c] && withMoments) {
         m_moments[voxel] = sums;
       }
     }

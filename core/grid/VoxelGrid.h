@@ -46,10 +46,22 @@ class VoxelGrid {
   std::size_t voxelCount() const noexcept { return m_keys.size(); }
   std::size_t pointCount() const noexcept { return m_pointVoxel.size(); }
 
+  /// What build() fills.
+  enum class Contents {
+    Moments,   ///< the whole grid
+    Numbering  ///< keys and point voxels only (hasMoments() false): the voxel numbering a tiled
+               ///< run gives its tiles' voxels, without holding 80 bytes of moments per voxel
+  };
   /// Clears the grid and inserts every point of cloud (batch voxelisation, sort-based), on
   /// `threads` workers (0: all cores) for everything but the radix sort; the same grid with any
   /// thread count.
-  void build(const PointCloud& cloud, TaskContext& task = TaskContext::none(), int threads = 0);
+  void build(const PointCloud& cloud, TaskContext& task = TaskContext::none(), int threads = 0,
+             Contents contents = Contents::Moments);
+  /// False after a Numbering build: fixedMoments() and count() must not be used.
+  bool hasMoments() const noexcept { return m_moments.size() == m_keys.size(); }
+  /// True when the voxels are numbered in (k, j, i) order (a sort-based build; a cloud too wide
+  /// to pack its keys is hashed in order of arrival instead).
+  bool keysSorted() const noexcept { return m_keysSorted; }
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
   /// index of the first voxel this call created. A point outside the grid's range (or NaN)
   /// throws ParameterError before any point of the batch is added.
@@ -145,6 +157,7 @@ class VoxelGrid {
   double m_quantaPerMetre;
   std::vector<VoxelKey> m_keys;
   std::vector<FixedMoments> m_moments;
+  bool m_keysSorted = true;
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
   using Index =

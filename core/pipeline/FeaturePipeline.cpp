@@ -7,6 +7,7 @@
 #include "core/common/Error.h"
 #include "core/common/Parallel.h"
 #include "core/features/FeatureFields.h"
+#include "core/pipeline/detail/TiledRun.h"
 
 namespace lidarscope::core {
 
@@ -47,6 +48,16 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
   if (m_grid.use_count() > 1 || m_grid->voxelSize() != settings.voxelSize) {
     m_grid = std::make_shared<VoxelGrid>(settings.voxelSize);
   }
+  if (m_pointsPerTile > 0 && cloud.size() > 2 * m_pointsPerTile) {
+    if (m_features.use_count() > 1) {  // computed fields read the old ones
+      m_features = std::make_shared<std::vector<EigenFeature>>();
+    }
+    std::vector<FixedMoments>().swap(m_support.sums);
+    detail::runInTiles(cloud, settings, m_pointsPerTile, *m_grid, *m_features, m_support.stats,
+                       m_timings, task);
+    m_settings = settings;
+    return;
+  }
   const auto start = std::chrono::steady_clock::now();
   m_grid->build(cloud, task, settings.threads);
   if (m_bufferPolicy == BufferPolicy::Release) {
@@ -60,6 +71,9 @@ void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& tas
   settings.validate();
   if (settings.voxelSize != m_grid->voxelSize()) {
     throw ParameterError("a new voxel size needs a full run");
+  }
+  if (!m_grid->hasMoments()) {
+    throw ParameterError("this run was computed in tiles: a new radius needs a full run");
   }
   SupportParameters parameters;
   parameters.radius = settings.supportRadius;

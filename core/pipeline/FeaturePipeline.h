@@ -28,6 +28,11 @@ enum class BufferPolicy {
            ///< as they are used (a one-shot command on a big cloud)
 };
 
+/// The tile size of one-shot commands (FeatureRun::setTiling): small enough that a tile's grid,
+/// sums and features stay a small part of a big cloud's memory and in the caches, large enough
+/// that the halo of a 0.8 m support adds a fraction of a tile.
+inline constexpr std::size_t kOneShotPointsPerTile = 250000;
+
 struct FeatureTimings {
   double voxelizeSeconds = 0.0;
   double supportSeconds = 0.0;
@@ -51,6 +56,13 @@ class FeatureRun {
   const AnalysisSettings& lastSettings() const { return m_settings; }
   /// Reuse unless told otherwise. With Release, support().sums is empty after a run.
   void setBufferPolicy(BufferPolicy policy) noexcept { m_bufferPolicy = policy; }
+  /// Runs on clouds of more than twice `pointsPerTile` points compute the grid a tile of about
+  /// that many points at a time (squares of voxel columns with a halo of the support's reach),
+  /// holding one tile's grid and sums at once: the same features for every voxel, the same voxel
+  /// numbering. grid() then holds keys and point voxels only (VoxelGrid::hasMoments() false),
+  /// support().sums stays empty and rerunSupport() refuses (it needs the moments). 0 (the
+  /// default): never.
+  void setTiling(std::size_t pointsPerTile) noexcept { m_pointsPerTile = pointsPerTile; }
 
   const VoxelGrid& grid() const { return *m_grid; }
   const SupportResult& support() const { return m_support; }
@@ -67,6 +79,7 @@ class FeatureRun {
  private:
   AnalysisSettings m_settings;
   BufferPolicy m_bufferPolicy = BufferPolicy::Reuse;
+  std::size_t m_pointsPerTile = 0;
   std::shared_ptr<VoxelGrid> m_grid = std::make_shared<VoxelGrid>(0.1);
   SupportResult m_support;
   /// Shared with the computed fields attachToPoints made (a run then starts a new vector).

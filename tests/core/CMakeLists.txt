@@ -26,6 +26,7 @@ add_executable(core_tests
   ndt/NdtTest.cpp
   pipeline/ClassificationPipelineTest.cpp
   pipeline/FeatureExportTest.cpp
+  pipeline/TiledRunTest.cpp
   playback/PlaybackTest.cpp
   scale/PredictedErrorRefinementTest.cpp
   scale/ScaleSelectionTest.cpp
