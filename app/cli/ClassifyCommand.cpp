@@ -24,6 +24,7 @@ struct ClassifyArguments {
   bool group = false;
   std::string componentsCsv;
   core::GroupingOptions grouping;
+  std::size_t pointsPerTile = core::kOneShotPointsPerTile;
 };
 
 // World-frame extents, so the table lines up with the exported cloud.
@@ -66,6 +67,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       ->add_option("output", arguments->output, "Output cloud with class, confidence and features")
       ->required();
   addClassifierFlags(*command, arguments->classifier);
+  addTilingFlag(*command, arguments->pointsPerTile);
   command->add_flag("--group", arguments->group,
                     "Also group voxels into components (per-point 'component')");
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
@@ -114,7 +116,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       core::FeatureRun run;
       run.setBufferPolicy(core::BufferPolicy::Release);
       if (!arguments->group) {  // grouping walks the whole grid's moments
-        run.setTiling(core::kOneShotPointsPerTile);
+        run.setTiling(arguments->pointsPerTile);
       }
       run.run(read.cloud, settings, task);
       featuresSeconds = run.timings().totalSeconds();

@@ -12,6 +12,7 @@
 #include "core/common/Error.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/io/LasClasses.h"
+#include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::app {
 
@@ -160,6 +161,14 @@ void addWriteFlags(CLI::App& command, OutputOptions& options) {
                      "the Oakland classes)");
   command.add_option("--crs", options.crs,
                      "LAS/LAZ output: coordinate reference system, EPSG:N or WKT (text or a file)");
+}
+
+void addTilingFlag(CLI::App& command, std::size_t& pointsPerTile) {
+  command.add_option("--tile-points", pointsPerTile,
+                     "Build the grid a tile of about N points at a time: the same results in a "
+                     "fraction of the memory (default " +
+                         std::to_string(core::kOneShotPointsPerTile) +
+                         "; 0: the whole grid at once)");
 }
 
 namespace {

@@ -81,6 +81,9 @@ struct OutputOptions {
 };
 /// Adds --fields --las-classes --crs to a command that writes a cloud.
 void addWriteFlags(CLI::App& command, OutputOptions& options);
+/// --tile-points N: a one-shot run builds the grid a tile of about N points at a time
+/// (core::FeatureRun::setTiling; the same results, a fraction of the memory); 0: whole.
+void addTilingFlag(CLI::App& command, std::size_t& pointsPerTile);
 /// Checks the output flags before any work (a bad --crs fails in a second, not after the run).
 void validateOutputOptions(const OutputOptions& options);
 /// Writes `cloud` to `path` as the flags say: the CRS set, classes (the "class" field, indices into

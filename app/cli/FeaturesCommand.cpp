@@ -19,6 +19,7 @@ struct FeaturesArguments {
   OutputOptions writing;
   AnalysisOptions analysis;
   int repeat = 1;
+  std::size_t pointsPerTile = core::kOneShotPointsPerTile;
 };
 }  // namespace
 
@@ -33,6 +34,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   addWriteFlags(*command, arguments->writing);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
+  addTilingFlag(*command, arguments->pointsPerTile);
   command
       ->add_option(
           "--repeat", arguments->repeat,
@@ -50,7 +52,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     // the whole grid and its buffers (they measure the reuse).
     if (arguments->repeat == 1) {
       run.setBufferPolicy(core::BufferPolicy::Release);
-      run.setTiling(core::kOneShotPointsPerTile);
+      run.setTiling(arguments->pointsPerTile);
     }
     run.run(read.cloud, settings, task);
     const core::FeatureTimings cold = run.timings();

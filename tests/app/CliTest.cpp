@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -788,6 +789,26 @@ TEST(Cli, ClassesGoIntoTheLasClassificationFieldByAMapping) {
   ASSERT_EQ(runCli("convert " + sample + " " + dir + "/d.laz --crs EPSG:32617").exitCode, 0);
   const CliRun info = runCli("info --json " + dir + "/d.laz");
   EXPECT_EQ(nlohmann::json::parse(info.out)["files"][0]["crs"], "EPSG:32617");
+}
+
+TEST(Cli, FeaturesAndClassesInTilesWriteTheWholeGridsFile) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  const lidarscope::core::PointCloud cloud = lidarscope::test::flatGround(60000, 12, 10, 0.02, 5);
+  lidarscope::core::io::writeCloud(dir + "/in.ply", cloud);
+  for (const char* command : {"features", "classify"}) {
+    const std::string tiled = dir + "/tiled_" + command + ".ply";
+    const std::string whole = dir + "/whole_" + command + ".ply";
+    ASSERT_EQ(runCli(std::string(command) + " " + dir + "/in.ply " + tiled + " --tile-points 4000")
+                  .exitCode,
+              0);
+    ASSERT_EQ(
+        runCli(std::string(command) + " " + dir + "/in.ply " + whole + " --tile-points 0").exitCode,
+        0);
+    const auto bytes = lidarscope::test::readFileBytes(tiled);
+    EXPECT_GT(bytes.size(), 60000U * 21 * 4);
+    EXPECT_EQ(bytes, lidarscope::test::readFileBytes(whole)) << command;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
