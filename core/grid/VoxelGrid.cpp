@@ -68,7 +68,6 @@ std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
   if (inserted) {
     m_keys.push_back(key);
     m_moments.emplace_back();
-    m_keysSorted = false;  // numbered in order of arrival
   }
   return it->second;
 }
@@ -79,7 +78,6 @@ void VoxelGrid::releaseBuildScratch() noexcept {
 }
 
 void VoxelGrid::reset() {
-  m_keysSorted = true;
   m_keys.clear();
   m_moments.clear();
   m_pointVoxel.clear();

@@ -59,9 +59,6 @@ class VoxelGrid {
              Contents contents = Contents::Moments);
   /// False after a Numbering build: fixedMoments() and count() must not be used.
   bool hasMoments() const noexcept { return m_moments.size() == m_keys.size(); }
-  /// True when the voxels are numbered in (k, j, i) order (a sort-based build; a cloud too wide
-  /// to pack its keys is hashed in order of arrival instead).
-  bool keysSorted() const noexcept { return m_keysSorted; }
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
   /// index of the first voxel this call created. A point outside the grid's range (or NaN)
   /// throws ParameterError before any point of the batch is added.
@@ -157,7 +154,6 @@ class VoxelGrid {
   double m_quantaPerMetre;
   std::vector<VoxelKey> m_keys;
   std::vector<FixedMoments> m_moments;
-  bool m_keysSorted = true;
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
   using Index =

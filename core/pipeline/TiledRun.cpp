@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <tuple>
 
 #include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -36,7 +35,6 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   const auto started = std::chrono::steady_clock::now();
   numbering.build(cloud, task, settings.threads, VoxelGrid::Contents::Numbering);
   numbering.releaseBuildScratch();  // the tiles build grids of their own
-  const double numberingSeconds = secondsSince(started);
   const int h = supportHalfWidth(settings.supportRadius, settings.voxelSize);
   const std::vector<VoxelKey>& keys = numbering.keys();
   const std::vector<std::uint32_t>& pointVoxel = numbering.pointVoxel();
@@ -64,7 +62,9 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
            static_cast<std::size_t>(floorDiv(key.j, edge) - tileLowB) * tilesA;
   };
 
-  // The points tile by tile (a counting sort of their tiles).
+  // The points tile by tile (a counting sort of their tiles), each with the borders of its tile
+  // it lies within h columns of: a neighbouring tile takes exactly those, with no key to look up.
+  enum Border : std::uint8_t { kLowI = 1, kHighI = 2, kLowJ = 4, kHighJ = 8 };
   std::vector<std::uint32_t> tileStart(tilesA * tilesB + 1, 0);
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     ++tileStart[tileOf(keys[pointVoxel[p]]) + 1];
@@ -73,24 +73,19 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
     tileStart[t + 1] += tileStart[t];
   }
   std::vector<std::uint32_t> tilePoints(cloud.size());
+  std::vector<std::uint8_t> borders(cloud.size());
   {
     std::vector<std::uint32_t> next(tileStart.begin(), tileStart.end() - 1);
     for (std::size_t p = 0; p < cloud.size(); ++p) {
-      tilePoints[next[tileOf(keys[pointVoxel[p]])]++] = static_cast<std::uint32_t>(p);
+      const VoxelKey& key = keys[pointVoxel[p]];
+      const std::uint32_t slot = next[tileOf(key)]++;
+      tilePoints[slot] = static_cast<std::uint32_t>(p);
+      const std::int64_t i = key.i - floorDiv(key.i, edge) * edge;  // within the tile
+      const std::int64_t j = key.j - floorDiv(key.j, edge) * edge;
+      borders[slot] = static_cast<std::uint8_t>((i < h ? kLowI : 0) | (i >= edge - h ? kHighI : 0) |
+                                                (j < h ? kLowJ : 0) | (j >= edge - h ? kHighJ : 0));
     }
   }
-
-  // A tile's voxel in the whole cloud's numbering.
-  const auto globalIndex = [&](const VoxelKey& key) -> std::uint32_t {
-    if (numbering.keysSorted()) {  // (k, j, i) order: a binary search
-      const auto it =
-          std::lower_bound(keys.begin(), keys.end(), key, [](const VoxelKey& a, const VoxelKey& b) {
-            return std::tie(a.k, a.j, a.i) < std::tie(b.k, b.j, b.i);
-          });
-      return static_cast<std::uint32_t>(it - keys.begin());
-    }
-    return *numbering.find(key);
-  };
 
   features.assign(keys.size(), EigenFeature{});
   stats = SupportStats{};
@@ -100,6 +95,8 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   FeatureRun tile;  // its buffers are reused from tile to tile
   PointCloud points;
   points.setOrigin(cloud.origin());
+  std::vector<std::uint32_t> gathered;  // the tile's points (its own first), by cloud index
+  std::vector<std::uint8_t> stored;     // per tile voxel: its features stored
   const float* x = cloud.x().data();
   const float* y = cloud.y().data();
   const float* z = cloud.z().data();
@@ -113,55 +110,60 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
         continue;
       }
       task.checkCancelled();
-      // The tile's own columns [i0, i1) x [j0, j1) and its reach, h columns more on each side
-      // (within the neighbouring tiles, since T >= h).
-      const std::int64_t i0 = (tileLowA + static_cast<std::int64_t>(a)) * edge;
-      const std::int64_t j0 = (tileLowB + static_cast<std::int64_t>(b)) * edge;
-      const std::int64_t i1 = i0 + edge;
-      const std::int64_t j1 = j0 + edge;
-      std::size_t count = 0;
-      for (int pass = 0; pass < 2; ++pass) {  // count, then copy
-        if (pass == 1) {
-          points.resize(count);
-          count = 0;
-        }
-        for (std::size_t nb = b == 0 ? 0 : b - 1; nb <= std::min(b + 1, tilesB - 1); ++nb) {
-          for (std::size_t na = a == 0 ? 0 : a - 1; na <= std::min(a + 1, tilesA - 1); ++na) {
-            const std::size_t n = na + nb * tilesA;
-            for (std::uint32_t s = tileStart[n]; s < tileStart[n + 1]; ++s) {
-              const std::uint32_t p = tilePoints[s];
-              const VoxelKey& key = keys[pointVoxel[p]];
-              if (key.i < i0 - h || key.i >= i1 + h || key.j < j0 - h || key.j >= j1 + h) {
-                continue;
-              }
-              if (pass == 1) {
-                points.x()[count] = x[p];
-                points.y()[count] = y[p];
-                points.z()[count] = z[p];
-              }
-              ++count;
+      // The tile's own points, then those of its neighbours within h columns of it (T >= h:
+      // only the eight neighbours reach; a neighbour's point counts when it lies near each border
+      // that faces this tile).
+      gathered.assign(tilePoints.begin() + tileStart[t], tilePoints.begin() + tileStart[t + 1]);
+      const std::size_t own = gathered.size();
+      for (std::size_t nb = b == 0 ? 0 : b - 1; nb <= std::min(b + 1, tilesB - 1); ++nb) {
+        for (std::size_t na = a == 0 ? 0 : a - 1; na <= std::min(a + 1, tilesA - 1); ++na) {
+          if (na == a && nb == b) {
+            continue;
+          }
+          const std::uint8_t facing = static_cast<std::uint8_t>((na < a   ? kHighI
+                                                                 : na > a ? kLowI
+                                                                          : 0) |
+                                                                (nb < b   ? kHighJ
+                                                                 : nb > b ? kLowJ
+                                                                          : 0));
+          const std::size_t n = na + nb * tilesA;
+          for (std::uint32_t s = tileStart[n]; s < tileStart[n + 1]; ++s) {
+            if ((borders[s] & facing) == facing) {
+              gathered.push_back(tilePoints[s]);
             }
           }
         }
       }
+      points.resize(gathered.size());
+      for (std::size_t q = 0; q < gathered.size(); ++q) {
+        points.x()[q] = x[gathered[q]];
+        points.y()[q] = y[gathered[q]];
+        points.z()[q] = z[gathered[q]];
+      }
       tile.run(points, settings, task);
-      const VoxelGrid& grid = tile.grid();
-      for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
-        const VoxelKey& key = grid.key(v);
-        if (key.i >= i0 && key.i < i1 && key.j >= j0 && key.j < j1) {
-          features[globalIndex(key)] = tile.features()[v];
+      // The tile's own voxels are those of its own points: each stored once, at the index its
+      // point's voxel has in the whole cloud.
+      const std::vector<std::uint32_t>& tileVoxel = tile.grid().pointVoxel();
+      stored.assign(tile.grid().voxelCount(), 0);
+      for (std::size_t q = 0; q < own; ++q) {
+        const std::uint32_t v = tileVoxel[q];
+        if (stored[v] == 0) {
+          stored[v] = 1;
+          features[pointVoxel[gathered[q]]] = tile.features()[v];
         }
       }
       stats.reads += tile.support().stats.reads;
       stats.reused += tile.support().stats.reused;
       stats.seconds += tile.support().stats.seconds;
-      timings.voxelizeSeconds += tile.timings().voxelizeSeconds;
       timings.supportSeconds += tile.timings().supportSeconds;
       timings.featuresSeconds += tile.timings().featuresSeconds;
       task.reportProgress(static_cast<double>(tilesDone) / static_cast<double>(tiles), "tiles");
     }
   }
-  timings.voxelizeSeconds += numberingSeconds;
+  // The rest of the wall time (numbering, sorting the points into tiles, each tile's grid and the
+  // gathers) is the voxelisation's.
+  timings.voxelizeSeconds =
+      std::max(0.0, secondsSince(started) - timings.supportSeconds - timings.featuresSeconds);
 }
 
 }  // namespace lidarscope::core::detail
