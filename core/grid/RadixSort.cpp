@@ -15,8 +15,12 @@ int bitsFor(std::uint64_t values) noexcept {
   return bits;
 }
 
-void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
-                     int lowBit, int keyBits) {
+namespace {
+
+/// LSD radix sort of items by bits [lowBit, lowBit + keyBits) of keyOf(item), stable.
+template <typename Item, typename KeyOf>
+void radixSort(std::vector<Item>& items, std::vector<Item>& scratch, int lowBit, int keyBits,
+               KeyOf keyOf) {
   constexpr int kDigitBits = 11;
   constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
   const int passes = (keyBits + kDigitBits - 1) / kDigitBits;
@@ -29,14 +33,15 @@ void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_
   for (auto& histogram : histograms) {
     histogram.fill(0);
   }
-  for (const std::uint64_t item : items) {
+  for (const Item& item : items) {
+    const std::uint64_t key = keyOf(item);
     for (int p = 0; p < passes; ++p) {
       ++histograms[static_cast<std::size_t>(p)]
-                  [(item >> (lowBit + p * kDigitBits)) & (kBuckets - 1)];
+                  [(key >> (lowBit + p * kDigitBits)) & (kBuckets - 1)];
     }
   }
-  std::uint64_t* source = items.data();
-  std::uint64_t* target = scratch.data();
+  Item* source = items.data();
+  Item* target = scratch.data();
   const std::size_t count = items.size();
   for (int p = 0; p < passes; ++p) {
     auto& histogram = histograms[static_cast<std::size_t>(p)];
@@ -52,14 +57,24 @@ void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_
     }
     const int shift = lowBit + p * kDigitBits;
     for (std::size_t i = 0; i < count; ++i) {
-      const std::uint64_t item = source[i];
-      target[histogram[(item >> shift) & (kBuckets - 1)]++] = item;
+      target[histogram[(keyOf(source[i]) >> shift) & (kBuckets - 1)]++] = source[i];
     }
     std::swap(source, target);
   }
   if (source != items.data()) {
     items.swap(scratch);
   }
+}
+
+}  // namespace
+
+void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
+                     int lowBit, int keyBits) {
+  radixSort(items, scratch, lowBit, keyBits, [](std::uint64_t item) { return item; });
+}
+
+void radixSortByKey(std::vector<KeyedIndex>& items, std::vector<KeyedIndex>& scratch, int keyBits) {
+  radixSort(items, scratch, 0, keyBits, [](const KeyedIndex& item) { return item.key; });
 }
 
 }  // namespace lidarscope::core

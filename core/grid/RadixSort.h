@@ -14,4 +14,12 @@ int bitsFor(std::uint64_t values) noexcept;
 void radixSortByBits(std::vector<std::uint64_t>& items, std::vector<std::uint64_t>& scratch,
                      int lowBit, int keyBits);
 
+/// A key with the index it sorts: for keys too wide to share 64 bits with the index.
+struct KeyedIndex {
+  std::uint64_t key;
+  std::uint32_t index;
+};
+/// Sorts items stably by the low keyBits bits of their keys.
+void radixSortByKey(std::vector<KeyedIndex>& items, std::vector<KeyedIndex>& scratch, int keyBits);
+
 }  // namespace lidarscope::core

@@ -75,6 +75,8 @@ std::uint32_t VoxelGrid::voxelFor(const VoxelKey& key) {
 void VoxelGrid::releaseBuildScratch() noexcept {
   std::vector<std::uint64_t>().swap(m_sortItems);
   std::vector<std::uint64_t>().swap(m_sortScratch);
+  std::vector<KeyedIndex>().swap(m_wideSortItems);
+  std::vector<KeyedIndex>().swap(m_wideSortScratch);
 }
 
 void VoxelGrid::reset() {
@@ -102,96 +104,21 @@ void VoxelGrid::ensureIndex() const {
   });
 }
 
-void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, Contents contents) {
-  reset();
-  const bool withMoments = contents == Contents::Moments;
-  const std::size_t count = cloud.size();
-  if (count > UINT32_MAX) {
-    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
-  }
-  if (count == 0) {
-    return;
-  }
-  task.reportProgress(0.0, "voxelize");
-  const float* x = cloud.x().data();
-  const float* y = cloud.y().data();
-  const float* z = cloud.z().data();
-  constexpr std::size_t kGrain = std::size_t{1} << 16;
-  // Pass 1: float bounds; keys are monotonic in the coordinates, so the corner keys bound all
-  // (and quantize() validates the range and NaN there once).
-  struct PointBounds {
-    float lo[3];
-    float hi[3];
-    bool finite;
-  };
-  std::vector<PointBounds> chunkBounds((count + kGrain - 1) / kGrain);
-  parallelChunks(count, kGrain, threads, [&](std::size_t begin, std::size_t end) {
-    PointBounds b{{x[begin], y[begin], z[begin]}, {x[begin], y[begin], z[begin]}, true};
-    for (std::size_t p = begin; p < end; ++p) {
-      b.finite = b.finite && std::isfinite(x[p] + y[p] + z[p]);
-      b.lo[0] = std::min(b.lo[0], x[p]);
-      b.lo[1] = std::min(b.lo[1], y[p]);
-      b.lo[2] = std::min(b.lo[2], z[p]);
-      b.hi[0] = std::max(b.hi[0], x[p]);
-      b.hi[1] = std::max(b.hi[1], y[p]);
-      b.hi[2] = std::max(b.hi[2], z[p]);
-    }
-    chunkBounds[begin / kGrain] = b;
-  });
-  PointBounds all = chunkBounds[0];
-  for (const PointBounds& b : chunkBounds) {
-    all.finite = all.finite && b.finite;
-    for (int a = 0; a < 3; ++a) {
-      all.lo[a] = std::min(all.lo[a], b.lo[a]);
-      all.hi[a] = std::max(all.hi[a], b.hi[a]);
-    }
-  }
-  if (!all.finite) {
-    for (std::size_t p = 0; p < count; ++p) {
-      keyOf({x[p], y[p], z[p]});  // throws naming the offending coordinate
-    }
-  }
-  const VoxelKey low = keyOf({all.lo[0], all.lo[1], all.lo[2]});
-  const VoxelKey high = keyOf({all.hi[0], all.hi[1], all.hi[2]});
-  const int bitsI = bitsFor(static_cast<std::uint64_t>(high.i - low.i) + 1);
-  const int bitsJ = bitsFor(static_cast<std::uint64_t>(high.j - low.j) + 1);
-  const int bitsK = bitsFor(static_cast<std::uint64_t>(high.k - low.k) + 1);
-  const int keyBits = bitsI + bitsJ + bitsK;
-  const int indexBits = std::max(1, bitsFor(count));
-  task.checkCancelled();
-  if (keyBits + indexBits > 64) {
-    // Bounding boxes too large to pack (city-wide clouds at fine voxels): hash as we go.
-    insertPoints(x, y, z, count, task);
-    return;
-  }
-  // Pass 2: (linear key << indexBits | point) items, radix-sorted so each voxel's points are
-  // adjacent and voxels come in (k, j, i) order.
-  resizeHuge(m_sortItems, count);
-  const std::array<std::int64_t, 3> base = {std::int64_t{low.i}, std::int64_t{low.j},
-                                            std::int64_t{low.k}};
-  parallelChunks(count, kGrain, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t p = begin; p < end; ++p) {
-      const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
-      const std::uint64_t linear =
-          (static_cast<std::uint64_t>(key.k - base[2]) << (bitsI + bitsJ)) |
-          (static_cast<std::uint64_t>(key.j - base[1]) << bitsI) |
-          static_cast<std::uint64_t>(key.i - base[0]);
-      m_sortItems[p] = (linear << indexBits) | p;
-    }
-  });
-  task.reportProgress(0.3, "voxelize");
-  radixSortByBits(m_sortItems, m_sortScratch, indexBits, keyBits);
-  task.checkCancelled();
-  task.reportProgress(0.6, "voxelize");
+namespace {
+/// Points per parallel chunk of build().
+constexpr std::size_t kBuildGrain = std::size_t{1} << 16;
+}  // namespace
+
+template <typename KeyAt, typename PointAt>
+void VoxelGrid::assignSortedPoints(const float* x, const float* y, const float* z,
+                                   std::size_t count, int threads, bool withMoments,
+                                   TaskContext& task, KeyAt keyAt, PointAt pointAt) {
   // Pass 3: one voxel per run of equal keys; moments from the quantised coordinates. The sorted
   // items are cut into parts that start where a voxel starts, so each part writes whole voxels:
   // count a part's voxels, then fill them from its first voxel index on.
   resizeHuge(m_pointVoxel, count);
-  const std::uint64_t* items = m_sortItems.data();
-  const auto startsVoxel = [&](std::size_t s) {
-    return s == 0 || (items[s] >> indexBits) != (items[s - 1] >> indexBits);
-  };
-  const std::size_t parts = std::clamp<std::size_t>(count / kGrain, 1, 16);
+  const auto startsVoxel = [&](std::size_t s) { return s == 0 || keyAt(s) != keyAt(s - 1); };
+  const std::size_t parts = std::clamp<std::size_t>(count / kBuildGrain, 1, 16);
   std::vector<std::size_t> partStart(parts + 1, count);
   for (std::size_t c = 0; c < parts; ++c) {
     std::size_t s = count * c / parts;
@@ -217,7 +144,6 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, C
   if (withMoments) {
     resizeHuge(m_moments, firstVoxel[parts]);
   }
-  const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
   parallelChunks(parts, 1, threads, [&](std::size_t first, std::size_t last) {
     for (std::size_t c = first; c < last; ++c) {
       task.checkCancelled();
@@ -226,16 +152,15 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, C
       FixedMoments sums;  // the current voxel's, written once when its run ends
       constexpr std::size_t kPrefetchAhead = 16;
       for (std::size_t s = partStart[c]; s < end; ++s) {
-        const std::uint64_t item = items[s];
         if (s + kPrefetchAhead < end) {
           // Sorted order visits the points at random: fetch coordinates ahead of use.
-          const auto ahead = static_cast<std::uint32_t>(items[s + kPrefetchAhead] & indexMask);
+          const std::uint32_t ahead = pointAt(s + kPrefetchAhead);
           __builtin_prefetch(x + ahead);
           __builtin_prefetch(y + ahead);
           __builtin_prefetch(z + ahead);
           __builtin_prefetch(m_pointVoxel.data() + ahead, 1);
         }
-        const auto point = static_cast<std::uint32_t>(item & indexMask);
+        const std::uint32_t point = pointAt(s);
         const auto q = quantizeUnchecked(x[point], y[point], z[point]);
         if (s > partStart[c] && startsVoxel(s)) {
           if (withMoments) {
@@ -255,6 +180,117 @@ void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, C
       }
     }
   });
+}
+
+void VoxelGrid::build(const PointCloud& cloud, TaskContext& task, int threads, Contents contents) {
+  reset();
+  const bool withMoments = contents == Contents::Moments;
+  const std::size_t count = cloud.size();
+  if (count > UINT32_MAX) {
+    throw ParameterError("the voxel grid indexes at most 2^32 - 1 points");
+  }
+  if (count == 0) {
+    return;
+  }
+  task.reportProgress(0.0, "voxelize");
+  const float* x = cloud.x().data();
+  const float* y = cloud.y().data();
+  const float* z = cloud.z().data();
+  // Pass 1: float bounds; keys are monotonic in the coordinates, so the corner keys bound all
+  // (and quantize() validates the range and NaN there once).
+  struct PointBounds {
+    float lo[3];
+    float hi[3];
+    bool finite;
+  };
+  std::vector<PointBounds> chunkBounds((count + kBuildGrain - 1) / kBuildGrain);
+  parallelChunks(count, kBuildGrain, threads, [&](std::size_t begin, std::size_t end) {
+    PointBounds b{{x[begin], y[begin], z[begin]}, {x[begin], y[begin], z[begin]}, true};
+    for (std::size_t p = begin; p < end; ++p) {
+      b.finite = b.finite && std::isfinite(x[p] + y[p] + z[p]);
+      b.lo[0] = std::min(b.lo[0], x[p]);
+      b.lo[1] = std::min(b.lo[1], y[p]);
+      b.lo[2] = std::min(b.lo[2], z[p]);
+      b.hi[0] = std::max(b.hi[0], x[p]);
+      b.hi[1] = std::max(b.hi[1], y[p]);
+      b.hi[2] = std::max(b.hi[2], z[p]);
+    }
+    chunkBounds[begin / kBuildGrain] = b;
+  });
+  PointBounds all = chunkBounds[0];
+  for (const PointBounds& b : chunkBounds) {
+    all.finite = all.finite && b.finite;
+    for (int a = 0; a < 3; ++a) {
+      all.lo[a] = std::min(all.lo[a], b.lo[a]);
+      all.hi[a] = std::max(all.hi[a], b.hi[a]);
+    }
+  }
+  if (!all.finite) {
+    for (std::size_t p = 0; p < count; ++p) {
+      keyOf({x[p], y[p], z[p]});  // throws naming the offending coordinate
+    }
+  }
+  const VoxelKey low = keyOf({all.lo[0], all.lo[1], all.lo[2]});
+  const VoxelKey high = keyOf({all.hi[0], all.hi[1], all.hi[2]});
+  const int bitsI = bitsFor(static_cast<std::uint64_t>(high.i - low.i) + 1);
+  const int bitsJ = bitsFor(static_cast<std::uint64_t>(high.j - low.j) + 1);
+  const int bitsK = bitsFor(static_cast<std::uint64_t>(high.k - low.k) + 1);
+  const int keyBits = bitsI + bitsJ + bitsK;
+  const int indexBits = std::max(1, bitsFor(count));
+  task.checkCancelled();
+  if (keyBits > 64) {
+    // Bounding boxes too large to pack even the key (continents at fine voxels): hash as we go.
+    insertPoints(x, y, z, count, task);
+    return;
+  }
+  const std::array<std::int64_t, 3> base = {std::int64_t{low.i}, std::int64_t{low.j},
+                                            std::int64_t{low.k}};
+  const auto linearKey = [&](std::size_t p) {
+    const VoxelKey key = keyOfQuanta(quantizeUnchecked(x[p], y[p], z[p]));
+    return (static_cast<std::uint64_t>(key.k - base[2]) << (bitsI + bitsJ)) |
+           (static_cast<std::uint64_t>(key.j - base[1]) << bitsI) |
+           static_cast<std::uint64_t>(key.i - base[0]);
+  };
+  // Pass 2: the points radix-sorted by linear key, so each voxel's points are adjacent and voxels
+  // come in (k, j, i) order: (linear key << indexBits | point) items when both fit in 64 bits,
+  // else (key, point) pairs (a city-wide cloud of a hundred million points: 40 + 27 bits).
+  const bool packed = keyBits + indexBits <= 64;
+  if (packed) {
+    resizeHuge(m_sortItems, count);
+    parallelChunks(count, kBuildGrain, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        m_sortItems[p] = (linearKey(p) << indexBits) | p;
+      }
+    });
+    task.reportProgress(0.3, "voxelize");
+    radixSortByBits(m_sortItems, m_sortScratch, indexBits, keyBits);
+  } else {
+    resizeHuge(m_wideSortItems, count);
+    parallelChunks(count, kBuildGrain, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        m_wideSortItems[p] = {linearKey(p), static_cast<std::uint32_t>(p)};
+      }
+    });
+    task.reportProgress(0.3, "voxelize");
+    radixSortByKey(m_wideSortItems, m_wideSortScratch, keyBits);
+  }
+  task.checkCancelled();
+  task.reportProgress(0.6, "voxelize");
+  const std::uint64_t indexMask = (std::uint64_t{1} << indexBits) - 1;
+  if (packed) {
+    const std::uint64_t* items = m_sortItems.data();
+    assignSortedPoints(
+        x, y, z, count, threads, withMoments, task,
+        [items, indexBits](std::size_t s) { return items[s] >> indexBits; },
+        [items, indexMask](std::size_t s) {
+          return static_cast<std::uint32_t>(items[s] & indexMask);
+        });
+  } else {
+    const KeyedIndex* items = m_wideSortItems.data();
+    assignSortedPoints(
+        x, y, z, count, threads, withMoments, task, [items](std::size_t s) { return items[s].key; },
+        [items](std::size_t s) { return items[s].index; });
+  }
   task.reportProgress(1.0, "voxelize");
 }
 

@@ -21,6 +21,7 @@
 #include "core/common/TaskContext.h"
 #include "core/grid/FixedMoments.h"
 #include "core/grid/Moments.h"
+#include "core/grid/RadixSort.h"
 #include "core/grid/VoxelKey.h"
 
 namespace lidarscope::core {
@@ -168,9 +169,18 @@ class VoxelGrid {
     std::atomic<bool> ready{false};
   };
   mutable std::unique_ptr<IndexState> m_indexState = std::make_unique<IndexState>();
-  // Reused by build() so repeated builds do not touch fresh pages.
+  /// build()'s last pass over the points sorted by voxel: keyAt(s) and pointAt(s) are the
+  /// linear key and the point of sorted item s.
+  template <typename KeyAt, typename PointAt>
+  void assignSortedPoints(const float* x, const float* y, const float* z, std::size_t count,
+                          int threads, bool withMoments, TaskContext& task, KeyAt keyAt,
+                          PointAt pointAt);
+  // Reused by build() so repeated builds do not touch fresh pages: packed items, or (key, point)
+  // pairs when the key and the point index do not share 64 bits.
   std::vector<std::uint64_t> m_sortItems;
   std::vector<std::uint64_t> m_sortScratch;
+  std::vector<KeyedIndex> m_wideSortItems;
+  std::vector<KeyedIndex> m_wideSortScratch;
 };
 
 }  // namespace lidarscope::core

@@ -170,6 +170,35 @@ TEST(VoxelGrid, HugeBoundingBoxFallsBackToHashing) {
   EXPECT_EQ(grid.key(grid.pointVoxel()[0]), grid.keyOf(cloud.localPoint(0)));
 }
 
+TEST(VoxelGrid, AKeyTooWideToShareWithThePointIndexSortsByPairs) {
+  // 2 km along every axis at 1 cm voxels: 18 bits of key per axis and 12 of point index, more than
+  // 64 together; the build sorts (key, point) pairs and gives the same voxels in (k, j, i) order.
+  PointCloud cloud = test::uniformBall(3000, 0.5, 21);
+  for (std::size_t i = 0; i < cloud.size(); i += 2) {
+    cloud.x()[i] += 2000.0F;
+    cloud.y()[i] += 2000.0F;
+    cloud.z()[i] += 2000.0F;
+  }
+  VoxelGrid sorted(0.01);
+  sorted.build(cloud);
+  VoxelGrid hashed(0.01);
+  hashed.insertPoints(cloud.x().data(), cloud.y().data(), cloud.z().data(), cloud.size());
+  ASSERT_EQ(sorted.voxelCount(), hashed.voxelCount());
+  for (std::size_t v = 0; v < sorted.voxelCount(); ++v) {
+    const VoxelKey& key = sorted.key(v);
+    if (v > 0) {
+      const VoxelKey& before = sorted.key(v - 1);
+      ASSERT_LT(std::tie(before.k, before.j, before.i), std::tie(key.k, key.j, key.i));
+    }
+    const auto same = hashed.find(key);
+    ASSERT_TRUE(same.has_value());
+    EXPECT_EQ(sorted.fixedMoments(v), hashed.fixedMoments(*same));
+  }
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    ASSERT_EQ(sorted.key(sorted.pointVoxel()[p]), sorted.keyOf(cloud.localPoint(p)));
+  }
+}
+
 // A stream reserves address space for millions of voxels; reserving must not map it (that would
 // clear hundreds of MB up front: it once did, and a 30,000-point playback took 0.5 s to start).
 TEST(VoxelGrid, ReservingLeavesThePagesUnmapped) {
