@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "core/common/Error.h"
+#include "core/common/Parallel.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::core::detail {
@@ -65,9 +66,25 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   // The points tile by tile (a counting sort of their tiles), each with the borders of its tile
   // it lies within h columns of: a neighbouring tile takes exactly those, with no key to look up.
   enum Border : std::uint8_t { kLowI = 1, kHighI = 2, kLowJ = 4, kHighJ = 8 };
+  // Each point's tile and borders in one parallel pass (its voxel's key is a random read), then
+  // a serial counting sort over those.
+  std::vector<std::uint32_t> tileOfPoint(cloud.size());
+  std::vector<std::uint8_t> bordersOfPoint(cloud.size());
+  parallelChunks(cloud.size(), std::size_t{1} << 16, settings.threads,
+                 [&](std::size_t begin, std::size_t end) {
+                   for (std::size_t p = begin; p < end; ++p) {
+                     const VoxelKey& key = keys[pointVoxel[p]];
+                     tileOfPoint[p] = static_cast<std::uint32_t>(tileOf(key));
+                     const std::int64_t i = key.i - floorDiv(key.i, edge) * edge;  // in its tile
+                     const std::int64_t j = key.j - floorDiv(key.j, edge) * edge;
+                     bordersOfPoint[p] = static_cast<std::uint8_t>(
+                         (i < h ? kLowI : 0) | (i >= edge - h ? kHighI : 0) | (j < h ? kLowJ : 0) |
+                         (j >= edge - h ? kHighJ : 0));
+                   }
+                 });
   std::vector<std::uint32_t> tileStart(tilesA * tilesB + 1, 0);
-  for (std::size_t p = 0; p < cloud.size(); ++p) {
-    ++tileStart[tileOf(keys[pointVoxel[p]]) + 1];
+  for (const std::uint32_t t : tileOfPoint) {
+    ++tileStart[t + 1];
   }
   for (std::size_t t = 0; t < tilesA * tilesB; ++t) {
     tileStart[t + 1] += tileStart[t];
@@ -77,15 +94,13 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   {
     std::vector<std::uint32_t> next(tileStart.begin(), tileStart.end() - 1);
     for (std::size_t p = 0; p < cloud.size(); ++p) {
-      const VoxelKey& key = keys[pointVoxel[p]];
-      const std::uint32_t slot = next[tileOf(key)]++;
+      const std::uint32_t slot = next[tileOfPoint[p]]++;
       tilePoints[slot] = static_cast<std::uint32_t>(p);
-      const std::int64_t i = key.i - floorDiv(key.i, edge) * edge;  // within the tile
-      const std::int64_t j = key.j - floorDiv(key.j, edge) * edge;
-      borders[slot] = static_cast<std::uint8_t>((i < h ? kLowI : 0) | (i >= edge - h ? kHighI : 0) |
-                                                (j < h ? kLowJ : 0) | (j >= edge - h ? kHighJ : 0));
+      borders[slot] = bordersOfPoint[p];
     }
   }
+  std::vector<std::uint32_t>().swap(tileOfPoint);
+  std::vector<std::uint8_t>().swap(bordersOfPoint);
 
   features.assign(keys.size(), EigenFeature{});
   stats = SupportStats{};
