@@ -57,6 +57,7 @@ lidarscope_core_part(io
   SOURCES
     io/AtomicFile.cpp
     io/CloudFormat.cpp
+    io/CloudExport.cpp
     io/CloudIo.cpp
     io/CoordinateSystem.cpp
     io/LasClasses.cpp

@@ -26,8 +26,8 @@
 
 #include "core/common/ParsePoint.h"
 #include "core/common/Resources.h"
+#include "core/io/CloudExport.h"
 #include "core/io/CloudIo.h"
-#include "core/io/LasClasses.h"
 #include "ui/CloudView.h"
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
@@ -59,31 +59,25 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
     return;
   }
   try {
-    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
-                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    const bool mapClasses = las && choices.classesToLasClassification && m_analysis.has_value() &&
-                            !m_analysis->classes.names.empty();
-    const bool allFields =
-        static_cast<std::size_t>(choices.fields.size()) == shown->fields().size();
-    const core::PointCloud* cloud = shown;
-    core::PointCloud edited;
-    if (mapClasses || !allFields) {
-      edited = *shown;
-      if (mapClasses) {
-        core::io::classesToClassification(edited, m_analysis->classes.names,
-                                          core::io::LasClassMap::defaults());
-      }
-      std::vector<std::string> keep;
+    core::io::ExportOptions options;
+    if (static_cast<std::size_t>(choices.fields.size()) != shown->fields().size()) {
       for (const QString& name : choices.fields) {
-        keep.push_back(name.toStdString());
+        options.fields.push_back(name.toStdString());
       }
-      if (mapClasses) {
-        keep.push_back("classification");  // the field the classes were just mapped into
-      }
-      edited.keepOnlyFields(keep);
-      cloud = &edited;
     }
-    core::io::writeCloud(path.toStdString(), *cloud);
+    if (choices.classesToLasClassification && m_analysis.has_value()) {
+      options.classNames = m_analysis->classes.names;
+    }
+    const std::string file = path.toStdString();
+    core::PointCloud edited;
+    const core::PointCloud* cloud = shown;
+    if (core::io::exportChangesCloud(file, *shown, options)) {
+      edited = *shown;  // the shown cloud keeps its fields
+      core::io::exportCloud(file, edited, options);
+      cloud = &edited;
+    } else {
+      core::io::writeCloud(file, *shown);
+    }
     m_status->setText(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
   } catch (const std::exception& error) {
     showError(tr("Export"), QString::fromUtf8(error.what()));

@@ -10,6 +10,7 @@
 
 #include "app/cli/Commands.h"
 #include "core/common/Error.h"
+#include "core/io/CloudExport.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/io/LasClasses.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -179,10 +180,6 @@ std::string crsSpec(const std::string& crs) {
   }
   return crs;
 }
-bool writesLas(const std::string& path) {
-  const auto format = core::io::formatFromPath(path);
-  return format == core::io::CloudFormat::Las || format == core::io::CloudFormat::Laz;
-}
 }  // namespace
 
 void validateOutputOptions(const OutputOptions& options) {
@@ -198,36 +195,21 @@ void validateOutputOptions(const OutputOptions& options) {
 void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
                       const OutputOptions& options, const std::vector<std::string>& classNames,
                       core::TaskContext& task) {
+  core::io::ExportOptions exportOptions;
+  std::stringstream list(options.fields);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    exportOptions.fields.push_back(name);
+  }
+  exportOptions.classNames = classNames;
+  if (!options.lasClasses.empty()) {
+    exportOptions.classMap = core::io::LasClassMap::parse(options.lasClasses);
+  }
   if (!options.crs.empty()) {
-    core::io::setCrs(cloud, crsSpec(options.crs));
+    exportOptions.crs = crsSpec(options.crs);
   }
-  const bool mapClasses =
-      writesLas(path) && !classNames.empty() && cloud.findField("class") != nullptr;
-  if (mapClasses) {
-    const auto map = options.lasClasses.empty() ? core::io::LasClassMap::defaults()
-                                                : core::io::LasClassMap::parse(options.lasClasses);
-    core::io::classesToClassification(cloud, classNames, map);
-  }
-  if (!options.fields.empty()) {
-    // The classification field the classes were just mapped into stays, listed or not.
-    std::vector<std::string> keep;
-    if (mapClasses) {
-      keep.push_back("classification");
-    }
-    std::stringstream list(options.fields);
-    std::string name;
-    while (std::getline(list, name, ',')) {
-      if (name != "x" && name != "y" && name != "z" && !name.empty()) {
-        keep.push_back(name);
-      }
-    }
-    try {
-      cloud.keepOnlyFields(keep);
-    } catch (const std::invalid_argument& error) {
-      throw core::ParameterError(std::string("--fields: ") + error.what());
-    }
-  }
-  core::io::writeCloud(path, cloud, task);
+  exportOptions.fieldsChosenBy = "--fields";
+  core::io::exportCloud(path, cloud, exportOptions, task);
 }
 
 core::CancelToken& cancelToken() {
