@@ -162,17 +162,20 @@ void VoxelGrid::assignSortedPoints(const float* x, const float* y, const float* 
         }
         const std::uint32_t point = pointAt(s);
         const auto q = quantizeUnchecked(x[point], y[point], z[point]);
-        if (s > partStart[c] && startsVoxel(s)) {
+        const bool starts = s == partStart[c] || startsVoxel(s);
+        if (starts && s > partStart[c]) {
           if (withMoments) {
             m_moments[voxel] = sums;
           }
           ++voxel;
           sums = FixedMoments{};
         }
-        if (sums.n == 0) {
+        if (starts) {
           m_keys[voxel] = keyOfQuanta(q);
         }
-        sums.add(q);
+        if (withMoments) {
+          sums.add(q);
+        }
         m_pointVoxel[point] = static_cast<std::uint32_t>(voxel);
       }
       if (end > partStart[c] && withMoments) {

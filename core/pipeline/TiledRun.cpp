@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "core/common/Error.h"
 #include "core/common/Parallel.h"
@@ -117,6 +118,12 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   const float* z = cloud.z().data();
   std::size_t tilesDone = 0;
   const std::size_t tiles = tilesA * tilesB;
+  // A tile's own stages report as a part of the run's "tiles" stage; cancelling is checked
+  // between tiles (one tile is a few tens of milliseconds).
+  TaskContext tileTask([&](double fraction, const std::string&) {
+    task.reportProgress(
+        (static_cast<double>(tilesDone - 1) + fraction) / static_cast<double>(tiles), "tiles");
+  });
   for (std::size_t b = 0; b < tilesB; ++b) {
     for (std::size_t a = 0; a < tilesA; ++a) {
       const std::size_t t = a + b * tilesA;
@@ -155,7 +162,7 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
         points.y()[q] = y[gathered[q]];
         points.z()[q] = z[gathered[q]];
       }
-      tile.run(points, settings, task);
+      tile.run(points, settings, tileTask);
       // The tile's own voxels are those of its own points: each stored once, at the index its
       // point's voxel has in the whole cloud.
       const std::vector<std::uint32_t>& tileVoxel = tile.grid().pointVoxel();
