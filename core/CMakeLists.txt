@@ -88,7 +88,9 @@ lidarscope_core_part(io
 )
 lidarscope_core_part(index
   SOURCES
+    index/DetailSelection.cpp
     index/NearestBlocks.cpp
+    index/PointHierarchy.cpp
     index/PointIndex.cpp
   DEPENDS grid
   PUBLIC_LIBS nanoflann::nanoflann

@@ -9,8 +9,10 @@ add_library(lidarscope_ui STATIC
   Descriptions.cpp
   EllipsoidControls.cpp
   ExportDialog.cpp
+  HierarchyBuilder.cpp
   MainWindow.cpp
   MainWindowAnalysis.cpp
+  MainWindowDetail.cpp
   MainWindowDocks.cpp
   MainWindowExport.cpp
   MainWindowSession.cpp

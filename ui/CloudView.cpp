@@ -1,5 +1,6 @@
 #include "ui/CloudView.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPointPicker.h>
@@ -16,11 +17,40 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   setRenderWindow(window);
   renderWindow()->AddRenderer(m_scene.renderer());
   setMinimumSize(320, 240);
+  // After the last frame of an interaction (a drag, a wheel step), refine for where it stopped.
+  constexpr int kRestMilliseconds = 200;
+  m_restTimer.setSingleShot(true);
+  m_restTimer.setInterval(kRestMilliseconds);
+  connect(&m_restTimer, &QTimer::timeout, this, [this]() {
+    if (updateDetail()) {
+      renderWindow()->Render();
+    }
+  });
+  vtkNew<vtkCallbackCommand> frameDrawn;
+  frameDrawn->SetClientData(&m_restTimer);
+  frameDrawn->SetCallback(
+      [](vtkObject*, unsigned long, void* timer, void*) { static_cast<QTimer*>(timer)->start(); });
+  renderWindow()->AddObserver(vtkCommand::EndEvent, frameDrawn);
 }
 
-CloudView::~CloudView() = default;
+CloudView::~CloudView() { renderWindow()->RemoveAllObservers(); }
 
-void CloudView::refresh() { renderWindow()->Render(); }
+bool CloudView::updateDetail() {
+  const qreal ratio = devicePixelRatioF();
+  const bool changed =
+      m_scene.updateDetail(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
+  if (changed) {
+    emit detailChanged();
+  }
+  return changed;
+}
+
+void CloudView::refresh() {
+  if (!updateDetail()) {
+    emit detailChanged();  // the scene itself may have changed what is drawn (a new cloud)
+  }
+  renderWindow()->Render();
+}
 
 void CloudView::saveScreenshot(const std::string& path, int width, int height) {
   // The renderer belongs to one window at a time: lend it to the offscreen one, then take it back.

@@ -1,9 +1,12 @@
 #pragma once
 // The 3-D view: a QVTKOpenGLNativeWidget showing a CloudScene, with point picking (click) and
-// screenshots at any resolution rendered by the same scene.
+// screenshots at any resolution rendered by the same scene. Above the point budget the scene's
+// level of detail follows the camera: once it has rested (no frame for a moment) the view
+// selects the points it needs and draws again.
 
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <QTimer>
 #include <optional>
 
 #include "ui/render/CloudScene.h"
@@ -17,7 +20,7 @@ class CloudView : public QVTKOpenGLNativeWidget {
   ~CloudView() override;
 
   CloudScene& scene() { return m_scene; }
-  /// Re-renders after scene changes.
+  /// Re-renders after scene changes (with the level of detail for the current camera).
   void refresh();
   /// The scene at width x height, offscreen (independent of the window's size). Throws on bad size.
   void saveScreenshot(const std::string& path, int width, int height);
@@ -25,14 +28,20 @@ class CloudView : public QVTKOpenGLNativeWidget {
  signals:
   /// A click picked this point (index into the cloud shown), or nothing.
   void pointPicked(std::optional<std::size_t> index);
+  /// The drawn points changed (scene().drawnPointCount(), detailComplete()).
+  void detailChanged();
 
  protected:
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
 
  private:
+  /// Selects the points for the current camera; true when the drawing changed.
+  bool updateDetail();
+
   CloudScene m_scene;
   QPoint m_pressPosition;
+  QTimer m_restTimer;  // restarted by every frame; fires once the camera has rested
 };
 
 }  // namespace lidarscope::ui

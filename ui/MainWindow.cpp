@@ -39,6 +39,7 @@
 #include "ui/CloudView.h"
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
+#include "ui/HierarchyBuilder.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
 #include "ui/PlaybackPanel.h"
@@ -54,6 +55,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_view = new CloudView(this);
   setCentralWidget(m_view);
   m_tasks = new TaskRunner(this);
+  m_hierarchyBuilder = new HierarchyBuilder(this);
   buildDocks();
   buildMenus();
 
@@ -67,6 +69,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_cancel->setEnabled(false);
   m_status = new QLabel(tr("Open a cloud: File > Open, drag and drop, or a sample on the left"));
   statusBar()->addWidget(m_status, 1);
+  m_detailStatus = new QLabel;
+  statusBar()->addPermanentWidget(m_detailStatus);
   statusBar()->addPermanentWidget(m_progress);
   statusBar()->addPermanentWidget(m_cancel);
   connect(m_cancel, &QPushButton::clicked, m_tasks, &TaskRunner::cancel);
@@ -127,7 +131,11 @@ bool MainWindow::openFile(const QString& path) {
           m_scaledCloud.reset();
           m_scaleProbe.reset();
           m_analysis.reset();
-          m_view->scene().setCloud(*m_loaded->cloud);
+          m_hierarchy.reset();
+          m_hierarchyBuilder->cancel();
+          m_indexing = nullptr;
+          showCloud(*m_loaded->cloud);
+          indexForView();
           m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
           m_inspector->setText(tr("Click a point to inspect it"));
           m_view->scene().setBox(std::nullopt);
@@ -277,12 +285,12 @@ void MainWindow::recolor(const QString& preferred) {
         return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
       };
     }
-    const PointColors colors = colorPoints(*cloud, by, std::nullopt, names);
+    PointColors colors = colorPoints(*cloud, by, std::nullopt, names);
     m_legendEntries.clear();
     for (const auto& category : colors.legend.categories) {
       m_legendEntries.push_back(category.first);
     }
-    m_view->scene().setColors(colors);
+    m_view->scene().setColors(std::move(colors));
     if (m_ellipsoidBase && m_ellipsoidControls->request().colour == EllipsoidValue::PointColours) {
       restyleEllipsoids();  // they follow the points' colouring
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/classify/LabelMap.h"
+#include "core/index/PointHierarchy.h"
 #include "core/playback/StreamingClassifier.h"
 #include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
@@ -22,6 +23,7 @@ class QDoubleSpinBox;
 class QFileSystemModel;
 class QLabel;
 class QListWidget;
+class QMenu;
 class QProgressBar;
 class QPushButton;
 class QTreeView;
@@ -30,6 +32,7 @@ namespace lidarscope::ui {
 
 class CloudView;
 class EllipsoidControls;
+class HierarchyBuilder;
 class PlaybackController;
 class PlaybackPanel;
 class PlotsPanel;
@@ -89,6 +92,10 @@ class MainWindow : public QMainWindow {
   void exportCloud(const QString& path, const ExportChoices& choices);
   void saveScreenshot(const QString& path, int width, int height);
   void setColorBy(const QString& field);
+  /// At most this many points drawn (0: every point); remembered. Above it the view draws by
+  /// level of detail once the cloud's hierarchy is built.
+  void setPointBudget(std::size_t points);
+  std::size_t pointBudget() const;
 
   // For tests and scripting.
   TaskRunner& tasks() { return *m_tasks; }
@@ -102,6 +109,10 @@ class MainWindow : public QMainWindow {
   QString infoText() const;
   QString inspectorText() const;
   QString statusText() const;
+  /// The status bar's drawn-points summary ("1,000,000 of 20,000,000 points drawn ...").
+  QString detailText() const;
+  /// The view's hierarchy of the shown cloud is built (or the cloud needs none).
+  bool viewIndexed() const;
   QString colorBy() const;
   /// The legend entries of the current colouring (tests).
   std::vector<std::string> legendEntries() const;
@@ -137,6 +148,13 @@ class MainWindow : public QMainWindow {
   void showPlaybackFrame();
   /// Support sphere, normal and convergence trace of a picked point after scale selection.
   void inspectScale(std::size_t point);
+  /// Shows `cloud` in the view with the loaded cloud's hierarchy (every shown cloud shares the
+  /// loaded one's positions).
+  void showCloud(const core::PointCloud& cloud);
+  /// Starts the hierarchy of the loaded cloud when it is above the point budget.
+  void indexForView();
+  void showDetailStatus();
+  void buildPointBudgetMenu(QMenu* view);
 
   CloudView* m_view;
   ParametersPanel* m_parameters;
@@ -148,6 +166,10 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QPushButton* m_cancel;
   QLabel* m_status;
+  QLabel* m_detailStatus;
+  HierarchyBuilder* m_hierarchyBuilder;
+  std::shared_ptr<const core::PointHierarchy> m_hierarchy;  ///< of the loaded cloud's positions
+  const core::PointCloud* m_indexing = nullptr;  ///< the loaded cloud the builder indexes
   QListWidget* m_samples;
   QTreeView* m_files;
   QFileSystemModel* m_fileModel = nullptr;

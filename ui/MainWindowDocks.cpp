@@ -241,6 +241,8 @@ void MainWindow::buildMenus() {
   for (QDockWidget* dock : findChildren<QDockWidget*>()) {
     docks->addAction(dock->toggleViewAction());
   }
+  docks->addSeparator();
+  buildPointBudgetMenu(docks);
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(
       tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));

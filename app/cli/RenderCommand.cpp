@@ -10,6 +10,7 @@
 #include "app/cli/Commands.h"
 #include "core/classify/Grouping.h"
 #include "core/common/Error.h"
+#include "core/index/PointHierarchy.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
 #include "ui/render/OffscreenRender.h"
@@ -33,6 +34,8 @@ struct RenderArguments {
   core::NdtOptions ndt;
   double sigma = 1.0;
   int frames = 0;  ///< > 0: also time this many orbit frames (interaction cost)
+  std::size_t pointBudget = ui::CloudScene::kDefaultPointBudget;
+  std::string detail = "hierarchy";  ///< above the budget: "hierarchy" (by view) or "every-nth"
   ClassifierChoice classifier;
   CommonOptions common;
   AnalysisOptions analysis;
@@ -77,6 +80,13 @@ CommandRunner addRenderCommand(CLI::App& cli) {
           "--frames", arguments->frames,
           "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
       ->check(CLI::Range(1, 10000));
+  command->add_option("--point-budget", arguments->pointBudget,
+                      "Level of detail: at most this many points drawn (default 1000000; 0: all)");
+  command
+      ->add_option("--detail", arguments->detail,
+                   "Above the budget: hierarchy (the points the view needs, default) or every-nth "
+                   "(an even subsample whatever the view)")
+      ->check(CLI::IsMember({"hierarchy", "every-nth"}));
   command->add_option("--cell", arguments->ndt.cellSize, "NDT cell size in metres (default 1)");
   command
       ->add_option("--sigma", arguments->sigma,
@@ -121,8 +131,25 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       core::attachComponentsToPoints(run.grid(), grouping, cloud);
     }
     ui::CloudScene scene;
+    scene.setPointBudget(arguments->pointBudget);
     scene.setCloud(cloud);
     scene.setColors(ui::colorPoints(cloud, by));
+    // Above the budget the window draws every n-th point first, then by view once the hierarchy
+    // is built: with --frames, time both, as the window shows them.
+    const bool byView = arguments->detail == "hierarchy" && arguments->pointBudget != 0 &&
+                        cloud.size() > arguments->pointBudget;
+    double firstFrameSeconds = 0.0;
+    if (arguments->frames > 0) {
+      scene.setCamera(presetFrom(arguments->camera));
+      ui::renderOffscreen(scene, arguments->width, arguments->height);
+      firstFrameSeconds = secondsSince(start);
+    }
+    double hierarchySeconds = 0.0;
+    if (byView) {
+      const auto built = std::chrono::steady_clock::now();
+      scene.setHierarchy(std::make_shared<const core::PointHierarchy>(cloud, task));
+      hierarchySeconds = secondsSince(built);
+    }
     scene.setPointSize(arguments->pointSize);
     scene.setEyeDomeLighting(arguments->eyeDome);
     std::vector<ui::Ellipsoid> glyphs;
@@ -150,10 +177,14 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     const std::size_t ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
-    const double frameSeconds =
+    const double refinedSeconds = secondsSince(start);
+    const std::size_t drawn = scene.drawnPointCount();
+    const bool complete = scene.detailComplete();
+    const ui::DetailMode mode = scene.detailMode();
+    const ui::OrbitTiming orbit =
         arguments->frames > 0
-            ? ui::orbitFrameSeconds(scene, arguments->width, arguments->height, arguments->frames)
-            : 0.0;
+            ? ui::orbitTiming(scene, arguments->width, arguments->height, arguments->frames)
+            : ui::OrbitTiming{};
     ui::writePng(image, arguments->output);
     if (arguments->common.json) {
       const nlohmann::json summary = {
@@ -165,8 +196,16 @@ CommandRunner addRenderCommand(CLI::App& cli) {
           {"height", image.height},
           {"ellipsoids", ellipsoids},
           {"drawn_ellipsoids", scene.drawnEllipsoidCount()},
-          {"drawn_points", (cloud.size() + scene.drawnStride() - 1) / scene.drawnStride()},
-          {"frame_ms", 1000.0 * frameSeconds},
+          {"point_budget", arguments->pointBudget},
+          {"detail", ui::detailModeName(mode)},
+          {"drawn_points", drawn},
+          {"every_point_in_view_drawn", complete},
+          {"hierarchy_s", hierarchySeconds},
+          {"hierarchy_bytes", scene.hierarchy() ? scene.hierarchy()->memoryBytes() : 0},
+          {"first_frame_s", firstFrameSeconds},
+          {"refined_frame_s", refinedSeconds},
+          {"frame_ms", 1000.0 * orbit.frameSeconds},
+          {"refine_ms", 1000.0 * orbit.refineSeconds},
           {"total_s", secondsSince(start)}};
       std::printf("%s\n", summary.dump(2).c_str());
     } else {

@@ -22,6 +22,7 @@ add_executable(core_tests
   grid/RowIndexTest.cpp
   grid/VoxelGridTest.cpp
   index/NearestBlocksTest.cpp
+  index/PointHierarchyTest.cpp
   index/PointIndexTest.cpp
   ndt/NdtTest.cpp
   pipeline/ClassificationPipelineTest.cpp

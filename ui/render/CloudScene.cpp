@@ -9,6 +9,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkLineSource.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -23,9 +24,24 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
+#include "core/index/DetailSelection.h"
+
 namespace lidarscope::ui {
+
+const char* detailModeName(DetailMode mode) {
+  switch (mode) {
+    case DetailMode::All:
+      return "all";
+    case DetailMode::EveryNth:
+      return "every-nth";
+    case DetailMode::Hierarchy:
+      return "hierarchy";
+  }
+  return "all";
+}
 
 CloudScene::CloudScene() {
   m_renderer->SetBackground(0.11, 0.12, 0.14);
@@ -92,43 +108,21 @@ CloudScene::~CloudScene() = default;
 
 vtkRenderer* CloudScene::renderer() const { return m_renderer; }
 
-void CloudScene::setCloud(const core::PointCloud& cloud) {
+void CloudScene::setCloud(const core::PointCloud& cloud,
+                          std::shared_ptr<const core::PointHierarchy> hierarchy) {
+  m_cloud = &cloud;
   m_points = cloud.size();
-  m_stride =
-      m_maxDrawn == 0 ? 1 : std::max<std::size_t>(1, (cloud.size() + m_maxDrawn - 1) / m_maxDrawn);
-  const auto count = static_cast<vtkIdType>((cloud.size() + m_stride - 1) / m_stride);
-  vtkNew<vtkFloatArray> xyz;
-  xyz->SetNumberOfComponents(3);
-  xyz->SetNumberOfTuples(count);
-  float* out = xyz->GetPointer(0);
-  for (std::size_t d = 0, p = 0; p < cloud.size(); ++d, p += m_stride) {
-    out[3 * d] = cloud.x()[p];
-    out[3 * d + 1] = cloud.y()[p];
-    out[3 * d + 2] = cloud.z()[p];
-  }
-  vtkNew<vtkPoints> points;
-  points->SetData(xyz);
-  // One vertex cell per point, built directly as offsets + connectivity (fast for 10^7 points).
-  m_offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-  m_connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
-  m_offsets->SetNumberOfValues(count + 1);
-  m_connectivity->SetNumberOfValues(count);
-  for (vtkIdType i = 0; i < count; ++i) {
-    m_offsets->SetValue(i, i);
-    m_connectivity->SetValue(i, i);
-  }
-  m_offsets->SetValue(count, count);
+  m_visible = m_points;
+  m_rgb.clear();
+  m_hierarchy = nullptr;
+  setHierarchy(std::move(hierarchy));
+  // Within the budget every point; above it every n-th until a view selects through the
+  // hierarchy.
+  const bool withinBudget = m_budget == 0 || m_points <= m_budget;
+  m_mode = withinBudget ? DetailMode::All : DetailMode::EveryNth;
+  m_stride = withinBudget ? 1 : (m_points + m_budget - 1) / m_budget;
   m_polyData->Initialize();
-  m_polyData->SetPoints(points);
-  m_visible = 0;
-  setVisiblePoints(cloud.size());
-  m_colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  m_colors->SetNumberOfComponents(3);
-  m_colors->SetName("colors");
-  m_colors->SetNumberOfTuples(count);
-  m_colors->FillValue(200);
-  m_polyData->GetPointData()->SetScalars(m_colors);
-  m_polyData->Modified();
+  drawSelection();
   // Frame the bulk of the points, not a few far strays (a lidar's long-range returns).
   const float* axes[3] = {cloud.x().data(), cloud.y().data(), cloud.z().data()};
   const std::size_t sampleStride = std::max<std::size_t>(1, cloud.size() / 100000);
@@ -150,6 +144,171 @@ void CloudScene::setCloud(const core::PointCloud& cloud) {
     m_focus[2 * a + 1] = at(0.99);
   }
   setCamera(CameraPreset::Iso);
+}
+
+void CloudScene::setHierarchy(std::shared_ptr<const core::PointHierarchy> hierarchy) {
+  if (hierarchy && hierarchy->pointCount() == m_points) {
+    m_hierarchy = std::move(hierarchy);
+    m_detailView.fill(std::numeric_limits<double>::quiet_NaN());  // the next view selects
+  }
+}
+
+void CloudScene::setPointBudget(std::size_t points) {
+  m_budget = points;
+  m_detailView.fill(std::numeric_limits<double>::quiet_NaN());
+}
+
+bool CloudScene::updateDetail(int width, int height) {
+  if (m_cloud == nullptr || width <= 0 || height <= 0) {
+    return false;
+  }
+  const bool withinBudget = m_budget == 0 || m_points <= m_budget;
+  if (withinBudget || !m_hierarchy) {  // the budget changed: all points, or every n-th
+    const DetailMode mode = withinBudget ? DetailMode::All : DetailMode::EveryNth;
+    const std::size_t stride = withinBudget ? 1 : (m_points + m_budget - 1) / m_budget;
+    if (mode == m_mode && stride == m_stride) {
+      return false;
+    }
+    m_mode = mode;
+    m_stride = stride;
+    drawSelection();
+    return true;
+  }
+  // The selection depends on the camera, the viewport, the points arrived and the budget only:
+  // the clipping range VTK resets every frame is left out.
+  vtkCamera* camera = m_renderer->GetActiveCamera();
+  std::array<double, 16> key{};
+  camera->GetPosition(key.data());
+  camera->GetFocalPoint(key.data() + 3);
+  camera->GetViewUp(key.data() + 6);
+  key[9] = camera->GetViewAngle();
+  key[10] = camera->GetParallelScale();
+  key[11] = camera->GetParallelProjection();
+  key[12] = width;
+  key[13] = height;
+  key[14] = static_cast<double>(m_visible);
+  key[15] = static_cast<double>(m_budget);
+  if (m_mode == DetailMode::Hierarchy && key == m_detailView) {
+    return false;
+  }
+  // Clip against the whole cloud's depth range, not the drawn points' (VTK's own range).
+  const core::HierarchyNode& root = m_hierarchy->nodes().front();
+  double bounds[6];
+  for (int a = 0; a < 3; ++a) {
+    bounds[2 * a] = root.low[a];
+    bounds[2 * a + 1] = root.low[a] + root.size;
+  }
+  double clipping[2];
+  camera->GetClippingRange(clipping);
+  m_renderer->ResetCameraClippingRange(bounds);
+  vtkMatrix4x4* matrix = camera->GetCompositeProjectionTransformMatrix(
+      static_cast<double>(width) / static_cast<double>(height), -1.0, 1.0);
+  core::ViewFrustum view;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      view.worldToClip(r, c) = matrix->GetElement(r, c);
+    }
+  }
+  camera->SetClippingRange(clipping);
+  view.width = width;
+  view.height = height;
+  const core::DetailSelection selection = core::selectDetail(*m_hierarchy, view, m_budget);
+  m_drawn.clear();
+  m_drawn.reserve(selection.points);
+  const std::vector<std::uint32_t>& order = m_hierarchy->order();
+  for (const core::LeafDraw& leaf : selection.leaves) {
+    const std::uint32_t begin = m_hierarchy->nodes()[leaf.node].begin;
+    for (std::uint32_t i = begin; i < begin + leaf.points; ++i) {
+      if (order[i] < m_visible) {
+        m_drawn.push_back(order[i]);
+      }
+    }
+  }
+  m_mode = DetailMode::Hierarchy;
+  m_complete = selection.complete();
+  drawSelection();
+  m_detailView = key;
+  return true;
+}
+
+std::size_t CloudScene::cloudIndex(std::size_t drawn) const {
+  if (m_mode == DetailMode::Hierarchy) {
+    return drawn < m_drawn.size() ? m_drawn[drawn] : m_points;
+  }
+  return drawn * m_stride;
+}
+
+void CloudScene::drawSelection() {
+  const bool selected = m_mode == DetailMode::Hierarchy;
+  const std::size_t count = selected ? m_drawn.size() : (m_points + m_stride - 1) / m_stride;
+  m_drawnCount = count;
+  if (!selected) {
+    m_complete = m_stride == 1;
+  }
+  vtkNew<vtkFloatArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  float* out = xyz->GetPointer(0);
+  const core::PointCloud& cloud = *m_cloud;
+  for (std::size_t d = 0; d < count; ++d) {
+    const std::size_t p = selected ? m_drawn[d] : d * m_stride;
+    out[3 * d] = cloud.x()[p];
+    out[3 * d + 1] = cloud.y()[p];
+    out[3 * d + 2] = cloud.z()[p];
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  // One vertex cell per point, built directly as offsets + connectivity (fast for 10^7 points).
+  m_offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  m_connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  m_offsets->SetNumberOfValues(static_cast<vtkIdType>(count + 1));
+  m_connectivity->SetNumberOfValues(static_cast<vtkIdType>(count));
+  vtkIdType* offsets = m_offsets->GetPointer(0);
+  vtkIdType* connectivity = m_connectivity->GetPointer(0);
+  for (std::size_t i = 0; i < count; ++i) {
+    offsets[i] = static_cast<vtkIdType>(i);
+    connectivity[i] = static_cast<vtkIdType>(i);
+  }
+  offsets[count] = static_cast<vtkIdType>(count);
+  m_polyData->SetPoints(points);
+  showVertices(selected ? count : (m_visible + m_stride - 1) / m_stride);
+  m_colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  m_colors->SetNumberOfComponents(3);
+  m_colors->SetName("colors");
+  m_colors->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  m_polyData->GetPointData()->SetScalars(m_colors);
+  uploadColors();
+}
+
+void CloudScene::uploadColors() {
+  if (!m_colors) {
+    return;
+  }
+  std::uint8_t* drawn = m_colors->GetPointer(0);
+  const auto count = static_cast<std::size_t>(m_colors->GetNumberOfTuples());
+  if (m_rgb.size() != 3 * m_points) {
+    std::fill_n(drawn, 3 * count, std::uint8_t{200});
+  } else {
+    const bool selected = m_mode == DetailMode::Hierarchy;
+    for (std::size_t d = 0; d < count; ++d) {
+      const std::size_t p = selected ? m_drawn[d] : d * m_stride;
+      std::copy_n(m_rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
+    }
+  }
+  m_colors->Modified();
+  m_polyData->Modified();
+}
+
+void CloudScene::showVertices(std::size_t drawn) {
+  // Views of the first `drawn` vertices (save = 1: the full arrays keep ownership).
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetArray(m_offsets->GetPointer(0), static_cast<vtkIdType>(drawn) + 1, 1);
+  connectivity->SetArray(m_connectivity->GetPointer(0), static_cast<vtkIdType>(drawn), 1);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  m_polyData->SetVerts(verts);
+  m_polyData->Modified();
 }
 
 namespace {
@@ -180,15 +339,12 @@ void showLegend(vtkScalarBarActor* bar, const ColorLegend& legend) {
 }
 }  // namespace
 
-void CloudScene::setColors(const PointColors& colors) {
+void CloudScene::setColors(PointColors colors) {
   if (colors.rgb.size() != 3 * m_points) {
     return;  // colours of another cloud (a late result): ignore rather than read past the end
   }
-  std::uint8_t* drawn = m_colors->GetPointer(0);
-  for (std::size_t d = 0, p = 0; p < m_points; ++d, p += m_stride) {
-    std::copy_n(colors.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
-  }
-  m_colors->Modified();
+  m_rgb = std::move(colors.rgb);
+  uploadColors();
   showLegend(m_legend, colors.legend);
 }
 
@@ -262,18 +418,10 @@ void CloudScene::setVisiblePoints(std::size_t points) {
   if (!m_offsets) {
     return;
   }
-  points = std::min(points, m_points);
-  m_visible = points;
-  const auto drawn = static_cast<vtkIdType>((points + m_stride - 1) / m_stride);
-  // Views of the first `drawn` vertices (save = 1: the full arrays keep ownership).
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
-  offsets->SetArray(m_offsets->GetPointer(0), drawn + 1, 1);
-  connectivity->SetArray(m_connectivity->GetPointer(0), drawn, 1);
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(offsets, connectivity);
-  m_polyData->SetVerts(verts);
-  m_polyData->Modified();
+  m_visible = std::min(points, m_points);
+  if (m_mode != DetailMode::Hierarchy) {
+    showVertices((m_visible + m_stride - 1) / m_stride);
+  }  // else the next updateDetail selects among the arrived points
 }
 
 void CloudScene::setSupportSphere(const std::optional<SupportSphere>& sphere) {

@@ -3,14 +3,22 @@
 // lighting, camera presets and the inspector's support box. The interactive view and the offscreen
 // renderer share one CloudScene, so a screenshot and a test image are what the window shows.
 // GUI thread only (VTK objects).
+//
+// Level of detail: a cloud within the point budget is drawn whole. A bigger one is drawn every
+// n-th point until its PointHierarchy arrives (built off the GUI thread), then by view: each
+// updateDetail selects, for the camera, the points to draw (core::selectDetail) and uploads only
+// those, so the GPU (or Mesa) holds at most the budget whatever the cloud's size.
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <memory>
 #include <optional>
 
 #include "core/cloud/PointCloud.h"
+#include "core/index/PointHierarchy.h"
 #include "ui/render/EllipsoidGlyphs.h"
 #include "ui/render/PointColoring.h"
 
@@ -28,6 +36,12 @@ namespace lidarscope::ui {
 
 enum class CameraPreset { Reset, Top, Side, Iso };
 
+/// How the drawn points are chosen: all of them, every n-th (a big cloud before its hierarchy),
+/// or by the view through the hierarchy.
+enum class DetailMode { All, EveryNth, Hierarchy };
+/// "all", "every-nth", "hierarchy".
+const char* detailModeName(DetailMode mode);
+
 /// A picked point's support sphere and normal (local frame), as the scale selection chose them.
 struct SupportSphere {
   Eigen::Vector3d centre;
@@ -44,10 +58,29 @@ class CloudScene {
 
   vtkRenderer* renderer() const;
 
-  /// Replaces the points (local frame floats, no copy of the fields) and resets the camera.
-  void setCloud(const core::PointCloud& cloud);
-  /// New colours for the current points (same count) and the legend that explains them.
-  void setColors(const PointColors& colors);
+  /// Replaces the points (local frame floats, no copy of the fields) and resets the camera. The
+  /// scene reads the positions again whenever the level of detail changes: the cloud must stay
+  /// alive, unchanged, until the next setCloud. A hierarchy of another cloud is dropped.
+  void setCloud(const core::PointCloud& cloud,
+                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr);
+  /// The current cloud's hierarchy (ignored when it indexes another number of points); the next
+  /// updateDetail draws by view.
+  void setHierarchy(std::shared_ptr<const core::PointHierarchy> hierarchy);
+  const std::shared_ptr<const core::PointHierarchy>& hierarchy() const { return m_hierarchy; }
+  /// Selects the points to draw for the current camera and a width x height viewport, through
+  /// the hierarchy; true when what is drawn changed (render again). Cheap when nothing moved.
+  bool updateDetail(int width, int height);
+  /// At most this many points are drawn; 0 draws all. Takes effect at the next setCloud or
+  /// updateDetail.
+  void setPointBudget(std::size_t points);
+  std::size_t pointBudget() const { return m_budget; }
+  DetailMode detailMode() const { return m_mode; }
+  std::size_t drawnPointCount() const { return m_drawnCount; }
+  /// Every point in view is drawn (always so without a budget or within it).
+  bool detailComplete() const { return m_complete; }
+  /// New colours for the current points (same count) and the legend that explains them. Kept
+  /// (3 bytes a point), so that the points a new view draws get theirs.
+  void setColors(PointColors colors);
   void setPointSize(float pixels);
   void setLegendVisible(bool visible);
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
@@ -65,19 +98,19 @@ class CloudScene {
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
   /// Draws only the first `points` points of the cloud (playback: the points that have arrived);
-  /// the cloud's size draws all. No copy: the vertex list is shortened.
+  /// the cloud's size draws all. No copy when every point or every n-th is drawn: the vertex list
+  /// is shortened; through the hierarchy the view's selection leaves the later points out.
   void setVisiblePoints(std::size_t points);
   std::size_t visiblePoints() const { return m_visible; }
   /// The picked point's support sphere (wireframe) and normal; nullopt hides them.
   void setSupportSphere(const std::optional<SupportSphere>& sphere);
   bool supportSphereVisible() const;
   std::size_t pointCount() const { return m_points; }
-  /// Level of detail: at most this many points are drawn (every stride-th); default 500,000, so
-  /// that software OpenGL redraws stay interactive. 0 draws all.
-  void setMaxDrawnPoints(std::size_t maxPoints) { m_maxDrawn = maxPoints; }
-  std::size_t drawnStride() const { return m_stride; }
-  /// The cloud index of a drawn point (what a picker returns).
-  std::size_t cloudIndex(std::size_t drawn) const { return drawn * m_stride; }
+  /// The default budget: software OpenGL (Mesa on two cores) orbits a million points at about
+  /// ten frames a second; a GPU takes ten times more.
+  static constexpr std::size_t kDefaultPointBudget = 1000000;
+  /// The cloud index of a drawn point (what a picker returns): the real point, whatever is drawn.
+  std::size_t cloudIndex(std::size_t drawn) const;
 
  private:
   vtkNew<vtkRenderer> m_renderer;
@@ -91,14 +124,26 @@ class CloudScene {
   vtkNew<vtkActor> m_sphereActor;
   vtkNew<vtkLineSource> m_normalSource;
   vtkNew<vtkActor> m_normalActor;
+  void drawSelection();
+  void uploadColors();
+  void showVertices(std::size_t drawn);
+
   vtkSmartPointer<vtkUnsignedCharArray> m_colors;
   vtkSmartPointer<vtkIdTypeArray> m_offsets;  // of every drawn point; prefixes share them
   vtkSmartPointer<vtkIdTypeArray> m_connectivity;
   std::size_t m_visible = 0;
   EllipsoidLayer m_ellipsoids;
+  const core::PointCloud* m_cloud = nullptr;
   std::size_t m_points = 0;
-  std::size_t m_maxDrawn = 500000;
-  std::size_t m_stride = 1;
+  std::shared_ptr<const core::PointHierarchy> m_hierarchy;
+  std::vector<std::uint8_t> m_rgb;  // every point's colour, 3 bytes each
+  std::size_t m_budget = kDefaultPointBudget;
+  DetailMode m_mode = DetailMode::All;
+  std::size_t m_stride = 1;            // every n-th: the n
+  std::vector<std::uint32_t> m_drawn;  // through the hierarchy: the drawn points' cloud indices
+  std::size_t m_drawnCount = 0;
+  bool m_complete = true;
+  std::array<double, 16> m_detailView{};      // the camera and viewport of the last selection
   double m_focus[6] = {-1, 1, -1, 1, -1, 1};  // the camera frames the 1..99 % percentile box
   bool m_eyeDome = false;
 };

@@ -21,7 +21,15 @@
 
 namespace lidarscope::ui {
 
-double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames) {
+namespace {
+double median(std::vector<double> times) {
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
+                   times.end());
+  return times[times.size() / 2];
+}
+}  // namespace
+
+OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames) {
   if (frames < 1) {
     throw core::ParameterError("frames must be at least 1");
   }
@@ -31,20 +39,36 @@ double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames) {
   window->SetMultiSamples(0);
   window->SetSize(width, height);
   window->AddRenderer(scene.renderer());
+  scene.updateDetail(width, height);
   window->Render();  // first frame: buffers uploaded to the GL
-  std::vector<double> times;
+  const auto secondsOf = [](auto start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::vector<double> frameTimes;
   for (int f = 0; f < frames; ++f) {
     scene.renderer()->GetActiveCamera()->Azimuth(5.0);
     const auto start = std::chrono::steady_clock::now();
     window->Render();
     window->WaitForCompletion();
-    times.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    frameTimes.push_back(secondsOf(start));
   }
+  OrbitTiming timing;
+  timing.frameSeconds = median(frameTimes);
+  // At rest after each step: the view's selection, its upload and the frame that shows it.
+  std::vector<double> refineTimes;
+  for (int f = 0; f < frames; ++f) {
+    scene.renderer()->GetActiveCamera()->Azimuth(5.0);
+    const auto start = std::chrono::steady_clock::now();
+    if (!scene.updateDetail(width, height)) {
+      break;  // nothing to refine: every point, or every n-th, is drawn
+    }
+    window->Render();
+    window->WaitForCompletion();
+    refineTimes.push_back(secondsOf(start));
+  }
+  timing.refineSeconds = refineTimes.empty() ? 0.0 : median(refineTimes);
   window->RemoveRenderer(scene.renderer());
-  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
-                   times.end());
-  return times[times.size() / 2];
+  return timing;
 }
 
 RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
@@ -58,6 +82,7 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   window->SetMultiSamples(0);
   window->SetSize(width, height);
   window->AddRenderer(scene.renderer());
+  scene.updateDetail(width, height);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);

@@ -20,9 +20,14 @@ struct RgbImage {
 /// std::runtime_error, naming the display, when no X display opens (VTK would abort).
 RgbImage renderOffscreen(CloudScene& scene, int width, int height);
 
+struct OrbitTiming {
+  double frameSeconds = 0.0;   ///< median frame while the camera orbits (the drawn points kept)
+  double refineSeconds = 0.0;  ///< median selection, upload and frame at rest; 0: nothing to select
+};
 /// Interaction cost: renders `scene` once (upload), then `frames` times while orbiting the camera
-/// by 5 degrees a frame, in one offscreen window; returns the median seconds per orbit frame.
-double orbitFrameSeconds(CloudScene& scene, int width, int height, int frames);
+/// by 5 degrees a frame, in one offscreen window; then as often, a step and the view's level of
+/// detail refined for it (when the scene draws through a hierarchy).
+OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames);
 /// Writes a PNG atomically (temporary + rename). Throws core::IoError.
 void writePng(const RgbImage& image, const std::string& path);
 /// Reads a PNG into RGB. Throws core::IoError.

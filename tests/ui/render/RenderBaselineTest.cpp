@@ -181,7 +181,8 @@ TEST(RenderBaseline, OrbitFramesTurnTheCameraAndAreTimed) {
   vtkCamera* camera = view.renderer()->GetActiveCamera();
   double before[3];
   camera->GetPosition(before);
-  const double seconds = orbitFrameSeconds(view, 160, 120, 18);
+  const OrbitTiming timing = orbitTiming(view, 160, 120, 18);
+  const double seconds = timing.frameSeconds;
   double after[3];
   camera->GetPosition(after);
   EXPECT_GT(seconds, 0.0);
@@ -193,7 +194,8 @@ TEST(RenderBaseline, OrbitFramesTurnTheCameraAndAreTimed) {
   const Eigen::Vector3d b =
       Eigen::Vector3d(after[0], after[1], after[2]) - Eigen::Vector3d(focal[0], focal[1], focal[2]);
   EXPECT_NEAR(std::acos(a.normalized().dot(b.normalized())) * 180.0 / M_PI, 90.0, 30.0);
-  EXPECT_THROW(orbitFrameSeconds(view, 160, 120, 0), core::ParameterError);
+  EXPECT_EQ(timing.refineSeconds, 0.0) << "every point drawn: nothing to refine";
+  EXPECT_THROW(orbitTiming(view, 160, 120, 0), core::ParameterError);
 }
 
 // Voxel support covariances: on flat ground every ellipsoid is a horizontal disc, coloured green
