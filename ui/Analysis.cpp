@@ -58,11 +58,21 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
     analysis.run->rerunSupport(settings, task);
   } else {
     analysis.run = std::make_shared<core::FeatureRun>();
+    if (loaded.cloud->size() > kTiledComputePoints) {
+      // One tile's grid and sums at a time, as the one-shot commands do: the same features, a
+      // fraction of the memory; a new radius then recomputes from the points.
+      analysis.run->setTiling(core::kOneShotPointsPerTile);
+      analysis.run->setBufferPolicy(core::BufferPolicy::Release);
+    }
     analysis.run->run(*loaded.cloud, settings, task);
   }
   task.checkCancelled();
-  analysis.cloud = std::make_shared<core::PointCloud>(*loaded.cloud);
-  analysis.run->attachToPoints(*analysis.cloud);
+  // The shown cloud reads the loaded one's fields instead of copying them.
+  analysis.cloud =
+      std::make_shared<core::PointCloud>(core::PointCloud::sharingFields(loaded.cloud));
+  // Computed fields: the features stay per voxel (4 bytes a point for the voxel index the grid
+  // has anyway), each colouring or export reads them through it.
+  analysis.run->attachToPoints(*analysis.cloud, core::FieldStorage::Computed);
   task.checkCancelled();
   reclassify(analysis, classifier, model);
   return analysis;
@@ -70,7 +80,7 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
 
 bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings) {
   return previous.run && previous.run->grid().voxelSize() == settings.voxelSize &&
-         previous.run->grid().voxelCount() > 0;
+         previous.run->grid().voxelCount() > 0 && previous.run->grid().hasMoments();
 }
 
 void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
@@ -87,7 +97,8 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
   voxelClassifier.thresholds = classifier.thresholds;
   core::ClassifiedVoxels classified;
   core::classifyGroupAndAttach(*analysis.run, voxelClassifier, &classifier.grouping,
-                               analysis.settings.threads, *analysis.cloud, classified);
+                               analysis.settings.threads, *analysis.cloud, classified,
+                               core::TaskContext::none(), core::FieldStorage::Computed);
   analysis.classes = std::move(classified.classes);
   analysis.grouping = std::move(classified.grouping);
 }

@@ -32,6 +32,10 @@ struct ClassifierSettings {
   core::GroupingOptions grouping;
 };
 
+/// Above this many points Compute builds the grid in tiles (FeatureRun::setTiling): the window
+/// then holds the features, not the grid's moments, and a new radius recomputes the grid.
+inline constexpr std::size_t kTiledComputePoints = 4000000;
+
 struct Analysis {
   core::AnalysisSettings settings;
   std::shared_ptr<core::FeatureRun> run;
@@ -53,8 +57,8 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
                  const ClassifierSettings& classifier, const core::MixtureModel* model,
                  core::TaskContext& task, const Analysis* previous = nullptr);
 
-/// True when `previous` (of the same cloud) has the grid `settings` need: only the support and
-/// what follows are recomputed (a new radius, method or minimum support).
+/// True when `previous` (of the same cloud) has the grid `settings` need, moments included: only
+/// the support and what follows are recomputed (a new radius, method or minimum support).
 bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings);
 
 /// New classes and components from the same features (a threshold moved): milliseconds, no

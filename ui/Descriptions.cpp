@@ -81,7 +81,7 @@ std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, s
   const core::EigenFeature& f = analysis->run->features()[voxel];
   const int k = 2 * core::supportHalfWidth(analysis->settings.supportRadius, grid.voxelSize()) + 1;
   text += "\nvoxel (" + std::to_string(key.i) + ", " + std::to_string(key.j) + ", " +
-          std::to_string(key.k) + "), " + std::to_string(grid.fixedMoments(voxel).n) + " points";
+          std::to_string(key.k) + "), " + std::to_string(grid.pointsIn(voxel)) + " points";
   text += "\nsupport " + std::to_string(k) + "\u00b3 voxels, " + std::to_string(f.supportPoints) +
           " points";
   if (!f.valid) {

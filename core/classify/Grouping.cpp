@@ -111,6 +111,7 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
   std::vector<std::uint32_t> rootId(count, 0);
   std::vector<Eigen::Matrix3f> directionScatter;
   const double half = grid.voxelSize() / 2.0;
+  const std::vector<std::uint32_t> pointsPerVoxel = grid.pointsPerVoxel();
   for (std::size_t v = 0; v < count; ++v) {
     if (classes.label[v] == kUnknownClass) {
       continue;
@@ -132,7 +133,7 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
     out.voxelComponent[v] = id;
     VoxelComponent& component = out.components[id - 1];
     ++component.voxels;
-    component.points += grid.fixedMoments(v).n;
+    component.points += pointsPerVoxel[v];
     const Eigen::Vector3d c = grid.centre(grid.key(v));
     component.min = component.min.cwiseMin((c.array() - half).matrix());
     component.max = component.max.cwiseMax((c.array() + half).matrix());

@@ -56,9 +56,45 @@ PointField& PointCloud::fieldOrAdd(const std::string& name, ScalarType type) {
       throw std::invalid_argument("field '" + name + "' exists with type " +
                                   std::string(scalarName(existing->type())));
     }
+    existing->materialize();
     return *existing;
   }
   return addField(name, type);
+}
+
+namespace {
+/// A field of another cloud, read in place.
+class SharedColumn final : public FieldSource {
+ public:
+  SharedColumn(std::shared_ptr<const PointCloud> cloud, std::size_t field)
+      : m_cloud(std::move(cloud)), m_field(field) {}
+  void fill(std::size_t first, std::size_t count, std::byte* out) const override {
+    const PointField& field = m_cloud->fields()[m_field];
+    std::vector<std::byte> scratch;
+    std::memcpy(out, field.range(first, count, scratch), count * field.elementSize());
+  }
+
+ private:
+  std::shared_ptr<const PointCloud> m_cloud;
+  std::size_t m_field;
+};
+}  // namespace
+
+PointCloud PointCloud::sharingFields(std::shared_ptr<const PointCloud> source) {
+  PointCloud cloud;
+  cloud.m_origin = source->m_origin;
+  cloud.m_x = source->m_x;
+  cloud.m_y = source->m_y;
+  cloud.m_z = source->m_z;
+  cloud.sensorOrigin = source->sensorOrigin;
+  cloud.quantization = source->quantization;
+  cloud.las = source->las;
+  for (std::size_t f = 0; f < source->m_fields.size(); ++f) {
+    const PointField& field = source->m_fields[f];
+    cloud.m_fields.push_back(PointField::computed(field.name(), field.type(), field.size(),
+                                                  std::make_shared<SharedColumn>(source, f)));
+  }
+  return cloud;
 }
 
 PointField& PointCloud::putField(PointField field) {

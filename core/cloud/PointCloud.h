@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,6 +45,10 @@ struct Quantization {
 class PointCloud {
  public:
   PointCloud() = default;
+  /// A copy of `source`'s positions and metadata whose fields read source's (as computed
+  /// fields) instead of copying them: 12 bytes a point. Writing to such a field through
+  /// fieldOrAdd() gives it a column of its own first.
+  static PointCloud sharingFields(std::shared_ptr<const PointCloud> source);
 
   std::size_t size() const noexcept { return m_x.size(); }
   bool empty() const noexcept { return m_x.empty(); }
@@ -73,6 +78,7 @@ class PointCloud {
   /// Adds a zero-filled field; throws std::invalid_argument if the name exists.
   PointField& addField(const std::string& name, ScalarType type);
   /// Returns the field, adding it (zero-filled) if absent; throws if it exists with another type.
+  /// A computed field becomes a column (its values kept), so that the caller may write to it.
   PointField& fieldOrAdd(const std::string& name, ScalarType type);
   /// Adds `field` (a column or a computed field of the cloud's size), replacing a field of that
   /// name in its place; throws std::invalid_argument when its size differs.

@@ -10,8 +10,10 @@
 namespace lidarscope::core {
 
 PointField& replaceOrAddField(PointCloud& cloud, const std::string& name, ScalarType type) {
+  // A computed field of that name (an earlier run's) is replaced too: the caller writes every
+  // value, so a fresh column spares filling it first.
   if (PointField* existing = cloud.findField(name);
-      existing != nullptr && existing->type() != type) {
+      existing != nullptr && (existing->type() != type || existing->isComputed())) {
     cloud.removeField(name);
   }
   return cloud.fieldOrAdd(name, type);

@@ -12,7 +12,8 @@
 
 namespace lidarscope::core {
 
-/// The field `name` of `type`, replacing a field of that name with another type.
+/// The field `name` of `type` as a column, replacing a field of that name with another type or a
+/// computed one.
 PointField& replaceOrAddField(PointCloud& cloud, const std::string& name, ScalarType type);
 
 /// Writes every feature of features[pointToFeature[p]] (or features[p] when pointToFeature is

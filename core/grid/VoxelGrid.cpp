@@ -43,6 +43,28 @@ std::array<std::int64_t, 3> VoxelGrid::quantize(const Eigen::Vector3f& position)
   return q;
 }
 
+std::vector<std::uint32_t> VoxelGrid::pointsPerVoxel() const {
+  std::vector<std::uint32_t> counts(voxelCount(), 0);
+  if (hasMoments()) {
+    for (std::size_t v = 0; v < counts.size(); ++v) {
+      counts[v] = static_cast<std::uint32_t>(m_moments[v].n);
+    }
+  } else {
+    for (const std::uint32_t voxel : m_pointVoxel) {
+      ++counts[voxel];
+    }
+  }
+  return counts;
+}
+
+std::uint64_t VoxelGrid::pointsIn(std::size_t voxel) const {
+  if (hasMoments()) {
+    return m_moments[voxel].n;
+  }
+  return static_cast<std::uint64_t>(
+      std::count(m_pointVoxel.begin(), m_pointVoxel.end(), static_cast<std::uint32_t>(voxel)));
+}
+
 std::optional<std::uint32_t> VoxelGrid::find(const VoxelKey& key) const {
   if (!m_indexState->ready.load(std::memory_order_acquire)) {
     ensureIndex();

@@ -96,8 +96,13 @@ class VoxelGrid {
   const std::vector<VoxelKey>& keys() const noexcept { return m_keys; }
   const FixedMoments& fixedMoments(std::size_t voxel) const noexcept { return m_moments[voxel]; }
   const std::vector<FixedMoments>& allFixedMoments() const noexcept { return m_moments; }
-  /// Points in the voxel.
+  /// Points in the voxel (moments needed).
   std::uint64_t count(std::size_t voxel) const noexcept { return m_moments[voxel].n; }
+  /// Points in every voxel: the moments' counts, or after a Numbering build counted over
+  /// pointVoxel().
+  std::vector<std::uint32_t> pointsPerVoxel() const;
+  /// Points in one voxel, with or without moments (without: a pass over pointVoxel()).
+  std::uint64_t pointsIn(std::size_t voxel) const;
   /// Voxel index of every inserted point.
   const std::vector<std::uint32_t>& pointVoxel() const noexcept { return m_pointVoxel; }
 

@@ -73,10 +73,22 @@ void classesToClassification(PointCloud& cloud, const std::vector<std::string>& 
     auto& label = named[code];
     label = label.empty() || label == names[c] ? names[c] : label + "/" + names[c];
   }
-  const auto* classes = cloud.field("class").data<std::uint8_t>();
+  if (const ScalarType type = cloud.field("class").type(); type != ScalarType::UInt8) {
+    throw ParameterError("field 'class' is " + std::string(scalarName(type)) +
+                         ", not u8 class indices");
+  }
+  // Adding the field may move the others: look the classes up after it.
   auto* classification = cloud.fieldOrAdd("classification", ScalarType::UInt8).data<std::uint8_t>();
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    classification[i] = codes[classes[i]];
+  const PointField& classes = cloud.field("class");
+  // In ranges: the classes may be a computed field (per voxel, looked up per point).
+  constexpr std::size_t kChunk = 1U << 16U;
+  std::vector<std::byte> scratch;
+  for (std::size_t first = 0; first < cloud.size(); first += kChunk) {
+    const std::size_t count = std::min(kChunk, cloud.size() - first);
+    const auto* chunk = reinterpret_cast<const std::uint8_t*>(classes.range(first, count, scratch));
+    for (std::size_t i = 0; i < count; ++i) {
+      classification[first + i] = codes[chunk[i]];
+    }
   }
   if (!cloud.las) {
     cloud.las = LasMetadata{};

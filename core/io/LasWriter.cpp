@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <deque>
 
 #include "core/io/AtomicFile.h"
 #include "core/io/LasLayout.h"
@@ -126,11 +127,19 @@ void writeLas(const std::string& path, const PointCloud& cloud, bool compressed,
   const PointField* standard[std::size(kStandardFields)] = {};
   std::vector<const PointField*> extras;
   std::string carried;
+  // The record packing reads standard fields by index: a computed one (a cloud sharing another's
+  // fields) becomes a column here, for this write only. Extra bytes are read in ranges.
+  std::deque<PointField> materialized;
   for (const auto& field : cloud.fields()) {
     bool isStandard = false;
     for (std::size_t s = 0; s < std::size(kStandardFields); ++s) {
       if (field.name() == kStandardFields[s].name && field.type() == kStandardFields[s].type) {
         standard[s] = &field;
+        if (field.isComputed()) {
+          materialized.push_back(field);
+          materialized.back().materialize();
+          standard[s] = &materialized.back();
+        }
         carried += std::string(carried.empty() ? "" : " ") + field.name();
         isStandard = true;
       }

@@ -1,5 +1,6 @@
 #include "core/pipeline/ClassificationPipeline.h"
 
+#include "core/cloud/GatheredField.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {
@@ -19,7 +20,7 @@ void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, in
 
 void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classifier,
                             const GroupingOptions* grouping, int threads, PointCloud& cloud,
-                            ClassifiedVoxels& out, TaskContext& task) {
+                            ClassifiedVoxels& out, TaskContext& task, FieldStorage storage) {
   if (cloud.size() != run.grid().pointCount()) {
     throw ParameterError("the cloud is not the feature run's cloud (" +
                          std::to_string(cloud.size()) + " points, the run has " +
@@ -27,10 +28,28 @@ void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classi
   }
   classifyVoxels(run, classifier, threads, out.classes, task);
   task.checkCancelled();
-  attachClassesToPoints(run.grid(), out.classes, cloud);
+  const bool computed = storage == FieldStorage::Computed;
+  if (computed) {
+    // Copies of the per-voxel results (5 bytes a voxel) outlive `out`, which the caller reuses.
+    cloud.putField(
+        gatheredField("class", std::make_shared<const std::vector<std::uint8_t>>(out.classes.label),
+                      run.sharedPointVoxel()));
+    cloud.putField(gatheredField("confidence",
+                                 std::make_shared<const std::vector<float>>(out.classes.confidence),
+                                 run.sharedPointVoxel()));
+  } else {
+    attachClassesToPoints(run.grid(), out.classes, cloud);
+  }
   if (grouping != nullptr) {
     groupVoxels(run.grid(), run.features(), out.classes, *grouping, out.grouping, task);
-    attachComponentsToPoints(run.grid(), out.grouping, cloud);
+    if (computed) {
+      cloud.putField(gatheredField(
+          "component",
+          std::make_shared<const std::vector<std::uint32_t>>(out.grouping.voxelComponent),
+          run.sharedPointVoxel()));
+    } else {
+      attachComponentsToPoints(run.grid(), out.grouping, cloud);
+    }
   } else {
     out.grouping = VoxelGrouping{};
   }

@@ -31,9 +31,11 @@ struct ClassifiedVoxels {
 };
 
 /// classifyVoxels, then groupVoxels when `grouping` is not null, then the per-point fields:
-/// `class` and `confidence` (and `component`) on `cloud`, which must be the run's cloud.
+/// `class` and `confidence` (and `component`) on `cloud`, which must be the run's cloud, as
+/// columns or as computed fields that read the voxels' results (the window: no column a field).
 void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classifier,
                             const GroupingOptions* grouping, int threads, PointCloud& cloud,
-                            ClassifiedVoxels& out, TaskContext& task = TaskContext::none());
+                            ClassifiedVoxels& out, TaskContext& task = TaskContext::none(),
+                            FieldStorage storage = FieldStorage::Columns);
 
 }  // namespace lidarscope::core

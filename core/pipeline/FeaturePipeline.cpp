@@ -116,8 +116,7 @@ void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage) const {
     throw ParameterError("the features were computed for another cloud");
   }
   if (storage == FieldStorage::Computed) {
-    // The point-to-voxel map lives in the grid: shared with it (an aliasing pointer).
-    const std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint(m_grid, &pointVoxel);
+    const std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint = sharedPointVoxel();
     attachComputedFeatureFields(cloud, m_features, voxelOfPoint);
     cloud.putField(PointField::computed(
         "support_points", ScalarType::UInt32, cloud.size(),

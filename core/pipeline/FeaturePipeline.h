@@ -65,6 +65,10 @@ class FeatureRun {
   void setTiling(std::size_t pointsPerTile) noexcept { m_pointsPerTile = pointsPerTile; }
 
   const VoxelGrid& grid() const { return *m_grid; }
+  /// The grid's voxel of every point, shared with the grid (for computed per-point fields).
+  std::shared_ptr<const std::vector<std::uint32_t>> sharedPointVoxel() const {
+    return {m_grid, &m_grid->pointVoxel()};
+  }
   const SupportResult& support() const { return m_support; }
   const std::vector<EigenFeature>& features() const { return *m_features; }
   const FeatureTimings& timings() const { return m_timings; }

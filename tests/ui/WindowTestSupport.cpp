@@ -81,8 +81,12 @@ bool computeWithThresholds(MainWindow& window) {
 }
 
 std::size_t countClass(const core::PointCloud& cloud, std::uint8_t label) {
-  const auto* classes = cloud.field("class").data<std::uint8_t>();
-  return static_cast<std::size_t>(std::count(classes, classes + cloud.size(), label));
+  // The window's classes are computed fields (per voxel): read them as a writer does.
+  const core::PointField& classes = cloud.field("class");
+  std::vector<std::byte> scratch;
+  const auto* values =
+      reinterpret_cast<const std::uint8_t*>(classes.range(0, cloud.size(), scratch));
+  return static_cast<std::size_t>(std::count(values, values + cloud.size(), label));
 }
 
 }  // namespace lidarscope::ui::windowtest

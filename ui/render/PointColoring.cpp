@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/common/Error.h"
 
@@ -20,6 +21,8 @@ constexpr std::array<Rgb, 9> kStops = {{{68, 1, 84},
                                         {253, 231, 37}}};
 
 constexpr std::size_t kMaxCategories = 32;
+/// Values sampled for a continuous colouring's range.
+constexpr std::size_t kRangeSample = 200000;
 
 const std::array<std::pair<const char*, Rgb>, 3> kClasses = {
     {{"scatter", {46, 160, 67}}, {"linear", {230, 85, 13}}, {"surface", {70, 130, 180}}}};
@@ -30,7 +33,7 @@ std::pair<double, double> robustRange(const std::vector<double>& values) {
   std::vector<double> finite;
   finite.reserve(values.size() / 16 + 1);
   // A strided sample is enough for percentiles and keeps this fast on 10M points.
-  const std::size_t stride = std::max<std::size_t>(1, values.size() / 200000);
+  const std::size_t stride = std::max<std::size_t>(1, values.size() / kRangeSample);
   for (std::size_t i = 0; i < values.size(); i += stride) {
     if (std::isfinite(values[i])) {
       finite.push_back(values[i]);
@@ -89,6 +92,29 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
   return choices;
 }
 
+namespace {
+/// Calls visit(p, value) for every point's value of `field` as double, read in chunks: a computed
+/// field (a per-voxel feature) fills each chunk once instead of once per point.
+template <typename Visit>
+void forEachValue(const core::PointField& field, Visit&& visit) {
+  constexpr std::size_t kChunk = 1U << 16U;
+  std::vector<std::byte> scratch;
+  const std::size_t count = field.size();
+  core::visitScalarType(field.type(), [&](auto tag) {
+    using T = decltype(tag);
+    for (std::size_t first = 0; first < count; first += kChunk) {
+      const std::size_t chunk = std::min(kChunk, count - first);
+      const std::byte* bytes = field.range(first, chunk, scratch);
+      for (std::size_t i = 0; i < chunk; ++i) {
+        T value;
+        std::memcpy(&value, bytes + i * sizeof(T), sizeof(T));
+        visit(first + i, static_cast<double>(value));
+      }
+    }
+  });
+}
+}  // namespace
+
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         std::optional<std::pair<double, double>> range,
                         const CategoryNamer& categoryName) {
@@ -103,9 +129,9 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
       throw core::ParameterError("no 'class' field yet: run the classifier first");
     }
     out.legend = classLegend();
-    for (std::size_t p = 0; p < cloud.size(); ++p) {
-      paint(p, classColor(static_cast<std::uint8_t>(field->valueAsDouble(p))));
-    }
+    forEachValue(*field, [&](std::size_t p, double value) {
+      paint(p, classColor(static_cast<std::uint8_t>(value)));
+    });
     return out;
   }
   if (by == "component") {
@@ -116,12 +142,12 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     out.legend.title = "component";
     out.legend.categorical = true;
     out.legend.categories.emplace_back("none", kMissingColor);
-    for (std::size_t p = 0; p < cloud.size(); ++p) {
-      const auto id = static_cast<std::uint64_t>(field->valueAsDouble(p));
+    forEachValue(*field, [&](std::size_t p, double value) {
+      const auto id = static_cast<std::uint64_t>(value);
       // A golden-ratio walk around the map: neighbouring ids get distant colours.
       paint(p, id == 0 ? kMissingColor
                        : colorMap(std::fmod(static_cast<double>(id) * 0.618033988749895, 1.0)));
-    }
+    });
     return out;
   }
   // Integer fields with few distinct values (label codes, rings, LAS classifications) are
@@ -129,12 +155,13 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   if (const core::PointField* field = cloud.findField(by);
       field != nullptr && !core::isFloatingPoint(field->type())) {
     std::vector<std::int64_t> distinct;
-    for (std::size_t p = 0; p < cloud.size() && distinct.size() <= kMaxCategories; ++p) {
-      const auto value = static_cast<std::int64_t>(field->valueAsDouble(p));
-      if (std::find(distinct.begin(), distinct.end(), value) == distinct.end()) {
-        distinct.push_back(value);
+    forEachValue(*field, [&](std::size_t, double value) {
+      const auto code = static_cast<std::int64_t>(value);
+      if (distinct.size() <= kMaxCategories &&
+          std::find(distinct.begin(), distinct.end(), code) == distinct.end()) {
+        distinct.push_back(code);
       }
-    }
+    });
     if (distinct.size() <= kMaxCategories) {
       std::sort(distinct.begin(), distinct.end());
       out.legend.title = by;
@@ -150,36 +177,48 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
             name.empty() ? std::to_string(value) : name + " (" + std::to_string(value) + ")",
             colorOf(value));
       }
-      for (std::size_t p = 0; p < cloud.size(); ++p) {
-        paint(p, colorOf(static_cast<std::int64_t>(field->valueAsDouble(p))));
-      }
+      forEachValue(*field, [&](std::size_t p, double value) {
+        paint(p, colorOf(static_cast<std::int64_t>(value)));
+      });
       return out;
     }
   }
-  std::vector<double> values(cloud.size());
+  // Continuous: the range from a strided sample (as robustRange takes it), then the colours.
+  const core::PointField* field = nullptr;
   if (by == "elevation") {
-    const double originZ = cloud.origin().z();
-    for (std::size_t p = 0; p < cloud.size(); ++p) {
-      values[p] = originZ + cloud.z()[p];
-    }
     out.legend.title = "elevation (m)";
   } else {
-    const core::PointField* field = cloud.findField(by);
+    field = cloud.findField(by);
     if (field == nullptr) {
       throw core::ParameterError("no field '" + by + "' to colour by");
     }
-    for (std::size_t p = 0; p < cloud.size(); ++p) {
-      values[p] = field->valueAsDouble(p);
-    }
     out.legend.title = by;
   }
-  const auto [low, high] = range ? *range : robustRange(values);
+  const double originZ = cloud.origin().z();
+  const auto forEach = [&](auto&& visit) {
+    if (field != nullptr) {
+      forEachValue(*field, visit);
+    } else {
+      for (std::size_t p = 0; p < cloud.size(); ++p) {
+        visit(p, originZ + cloud.z()[p]);
+      }
+    }
+  };
+  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / kRangeSample);
+  std::vector<double> sample;
+  sample.reserve(cloud.size() / stride + 1);
+  forEach([&](std::size_t p, double value) {
+    if (p % stride == 0) {
+      sample.push_back(value);
+    }
+  });
+  const auto [low, high] = range ? *range : robustRange(sample);
   out.legend.min = low;
   out.legend.max = high;
   const double scale = high > low ? 1.0 / (high - low) : 0.0;
-  for (std::size_t p = 0; p < cloud.size(); ++p) {
-    paint(p, std::isfinite(values[p]) ? colorMap((values[p] - low) * scale) : kMissingColor);
-  }
+  forEach([&](std::size_t p, double value) {
+    paint(p, std::isfinite(value) ? colorMap((value - low) * scale) : kMissingColor);
+  });
   return out;
 }
 

@@ -92,5 +92,29 @@ TEST(PointCloud, KeepOnlyFieldsKeepsTheNamedAndRefusesAnUnknownNameChangingNothi
   EXPECT_EQ(cloud.size(), 3U);
 }
 
+TEST(PointCloud, SharingFieldsReadsTheSourceAndWritesItsOwnCopy) {
+  auto source = std::make_shared<PointCloud>(test::flatGround(5000, 10, 10, 0.1, 31));
+  test::addEveryFieldType(*source, 32);
+  source->setOrigin({100.0, 200.0, 3.0});
+  PointCloud shared = PointCloud::sharingFields(source);
+  EXPECT_TRUE(shared.sameContent(*source)) << "the same positions and values";
+  for (const PointField& field : shared.fields()) {
+    EXPECT_TRUE(field.isComputed()) << field.name() << ": no column of its own";
+  }
+  // Writing through fieldOrAdd gives the shared cloud its own column; the source is unchanged.
+  const std::string name = shared.fields().front().name();
+  const double before = source->field(name).valueAsDouble(7);
+  PointField& own = shared.fieldOrAdd(name, shared.fields().front().type());
+  EXPECT_FALSE(own.isComputed());
+  EXPECT_EQ(own.valueAsDouble(7), before) << "its values kept";
+  own.setFromDouble(7, before + 1.0);
+  EXPECT_EQ(source->field(name).valueAsDouble(7), before);
+  EXPECT_EQ(shared.field(name).valueAsDouble(7), before + 1.0);
+  // The source may go: the shared cloud keeps what it reads.
+  const PointCloud copy = *source;
+  source.reset();
+  EXPECT_EQ(shared.fields().back(), copy.fields().back());
+}
+
 }  // namespace
 }  // namespace lidarscope::core

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/io/CloudIo.h"
@@ -123,6 +124,26 @@ TEST(RoundTripLas, SharedLasFilesSurviveAWriteUnchanged) {
     const std::string out = test::makeTempDir() + "/copy.las";
     writeCloud(out, original);
     EXPECT_TRUE(readCloud(out).cloud.sameContent(original)) << name;
+  }
+}
+
+TEST(RoundTripLas, ACloudSharingAnothersFieldsWritesTheSameBytes) {
+  // The window's shown cloud reads the loaded cloud's fields (computed fields): LAS, LAZ, PLY and
+  // PCD files of it are the files of the loaded cloud, byte for byte.
+  const std::string path = test::sharedFile("las/simple1_4.las");
+  LIDARSCOPE_REQUIRE_SHARED(path);
+  auto loaded = std::make_shared<const PointCloud>(readCloud(path).cloud);
+  const PointCloud shared = PointCloud::sharingFields(loaded);
+  const std::string dir = test::makeTempDir();
+  const auto bytesOf = [](const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const char* extension : {".las", ".laz", ".ply", ".pcd"}) {
+    writeCloud(dir + "/loaded" + extension, *loaded);
+    writeCloud(dir + "/shared" + extension, shared);
+    EXPECT_EQ(bytesOf(dir + "/shared" + extension), bytesOf(dir + "/loaded" + extension))
+        << extension;
   }
 }
 

@@ -69,6 +69,17 @@ TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
     for (const char* name : {"class", "confidence", "component"}) {
       EXPECT_TRUE(sameColumn(together, stepwise, name)) << name;
     }
+    // As computed fields (the window): the same values, no column, and the results outlive the
+    // caller's reuse of `out`.
+    PointCloud computed = cloud;
+    ClassifiedVoxels computedOut;
+    classifyGroupAndAttach(run, classifier, &grouping, 2, computed, computedOut,
+                           TaskContext::none(), FieldStorage::Computed);
+    computedOut = ClassifiedVoxels{};
+    for (const char* name : {"class", "confidence", "component"}) {
+      EXPECT_TRUE(computed.field(name).isComputed()) << name;
+      EXPECT_EQ(computed.field(name), stepwise.field(name)) << name;
+    }
     // Without grouping: the same classes, no component field, no components.
     PointCloud ungrouped = cloud;
     ClassifiedVoxels plain;
