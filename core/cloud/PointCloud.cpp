@@ -9,28 +9,45 @@
 
 namespace lidarscope::core {
 
+const PointCloud::Positions& PointCloud::positions() const noexcept {
+  static const Positions kNone;
+  return m_positions ? *m_positions : kNone;
+}
+
+PointCloud::Positions& PointCloud::ownPositions() {
+  if (!m_positions) {
+    m_positions = std::make_shared<Positions>();
+  } else if (m_positions.use_count() > 1) {
+    m_positions = std::make_shared<Positions>(*m_positions);
+  }
+  return *m_positions;
+}
+
 void PointCloud::resize(std::size_t size) {
-  resizeHuge(m_x, size);
-  resizeHuge(m_y, size);
-  resizeHuge(m_z, size);
+  Positions& p = ownPositions();
+  resizeHuge(p.x, size);
+  resizeHuge(p.y, size);
+  resizeHuge(p.z, size);
   for (auto& field : m_fields) {
     field.resize(size);
   }
 }
 
 void PointCloud::reserve(std::size_t size) {
-  reserveHuge(m_x, size);
-  reserveHuge(m_y, size);
-  reserveHuge(m_z, size);
+  Positions& p = ownPositions();
+  reserveHuge(p.x, size);
+  reserveHuge(p.y, size);
+  reserveHuge(p.z, size);
   for (auto& field : m_fields) {
     field.reserve(size);
   }
 }
 
 void PointCloud::setWorldPoint(std::size_t i, const Eigen::Vector3d& world) {
-  m_x[i] = static_cast<float>(world.x() - m_origin.x());
-  m_y[i] = static_cast<float>(world.y() - m_origin.y());
-  m_z[i] = static_cast<float>(world.z() - m_origin.z());
+  Positions& p = ownPositions();
+  p.x[i] = static_cast<float>(world.x() - m_origin.x());
+  p.y[i] = static_cast<float>(world.y() - m_origin.y());
+  p.z[i] = static_cast<float>(world.z() - m_origin.z());
 }
 
 Eigen::Vector3d PointCloud::chooseOrigin(const Eigen::Vector3d& firstWorldPoint) {
@@ -81,11 +98,9 @@ class SharedColumn final : public FieldSource {
 }  // namespace
 
 PointCloud PointCloud::sharingFields(std::shared_ptr<const PointCloud> source) {
-  PointCloud cloud;
+  PointCloud cloud;  // positions shared too, until either cloud writes to them
   cloud.m_origin = source->m_origin;
-  cloud.m_x = source->m_x;
-  cloud.m_y = source->m_y;
-  cloud.m_z = source->m_z;
+  cloud.m_positions = source->m_positions;
   cloud.sensorOrigin = source->sensorOrigin;
   cloud.quantization = source->quantization;
   cloud.las = source->las;
@@ -190,8 +205,9 @@ Bounds PointCloud::bounds() const {
 }
 
 std::size_t PointCloud::removeNonFinitePoints() {
-  const auto finite = [this](std::size_t i) {
-    return std::isfinite(m_x[i]) && std::isfinite(m_y[i]) && std::isfinite(m_z[i]);
+  const Positions& p = positions();
+  const auto finite = [&p](std::size_t i) {
+    return std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]);
   };
   // Clean clouds, the usual case, need no mask (and pay no first touch of one).
   std::size_t first = 0;
@@ -212,18 +228,19 @@ std::size_t PointCloud::removeNonFinitePoints() {
 }
 
 void PointCloud::compact(const std::vector<unsigned char>& keep) {
+  Positions& p = ownPositions();
   std::size_t out = 0;
   for (std::size_t i = 0; i < keep.size(); ++i) {
     if (keep[i] != 0) {
-      m_x[out] = m_x[i];
-      m_y[out] = m_y[i];
-      m_z[out] = m_z[i];
+      p.x[out] = p.x[i];
+      p.y[out] = p.y[i];
+      p.z[out] = p.z[i];
       ++out;
     }
   }
-  m_x.resize(out);
-  m_y.resize(out);
-  m_z.resize(out);
+  p.x.resize(out);
+  p.y.resize(out);
+  p.z.resize(out);
   for (auto& field : m_fields) {
     field.compact(keep);
   }

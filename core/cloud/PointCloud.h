@@ -35,13 +35,16 @@ struct Quantization {
 };
 
 /// Points as three float columns (structure of arrays) relative to a double-precision origin, plus
-/// any number of named typed fields of the same length.
+/// any number of named typed fields of the same length. Copies of a cloud share its positions
+/// until one of them writes to them (copy on write), so a copy that adds fields (the window's
+/// analysis of a loaded cloud) costs no position bytes.
 ///
 /// Why an origin: lidar coordinates are often UTM-sized (1e5..1e6 m) where float resolution is
 /// 1-6 cm. world = origin + local; the origin is 0 for clouds near the origin and the floor of the
 /// first point otherwise (see chooseOrigin), so local coordinates stay small and exact.
 /// Memory: 12 bytes per point plus each field's element size (bytesPerPoint()).
-/// Not thread-safe for concurrent mutation; concurrent reads are fine.
+/// Not thread-safe for concurrent mutation; concurrent reads are fine. Workers that write
+/// positions in parallel do so after one thread has resized the cloud (which gives it its own).
 class PointCloud {
  public:
   PointCloud() = default;
@@ -50,22 +53,27 @@ class PointCloud {
   /// fieldOrAdd() gives it a column of its own first.
   static PointCloud sharingFields(std::shared_ptr<const PointCloud> source);
 
-  std::size_t size() const noexcept { return m_x.size(); }
-  bool empty() const noexcept { return m_x.empty(); }
+  std::size_t size() const noexcept { return x().size(); }
+  bool empty() const noexcept { return x().empty(); }
   /// Resizes positions and every field (new elements are zero).
   void resize(std::size_t size);
   void reserve(std::size_t size);
 
-  std::vector<float>& x() noexcept { return m_x; }
-  std::vector<float>& y() noexcept { return m_y; }
-  std::vector<float>& z() noexcept { return m_z; }
-  const std::vector<float>& x() const noexcept { return m_x; }
-  const std::vector<float>& y() const noexcept { return m_y; }
-  const std::vector<float>& z() const noexcept { return m_z; }
+  // Writable access gives this cloud its own positions first (copy on write).
+  std::vector<float>& x() { return ownPositions().x; }
+  std::vector<float>& y() { return ownPositions().y; }
+  std::vector<float>& z() { return ownPositions().z; }
+  const std::vector<float>& x() const noexcept { return positions().x; }
+  const std::vector<float>& y() const noexcept { return positions().y; }
+  const std::vector<float>& z() const noexcept { return positions().z; }
 
-  Eigen::Vector3f localPoint(std::size_t i) const { return {m_x[i], m_y[i], m_z[i]}; }
+  Eigen::Vector3f localPoint(std::size_t i) const {
+    const Positions& p = positions();
+    return {p.x[i], p.y[i], p.z[i]};
+  }
   Eigen::Vector3d worldPoint(std::size_t i) const {
-    return m_origin + Eigen::Vector3d(m_x[i], m_y[i], m_z[i]);
+    const Positions& p = positions();
+    return m_origin + Eigen::Vector3d(p.x[i], p.y[i], p.z[i]);
   }
   /// Sets point i from world coordinates (origin must already be chosen).
   void setWorldPoint(std::size_t i, const Eigen::Vector3d& world);
@@ -116,10 +124,17 @@ class PointCloud {
   bool sameContent(const PointCloud& other) const;
 
  private:
+  struct Positions {
+    std::vector<float> x;
+    std::vector<float> y;
+    std::vector<float> z;
+  };
+  const Positions& positions() const noexcept;
+  /// This cloud's own positions: created, or copied from those it shares, first.
+  Positions& ownPositions();
+
   Eigen::Vector3d m_origin = Eigen::Vector3d::Zero();
-  std::vector<float> m_x;
-  std::vector<float> m_y;
-  std::vector<float> m_z;
+  std::shared_ptr<Positions> m_positions;  // null: no points (a new or moved-from cloud)
   std::vector<PointField> m_fields;
 };
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "core/cloud/PointCloud.h"
 #include "tests/support/SyntheticClouds.h"
 
@@ -92,12 +94,31 @@ TEST(PointCloud, KeepOnlyFieldsKeepsTheNamedAndRefusesAnUnknownNameChangingNothi
   EXPECT_EQ(cloud.size(), 3U);
 }
 
+TEST(PointCloud, CopiesSharePositionsUntilOneWrites) {
+  PointCloud original = test::flatGround(1000, 10, 10, 0.1, 33);
+  const PointCloud copy = original;
+  EXPECT_EQ(copy.x().data(), std::as_const(original).x().data());
+  original.x()[5] = 42.0F;  // writing gives the original its own positions
+  EXPECT_NE(copy.x().data(), std::as_const(original).x().data());
+  EXPECT_NE(copy.x()[5], 42.0F);
+  EXPECT_EQ(std::as_const(original).x()[5], 42.0F);
+  EXPECT_EQ(copy.size(), original.size());
+  // A moved-from cloud is empty and usable.
+  PointCloud moved = std::move(original);
+  EXPECT_EQ(moved.size(), 1000U);
+  EXPECT_EQ(original.size(), 0U);  // NOLINT(bugprone-use-after-move): the state is specified
+  original.resize(3);
+  EXPECT_EQ(original.x().size(), 3U);
+}
+
 TEST(PointCloud, SharingFieldsReadsTheSourceAndWritesItsOwnCopy) {
   auto source = std::make_shared<PointCloud>(test::flatGround(5000, 10, 10, 0.1, 31));
   test::addEveryFieldType(*source, 32);
   source->setOrigin({100.0, 200.0, 3.0});
   PointCloud shared = PointCloud::sharingFields(source);
   EXPECT_TRUE(shared.sameContent(*source)) << "the same positions and values";
+  EXPECT_EQ(std::as_const(shared).x().data(), std::as_const(*source).x().data())
+      << "the positions are shared, not copied";
   for (const PointField& field : shared.fields()) {
     EXPECT_TRUE(field.isComputed()) << field.name() << ": no column of its own";
   }
