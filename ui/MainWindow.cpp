@@ -121,12 +121,35 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 // The worker reads the model and the loaded cloud: stop it before they go.
 MainWindow::~MainWindow() { m_tasks->cancelAndWait(); }
 
+namespace {
+/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`.
+CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
+  if (by != "label" || loaded == nullptr || !loaded->labelNames) {
+    return {};
+  }
+  const core::LabelMap& table = *loaded->labelNames;
+  return [&table](std::int64_t code) {
+    const auto index = table.classOf(code);
+    return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
+  };
+}
+}  // namespace
+
 bool MainWindow::openFile(const QString& path) {
   const std::string file = path.toStdString();
+  // The first colouring is computed on the worker too: on 10^7 points it takes a second.
+  const std::string wanted =
+      (m_restoreColorBy.isEmpty() ? m_colorBy->currentText() : m_restoreColorBy).toStdString();
   return m_tasks->start(
-      tr("Loading %1").arg(QFileInfo(path).fileName()), [this, file](core::TaskContext& task) {
+      tr("Loading %1").arg(QFileInfo(path).fileName()),
+      [this, file, wanted](core::TaskContext& task) {
         auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
-        return TaskRunner::Apply([this, loaded]() {
+        const std::string by =
+            loaded->cloud->findField(wanted) != nullptr ? wanted : std::string("elevation");
+        auto colors = std::make_shared<std::pair<std::string, PointColors>>(
+            by, colorPoints(*loaded->cloud, by, std::nullopt, categoryNamer(loaded.get(), by)));
+        return TaskRunner::Apply([this, loaded, colors]() {
+          m_precomputedColors = colors;
           m_loaded = std::move(*loaded);
           m_scaledCloud.reset();
           m_scaleProbe.reset();
@@ -276,16 +299,11 @@ void MainWindow::recolor(const QString& preferred) {
   m_colorBy->blockSignals(false);
   try {
     const std::string by = m_colorBy->currentText().toStdString();
-    // Label codes get the names of the dataset's own table in the legend, when it has one.
-    CategoryNamer names;
-    if (by == "label" && m_loaded && m_loaded->labelNames) {
-      const core::LabelMap& table = *m_loaded->labelNames;
-      names = [&table](std::int64_t code) {
-        const auto index = table.classOf(code);
-        return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
-      };
-    }
-    PointColors colors = colorPoints(*cloud, by, std::nullopt, names);
+    const auto precomputed = std::exchange(m_precomputedColors, nullptr);
+    PointColors colors = precomputed && precomputed->first == by
+                             ? std::move(precomputed->second)
+                             : colorPoints(*cloud, by, std::nullopt,
+                                           categoryNamer(m_loaded ? &*m_loaded : nullptr, by));
     m_legendEntries.clear();
     for (const auto& category : colors.legend.categories) {
       m_legendEntries.push_back(category.first);

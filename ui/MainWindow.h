@@ -16,6 +16,7 @@
 #include "ui/Analysis.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/ExportDialog.h"
+#include "ui/render/PointColoring.h"
 
 class QComboBox;
 class QDockWidget;
@@ -193,6 +194,8 @@ class MainWindow : public QMainWindow {
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;
+  /// The loaded cloud's first colouring, made by the loading worker: recolor() takes it once.
+  std::shared_ptr<std::pair<std::string, PointColors>> m_precomputedColors;
   std::vector<std::string>
       m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
 };

@@ -33,7 +33,9 @@ struct RenderArguments {
   std::size_t maxEllipsoids = 200000;
   core::NdtOptions ndt;
   double sigma = 1.0;
-  int frames = 0;  ///< > 0: also time this many orbit frames (interaction cost)
+  int frames = 0;              ///< > 0: also time this many orbit frames (interaction cost)
+  std::vector<double> lookAt;  ///< world x y z the camera points at (with distance)
+  double distance = 10.0;
   std::size_t pointBudget = ui::CloudScene::kDefaultPointBudget;
   std::string detail = "hierarchy";  ///< above the budget: "hierarchy" (by view) or "every-nth"
   ClassifierChoice classifier;
@@ -80,6 +82,15 @@ CommandRunner addRenderCommand(CLI::App& cli) {
           "--frames", arguments->frames,
           "Also time N frames orbiting the camera (JSON frame_ms: the cost of interaction)")
       ->check(CLI::Range(1, 10000));
+  command
+      ->add_option("--look-at", arguments->lookAt,
+                   "World X Y Z the camera points at, from --distance metres, in the "
+                   "--camera direction")
+      ->expected(3);
+  command
+      ->add_option("--distance", arguments->distance,
+                   "With --look-at: the camera's distance in metres (default 10)")
+      ->check(kPositive);
   command->add_option("--point-budget", arguments->pointBudget,
                       "Level of detail: at most this many points drawn (default 1000000; 0: all)");
   command
@@ -176,6 +187,10 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     }
     const std::size_t ellipsoids = scene.ellipsoidCount();
     scene.setCamera(presetFrom(arguments->camera));
+    if (!arguments->lookAt.empty()) {
+      const Eigen::Vector3d world(arguments->lookAt[0], arguments->lookAt[1], arguments->lookAt[2]);
+      scene.lookAt(world - cloud.origin(), arguments->distance);
+    }
     const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
     const double refinedSeconds = secondsSince(start);
     const std::size_t drawn = scene.drawnPointCount();

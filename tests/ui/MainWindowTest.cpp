@@ -268,10 +268,11 @@ TEST(MainWindow, CancelledComputeKeepsThePreviousResult) {
   EXPECT_EQ(window.featureRuns(), 1);
 }
 
-TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
+TEST(MainWindow, EventLoopStaysResponsiveDuringAComputeJob) {
   MainWindow window;
   window.show();
-  window.openFile(QString::fromStdString(writeScene(test::makeTempDir(), 34)));  // 1.02M points
+  // 9M points: Compute runs about a second, in tiles.
+  window.openFile(QString::fromStdString(writeScene(test::makeTempDir(), 300)));
   ASSERT_TRUE(waitIdle(window));
   // Let the view draw the loaded cloud first (its paint is deferred to the event loop), as it has
   // by the time a user clicks Compute.
@@ -293,11 +294,11 @@ TEST(MainWindow, EventLoopStaysResponsiveDuringAMillionPointJob) {
   meter.stop();
   const qint64 applyMs = meter.elapsed() - jobMs;
   std::printf(
-      "1M-point job %lld ms, worst event-loop gap %lld ms (ending at %lld ms), result applied in "
+      "9M-point job %lld ms, worst event-loop gap %lld ms (ending at %lld ms), result applied in "
       "%lld ms\n",
       static_cast<long long>(jobMs), static_cast<long long>(worstGap),
       static_cast<long long>(meter.worstGapEnd()), static_cast<long long>(applyMs));
-  EXPECT_GT(jobMs, 50) << "the job ran long enough to measure";
+  EXPECT_GT(jobMs, 300) << "the job ran long enough to measure";
   // Typically 15-40 ms; on this VM the worker's first-touch page faults can hold the GUI thread
   // for up to ~100 ms now and then (seen 79-102 ms; 104-129 ms on a slow day, 160 ms with the
   // other tests running beside it), hence the margin: half the job's time, at least 150 ms. A

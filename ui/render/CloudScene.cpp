@@ -393,6 +393,16 @@ void CloudScene::setCamera(CameraPreset preset) {
   m_renderer->ResetCameraClippingRange();
 }
 
+void CloudScene::lookAt(const Eigen::Vector3d& focus, double distance) {
+  vtkCamera* camera = m_renderer->GetActiveCamera();
+  double direction[3];
+  camera->GetDirectionOfProjection(direction);
+  camera->SetFocalPoint(focus.data());
+  camera->SetPosition(focus.x() - distance * direction[0], focus.y() - distance * direction[1],
+                      focus.z() - distance * direction[2]);
+  m_renderer->ResetCameraClippingRange();
+}
+
 void CloudScene::setEllipsoids(const std::vector<Ellipsoid>& ellipsoids,
                                const std::optional<ColorLegend>& legend) {
   m_ellipsoids.set(ellipsoids);

@@ -86,6 +86,9 @@ class CloudScene {
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
+  /// Keeps the camera's direction and points it at `focus` (local frame) from `distance` metres:
+  /// a view of one place (a pole, a wire) to reproduce.
+  void lookAt(const Eigen::Vector3d& focus, double distance);
   /// Ellipsoids drawn with the points (NDT cells, covariances), with the legend of their colours
   /// (drawn on the left) when given; empty hides them. Without points the camera frames them.
   void setEllipsoids(const std::vector<Ellipsoid>& ellipsoids,

@@ -207,11 +207,19 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   const std::size_t stride = std::max<std::size_t>(1, cloud.size() / kRangeSample);
   std::vector<double> sample;
   sample.reserve(cloud.size() / stride + 1);
-  forEach([&](std::size_t p, double value) {
-    if (p % stride == 0) {
-      sample.push_back(value);
+  if (field == nullptr || !field->isComputed()) {
+    for (std::size_t p = 0; p < cloud.size(); p += stride) {
+      sample.push_back(field != nullptr ? field->valueAsDouble(p) : originZ + cloud.z()[p]);
     }
-  });
+  } else {
+    std::size_t next = 0;
+    forEach([&](std::size_t p, double value) {
+      if (p == next) {
+        sample.push_back(value);
+        next += stride;
+      }
+    });
+  }
   const auto [low, high] = range ? *range : robustRange(sample);
   out.legend.min = low;
   out.legend.max = high;

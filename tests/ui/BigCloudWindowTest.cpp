@@ -1,0 +1,129 @@
+// The window on 20 million points (issue 25): opening, indexing for the view and Compute run off
+// the GUI thread, so the event loop never stalls for long; the view then draws by level of
+// detail within the point budget, and zoomed in on one metre it draws every point there.
+
+#include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QElapsedTimer>
+#include <QRadioButton>
+#include <cstdio>
+
+#include "core/io/CloudIo.h"
+#include "tests/support/TestData.h"
+#include "tests/support/TiledOakland.h"
+#include "tests/ui/WindowTestSupport.h"
+#include "ui/CloudView.h"
+#include "ui/MainWindow.h"
+#include "ui/ParametersPanel.h"
+#include "ui/TaskRunner.h"
+
+namespace lidarscope::ui {
+namespace {
+
+using windowtest::waitUntil;
+
+TEST(BigCloudWindow, TwentyMillionPointsOpenIndexAndComputeWithoutStallingTheWindow) {
+  std::string path;
+  {
+    const core::PointCloud cloud = test::tiledOakland(20000000, 3, 6);
+    if (cloud.empty()) {
+      GTEST_SKIP() << "the Oakland blocks of ../shared/data/oakland are missing";
+    }
+    path = test::makeTempDir() + "/oakland20m.las";
+    core::io::writeCloud(path, cloud);
+  }
+  MainWindow window;
+  window.resize(1280, 800);
+  window.show();
+  window.setPointBudget(1000000);
+  constexpr int kTimeoutMs = 180000;
+  // The window is up and drawn (its GL context made) before a user opens a file.
+  QElapsedTimer settle;
+  settle.start();
+  waitUntil([&settle]() { return settle.elapsed() > 1000; });
+
+  // Reading (on the worker), then the first frame and colours (the GUI thread applies them),
+  // then the octree (on a worker again) and the first frame by view.
+  windowtest::EventLoopGapMeter meter;
+  meter.start();
+  qint64 readMs = -1;
+  qint64 readGap = 0;
+  const auto readDone = QObject::connect(&window.tasks(), &TaskRunner::workDone, [&]() {
+    readMs = meter.elapsed();
+    readGap = meter.worstGapSoFar();
+  });
+  ASSERT_TRUE(window.openFile(QString::fromStdString(path)));
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, kTimeoutMs));
+  QObject::disconnect(readDone);
+  const qint64 firstFrameMs = meter.elapsed();
+  ASSERT_NE(window.loaded(), nullptr) << window.statusText().toStdString();
+  windowtest::EventLoopGapMeter indexMeter;
+  indexMeter.start();
+  ASSERT_TRUE(waitUntil([&]() { return window.viewIndexed(); }, kTimeoutMs));
+  const qint64 indexedMs = firstFrameMs + indexMeter.elapsed();
+  const qint64 indexGap = indexMeter.worstGapSoFar();
+  CloudScene& scene = window.view().scene();
+  window.view().refresh();
+  EXPECT_EQ(scene.detailMode(), DetailMode::Hierarchy);
+  EXPECT_LE(scene.drawnPointCount(), 1000000U);
+  EXPECT_NE(window.detailText().indexOf(QStringLiteral("20,000,000")), -1)
+      << window.detailText().toStdString();
+
+  window.parameters().thresholdsChoice()->setChecked(true);
+  QElapsedTimer compute;
+  compute.start();
+  windowtest::EventLoopGapMeter computeMeter;
+  computeMeter.start();
+  ASSERT_TRUE(window.compute());
+  qint64 jobMs = -1;
+  qint64 computeGap = 0;
+  QObject::connect(&window.tasks(), &TaskRunner::workDone, [&]() {
+    jobMs = computeMeter.elapsed();
+    computeGap = computeMeter.worstGapSoFar();
+  });
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, kTimeoutMs));
+  computeMeter.stop();
+  ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
+  std::printf(
+      "20M points: read in %lld ms (worst event-loop gap %lld ms), first frame at %lld ms, by view "
+      "at %lld ms (worst gap while indexing %lld ms); Compute %lld ms on the worker (worst gap "
+      "%lld "
+      "ms), applied in %lld ms\n",
+      static_cast<long long>(readMs), static_cast<long long>(readGap),
+      static_cast<long long>(firstFrameMs), static_cast<long long>(indexedMs),
+      static_cast<long long>(indexGap), static_cast<long long>(jobMs),
+      static_cast<long long>(computeGap), static_cast<long long>(compute.elapsed() - jobMs));
+  // While a worker reads, indexes or computes, the loop runs (typically 20-40 ms; under 150 ms as
+  // in the million-point test, more with the other tests beside it). Applying a result on the
+  // GUI thread is apart: the first frame of a million drawn points (about 0.8 s in Mesa, once),
+  // the selection and upload by view (about 0.3 s), Compute's colours (about 0.6 s).
+  EXPECT_LT(readGap, 300) << "worst stall (ms) while the cloud was read";
+  EXPECT_LT(indexGap, 600) << "worst stall (ms) while the view's octree was built and applied";
+  EXPECT_LT(computeGap, 300) << "worst stall (ms) while Compute ran";
+  EXPECT_LT(firstFrameMs - readMs, 2000) << "the first frame and colours on the GUI thread";
+
+  // Zoomed in on one metre of a sidewalk: every point there is drawn.
+  const core::PointCloud& shown = *window.analysis()->cloud;
+  const Eigen::Vector3f centre = shown.localPoint(shown.size() / 2);
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
+  camera->SetPosition(centre.x() - 1.0, centre.y() - 1.0, centre.z() + 1.2);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  window.view().refresh();
+  std::size_t inside = 0;
+  for (std::size_t p = 0; p < shown.size(); ++p) {
+    inside += (shown.localPoint(p) - centre).cwiseAbs().maxCoeff() <= 0.5F ? 1U : 0U;
+  }
+  std::size_t drawnInside = 0;
+  for (std::size_t d = 0; d < scene.drawnPointCount(); ++d) {
+    const Eigen::Vector3f p = shown.localPoint(scene.cloudIndex(d));
+    drawnInside += (p - centre).cwiseAbs().maxCoeff() <= 0.5F ? 1U : 0U;
+  }
+  EXPECT_GT(inside, 10U);
+  EXPECT_EQ(drawnInside, inside) << "every point of the 1 m cube around the view's centre";
+}
+
+}  // namespace
+}  // namespace lidarscope::ui
