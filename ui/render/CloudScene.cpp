@@ -45,6 +45,9 @@ const char* detailModeName(DetailMode mode) {
 
 CloudScene::CloudScene() {
   m_renderer->SetBackground(0.11, 0.12, 0.14);
+  // A near plane at 1/5000 of the far one: zoomed in on a pole of a kilometre-wide cloud, the
+  // pole is in front of it (VTK's 1/100 before the window knows its depth bits would cut it).
+  m_renderer->SetNearClippingPlaneTolerance(0.0002);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(m_polyData);
   mapper->SetColorModeToDirectScalars();
@@ -227,6 +230,7 @@ bool CloudScene::updateDetail(int width, int height) {
   m_mode = DetailMode::Hierarchy;
   m_complete = selection.complete();
   drawSelection();
+  m_renderer->ResetCameraClippingRange();  // to what is drawn now
   m_detailView = key;
   return true;
 }
