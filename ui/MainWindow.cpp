@@ -24,6 +24,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -115,7 +116,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_modelError = QString::fromUtf8(error.what());
   }
   loadSettings();
-  resize(1400, 900);
+  // The default size, within the screen: on 1280 x 800 the status bar stays in view.
+  const QSize available =
+      screen() != nullptr ? screen()->availableGeometry().size() : QSize(1400, 900);
+  resize(QSize(1400, 900).boundedTo(available));
 }
 
 // The worker reads the model and the loaded cloud: stop it before they go.

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "core/io/CloudIo.h"
+#include "core/pipeline/FeaturePipeline.h"
 #include "tests/support/TestData.h"
 #include "tests/support/TiledOakland.h"
 #include "tests/ui/WindowTestSupport.h"
@@ -123,6 +124,54 @@ TEST(BigCloudWindow, TwentyMillionPointsOpenIndexAndComputeWithoutStallingTheWin
   }
   EXPECT_GT(inside, 10U);
   EXPECT_EQ(drawnInside, inside) << "every point of the 1 m cube around the view's centre";
+}
+
+TEST(BigCloudWindow, ComputeInTilesGivesTheWholeGridsFeaturesAndClasses) {
+  // Above kTiledComputePoints the window computes in tiles: the same features, voxel by voxel.
+  std::string path;
+  {
+    const core::PointCloud cloud = test::tiledOakland(kTiledComputePoints + 500000, 3, 3);
+    if (cloud.empty()) {
+      GTEST_SKIP() << "the Oakland blocks of ../shared/data/oakland are missing";
+    }
+    path = test::makeTempDir() + "/oakland4m.las";
+    core::io::writeCloud(path, cloud);
+  }
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(path)));
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, 120000));
+  window.parameters().thresholdsChoice()->setChecked(true);
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitUntil([&]() { return !window.tasks().busy(); }, 120000));
+  const Analysis* analysis = window.analysis();
+  ASSERT_NE(analysis, nullptr) << window.statusText().toStdString();
+  EXPECT_FALSE(analysis->run->grid().hasMoments()) << "computed in tiles";
+
+  core::FeatureRun whole;
+  whole.run(*window.loaded()->cloud, analysis->settings);
+  const auto& tiled = analysis->run->features();
+  ASSERT_EQ(tiled.size(), whole.features().size());
+  std::size_t different = 0;
+  for (std::size_t v = 0; v < tiled.size(); ++v) {
+    different += tiled[v].supportPoints != whole.features()[v].supportPoints ||
+                         tiled[v].valid != whole.features()[v].valid ||
+                         tiled[v].lambda[0] != whole.features()[v].lambda[0]
+                     ? 1U
+                     : 0U;
+  }
+  EXPECT_EQ(different, 0U) << "voxels whose features differ from the whole grid's";
+  // And the classes the view colours by are those of the voxels.
+  const core::PointField& classes = analysis->cloud->field("class");
+  std::vector<std::byte> scratch;
+  const auto* perPoint =
+      reinterpret_cast<const std::uint8_t*>(classes.range(0, classes.size(), scratch));
+  const auto& pointVoxel = analysis->run->grid().pointVoxel();
+  std::size_t wrong = 0;
+  for (std::size_t p = 0; p < classes.size(); ++p) {
+    wrong += perPoint[p] != analysis->classes.label[pointVoxel[p]] ? 1U : 0U;
+  }
+  EXPECT_EQ(wrong, 0U);
 }
 
 }  // namespace
