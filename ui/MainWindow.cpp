@@ -161,7 +161,7 @@ bool MainWindow::openFile(const QString& path) {
           m_hierarchy.reset();
           m_hierarchyBuilder->cancel();
           m_indexing = nullptr;
-          showCloud(*m_loaded->cloud);
+          showCloud(m_loaded->cloud);
           indexForView();
           m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
           m_inspector->setText(tr("Click a point to inspect it"));
@@ -319,6 +319,7 @@ void MainWindow::recolor(const QString& preferred) {
   } catch (const std::exception& error) {
     showError(tr("Colour"), QString::fromUtf8(error.what()));
   }
+  applyClassFilter();
   m_view->refresh();
 }
 

@@ -114,6 +114,8 @@ class MainWindow : public QMainWindow {
   QString detailText() const;
   /// The view's hierarchy of the shown cloud is built (or the cloud needs none).
   bool viewIndexed() const;
+  /// Shows or hides one class (index as in the classes' names; kUnknownClass for unknown).
+  void setClassShown(std::uint8_t label, bool shown);
   QString colorBy() const;
   /// The legend entries of the current colouring (tests).
   std::vector<std::string> legendEntries() const;
@@ -151,11 +153,15 @@ class MainWindow : public QMainWindow {
   void inspectScale(std::size_t point);
   /// Shows `cloud` in the view with the loaded cloud's hierarchy (every shown cloud shares the
   /// loaded one's positions).
-  void showCloud(const core::PointCloud& cloud);
+  void showCloud(std::shared_ptr<const core::PointCloud> cloud);
   /// Starts the hierarchy of the loaded cloud when it is above the point budget.
   void indexForView();
   void showDetailStatus();
   void buildPointBudgetMenu(QMenu* view);
+  /// View > Show classes: the classes the view draws (all by default).
+  void buildClassFilterMenu(QMenu* view);
+  /// Hides the points of the unticked classes (after each Compute and reclassification).
+  void applyClassFilter();
 
   CloudView* m_view;
   ParametersPanel* m_parameters;
@@ -171,6 +177,7 @@ class MainWindow : public QMainWindow {
   HierarchyBuilder* m_hierarchyBuilder;
   std::shared_ptr<const core::PointHierarchy> m_hierarchy;  ///< of the loaded cloud's positions
   const core::PointCloud* m_indexing = nullptr;  ///< the loaded cloud the builder indexes
+  std::vector<std::uint8_t> m_hiddenClasses;     ///< class labels View > Show classes hides
   QListWidget* m_samples;
   QTreeView* m_files;
   QFileSystemModel* m_fileModel = nullptr;

@@ -217,7 +217,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   m_view->scene().setEllipsoids({});
   m_view->scene().setBox(std::nullopt);
   m_view->scene().setSupportSphere(std::nullopt);
-  showCloud(*m_loaded->cloud);  // frames the whole scan before any point arrives
+  showCloud(m_loaded->cloud);  // frames the whole scan before any point arrives
   m_playbackPanel->attach(m_playback.get());
   m_colorBy->setEnabled(false);  // the stream shows its classes until Stop
   m_playbackDock->show();
@@ -252,8 +252,8 @@ void MainWindow::stopPlayback() {
   m_playbackPanel->attach(nullptr);
   m_playback.reset();  // waits for its worker
   m_colorBy->setEnabled(true);
-  if (const core::PointCloud* cloud = shownCloud()) {
-    showCloud(*cloud);
+  if (auto cloud = sharedShownCloud()) {
+    showCloud(std::move(cloud));
     recolor();
   }
 }

@@ -1,5 +1,5 @@
-// The view's level of detail in the window: the loaded cloud's hierarchy (built in the
-// background, shared by every cloud shown for it), the point budget setting and the status bar's
+// What the window's view draws: the loaded cloud's hierarchy (built in the background, shared by
+// every cloud shown for it), the point budget setting, the class filter and the status bar's
 // count of the points drawn.
 
 #include <QActionGroup>
@@ -7,15 +7,18 @@
 #include <QLocale>
 #include <QMenu>
 #include <QSettings>
+#include <QSignalBlocker>
+#include <algorithm>
 
+#include "core/classify/VoxelClasses.h"
 #include "ui/CloudView.h"
 #include "ui/HierarchyBuilder.h"
 #include "ui/MainWindow.h"
 
 namespace lidarscope::ui {
 
-void MainWindow::showCloud(const core::PointCloud& cloud) {
-  m_view->scene().setCloud(cloud, m_hierarchy);
+void MainWindow::showCloud(std::shared_ptr<const core::PointCloud> cloud) {
+  m_view->scene().setCloud(std::move(cloud), m_hierarchy);
 }
 
 void MainWindow::indexForView() {
@@ -115,6 +118,64 @@ void MainWindow::buildPointBudgetMenu(QMenu* view) {
         m_view->refresh();
       });
   connect(m_view, &CloudView::detailChanged, this, &MainWindow::showDetailStatus);
+}
+
+void MainWindow::buildClassFilterMenu(QMenu* view) {
+  QMenu* menu = view->addMenu(tr("Show &classes"));
+  const std::pair<std::uint8_t, QString> classes[] = {{0, tr("scatter")},
+                                                      {1, tr("linear")},
+                                                      {2, tr("surface")},
+                                                      {core::kUnknownClass, tr("unknown")}};
+  for (const auto& [label, name] : classes) {
+    QAction* action = menu->addAction(name);
+    action->setObjectName(QStringLiteral("showClass"));
+    action->setCheckable(true);
+    action->setChecked(true);
+    action->setData(label);
+    connect(action, &QAction::toggled, this,
+            [this, label = label](bool shown) { setClassShown(label, shown); });
+  }
+}
+
+void MainWindow::setClassShown(std::uint8_t label, bool shown) {
+  const auto found = std::find(m_hiddenClasses.begin(), m_hiddenClasses.end(), label);
+  if (shown && found != m_hiddenClasses.end()) {
+    m_hiddenClasses.erase(found);
+  } else if (!shown && found == m_hiddenClasses.end()) {
+    m_hiddenClasses.push_back(label);
+  }
+  for (QAction* action : findChildren<QAction*>(QStringLiteral("showClass"))) {
+    if (action->data().toUInt() == label && action->isChecked() != shown) {
+      const QSignalBlocker quiet(action);
+      action->setChecked(shown);
+    }
+  }
+  applyClassFilter();
+  m_view->refresh();
+}
+
+void MainWindow::applyClassFilter() {
+  const core::PointCloud* cloud = shownCloud();
+  if (m_hiddenClasses.empty() || !m_analysis || cloud == nullptr ||
+      cloud->size() != m_analysis->run->grid().pointCount()) {
+    m_view->scene().setPointMask(nullptr);
+    return;
+  }
+  // Per voxel first (a class is a voxel's), then per point through the voxel index.
+  const std::vector<std::uint8_t>& labels = m_analysis->classes.label;
+  std::vector<std::uint8_t> voxelShown(labels.size());
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    voxelShown[v] = std::find(m_hiddenClasses.begin(), m_hiddenClasses.end(), labels[v]) ==
+                            m_hiddenClasses.end()
+                        ? 1
+                        : 0;
+  }
+  const std::vector<std::uint32_t>& pointVoxel = m_analysis->run->grid().pointVoxel();
+  auto visible = std::make_shared<std::vector<std::uint8_t>>(pointVoxel.size());
+  for (std::size_t p = 0; p < pointVoxel.size(); ++p) {
+    (*visible)[p] = voxelShown[pointVoxel[p]];
+  }
+  m_view->scene().setPointMask(std::move(visible));
 }
 
 }  // namespace lidarscope::ui

@@ -243,6 +243,7 @@ void MainWindow::buildMenus() {
   }
   docks->addSeparator();
   buildPointBudgetMenu(docks);
+  buildClassFilterMenu(docks);
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(
       tr("&Compute features and classes"), this, [this]() { compute(); }, QKeySequence(Qt::Key_F5));

@@ -157,10 +157,13 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
         }
       }
       points.resize(gathered.size());
+      float* px = points.x().data();
+      float* py = points.y().data();
+      float* pz = points.z().data();
       for (std::size_t q = 0; q < gathered.size(); ++q) {
-        points.x()[q] = x[gathered[q]];
-        points.y()[q] = y[gathered[q]];
-        points.z()[q] = z[gathered[q]];
+        px[q] = x[gathered[q]];
+        py[q] = y[gathered[q]];
+        pz[q] = z[gathered[q]];
       }
       tile.run(points, settings, tileTask);
       // The tile's own voxels are those of its own points: each stored once, at the index its

@@ -96,14 +96,15 @@ TEST(BigCloudWindow, TwentyMillionPointsOpenIndexAndComputeWithoutStallingTheWin
       static_cast<long long>(firstFrameMs), static_cast<long long>(indexedMs),
       static_cast<long long>(indexGap), static_cast<long long>(jobMs),
       static_cast<long long>(computeGap), static_cast<long long>(compute.elapsed() - jobMs));
-  // While a worker reads, indexes or computes, the loop runs (typically 20-40 ms; under 150 ms as
-  // in the million-point test, more with the other tests beside it). Applying a result on the
-  // GUI thread is apart: the first frame of a million drawn points (about 0.8 s in Mesa, once),
-  // the selection and upload by view (about 0.3 s), Compute's colours (about 0.6 s).
+  // While a worker reads or computes, the loop runs (typically 20-50 ms; up to about 110 ms with
+  // the other tests beside it). Applying a result on the GUI thread is apart, and bounded so that
+  // work moved onto it (colouring 20M points, uploading them all) fails: the first frame of a
+  // million drawn points (0.8-1.7 s in Mesa, once), the first frame by view once the octree is
+  // built (selection and upload, 0.4-0.7 s), Compute's colours (0.6-1 s).
   EXPECT_LT(readGap, 300) << "worst stall (ms) while the cloud was read";
-  EXPECT_LT(indexGap, 600) << "worst stall (ms) while the view's octree was built and applied";
   EXPECT_LT(computeGap, 300) << "worst stall (ms) while Compute ran";
-  EXPECT_LT(firstFrameMs - readMs, 2000) << "the first frame and colours on the GUI thread";
+  EXPECT_LT(indexGap, 1500) << "worst stall (ms) while the view's octree was built and shown";
+  EXPECT_LT(firstFrameMs - readMs, 3000) << "the first frame and colours on the GUI thread";
 
   // Zoomed in on one metre of a sidewalk: every point there is drawn.
   const core::PointCloud& shown = *window.analysis()->cloud;

@@ -172,6 +172,32 @@ TEST(MainWindow, ThresholdsRecolourWithoutRecomputingFeatures) {
   EXPECT_EQ(window.featureRuns(), 1);
 }
 
+TEST(MainWindow, ShowClassesHidesTheUntickedClassesPoints) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
+  const Analysis* analysis = window.analysis();
+  ASSERT_NE(analysis, nullptr);
+  CloudScene& scene = window.view().scene();
+  const std::size_t all = scene.drawnPointCount();
+  const std::size_t surface = countClass(*analysis->cloud, 2);
+  ASSERT_GT(surface, 1000U);
+  window.setClassShown(2, false);  // a user inspecting the wire hides the ground
+  EXPECT_EQ(scene.drawnPointCount(), all - surface);
+  for (std::size_t d = 0; d < scene.drawnPointCount(); ++d) {
+    const std::size_t p = scene.cloudIndex(d);
+    ASSERT_NE(analysis->classes.label[analysis->run->grid().pointVoxel()[p]], 2)
+        << "a surface point is drawn";
+  }
+  // Reclassifying keeps the filter; showing the class again draws every point.
+  window.parameters().linearSlider()->setValue(70);
+  EXPECT_TRUE(scene.hasPointMask());
+  window.setClassShown(2, true);
+  EXPECT_FALSE(scene.hasPointMask());
+  EXPECT_EQ(scene.drawnPointCount(), all);
+}
+
 TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
   MainWindow window;
   window.show();

@@ -111,12 +111,21 @@ CloudScene::~CloudScene() = default;
 
 vtkRenderer* CloudScene::renderer() const { return m_renderer; }
 
+void CloudScene::setCloud(std::shared_ptr<const core::PointCloud> cloud,
+                          std::shared_ptr<const core::PointHierarchy> hierarchy) {
+  const core::PointCloud& shown = *cloud;
+  setCloud(shown, std::move(hierarchy));
+  m_cloudOwner = std::move(cloud);
+}
+
 void CloudScene::setCloud(const core::PointCloud& cloud,
                           std::shared_ptr<const core::PointHierarchy> hierarchy) {
+  m_cloudOwner = nullptr;
   m_cloud = &cloud;
   m_points = cloud.size();
   m_visible = m_points;
   m_rgb.clear();
+  m_mask = nullptr;
   m_hierarchy = nullptr;
   setHierarchy(std::move(hierarchy));
   // Within the budget every point; above it every n-th until a view selects through the
@@ -219,10 +228,11 @@ bool CloudScene::updateDetail(int width, int height) {
   m_drawn.clear();
   m_drawn.reserve(selection.points);
   const std::vector<std::uint32_t>& order = m_hierarchy->order();
+  const std::uint8_t* visible = m_mask ? m_mask->data() : nullptr;
   for (const core::LeafDraw& leaf : selection.leaves) {
     const std::uint32_t begin = m_hierarchy->nodes()[leaf.node].begin;
     for (std::uint32_t i = begin; i < begin + leaf.points; ++i) {
-      if (order[i] < m_visible) {
+      if (order[i] < m_visible && (visible == nullptr || visible[order[i]] != 0)) {
         m_drawn.push_back(order[i]);
       }
     }
@@ -235,18 +245,38 @@ bool CloudScene::updateDetail(int width, int height) {
   return true;
 }
 
+void CloudScene::setPointMask(std::shared_ptr<const std::vector<std::uint8_t>> visible) {
+  if (visible && visible->size() != m_points) {
+    return;  // a mask of another cloud
+  }
+  m_mask = std::move(visible);
+  m_detailView.fill(std::numeric_limits<double>::quiet_NaN());
+  if (m_mode != DetailMode::Hierarchy) {
+    drawSelection();
+  }  // else the next updateDetail selects among the visible points
+}
+
 std::size_t CloudScene::cloudIndex(std::size_t drawn) const {
-  if (m_mode == DetailMode::Hierarchy) {
+  if (listed()) {
     return drawn < m_drawn.size() ? m_drawn[drawn] : m_points;
   }
   return drawn * m_stride;
 }
 
 void CloudScene::drawSelection() {
-  const bool selected = m_mode == DetailMode::Hierarchy;
+  const bool selected = listed();
+  if (selected && m_mode != DetailMode::Hierarchy) {
+    // Every (n-th) point the mask shows, of those that have arrived.
+    m_drawn.clear();
+    for (std::size_t p = 0; p < m_visible; p += m_stride) {
+      if ((*m_mask)[p] != 0) {
+        m_drawn.push_back(static_cast<std::uint32_t>(p));
+      }
+    }
+  }
   const std::size_t count = selected ? m_drawn.size() : (m_points + m_stride - 1) / m_stride;
   m_drawnCount = count;
-  if (!selected) {
+  if (m_mode != DetailMode::Hierarchy) {
     m_complete = m_stride == 1;
   }
   vtkNew<vtkFloatArray> xyz;
@@ -293,7 +323,7 @@ void CloudScene::uploadColors() {
   if (m_rgb.size() != 3 * m_points) {
     std::fill_n(drawn, 3 * count, std::uint8_t{200});
   } else {
-    const bool selected = m_mode == DetailMode::Hierarchy;
+    const bool selected = listed();
     for (std::size_t d = 0; d < count; ++d) {
       const std::size_t p = selected ? m_drawn[d] : d * m_stride;
       std::copy_n(m_rgb.begin() + static_cast<std::ptrdiff_t>(3 * p), 3, drawn + 3 * d);
@@ -433,9 +463,14 @@ void CloudScene::setVisiblePoints(std::size_t points) {
     return;
   }
   m_visible = std::min(points, m_points);
-  if (m_mode != DetailMode::Hierarchy) {
+  if (m_mode == DetailMode::Hierarchy) {
+    return;  // the next updateDetail selects among the arrived points
+  }
+  if (m_mask) {
+    drawSelection();
+  } else {
     showVertices((m_visible + m_stride - 1) / m_stride);
-  }  // else the next updateDetail selects among the arrived points
+  }
 }
 
 void CloudScene::setSupportSphere(const std::optional<SupportSphere>& sphere) {

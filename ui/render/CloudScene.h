@@ -63,6 +63,10 @@ class CloudScene {
   /// alive, unchanged, until the next setCloud. A hierarchy of another cloud is dropped.
   void setCloud(const core::PointCloud& cloud,
                 std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr);
+  /// The same, keeping the cloud alive for as long as it is shown (the window, whose clouds are
+  /// replaced while shown).
+  void setCloud(std::shared_ptr<const core::PointCloud> cloud,
+                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr);
   /// The current cloud's hierarchy (ignored when it indexes another number of points); the next
   /// updateDetail draws by view.
   void setHierarchy(std::shared_ptr<const core::PointHierarchy> hierarchy);
@@ -105,6 +109,10 @@ class CloudScene {
   /// is shortened; through the hierarchy the view's selection leaves the later points out.
   void setVisiblePoints(std::size_t points);
   std::size_t visiblePoints() const { return m_visible; }
+  /// Hides the points whose `visible` entry is 0 (one byte a point; null shows every point): a
+  /// class filter. The level of detail then selects among the visible points only.
+  void setPointMask(std::shared_ptr<const std::vector<std::uint8_t>> visible);
+  bool hasPointMask() const { return m_mask != nullptr; }
   /// The picked point's support sphere (wireframe) and normal; nullopt hides them.
   void setSupportSphere(const std::optional<SupportSphere>& sphere);
   bool supportSphereVisible() const;
@@ -127,6 +135,8 @@ class CloudScene {
   vtkNew<vtkActor> m_sphereActor;
   vtkNew<vtkLineSource> m_normalSource;
   vtkNew<vtkActor> m_normalActor;
+  /// The drawn points are listed in m_drawn (by view, or filtered by the mask).
+  bool listed() const { return m_mode == DetailMode::Hierarchy || m_mask != nullptr; }
   void drawSelection();
   void uploadColors();
   void showVertices(std::size_t drawn);
@@ -137,13 +147,15 @@ class CloudScene {
   std::size_t m_visible = 0;
   EllipsoidLayer m_ellipsoids;
   const core::PointCloud* m_cloud = nullptr;
+  std::shared_ptr<const core::PointCloud> m_cloudOwner;  // when the caller shares ownership
   std::size_t m_points = 0;
   std::shared_ptr<const core::PointHierarchy> m_hierarchy;
   std::vector<std::uint8_t> m_rgb;  // every point's colour, 3 bytes each
   std::size_t m_budget = kDefaultPointBudget;
   DetailMode m_mode = DetailMode::All;
   std::size_t m_stride = 1;            // every n-th: the n
-  std::vector<std::uint32_t> m_drawn;  // through the hierarchy: the drawn points' cloud indices
+  std::vector<std::uint32_t> m_drawn;  // by view or through a mask: the drawn points' indices
+  std::shared_ptr<const std::vector<std::uint8_t>> m_mask;
   std::size_t m_drawnCount = 0;
   bool m_complete = true;
   std::array<double, 16> m_detailView{};      // the camera and viewport of the last selection

@@ -120,5 +120,50 @@ TEST(LevelOfDetail, ZoomedOnOneMetreEveryPointOfItIsDrawn) {
   EXPECT_EQ(missing(), 0U) << "zoomed in, every point of the 1 m region is drawn";
 }
 
+TEST(LevelOfDetail, AMaskHidesPointsInEveryMode) {
+  const core::PointCloud cloud = test::flatGround(300000, 60.0, 40.0, 0.05, 6);
+  // Hide the points of the western half.
+  auto visible = std::make_shared<std::vector<std::uint8_t>>(cloud.size());
+  std::size_t shown = 0;
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    (*visible)[p] = cloud.x()[p] > 30.0F ? 1 : 0;
+    shown += (*visible)[p];
+  }
+  const auto onlyVisible = [&](CloudScene& scene, const char* what) {
+    const std::vector<std::size_t> drawn = checkDrawnAreRealPoints(scene, cloud);
+    EXPECT_FALSE(drawn.empty()) << what;
+    std::size_t hidden = 0;
+    for (const std::size_t p : drawn) {
+      hidden += (*visible)[p] == 0 ? 1U : 0U;
+    }
+    EXPECT_EQ(hidden, 0U) << what << ": hidden points drawn";
+    return drawn.size();
+  };
+  CloudScene all;  // within the budget: every visible point
+  all.setCloud(cloud);
+  all.setPointMask(visible);
+  EXPECT_EQ(onlyVisible(all, "all"), shown);
+  all.setPointMask(nullptr);
+  EXPECT_EQ(all.drawnPointCount(), cloud.size()) << "no mask: every point again";
+
+  CloudScene thinned;  // every n-th, then by view
+  thinned.setPointBudget(50000);
+  thinned.setCloud(cloud);
+  thinned.setPointMask(visible);
+  EXPECT_NEAR(static_cast<double>(onlyVisible(thinned, "every n-th")), 25000.0, 1000.0);
+  thinned.setHierarchy(std::make_shared<const core::PointHierarchy>(cloud));
+  thinned.setCamera(CameraPreset::Top);
+  renderOffscreen(thinned, 640, 400);
+  ASSERT_EQ(thinned.detailMode(), DetailMode::Hierarchy);
+  onlyVisible(thinned, "by view");
+  // Playback with a mask: the arrived points the mask shows.
+  thinned.setVisiblePoints(10000);
+  thinned.updateDetail(640, 400);
+  for (const std::size_t p : checkDrawnAreRealPoints(thinned, cloud)) {
+    ASSERT_LT(p, 10000U);
+    ASSERT_EQ((*visible)[p], 1);
+  }
+}
+
 }  // namespace
 }  // namespace lidarscope::ui
