@@ -141,7 +141,7 @@ CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
 
 bool MainWindow::openFile(const QString& path) {
   const std::string file = path.toStdString();
-  // The first colouring is computed on the worker too: on 10^7 points it takes a second.
+  // The first colouring is computed on the worker too: it reads every point.
   const std::string wanted =
       (m_restoreColorBy.isEmpty() ? m_colorBy->currentText() : m_restoreColorBy).toStdString();
   return m_tasks->start(

@@ -42,7 +42,8 @@ struct DetailSelection {
   bool complete() const { return points == visiblePoints; }
 };
 
-/// The points to draw for `view` within `budget` (0: no limit). Milliseconds for 10^5 leaves.
+/// The points to draw for `view` within `budget` (0: no limit). Visits the nodes in view once and
+/// sorts the visible leaves: cheap beside the upload of what it selects.
 DetailSelection selectDetail(const PointHierarchy& hierarchy, const ViewFrustum& view,
                              std::size_t budget);
 

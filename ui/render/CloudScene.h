@@ -117,8 +117,8 @@ class CloudScene {
   void setSupportSphere(const std::optional<SupportSphere>& sphere);
   bool supportSphereVisible() const;
   std::size_t pointCount() const { return m_points; }
-  /// The default budget: software OpenGL (Mesa on two cores) orbits a million points at about
-  /// ten frames a second; a GPU takes ten times more.
+  /// The default budget: what software OpenGL (Mesa, no GPU) still orbits smoothly enough; a GPU
+  /// takes ten times more (docs/benchmarks.md).
   static constexpr std::size_t kDefaultPointBudget = 1000000;
   /// The cloud index of a drawn point (what a picker returns): the real point, whatever is drawn.
   std::size_t cloudIndex(std::size_t drawn) const;
