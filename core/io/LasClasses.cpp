@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/cloud/FieldChunks.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core::io {
@@ -80,16 +81,13 @@ void classesToClassification(PointCloud& cloud, const std::vector<std::string>& 
   // Adding the field may move the others: look the classes up after it.
   auto* classification = cloud.fieldOrAdd("classification", ScalarType::UInt8).data<std::uint8_t>();
   const PointField& classes = cloud.field("class");
-  // In ranges: the classes may be a computed field (per voxel, looked up per point).
-  constexpr std::size_t kChunk = 1U << 16U;
-  std::vector<std::byte> scratch;
-  for (std::size_t first = 0; first < cloud.size(); first += kChunk) {
-    const std::size_t count = std::min(kChunk, cloud.size() - first);
-    const auto* chunk = reinterpret_cast<const std::uint8_t*>(classes.range(first, count, scratch));
+  // In chunks: the classes may be a computed field (per voxel, looked up per point).
+  forEachChunk(classes, [&](std::size_t first, std::size_t count, const std::byte* bytes) {
+    const auto* chunk = reinterpret_cast<const std::uint8_t*>(bytes);
     for (std::size_t i = 0; i < count; ++i) {
       classification[first + i] = codes[chunk[i]];
     }
-  }
+  });
   if (!cloud.las) {
     cloud.las = LasMetadata{};
   }

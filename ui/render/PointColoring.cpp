@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/cloud/FieldChunks.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::ui {
@@ -92,29 +93,6 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
   return choices;
 }
 
-namespace {
-/// Calls visit(p, value) for every point's value of `field` as double, read in chunks: a computed
-/// field (a per-voxel feature) fills each chunk once instead of once per point.
-template <typename Visit>
-void forEachValue(const core::PointField& field, Visit&& visit) {
-  constexpr std::size_t kChunk = 1U << 16U;
-  std::vector<std::byte> scratch;
-  const std::size_t count = field.size();
-  core::visitScalarType(field.type(), [&](auto tag) {
-    using T = decltype(tag);
-    for (std::size_t first = 0; first < count; first += kChunk) {
-      const std::size_t chunk = std::min(kChunk, count - first);
-      const std::byte* bytes = field.range(first, chunk, scratch);
-      for (std::size_t i = 0; i < chunk; ++i) {
-        T value;
-        std::memcpy(&value, bytes + i * sizeof(T), sizeof(T));
-        visit(first + i, static_cast<double>(value));
-      }
-    }
-  });
-}
-}  // namespace
-
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         std::optional<std::pair<double, double>> range,
                         const CategoryNamer& categoryName) {
@@ -129,7 +107,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
       throw core::ParameterError("no 'class' field yet: run the classifier first");
     }
     out.legend = classLegend();
-    forEachValue(*field, [&](std::size_t p, double value) {
+    core::forEachValue(*field, [&](std::size_t p, double value) {
       paint(p, classColor(static_cast<std::uint8_t>(value)));
     });
     return out;
@@ -142,7 +120,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     out.legend.title = "component";
     out.legend.categorical = true;
     out.legend.categories.emplace_back("none", kMissingColor);
-    forEachValue(*field, [&](std::size_t p, double value) {
+    core::forEachValue(*field, [&](std::size_t p, double value) {
       const auto id = static_cast<std::uint64_t>(value);
       // A golden-ratio walk around the map: neighbouring ids get distant colours.
       paint(p, id == 0 ? kMissingColor
@@ -155,7 +133,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   if (const core::PointField* field = cloud.findField(by);
       field != nullptr && !core::isFloatingPoint(field->type())) {
     std::vector<std::int64_t> distinct;
-    forEachValue(*field, [&](std::size_t, double value) {
+    core::forEachValue(*field, [&](std::size_t, double value) {
       const auto code = static_cast<std::int64_t>(value);
       if (distinct.size() <= kMaxCategories &&
           std::find(distinct.begin(), distinct.end(), code) == distinct.end()) {
@@ -177,7 +155,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
             name.empty() ? std::to_string(value) : name + " (" + std::to_string(value) + ")",
             colorOf(value));
       }
-      forEachValue(*field, [&](std::size_t p, double value) {
+      core::forEachValue(*field, [&](std::size_t p, double value) {
         paint(p, colorOf(static_cast<std::int64_t>(value)));
       });
       return out;
@@ -197,7 +175,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   const double originZ = cloud.origin().z();
   const auto forEach = [&](auto&& visit) {
     if (field != nullptr) {
-      forEachValue(*field, visit);
+      core::forEachValue(*field, visit);
     } else {
       for (std::size_t p = 0; p < cloud.size(); ++p) {
         visit(p, originZ + cloud.z()[p]);
