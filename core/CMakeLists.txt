@@ -46,6 +46,7 @@ lidarscope_core_part(cloud
 lidarscope_core_part(grid
   SOURCES
     grid/FixedMoments.cpp
+    grid/NeighbourSweep.cpp
     grid/Moments.cpp
     grid/RadixSort.cpp
     grid/RowIndex.cpp

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/common/Error.h"
+#include "core/grid/NeighbourSweep.h"
 
 namespace lidarscope::core {
 
@@ -67,79 +68,99 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
     return t == DirectionTest::Tangent ? features[v].e0 : features[v].e2;
   };
 
+  // Half the neighbourhood (the offsets after (0, 0, 0) in grid order): each pair is seen once.
+  const std::vector<VoxelKey> offsets = NeighbourSweep::forwardHalf(options.maxGapVoxels);
   DisjointSets sets(count);
-  const int g = options.maxGapVoxels;
-  for (std::size_t v = 0; v < count; ++v) {
-    if ((v & 0xFFFF) == 0) {
-      task.checkCancelled();
-      task.reportProgress(static_cast<double>(v) / static_cast<double>(count), "grouping");
-    }
-    const std::uint8_t label = classes.label[v];
-    if (label == kUnknownClass) {
-      continue;
-    }
-    const VoxelKey key = grid.key(v);
-    // Half the neighbourhood (lexicographically positive offsets): each pair is seen once.
-    for (int dk = 0; dk <= g; ++dk) {
-      for (int dj = dk == 0 ? 0 : -g; dj <= g; ++dj) {
-        for (int di = (dk == 0 && dj == 0) ? 1 : -g; di <= g; ++di) {
-          const std::optional<std::uint32_t> other =
-              grid.find({key.i + di, key.j + dj, key.k + dk});
-          if (!other || classes.label[*other] != label) {
-            continue;
-          }
-          const DirectionTest t = test[label];
-          if (t != DirectionTest::None &&
-              std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
-            continue;
-          }
-          sets.join(static_cast<std::uint32_t>(v), *other);
+  const auto joinNeighbours = [&](auto&& neighbour) {
+    for (std::size_t v = 0; v < count; ++v) {
+      if ((v & 0xFFFF) == 0) {
+        task.checkCancelled();
+        task.reportProgress(static_cast<double>(v) / static_cast<double>(count), "grouping");
+      }
+      const std::uint8_t label = classes.label[v];
+      if (label == kUnknownClass) {
+        continue;
+      }
+      for (std::size_t o = 0; o < offsets.size(); ++o) {
+        const std::optional<std::uint32_t> other = neighbour(v, o);
+        if (!other || classes.label[*other] != label) {
+          continue;
         }
+        const DirectionTest t = test[label];
+        if (t != DirectionTest::None &&
+            std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
+          continue;
+        }
+        sets.join(static_cast<std::uint32_t>(v), *other);
       }
     }
+  };
+  if (grid.keysSorted()) {
+    NeighbourSweep sweep(grid, offsets);
+    joinNeighbours([&](std::size_t v, std::size_t o) { return sweep.find(v, o); });
+  } else {
+    joinNeighbours([&](std::size_t v, std::size_t o) {
+      const VoxelKey& key = grid.key(v);
+      const VoxelKey& d = offsets[o];
+      return grid.find({key.i + d.i, key.j + d.j, key.k + d.k});
+    });
   }
 
-  // Sizes per root, then ids for the roots of large enough sets, in voxel order.
-  std::vector<std::uint32_t> rootSize(count, 0);
+  // A set's root is its first voxel (the smaller index becomes the root), so one pass in voxel
+  // order meets every root before its other voxels: voxelComponent first counts each root's
+  // voxels, then holds the ids, which a root gets in that pass when its set is large enough.
+  out.voxelComponent.assign(count, 0);
+  std::vector<std::uint32_t>& component = out.voxelComponent;
   for (std::size_t v = 0; v < count; ++v) {
     if (classes.label[v] != kUnknownClass) {
-      ++rootSize[sets.find(static_cast<std::uint32_t>(v))];
+      ++component[sets.find(static_cast<std::uint32_t>(v))];
     }
   }
-  out.voxelComponent.assign(count, 0);
   out.components.clear();
-  std::vector<std::uint32_t> rootId(count, 0);
   std::vector<Eigen::Matrix3f> directionScatter;
   const double half = grid.voxelSize() / 2.0;
-  const std::vector<std::uint32_t> pointsPerVoxel = grid.pointsPerVoxel();
+  const bool counted = grid.hasMoments();
   for (std::size_t v = 0; v < count; ++v) {
     if (classes.label[v] == kUnknownClass) {
       continue;
     }
     const std::uint32_t root = sets.find(static_cast<std::uint32_t>(v));
-    if (rootSize[root] < options.minVoxels) {
+    if (root == v) {
+      const bool large = component[v] >= options.minVoxels;
+      component[v] = 0;
+      if (large) {
+        out.components.emplace_back();
+        out.components.back().classLabel = classes.label[v];
+        const Eigen::Vector3d c = grid.centre(grid.key(v));
+        out.components.back().min = c.array() - half;
+        out.components.back().max = c.array() + half;
+        directionScatter.push_back(Eigen::Matrix3f::Zero());
+        component[v] = static_cast<std::uint32_t>(out.components.size());
+      }
+    } else {
+      component[v] = component[root];
+    }
+    const std::uint32_t id = component[v];
+    if (id == 0) {
       continue;
     }
-    if (rootId[root] == 0) {
-      out.components.emplace_back();
-      out.components.back().classLabel = classes.label[v];
-      const Eigen::Vector3d c = grid.centre(grid.key(v));
-      out.components.back().min = c.array() - half;
-      out.components.back().max = c.array() + half;
-      directionScatter.push_back(Eigen::Matrix3f::Zero());
-      rootId[root] = static_cast<std::uint32_t>(out.components.size());
-    }
-    const std::uint32_t id = rootId[root];
-    out.voxelComponent[v] = id;
-    VoxelComponent& component = out.components[id - 1];
-    ++component.voxels;
-    component.points += pointsPerVoxel[v];
-    const Eigen::Vector3d c = grid.centre(grid.key(v));
-    component.min = component.min.cwiseMin((c.array() - half).matrix());
-    component.max = component.max.cwiseMax((c.array() + half).matrix());
+    VoxelComponent& c = out.components[id - 1];
+    ++c.voxels;
+    c.points += counted ? grid.count(v) : 0;
+    const Eigen::Vector3d centre = grid.centre(grid.key(v));
+    c.min = c.min.cwiseMin((centre.array() - half).matrix());
+    c.max = c.max.cwiseMax((centre.array() + half).matrix());
     const DirectionTest t = test[classes.label[v]];
     if (t != DirectionTest::None) {
       directionScatter[id - 1] += direction(v, t) * direction(v, t).transpose();
+    }
+  }
+  if (!counted) {
+    // A numbering grid keeps no counts: the points are counted through their voxels.
+    for (const std::uint32_t voxel : grid.pointVoxel()) {
+      if (const std::uint32_t id = component[voxel]; id != 0) {
+        ++out.components[id - 1].points;
+      }
     }
   }
   for (std::size_t id = 0; id < out.components.size(); ++id) {

@@ -105,6 +105,7 @@ void VoxelGrid::reset() {
   m_keys.clear();
   m_moments.clear();
   m_pointVoxel.clear();
+  m_keysSorted = true;
   // Erased one by one the table keeps its slots (clear() frees any table above 127 slots); the
   // marks erasing leaves are dropped in place the first time the table would grow.
   m_index.erase(m_index.begin(), m_index.end());
@@ -373,6 +374,10 @@ std::size_t VoxelGrid::assignVoxels(const float* x, const float* y, const float*
       }
       pointVoxel[start + p] = lastVoxel;
     }
+  }
+  for (std::size_t v = std::max<std::size_t>(firstNewVoxel, 1); m_keysSorted && v < m_keys.size();
+       ++v) {
+    m_keysSorted = inGridOrder(m_keys[v - 1], m_keys[v]);
   }
   return firstNewVoxel;
 }

@@ -60,6 +60,10 @@ class VoxelGrid {
              Contents contents = Contents::Moments);
   /// False after a Numbering build: fixedMoments() and count() must not be used.
   bool hasMoments() const noexcept { return m_moments.size() == m_keys.size(); }
+  /// True when the voxels are numbered in (k, j, i) order, as every sort-based build() numbers
+  /// them (a cloud too wide to pack its keys is hashed in order of arrival instead; a stream keeps
+  /// the order only while its new voxels come after the old). NeighbourSweep needs it.
+  bool keysSorted() const noexcept { return m_keysSorted; }
   /// Appends points (a batch of a stream); point indices continue from pointCount(). Returns the
   /// index of the first voxel this call created. A point outside the grid's range (or NaN)
   /// throws ParameterError before any point of the batch is added.
@@ -160,6 +164,7 @@ class VoxelGrid {
   double m_quantaPerMetre;
   std::vector<VoxelKey> m_keys;
   std::vector<FixedMoments> m_moments;
+  bool m_keysSorted = true;
   std::vector<std::uint32_t> m_pointVoxel;
   // Built lazily and at most once per build (std::call_once keeps concurrent const find() safe).
   using Index =

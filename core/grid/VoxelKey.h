@@ -28,4 +28,16 @@ struct VoxelKey {
   bool operator!=(const VoxelKey& o) const noexcept { return !(*this == o); }
 };
 
+/// The order build() numbers voxels in: by k, then j, then i (x fastest). Adding one offset to two
+/// keys keeps their order, which is what lets NeighbourSweep's cursors only move forward.
+inline bool inGridOrder(const VoxelKey& a, const VoxelKey& b) noexcept {
+  if (a.k != b.k) {
+    return a.k < b.k;
+  }
+  if (a.j != b.j) {
+    return a.j < b.j;
+  }
+  return a.i < b.i;
+}
+
 }  // namespace lidarscope::core

@@ -19,6 +19,7 @@ add_executable(core_tests
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp
+  grid/NeighbourSweepTest.cpp
   grid/RowIndexTest.cpp
   grid/VoxelGridTest.cpp
   index/NearestBlocksTest.cpp
