@@ -78,6 +78,16 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
   return analysis;
 }
 
+const core::VoxelClasses& Analysis::classes() const {
+  static const core::ClassifiedVoxels none;
+  return classified ? classified->classes : none.classes;
+}
+
+const core::VoxelGrouping& Analysis::grouping() const {
+  static const core::ClassifiedVoxels none;
+  return classified ? classified->grouping : none.grouping;
+}
+
 bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings) {
   return previous.run && previous.run->grid().voxelSize() == settings.voxelSize &&
          previous.run->grid().voxelCount() > 0 && previous.run->grid().hasMoments();
@@ -95,12 +105,9 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
   voxelClassifier.model = classifier.useModel ? model : nullptr;
   voxelClassifier.usePriors = classifier.usePriors;
   voxelClassifier.thresholds = classifier.thresholds;
-  core::ClassifiedVoxels classified;
-  core::classifyGroupAndAttach(*analysis.run, voxelClassifier, &classifier.grouping,
-                               analysis.settings.threads, *analysis.cloud, classified,
-                               core::TaskContext::none(), core::FieldStorage::Computed);
-  analysis.classes = std::move(classified.classes);
-  analysis.grouping = std::move(classified.grouping);
+  analysis.classified = core::classifyGroupAndAttach(
+      *analysis.run, voxelClassifier, &classifier.grouping, analysis.settings.threads,
+      *analysis.cloud, core::TaskContext::none(), core::FieldStorage::Computed);
 }
 
 }  // namespace lidarscope::ui

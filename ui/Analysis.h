@@ -12,6 +12,7 @@
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/io/CloudIo.h"
+#include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::ui {
@@ -39,8 +40,12 @@ inline constexpr std::size_t kTiledComputePoints = 4000000;
 struct Analysis {
   core::AnalysisSettings settings;
   std::shared_ptr<core::FeatureRun> run;
-  core::VoxelClasses classes;
-  core::VoxelGrouping grouping;
+  /// Classes and components per voxel; the cloud's class, confidence and component fields read
+  /// these very vectors.
+  std::shared_ptr<const core::ClassifiedVoxels> classified;
+  /// The classified results, empty before the first classification.
+  const core::VoxelClasses& classes() const;
+  const core::VoxelGrouping& grouping() const;
   /// The loaded cloud plus features, class, confidence, component.
   std::shared_ptr<core::PointCloud> cloud;
 };

@@ -96,14 +96,14 @@ std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, s
   text += "\nnormal " + triple(f.e2.x(), f.e2.y(), f.e2.z());
   text += "\nverticality " + num(core::featureValue(f, core::Feature::Verticality));
   const std::uint8_t label =
-      analysis->classes.label.empty() ? core::kUnknownClass : analysis->classes.label[voxel];
-  text += "\nclass " + analysis->classes.nameOf(label) + " (confidence " +
-          num(analysis->classes.confidence[voxel]) + ")";
+      analysis->classes().label.empty() ? core::kUnknownClass : analysis->classes().label[voxel];
+  text += "\nclass " + analysis->classes().nameOf(label) + " (confidence " +
+          num(analysis->classes().confidence[voxel]) + ")";
   const std::uint32_t component =
-      analysis->grouping.voxelComponent.empty() ? 0 : analysis->grouping.voxelComponent[voxel];
+      analysis->grouping().voxelComponent.empty() ? 0 : analysis->grouping().voxelComponent[voxel];
   if (component != 0) {
     text += "\ncomponent " + std::to_string(component) + " (" +
-            std::to_string(analysis->grouping.components[component - 1].voxels) + " voxels)";
+            std::to_string(analysis->grouping().components[component - 1].voxels) + " voxels)";
   }
   return text;
 }

@@ -39,9 +39,11 @@ bool MainWindow::viewIndexed() const {
 
 std::size_t MainWindow::pointBudget() const { return m_view->scene().pointBudget(); }
 
-void MainWindow::setPointBudget(std::size_t points) {
+void MainWindow::setPointBudget(std::size_t points, bool remember) {
   m_view->scene().setPointBudget(points);
-  QSettings().setValue("view/pointBudget", static_cast<qulonglong>(points));
+  if (remember) {
+    QSettings().setValue("view/pointBudget", static_cast<qulonglong>(points));
+  }
   for (QAction* action : findChildren<QAction*>(QStringLiteral("pointBudget"))) {
     action->setChecked(action->data().toULongLong() == points);
   }
@@ -162,7 +164,7 @@ void MainWindow::applyClassFilter() {
     return;
   }
   // Per voxel first (a class is a voxel's), then per point through the voxel index.
-  const std::vector<std::uint8_t>& labels = m_analysis->classes.label;
+  const std::vector<std::uint8_t>& labels = m_analysis->classes().label;
   std::vector<std::uint8_t> voxelShown(labels.size());
   for (std::size_t v = 0; v < labels.size(); ++v) {
     voxelShown[v] = std::find(m_hiddenClasses.begin(), m_hiddenClasses.end(), labels[v]) ==

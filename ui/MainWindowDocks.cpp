@@ -211,7 +211,7 @@ void MainWindow::buildMenus() {
     }
     const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
                      path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes.names.empty(),
+    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes().names.empty(),
                         this);
     if (dialog.exec() == QDialog::Accepted) {
       exportCloud(path, dialog.choices());

@@ -66,7 +66,7 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
       }
     }
     if (choices.classesToLasClassification && m_analysis.has_value()) {
-      options.classNames = m_analysis->classes.names;
+      options.classNames = m_analysis->classes().names;
     }
     const std::string file = path.toStdString();
     core::PointCloud edited;

@@ -90,13 +90,16 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
     auto task = makeTask(arguments->common);
     validateOutputOptions(arguments->writing);
     auto read = readInputCloud(arguments->input, arguments->common, task);
-    core::VoxelClasses classes;  // per voxel, or per point for a model trained at selected scales
-    core::VoxelGrouping grouping;
+    // Per voxel, or per point for a model trained at selected scales.
+    std::shared_ptr<const core::ClassifiedVoxels> classified;
     std::vector<std::size_t> perClass;
     double featuresSeconds = 0.0;
     double classifySeconds = 0.0;
+    if (!arguments->componentsCsv.empty() && !arguments->group) {
+      throw core::ParameterError("--components-out needs --group");
+    }
     if (!arguments->classifier.scaleSelection().empty()) {
-      if (arguments->group || !arguments->componentsCsv.empty()) {
+      if (arguments->group) {
         throw core::ParameterError(
             "--group needs voxel features; this model classifies points at " +
             arguments->classifier.scaleSelection() + " scales");
@@ -106,37 +109,34 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
           read.cloud, arguments->classifier.scaleParameters(settings.threads), task);
       featuresSeconds = secondsSince(featuresStart);
       const auto classifyStart = std::chrono::steady_clock::now();
+      auto perPoint = std::make_shared<core::ClassifiedVoxels>();
       core::classifyByMixtures(arguments->classifier.mixtures(), scales.features,
-                               arguments->classifier.usesPriors(), settings.threads, classes, task);
+                               arguments->classifier.usesPriors(), settings.threads,
+                               perPoint->classes, task);
       classifySeconds = secondsSince(classifyStart);
       core::attachScales(read.cloud, scales, settings.threads);
-      core::attachClassesToPoints(nullptr, classes, read.cloud);
-      perClass = pointsPerClass(classes, nullptr, read.cloud.size());
+      core::attachClassesToPoints(nullptr, perPoint->classes, read.cloud);
+      perClass = pointsPerClass(perPoint->classes, nullptr, read.cloud.size());
+      classified = std::move(perPoint);
     } else {
       core::FeatureRun run;
       run.setBufferPolicy(core::BufferPolicy::Release);
-      if (!arguments->group) {  // grouping walks the whole grid's moments
-        run.setTiling(arguments->pointsPerTile);
-      }
+      run.setTiling(arguments->pointsPerTile);
       run.run(read.cloud, settings, task);
       featuresSeconds = run.timings().totalSeconds();
-      if (!arguments->componentsCsv.empty() && !arguments->group) {
-        throw core::ParameterError("--components-out needs --group");
-      }
       run.attachToPoints(read.cloud, core::FieldStorage::Computed);
       const auto classifyStart = std::chrono::steady_clock::now();
-      core::ClassifiedVoxels classified;
-      core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),
-                                   arguments->group ? &arguments->grouping : nullptr,
-                                   settings.threads, read.cloud, classified, task);
+      classified = core::classifyGroupAndAttach(
+          run, arguments->classifier.voxelClassifier(),
+          arguments->group ? &arguments->grouping : nullptr, settings.threads, read.cloud, task);
       classifySeconds = secondsSince(classifyStart);
-      classes = std::move(classified.classes);
-      grouping = std::move(classified.grouping);
       if (!arguments->componentsCsv.empty()) {
-        writeComponentsCsv(arguments->componentsCsv, grouping, classes, read.cloud.origin());
+        writeComponentsCsv(arguments->componentsCsv, classified->grouping, classified->classes,
+                           read.cloud.origin());
       }
-      perClass = pointsPerClass(classes, &run.grid().pointVoxel(), read.cloud.size());
+      perClass = pointsPerClass(classified->classes, &run.grid().pointVoxel(), read.cloud.size());
     }
+    const core::VoxelClasses& classes = classified->classes;
     writeOutputCloud(arguments->output, read.cloud, arguments->writing, classes.names, task);
     if (arguments->common.json) {
       nlohmann::json counts = nlohmann::json::object();
@@ -151,7 +151,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
                                       {"voxel", settings.voxelSize},
                                       {"radius", settings.supportRadius},
                                       {"classes", counts},
-                                      {"components", grouping.components.size()},
+                                      {"components", classified->grouping.components.size()},
                                       {"features_s", featuresSeconds},
                                       {"classify_s", classifySeconds},
                                       {"total_s", secondsSince(start)}};

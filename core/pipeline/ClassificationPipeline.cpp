@@ -1,5 +1,7 @@
 #include "core/pipeline/ClassificationPipeline.h"
 
+#include <type_traits>
+
 #include "core/cloud/GatheredField.h"
 #include "core/common/Error.h"
 
@@ -18,41 +20,41 @@ void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, in
   classifyByMixtures(*classifier.model, run.features(), classifier.usePriors, threads, out, task);
 }
 
-void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classifier,
-                            const GroupingOptions* grouping, int threads, PointCloud& cloud,
-                            ClassifiedVoxels& out, TaskContext& task, FieldStorage storage) {
+std::shared_ptr<const ClassifiedVoxels> classifyGroupAndAttach(
+    const FeatureRun& run, const VoxelClassifier& classifier, const GroupingOptions* grouping,
+    int threads, PointCloud& cloud, TaskContext& task, FieldStorage storage) {
   if (cloud.size() != run.grid().pointCount()) {
     throw ParameterError("the cloud is not the feature run's cloud (" +
                          std::to_string(cloud.size()) + " points, the run has " +
                          std::to_string(run.grid().pointCount()) + ")");
   }
-  classifyVoxels(run, classifier, threads, out.classes, task);
+  auto out = std::make_shared<ClassifiedVoxels>();
+  classifyVoxels(run, classifier, threads, out->classes, task);
   task.checkCancelled();
-  const bool computed = storage == FieldStorage::Computed;
-  if (computed) {
-    // Copies of the per-voxel results (5 bytes a voxel) outlive `out`, which the caller reuses.
-    cloud.putField(
-        gatheredField("class", std::make_shared<const std::vector<std::uint8_t>>(out.classes.label),
-                      run.sharedPointVoxel()));
-    cloud.putField(gatheredField("confidence",
-                                 std::make_shared<const std::vector<float>>(out.classes.confidence),
-                                 run.sharedPointVoxel()));
-  } else {
-    attachClassesToPoints(run.grid(), out.classes, cloud);
-  }
   if (grouping != nullptr) {
-    groupVoxels(run.grid(), run.features(), out.classes, *grouping, out.grouping, task);
-    if (computed) {
-      cloud.putField(gatheredField(
-          "component",
-          std::make_shared<const std::vector<std::uint32_t>>(out.grouping.voxelComponent),
-          run.sharedPointVoxel()));
-    } else {
-      attachComponentsToPoints(run.grid(), out.grouping, cloud);
+    groupVoxels(run.grid(), run.features(), out->classes, *grouping, out->grouping, task);
+  }
+  task.checkCancelled();
+  if (storage == FieldStorage::Computed) {
+    // Each field points into `out` and owns a share of it.
+    const auto shared = [&out](const auto& member) {
+      using Vector = std::remove_reference_t<decltype(member)>;
+      return std::shared_ptr<const Vector>(out, &member);
+    };
+    cloud.putField(gatheredField("class", shared(out->classes.label), run.sharedPointVoxel()));
+    cloud.putField(
+        gatheredField("confidence", shared(out->classes.confidence), run.sharedPointVoxel()));
+    if (grouping != nullptr) {
+      cloud.putField(
+          gatheredField("component", shared(out->grouping.voxelComponent), run.sharedPointVoxel()));
     }
   } else {
-    out.grouping = VoxelGrouping{};
+    attachClassesToPoints(run.grid(), out->classes, cloud);
+    if (grouping != nullptr) {
+      attachComponentsToPoints(run.grid(), out->grouping, cloud);
+    }
   }
+  return out;
 }
 
 }  // namespace lidarscope::core

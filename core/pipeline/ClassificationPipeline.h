@@ -3,6 +3,8 @@
 // classifier, group them into components when asked, and attach class, confidence (and component)
 // to the cloud's points. One home, so both front ends give the same fields for the same inputs.
 
+#include <memory>
+
 #include "core/classify/Grouping.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/ThresholdClassifier.h"
@@ -33,9 +35,10 @@ struct ClassifiedVoxels {
 /// classifyVoxels, then groupVoxels when `grouping` is not null, then the per-point fields:
 /// `class` and `confidence` (and `component`) on `cloud`, which must be the run's cloud, as
 /// columns or as computed fields that read the voxels' results (the window: no column a field).
-void classifyGroupAndAttach(const FeatureRun& run, const VoxelClassifier& classifier,
-                            const GroupingOptions* grouping, int threads, PointCloud& cloud,
-                            ClassifiedVoxels& out, TaskContext& task = TaskContext::none(),
-                            FieldStorage storage = FieldStorage::Columns);
+/// Returns the voxels' results; computed fields share them (no copy) and keep them alive.
+std::shared_ptr<const ClassifiedVoxels> classifyGroupAndAttach(
+    const FeatureRun& run, const VoxelClassifier& classifier, const GroupingOptions* grouping,
+    int threads, PointCloud& cloud, TaskContext& task = TaskContext::none(),
+    FieldStorage storage = FieldStorage::Columns);
 
 }  // namespace lidarscope::core

@@ -793,20 +793,38 @@ TEST(Cli, ClassesGoIntoTheLasClassificationFieldByAMapping) {
 
 TEST(Cli, FeaturesAndClassesInTilesWriteTheWholeGridsFile) {
   const std::string dir = lidarscope::test::makeTempDir();
-  const lidarscope::core::PointCloud cloud = lidarscope::test::flatGround(60000, 12, 10, 0.02, 5);
+  lidarscope::core::PointCloud cloud = lidarscope::test::flatGround(60000, 12, 10, 0.02, 5);
+  const lidarscope::core::PointCloud bush = lidarscope::test::uniformBall(8000, 1.0, 6);
+  for (std::size_t p = 0; p < bush.size(); ++p) {  // scatter over the ground: several components
+    cloud.x().push_back(bush.x()[p] + 3.0F);
+    cloud.y().push_back(bush.y()[p] + 2.0F);
+    cloud.z().push_back(bush.z()[p] + 1.5F);
+  }
   lidarscope::core::io::writeCloud(dir + "/in.ply", cloud);
-  for (const char* command : {"features", "classify"}) {
-    const std::string tiled = dir + "/tiled_" + command + ".ply";
-    const std::string whole = dir + "/whole_" + command + ".ply";
-    ASSERT_EQ(runCli(std::string(command) + " " + dir + "/in.ply " + tiled + " --tile-points 4000")
-                  .exitCode,
-              0);
+  for (const std::string command : {"features", "classify", "classify --group"}) {
+    const bool grouped = command == "classify --group";
+    const std::string name = grouped ? "grouped" : command;
+    const std::string tiled = dir + "/tiled_" + name + ".ply";
+    const std::string whole = dir + "/whole_" + name + ".ply";
+    const auto components = [&](const std::string& cloudPath) {
+      return grouped ? " --components-out " + cloudPath + ".csv" : std::string();
+    };
     ASSERT_EQ(
-        runCli(std::string(command) + " " + dir + "/in.ply " + whole + " --tile-points 0").exitCode,
+        runCli(command + " " + dir + "/in.ply " + tiled + " --tile-points 4000" + components(tiled))
+            .exitCode,
+        0);
+    ASSERT_EQ(
+        runCli(command + " " + dir + "/in.ply " + whole + " --tile-points 0" + components(whole))
+            .exitCode,
         0);
     const auto bytes = lidarscope::test::readFileBytes(tiled);
     EXPECT_GT(bytes.size(), 60000U * 21 * 4);
     EXPECT_EQ(bytes, lidarscope::test::readFileBytes(whole)) << command;
+    if (grouped) {
+      const auto csv = lidarscope::test::readFileBytes(tiled + ".csv");
+      EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2) << "components beside the header";
+      EXPECT_EQ(csv, lidarscope::test::readFileBytes(whole + ".csv"));
+    }
   }
   std::filesystem::remove_all(dir);
 }

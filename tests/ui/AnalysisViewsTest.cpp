@@ -169,7 +169,7 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
   const core::EigenFeature* first = &*std::find_if(
       features.begin(), features.end(), [](const core::EigenFeature& f) { return f.valid; });
   const auto voxel = static_cast<std::size_t>(first - features.data());
-  const auto& labels = window.analysis()->classes.label;
+  const auto& labels = window.analysis()->classes().label;
   EXPECT_EQ(scene.ellipsoids().drawnColour(0), classColor(labels[voxel]))
       << "a voxel's points all share its class";
   request.source = EllipsoidSource::None;

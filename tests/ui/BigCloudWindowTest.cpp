@@ -170,7 +170,7 @@ TEST(BigCloudWindow, ComputeInTilesGivesTheWholeGridsFeaturesAndClasses) {
   const auto& pointVoxel = analysis->run->grid().pointVoxel();
   std::size_t wrong = 0;
   for (std::size_t p = 0; p < classes.size(); ++p) {
-    wrong += perPoint[p] != analysis->classes.label[pointVoxel[p]] ? 1U : 0U;
+    wrong += perPoint[p] != analysis->classes().label[pointVoxel[p]] ? 1U : 0U;
   }
   EXPECT_EQ(wrong, 0U);
 }

@@ -48,8 +48,7 @@ TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
     VoxelClassifier classifier;
     classifier.model = useModel ? &model : nullptr;
     PointCloud together = cloud;
-    ClassifiedVoxels out;
-    classifyGroupAndAttach(run, classifier, &grouping, 2, together, out);
+    const ClassifiedVoxels out = *classifyGroupAndAttach(run, classifier, &grouping, 2, together);
 
     PointCloud stepwise = cloud;
     VoxelClasses classes;
@@ -69,30 +68,30 @@ TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
     for (const char* name : {"class", "confidence", "component"}) {
       EXPECT_TRUE(sameColumn(together, stepwise, name)) << name;
     }
-    // As computed fields (the window): the same values, no column, and the results outlive the
-    // caller's reuse of `out`.
+    // As computed fields (the window): the same values, no column; the fields read the returned
+    // results (no copy) and keep them alive after the caller lets go.
     PointCloud computed = cloud;
-    ClassifiedVoxels computedOut;
-    classifyGroupAndAttach(run, classifier, &grouping, 2, computed, computedOut,
-                           TaskContext::none(), FieldStorage::Computed);
-    computedOut = ClassifiedVoxels{};
+    auto computedOut = classifyGroupAndAttach(run, classifier, &grouping, 2, computed,
+                                              TaskContext::none(), FieldStorage::Computed);
+    const std::weak_ptr<const ClassifiedVoxels> held = computedOut;
+    computedOut.reset();
+    EXPECT_FALSE(held.expired()) << "the fields hold the results";
     for (const char* name : {"class", "confidence", "component"}) {
       EXPECT_TRUE(computed.field(name).isComputed()) << name;
       EXPECT_EQ(computed.field(name), stepwise.field(name)) << name;
     }
+    computed = PointCloud{};
+    EXPECT_TRUE(held.expired()) << "nothing else holds them";
     // Without grouping: the same classes, no component field, no components.
     PointCloud ungrouped = cloud;
-    ClassifiedVoxels plain;
-    classifyGroupAndAttach(run, classifier, nullptr, 2, ungrouped, plain);
+    const ClassifiedVoxels plain = *classifyGroupAndAttach(run, classifier, nullptr, 2, ungrouped);
     EXPECT_EQ(plain.classes.label, classes.label);
     EXPECT_TRUE(plain.grouping.components.empty());
     EXPECT_EQ(ungrouped.findField("component"), nullptr);
   }
   // Another cloud than the run's is refused before anything is attached.
   PointCloud other = test::flatGround(100, 1, 1, 0.01, 74);
-  ClassifiedVoxels out;
-  EXPECT_THROW(classifyGroupAndAttach(run, VoxelClassifier{}, nullptr, 2, other, out),
-               ParameterError);
+  EXPECT_THROW(classifyGroupAndAttach(run, VoxelClassifier{}, nullptr, 2, other), ParameterError);
   EXPECT_EQ(other.findField("class"), nullptr);
 }
 
