@@ -1,19 +1,26 @@
 #include "ui/CloudView.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPointPicker.h>
 #include <vtkRenderer.h>
 
 #include <QMouseEvent>
+#include <chrono>
+#include <vector>
 
-#include "ui/render/OffscreenRender.h"
+#include "core/common/Error.h"
+#include "core/common/Quantiles.h"
 
 namespace lidarscope::ui {
 
 CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
+  // No multisampling: points gain nothing from it, and Mesa's software rasteriser draws every
+  // sample (VTK's default, 8, made each frame almost three times as slow).
+  window->SetMultiSamples(0);
   setRenderWindow(window);
   renderWindow()->AddRenderer(m_scene.renderer());
   setMinimumSize(320, 240);
@@ -63,6 +70,42 @@ void CloudView::saveScreenshot(const std::string& path, int width, int height) {
   }
   renderWindow()->AddRenderer(m_scene.renderer());
   refresh();
+}
+
+OrbitTiming CloudView::measureOrbit(int frames) {
+  if (frames < 1) {
+    throw core::ParameterError("frames must be at least 1");
+  }
+  vtkCamera* camera = m_scene.renderer()->GetActiveCamera();
+  const auto drawnSeconds = [this](auto&& change) {
+    const auto start = std::chrono::steady_clock::now();
+    change();
+    renderWindow()->Render();
+    renderWindow()->WaitForCompletion();
+    repaint();  // Qt composes the frame into the window now, not at the next event
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  refresh();
+  std::vector<double> frameTimes;
+  for (int f = 0; f < frames; ++f) {
+    frameTimes.push_back(drawnSeconds([camera]() { camera->Azimuth(5.0); }));
+  }
+  std::vector<double> refineTimes;
+  bool refined = true;
+  for (int f = 0; f < frames && refined; ++f) {
+    const double seconds = drawnSeconds([&]() {
+      camera->Azimuth(5.0);
+      refined = updateDetail();
+    });
+    if (refined) {
+      refineTimes.push_back(seconds);
+    }
+  }
+  m_restTimer.stop();
+  OrbitTiming timing;
+  timing.frameSeconds = core::quantiles(frameTimes).median;
+  timing.refineSeconds = core::quantiles(refineTimes).median;
+  return timing;
 }
 
 void CloudView::mousePressEvent(QMouseEvent* event) {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "ui/render/CloudScene.h"
+#include "ui/render/OffscreenRender.h"
 
 namespace lidarscope::ui {
 
@@ -24,6 +25,10 @@ class CloudView : public QVTKOpenGLNativeWidget {
   void refresh();
   /// The scene at width x height, offscreen (independent of the window's size). Throws on bad size.
   void saveScreenshot(const std::string& path, int width, int height);
+  /// The window's own frame times: `frames` orbit steps of 5 degrees, each drawn in this widget
+  /// and shown (the drawn points kept, as during a drag), then as many steps each refined as at
+  /// rest (selection, upload, frame). Medians; refineSeconds 0 when nothing is selected by view.
+  OrbitTiming measureOrbit(int frames);
 
  signals:
   /// A click picked this point (index into the cloud shown), or nothing.

@@ -93,9 +93,10 @@ class MainWindow : public QMainWindow {
   void exportCloud(const QString& path, const ExportChoices& choices);
   void saveScreenshot(const QString& path, int width, int height);
   void setColorBy(const QString& field);
-  /// At most this many points drawn (0: every point); remembered. Above it the view draws by
-  /// level of detail once the cloud's hierarchy is built.
-  void setPointBudget(std::size_t points);
+  /// At most this many points drawn (0: every point); remembered for the next session unless
+  /// `remember` is false (a command-line choice). Above it the view draws by level of detail
+  /// once the cloud's hierarchy is built.
+  void setPointBudget(std::size_t points, bool remember = true);
   std::size_t pointBudget() const;
 
   // For tests and scripting.

@@ -6,11 +6,16 @@
 //       VIEW: timing (support-method timing plots), ndt-eval (ROC curves), scales (scale selection
 //       and a picked point's support sphere and trace: --pick N), ellipsoids (the voxels' support
 //       covariances, after --compute), playback (mid-stream after --playback-ms).
+//   lidarscope CLOUD [--compute] [--point-budget N] --orbit-frames N
+//       open (and compute), wait for the view's octree, orbit N frames in the window, print the
+//       window's timings as JSON (seconds from opening to the first frame and to the first frame
+//       by view, median ms per orbit frame and per refinement at rest) and quit.
 
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
@@ -18,6 +23,7 @@
 #include <functional>
 #include <string>
 
+#include "ui/CloudView.h"
 #include "ui/MainWindow.h"
 #include "ui/TaskRunner.h"
 #include "ui/render/XDisplay.h"
@@ -47,7 +53,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "Save the window as PNG and quit", "PNG");
   const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900)", "WxH",
                                 "1400x900");
-  parser.addOptions({compute, view, pick, playbackMs, color, screenshot, size});
+  const QCommandLineOption pointBudget(
+      "point-budget", "Draw at most N points (0: every point; not remembered)", "N");
+  const QCommandLineOption orbitFrames(
+      "orbit-frames", "Print the window's frame times over N orbit frames as JSON and quit", "N");
+  parser.addOptions(
+      {compute, view, pick, playbackMs, color, screenshot, size, pointBudget, orbitFrames});
   parser.process(app);
   const QString viewName = parser.value(view);
   if (!viewName.isEmpty() &&
@@ -57,9 +68,26 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  bool numbersOk = true;
+  const qulonglong budget = parser.value(pointBudget).toULongLong(&numbersOk);
+  if (parser.isSet(pointBudget) && !numbersOk) {
+    std::fprintf(stderr, "--point-budget: '%s' is not a number of points\n",
+                 qPrintable(parser.value(pointBudget)));
+    return 2;
+  }
+  const int orbit = parser.value(orbitFrames).toInt(&numbersOk);
+  if (parser.isSet(orbitFrames) && (!numbersOk || orbit < 1)) {
+    std::fprintf(stderr, "--orbit-frames: '%s' is not a positive number of frames\n",
+                 qPrintable(parser.value(orbitFrames)));
+    return 2;
+  }
+
   lidarscope::ui::MainWindow window;
+  if (parser.isSet(pointBudget)) {
+    window.setPointBudget(budget, false);
+  }
   const QStringList size2 = parser.value(size).split('x');
-  if (parser.isSet(screenshot) && size2.size() == 2) {
+  if ((parser.isSet(screenshot) || parser.isSet(orbitFrames)) && size2.size() == 2) {
     window.resize(size2[0].toInt(), size2[1].toInt());
   }
   window.show();
@@ -100,7 +128,38 @@ int main(int argc, char** argv) {
       return false;
     });
   }
+  QElapsedTimer sinceOpen;
+  double firstFrameSeconds = -1.0;
+  // The window's frame times, once the view's octree is built (polled: it builds on a worker).
+  const auto measureFrames = [&]() {
+    auto* poll = new QTimer(&window);
+    QObject::connect(poll, &QTimer::timeout, &window, [&, poll]() {
+      if (!window.viewIndexed()) {
+        return;
+      }
+      poll->stop();
+      window.view().refresh();
+      const double refinedSeconds = static_cast<double>(sinceOpen.elapsed()) / 1000.0;
+      const lidarscope::ui::OrbitTiming timing = window.view().measureOrbit(orbit);
+      const lidarscope::ui::CloudScene& scene = window.view().scene();
+      std::printf(
+          "{\"cloud\": \"%s\", \"points\": %zu, \"point_budget\": %zu, \"drawn_points\": %zu, "
+          "\"detail\": \"%s\", \"view\": [%d, %d], \"first_frame_s\": %.3f, "
+          "\"refined_frame_s\": %.3f, \"frame_ms\": %.1f, \"refine_ms\": %.1f}\n",
+          qPrintable(clouds.front()), scene.pointCount(), scene.pointBudget(),
+          scene.drawnPointCount(), lidarscope::ui::detailModeName(scene.detailMode()),
+          window.view().width(), window.view().height(), firstFrameSeconds, refinedSeconds,
+          timing.frameSeconds * 1000.0, timing.refineSeconds * 1000.0);
+      std::fflush(stdout);
+      QApplication::exit(failed ? 1 : 0);
+    });
+    poll->start(20);
+  };
   const auto finish = [&]() {
+    if (parser.isSet(orbitFrames)) {
+      measureFrames();
+      return;
+    }
     if (!parser.isSet(screenshot)) {
       return;
     }
@@ -118,6 +177,9 @@ int main(int argc, char** argv) {
   QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::failed,
                    [&failed]() { failed = true; });
   QObject::connect(&window.tasks(), &lidarscope::ui::TaskRunner::idle, &window, [&]() {
+    if (firstFrameSeconds < 0.0) {
+      firstFrameSeconds = static_cast<double>(sinceOpen.elapsed()) / 1000.0;  // the cloud is drawn
+    }
     while (!steps.empty() && !failed) {
       const auto step = std::move(steps.front());
       steps.pop_front();
@@ -127,6 +189,7 @@ int main(int argc, char** argv) {
     }
     finish();
   });
+  sinceOpen.start();
   window.openFile(clouds.front());
   return QApplication::exec();
 }

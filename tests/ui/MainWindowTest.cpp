@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "core/classify/MixtureClassifier.h"
+#include "core/common/Error.h"
 #include "core/common/Resources.h"
 #include "core/io/CloudIo.h"
 #include "core/io/LasClasses.h"
@@ -187,7 +188,7 @@ TEST(MainWindow, ShowClassesHidesTheUntickedClassesPoints) {
   EXPECT_EQ(scene.drawnPointCount(), all - surface);
   for (std::size_t d = 0; d < scene.drawnPointCount(); ++d) {
     const std::size_t p = scene.cloudIndex(d);
-    ASSERT_NE(analysis->classes.label[analysis->run->grid().pointVoxel()[p]], 2)
+    ASSERT_NE(analysis->classes().label[analysis->run->grid().pointVoxel()[p]], 2)
         << "a surface point is drawn";
   }
   // Reclassifying keeps the filter; showing the class again draws every point.
@@ -196,6 +197,29 @@ TEST(MainWindow, ShowClassesHidesTheUntickedClassesPoints) {
   window.setClassShown(2, true);
   EXPECT_FALSE(scene.hasPointMask());
   EXPECT_EQ(scene.drawnPointCount(), all);
+}
+
+TEST(MainWindow, TheViewTimesItsOwnFramesAndACommandLineBudgetIsNotRemembered) {
+  MainWindow window;
+  window.show();
+  QSettings().setValue("view/pointBudget", 1000000);
+  window.setPointBudget(10000, false);
+  EXPECT_EQ(QSettings().value("view/pointBudget").toULongLong(), 1000000U);
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(waitUntil([&]() { return window.viewIndexed(); }));
+  CloudScene& scene = window.view().scene();
+  const OrbitTiming byView = window.view().measureOrbit(3);
+  EXPECT_EQ(scene.detailMode(), DetailMode::Hierarchy);
+  EXPECT_LE(scene.drawnPointCount(), 10000U);
+  EXPECT_GT(byView.frameSeconds, 0.0);
+  EXPECT_GT(byView.refineSeconds, 0.0) << "each step at rest selects for the new view";
+  window.setPointBudget(0, false);  // every point: nothing to select
+  const OrbitTiming whole = window.view().measureOrbit(2);
+  EXPECT_EQ(scene.drawnPointCount(), scene.pointCount());
+  EXPECT_GT(whole.frameSeconds, 0.0);
+  EXPECT_EQ(whole.refineSeconds, 0.0);
+  EXPECT_THROW(window.view().measureOrbit(0), core::ParameterError);
+  EXPECT_EQ(QSettings().value("view/pointBudget").toULongLong(), 1000000U);
 }
 
 TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
@@ -394,7 +418,7 @@ TEST(MainWindow, ExportsFieldsAndScreenshots) {
   ASSERT_EQ(laz.fields().size(), 3U) << "class, confidence and classification";
   const auto* classes = laz.field("class").data<std::uint8_t>();
   const auto* codes = laz.field("classification").data<std::uint8_t>();
-  const auto& names = window.analysis()->classes.names;
+  const auto& names = window.analysis()->classes().names;
   const auto map = core::io::LasClassMap::defaults();
   for (std::size_t i = 0; i < laz.size(); ++i) {
     ASSERT_EQ(codes[i],
