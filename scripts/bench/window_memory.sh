@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The window's memory on a cloud: opens it, computes features and classes, saves a screenshot and
-# exits, on a virtual display. Prints the resident memory after Compute (the last sample before
+# exits, on a virtual display, with the default settings. Prints the resident memory after Compute (the last sample before
 # exit) and the peak (VmHWM), in MB and bytes per point.
 #   scripts/bench/window_memory.sh CLOUD [BUILD_DIR]
 set -euo pipefail
@@ -13,7 +13,11 @@ xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
 sleep 1
 shot=$(mktemp --suffix=.png)
-DISPLAY=$display LIDARSCOPE_NO_DIALOGS=1 "$build/app/lidarscope" "$cloud" --compute \
+# A fresh settings folder: a point budget or radius remembered from an earlier session would
+# change what is measured.
+config=$(mktemp -d)
+trap 'kill $xvfb 2>/dev/null || true; rm -rf "$config"' EXIT
+DISPLAY=$display XDG_CONFIG_HOME=$config LIDARSCOPE_NO_DIALOGS=1 "$build/app/lidarscope" "$cloud" --compute \
   --screenshot "$shot" >/dev/null 2>&1 &
 app=$!
 rss=0
