@@ -115,11 +115,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   } catch (const std::exception& error) {
     m_modelError = QString::fromUtf8(error.what());
   }
-  loadSettings();
-  // The default size, within the screen: on 1280 x 800 the status bar stays in view.
+  m_defaultLayout = saveState();
+  resize(defaultSize());
+  loadSettings();  // the last session's size and docks, when there was one
+}
+
+QSize MainWindow::defaultSize() const {
+  // Within the screen: on 1280 x 800 the status bar stays in view.
   const QSize available =
       screen() != nullptr ? screen()->availableGeometry().size() : QSize(1400, 900);
-  resize(QSize(1400, 900).boundedTo(available));
+  return QSize(1400, 900).boundedTo(available);
+}
+
+void MainWindow::resetLayout() {
+  restoreState(m_defaultLayout);
+  resize(defaultSize());
 }
 
 // The worker reads the model and the loaded cloud: stop it before they go.

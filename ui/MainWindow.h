@@ -97,6 +97,8 @@ class MainWindow : public QMainWindow {
   /// `remember` is false (a command-line choice). Above it the view draws by level of detail
   /// once the cloud's hierarchy is built.
   void setPointBudget(std::size_t points, bool remember = true);
+  /// View > Reset layout: the docks where a first start puts them, the window at its default size.
+  void resetLayout();
   std::size_t pointBudget() const;
 
   // For tests and scripting.
@@ -131,6 +133,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void buildDocks();
+  /// The size a window opens at: 1400 x 900 within the screen.
+  QSize defaultSize() const;
   /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.
   void recolor(const QString& preferred = QString());
   void reclassifyNow();
@@ -202,6 +206,7 @@ class MainWindow : public QMainWindow {
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;
+  QByteArray m_defaultLayout;  ///< the docks as built, before a session's layout is restored
   /// The loaded cloud's first colouring, made by the loading worker: recolor() takes it once.
   std::shared_ptr<std::pair<std::string, PointColors>> m_precomputedColors;
   std::vector<std::string>

@@ -221,6 +221,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   m_playbackPanel->attach(m_playback.get());
   m_colorBy->setEnabled(false);  // the stream shows its classes until Stop
   m_playbackDock->show();
+  m_playbackDock->raise();  // the front tab beside the inspector
   showPlotsDock();
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);

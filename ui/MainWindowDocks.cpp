@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -48,6 +49,20 @@ const QStringList kCloudPatterns = {"*.pcd", "*.ply", "*.las", "*.laz", "*.xyz",
                                     "*.bin"};
 
 QString samplesDir() { return QString::fromStdString(core::samplePath("")); }
+
+/// A dock whose panel scrolls when the space left to it is short: a panel's minimum size never
+/// grows the window nor pushes the docks beside it over one another.
+QDockWidget* scrollingDock(const QString& title, const QString& name, QWidget* panel,
+                           QWidget* parent) {
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* dock = new QDockWidget(title, parent);
+  dock->setObjectName(name);
+  dock->setWidget(scroll);
+  return dock;
+}
 }  // namespace
 
 void MainWindow::buildDocks() {
@@ -87,39 +102,29 @@ void MainWindow::buildDocks() {
   m_info->setWordWrap(true);
   m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
   browserLayout->addWidget(m_info);
-  auto* browserDock = new QDockWidget(tr("Data"), this);
-  browserDock->setObjectName("data");
-  browserDock->setWidget(browser);
-  addDockWidget(Qt::LeftDockWidgetArea, browserDock);
+  addDockWidget(Qt::LeftDockWidgetArea, scrollingDock(tr("Data"), "data", browser, this));
 
   m_parameters = new ParametersPanel;
-  auto* parametersDock = new QDockWidget(tr("Parameters"), this);
-  parametersDock->setObjectName("parameters");
-  parametersDock->setWidget(m_parameters);
-  addDockWidget(Qt::RightDockWidgetArea, parametersDock);
+  addDockWidget(Qt::RightDockWidgetArea,
+                scrollingDock(tr("Parameters"), "parameters", m_parameters, this));
 
   m_inspector = new QLabel(tr("Click a point to inspect it"));
   m_inspector->setWordWrap(true);
   m_inspector->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   m_inspector->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* inspectorDock = new QDockWidget(tr("Inspector"), this);
-  inspectorDock->setObjectName("inspector");
-  inspectorDock->setWidget(m_inspector);
+  auto* inspectorDock = scrollingDock(tr("Inspector"), "inspector", m_inspector, this);
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
 
   m_plots = new PlotsPanel;
-  m_plotsDock = new QDockWidget(tr("Plots"), this);
-  m_plotsDock->setObjectName("plots");
-  m_plotsDock->setWidget(m_plots);
+  m_plotsDock = scrollingDock(tr("Plots"), "plots", m_plots, this);
   addDockWidget(Qt::BottomDockWidgetArea, m_plotsDock);
   m_plotsDock->hide();  // until there is something to plot
   connect(m_plots, &PlotsPanel::failed, this, &MainWindow::showError);
 
   m_playbackPanel = new PlaybackPanel;
-  m_playbackDock = new QDockWidget(tr("Playback"), this);
-  m_playbackDock->setObjectName("playback");
-  m_playbackDock->setWidget(m_playbackPanel);
-  addDockWidget(Qt::RightDockWidgetArea, m_playbackDock);
+  m_playbackDock = scrollingDock(tr("Playback"), "playback", m_playbackPanel, this);
+  // A tab beside the inspector: showing it leaves the parameters their room.
+  tabifyDockWidget(inspectorDock, m_playbackDock);
   m_playbackDock->hide();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
   connect(m_playbackPanel, &PlaybackPanel::startRequested, this, [this]() {
@@ -241,6 +246,7 @@ void MainWindow::buildMenus() {
   for (QDockWidget* dock : findChildren<QDockWidget*>()) {
     docks->addAction(dock->toggleViewAction());
   }
+  docks->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
   docks->addSeparator();
   buildPointBudgetMenu(docks);
   buildClassFilterMenu(docks);
