@@ -175,7 +175,14 @@ bool MainWindow::openFile(const QString& path) {
           indexForView();
           m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
           m_inspector->setText(tr("Click a point to inspect it"));
+          // Every view of the last cloud goes with it: its box, ellipsoids, sphere and plots.
           m_view->scene().setBox(std::nullopt);
+          m_view->scene().setEllipsoids({});
+          m_view->scene().setSupportSphere(std::nullopt);
+          m_ellipsoidBase.reset();
+          m_ellipsoidSource = EllipsoidSource::None;
+          m_plots->clear();
+          m_plotsDock->hide();
           rememberRecent(QString::fromStdString(m_loaded->path));
           showInFileTree(QString::fromStdString(m_loaded->path));
           setWindowTitle(tr("LidarScope - %1")

@@ -6,6 +6,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QPushButton>
@@ -175,6 +176,32 @@ TEST(AnalysisViews, VoxelCovariancesAreDrawnAndRestyledWithoutARebuild) {
   request.source = EllipsoidSource::None;
   window.showEllipsoids(request);
   EXPECT_EQ(scene.ellipsoidCount(), 0U);
+}
+
+TEST(AnalysisViews, OpeningAnotherCloudClearsTheLastOnesViews) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
+  ASSERT_TRUE(window.benchmarkSupport({0.2, 0.4}));
+  ASSERT_TRUE(waitIdle(window));
+  EllipsoidRequest request;
+  request.source = EllipsoidSource::VoxelCovariances;
+  ASSERT_TRUE(window.showEllipsoids(request));
+  const CloudScene& scene = window.view().scene();
+  ASSERT_FALSE(window.plots().plots().empty());
+  ASSERT_GT(scene.ellipsoidCount(), 0U);
+  auto* plotsDock = window.findChild<QDockWidget*>(QStringLiteral("plots"));
+  ASSERT_NE(plotsDock, nullptr);
+  ASSERT_TRUE(plotsDock->isVisible());
+
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample("room_scan1.pcd"))));
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(window.analysis(), nullptr);
+  EXPECT_TRUE(window.plots().plots().empty()) << "the timing plots were of the other cloud";
+  EXPECT_EQ(window.plots().currentPlot(), nullptr);
+  EXPECT_FALSE(plotsDock->isVisible());
+  EXPECT_EQ(scene.ellipsoidCount(), 0U) << "the covariances were of the other cloud";
 }
 
 TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {

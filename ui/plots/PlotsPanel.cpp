@@ -85,6 +85,12 @@ void PlotsPanel::showPlots(const std::vector<Plot>& plots) {
   selectPlot(plots.front().id);
 }
 
+void PlotsPanel::clear() {
+  m_plots.clear();
+  m_choice->clear();
+  showIndex(-1);
+}
+
 void PlotsPanel::showIndex(int index) {
   m_shown = index >= 0 && index < static_cast<int>(m_plots.size()) ? index : -1;
   m_export->setEnabled(m_shown >= 0);

@@ -26,6 +26,8 @@ class PlotsPanel : public QWidget {
   /// Replaces (or adds) one plot without changing which is shown, unless it is the shown one:
   /// then it is redrawn (live curves).
   void updatePlot(const Plot& plot);
+  /// Removes every plot (another cloud was opened: the plots were of the last one).
+  void clear();
   /// Reads one of the CLI's CSV tables and shows its plots. Throws core::IoError naming the file.
   void openTable(const QString& path);
   /// Writes the shown plot (format by extension). Throws core::IoError.
