@@ -22,7 +22,7 @@ CloudView::CloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   // sample (VTK's default, 8, made each frame almost three times as slow).
   window->SetMultiSamples(0);
   setRenderWindow(window);
-  renderWindow()->AddRenderer(m_scene.renderer());
+  m_scene.addTo(renderWindow());
   setMinimumSize(320, 240);
   // After the last frame of an interaction (a drag, a wheel step), refine for where it stopped.
   constexpr int kRestMilliseconds = 200;
@@ -61,14 +61,14 @@ void CloudView::refresh() {
 
 void CloudView::saveScreenshot(const std::string& path, int width, int height) {
   // The renderer belongs to one window at a time: lend it to the offscreen one, then take it back.
-  renderWindow()->RemoveRenderer(m_scene.renderer());
+  m_scene.removeFrom(renderWindow());
   try {
     writePng(renderOffscreen(m_scene, width, height), path);
   } catch (...) {
-    renderWindow()->AddRenderer(m_scene.renderer());
+    m_scene.addTo(renderWindow());
     throw;
   }
-  renderWindow()->AddRenderer(m_scene.renderer());
+  m_scene.addTo(renderWindow());
   refresh();
 }
 

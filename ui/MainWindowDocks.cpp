@@ -247,6 +247,16 @@ void MainWindow::buildMenus() {
     docks->addAction(dock->toggleViewAction());
   }
   docks->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+  QAction* legend = docks->addAction(tr("&Legend"));
+  legend->setObjectName("legend");
+  legend->setCheckable(true);
+  legend->setChecked(QSettings().value("view/legend", true).toBool());
+  m_view->scene().setLegendVisible(legend->isChecked());
+  connect(legend, &QAction::toggled, this, [this](bool shown) {
+    m_view->scene().setLegendVisible(shown);
+    QSettings().setValue("view/legend", shown);
+    m_view->refresh();
+  });
   docks->addSeparator();
   buildPointBudgetMenu(docks);
   buildClassFilterMenu(docks);

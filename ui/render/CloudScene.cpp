@@ -1,6 +1,7 @@
 #include "ui/render/CloudScene.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
@@ -10,18 +11,22 @@
 #include <vtkLineSource.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLState.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 #include <limits>
@@ -63,7 +68,23 @@ CloudScene::CloudScene() {
   m_legend->GetTitleTextProperty()->SetFontSize(12);
   m_legend->GetLabelTextProperty()->SetFontSize(11);
   m_legend->SetVisibility(false);
-  m_renderer->AddActor2D(m_legend);
+  m_overlay->SetLayer(1);
+  m_overlay->InteractiveOff();
+  // Eye-dome lighting's last step leaves blending off; the legends' text and its shadow are
+  // blended, or their edges come out as solid dark outlines.
+  vtkNew<vtkCallbackCommand> blend;
+  blend->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
+    auto* window =
+        vtkOpenGLRenderWindow::SafeDownCast(static_cast<vtkRenderer*>(caller)->GetRenderWindow());
+    if (window != nullptr) {
+      vtkOpenGLState* state = window->GetState();
+      state->vtkglEnable(GL_BLEND);
+      state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                    GL_ONE_MINUS_SRC_ALPHA);
+    }
+  });
+  m_overlay->AddObserver(vtkCommand::StartEvent, blend);
+  m_overlay->AddActor2D(m_legend);
   // The ellipsoids' colours are explained on the left, the points' on the right.
   m_ellipsoidLegend->SetNumberOfLabels(5);
   m_ellipsoidLegend->SetMaximumWidthInPixels(90);
@@ -74,7 +95,7 @@ CloudScene::CloudScene() {
   m_ellipsoidLegend->GetTitleTextProperty()->SetFontSize(12);
   m_ellipsoidLegend->GetLabelTextProperty()->SetFontSize(11);
   m_ellipsoidLegend->SetVisibility(false);
-  m_renderer->AddActor2D(m_ellipsoidLegend);
+  m_overlay->AddActor2D(m_ellipsoidLegend);
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(m_boxSource->GetOutputPort());
@@ -367,6 +388,13 @@ void showLegend(vtkScalarBarActor* bar, const ColorLegend& legend) {
     table->SetRange(legend.min, legend.max);
   }
   table->Build();
+  // As tall as its entries need, so a legend of four classes covers no more of the view than
+  // they take; a colour bar at two fifths of the height.
+  const double height =
+      legend.categorical
+          ? std::clamp(0.045 * static_cast<double>(legend.categories.size()) + 0.08, 0.15, 0.8)
+          : 0.4;
+  bar->SetPosition2(bar->GetPosition2()[0], height);
   bar->SetLookupTable(table);
   bar->SetTitle(legend.title.c_str());
   bar->SetVisibility(true);
@@ -380,11 +408,15 @@ void CloudScene::setColors(PointColors colors) {
   m_rgb = std::move(colors.rgb);
   uploadColors();
   showLegend(m_legend, colors.legend);
+  m_legend->SetVisibility(m_legendShown);
 }
 
 void CloudScene::setPointSize(float pixels) { m_actor->GetProperty()->SetPointSize(pixels); }
 
-void CloudScene::setLegendVisible(bool visible) { m_legend->SetVisibility(visible); }
+void CloudScene::setLegendVisible(bool visible) {
+  m_legendShown = visible;
+  m_legend->SetVisibility(visible && m_legend->GetLookupTable() != nullptr);
+}
 
 void CloudScene::setEyeDomeLighting(bool enabled) {
   if (enabled == m_eyeDome) {
@@ -403,6 +435,17 @@ void CloudScene::setEyeDomeLighting(bool enabled) {
   } else {
     gl->SetPass(nullptr);
   }
+}
+
+void CloudScene::addTo(vtkRenderWindow* window) {
+  window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 2));
+  window->AddRenderer(m_renderer);
+  window->AddRenderer(m_overlay);
+}
+
+void CloudScene::removeFrom(vtkRenderWindow* window) {
+  window->RemoveRenderer(m_overlay);
+  window->RemoveRenderer(m_renderer);
 }
 
 void CloudScene::setCamera(CameraPreset preset) {

@@ -30,6 +30,7 @@ class vtkSphereSource;
 class vtkPolyData;
 class vtkRenderer;
 class vtkScalarBarActor;
+class vtkRenderWindow;
 class vtkUnsignedCharArray;
 
 namespace lidarscope::ui {
@@ -57,6 +58,10 @@ class CloudScene {
   CloudScene& operator=(const CloudScene&) = delete;
 
   vtkRenderer* renderer() const;
+  /// Puts the scene in `window`: the 3-D renderer, and in the layer above it the legends, which
+  /// eye-dome lighting (a pass of the 3-D renderer) leaves as they are. removeFrom takes both out.
+  void addTo(vtkRenderWindow* window);
+  void removeFrom(vtkRenderWindow* window);
 
   /// Replaces the points (local frame floats, no copy of the fields) and resets the camera. The
   /// scene reads the positions again whenever the level of detail changes: the cloud must stay
@@ -86,7 +91,9 @@ class CloudScene {
   /// (3 bytes a point), so that the points a new view draws get theirs.
   void setColors(PointColors colors);
   void setPointSize(float pixels);
+  /// Shows or hides the points' legend, now and for every colouring after (View > Legend).
   void setLegendVisible(bool visible);
+  bool legendVisible() const { return m_legendShown; }
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
@@ -125,6 +132,8 @@ class CloudScene {
 
  private:
   vtkNew<vtkRenderer> m_renderer;
+  vtkNew<vtkRenderer> m_overlay;  // layer 1: the legends
+  bool m_legendShown = true;
   vtkNew<vtkPolyData> m_polyData;
   vtkNew<vtkActor> m_actor;
   vtkNew<vtkScalarBarActor> m_legend;

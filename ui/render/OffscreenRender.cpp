@@ -38,7 +38,7 @@ OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames) {
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(width, height);
-  window->AddRenderer(scene.renderer());
+  scene.addTo(window);
   scene.updateDetail(width, height);
   window->Render();  // first frame: buffers uploaded to the GL
   const auto secondsOf = [](auto start) {
@@ -67,7 +67,7 @@ OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames) {
     refineTimes.push_back(secondsOf(start));
   }
   timing.refineSeconds = refineTimes.empty() ? 0.0 : median(refineTimes);
-  window->RemoveRenderer(scene.renderer());
+  scene.removeFrom(window);
   return timing;
 }
 
@@ -81,7 +81,7 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(width, height);
-  window->AddRenderer(scene.renderer());
+  scene.addTo(window);
   scene.updateDetail(width, height);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
@@ -97,7 +97,7 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   out.height = dims[1];
   auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   out.rgb.assign(scalars->GetPointer(0), scalars->GetPointer(0) + 3 * out.width * out.height);
-  window->RemoveRenderer(scene.renderer());
+  scene.removeFrom(window);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -125,6 +126,67 @@ TEST(RenderBaseline, ThePaletteReachesThePixels) {
   for (std::size_t c = 0; c < 3; ++c) {
     EXPECT_NEAR(image.rgb[centre + c], surface[c], 3) << "channel " << c;
   }
+}
+
+TEST(RenderBaseline, LegendsAreDrawnAboveTheEyeDomeLightingAndFitTheirEntries) {
+  const core::PointCloud scene = classifiedScene();
+  CloudScene view;
+  view.setCloud(scene);
+  view.setColors(colorPoints(scene, "class"));
+  view.setPointSize(2.0F);
+  view.setCamera(CameraPreset::Iso);
+  const RgbImage plain = renderOffscreen(view, 480, 320);
+  view.setEyeDomeLighting(true);
+  const RgbImage shaded = renderOffscreen(view, 480, 320);
+  view.setLegendVisible(false);
+  const RgbImage shadedBare = renderOffscreen(view, 480, 320);
+  view.setEyeDomeLighting(false);
+  const RgbImage bare = renderOffscreen(view, 480, 320);
+  const auto pixel = [](const RgbImage& image, int x, int y) {
+    const std::size_t at = 3 * static_cast<std::size_t>(y * image.width + x);
+    return std::array<int, 3>{image.rgb[at], image.rgb[at + 1], image.rgb[at + 2]};
+  };
+  const auto far = [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
+    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 60;
+  };
+  // The legend's own pixels (where it changes the picture, over the background: text over
+  // points blends with them) keep their colour under the shading, while the points change.
+  const std::array<int, 3> background = pixel(bare, 0, 0);
+  std::size_t legendPixels = 0;
+  std::size_t legendShaded = 0;
+  std::size_t pointsShaded = 0;
+  int top = plain.height;
+  int bottom = -1;
+  for (int y = 0; y < plain.height; ++y) {
+    for (int x = 0; x < plain.width; ++x) {
+      if (far(pixel(plain, x, y), pixel(bare, x, y))) {
+        const bool overBackground =
+            !far(pixel(bare, x, y), background) && !far(pixel(shadedBare, x, y), background);
+        legendPixels += overBackground ? 1 : 0;
+        legendShaded += overBackground && far(pixel(plain, x, y), pixel(shaded, x, y)) ? 1 : 0;
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      } else {
+        pointsShaded += far(pixel(bare, x, y), pixel(shadedBare, x, y)) ? 1 : 0;
+      }
+    }
+  }
+  ASSERT_GT(legendPixels, 200U) << "the legend is drawn";
+  EXPECT_LT(legendShaded, legendPixels / 20) << "eye-dome lighting reached the legend";
+  EXPECT_GT(pointsShaded, 1000U) << "and it shades the points";
+  // Four classes take about a quarter of the view's height, not four fifths.
+  EXPECT_LT(bottom - top, plain.height * 35 / 100) << "legend rows " << top << ".." << bottom;
+  // A hidden legend stays hidden when the colouring changes.
+  view.setColors(colorPoints(scene, "elevation"));
+  EXPECT_FALSE(view.legendVisible());
+  const RgbImage recoloured = renderOffscreen(view, 480, 320);
+  std::size_t ink = 0;
+  for (int y = top; y <= bottom; ++y) {
+    for (int x = plain.width * 88 / 100; x < plain.width; ++x) {
+      ink += far(pixel(recoloured, x, y), pixel(bare, x, y)) ? 1 : 0;
+    }
+  }
+  EXPECT_LT(ink, legendPixels / 4) << "a legend came back";
 }
 
 // A floor and a wall along x = 3 as NDT cells: green discs and cyan discs (the paper's figure).
