@@ -17,6 +17,7 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
   loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
   if (loaded.cloud->findField("label") != nullptr) {
     loaded.labelNames = labelTableBeside(path);
+    loaded.labelColors = labelColorsBeside(path);
   }
   return loaded;
 }

@@ -14,6 +14,7 @@
 #include "core/io/CloudIo.h"
 #include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
+#include "ui/render/LabelColors.h"
 
 namespace lidarscope::ui {
 
@@ -24,6 +25,8 @@ struct LoadedCloud {
   /// Names of the `label` codes, from the dataset's own table beside the cloud (a file whose name
   /// ends in classes.csv, with code and name columns), when there is one.
   std::optional<core::LabelMap> labelNames;
+  /// The dataset's own colour per `label` code, from a table beside the cloud (*colors.tsv).
+  std::optional<LabelColors> labelColors;
 };
 
 struct ClassifierSettings {

@@ -147,6 +147,18 @@ CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
     return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
   };
 }
+
+/// The colours of `by`'s category codes: the dataset's own colour table for `label`.
+CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by) {
+  if (by != "label" || loaded == nullptr || !loaded->labelColors) {
+    return {};
+  }
+  const LabelColors& table = *loaded->labelColors;
+  return [&table](std::int64_t code) -> std::optional<Rgb> {
+    const auto found = table.find(code);
+    return found != table.end() ? std::optional<Rgb>(found->second) : std::nullopt;
+  };
+}
 }  // namespace
 
 bool MainWindow::openFile(const QString& path) {
@@ -161,7 +173,8 @@ bool MainWindow::openFile(const QString& path) {
         const std::string by =
             loaded->cloud->findField(wanted) != nullptr ? wanted : std::string("elevation");
         auto colors = std::make_shared<std::pair<std::string, PointColors>>(
-            by, colorPoints(*loaded->cloud, by, std::nullopt, categoryNamer(loaded.get(), by)));
+            by, colorPoints(*loaded->cloud, by, std::nullopt, categoryNamer(loaded.get(), by),
+                            categoryColorer(loaded.get(), by)));
         return TaskRunner::Apply([this, loaded, colors]() {
           m_precomputedColors = colors;
           m_loaded = std::move(*loaded);
@@ -324,7 +337,8 @@ void MainWindow::recolor(const QString& preferred) {
     PointColors colors = precomputed && precomputed->first == by
                              ? std::move(precomputed->second)
                              : colorPoints(*cloud, by, std::nullopt,
-                                           categoryNamer(m_loaded ? &*m_loaded : nullptr, by));
+                                           categoryNamer(m_loaded ? &*m_loaded : nullptr, by),
+                                           categoryColorer(m_loaded ? &*m_loaded : nullptr, by));
     m_legendEntries.clear();
     for (const auto& category : colors.legend.categories) {
       m_legendEntries.push_back(category.first);

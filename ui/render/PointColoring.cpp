@@ -28,7 +28,28 @@ constexpr std::size_t kRangeSample = 200000;
 const std::array<std::pair<const char*, Rgb>, 3> kClasses = {
     {{"scatter", {46, 160, 67}}, {"linear", {230, 85, 13}}, {"surface", {70, 130, 180}}}};
 
+// Categories: Kelly's colours of maximum contrast (without black and white, which vanish on the
+// view's dark background or read as "nothing", and two yellows too close to a third), then
+// Tableau's and a few saturated ones: every pair differs by at least 49 in the sum of its
+// channels, so 30 categories (Oakland's labels) get 30 distinct colours.
+const std::array<Rgb, 30> kCategories = {{
+    {243, 195, 0},   {135, 86, 146},  {243, 132, 0},   {161, 202, 241}, {190, 0, 50},
+    {194, 178, 128}, {132, 132, 130}, {0, 136, 86},    {230, 143, 172}, {0, 103, 165},
+    {249, 147, 121}, {96, 78, 151},   {179, 68, 108},  {136, 45, 23},   {141, 182, 0},
+    {101, 69, 34},   {226, 88, 34},   {43, 61, 38},    {31, 119, 180},  {255, 255, 0},
+    {44, 160, 44},   {214, 39, 40},   {148, 103, 189}, {140, 86, 75},   {227, 119, 194},
+    {188, 189, 34},  {23, 190, 207},  {0, 255, 127},   {255, 0, 255},   {0, 200, 255},
+}};
+
 }  // namespace
+
+Rgb categoryColor(std::size_t index) {
+  if (index < kCategories.size()) {
+    return kCategories[index];
+  }
+  // Beyond the palette: a golden-ratio walk around the continuous map.
+  return colorMap(std::fmod(static_cast<double>(index) * 0.618033988749895, 1.0));
+}
 
 std::pair<double, double> robustRange(const std::vector<double>& values) {
   std::vector<double> finite;
@@ -95,7 +116,7 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
 
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         std::optional<std::pair<double, double>> range,
-                        const CategoryNamer& categoryName) {
+                        const CategoryNamer& categoryName, const CategoryColorer& categoryColorOf) {
   PointColors out;
   out.rgb.resize(cloud.size() * 3);
   const auto paint = [&out](std::size_t p, const Rgb& color) {
@@ -144,10 +165,17 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
       std::sort(distinct.begin(), distinct.end());
       out.legend.title = by;
       out.legend.categorical = true;
-      const auto colorOf = [&distinct](std::int64_t value) {
-        const auto index =
-            std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin();
-        return colorMap(std::fmod(static_cast<double>(index) * 0.618033988749895, 1.0));
+      // The data's own colour of a code when it has one, else the palette's by rank; looked up
+      // once per code, not per point.
+      std::vector<Rgb> colors;
+      for (std::size_t i = 0; i < distinct.size(); ++i) {
+        const std::optional<Rgb> own =
+            categoryColorOf ? categoryColorOf(distinct[i]) : std::nullopt;
+        colors.push_back(own ? *own : categoryColor(i));
+      }
+      const auto colorOf = [&distinct, &colors](std::int64_t value) {
+        return colors[static_cast<std::size_t>(
+            std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin())];
       };
       for (std::int64_t value : distinct) {
         const std::string name = categoryName ? categoryName(value) : std::string();

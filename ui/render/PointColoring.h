@@ -32,14 +32,18 @@ struct PointColors {
 
 /// "elevation" (world z), "class" (scatter / linear / surface / unknown palette), "component"
 /// (hashed colours, 0 grey) or any field name; integer fields with at most 32 distinct values
-/// (label codes, rings) get one colour per value. Continuous fields map their 2nd..98th percentile
-/// (or `range`) onto a viridis-like map; NaN is grey. Throws ParameterError for an unknown field.
-/// `categoryName` (optional) names integer categories in the legend ("wire (1100)"): an empty
-/// string leaves the bare value.
+/// (label codes, rings) get one colour per value from a categorical palette. Continuous fields map
+/// their 2nd..98th percentile (or `range`) onto a viridis-like map; NaN is grey. Throws
+/// ParameterError for an unknown field. `categoryName` (optional) names integer categories in the
+/// legend ("wire (1100)"): an empty string leaves the bare value. `categoryColor` (optional) gives
+/// a category its own colour (the dataset's colour table); nullopt leaves it the categorical
+/// palette's.
 using CategoryNamer = std::function<std::string(std::int64_t value)>;
+using CategoryColorer = std::function<std::optional<Rgb>(std::int64_t value)>;
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         std::optional<std::pair<double, double>> range = std::nullopt,
-                        const CategoryNamer& categoryName = {});
+                        const CategoryNamer& categoryName = {},
+                        const CategoryColorer& categoryColor = {});
 
 /// What colorPoints accepts for this cloud: elevation first, then its fields.
 std::vector<std::string> colorChoices(const core::PointCloud& cloud);
@@ -53,6 +57,9 @@ ColorLegend classLegend();
 std::pair<double, double> robustRange(const std::vector<double>& values);
 /// The continuous map at t in [0, 1].
 Rgb colorMap(double t);
+/// The categorical palette's colour for the category of rank `index` (30 clearly different
+/// colours, then a walk around the continuous map).
+Rgb categoryColor(std::size_t index);
 constexpr Rgb kMissingColor = {128, 128, 128};
 
 }  // namespace lidarscope::ui

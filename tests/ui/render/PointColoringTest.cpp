@@ -2,10 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <optional>
+#include <string>
 
 #include "core/common/Error.h"
+#include "core/common/Resources.h"
 #include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+#include "ui/render/LabelColors.h"
 #include "ui/render/PointColoring.h"
 
 namespace lidarscope::ui {
@@ -22,6 +29,60 @@ TEST(PointColoring, ColourMapEndsAndMonotoneBrightness) {
     EXPECT_GE(brightness, previous) << i;
     previous = brightness;
   }
+}
+
+TEST(PointColoring, CategoriesGetClearlyDifferentColoursOrTheDatasetsOwn) {
+  // Thirty label codes (as Oakland has): every pair of categories far apart in colour.
+  core::PointCloud cloud = test::uniformBall(300, 1.0, 305);
+  auto* label = cloud.fieldOrAdd("label", core::ScalarType::Int32).data<std::int32_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    label[p] = 1000 + static_cast<std::int32_t>(p % 30) * 100;
+  }
+  const PointColors colors = colorPoints(cloud, "label");
+  ASSERT_TRUE(colors.legend.categorical);
+  ASSERT_EQ(colors.legend.categories.size(), 30U);
+  int closest = 3 * 255;
+  for (std::size_t a = 0; a < 30; ++a) {
+    for (std::size_t b = a + 1; b < 30; ++b) {
+      const Rgb& ca = colors.legend.categories[a].second;
+      const Rgb& cb = colors.legend.categories[b].second;
+      closest = std::min(
+          closest, std::abs(ca[0] - cb[0]) + std::abs(ca[1] - cb[1]) + std::abs(ca[2] - cb[2]));
+    }
+  }
+  EXPECT_GE(closest, 40) << "two categories look alike";
+  // The dataset's own colour wins where it has one; the others keep the palette's.
+  const CategoryColorer own = [](std::int64_t code) -> std::optional<Rgb> {
+    return code == 1100 ? std::optional<Rgb>(Rgb{255, 255, 0}) : std::nullopt;
+  };
+  const PointColors tabled = colorPoints(cloud, "label", std::nullopt, {}, own);
+  EXPECT_EQ(tabled.legend.categories[1].second, (Rgb{255, 255, 0}));
+  EXPECT_EQ(tabled.legend.categories[0].second, colors.legend.categories[0].second);
+  for (std::size_t p = 1; p < cloud.size(); p += 30) {
+    EXPECT_EQ(tabled.rgb[3 * p], 255);
+    EXPECT_EQ(tabled.rgb[3 * p + 1], 255);
+    EXPECT_EQ(tabled.rgb[3 * p + 2], 0);
+  }
+}
+
+TEST(LabelColors, ReadsTheDatasetsTableAndNamesABadLine) {
+  const LabelColors oakland = readLabelColors(core::samplePath("oakland_label_colors.tsv"));
+  EXPECT_GE(oakland.size(), 30U);
+  EXPECT_EQ(oakland.at(1004), (Rgb{255, 255, 0})) << "scatter_misc";
+  const auto beside =
+      labelColorsBeside(core::samplePath("oakland_part3_am_excerpt.xyz_label_conf"));
+  ASSERT_TRUE(beside.has_value());
+  EXPECT_EQ(beside->size(), oakland.size());
+  const std::string dir = test::makeTempDir();
+  std::ofstream(dir + "/bad_colors.tsv")
+      << "# code name r g b\n7 kerb 10 20 30\n9 hedge 10 300 2\n";
+  try {
+    readLabelColors(dir + "/bad_colors.tsv");
+    ADD_FAILURE() << "a colour above 255 was read";
+  } catch (const core::IoError& error) {
+    EXPECT_NE(std::string(error.what()).find("line 3"), std::string::npos) << error.what();
+  }
+  EXPECT_FALSE(labelColorsBeside(dir + "/cloud.xyz").has_value()) << "a bad table is passed over";
 }
 
 TEST(PointColoring, ClassesUseTheFixedPaletteAndUnknownIsGrey) {
