@@ -284,7 +284,8 @@ bool MainWindow::compute() {
       }
       m_analysis = std::move(*result);
       ++m_featureRuns;
-      recolor(m_colorBy->currentText() == "elevation" ? QStringLiteral("class") : QString());
+      const QString classes = QString::fromStdString(m_analysis->cloud->resultName("class"));
+      recolor(m_colorBy->currentText() == "elevation" ? classes : QString());
     });
   });
 }

@@ -177,10 +177,11 @@ void attachComponentsToPoints(const VoxelGrid& grid, const VoxelGrouping& groupi
   if (pointVoxel.size() != cloud.size() || grouping.voxelComponent.size() != grid.voxelCount()) {
     throw ParameterError("the components were computed for another cloud");
   }
-  if (cloud.findField("component") != nullptr) {
-    cloud.removeField("component");
+  const std::string name = cloud.resultName("component");
+  if (cloud.findField(name) != nullptr) {
+    cloud.removeField(name);
   }
-  auto* component = cloud.fieldOrAdd("component", ScalarType::UInt32).data<std::uint32_t>();
+  auto* component = cloud.fieldOrAdd(name, ScalarType::UInt32).data<std::uint32_t>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     component[p] = grouping.voxelComponent[pointVoxel[p]];
   }

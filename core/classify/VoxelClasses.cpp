@@ -20,13 +20,17 @@ void attachClassesToPoints(const std::vector<std::uint32_t>* pointToClass,
   const auto at = [pointToClass](std::size_t p) {
     return pointToClass != nullptr ? (*pointToClass)[p] : p;
   };
-  for (const char* name : {"class", "confidence"}) {
+  // Under names the input's own fields do not have: an earlier result is replaced, never the
+  // file's.
+  const std::string labelName = cloud.resultName("class");
+  const std::string confidenceName = cloud.resultName("confidence");
+  for (const std::string& name : {labelName, confidenceName}) {
     if (cloud.findField(name) != nullptr) {
       cloud.removeField(name);
     }
   }
-  auto* label = cloud.fieldOrAdd("class", ScalarType::UInt8).data<std::uint8_t>();
-  auto* confidence = cloud.fieldOrAdd("confidence", ScalarType::Float32).data<float>();
+  auto* label = cloud.fieldOrAdd(labelName, ScalarType::UInt8).data<std::uint8_t>();
+  auto* confidence = cloud.fieldOrAdd(confidenceName, ScalarType::Float32).data<float>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     label[p] = classes.label[at(p)];
     confidence[p] = classes.confidence[at(p)];

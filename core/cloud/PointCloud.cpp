@@ -104,12 +104,26 @@ PointCloud PointCloud::sharingFields(std::shared_ptr<const PointCloud> source) {
   cloud.sensorOrigin = source->sensorOrigin;
   cloud.quantization = source->quantization;
   cloud.las = source->las;
+  cloud.m_inputFields = source->m_inputFields;
   for (std::size_t f = 0; f < source->m_fields.size(); ++f) {
     const PointField& field = source->m_fields[f];
     cloud.m_fields.push_back(PointField::computed(field.name(), field.type(), field.size(),
                                                   std::make_shared<SharedColumn>(source, f)));
   }
   return cloud;
+}
+
+void PointCloud::markFieldsAsInput() {
+  m_inputFields.clear();
+  for (const PointField& field : m_fields) {
+    m_inputFields.push_back(field.name());
+  }
+}
+
+std::string PointCloud::resultName(std::string_view name) const {
+  const bool taken =
+      std::find(m_inputFields.begin(), m_inputFields.end(), name) != m_inputFields.end();
+  return taken ? "lidarscope_" + std::string(name) : std::string(name);
 }
 
 PointField& PointCloud::putField(PointField field) {

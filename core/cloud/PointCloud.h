@@ -102,6 +102,13 @@ class PointCloud {
   void keepOnlyFields(const std::vector<std::string>& names);
   const std::vector<PointField>& fields() const noexcept { return m_fields; }
   std::vector<PointField>& fields() noexcept { return m_fields; }
+  /// Marks the fields the cloud has now as its input's (a reader's last step): results computed
+  /// later never take their names (resultName). Copies keep the marks.
+  void markFieldsAsInput();
+  /// What a computed result called `name` is named in this cloud: `name`, or "lidarscope_" +
+  /// name when the input has a field of that name (Oakland's own `confidence` stays beside the
+  /// classifier's `lidarscope_confidence`), so a result never shadows the file's data.
+  std::string resultName(std::string_view name) const;
 
   std::size_t bytesPerPoint() const noexcept;
   Bounds bounds() const;
@@ -136,6 +143,7 @@ class PointCloud {
   Eigen::Vector3d m_origin = Eigen::Vector3d::Zero();
   std::shared_ptr<Positions> m_positions;  // null: no points (a new or moved-from cloud)
   std::vector<PointField> m_fields;
+  std::vector<std::string> m_inputFields;  // the names markFieldsAsInput() saw
 };
 
 }  // namespace lidarscope::core

@@ -9,9 +9,10 @@
 
 namespace lidarscope::core {
 
-PointField& replaceOrAddField(PointCloud& cloud, const std::string& name, ScalarType type) {
+PointField& replaceOrAddField(PointCloud& cloud, const std::string& result, ScalarType type) {
   // A computed field of that name (an earlier run's) is replaced too: the caller writes every
-  // value, so a fresh column spares filling it first.
+  // value, so a fresh column spares filling it first. The input's own fields are never replaced.
+  const std::string name = cloud.resultName(result);
   if (PointField* existing = cloud.findField(name);
       existing != nullptr && (existing->type() != type || existing->isComputed())) {
     cloud.removeField(name);
@@ -28,7 +29,7 @@ void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& feat
   std::array<float*, kFeatureCount> columns{};
   for (int f = 0; f < kFeatureCount; ++f) {
     columns[static_cast<std::size_t>(f)] =
-        cloud.findField(std::string(featureName(static_cast<Feature>(f))))->data<float>();
+        cloud.findField(cloud.resultName(featureName(static_cast<Feature>(f))))->data<float>();
   }
   // Points first, features inside: each point's voxel record is fetched once (they lie in voxel
   // order, the points in acquisition order, so every fetch is a cache miss), not once per field,
@@ -134,9 +135,8 @@ void attachComputedFeatureFields(PointCloud& cloud,
                                  std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature) {
   const auto values = std::make_shared<const FeatureValues>(features, pointToFeature);
   for (int f = 0; f < kFeatureCount; ++f) {
-    const std::string name(featureName(static_cast<Feature>(f)));
     cloud.putField(PointField::computed(
-        name, ScalarType::Float32, cloud.size(),
+        cloud.resultName(featureName(static_cast<Feature>(f))), ScalarType::Float32, cloud.size(),
         std::make_shared<FeatureFieldSource>(values, static_cast<std::size_t>(f))));
   }
 }

@@ -12,9 +12,9 @@
 
 namespace lidarscope::core {
 
-/// The field `name` of `type` as a column, replacing a field of that name with another type or a
-/// computed one.
-PointField& replaceOrAddField(PointCloud& cloud, const std::string& name, ScalarType type);
+/// The result field `result` of `type` as a column, named cloud.resultName(result) (never one of
+/// the input's fields), replacing a field of that name with another type or a computed one.
+PointField& replaceOrAddField(PointCloud& cloud, const std::string& result, ScalarType type);
 
 /// Writes every feature of features[pointToFeature[p]] (or features[p] when pointToFeature is
 /// null) to point p.

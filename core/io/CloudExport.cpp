@@ -14,7 +14,7 @@ namespace {
 bool mapsClasses(const std::string& path, const PointCloud& cloud, const ExportOptions& options) {
   const CloudFormat format = formatFromPath(path);
   return (format == CloudFormat::Las || format == CloudFormat::Laz) &&
-         !options.classNames.empty() && cloud.findField("class") != nullptr;
+         !options.classNames.empty() && cloud.findField(cloud.resultName("class")) != nullptr;
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ ReadResult readCloud(const std::string& path, const ReadOptions& options, TaskCo
     result.report.warnings.push_back("--columns applies to text files only; ignored");
   }
   detail::finishCloud(path, result.cloud, options, result.report);
+  result.cloud.markFieldsAsInput();
   task.reportProgress(1.0, "read");
   return result;
 }

@@ -51,7 +51,8 @@ std::uint8_t LasClassMap::codeFor(const std::string& name) const {
 
 void classesToClassification(PointCloud& cloud, const std::vector<std::string>& names,
                              const LasClassMap& map) {
-  const PointField* classField = cloud.findField("class");
+  const std::string className = cloud.resultName("class");  // the classifier's, not the file's
+  const PointField* classField = cloud.findField(className);
   if (classField == nullptr || classField->type() != ScalarType::UInt8) {
     return;
   }
@@ -74,13 +75,13 @@ void classesToClassification(PointCloud& cloud, const std::vector<std::string>& 
     auto& label = named[code];
     label = label.empty() || label == names[c] ? names[c] : label + "/" + names[c];
   }
-  if (const ScalarType type = cloud.field("class").type(); type != ScalarType::UInt8) {
-    throw ParameterError("field 'class' is " + std::string(scalarName(type)) +
+  if (const ScalarType type = cloud.field(className).type(); type != ScalarType::UInt8) {
+    throw ParameterError("field '" + className + "' is " + std::string(scalarName(type)) +
                          ", not u8 class indices");
   }
   // Adding the field may move the others: look the classes up after it.
   auto* classification = cloud.fieldOrAdd("classification", ScalarType::UInt8).data<std::uint8_t>();
-  const PointField& classes = cloud.field("class");
+  const PointField& classes = cloud.field(className);
   // In chunks: the classes may be a computed field (per voxel, looked up per point).
   forEachChunk(classes, [&](std::size_t first, std::size_t count, const std::byte* bytes) {
     const auto* chunk = reinterpret_cast<const std::uint8_t*>(bytes);

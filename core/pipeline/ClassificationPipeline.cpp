@@ -41,12 +41,13 @@ std::shared_ptr<const ClassifiedVoxels> classifyGroupAndAttach(
       using Vector = std::remove_reference_t<decltype(member)>;
       return std::shared_ptr<const Vector>(out, &member);
     };
-    cloud.putField(gatheredField("class", shared(out->classes.label), run.sharedPointVoxel()));
-    cloud.putField(
-        gatheredField("confidence", shared(out->classes.confidence), run.sharedPointVoxel()));
+    cloud.putField(gatheredField(cloud.resultName("class"), shared(out->classes.label),
+                                 run.sharedPointVoxel()));
+    cloud.putField(gatheredField(cloud.resultName("confidence"), shared(out->classes.confidence),
+                                 run.sharedPointVoxel()));
     if (grouping != nullptr) {
-      cloud.putField(
-          gatheredField("component", shared(out->grouping.voxelComponent), run.sharedPointVoxel()));
+      cloud.putField(gatheredField(cloud.resultName("component"),
+                                   shared(out->grouping.voxelComponent), run.sharedPointVoxel()));
     }
   } else {
     attachClassesToPoints(run.grid(), out->classes, cloud);

@@ -119,10 +119,10 @@ void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage) const {
     const std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint = sharedPointVoxel();
     attachComputedFeatureFields(cloud, m_features, voxelOfPoint);
     cloud.putField(PointField::computed(
-        "support_points", ScalarType::UInt32, cloud.size(),
+        cloud.resultName("support_points"), ScalarType::UInt32, cloud.size(),
         std::make_shared<VoxelGather>(voxelOfPoint, m_features, VoxelGather::SupportPoints)));
     cloud.putField(PointField::computed(
-        "voxel", ScalarType::UInt32, cloud.size(),
+        cloud.resultName("voxel"), ScalarType::UInt32, cloud.size(),
         std::make_shared<VoxelGather>(voxelOfPoint, m_features, VoxelGather::VoxelIndex)));
     return;
   }

@@ -408,6 +408,27 @@ TEST(Cli, ClassifyWorksOutOfTheBoxWithTheBundledModel) {
       << thresholds.err;
 }
 
+TEST(Cli, ComputedFieldsNeverShadowTheFilesOwn) {
+  // Oakland's files carry their labelling's own `confidence`: classify keeps it and writes the
+  // classifier's beside it, in the text, PLY and LAS writers alike.
+  const std::string sample =
+      lidarscope::test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
+  LIDARSCOPE_REQUIRE_SHARED(sample);
+  const std::string dir = lidarscope::test::makeTempDir();
+  const lidarscope::core::PointCloud input = lidarscope::core::io::readCloud(sample).cloud;
+  for (const char* extension : {"ply", "las", "xyz"}) {
+    const std::string out = dir + "/classified." + extension;
+    ASSERT_EQ(runCli("classify " + sample + " " + out).exitCode, 0) << extension;
+    const lidarscope::core::PointCloud written = lidarscope::core::io::readCloud(out).cloud;
+    ASSERT_NE(written.findField("lidarscope_confidence"), nullptr) << extension;
+    ASSERT_NE(written.findField("confidence"), nullptr) << extension;
+    EXPECT_EQ(written.field("confidence"), input.field("confidence"))
+        << extension << ": the file's confidence was overwritten";
+    EXPECT_NE(written.field("lidarscope_confidence"), input.field("confidence"));
+    EXPECT_NE(written.findField("class"), nullptr) << "no collision, no rename";
+  }
+}
+
 TEST(Cli, ScoringACloudWithoutLabelsNamesTheFile) {
   const std::string dir = lidarscope::test::makeTempDir();
   lidarscope::core::io::writeCloud(dir + "/plain.ply",

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -126,6 +127,31 @@ TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
   ASSERT_FALSE(entries.empty());
   EXPECT_NE(std::find(entries.begin(), entries.end(), "facade (1400)"), entries.end())
       << "first entry: " << entries.front();
+}
+
+TEST(MainWindow, TheFilesOwnConfidenceStaysBesideTheClassifiers) {
+  MainWindow window;
+  window.show();
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(computeWithThresholds(window));
+  const core::PointCloud& shown = *window.analysis()->cloud;
+  EXPECT_EQ(shown.field("confidence"), window.loaded()->cloud->field("confidence"))
+      << "the labelling's confidence was replaced";
+  ASSERT_NE(shown.findField("lidarscope_confidence"), nullptr);
+  QStringList choices;
+  for (QComboBox* box : window.findChildren<QComboBox*>()) {
+    if (box->findText(QStringLiteral("elevation")) >= 0) {
+      for (int i = 0; i < box->count(); ++i) {
+        choices << box->itemText(i);
+      }
+    }
+  }
+  EXPECT_TRUE(choices.contains(QStringLiteral("confidence"))) << choices.join(' ').toStdString();
+  EXPECT_TRUE(choices.contains(QStringLiteral("lidarscope_confidence")));
+  EXPECT_EQ(choices.count(QStringLiteral("confidence")), 1);
 }
 
 TEST(MainWindow, LabelNamesComeFromTheTableBesideTheCloud) {

@@ -122,8 +122,10 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   const auto paint = [&out](std::size_t p, const Rgb& color) {
     std::copy(color.begin(), color.end(), out.rgb.begin() + static_cast<std::ptrdiff_t>(3 * p));
   };
-  if (by == "class") {
-    const core::PointField* field = cloud.findField("class");
+  // The classifier's classes and components (named apart when the file has fields of those
+  // names: the file's own are coloured as any other field).
+  if (by == cloud.resultName("class")) {
+    const core::PointField* field = cloud.findField(by);
     if (field == nullptr) {
       throw core::ParameterError("no 'class' field yet: run the classifier first");
     }
@@ -133,8 +135,8 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     });
     return out;
   }
-  if (by == "component") {
-    const core::PointField* field = cloud.findField("component");
+  if (by == cloud.resultName("component")) {
+    const core::PointField* field = cloud.findField(by);
     if (field == nullptr) {
       throw core::ParameterError("no 'component' field yet: run the grouping first");
     }

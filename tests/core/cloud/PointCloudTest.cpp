@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <utility>
 
 #include "core/cloud/PointCloud.h"
@@ -12,6 +13,21 @@ TEST(PointCloud, OriginRuleKeepsSmallCloudsAtZeroAndShiftsLargeOnes) {
   EXPECT_EQ(PointCloud::chooseOrigin({12.5, -3.0, 100.0}), Eigen::Vector3d::Zero());
   EXPECT_EQ(PointCloud::chooseOrigin({637012.24, 849028.31, 431.66}),
             Eigen::Vector3d(637012.0, 849028.0, 431.0));
+}
+
+TEST(PointCloud, ResultsAreNamedApartFromTheInputsOwnFields) {
+  PointCloud cloud = test::flatGround(10, 1, 1, 0.01, 12);
+  cloud.addField("confidence", ScalarType::Float32);
+  EXPECT_EQ(cloud.resultName("confidence"), "confidence") << "nothing marked as input yet";
+  cloud.markFieldsAsInput();
+  cloud.addField("linearity", ScalarType::Float32);  // a result: replaceable by the next run
+  EXPECT_EQ(cloud.resultName("confidence"), "lidarscope_confidence");
+  EXPECT_EQ(cloud.resultName("linearity"), "linearity");
+  EXPECT_EQ(cloud.resultName("class"), "class");
+  const PointCloud copy = cloud;
+  EXPECT_EQ(copy.resultName("confidence"), "lidarscope_confidence");
+  const PointCloud shared = PointCloud::sharingFields(std::make_shared<const PointCloud>(cloud));
+  EXPECT_EQ(shared.resultName("confidence"), "lidarscope_confidence");
 }
 
 TEST(PointCloud, FieldsResizeWithThePointsAndCheckTypes) {

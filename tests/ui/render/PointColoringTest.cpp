@@ -9,7 +9,6 @@
 #include <string>
 
 #include "core/common/Error.h"
-#include "core/common/Resources.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
 #include "ui/render/LabelColors.h"
@@ -66,11 +65,13 @@ TEST(PointColoring, CategoriesGetClearlyDifferentColoursOrTheDatasetsOwn) {
 }
 
 TEST(LabelColors, ReadsTheDatasetsTableAndNamesABadLine) {
-  const LabelColors oakland = readLabelColors(core::samplePath("oakland_label_colors.tsv"));
+  const std::string table = test::sharedFile("oakland/label_colors.tsv");
+  LIDARSCOPE_REQUIRE_SHARED(table);
+  const LabelColors oakland = readLabelColors(table);
   EXPECT_GE(oakland.size(), 30U);
   EXPECT_EQ(oakland.at(1004), (Rgb{255, 255, 0})) << "scatter_misc";
   const auto beside =
-      labelColorsBeside(core::samplePath("oakland_part3_am_excerpt.xyz_label_conf"));
+      labelColorsBeside(test::sharedFile("oakland/oakland_part3_am.xyz_label_conf"));
   ASSERT_TRUE(beside.has_value());
   EXPECT_EQ(beside->size(), oakland.size());
   const std::string dir = test::makeTempDir();
