@@ -246,22 +246,35 @@ bool MainWindow::compute() {
     return false;
   }
   const core::AnalysisSettings settings = m_parameters->analysisSettings();
-  const ClassifierSettings classifier = m_parameters->classifierSettings();
+  ClassifierSettings classifier = m_parameters->classifierSettings();
   if (classifier.useModel && !m_model) {
     showError(
         tr("Compute"),
         tr("The bundled model could not be loaded (%1); use the thresholds.").arg(m_modelError));
     return false;
   }
+  // A model fits only the settings it was trained with, but the features are computed whatever
+  // the settings (tuning the radius is what the tool is for): the user chooses what classifies.
+  QString note;
   if (classifier.useModel) {
-    // A model fits only the settings it was trained with: say so rather than mislabel.
-    const auto differences = m_model->mismatches(settings);
-    if (!differences.empty()) {
-      showError(tr("Compute"),
-                tr("The classifier model was trained with other settings: %1. Use its settings "
-                   "(Reset parameters) or the threshold classifier.")
-                    .arg(QString::fromStdString(differences.front())));
-      return false;
+    if (const auto differences = m_model->mismatches(settings); !differences.empty()) {
+      const QString why = QString::fromStdString(differences.front());
+      switch (chooseForMismatchedModel(why)) {
+        case MismatchChoice::Thresholds:
+          m_parameters->thresholdsChoice()->setChecked(true);
+          classifier = m_parameters->classifierSettings();
+          note = tr("classified by the thresholds: the model does not fit (%1)").arg(why);
+          break;
+        case MismatchChoice::ModelAnyway:
+          note =
+              tr("the model was trained at other settings (%1): its classes may be wrong").arg(why);
+          break;
+        case MismatchChoice::LoadModel:
+          return loadModelFromDialog() && compute();
+        case MismatchChoice::Cancel:
+          m_status->setText(tr("Compute: cancelled (%1)").arg(why));
+          return false;
+      }
     }
   }
   const LoadedCloud loaded = *m_loaded;
@@ -271,9 +284,12 @@ bool MainWindow::compute() {
   if (m_analysis) {
     previous.run = m_analysis->run;
   }
-  const QString label = m_analysis && canReuseGrid(previous, settings)
-                            ? tr("Support, features and classes")
-                            : tr("Features and classes");
+  QString label = m_analysis && canReuseGrid(previous, settings)
+                      ? tr("Support, features and classes")
+                      : tr("Features and classes");
+  if (!note.isEmpty()) {
+    label += QStringLiteral(" (") + note + QStringLiteral(")");
+  }
   return m_tasks->start(label, [this, loaded, settings, classifier, model,
                                 previous](core::TaskContext& task) {
     auto result =
@@ -380,6 +396,42 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
     inspectScale(*point);
   }
   m_view->refresh();
+}
+
+MainWindow::MismatchChoice MainWindow::chooseForMismatchedModel(const QString& why) {
+  // Scripted runs and tests take the thresholds, and the status line says why.
+  if (!qEnvironmentVariableIsEmpty("LIDARSCOPE_NO_DIALOGS")) {
+    return MismatchChoice::Thresholds;
+  }
+  QMessageBox box(QMessageBox::Question, tr("Compute"),
+                  tr("The classifier model was trained with other settings (%1). The features "
+                     "are computed at yours; what should classify them?")
+                      .arg(why),
+                  QMessageBox::NoButton, this);
+  QPushButton* thresholds = box.addButton(tr("The thresholds"), QMessageBox::AcceptRole);
+  QPushButton* anyway = box.addButton(tr("The model anyway"), QMessageBox::DestructiveRole);
+  QPushButton* load =
+      box.addButton(tr("Load a model trained at these settings..."), QMessageBox::ActionRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(thresholds);
+  box.exec();
+  if (box.clickedButton() == thresholds) {
+    return MismatchChoice::Thresholds;
+  }
+  if (box.clickedButton() == anyway) {
+    return MismatchChoice::ModelAnyway;
+  }
+  if (box.clickedButton() == load) {
+    return MismatchChoice::LoadModel;
+  }
+  return MismatchChoice::Cancel;
+}
+
+bool MainWindow::loadModelFromDialog() {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
+                                   tr("Models (*.json);;All files (*)"));
+  return !path.isEmpty() && loadModelFile(path);
 }
 
 void MainWindow::showError(const QString& what, const QString& message) {

@@ -133,6 +133,12 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void buildDocks();
+  /// What classifies when the model was trained at other settings than the parameters'.
+  enum class MismatchChoice { Thresholds, ModelAnyway, LoadModel, Cancel };
+  /// Asks (a dialog; the thresholds under LIDARSCOPE_NO_DIALOGS); `why` names the difference.
+  MismatchChoice chooseForMismatchedModel(const QString& why);
+  /// File > Load classifier model: a file dialog, then loadModelFile; false if none was loaded.
+  bool loadModelFromDialog();
   /// The size a window opens at: 1400 x 900 within the screen.
   QSize defaultSize() const;
   /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.

@@ -196,10 +196,10 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   options.adaptiveChunks = adaptiveChunks;
   const auto differences = m_model->mismatches(options.settings);
   if (!differences.empty()) {
-    showError(
-        tr("Playback"),
-        tr("The classifier model was trained with other settings: %1. Reset parameters first.")
-            .arg(QString::fromStdString(differences.front())));
+    showError(tr("Playback"),
+              tr("The classifier model was trained with other settings: %1. Use its settings "
+                 "(Parameters > Reset to defaults) or load a model trained at yours.")
+                  .arg(QString::fromStdString(differences.front())));
     return false;
   }
   stopPlayback();

@@ -190,14 +190,7 @@ void MainWindow::buildMenus() {
       },
       QKeySequence::Open);
   m_recentMenu = file->addMenu(tr("Open &recent"));
-  file->addAction(tr("Load classifier &model..."), this, [this]() {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("A model from lidarscope-cli train"), QString(),
-                                     tr("Models (*.json);;All files (*)"));
-    if (!path.isEmpty()) {
-      loadModelFile(path);
-    }
-  });
+  file->addAction(tr("Load classifier &model..."), this, [this]() { loadModelFromDialog(); });
   file->addSeparator();
   file->addAction(tr("&Export cloud..."), this, [this]() {
     const QString path = QFileDialog::getSaveFileName(
@@ -327,7 +320,8 @@ void MainWindow::buildMenus() {
   });
   analysis->addSeparator();
   analysis->addAction(tr("C&ancel"), m_tasks, &TaskRunner::cancel, QKeySequence(Qt::Key_Escape));
-  analysis->addAction(tr("&Reset parameters"), m_parameters, &ParametersPanel::resetToDefaults);
+  analysis->addAction(tr("Reset parameters to &defaults"), m_parameters,
+                      &ParametersPanel::resetToDefaults);
   refreshRecentMenu();
 }
 

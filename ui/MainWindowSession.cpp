@@ -88,6 +88,21 @@ void MainWindow::loadSettings() {
     m_parameters->resetToDefaults();  // a stored bad value must not lock the user out
   }
   m_pointSize->setValue(settings.value("view/pointSize", 2.0).toDouble());
+  // The classifier choice too: a radius the model does not fit comes back with the thresholds
+  // that were chosen for it.
+  ClassifierSettings classifier = m_parameters->classifierSettings();
+  classifier.useModel = settings.value("classifier/useModel", classifier.useModel).toBool();
+  classifier.usePriors = settings.value("classifier/usePriors", classifier.usePriors).toBool();
+  classifier.thresholds.linearThreshold =
+      settings.value("classifier/linear", classifier.thresholds.linearThreshold).toDouble();
+  classifier.thresholds.surfaceThreshold =
+      settings.value("classifier/surface", classifier.thresholds.surfaceThreshold).toDouble();
+  try {
+    classifier.thresholds.validate();
+    m_parameters->setClassifierSettings(classifier);
+  } catch (const std::exception&) {
+    // A stored bad threshold: the defaults stay.
+  }
 }
 
 void MainWindow::saveSettings() const {
@@ -99,6 +114,11 @@ void MainWindow::saveSettings() const {
   settings.setValue("analysis/radius", analysis.supportRadius);
   settings.setValue("analysis/minSupport", analysis.minSupportPoints);
   settings.setValue("view/pointSize", m_pointSize->value());
+  const ClassifierSettings classifier = m_parameters->classifierSettings();
+  settings.setValue("classifier/useModel", classifier.useModel);
+  settings.setValue("classifier/usePriors", classifier.usePriors);
+  settings.setValue("classifier/linear", classifier.thresholds.linearThreshold);
+  settings.setValue("classifier/surface", classifier.thresholds.surfaceThreshold);
   settings.setValue("view/colorBy", m_colorBy->currentText());
 }
 

@@ -103,13 +103,18 @@ TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
   std::ofstream(dir + "/bad.json") << "{ not json";
   EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/bad.json")));
   EXPECT_TRUE(window.statusText().contains("bad.json")) << window.statusText().toStdString();
-  // A copy of the bundled model with other training settings: Compute must then refuse the panel's.
+  // A copy of the bundled model with other training settings: it is the one Compute checks (and
+  // finds unfit for the panel's 0.4 m, so the thresholds classify).
   core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
   model.supportRadius = 0.6;
   model.save(dir + "/r06.json");
   ASSERT_TRUE(window.loadModelFile(QString::fromStdString(dir + "/r06.json")));
   ASSERT_TRUE(openScene(window));
-  EXPECT_FALSE(window.compute()) << "the loaded model, trained at 0.6 m, refuses 0.4 m";
+  ASSERT_TRUE(window.compute());
+  EXPECT_TRUE(window.statusText().contains("model trained at 0.6 m"))
+      << window.statusText().toStdString();
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_TRUE(window.parameters().thresholdsChoice()->isChecked());
   model.scaleSelection = "mitra";
   model.save(dir + "/mitra.json");
   EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/mitra.json")));
@@ -409,17 +414,37 @@ TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {
   EXPECT_EQ(window.loaded()->cloud->size(), 30000U) << "the previous cloud stays";
 }
 
-TEST(MainWindow, ModelAtOtherSettingsIsRefusedClearly) {
-  MainWindow window;
-  window.show();
-  ASSERT_TRUE(openScene(window));
-  core::AnalysisSettings settings = window.parameters().analysisSettings();
-  settings.supportRadius = 0.7;
-  window.parameters().setAnalysisSettings(settings);
-  EXPECT_FALSE(window.compute());
-  EXPECT_TRUE(window.statusText().contains("radius 0.7 m, model trained at 0.4 m"))
-      << window.statusText().toStdString();
-  EXPECT_EQ(window.analysis(), nullptr);
+TEST(MainWindow, ARadiusTheModelDoesNotFitIsComputedAndTheChoiceRemembered) {
+  {
+    MainWindow window;
+    window.show();
+    ASSERT_TRUE(openScene(window));
+    core::AnalysisSettings settings = window.parameters().analysisSettings();
+    settings.supportRadius = 0.7;
+    window.parameters().setAnalysisSettings(settings);
+    // The features are computed at 0.7 m; without dialogs the thresholds classify, and the
+    // status line says why.
+    ASSERT_TRUE(window.compute());
+    ASSERT_TRUE(waitIdle(window));
+    ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
+    EXPECT_EQ(window.analysis()->settings.supportRadius, 0.7);
+    EXPECT_TRUE(window.parameters().thresholdsChoice()->isChecked());
+    EXPECT_TRUE(window.statusText().contains("radius 0.7 m, model trained at 0.4 m"))
+        << window.statusText().toStdString();
+    EXPECT_TRUE(window.statusText().contains("thresholds")) << window.statusText().toStdString();
+    window.close();  // saves the session
+  }
+  // The next start has the radius and the thresholds that go with it: Compute works at once.
+  MainWindow next;
+  next.show();
+  EXPECT_EQ(next.parameters().analysisSettings().supportRadius, 0.7);
+  EXPECT_TRUE(next.parameters().thresholdsChoice()->isChecked());
+  ASSERT_TRUE(openScene(next));
+  ASSERT_TRUE(next.compute());
+  ASSERT_TRUE(waitIdle(next));
+  EXPECT_NE(next.analysis(), nullptr);
+  QSettings().remove("classifier");
+  QSettings().remove("analysis");
 }
 
 TEST(MainWindow, ExportsFieldsAndScreenshots) {
