@@ -22,11 +22,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTime>
 #include <QTimer>
 #include <QToolBar>
 #include <QTreeView>
@@ -76,7 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(m_cancel);
   connect(m_cancel, &QPushButton::clicked, m_tasks, &TaskRunner::cancel);
   connect(m_tasks, &TaskRunner::started, this, [this](const QString& label) {
-    m_status->setText(label + QStringLiteral("..."));
+    say(label + QStringLiteral("..."));
     m_progress->setValue(0);
     m_progress->setEnabled(true);
     m_progress->setTextVisible(true);
@@ -88,13 +90,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_progress->setFormat(stage + QStringLiteral(" %p%"));
   });
   connect(m_tasks, &TaskRunner::finished, this, [this](const QString& label, double seconds) {
-    m_status->setText(tr("%1: done in %2 s").arg(label).arg(seconds, 0, 'f', 2));
+    say(tr("%1: done in %2 s").arg(label).arg(seconds, 0, 'f', 2));
   });
   connect(m_tasks, &TaskRunner::cancelled, this, [this](const QString& label) {
-    m_status->setText(tr("%1: cancelled; the previous result is kept").arg(label));
+    say(tr("%1: cancelled; the previous result is kept").arg(label));
   });
   connect(m_tasks, &TaskRunner::failed, this, [this](const QString& label, const QString& message) {
-    m_status->setText(tr("%1 failed").arg(label));
+    say(tr("%1 failed").arg(label));
     showError(label, message);
   });
   connect(m_tasks, &TaskRunner::idle, this, [this]() {
@@ -108,6 +110,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_tasks, &TaskRunner::workDone, this, [this]() { stopPlayback(); });
   connect(m_parameters, &ParametersPanel::computeRequested, this, [this]() { compute(); });
   connect(m_parameters, &ParametersPanel::classifierChanged, this, &MainWindow::reclassifyNow);
+  // A message about the old parameters (a model that did not fit) would be stale now.
+  connect(m_parameters, &ParametersPanel::parametersReset, this,
+          [this]() { say(tr("Parameters reset to their defaults")); });
   connect(m_view, &CloudView::pointPicked, this, &MainWindow::inspectPoint);
 
   try {
@@ -232,7 +237,7 @@ bool MainWindow::loadModelFile(const QString& path) {
     m_model = std::move(model);
     m_modelError.clear();
     m_parameters->setModelName(QFileInfo(path).fileName());
-    m_status->setText(tr("Classifier model %1 loaded").arg(QFileInfo(path).fileName()));
+    say(tr("Classifier model %1 loaded").arg(QFileInfo(path).fileName()));
     return true;
   } catch (const std::exception& error) {
     showError(tr("Model"), QString::fromUtf8(error.what()));
@@ -272,7 +277,7 @@ bool MainWindow::compute() {
         case MismatchChoice::LoadModel:
           return loadModelFromDialog() && compute();
         case MismatchChoice::Cancel:
-          m_status->setText(tr("Compute: cancelled (%1)").arg(why));
+          say(tr("Compute: cancelled (%1)").arg(why));
           return false;
       }
     }
@@ -434,8 +439,15 @@ bool MainWindow::loadModelFromDialog() {
   return !path.isEmpty() && loadModelFile(path);
 }
 
+void MainWindow::say(const QString& message) {
+  m_status->setText(message);
+  m_log->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss  ")) + message);
+}
+
+QString MainWindow::logText() const { return m_log->toPlainText(); }
+
 void MainWindow::showError(const QString& what, const QString& message) {
-  m_status->setText(what + QStringLiteral(": ") + message);
+  say(what + QStringLiteral(": ") + message);
   // Tests and scripted runs set LIDARSCOPE_NO_DIALOGS: the status line carries the message.
   if (qEnvironmentVariableIsEmpty("LIDARSCOPE_NO_DIALOGS")) {
     QMessageBox::warning(this, what, message);

@@ -19,6 +19,7 @@
 #include "ui/render/PointColoring.h"
 
 class QComboBox;
+class QPlainTextEdit;
 class QDockWidget;
 class QDoubleSpinBox;
 class QFileSystemModel;
@@ -113,6 +114,10 @@ class MainWindow : public QMainWindow {
   QString infoText() const;
   QString inspectorText() const;
   QString statusText() const;
+  /// What File > Export cloud offers first: beside the loaded file, NAME_lidarscope.EXT.
+  QString suggestedExportPath() const;
+  /// Every message of the session, one a line with its time (View > Log).
+  QString logText() const;
   /// The status bar's drawn-points summary ("1,000,000 of 20,000,000 points drawn ...").
   QString detailText() const;
   /// The view's hierarchy of the shown cloud is built (or the cloud needs none).
@@ -139,12 +144,16 @@ class MainWindow : public QMainWindow {
   MismatchChoice chooseForMismatchedModel(const QString& why);
   /// File > Load classifier model: a file dialog, then loadModelFile; false if none was loaded.
   bool loadModelFromDialog();
+  /// File > Export cloud: the file dialog (starting at `suggested`), the fields dialog, the export.
+  void exportFromDialog(const QString& suggested);
   /// The size a window opens at: 1400 x 900 within the screen.
   QSize defaultSize() const;
   /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.
   void recolor(const QString& preferred = QString());
   void reclassifyNow();
   void showError(const QString& what, const QString& message);
+  /// The status line's message, kept in the log with its time.
+  void say(const QString& message);
   void rememberRecent(const QString& path);
   /// Roots the file tree at `path`'s folder and selects it.
   void showInFileTree(const QString& path);
@@ -184,6 +193,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QPushButton* m_cancel;
   QLabel* m_status;
+  QPlainTextEdit* m_log;
   QLabel* m_detailStatus;
   HierarchyBuilder* m_hierarchyBuilder;
   std::shared_ptr<const core::PointHierarchy> m_hierarchy;  ///< of the loaded cloud's positions

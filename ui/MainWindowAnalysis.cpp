@@ -211,7 +211,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   }
   connect(m_playback.get(), &PlaybackController::frameReady, this, &MainWindow::showPlaybackFrame);
   connect(m_playback.get(), &PlaybackController::finished, this,
-          [this]() { m_status->setText(tr("Playback: every point has arrived")); });
+          [this]() { say(tr("Playback: every point has arrived")); });
   connect(m_playback.get(), &PlaybackController::failed, this,
           [this](const QString& message) { showError(tr("Playback"), message); });
   m_view->scene().setEllipsoids({});
@@ -226,8 +226,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
-  m_status->setText(
-      tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
+  say(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
           .arg(rate)
           .arg(QString::fromStdString(std::string(core::methodName(method))))
           .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
@@ -303,8 +302,7 @@ bool MainWindow::showEllipsoids(const EllipsoidRequest& request) {
     // The features are read-only once computed: no worker needed for a copy into glyphs.
     deliver(
         std::make_shared<std::vector<Ellipsoid>>(featureEllipsoids(m_analysis->run->features())))();
-    m_status->setText(
-        tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
+    say(tr("%1 voxel support covariances as ellipsoids").arg(m_ellipsoidBase->size()));
     return true;
   }
   core::NdtOptions options;
@@ -346,7 +344,7 @@ void MainWindow::restyleEllipsoids() {
     m_view->scene().setEllipsoids(styled);
   } else {
     if (request.colour == EllipsoidValue::PointColours) {
-      m_status->setText(
+      say(
           tr("NDT cells keep their orientation classes: the points' colours apply to voxel "
              "covariances"));
     }

@@ -15,6 +15,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -115,6 +116,16 @@ void MainWindow::buildDocks() {
   auto* inspectorDock = scrollingDock(tr("Inspector"), "inspector", m_inspector, this);
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
 
+  // Every message of the session with its time: the status line keeps only the last.
+  m_log = new QPlainTextEdit;
+  m_log->setReadOnly(true);
+  m_log->setMaximumBlockCount(10000);
+  m_log->setObjectName("log");
+  auto* logDock = new QDockWidget(tr("Log"), this);
+  logDock->setObjectName("logDock");
+  logDock->setWidget(m_log);
+  tabifyDockWidget(inspectorDock, logDock);
+
   m_plots = new PlotsPanel;
   m_plotsDock = scrollingDock(tr("Plots"), "plots", m_plots, this);
   addDockWidget(Qt::BottomDockWidgetArea, m_plotsDock);
@@ -126,6 +137,7 @@ void MainWindow::buildDocks() {
   // A tab beside the inspector: showing it leaves the parameters their room.
   tabifyDockWidget(inspectorDock, m_playbackDock);
   m_playbackDock->hide();
+  inspectorDock->raise();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
   connect(m_playbackPanel, &PlaybackPanel::startRequested, this, [this]() {
     startPlayback(m_playbackPanel->rate(), m_playbackPanel->method(),
@@ -192,29 +204,9 @@ void MainWindow::buildMenus() {
   m_recentMenu = file->addMenu(tr("Open &recent"));
   file->addAction(tr("Load classifier &model..."), this, [this]() { loadModelFromDialog(); });
   file->addSeparator();
-  file->addAction(tr("&Export cloud..."), this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the cloud with its fields"), QString(),
-        tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;LAZ (*.laz);;Text (*.xyz)"));
-    const core::PointCloud* cloud = shownCloud();
-    if (path.isEmpty() || cloud == nullptr) {
-      if (!path.isEmpty()) {
-        exportCloud(path);  // says there is nothing to export
-      }
-      return;
-    }
-    QStringList fields;
-    for (const auto& field : cloud->fields()) {
-      fields << QString::fromStdString(field.name());
-    }
-    const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
-                     path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
-    ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes().names.empty(),
-                        this);
-    if (dialog.exec() == QDialog::Accepted) {
-      exportCloud(path, dialog.choices());
-    }
-  });
+  file->addAction(
+      tr("&Export cloud..."), this, [this]() { exportFromDialog(suggestedExportPath()); },
+      QKeySequence(Qt::CTRL | Qt::Key_E));
   file->addAction(tr("Save &screenshot..."), this, [this]() {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Screenshot"), QStringLiteral("lidarscope.png"), tr("PNG (*.png)"));
@@ -240,6 +232,13 @@ void MainWindow::buildMenus() {
     docks->addAction(dock->toggleViewAction());
   }
   docks->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+  docks->addAction(
+      tr("&Zoom to fit"), this,
+      [this]() {
+        m_view->scene().zoomToFit();
+        m_view->refresh();
+      },
+      QKeySequence(Qt::Key_Home));
   QAction* legend = docks->addAction(tr("&Legend"));
   legend->setObjectName("legend");
   legend->setCheckable(true);

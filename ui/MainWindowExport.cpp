@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFileSystemModel>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -78,7 +79,7 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
     } else {
       core::io::writeCloud(file, *shown);
     }
-    m_status->setText(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
+    say(tr("Exported %1 points to %2").arg(cloud->size()).arg(path));
   } catch (const std::exception& error) {
     showError(tr("Export"), QString::fromUtf8(error.what()));
   }
@@ -87,9 +88,45 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
 void MainWindow::saveScreenshot(const QString& path, int width, int height) {
   try {
     m_view->saveScreenshot(path.toStdString(), width, height);
-    m_status->setText(tr("Saved %1 (%2 x %3)").arg(path).arg(width).arg(height));
+    say(tr("Saved %1 (%2 x %3)").arg(path).arg(width).arg(height));
   } catch (const std::exception& error) {
     showError(tr("Screenshot"), QString::fromUtf8(error.what()));
+  }
+}
+
+QString MainWindow::suggestedExportPath() const {
+  if (!m_loaded) {
+    return {};
+  }
+  // Beside the loaded file, named after it, in its own format when that keeps every field.
+  const QFileInfo loaded(QString::fromStdString(m_loaded->path));
+  const QString suffix = loaded.suffix().toLower();
+  const bool keepsFields = QStringList{"ply", "pcd", "las", "laz"}.contains(suffix);
+  return loaded.dir().filePath(loaded.completeBaseName() + QStringLiteral("_lidarscope.") +
+                               (keepsFields ? suffix : QStringLiteral("ply")));
+}
+
+void MainWindow::exportFromDialog(const QString& suggested) {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export the cloud with its fields"), suggested,
+      tr("PLY (*.ply);;PCD (*.pcd);;LAS (*.las);;LAZ (*.laz);;Text (*.xyz)"));
+  const core::PointCloud* cloud = shownCloud();
+  if (path.isEmpty() || cloud == nullptr) {
+    if (!path.isEmpty()) {
+      exportCloud(path);  // says there is nothing to export
+    }
+    return;
+  }
+  QStringList fields;
+  for (const auto& field : cloud->fields()) {
+    fields << QString::fromStdString(field.name());
+  }
+  const bool las = path.endsWith(QStringLiteral(".las"), Qt::CaseInsensitive) ||
+                   path.endsWith(QStringLiteral(".laz"), Qt::CaseInsensitive);
+  ExportDialog dialog(fields, las, m_analysis.has_value() && !m_analysis->classes().names.empty(),
+                      this);
+  if (dialog.exec() == QDialog::Accepted) {
+    exportCloud(path, dialog.choices());
   }
 }
 

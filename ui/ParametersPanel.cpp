@@ -124,6 +124,7 @@ void ParametersPanel::updateLabels() {
 void ParametersPanel::resetToDefaults() {
   setAnalysisSettings(core::AnalysisSettings{});
   setClassifierSettings(ClassifierSettings{});
+  emit parametersReset();
 }
 
 core::AnalysisSettings ParametersPanel::analysisSettings() const {

@@ -41,6 +41,8 @@ class ParametersPanel : public QWidget {
   void computeRequested();
   /// The classifier changed (threshold, ML/MAP, grouping): reclassify from the same features.
   void classifierChanged();
+  /// Reset to defaults was pressed (or called).
+  void parametersReset();
 
  public slots:
   void resetToDefaults();

@@ -2,7 +2,10 @@
 // screenshot, bad input; and the event loop stays responsive while a 1M-point job runs.
 
 #include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
+#include <QAction>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -10,6 +13,7 @@
 #include <QFileInfo>
 #include <QFileSystemModel>
 #include <QRadioButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSlider>
 #include <QTimer>
@@ -396,6 +400,81 @@ TEST(MainWindow, ClosingDuringAJobStopsItFirst) {
   ASSERT_TRUE(window->compute());
   window.reset();  // must not crash or read freed memory (the ASan preset checks the latter)
   SUCCEED();
+}
+
+TEST(MainWindow, TheLogKeepsEveryMessageAndResetClearsAStaleOne) {
+  MainWindow window;
+  window.show();
+  const std::string dir = test::makeTempDir();
+  const std::string scene = writeScene(dir);
+  ASSERT_TRUE(window.openFile(QString::fromStdString(scene)));
+  ASSERT_TRUE(waitIdle(window));
+  std::ofstream(dir + "/broken.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n";
+  window.openFile(QString::fromStdString(dir + "/broken.ply"));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.statusText().contains("broken.ply")) << window.statusText().toStdString();
+  window.parameters().resetToDefaults();
+  EXPECT_FALSE(window.statusText().contains("broken.ply")) << "a stale error stays on show";
+  // The log still has every message, in order, each with its time.
+  const QStringList lines = window.logText().split('\n');
+  ASSERT_GE(lines.size(), 4);
+  const QRegularExpression timed(QStringLiteral("^\\d\\d:\\d\\d:\\d\\d  "));
+  for (const QString& line : lines) {
+    EXPECT_TRUE(timed.match(line).hasMatch()) << line.toStdString();
+  }
+  const auto find = [&lines](const QString& text) {
+    for (int i = 0; i < lines.size(); ++i) {
+      if (lines[i].contains(text)) {
+        return i;
+      }
+    }
+    return -1;
+  };
+  EXPECT_GE(find(QStringLiteral("done in")), 0);
+  EXPECT_GT(find(QStringLiteral("broken.ply")), find(QStringLiteral("done in")));
+  EXPECT_GT(find(QStringLiteral("reset")), find(QStringLiteral("broken.ply")));
+}
+
+TEST(MainWindow, ExportSuggestsANameAndZoomToFitFramesTheCloud) {
+  MainWindow window;
+  window.show();
+  const std::string dir = test::makeTempDir();
+  const std::string scene = writeScene(dir);
+  ASSERT_TRUE(window.openFile(QString::fromStdString(scene)));
+  ASSERT_TRUE(waitIdle(window));
+  const QFileInfo loaded(QString::fromStdString(scene));
+  EXPECT_EQ(window.suggestedExportPath(),
+            loaded.dir().filePath(loaded.completeBaseName() + "_lidarscope.ply"));
+  std::ofstream(dir + "/few.xyz") << "x y z\n0 0 0\n1 0 0\n0 1 0\n";
+  ASSERT_TRUE(window.openFile(QString::fromStdString(dir + "/few.xyz")));
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_TRUE(window.suggestedExportPath().endsWith("few_lidarscope.ply"))
+      << "text keeps no typed fields: PLY instead";
+  // Zoom to fit (Home): after flying far away, the camera frames the cloud again.
+  ASSERT_TRUE(window.openFile(QString::fromStdString(scene)));
+  ASSERT_TRUE(waitIdle(window));
+  CloudScene& view = window.view().scene();
+  vtkCamera* camera = view.renderer()->GetActiveCamera();
+  view.lookAt({500.0, 500.0, 0.0}, 5.0);
+  QAction* fit = nullptr;
+  for (QAction* action : window.findChildren<QAction*>()) {
+    if (action->text() == QStringLiteral("&Zoom to fit")) {
+      fit = action;
+    }
+  }
+  ASSERT_NE(fit, nullptr);
+  EXPECT_EQ(fit->shortcut(), QKeySequence(Qt::Key_Home));
+  fit->trigger();
+  const core::Bounds bounds = window.loaded()->cloud->bounds();
+  const Eigen::Vector3d low = bounds.min - window.loaded()->cloud->origin();
+  const Eigen::Vector3d high = bounds.max - window.loaded()->cloud->origin();
+  double focus[3];
+  camera->GetFocalPoint(focus);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_GE(focus[a], low[a]) << "axis " << a;
+    EXPECT_LE(focus[a], high[a]) << "axis " << a;
+  }
+  EXPECT_LT(camera->GetDistance(), 3.0 * (high - low).norm());
 }
 
 TEST(MainWindow, BadFileIsReportedAndTheCloudKept) {

@@ -470,6 +470,11 @@ void CloudScene::setCamera(CameraPreset preset) {
   m_renderer->ResetCameraClippingRange();
 }
 
+void CloudScene::zoomToFit() {
+  m_renderer->ResetCamera(m_focus);
+  m_renderer->ResetCameraClippingRange();
+}
+
 void CloudScene::lookAt(const Eigen::Vector3d& focus, double distance) {
   vtkCamera* camera = m_renderer->GetActiveCamera();
   double direction[3];

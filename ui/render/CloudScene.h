@@ -97,6 +97,8 @@ class CloudScene {
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
+  /// The whole cloud in view from the direction the camera looks now (View > Zoom to fit).
+  void zoomToFit();
   /// Keeps the camera's direction and points it at `focus` (local frame) from `distance` metres:
   /// a view of one place (a pole, a wire) to reproduce.
   void lookAt(const Eigen::Vector3d& focus, double distance);
