@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 
 #include <QMouseEvent>
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -59,16 +60,25 @@ void CloudView::refresh() {
   renderWindow()->Render();
 }
 
-void CloudView::saveScreenshot(const std::string& path, int width, int height) {
+void CloudView::saveScreenshot(const std::string& path, int imageWidth, int imageHeight) {
   // The renderer belongs to one window at a time: lend it to the offscreen one, then take it back.
   m_scene.removeFrom(renderWindow());
-  try {
-    writePng(renderOffscreen(m_scene, width, height), path);
-  } catch (...) {
+  // Points as large in the picture as on screen: a 2x image gets 2x points, not faint dots.
+  const float onScreen = m_scene.pointSize();
+  const double viewWidth = std::max(1.0, width() * devicePixelRatioF());
+  m_scene.setPointSize(static_cast<float>(
+      std::clamp(onScreen * static_cast<double>(imageWidth) / viewWidth, 1.0, 64.0)));
+  const auto restore = [&]() {
+    m_scene.setPointSize(onScreen);
     m_scene.addTo(renderWindow());
+  };
+  try {
+    writePng(renderOffscreen(m_scene, imageWidth, imageHeight), path);
+  } catch (...) {
+    restore();
     throw;
   }
-  m_scene.addTo(renderWindow());
+  restore();
   refresh();
 }
 

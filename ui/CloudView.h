@@ -23,8 +23,9 @@ class CloudView : public QVTKOpenGLNativeWidget {
   CloudScene& scene() { return m_scene; }
   /// Re-renders after scene changes (with the level of detail for the current camera).
   void refresh();
-  /// The scene at width x height, offscreen (independent of the window's size). Throws on bad size.
-  void saveScreenshot(const std::string& path, int width, int height);
+  /// The scene at width x height, offscreen (independent of the window's size), its points scaled
+  /// by the image's width over the view's. Throws on bad size.
+  void saveScreenshot(const std::string& path, int imageWidth, int imageHeight);
   /// The window's own frame times: `frames` orbit steps of 5 degrees, each drawn in this widget
   /// and shown (the drawn points kept, as during a drag), then as many steps each refined as at
   /// rest (selection, upload, frame). Medians; refineSeconds 0 when nothing is selected by view.

@@ -38,6 +38,7 @@
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
 #include "ui/PlaybackPanel.h"
+#include "ui/ScreenshotDialog.h"
 #include "ui/TaskRunner.h"
 #include "ui/plots/PlotsPanel.h"
 #include "ui/render/PointColoring.h"
@@ -213,16 +214,12 @@ void MainWindow::buildMenus() {
     if (path.isEmpty()) {
       return;
     }
-    bool ok = false;
-    const int width =
-        QInputDialog::getInt(this, tr("Screenshot"), tr("Width (pixels)"), 1920, 16, 16384, 1, &ok);
-    if (!ok) {
-      return;
-    }
-    const int height = QInputDialog::getInt(this, tr("Screenshot"), tr("Height (pixels)"), 1080, 16,
-                                            16384, 1, &ok);
-    if (ok) {
-      saveScreenshot(path, width, height);
+    const qreal ratio = m_view->devicePixelRatioF();
+    ScreenshotDialog dialog(QSize(static_cast<int>(m_view->width() * ratio),
+                                  static_cast<int>(m_view->height() * ratio)),
+                            this);
+    if (dialog.exec() == QDialog::Accepted) {
+      saveScreenshot(path, dialog.imageSize().width(), dialog.imageSize().height());
     }
   });
   file->addSeparator();

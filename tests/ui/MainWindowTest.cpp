@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileInfo>
@@ -16,6 +17,7 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTimer>
 #include <QTreeView>
 #include <algorithm>
@@ -38,6 +40,7 @@
 #include "ui/CloudView.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
+#include "ui/ScreenshotDialog.h"
 #include "ui/TaskRunner.h"
 #include "ui/render/OffscreenRender.h"
 
@@ -524,6 +527,39 @@ TEST(MainWindow, ARadiusTheModelDoesNotFitIsComputedAndTheChoiceRemembered) {
   EXPECT_NE(next.analysis(), nullptr);
   QSettings().remove("classifier");
   QSettings().remove("analysis");
+}
+
+TEST(MainWindow, TheScreenshotDialogStartsFromTheViewAndPointsScaleWithTheImage) {
+  ScreenshotDialog dialog(QSize(600, 400));
+  EXPECT_EQ(dialog.imageSize(), QSize(1200, 800)) << "twice the view, its shape";
+  dialog.widthBox()->setValue(1800);
+  EXPECT_EQ(dialog.imageSize(), QSize(1800, 1200));
+  EXPECT_DOUBLE_EQ(dialog.scaleBox()->value(), 3.0);
+  dialog.scaleBox()->setValue(1.0);
+  EXPECT_EQ(dialog.imageSize(), QSize(600, 400));
+
+  MainWindow window;
+  window.resize(1280, 800);
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  const std::string dir = test::makeTempDir();
+  const int w = window.view().width();
+  const int h = window.view().height();
+  const auto coverage = [&](const std::string& name, int scale) {
+    window.saveScreenshot(QString::fromStdString(dir + "/" + name), w * scale, h * scale);
+    const RgbImage image = readPng(dir + "/" + name);
+    const std::uint8_t* background = image.rgb.data();  // a corner: no points there
+    std::size_t inked = 0;
+    for (std::size_t p = 0; p < image.rgb.size(); p += 3) {
+      inked += std::equal(background, background + 3, image.rgb.data() + p) ? 0 : 1;
+    }
+    return static_cast<double>(inked) / static_cast<double>(image.rgb.size() / 3);
+  };
+  const float pointSize = window.view().scene().pointSize();
+  const double single = coverage("x1.png", 1);
+  const double twice = coverage("x2.png", 2);
+  EXPECT_GT(twice, 0.7 * single) << "the points keep their share of the picture at 2x";
+  EXPECT_EQ(window.view().scene().pointSize(), pointSize) << "the view's own size comes back";
 }
 
 TEST(MainWindow, ExportsFieldsAndScreenshots) {

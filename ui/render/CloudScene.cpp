@@ -413,6 +413,8 @@ void CloudScene::setColors(PointColors colors) {
 
 void CloudScene::setPointSize(float pixels) { m_actor->GetProperty()->SetPointSize(pixels); }
 
+float CloudScene::pointSize() const { return m_actor->GetProperty()->GetPointSize(); }
+
 void CloudScene::setLegendVisible(bool visible) {
   m_legendShown = visible;
   m_legend->SetVisibility(visible && m_legend->GetLookupTable() != nullptr);

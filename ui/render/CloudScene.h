@@ -91,6 +91,7 @@ class CloudScene {
   /// (3 bytes a point), so that the points a new view draws get theirs.
   void setColors(PointColors colors);
   void setPointSize(float pixels);
+  float pointSize() const;
   /// Shows or hides the points' legend, now and for every colouring after (View > Legend).
   void setLegendVisible(bool visible);
   bool legendVisible() const { return m_legendShown; }
