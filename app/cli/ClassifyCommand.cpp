@@ -126,9 +126,9 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       featuresSeconds = run.timings().totalSeconds();
       run.attachToPoints(read.cloud, core::FieldStorage::Computed);
       const auto classifyStart = std::chrono::steady_clock::now();
-      classified = core::classifyGroupAndAttach(
-          run, arguments->classifier.voxelClassifier(),
-          arguments->group ? &arguments->grouping : nullptr, settings.threads, read.cloud, task);
+      classified = core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),
+                                                arguments->group ? &arguments->grouping : nullptr,
+                                                settings.threads, read.cloud, task);
       classifySeconds = secondsSince(classifyStart);
       if (!arguments->componentsCsv.empty()) {
         writeComponentsCsv(arguments->componentsCsv, classified->grouping, classified->classes,

@@ -1,13 +1,12 @@
 // The sweep's forward cursors find exactly the voxels the hash index finds.
 
-#include "core/grid/NeighbourSweep.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
+#include "core/grid/NeighbourSweep.h"
 #include "core/grid/VoxelGrid.h"
 #include "tests/support/SyntheticClouds.h"
 
