@@ -167,6 +167,18 @@ TEST(PlotBuilders, ScaleHistogramCountsEveryChosenRadiusAndTheTraceItsIterations
   EXPECT_DOUBLE_EQ(std::accumulate(histogram.series[0].y.begin(), histogram.series[0].y.end(), 0.0),
                    300.0);
   EXPECT_NEAR(histogram.binWidth, 0.6 / 12, 1e-7);
+  // A few radii grown to the search's limit (30 m) do not stretch the axis: 2.4 m of bins, the
+  // last holding them, every radius still counted.
+  std::vector<float> outliers;
+  for (int i = 0; i < 2000; ++i) outliers.push_back(0.1F + 0.001F * static_cast<float>(i));
+  outliers.push_back(30.0F);
+  outliers.push_back(29.0F);
+  const Plot stretched = scaleHistogramPlot(outliers, 20);
+  EXPECT_LT(stretched.binWidth * 20, 2.2) << "the axis runs to " << stretched.binWidth * 20;
+  EXPECT_GE(stretched.binWidth * 20, 2.0);
+  EXPECT_DOUBLE_EQ(std::accumulate(stretched.series[0].y.begin(), stretched.series[0].y.end(), 0.0),
+                   2002.0);
+  EXPECT_NE(stretched.title.find("and above"), std::string::npos) << stretched.title;
   const std::vector<core::ScaleIteration> trace = {
       {15, 2.0, 100, 0.3, 40}, {27, 1.5, 110, 0.35, 42}, {34, 1.4, 112, 0.36, 43}};
   const Plot plot = scaleTracePlot(7, trace);

@@ -319,9 +319,9 @@ Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>
 }
 
 Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {
-  float largest = 0.0F;
+  std::vector<float> chosen;
   for (const float r : radii) {
-    if (std::isfinite(r)) largest = std::max(largest, r);
+    if (std::isfinite(r) && r > 0.0F) chosen.push_back(r);
   }
   Plot plot{"scale-histogram",
             "Chosen support radius",
@@ -332,15 +332,30 @@ Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {
             false,
             0.0,
             {}};
-  if (largest <= 0.0F || bins < 1) {
+  if (chosen.empty() || bins < 1) {
     return plot;
   }
-  const double width = static_cast<double>(largest) / bins;
+  // The bins span the radii up to the 99.5th percentile when the largest lie far beyond it: a few
+  // isolated points whose radius grew to the search's limit would otherwise stretch the axis
+  // tenfold and crush the rest into one bar. The last bar then holds those too, and the title
+  // says so.
+  const auto rank = static_cast<std::size_t>(0.995 * static_cast<double>(chosen.size() - 1));
+  std::nth_element(chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(rank),
+                   chosen.end());
+  const float upper = chosen[rank];
+  const float largest = *std::max_element(chosen.begin(), chosen.end());
+  const bool farBeyond = chosen.size() >= 200 && largest > 2.0F * upper;
+  const float span = farBeyond ? upper : largest;
+  if (span < largest) {
+    char title[96];
+    std::snprintf(title, sizeof(title), "Chosen support radius (last bar: %.3g m and above)",
+                  static_cast<double>(span) * (bins - 1) / bins);
+    plot.title = title;
+  }
+  const double width = static_cast<double>(span) / bins;
   std::vector<double> counts(static_cast<std::size_t>(bins), 0.0);
-  for (const float r : radii) {
-    if (std::isfinite(r) && r > 0.0F) {
-      counts[std::min<std::size_t>(static_cast<std::size_t>(r / width), counts.size() - 1)] += 1.0;
-    }
+  for (const float r : chosen) {
+    counts[std::min<std::size_t>(static_cast<std::size_t>(r / width), counts.size() - 1)] += 1.0;
   }
   PlotSeries s{"points", {}, {}, -1, 0};
   for (std::size_t b = 0; b < counts.size(); ++b) {

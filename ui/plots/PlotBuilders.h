@@ -44,7 +44,8 @@ Plot scaleTracePlot(const CsvTable& table);
 /// refinement by predicted error.
 Plot scaleTracePlot(std::uint32_t point, const std::vector<core::ScaleIteration>& trace,
                     int chosenK = 0);
-/// Histogram of the chosen radii (m), `bins` equal bins from 0 to the largest.
+/// Histogram of the chosen radii (m), `bins` equal bins from 0 to the largest, or to the 99.5th
+/// percentile when a few radii lie far beyond it (the last bin then holds them; the title says).
 Plot scaleHistogramPlot(const std::vector<float>& radii, int bins = 30);
 
 /// Every plot the table makes (an IoError naming the file when it is none of the CLI's tables).
