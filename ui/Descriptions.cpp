@@ -64,7 +64,8 @@ std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> supportCube(const Ana
                         Eigen::Vector3d(centre.array() + reach));
 }
 
-std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, std::size_t point) {
+std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, std::size_t point,
+                          std::optional<std::size_t> previous) {
   const core::PointCloud& cloud = *loaded.cloud;
   if (point >= cloud.size()) {
     return "no point";
@@ -72,6 +73,22 @@ std::string describePoint(const LoadedCloud& loaded, const Analysis* analysis, s
   const Eigen::Vector3d world = cloud.worldPoint(point);
   std::string text =
       "point " + std::to_string(point) + "\n" + triple(world.x(), world.y(), world.z(), 3);
+  if (previous && *previous < cloud.size() && *previous != point) {
+    text += "\n" + num((world - cloud.worldPoint(*previous)).norm(), 3) + " m from point " +
+            std::to_string(*previous);
+  }
+  // The file's own fields, a label by its name in the dataset's table.
+  for (const core::PointField& field : cloud.fields()) {
+    const double value = field.valueAsDouble(point);
+    std::string shown =
+        core::isFloatingPoint(field.type()) ? num(value, 3) : std::to_string(std::llround(value));
+    if (field.name() == "label" && loaded.labelNames) {
+      if (const auto index = loaded.labelNames->classOf(std::llround(value))) {
+        shown = loaded.labelNames->classes()[static_cast<std::size_t>(*index)] + " (" + shown + ")";
+      }
+    }
+    text += "\n" + field.name() + " " + shown;
+  }
   if (analysis == nullptr || !analysis->run) {
     return text + "\n(compute features to inspect its support)";
   }

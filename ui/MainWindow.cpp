@@ -193,6 +193,7 @@ bool MainWindow::openFile(const QString& path) {
           indexForView();
           m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
           m_inspector->setText(tr("Click a point to inspect it"));
+          m_lastPick.reset();
           // Every view of the last cloud goes with it: its box, ellipsoids, sphere and plots.
           m_view->scene().setBox(std::nullopt);
           m_view->scene().setEllipsoids({});
@@ -394,8 +395,13 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
     return;
   }
   const Analysis* analysis = m_analysis ? &*m_analysis : nullptr;
-  m_inspector->setText(QString::fromStdString(describePoint(*m_loaded, analysis, *point)));
-  m_view->scene().setBox(analysis != nullptr ? supportCube(*analysis, *point) : std::nullopt);
+  m_inspector->setText(
+      QString::fromStdString(describePoint(*m_loaded, analysis, *point, m_lastPick)));
+  m_lastPick = point;
+  // The support cube after Compute; before, a 20 cm box marks the point.
+  const Eigen::Vector3d local = m_loaded->cloud->localPoint(*point).cast<double>();
+  const std::pair<Eigen::Vector3d, Eigen::Vector3d> mark{local.array() - 0.1, local.array() + 0.1};
+  m_view->scene().setBox(analysis != nullptr ? supportCube(*analysis, *point) : mark);
   m_view->scene().setSupportSphere(std::nullopt);
   if (m_scaleProbe && m_scaledCloud.get() == shownCloud()) {
     inspectScale(*point);

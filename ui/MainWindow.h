@@ -222,7 +222,10 @@ class MainWindow : public QMainWindow {
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;
-  QByteArray m_defaultLayout;  ///< the docks as built, before a session's layout is restored
+  QByteArray m_defaultLayout;
+  std::optional<std::size_t>
+      m_lastPick;  ///< the point picked before, for the distance to it  ///< the docks as built,
+                   ///< before a session's layout is restored
   /// The loaded cloud's first colouring, made by the loading worker: recolor() takes it once.
   std::shared_ptr<std::pair<std::string, PointColors>> m_precomputedColors;
   std::vector<std::string>

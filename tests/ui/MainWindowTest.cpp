@@ -166,6 +166,25 @@ TEST(MainWindow, TheFilesOwnConfidenceStaysBesideTheClassifiers) {
   EXPECT_EQ(choices.count(QStringLiteral("confidence")), 1);
 }
 
+TEST(MainWindow, TheInspectorListsTheFilesFieldsAndMeasuresBetweenPicks) {
+  const std::string dir = test::makeTempDir();
+  std::ofstream(dir + "/cloud.xyz") << "x y z label intensity\n0 0 0 7 0.25\n3 4 0 9 0.5\n";
+  std::ofstream(dir + "/survey_classes.csv") << "code,name\n7,kerb\n9,hedge\n";
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(dir + "/cloud.xyz")));
+  ASSERT_TRUE(waitIdle(window));
+  window.inspectPoint(0);
+  EXPECT_TRUE(window.inspectorText().contains("label kerb (7)"))
+      << window.inspectorText().toStdString();
+  EXPECT_TRUE(window.inspectorText().contains("intensity 0.250"));
+  EXPECT_FALSE(window.inspectorText().contains(" m from point")) << "nothing picked before";
+  window.inspectPoint(1);
+  EXPECT_TRUE(window.inspectorText().contains("5.000 m from point 0"))
+      << window.inspectorText().toStdString();
+  EXPECT_TRUE(window.inspectorText().contains("label hedge (9)"));
+}
+
 TEST(MainWindow, LabelNamesComeFromTheTableBesideTheCloud) {
   // Any dataset: its own code table (a *classes.csv beside the cloud) names the legend's labels.
   const std::string dir = test::makeTempDir();
