@@ -122,7 +122,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   }
   m_defaultLayout = saveState();
   resize(defaultSize());
+  const bool restored = QSettings().contains("window/state");
   loadSettings();  // the last session's size and docks, when there was one
+  if (!restored) {
+    // Once the window is laid out: dock sizes before that are not kept.
+    QTimer::singleShot(0, this, &MainWindow::applyDefaultDockSizes);
+  }
+}
+
+void MainWindow::applyDefaultDockSizes() {
+  auto* parameters = findChild<QDockWidget*>(QStringLiteral("parameters"));
+  auto* inspector = findChild<QDockWidget*>(QStringLiteral("inspector"));
+  if (parameters == nullptr || inspector == nullptr) {
+    return;
+  }
+  // The panel's size plus the dock's title bar and frames around the scroll area.
+  const QSize frame = parameters->size() - parameters->widget()->size() + QSize(24, 12);
+  const QSize wanted = m_parameters->sizeHint().expandedTo(m_parameters->minimumSizeHint()) + frame;
+  // Sizes beyond the room are scaled down together: ask the inspector for little, it gets the rest.
+  resizeDocks({parameters, inspector}, {wanted.height(), 1}, Qt::Vertical);
+  resizeDocks({parameters}, {wanted.width()}, Qt::Horizontal);
 }
 
 QSize MainWindow::defaultSize() const {
@@ -135,6 +154,7 @@ QSize MainWindow::defaultSize() const {
 void MainWindow::resetLayout() {
   restoreState(m_defaultLayout);
   resize(defaultSize());
+  QTimer::singleShot(0, this, &MainWindow::applyDefaultDockSizes);
 }
 
 // The worker reads the model and the loaded cloud: stop it before they go.

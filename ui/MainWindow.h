@@ -148,6 +148,9 @@ class MainWindow : public QMainWindow {
   void exportFromDialog(const QString& suggested);
   /// The size a window opens at: 1400 x 900 within the screen.
   QSize defaultSize() const;
+  /// The parameters' dock as tall and wide as its panel asks (Compute in view on 1280 x 800),
+  /// the inspector's tabs the rest: the first start's and Reset layout's split.
+  void applyDefaultDockSizes();
   /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.
   void recolor(const QString& preferred = QString());
   void reclassifyNow();
