@@ -26,6 +26,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTime>
@@ -138,7 +139,8 @@ void MainWindow::applyDefaultDockSizes() {
   }
   // The panel's size plus the dock's title bar and frames around the scroll area.
   const QSize frame = parameters->size() - parameters->widget()->size() + QSize(24, 12);
-  const QSize wanted = m_parameters->sizeHint().expandedTo(m_parameters->minimumSizeHint()) + frame;
+  const QWidget* panel = static_cast<QScrollArea*>(parameters->widget())->widget();
+  const QSize wanted = panel->sizeHint().expandedTo(panel->minimumSizeHint()) + frame;
   // Sizes beyond the room are scaled down together: ask the inspector for little, it gets the rest.
   resizeDocks({parameters, inspector}, {wanted.height(), 1}, Qt::Vertical);
   resizeDocks({parameters}, {wanted.width()}, Qt::Horizontal);

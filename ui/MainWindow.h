@@ -181,7 +181,9 @@ class MainWindow : public QMainWindow {
   void indexForView();
   void showDetailStatus();
   void buildPointBudgetMenu(QMenu* view);
-  /// View > Show classes: the classes the view draws (all by default).
+  /// The classes the view draws (all by default): one checkable action each, shared by
+  /// View > Show classes and the buttons under the Parameters panel.
+  QList<QAction*> classFilterActions();
   void buildClassFilterMenu(QMenu* view);
   /// Hides the points of the unticked classes (after each Compute and reclassification).
   void applyClassFilter();

@@ -3,9 +3,12 @@
 // count of the points drawn.
 
 #include <QActionGroup>
+#include <QColor>
+#include <QIcon>
 #include <QLabel>
 #include <QLocale>
 #include <QMenu>
+#include <QPixmap>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <algorithm>
@@ -14,6 +17,7 @@
 #include "ui/CloudView.h"
 #include "ui/HierarchyBuilder.h"
 #include "ui/MainWindow.h"
+#include "ui/render/PointColoring.h"
 
 namespace lidarscope::ui {
 
@@ -122,21 +126,36 @@ void MainWindow::buildPointBudgetMenu(QMenu* view) {
   connect(m_view, &CloudView::detailChanged, this, &MainWindow::showDetailStatus);
 }
 
-void MainWindow::buildClassFilterMenu(QMenu* view) {
-  QMenu* menu = view->addMenu(tr("Show &classes"));
+QList<QAction*> MainWindow::classFilterActions() {
+  QList<QAction*> existing = findChildren<QAction*>(QStringLiteral("showClass"));
+  if (!existing.isEmpty()) {
+    return existing;
+  }
   const std::pair<std::uint8_t, QString> classes[] = {{0, tr("scatter")},
                                                       {1, tr("linear")},
                                                       {2, tr("surface")},
                                                       {core::kUnknownClass, tr("unknown")}};
+  QList<QAction*> actions;
   for (const auto& [label, name] : classes) {
-    QAction* action = menu->addAction(name);
+    // A swatch of the class colour, so the buttons read as the legend does.
+    QPixmap swatch(12, 12);
+    const Rgb colour = classColor(label);
+    swatch.fill(QColor(colour[0], colour[1], colour[2]));
+    auto* action = new QAction(QIcon(swatch), name, this);
     action->setObjectName(QStringLiteral("showClass"));
     action->setCheckable(true);
     action->setChecked(true);
     action->setData(label);
+    action->setToolTip(tr("Show or hide the %1 points").arg(name));
     connect(action, &QAction::toggled, this,
             [this, label = label](bool shown) { setClassShown(label, shown); });
+    actions << action;
   }
+  return actions;
+}
+
+void MainWindow::buildClassFilterMenu(QMenu* view) {
+  view->addMenu(tr("Show &classes"))->addActions(classFilterActions());
 }
 
 void MainWindow::setClassShown(std::uint8_t label, bool shown) {

@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileSystemModel>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -22,6 +23,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QTreeView>
 #include <QVBoxLayout>
 #include <utility>
@@ -107,8 +109,29 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, scrollingDock(tr("Data"), "data", browser, this));
 
   m_parameters = new ParametersPanel;
+  // Under the parameters, the class filter (the same actions as View > Show classes): a user
+  // tuning the thresholds for wires hides the ground here.
+  auto* parametersAndFilter = new QWidget;
+  auto* stack = new QVBoxLayout(parametersAndFilter);
+  stack->setContentsMargins(0, 0, 0, 0);
+  stack->addWidget(m_parameters);
+  auto* filter = new QGridLayout;
+  filter->setContentsMargins(9, 0, 9, 6);
+  filter->addWidget(new QLabel(tr("Show classes")), 0, 0, 1, 2);
+  int slot = 0;
+  for (QAction* action : classFilterActions()) {
+    auto* button = new QToolButton;
+    button->setDefaultAction(action);
+    button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    button->setAutoRaise(true);
+    filter->addWidget(button, 1 + slot / 2, slot % 2);
+    ++slot;
+  }
+  filter->setColumnStretch(2, 1);
+  stack->addLayout(filter);
+  stack->addStretch(1);
   addDockWidget(Qt::RightDockWidgetArea,
-                scrollingDock(tr("Parameters"), "parameters", m_parameters, this));
+                scrollingDock(tr("Parameters"), "parameters", parametersAndFilter, this));
 
   m_inspector = new QLabel(tr("Click a point to inspect it"));
   m_inspector->setWordWrap(true);

@@ -19,6 +19,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeView>
 #include <algorithm>
 #include <chrono>
@@ -253,6 +254,21 @@ TEST(MainWindow, ShowClassesHidesTheUntickedClassesPoints) {
   EXPECT_TRUE(scene.hasPointMask());
   window.setClassShown(2, true);
   EXPECT_FALSE(scene.hasPointMask());
+  EXPECT_EQ(scene.drawnPointCount(), all);
+  // The same filter from the buttons under the Parameters panel, in step with the menu.
+  QToolButton* surfaceButton = nullptr;
+  for (QToolButton* button : window.findChildren<QToolButton*>()) {
+    if (button->defaultAction() != nullptr && button->defaultAction()->text() == "surface") {
+      surfaceButton = button;
+    }
+  }
+  ASSERT_NE(surfaceButton, nullptr);
+  surfaceButton->click();
+  EXPECT_EQ(scene.drawnPointCount(), all - surface);
+  for (QAction* action : window.findChildren<QAction*>(QStringLiteral("showClass"))) {
+    EXPECT_EQ(action->isChecked(), action->data().toUInt() != 2U) << action->text().toStdString();
+  }
+  surfaceButton->click();
   EXPECT_EQ(scene.drawnPointCount(), all);
 }
 
