@@ -7,6 +7,7 @@
 #include <vtkPointPicker.h>
 #include <vtkRenderer.h>
 
+#include <QContextMenuEvent>
 #include <QMouseEvent>
 #include <algorithm>
 #include <chrono>
@@ -123,6 +124,21 @@ void CloudView::mousePressEvent(QMouseEvent* event) {
   QVTKOpenGLNativeWidget::mousePressEvent(event);
 }
 
+std::optional<std::size_t> CloudView::pointAt(const QPoint& position) {
+  if (m_scene.pointCount() == 0) {
+    return std::nullopt;
+  }
+  const qreal ratio = devicePixelRatioF();
+  vtkNew<vtkPointPicker> picker;
+  picker->SetTolerance(0.005);
+  const int x = static_cast<int>(position.x() * ratio);
+  const int y = static_cast<int>((height() - position.y()) * ratio);
+  if (picker->Pick(x, y, 0, m_scene.renderer()) != 0 && picker->GetPointId() >= 0) {
+    return m_scene.cloudIndex(static_cast<std::size_t>(picker->GetPointId()));
+  }
+  return std::nullopt;
+}
+
 void CloudView::mouseReleaseEvent(QMouseEvent* event) {
   QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
   // A click, not the end of a rotation.
@@ -130,16 +146,11 @@ void CloudView::mouseReleaseEvent(QMouseEvent* event) {
       m_scene.pointCount() == 0) {
     return;
   }
-  const qreal ratio = devicePixelRatioF();
-  vtkNew<vtkPointPicker> picker;
-  picker->SetTolerance(0.005);
-  const int x = static_cast<int>(event->pos().x() * ratio);
-  const int y = static_cast<int>((height() - event->pos().y()) * ratio);
-  if (picker->Pick(x, y, 0, m_scene.renderer()) != 0 && picker->GetPointId() >= 0) {
-    emit pointPicked(m_scene.cloudIndex(static_cast<std::size_t>(picker->GetPointId())));
-  } else {
-    emit pointPicked(std::nullopt);
-  }
+  emit pointPicked(pointAt(event->pos()));
+}
+
+void CloudView::contextMenuEvent(QContextMenuEvent* event) {
+  emit contextMenuRequested(pointAt(event->pos()), event->globalPos());
 }
 
 }  // namespace lidarscope::ui

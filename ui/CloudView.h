@@ -36,12 +36,17 @@ class CloudView : public QVTKOpenGLNativeWidget {
   void pointPicked(std::optional<std::size_t> index);
   /// The drawn points changed (scene().drawnPointCount(), detailComplete()).
   void detailChanged();
+  /// A right click: the point under it (or nothing), and where to show a menu.
+  void contextMenuRequested(std::optional<std::size_t> point, const QPoint& globalPosition);
 
  protected:
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
+  /// The cloud point drawn under `position` (widget pixels), if any.
+  std::optional<std::size_t> pointAt(const QPoint& position);
   /// Selects the points for the current camera; true when the drawing changed.
   bool updateDetail();
 

@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -115,6 +116,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_parameters, &ParametersPanel::parametersReset, this,
           [this]() { say(tr("Parameters reset to their defaults")); });
   connect(m_view, &CloudView::pointPicked, this, &MainWindow::inspectPoint);
+  connect(m_view, &CloudView::contextMenuRequested, this,
+          [this](std::optional<std::size_t> point, const QPoint& where) {
+            QMenu* menu = viewMenuFor(point);
+            menu->exec(where);
+            menu->deleteLater();
+          });
 
   try {
     m_model = core::MixtureModel::load(core::defaultModelPath());

@@ -100,6 +100,9 @@ class MainWindow : public QMainWindow {
   void setPointBudget(std::size_t points, bool remember = true);
   /// View > Reset layout: the docks where a first start puts them, the window at its default size.
   void resetLayout();
+  /// The view's right-click menu for `point` (the one under the mouse, if any): inspect it, frame
+  /// it, hide its class, show every class, zoom to fit. The caller owns the menu.
+  QMenu* viewMenuFor(std::optional<std::size_t> point);
   std::size_t pointBudget() const;
 
   // For tests and scripting.

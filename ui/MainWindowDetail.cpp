@@ -199,4 +199,36 @@ void MainWindow::applyClassFilter() {
   m_view->scene().setPointMask(std::move(visible));
 }
 
+QMenu* MainWindow::viewMenuFor(std::optional<std::size_t> point) {
+  auto* menu = new QMenu(this);
+  if (point && m_loaded && *point < m_loaded->cloud->size()) {
+    const std::size_t p = *point;
+    menu->addAction(tr("Inspect point %1").arg(p), this, [this, p]() { inspectPoint(p); });
+    menu->addAction(tr("Frame this point"), this, [this, p]() {
+      m_view->scene().lookAt(m_loaded->cloud->localPoint(p).cast<double>(), 10.0);
+      m_view->refresh();
+    });
+    if (m_analysis && m_analysis->run && p < m_analysis->run->grid().pointCount()) {
+      const std::uint8_t label =
+          m_analysis->classes().label[m_analysis->run->grid().pointVoxel()[p]];
+      menu->addAction(
+          tr("Hide class %1").arg(QString::fromStdString(m_analysis->classes().nameOf(label))),
+          this, [this, label]() { setClassShown(label, false); });
+    }
+    menu->addSeparator();
+  }
+  if (!m_hiddenClasses.empty()) {
+    menu->addAction(tr("Show every class"), this, [this]() {
+      for (const std::uint8_t label : std::vector<std::uint8_t>(m_hiddenClasses)) {
+        setClassShown(label, true);
+      }
+    });
+  }
+  menu->addAction(tr("Zoom to fit"), this, [this]() {
+    m_view->scene().zoomToFit();
+    m_view->refresh();
+  });
+  return menu;
+}
+
 }  // namespace lidarscope::ui

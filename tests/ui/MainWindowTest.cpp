@@ -13,6 +13,7 @@
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QFileSystemModel>
+#include <QMenu>
 #include <QRadioButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -293,6 +294,45 @@ TEST(MainWindow, TheViewTimesItsOwnFramesAndACommandLineBudgetIsNotRemembered) {
   EXPECT_EQ(whole.refineSeconds, 0.0);
   EXPECT_THROW(window.view().measureOrbit(0), core::ParameterError);
   EXPECT_EQ(QSettings().value("view/pointBudget").toULongLong(), 1000000U);
+}
+
+TEST(MainWindow, TheViewsRightClickMenuHidesThePointsClassAndShowsThemAgain) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(openScene(window));
+  ASSERT_TRUE(computeWithThresholds(window));
+  const Analysis* analysis = window.analysis();
+  CloudScene& scene = window.view().scene();
+  const std::size_t all = scene.drawnPointCount();
+  // A ground point: the flat square is the surface class.
+  std::size_t ground = 0;
+  const auto& pointVoxel = analysis->run->grid().pointVoxel();
+  while (analysis->classes().label[pointVoxel[ground]] != 2) {
+    ++ground;
+  }
+  const auto actionNamed = [](QMenu* menu, const QString& prefix) -> QAction* {
+    for (QAction* action : menu->actions()) {
+      if (action->text().startsWith(prefix)) {
+        return action;
+      }
+    }
+    return nullptr;
+  };
+  std::unique_ptr<QMenu> menu(window.viewMenuFor(ground));
+  QAction* hide = actionNamed(menu.get(), QStringLiteral("Hide class surface"));
+  ASSERT_NE(hide, nullptr);
+  ASSERT_NE(actionNamed(menu.get(), QStringLiteral("Inspect point")), nullptr);
+  EXPECT_EQ(actionNamed(menu.get(), QStringLiteral("Show every class")), nullptr);
+  hide->trigger();
+  EXPECT_EQ(scene.drawnPointCount(), all - countClass(*analysis->cloud, 2));
+  // Over empty space: no point entries, but the way back.
+  menu.reset(window.viewMenuFor(std::nullopt));
+  EXPECT_EQ(actionNamed(menu.get(), QStringLiteral("Inspect point")), nullptr);
+  QAction* showAll = actionNamed(menu.get(), QStringLiteral("Show every class"));
+  ASSERT_NE(showAll, nullptr);
+  showAll->trigger();
+  EXPECT_EQ(scene.drawnPointCount(), all);
+  ASSERT_NE(actionNamed(menu.get(), QStringLiteral("Zoom to fit")), nullptr);
 }
 
 TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
