@@ -9,6 +9,7 @@ add_library(lidarscope_ui STATIC
   Descriptions.cpp
   EllipsoidControls.cpp
   ExportDialog.cpp
+  ParameterChange.cpp
   ScreenshotDialog.cpp
   HierarchyBuilder.cpp
   MainWindow.cpp

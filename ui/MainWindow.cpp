@@ -34,6 +34,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QTreeView>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <utility>
 
@@ -45,6 +46,7 @@
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/HierarchyBuilder.h"
+#include "ui/ParameterChange.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
 #include "ui/PlaybackPanel.h"
@@ -61,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(m_view);
   m_tasks = new TaskRunner(this);
   m_hierarchyBuilder = new HierarchyBuilder(this);
+  m_undo = new QUndoStack(this);
   buildDocks();
   buildMenus();
 
@@ -132,6 +135,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(defaultSize());
   const bool restored = QSettings().contains("window/state");
   loadSettings();  // the last session's size and docks, when there was one
+  // Each finished edit of the panel (and Reset to defaults) is one step of Edit > Undo.
+  m_parametersShown = m_parameters->state();
+  const auto recordEdit = [this]() {
+    const ParametersPanel::State now = m_parameters->state();
+    if (now != m_parametersShown) {
+      m_undo->push(new ParameterChange(m_parameters, m_parametersShown, now, &m_parametersShown));
+      m_parametersShown = now;
+    }
+  };
+  connect(m_parameters, &ParametersPanel::edited, this, recordEdit);
+  connect(m_parameters, &ParametersPanel::parametersReset, this, recordEdit);
   if (!restored) {
     // Once the window is laid out: dock sizes before that are not kept.
     QTimer::singleShot(0, this, &MainWindow::applyDefaultDockSizes);

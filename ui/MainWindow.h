@@ -16,9 +16,11 @@
 #include "ui/Analysis.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/ExportDialog.h"
+#include "ui/ParametersPanel.h"
 #include "ui/render/PointColoring.h"
 
 class QComboBox;
+class QUndoStack;
 class QPlainTextEdit;
 class QDockWidget;
 class QDoubleSpinBox;
@@ -100,6 +102,7 @@ class MainWindow : public QMainWindow {
   void setPointBudget(std::size_t points, bool remember = true);
   /// View > Reset layout: the docks where a first start puts them, the window at its default size.
   void resetLayout();
+  QUndoStack& undoStack() { return *m_undo; }
   /// The view's right-click menu for `point` (the one under the mouse, if any): inspect it, frame
   /// it, hide its class, show every class, zoom to fit. The caller owns the menu.
   QMenu* viewMenuFor(std::optional<std::size_t> point);
@@ -231,6 +234,8 @@ class MainWindow : public QMainWindow {
   int m_featureRuns = 0;
   QString m_restoreColorBy;
   QByteArray m_defaultLayout;
+  QUndoStack* m_undo;                        ///< Edit > Undo / Redo of the panel's values
+  ParametersPanel::State m_parametersShown;  ///< what the last undo step left in the panel
   std::optional<std::size_t>
       m_lastPick;  ///< the point picked before, for the distance to it  ///< the docks as built,
                    ///< before a session's layout is restored

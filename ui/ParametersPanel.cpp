@@ -110,6 +110,43 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
                        core::SupportMethod::DefaultScan);
   });
   m_axis->setEnabled(false);
+  // One undoable step per finished edit, not per keystroke or slider tick.
+  for (QDoubleSpinBox* box : {m_voxel, m_radius, m_groupAngle}) {
+    connect(box, &QDoubleSpinBox::editingFinished, this, &ParametersPanel::edited);
+  }
+  connect(m_minSupport, &QSpinBox::editingFinished, this, &ParametersPanel::edited);
+  for (QComboBox* box : {m_method, m_axis}) {
+    connect(box, qOverload<int>(&QComboBox::activated), this, &ParametersPanel::edited);
+  }
+  connect(m_useThresholds, &QRadioButton::clicked, this, &ParametersPanel::edited);
+  connect(m_useModel, &QRadioButton::clicked, this, &ParametersPanel::edited);
+  connect(m_priors, &QCheckBox::clicked, this, &ParametersPanel::edited);
+  for (QSlider* slider : {m_linear, m_surface}) {
+    connect(slider, &QSlider::sliderReleased, this, &ParametersPanel::edited);
+    connect(slider, &QSlider::actionTriggered, this, [this, slider]() {
+      if (!slider->isSliderDown()) {
+        QMetaObject::invokeMethod(this, &ParametersPanel::edited, Qt::QueuedConnection);
+      }
+    });
+  }
+}
+
+bool ParametersPanel::State::operator==(const State& other) const {
+  const core::AnalysisSettings& a = analysis;
+  const core::AnalysisSettings& b = other.analysis;
+  const ClassifierSettings& c = classifier;
+  const ClassifierSettings& d = other.classifier;
+  return a.voxelSize == b.voxelSize && a.supportRadius == b.supportRadius && a.method == b.method &&
+         a.scanAxis == b.scanAxis && a.minSupportPoints == b.minSupportPoints &&
+         c.useModel == d.useModel && c.usePriors == d.usePriors &&
+         c.thresholds.linearThreshold == d.thresholds.linearThreshold &&
+         c.thresholds.surfaceThreshold == d.thresholds.surfaceThreshold &&
+         c.grouping.angleDegrees == d.grouping.angleDegrees;
+}
+
+void ParametersPanel::setState(const State& state) {
+  setAnalysisSettings(state.analysis);
+  setClassifierSettings(state.classifier);
 }
 
 void ParametersPanel::updateLabels() {

@@ -26,6 +26,15 @@ class ParametersPanel : public QWidget {
 
   core::AnalysisSettings analysisSettings() const;
   ClassifierSettings classifierSettings() const;
+  /// Every value the panel holds, to compare and to restore (undo).
+  struct State {
+    core::AnalysisSettings analysis;
+    ClassifierSettings classifier;
+    bool operator==(const State& other) const;
+    bool operator!=(const State& other) const { return !(*this == other); }
+  };
+  State state() const { return {analysisSettings(), classifierSettings()}; }
+  void setState(const State& state);
   void setAnalysisSettings(const core::AnalysisSettings& settings);
   void setClassifierSettings(const ClassifierSettings& settings);
   void setBusy(bool busy);
@@ -43,6 +52,9 @@ class ParametersPanel : public QWidget {
   void classifierChanged();
   /// Reset to defaults was pressed (or called).
   void parametersReset();
+  /// The user finished changing a value (a spin box left or confirmed, a slider released, a
+  /// choice made): one undoable step.
+  void edited();
 
  public slots:
   void resetToDefaults();

@@ -22,6 +22,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeView>
+#include <QUndoStack>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -333,6 +334,38 @@ TEST(MainWindow, TheViewsRightClickMenuHidesThePointsClassAndShowsThemAgain) {
   showAll->trigger();
   EXPECT_EQ(scene.drawnPointCount(), all);
   ASSERT_NE(actionNamed(menu.get(), QStringLiteral("Zoom to fit")), nullptr);
+}
+
+TEST(MainWindow, EditUndoTakesBackABadParameter) {
+  MainWindow window;
+  window.show();
+  ParametersPanel& panel = window.parameters();
+  const core::AnalysisSettings start = panel.analysisSettings();
+  QDoubleSpinBox* radius = nullptr;
+  for (QDoubleSpinBox* box : panel.findChildren<QDoubleSpinBox*>()) {
+    if (box->value() == start.supportRadius && box->suffix() == QStringLiteral(" m")) {
+      radius = box;
+    }
+  }
+  ASSERT_NE(radius, nullptr);
+  // A user types 2.5 m and leaves the box; then switches to the thresholds.
+  radius->setValue(2.5);
+  emit radius->editingFinished();
+  panel.thresholdsChoice()->click();
+  ASSERT_EQ(panel.analysisSettings().supportRadius, 2.5);
+  ASSERT_FALSE(panel.classifierSettings().useModel);
+  QUndoStack& undo = window.undoStack();
+  EXPECT_EQ(undo.count(), 2);
+  undo.undo();
+  EXPECT_TRUE(panel.classifierSettings().useModel) << "the classifier choice back";
+  EXPECT_EQ(panel.analysisSettings().supportRadius, 2.5);
+  undo.undo();
+  EXPECT_EQ(panel.analysisSettings().supportRadius, start.supportRadius) << "the radius back";
+  undo.redo();
+  EXPECT_EQ(panel.analysisSettings().supportRadius, 2.5);
+  // Leaving a box unchanged is no step.
+  emit radius->editingFinished();
+  EXPECT_EQ(undo.count(), 2);
 }
 
 TEST(MainWindow, ANewRadiusReusesTheVoxelGrid) {
