@@ -1,11 +1,8 @@
 #include "ui/Analysis.h"
 
-#include <algorithm>
-#include <filesystem>
-#include <vector>
-
 #include "core/common/Error.h"
 #include "core/pipeline/ClassificationPipeline.h"
+#include "ui/render/FilesBeside.h"
 
 namespace lidarscope::ui {
 
@@ -23,22 +20,9 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
 }
 
 std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  std::vector<fs::path> tables;
-  for (const auto& entry : fs::directory_iterator(fs::path(cloudPath).parent_path().empty()
-                                                      ? fs::path(".")
-                                                      : fs::path(cloudPath).parent_path(),
-                                                  error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() >= 11 && name.compare(name.size() - 11, 11, "classes.csv") == 0) {
-      tables.push_back(entry.path());
-    }
-  }
-  std::sort(tables.begin(), tables.end());
-  for (const auto& table : tables) {
+  for (const std::string& table : filesBeside(cloudPath, {"classes.csv"})) {
     try {
-      return core::LabelMap::read(table.string(), "name");
+      return core::LabelMap::read(table, "name");
     } catch (const std::exception&) {
       // Not a code/name table: the next one, or bare codes in the legend.
     }

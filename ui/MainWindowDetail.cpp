@@ -224,10 +224,9 @@ QMenu* MainWindow::viewMenuFor(std::optional<std::size_t> point) {
       }
     });
   }
-  menu->addAction(tr("Zoom to fit"), this, [this]() {
-    m_view->scene().zoomToFit();
-    m_view->refresh();
-  });
+  if (QAction* fit = findChild<QAction*>(QStringLiteral("zoomToFit"))) {
+    menu->addAction(fit);  // View > Zoom to fit, its shortcut shown
+  }
   return menu;
 }
 

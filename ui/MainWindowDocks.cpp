@@ -260,13 +260,15 @@ void MainWindow::buildMenus() {
     docks->addAction(dock->toggleViewAction());
   }
   docks->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
-  docks->addAction(
-      tr("&Zoom to fit"), this,
-      [this]() {
-        m_view->scene().zoomToFit();
-        m_view->refresh();
-      },
-      QKeySequence(Qt::Key_Home));
+  docks
+      ->addAction(
+          tr("&Zoom to fit"), this,
+          [this]() {
+            m_view->scene().zoomToFit();
+            m_view->refresh();
+          },
+          QKeySequence(Qt::Key_Home))
+      ->setObjectName("zoomToFit");  // the view's right-click menu offers the same action
   QAction* legend = docks->addAction(tr("&Legend"));
   legend->setObjectName("legend");
   legend->setCheckable(true);

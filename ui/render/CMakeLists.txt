@@ -3,6 +3,7 @@ add_library(lidarscope_render STATIC
   CloudScene.cpp
   EllipsoidGlyphs.cpp
   OffscreenRender.cpp
+  FilesBeside.cpp
   LabelColors.cpp
   PointColoring.cpp
   XDisplay.cpp

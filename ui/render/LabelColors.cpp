@@ -1,12 +1,11 @@
 #include "ui/render/LabelColors.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <vector>
 
 #include "core/common/Error.h"
+#include "ui/render/FilesBeside.h"
 
 namespace lidarscope::ui {
 
@@ -38,25 +37,9 @@ LabelColors readLabelColors(const std::string& path) {
 }
 
 std::optional<LabelColors> labelColorsBeside(const std::string& cloudPath) {
-  namespace fs = std::filesystem;
-  const fs::path folder =
-      fs::path(cloudPath).parent_path().empty() ? fs::path(".") : fs::path(cloudPath).parent_path();
-  std::vector<fs::path> tables;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(folder, error)) {
-    const std::string name = entry.path().filename().string();
-    const auto endsWith = [&name](const std::string& tail) {
-      return name.size() >= tail.size() &&
-             name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-    };
-    if (endsWith("colors.tsv") || endsWith("colours.tsv")) {
-      tables.push_back(entry.path());
-    }
-  }
-  std::sort(tables.begin(), tables.end());
-  for (const auto& table : tables) {
+  for (const std::string& table : filesBeside(cloudPath, {"colors.tsv", "colours.tsv"})) {
     try {
-      return readLabelColors(table.string());
+      return readLabelColors(table);
     } catch (const std::exception&) {
       // Not a colour table: the next one, or the palette.
     }
