@@ -313,7 +313,7 @@ TEST(MainWindow, TheViewsRightClickMenuHidesThePointsClassAndShowsThemAgain) {
   }
   const auto actionNamed = [](QMenu* menu, const QString& prefix) -> QAction* {
     for (QAction* action : menu->actions()) {
-      if (action->text().startsWith(prefix)) {
+      if (QString(action->text()).remove('&').startsWith(prefix)) {
         return action;
       }
     }
