@@ -10,16 +10,61 @@
 namespace lidarscope::ui {
 
 namespace {
-// Viridis sampled at 9 stops; linear in between (close to the original to the eye).
-constexpr std::array<Rgb, 9> kStops = {{{68, 1, 84},
-                                        {71, 44, 122},
-                                        {59, 81, 139},
-                                        {44, 113, 142},
-                                        {33, 144, 141},
-                                        {39, 173, 129},
-                                        {92, 200, 99},
-                                        {170, 220, 50},
-                                        {253, 231, 37}}};
+// Each palette sampled at 9 stops, linear in between (close to the originals to the eye).
+using Stops = std::array<Rgb, 9>;
+constexpr Stops kViridis = {{{68, 1, 84},
+                             {71, 44, 122},
+                             {59, 81, 139},
+                             {44, 113, 142},
+                             {33, 144, 141},
+                             {39, 173, 129},
+                             {92, 200, 99},
+                             {170, 220, 50},
+                             {253, 231, 37}}};
+// From dark grey, not black, which the view's dark background would swallow.
+constexpr Stops kGreys = {{{50, 50, 50},
+                           {75, 75, 75},
+                           {100, 100, 100},
+                           {125, 125, 125},
+                           {150, 150, 150},
+                           {175, 175, 175},
+                           {200, 200, 200},
+                           {225, 225, 225},
+                           {250, 250, 250}}};
+// Google's Turbo, from its published polynomial fit.
+constexpr Stops kTurbo = {{{48, 18, 59},
+                           {68, 106, 238},
+                           {38, 189, 225},
+                           {64, 243, 146},
+                           {150, 250, 80},
+                           {238, 208, 45},
+                           {255, 128, 29},
+                           {201, 45, 12},
+                           {144, 13, 0}}};
+// Moreland's diverging cool-warm map.
+constexpr Stops kCoolWarm = {{{59, 76, 192},
+                              {98, 130, 234},
+                              {141, 176, 254},
+                              {184, 208, 249},
+                              {221, 221, 221},
+                              {245, 196, 173},
+                              {244, 154, 123},
+                              {222, 96, 77},
+                              {180, 4, 38}}};
+
+const Stops& stopsOf(Palette palette) {
+  switch (palette) {
+    case Palette::Greys:
+      return kGreys;
+    case Palette::Turbo:
+      return kTurbo;
+    case Palette::CoolWarm:
+      return kCoolWarm;
+    case Palette::Viridis:
+      break;
+  }
+  return kViridis;
+}
 
 constexpr std::size_t kMaxCategories = 32;
 /// Values sampled for a continuous colouring's range.
@@ -42,6 +87,29 @@ const std::array<Rgb, 30> kCategories = {{
 }};
 
 }  // namespace
+
+const char* paletteName(Palette palette) {
+  switch (palette) {
+    case Palette::Greys:
+      return "greys";
+    case Palette::Turbo:
+      return "turbo";
+    case Palette::CoolWarm:
+      return "cool-warm";
+    case Palette::Viridis:
+      break;
+  }
+  return "viridis";
+}
+
+std::optional<Palette> paletteNamed(const std::string& name) {
+  for (const Palette palette : kPalettes) {
+    if (name == paletteName(palette)) {
+      return palette;
+    }
+  }
+  return std::nullopt;
+}
 
 Rgb categoryColor(std::size_t index) {
   if (index < kCategories.size()) {
@@ -78,15 +146,16 @@ std::pair<double, double> robustRange(const std::vector<double>& values) {
   return {low, high};
 }
 
-Rgb colorMap(double t) {
-  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(kStops.size() - 1);
-  const auto i = std::min<std::size_t>(static_cast<std::size_t>(t), kStops.size() - 2);
+Rgb colorMap(double t, Palette palette) {
+  const Stops& stops = stopsOf(palette);
+  t = std::clamp(t, 0.0, 1.0) * static_cast<double>(stops.size() - 1);
+  const auto i = std::min<std::size_t>(static_cast<std::size_t>(t), stops.size() - 2);
   const double f = t - static_cast<double>(i);
   Rgb out{};
   for (int c = 0; c < 3; ++c) {
     out[static_cast<std::size_t>(c)] =
-        static_cast<std::uint8_t>(std::lround((1.0 - f) * kStops[i][static_cast<std::size_t>(c)] +
-                                              f * kStops[i + 1][static_cast<std::size_t>(c)]));
+        static_cast<std::uint8_t>(std::lround((1.0 - f) * stops[i][static_cast<std::size_t>(c)] +
+                                              f * stops[i + 1][static_cast<std::size_t>(c)]));
   }
   return out;
 }
@@ -103,6 +172,7 @@ ColorLegend classLegend() {
     legend.categories.emplace_back(name, color);
   }
   legend.categories.emplace_back("unknown", kMissingColor);
+  legend.values = {0, 1, 2, 255};
   return legend;
 }
 
@@ -114,9 +184,62 @@ std::vector<std::string> colorChoices(const core::PointCloud& cloud) {
   return choices;
 }
 
+namespace {
+/// The continuous colouring's source: a field, or elevation (world z) when null.
+const core::PointField* continuousField(const core::PointCloud& cloud, const std::string& by) {
+  if (by == "elevation") {
+    return nullptr;
+  }
+  const core::PointField* field = cloud.findField(by);
+  if (field == nullptr) {
+    throw core::ParameterError("no field '" + by + "' to colour by");
+  }
+  return field;
+}
+
+/// Calls visit(p, value) for every point's value of `field` (elevation when null).
+template <typename Visit>
+void forEachColorValue(const core::PointCloud& cloud, const core::PointField* field,
+                       Visit&& visit) {
+  if (field != nullptr) {
+    core::forEachValue(*field, visit);
+    return;
+  }
+  const double originZ = cloud.origin().z();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    visit(p, originZ + cloud.z()[p]);
+  }
+}
+
+std::vector<double> sampleOf(const core::PointCloud& cloud, const core::PointField* field) {
+  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / kRangeSample);
+  std::vector<double> sample;
+  sample.reserve(cloud.size() / stride + 1);
+  if (field == nullptr || !field->isComputed()) {
+    const double originZ = cloud.origin().z();
+    for (std::size_t p = 0; p < cloud.size(); p += stride) {
+      sample.push_back(field != nullptr ? field->valueAsDouble(p) : originZ + cloud.z()[p]);
+    }
+  } else {  // computed fields are read in order
+    std::size_t next = 0;
+    core::forEachValue(*field, [&](std::size_t p, double value) {
+      if (p == next) {
+        sample.push_back(value);
+        next += stride;
+      }
+    });
+  }
+  return sample;
+}
+}  // namespace
+
+std::vector<double> colorValueSample(const core::PointCloud& cloud, const std::string& by) {
+  return sampleOf(cloud, continuousField(cloud, by));
+}
+
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
-                        std::optional<std::pair<double, double>> range,
-                        const CategoryNamer& categoryName, const CategoryColorer& categoryColorOf) {
+                        const ColorScale& scale, const CategoryNamer& categoryName,
+                        const CategoryColorer& categoryColorOf) {
   PointColors out;
   out.rgb.resize(cloud.size() * 3);
   const auto paint = [&out](std::size_t p, const Rgb& color) {
@@ -179,6 +302,7 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
         return colors[static_cast<std::size_t>(
             std::lower_bound(distinct.begin(), distinct.end(), value) - distinct.begin())];
       };
+      out.legend.values = distinct;
       for (std::int64_t value : distinct) {
         const std::string name = categoryName ? categoryName(value) : std::string();
         out.legend.categories.emplace_back(
@@ -192,48 +316,31 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
     }
   }
   // Continuous: the range from a strided sample (as robustRange takes it), then the colours.
-  const core::PointField* field = nullptr;
-  if (by == "elevation") {
-    out.legend.title = "elevation (m)";
-  } else {
-    field = cloud.findField(by);
-    if (field == nullptr) {
-      throw core::ParameterError("no field '" + by + "' to colour by");
-    }
-    out.legend.title = by;
-  }
-  const double originZ = cloud.origin().z();
-  const auto forEach = [&](auto&& visit) {
-    if (field != nullptr) {
-      core::forEachValue(*field, visit);
-    } else {
-      for (std::size_t p = 0; p < cloud.size(); ++p) {
-        visit(p, originZ + cloud.z()[p]);
-      }
-    }
-  };
-  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / kRangeSample);
-  std::vector<double> sample;
-  sample.reserve(cloud.size() / stride + 1);
-  if (field == nullptr || !field->isComputed()) {
-    for (std::size_t p = 0; p < cloud.size(); p += stride) {
-      sample.push_back(field != nullptr ? field->valueAsDouble(p) : originZ + cloud.z()[p]);
-    }
-  } else {
-    std::size_t next = 0;
-    forEach([&](std::size_t p, double value) {
-      if (p == next) {
-        sample.push_back(value);
-        next += stride;
-      }
-    });
-  }
-  const auto [low, high] = range ? *range : robustRange(sample);
+  const core::PointField* field = continuousField(cloud, by);
+  out.legend.title = field == nullptr ? "elevation (m)" : by;
+  const std::vector<double> sample = sampleOf(cloud, field);
+  const auto [low, high] = scale.range ? *scale.range : robustRange(sample);
   out.legend.min = low;
   out.legend.max = high;
-  const double scale = high > low ? 1.0 / (high - low) : 0.0;
-  forEach([&](std::size_t p, double value) {
-    paint(p, std::isfinite(value) ? colorMap((value - low) * scale) : kMissingColor);
+  out.legend.palette = scale.palette;
+  std::size_t finite = 0;
+  std::size_t below = 0;
+  std::size_t above = 0;
+  for (const double value : sample) {
+    if (std::isfinite(value)) {
+      ++finite;
+      below += value < low ? 1 : 0;
+      above += value > high ? 1 : 0;
+    }
+  }
+  if (finite > 0) {
+    out.legend.belowFraction = static_cast<double>(below) / static_cast<double>(finite);
+    out.legend.aboveFraction = static_cast<double>(above) / static_cast<double>(finite);
+  }
+  const double toUnit = high > low ? 1.0 / (high - low) : 0.0;
+  forEachColorValue(cloud, field, [&](std::size_t p, double value) {
+    paint(p,
+          std::isfinite(value) ? colorMap((value - low) * toUnit, scale.palette) : kMissingColor);
   });
   return out;
 }

@@ -54,7 +54,7 @@ TEST(PointColoring, CategoriesGetClearlyDifferentColoursOrTheDatasetsOwn) {
   const CategoryColorer own = [](std::int64_t code) -> std::optional<Rgb> {
     return code == 1100 ? std::optional<Rgb>(Rgb{255, 255, 0}) : std::nullopt;
   };
-  const PointColors tabled = colorPoints(cloud, "label", std::nullopt, {}, own);
+  const PointColors tabled = colorPoints(cloud, "label", {}, {}, own);
   EXPECT_EQ(tabled.legend.categories[1].second, (Rgb{255, 255, 0}));
   EXPECT_EQ(tabled.legend.categories[0].second, colors.legend.categories[0].second);
   for (std::size_t p = 1; p < cloud.size(); p += 30) {
@@ -123,7 +123,7 @@ TEST(PointColoring, FewValuedIntegerFieldsAreCategories) {
   EXPECT_NE(rgbOf(1), rgbOf(2));
   EXPECT_EQ(rgbOf(2), colors.legend.categories[0].second);
   // Named categories keep their colours and show "name (code)"; unnamed ones the bare code.
-  const PointColors named = colorPoints(cloud, "label", std::nullopt, [](std::int64_t code) {
+  const PointColors named = colorPoints(cloud, "label", {}, [](std::int64_t code) {
     return code == 1400 ? std::string("facade") : std::string();
   });
   EXPECT_EQ(named.legend.categories[2].first, "facade (1400)");
@@ -150,11 +150,50 @@ TEST(PointColoring, ContinuousFieldsUseARobustRangeAndGreyForNaN) {
   EXPECT_EQ((Rgb{colors.rgb[0], colors.rgb[1], colors.rgb[2]}), kMissingColor);
   EXPECT_EQ((Rgb{colors.rgb[3 * 500], colors.rgb[3 * 500 + 1], colors.rgb[3 * 500 + 2]}),
             colorMap((500.0 - colors.legend.min) / (colors.legend.max - colors.legend.min)));
-  const PointColors fixed = colorPoints(cloud, "intensity", std::make_pair(0.0, 10.0));
+  const PointColors fixed = colorPoints(cloud, "intensity", ColorScale{std::make_pair(0.0, 10.0)});
   EXPECT_EQ(fixed.legend.max, 10.0);
   EXPECT_THROW(colorPoints(cloud, "nope"), core::ParameterError);
   EXPECT_THROW(colorPoints(cloud, "class"), core::ParameterError);
   EXPECT_EQ(colorChoices(cloud).front(), "elevation");
+}
+
+TEST(PointColoring, ARangeSaysWhatItClipsAndThePaletteIsTheScales) {
+  core::PointCloud cloud = test::uniformBall(1000, 1.0, 303);
+  auto* value = cloud.fieldOrAdd("height", core::ScalarType::Float32).data<float>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    value[p] = static_cast<float>(p);  // 0 .. 999: the clipped counts are known
+  }
+  const PointColors clipped =
+      colorPoints(cloud, "height", ColorScale{std::make_pair(100.0, 849.5), Palette::Greys});
+  EXPECT_DOUBLE_EQ(clipped.legend.belowFraction, 0.100);  // 0 .. 99
+  EXPECT_DOUBLE_EQ(clipped.legend.aboveFraction, 0.150);  // 850 .. 999
+  EXPECT_EQ(clipped.legend.palette, Palette::Greys);
+  for (std::size_t p = 0; p < cloud.size(); p += 37) {
+    const std::uint8_t* rgb = &clipped.rgb[3 * p];
+    EXPECT_TRUE(rgb[0] == rgb[1] && rgb[1] == rgb[2]) << "greys are grey, point " << p;
+  }
+  // Below the range: the palette's first colour; above: its last.
+  EXPECT_EQ((Rgb{clipped.rgb[0], clipped.rgb[1], clipped.rgb[2]}), colorMap(0.0, Palette::Greys));
+  EXPECT_EQ((Rgb{clipped.rgb[3 * 999], clipped.rgb[3 * 999 + 1], clipped.rgb[3 * 999 + 2]}),
+            colorMap(1.0, Palette::Greys));
+  const PointColors whole = colorPoints(cloud, "height", ColorScale{std::make_pair(0.0, 999.0)});
+  EXPECT_EQ(whole.legend.belowFraction + whole.legend.aboveFraction, 0.0);
+  // The sample a histogram draws: every value of a small cloud.
+  EXPECT_EQ(colorValueSample(cloud, "height").size(), cloud.size());
+  EXPECT_EQ(colorValueSample(cloud, "elevation").size(), cloud.size());
+  EXPECT_THROW(colorValueSample(cloud, "nope"), core::ParameterError);
+  for (const Palette palette : kPalettes) {
+    EXPECT_EQ(paletteNamed(paletteName(palette)), palette);
+    EXPECT_NE(colorMap(0.0, palette), colorMap(1.0, palette)) << paletteName(palette);
+  }
+  EXPECT_FALSE(paletteNamed("jet").has_value());
+  // Categories carry the values they stand for (what a click on the legend hides).
+  auto* code = cloud.fieldOrAdd("label", core::ScalarType::Int32).data<std::int32_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    code[p] = p % 3 == 0 ? 1100 : 1400;
+  }
+  EXPECT_EQ(colorPoints(cloud, "label").legend.values, (std::vector<std::int64_t>{1100, 1400}));
+  EXPECT_EQ(classLegend().values, (std::vector<std::int64_t>{0, 1, 2, 255}));
 }
 
 }  // namespace
