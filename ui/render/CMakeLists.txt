@@ -1,6 +1,7 @@
 # lidarscope_render: VTK scene, colouring and offscreen images. No Qt (the CLI's `render` links it).
 add_library(lidarscope_render STATIC
   CloudScene.cpp
+  LegendBar.cpp
   EllipsoidGlyphs.cpp
   OffscreenRender.cpp
   FilesBeside.cpp

@@ -29,10 +29,12 @@
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "core/index/DetailSelection.h"
+#include "ui/render/LegendBar.h"
 
 namespace lidarscope::ui {
 
@@ -62,11 +64,8 @@ CloudScene::CloudScene() {
   m_renderer->AddActor(m_actor);
 
   m_legend->SetNumberOfLabels(5);
-  m_legend->SetMaximumWidthInPixels(90);
-  m_legend->SetPosition(0.88, 0.1);
+  m_legend->SetPosition(kLegendHome[0], kLegendHome[1]);
   m_legend->SetPosition2(0.11, 0.8);
-  m_legend->GetTitleTextProperty()->SetFontSize(12);
-  m_legend->GetLabelTextProperty()->SetFontSize(11);
   m_legend->SetVisibility(false);
   m_overlay->SetLayer(1);
   m_overlay->InteractiveOff();
@@ -87,15 +86,13 @@ CloudScene::CloudScene() {
   m_overlay->AddActor2D(m_legend);
   // The ellipsoids' colours are explained on the left, the points' on the right.
   m_ellipsoidLegend->SetNumberOfLabels(5);
-  m_ellipsoidLegend->SetMaximumWidthInPixels(90);
   m_ellipsoidLegend->SetPosition(0.01, 0.1);
   m_ellipsoidLegend->SetPosition2(0.11, 0.8);
   // Category names are drawn opposite the tick labels: put them right of the bar, inside the view.
   m_ellipsoidLegend->SetTextPositionToPrecedeScalarBar();
-  m_ellipsoidLegend->GetTitleTextProperty()->SetFontSize(12);
-  m_ellipsoidLegend->GetLabelTextProperty()->SetFontSize(11);
   m_ellipsoidLegend->SetVisibility(false);
   m_overlay->AddActor2D(m_ellipsoidLegend);
+  setLegendScale(1.0);
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(m_boxSource->GetOutputPort());
@@ -367,25 +364,54 @@ void CloudScene::showVertices(std::size_t drawn) {
 }
 
 namespace {
-// A scalar bar explaining `legend`: categories as annotated swatches, or the colour map's range.
-void showLegend(vtkScalarBarActor* bar, const ColorLegend& legend) {
+// What a hidden category's swatch is drawn in: its colour, dimmed to a fifth.
+Rgb dimmed(const Rgb& color) {
+  return {static_cast<std::uint8_t>(color[0] / 5), static_cast<std::uint8_t>(color[1] / 5),
+          static_cast<std::uint8_t>(color[2] / 5)};
+}
+
+std::string percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
+
+// A scalar bar explaining `legend`: categories as annotated swatches (the `hidden` ones dimmed),
+// or the colour map's range with a swatch at each end that clips values, saying how many.
+void showLegend(vtkScalarBarActor* bar, const ColorLegend& legend,
+                const std::vector<bool>& hidden = {}) {
   vtkNew<vtkLookupTable> table;
+  bar->SetDrawBelowRangeSwatch(false);
+  bar->SetDrawAboveRangeSwatch(false);
   if (legend.categorical) {
     table->IndexedLookupOn();
     table->SetNumberOfTableValues(static_cast<vtkIdType>(legend.categories.size()));
     for (std::size_t i = 0; i < legend.categories.size(); ++i) {
-      const Rgb& c = legend.categories[i].second;
+      const bool isHidden = i < hidden.size() && hidden[i];
+      const Rgb c = isHidden ? dimmed(legend.categories[i].second) : legend.categories[i].second;
       table->SetTableValue(static_cast<vtkIdType>(i), c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
-      table->SetAnnotation(vtkVariant(static_cast<int>(i)), legend.categories[i].first);
+      table->SetAnnotation(vtkVariant(static_cast<int>(i)),
+                           legend.categories[i].first + (isHidden ? " (hidden)" : ""));
     }
   } else {
     constexpr int kSteps = 64;
     table->SetNumberOfTableValues(kSteps);
     for (int i = 0; i < kSteps; ++i) {
-      const Rgb c = colorMap(static_cast<double>(i) / (kSteps - 1));
+      const Rgb c = colorMap(static_cast<double>(i) / (kSteps - 1), legend.palette);
       table->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
     }
     table->SetRange(legend.min, legend.max);
+    // Clipped values are drawn in the ends' colours: the swatches say so and how many.
+    const Rgb low = colorMap(0.0, legend.palette);
+    const Rgb high = colorMap(1.0, legend.palette);
+    table->SetBelowRangeColor(low[0] / 255.0, low[1] / 255.0, low[2] / 255.0, 1.0);
+    table->SetAboveRangeColor(high[0] / 255.0, high[1] / 255.0, high[2] / 255.0, 1.0);
+    table->SetUseBelowRangeColor(legend.belowFraction > 0.0);
+    table->SetUseAboveRangeColor(legend.aboveFraction > 0.0);
+    bar->SetDrawBelowRangeSwatch(legend.belowFraction > 0.0);
+    bar->SetDrawAboveRangeSwatch(legend.aboveFraction > 0.0);
+    bar->SetBelowRangeAnnotation(("below " + percent(legend.belowFraction)).c_str());
+    bar->SetAboveRangeAnnotation(("above " + percent(legend.aboveFraction)).c_str());
   }
   table->Build();
   // As tall as its entries need, so a legend of four classes covers no more of the view than
@@ -407,8 +433,73 @@ void CloudScene::setColors(PointColors colors) {
   }
   m_rgb = std::move(colors.rgb);
   uploadColors();
-  showLegend(m_legend, colors.legend);
+  m_legendContent = std::move(colors.legend);
+  m_legendHidden.clear();
+  showLegend(m_legend, m_legendContent);
   m_legend->SetVisibility(m_legendShown);
+}
+
+void CloudScene::setLegendHidden(std::vector<bool> hidden) {
+  m_legendHidden = std::move(hidden);
+  if (m_legend->GetLookupTable() != nullptr) {
+    showLegend(m_legend, m_legendContent, m_legendHidden);
+    m_legend->SetVisibility(m_legendShown);
+  }
+}
+
+std::optional<std::size_t> CloudScene::legendEntryAt(int x, int y) const {
+  if (!m_legend->GetVisibility() || !m_legendContent.categorical) {
+    return std::nullopt;
+  }
+  const std::optional<int> entry = m_legend->entryAt(x, y);
+  if (!entry || static_cast<std::size_t>(*entry) >= m_legendContent.categories.size()) {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(*entry);
+}
+
+std::optional<std::array<int, 4>> CloudScene::legendEntryBox(std::size_t entry) const {
+  if (!m_legend->GetVisibility() || entry >= m_legendContent.categories.size()) {
+    return std::nullopt;
+  }
+  return m_legend->entryBox(static_cast<int>(entry));
+}
+
+bool CloudScene::legendCovers(int x, int y) const {
+  return m_legend->GetVisibility() != 0 && m_legend->covers(x, y);
+}
+
+void CloudScene::moveLegend(int dx, int dy) {
+  // In the viewport it was last drawn in (the window's, or an offscreen image's).
+  const int* size = m_legend->lastViewportSize();
+  if (size[0] <= 0 || size[1] <= 0) {
+    return;
+  }
+  const double* position = m_legend->GetPosition();
+  setLegendPosition(position[0] + dx / static_cast<double>(size[0]),
+                    position[1] + dy / static_cast<double>(size[1]));
+}
+
+void CloudScene::setLegendPosition(double x, double y) {
+  const double* extent = m_legend->GetPosition2();
+  // Kept inside: its left part and its lower part stay in view whichever way it is pushed.
+  m_legend->SetPosition(std::clamp(x, 0.0, 1.0 - 0.05), std::clamp(y, 0.0, 1.0 - 0.1 * extent[1]));
+}
+
+std::array<double, 2> CloudScene::legendPosition() const {
+  const double* position = m_legend->GetPosition();
+  return {position[0], position[1]};
+}
+
+void CloudScene::setLegendScale(double factor) {
+  for (vtkScalarBarActor* bar : {static_cast<vtkScalarBarActor*>(m_legend.Get()),
+                                 static_cast<vtkScalarBarActor*>(m_ellipsoidLegend.Get())}) {
+    bar->SetMaximumWidthInPixels(static_cast<int>(std::lround(90 * factor)));
+    bar->GetTitleTextProperty()->SetFontSize(static_cast<int>(std::lround(12 * factor)));
+    bar->GetLabelTextProperty()->SetFontSize(static_cast<int>(std::lround(11 * factor)));
+    // Category names and the clipping notes: as the tick labels, not VTK's larger default.
+    bar->GetAnnotationTextProperty()->SetFontSize(static_cast<int>(std::lround(11 * factor)));
+  }
 }
 
 void CloudScene::setPointSize(float pixels) { m_actor->GetProperty()->SetPointSize(pixels); }

@@ -30,6 +30,9 @@ class vtkSphereSource;
 class vtkPolyData;
 class vtkRenderer;
 class vtkScalarBarActor;
+namespace lidarscope::ui {
+class LegendBar;
+}
 class vtkRenderWindow;
 class vtkUnsignedCharArray;
 
@@ -95,6 +98,30 @@ class CloudScene {
   /// Shows or hides the points' legend, now and for every colouring after (View > Legend).
   void setLegendVisible(bool visible);
   bool legendVisible() const { return m_legendShown; }
+  /// What the points' legend explains (the last setColors).
+  const ColorLegend& legend() const { return m_legendContent; }
+  /// Draws the categorical legend's entries whose `hidden` entry is true dimmed and marked
+  /// "hidden" (the categories a filter hides); empty marks none.
+  void setLegendHidden(std::vector<bool> hidden);
+  const std::vector<bool>& legendHidden() const { return m_legendHidden; }
+  /// The categorical legend's entry drawn at viewport pixel (x, y) (origin bottom left), if any.
+  std::optional<std::size_t> legendEntryAt(int x, int y) const;
+  /// Where the legend drew entry `entry`'s swatch (left, bottom, width, height in viewport
+  /// pixels), once drawn.
+  std::optional<std::array<int, 4>> legendEntryBox(std::size_t entry) const;
+  /// The points' legend, as drawn last, covers viewport pixel (x, y).
+  bool legendCovers(int x, int y) const;
+  /// Moves the points' legend by (dx, dy) viewport pixels, kept inside the view.
+  void moveLegend(int dx, int dy);
+  /// Where the points' legend sits (normalised viewport coordinates of its lower left corner).
+  std::array<double, 2> legendPosition() const;
+  /// Puts the points' legend there (a remembered position), kept inside the view.
+  void setLegendPosition(double x, double y);
+  /// Where the points' legend starts: at the right edge, a tenth above the bottom.
+  static constexpr std::array<double, 2> kLegendHome = {0.88, 0.1};
+  /// Legend text and width in proportion: 1 on screen, the image's width over the view's in a
+  /// screenshot, so that a large image's legend stays readable.
+  void setLegendScale(double factor);
   /// Eye-dome lighting: depth cues for uncoloured or flat-coloured clouds.
   void setEyeDomeLighting(bool enabled);
   void setCamera(CameraPreset preset);
@@ -139,7 +166,9 @@ class CloudScene {
   bool m_legendShown = true;
   vtkNew<vtkPolyData> m_polyData;
   vtkNew<vtkActor> m_actor;
-  vtkNew<vtkScalarBarActor> m_legend;
+  vtkNew<LegendBar> m_legend;
+  ColorLegend m_legendContent;
+  std::vector<bool> m_legendHidden;
   vtkNew<vtkScalarBarActor> m_ellipsoidLegend;
   vtkNew<vtkCubeSource> m_boxSource;
   vtkNew<vtkActor> m_boxActor;

@@ -71,19 +71,8 @@ OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames) {
   return timing;
 }
 
-RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
-  if (width < 16 || height < 16 || width > 16384 || height > 16384) {
-    throw core::ParameterError("image size must be 16..16384 pixels per side, got " +
-                               std::to_string(width) + "x" + std::to_string(height));
-  }
-  requireXDisplay();
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  scene.addTo(window);
-  scene.updateDetail(width, height);
-  window->Render();
+namespace {
+RgbImage capture(vtkRenderWindow* window) {
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
   capture->SetInputBufferTypeToRGB();
@@ -97,6 +86,59 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
   out.height = dims[1];
   auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   out.rgb.assign(scalars->GetPointer(0), scalars->GetPointer(0) + 3 * out.width * out.height);
+  return out;
+}
+
+// Two frames, over black and over white: a pixel's opacity is what the background did not change
+// (1 - (white - black)), its colour the black frame's over that opacity. Exact for the opaque
+// points and for every blended edge, where keying out the background colour would leave fringes.
+RgbImage matte(const RgbImage& overBlack, const RgbImage& overWhite) {
+  RgbImage out = overBlack;
+  const std::size_t pixels = out.rgb.size() / 3;
+  out.alpha.resize(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    int change = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      change = std::max(change, overWhite.rgb[3 * i + c] - overBlack.rgb[3 * i + c]);
+    }
+    const int alpha = std::clamp(255 - change, 0, 255);
+    out.alpha[i] = static_cast<std::uint8_t>(alpha);
+    for (std::size_t c = 0; c < 3; ++c) {
+      out.rgb[3 * i + c] = static_cast<std::uint8_t>(
+          alpha == 0 ? 0 : std::min(255, overBlack.rgb[3 * i + c] * 255 / alpha));
+    }
+  }
+  return out;
+}
+}  // namespace
+
+RgbImage renderOffscreen(CloudScene& scene, int width, int height, bool transparent) {
+  if (width < 16 || height < 16 || width > 16384 || height > 16384) {
+    throw core::ParameterError("image size must be 16..16384 pixels per side, got " +
+                               std::to_string(width) + "x" + std::to_string(height));
+  }
+  requireXDisplay();
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  scene.addTo(window);
+  scene.updateDetail(width, height);
+  RgbImage out;
+  if (transparent) {
+    double background[3];
+    scene.renderer()->GetBackground(background);
+    scene.renderer()->SetBackground(0.0, 0.0, 0.0);
+    window->Render();
+    const RgbImage overBlack = capture(window);
+    scene.renderer()->SetBackground(1.0, 1.0, 1.0);
+    window->Render();
+    out = matte(overBlack, capture(window));
+    scene.renderer()->SetBackground(background);
+  } else {
+    window->Render();
+    out = capture(window);
+  }
   scene.removeFrom(window);
   return out;
 }
@@ -104,9 +146,17 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height) {
 void writePng(const RgbImage& image, const std::string& path) {
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::copy(image.rgb.begin(), image.rgb.end(),
-            static_cast<std::uint8_t*>(data->GetScalarPointer()));
+  const bool withAlpha = !image.alpha.empty();
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, withAlpha ? 4 : 3);
+  auto* pixels = static_cast<std::uint8_t*>(data->GetScalarPointer());
+  if (withAlpha) {
+    for (std::size_t i = 0; i < image.alpha.size(); ++i) {
+      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(3 * i), 3, pixels + 4 * i);
+      pixels[4 * i + 3] = image.alpha[i];
+    }
+  } else {
+    std::copy(image.rgb.begin(), image.rgb.end(), pixels);
+  }
   const std::string temporary = path + ".partial";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(temporary.c_str());
@@ -140,10 +190,19 @@ RgbImage readPng(const std::string& path) {
   out.height = dims[1];
   out.rgb.resize(static_cast<std::size_t>(3 * out.width * out.height));
   const auto* source = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  // Grey + alpha (2) and RGBA (4) keep their last channel as alpha.
+  const bool withAlpha = components == 2 || components == 4;
+  const int colorChannels = withAlpha ? components - 1 : components;
+  if (withAlpha) {
+    out.alpha.resize(static_cast<std::size_t>(out.width * out.height));
+  }
   for (int i = 0; i < out.width * out.height; ++i) {
     for (int c = 0; c < 3; ++c) {
       out.rgb[static_cast<std::size_t>(3 * i + c)] =
-          source[i * components + std::min(c, components - 1)];
+          source[i * components + std::min(c, colorChannels - 1)];
+    }
+    if (withAlpha) {
+      out.alpha[static_cast<std::size_t>(i)] = source[i * components + components - 1];
     }
   }
   return out;

@@ -60,7 +60,7 @@ void compareWithBaseline(const RgbImage& image, const std::string& name) {
     return test::Rgb8Image{read.width, read.height, read.rgb};
   };
   png.write = [](const test::Rgb8Image& out, const std::string& path) {
-    writePng(RgbImage{out.width, out.height, out.rgb}, path);
+    writePng(RgbImage{out.width, out.height, out.rgb, {}}, path);
   };
   test::expectMatchesBaseline({image.width, image.height, image.rgb}, LIDARSCOPE_BASELINE_DIR, name,
                               png);
