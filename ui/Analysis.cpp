@@ -95,4 +95,28 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
       *analysis.cloud, core::TaskContext::none(), core::FieldStorage::Computed);
 }
 
+/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`.
+CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
+  if (by != "label" || loaded == nullptr || !loaded->labelNames) {
+    return {};
+  }
+  const core::LabelMap& table = *loaded->labelNames;
+  return [&table](std::int64_t code) {
+    const auto index = table.classOf(code);
+    return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
+  };
+}
+
+/// The colours of `by`'s category codes: the dataset's own colour table for `label`.
+CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by) {
+  if (by != "label" || loaded == nullptr || !loaded->labelColors) {
+    return {};
+  }
+  const LabelColors& table = *loaded->labelColors;
+  return [&table](std::int64_t code) -> std::optional<Rgb> {
+    const auto found = table.find(code);
+    return found != table.end() ? std::optional<Rgb>(found->second) : std::nullopt;
+  };
+}
+
 }  // namespace lidarscope::ui

@@ -15,6 +15,7 @@
 #include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
 #include "ui/render/LabelColors.h"
+#include "ui/render/PointColoring.h"
 
 namespace lidarscope::ui {
 
@@ -52,6 +53,12 @@ struct Analysis {
   /// The loaded cloud plus features, class, confidence, component.
   std::shared_ptr<core::PointCloud> cloud;
 };
+
+/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`
+/// (none otherwise, or without a loaded cloud).
+CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by);
+/// The colours of `by`'s category codes: the dataset's own colour table for `label`.
+CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by);
 
 /// Reads the cloud, and the label table beside it if there is one.
 LoadedCloud loadCloud(const std::string& path, core::TaskContext& task);

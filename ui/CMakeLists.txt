@@ -14,6 +14,11 @@ add_library(lidarscope_ui STATIC
   HierarchyBuilder.cpp
   MainWindow.cpp
   MainWindowAnalysis.cpp
+  MainWindowColors.cpp
+  MainWindowVisibility.cpp
+  ColorScalePanel.cpp
+  ValueHistogram.cpp
+  VisibilityChange.cpp
   MainWindowDetail.cpp
   MainWindowDocks.cpp
   MainWindowExport.cpp

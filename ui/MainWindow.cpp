@@ -119,6 +119,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_parameters, &ParametersPanel::parametersReset, this,
           [this]() { say(tr("Parameters reset to their defaults")); });
   connect(m_view, &CloudView::pointPicked, this, &MainWindow::inspectPoint);
+  connect(m_view, &CloudView::legendEntryClicked, this, &MainWindow::toggleLegendEntry);
   connect(m_view, &CloudView::contextMenuRequested, this,
           [this](std::optional<std::size_t> point, const QPoint& where) {
             QMenu* menu = viewMenuFor(point);
@@ -176,38 +177,14 @@ QSize MainWindow::defaultSize() const {
 
 void MainWindow::resetLayout() {
   restoreState(m_defaultLayout);
+  m_view->scene().setLegendPosition(CloudScene::kLegendHome[0], CloudScene::kLegendHome[1]);
+  m_view->refresh();
   resize(defaultSize());
   QTimer::singleShot(0, this, &MainWindow::applyDefaultDockSizes);
 }
 
 // The worker reads the model and the loaded cloud: stop it before they go.
 MainWindow::~MainWindow() { m_tasks->cancelAndWait(); }
-
-namespace {
-/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`.
-CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
-  if (by != "label" || loaded == nullptr || !loaded->labelNames) {
-    return {};
-  }
-  const core::LabelMap& table = *loaded->labelNames;
-  return [&table](std::int64_t code) {
-    const auto index = table.classOf(code);
-    return index ? table.classes()[static_cast<std::size_t>(*index)] : std::string();
-  };
-}
-
-/// The colours of `by`'s category codes: the dataset's own colour table for `label`.
-CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by) {
-  if (by != "label" || loaded == nullptr || !loaded->labelColors) {
-    return {};
-  }
-  const LabelColors& table = *loaded->labelColors;
-  return [&table](std::int64_t code) -> std::optional<Rgb> {
-    const auto found = table.find(code);
-    return found != table.end() ? std::optional<Rgb>(found->second) : std::nullopt;
-  };
-}
-}  // namespace
 
 bool MainWindow::openFile(const QString& path) {
   const std::string file = path.toStdString();
@@ -216,19 +193,21 @@ bool MainWindow::openFile(const QString& path) {
       (m_restoreColorBy.isEmpty() ? m_colorBy->currentText() : m_restoreColorBy).toStdString();
   return m_tasks->start(
       tr("Loading %1").arg(QFileInfo(path).fileName()),
-      [this, file, wanted](core::TaskContext& task) {
+      [this, file, wanted, palette = m_palette](core::TaskContext& task) {
         auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
         const std::string by =
             loaded->cloud->findField(wanted) != nullptr ? wanted : std::string("elevation");
         auto colors = std::make_shared<std::pair<std::string, PointColors>>(
-            by, colorPoints(*loaded->cloud, by, std::nullopt, categoryNamer(loaded.get(), by),
-                            categoryColorer(loaded.get(), by)));
+            by, colorPoints(*loaded->cloud, by, ColorScale{std::nullopt, palette},
+                            categoryNamer(loaded.get(), by), categoryColorer(loaded.get(), by)));
         return TaskRunner::Apply([this, loaded, colors]() {
           m_precomputedColors = colors;
           m_loaded = std::move(*loaded);
           m_scaledCloud.reset();
           m_scaleProbe.reset();
           m_analysis.reset();
+          m_hiddenCategories.clear();  // another cloud's labels
+          m_colorRanges.clear();
           m_hierarchy.reset();
           m_hierarchyBuilder->cancel();
           m_indexing = nullptr;
@@ -380,54 +359,6 @@ std::shared_ptr<const core::PointCloud> MainWindow::sharedShownCloud() const {
   }
   return m_loaded ? m_loaded->cloud : nullptr;
 }
-
-void MainWindow::recolor(const QString& preferred) {
-  const core::PointCloud* cloud = shownCloud();
-  if (cloud == nullptr) {
-    return;
-  }
-  // Keep the colour choices in step with the fields (features appear after Compute).
-  const QString wanted = preferred.isEmpty() ? m_colorBy->currentText() : preferred;
-  QStringList choices;
-  for (const std::string& choice : colorChoices(*cloud)) {
-    choices << QString::fromStdString(choice);
-  }
-  m_colorBy->blockSignals(true);
-  m_colorBy->clear();
-  m_colorBy->addItems(choices);
-  m_colorBy->setCurrentText(choices.contains(wanted) ? wanted : QStringLiteral("elevation"));
-  m_colorBy->blockSignals(false);
-  try {
-    const std::string by = m_colorBy->currentText().toStdString();
-    const auto precomputed = std::exchange(m_precomputedColors, nullptr);
-    PointColors colors = precomputed && precomputed->first == by
-                             ? std::move(precomputed->second)
-                             : colorPoints(*cloud, by, std::nullopt,
-                                           categoryNamer(m_loaded ? &*m_loaded : nullptr, by),
-                                           categoryColorer(m_loaded ? &*m_loaded : nullptr, by));
-    m_legendEntries.clear();
-    for (const auto& category : colors.legend.categories) {
-      m_legendEntries.push_back(category.first);
-    }
-    m_view->scene().setColors(std::move(colors));
-    if (m_ellipsoidBase && m_ellipsoidControls->request().colour == EllipsoidValue::PointColours) {
-      restyleEllipsoids();  // they follow the points' colouring
-    }
-  } catch (const std::exception& error) {
-    showError(tr("Colour"), QString::fromUtf8(error.what()));
-  }
-  applyClassFilter();
-  m_view->refresh();
-}
-
-void MainWindow::setColorBy(const QString& field) {
-  m_colorBy->setCurrentText(field);
-  recolor();
-}
-
-QString MainWindow::colorBy() const { return m_colorBy->currentText(); }
-
-std::vector<std::string> MainWindow::legendEntries() const { return m_legendEntries; }
 
 void MainWindow::inspectPoint(std::optional<std::size_t> point) {
   if (!m_loaded || !point) {

@@ -4,6 +4,7 @@
 // in and draws.
 
 #include <QMainWindow>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,7 @@ class QTreeView;
 namespace lidarscope::ui {
 
 class CloudView;
+class ColorScalePanel;
 class EllipsoidControls;
 class HierarchyBuilder;
 class PlaybackController;
@@ -94,7 +96,7 @@ class MainWindow : public QMainWindow {
   /// .las/.laz), or with the choices of the export dialog.
   void exportCloud(const QString& path);
   void exportCloud(const QString& path, const ExportChoices& choices);
-  void saveScreenshot(const QString& path, int width, int height);
+  void saveScreenshot(const QString& path, int width, int height, bool transparent = false);
   void setColorBy(const QString& field);
   /// At most this many points drawn (0: every point); remembered for the next session unless
   /// `remember` is false (a command-line choice). Above it the view draws by level of detail
@@ -128,8 +130,19 @@ class MainWindow : public QMainWindow {
   QString detailText() const;
   /// The view's hierarchy of the shown cloud is built (or the cloud needs none).
   bool viewIndexed() const;
-  /// Shows or hides one class (index as in the classes' names; kUnknownClass for unknown).
+  /// Shows or hides one class (index as in the classes' names; kUnknownClass for unknown): one
+  /// Edit > Undo step.
   void setClassShown(std::uint8_t label, bool shown);
+  /// Shows or hides the points whose `field` has `value` (a label code; the classifier's class
+  /// field goes to setClassShown): one Edit > Undo step. Hidden until shown again, whatever the
+  /// colouring; opening another cloud shows every label again.
+  void setCategoryShown(const std::string& field, std::int64_t value, bool shown);
+  bool categoryShown(const std::string& field, std::int64_t value) const;
+  /// A click on the legend's entry: hides its category, or shows it again.
+  void toggleLegendEntry(std::size_t entry);
+  /// Every hidden class and label shown again (one undo step).
+  void showEveryPoint();
+  ColorScalePanel& colorScale() { return *m_colorScalePanel; }
   QString colorBy() const;
   /// The legend entries of the current colouring (tests).
   std::vector<std::string> legendEntries() const;
@@ -142,6 +155,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  /// The docks' version in a saved layout: raised whenever a dock is added or removed.
+  static constexpr int kLayoutVersion = 2;
   void buildMenus();
   void buildDocks();
   /// What classifies when the model was trained at other settings than the parameters'.
@@ -191,8 +206,21 @@ class MainWindow : public QMainWindow {
   /// View > Show classes and the buttons under the Parameters panel.
   QList<QAction*> classFilterActions();
   void buildClassFilterMenu(QMenu* view);
-  /// Hides the points of the unticked classes (after each Compute and reclassification).
-  void applyClassFilter();
+  /// Hides the points of the unticked classes and the hidden labels (after each Compute and
+  /// reclassification).
+  void applyVisibilityFilter();
+  /// The filter, the legend's hidden marks and a new frame, after a change of what is hidden.
+  void applyVisibility();
+  /// Dims the legend's entries that are hidden.
+  void markLegendHidden();
+  void syncClassActions(std::uint8_t label, bool shown);
+  bool anyHidden() const;
+  /// The Colour scale panel's edits recolour; the palette remembered.
+  void connectColorScale();
+  /// How `by` is coloured: the range chosen for it (none: 2..98 %) and the palette.
+  ColorScale colorScaleOf(const std::string& by) const;
+  /// A finished edit of the Colour scale panel: recolour with it, remembered for the field.
+  void chooseColorRange(std::optional<std::pair<double, double>> range);
 
   CloudView* m_view;
   ParametersPanel* m_parameters;
@@ -210,6 +238,12 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const core::PointHierarchy> m_hierarchy;  ///< of the loaded cloud's positions
   const core::PointCloud* m_indexing = nullptr;  ///< the loaded cloud the builder indexes
   std::vector<std::uint8_t> m_hiddenClasses;     ///< class labels View > Show classes hides
+  /// The hidden values of the cloud's label fields (a click on the legend).
+  std::map<std::string, std::vector<std::int64_t>> m_hiddenCategories;
+  /// The colour range chosen per field of this cloud; the palette of every continuous colouring.
+  std::map<std::string, std::pair<double, double>> m_colorRanges;
+  Palette m_palette = Palette::Viridis;
+  ColorScalePanel* m_colorScalePanel;
   QListWidget* m_samples;
   QTreeView* m_files;
   QFileSystemModel* m_fileModel = nullptr;
@@ -232,17 +266,14 @@ class MainWindow : public QMainWindow {
   std::optional<core::MixtureModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;
-  QString m_restoreColorBy;
-  QByteArray m_defaultLayout;
-  QUndoStack* m_undo;                        ///< Edit > Undo / Redo of the panel's values
+  QString m_restoreColorBy;    ///< colouring of the last session, applied once its cloud is loaded
+  QByteArray m_defaultLayout;  ///< the docks as built, before a session's layout is restored
+  QUndoStack* m_undo;          ///< Edit > Undo / Redo of the panel's values
   ParametersPanel::State m_parametersShown;  ///< what the last undo step left in the panel
-  std::optional<std::size_t>
-      m_lastPick;  ///< the point picked before, for the distance to it  ///< the docks as built,
-                   ///< before a session's layout is restored
+  std::optional<std::size_t> m_lastPick;     ///< the point picked before, for the distance to it
   /// The loaded cloud's first colouring, made by the loading worker: recolor() takes it once.
   std::shared_ptr<std::pair<std::string, PointColors>> m_precomputedColors;
-  std::vector<std::string>
-      m_legendEntries;  ///< colouring of the last session, applied once its cloud is loaded
+  std::vector<std::string> m_legendEntries;
 };
 
 }  // namespace lidarscope::ui

@@ -126,79 +126,6 @@ void MainWindow::buildPointBudgetMenu(QMenu* view) {
   connect(m_view, &CloudView::detailChanged, this, &MainWindow::showDetailStatus);
 }
 
-QList<QAction*> MainWindow::classFilterActions() {
-  QList<QAction*> existing = findChildren<QAction*>(QStringLiteral("showClass"));
-  if (!existing.isEmpty()) {
-    return existing;
-  }
-  const std::pair<std::uint8_t, QString> classes[] = {{0, tr("scatter")},
-                                                      {1, tr("linear")},
-                                                      {2, tr("surface")},
-                                                      {core::kUnknownClass, tr("unknown")}};
-  QList<QAction*> actions;
-  for (const auto& [label, name] : classes) {
-    // A swatch of the class colour, so the buttons read as the legend does.
-    QPixmap swatch(12, 12);
-    const Rgb colour = classColor(label);
-    swatch.fill(QColor(colour[0], colour[1], colour[2]));
-    auto* action = new QAction(QIcon(swatch), name, this);
-    action->setObjectName(QStringLiteral("showClass"));
-    action->setCheckable(true);
-    action->setChecked(true);
-    action->setData(label);
-    action->setToolTip(tr("Show or hide the %1 points").arg(name));
-    connect(action, &QAction::toggled, this,
-            [this, label = label](bool shown) { setClassShown(label, shown); });
-    actions << action;
-  }
-  return actions;
-}
-
-void MainWindow::buildClassFilterMenu(QMenu* view) {
-  view->addMenu(tr("Show &classes"))->addActions(classFilterActions());
-}
-
-void MainWindow::setClassShown(std::uint8_t label, bool shown) {
-  const auto found = std::find(m_hiddenClasses.begin(), m_hiddenClasses.end(), label);
-  if (shown && found != m_hiddenClasses.end()) {
-    m_hiddenClasses.erase(found);
-  } else if (!shown && found == m_hiddenClasses.end()) {
-    m_hiddenClasses.push_back(label);
-  }
-  for (QAction* action : findChildren<QAction*>(QStringLiteral("showClass"))) {
-    if (action->data().toUInt() == label && action->isChecked() != shown) {
-      const QSignalBlocker quiet(action);
-      action->setChecked(shown);
-    }
-  }
-  applyClassFilter();
-  m_view->refresh();
-}
-
-void MainWindow::applyClassFilter() {
-  const core::PointCloud* cloud = shownCloud();
-  if (m_hiddenClasses.empty() || !m_analysis || cloud == nullptr ||
-      cloud->size() != m_analysis->run->grid().pointCount()) {
-    m_view->scene().setPointMask(nullptr);
-    return;
-  }
-  // Per voxel first (a class is a voxel's), then per point through the voxel index.
-  const std::vector<std::uint8_t>& labels = m_analysis->classes().label;
-  std::vector<std::uint8_t> voxelShown(labels.size());
-  for (std::size_t v = 0; v < labels.size(); ++v) {
-    voxelShown[v] = std::find(m_hiddenClasses.begin(), m_hiddenClasses.end(), labels[v]) ==
-                            m_hiddenClasses.end()
-                        ? 1
-                        : 0;
-  }
-  const std::vector<std::uint32_t>& pointVoxel = m_analysis->run->grid().pointVoxel();
-  auto visible = std::make_shared<std::vector<std::uint8_t>>(pointVoxel.size());
-  for (std::size_t p = 0; p < pointVoxel.size(); ++p) {
-    (*visible)[p] = voxelShown[pointVoxel[p]];
-  }
-  m_view->scene().setPointMask(std::move(visible));
-}
-
 QMenu* MainWindow::viewMenuFor(std::optional<std::size_t> point) {
   auto* menu = new QMenu(this);
   if (point && m_loaded && *point < m_loaded->cloud->size()) {
@@ -217,12 +144,8 @@ QMenu* MainWindow::viewMenuFor(std::optional<std::size_t> point) {
     }
     menu->addSeparator();
   }
-  if (!m_hiddenClasses.empty()) {
-    menu->addAction(tr("Show every class"), this, [this]() {
-      for (const std::uint8_t label : std::vector<std::uint8_t>(m_hiddenClasses)) {
-        setClassShown(label, true);
-      }
-    });
+  if (anyHidden()) {
+    menu->addAction(tr("Show every class"), this, &MainWindow::showEveryPoint);
   }
   if (QAction* fit = findChild<QAction*>(QStringLiteral("zoomToFit"))) {
     menu->addAction(fit);  // View > Zoom to fit, its shortcut shown

@@ -34,6 +34,7 @@
 #include "core/io/CloudIo.h"
 #include "core/io/LasClasses.h"
 #include "ui/CloudView.h"
+#include "ui/ColorScalePanel.h"
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/ExportDialog.h"
@@ -150,6 +151,10 @@ void MainWindow::buildDocks() {
   logDock->setObjectName("logDock");
   logDock->setWidget(m_log);
   tabifyDockWidget(inspectorDock, logDock);
+  m_colorScalePanel = new ColorScalePanel;
+  tabifyDockWidget(inspectorDock,
+                   scrollingDock(tr("Colour scale"), "colorScale", m_colorScalePanel, this));
+  connectColorScale();
 
   m_plots = new PlotsPanel;
   m_plotsDock = scrollingDock(tr("Plots"), "plots", m_plots, this);
@@ -243,7 +248,8 @@ void MainWindow::buildMenus() {
                                   static_cast<int>(m_view->height() * ratio)),
                             this);
     if (dialog.exec() == QDialog::Accepted) {
-      saveScreenshot(path, dialog.imageSize().width(), dialog.imageSize().height());
+      saveScreenshot(path, dialog.imageSize().width(), dialog.imageSize().height(),
+                     dialog.transparent());
     }
   });
   file->addSeparator();

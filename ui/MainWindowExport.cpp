@@ -85,9 +85,9 @@ void MainWindow::exportCloud(const QString& path, const ExportChoices& choices) 
   }
 }
 
-void MainWindow::saveScreenshot(const QString& path, int width, int height) {
+void MainWindow::saveScreenshot(const QString& path, int width, int height, bool transparent) {
   try {
-    m_view->saveScreenshot(path.toStdString(), width, height);
+    m_view->saveScreenshot(path.toStdString(), width, height, transparent);
     say(tr("Saved %1 (%2 x %3)").arg(path).arg(width).arg(height));
   } catch (const std::exception& error) {
     showError(tr("Screenshot"), QString::fromUtf8(error.what()));

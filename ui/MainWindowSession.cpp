@@ -75,7 +75,9 @@ void MainWindow::refreshRecentMenu() {
 void MainWindow::loadSettings() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  // A layout saved with another set of docks is dropped, not half applied (a new dock would be
+  // placed beside tabs the old state has split).
+  restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
   core::AnalysisSettings analysis = m_parameters->analysisSettings();
   analysis.voxelSize = settings.value("analysis/voxel", analysis.voxelSize).toDouble();
   analysis.supportRadius = settings.value("analysis/radius", analysis.supportRadius).toDouble();
@@ -88,6 +90,10 @@ void MainWindow::loadSettings() {
     m_parameters->resetToDefaults();  // a stored bad value must not lock the user out
   }
   m_pointSize->setValue(settings.value("view/pointSize", 2.0).toDouble());
+  if (const QVariantList legend = settings.value("view/legendPosition").toList();
+      legend.size() == 2) {
+    m_view->scene().setLegendPosition(legend[0].toDouble(), legend[1].toDouble());
+  }
   // The classifier choice too: a radius the model does not fit comes back with the thresholds
   // that were chosen for it.
   ClassifierSettings classifier = m_parameters->classifierSettings();
@@ -108,7 +114,7 @@ void MainWindow::loadSettings() {
 void MainWindow::saveSettings() const {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(kLayoutVersion));
   const core::AnalysisSettings analysis = m_parameters->analysisSettings();
   settings.setValue("analysis/voxel", analysis.voxelSize);
   settings.setValue("analysis/radius", analysis.supportRadius);
@@ -120,6 +126,8 @@ void MainWindow::saveSettings() const {
   settings.setValue("classifier/linear", classifier.thresholds.linearThreshold);
   settings.setValue("classifier/surface", classifier.thresholds.surfaceThreshold);
   settings.setValue("view/colorBy", m_colorBy->currentText());
+  const std::array<double, 2> legend = m_view->scene().legendPosition();
+  settings.setValue("view/legendPosition", QVariantList{legend[0], legend[1]});
 }
 
 }  // namespace lidarscope::ui

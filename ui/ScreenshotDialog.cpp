@@ -30,11 +30,13 @@ ScreenshotDialog::ScreenshotDialog(QSize view, QWidget* parent)
   m_height->setSuffix(tr(" px"));
   m_keepShape = new QCheckBox(tr("Keep the view's proportions"));
   m_keepShape->setChecked(true);
+  m_transparent = new QCheckBox(tr("Transparent background"));
   auto* form = new QFormLayout;
   form->addRow(tr("Scale of the view (%1 x %2)").arg(m_view.width()).arg(m_view.height()), m_scale);
   form->addRow(tr("Width"), m_width);
   form->addRow(tr("Height"), m_height);
   form->addRow(m_keepShape);
+  form->addRow(m_transparent);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -79,6 +81,8 @@ void ScreenshotDialog::followScale() {
   m_height->setValue(static_cast<int>(std::lround(m_scale->value() * m_view.height())));
   m_updating = false;
 }
+
+bool ScreenshotDialog::transparent() const { return m_transparent->isChecked(); }
 
 QSize ScreenshotDialog::imageSize() const { return {m_width->value(), m_height->value()}; }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The choices of File > Save screenshot in one dialog: the image size, by default the view's own
 // shape scaled (2x by default), with width and height kept in the view's proportions unless the
-// user unties them. The points are drawn scaled with the image (CloudView::saveScreenshot), so a
-// large picture does not look faint.
+// user unties them, and a transparent background if asked. The points and the legend's text are
+// drawn scaled with the image (CloudView::saveScreenshot), so a large picture does not look faint.
 
 #include <QDialog>
 #include <QSize>
@@ -22,6 +22,9 @@ class ScreenshotDialog : public QDialog {
   QSpinBox* widthBox() const { return m_width; }
   QSpinBox* heightBox() const { return m_height; }
   QDoubleSpinBox* scaleBox() const { return m_scale; }
+  /// The background left out (a PNG with alpha), for figures laid over a page or a slide.
+  bool transparent() const;
+  QCheckBox* transparentBox() const { return m_transparent; }
 
  private:
   void followScale();
@@ -31,6 +34,7 @@ class ScreenshotDialog : public QDialog {
   QSpinBox* m_width;
   QSpinBox* m_height;
   QCheckBox* m_keepShape;
+  QCheckBox* m_transparent;
   bool m_updating = false;
 };
 

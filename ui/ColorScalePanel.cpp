@@ -1,0 +1,157 @@
+#include "ui/ColorScalePanel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/ValueHistogram.h"
+
+namespace lidarscope::ui {
+
+namespace {
+QDoubleSpinBox* valueBox() {
+  auto* box = new QDoubleSpinBox;
+  box->setRange(-1e12, 1e12);
+  box->setDecimals(3);
+  box->setKeyboardTracking(false);  // one edit when the value is typed and left, not per key
+  box->setAccelerated(true);
+  return box;
+}
+}  // namespace
+
+ColorScalePanel::ColorScalePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  m_title = new QLabel;
+  m_title->setWordWrap(true);
+  layout->addWidget(m_title);
+  m_histogram = new ValueHistogram;
+  layout->addWidget(m_histogram);
+  auto* form = new QFormLayout;
+  m_minimum = valueBox();
+  m_maximum = valueBox();
+  m_minimum->setObjectName("colorMinimum");
+  m_maximum->setObjectName("colorMaximum");
+  form->addRow(tr("From"), m_minimum);
+  form->addRow(tr("To"), m_maximum);
+  m_palette = new QComboBox;
+  m_palette->setObjectName("palette");
+  for (const Palette palette : kPalettes) {
+    m_palette->addItem(QString::fromUtf8(paletteName(palette)), static_cast<int>(palette));
+  }
+  form->addRow(tr("Palette"), m_palette);
+  layout->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  m_robust = new QPushButton(tr("2–98 %"));
+  m_robust->setToolTip(
+      tr("The range from the 2nd to the 98th percentile (the default): a few "
+         "far returns do not wash out the colours"));
+  m_full = new QPushButton(tr("Full range"));
+  m_full->setToolTip(tr("Every value inside the range: nothing clipped"));
+  buttons->addWidget(m_robust);
+  buttons->addWidget(m_full);
+  layout->addLayout(buttons);
+  m_clipping = new QLabel;
+  m_clipping->setWordWrap(true);
+  layout->addWidget(m_clipping);
+  layout->addStretch(1);
+
+  connect(m_histogram, &ValueHistogram::rangeDragged, this, &ColorScalePanel::rangeChosen);
+  connect(m_minimum, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &ColorScalePanel::emitTypedRange);
+  connect(m_maximum, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &ColorScalePanel::emitTypedRange);
+  connect(m_robust, &QPushButton::clicked, this, &ColorScalePanel::robustRangeRequested);
+  connect(m_full, &QPushButton::clicked, this, [this]() {
+    const auto [low, high] = m_histogram->extent();
+    if (high > low) {
+      emit rangeChosen(low, high);
+    }
+  });
+  connect(m_palette, qOverload<int>(&QComboBox::activated), this,
+          [this]() { emit paletteChosen(palette()); });
+  clear();
+}
+
+void ColorScalePanel::emitTypedRange() {
+  if (m_maximum->value() > m_minimum->value()) {
+    emit rangeChosen(m_minimum->value(), m_maximum->value());
+  }
+}
+
+void ColorScalePanel::setContinuous(bool continuous) {
+  for (QWidget* widget : std::initializer_list<QWidget*>{m_histogram, m_minimum, m_maximum,
+                                                         m_robust, m_full, m_palette}) {
+    widget->setEnabled(continuous);
+  }
+}
+
+void ColorScalePanel::clear() {
+  m_title->setText(tr("No cloud"));
+  m_histogram->setValues({});
+  m_clipping->clear();
+  setContinuous(false);
+}
+
+void ColorScalePanel::showColoring(const ColorLegend& legend, const std::vector<double>& sample) {
+  m_title->setText(QString::fromStdString(legend.title));
+  if (legend.categorical) {
+    m_histogram->setValues({});
+    m_clipping->setText(
+        tr("Categories: click an entry of the view's legend to hide or show it "
+           "(Edit > Undo takes it back)."));
+    setContinuous(false);
+    return;
+  }
+  setContinuous(true);
+  m_histogram->setValues(sample);
+  m_histogram->setRange(legend.min, legend.max);
+  m_histogram->setPalette(legend.palette);
+  // Steps of a hundredth of the extent, decimals enough to show them.
+  const auto [low, high] = m_histogram->extent();
+  const double step = high > low ? (high - low) / 100.0 : 0.01;
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + 1, 0, 6);
+  for (QDoubleSpinBox* box : {m_minimum, m_maximum}) {
+    const QSignalBlocker quiet(box);
+    box->setDecimals(decimals);
+    box->setSingleStep(step);
+  }
+  {
+    const QSignalBlocker quiet(m_minimum);
+    m_minimum->setValue(legend.min);
+  }
+  {
+    const QSignalBlocker quiet(m_maximum);
+    m_maximum->setValue(legend.max);
+  }
+  setPalette(legend.palette);
+  const auto percent = [](double fraction) { return QString::number(100.0 * fraction, 'f', 1); };
+  m_clipping->setText(
+      legend.belowFraction + legend.aboveFraction > 0.0
+          ? tr("Clipped: %1 % of the points below %2, %3 % above %4 (drawn in the ends' "
+               "colours; the legend's end swatches say so). Values span %5 … %6.")
+                .arg(percent(legend.belowFraction), QString::number(legend.min, 'g', 4),
+                     percent(legend.aboveFraction), QString::number(legend.max, 'g', 4),
+                     QString::number(low, 'g', 4), QString::number(high, 'g', 4))
+          : tr("Nothing clipped: every value is inside the range."));
+}
+
+QString ColorScalePanel::clippingText() const { return m_clipping->text(); }
+
+Palette ColorScalePanel::palette() const {
+  return static_cast<Palette>(m_palette->currentData().toInt());
+}
+
+void ColorScalePanel::setPalette(Palette palette) {
+  const QSignalBlocker quiet(m_palette);
+  m_palette->setCurrentIndex(m_palette->findData(static_cast<int>(palette)));
+  m_histogram->setPalette(palette);
+}
+
+}  // namespace lidarscope::ui
