@@ -131,7 +131,11 @@ void ColorScalePanel::showColoring(const ColorLegend& legend, const std::vector<
     m_maximum->setValue(legend.max);
   }
   setPalette(legend.palette);
-  const auto percent = [](double fraction) { return QString::number(100.0 * fraction, 'f', 1); };
+  // As the legend's swatches: one decimal from 1 % up, two significant digits below.
+  const auto percent = [](double fraction) {
+    const double value = 100.0 * fraction;
+    return value >= 1.0 ? QString::number(value, 'f', 1) : QString::number(value, 'g', 2);
+  };
   m_clipping->setText(
       legend.belowFraction + legend.aboveFraction > 0.0
           ? tr("Clipped: %1 % of the points below %2, %3 % above %4 (drawn in the ends' "

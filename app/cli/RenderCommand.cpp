@@ -24,6 +24,9 @@ struct RenderArguments {
   std::string output;
   std::string color = "elevation";
   std::string camera = "iso";
+  std::string palette = "viridis";
+  std::vector<double> range;  ///< low high of a continuous colouring; empty: 2..98 %
+  bool transparent = false;
   int width = 1280;
   int height = 800;
   float pointSize = 2.0F;
@@ -58,6 +61,18 @@ CommandRunner addRenderCommand(CLI::App& cli) {
   command->add_option(
       "--color", arguments->color,
       "elevation, class, confidence, component, any feature or any field of the file");
+  command
+      ->add_option("--palette", arguments->palette,
+                   "Colour map of a continuous --color: viridis (default), greys, turbo, "
+                   "cool-warm")
+      ->check(CLI::IsMember({"viridis", "greys", "turbo", "cool-warm"}));
+  command
+      ->add_option("--range", arguments->range,
+                   "LOW HIGH mapped onto the palette's ends (default: the 2nd..98th percentile); "
+                   "the legend says how much lies beyond")
+      ->expected(2);
+  command->add_flag("--transparent", arguments->transparent,
+                    "Leave the background out (a PNG with alpha)");
   command->add_option("--width", arguments->width, "Image width in pixels (default 1280)");
   command->add_option("--height", arguments->height, "Image height in pixels (default 800)");
   command->add_option("--camera", arguments->camera, "top|side|iso (default iso)")
@@ -111,6 +126,16 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     const auto start = std::chrono::steady_clock::now();
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     const ui::EllipsoidValue ellipsoidColor = ui::parseEllipsoidValue(arguments->ellipsoidColor);
+    ui::ColorScale scale;
+    scale.palette = *ui::paletteNamed(arguments->palette);
+    if (!arguments->range.empty()) {
+      if (!(arguments->range[1] > arguments->range[0])) {
+        throw core::ParameterError("--range needs LOW < HIGH, got " +
+                                   std::to_string(arguments->range[0]) + " " +
+                                   std::to_string(arguments->range[1]));
+      }
+      scale.range = std::make_pair(arguments->range[0], arguments->range[1]);
+    }
     if (!arguments->ellipsoids.empty()) {
       arguments->ndt.octreeRootSize =
           std::max(arguments->ndt.octreeRootSize, arguments->ndt.cellSize);
@@ -144,7 +169,7 @@ CommandRunner addRenderCommand(CLI::App& cli) {
     ui::CloudScene scene;
     scene.setPointBudget(arguments->pointBudget);
     scene.setCloud(cloud);
-    scene.setColors(ui::colorPoints(cloud, by));
+    scene.setColors(ui::colorPoints(cloud, by, scale));
     // Above the budget the window draws every n-th point first, then by view once the hierarchy
     // is built: with --frames, time both, as the window shows them.
     const bool byView = arguments->detail == "hierarchy" && arguments->pointBudget != 0 &&
@@ -180,7 +205,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
             "--ellipsoid-color point-colours needs --ellipsoids voxels (NDT cells keep their "
             "classes)");
       }
-      ui::colourEllipsoidsByPoints(glyphs, run.grid().pointVoxel(), ui::colorPoints(cloud, by));
+      ui::colourEllipsoidsByPoints(glyphs, run.grid().pointVoxel(),
+                                   ui::colorPoints(cloud, by, scale));
       scene.setEllipsoids(glyphs);  // the points' legend explains the colours
     } else if (!glyphs.empty()) {
       scene.setEllipsoids(glyphs, ui::colourEllipsoids(glyphs, ellipsoidColor));
@@ -191,7 +217,8 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       const Eigen::Vector3d world(arguments->lookAt[0], arguments->lookAt[1], arguments->lookAt[2]);
       scene.lookAt(world - cloud.origin(), arguments->distance);
     }
-    const ui::RgbImage image = ui::renderOffscreen(scene, arguments->width, arguments->height);
+    const ui::RgbImage image =
+        ui::renderOffscreen(scene, arguments->width, arguments->height, arguments->transparent);
     const double refinedSeconds = secondsSince(start);
     const std::size_t drawn = scene.drawnPointCount();
     const bool complete = scene.detailComplete();

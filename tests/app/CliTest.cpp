@@ -97,6 +97,11 @@ TEST(Cli, RenderWithoutADisplayFailsWithOneLineInsteadOfAborting) {
             "lidarscope-cli render: no X display: DISPLAY is unset (VTK draws through X; on a "
             "server run under xvfb-run -a)\n");
   EXPECT_FALSE(std::ifstream(dir + "/x.png").good());
+  // A colour range upside down is refused before anything is read or drawn.
+  const CliRun range = runCli("render " + dir + "/in.pcd --out " + dir + "/x.png --range 5 1");
+  EXPECT_EQ(range.exitCode, 1);
+  EXPECT_NE(range.err.find("--range needs LOW < HIGH, got 5"), std::string::npos) << range.err;
+  EXPECT_NE(runCli("render " + dir + "/in.pcd --out " + dir + "/x.png --palette jet").exitCode, 0);
 }
 #endif
 

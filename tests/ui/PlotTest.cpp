@@ -5,15 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QFontMetrics>
+#include <QGraphicsScene>
 #include <QImage>
 #include <QtCharts/QAreaSeries>
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <set>
 
 #include "core/common/Error.h"
 #include "core/grid/VoxelGrid.h"
@@ -100,6 +105,36 @@ TEST(PlotBuilders, SupportPlotsCarryTheTimingRunsNumbers) {
   }
   EXPECT_NEAR(shown + 100.0 * static_cast<double>(bins.back()) / total, 100.0, 1e-9)
       << "every voxel in a bar or 'none'";
+}
+
+TEST(PlotChart, EveryRocCurveHasItsOwnLegendEntryInFull) {
+  // Four models x four cells: sixteen curves a legend must tell apart.
+  std::string csv = "model,cell,threshold,tpr,fpr\n";
+  for (const std::string model : {"ndt-grid", "ndt-octree", "ndt-interpolated", "octomap"}) {
+    for (const std::string cell : {"0.5", "1", "2", "4"}) {
+      csv += model + "," + cell + ",0,1,1\n" + model + "," + cell + ",0.5,0.7,0.2\n" + model + "," +
+             cell + ",1,0,0\n";
+    }
+  }
+  const Plot roc = rocPlot(CsvTable::parse(csv, "roc"));
+  ASSERT_EQ(roc.series.size(), 16U);
+  QGraphicsScene scene;
+  QtCharts::QChart* chart = buildChart(roc);
+  scene.addItem(chart);
+  chart->setGeometry(0, 0, 800, 420);
+  QtCharts::QLegend* legend = chart->legend();
+  // Pieces of line (their dashes), and one colour each: a model's cells from dark to light.
+  EXPECT_EQ(legend->markerShape(), QtCharts::QLegend::MarkerShapeFromSeries);
+  std::set<QRgb> colours;
+  for (QtCharts::QLegendMarker* marker : legend->markers()) {
+    const auto* line = qobject_cast<QtCharts::QLineSeries*>(marker->series());
+    ASSERT_NE(line, nullptr);
+    colours.insert(line->pen().color().rgb());  // what a marker from the series draws
+  }
+  EXPECT_EQ(colours.size(), 16U);
+  // Wide enough for the longest name, which Qt would otherwise elide.
+  const QFontMetrics metrics(legend->font());
+  EXPECT_GE(legend->geometry().width(), metrics.horizontalAdvance("ndt-interpolated 0.5 m"));
 }
 
 TEST(PlotBuilders, RocAndThresholdCurvesAreTheEvaluationsCurves) {

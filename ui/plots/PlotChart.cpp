@@ -1,5 +1,6 @@
 #include "ui/plots/PlotChart.h"
 
+#include <QFontMetrics>
 #include <QGraphicsScene>
 #include <QPainter>
 #include <QSaveFile>
@@ -77,6 +78,25 @@ QChart* buildChart(const Plot& plot) {
   // Many series (models x cells) list better beside the plot than under it.
   chart->legend()->setAlignment(plot.series.size() > 4 ? Qt::AlignRight : Qt::AlignBottom);
   chart->legend()->setVisible(plot.series.size() > 1);
+  if (plot.series.size() > 8) {
+    // Every entry of a long list in view: a smaller font, not cut-off rows.
+    QFont font = chart->legend()->font();
+    font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.8));
+    chart->legend()->setFont(font);
+  }
+  if (plot.series.size() > 4) {
+    // A side legend's line series show a piece of their line (colour and dash), not a square.
+    // Qt then sizes the legend by its markers, eliding the longest names: as wide as the longest
+    // name and its piece of line. (A bottom legend of such markers elides every name in Qt 5.15:
+    // it keeps squares, told apart by colour.)
+    chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
+    const QFontMetrics metrics(chart->legend()->font());
+    int widest = 0;
+    for (const PlotSeries& s : plot.series) {
+      widest = std::max(widest, metrics.horizontalAdvance(QString::fromStdString(s.name)));
+    }
+    chart->legend()->setMinimumWidth(widest + 4 * metrics.height());
+  }
   Range xs;
   Range ys;
   for (const PlotSeries& s : plot.series) {
@@ -144,7 +164,13 @@ QChart* buildChart(const Plot& plot) {
         static const QColor kFamily[] = {QColor(31, 119, 180), QColor(214, 39, 40),
                                          QColor(44, 160, 44),  QColor(148, 103, 189),
                                          QColor(255, 127, 14), QColor(140, 86, 75)};
-        pen.setColor(kFamily[static_cast<std::size_t>(s.colorIndex) % std::size(kFamily)]);
+        // A family's members (one model's cell sizes) in its colour from dark to light, so that
+        // their legend entries differ as their dashes do in the plot.
+        const QColor family = kFamily[static_cast<std::size_t>(s.colorIndex) % std::size(kFamily)];
+        const double towardWhite = 0.18 * static_cast<double>(s.dashIndex % 4);
+        pen.setColor(QColor::fromRgbF(family.redF() + (1.0 - family.redF()) * towardWhite,
+                                      family.greenF() + (1.0 - family.greenF()) * towardWhite,
+                                      family.blueF() + (1.0 - family.blueF()) * towardWhite));
       }
       static const Qt::PenStyle kDash[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
                                            Qt::DashDotLine};

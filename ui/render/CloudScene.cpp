@@ -370,9 +370,12 @@ Rgb dimmed(const Rgb& color) {
           static_cast<std::uint8_t>(color[2] / 5)};
 }
 
+// A share as a percentage: one decimal from 1 % up, two significant digits below (a few far
+// returns read "0.031 %", not "0.0 %").
 std::string percent(double fraction) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  const double value = 100.0 * fraction;
+  std::snprintf(text, sizeof text, value >= 1.0 ? "%.1f %%" : "%.2g %%", value);
   return text;
 }
 
