@@ -15,6 +15,9 @@ add_library(lidarscope_ui STATIC
   MainWindow.cpp
   MainWindowAnalysis.cpp
   MainWindowColors.cpp
+  MainWindowFrames.cpp
+  FramePlayback.cpp
+  FramesPanel.cpp
   MainWindowVisibility.cpp
   ColorScalePanel.cpp
   ValueHistogram.cpp

@@ -45,6 +45,8 @@
 #include "ui/CloudView.h"
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
+#include "ui/FramePlayback.h"
+#include "ui/FramesPanel.h"
 #include "ui/HierarchyBuilder.h"
 #include "ui/ParameterChange.h"
 #include "ui/ParametersPanel.h"
@@ -186,33 +188,39 @@ void MainWindow::resetLayout() {
 // The worker reads the model and the loaded cloud: stop it before they go.
 MainWindow::~MainWindow() { m_tasks->cancelAndWait(); }
 
-bool MainWindow::openFile(const QString& path) {
+bool MainWindow::openFile(const QString& path, bool keepCamera) {
   const std::string file = path.toStdString();
   // The first colouring is computed on the worker too: it reads every point.
   const std::string wanted =
       (m_restoreColorBy.isEmpty() ? m_colorBy->currentText() : m_restoreColorBy).toStdString();
   return m_tasks->start(
       tr("Loading %1").arg(QFileInfo(path).fileName()),
-      [this, file, wanted, palette = m_palette](core::TaskContext& task) {
+      [this, file, wanted, palette = m_palette, keepCamera](core::TaskContext& task) {
         auto loaded = std::make_shared<LoadedCloud>(loadCloud(file, task));
         const std::string by =
             loaded->cloud->findField(wanted) != nullptr ? wanted : std::string("elevation");
         auto colors = std::make_shared<std::pair<std::string, PointColors>>(
             by, colorPoints(*loaded->cloud, by, ColorScale{std::nullopt, palette},
                             categoryNamer(loaded.get(), by), categoryColorer(loaded.get(), by)));
-        return TaskRunner::Apply([this, loaded, colors]() {
+        return TaskRunner::Apply([this, loaded, colors, keepCamera]() {
+          stopFramePlayback();  // the sequence of another cloud
           m_precomputedColors = colors;
           m_loaded = std::move(*loaded);
           m_scaledCloud.reset();
           m_scaleProbe.reset();
           m_analysis.reset();
-          m_hiddenCategories.clear();  // another cloud's labels
-          m_colorRanges.clear();
+          if (!keepCamera) {
+            m_hiddenCategories.clear();  // another cloud's labels
+            m_colorRanges.clear();
+          }
           m_hierarchy.reset();
           m_hierarchyBuilder->cancel();
           m_indexing = nullptr;
-          showCloud(m_loaded->cloud);
+          showCloud(m_loaded->cloud, keepCamera);
           indexForView();
+          const FrameFiles frames = framesBeside(m_loaded->path);
+          m_framesPanel->setFolder(frames.paths.size(),
+                                   QFileInfo(QString::fromStdString(m_loaded->path)).suffix());
           m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
           m_inspector->setText(tr("Click a point to inspect it"));
           m_lastPick.reset();
@@ -273,6 +281,7 @@ bool MainWindow::compute() {
     showError(tr("Compute"), tr("Open a cloud first."));
     return false;
   }
+  pauseFramePlayback();  // computes the frame shown, which the next frame would replace
   const core::AnalysisSettings settings = m_parameters->analysisSettings();
   ClassifierSettings classifier = m_parameters->classifierSettings();
   if (classifier.useModel && !m_model) {

@@ -37,6 +37,8 @@ namespace lidarscope::ui {
 
 class CloudView;
 class ColorScalePanel;
+class FramePlayback;
+class FramesPanel;
 class EllipsoidControls;
 class HierarchyBuilder;
 class PlaybackController;
@@ -52,7 +54,9 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   /// Starts loading `path` in the background (false when another task runs).
-  bool openFile(const QString& path);
+  /// `keepCamera`: seen from where the last cloud was (the next frame of a sequence), its hidden
+  /// labels and colour ranges kept.
+  bool openFile(const QString& path, bool keepCamera = false);
   /// Uses the mixture model in `path` (from `lidarscope-cli train`) for Compute; false, with the
   /// reason shown, for a bad file or a model trained on per-point scales (the window classifies
   /// voxels). The previous model stays on failure.
@@ -87,6 +91,16 @@ class MainWindow : public QMainWindow {
                      bool adaptiveChunks = false);
   /// Ends the playback and shows the whole cloud again.
   void stopPlayback();
+  /// Plays the loaded cloud's folder as frames (one file each, in name order) from the loaded
+  /// one at `frameRate` Hz, each classified by the model on its own (continues a paused one).
+  bool startFramePlayback(double frameRate = 10.0);
+  void pauseFramePlayback();
+  void stopFramePlayback();
+  /// Page Down / Page Up: the playing sequence's next or previous frame, else the next or
+  /// previous file of the loaded cloud's folder.
+  void stepFrame(int delta);
+  FramePlayback* framePlayback() { return m_framePlayback.get(); }
+  FramesPanel& framesPanel() { return *m_framesPanel; }
   /// Draws NDT cells or voxel covariances as ellipsoids (NDT in the background); source None hides
   /// them. The toolbar's sigma and colour apply.
   bool showEllipsoids(const EllipsoidRequest& request);
@@ -193,11 +207,13 @@ class MainWindow : public QMainWindow {
   void showPlotsDock();
   /// Draws a playback frame: the arrived points in their classes, the latency curve.
   void showPlaybackFrame();
+  /// Shows the frame sequence's latest frame as the loaded cloud, in its classes.
+  void showPlayedFrame();
   /// Support sphere, normal and convergence trace of a picked point after scale selection.
   void inspectScale(std::size_t point);
   /// Shows `cloud` in the view with the loaded cloud's hierarchy (every shown cloud shares the
   /// loaded one's positions).
-  void showCloud(std::shared_ptr<const core::PointCloud> cloud);
+  void showCloud(std::shared_ptr<const core::PointCloud> cloud, bool keepCamera = false);
   /// Starts the hierarchy of the loaded cloud when it is above the point budget.
   void indexForView();
   void showDetailStatus();
@@ -255,6 +271,8 @@ class MainWindow : public QMainWindow {
   PlotsPanel* m_plots;
   QDockWidget* m_plotsDock;
   PlaybackPanel* m_playbackPanel;
+  FramesPanel* m_framesPanel;
+  std::unique_ptr<FramePlayback> m_framePlayback;
   QDockWidget* m_playbackDock;
   std::unique_ptr<PlaybackController> m_playback;
   /// After scale selection: the cloud it ran on and a probe for picked points.

@@ -17,6 +17,8 @@
 #include "core/support/SupportTiming.h"
 #include "ui/CloudView.h"
 #include "ui/EllipsoidControls.h"
+#include "ui/FramePlayback.h"
+#include "ui/FramesPanel.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
@@ -203,6 +205,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
     return false;
   }
   stopPlayback();
+  stopFramePlayback();  // one playback at a time
   try {
     m_playback = std::make_unique<PlaybackController>(m_loaded->cloud, options, *m_model);
   } catch (const std::exception& error) {

@@ -21,8 +21,8 @@
 
 namespace lidarscope::ui {
 
-void MainWindow::showCloud(std::shared_ptr<const core::PointCloud> cloud) {
-  m_view->scene().setCloud(std::move(cloud), m_hierarchy);
+void MainWindow::showCloud(std::shared_ptr<const core::PointCloud> cloud, bool keepCamera) {
+  m_view->scene().setCloud(std::move(cloud), m_hierarchy, keepCamera);
 }
 
 void MainWindow::indexForView() {

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileSystemModel>
 #include <QGridLayout>
+#include <QGroupBox>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -38,6 +39,7 @@
 #include "ui/Descriptions.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/ExportDialog.h"
+#include "ui/FramesPanel.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
@@ -162,8 +164,23 @@ void MainWindow::buildDocks() {
   m_plotsDock->hide();  // until there is something to plot
   connect(m_plots, &PlotsPanel::failed, this, &MainWindow::showError);
 
+  // Playback: this cloud's points streamed in acquisition order, or its folder's frames.
   m_playbackPanel = new PlaybackPanel;
-  m_playbackDock = scrollingDock(tr("Playback"), "playback", m_playbackPanel, this);
+  m_framesPanel = new FramesPanel;
+  auto* playback = new QWidget;
+  auto* playbackLayout = new QVBoxLayout(playback);
+  auto* stream = new QGroupBox(tr("Stream this cloud's points"));
+  (new QVBoxLayout(stream))->addWidget(m_playbackPanel);
+  auto* frames = new QGroupBox(tr("Play the folder's frames"));
+  (new QVBoxLayout(frames))->addWidget(m_framesPanel);
+  playbackLayout->addWidget(stream);
+  playbackLayout->addWidget(frames);
+  playbackLayout->addStretch(1);
+  m_playbackDock = scrollingDock(tr("Playback"), "playback", playback, this);
+  connect(m_framesPanel, &FramesPanel::playRequested, this,
+          [this]() { startFramePlayback(m_framesPanel->frameRate()); });
+  connect(m_framesPanel, &FramesPanel::pauseRequested, this, &MainWindow::pauseFramePlayback);
+  connect(m_framesPanel, &FramesPanel::stepRequested, this, &MainWindow::stepFrame);
   // A tab beside the inspector: showing it leaves the parameters their room.
   tabifyDockWidget(inspectorDock, m_playbackDock);
   m_playbackDock->hide();
@@ -232,6 +249,14 @@ void MainWindow::buildMenus() {
       },
       QKeySequence::Open);
   m_recentMenu = file->addMenu(tr("Open &recent"));
+  // A folder of frames is browsed one file at a time, or the playing sequence stepped.
+  QAction* next = file->addAction(
+      tr("&Next file in folder"), this, [this]() { stepFrame(1); }, QKeySequence(Qt::Key_PageDown));
+  next->setObjectName("nextFile");
+  QAction* previous = file->addAction(
+      tr("&Previous file in folder"), this, [this]() { stepFrame(-1); },
+      QKeySequence(Qt::Key_PageUp));
+  previous->setObjectName("previousFile");
   file->addAction(tr("Load classifier &model..."), this, [this]() { loadModelFromDialog(); });
   file->addSeparator();
   file->addAction(

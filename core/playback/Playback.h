@@ -117,6 +117,8 @@ class FramePlayer {
   FramePlayer(const AnalysisSettings& settings, const MixtureModel& model);
   FrameTiming play(const PointCloud& frame);
   const VoxelClasses& classes() const noexcept { return m_classes; }
+  /// The last frame's grid and features (its classes reach the points through the grid).
+  const FeatureRun& run() const noexcept { return m_run; }
 
  private:
   AnalysisSettings m_settings;

@@ -130,14 +130,14 @@ CloudScene::~CloudScene() = default;
 vtkRenderer* CloudScene::renderer() const { return m_renderer; }
 
 void CloudScene::setCloud(std::shared_ptr<const core::PointCloud> cloud,
-                          std::shared_ptr<const core::PointHierarchy> hierarchy) {
+                          std::shared_ptr<const core::PointHierarchy> hierarchy, bool keepCamera) {
   const core::PointCloud& shown = *cloud;
-  setCloud(shown, std::move(hierarchy));
+  setCloud(shown, std::move(hierarchy), keepCamera);
   m_cloudOwner = std::move(cloud);
 }
 
 void CloudScene::setCloud(const core::PointCloud& cloud,
-                          std::shared_ptr<const core::PointHierarchy> hierarchy) {
+                          std::shared_ptr<const core::PointHierarchy> hierarchy, bool keepCamera) {
   m_cloudOwner = nullptr;
   m_cloud = &cloud;
   m_points = cloud.size();
@@ -173,7 +173,11 @@ void CloudScene::setCloud(const core::PointCloud& cloud,
     m_focus[2 * a] = at(0.01);
     m_focus[2 * a + 1] = at(0.99);
   }
-  setCamera(CameraPreset::Iso);
+  if (keepCamera) {
+    m_renderer->ResetCameraClippingRange();
+  } else {
+    setCamera(CameraPreset::Iso);
+  }
 }
 
 void CloudScene::setHierarchy(std::shared_ptr<const core::PointHierarchy> hierarchy) {

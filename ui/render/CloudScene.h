@@ -66,15 +66,18 @@ class CloudScene {
   void addTo(vtkRenderWindow* window);
   void removeFrom(vtkRenderWindow* window);
 
-  /// Replaces the points (local frame floats, no copy of the fields) and resets the camera. The
-  /// scene reads the positions again whenever the level of detail changes: the cloud must stay
-  /// alive, unchanged, until the next setCloud. A hierarchy of another cloud is dropped.
+  /// Replaces the points (local frame floats, no copy of the fields) and resets the camera (kept
+  /// as it is with `keepCamera`: the next frame of a sequence, seen from where the last was).
+  /// The scene reads the positions again whenever the level of detail changes: the cloud must
+  /// stay alive, unchanged, until the next setCloud. A hierarchy of another cloud is dropped.
   void setCloud(const core::PointCloud& cloud,
-                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr);
+                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr,
+                bool keepCamera = false);
   /// The same, keeping the cloud alive for as long as it is shown (the window, whose clouds are
   /// replaced while shown).
   void setCloud(std::shared_ptr<const core::PointCloud> cloud,
-                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr);
+                std::shared_ptr<const core::PointHierarchy> hierarchy = nullptr,
+                bool keepCamera = false);
   /// The current cloud's hierarchy (ignored when it indexes another number of points); the next
   /// updateDetail draws by view.
   void setHierarchy(std::shared_ptr<const core::PointHierarchy> hierarchy);

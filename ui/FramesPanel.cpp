@@ -1,0 +1,104 @@
+#include "ui/FramesPanel.h"
+
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "ui/FramePlayback.h"
+
+namespace lidarscope::ui {
+
+FramesPanel::FramesPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  m_folder = new QLabel;
+  m_folder->setWordWrap(true);
+  layout->addWidget(m_folder);
+  auto* form = new QFormLayout;
+  m_rate = new QDoubleSpinBox;
+  m_rate->setRange(0.1, 100.0);
+  m_rate->setValue(10.0);  // a spinning lidar's sweep rate (KITTI's HDL-64E)
+  m_rate->setSuffix(tr(" Hz"));
+  m_rate->setToolTip(
+      tr("Frames per second the sensor delivers: a frame classified slower than "
+         "this is counted late"));
+  form->addRow(tr("Frame rate"), m_rate);
+  layout->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  m_previous = new QPushButton(tr("Previous"));
+  m_previous->setToolTip(tr("The frame before (Page Up)"));
+  m_play = new QPushButton(tr("Play frames"));
+  m_play->setObjectName("playFrames");
+  m_next = new QPushButton(tr("Next"));
+  m_next->setToolTip(tr("The frame after (Page Down)"));
+  buttons->addWidget(m_previous);
+  buttons->addWidget(m_play);
+  buttons->addWidget(m_next);
+  layout->addLayout(buttons);
+  m_status = new QLabel;
+  m_status->setWordWrap(true);
+  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(m_status);
+  connect(m_play, &QPushButton::clicked, this, [this]() {
+    if (m_playback != nullptr && m_playback->playing()) {
+      emit pauseRequested();
+    } else {
+      emit playRequested();
+    }
+  });
+  connect(m_previous, &QPushButton::clicked, this, [this]() { emit stepRequested(-1); });
+  connect(m_next, &QPushButton::clicked, this, [this]() { emit stepRequested(1); });
+  setFolder(0, QString());
+}
+
+void FramesPanel::setFolder(std::size_t frames, const QString& extension) {
+  m_frames = frames;
+  m_folder->setText(
+      frames > 1 ? tr("Frames: the folder's %1 %2 files, one frame each").arg(frames).arg(extension)
+                 : tr("Frames: open one file of a folder of frames (KITTI sweeps) "
+                      "to play them as a sequence"));
+  const bool playable = frames > 1;
+  m_play->setEnabled(playable);
+  m_previous->setEnabled(playable);
+  m_next->setEnabled(playable);
+}
+
+void FramesPanel::attach(const FramePlayback* playback) {
+  m_playback = playback;
+  showFrame();
+}
+
+void FramesPanel::showFrame() {
+  const bool playing = m_playback != nullptr && m_playback->playing();
+  m_play->setText(playing ? tr("Pause frames") : tr("Play frames"));
+  if (m_playback == nullptr || !m_playback->frame()) {
+    m_status->clear();
+    return;
+  }
+  const PlayedFrame& frame = *m_playback->frame();
+  const QLocale locale;
+  m_status->setText(
+      tr("Frame %1 of %2: %3, %4 points, %5 voxels classified in %6 ms (read %7 ms); %8 of %9 "
+         "frames played took longer than the %10 ms between frames")
+          .arg(frame.index + 1)
+          .arg(m_playback->frameCount())
+          .arg(QFileInfo(QString::fromStdString(frame.loaded.path)).fileName())
+          .arg(locale.toString(static_cast<qulonglong>(frame.timing.points)))
+          .arg(locale.toString(static_cast<qulonglong>(frame.timing.voxels)))
+          .arg(1000.0 * frame.timing.seconds, 0, 'f', 1)
+          .arg(1000.0 * frame.readSeconds, 0, 'f', 1)
+          .arg(m_playback->lateFrames())
+          .arg(m_playback->playedFrames())
+          .arg(1000.0 / m_playback->frameRate(), 0, 'f', 0));
+}
+
+double FramesPanel::frameRate() const { return m_rate->value(); }
+
+QString FramesPanel::statusText() const { return m_status->text(); }
+
+}  // namespace lidarscope::ui
