@@ -2,7 +2,6 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -18,7 +17,7 @@ namespace lidarscope::ui {
 namespace {
 QDoubleSpinBox* valueBox() {
   auto* box = new QDoubleSpinBox;
-  box->setRange(-1e12, 1e12);
+  box->setRange(-1e4, 1e4);  // showColoring sets the values' own; a narrow box by default
   box->setDecimals(3);
   box->setKeyboardTracking(false);  // one edit when the value is typed and left, not per key
   box->setAccelerated(true);
@@ -33,27 +32,31 @@ ColorScalePanel::ColorScalePanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(m_title);
   m_histogram = new ValueHistogram;
   layout->addWidget(m_histogram);
-  auto* form = new QFormLayout;
+  // Compact rows: the dock shares its column with the data browser.
+  auto* limits = new QHBoxLayout;
   m_minimum = valueBox();
   m_maximum = valueBox();
   m_minimum->setObjectName("colorMinimum");
   m_maximum->setObjectName("colorMaximum");
-  form->addRow(tr("From"), m_minimum);
-  form->addRow(tr("To"), m_maximum);
+  limits->addWidget(new QLabel(tr("From")));
+  limits->addWidget(m_minimum, 1);
+  limits->addWidget(new QLabel(tr("to")));
+  limits->addWidget(m_maximum, 1);
+  layout->addLayout(limits);
+  auto* buttons = new QHBoxLayout;
   m_palette = new QComboBox;
   m_palette->setObjectName("palette");
+  m_palette->setToolTip(tr("The colour map of continuous colourings"));
   for (const Palette palette : kPalettes) {
     m_palette->addItem(QString::fromUtf8(paletteName(palette)), static_cast<int>(palette));
   }
-  form->addRow(tr("Palette"), m_palette);
-  layout->addLayout(form);
-  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_palette, 1);
   m_robust = new QPushButton(tr("2–98 %"));
   m_robust->setToolTip(
       tr("The range from the 2nd to the 98th percentile (the default): a few "
          "far returns do not wash out the colours"));
-  m_full = new QPushButton(tr("Full range"));
-  m_full->setToolTip(tr("Every value inside the range: nothing clipped"));
+  m_full = new QPushButton(tr("Full"));
+  m_full->setToolTip(tr("The full range: every value inside, nothing clipped"));
   buttons->addWidget(m_robust);
   buttons->addWidget(m_full);
   layout->addLayout(buttons);
@@ -90,6 +93,7 @@ void ColorScalePanel::setContinuous(bool continuous) {
                                                          m_robust, m_full, m_palette}) {
     widget->setEnabled(continuous);
   }
+  m_histogram->setVisible(continuous);  // an empty plot would look like a broken one
 }
 
 void ColorScalePanel::clear() {
@@ -121,6 +125,8 @@ void ColorScalePanel::showColoring(const ColorLegend& legend, const std::vector<
     const QSignalBlocker quiet(box);
     box->setDecimals(decimals);
     box->setSingleStep(step);
+    // Room for a range ten times wider than the values span, no more (a narrow box).
+    box->setRange(low - 1000.0 * step, high + 1000.0 * step);
   }
   {
     const QSignalBlocker quiet(m_minimum);
@@ -138,12 +144,12 @@ void ColorScalePanel::showColoring(const ColorLegend& legend, const std::vector<
   };
   m_clipping->setText(
       legend.belowFraction + legend.aboveFraction > 0.0
-          ? tr("Clipped: %1 % of the points below %2, %3 % above %4 (drawn in the ends' "
-               "colours; the legend's end swatches say so). Values span %5 … %6.")
+          ? tr("Clipped: %1 % below %2, %3 % above %4, drawn in the ends' colours (values "
+               "span %5 … %6)")
                 .arg(percent(legend.belowFraction), QString::number(legend.min, 'g', 4),
                      percent(legend.aboveFraction), QString::number(legend.max, 'g', 4),
                      QString::number(low, 'g', 4), QString::number(high, 'g', 4))
-          : tr("Nothing clipped: every value is inside the range."));
+          : tr("Nothing clipped: every value is inside the range"));
 }
 
 QString ColorScalePanel::clippingText() const { return m_clipping->text(); }

@@ -2,7 +2,6 @@
 
 #include <QDoubleSpinBox>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
@@ -19,7 +18,6 @@ FramesPanel::FramesPanel(QWidget* parent) : QWidget(parent) {
   m_folder = new QLabel;
   m_folder->setWordWrap(true);
   layout->addWidget(m_folder);
-  auto* form = new QFormLayout;
   m_rate = new QDoubleSpinBox;
   m_rate->setRange(0.1, 100.0);
   m_rate->setValue(10.0);  // a spinning lidar's sweep rate (KITTI's HDL-64E)
@@ -27,18 +25,24 @@ FramesPanel::FramesPanel(QWidget* parent) : QWidget(parent) {
   m_rate->setToolTip(
       tr("Frames per second the sensor delivers: a frame classified slower than "
          "this is counted late"));
-  form->addRow(tr("Frame rate"), m_rate);
-  layout->addLayout(form);
+  // One row: the file list above has the width.
   auto* buttons = new QHBoxLayout;
-  m_previous = new QPushButton(tr("Previous"));
-  m_previous->setToolTip(tr("The frame before (Page Up)"));
+  m_previous = new QPushButton(QStringLiteral("◀"));
+  m_previous->setToolTip(tr("The previous file or frame (Page Up)"));
   m_play = new QPushButton(tr("Play frames"));
   m_play->setObjectName("playFrames");
-  m_next = new QPushButton(tr("Next"));
-  m_next->setToolTip(tr("The frame after (Page Down)"));
+  m_play->setToolTip(
+      tr("Play the folder's files from this one as a sequence of frames, each "
+         "classified as the sensor delivers it"));
+  m_next = new QPushButton(QStringLiteral("▶"));
+  m_next->setToolTip(tr("The next file or frame (Page Down)"));
+  for (QPushButton* step : {m_previous, m_next}) {
+    step->setMaximumWidth(step->sizeHint().height() * 2);
+  }
   buttons->addWidget(m_previous);
-  buttons->addWidget(m_play);
+  buttons->addWidget(m_play, 1);
   buttons->addWidget(m_next);
+  buttons->addWidget(m_rate);
   layout->addLayout(buttons);
   m_status = new QLabel;
   m_status->setWordWrap(true);
@@ -58,10 +62,8 @@ FramesPanel::FramesPanel(QWidget* parent) : QWidget(parent) {
 
 void FramesPanel::setFolder(std::size_t frames, const QString& extension) {
   m_frames = frames;
-  m_folder->setText(
-      frames > 1 ? tr("Frames: the folder's %1 %2 files, one frame each").arg(frames).arg(extension)
-                 : tr("Frames: open one file of a folder of frames (KITTI sweeps) "
-                      "to play them as a sequence"));
+  m_folder->setText(frames > 1 ? tr("Frames: the folder's %1 .%2 files").arg(frames).arg(extension)
+                               : tr("Frames: one file of its kind in the folder"));
   const bool playable = frames > 1;
   m_play->setEnabled(playable);
   m_previous->setEnabled(playable);

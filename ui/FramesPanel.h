@@ -1,6 +1,6 @@
 #pragma once
-// The frame sequence's controls in the Playback dock: the loaded cloud's folder played as frames
-// (one file each, KITTI sweeps) at a frame rate, paused, stepped with Previous / Next (Page Up /
+// The frame sequence's controls under the data browser: the loaded cloud's folder played as frames
+// (one file each, KITTI sweeps) at a frame rate, paused, stepped with previous / next (Page Up /
 // Page Down anywhere in the window), and where the sequence is (frame, points, time per frame,
 // late frames).
 

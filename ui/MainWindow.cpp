@@ -168,6 +168,17 @@ void MainWindow::applyDefaultDockSizes() {
   // Sizes beyond the room are scaled down together: ask the inspector for little, it gets the rest.
   resizeDocks({parameters, inspector}, {wanted.height(), 1}, Qt::Vertical);
   resizeDocks({parameters}, {wanted.width()}, Qt::Horizontal);
+  // On the left, the colour scale as tall as its panel asks, the data browser the rest.
+  auto* browser = findChild<QDockWidget*>(QStringLiteral("data"));
+  auto* colorScale = findChild<QDockWidget*>(QStringLiteral("colorScale"));
+  if (browser != nullptr && colorScale != nullptr) {
+    const QWidget* scale = static_cast<QScrollArea*>(colorScale->widget())->widget();
+    const int column = colorScale->height() + browser->height();
+    const int wantedScale = std::min(scale->sizeHint().height() + frame.height(), column / 2);
+    resizeDocks({colorScale, browser}, {wantedScale, column - wantedScale}, Qt::Vertical);
+    // As narrow as the colour scale's rows allow: the view keeps the width.
+    resizeDocks({browser}, {scale->minimumSizeHint().width() + frame.width()}, Qt::Horizontal);
+  }
 }
 
 QSize MainWindow::defaultSize() const {

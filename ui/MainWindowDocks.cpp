@@ -9,7 +9,6 @@
 #include <QFileDialog>
 #include <QFileSystemModel>
 #include <QGridLayout>
-#include <QGroupBox>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -103,9 +102,18 @@ void MainWindow::buildDocks() {
   auto* browser = new QWidget;
   auto* browserLayout = new QVBoxLayout(browser);
   browserLayout->addWidget(new QLabel(tr("Samples")));
-  browserLayout->addWidget(m_samples, 1);
+  // A few bundled samples: their list needs a few rows, the folder tree and the frames the rest.
+  m_samples->setMaximumHeight(m_samples->fontMetrics().height() * 4 + 8);
+  browserLayout->addWidget(m_samples);
   browserLayout->addWidget(new QLabel(tr("Files")));
   browserLayout->addWidget(m_files, 3);
+  // The folder's files as frames of a sequence: stepped or played beside the list they come from.
+  m_framesPanel = new FramesPanel;
+  browserLayout->addWidget(m_framesPanel);
+  connect(m_framesPanel, &FramesPanel::playRequested, this,
+          [this]() { startFramePlayback(m_framesPanel->frameRate()); });
+  connect(m_framesPanel, &FramesPanel::pauseRequested, this, &MainWindow::pauseFramePlayback);
+  connect(m_framesPanel, &FramesPanel::stepRequested, this, &MainWindow::stepFrame);
   m_info = new QLabel(tr("No cloud"));
   m_info->setWordWrap(true);
   m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -153,9 +161,10 @@ void MainWindow::buildDocks() {
   logDock->setObjectName("logDock");
   logDock->setWidget(m_log);
   tabifyDockWidget(inspectorDock, logDock);
+  // Under the data browser, whose file list has room to give: the histogram needs some height.
   m_colorScalePanel = new ColorScalePanel;
-  tabifyDockWidget(inspectorDock,
-                   scrollingDock(tr("Colour scale"), "colorScale", m_colorScalePanel, this));
+  addDockWidget(Qt::LeftDockWidgetArea,
+                scrollingDock(tr("Colour scale"), "colorScale", m_colorScalePanel, this));
   connectColorScale();
 
   m_plots = new PlotsPanel;
@@ -164,23 +173,8 @@ void MainWindow::buildDocks() {
   m_plotsDock->hide();  // until there is something to plot
   connect(m_plots, &PlotsPanel::failed, this, &MainWindow::showError);
 
-  // Playback: this cloud's points streamed in acquisition order, or its folder's frames.
   m_playbackPanel = new PlaybackPanel;
-  m_framesPanel = new FramesPanel;
-  auto* playback = new QWidget;
-  auto* playbackLayout = new QVBoxLayout(playback);
-  auto* stream = new QGroupBox(tr("Stream this cloud's points"));
-  (new QVBoxLayout(stream))->addWidget(m_playbackPanel);
-  auto* frames = new QGroupBox(tr("Play the folder's frames"));
-  (new QVBoxLayout(frames))->addWidget(m_framesPanel);
-  playbackLayout->addWidget(stream);
-  playbackLayout->addWidget(frames);
-  playbackLayout->addStretch(1);
-  m_playbackDock = scrollingDock(tr("Playback"), "playback", playback, this);
-  connect(m_framesPanel, &FramesPanel::playRequested, this,
-          [this]() { startFramePlayback(m_framesPanel->frameRate()); });
-  connect(m_framesPanel, &FramesPanel::pauseRequested, this, &MainWindow::pauseFramePlayback);
-  connect(m_framesPanel, &FramesPanel::stepRequested, this, &MainWindow::stepFrame);
+  m_playbackDock = scrollingDock(tr("Playback"), "playback", m_playbackPanel, this);
   // A tab beside the inspector: showing it leaves the parameters their room.
   tabifyDockWidget(inspectorDock, m_playbackDock);
   m_playbackDock->hide();

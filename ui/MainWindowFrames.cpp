@@ -2,7 +2,6 @@
 // Down / Page Up, seen from where the last one was), and the folder played as a sequence of
 // frames, each classified on its own as the sensor delivers them.
 
-#include <QDockWidget>
 #include <QFileInfo>
 
 #include "ui/CloudView.h"
@@ -77,8 +76,6 @@ bool MainWindow::startFramePlayback(double frameRate) {
     m_framesPanel->showFrame();
   });
   m_framesPanel->attach(m_framePlayback.get());
-  m_playbackDock->show();
-  m_playbackDock->raise();
   m_framePlayback->play();
   m_framesPanel->showFrame();
   say(tr("Frames: playing %1 frames at %2 Hz").arg(files.paths.size()).arg(frameRate));
@@ -113,6 +110,7 @@ void MainWindow::showPlayedFrame() {
   m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
   setWindowTitle(
       tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
+  showInFileTree(QString::fromStdString(m_loaded->path));  // the list follows the sequence
   recolor(QString::fromStdString(m_loaded->cloud->resultName("class")));
   m_framesPanel->showFrame();
 }

@@ -75,6 +75,8 @@ void MainWindow::setClassShown(std::uint8_t label, bool shown) {
   }
   const QString name =
       QString::fromStdString(classLegend().categories[label < 3 ? label : 3].first);
+  say(shown ? tr("Showing the %1 points again").arg(name)
+            : tr("The %1 points are hidden (Edit > Undo, or show the class again)").arg(name));
   m_undo->push(new VisibilityChange(shown ? tr("Show %1").arg(name) : tr("Hide %1").arg(name),
                                     shown, [this, label](bool show) {
                                       setMember(m_hiddenClasses, label, !show);
@@ -108,6 +110,9 @@ void MainWindow::setCategoryShown(const std::string& field, std::int64_t value, 
     return;
   }
   const QString name = QStringLiteral("%1 %2").arg(QString::fromStdString(field)).arg(value);
+  say(shown ? tr("Showing the %1 points again").arg(name)
+            : tr("The %1 points are hidden (Edit > Undo, or click the legend entry again)")
+                  .arg(name));
   m_undo->push(new VisibilityChange(shown ? tr("Show %1").arg(name) : tr("Hide %1").arg(name),
                                     shown, [this, field, value](bool show) {
                                       setMember(m_hiddenCategories[field], value, !show);

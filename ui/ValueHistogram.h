@@ -29,7 +29,7 @@ class ValueHistogram : public QWidget {
   double xOf(double value) const;
   double valueAt(double x) const;
 
-  QSize sizeHint() const override { return {240, 90}; }
+  QSize sizeHint() const override { return {240, 70}; }
   QSize minimumSizeHint() const override { return {120, 60}; }
 
  signals:

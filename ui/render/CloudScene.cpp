@@ -489,8 +489,9 @@ void CloudScene::moveLegend(int dx, int dy) {
 
 void CloudScene::setLegendPosition(double x, double y) {
   const double* extent = m_legend->GetPosition2();
-  // Kept inside: its left part and its lower part stay in view whichever way it is pushed.
-  m_legend->SetPosition(std::clamp(x, 0.0, 1.0 - 0.05), std::clamp(y, 0.0, 1.0 - 0.1 * extent[1]));
+  // Kept inside: all of its height (the title on top) and at least half its width in view.
+  m_legend->SetPosition(std::clamp(x, 0.0, 1.0 - 0.5 * extent[0]),
+                        std::clamp(y, 0.0, std::max(0.0, 1.0 - extent[1])));
 }
 
 std::array<double, 2> CloudScene::legendPosition() const {
