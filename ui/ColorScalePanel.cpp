@@ -93,7 +93,6 @@ void ColorScalePanel::setContinuous(bool continuous) {
                                                          m_robust, m_full, m_palette}) {
     widget->setEnabled(continuous);
   }
-  m_histogram->setVisible(continuous);  // an empty plot would look like a broken one
 }
 
 void ColorScalePanel::clear() {
@@ -111,9 +110,11 @@ void ColorScalePanel::showColoring(const ColorLegend& legend, const std::vector<
         tr("Categories: click an entry of the view's legend to hide or show it "
            "(Edit > Undo takes it back)."));
     setContinuous(false);
+    m_histogram->hide();  // an empty plot would look like a broken one
     return;
   }
   setContinuous(true);
+  m_histogram->show();
   m_histogram->setValues(sample);
   m_histogram->setRange(legend.min, legend.max);
   m_histogram->setPalette(legend.palette);

@@ -65,6 +65,7 @@ void FramesPanel::setFolder(std::size_t frames, const QString& extension) {
   m_folder->setText(frames > 1 ? tr("Frames: the folder's %1 .%2 files").arg(frames).arg(extension)
                                : tr("Frames: one file of its kind in the folder"));
   const bool playable = frames > 1;
+  setVisible(playable);  // a lone file needs no sequence controls: the file list keeps the room
   m_play->setEnabled(playable);
   m_previous->setEnabled(playable);
   m_next->setEnabled(playable);

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QColor>
+#include <QComboBox>
 #include <QIcon>
 #include <QPixmap>
 #include <QSignalBlocker>
@@ -75,10 +76,12 @@ void MainWindow::setClassShown(std::uint8_t label, bool shown) {
   }
   const QString name =
       QString::fromStdString(classLegend().categories[label < 3 ? label : 3].first);
-  say(shown ? tr("Showing the %1 points again").arg(name)
-            : tr("The %1 points are hidden (Edit > Undo, or show the class again)").arg(name));
   m_undo->push(new VisibilityChange(shown ? tr("Show %1").arg(name) : tr("Hide %1").arg(name),
-                                    shown, [this, label](bool show) {
+                                    shown, [this, label, name](bool show) {
+                                      say(show ? tr("Showing the %1 points").arg(name)
+                                               : tr("The %1 points are hidden (Edit > Undo, or "
+                                                    "show the class again)")
+                                                     .arg(name));
                                       setMember(m_hiddenClasses, label, !show);
                                       syncClassActions(label, show);
                                       applyVisibility();
@@ -109,12 +112,22 @@ void MainWindow::setCategoryShown(const std::string& field, std::int64_t value, 
   if (contains(hidden, value) != shown) {
     return;
   }
-  const QString name = QStringLiteral("%1 %2").arg(QString::fromStdString(field)).arg(value);
-  say(shown ? tr("Showing the %1 points again").arg(name)
-            : tr("The %1 points are hidden (Edit > Undo, or click the legend entry again)")
-                  .arg(name));
+  // As the legend names it ("facade (1400)") when it shows this field, else field and value.
+  QString name = QStringLiteral("%1 %2").arg(QString::fromStdString(field)).arg(value);
+  const ColorLegend& legend = m_view->scene().legend();
+  if (m_colorBy->currentText().toStdString() == field) {
+    const auto found = std::find(legend.values.begin(), legend.values.end(), value);
+    if (found != legend.values.end()) {
+      name = QString::fromStdString(
+          legend.categories[static_cast<std::size_t>(found - legend.values.begin())].first);
+    }
+  }
   m_undo->push(new VisibilityChange(shown ? tr("Show %1").arg(name) : tr("Hide %1").arg(name),
-                                    shown, [this, field, value](bool show) {
+                                    shown, [this, field, value, name](bool show) {
+                                      say(show ? tr("Showing the %1 points").arg(name)
+                                               : tr("The %1 points are hidden (Edit > Undo, or "
+                                                    "click the legend entry again)")
+                                                     .arg(name));
                                       setMember(m_hiddenCategories[field], value, !show);
                                       applyVisibility();
                                     }));
