@@ -8,6 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -27,19 +28,25 @@ double median(std::vector<double> times) {
                    times.end());
   return times[times.size() / 2];
 }
+// An offscreen window of width x height showing `scene` (no multisampling, so that images
+// repeat exactly), its level of detail selected for that size.
+vtkSmartPointer<vtkRenderWindow> offscreenWindow(CloudScene& scene, int width, int height) {
+  requireXDisplay();
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  scene.addTo(window);
+  scene.updateDetail(width, height);
+  return window;
+}
 }  // namespace
 
 OrbitTiming orbitTiming(CloudScene& scene, int width, int height, int frames) {
   if (frames < 1) {
     throw core::ParameterError("frames must be at least 1");
   }
-  requireXDisplay();
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  scene.addTo(window);
-  scene.updateDetail(width, height);
+  const vtkSmartPointer<vtkRenderWindow> window = offscreenWindow(scene, width, height);
   window->Render();  // first frame: buffers uploaded to the GL
   const auto secondsOf = [](auto start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -117,13 +124,7 @@ RgbImage renderOffscreen(CloudScene& scene, int width, int height, bool transpar
     throw core::ParameterError("image size must be 16..16384 pixels per side, got " +
                                std::to_string(width) + "x" + std::to_string(height));
   }
-  requireXDisplay();
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  scene.addTo(window);
-  scene.updateDetail(width, height);
+  const vtkSmartPointer<vtkRenderWindow> window = offscreenWindow(scene, width, height);
   RgbImage out;
   if (transparent) {
     double background[3];
