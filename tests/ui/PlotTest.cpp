@@ -107,34 +107,55 @@ TEST(PlotBuilders, SupportPlotsCarryTheTimingRunsNumbers) {
       << "every voxel in a bar or 'none'";
 }
 
-TEST(PlotChart, EveryRocCurveHasItsOwnLegendEntryInFull) {
-  // Four models x four cells: sixteen curves a legend must tell apart.
-  std::string csv = "model,cell,threshold,tpr,fpr\n";
-  for (const std::string model : {"ndt-grid", "ndt-octree", "ndt-interpolated", "octomap"}) {
-    for (const std::string cell : {"0.5", "1", "2", "4"}) {
-      csv += model + "," + cell + ",0,1,1\n" + model + "," + cell + ",0.5,0.7,0.2\n" + model + "," +
-             cell + ",1,0,0\n";
+TEST(PlotChart, ManyRocCurvesGetAKeyOfModelsAndCellsInFull) {
+  // Four models x four cells: sixteen curves, which a legend of one entry each cannot hold.
+  const auto rocOf = [](const std::vector<std::string>& models) {
+    std::string csv = "model,cell,threshold,tpr,fpr\n";
+    for (const std::string& model : models) {
+      for (const std::string cell : {"0.5", "1", "2", "4"}) {
+        csv += model + "," + cell + ",0,1,1\n" + model + "," + cell + ",0.5,0.7,0.2\n" + model +
+               "," + cell + ",1,0,0\n";
+      }
     }
-  }
-  const Plot roc = rocPlot(CsvTable::parse(csv, "roc"));
+    return rocPlot(CsvTable::parse(csv, "roc"));
+  };
+  const Plot roc = rocOf({"ndt-grid", "ndt-octree", "ndt-interpolated", "octomap"});
   ASSERT_EQ(roc.series.size(), 16U);
   QGraphicsScene scene;
   QtCharts::QChart* chart = buildChart(roc);
   scene.addItem(chart);
   chart->setGeometry(0, 0, 800, 420);
   QtCharts::QLegend* legend = chart->legend();
-  // Pieces of line (their dashes), and one colour each: a model's cells from dark to light.
   EXPECT_EQ(legend->markerShape(), QtCharts::QLegend::MarkerShapeFromSeries);
+  // The key: each model once in its colour, each cell size once in its dash.
+  std::vector<std::string> names;
   std::set<QRgb> colours;
+  std::set<int> dashes;
   for (QtCharts::QLegendMarker* marker : legend->markers()) {
+    if (!marker->isVisible()) {
+      continue;
+    }
+    names.push_back(marker->label().toStdString());
     const auto* line = qobject_cast<QtCharts::QLineSeries*>(marker->series());
     ASSERT_NE(line, nullptr);
-    colours.insert(line->pen().color().rgb());  // what a marker from the series draws
+    EXPECT_EQ(line->count(), 0) << "key entries draw no curve";
+    if (names.size() <= 4) {
+      colours.insert(line->pen().color().rgb());
+    } else {
+      dashes.insert(static_cast<int>(line->pen().style()));
+    }
   }
-  EXPECT_EQ(colours.size(), 16U);
+  EXPECT_EQ(names, (std::vector<std::string>{"ndt-grid", "ndt-octree", "ndt-interpolated",
+                                             "octomap", "0.5 m", "1 m", "2 m", "4 m"}));
+  EXPECT_EQ(colours.size(), 4U);
+  EXPECT_EQ(dashes.size(), 4U);
   // Wide enough for the longest name, which Qt would otherwise elide.
   const QFontMetrics metrics(legend->font());
-  EXPECT_GE(legend->geometry().width(), metrics.horizontalAdvance("ndt-interpolated 0.5 m"));
+  EXPECT_GE(legend->geometry().width(), metrics.horizontalAdvance("ndt-interpolated"));
+  // One model's four cells keep an entry per curve: no key is added.
+  std::unique_ptr<QtCharts::QChart> few(buildChart(rocOf({"octomap"})));
+  EXPECT_EQ(few->legend()->markers().size(), 4);
+  EXPECT_EQ(few->series().size(), 4);
 }
 
 TEST(PlotBuilders, RocAndThresholdCurvesAreTheEvaluationsCurves) {

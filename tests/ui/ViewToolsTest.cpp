@@ -112,6 +112,22 @@ TEST(ViewTools, AClickOnALegendEntryHidesThatLabelAndUndoShowsItAgain) {
   EXPECT_EQ(view.scene().drawnPointCount(), all - groundPoints);
   ASSERT_EQ(view.scene().legendHidden().size(), legend.categories.size());
   EXPECT_TRUE(view.scene().legendHidden()[entry]) << "the legend says so";
+  // A hidden label draws no pixels: none of the view's pixels has its colour any more.
+  const Rgb roadColour = legend.categories[entry].second;
+  const auto pixelsOf = [&](const Rgb& colour) {
+    const std::string path = test::makeTempDir() + "/view.png";
+    window.saveScreenshot(QString::fromStdString(path), 640, 400);
+    const RgbImage image = readPng(path);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+      count += image.rgb[i] == colour[0] && image.rgb[i + 1] == colour[1] &&
+                       image.rgb[i + 2] == colour[2]
+                   ? 1
+                   : 0;
+    }
+    return count;
+  };
+  EXPECT_EQ(pixelsOf(roadColour), 0U);
   // Still hidden under another colouring, and gone with another cloud.
   window.setColorBy("elevation");
   EXPECT_EQ(view.scene().drawnPointCount(), all - groundPoints);
@@ -121,6 +137,7 @@ TEST(ViewTools, AClickOnALegendEntryHidesThatLabelAndUndoShowsItAgain) {
   window.undoStack().undo();
   EXPECT_TRUE(window.categoryShown("label", 1203));
   EXPECT_EQ(view.scene().drawnPointCount(), all);
+  EXPECT_GT(pixelsOf(roadColour), 1000U) << "shown again, the road's pixels come back";
   window.undoStack().redo();
   EXPECT_EQ(view.scene().drawnPointCount(), all - groundPoints);
   // A second click shows it.

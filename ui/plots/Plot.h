@@ -21,6 +21,10 @@ struct PlotSeries {
   /// -1: the chart's own colour cycle.
   int colorIndex = -1;
   int dashIndex = 0;  ///< 0 solid, 1 dashed, 2 dotted, 3 dash-dot
+  /// What the colour and the dash stand for ("ndt-grid", "0.5 m"): a legend of many families
+  /// lists each once (a key) instead of every curve.
+  std::string family;
+  std::string member;
 };
 
 struct Plot {

@@ -20,7 +20,7 @@ class SeriesByName {
       return m_series[it->second];
     }
     m_index.emplace(name, m_series.size());
-    m_series.push_back({name, {}, {}, -1, 0});
+    m_series.push_back({name, {}, {}, -1, 0, {}, {}});
     return m_series.back();
   }
   std::vector<PlotSeries> take() { return std::move(m_series); }
@@ -67,6 +67,8 @@ void styleByModelAndCell(const CsvTable& table, std::size_t model, std::size_t c
       if (s.name == name) {
         s.colorIndex = indexOf(models, table.text(r, model));
         s.dashIndex = indexOf(cells, table.text(r, cell)) % 4;
+        s.family = table.text(r, model);
+        s.member = table.text(r, cell) + " m";
       }
     }
   }
@@ -171,7 +173,7 @@ std::vector<Plot> gapHistogramPlots(const CsvTable& table, double radius) {
       char name[128];
       std::snprintf(name, sizeof name, "%s (none in reach: %.0f %%)", method.c_str(),
                     100.0 * none[method] / total[method]);
-      PlotSeries s{name, {}, {}, -1, 0};
+      PlotSeries s{name, {}, {}, -1, 0, {}, {}};
       for (const auto& [gap, count] : counts[method]) {
         s.x.push_back(gap);
         s.y.push_back(100.0 * count / total[method]);
@@ -251,7 +253,7 @@ Plot latencyPlot(std::vector<double> latenciesMs, std::size_t voxels) {
             false,
             0.0,
             {}};
-  PlotSeries s{"voxels", {}, {}, -1, 0};
+  PlotSeries s{"voxels", {}, {}, -1, 0, {}, {}};
   std::sort(latenciesMs.begin(), latenciesMs.end());
   // At most 512 steps: the curve at evenly spaced ranks, and always its last point.
   const std::size_t n = latenciesMs.size();
@@ -357,7 +359,7 @@ Plot scaleHistogramPlot(const std::vector<float>& radii, int bins) {
   for (const float r : chosen) {
     counts[std::min<std::size_t>(static_cast<std::size_t>(r / width), counts.size() - 1)] += 1.0;
   }
-  PlotSeries s{"points", {}, {}, -1, 0};
+  PlotSeries s{"points", {}, {}, -1, 0, {}, {}};
   for (std::size_t b = 0; b < counts.size(); ++b) {
     s.x.push_back(static_cast<double>(b) * width);
     s.y.push_back(counts[b]);

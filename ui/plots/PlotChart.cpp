@@ -8,6 +8,7 @@
 #include <QtCharts/QAreaSeries>
 #include <QtCharts/QChart>
 #include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
@@ -71,6 +72,74 @@ void writeAtomically(const QString& path, const std::function<bool(QSaveFile&)>&
 }
 }  // namespace
 
+namespace {
+QColor familyColor(int index) {
+  static const QColor kFamily[] = {QColor(31, 119, 180), QColor(214, 39, 40),
+                                   QColor(44, 160, 44),  QColor(148, 103, 189),
+                                   QColor(255, 127, 14), QColor(140, 86, 75)};
+  return kFamily[static_cast<std::size_t>(index) % std::size(kFamily)];
+}
+
+Qt::PenStyle dashStyle(int index) {
+  static const Qt::PenStyle kDash[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+  return kDash[static_cast<std::size_t>(index) % std::size(kDash)];
+}
+
+// Many curves of a few families (models x cell sizes): the legend is a key, each family once in
+// its colour and each member once in its dash, instead of one entry per curve (sixteen entries
+// do not fit beside a plot; eight do). Fewer curves keep an entry each.
+void addFamilyKey(const Plot& plot, QChart* chart, QAbstractAxis* xAxis, QAbstractAxis* yAxis) {
+  const bool families =
+      plot.series.size() > 4 &&
+      std::all_of(plot.series.begin(), plot.series.end(), [](const PlotSeries& s) {
+        return s.colorIndex >= 0 && !s.family.empty() && !s.member.empty();
+      });
+  if (!families) {
+    return;
+  }
+  for (QLegendMarker* marker : chart->legend()->markers()) {
+    marker->setVisible(false);
+  }
+  const auto addKey = [&](const std::string& name, const QPen& pen) {
+    auto* key = new QLineSeries;  // no points: drawn in the legend only
+    key->setName(QString::fromStdString(name));
+    key->setPen(pen);
+    chart->addSeries(key);
+    key->attachAxis(xAxis);
+    key->attachAxis(yAxis);
+  };
+  std::vector<std::string> seen;
+  for (const PlotSeries& s : plot.series) {
+    if (std::find(seen.begin(), seen.end(), s.family) == seen.end()) {
+      seen.push_back(s.family);
+      addKey(s.family, QPen(familyColor(s.colorIndex), 2.0));
+    }
+  }
+  seen.clear();
+  for (const PlotSeries& s : plot.series) {
+    if (std::find(seen.begin(), seen.end(), s.member) == seen.end()) {
+      seen.push_back(s.member);
+      QPen pen(QColor(90, 90, 90), 2.0);
+      pen.setStyle(dashStyle(s.dashIndex));
+      addKey(s.member, pen);
+    }
+  }
+  // Pieces of line, so the dashes show; Qt then sizes a side legend by its markers and elides
+  // the names: as wide as the longest name and its piece of line. (A bottom legend of such
+  // markers elides every name in Qt 5.15.)
+  QLegend* legend = chart->legend();
+  legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
+  const QFontMetrics metrics(legend->font());
+  int widest = 0;
+  for (QLegendMarker* marker : legend->markers()) {
+    if (marker->isVisible()) {
+      widest = std::max(widest, metrics.horizontalAdvance(marker->label()));
+    }
+  }
+  legend->setMinimumWidth(widest + 4 * metrics.height());
+}
+}  // namespace
+
 QChart* buildChart(const Plot& plot) {
   auto* chart = new QChart;
   chart->setTitle(QString::fromStdString(plot.title));
@@ -78,25 +147,6 @@ QChart* buildChart(const Plot& plot) {
   // Many series (models x cells) list better beside the plot than under it.
   chart->legend()->setAlignment(plot.series.size() > 4 ? Qt::AlignRight : Qt::AlignBottom);
   chart->legend()->setVisible(plot.series.size() > 1);
-  if (plot.series.size() > 8) {
-    // Every entry of a long list in view: a smaller font, not cut-off rows.
-    QFont font = chart->legend()->font();
-    font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.8));
-    chart->legend()->setFont(font);
-  }
-  if (plot.series.size() > 4) {
-    // A side legend's line series show a piece of their line (colour and dash), not a square.
-    // Qt then sizes the legend by its markers, eliding the longest names: as wide as the longest
-    // name and its piece of line. (A bottom legend of such markers elides every name in Qt 5.15:
-    // it keeps squares, told apart by colour.)
-    chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    const QFontMetrics metrics(chart->legend()->font());
-    int widest = 0;
-    for (const PlotSeries& s : plot.series) {
-      widest = std::max(widest, metrics.horizontalAdvance(QString::fromStdString(s.name)));
-    }
-    chart->legend()->setMinimumWidth(widest + 4 * metrics.height());
-  }
   Range xs;
   Range ys;
   for (const PlotSeries& s : plot.series) {
@@ -161,23 +211,19 @@ QChart* buildChart(const Plot& plot) {
       QPen pen = line->pen();
       pen.setWidthF(2.0);
       if (s.colorIndex >= 0) {
-        static const QColor kFamily[] = {QColor(31, 119, 180), QColor(214, 39, 40),
-                                         QColor(44, 160, 44),  QColor(148, 103, 189),
-                                         QColor(255, 127, 14), QColor(140, 86, 75)};
         // A family's members (one model's cell sizes) in its colour from dark to light, so that
-        // their legend entries differ as their dashes do in the plot.
-        const QColor family = kFamily[static_cast<std::size_t>(s.colorIndex) % std::size(kFamily)];
+        // they differ in colour as well as in dash.
+        const QColor family = familyColor(s.colorIndex);
         const double towardWhite = 0.18 * static_cast<double>(s.dashIndex % 4);
         pen.setColor(QColor::fromRgbF(family.redF() + (1.0 - family.redF()) * towardWhite,
                                       family.greenF() + (1.0 - family.greenF()) * towardWhite,
                                       family.blueF() + (1.0 - family.blueF()) * towardWhite));
       }
-      static const Qt::PenStyle kDash[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
-                                           Qt::DashDotLine};
-      pen.setStyle(kDash[static_cast<std::size_t>(s.dashIndex) % std::size(kDash)]);
+      pen.setStyle(dashStyle(s.dashIndex));
       line->setPen(pen);
     }
   }
+  addFamilyKey(plot, chart, xAxis, yAxis);
   return chart;
 }
 
