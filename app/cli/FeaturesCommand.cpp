@@ -1,12 +1,16 @@
 // lidarscope-cli features IN OUT: voxelise, support sums, eigen features; per-point fields in OUT.
+// With --radii, the features at each radius from one voxel grid (only the support sums and the
+// features are recomputed per radius), in fields named for their radius.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
+#include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::app {
@@ -20,7 +24,53 @@ struct FeaturesArguments {
   AnalysisOptions analysis;
   int repeat = 1;
   std::size_t pointsPerTile = core::kOneShotPointsPerTile;
+  std::vector<double> radii;  ///< several support radii; empty: --radius alone
 };
+
+/// The fields of one radius among several end in it, in whole centimetres ("_r80cm") or else
+/// millimetres ("_r125mm"): names every format keeps as they are (PLY and PCD have no '.').
+std::string radiusSuffix(double radius) {
+  char text[48];
+  const double centimetres = radius * 100.0;
+  const double millimetres = radius * 1000.0;
+  if (std::abs(centimetres - std::round(centimetres)) < 1e-6) {
+    std::snprintf(text, sizeof text, "_r%.0fcm", centimetres);
+  } else if (std::abs(millimetres - std::round(millimetres)) < 1e-6) {
+    std::snprintf(text, sizeof text, "_r%.0fmm", millimetres);
+  } else {
+    std::snprintf(text, sizeof text, "_r%.0fum", radius * 1e6);
+  }
+  return text;
+}
+
+/// The features at every radius after the first, which run() computed: on the same grid when
+/// it kept its moments, else (a run in tiles) a full run per radius. Their fields are attached
+/// as computed ones, each radius keeping its own features. Returns each radius's seconds.
+nlohmann::json addRadii(core::FeatureRun& run, core::PointCloud& cloud,
+                        core::AnalysisSettings settings, const std::vector<double>& radii,
+                        core::TaskContext& task) {
+  nlohmann::json each = nlohmann::json::array();
+  const auto timingOf = [&run](double radius) {
+    return nlohmann::json{{"radius", radius},
+                          {"k", run.support().stats.k},
+                          {"reads_per_voxel", run.support().stats.readsPerVoxel()},
+                          {"support_s", run.timings().supportSeconds},
+                          {"features_s", run.timings().featuresSeconds}};
+  };
+  run.attachToPoints(cloud, core::FieldStorage::Computed, radiusSuffix(radii.front()));
+  each.push_back(timingOf(radii.front()));
+  for (std::size_t r = 1; r < radii.size(); ++r) {
+    settings.supportRadius = radii[r];
+    if (run.grid().hasMoments()) {
+      run.rerunSupport(settings, task);
+    } else {
+      run.run(cloud, settings, task);
+    }
+    run.attachToPoints(cloud, core::FieldStorage::Computed, radiusSuffix(radii[r]));
+    each.push_back(timingOf(radii[r]));
+  }
+  return each;
+}
 }  // namespace
 
 CommandRunner addFeaturesCommand(CLI::App& cli) {
@@ -36,12 +86,35 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   addAnalysisFlags(*command, arguments->analysis);
   addTilingFlag(*command, arguments->pointsPerTile);
   command
+      ->add_option("--radii", arguments->radii,
+                   "Several support radii (comma-separated, e.g. 0.2,0.4,0.8,1.6): the features at "
+                   "each from one voxel grid, in fields named for it (linearity_r80cm, ...)")
+      ->delimiter(',')
+      ->check(kPositive);
+  command
       ->add_option(
           "--repeat", arguments->repeat,
           "Also time N-1 warm reruns in the same process (buffers reused); JSON gets the medians")
       ->check(CLI::Range(1, 1000));
   return [arguments]() {
-    const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    const std::vector<double>& radii = arguments->radii;
+    if (!radii.empty()) {
+      if (arguments->analysis.radiusFlag->count() > 0) {
+        throw core::ParameterError("give --radius or --radii, not both");
+      }
+      if (arguments->repeat > 1) {
+        throw core::ParameterError("--repeat times one radius: drop it with --radii");
+      }
+      for (std::size_t r = 0; r < radii.size(); ++r) {
+        if (std::find(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(r), radii[r]) !=
+            radii.begin() + static_cast<std::ptrdiff_t>(r)) {
+          throw core::ParameterError("--radii lists " + std::to_string(radii[r]) + " twice");
+        }
+      }
+      settings.supportRadius = radii.front();
+      settings.validate();
+    }
     auto task = makeTask(arguments->common);
     validateOutputOptions(arguments->writing);
     const auto start = std::chrono::steady_clock::now();
@@ -68,7 +141,12 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
       warmCompute.push_back(run.timings().totalSeconds());
     }
     const auto attachStart = std::chrono::steady_clock::now();
-    run.attachToPoints(read.cloud, core::FieldStorage::Computed);
+    nlohmann::json perRadius;
+    if (radii.empty()) {
+      run.attachToPoints(read.cloud, core::FieldStorage::Computed);
+    } else {
+      perRadius = addRadii(run, read.cloud, settings, radii, task);
+    }
     const double attachSeconds = secondsSince(attachStart);
     const auto writeStart = std::chrono::steady_clock::now();
     writeOutputCloud(arguments->output, read.cloud, arguments->writing, {}, task);
@@ -98,6 +176,21 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
           {"attach_s", attachSeconds},
           {"write_s", writeSeconds},
           {"total_s", readSeconds + timings.totalSeconds() + attachSeconds + writeSeconds}};
+      if (!perRadius.is_null()) {
+        // Per radius its support and features; compute_s the grid once and every radius.
+        double compute = timings.voxelizeSeconds;
+        for (const nlohmann::json& radius : perRadius) {
+          compute += radius["support_s"].get<double>() + radius["features_s"].get<double>();
+        }
+        for (const char* single : {"radius", "k", "reads_per_voxel", "support_s", "features_s"}) {
+          summary.erase(single);
+        }
+        summary["radii"] = perRadius;
+        summary["compute_s"] = compute;
+        summary["attach_s"] = attachSeconds - (compute - timings.totalSeconds());
+        summary["total_s"] =
+            readSeconds + compute + summary["attach_s"].get<double>() + writeSeconds;
+      }
       if (!warmCompute.empty()) {
         summary["warm"] = {{"runs", warmCompute.size()},
                            {"voxelize_s", median(warmVoxelize)},
@@ -106,6 +199,15 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
                            {"compute_s", median(warmCompute)}};
       }
       std::printf("%s\n", summary.dump(2).c_str());
+    } else if (!radii.empty()) {
+      std::string list;
+      for (const double radius : radii) {
+        list += (list.empty() ? "" : ", ") + radiusSuffix(radius).substr(2);
+      }
+      std::printf("%zu points, %zu voxels, %s support at %zu radii (%s) from one grid; wrote %s\n",
+                  read.cloud.size(), run.grid().voxelCount(),
+                  std::string(core::methodName(settings.method)).c_str(), radii.size(),
+                  list.c_str(), arguments->output.c_str());
     } else {
       std::printf(
           "%zu points, %zu voxels (%zu with features), %s support r = %g m: "

@@ -21,15 +21,14 @@ PointField& replaceOrAddField(PointCloud& cloud, const std::string& result, Scal
 }
 
 void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& features,
-                        const std::vector<std::uint32_t>* pointToFeature, int threads) {
-  for (int f = 0; f < kFeatureCount; ++f) {
-    replaceOrAddField(cloud, std::string(featureName(static_cast<Feature>(f))),
-                      ScalarType::Float32);
-  }
+                        const std::vector<std::uint32_t>* pointToFeature, int threads,
+                        const std::string& suffix) {
   std::array<float*, kFeatureCount> columns{};
   for (int f = 0; f < kFeatureCount; ++f) {
     columns[static_cast<std::size_t>(f)] =
-        cloud.findField(cloud.resultName(featureName(static_cast<Feature>(f))))->data<float>();
+        replaceOrAddField(cloud, std::string(featureName(static_cast<Feature>(f))) + suffix,
+                          ScalarType::Float32)
+            .data<float>();
   }
   // Points first, features inside: each point's voxel record is fetched once (they lie in voxel
   // order, the points in acquisition order, so every fetch is a cache miss), not once per field,
@@ -132,11 +131,13 @@ class FeatureFieldSource : public FieldSource {
 
 void attachComputedFeatureFields(PointCloud& cloud,
                                  std::shared_ptr<const std::vector<EigenFeature>> features,
-                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature) {
+                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature,
+                                 const std::string& suffix) {
   const auto values = std::make_shared<const FeatureValues>(features, pointToFeature);
   for (int f = 0; f < kFeatureCount; ++f) {
     cloud.putField(PointField::computed(
-        cloud.resultName(featureName(static_cast<Feature>(f))), ScalarType::Float32, cloud.size(),
+        cloud.resultName(std::string(featureName(static_cast<Feature>(f))) + suffix),
+        ScalarType::Float32, cloud.size(),
         std::make_shared<FeatureFieldSource>(values, static_cast<std::size_t>(f))));
   }
 }

@@ -17,15 +17,18 @@ namespace lidarscope::core {
 PointField& replaceOrAddField(PointCloud& cloud, const std::string& result, ScalarType type);
 
 /// Writes every feature of features[pointToFeature[p]] (or features[p] when pointToFeature is
-/// null) to point p.
+/// null) to point p, in fields named featureName + `suffix` ("linearity_r0.8" for one radius of
+/// several).
 void writeFeatureFields(PointCloud& cloud, const std::vector<EigenFeature>& features,
-                        const std::vector<std::uint32_t>* pointToFeature, int threads);
+                        const std::vector<std::uint32_t>* pointToFeature, int threads,
+                        const std::string& suffix = {});
 
 /// The same fields as computed ones (PointField::computed): point p's values come from
 /// features[pointToFeature[p]] when a writer reads them, chunk by chunk, so the cloud holds no
 /// column for them. Both vectors are shared, not copied.
 void attachComputedFeatureFields(PointCloud& cloud,
                                  std::shared_ptr<const std::vector<EigenFeature>> features,
-                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature);
+                                 std::shared_ptr<const std::vector<std::uint32_t>> pointToFeature,
+                                 const std::string& suffix = {});
 
 }  // namespace lidarscope::core

@@ -110,16 +110,17 @@ FeatureRun FeatureRun::sharingGrid() const {
   return run;
 }
 
-void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage) const {
+void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage,
+                                const std::string& suffix) const {
   const auto& pointVoxel = m_grid->pointVoxel();
   if (pointVoxel.size() != cloud.size()) {
     throw ParameterError("the features were computed for another cloud");
   }
   if (storage == FieldStorage::Computed) {
     const std::shared_ptr<const std::vector<std::uint32_t>> voxelOfPoint = sharedPointVoxel();
-    attachComputedFeatureFields(cloud, m_features, voxelOfPoint);
+    attachComputedFeatureFields(cloud, m_features, voxelOfPoint, suffix);
     cloud.putField(PointField::computed(
-        cloud.resultName("support_points"), ScalarType::UInt32, cloud.size(),
+        cloud.resultName("support_points" + suffix), ScalarType::UInt32, cloud.size(),
         std::make_shared<VoxelGather>(voxelOfPoint, m_features, VoxelGather::SupportPoints)));
     cloud.putField(PointField::computed(
         cloud.resultName("voxel"), ScalarType::UInt32, cloud.size(),
@@ -127,9 +128,9 @@ void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage) const {
     return;
   }
   const std::vector<EigenFeature>& features = *m_features;
-  writeFeatureFields(cloud, features, &pointVoxel, m_settings.threads);
+  writeFeatureFields(cloud, features, &pointVoxel, m_settings.threads, suffix);
   auto* support =
-      replaceOrAddField(cloud, "support_points", ScalarType::UInt32).data<std::uint32_t>();
+      replaceOrAddField(cloud, "support_points" + suffix, ScalarType::UInt32).data<std::uint32_t>();
   auto* voxels = replaceOrAddField(cloud, "voxel", ScalarType::UInt32).data<std::uint32_t>();
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     support[p] = features[pointVoxel[p]].supportPoints;

@@ -78,7 +78,10 @@ class FeatureRun {
   /// voxel (u32, the voxel index). Points of voxels without features get NaN feature values.
   /// Computed fields share this run's grid and features, which a later run() then leaves alone
   /// (it builds new ones), so the fields stay valid for as long as the cloud keeps them.
-  void attachToPoints(PointCloud& cloud, FieldStorage storage = FieldStorage::Columns) const;
+  /// `suffix` ends the names of the features and support_points (not voxel, the grid's): the
+  /// fields of one radius among several ("_r0.8").
+  void attachToPoints(PointCloud& cloud, FieldStorage storage = FieldStorage::Columns,
+                      const std::string& suffix = {}) const;
 
  private:
   AnalysisSettings m_settings;

@@ -59,6 +59,53 @@ TEST(Cli, InfoJsonReportsPointsFieldsAndBounds) {
   EXPECT_NEAR(file["density_xy_per_m2"].get<double>(), 125.0, 2.0);
 }
 
+TEST(Cli, FeaturesAtSeveralRadiiAreEachRadiussOwnRun) {
+  const std::string dir = lidarscope::test::makeTempDir();
+  lidarscope::core::PointCloud cloud = lidarscope::test::flatGround(20000, 6, 6, 0.01, 45);
+  const lidarscope::core::PointCloud pole = lidarscope::test::noisySegment(2000, 3.0, 0.01, 46);
+  for (std::size_t i = 0; i < pole.size(); ++i) {
+    cloud.x().push_back(3.0F + pole.y()[i]);
+    cloud.y().push_back(3.0F + pole.z()[i]);
+    cloud.z().push_back(pole.x()[i] + 1.5F);
+  }
+  lidarscope::core::io::writeCloud(dir + "/in.ply", cloud);
+  const CliRun multi =
+      runCli("features --json " + dir + "/in.ply " + dir + "/multi.ply --radii 0.2,0.8");
+  ASSERT_EQ(multi.exitCode, 0) << multi.err;
+  const nlohmann::json summary = nlohmann::json::parse(multi.out);
+  ASSERT_EQ(summary["radii"].size(), 2U);
+  EXPECT_EQ(summary["radii"][1]["radius"], 0.8);
+  const auto several = lidarscope::core::io::readCloud(dir + "/multi.ply").cloud;
+  EXPECT_EQ(several.findField("linearity"), nullptr) << "every feature field names its radius";
+  for (const auto& [radius, suffix] : {std::pair<const char*, const char*>{"0.2", "_r20cm"},
+                                       std::pair<const char*, const char*>{"0.8", "_r80cm"}}) {
+    const CliRun single = runCli("features " + dir + "/in.ply " + dir + "/single.ply --radius " +
+                                 std::string(radius));
+    ASSERT_EQ(single.exitCode, 0) << single.err;
+    const auto one = lidarscope::core::io::readCloud(dir + "/single.ply").cloud;
+    for (const char* feature : {"linearity", "planarity", "verticality", "support_points"}) {
+      const auto* expected = one.findField(feature);
+      const auto* actual = several.findField(std::string(feature) + suffix);
+      ASSERT_NE(expected, nullptr) << feature;
+      ASSERT_NE(actual, nullptr) << feature << suffix;
+      ASSERT_EQ(actual->type(), expected->type());
+      std::size_t differ = 0;
+      for (std::size_t p = 0; p < one.size(); ++p) {
+        const double a = actual->valueAsDouble(p);
+        const double e = expected->valueAsDouble(p);
+        differ += a == e || (std::isnan(a) && std::isnan(e)) ? 0 : 1;
+      }
+      EXPECT_EQ(differ, 0U) << feature << " at " << radius << " m";
+    }
+  }
+  EXPECT_NE(
+      runCli("features " + dir + "/in.ply " + dir + "/x.ply --radii 0.2,0.2").err.find("twice"),
+      std::string::npos);
+  EXPECT_NE(runCli("features " + dir + "/in.ply " + dir + "/x.ply --radii 0.2 --radius 0.4")
+                .err.find("not both"),
+            std::string::npos);
+}
+
 TEST(Cli, ConvertKeepsEveryField) {
   const std::string dir = lidarscope::test::makeTempDir();
   lidarscope::core::PointCloud cloud = lidarscope::test::uniformBall(300, 1, 42);
