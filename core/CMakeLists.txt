@@ -161,6 +161,7 @@ lidarscope_core_part(ndt
 lidarscope_core_part(pipeline
   SOURCES
     pipeline/ClassificationPipeline.cpp
+    pipeline/CrossValidation.cpp
     pipeline/FeaturePipeline.cpp
     pipeline/TiledRun.cpp
   DEPENDS classify

@@ -1,4 +1,5 @@
-// lidarscope-cli eval --map CSV TEST...: scores against the files' labels.
+// lidarscope-cli eval --map CSV TEST...: scores against the files' labels. With --cv, leave-one-
+// block-out cross-validation: each input held out once, mixtures trained on the others.
 
 #include <cstdio>
 #include <memory>
@@ -7,6 +8,8 @@
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "core/classify/Evaluation.h"
+#include "core/common/Error.h"
+#include "core/pipeline/CrossValidation.h"
 
 namespace lidarscope::app {
 
@@ -18,6 +21,8 @@ struct EvalArguments {
   MapOptions map;
   CommonOptions common;
   AnalysisOptions analysis;
+  bool crossValidate = false;
+  FitFlags fit;
 };
 /// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
 /// one fixes, and how many new ones it makes (as Lalonde et al. report the fraction of
@@ -50,6 +55,89 @@ struct Comparison {
 double fraction(std::size_t part, std::size_t whole) {
   return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
 }
+
+nlohmann::json scoresOf(const core::Evaluation& evaluation) {
+  nlohmann::json perClass = nlohmann::json::object();
+  for (std::size_t c = 0; c < evaluation.classCount(); ++c) {
+    const core::ClassScore s = evaluation.score(c);
+    perClass[evaluation.names()[c]] = {
+        {"precision", s.precision}, {"recall", s.recall}, {"f1", s.f1}, {"support", s.support}};
+  }
+  return {{"points", evaluation.scored()},
+          {"accuracy", evaluation.accuracy()},
+          {"macro_f1", evaluation.macroF1()},
+          {"per_class", perClass}};
+}
+
+// --cv: every input's features once, then the folds.
+int crossValidate(const EvalArguments& arguments) {
+  if (!arguments.classifier.model.model.empty() || !arguments.classifier.thresholds.empty() ||
+      !arguments.baselineModel.empty()) {
+    throw core::ParameterError(
+        "--cv trains its own mixtures per fold: drop --model / --thresholds / --baseline");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
+  const core::LabelMap map = readMap(arguments.map);
+  core::TrainingOptions options = trainingOptionsFrom(arguments.fit);
+  auto task = makeTask(arguments.common);
+  std::vector<std::unique_ptr<core::PointCloud>> clouds;
+  std::vector<std::unique_ptr<core::FeatureRun>> runs;
+  std::vector<core::LabelledBlock> blocks;
+  for (const std::string& input : arguments.inputs) {
+    clouds.push_back(
+        std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
+    requireLabels(*clouds.back(), input);
+    runs.push_back(std::make_unique<core::FeatureRun>());
+    runs.back()->run(*clouds.back(), settings, task);
+    blocks.push_back({clouds.back().get(), runs.back().get()});
+  }
+  const double featureSeconds = secondsSince(start);
+  const bool usePriors = arguments.classifier.model.decision != "ml";
+  const core::CrossValidation cv =
+      core::crossValidate(blocks, map, options, settings, usePriors, task);
+  if (arguments.common.json) {
+    nlohmann::json folds = nlohmann::json::array();
+    for (std::size_t b = 0; b < cv.folds.size(); ++b) {
+      nlohmann::json fold = scoresOf(cv.folds[b]);
+      fold["held_out"] = arguments.inputs[b];
+      folds.push_back(fold);
+    }
+    nlohmann::json overall = scoresOf(cv.pooled);
+    nlohmann::json columns = cv.pooled.names();
+    columns.push_back("unknown");
+    overall["confusion"] = {
+        {"rows", cv.pooled.names()}, {"columns", columns}, {"counts", cv.pooled.confusion()}};
+    const nlohmann::json summary = {
+        {"cv", "leave-one-block-out"},
+        {"classifier",
+         "mixtures, " + std::to_string(options.fit.components) + " components per class"},
+        {"features", options.features},
+        {"decision", usePriors ? "map" : "ml"},
+        {"folds", folds},
+        {"overall", overall},
+        {"features_s", featureSeconds},
+        {"train_s", cv.trainSeconds},
+        {"classify_s", cv.classifySeconds},
+        {"seconds", secondsSince(start)}};
+    std::printf("%s\n", summary.dump(2).c_str());
+    return 0;
+  }
+  std::printf("leave-one-block-out over %zu blocks (mixtures, %d components per class):\n",
+              blocks.size(), options.fit.components);
+  for (std::size_t b = 0; b < cv.folds.size(); ++b) {
+    std::printf("  held out %s: accuracy %.3f, macro-F1 %.3f (%zu points)\n",
+                arguments.inputs[b].c_str(), cv.folds[b].accuracy(), cv.folds[b].macroF1(),
+                cv.folds[b].scored());
+  }
+  std::printf("overall: accuracy %.3f, macro-F1 %.3f\n", cv.pooled.accuracy(), cv.pooled.macroF1());
+  for (std::size_t c = 0; c < cv.pooled.classCount(); ++c) {
+    const core::ClassScore s = cv.pooled.score(c);
+    std::printf("  %-10s precision %.3f recall %.3f F1 %.3f (%zu points)\n",
+                cv.pooled.names()[c].c_str(), s.precision, s.recall, s.f1, s.support);
+  }
+  return 0;
+}
 }  // namespace
 
 CommandRunner addEvalCommand(CLI::App& cli) {
@@ -64,7 +152,22 @@ CommandRunner addEvalCommand(CLI::App& cli) {
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
-  return [arguments]() {
+  command->add_flag("--cv", arguments->crossValidate,
+                    "Leave-one-block-out cross-validation: each input held out once and scored "
+                    "by mixtures trained on the others (--components, --features, --max-samples, "
+                    "--seed, --decision), per block and overall");
+  addFitFlags(*command, arguments->fit);
+  return [arguments, command]() {
+    if (arguments->crossValidate) {
+      return crossValidate(*arguments);
+    }
+    for (const char* fitting : {"--components", "--features", "--max-samples", "--seed"}) {
+      if (command->count(fitting) > 0) {
+        throw core::ParameterError(std::string(fitting) +
+                                   " shapes the mixtures --cv trains per fold: give --cv, or "
+                                   "train a model with it");
+      }
+    }
     const auto start = std::chrono::steady_clock::now();
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     arguments->classifier.prepare(arguments->analysis, settings);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include "core/common/Error.h"
 
@@ -16,6 +17,33 @@ void addModelFlags(CLI::App& command, ModelOptions& options) {
       ->check(CLI::IsMember({"ml", "map"}));
   command.add_flag("--allow-mismatch", options.allowMismatch,
                    "Use the model even at other voxel / radius / min-support settings (warns)");
+}
+
+void addFitFlags(CLI::App& command, FitFlags& flags) {
+  command
+      .add_option("--components", flags.training.fit.components, "Components per class (default 3)")
+      ->check(CLI::Range(1, 64));
+  command
+      .add_option("--max-samples", flags.training.maxSamplesPerClass,
+                  "Samples per class kept for fitting (strided; default 20000)")
+      ->check(kPositive);
+  command.add_option(
+      "--features", flags.features,
+      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
+      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
+  command.add_option("--seed", flags.training.fit.seed, "EM initialisation seed (default 1)");
+}
+
+core::TrainingOptions trainingOptionsFrom(const FitFlags& flags) {
+  core::TrainingOptions options = flags.training;
+  if (!flags.features.empty()) {
+    options.features.clear();
+    std::stringstream list(flags.features);
+    for (std::string name; std::getline(list, name, ',');) {
+      options.features.push_back(name);
+    }
+  }
+  return options;
 }
 
 core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,

@@ -7,6 +7,7 @@
 #include "app/cli/CliSupport.h"
 #include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
+#include "core/classify/Training.h"
 #include "core/common/Resources.h"
 
 namespace lidarscope::app {
@@ -26,6 +27,16 @@ using core::defaultModelPath;
 /// difference) unless --allow-mismatch, which warns on stderr.
 core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings);
+
+/// How the mixtures are fitted, shared by `train` and `eval --cv`: components, samples kept,
+/// features, seed.
+struct FitFlags {
+  core::TrainingOptions training;
+  std::string features;  ///< comma-separated; empty: the default features
+};
+void addFitFlags(CLI::App& command, FitFlags& flags);
+/// The training options with --features applied.
+core::TrainingOptions trainingOptionsFrom(const FitFlags& flags);
 
 struct MapOptions {
   std::string map;

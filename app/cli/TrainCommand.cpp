@@ -18,11 +18,10 @@ namespace {
 struct TrainArguments {
   std::vector<std::string> inputs;
   std::string output;
-  std::string features;
   MapOptions map;
   CommonOptions common;
   AnalysisOptions analysis;
-  core::TrainingOptions training;
+  FitFlags fit;
   std::string decision = "map";
   std::string scales;  ///< empty: voxel support features
   bool refineScales = false;
@@ -36,23 +35,11 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       cli.add_subcommand("train", "Fit one Gaussian mixture per class from labelled clouds");
   command->add_option("inputs", arguments->inputs, "Labelled training clouds")->required();
   command->add_option("--out", arguments->output, "Model JSON to write")->required();
-  command
-      ->add_option("--components", arguments->training.fit.components,
-                   "Components per class (default 3)")
-      ->check(CLI::Range(1, 64));
-  command
-      ->add_option("--max-samples", arguments->training.maxSamplesPerClass,
-                   "Samples per class kept for fitting (strided; default 20000)")
-      ->check(kPositive);
-  command->add_option(
-      "--features", arguments->features,
-      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
-      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
+  addFitFlags(*command, arguments->fit);
   command
       ->add_option("--decision", arguments->decision,
                    "Decision rule stored in the model: map (default) or ml")
       ->check(CLI::IsMember({"ml", "map"}));
-  command->add_option("--seed", arguments->training.fit.seed, "EM initialisation seed (default 1)");
   command
       ->add_option(
           "--scales", arguments->scales,
@@ -76,20 +63,13 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   return [arguments]() {
     const auto start = std::chrono::steady_clock::now();
     const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
-    if (!arguments->features.empty()) {
-      arguments->training.features.clear();
-      std::stringstream list(arguments->features);
-      for (std::string name; std::getline(list, name, ',');) {
-        arguments->training.features.push_back(name);
-      }
-    }
     if (arguments->refineScales && arguments->scales != "mitra") {
       throw core::ParameterError(
           "--refine refines the mitra scale selection: give --scales mitra with it");
     }
     const core::LabelMap map = readMap(arguments->map);
     auto task = makeTask(arguments->common);
-    core::TrainingSet training(map, arguments->training);
+    core::TrainingSet training(map, trainingOptionsFrom(arguments->fit));
     core::FeatureRun run;
     std::optional<core::ScaleParameters> scaleParameters;
     if (!arguments->scales.empty()) {

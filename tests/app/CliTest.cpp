@@ -106,6 +106,29 @@ TEST(Cli, FeaturesAtSeveralRadiiAreEachRadiussOwnRun) {
             std::string::npos);
 }
 
+TEST(Cli, EvalCrossValidatesOverTheBlocksGiven) {
+  const std::string map = lidarscope::test::sharedFile("oakland/classes.csv");
+  const std::string aj = lidarscope::test::sharedFile("oakland/oakland_part3_aj.xyz_label_conf");
+  const std::string ap = lidarscope::test::sharedFile("oakland/oakland_part3_ap.xyz_label_conf");
+  if (map.empty() || aj.empty() || ap.empty()) {
+    GTEST_SKIP() << "the Oakland blocks are not in ../shared/data/oakland";
+  }
+  const CliRun run = runCli("eval --cv --json --components 2 " + aj + " " + ap + " --map " + map);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(run.out);
+  ASSERT_EQ(summary["folds"].size(), 2U);
+  EXPECT_EQ(summary["folds"][1]["held_out"], ap);
+  const std::size_t points = summary["folds"][0]["points"].get<std::size_t>() +
+                             summary["folds"][1]["points"].get<std::size_t>();
+  EXPECT_EQ(summary["overall"]["points"].get<std::size_t>(), points);
+  EXPECT_GT(summary["overall"]["macro_f1"].get<double>(), 0.5);
+  EXPECT_NE(runCli("eval --cv " + aj + " " + ap + " --map " + map + " --model x.json")
+                .err.find("--cv trains its own mixtures"),
+            std::string::npos);
+  EXPECT_NE(runCli("eval " + aj + " --map " + map + " --components 2").err.find("give --cv"),
+            std::string::npos);
+}
+
 TEST(Cli, ConvertKeepsEveryField) {
   const std::string dir = lidarscope::test::makeTempDir();
   lidarscope::core::PointCloud cloud = lidarscope::test::uniformBall(300, 1, 42);

@@ -27,6 +27,7 @@ add_executable(core_tests
   index/PointIndexTest.cpp
   ndt/NdtTest.cpp
   pipeline/ClassificationPipelineTest.cpp
+  pipeline/CrossValidationTest.cpp
   pipeline/FeatureExportTest.cpp
   pipeline/TiledRunTest.cpp
   playback/PlaybackTest.cpp
