@@ -30,6 +30,11 @@ find_package(nanoflann REQUIRED)
 # Coordinate reference systems (EPSG codes to WKT) for LAS/LAZ output.
 find_package(PROJ REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+# OpenCV's ml module (the random forest): Debian's libopencv-ml-dev ships no CMake config of its
+# own (that comes with libopencv-dev, all of OpenCV), so its header and two libraries are found.
+find_path(OPENCV_ML_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 
 add_subdirectory(core)
 if(LIDARSCOPE_BUILD_FUZZERS)

@@ -132,11 +132,12 @@ lidarscope_core_part(classify
     classify/LabelMap.cpp
     classify/MixtureClassifier.cpp
     classify/ModelFeatures.cpp
+    classify/RandomForest.cpp
     classify/ThresholdClassifier.cpp
     classify/Training.cpp
     classify/VoxelClasses.cpp
   DEPENDS features io settings
-  PRIVATE_LIBS nlohmann_json::nlohmann_json
+  PRIVATE_LIBS nlohmann_json::nlohmann_json ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY}
 )
 lidarscope_core_part(scale
   SOURCES
@@ -186,6 +187,7 @@ lidarscope_core_part(report
   DEPENDS ndt playback scale
 )
 target_include_directories(lidarscope_core_ndt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(lidarscope_core_classify SYSTEM PRIVATE ${OPENCV_ML_INCLUDE_DIR})
 
 add_library(lidarscope_core INTERFACE)
 target_link_libraries(lidarscope_core INTERFACE ${LIDARSCOPE_CORE_PARTS})

@@ -23,7 +23,16 @@ struct EvalArguments {
   AnalysisOptions analysis;
   bool crossValidate = false;
   FitFlags fit;
+  std::string cvClassifier = "mixtures";
+  std::vector<double> radii;  ///< the forest's radii; empty: --radius
+  core::ForestOptions forest;
 };
+
+/// The forest's default features: the eigen features the forest peer uses
+/// (../shared/peers/classify_sklearn_forest.py), at every radius.
+const std::vector<std::string> kForestFeatures = {
+    "linearity",         "planarity",   "scattering", "omnivariance", "anisotropy", "eigenentropy",
+    "surface_variation", "verticality", "lambda0",    "lambda1",      "lambda2"};
 /// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
 /// one fixes, and how many new ones it makes (as Lalonde et al. report the fraction of
 /// misclassified points a filter fixes).
@@ -69,7 +78,14 @@ nlohmann::json scoresOf(const core::Evaluation& evaluation) {
           {"per_class", perClass}};
 }
 
-// --cv: every input's features once, then the folds.
+std::string describeCv(const core::CvOptions& options) {
+  return options.classifier == core::CvClassifier::Forest
+             ? "random forest, " + std::to_string(options.forest.trees) + " trees"
+             : "mixtures, " + std::to_string(options.training.fit.components) +
+                   " components per class";
+}
+
+// --cv: every input's features once (at each radius), then the folds.
 int crossValidate(const EvalArguments& arguments) {
   if (!arguments.classifier.model.model.empty() || !arguments.classifier.thresholds.empty() ||
       !arguments.baselineModel.empty()) {
@@ -77,25 +93,52 @@ int crossValidate(const EvalArguments& arguments) {
         "--cv trains its own mixtures per fold: drop --model / --thresholds / --baseline");
   }
   const auto start = std::chrono::steady_clock::now();
-  const core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
+  core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
   const core::LabelMap map = readMap(arguments.map);
-  core::TrainingOptions options = trainingOptionsFrom(arguments.fit);
+  core::CvOptions options;
+  options.training = trainingOptionsFrom(arguments.fit);
+  options.forest = arguments.forest;
+  options.forest.maxSamplesPerClass = options.training.maxSamplesPerClass;
+  options.usePriors = arguments.classifier.model.decision != "ml";
+  const bool forest = arguments.cvClassifier == "forest";
+  options.classifier = forest ? core::CvClassifier::Forest : core::CvClassifier::Mixtures;
+  if (forest && arguments.fit.features.empty()) {
+    options.training.features = kForestFeatures;
+  }
+  if (!arguments.radii.empty()) {
+    if (!forest) {
+      throw core::ParameterError(
+          "--radii gives the forest its features at several radii: add "
+          "--classifier forest (the mixtures see one radius)");
+    }
+    settings.supportRadius = arguments.radii.front();
+    settings.validate();
+  }
   auto task = makeTask(arguments.common);
   std::vector<std::unique_ptr<core::PointCloud>> clouds;
-  std::vector<std::unique_ptr<core::FeatureRun>> runs;
+  std::vector<std::unique_ptr<core::FeatureRun>> runs;  // each block's radii, its first the grid's
   std::vector<core::LabelledBlock> blocks;
   for (const std::string& input : arguments.inputs) {
     clouds.push_back(
         std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
     requireLabels(*clouds.back(), input);
     runs.push_back(std::make_unique<core::FeatureRun>());
-    runs.back()->run(*clouds.back(), settings, task);
-    blocks.push_back({clouds.back().get(), runs.back().get()});
+    core::FeatureRun& primary = *runs.back();
+    primary.run(*clouds.back(), settings, task);
+    core::LabelledBlock block{clouds.back().get(), &primary, {}};
+    for (std::size_t r = 1; r < arguments.radii.size(); ++r) {
+      // Further radii on the same grid: only the support sums and features again.
+      runs.push_back(std::make_unique<core::FeatureRun>(primary.sharingGrid()));
+      core::AnalysisSettings at = settings;
+      at.supportRadius = arguments.radii[r];
+      runs.back()->rerunSupport(at, task);
+      block.moreRadii.push_back(&runs.back()->features());
+    }
+    blocks.push_back(block);
   }
   const double featureSeconds = secondsSince(start);
-  const bool usePriors = arguments.classifier.model.decision != "ml";
-  const core::CrossValidation cv =
-      core::crossValidate(blocks, map, options, settings, usePriors, task);
+  const bool usePriors = options.usePriors;
+  const core::CrossValidation cv = core::crossValidate(blocks, map, options, settings, task);
   if (arguments.common.json) {
     nlohmann::json folds = nlohmann::json::array();
     for (std::size_t b = 0; b < cv.folds.size(); ++b) {
@@ -108,23 +151,26 @@ int crossValidate(const EvalArguments& arguments) {
     columns.push_back("unknown");
     overall["confusion"] = {
         {"rows", cv.pooled.names()}, {"columns", columns}, {"counts", cv.pooled.confusion()}};
-    const nlohmann::json summary = {
-        {"cv", "leave-one-block-out"},
-        {"classifier",
-         "mixtures, " + std::to_string(options.fit.components) + " components per class"},
-        {"features", options.features},
-        {"decision", usePriors ? "map" : "ml"},
-        {"folds", folds},
-        {"overall", overall},
-        {"features_s", featureSeconds},
-        {"train_s", cv.trainSeconds},
-        {"classify_s", cv.classifySeconds},
-        {"seconds", secondsSince(start)}};
+    nlohmann::json radii = nlohmann::json::array({settings.supportRadius});
+    for (std::size_t r = 1; r < arguments.radii.size(); ++r) {
+      radii.push_back(arguments.radii[r]);
+    }
+    const nlohmann::json summary = {{"cv", "leave-one-block-out"},
+                                    {"classifier", describeCv(options)},
+                                    {"features", options.training.features},
+                                    {"radii", radii},
+                                    {"decision", usePriors ? "map" : "ml"},
+                                    {"folds", folds},
+                                    {"overall", overall},
+                                    {"features_s", featureSeconds},
+                                    {"train_s", cv.trainSeconds},
+                                    {"classify_s", cv.classifySeconds},
+                                    {"seconds", secondsSince(start)}};
     std::printf("%s\n", summary.dump(2).c_str());
     return 0;
   }
-  std::printf("leave-one-block-out over %zu blocks (mixtures, %d components per class):\n",
-              blocks.size(), options.fit.components);
+  std::printf("leave-one-block-out over %zu blocks (%s):\n", blocks.size(),
+              describeCv(options).c_str());
   for (std::size_t b = 0; b < cv.folds.size(); ++b) {
     std::printf("  held out %s: accuracy %.3f, macro-F1 %.3f (%zu points)\n",
                 arguments.inputs[b].c_str(), cv.folds[b].accuracy(), cv.folds[b].macroF1(),
@@ -157,11 +203,25 @@ CommandRunner addEvalCommand(CLI::App& cli) {
                     "by mixtures trained on the others (--components, --features, --max-samples, "
                     "--seed, --decision), per block and overall");
   addFitFlags(*command, arguments->fit);
+  command
+      ->add_option("--classifier", arguments->cvClassifier,
+                   "With --cv: mixtures (default) or forest (OpenCV's random forest on the "
+                   "features at every --radii)")
+      ->check(CLI::IsMember({"mixtures", "forest"}));
+  command
+      ->add_option("--radii", arguments->radii,
+                   "With --cv --classifier forest: the features at each of these radii side by "
+                   "side (comma-separated, e.g. 0.2,0.4,0.8,1.6; default --radius)")
+      ->delimiter(',')
+      ->check(kPositive);
+  command->add_option("--trees", arguments->forest.trees, "Forest: trees (default 100)")
+      ->check(CLI::Range(1, 2000));
   return [arguments, command]() {
     if (arguments->crossValidate) {
       return crossValidate(*arguments);
     }
-    for (const char* fitting : {"--components", "--features", "--max-samples", "--seed"}) {
+    for (const char* fitting : {"--components", "--features", "--max-samples", "--seed",
+                                "--classifier", "--radii", "--trees"}) {
       if (command->count(fitting) > 0) {
         throw core::ParameterError(std::string(fitting) +
                                    " shapes the mixtures --cv trains per fold: give --cv, or "

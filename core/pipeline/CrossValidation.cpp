@@ -1,7 +1,11 @@
 #include "core/pipeline/CrossValidation.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "core/classify/ModelFeatures.h"
+#include "core/classify/VoxelClasses.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {
@@ -10,15 +14,127 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+/// Voxel v's forest row: the model features at each radius side by side (zeros where the
+/// support at a radius holds too few points).
+void forestRow(const LabelledBlock& block, const ModelFeatures& features, std::uint32_t v,
+               Eigen::VectorXd& scratch, float* out) {
+  const auto dimension = static_cast<std::size_t>(features.dimension());
+  const auto one = [&](const EigenFeature& feature, float* at) {
+    if (!feature.valid) {
+      std::fill_n(at, dimension, 0.0F);
+      return;
+    }
+    features.evaluate(feature, scratch);
+    for (std::size_t i = 0; i < dimension; ++i) {
+      at[i] = static_cast<float>(scratch[static_cast<Eigen::Index>(i)]);
+    }
+  };
+  one(block.run->features()[v], out);
+  for (std::size_t k = 0; k < block.moreRadii.size(); ++k) {
+    one((*block.moreRadii[k])[v], out + (k + 1) * dimension);
+  }
+}
+
+/// The forest of the blocks other than `heldOut`: each labelled point with a valid voxel is a
+/// sample of its class (as for the mixtures), each class capped by a stride.
+RandomForest trainForest(const std::vector<LabelledBlock>& blocks, std::size_t heldOut,
+                         const LabelMap& map, const CvOptions& options) {
+  const ModelFeatures features(options.training.features);
+  const std::size_t classes = map.classes().size();
+  // (block, point) of every usable labelled point, by class.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> byClass(classes);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    if (b == heldOut) {
+      continue;
+    }
+    const PointCloud& cloud = *blocks[b].cloud;
+    const PointField* labels = cloud.findField(options.training.labelField);
+    if (labels == nullptr) {
+      throw ParameterError("a training block has no '" + options.training.labelField + "' field");
+    }
+    const auto& pointVoxel = blocks[b].run->grid().pointVoxel();
+    const auto& voxelFeatures = blocks[b].run->features();
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      const std::optional<int> label =
+          map.classOf(static_cast<std::int64_t>(std::llround(labels->valueAsDouble(p))));
+      if (label && voxelFeatures[pointVoxel[p]].valid) {
+        byClass[static_cast<std::size_t>(*label)].emplace_back(static_cast<std::uint32_t>(b),
+                                                               static_cast<std::uint32_t>(p));
+      }
+    }
+  }
+  const std::size_t width =
+      static_cast<std::size_t>(features.dimension()) * (1 + blocks.front().moreRadii.size());
+  std::vector<float> rows;
+  std::vector<int> labels;
+  Eigen::VectorXd scratch;
+  for (std::size_t c = 0; c < classes; ++c) {
+    const auto& samples = byClass[c];
+    const std::size_t count = std::min(samples.size(), options.forest.maxSamplesPerClass);
+    for (std::size_t s = 0; s < count; ++s) {
+      const auto [b, p] = samples[s * samples.size() / count];
+      rows.resize(rows.size() + width);
+      forestRow(blocks[b], features, blocks[b].run->grid().pointVoxel()[p], scratch,
+                rows.data() + rows.size() - width);
+      labels.push_back(static_cast<int>(c));
+    }
+  }
+  RandomForest forest;
+  forest.train(rows, static_cast<int>(width), labels, static_cast<int>(classes), options.forest);
+  return forest;
+}
+
+void classifyByForest(const RandomForest& forest, const LabelledBlock& block,
+                      const ModelFeatures& features, const std::vector<std::string>& names,
+                      VoxelClasses& out) {
+  const std::vector<EigenFeature>& voxels = block.run->features();
+  out.names = names;
+  out.label.assign(voxels.size(), kUnknownClass);
+  out.confidence.assign(voxels.size(), 0.0F);
+  const auto width = static_cast<std::size_t>(forest.dimension());
+  std::vector<std::uint32_t> valid;
+  for (std::size_t v = 0; v < voxels.size(); ++v) {
+    if (voxels[v].valid) {
+      valid.push_back(static_cast<std::uint32_t>(v));
+    }
+  }
+  std::vector<float> rows(valid.size() * width);
+  Eigen::VectorXd scratch;
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    forestRow(block, features, valid[i], scratch, rows.data() + i * width);
+  }
+  std::vector<std::uint8_t> labels(valid.size());
+  std::vector<float> confidence(valid.size());
+  forest.predict(rows.data(), valid.size(), labels.data(), confidence.data());
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    out.label[valid[i]] = labels[i];
+    out.confidence[valid[i]] = confidence[i];
+  }
+}
 }  // namespace
 
 CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
-                              const TrainingOptions& options, const AnalysisSettings& settings,
-                              bool usePriors, TaskContext& task) {
+                              const CvOptions& options, const AnalysisSettings& settings,
+                              TaskContext& task) {
   if (blocks.size() < 2) {
     throw ParameterError("cross-validation needs at least two labelled blocks, got " +
                          std::to_string(blocks.size()));
   }
+  for (const LabelledBlock& block : blocks) {
+    if (block.moreRadii.size() != blocks.front().moreRadii.size()) {
+      throw ParameterError("every block needs its features at the same radii");
+    }
+    for (const auto* radius : block.moreRadii) {
+      if (radius->size() != block.run->features().size()) {
+        throw ParameterError("the features at further radii are of another grid");
+      }
+    }
+  }
+  if (options.classifier == CvClassifier::Mixtures && !blocks.front().moreRadii.empty()) {
+    throw ParameterError("the mixtures see one radius: further radii are the forest's");
+  }
+  const ModelFeatures features(options.training.features);
   CrossValidation result{{}, Evaluation(map.classes()), 0.0, 0.0};
   VoxelClasses classes;
   for (std::size_t heldOut = 0; heldOut < blocks.size(); ++heldOut) {
@@ -26,22 +142,30 @@ CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const La
     task.reportProgress(static_cast<double>(heldOut) / static_cast<double>(blocks.size()),
                         "cross-validation");
     auto start = std::chrono::steady_clock::now();
-    TrainingSet training(map, options);
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      if (b != heldOut) {
-        training.add(*blocks[b].cloud, blocks[b].run->features(),
-                     blocks[b].run->grid().pointVoxel());
-      }
-    }
-    const MixtureModel model = training.fit(settings, task);
-    result.trainSeconds += secondsSince(start);
-    start = std::chrono::steady_clock::now();
     const LabelledBlock& test = blocks[heldOut];
-    classifyByMixtures(model, test.run->features(), usePriors, settings.threads, classes, task);
+    if (options.classifier == CvClassifier::Forest) {
+      const RandomForest forest = trainForest(blocks, heldOut, map, options);
+      result.trainSeconds += secondsSince(start);
+      start = std::chrono::steady_clock::now();
+      classifyByForest(forest, test, features, map.classes(), classes);
+    } else {
+      TrainingSet training(map, options.training);
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        if (b != heldOut) {
+          training.add(*blocks[b].cloud, blocks[b].run->features(),
+                       blocks[b].run->grid().pointVoxel());
+        }
+      }
+      const MixtureModel model = training.fit(settings, task);
+      result.trainSeconds += secondsSince(start);
+      start = std::chrono::steady_clock::now();
+      classifyByMixtures(model, test.run->features(), options.usePriors, settings.threads, classes,
+                         task);
+    }
     result.classifySeconds += secondsSince(start);
     Evaluation fold(map.classes());
-    fold.add(*test.cloud, test.run->grid(), classes, map, options.labelField);
-    result.pooled.add(*test.cloud, test.run->grid(), classes, map, options.labelField);
+    fold.add(*test.cloud, test.run->grid(), classes, map, options.training.labelField);
+    result.pooled.add(*test.cloud, test.run->grid(), classes, map, options.training.labelField);
     result.folds.push_back(std::move(fold));
   }
   task.reportProgress(1.0, "cross-validation");

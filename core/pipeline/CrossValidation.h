@@ -1,7 +1,8 @@
 #pragma once
-// Leave-one-block-out cross-validation of the mixture classifier: each labelled block is held out
-// once, the mixtures trained on all the others (TrainingSet, the training options given) and
-// scored on it. Blocks are neighbouring pieces of one survey (Oakland's seven part3 blocks), so
+// Leave-one-block-out cross-validation of a voxel classifier: each labelled block is held out
+// once, the classifier trained on all the others and scored on it: the Gaussian mixtures
+// (TrainingSet, the training options given), or a random forest on the features at one or more
+// radii. Blocks are neighbouring pieces of one survey (Oakland's seven part3 blocks), so
 // a score is for ground the model has not seen, and the folds together say how much a choice of
 // features or components depends on the block it was trained on.
 
@@ -9,15 +10,29 @@
 
 #include "core/classify/Evaluation.h"
 #include "core/classify/LabelMap.h"
+#include "core/classify/RandomForest.h"
 #include "core/classify/Training.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::core {
 
-/// A labelled cloud with its features (a FeatureRun on it, kept for the folds).
+/// A labelled cloud with its features (a FeatureRun on it, kept for the folds) and, for the
+/// forest, the same voxels' features at further radii (runs sharing its grid).
 struct LabelledBlock {
   const PointCloud* cloud = nullptr;
   const FeatureRun* run = nullptr;
+  std::vector<const std::vector<EigenFeature>*> moreRadii;
+};
+
+enum class CvClassifier { Mixtures, Forest };
+
+struct CvOptions {
+  CvClassifier classifier = CvClassifier::Mixtures;
+  /// The features (named as for the mixtures) and, for the mixtures, how they are fitted. The
+  /// forest sees these features at the run's radius and at each of moreRadii, side by side.
+  TrainingOptions training;
+  ForestOptions forest;
+  bool usePriors = true;  ///< mixtures: MAP, else ML
 };
 
 struct CrossValidation {
@@ -30,7 +45,7 @@ struct CrossValidation {
 /// Throws ParameterError for fewer than two blocks, or as TrainingSet does (a class with too few
 /// samples in some fold's training blocks).
 CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
-                              const TrainingOptions& options, const AnalysisSettings& settings,
-                              bool usePriors, TaskContext& task = TaskContext::none());
+                              const CvOptions& options, const AnalysisSettings& settings,
+                              TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -7,6 +7,7 @@ add_executable(core_tests
   classify/GroupingTest.cpp
   classify/LabelMapTest.cpp
   classify/MixtureClassifierTest.cpp
+  classify/RandomForestTest.cpp
   classify/ThresholdClassifierTest.cpp
   classify/TrainingTest.cpp
   cloud/PointCloudTest.cpp

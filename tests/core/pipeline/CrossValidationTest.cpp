@@ -39,11 +39,12 @@ TEST(CrossValidation, EachFoldIsTheModelOfTheOtherBlocksScoredOnItsOwn) {
   std::vector<LabelledBlock> blocks;
   for (std::size_t b = 0; b < clouds.size(); ++b) {
     runs[b].run(clouds[b], settings);
-    blocks.push_back({&clouds[b], &runs[b]});
+    blocks.push_back({&clouds[b], &runs[b], {}});
   }
-  TrainingOptions options;
-  options.fit.components = 2;
-  const CrossValidation cv = crossValidate(blocks, map, options, settings, true);
+  CvOptions cvOptions;
+  cvOptions.training.fit.components = 2;
+  const TrainingOptions& options = cvOptions.training;
+  const CrossValidation cv = crossValidate(blocks, map, cvOptions, settings);
   ASSERT_EQ(cv.folds.size(), 3U);
   // Fold 1 by hand: trained on blocks 0 and 2, classifying block 1.
   TrainingSet training(map, options);
@@ -66,7 +67,45 @@ TEST(CrossValidation, EachFoldIsTheModelOfTheOtherBlocksScoredOnItsOwn) {
   }
   EXPECT_EQ(cv.pooled.confusion(), sum);
   EXPECT_GT(cv.pooled.macroF1(), 0.5) << "the mixtures learn something on unseen blocks";
-  EXPECT_THROW(crossValidate({blocks.front()}, map, options, settings, true), ParameterError);
+  EXPECT_THROW(crossValidate({blocks.front()}, map, cvOptions, settings), ParameterError);
+}
+
+TEST(CrossValidation, TheForestSeesEveryRadiusAndRepeatsItself) {
+  const std::string mapPath = test::sharedFile("oakland/classes.csv");
+  LIDARSCOPE_REQUIRE_SHARED(mapPath);
+  std::vector<PointCloud> clouds;
+  for (const char* block : {"aj", "ap"}) {
+    const std::string path =
+        test::sharedFile(std::string("oakland/oakland_part3_") + block + ".xyz_label_conf");
+    LIDARSCOPE_REQUIRE_SHARED(path);
+    clouds.push_back(io::readCloud(path).cloud);
+  }
+  const LabelMap map = LabelMap::read(mapPath);
+  AnalysisSettings settings;
+  settings.threads = 2;
+  std::vector<FeatureRun> runs(clouds.size());
+  std::vector<FeatureRun> wider;
+  wider.reserve(clouds.size());
+  std::vector<LabelledBlock> blocks;
+  for (std::size_t b = 0; b < clouds.size(); ++b) {
+    runs[b].run(clouds[b], settings);
+    wider.push_back(runs[b].sharingGrid());
+    AnalysisSettings atOne = settings;
+    atOne.supportRadius = 1.0;
+    wider.back().rerunSupport(atOne);
+    blocks.push_back({&clouds[b], &runs[b], {&wider.back().features()}});
+  }
+  CvOptions options;
+  options.classifier = CvClassifier::Forest;
+  options.training.features = {"linearity", "planarity", "scattering", "verticality"};
+  options.forest.trees = 10;
+  const CrossValidation first = crossValidate(blocks, map, options, settings);
+  const CrossValidation second = crossValidate(blocks, map, options, settings);
+  EXPECT_EQ(first.pooled.confusion(), second.pooled.confusion()) << "a seeded forest repeats";
+  EXPECT_GT(first.pooled.macroF1(), 0.5);
+  // The mixtures see one radius: further radii are refused, not ignored.
+  options.classifier = CvClassifier::Mixtures;
+  EXPECT_THROW(crossValidate(blocks, map, options, settings), ParameterError);
 }
 
 }  // namespace
