@@ -28,11 +28,13 @@ struct EvalArguments {
   core::ForestOptions forest;
 };
 
-/// The forest's default features: the eigen features the forest peer uses
-/// (../shared/peers/classify_sklearn_forest.py), at every radius.
+/// The forest's default features: those the forest peer uses
+/// (../shared/peers/classify_sklearn_forest.py: eleven eigen features and the log of the support's
+/// point count), at every radius.
 const std::vector<std::string> kForestFeatures = {
-    "linearity",         "planarity",   "scattering", "omnivariance", "anisotropy", "eigenentropy",
-    "surface_variation", "verticality", "lambda0",    "lambda1",      "lambda2"};
+    "linearity",  "planarity",    "scattering",        "omnivariance",
+    "anisotropy", "eigenentropy", "surface_variation", "verticality",
+    "lambda0",    "lambda1",      "lambda2",           "log_support_points"};
 /// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
 /// one fixes, and how many new ones it makes (as Lalonde et al. report the fraction of
 /// misclassified points a filter fixes).

@@ -9,6 +9,7 @@ namespace lidarscope::core {
 namespace {
 constexpr std::string_view kLogPrefix = "log_";
 constexpr double kLogOffset = 1e-9;
+constexpr std::string_view kSupportPoints = "support_points";
 }  // namespace
 
 ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move(names)) {
@@ -21,11 +22,17 @@ ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move
     if (log) {
       base.remove_prefix(kLogPrefix.size());
     }
-    bool found = false;
+    bool found = base == kSupportPoints;
+    if (found) {  // the support's point count: the density around the voxel
+      m_features.push_back(Feature::Lambda0);
+      m_log.push_back(log);
+      m_supportPoints.push_back(true);
+    }
     for (int f = 0; f < kFeatureCount && !found; ++f) {
       if (featureName(static_cast<Feature>(f)) == base) {
         m_features.push_back(static_cast<Feature>(f));
         m_log.push_back(log);
+        m_supportPoints.push_back(false);
         found = true;
       }
     }
@@ -42,7 +49,8 @@ std::vector<std::string> ModelFeatures::defaultNames() {
 void ModelFeatures::evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const {
   out.resize(dimension());
   for (std::size_t i = 0; i < m_features.size(); ++i) {
-    const double value = featureValue(feature, m_features[i]);
+    const double value = m_supportPoints[i] ? static_cast<double>(feature.supportPoints)
+                                            : featureValue(feature, m_features[i]);
     out[static_cast<Eigen::Index>(i)] =
         m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The feature vector a classifier sees: a list of names, each a Feature (featureName()) or
-// "log_" + a Feature name for log(max(value, 0) + 1e-9) (the saliencies span decades).
+// "support_points" (the support's point count, the density around the voxel), or "log_" + one of
+// those for log(max(value, 0) + 1e-9) (the saliencies span decades).
 
 #include <Eigen/Core>
 #include <string>
@@ -27,6 +28,7 @@ class ModelFeatures {
   std::vector<std::string> m_names;
   std::vector<Feature> m_features;
   std::vector<bool> m_log;
+  std::vector<bool> m_supportPoints;  ///< the entry is the support's point count
 };
 
 }  // namespace lidarscope::core

@@ -98,6 +98,22 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   }
 }
 
+TEST(ModelFeatures, TheSupportsPointCountIsAFeatureToo) {
+  const ModelFeatures features({"support_points", "log_support_points", "verticality"});
+  EigenFeature feature;
+  feature.valid = true;
+  feature.supportPoints = 100;
+  feature.lambda[0] = 1.0F;
+  feature.lambda[1] = 0.5F;
+  feature.lambda[2] = 0.1F;
+  Eigen::VectorXd out;
+  features.evaluate(feature, out);
+  ASSERT_EQ(out.size(), 3);
+  EXPECT_EQ(out[0], 100.0);
+  EXPECT_NEAR(out[1], std::log(100.0), 1e-9);
+  EXPECT_THROW(ModelFeatures({"log_support_point"}), ParameterError);
+}
+
 TEST(MixtureModel, BadModelFilesNameTheProblem) {
   const std::string dir = test::makeTempDir();
   const auto write = [&dir](const std::string& name, const std::string& text) {
