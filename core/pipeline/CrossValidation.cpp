@@ -36,6 +36,20 @@ void forestRow(const LabelledBlock& block, const ModelFeatures& features, std::u
   }
 }
 
+/// A voxel the forest classifies: one with features at some radius (a voxel too sparse at the
+/// smallest radius still has a support at the larger ones).
+bool anyRadiusValid(const LabelledBlock& block, std::uint32_t v) {
+  if (block.run->features()[v].valid) {
+    return true;
+  }
+  for (const auto* radius : block.moreRadii) {
+    if ((*radius)[v].valid) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The forest of the blocks other than `heldOut`: each labelled point with a valid voxel is a
 /// sample of its class (as for the mixtures), each class capped by a stride.
 RandomForest trainForest(const std::vector<LabelledBlock>& blocks, std::size_t heldOut,
@@ -54,11 +68,10 @@ RandomForest trainForest(const std::vector<LabelledBlock>& blocks, std::size_t h
       throw ParameterError("a training block has no '" + options.training.labelField + "' field");
     }
     const auto& pointVoxel = blocks[b].run->grid().pointVoxel();
-    const auto& voxelFeatures = blocks[b].run->features();
     for (std::size_t p = 0; p < cloud.size(); ++p) {
       const std::optional<int> label =
           map.classOf(static_cast<std::int64_t>(std::llround(labels->valueAsDouble(p))));
-      if (label && voxelFeatures[pointVoxel[p]].valid) {
+      if (label && anyRadiusValid(blocks[b], pointVoxel[p])) {
         byClass[static_cast<std::size_t>(*label)].emplace_back(static_cast<std::uint32_t>(b),
                                                                static_cast<std::uint32_t>(p));
       }
@@ -95,7 +108,7 @@ void classifyByForest(const RandomForest& forest, const LabelledBlock& block,
   const auto width = static_cast<std::size_t>(forest.dimension());
   std::vector<std::uint32_t> valid;
   for (std::size_t v = 0; v < voxels.size(); ++v) {
-    if (voxels[v].valid) {
+    if (anyRadiusValid(block, static_cast<std::uint32_t>(v))) {
       valid.push_back(static_cast<std::uint32_t>(v));
     }
   }
