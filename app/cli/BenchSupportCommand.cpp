@@ -26,17 +26,6 @@ struct BenchArguments {
   AnalysisOptions analysis;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    if (!item.empty()) {
-      items.push_back(item);
-    }
-  }
-  return items;
-}
 }  // namespace
 
 CommandRunner addBenchSupportCommand(CLI::App& cli) {
@@ -65,20 +54,7 @@ CommandRunner addBenchSupportCommand(CLI::App& cli) {
     } catch (const core::ParameterError& error) {
       throw UsageError("--methods " + arguments->methods + ": " + error.what());
     }
-    options.radii.clear();
-    for (const auto& text : splitList(arguments->radii)) {
-      std::size_t used = 0;
-      double radius = 0.0;
-      try {
-        radius = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != text.size()) {
-        throw UsageError("--radii " + arguments->radii + ": '" + text + "' is not a number");
-      }
-      options.radii.push_back(radius);
-    }
+    options.radii = parseRadii("--radii", arguments->radii);
     options.scanAxis = base.scanAxis;
     options.threads = base.threads;
     options.repeat = arguments->repeat;

@@ -241,6 +241,35 @@ core::TaskContext makeTask(const CommonOptions& options) {
       &cancelToken(), std::chrono::milliseconds(100));
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (!item.empty()) {
+      items.push_back(item);
+    }
+  }
+  return items;
+}
+
+std::vector<double> parseRadii(const std::string& flag, const std::string& text) {
+  std::vector<double> radii;
+  for (const std::string& item : splitList(text)) {
+    std::size_t used = 0;
+    double radius = 0.0;
+    try {
+      radius = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(radius > 0.0) || !std::isfinite(radius)) {
+      throw UsageError(flag + " " + text + ": '" + item + "' is not a positive length");
+    }
+    radii.push_back(radius);
+  }
+  return radii;
+}
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return values.empty() ? 0.0 : values[values.size() / 2];

@@ -102,6 +102,11 @@ core::TaskContext makeTask(const CommonOptions& options);
 
 /// Median (the upper one of an even count; 0 when empty), for --repeat and summaries.
 double median(std::vector<double> values);
+/// The items of a comma-separated list ("a,b,c"), empty items left out.
+std::vector<std::string> splitList(const std::string& text);
+/// A comma-separated list of positive lengths in metres ("0.2,0.4,0.8"); UsageError naming
+/// `flag` and the item that is not one.
+std::vector<double> parseRadii(const std::string& flag, const std::string& text);
 
 /// Seconds since start, for the JSON timings.
 double secondsSince(std::chrono::steady_clock::time_point start);

@@ -24,7 +24,8 @@ struct EvalArguments {
   bool crossValidate = false;
   FitFlags fit;
   std::string cvClassifier = "mixtures";
-  std::vector<double> radii;  ///< the forest's radii; empty: --radius
+  std::string radiiText;  ///< the forest's radii; empty: --radius
+  std::string trainText;  ///< --cv --train: these train, the inputs are scored
   core::ForestOptions forest;
 };
 
@@ -95,6 +96,8 @@ int crossValidate(const EvalArguments& arguments) {
         "--cv trains its own mixtures per fold: drop --model / --thresholds / --baseline");
   }
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<double> radii = parseRadii("--radii", arguments.radiiText);
+  const std::vector<std::string> trainOn = splitList(arguments.trainText);
   core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
   const core::LabelMap map = readMap(arguments.map);
   core::CvOptions options;
@@ -107,20 +110,21 @@ int crossValidate(const EvalArguments& arguments) {
   if (forest && arguments.fit.features.empty()) {
     options.training.features = kForestFeatures;
   }
-  if (!arguments.radii.empty()) {
+  if (!radii.empty()) {
     if (!forest) {
       throw core::ParameterError(
           "--radii gives the forest its features at several radii: add "
           "--classifier forest (the mixtures see one radius)");
     }
-    settings.supportRadius = arguments.radii.front();
+    settings.supportRadius = radii.front();
     settings.validate();
   }
   auto task = makeTask(arguments.common);
   std::vector<std::unique_ptr<core::PointCloud>> clouds;
   std::vector<std::unique_ptr<core::FeatureRun>> runs;  // each block's radii, its first the grid's
   std::vector<core::LabelledBlock> blocks;
-  for (const std::string& input : arguments.inputs) {
+  std::vector<core::LabelledBlock> trainingBlocks;
+  const auto load = [&](const std::string& input) {
     clouds.push_back(
         std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
     requireLabels(*clouds.back(), input);
@@ -128,19 +132,32 @@ int crossValidate(const EvalArguments& arguments) {
     core::FeatureRun& primary = *runs.back();
     primary.run(*clouds.back(), settings, task);
     core::LabelledBlock block{clouds.back().get(), &primary, {}};
-    for (std::size_t r = 1; r < arguments.radii.size(); ++r) {
+    for (std::size_t r = 1; r < radii.size(); ++r) {
       // Further radii on the same grid: only the support sums and features again.
       runs.push_back(std::make_unique<core::FeatureRun>(primary.sharingGrid()));
       core::AnalysisSettings at = settings;
-      at.supportRadius = arguments.radii[r];
+      at.supportRadius = radii[r];
       runs.back()->rerunSupport(at, task);
       block.moreRadii.push_back(&runs.back()->features());
     }
-    blocks.push_back(block);
+    return block;
+  };
+  for (const std::string& input : arguments.inputs) {
+    blocks.push_back(load(input));
+  }
+  for (const std::string& input : trainOn) {
+    trainingBlocks.push_back(load(input));
   }
   const double featureSeconds = secondsSince(start);
   const bool usePriors = options.usePriors;
-  const core::CrossValidation cv = core::crossValidate(blocks, map, options, settings, task);
+  const bool heldOut = trainOn.empty();
+  const core::CrossValidation cv =
+      heldOut ? core::crossValidate(blocks, map, options, settings, task)
+              : core::trainAndScore(trainingBlocks, blocks, map, options, settings, task);
+  std::string protocol = heldOut ? "leave-one-block-out" : "trained on ";
+  for (std::size_t t = 0; t < trainOn.size(); ++t) {
+    protocol += (t > 0 ? ", " : "") + trainOn[t];
+  }
   if (arguments.common.json) {
     nlohmann::json folds = nlohmann::json::array();
     for (std::size_t b = 0; b < cv.folds.size(); ++b) {
@@ -153,14 +170,14 @@ int crossValidate(const EvalArguments& arguments) {
     columns.push_back("unknown");
     overall["confusion"] = {
         {"rows", cv.pooled.names()}, {"columns", columns}, {"counts", cv.pooled.confusion()}};
-    nlohmann::json radii = nlohmann::json::array({settings.supportRadius});
-    for (std::size_t r = 1; r < arguments.radii.size(); ++r) {
-      radii.push_back(arguments.radii[r]);
+    nlohmann::json radiiSeen = nlohmann::json::array({settings.supportRadius});
+    for (std::size_t r = 1; r < radii.size(); ++r) {
+      radiiSeen.push_back(radii[r]);
     }
-    const nlohmann::json summary = {{"cv", "leave-one-block-out"},
+    const nlohmann::json summary = {{"cv", protocol},
                                     {"classifier", describeCv(options)},
                                     {"features", options.training.features},
-                                    {"radii", radii},
+                                    {"radii", radiiSeen},
                                     {"decision", usePriors ? "map" : "ml"},
                                     {"folds", folds},
                                     {"overall", overall},
@@ -171,12 +188,12 @@ int crossValidate(const EvalArguments& arguments) {
     std::printf("%s\n", summary.dump(2).c_str());
     return 0;
   }
-  std::printf("leave-one-block-out over %zu blocks (%s):\n", blocks.size(),
+  std::printf("%s, %zu blocks scored (%s):\n", protocol.c_str(), blocks.size(),
               describeCv(options).c_str());
   for (std::size_t b = 0; b < cv.folds.size(); ++b) {
-    std::printf("  held out %s: accuracy %.3f, macro-F1 %.3f (%zu points)\n",
-                arguments.inputs[b].c_str(), cv.folds[b].accuracy(), cv.folds[b].macroF1(),
-                cv.folds[b].scored());
+    std::printf("  %s %s: accuracy %.3f, macro-F1 %.3f (%zu points)\n",
+                heldOut ? "held out" : "scored", arguments.inputs[b].c_str(),
+                cv.folds[b].accuracy(), cv.folds[b].macroF1(), cv.folds[b].scored());
   }
   std::printf("overall: accuracy %.3f, macro-F1 %.3f\n", cv.pooled.accuracy(), cv.pooled.macroF1());
   for (std::size_t c = 0; c < cv.pooled.classCount(); ++c) {
@@ -210,20 +227,20 @@ CommandRunner addEvalCommand(CLI::App& cli) {
                    "With --cv: mixtures (default) or forest (OpenCV's random forest on the "
                    "features at every --radii)")
       ->check(CLI::IsMember({"mixtures", "forest"}));
-  command
-      ->add_option("--radii", arguments->radii,
-                   "With --cv --classifier forest: the features at each of these radii side by "
-                   "side (comma-separated, e.g. 0.2,0.4,0.8,1.6; default --radius)")
-      ->delimiter(',')
-      ->check(kPositive);
+  command->add_option("--radii", arguments->radiiText,
+                      "With --cv --classifier forest: the features at each of these radii side by "
+                      "side (comma-separated, e.g. 0.2,0.4,0.8,1.6; default --radius)");
   command->add_option("--trees", arguments->forest.trees, "Forest: trees (default 100)")
       ->check(CLI::Range(1, 2000));
+  command->add_option("--train", arguments->trainText,
+                      "With --cv: train once on these blocks (comma-separated) and score every "
+                      "input, instead of holding each input out in turn");
   return [arguments, command]() {
     if (arguments->crossValidate) {
       return crossValidate(*arguments);
     }
     for (const char* fitting : {"--components", "--features", "--max-samples", "--seed",
-                                "--classifier", "--radii", "--trees"}) {
+                                "--classifier", "--radii", "--trees", "--train"}) {
       if (command->count(fitting) > 0) {
         throw core::ParameterError(std::string(fitting) +
                                    " shapes the mixtures --cv trains per fold: give --cv, or "

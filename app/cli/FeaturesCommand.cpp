@@ -24,7 +24,7 @@ struct FeaturesArguments {
   AnalysisOptions analysis;
   int repeat = 1;
   std::size_t pointsPerTile = core::kOneShotPointsPerTile;
-  std::vector<double> radii;  ///< several support radii; empty: --radius alone
+  std::string radiiText;  ///< several support radii; empty: --radius alone
 };
 
 /// The fields of one radius among several end in it, in whole centimetres ("_r80cm") or else
@@ -85,12 +85,10 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
   addTilingFlag(*command, arguments->pointsPerTile);
-  command
-      ->add_option("--radii", arguments->radii,
-                   "Several support radii (comma-separated, e.g. 0.2,0.4,0.8,1.6): the features at "
-                   "each from one voxel grid, in fields named for it (linearity_r80cm, ...)")
-      ->delimiter(',')
-      ->check(kPositive);
+  command->add_option(
+      "--radii", arguments->radiiText,
+      "Several support radii (comma-separated, e.g. 0.2,0.4,0.8,1.6): the features at "
+      "each from one voxel grid, in fields named for it (linearity_r80cm, ...)");
   command
       ->add_option(
           "--repeat", arguments->repeat,
@@ -98,7 +96,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
       ->check(CLI::Range(1, 1000));
   return [arguments]() {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
-    const std::vector<double>& radii = arguments->radii;
+    const std::vector<double> radii = parseRadii("--radii", arguments->radiiText);
     if (!radii.empty()) {
       if (arguments->analysis.radiusFlag->count() > 0) {
         throw core::ParameterError("give --radius or --radii, not both");

@@ -50,18 +50,15 @@ bool anyRadiusValid(const LabelledBlock& block, std::uint32_t v) {
   return false;
 }
 
-/// The forest of the blocks other than `heldOut`: each labelled point with a valid voxel is a
-/// sample of its class (as for the mixtures), each class capped by a stride.
-RandomForest trainForest(const std::vector<LabelledBlock>& blocks, std::size_t heldOut,
-                         const LabelMap& map, const CvOptions& options) {
+/// The forest of `blocks`: each labelled point with a valid voxel is a sample of its class (as
+/// for the mixtures), each class capped by a stride.
+RandomForest trainForest(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
+                         const CvOptions& options) {
   const ModelFeatures features(options.training.features);
   const std::size_t classes = map.classes().size();
   // (block, point) of every usable labelled point, by class.
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> byClass(classes);
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    if (b == heldOut) {
-      continue;
-    }
     const PointCloud& cloud = *blocks[b].cloud;
     const PointField* labels = cloud.findField(options.training.labelField);
     if (labels == nullptr) {
@@ -127,13 +124,8 @@ void classifyByForest(const RandomForest& forest, const LabelledBlock& block,
 }
 }  // namespace
 
-CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
-                              const CvOptions& options, const AnalysisSettings& settings,
-                              TaskContext& task) {
-  if (blocks.size() < 2) {
-    throw ParameterError("cross-validation needs at least two labelled blocks, got " +
-                         std::to_string(blocks.size()));
-  }
+namespace {
+void checkBlocks(const std::vector<LabelledBlock>& blocks, const CvOptions& options) {
   for (const LabelledBlock& block : blocks) {
     if (block.moreRadii.size() != blocks.front().moreRadii.size()) {
       throw ParameterError("every block needs its features at the same radii");
@@ -147,39 +139,82 @@ CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const La
   if (options.classifier == CvClassifier::Mixtures && !blocks.front().moreRadii.empty()) {
     throw ParameterError("the mixtures see one radius: further radii are the forest's");
   }
+}
+
+/// Adds every count of `from` to `to` (same classes).
+void addCounts(const Evaluation& from, Evaluation& to) {
+  const auto& confusion = from.confusion();
+  for (std::size_t truth = 0; truth < confusion.size(); ++truth) {
+    for (std::size_t predicted = 0; predicted < confusion[truth].size(); ++predicted) {
+      to.count(truth, predicted, confusion[truth][predicted]);
+    }
+  }
+}
+}  // namespace
+
+CrossValidation trainAndScore(const std::vector<LabelledBlock>& training,
+                              const std::vector<LabelledBlock>& tests, const LabelMap& map,
+                              const CvOptions& options, const AnalysisSettings& settings,
+                              TaskContext& task) {
+  if (training.empty() || tests.empty()) {
+    throw ParameterError("training needs labelled blocks to train on and to score");
+  }
+  std::vector<LabelledBlock> all = training;
+  all.insert(all.end(), tests.begin(), tests.end());
+  checkBlocks(all, options);
   const ModelFeatures features(options.training.features);
   CrossValidation result{{}, Evaluation(map.classes()), 0.0, 0.0};
+  auto start = std::chrono::steady_clock::now();
+  RandomForest forest;
+  MixtureModel model;
+  if (options.classifier == CvClassifier::Forest) {
+    forest = trainForest(training, map, options);
+  } else {
+    TrainingSet set(map, options.training);
+    for (const LabelledBlock& block : training) {
+      set.add(*block.cloud, block.run->features(), block.run->grid().pointVoxel());
+    }
+    model = set.fit(settings, task);
+  }
+  result.trainSeconds = secondsSince(start);
   VoxelClasses classes;
-  for (std::size_t heldOut = 0; heldOut < blocks.size(); ++heldOut) {
+  for (const LabelledBlock& test : tests) {
     task.checkCancelled();
-    task.reportProgress(static_cast<double>(heldOut) / static_cast<double>(blocks.size()),
-                        "cross-validation");
-    auto start = std::chrono::steady_clock::now();
-    const LabelledBlock& test = blocks[heldOut];
+    start = std::chrono::steady_clock::now();
     if (options.classifier == CvClassifier::Forest) {
-      const RandomForest forest = trainForest(blocks, heldOut, map, options);
-      result.trainSeconds += secondsSince(start);
-      start = std::chrono::steady_clock::now();
       classifyByForest(forest, test, features, map.classes(), classes);
     } else {
-      TrainingSet training(map, options.training);
-      for (std::size_t b = 0; b < blocks.size(); ++b) {
-        if (b != heldOut) {
-          training.add(*blocks[b].cloud, blocks[b].run->features(),
-                       blocks[b].run->grid().pointVoxel());
-        }
-      }
-      const MixtureModel model = training.fit(settings, task);
-      result.trainSeconds += secondsSince(start);
-      start = std::chrono::steady_clock::now();
       classifyByMixtures(model, test.run->features(), options.usePriors, settings.threads, classes,
                          task);
     }
     result.classifySeconds += secondsSince(start);
-    Evaluation fold(map.classes());
-    fold.add(*test.cloud, test.run->grid(), classes, map, options.training.labelField);
-    result.pooled.add(*test.cloud, test.run->grid(), classes, map, options.training.labelField);
-    result.folds.push_back(std::move(fold));
+    Evaluation scored(map.classes());
+    scored.add(*test.cloud, test.run->grid(), classes, map, options.training.labelField);
+    addCounts(scored, result.pooled);
+    result.folds.push_back(std::move(scored));
+  }
+  return result;
+}
+
+CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
+                              const CvOptions& options, const AnalysisSettings& settings,
+                              TaskContext& task) {
+  if (blocks.size() < 2) {
+    throw ParameterError("cross-validation needs at least two labelled blocks, got " +
+                         std::to_string(blocks.size()));
+  }
+  checkBlocks(blocks, options);
+  CrossValidation result{{}, Evaluation(map.classes()), 0.0, 0.0};
+  for (std::size_t heldOut = 0; heldOut < blocks.size(); ++heldOut) {
+    task.reportProgress(static_cast<double>(heldOut) / static_cast<double>(blocks.size()),
+                        "cross-validation");
+    std::vector<LabelledBlock> others = blocks;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(heldOut));
+    CrossValidation fold = trainAndScore(others, {blocks[heldOut]}, map, options, settings, task);
+    result.trainSeconds += fold.trainSeconds;
+    result.classifySeconds += fold.classifySeconds;
+    addCounts(fold.pooled, result.pooled);
+    result.folds.push_back(std::move(fold.folds.front()));
   }
   task.reportProgress(1.0, "cross-validation");
   return result;

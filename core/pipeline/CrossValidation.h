@@ -42,6 +42,13 @@ struct CrossValidation {
   double classifySeconds = 0.0;   ///< all folds' classification of the held-out voxels
 };
 
+/// Trains once on `training` and scores each of `tests` (folds[i] for tests[i]): one protocol
+/// fixed by hand, such as training on Oakland's part3_an and scoring the other blocks.
+CrossValidation trainAndScore(const std::vector<LabelledBlock>& training,
+                              const std::vector<LabelledBlock>& tests, const LabelMap& map,
+                              const CvOptions& options, const AnalysisSettings& settings,
+                              TaskContext& task = TaskContext::none());
+
 /// Throws ParameterError for fewer than two blocks, or as TrainingSet does (a class with too few
 /// samples in some fold's training blocks).
 CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,

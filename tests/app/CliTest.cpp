@@ -127,6 +127,16 @@ TEST(Cli, EvalCrossValidatesOverTheBlocksGiven) {
             std::string::npos);
   EXPECT_NE(runCli("eval " + aj + " --map " + map + " --components 2").err.find("give --cv"),
             std::string::npos);
+  // A fixed protocol: trained on aj once, ap scored; the same points as aj's fold above.
+  const CliRun fixed =
+      runCli("eval --cv --json --components 2 --train " + aj + " " + ap + " --map " + map);
+  ASSERT_EQ(fixed.exitCode, 0) << fixed.err;
+  const nlohmann::json once = nlohmann::json::parse(fixed.out);
+  EXPECT_EQ(once["cv"], "trained on " + aj);
+  ASSERT_EQ(once["folds"].size(), 1U);
+  EXPECT_EQ(once["folds"][0]["points"], summary["folds"][1]["points"]);
+  EXPECT_EQ(once["folds"][0]["macro_f1"], summary["folds"][1]["macro_f1"])
+      << "holding ap out of {aj, ap} is training on aj";
 }
 
 TEST(Cli, ConvertKeepsEveryField) {
