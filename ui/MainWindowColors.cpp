@@ -39,9 +39,8 @@ void MainWindow::recolor(const QString& preferred) {
     for (const auto& category : colors.legend.categories) {
       m_legendEntries.push_back(category.first);
     }
-    m_colorScalePanel->showColoring(colors.legend, colors.legend.categorical
-                                                       ? std::vector<double>()
-                                                       : colorValueSample(*cloud, by));
+    m_colorScalePanel->showColoring(colors.legend,
+                                    colors.sample);  // a histogram of the same values
     m_view->scene().setColors(std::move(colors));
     markLegendHidden();
     if (m_ellipsoidBase && m_ellipsoidControls->request().colour == EllipsoidValue::PointColours) {

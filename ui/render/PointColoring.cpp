@@ -233,10 +233,6 @@ std::vector<double> sampleOf(const core::PointCloud& cloud, const core::PointFie
 }
 }  // namespace
 
-std::vector<double> colorValueSample(const core::PointCloud& cloud, const std::string& by) {
-  return sampleOf(cloud, continuousField(cloud, by));
-}
-
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         const ColorScale& scale, const CategoryNamer& categoryName,
                         const CategoryColorer& categoryColorOf) {
@@ -318,7 +314,8 @@ PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
   // Continuous: the range from a strided sample (as robustRange takes it), then the colours.
   const core::PointField* field = continuousField(cloud, by);
   out.legend.title = field == nullptr ? "elevation (m)" : by;
-  const std::vector<double> sample = sampleOf(cloud, field);
+  out.sample = sampleOf(cloud, field);
+  const std::vector<double>& sample = out.sample;
   const auto [low, high] = scale.range ? *scale.range : robustRange(sample);
   out.legend.min = low;
   out.legend.max = high;

@@ -54,6 +54,9 @@ struct ColorLegend {
 struct PointColors {
   std::vector<std::uint8_t> rgb;  ///< 3 bytes per point
   ColorLegend legend;
+  /// Continuous: the values the range was taken from (every point's up to 200,000, else a
+  /// strided sample), for a histogram of them; empty for categories.
+  std::vector<double> sample;
 };
 
 /// "elevation" (world z), "class" (scatter / linear / surface / unknown palette), "component"
@@ -69,11 +72,6 @@ using CategoryColorer = std::function<std::optional<Rgb>(std::int64_t value)>;
 PointColors colorPoints(const core::PointCloud& cloud, const std::string& by,
                         const ColorScale& scale = {}, const CategoryNamer& categoryName = {},
                         const CategoryColorer& categoryColor = {});
-
-/// The values a continuous colouring by `by` ("elevation" or a field) maps: every point's up to
-/// 200,000, else a strided sample of them (what the range and a histogram of them need). Throws
-/// ParameterError for an unknown field.
-std::vector<double> colorValueSample(const core::PointCloud& cloud, const std::string& by);
 
 /// What colorPoints accepts for this cloud: elevation first, then its fields.
 std::vector<std::string> colorChoices(const core::PointCloud& cloud);

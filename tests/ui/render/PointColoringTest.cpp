@@ -178,10 +178,10 @@ TEST(PointColoring, ARangeSaysWhatItClipsAndThePaletteIsTheScales) {
             colorMap(1.0, Palette::Greys));
   const PointColors whole = colorPoints(cloud, "height", ColorScale{std::make_pair(0.0, 999.0)});
   EXPECT_EQ(whole.legend.belowFraction + whole.legend.aboveFraction, 0.0);
-  // The sample a histogram draws: every value of a small cloud.
-  EXPECT_EQ(colorValueSample(cloud, "height").size(), cloud.size());
-  EXPECT_EQ(colorValueSample(cloud, "elevation").size(), cloud.size());
-  EXPECT_THROW(colorValueSample(cloud, "nope"), core::ParameterError);
+  // The sample a histogram draws: every value of a small cloud; none for categories.
+  EXPECT_EQ(clipped.sample.size(), cloud.size());
+  EXPECT_EQ(colorPoints(cloud, "elevation").sample.size(), cloud.size());
+  EXPECT_THROW(colorPoints(cloud, "nope"), core::ParameterError);
   for (const Palette palette : kPalettes) {
     EXPECT_EQ(paletteNamed(paletteName(palette)), palette);
     EXPECT_NE(colorMap(0.0, palette), colorMap(1.0, palette)) << paletteName(palette);
@@ -193,6 +193,7 @@ TEST(PointColoring, ARangeSaysWhatItClipsAndThePaletteIsTheScales) {
     code[p] = p % 3 == 0 ? 1100 : 1400;
   }
   EXPECT_EQ(colorPoints(cloud, "label").legend.values, (std::vector<std::int64_t>{1100, 1400}));
+  EXPECT_TRUE(colorPoints(cloud, "label").sample.empty());
   EXPECT_EQ(classLegend().values, (std::vector<std::int64_t>{0, 1, 2, 255}));
 }
 
