@@ -216,40 +216,44 @@ bool MainWindow::openFile(const QString& path, bool keepCamera) {
         return TaskRunner::Apply([this, loaded, colors, keepCamera]() {
           stopFramePlayback();  // the sequence of another cloud
           m_precomputedColors = colors;
-          m_loaded = std::move(*loaded);
-          m_scaledCloud.reset();
-          m_scaleProbe.reset();
-          m_analysis.reset();
           if (!keepCamera) {
             m_hiddenCategories.clear();  // another cloud's labels
             m_colorRanges.clear();
           }
-          m_hierarchy.reset();
-          m_hierarchyBuilder->cancel();
-          m_indexing = nullptr;
-          showCloud(m_loaded->cloud, keepCamera);
-          indexForView();
+          showLoaded(std::move(*loaded), keepCamera);
           const FrameFiles frames = framesBeside(m_loaded->path);
           m_framesPanel->setFolder(frames.paths.size(),
                                    QFileInfo(QString::fromStdString(m_loaded->path)).suffix());
-          m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
-          m_inspector->setText(tr("Click a point to inspect it"));
-          m_lastPick.reset();
-          // Every view of the last cloud goes with it: its box, ellipsoids, sphere and plots.
-          m_view->scene().setBox(std::nullopt);
-          m_view->scene().setEllipsoids({});
-          m_view->scene().setSupportSphere(std::nullopt);
-          m_ellipsoidBase.reset();
-          m_ellipsoidSource = EllipsoidSource::None;
-          m_plots->clear();
-          m_plotsDock->hide();
           rememberRecent(QString::fromStdString(m_loaded->path));
-          showInFileTree(QString::fromStdString(m_loaded->path));
-          setWindowTitle(tr("LidarScope - %1")
-                             .arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
           recolor(std::exchange(m_restoreColorBy, QString()));
         });
       });
+}
+
+void MainWindow::showLoaded(LoadedCloud loaded, bool keepCamera) {
+  m_loaded = std::move(loaded);
+  m_scaledCloud.reset();
+  m_scaleProbe.reset();
+  m_analysis.reset();
+  m_hierarchy.reset();
+  m_hierarchyBuilder->cancel();
+  m_indexing = nullptr;
+  showCloud(m_loaded->cloud, keepCamera);
+  indexForView();
+  m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
+  m_inspector->setText(tr("Click a point to inspect it"));
+  m_lastPick.reset();
+  // Every view of the last cloud goes with it: its box, ellipsoids, sphere and plots.
+  m_view->scene().setBox(std::nullopt);
+  m_view->scene().setEllipsoids({});
+  m_view->scene().setSupportSphere(std::nullopt);
+  m_ellipsoidBase.reset();
+  m_ellipsoidSource = EllipsoidSource::None;
+  m_plots->clear();
+  m_plotsDock->hide();
+  showInFileTree(QString::fromStdString(m_loaded->path));
+  setWindowTitle(
+      tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
 }
 
 void MainWindow::showInFileTree(const QString& path) {

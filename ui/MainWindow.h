@@ -193,6 +193,9 @@ class MainWindow : public QMainWindow {
   /// The status line's message, kept in the log with its time.
   void say(const QString& message);
   void rememberRecent(const QString& path);
+  /// Makes `loaded` the cloud shown, the last cloud's analysis and views gone (kept camera: the
+  /// next frame of a sequence).
+  void showLoaded(LoadedCloud loaded, bool keepCamera);
   /// Roots the file tree at `path`'s folder and selects it.
   void showInFileTree(const QString& path);
   void refreshRecentMenu();

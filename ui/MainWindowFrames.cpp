@@ -5,10 +5,8 @@
 #include <QFileInfo>
 
 #include "ui/CloudView.h"
-#include "ui/Descriptions.h"
 #include "ui/FramePlayback.h"
 #include "ui/FramesPanel.h"
-#include "ui/HierarchyBuilder.h"
 #include "ui/MainWindow.h"
 #include "ui/TaskRunner.h"
 
@@ -95,22 +93,9 @@ void MainWindow::stopFramePlayback() {
 }
 
 void MainWindow::showPlayedFrame() {
-  const PlayedFrame& frame = *m_framePlayback->frame();
-  // The frame becomes the loaded cloud: pause on it, and Compute, inspect or export it.
-  m_loaded = frame.loaded;
-  m_analysis.reset();
-  m_scaledCloud.reset();
-  m_scaleProbe.reset();
-  m_hierarchy.reset();
-  m_hierarchyBuilder->cancel();
-  m_indexing = nullptr;
-  m_lastPick.reset();
-  showCloud(m_loaded->cloud, true);
-  indexForView();
-  m_info->setText(QString::fromStdString(describeCloud(*m_loaded)));
-  setWindowTitle(
-      tr("LidarScope - %1").arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
-  showInFileTree(QString::fromStdString(m_loaded->path));  // the list follows the sequence
+  // The frame becomes the loaded cloud, seen from the same camera (the file list follows the
+  // sequence): pause on it, and Compute, inspect or export it.
+  showLoaded(m_framePlayback->frame()->loaded, true);
   recolor(QString::fromStdString(m_loaded->cloud->resultName("class")));
   m_framesPanel->showFrame();
 }
