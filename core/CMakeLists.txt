@@ -120,18 +120,23 @@ lidarscope_core_part(features
     features/EigenFeatures.cpp
     features/SymmetricEigen3.cpp
     features/SymmetricEigen3Avx2.cpp
+    features/ColumnContext.cpp
     features/FeatureFields.cpp
   DEPENDS support
 )
 lidarscope_core_part(classify
   SOURCES
+    classify/ClassifierModel.cpp
     classify/Evaluation.cpp
+    classify/ForestModel.cpp
+    classify/ForestTraining.cpp
     classify/GaussianMixture.cpp
     classify/MixtureAvx2.cpp
     classify/Grouping.cpp
     classify/LabelMap.cpp
     classify/MixtureClassifier.cpp
     classify/ModelFeatures.cpp
+    classify/ModelFile.cpp
     classify/RandomForest.cpp
     classify/ThresholdClassifier.cpp
     classify/Training.cpp

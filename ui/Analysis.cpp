@@ -31,7 +31,7 @@ std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath) {
 }
 
 Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
-                 const ClassifierSettings& classifier, const core::MixtureModel* model,
+                 const ClassifierSettings& classifier, const core::ClassifierModel* model,
                  core::TaskContext& task, const Analysis* previous) {
   if (!loaded.cloud) {
     throw core::ParameterError("no cloud loaded");
@@ -43,7 +43,8 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
     analysis.run->rerunSupport(settings, task);
   } else {
     analysis.run = std::make_shared<core::FeatureRun>();
-    if (loaded.cloud->size() > kTiledComputePoints) {
+    const bool severalRadii = classifier.useModel && model != nullptr && model->radii().size() > 1;
+    if (loaded.cloud->size() > kTiledComputePoints && !severalRadii) {
       // One tile's grid and sums at a time, as the one-shot commands do: the same features, a
       // fraction of the memory; a new radius then recomputes from the points.
       analysis.run->setTiling(core::kOneShotPointsPerTile);
@@ -59,6 +60,10 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
   // has anyway), each colouring or export reads them through it.
   analysis.run->attachToPoints(*analysis.cloud, core::FieldStorage::Computed);
   task.checkCancelled();
+  if (classifier.useModel && model != nullptr && model->forest() != nullptr) {
+    analysis.modelInputs = std::make_shared<const core::ModelInputs>(
+        core::prepareModelInputs(*analysis.run, model->forest(), task));
+  }
   reclassify(analysis, classifier, model);
   return analysis;
 }
@@ -79,7 +84,7 @@ bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settin
 }
 
 void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
-                const core::MixtureModel* model) {
+                const core::ClassifierModel* model) {
   if (!analysis.run || !analysis.cloud) {
     return;
   }
@@ -87,7 +92,17 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
     throw core::ParameterError("no classification model loaded");
   }
   core::VoxelClassifier voxelClassifier;
-  voxelClassifier.model = classifier.useModel ? model : nullptr;
+  if (classifier.useModel) {
+    voxelClassifier.mixtures = model->mixtures();
+    voxelClassifier.forest = model->forest();
+  }
+  if (voxelClassifier.forest != nullptr &&
+      (!analysis.modelInputs || !analysis.modelInputs->fit(*voxelClassifier.forest))) {
+    // A forest loaded after Compute: its radii on the analysis's grid, once.
+    analysis.modelInputs = std::make_shared<const core::ModelInputs>(
+        core::prepareModelInputs(*analysis.run, voxelClassifier.forest));
+  }
+  voxelClassifier.inputs = analysis.modelInputs.get();
   voxelClassifier.usePriors = classifier.usePriors;
   voxelClassifier.thresholds = classifier.thresholds;
   analysis.classified = core::classifyGroupAndAttach(

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "core/classify/ClassifierModel.h"
 #include "core/classify/Grouping.h"
 #include "core/classify/LabelMap.h"
-#include "core/classify/MixtureClassifier.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/io/CloudIo.h"
 #include "core/pipeline/ClassificationPipeline.h"
@@ -31,8 +31,8 @@ struct LoadedCloud {
 };
 
 struct ClassifierSettings {
-  bool useModel = true;  ///< the mixture model, else the thresholds
-  bool usePriors = true;
+  bool useModel = true;   ///< the loaded model, else the thresholds
+  bool usePriors = true;  ///< the mixtures' MAP rule, else maximum likelihood
   core::SaliencyThresholds thresholds;
   core::GroupingOptions grouping;
 };
@@ -44,6 +44,9 @@ inline constexpr std::size_t kTiledComputePoints = 4000000;
 struct Analysis {
   core::AnalysisSettings settings;
   std::shared_ptr<core::FeatureRun> run;
+  /// What a forest reads beyond the run (its further radii, the column context); null until a
+  /// forest classifies.
+  std::shared_ptr<const core::ModelInputs> modelInputs;
   /// Classes and components per voxel; the cloud's class, confidence and component fields read
   /// these very vectors.
   std::shared_ptr<const core::ClassifiedVoxels> classified;
@@ -69,7 +72,7 @@ std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath);
 /// Features, classes and components of `loaded` (worker thread). `model` may be null when the
 /// thresholds are used.
 Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settings,
-                 const ClassifierSettings& classifier, const core::MixtureModel* model,
+                 const ClassifierSettings& classifier, const core::ClassifierModel* model,
                  core::TaskContext& task, const Analysis* previous = nullptr);
 
 /// True when `previous` (of the same cloud) has the grid `settings` need, moments included: only
@@ -77,8 +80,9 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
 bool canReuseGrid(const Analysis& previous, const core::AnalysisSettings& settings);
 
 /// New classes and components from the same features (a threshold moved): milliseconds, no
-/// features recomputed. Updates the class, confidence and component fields in place.
+/// features recomputed (but a forest's further radii and context the first time it classifies
+/// this analysis). Updates the class, confidence and component fields in place.
 void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
-                const core::MixtureModel* model);
+                const core::ClassifierModel* model);
 
 }  // namespace lidarscope::ui

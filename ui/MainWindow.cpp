@@ -130,7 +130,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           });
 
   try {
-    m_model = core::MixtureModel::load(core::defaultModelPath());
+    m_model = core::ClassifierModel::load(core::defaultModelPath());
   } catch (const std::exception& error) {
     m_modelError = QString::fromUtf8(error.what());
   }
@@ -272,23 +272,39 @@ void MainWindow::showInFileTree(const QString& path) {
 
 bool MainWindow::loadModelFile(const QString& path) {
   try {
-    core::MixtureModel model = core::MixtureModel::load(path.toStdString());
-    if (!model.scaleSelection.empty()) {
-      showError(tr("Model"),
-                tr("%1 classifies points at %2 scales; the window classifies voxels. Use "
-                   "lidarscope-cli classify or eval with it.")
-                    .arg(QFileInfo(path).fileName(), QString::fromStdString(model.scaleSelection)));
+    core::ClassifierModel model = core::ClassifierModel::load(path.toStdString());
+    if (!model.scaleSelection().empty()) {
+      showError(tr("Model"), tr("%1 classifies points at %2 scales; the window classifies voxels. "
+                                "Use lidarscope-cli classify or eval with it.")
+                                 .arg(QFileInfo(path).fileName(),
+                                      QString::fromStdString(model.scaleSelection())));
       return false;
     }
     m_model = std::move(model);
     m_modelError.clear();
     m_parameters->setModelName(QFileInfo(path).fileName());
-    say(tr("Classifier model %1 loaded").arg(QFileInfo(path).fileName()));
+    say(tr("Classifier model %1 loaded (%2)")
+            .arg(QFileInfo(path).fileName(), QString::fromStdString(m_model->describe())));
     return true;
   } catch (const std::exception& error) {
     showError(tr("Model"), QString::fromUtf8(error.what()));
     return false;
   }
+}
+
+const core::MixtureModel* MainWindow::streamingMixtures(const QString& what) {
+  if (!m_model) {
+    showError(what, tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+    return nullptr;
+  }
+  if (m_model->mixtures() == nullptr) {
+    showError(what, tr("Playing classifies with mixtures, which follow arriving points at one "
+                       "radius; the loaded model is a %1. Load a mixture model (File > Load "
+                       "classifier model) to play.")
+                        .arg(QString::fromStdString(m_model->describe())));
+    return nullptr;
+  }
+  return m_model->mixtures();
 }
 
 bool MainWindow::compute() {
@@ -330,7 +346,7 @@ bool MainWindow::compute() {
     }
   }
   const LoadedCloud loaded = *m_loaded;
-  const core::MixtureModel* model = m_model ? &*m_model : nullptr;
+  const core::ClassifierModel* model = m_model ? &*m_model : nullptr;
   // The worker shares the current run (and so its grid) but never modifies it.
   Analysis previous;
   if (m_analysis) {

@@ -177,6 +177,9 @@ class MainWindow : public QMainWindow {
   enum class MismatchChoice { Thresholds, ModelAnyway, LoadModel, Cancel };
   /// Asks (a dialog; the thresholds under LIDARSCOPE_NO_DIALOGS); `why` names the difference.
   MismatchChoice chooseForMismatchedModel(const QString& why);
+  /// The loaded model when it is mixtures (what playback and frames classify with), else null
+  /// after an error naming `what`.
+  const core::MixtureModel* streamingMixtures(const QString& what);
   /// File > Load classifier model: a file dialog, then loadModelFile; false if none was loaded.
   bool loadModelFromDialog();
   /// File > Export cloud: the file dialog (starting at `suggested`), the fields dialog, the export.
@@ -284,7 +287,7 @@ class MainWindow : public QMainWindow {
 
   std::optional<LoadedCloud> m_loaded;
   std::optional<Analysis> m_analysis;
-  std::optional<core::MixtureModel> m_model;
+  std::optional<core::ClassifierModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;    ///< colouring of the last session, applied once its cloud is loaded

@@ -186,9 +186,8 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
     showError(tr("Playback"), tr("Wait for %1 to finish (or cancel it).").arg(m_tasks->label()));
     return false;
   }
-  if (!m_model) {
-    showError(tr("Playback"),
-              tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+  const core::MixtureModel* mixtures = streamingMixtures(tr("Playback"));
+  if (mixtures == nullptr) {
     return false;
   }
   core::PlaybackOptions options;
@@ -196,7 +195,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   options.rate = rate;
   options.method = method;
   options.adaptiveChunks = adaptiveChunks;
-  const auto differences = m_model->mismatches(options.settings);
+  const auto differences = mixtures->mismatches(options.settings);
   if (!differences.empty()) {
     showError(tr("Playback"),
               tr("The classifier model was trained with other settings: %1. Use its settings "
@@ -207,7 +206,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   stopPlayback();
   stopFramePlayback();  // one playback at a time
   try {
-    m_playback = std::make_unique<PlaybackController>(m_loaded->cloud, options, *m_model);
+    m_playback = std::make_unique<PlaybackController>(m_loaded->cloud, options, *mixtures);
   } catch (const std::exception& error) {
     showError(tr("Playback"), QString::fromUtf8(error.what()));
     return false;

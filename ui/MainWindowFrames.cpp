@@ -44,8 +44,8 @@ bool MainWindow::startFramePlayback(double frameRate) {
     showError(tr("Frames"), tr("Wait for %1 to finish (or cancel it).").arg(m_tasks->label()));
     return false;
   }
-  if (!m_model) {
-    showError(tr("Frames"), tr("The classifier model could not be loaded (%1).").arg(m_modelError));
+  const core::MixtureModel* mixtures = streamingMixtures(tr("Frames"));
+  if (mixtures == nullptr) {
     return false;
   }
   const FrameFiles files = framesBeside(m_loaded->path);
@@ -57,7 +57,7 @@ bool MainWindow::startFramePlayback(double frameRate) {
   stopPlayback();  // one playback at a time
   try {
     m_framePlayback = std::make_unique<FramePlayback>(files.paths, files.current, frameRate,
-                                                      m_parameters->analysisSettings(), *m_model);
+                                                      m_parameters->analysisSettings(), *mixtures);
   } catch (const std::exception& error) {
     showError(tr("Frames"), QString::fromUtf8(error.what()));
     return false;

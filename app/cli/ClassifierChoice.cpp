@@ -27,46 +27,67 @@ void ClassifierChoice::prepare(const AnalysisOptions& analysis, core::AnalysisSe
     m_thresholds.validate();
     return;
   }
-  m_mixtures = loadModel(model, analysis, settings);
+  m_model = loadModel(model, analysis, settings);
 }
 
-core::VoxelClassifier ClassifierChoice::voxelClassifier() const {
+core::VoxelClassifier ClassifierChoice::voxelClassifier(const core::ModelInputs* inputs) const {
   core::VoxelClassifier classifier;
-  classifier.model = m_useThresholds ? nullptr : &m_mixtures;
-  classifier.usePriors = m_mixtures.usePriors;
   classifier.thresholds = m_thresholds;
+  if (m_useThresholds) {
+    return classifier;
+  }
+  classifier.mixtures = m_model->mixtures();
+  classifier.forest = m_model->forest();
+  classifier.inputs = inputs;
+  classifier.usePriors = classifier.mixtures == nullptr || classifier.mixtures->usePriors;
   return classifier;
 }
 
-void ClassifierChoice::classify(const core::FeatureRun& run, int threads,
-                                core::VoxelClasses& out) const {
-  core::classifyVoxels(run, voxelClassifier(), threads, out);
+core::ModelInputs ClassifierChoice::modelInputs(const core::FeatureRun& run,
+                                                core::TaskContext& task) const {
+  return core::prepareModelInputs(run, m_useThresholds ? nullptr : m_model->forest(), task);
+}
+
+bool ClassifierChoice::needsFurtherRadii() const {
+  return !m_useThresholds && m_model->radii().size() > 1;
+}
+
+const std::string& ClassifierChoice::scaleSelection() const {
+  static const std::string kNone;
+  return m_useThresholds ? kNone : m_model->scaleSelection();
 }
 
 core::ScaleParameters ClassifierChoice::scaleParameters(int threads) const {
+  const core::MixtureModel& mixtures = *m_model->mixtures();
   core::ScaleParameters p;
-  p.method = core::parseScaleMethod(m_mixtures.scaleSelection);
-  p.mitra.sensorNoise = m_mixtures.sensorNoise;
-  p.refineByPredictedError = m_mixtures.refineScales;
-  p.kMax = m_mixtures.scaleKMax;
-  p.fixedRadius = m_mixtures.supportRadius;
+  p.method = core::parseScaleMethod(mixtures.scaleSelection);
+  p.mitra.sensorNoise = mixtures.sensorNoise;
+  p.refineByPredictedError = mixtures.refineScales;
+  p.kMax = mixtures.scaleKMax;
+  p.fixedRadius = mixtures.supportRadius;
   p.threads = threads;
   return p;
+}
+
+void ClassifierChoice::classifyScales(const core::ScaleResult& scales, int threads,
+                                      core::VoxelClasses& out, core::TaskContext& task) const {
+  const core::MixtureModel& mixtures = *m_model->mixtures();
+  core::classifyByMixtures(mixtures, scales.features, mixtures.usePriors, threads, out, task);
 }
 
 void ClassifierChoice::classifyPoints(const core::PointCloud& cloud,
                                       const core::AnalysisSettings& settings, core::FeatureRun& run,
                                       core::ScaleResult& scales, core::VoxelClasses& out,
                                       core::TaskContext& task) const {
-  if (!m_useThresholds && !scaleSelection().empty()) {
+  if (!scaleSelection().empty()) {
     scales = core::selectScales(cloud, scaleParameters(settings.threads), task);
-    core::classifyByMixtures(m_mixtures, scales.features, m_mixtures.usePriors, settings.threads,
-                             out, task);
+    classifyScales(scales, settings.threads, out, task);
     return;
   }
   run.run(cloud, settings, task);
+  const core::ModelInputs inputs = modelInputs(run, task);
   core::VoxelClasses voxels;
-  classify(run, settings.threads, voxels);
+  core::classifyVoxels(run, voxelClassifier(&inputs), settings.threads, voxels, task);
   out.names = voxels.names;
   const auto& pointVoxel = run.grid().pointVoxel();
   out.label.resize(cloud.size());
@@ -81,9 +102,7 @@ std::string ClassifierChoice::describe() const {
   if (m_useThresholds) {
     return "thresholds " + thresholds;
   }
-  return "mixtures " + (model.model.empty() ? defaultModelPath() : model.model) +
-         (m_mixtures.usePriors ? " (MAP)" : " (ML)") +
-         (scaleSelection().empty() ? "" : ", features at " + scaleSelection() + " scales");
+  return m_model->describe() + " " + (model.model.empty() ? defaultModelPath() : model.model);
 }
 
 }  // namespace lidarscope::app

@@ -1,10 +1,13 @@
 #pragma once
-// classify and eval share this: the Oakland-trained mixture model by default, a model file, or the
-// threshold classifier (--thresholds LINEAR,SURFACE).
+// classify and eval share this: the bundled model by default, a model file of any kind (mixtures,
+// forest), or the threshold classifier (--thresholds LINEAR,SURFACE).
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/ModelOptions.h"
+#include "core/classify/ClassifierModel.h"
 #include "core/classify/ThresholdClassifier.h"
 #include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -14,23 +17,31 @@ namespace lidarscope::app {
 
 struct ClassifierChoice {
   ModelOptions model;
-  std::string thresholds;  ///< "0.6,0.4"; empty: the mixture model
+  std::string thresholds;  ///< "0.6,0.4"; empty: the model
 
   /// Settles the settings (a model's own unless overridden) and prepares the classifier.
   void prepare(const AnalysisOptions& analysis, core::AnalysisSettings& settings);
-  void classify(const core::FeatureRun& run, int threads, core::VoxelClasses& out) const;
-  /// The chosen classifier for the voxel use case (core/pipeline/ClassificationPipeline).
-  core::VoxelClassifier voxelClassifier() const;
+  /// The chosen classifier for the voxel use case (core/pipeline/ClassificationPipeline); a
+  /// forest reads `inputs` (modelInputs() of the run).
+  core::VoxelClassifier voxelClassifier(const core::ModelInputs* inputs = nullptr) const;
+  /// What the model needs on `run` beyond its features (a forest's further radii and context).
+  core::ModelInputs modelInputs(const core::FeatureRun& run, core::TaskContext& task) const;
   std::string describe() const;
 
-  const core::MixtureModel& mixtures() const { return m_mixtures; }
-  bool usesPriors() const { return m_mixtures.usePriors; }
+  /// The model (null for the thresholds).
+  const core::ClassifierModel* classifierModel() const { return m_model ? &*m_model : nullptr; }
+  /// Whether the model's features need more than one radius (a run in tiles will not do).
+  bool needsFurtherRadii() const;
   /// The per-point scale selection the model was trained on ("" for voxel-support models).
-  const std::string& scaleSelection() const { return m_mixtures.scaleSelection; }
-  /// Scale parameters that reproduce the model's training features.
+  const std::string& scaleSelection() const;
+  /// Scale parameters that reproduce the model's training features (mixtures only).
   core::ScaleParameters scaleParameters(int threads) const;
-  /// One class per point, whatever features the model needs (voxel support computed into `run`,
-  /// or per-point scales into `scales`); `out` is indexed by point.
+  /// Per-point classes of a model trained at selected scales, from `scales` (selectScales of
+  /// scaleParameters()).
+  void classifyScales(const core::ScaleResult& scales, int threads, core::VoxelClasses& out,
+                      core::TaskContext& task) const;
+  /// One class per point, whatever features the model needs (voxel support computed into `run`
+  /// and its further radii, or per-point scales into `scales`); `out` is indexed by point.
   void classifyPoints(const core::PointCloud& cloud, const core::AnalysisSettings& settings,
                       core::FeatureRun& run, core::ScaleResult& scales, core::VoxelClasses& out,
                       core::TaskContext& task) const;
@@ -38,7 +49,7 @@ struct ClassifierChoice {
  private:
   bool m_useThresholds = false;
   core::SaliencyThresholds m_thresholds;
-  core::MixtureModel m_mixtures;
+  std::optional<core::ClassifierModel> m_model;
 };
 
 void addClassifierFlags(CLI::App& command, ClassifierChoice& choice);

@@ -110,23 +110,25 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       featuresSeconds = secondsSince(featuresStart);
       const auto classifyStart = std::chrono::steady_clock::now();
       auto perPoint = std::make_shared<core::ClassifiedVoxels>();
-      core::classifyByMixtures(arguments->classifier.mixtures(), scales.features,
-                               arguments->classifier.usesPriors(), settings.threads,
-                               perPoint->classes, task);
+      arguments->classifier.classifyScales(scales, settings.threads, perPoint->classes, task);
       classifySeconds = secondsSince(classifyStart);
       core::attachScales(read.cloud, scales, settings.threads);
       core::attachClassesToPoints(nullptr, perPoint->classes, read.cloud);
       perClass = pointsPerClass(perPoint->classes, nullptr, read.cloud.size());
       classified = std::move(perPoint);
     } else {
+      const bool severalRadii = arguments->classifier.needsFurtherRadii();
       core::FeatureRun run;
-      run.setBufferPolicy(core::BufferPolicy::Release);
-      run.setTiling(arguments->pointsPerTile);
+      // Further radii reuse the grid's moments, which a run in tiles does not keep.
+      run.setBufferPolicy(severalRadii ? core::BufferPolicy::Reuse : core::BufferPolicy::Release);
+      run.setTiling(severalRadii ? 0 : arguments->pointsPerTile);
+      const auto featuresStart = std::chrono::steady_clock::now();
       run.run(read.cloud, settings, task);
-      featuresSeconds = run.timings().totalSeconds();
+      const core::ModelInputs inputs = arguments->classifier.modelInputs(run, task);
+      featuresSeconds = secondsSince(featuresStart);
       run.attachToPoints(read.cloud, core::FieldStorage::Computed);
       const auto classifyStart = std::chrono::steady_clock::now();
-      classified = core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(),
+      classified = core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(&inputs),
                                                 arguments->group ? &arguments->grouping : nullptr,
                                                 settings.threads, read.cloud, task);
       classifySeconds = secondsSince(classifyStart);

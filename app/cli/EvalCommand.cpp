@@ -23,19 +23,9 @@ struct EvalArguments {
   AnalysisOptions analysis;
   bool crossValidate = false;
   FitFlags fit;
-  std::string cvClassifier = "mixtures";
-  std::string radiiText;  ///< the forest's radii; empty: --radius
   std::string trainText;  ///< --cv --train: these train, the inputs are scored
-  core::ForestOptions forest;
 };
 
-/// The forest's default features: those the forest peer uses
-/// (../shared/peers/classify_sklearn_forest.py: eleven eigen features and the log of the support's
-/// point count), at every radius.
-const std::vector<std::string> kForestFeatures = {
-    "linearity",  "planarity",    "scattering",        "omnivariance",
-    "anisotropy", "eigenentropy", "surface_variation", "verticality",
-    "lambda0",    "lambda1",      "lambda2",           "log_support_points"};
 /// Per-point agreement of two classifiers with the truth: how many of the baseline's errors this
 /// one fixes, and how many new ones it makes (as Lalonde et al. report the fraction of
 /// misclassified points a filter fixes).
@@ -82,7 +72,7 @@ nlohmann::json scoresOf(const core::Evaluation& evaluation) {
 }
 
 std::string describeCv(const core::CvOptions& options) {
-  return options.classifier == core::CvClassifier::Forest
+  return options.classifier == core::ModelKind::Forest
              ? "random forest, " + std::to_string(options.forest.trees) + " trees"
              : "mixtures, " + std::to_string(options.training.fit.components) +
                    " components per class";
@@ -93,54 +83,42 @@ int crossValidate(const EvalArguments& arguments) {
   if (!arguments.classifier.model.model.empty() || !arguments.classifier.thresholds.empty() ||
       !arguments.baselineModel.empty()) {
     throw core::ParameterError(
-        "--cv trains its own mixtures per fold: drop --model / --thresholds / --baseline");
+        "--cv trains its own model per fold: drop --model / --thresholds / --baseline");
   }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<double> radii = parseRadii("--radii", arguments.radiiText);
   const std::vector<std::string> trainOn = splitList(arguments.trainText);
   core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
+  const std::vector<double> radii = fitRadii(arguments.fit, arguments.analysis, settings);
   const core::LabelMap map = readMap(arguments.map);
   core::CvOptions options;
   options.training = trainingOptionsFrom(arguments.fit);
-  options.forest = arguments.forest;
-  options.forest.maxSamplesPerClass = options.training.maxSamplesPerClass;
+  options.forest = forestOptionsFrom(arguments.fit);
+  options.radii = radii;
   options.usePriors = arguments.classifier.model.decision != "ml";
-  const bool forest = arguments.cvClassifier == "forest";
-  options.classifier = forest ? core::CvClassifier::Forest : core::CvClassifier::Mixtures;
-  if (forest && arguments.fit.features.empty()) {
-    options.training.features = kForestFeatures;
-  }
-  if (!radii.empty()) {
-    if (!forest) {
-      throw core::ParameterError(
-          "--radii gives the forest its features at several radii: add "
-          "--classifier forest (the mixtures see one radius)");
-    }
-    settings.supportRadius = radii.front();
-    settings.validate();
-  }
+  options.classifier = arguments.fit.kind();
   auto task = makeTask(arguments.common);
   std::vector<std::unique_ptr<core::PointCloud>> clouds;
-  std::vector<std::unique_ptr<core::FeatureRun>> runs;  // each block's radii, its first the grid's
+  struct BlockRuns {
+    core::FeatureRun primary;
+    std::vector<core::FeatureRun> further;
+    core::VoxelContext context;
+  };
+  std::vector<std::unique_ptr<BlockRuns>> runs;
   std::vector<core::LabelledBlock> blocks;
   std::vector<core::LabelledBlock> trainingBlocks;
   const auto load = [&](const std::string& input) {
     clouds.push_back(
         std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
     requireLabels(*clouds.back(), input);
-    runs.push_back(std::make_unique<core::FeatureRun>());
-    core::FeatureRun& primary = *runs.back();
-    primary.run(*clouds.back(), settings, task);
-    core::LabelledBlock block{clouds.back().get(), &primary, {}};
-    for (std::size_t r = 1; r < radii.size(); ++r) {
-      // Further radii on the same grid: only the support sums and features again.
-      runs.push_back(std::make_unique<core::FeatureRun>(primary.sharingGrid()));
-      core::AnalysisSettings at = settings;
-      at.supportRadius = radii[r];
-      runs.back()->rerunSupport(at, task);
-      block.moreRadii.push_back(&runs.back()->features());
-    }
-    return block;
+    runs.push_back(std::make_unique<BlockRuns>());
+    BlockRuns& block = *runs.back();
+    block.primary.run(*clouds.back(), settings, task);
+    // Further radii on the same grid: only the support sums and features again.
+    block.further = core::runFurtherRadii(block.primary, {radii.begin() + 1, radii.end()}, task);
+    block.context.compute(block.primary.grid(), options.context);
+    const core::FeaturesByRadius all = core::featuresByRadius(block.primary, block.further);
+    return core::LabelledBlock{
+        clouds.back().get(), &block.primary, {all.begin() + 1, all.end()}, &block.context};
   };
   for (const std::string& input : arguments.inputs) {
     blocks.push_back(load(input));
@@ -170,14 +148,10 @@ int crossValidate(const EvalArguments& arguments) {
     columns.push_back("unknown");
     overall["confusion"] = {
         {"rows", cv.pooled.names()}, {"columns", columns}, {"counts", cv.pooled.confusion()}};
-    nlohmann::json radiiSeen = nlohmann::json::array({settings.supportRadius});
-    for (std::size_t r = 1; r < radii.size(); ++r) {
-      radiiSeen.push_back(radii[r]);
-    }
     const nlohmann::json summary = {{"cv", protocol},
                                     {"classifier", describeCv(options)},
                                     {"features", options.training.features},
-                                    {"radii", radiiSeen},
+                                    {"radii", radii},
                                     {"decision", usePriors ? "map" : "ml"},
                                     {"folds", folds},
                                     {"overall", overall},
@@ -219,19 +193,9 @@ CommandRunner addEvalCommand(CLI::App& cli) {
   addAnalysisFlags(*command, arguments->analysis);
   command->add_flag("--cv", arguments->crossValidate,
                     "Leave-one-block-out cross-validation: each input held out once and scored "
-                    "by mixtures trained on the others (--components, --features, --max-samples, "
-                    "--seed, --decision), per block and overall");
+                    "by a model trained on the others (--classifier and the fitting flags of "
+                    "train, --decision), per block and overall");
   addFitFlags(*command, arguments->fit);
-  command
-      ->add_option("--classifier", arguments->cvClassifier,
-                   "With --cv: mixtures (default) or forest (OpenCV's random forest on the "
-                   "features at every --radii)")
-      ->check(CLI::IsMember({"mixtures", "forest"}));
-  command->add_option("--radii", arguments->radiiText,
-                      "With --cv --classifier forest: the features at each of these radii side by "
-                      "side (comma-separated, e.g. 0.2,0.4,0.8,1.6; default --radius)");
-  command->add_option("--trees", arguments->forest.trees, "Forest: trees (default 100)")
-      ->check(CLI::Range(1, 2000));
   command->add_option("--train", arguments->trainText,
                       "With --cv: train once on these blocks (comma-separated) and score every "
                       "input, instead of holding each input out in turn");
@@ -243,7 +207,7 @@ CommandRunner addEvalCommand(CLI::App& cli) {
                                 "--classifier", "--radii", "--trees", "--train"}) {
       if (command->count(fitting) > 0) {
         throw core::ParameterError(std::string(fitting) +
-                                   " shapes the mixtures --cv trains per fold: give --cv, or "
+                                   " shapes the model --cv trains per fold: give --cv, or "
                                    "train a model with it");
       }
     }

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
 #include "core/common/Error.h"
 
@@ -21,7 +20,13 @@ void addModelFlags(CLI::App& command, ModelOptions& options) {
 
 void addFitFlags(CLI::App& command, FitFlags& flags) {
   command
-      .add_option("--components", flags.training.fit.components, "Components per class (default 3)")
+      .add_option("--classifier", flags.classifier,
+                  "mixtures (default: one Gaussian mixture per class) or forest (OpenCV's random "
+                  "forest on the features at every --radii)")
+      ->check(CLI::IsMember({"mixtures", "forest"}));
+  command
+      .add_option("--components", flags.training.fit.components,
+                  "Mixtures: components per class (default 3)")
       ->check(CLI::Range(1, 64));
   command
       .add_option("--max-samples", flags.training.maxSamplesPerClass,
@@ -29,29 +34,68 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
       ->check(kPositive);
   command.add_option(
       "--features", flags.features,
-      "Comma-separated model features (default log_saliency_scatter,log_saliency_linear,"
-      "log_saliency_surface,verticality; any feature name, 'log_' prefix for its log)");
-  command.add_option("--seed", flags.training.fit.seed, "EM initialisation seed (default 1)");
+      "Comma-separated model features (mixtures default log_saliency_scatter,log_saliency_linear,"
+      "log_saliency_surface,verticality; forest default the eleven eigen features and "
+      "log_support_points; any feature name, 'log_' prefix for its log)");
+  command.add_option("--seed", flags.training.fit.seed,
+                     "EM initialisation (mixtures) or bagging (forest) seed (default 1)");
+  command.add_option("--radii", flags.radiiText,
+                     "Forest: the features at each of these radii side by side (comma-separated; "
+                     "default 0.2,0.4,0.8,1.6, or --radius alone when given)");
+  command.add_option("--trees", flags.forest.trees, "Forest: trees (default 100)")
+      ->check(CLI::Range(1, 2000));
 }
 
 core::TrainingOptions trainingOptionsFrom(const FitFlags& flags) {
   core::TrainingOptions options = flags.training;
   if (!flags.features.empty()) {
-    options.features.clear();
-    std::stringstream list(flags.features);
-    for (std::string name; std::getline(list, name, ',');) {
-      options.features.push_back(name);
-    }
+    options.features = splitList(flags.features);
+  } else if (flags.kind() == core::ModelKind::Forest) {
+    options.features = core::ForestModel::defaultFeatures();
   }
   return options;
 }
 
-core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
+std::vector<double> fitRadii(const FitFlags& flags, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings) {
-  core::MixtureModel model =
-      core::MixtureModel::load(options.model.empty() ? defaultModelPath() : options.model);
+  const std::vector<double> given = parseRadii("--radii", flags.radiiText);
+  const bool forest = flags.kind() == core::ModelKind::Forest;
+  if (!given.empty() && !forest) {
+    throw core::ParameterError(
+        "--radii gives the forest its features at several radii: add --classifier forest (the "
+        "mixtures see one radius)");
+  }
+  if (!given.empty() && analysis.radiusFlag != nullptr && analysis.radiusFlag->count() > 0) {
+    throw core::ParameterError("--radius and --radii both set the radius: give one");
+  }
+  std::vector<double> radii = given;
+  if (radii.empty()) {
+    const bool radiusGiven = analysis.radiusFlag != nullptr && analysis.radiusFlag->count() > 0;
+    radii = forest && !radiusGiven ? core::ForestModel::defaultRadii()
+                                   : std::vector<double>{settings.supportRadius};
+  }
+  settings.supportRadius = radii.front();
+  settings.validate();
+  return radii;
+}
+
+core::ForestOptions forestOptionsFrom(const FitFlags& flags) {
+  core::ForestOptions options = flags.forest;
+  options.maxSamplesPerClass = flags.training.maxSamplesPerClass;
+  options.seed = flags.training.fit.seed;
+  return options;
+}
+
+core::ClassifierModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
+                                core::AnalysisSettings& settings) {
+  core::ClassifierModel model =
+      core::ClassifierModel::load(options.model.empty() ? defaultModelPath() : options.model);
   if (!options.decision.empty()) {
-    model.usePriors = options.decision == "map";
+    if (model.mixtures() == nullptr) {
+      throw core::ParameterError("--decision chooses the mixtures' rule; a " +
+                                 core::modelKindName(model.kind()) + " model has none");
+    }
+    model.mixtures()->usePriors = options.decision == "map";
   }
   if (!analysis.shapeGiven()) {
     settings = model.trainedSettings(settings);

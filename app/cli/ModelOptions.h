@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/CliSupport.h"
+#include "core/classify/ClassifierModel.h"
 #include "core/classify/LabelMap.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/Training.h"
@@ -25,18 +26,30 @@ using core::defaultModelPath;
 /// Loads the model and settles the analysis settings: the model's own unless --voxel / --radius /
 /// --min-support were given; given and different, it refuses (ParameterError naming each
 /// difference) unless --allow-mismatch, which warns on stderr.
-core::MixtureModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
-                             core::AnalysisSettings& settings);
+core::ClassifierModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
+                                core::AnalysisSettings& settings);
 
-/// How the mixtures are fitted, shared by `train` and `eval --cv`: components, samples kept,
-/// features, seed.
+/// How a model is fitted, shared by `train` and `eval --cv`: its kind, and for the mixtures
+/// components, samples kept, features, seed; for the forest its radii and trees.
 struct FitFlags {
   core::TrainingOptions training;
-  std::string features;  ///< comma-separated; empty: the default features
+  std::string features;  ///< comma-separated; empty: the kind's default features
+  std::string classifier = "mixtures";
+  std::string radiiText;  ///< the forest's radii; empty: its default radii, or --radius if given
+  core::ForestOptions forest;
+
+  core::ModelKind kind() const { return core::parseModelKind(classifier); }
 };
 void addFitFlags(CLI::App& command, FitFlags& flags);
-/// The training options with --features applied.
+/// The training options with --features applied (or the kind's default features).
 core::TrainingOptions trainingOptionsFrom(const FitFlags& flags);
+/// The radii the model's features are taken at, the first becoming settings.supportRadius: --radii;
+/// else --radius alone when given; else the forest's default radii (the mixtures: --radius).
+/// Throws ParameterError for --radii with the mixtures.
+std::vector<double> fitRadii(const FitFlags& flags, const AnalysisOptions& analysis,
+                             core::AnalysisSettings& settings);
+/// The forest options with the samples kept per class of --max-samples.
+core::ForestOptions forestOptionsFrom(const FitFlags& flags);
 
 struct MapOptions {
   std::string map;

@@ -190,7 +190,14 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
   addAnalysisFlags(*command, arguments->analysis);
   return [arguments, command]() {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
-    const core::MixtureModel model = loadModel(arguments->model, arguments->analysis, settings);
+    const core::ClassifierModel loaded = loadModel(arguments->model, arguments->analysis, settings);
+    if (loaded.mixtures() == nullptr) {
+      throw core::ParameterError(
+          "playback classifies with mixtures (one radius, updated as "
+          "points arrive); this is a " +
+          core::modelKindName(loaded.kind()) + " model");
+    }
+    const core::MixtureModel& model = *loaded.mixtures();
     core::PlaybackOptions options = arguments->options;
     options.settings = settings;
     // A cloud streams with --streaming; --method names the same four methods (the one the frames

@@ -159,7 +159,9 @@ CommandRunner addRenderCommand(CLI::App& cli) {
       }
       run.attachToPoints(cloud);
       core::VoxelClasses classes;
-      arguments->classifier.classify(run, settings.threads, classes);
+      const core::ModelInputs inputs = arguments->classifier.modelInputs(run, task);
+      core::classifyVoxels(run, arguments->classifier.voxelClassifier(&inputs), settings.threads,
+                           classes, task);
       core::attachClassesToPoints(run.grid(), classes, cloud);
       core::VoxelGrouping grouping;
       core::groupVoxels(run.grid(), run.features(), classes, core::GroupingOptions{}, grouping,

@@ -1,13 +1,14 @@
-// lidarscope-cli train --map CSV --out MODEL TRAIN...: one Gaussian mixture per class.
+// lidarscope-cli train --map CSV --out MODEL TRAIN...: one Gaussian mixture per class, or with
+// --classifier forest a random forest on the features at several radii.
 
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "app/cli/ModelOptions.h"
 #include "app/cli/ScaleOptions.h"
+#include "core/classify/ForestTraining.h"
 #include "core/classify/Training.h"
 #include "core/common/Error.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -27,12 +28,72 @@ struct TrainArguments {
   bool refineScales = false;
   ScaleOptions scale;
 };
+
+void report(const TrainArguments& arguments, const core::ClassifierModel& model,
+            const std::vector<std::size_t>& counts, double seconds) {
+  if (arguments.common.json) {
+    nlohmann::json classes = nlohmann::json::object();
+    for (std::size_t c = 0; c < model.classNames().size(); ++c) {
+      classes[model.classNames()[c]] = counts[c];
+    }
+    std::size_t samples = 0;
+    for (const std::size_t count : counts) {
+      samples += count;
+    }
+    const nlohmann::json summary = {{"model", arguments.output},
+                                    {"kind", core::modelKindName(model.kind())},
+                                    {"classes", classes},
+                                    {"samples", samples},
+                                    {"features", model.features()},
+                                    {"radii", model.radii()},
+                                    {"seconds", seconds}};
+    std::printf("%s\n", summary.dump(2).c_str());
+  } else {
+    std::printf("trained %s on %zu classes in %.2f s; wrote %s\n", model.describe().c_str(),
+                model.classNames().size(), seconds, arguments.output.c_str());
+  }
+}
+
+// The forest reads every block's features at every radius when it is grown: all stay loaded.
+int trainForest(const TrainArguments& arguments, std::chrono::steady_clock::time_point start) {
+  core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
+  const std::vector<double> radii = fitRadii(arguments.fit, arguments.analysis, settings);
+  const core::LabelMap map = readMap(arguments.map);
+  auto task = makeTask(arguments.common);
+  const core::TrainingOptions options = trainingOptionsFrom(arguments.fit);
+  core::ForestTrainingSet training(map, options.features);
+  struct Block {
+    core::PointCloud cloud;
+    core::FeatureRun primary;
+    std::vector<core::FeatureRun> further;
+    core::VoxelContext context;
+  };
+  const core::ColumnContextOptions context;
+  std::vector<std::unique_ptr<Block>> blocks;
+  for (const std::string& input : arguments.inputs) {
+    blocks.push_back(std::make_unique<Block>());
+    Block& block = *blocks.back();
+    block.cloud = readInputCloud(input, arguments.common, task).cloud;
+    requireLabels(block.cloud, input);
+    block.primary.run(block.cloud, settings, task);
+    block.further = core::runFurtherRadii(block.primary, {radii.begin() + 1, radii.end()}, task);
+    block.context.compute(block.primary.grid(), context);
+    training.add(block.cloud,
+                 {core::featuresByRadius(block.primary, block.further), &block.context},
+                 block.primary.grid().pointVoxel());
+  }
+  const core::ClassifierModel model =
+      training.fit(settings, radii, forestOptionsFrom(arguments.fit), context);
+  model.save(arguments.output);
+  report(arguments, model, training.counts(), secondsSince(start));
+  return 0;
+}
 }  // namespace
 
 CommandRunner addTrainCommand(CLI::App& cli) {
   auto arguments = std::make_shared<TrainArguments>();
   CLI::App* command =
-      cli.add_subcommand("train", "Fit one Gaussian mixture per class from labelled clouds");
+      cli.add_subcommand("train", "Fit a classifier model (mixtures or forest) to labelled clouds");
   command->add_option("inputs", arguments->inputs, "Labelled training clouds")->required();
   command->add_option("--out", arguments->output, "Model JSON to write")->required();
   addFitFlags(*command, arguments->fit);
@@ -60,9 +121,22 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);
   addAnalysisFlags(*command, arguments->analysis);
-  return [arguments]() {
+  return [arguments, command]() {
     const auto start = std::chrono::steady_clock::now();
-    const core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    if (arguments->fit.kind() == core::ModelKind::Forest) {
+      for (const char* mixturesOnly : {"--components", "--decision", "--scales", "--refine"}) {
+        if (command->count(mixturesOnly) > 0) {
+          throw core::ParameterError(std::string(mixturesOnly) +
+                                     " shapes the mixtures, not the forest");
+        }
+      }
+      return trainForest(*arguments, start);
+    }
+    const core::AnalysisSettings settings = [&] {
+      core::AnalysisSettings s = settingsFrom(arguments->analysis, arguments->common);
+      fitRadii(arguments->fit, arguments->analysis, s);  // refuses --radii for the mixtures
+      return s;
+    }();
     if (arguments->refineScales && arguments->scales != "mitra") {
       throw core::ParameterError(
           "--refine refines the mitra scale selection: give --scales mitra with it");
@@ -98,23 +172,7 @@ CommandRunner addTrainCommand(CLI::App& cli) {
     }
     model.usePriors = arguments->decision == "map";
     model.save(arguments->output);
-    const double seconds = secondsSince(start);
-    if (arguments->common.json) {
-      nlohmann::json classes = nlohmann::json::object();
-      for (std::size_t c = 0; c < model.classNames.size(); ++c) {
-        classes[model.classNames[c]] = training.counts()[c];
-      }
-      const nlohmann::json summary = {{"model", arguments->output},
-                                      {"classes", classes},
-                                      {"samples", model.trainingSamples},
-                                      {"features", model.features},
-                                      {"seconds", seconds}};
-      std::printf("%s\n", summary.dump(2).c_str());
-    } else {
-      std::printf("trained %zu classes on %zu samples in %.2f s; wrote %s\n",
-                  model.classNames.size(), model.trainingSamples, seconds,
-                  arguments->output.c_str());
-    }
+    report(*arguments, model, training.counts(), secondsSince(start));
     return 0;
   };
 }

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "core/classify/ModelFile.h"
 #include "core/classify/PosteriorLanes.h"
 #include "core/common/Cpu.h"
 #include "core/common/Error.h"
@@ -104,26 +103,13 @@ void MixtureModel::save(const std::string& path) const {
 }
 
 MixtureModel MixtureModel::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw IoError(path, "", "cannot open the model");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(readModelFile(path), path);
 }
 
 MixtureModel MixtureModel::parse(const std::string& text, const std::string& path) {
-  nlohmann::json json;
+  const nlohmann::json json = parseModelJson(text, path);
   try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw IoError(path, "byte " + std::to_string(error.byte), "not a JSON model file");
-  } catch (const nlohmann::json::exception&) {
-    throw IoError(path, "", "a number in the model is out of range (beyond a double)");
-  }
-  try {
-    if (!json.is_object() || json.value("format", "") != kFormat) {
+    if (modelFormatOf(json) != kFormat) {
       throw std::runtime_error(std::string("not a ") + kFormat + " model (\"format\" key)");
     }
     const int version = json.at("version").get<int>();
@@ -133,14 +119,7 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
     }
     MixtureModel model;
     model.features = json.at("features").get<std::vector<std::string>>();
-    ModelFeatures check(model.features);  // unknown names throw ParameterError
-    for (std::size_t f = 0; f < model.features.size(); ++f) {
-      for (std::size_t g = 0; g < f; ++g) {
-        if (model.features[f] == model.features[g]) {
-          throw std::runtime_error("feature \"" + model.features[f] + "\" is listed twice");
-        }
-      }
-    }
+    checkFeatureList(model.features);
     model.voxelSize = json.at("voxel").get<double>();
     model.supportRadius = json.at("radius").get<double>();
     if (!(model.voxelSize > 0.0) || !std::isfinite(model.voxelSize) ||
@@ -201,27 +180,7 @@ MixtureModel MixtureModel::parse(const std::string& text, const std::string& pat
 }
 
 std::vector<std::string> MixtureModel::mismatches(const AnalysisSettings& settings) const {
-  std::vector<std::string> differences;
-  const auto differ = [](double a, double b) {
-    return std::fabs(a - b) > 1e-9 * std::max(1.0, std::fabs(b));
-  };
-  std::ostringstream text;
-  if (differ(settings.voxelSize, voxelSize)) {
-    text << "voxel " << settings.voxelSize << " m, model trained at " << voxelSize << " m";
-    differences.push_back(text.str());
-    text.str("");
-  }
-  if (differ(settings.supportRadius, supportRadius)) {
-    text << "radius " << settings.supportRadius << " m, model trained at " << supportRadius << " m";
-    differences.push_back(text.str());
-    text.str("");
-  }
-  if (settings.minSupportPoints != minSupportPoints) {
-    text << "minimum support " << settings.minSupportPoints << " points, model trained with "
-         << minSupportPoints;
-    differences.push_back(text.str());
-  }
-  return differences;
+  return trainingMismatches(settings, voxelSize, supportRadius, minSupportPoints);
 }
 
 AnalysisSettings MixtureModel::trainedSettings(AnalysisSettings base) const {

@@ -5,6 +5,7 @@
 #include <opencv2/ml.hpp>
 
 #include "core/common/Error.h"
+#include "core/common/Parallel.h"
 
 namespace lidarscope::core {
 
@@ -17,17 +18,58 @@ RandomForest::~RandomForest() = default;
 RandomForest::RandomForest(RandomForest&&) noexcept = default;
 RandomForest& RandomForest::operator=(RandomForest&&) noexcept = default;
 
-bool RandomForest::trained() const {
-  return m_trees && m_trees->forest && m_trees->forest->isTrained();
+namespace {
+constexpr int kMaxClasses = 255;  // labels are bytes and kUnknownClass is 255
+
+/// The grown trees in depth-first order, each split's left child right after it. `labelOf` maps
+/// OpenCV's class index (its sorted responses) to our label.
+void flatten(const cv::ml::RTrees& forest, const std::vector<int>& labelOf,
+             std::vector<ForestNode>& nodes, std::vector<std::uint32_t>& roots) {
+  const std::vector<cv::ml::DTrees::Node>& grown = forest.getNodes();
+  const std::vector<cv::ml::DTrees::Split>& splits = forest.getSplits();
+  std::vector<int> pending;
+  for (const int root : forest.getRoots()) {
+    roots.push_back(static_cast<std::uint32_t>(nodes.size()));
+    // (grown node, the flat split whose right child it is, or -1)
+    std::vector<std::pair<int, std::int64_t>> stack = {{root, -1}};
+    while (!stack.empty()) {
+      const auto [index, parent] = stack.back();
+      stack.pop_back();
+      if (parent >= 0) {
+        nodes[static_cast<std::size_t>(parent)].right = static_cast<std::uint32_t>(nodes.size());
+      }
+      const cv::ml::DTrees::Node& node = grown[static_cast<std::size_t>(index)];
+      ForestNode flat;
+      if (node.split < 0) {
+        flat.label =
+            static_cast<std::uint16_t>(labelOf.at(static_cast<std::size_t>(node.classIdx)));
+        nodes.push_back(flat);
+        continue;
+      }
+      // Every feature is ordered: OpenCV sends a row left when its value <= c.
+      const cv::ml::DTrees::Split& split = splits[static_cast<std::size_t>(node.split)];
+      flat.feature = static_cast<std::int16_t>(split.varIdx);
+      flat.threshold = split.c;
+      const auto self = static_cast<std::int64_t>(nodes.size());
+      nodes.push_back(flat);
+      stack.emplace_back(node.right, self);  // visited after the whole left subtree
+      stack.emplace_back(node.left, -1);
+    }
+  }
 }
+}  // namespace
 
 void RandomForest::train(const std::vector<float>& rows, int dimension,
                          const std::vector<int>& labels, int classes,
                          const ForestOptions& options) {
-  if (dimension <= 0 || labels.empty() ||
+  if (dimension <= 0 || dimension > INT16_MAX || labels.empty() ||
       rows.size() != labels.size() * static_cast<std::size_t>(dimension)) {
     throw ParameterError("the forest needs rows of " + std::to_string(dimension) +
                          " features, one label each");
+  }
+  if (classes < 1 || classes > kMaxClasses) {
+    throw ParameterError("the forest takes 1 to " + std::to_string(kMaxClasses) + " classes, not " +
+                         std::to_string(classes));
   }
   std::vector<std::vector<std::size_t>> byClass(static_cast<std::size_t>(classes));
   for (std::size_t r = 0; r < labels.size(); ++r) {
@@ -65,23 +107,101 @@ void RandomForest::train(const std::vector<float>& rows, int dimension,
   forest->setActiveVarCount(0);  // sqrt(dimension) features tried per split
   forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));
   forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
-  m_trees = std::make_unique<Trees>();
-  m_trees->forest = forest;
+  // The votes' header row names the class of each of OpenCV's class indices.
+  cv::Mat votes;
+  forest->getVotes(samples.row(0), votes, 0);
+  std::vector<int> labelOf(static_cast<std::size_t>(votes.cols));
+  for (int c = 0; c < votes.cols; ++c) {
+    labelOf[static_cast<std::size_t>(c)] = votes.at<int>(0, c);
+  }
+  m_nodes.clear();
+  m_roots.clear();
+  flatten(*forest, labelOf, m_nodes, m_roots);
+  m_openCv = std::make_unique<Trees>();
+  m_openCv->forest = forest;
   m_dimension = dimension;
   m_classes = classes;
 }
 
+RandomForest RandomForest::fromNodes(std::vector<ForestNode> nodes,
+                                     std::vector<std::uint32_t> roots, int dimension, int classes) {
+  if (dimension <= 0 || dimension > INT16_MAX || classes < 1 || classes > kMaxClasses) {
+    throw ParameterError("a forest of " + std::to_string(dimension) + " features and " +
+                         std::to_string(classes) + " classes");
+  }
+  if (roots.empty() || roots.front() != 0) {
+    throw ParameterError("the forest has no trees, or its first tree does not start at node 0");
+  }
+  for (std::size_t t = 0; t < roots.size(); ++t) {
+    const std::size_t begin = roots[t];
+    const std::size_t end = t + 1 < roots.size() ? roots[t + 1] : nodes.size();
+    if (end <= begin || end > nodes.size()) {
+      throw ParameterError("tree " + std::to_string(t) + " has no nodes");
+    }
+    for (std::size_t n = begin; n < end; ++n) {
+      const ForestNode& node = nodes[n];
+      const std::string where = "tree " + std::to_string(t) + ", node " + std::to_string(n - begin);
+      if (node.feature == ForestNode::kLeaf) {
+        if (node.label >= classes) {
+          throw ParameterError(where + ": class " + std::to_string(node.label) + " of " +
+                               std::to_string(classes));
+        }
+        continue;
+      }
+      // Children after their parent and inside the tree: every walk ends at a leaf.
+      if (node.feature < 0 || node.feature >= dimension || n + 1 >= end || node.right <= n + 1 ||
+          node.right >= end) {
+        throw ParameterError(where + ": a split on feature " + std::to_string(node.feature) +
+                             " or a child outside the tree");
+      }
+    }
+  }
+  RandomForest forest;
+  forest.m_nodes = std::move(nodes);
+  forest.m_roots = std::move(roots);
+  forest.m_dimension = dimension;
+  forest.m_classes = classes;
+  return forest;
+}
+
 void RandomForest::predict(const float* rows, std::size_t count, std::uint8_t* labels,
-                           float* confidence) const {
+                           float* confidence, int threads) const {
   if (!trained()) {
     throw ParameterError("the forest is not trained");
+  }
+  const auto width = static_cast<std::size_t>(m_dimension);
+  const float trees = static_cast<float>(m_roots.size());
+  parallelChunks(count, 4096, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::uint32_t> votes(static_cast<std::size_t>(m_classes));
+    for (std::size_t i = begin; i < end; ++i) {
+      const float* row = rows + i * width;
+      std::fill(votes.begin(), votes.end(), 0U);
+      for (const std::uint32_t root : m_roots) {
+        std::uint32_t n = root;
+        while (m_nodes[n].feature != ForestNode::kLeaf) {
+          const ForestNode& node = m_nodes[n];
+          n = row[node.feature] <= node.threshold ? n + 1 : node.right;
+        }
+        ++votes[m_nodes[n].label];
+      }
+      const auto best = std::max_element(votes.begin(), votes.end());  // the first of the most
+      labels[i] = static_cast<std::uint8_t>(best - votes.begin());
+      confidence[i] = static_cast<float>(*best) / trees;
+    }
+  });
+}
+
+void RandomForest::predictByOpenCv(const float* rows, std::size_t count, std::uint8_t* labels,
+                                   float* confidence) const {
+  if (!m_openCv) {
+    throw ParameterError("OpenCV's trees exist only right after training");
   }
   if (count == 0) {
     return;
   }
   const cv::Mat samples(static_cast<int>(count), m_dimension, CV_32F, const_cast<float*>(rows));
   cv::Mat votes;
-  m_trees->forest->getVotes(samples, votes, 0);
+  m_openCv->forest->getVotes(samples, votes, 0);
   // Row 0 names the classes of the columns; row i + 1 counts sample i's votes per class.
   for (std::size_t i = 0; i < count; ++i) {
     const int* row = votes.ptr<int>(static_cast<int>(i) + 1);

@@ -1,7 +1,10 @@
 #pragma once
-// A random forest classifier over feature rows: OpenCV's cv::ml::RTrees (Breiman's forest: bagged
-// CART trees, a random subset of the features tried at each split), trained on a class-balanced
-// subsample so that a class of 1 % of the points (wires, poles) is not outvoted by the ground.
+// A random forest classifier over feature rows. OpenCV's cv::ml::RTrees grows it (Breiman's
+// forest: bagged CART trees, a random subset of the features tried at each split), on a
+// class-balanced subsample so that a class of 1 % of the points (wires, poles) is not outvoted by
+// the ground. The grown trees are then copied into flat arrays that this class walks itself:
+// OpenCV's own serialisation is YAML/JSON text of hundreds of bytes per node and its prediction
+// walks one row at a time, while a flat node is 12 bytes and rows split across threads.
 // OpenCV stays inside the .cpp: no OpenCV type in this header.
 
 #include <cstddef>
@@ -22,6 +25,16 @@ struct ForestOptions {
   int seed = 1;
 };
 
+/// One node of a flattened tree. A split sends a row to the next node (its left child) when
+/// row[feature] <= threshold, else to node `right`; a leaf (feature == kLeaf) votes for `label`.
+struct ForestNode {
+  static constexpr std::int16_t kLeaf = -1;
+  float threshold = 0.0F;
+  std::uint32_t right = 0;
+  std::int16_t feature = kLeaf;
+  std::uint16_t label = 0;
+};
+
 class RandomForest {
  public:
   RandomForest();
@@ -34,14 +47,32 @@ class RandomForest {
   /// label out of range, or a class without samples.
   void train(const std::vector<float>& rows, int dimension, const std::vector<int>& labels,
              int classes, const ForestOptions& options);
-  bool trained() const;
+  /// A forest from flattened trees (a saved model): tree t is nodes[roots[t] .. roots[t + 1]),
+  /// the last ending at nodes.size(), each node's children inside its own tree and after it.
+  /// Throws ParameterError naming what is inconsistent.
+  static RandomForest fromNodes(std::vector<ForestNode> nodes, std::vector<std::uint32_t> roots,
+                                int dimension, int classes);
+
+  bool trained() const { return !m_roots.empty(); }
   int dimension() const { return m_dimension; }
-  /// The class of each of `count` rows, and the share of the trees that voted for it.
-  void predict(const float* rows, std::size_t count, std::uint8_t* labels, float* confidence) const;
+  int classes() const { return m_classes; }
+  const std::vector<ForestNode>& nodes() const { return m_nodes; }
+  const std::vector<std::uint32_t>& roots() const { return m_roots; }
+
+  /// The class of each of `count` rows (the most votes; a tie goes to the lower class), and the
+  /// share of the trees that voted for it; rows split over `threads` workers (0: all cores).
+  void predict(const float* rows, std::size_t count, std::uint8_t* labels, float* confidence,
+               int threads = 1) const;
+  /// The same from OpenCV's own trees (only right after train(), not for a loaded forest): what
+  /// the flattened trees must reproduce vote for vote.
+  void predictByOpenCv(const float* rows, std::size_t count, std::uint8_t* labels,
+                       float* confidence) const;
 
  private:
   struct Trees;
-  std::unique_ptr<Trees> m_trees;
+  std::unique_ptr<Trees> m_openCv;  ///< the trees as grown (null for a loaded forest)
+  std::vector<ForestNode> m_nodes;
+  std::vector<std::uint32_t> m_roots;
   int m_dimension = 0;
   int m_classes = 0;
 };

@@ -26,6 +26,10 @@ struct EigenFeature {
   bool valid = false;
 };
 
+/// The features of one grid's voxels at each of several support radii, in a model's order (the
+/// first at the feature run's own radius). Not owned.
+using FeaturesByRadius = std::vector<const std::vector<EigenFeature>*>;
+
 /// Derived features; conventions: li raw eigenvalues, ei = li / (l0 + l1 + l2) normalised.
 /// linearity (l0-l1)/l0, planarity (l1-l2)/l0, scattering l2/l0, anisotropy (l0-l2)/l0 (ratios:
 /// raw and normalised agree); omnivariance (e0 e1 e2)^(1/3) and eigenentropy -sum ei ln ei on the

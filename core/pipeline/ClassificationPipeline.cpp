@@ -1,5 +1,6 @@
 #include "core/pipeline/ClassificationPipeline.h"
 
+#include <algorithm>
 #include <type_traits>
 
 #include "core/cloud/GatheredField.h"
@@ -7,17 +8,51 @@
 
 namespace lidarscope::core {
 
+ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
+                               TaskContext& task) {
+  ModelInputs inputs;
+  if (forest == nullptr) {
+    return inputs;
+  }
+  inputs.radii.assign(forest->radii.begin() + 1, forest->radii.end());
+  inputs.furtherRadii = runFurtherRadii(run, inputs.radii, task);
+  if (!forest->contextFeatures.empty()) {
+    inputs.context.emplace();
+    inputs.context->compute(run.grid(), forest->context);
+    inputs.contextOptions = forest->context;
+  }
+  return inputs;
+}
+
+bool ModelInputs::fit(const ForestModel& forest) const {
+  const bool contextFits = forest.contextFeatures.empty() ||
+                           (context && contextOptions.cellSize == forest.context.cellSize &&
+                            contextOptions.groundReach == forest.context.groundReach);
+  return contextFits && radii.size() + 1 == forest.radii.size() &&
+         std::equal(radii.begin(), radii.end(), forest.radii.begin() + 1);
+}
+
 void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads,
                     VoxelClasses& out, TaskContext& task) {
-  if (classifier.model == nullptr) {
+  if (classifier.forest != nullptr) {
+    if (classifier.inputs == nullptr) {
+      throw ParameterError("the forest needs its inputs (further radii, column context)");
+    }
+    const ForestInputs inputs{featuresByRadius(run, classifier.inputs->furtherRadii),
+                              classifier.inputs->context ? &*classifier.inputs->context : nullptr};
+    classifyByForest(*classifier.forest, inputs, threads, out, task);
+    return;
+  }
+  if (classifier.mixtures == nullptr) {
     classifyByThresholds(run.features(), classifier.thresholds, threads, out);
     return;
   }
-  if (!classifier.model->scaleSelection.empty()) {
-    throw ParameterError("this model classifies points at " + classifier.model->scaleSelection +
+  if (!classifier.mixtures->scaleSelection.empty()) {
+    throw ParameterError("this model classifies points at " + classifier.mixtures->scaleSelection +
                          " scales, not voxel features");
   }
-  classifyByMixtures(*classifier.model, run.features(), classifier.usePriors, threads, out, task);
+  classifyByMixtures(*classifier.mixtures, run.features(), classifier.usePriors, threads, out,
+                     task);
 }
 
 std::shared_ptr<const ClassifiedVoxels> classifyGroupAndAttach(

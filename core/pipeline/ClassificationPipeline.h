@@ -4,7 +4,10 @@
 // to the cloud's points. One home, so both front ends give the same fields for the same inputs.
 
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "core/classify/ForestModel.h"
 #include "core/classify/Grouping.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/classify/ThresholdClassifier.h"
@@ -14,16 +17,35 @@
 
 namespace lidarscope::core {
 
-/// Which classifier labels voxels: a mixture model (with or without its priors), or Lalonde et
-/// al.'s saliency thresholds when there is no model.
+/// What a model reads about a run's voxels beyond the run's own features: a forest's features at
+/// its further radii (on the run's grid) and the voxels' column context.
+struct ModelInputs {
+  std::vector<double> radii;  ///< the lengths of furtherRadii
+  std::vector<FeatureRun> furtherRadii;
+  std::optional<VoxelContext> context;
+  ColumnContextOptions contextOptions;  ///< how `context` was computed
+
+  /// Whether these are the inputs `forest` reads (its further radii and context).
+  bool fit(const ForestModel& forest) const;
+};
+
+/// The inputs `forest` needs on `run` (nothing for a null forest). Throws ParameterError for a run
+/// computed in tiles when the forest has further radii.
+ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
+                               TaskContext& task = TaskContext::none());
+
+/// Which classifier labels voxels: a mixture model (with or without its priors), a random forest
+/// (with its inputs), or Lalonde et al.'s saliency thresholds when there is no model.
 struct VoxelClassifier {
-  const MixtureModel* model = nullptr;  ///< not owned; null: the thresholds
+  const MixtureModel* mixtures = nullptr;  ///< not owned
+  const ForestModel* forest = nullptr;     ///< not owned; both null: the thresholds
+  const ModelInputs* inputs = nullptr;     ///< the forest's (prepareModelInputs), not owned
   bool usePriors = true;
   SaliencyThresholds thresholds;
 };
 
 /// Classes of every voxel of `run`. Throws ParameterError for a model whose features come from
-/// per-point scale selection (it classifies points, not voxels).
+/// per-point scale selection (it classifies points, not voxels), or a forest without its inputs.
 void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, int threads,
                     VoxelClasses& out, TaskContext& task = TaskContext::none());
 

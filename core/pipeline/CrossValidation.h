@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "core/classify/ClassifierModel.h"
 #include "core/classify/Evaluation.h"
 #include "core/classify/LabelMap.h"
 #include "core/classify/RandomForest.h"
@@ -17,22 +18,27 @@
 namespace lidarscope::core {
 
 /// A labelled cloud with its features (a FeatureRun on it, kept for the folds) and, for the
-/// forest, the same voxels' features at further radii (runs sharing its grid).
+/// forest, the same voxels' features at further radii (runs sharing its grid) and their column
+/// context.
 struct LabelledBlock {
   const PointCloud* cloud = nullptr;
   const FeatureRun* run = nullptr;
   std::vector<const std::vector<EigenFeature>*> moreRadii;
+  const VoxelContext* context = nullptr;
 };
 
-enum class CvClassifier { Mixtures, Forest };
-
 struct CvOptions {
-  CvClassifier classifier = CvClassifier::Mixtures;
+  ModelKind classifier = ModelKind::Mixtures;
   /// The features (named as for the mixtures) and, for the mixtures, how they are fitted. The
-  /// forest sees these features at the run's radius and at each of moreRadii, side by side.
+  /// forest sees these features at the run's radius and at each of moreRadii, side by side, and
+  /// the context features among them once.
   TrainingOptions training;
   ForestOptions forest;
-  bool usePriors = true;  ///< mixtures: MAP, else ML
+  /// The forest's radii (the run's, then each of moreRadii's), recorded in its model; empty: the
+  /// settings' radius for all.
+  std::vector<double> radii;
+  ColumnContextOptions context;  ///< forest: how the blocks' context was computed
+  bool usePriors = true;         ///< mixtures: MAP, else ML
 };
 
 struct CrossValidation {

@@ -138,4 +138,25 @@ void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage,
   }
 }
 
+std::vector<FeatureRun> runFurtherRadii(const FeatureRun& run, const std::vector<double>& radii,
+                                        TaskContext& task) {
+  std::vector<FeatureRun> further;
+  further.reserve(radii.size());
+  for (const double radius : radii) {
+    further.push_back(run.sharingGrid());
+    AnalysisSettings at = run.settings();
+    at.supportRadius = radius;
+    further.back().rerunSupport(at, task);
+  }
+  return further;
+}
+
+FeaturesByRadius featuresByRadius(const FeatureRun& run, const std::vector<FeatureRun>& further) {
+  FeaturesByRadius radii = {&run.features()};
+  for (const FeatureRun& at : further) {
+    radii.push_back(&at.features());
+  }
+  return radii;
+}
+
 }  // namespace lidarscope::core

@@ -95,4 +95,12 @@ class FeatureRun {
   FeatureTimings m_timings;
 };
 
+/// The features of `run`'s grid at each of `radii` (support sums and features again on the shared
+/// grid, the grid untouched): the further radii of a model that sees several. Throws
+/// ParameterError for a run computed in tiles (its grid keeps no moments).
+std::vector<FeatureRun> runFurtherRadii(const FeatureRun& run, const std::vector<double>& radii,
+                                        TaskContext& task = TaskContext::none());
+/// `run`'s features, then each of `further`'s: one grid's voxels at every radius.
+FeaturesByRadius featuresByRadius(const FeatureRun& run, const std::vector<FeatureRun>& further);
+
 }  // namespace lidarscope::core

@@ -123,7 +123,7 @@ TEST(Cli, EvalCrossValidatesOverTheBlocksGiven) {
   EXPECT_EQ(summary["overall"]["points"].get<std::size_t>(), points);
   EXPECT_GT(summary["overall"]["macro_f1"].get<double>(), 0.5);
   EXPECT_NE(runCli("eval --cv " + aj + " " + ap + " --map " + map + " --model x.json")
-                .err.find("--cv trains its own mixtures"),
+                .err.find("--cv trains its own model"),
             std::string::npos);
   EXPECT_NE(runCli("eval " + aj + " --map " + map + " --components 2").err.find("give --cv"),
             std::string::npos);

@@ -46,7 +46,7 @@ TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
   for (const bool useModel : {true, false}) {
     SCOPED_TRACE(useModel ? "mixtures" : "thresholds");
     VoxelClassifier classifier;
-    classifier.model = useModel ? &model : nullptr;
+    classifier.mixtures = useModel ? &model : nullptr;
     PointCloud together = cloud;
     const ClassifiedVoxels out = *classifyGroupAndAttach(run, classifier, &grouping, 2, together);
 

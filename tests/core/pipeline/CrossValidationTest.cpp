@@ -96,7 +96,7 @@ TEST(CrossValidation, TheForestSeesEveryRadiusAndRepeatsItself) {
     blocks.push_back({&clouds[b], &runs[b], {&wider.back().features()}});
   }
   CvOptions options;
-  options.classifier = CvClassifier::Forest;
+  options.classifier = ModelKind::Forest;
   options.training.features = {"linearity", "planarity", "scattering", "verticality"};
   options.forest.trees = 10;
   const CrossValidation first = crossValidate(blocks, map, options, settings);
@@ -104,7 +104,7 @@ TEST(CrossValidation, TheForestSeesEveryRadiusAndRepeatsItself) {
   EXPECT_EQ(first.pooled.confusion(), second.pooled.confusion()) << "a seeded forest repeats";
   EXPECT_GT(first.pooled.macroF1(), 0.5);
   // The mixtures see one radius: further radii are refused, not ignored.
-  options.classifier = CvClassifier::Mixtures;
+  options.classifier = ModelKind::Mixtures;
   EXPECT_THROW(crossValidate(blocks, map, options, settings), ParameterError);
 }
 
