@@ -92,7 +92,7 @@ int crossValidate(const EvalArguments& arguments) {
   const core::LabelMap map = readMap(arguments.map);
   core::CvOptions options;
   options.training = trainingOptionsFrom(arguments.fit);
-  options.forest = forestOptionsFrom(arguments.fit);
+  options.forest = forestOptionsFrom(arguments.fit, arguments.common.threads);
   options.radii = radii;
   options.usePriors = arguments.classifier.model.decision != "ml";
   options.classifier = arguments.fit.kind();

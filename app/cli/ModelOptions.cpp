@@ -79,8 +79,9 @@ std::vector<double> fitRadii(const FitFlags& flags, const AnalysisOptions& analy
   return radii;
 }
 
-core::ForestOptions forestOptionsFrom(const FitFlags& flags) {
+core::ForestOptions forestOptionsFrom(const FitFlags& flags, int threads) {
   core::ForestOptions options = flags.forest;
+  options.threads = threads;
   options.maxSamplesPerClass = flags.training.maxSamplesPerClass;
   options.seed = flags.training.fit.seed;
   return options;

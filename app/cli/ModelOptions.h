@@ -48,8 +48,8 @@ core::TrainingOptions trainingOptionsFrom(const FitFlags& flags);
 /// Throws ParameterError for --radii with the mixtures.
 std::vector<double> fitRadii(const FitFlags& flags, const AnalysisOptions& analysis,
                              core::AnalysisSettings& settings);
-/// The forest options with the samples kept per class of --max-samples.
-core::ForestOptions forestOptionsFrom(const FitFlags& flags);
+/// The forest options with the samples kept per class of --max-samples, grown on `threads`.
+core::ForestOptions forestOptionsFrom(const FitFlags& flags, int threads);
 
 struct MapOptions {
   std::string map;

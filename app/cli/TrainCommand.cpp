@@ -83,7 +83,7 @@ int trainForest(const TrainArguments& arguments, std::chrono::steady_clock::time
                  block.primary.grid().pointVoxel());
   }
   const core::ClassifierModel model =
-      training.fit(settings, radii, forestOptionsFrom(arguments.fit), context);
+      training.fit(settings, radii, forestOptionsFrom(arguments.fit, arguments.common.threads), context);
   model.save(arguments.output);
   report(arguments, model, training.counts(), secondsSince(start));
   return 0;

@@ -39,9 +39,13 @@ const std::vector<std::string>& ClassifierModel::classNames() const {
       [](const auto& model) -> const auto& { return model.classNames; }, m_model);
 }
 
-const std::vector<std::string>& ClassifierModel::features() const {
-  return std::visit(
-      [](const auto& model) -> const auto& { return model.features; }, m_model);
+std::vector<std::string> ClassifierModel::features() const {
+  if (const ForestModel* f = forest()) {
+    std::vector<std::string> all = f->features;
+    all.insert(all.end(), f->contextFeatures.begin(), f->contextFeatures.end());
+    return all;
+  }
+  return mixtures()->features;
 }
 
 std::vector<double> ClassifierModel::radii() const {

@@ -37,7 +37,8 @@ class ClassifierModel {
   const ForestModel* forest() const { return std::get_if<ForestModel>(&m_model); }
 
   const std::vector<std::string>& classNames() const;
-  const std::vector<std::string>& features() const;
+  /// Every feature in a row's order (a forest's context features after those at its radii).
+  std::vector<std::string> features() const;
   /// The support radii its features are taken at; the first is the analysis's radius.
   std::vector<double> radii() const;
   /// Per-point scale selection the features come from ("" for voxel supports; mixtures only).

@@ -1,6 +1,7 @@
 #include "core/classify/RandomForest.h"
 
 #include <algorithm>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 
@@ -9,8 +10,9 @@
 
 namespace lidarscope::core {
 
+/// The forest as OpenCV grew it: groves of trees, each grown on its own worker.
 struct RandomForest::Trees {
-  cv::Ptr<cv::ml::RTrees> forest;
+  std::vector<cv::Ptr<cv::ml::RTrees>> groves;
 };
 
 RandomForest::RandomForest() = default;
@@ -20,6 +22,7 @@ RandomForest& RandomForest::operator=(RandomForest&&) noexcept = default;
 
 namespace {
 constexpr int kMaxClasses = 255;  // labels are bytes and kUnknownClass is 255
+constexpr int kGroves = 4;
 
 /// The grown trees in depth-first order, each split's left child right after it. `labelOf` maps
 /// OpenCV's class index (its sorted responses) to our label.
@@ -98,27 +101,47 @@ void RandomForest::train(const std::vector<float>& rows, int dimension,
                 samples.ptr<float>(static_cast<int>(i)));
     responses.at<int>(static_cast<int>(i)) = labels[kept[i]];
   }
-  cv::theRNG().state = static_cast<std::uint64_t>(options.seed);  // bagging and splits repeat
-  auto forest = cv::ml::RTrees::create();
-  forest->setMaxDepth(options.maxDepth);
-  forest->setMinSampleCount(options.minSamplesLeaf);
-  forest->setCVFolds(0);
-  forest->setUseSurrogates(false);
-  forest->setActiveVarCount(0);  // sqrt(dimension) features tried per split
-  forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));
-  forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
-  // The votes' header row names the class of each of OpenCV's class indices.
+  // OpenCV grows one tree after another on one thread: groves of the trees grow side by side,
+  // each seeded apart (OpenCV's random generator is per thread). A fixed number of groves, so
+  // the forest is the same whatever the worker count.
+  const int groves = std::min(kGroves, std::max(options.trees, 1));
+  auto grown = std::make_unique<Trees>();
+  grown->groves.resize(static_cast<std::size_t>(groves));
+  parallelChunks(static_cast<std::size_t>(groves), 1, options.threads,
+                 [&](std::size_t begin, std::size_t end) {
+                   for (std::size_t g = begin; g < end; ++g) {
+                     const int trees = options.trees * static_cast<int>(g + 1) / groves -
+                                       options.trees * static_cast<int>(g) / groves;
+                     cv::theRNG().state =
+                         static_cast<std::uint64_t>(options.seed) * kGroves + g;  // repeatable
+                     auto forest = cv::ml::RTrees::create();
+                     forest->setMaxDepth(options.maxDepth);
+                     forest->setMinSampleCount(options.minSamplesLeaf);
+                     forest->setCVFolds(0);
+                     forest->setUseSurrogates(false);
+                     forest->setActiveVarCount(0);  // sqrt(dimension) features tried per split
+                     forest->setTermCriteria(
+                         cv::TermCriteria(cv::TermCriteria::MAX_ITER, trees, 0.0));
+                     forest->train(
+                         cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+                     grown->groves[g] = forest;
+                   }
+                 });
+  // The votes' header row names the class of each of OpenCV's class indices (every grove saw
+  // every class, so the same).
   cv::Mat votes;
-  forest->getVotes(samples.row(0), votes, 0);
+  grown->groves.front()->getVotes(samples.row(0), votes, 0);
   std::vector<int> labelOf(static_cast<std::size_t>(votes.cols));
   for (int c = 0; c < votes.cols; ++c) {
     labelOf[static_cast<std::size_t>(c)] = votes.at<int>(0, c);
   }
   m_nodes.clear();
   m_roots.clear();
-  flatten(*forest, labelOf, m_nodes, m_roots);
-  m_openCv = std::make_unique<Trees>();
-  m_openCv->forest = forest;
+  for (const auto& grove : grown->groves) {
+    flatten(*grove, labelOf, m_nodes, m_roots);
+  }
+  prepareWalk();
+  m_openCv = std::move(grown);
   m_dimension = dimension;
   m_classes = classes;
 }
@@ -161,7 +184,32 @@ RandomForest RandomForest::fromNodes(std::vector<ForestNode> nodes,
   forest.m_roots = std::move(roots);
   forest.m_dimension = dimension;
   forest.m_classes = classes;
+  forest.prepareWalk();
   return forest;
+}
+
+void RandomForest::prepareWalk() {
+  m_walk.resize(m_nodes.size());
+  for (std::size_t n = 0; n < m_nodes.size(); ++n) {
+    const ForestNode& node = m_nodes[n];
+    m_walk[n] = node.feature == ForestNode::kLeaf
+                    ? WalkNode{-std::numeric_limits<float>::infinity(),
+                               static_cast<std::uint32_t>(n), 0U}
+                    : WalkNode{node.threshold, node.right, static_cast<std::uint32_t>(node.feature)};
+  }
+  // Depth by a pass in node order: children come after their parent.
+  m_depth.assign(m_roots.size(), 0U);
+  std::vector<std::uint32_t> depth(m_nodes.size(), 0U);
+  for (std::size_t t = 0; t < m_roots.size(); ++t) {
+    const std::size_t end = t + 1 < m_roots.size() ? m_roots[t + 1] : m_nodes.size();
+    for (std::size_t n = m_roots[t]; n < end; ++n) {
+      if (m_nodes[n].feature != ForestNode::kLeaf) {
+        depth[n + 1] = depth[n] + 1;
+        depth[m_nodes[n].right] = depth[n] + 1;
+      }
+      m_depth[t] = std::max(m_depth[t], depth[n]);
+    }
+  }
 }
 
 void RandomForest::predict(const float* rows, std::size_t count, std::uint8_t* labels,
@@ -170,23 +218,58 @@ void RandomForest::predict(const float* rows, std::size_t count, std::uint8_t* l
     throw ParameterError("the forest is not trained");
   }
   const auto width = static_cast<std::size_t>(m_dimension);
+  const auto classes = static_cast<std::size_t>(m_classes);
   const float trees = static_cast<float>(m_roots.size());
+  // Rows walk a tree kLanes at a time, each lane the tree's depth in steps (a leaf holds a lane
+  // in place): no branch to mispredict, and the lanes' independent loads overlap.
+  constexpr std::size_t kLanes = 8;
   parallelChunks(count, 4096, threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::uint32_t> votes(static_cast<std::size_t>(m_classes));
-    for (std::size_t i = begin; i < end; ++i) {
-      const float* row = rows + i * width;
-      std::fill(votes.begin(), votes.end(), 0U);
-      for (const std::uint32_t root : m_roots) {
-        std::uint32_t n = root;
-        while (m_nodes[n].feature != ForestNode::kLeaf) {
-          const ForestNode& node = m_nodes[n];
-          n = row[node.feature] <= node.threshold ? n + 1 : node.right;
-        }
-        ++votes[m_nodes[n].label];
+    std::vector<std::uint32_t> votes(kLanes * classes);
+    std::vector<float> padded(kLanes * width, 0.0F);
+    for (std::size_t first = begin; first < end; first += kLanes) {
+      const std::size_t lanes = std::min(kLanes, end - first);
+      // A short last block walks copies of zeros in its empty lanes.
+      const float* block = rows + first * width;
+      if (lanes < kLanes) {
+        std::copy_n(block, lanes * width, padded.begin());
+        block = padded.data();
       }
-      const auto best = std::max_element(votes.begin(), votes.end());  // the first of the most
-      labels[i] = static_cast<std::uint8_t>(best - votes.begin());
-      confidence[i] = static_cast<float>(*best) / trees;
+      std::fill(votes.begin(), votes.end(), 0U);
+      for (std::size_t t = 0; t < m_roots.size(); ++t) {
+        std::uint32_t at[kLanes];
+        std::fill_n(at, kLanes, m_roots[t]);
+        for (std::uint32_t step = 0; step < m_depth[t];) {
+          // Four steps between looks at whether every lane has reached its leaf.
+          for (const std::uint32_t stop = std::min(step + 4, m_depth[t]); step < stop; ++step) {
+            for (std::size_t lane = 0; lane < kLanes; ++lane) {
+              // A select by mask, not a branch: which way a row goes is a coin flip to the CPU.
+              const WalkNode& node = m_walk[at[lane]];
+              const std::uint32_t left =
+                  0U - static_cast<std::uint32_t>(block[lane * width + node.feature] <=
+                                                  node.threshold);
+              at[lane] = ((at[lane] + 1) & left) | (node.right & ~left);
+            }
+          }
+          bool leaves = true;
+          for (std::size_t lane = 0; lane < kLanes; ++lane) {
+            leaves = leaves && m_walk[at[lane]].right == at[lane];
+          }
+          if (leaves) {
+            break;
+          }
+        }
+        for (std::size_t lane = 0; lane < lanes; ++lane) {
+          ++votes[lane * classes + m_nodes[at[lane]].label];
+        }
+      }
+      for (std::size_t lane = 0; lane < lanes; ++lane) {
+        const auto laneVotes = votes.begin() + static_cast<std::ptrdiff_t>(lane * classes);
+        // The first of the most votes: a tie goes to the lower class, as OpenCV's does.
+        const auto best =
+            std::max_element(laneVotes, laneVotes + static_cast<std::ptrdiff_t>(classes));
+        labels[first + lane] = static_cast<std::uint8_t>(best - laneVotes);
+        confidence[first + lane] = static_cast<float>(*best) / trees;
+      }
     }
   });
 }
@@ -200,9 +283,17 @@ void RandomForest::predictByOpenCv(const float* rows, std::size_t count, std::ui
     return;
   }
   const cv::Mat samples(static_cast<int>(count), m_dimension, CV_32F, const_cast<float*>(rows));
-  cv::Mat votes;
-  m_openCv->forest->getVotes(samples, votes, 0);
   // Row 0 names the classes of the columns; row i + 1 counts sample i's votes per class.
+  cv::Mat votes;
+  for (const auto& grove : m_openCv->groves) {
+    cv::Mat groveVotes;
+    grove->getVotes(samples, groveVotes, 0);
+    if (votes.empty()) {
+      votes = groveVotes;
+    } else {
+      votes.rowRange(1, votes.rows) += groveVotes.rowRange(1, groveVotes.rows);
+    }
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const int* row = votes.ptr<int>(static_cast<int>(i) + 1);
     int best = 0;

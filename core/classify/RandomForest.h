@@ -23,6 +23,7 @@ struct ForestOptions {
   /// equally often, as a balanced class weighting does.
   std::size_t maxSamplesPerClass = 20000;
   int seed = 1;
+  int threads = 0;  ///< training workers (0: all cores); the forest is the same with any count
 };
 
 /// One node of a flattened tree. A split sends a row to the next node (its left child) when
@@ -69,10 +70,22 @@ class RandomForest {
                        float* confidence) const;
 
  private:
+  /// A node as predict() walks it: a leaf is a split that sends every row back to itself
+  /// (threshold -infinity, right = the leaf), so a walk of a tree's depth needs no branch.
+  struct WalkNode {
+    float threshold;
+    std::uint32_t right;
+    std::uint32_t feature;
+  };
+  /// Builds m_walk and m_depth from m_nodes and m_roots.
+  void prepareWalk();
+
   struct Trees;
   std::unique_ptr<Trees> m_openCv;  ///< the trees as grown (null for a loaded forest)
   std::vector<ForestNode> m_nodes;
   std::vector<std::uint32_t> m_roots;
+  std::vector<WalkNode> m_walk;
+  std::vector<std::uint32_t> m_depth;  ///< per tree: splits on its longest path
   int m_dimension = 0;
   int m_classes = 0;
 };

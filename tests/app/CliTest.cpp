@@ -139,6 +139,52 @@ TEST(Cli, EvalCrossValidatesOverTheBlocksGiven) {
       << "holding ap out of {aj, ap} is training on aj";
 }
 
+TEST(Cli, AForestTrainedToAFileScoresAsTheForestTrainedInEval) {
+  const std::string map = lidarscope::test::sharedFile("oakland/classes.csv");
+  const std::string an = lidarscope::test::sharedFile("oakland/oakland_part3_an.xyz_label_conf");
+  const std::string ap = lidarscope::test::sharedFile("oakland/oakland_part3_ap.xyz_label_conf");
+  if (map.empty() || an.empty() || ap.empty()) {
+    GTEST_SKIP() << "the Oakland blocks are not in ../shared/data/oakland";
+  }
+  const std::string dir = lidarscope::test::makeTempDir();
+  const std::string fit = " --classifier forest --trees 12 --radii 0.2,0.8 --map " + map;
+  const CliRun train = runCli("train --json " + an + " --out " + dir + "/forest.json" + fit);
+  ASSERT_EQ(train.exitCode, 0) << train.err;
+  const nlohmann::json trained = nlohmann::json::parse(train.out);
+  EXPECT_EQ(trained["kind"], "forest");
+  EXPECT_EQ(trained["radii"], nlohmann::json::array({0.2, 0.8}));
+  EXPECT_NE(trained["features"].dump().find("height_above_ground"), std::string::npos);
+  // The file's forest and the one eval grows on the same block score ap alike, point for point.
+  const CliRun scored =
+      runCli("eval --json " + ap + " --model " + dir + "/forest.json --map " + map);
+  ASSERT_EQ(scored.exitCode, 0) << scored.err;
+  const CliRun inEval = runCli("eval --cv --json --train " + an + " " + ap + fit);
+  ASSERT_EQ(inEval.exitCode, 0) << inEval.err;
+  const nlohmann::json fromFile = nlohmann::json::parse(scored.out);
+  const nlohmann::json fold = nlohmann::json::parse(inEval.out)["folds"][0];
+  EXPECT_EQ(fromFile["confusion"]["counts"],
+            nlohmann::json::parse(inEval.out)["overall"]["confusion"]["counts"]);
+  EXPECT_EQ(fromFile["macro_f1"], fold["macro_f1"]);
+  EXPECT_GT(fromFile["macro_f1"].get<double>(), 0.6);
+  EXPECT_NE(fromFile["classifier"].get<std::string>().find("random forest, 12 trees at 0.2/0.8 m"),
+            std::string::npos);
+  // classify writes its classes; the mixtures' flags are refused with it.
+  const CliRun classified =
+      runCli("classify --json " + ap + " " + dir + "/ap.pcd --model " + dir + "/forest.json");
+  ASSERT_EQ(classified.exitCode, 0) << classified.err;
+  EXPECT_EQ(nlohmann::json::parse(classified.out)["radius"], 0.2);
+  EXPECT_NE(
+      runCli("classify " + ap + " " + dir + "/x.pcd --decision ml --model " + dir + "/forest.json")
+          .err.find("a forest model has none"),
+      std::string::npos);
+  EXPECT_NE(runCli("train " + an + " --out " + dir + "/m.json --radii 0.2,0.4 --map " + map)
+                .err.find("add --classifier forest"),
+            std::string::npos);
+  EXPECT_NE(runCli("train " + an + " --out " + dir + "/m.json --components 2" + fit)
+                .err.find("--components shapes the mixtures"),
+            std::string::npos);
+}
+
 TEST(Cli, ConvertKeepsEveryField) {
   const std::string dir = lidarscope::test::makeTempDir();
   lidarscope::core::PointCloud cloud = lidarscope::test::uniformBall(300, 1, 42);

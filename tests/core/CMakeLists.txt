@@ -3,6 +3,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   analysis/SyntheticSurfacesTest.cpp
   classify/EvaluationTest.cpp
+  classify/ForestModelTest.cpp
   classify/GaussianMixtureTest.cpp
   classify/GroupingTest.cpp
   classify/LabelMapTest.cpp
@@ -17,6 +18,7 @@ add_executable(core_tests
   common/PagePrefaulterTest.cpp
   common/ParallelTest.cpp
   common/TaskContextTest.cpp
+  features/ColumnContextTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp

@@ -30,6 +30,7 @@
 #include <functional>
 #include <memory>
 
+#include "core/classify/ForestTraining.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/common/Error.h"
 #include "core/common/Resources.h"
@@ -128,6 +129,55 @@ TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
   model.scaleSelection = "mitra";
   model.save(dir + "/mitra.json");
   EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/mitra.json")));
+}
+
+TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndRefusesToPlay) {
+  // A small forest grown on the bundled Oakland excerpt, at two radii with the column context.
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  const core::PointCloud cloud = core::io::readCloud(sample).cloud;
+  const core::LabelMap map = core::LabelMap::read(
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_classes.csv", "geometric");
+  core::AnalysisSettings settings;
+  settings.supportRadius = 0.4;
+  core::FeatureRun run;
+  run.run(cloud, settings);
+  core::ForestModel probe;
+  probe.radii = {0.4, 0.8};
+  probe.contextFeatures = {"height_above_ground"};
+  const core::ModelInputs inputs = core::prepareModelInputs(run, &probe);
+  core::ForestTrainingSet training(
+      map, {"linearity", "planarity", "scattering", "verticality", "height_above_ground"});
+  training.add(cloud, {core::featuresByRadius(run, inputs.furtherRadii), &*inputs.context},
+               run.grid().pointVoxel());
+  core::ForestOptions options;
+  options.trees = 8;
+  const core::ForestModel forest = training.fit(settings, probe.radii, options);
+  const std::string dir = test::makeTempDir();
+  forest.save(dir + "/forest.json");
+  // The same forest classifies the same voxels in the core.
+  core::VoxelClasses expected;
+  core::VoxelClassifier classifier;
+  classifier.forest = &forest;
+  classifier.inputs = &inputs;
+  core::classifyVoxels(run, classifier, 1, expected);
+
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.loadModelFile(QString::fromStdString(dir + "/forest.json")));
+  EXPECT_TRUE(window.statusText().contains("random forest, 8 trees at 0.4/0.8 m"))
+      << window.statusText().toStdString();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
+  EXPECT_EQ(window.analysis()->classes().label, expected.label);
+  EXPECT_EQ(window.analysis()->classes().confidence, expected.confidence);
+  // Playing follows arriving points with mixtures: the window says so instead of playing.
+  EXPECT_FALSE(window.startPlayback(100000.0, core::SupportMethod::Fast, false));
+  EXPECT_TRUE(window.statusText().contains("Load a mixture model"))
+      << window.statusText().toStdString();
 }
 
 TEST(MainWindow, OaklandLabelsShowTheirClassNames) {

@@ -1,5 +1,6 @@
-// The random forest (OpenCV's RTrees behind our interface): it learns classes a threshold on one
-// feature cannot separate, repeats itself with a seed, and refuses bad training data.
+// The random forest (OpenCV's RTrees grows it, flat nodes walk it): it learns classes a threshold
+// on one feature cannot separate, its flat trees vote exactly as OpenCV's own, it repeats itself
+// with a seed whatever the worker count, and it refuses bad training data and bad trees.
 
 #include <gtest/gtest.h>
 
@@ -58,6 +59,95 @@ TEST(RandomForest, LearnsRingsAndRepeatsItselfWithASeed) {
   std::vector<std::uint8_t> repeated(truth.size());
   again.predict(test.data(), truth.size(), repeated.data(), confidence.data());
   EXPECT_EQ(repeated, predicted);
+}
+
+TEST(RandomForest, FlatTreesVoteAsOpenCvsOwnAndRebuildFromTheirNodes) {
+  std::vector<float> rows;
+  std::vector<int> labels;
+  rings(4000, 11, rows, labels);
+  ForestOptions options;
+  options.trees = 23;  // groves of unequal size
+  options.minSamplesLeaf = 1;
+  RandomForest forest;
+  forest.train(rows, 2, labels, 3, options);
+  EXPECT_EQ(forest.roots().size(), 23U);
+  std::vector<float> test;
+  std::vector<int> truth;
+  rings(3000, 12, test, truth);
+  const std::size_t count = truth.size();
+  std::vector<std::uint8_t> flat(count);
+  std::vector<std::uint8_t> openCv(count);
+  std::vector<float> flatShare(count);
+  std::vector<float> openCvShare(count);
+  forest.predict(test.data(), count, flat.data(), flatShare.data(), 2);
+  forest.predictByOpenCv(test.data(), count, openCv.data(), openCvShare.data());
+  EXPECT_EQ(flat, openCv);
+  EXPECT_EQ(flatShare, openCvShare);
+  // The nodes alone (what a model file keeps) make the same forest.
+  const RandomForest rebuilt =
+      RandomForest::fromNodes(forest.nodes(), forest.roots(), forest.dimension(), 3);
+  std::vector<std::uint8_t> again(count);
+  std::vector<float> againShare(count);
+  rebuilt.predict(test.data(), count, again.data(), againShare.data(), 1);
+  EXPECT_EQ(again, flat);
+  EXPECT_EQ(againShare, flatShare);
+  EXPECT_THROW(rebuilt.predictByOpenCv(test.data(), 1, again.data(), againShare.data()),
+               ParameterError);
+}
+
+TEST(RandomForest, TheSameForestWithOneWorkerOrTwo) {
+  std::vector<float> rows;
+  std::vector<int> labels;
+  rings(3000, 5, rows, labels);
+  ForestOptions options;
+  options.trees = 12;
+  options.threads = 1;
+  RandomForest one;
+  one.train(rows, 2, labels, 3, options);
+  options.threads = 2;
+  RandomForest two;
+  two.train(rows, 2, labels, 3, options);
+  ASSERT_EQ(one.nodes().size(), two.nodes().size());
+  for (std::size_t n = 0; n < one.nodes().size(); ++n) {
+    ASSERT_EQ(one.nodes()[n].feature, two.nodes()[n].feature) << n;
+    ASSERT_EQ(one.nodes()[n].threshold, two.nodes()[n].threshold) << n;
+    ASSERT_EQ(one.nodes()[n].right, two.nodes()[n].right) << n;
+    ASSERT_EQ(one.nodes()[n].label, two.nodes()[n].label) << n;
+  }
+}
+
+TEST(RandomForest, RefusesTreesThatDoNotEndAtALeaf) {
+  // One split on feature 0 at 0.5: left leaf class 0, right leaf class 1.
+  const auto leaf = [](std::uint16_t label) {
+    ForestNode node;
+    node.label = label;
+    return node;
+  };
+  ForestNode split;
+  split.feature = 0;
+  split.threshold = 0.5F;
+  split.right = 2;
+  const std::vector<ForestNode> good = {split, leaf(0), leaf(1)};
+  const RandomForest forest = RandomForest::fromNodes(good, {0}, 1, 2);
+  const std::vector<float> values = {0.2F, 0.5F, 0.7F};
+  std::vector<std::uint8_t> predicted(3);
+  std::vector<float> share(3);
+  forest.predict(values.data(), 3, predicted.data(), share.data());
+  EXPECT_EQ(predicted, (std::vector<std::uint8_t>{0, 0, 1}));  // <= goes left
+  auto loop = good;
+  loop[0].right = 0;  // back to itself: a walk that never ends
+  EXPECT_THROW(RandomForest::fromNodes(loop, {0}, 1, 2), ParameterError);
+  auto outside = good;
+  outside[0].right = 3;
+  EXPECT_THROW(RandomForest::fromNodes(outside, {0}, 1, 2), ParameterError);
+  auto feature = good;
+  feature[0].feature = 1;  // only feature 0 exists
+  EXPECT_THROW(RandomForest::fromNodes(feature, {0}, 1, 2), ParameterError);
+  auto label = good;
+  label[2].label = 2;  // classes 0 and 1 only
+  EXPECT_THROW(RandomForest::fromNodes(label, {0}, 1, 2), ParameterError);
+  EXPECT_THROW(RandomForest::fromNodes(good, {0, 3}, 1, 2), ParameterError);           // empty tree
+  EXPECT_THROW(RandomForest::fromNodes({split, leaf(0)}, {0}, 1, 2), ParameterError);  // cut short
 }
 
 TEST(RandomForest, RefusesBadTrainingData) {
