@@ -107,26 +107,25 @@ void RandomForest::train(const std::vector<float>& rows, int dimension,
   const int groves = std::min(kGroves, std::max(options.trees, 1));
   auto grown = std::make_unique<Trees>();
   grown->groves.resize(static_cast<std::size_t>(groves));
-  parallelChunks(static_cast<std::size_t>(groves), 1, options.threads,
-                 [&](std::size_t begin, std::size_t end) {
-                   for (std::size_t g = begin; g < end; ++g) {
-                     const int trees = options.trees * static_cast<int>(g + 1) / groves -
-                                       options.trees * static_cast<int>(g) / groves;
-                     cv::theRNG().state =
-                         static_cast<std::uint64_t>(options.seed) * kGroves + g;  // repeatable
-                     auto forest = cv::ml::RTrees::create();
-                     forest->setMaxDepth(options.maxDepth);
-                     forest->setMinSampleCount(options.minSamplesLeaf);
-                     forest->setCVFolds(0);
-                     forest->setUseSurrogates(false);
-                     forest->setActiveVarCount(0);  // sqrt(dimension) features tried per split
-                     forest->setTermCriteria(
-                         cv::TermCriteria(cv::TermCriteria::MAX_ITER, trees, 0.0));
-                     forest->train(
-                         cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
-                     grown->groves[g] = forest;
-                   }
-                 });
+  parallelChunks(
+      static_cast<std::size_t>(groves), 1, options.threads,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t g = begin; g < end; ++g) {
+          const int trees = options.trees * static_cast<int>(g + 1) / groves -
+                            options.trees * static_cast<int>(g) / groves;
+          cv::theRNG().state =
+              static_cast<std::uint64_t>(options.seed) * kGroves + g;  // repeatable
+          auto forest = cv::ml::RTrees::create();
+          forest->setMaxDepth(options.maxDepth);
+          forest->setMinSampleCount(options.minSamplesLeaf);
+          forest->setCVFolds(0);
+          forest->setUseSurrogates(false);
+          forest->setActiveVarCount(0);  // sqrt(dimension) features tried per split
+          forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, trees, 0.0));
+          forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses));
+          grown->groves[g] = forest;
+        }
+      });
   // The votes' header row names the class of each of OpenCV's class indices (every grove saw
   // every class, so the same).
   cv::Mat votes;
@@ -192,10 +191,11 @@ void RandomForest::prepareWalk() {
   m_walk.resize(m_nodes.size());
   for (std::size_t n = 0; n < m_nodes.size(); ++n) {
     const ForestNode& node = m_nodes[n];
-    m_walk[n] = node.feature == ForestNode::kLeaf
-                    ? WalkNode{-std::numeric_limits<float>::infinity(),
-                               static_cast<std::uint32_t>(n), 0U}
-                    : WalkNode{node.threshold, node.right, static_cast<std::uint32_t>(node.feature)};
+    const auto self = static_cast<std::uint32_t>(n);
+    m_walk[n] =
+        node.feature == ForestNode::kLeaf
+            ? WalkNode{-std::numeric_limits<float>::infinity(), self, 0U}
+            : WalkNode{node.threshold, node.right, static_cast<std::uint32_t>(node.feature)};
   }
   // Depth by a pass in node order: children come after their parent.
   m_depth.assign(m_roots.size(), 0U);
@@ -245,8 +245,8 @@ void RandomForest::predict(const float* rows, std::size_t count, std::uint8_t* l
               // A select by mask, not a branch: which way a row goes is a coin flip to the CPU.
               const WalkNode& node = m_walk[at[lane]];
               const std::uint32_t left =
-                  0U - static_cast<std::uint32_t>(block[lane * width + node.feature] <=
-                                                  node.threshold);
+                  0U -
+                  static_cast<std::uint32_t>(block[lane * width + node.feature] <= node.threshold);
               at[lane] = ((at[lane] + 1) & left) | (node.right & ~left);
             }
           }
