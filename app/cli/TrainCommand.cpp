@@ -82,8 +82,8 @@ int trainForest(const TrainArguments& arguments, std::chrono::steady_clock::time
                  {core::featuresByRadius(block.primary, block.further), &block.context},
                  block.primary.grid().pointVoxel());
   }
-  const core::ClassifierModel model =
-      training.fit(settings, radii, forestOptionsFrom(arguments.fit, arguments.common.threads), context);
+  const core::ClassifierModel model = training.fit(
+      settings, radii, forestOptionsFrom(arguments.fit, arguments.common.threads), context);
   model.save(arguments.output);
   report(arguments, model, training.counts(), secondsSince(start));
   return 0;
