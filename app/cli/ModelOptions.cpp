@@ -24,10 +24,15 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
                   "mixtures (default: one Gaussian mixture per class) or forest (OpenCV's random "
                   "forest on the features at every --radii)")
       ->check(CLI::IsMember({"mixtures", "forest"}));
-  command
-      .add_option("--components", flags.training.fit.components,
-                  "Mixtures: components per class (default 3)")
-      ->check(CLI::Range(1, 64));
+  flags.componentsFlag =
+      command
+          .add_option("--components", flags.training.fit.components,
+                      "Mixtures: components per class (default 3; with --bic the most tried, "
+                      "default 8)")
+          ->check(CLI::Range(1, 64));
+  command.add_flag("--bic", flags.bic,
+                   "Mixtures: choose each class's components by the Bayesian information "
+                   "criterion (1 to --components)");
   command
       .add_option("--max-samples", flags.training.maxSamplesPerClass,
                   "Samples per class kept for fitting (strided; default 20000)")
@@ -48,6 +53,12 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
 
 core::TrainingOptions trainingOptionsFrom(const FitFlags& flags) {
   core::TrainingOptions options = flags.training;
+  if (flags.bic) {
+    options.fit.chooseByBic = true;
+    // Up to eight unless told: Oakland's classes chose 2 to 6 (docs/benchmarks.md).
+    const bool given = flags.componentsFlag != nullptr && flags.componentsFlag->count() > 0;
+    options.fit.components = given ? options.fit.components : 8;
+  }
   if (!flags.features.empty()) {
     options.features = splitList(flags.features);
   } else if (flags.kind() == core::ModelKind::Forest) {

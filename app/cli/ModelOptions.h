@@ -35,6 +35,8 @@ struct FitFlags {
   core::TrainingOptions training;
   std::string features;  ///< comma-separated; empty: the kind's default features
   std::string classifier = "mixtures";
+  bool bic = false;
+  CLI::Option* componentsFlag = nullptr;
   std::string radiiText;  ///< the forest's radii; empty: its default radii, or --radius if given
   core::ForestOptions forest;
 

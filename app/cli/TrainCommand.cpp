@@ -124,7 +124,8 @@ CommandRunner addTrainCommand(CLI::App& cli) {
   return [arguments, command]() {
     const auto start = std::chrono::steady_clock::now();
     if (arguments->fit.kind() == core::ModelKind::Forest) {
-      for (const char* mixturesOnly : {"--components", "--decision", "--scales", "--refine"}) {
+      for (const char* mixturesOnly :
+           {"--components", "--bic", "--decision", "--scales", "--refine"}) {
         if (command->count(mixturesOnly) > 0) {
           throw core::ParameterError(std::string(mixturesOnly) +
                                      " shapes the mixtures, not the forest");

@@ -188,6 +188,36 @@ GaussianMixture GaussianMixture::fit(const Eigen::MatrixXd& samples,
   return best;
 }
 
+GaussianMixture GaussianMixture::fitByBic(const Eigen::MatrixXd& samples,
+                                          const MixtureFitOptions& options,
+                                          std::vector<double>* bicByCount) {
+  GaussianMixture best;
+  double bestBic = 0.0;
+  const auto count = static_cast<std::size_t>(samples.cols());
+  for (int k = 1; k <= options.components; ++k) {
+    MixtureFitOptions each = options;
+    each.components = k;
+    GaussianMixture candidate = fit(samples, each);
+    const double criterion = candidate.bic(count);
+    if (bicByCount != nullptr) {
+      bicByCount->push_back(criterion);
+    }
+    if (k == 1 || criterion < bestBic) {
+      best = std::move(candidate);
+      bestBic = criterion;
+    }
+  }
+  return best;
+}
+
+double GaussianMixture::bic(std::size_t count) const {
+  const auto k = static_cast<double>(m_components.size());
+  const auto d = static_cast<double>(dimension());
+  const double parameters = (k - 1.0) + k * d + k * d * (d + 1.0) / 2.0;
+  const auto n = static_cast<double>(count);
+  return -2.0 * n * m_meanLogLikelihood + parameters * std::log(n);
+}
+
 GaussianMixture GaussianMixture::fitOnce(const Eigen::MatrixXd& samples,
                                          const MixtureFitOptions& options, std::uint64_t seed,
                                          std::vector<double>* trace) {

@@ -21,6 +21,9 @@ struct MixtureFitOptions {
   /// Independent k-means++ starts (seeds seed, seed + 1, ...); the fit with the highest
   /// log-likelihood is kept. One start can merge two clusters and split a third.
   int restarts = 4;
+  /// Choose the number of components by the Bayesian information criterion instead: each count
+  /// from 1 to `components` is fitted, the lowest BIC kept (fitByBic).
+  bool chooseByBic = false;
 };
 
 struct MixtureComponent {
@@ -40,6 +43,16 @@ class GaussianMixture {
   /// fewer samples than components or a sample is not finite.
   static GaussianMixture fit(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
                              std::vector<double>* meanLogLikelihoodTrace = nullptr);
+
+  /// Fits 1 .. options.components components and keeps the fit of the lowest bic() (Schwarz):
+  /// a class of one compact cluster keeps one or two, a class of many shapes (scatter: crowns,
+  /// bushes, grass) more. `bicByCount`, when given, gets each count's BIC.
+  static GaussianMixture fitByBic(const Eigen::MatrixXd& samples, const MixtureFitOptions& options,
+                                  std::vector<double>* bicByCount = nullptr);
+  /// Bayesian information criterion of this fit to `count` training samples:
+  /// -2 count meanLogLikelihood() + p log(count), p = the free parameters (k - 1 weights, k d
+  /// means, k d (d + 1) / 2 covariances).
+  double bic(std::size_t count) const;
 
   /// log p(x) = log sum_c w_c N(x | mu_c, S_c).
   double logLikelihood(const Eigen::VectorXd& x) const;

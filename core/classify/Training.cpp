@@ -1,5 +1,6 @@
 #include "core/classify/Training.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/Error.h"
@@ -71,11 +72,17 @@ MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& tas
     for (std::size_t c = begin; c < end; ++c) {
       task.checkCancelled();
       const std::size_t count = m_counts[c];
-      if (count < static_cast<std::size_t>(m_options.fit.components) * 10) {
+      // Ten samples per component at least; BIC tries only the counts the samples allow.
+      MixtureFitOptions fit = m_options.fit;
+      if (fit.chooseByBic) {
+        fit.components = static_cast<int>(
+            std::clamp<std::size_t>(count / 10, 1, static_cast<std::size_t>(fit.components)));
+      }
+      if (count < static_cast<std::size_t>(fit.components) * 10) {
         throw ParameterError("class '" + model.classNames[c] + "' has " + std::to_string(count) +
-                             " labelled samples; a " + std::to_string(m_options.fit.components) +
+                             " labelled samples; a " + std::to_string(fit.components) +
                              "-component mixture needs at least " +
-                             std::to_string(m_options.fit.components * 10));
+                             std::to_string(fit.components * 10));
       }
       // A strided subsample: deterministic and spread over the whole acquisition.
       const std::size_t kept = std::min(count, m_options.maxSamplesPerClass);
@@ -88,7 +95,8 @@ MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& tas
                        [source * static_cast<std::size_t>(dimension) + static_cast<std::size_t>(d)];
         }
       }
-      model.mixtures[c] = GaussianMixture::fit(x, m_options.fit);
+      model.mixtures[c] =
+          fit.chooseByBic ? GaussianMixture::fitByBic(x, fit) : GaussianMixture::fit(x, fit);
       model.priors[c] = static_cast<double>(count) / static_cast<double>(total);
     }
   });

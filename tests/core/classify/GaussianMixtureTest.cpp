@@ -84,6 +84,22 @@ TEST(GaussianMixture, RecoversSeparatedComponents) {
   }
 }
 
+TEST(GaussianMixture, BicChoosesTheNumberOfBlobs) {
+  // Three Gaussian blobs: BIC's lowest is three components, the count that made the data.
+  MixtureFitOptions options;
+  options.components = 6;
+  std::vector<double> bic;
+  const Eigen::MatrixXd blobs = threeBlobs(400, 91);
+  const GaussianMixture chosen = GaussianMixture::fitByBic(blobs, options, &bic);
+  ASSERT_EQ(bic.size(), 6U);
+  EXPECT_EQ(chosen.components().size(), 3U);
+  EXPECT_EQ(std::min_element(bic.begin(), bic.end()) - bic.begin(), 2);
+  EXPECT_DOUBLE_EQ(chosen.bic(static_cast<std::size_t>(blobs.cols())), bic[2]);
+  // One blob: one component (more only add parameters).
+  const Eigen::MatrixXd one = blobs.leftCols(400);
+  EXPECT_EQ(GaussianMixture::fitByBic(one, options).components().size(), 1U);
+}
+
 TEST(GaussianMixture, SameSeedSameFitAndClearErrors) {
   const Eigen::MatrixXd x = threeBlobs(200, 83);
   const GaussianMixture a = GaussianMixture::fit(x, MixtureFitOptions{});
