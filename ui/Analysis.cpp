@@ -1,5 +1,9 @@
 #include "ui/Analysis.h"
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
 #include "core/common/Error.h"
 #include "core/pipeline/ClassificationPipeline.h"
 #include "ui/render/FilesBeside.h"
@@ -11,11 +15,22 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
   LoadedCloud loaded;
   loaded.path = path;
   loaded.droppedNonFinite = read.report.droppedNonFinite;
-  loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
-  if (loaded.cloud->findField("label") != nullptr) {
+  if (const core::PointField* labels = read.cloud.findField("label")) {
     loaded.labelNames = labelTableBeside(path);
     loaded.labelColors = labelColorsBeside(path);
+    loaded.labelGroupings = labelGroupingsBeside(path);
+    for (const auto& [column, map] : loaded.labelGroupings) {
+      std::vector<std::uint8_t> classes(read.cloud.size());
+      for (std::size_t p = 0; p < classes.size(); ++p) {
+        const auto index = map.classOf(std::llround(labels->valueAsDouble(p)));
+        classes[p] = index ? static_cast<std::uint8_t>(*index) : core::kUnknownClass;
+      }
+      core::PointField& field = read.cloud.addField("label_" + column, core::ScalarType::UInt8);
+      std::copy(classes.begin(), classes.end(), field.data<std::uint8_t>());
+      labels = read.cloud.findField("label");  // adding a field may move the others
+    }
   }
+  loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
   return loaded;
 }
 
@@ -110,8 +125,49 @@ void reclassify(Analysis& analysis, const ClassifierSettings& classifier,
       *analysis.cloud, core::TaskContext::none(), core::FieldStorage::Computed);
 }
 
-/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`.
+std::map<std::string, core::LabelMap> labelGroupingsBeside(const std::string& cloudPath) {
+  std::map<std::string, core::LabelMap> groupings;
+  for (const std::string& table : filesBeside(cloudPath, {"classes.csv"})) {
+    std::ifstream in(table);
+    std::string header;
+    if (!std::getline(in, header)) {
+      continue;
+    }
+    std::stringstream columns(header);
+    std::getline(columns, header, ',');  // the code
+    for (std::string column; std::getline(columns, column, ',');) {
+      if (!column.empty() && column.back() == '\r') {
+        column.pop_back();
+      }
+      try {
+        if (column != "name" && !column.empty()) {
+          groupings.emplace(column, core::LabelMap::read(table, column));
+        }
+      } catch (const std::exception&) {
+        // Not a class column (no integer codes, ...): the others still count.
+      }
+    }
+    if (!groupings.empty()) {
+      return groupings;
+    }
+  }
+  return groupings;
+}
+
+/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`,
+/// a class column's classes for its `label_` field.
 CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
+  if (loaded != nullptr && by.rfind("label_", 0) == 0) {
+    const auto grouping = loaded->labelGroupings.find(by.substr(6));
+    if (grouping != loaded->labelGroupings.end()) {
+      const std::vector<std::string>& names = grouping->second.classes();
+      return [&names](std::int64_t index) {
+        return index >= 0 && static_cast<std::size_t>(index) < names.size()
+                   ? names[static_cast<std::size_t>(index)]
+                   : std::string("ignore");
+      };
+    }
+  }
   if (by != "label" || loaded == nullptr || !loaded->labelNames) {
     return {};
   }

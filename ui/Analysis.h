@@ -3,6 +3,7 @@
 // loaded cloud, and an analysis of it (features, classes, components, the per-point fields).
 // Building a new Analysis never touches the current one, so a cancelled run loses nothing.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +29,9 @@ struct LoadedCloud {
   std::optional<core::LabelMap> labelNames;
   /// The dataset's own colour per `label` code, from a table beside the cloud (*colors.tsv).
   std::optional<LabelColors> labelColors;
+  /// The table's other class columns (Oakland's oakland5 and geometric): each is a per-point field
+  /// "label_" + column of class indices (255 for ignore), coloured and named by its classes.
+  std::map<std::string, core::LabelMap> labelGroupings;
 };
 
 struct ClassifierSettings {
@@ -68,6 +72,9 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task);
 /// The code names of the first readable *classes.csv (with a `name` column) in `cloudPath`'s
 /// folder, in name order; nullopt when there is none.
 std::optional<core::LabelMap> labelTableBeside(const std::string& cloudPath);
+/// Every class column of that table besides code and name (Oakland's oakland5, geometric), by
+/// column name; empty when there is none.
+std::map<std::string, core::LabelMap> labelGroupingsBeside(const std::string& cloudPath);
 
 /// Features, classes and components of `loaded` (worker thread). `model` may be null when the
 /// thresholds are used.

@@ -22,7 +22,9 @@ void addScaleFlags(CLI::App& command, ScaleOptions& options) {
       "Mitra: keep the iteration's k instead of refining it by the predicted normal error");
   command.add_option("--k0", p.k0, "Starting neighbour count (default 15)");
   command.add_option("--k-min", p.kMin, "Smallest neighbour count (default 10)");
-  command.add_option("--k-max", p.kMax, "Largest neighbour count (default 200)");
+  command.add_option("--k-max", p.kMax,
+                     "Largest neighbour count (default: what a flat surface of the cloud's median "
+                     "density holds within 0.8 m, 200 to 2000)");
   command.add_option("--k-step", p.kStep, "Eigenentropy: step of the k search (default 1)");
   command.add_option("--max-iterations", p.maxIterations, "Mitra: iteration limit (default 30)");
   command.add_option("--radii", p.radii, "Dimensionality: candidate radii in metres")

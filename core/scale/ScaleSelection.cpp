@@ -302,7 +302,9 @@ void ScaleParameters::validate() const {
   if (!(mitra.c1 >= 0.0) || !(mitra.c2 >= 0.0)) fail("c1 and c2 must be >= 0");
   if (!(dampening > 0.0 && dampening <= 1.0)) fail("dampening gamma must be in (0, 1]");
   if (kMin < kMinimumNeighbours) fail("k_min must be at least 3");
-  if (kMax < kMin || kMax > 65535) fail("k_max must be in [k_min, 65535]");
+  if (kMax != kMaxFromDensity && (kMax < kMin || kMax > 65535))
+    fail("k_max must be in [k_min, 65535]");
+  if (!(flatRadius > 0.0) || !std::isfinite(flatRadius)) fail("flat radius must be > 0 m");
   if (k0 < 1) fail("k0 must be >= 1");
   if (kStep < 1) fail("k step must be >= 1");
   if (maxIterations < 1 || maxIterations > 255) fail("max iterations must be in [1, 255]");
@@ -312,11 +314,43 @@ void ScaleParameters::validate() const {
   if (fixedCount < kMinimumNeighbours) fail("fixed count must be at least 3");
 }
 
+int resolveKMax(const PointIndex& index, const ScaleParameters& parameters) {
+  if (parameters.kMax != ScaleParameters::kMaxFromDensity) {
+    return parameters.kMax;
+  }
+  const std::size_t count = index.size();
+  const auto k = static_cast<std::size_t>(std::max(parameters.k0, kMinimumNeighbours));
+  std::vector<double> densities;
+  if (count > k) {
+    // Positions are in Morton order: a stride spreads the sample over the whole cloud.
+    const std::size_t samples = std::min<std::size_t>(count, 1000);
+    SortedNeighbourhood nb;
+    for (std::size_t s = 0; s < samples; ++s) {
+      nb.gatherNearest(index, static_cast<std::uint32_t>(s * count / samples), k);
+      const double density = nb.density(k);
+      if (std::isfinite(density) && density > 0.0) {
+        densities.push_back(density);
+      }
+    }
+  }
+  if (densities.empty()) {
+    return std::max(ScaleParameters::kMaxFloor, parameters.kMin);
+  }
+  std::nth_element(densities.begin(), densities.begin() + densities.size() / 2, densities.end());
+  const double median = densities[densities.size() / 2];
+  const double flat = median * M_PI * parameters.flatRadius * parameters.flatRadius;
+  return std::max(parameters.kMin,
+                  static_cast<int>(std::clamp(std::lround(flat),
+                                              static_cast<long>(ScaleParameters::kMaxFloor),
+                                              static_cast<long>(ScaleParameters::kMaxCeiling))));
+}
+
 namespace {
-// Every point's selection against `index` (of `cloud`).
+// Every point's selection against `index` (of `cloud`), kMax settled.
 ScaleResult selectWith(const PointIndex& index, const PointCloud& cloud,
                        const ScaleParameters& parameters, TaskContext& task) {
   ScaleResult result;
+  result.kMax = parameters.kMax;
   const std::size_t count = cloud.size();
   result.scales.resize(count);
   result.features.resize(count);
@@ -377,13 +411,16 @@ ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& paramet
     return empty;
   }
   const PointIndex index(cloud);
-  return selectWith(index, cloud, parameters, task);
+  ScaleParameters settled = parameters;
+  settled.kMax = resolveKMax(index, parameters);
+  return selectWith(index, cloud, settled, task);
 }
 
 ScaleProbe::ScaleProbe(const PointCloud& cloud, ScaleParameters parameters)
     : m_cloud(cloud), m_parameters(std::move(parameters)) {
   m_parameters.validate();
   m_index = std::make_unique<PointIndex>(cloud);
+  m_parameters.kMax = resolveKMax(*m_index, m_parameters);
 }
 
 ScaleProbe::~ScaleProbe() = default;

@@ -60,9 +60,16 @@ struct ScaleParameters {
   bool refineByPredictedError = true;
   int k0 = 15;
   int kMin = 10;  ///< also the eigenentropy range
-  /// 200: enough for the 0.8 m a flat surface deserves at Oakland's 100 points/m^2 (with 100 the
-  /// plane lost to that fixed radius; docs/benchmarks.md).
-  int kMax = 200;
+  /// The largest k (also the eigenentropy range's), or kMaxFromDensity: the count a flat surface of
+  /// the cloud's median density holds within flatRadius, clamped to [kMaxFloor, kMaxCeiling]. A
+  /// fixed 200 was right for Oakland (100 points/m^2: 0.8 m) and too small for a dense cloud (a
+  /// 1 m sphere of 33,000 points: Mitra 1.11 degrees against 0.85 for the best fixed radius).
+  int kMax = kMaxFromDensity;
+  static constexpr int kMaxFromDensity = 0;
+  static constexpr int kMaxFloor = 200;
+  static constexpr int kMaxCeiling = 2000;
+  /// The radius a flat surface deserves when kMax follows the density (m).
+  double flatRadius = 0.8;
   int kStep = 1;  ///< eigenentropy
   /// 30: with k in [10, 200] the halved steps need a few more turns than with 100 (Oakland: 98.9 %
   /// of the points converged within 20, all within 30, at no measurable cost).
@@ -106,14 +113,20 @@ struct ScaleResult {
   std::vector<std::vector<ScaleIteration>> traces;  ///< per ScaleParameters::tracePoints entry
   std::size_t converged = 0;                        ///< points whose iteration settled
   double meanIterations = 0.0;
+  int kMax = 0;  ///< the largest k used (ScaleParameters::kMax, or the one the density gave)
 };
+
+class PointIndex;
+
+/// The kMax `parameters` mean on the cloud of `index`: their own, or for kMaxFromDensity the count
+/// within flatRadius at the median density of up to 1,000 points spread over the cloud (each
+/// point's density: k0 neighbours over the disc they span).
+int resolveKMax(const PointIndex& index, const ScaleParameters& parameters);
 
 /// Selects a scale for every point (parallel, deterministic, cancellable, with progress "scales").
 /// Points with fewer than 3 neighbours get invalid features.
 ScaleResult selectScales(const PointCloud& cloud, const ScaleParameters& parameters,
                          TaskContext& task = TaskContext::none());
-
-class PointIndex;
 
 /// Scale selection for one point at a time over an index built once: the window's picked point
 /// (its radius, normal and convergence trace) without selecting every point again. probe(i) is
@@ -125,7 +138,8 @@ class ScaleProbe {
     EigenFeature feature;               ///< e2 oriented as selectScales orients it
     std::vector<ScaleIteration> trace;  ///< Mitra only
   };
-  /// Builds the index (O(n log n)); `cloud` must outlive the probe. Throws ParameterError.
+  /// Builds the index (O(n log n)) and settles kMax (resolveKMax); `cloud` must outlive the
+  /// probe. Throws ParameterError.
   ScaleProbe(const PointCloud& cloud, ScaleParameters parameters);
   ~ScaleProbe();
   ScaleProbe(const ScaleProbe&) = delete;

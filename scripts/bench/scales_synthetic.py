@@ -4,7 +4,11 @@
 Generates every shape with `lidarscope-cli synthetic` for several seeds, runs `scale-eval` on each
 and prints one table: per set and method, the mean over seeds of the mean (and median) angle error
 in degrees. The best fixed scale of each set is marked. Usage:
-  scripts/bench/scales_synthetic.py [--seeds 5] [--density 100] [--noise 0.02] [--csv OUT] [-- extra scale-eval flags]
+  scripts/bench/scales_synthetic.py [--seeds 5] [--density 100] [--noise 0.02] [--ratio R] [--fixed LIST]
+                                    [--csv OUT] [-- extra scale-eval flags]
+With --ratio, every shape once at that density ratio (low x over high x) instead of the uniform
+sets and the 30x ones: the dense, varying case is --density 2600 --noise 0.01 --ratio 10
+--fixed 0.1,0.15,0.2,0.3,0.4.
 """
 import argparse, json, os, statistics, subprocess, sys, tempfile
 
@@ -21,12 +25,15 @@ def main():
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--density", type=float, default=100.0, help="points per m^2 (mean)")
     parser.add_argument("--noise", type=float, default=0.02)
+    parser.add_argument("--ratio", type=float, help="every shape at this density ratio only")
+    parser.add_argument("--fixed", default=FIXED, help="fixed radii to compare (m)")
     parser.add_argument("--csv")
     parser.add_argument("extra", nargs="*", help="extra scale-eval flags (after --)")
     args = parser.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as work:
-        for shape, ratio in SETS:
+        sets = SETS if args.ratio is None else [(shape, args.ratio) for shape in AREAS]
+        for shape, ratio in sets:
             name = shape + ("" if ratio == 1.0 else f"-density{ratio:g}x")
             per_method = {}
             for seed in range(1, args.seeds + 1):
@@ -34,7 +41,7 @@ def main():
                 points = int(AREAS[shape] * args.density)
                 subprocess.run([CLI, "synthetic", shape, cloud, "--points", str(points), "--noise", str(args.noise),
                                 "--density-ratio", str(ratio), "--seed", str(seed)], check=True, capture_output=True)
-                out = subprocess.run([CLI, "scale-eval", cloud, "--noise", str(args.noise), "--fixed", FIXED,
+                out = subprocess.run([CLI, "scale-eval", cloud, "--noise", str(args.noise), "--fixed", args.fixed,
                                       "--fixed-k", "30", "--json"] + args.extra,
                                      check=True, capture_output=True, text=True).stdout
                 for method, r in json.loads(out)["results"].items():

@@ -192,6 +192,30 @@ TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
   ASSERT_FALSE(entries.empty());
   EXPECT_NE(std::find(entries.begin(), entries.end(), "facade (1400)"), entries.end())
       << "first entry: " << entries.front();
+  // The table's class columns colour too: the five classes of the Oakland paper.
+  const core::PointCloud& cloud = *window.loaded()->cloud;
+  const core::LabelMap oakland5 = core::LabelMap::read(
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_classes.csv", "oakland5");
+  const core::PointField& labels = cloud.field("label");
+  const core::PointField& five = cloud.field("label_oakland5");
+  for (std::size_t p = 0; p < cloud.size(); p += 101) {
+    const auto index = oakland5.classOf(std::llround(labels.valueAsDouble(p)));
+    ASSERT_EQ(five.valueAsDouble(p), index ? *index : 255) << p;
+  }
+  window.setColorBy("label_oakland5");
+  std::vector<std::string> named;  // the legend's names, without their values
+  for (const std::string& entry : window.legendEntries()) {
+    named.push_back(entry.substr(0, entry.find(" (")));
+  }
+  for (const char* name : {"facade", "ground", "vegetation", "pole"}) {
+    EXPECT_NE(std::find(named.begin(), named.end(), name), named.end()) << name;
+  }
+  for (const std::string& name : named) {
+    const auto& known = oakland5.classes();
+    EXPECT_TRUE(name == "ignore" || std::find(known.begin(), known.end(), name) != known.end())
+        << name;
+  }
+  EXPECT_NE(cloud.findField("label_geometric"), nullptr);
 }
 
 TEST(MainWindow, TheFilesOwnConfidenceStaysBesideTheClassifiers) {
@@ -456,7 +480,7 @@ TEST(MainWindow, ScaleSelectionAddsTheScaleFieldsAndColoursByRadius) {
   const auto& k = shown->field("scale_k");
   for (std::size_t i = 0; i < shown->size(); i += 997) {
     EXPECT_GE(k.valueAsDouble(i), core::ScaleParameters{}.kMin);
-    EXPECT_LE(k.valueAsDouble(i), core::ScaleParameters{}.kMax);
+    EXPECT_LE(k.valueAsDouble(i), core::ScaleParameters::kMaxCeiling);
   }
 }
 

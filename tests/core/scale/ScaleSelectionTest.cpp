@@ -85,6 +85,28 @@ TEST(ScaleSelection, NoNoiseChoosesKMinAndFlatChoosesKMax) {
   }
 }
 
+TEST(ScaleSelection, TheLargestKFollowsTheDensity) {
+  // The plane is 4 x 4 m: 8,000 points are 500 points/m^2, so 0.8 m holds about 1,005 of them.
+  ScaleParameters p;
+  const PointCloud dense = synthetic(SyntheticShape::Plane, 8000, 0.0);
+  const int k = resolveKMax(PointIndex(dense), p);
+  EXPECT_NEAR(k, 500.0 * M_PI * 0.64, 0.15 * 1005) << "the count within 0.8 m";
+  const ScaleResult chosen = selectScales(dense, p);
+  EXPECT_EQ(chosen.kMax, k);
+  const auto largest = std::max_element(
+      chosen.scales.begin(), chosen.scales.end(),
+      [](const PointScale& a, const PointScale& b) { return a.k < b.k; });
+  EXPECT_GE(largest->k, k - 1)
+      << "the flat plane uses it";
+  // Sparse (30 points/m^2) and very dense (20,000) clouds stay within the floor and the ceiling.
+  EXPECT_EQ(resolveKMax(PointIndex(synthetic(SyntheticShape::Plane, 480, 0.0)), p),
+            ScaleParameters::kMaxFloor);
+  EXPECT_EQ(resolveKMax(PointIndex(synthetic(SyntheticShape::Plane, 320000, 0.0)), p),
+            ScaleParameters::kMaxCeiling);
+  p.kMax = 77;  // an expert's count is kept
+  EXPECT_EQ(resolveKMax(PointIndex(dense), p), 77);
+}
+
 // Both estimates read 1/R on spheres of radius 1 and 2 (no noise, 40 nearest).
 TEST(ScaleSelection, CurvatureOfASphereTendsToOneOverR) {
   for (CurvatureEstimate estimate :
