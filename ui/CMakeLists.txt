@@ -6,6 +6,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(lidarscope_ui STATIC
   Analysis.cpp
   CloudView.cpp
+  ConfusionView.cpp
   Descriptions.cpp
   EllipsoidControls.cpp
   ExportDialog.cpp

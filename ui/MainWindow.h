@@ -21,6 +21,7 @@
 #include "ui/render/PointColoring.h"
 
 class QComboBox;
+class QDialog;
 class QUndoStack;
 class QPlainTextEdit;
 class QDockWidget;
@@ -37,6 +38,7 @@ namespace lidarscope::ui {
 
 class CloudView;
 class ColorScalePanel;
+class ConfusionView;
 class FramePlayback;
 class FramesPanel;
 class EllipsoidControls;
@@ -57,15 +59,22 @@ class MainWindow : public QMainWindow {
   /// `keepCamera`: seen from where the last cloud was (the next frame of a sequence), its hidden
   /// labels and colour ranges kept.
   bool openFile(const QString& path, bool keepCamera = false);
-  /// Uses the mixture model in `path` (from `lidarscope-cli train`) for Compute; false, with the
-  /// reason shown, for a bad file or a model trained on per-point scales (the window classifies
-  /// voxels). The previous model stays on failure.
+  /// Uses the model in `path` (mixtures or forest, from `lidarscope-cli train`) for Compute;
+  /// false, with the reason shown, for a bad file or a model trained on per-point scales (the
+  /// window classifies voxels). The previous model stays on failure.
   bool loadModelFile(const QString& path);
   /// Reopens the cloud of the last session (the most recent file, if it still exists) with the
   /// colouring it was shown in. False when there is none.
   bool restoreLastSession();
   /// Starts features + classes with the panel's parameters.
   bool compute();
+  /// Analysis > Score against labels: the computed classes against the cloud's `label` field
+  /// through the class column of the table beside the cloud whose classes are the classifier's
+  /// (Oakland's geometric), as `eval` scores them: a confusion matrix and per-class F1 in a
+  /// window of their own. False, with the reason shown, without classes, labels or such a table.
+  bool scoreAgainstLabels();
+  /// The scores' view (null before the first scoring).
+  const ConfusionView* scoresView() const { return m_scoresView; }
   /// Starts per-point scale selection (Mitra with dampening and the refinement, sensor noise
   /// `noise` metres, remembered as the next default); the shown cloud gains scale_radius,
   /// scale_k, curvature, density, ... and is coloured by the radius.
@@ -287,6 +296,8 @@ class MainWindow : public QMainWindow {
 
   std::optional<LoadedCloud> m_loaded;
   std::optional<Analysis> m_analysis;
+  QDialog* m_scoresDialog = nullptr;
+  ConfusionView* m_scoresView = nullptr;
   std::optional<core::ClassifierModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;

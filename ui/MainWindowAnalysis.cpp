@@ -1,14 +1,18 @@
 // The window's analysis views: per-point scales and a picked point's trace, ellipsoids, the
-// support timing and NDT accuracy plots, and live playback. Each long run goes through the
-// TaskRunner like Compute; the results land in the view and the plots dock.
+// support timing and NDT accuracy plots, scores against labels, and live playback. Each long run
+// goes through the TaskRunner like Compute; the results land in the view and the plots dock.
 
+#include <QDialog>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QLabel>
 #include <QSettings>
 #include <QTimer>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
+#include "core/classify/Evaluation.h"
 #include "core/ndt/NdtGrid.h"
 #include "core/ndt/NdtOctree.h"
 #include "core/ndt/OccupancyEvaluation.h"
@@ -16,6 +20,7 @@
 #include "core/scale/ScaleSelection.h"
 #include "core/support/SupportTiming.h"
 #include "ui/CloudView.h"
+#include "ui/ConfusionView.h"
 #include "ui/EllipsoidControls.h"
 #include "ui/FramePlayback.h"
 #include "ui/FramesPanel.h"
@@ -175,6 +180,61 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds,
       showPlotsDock();
     });
   });
+}
+
+bool MainWindow::scoreAgainstLabels() {
+  if (!m_analysis || !m_analysis->classified || !m_loaded) {
+    showError(tr("Scores"), tr("Compute the classes first (F5)."));
+    return false;
+  }
+  const core::PointCloud& cloud = *m_loaded->cloud;
+  if (cloud.findField("label") == nullptr) {
+    showError(tr("Scores"), tr("%1 has no label field to score against.")
+                                .arg(QFileInfo(QString::fromStdString(m_loaded->path)).fileName()));
+    return false;
+  }
+  // The table's class column of the classifier's classes (Oakland's geometric for scatter,
+  // linear and surface; oakland5 for a model of the five classes).
+  std::vector<std::string> wanted = m_analysis->classes().names;
+  std::sort(wanted.begin(), wanted.end());
+  const core::LabelMap* map = nullptr;
+  for (const auto& [column, grouping] : m_loaded->labelGroupings) {
+    std::vector<std::string> classes = grouping.classes();
+    std::sort(classes.begin(), classes.end());
+    if (classes == wanted) {
+      map = &grouping;
+    }
+  }
+  if (map == nullptr) {
+    QStringList names;
+    for (const std::string& name : m_analysis->classes().names) {
+      names << QString::fromStdString(name);
+    }
+    showError(tr("Scores"),
+              tr("No class table beside the cloud maps its labels to %1 (a *classes.csv with a "
+                 "code column and a class column).")
+                  .arg(names.join(QStringLiteral(", "))));
+    return false;
+  }
+  core::Evaluation evaluation(map->classes());
+  evaluation.add(cloud, m_analysis->run->grid(), m_analysis->classes(), *map);
+  if (m_scoresDialog == nullptr) {
+    m_scoresDialog = new QDialog(this);
+    m_scoresDialog->setWindowTitle(tr("Scores against labels"));
+    m_scoresView = new ConfusionView(m_scoresDialog);
+    auto* layout = new QVBoxLayout(m_scoresDialog);
+    layout->addWidget(m_scoresView);
+    m_scoresDialog->resize(640, 480);
+  }
+  const QString classifier = m_parameters->classifierSettings().useModel && m_model
+                                 ? QString::fromStdString(m_model->describe())
+                                 : tr("thresholds");
+  const QString file = QFileInfo(QString::fromStdString(m_loaded->path)).fileName();
+  m_scoresView->showScores(evaluation, tr("%1 on %2").arg(classifier, file));
+  m_scoresDialog->show();
+  m_scoresDialog->raise();
+  say(tr("Scores: %1").arg(m_scoresView->summary()));
+  return true;
 }
 
 bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool adaptiveChunks) {

@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeView>
@@ -30,6 +31,7 @@
 #include <functional>
 #include <memory>
 
+#include "core/classify/Evaluation.h"
 #include "core/classify/ForestTraining.h"
 #include "core/classify/MixtureClassifier.h"
 #include "core/common/Error.h"
@@ -42,6 +44,7 @@
 #include "tests/support/TestData.h"
 #include "tests/ui/WindowTestSupport.h"
 #include "ui/CloudView.h"
+#include "ui/ConfusionView.h"
 #include "ui/MainWindow.h"
 #include "ui/ParametersPanel.h"
 #include "ui/ScreenshotDialog.h"
@@ -178,6 +181,42 @@ TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndRefusesToPlay) {
   EXPECT_FALSE(window.startPlayback(100000.0, core::SupportMethod::Fast, false));
   EXPECT_TRUE(window.statusText().contains("Load a mixture model"))
       << window.statusText().toStdString();
+}
+
+TEST(MainWindow, ScoresAgainstLabelsAreEvalsConfusionMatrix) {
+  MainWindow window;
+  window.show();
+  EXPECT_FALSE(window.scoreAgainstLabels()) << "nothing computed";
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.scoreAgainstLabels()) << window.statusText().toStdString();
+  // What eval counts for the same classes and the table's geometric column.
+  const core::LabelMap map = core::LabelMap::read(
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_classes.csv", "geometric");
+  core::Evaluation expected(map.classes());
+  expected.add(*window.loaded()->cloud, window.analysis()->run->grid(),
+               window.analysis()->classes(), map);
+  const ConfusionView* view = window.scoresView();
+  ASSERT_NE(view, nullptr);
+  const QTableWidget* matrix = view->matrix();
+  ASSERT_EQ(matrix->rowCount(), static_cast<int>(map.classes().size()));
+  ASSERT_EQ(matrix->columnCount(), static_cast<int>(map.classes().size()) + 1);
+  for (int r = 0; r < matrix->rowCount(); ++r) {
+    EXPECT_EQ(matrix->verticalHeaderItem(r)->text().toStdString(),
+              map.classes()[static_cast<std::size_t>(r)]);
+    for (int c = 0; c < matrix->columnCount(); ++c) {
+      EXPECT_EQ(matrix->item(r, c)->text().section(' ', 0, 0).toULongLong(),
+                expected.confusion()[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]);
+    }
+  }
+  EXPECT_TRUE(view->summary().contains(QString::number(expected.macroF1(), 'f', 3)))
+      << view->summary().toStdString();
+  EXPECT_TRUE(view->csv().startsWith("labelled/predicted,scatter,linear,surface,unknown"))
+      << view->csv().toStdString();
 }
 
 TEST(MainWindow, OaklandLabelsShowTheirClassNames) {
