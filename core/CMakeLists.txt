@@ -39,6 +39,7 @@ lidarscope_core_part(common
 lidarscope_core_part(cloud
   SOURCES
     cloud/ScalarType.cpp
+    cloud/CloudSubset.cpp
     cloud/PointField.cpp
     cloud/PointCloud.cpp
   DEPENDS common

@@ -27,6 +27,7 @@ add_library(lidarscope_ui STATIC
   MainWindowDocks.cpp
   MainWindowExport.cpp
   MainWindowSession.cpp
+  MainWindowTraining.cpp
   ParametersPanel.cpp
   PlaybackController.cpp
   PlaybackPanel.cpp

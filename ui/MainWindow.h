@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/classify/Evaluation.h"
 #include "core/classify/LabelMap.h"
 #include "core/index/PointHierarchy.h"
 #include "core/playback/StreamingClassifier.h"
@@ -49,6 +50,13 @@ class PlotsPanel;
 class ParametersPanel;
 class TaskRunner;
 
+/// What Analysis > Train a classifier asks for.
+struct TrainRequest {
+  std::string classColumn = "geometric";  ///< of the class table beside the cloud
+  core::ModelKind kind = core::ModelKind::Mixtures;
+  std::size_t strips = 4;  ///< cross-validation strips of the cloud
+};
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -75,6 +83,15 @@ class MainWindow : public QMainWindow {
   bool scoreAgainstLabels();
   /// The scores' view (null before the first scoring).
   const ConfusionView* scoresView() const { return m_scoresView; }
+  /// Analysis > Train a classifier: trains request.kind on the loaded cloud's labels through the
+  /// table column request.classColumn (a worker job), cross-validated over request.strips strips
+  /// of the cloud, and shows the cross-validated scores with Use and Save. A forest trains at
+  /// its default radii (0.2 m first), the mixtures at the panel's settings.
+  bool trainFromLabels(const TrainRequest& request);
+  /// The model trained last (null before): Use makes it the classifier and computes again.
+  const core::ClassifierModel* trainedModel() const { return m_trained ? &*m_trained : nullptr; }
+  bool useTrainedModel();
+  bool saveTrainedModel(const QString& path);
   /// Starts per-point scale selection (Mitra with dampening and the refinement, sensor noise
   /// `noise` metres, remembered as the next default); the shown cloud gains scale_radius,
   /// scale_k, curvature, density, ... and is coloured by the radius.
@@ -189,6 +206,10 @@ class MainWindow : public QMainWindow {
   /// The loaded model when it is mixtures (what playback and frames classify with), else null
   /// after an error naming `what`.
   const core::MixtureModel* streamingMixtures(const QString& what);
+  /// The training dialog: the class column, the classifier, the strips; nullopt when cancelled.
+  std::optional<TrainRequest> askTrainRequest();
+  /// The scores window showing `evaluation`; `offerModel` shows Use and Save for m_trained.
+  void showScores(const core::Evaluation& evaluation, const QString& source, bool offerModel);
   /// File > Load classifier model: a file dialog, then loadModelFile; false if none was loaded.
   bool loadModelFromDialog();
   /// File > Export cloud: the file dialog (starting at `suggested`), the fields dialog, the export.
@@ -298,6 +319,9 @@ class MainWindow : public QMainWindow {
   std::optional<Analysis> m_analysis;
   QDialog* m_scoresDialog = nullptr;
   ConfusionView* m_scoresView = nullptr;
+  QPushButton* m_useTrained = nullptr;
+  QPushButton* m_saveTrained = nullptr;
+  std::optional<core::ClassifierModel> m_trained;
   std::optional<core::ClassifierModel> m_model;
   QString m_modelError;
   int m_featureRuns = 0;

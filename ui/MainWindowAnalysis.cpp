@@ -218,22 +218,11 @@ bool MainWindow::scoreAgainstLabels() {
   }
   core::Evaluation evaluation(map->classes());
   evaluation.add(cloud, m_analysis->run->grid(), m_analysis->classes(), *map);
-  if (m_scoresDialog == nullptr) {
-    m_scoresDialog = new QDialog(this);
-    m_scoresDialog->setWindowTitle(tr("Scores against labels"));
-    m_scoresView = new ConfusionView(m_scoresDialog);
-    auto* layout = new QVBoxLayout(m_scoresDialog);
-    layout->addWidget(m_scoresView);
-    m_scoresDialog->resize(640, 480);
-  }
   const QString classifier = m_parameters->classifierSettings().useModel && m_model
                                  ? QString::fromStdString(m_model->describe())
                                  : tr("thresholds");
   const QString file = QFileInfo(QString::fromStdString(m_loaded->path)).fileName();
-  m_scoresView->showScores(evaluation, tr("%1 on %2").arg(classifier, file));
-  m_scoresDialog->show();
-  m_scoresDialog->raise();
-  say(tr("Scores: %1").arg(m_scoresView->summary()));
+  showScores(evaluation, tr("%1 on %2").arg(classifier, file), false);
   return true;
 }
 

@@ -324,6 +324,11 @@ void MainWindow::buildMenus() {
       },
       QKeySequence(Qt::Key_F6));
   analysis->addAction(tr("Score against &labels"), this, [this]() { scoreAgainstLabels(); });
+  analysis->addAction(tr("&Train a classifier on the labels..."), this, [this]() {
+    if (const auto request = askTrainRequest()) {
+      trainFromLabels(*request);
+    }
+  });
   analysis->addAction(
       tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
       QKeySequence(Qt::Key_F7));

@@ -20,6 +20,21 @@ RandomForest::~RandomForest() = default;
 RandomForest::RandomForest(RandomForest&&) noexcept = default;
 RandomForest& RandomForest::operator=(RandomForest&&) noexcept = default;
 
+RandomForest::RandomForest(const RandomForest& other)
+    : m_nodes(other.m_nodes),
+      m_roots(other.m_roots),
+      m_walk(other.m_walk),
+      m_depth(other.m_depth),
+      m_dimension(other.m_dimension),
+      m_classes(other.m_classes) {}
+
+RandomForest& RandomForest::operator=(const RandomForest& other) {
+  if (this != &other) {
+    *this = RandomForest(other);
+  }
+  return *this;
+}
+
 namespace {
 constexpr int kMaxClasses = 255;  // labels are bytes and kUnknownClass is 255
 constexpr int kGroves = 4;

@@ -42,6 +42,9 @@ class RandomForest {
   ~RandomForest();
   RandomForest(RandomForest&&) noexcept;
   RandomForest& operator=(RandomForest&&) noexcept;
+  /// A copy walks the same trees; OpenCV's own stay with the original (predictByOpenCv).
+  RandomForest(const RandomForest& other);
+  RandomForest& operator=(const RandomForest& other);
 
   /// Trains on `rows` (row-major, `dimension` values each) with labels 0 .. classes-1, each
   /// class subsampled to options.maxSamplesPerClass. Throws ParameterError for no rows, a

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/cloud/CloudSubset.h"
 #include "core/common/Error.h"
 #include "core/common/Quantiles.h"
 #include "core/ndt/NdtGrid.h"

@@ -22,8 +22,4 @@ class OccupancyModel {
   std::vector<double> scoreAll(const std::vector<Eigen::Vector3d>& points, int threads) const;
 };
 
-/// The points of `cloud` listed in `indices` (all when empty) as a new cloud with the same origin:
-/// what a model of one cross-validation fold is built from.
-PointCloud subsetOf(const PointCloud& cloud, const std::vector<std::uint32_t>& indices);
-
 }  // namespace lidarscope::core

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/classify/ForestTraining.h"
+#include "core/cloud/CloudSubset.h"
 #include "core/classify/VoxelClasses.h"
 #include "core/common/Error.h"
 
@@ -128,6 +129,61 @@ CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const La
     result.folds.push_back(std::move(fold.folds.front()));
   }
   task.reportProgress(1.0, "cross-validation");
+  return result;
+}
+
+namespace {
+/// A cloud's features at every radius the options need, and its context: a LabelledBlock's data.
+struct BlockFeatures {
+  FeatureRun primary;
+  std::vector<FeatureRun> further;
+  VoxelContext context;
+
+  void compute(const PointCloud& cloud, const CvOptions& options,
+               const AnalysisSettings& settings, TaskContext& task) {
+    primary.run(cloud, settings, task);
+    if (options.classifier == ModelKind::Forest) {
+      further = runFurtherRadii(primary, {options.radii.begin() + 1, options.radii.end()}, task);
+      context.compute(primary.grid(), options.context);
+    }
+  }
+  LabelledBlock block(const PointCloud& cloud) const {
+    const FeaturesByRadius all = featuresByRadius(primary, further);
+    return {&cloud, &primary, {all.begin() + 1, all.end()}, &context};
+  }
+};
+}  // namespace
+
+CloudTraining trainOnCloud(const PointCloud& cloud, const LabelMap& map, const CvOptions& given,
+                           const AnalysisSettings& settings, std::size_t strips,
+                           TaskContext& task) {
+  CvOptions options = given;
+  if (options.classifier == ModelKind::Forest && options.radii.empty()) {
+    options.radii = {settings.supportRadius};
+  }
+  if (options.classifier == ModelKind::Forest && options.radii.front() != settings.supportRadius) {
+    throw ParameterError("the forest's first radius must be the analysis radius");
+  }
+  const std::vector<PointCloud> parts = stripsOf(cloud, strips, {options.training.labelField});
+  std::vector<BlockFeatures> features(parts.size());
+  std::vector<LabelledBlock> blocks;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    features[p].compute(parts[p], options, settings, task);
+    blocks.push_back(features[p].block(parts[p]));
+  }
+  CloudTraining result{std::nullopt, crossValidate(blocks, map, options, settings, task)};
+  BlockFeatures whole;
+  whole.compute(cloud, options, settings, task);
+  const std::vector<LabelledBlock> all = {whole.block(cloud)};
+  if (options.classifier == ModelKind::Forest) {
+    result.model = trainForest(all, map, options, settings);
+  } else {
+    TrainingSet set(map, options.training);
+    set.add(cloud, whole.primary.features(), whole.primary.grid().pointVoxel());
+    MixtureModel model = set.fit(settings, task);
+    model.usePriors = options.usePriors;
+    result.model = std::move(model);
+  }
   return result;
 }
 

@@ -6,6 +6,7 @@
 // a score is for ground the model has not seen, and the folds together say how much a choice of
 // features or components depends on the block it was trained on.
 
+#include <optional>
 #include <vector>
 
 #include "core/classify/ClassifierModel.h"
@@ -60,5 +61,21 @@ CrossValidation trainAndScore(const std::vector<LabelledBlock>& training,
 CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
                               const CvOptions& options, const AnalysisSettings& settings,
                               TaskContext& task = TaskContext::none());
+
+/// A model trained on one labelled cloud, and the leave-one-strip-out scores of the same training
+/// on the cloud cut into strips (stripsOf): what the window's Train shows before the model is
+/// used.
+struct CloudTraining {
+  std::optional<ClassifierModel> model;
+  CrossValidation cv;
+};
+
+/// Trains options.classifier on every labelled point of `cloud` (label field
+/// options.training.labelField) and cross-validates it over `strips` strips. A forest takes its
+/// radii from options.radii (the first must be settings.supportRadius) and its context from
+/// options.context. Throws ParameterError as crossValidate and the training do.
+CloudTraining trainOnCloud(const PointCloud& cloud, const LabelMap& map, const CvOptions& options,
+                           const AnalysisSettings& settings, std::size_t strips,
+                           TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -11,6 +11,7 @@ add_executable(core_tests
   classify/RandomForestTest.cpp
   classify/ThresholdClassifierTest.cpp
   classify/TrainingTest.cpp
+  cloud/CloudSubsetTest.cpp
   cloud/PointCloudTest.cpp
   cloud/PointFieldTest.cpp
   common/HugePagesTest.cpp

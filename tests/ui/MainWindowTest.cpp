@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -217,6 +218,53 @@ TEST(MainWindow, ScoresAgainstLabelsAreEvalsConfusionMatrix) {
       << view->summary().toStdString();
   EXPECT_TRUE(view->csv().startsWith("labelled/predicted,scatter,linear,surface,unknown"))
       << view->csv().toStdString();
+}
+
+TEST(MainWindow, TrainsOnTheLabelsShowsCrossValidatedScoresAndUsesOrSavesTheModel) {
+  // A whole Oakland block: the bundled excerpt's classes lie in one corner each, so some strip of
+  // it always lacks a class (the window says so, as the training below would).
+  const std::string block = test::sharedFile("oakland/oakland_part3_ap.xyz_label_conf");
+  const std::string table = test::sharedFile("oakland/classes.csv");
+  if (block.empty() || table.empty()) {
+    GTEST_SKIP() << "the Oakland blocks are not in ../shared/data/oakland";
+  }
+  const std::string folder = test::makeTempDir();
+  std::filesystem::copy_file(block, folder + "/oakland_part3_ap.xyz_label_conf");
+  std::filesystem::copy_file(table, folder + "/oakland_classes.csv");
+  const std::string sample = folder + "/oakland_part3_ap.xyz_label_conf";
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_FALSE(window.trainFromLabels({"no_such_column", core::ModelKind::Mixtures, 3}));
+  ASSERT_TRUE(window.trainFromLabels({"geometric", core::ModelKind::Mixtures, 2}));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.trainedModel(), nullptr) << window.statusText().toStdString();
+  EXPECT_EQ(window.trainedModel()->kind(), core::ModelKind::Mixtures);
+  // Every labelled point is scored once, in the strip it was held out with.
+  const core::LabelMap map = core::LabelMap::read(table, "geometric");
+  const core::PointField& labels = window.loaded()->cloud->field("label");
+  std::size_t labelled = 0;
+  for (std::size_t p = 0; p < labels.size(); ++p) {
+    labelled += map.classOf(std::llround(labels.valueAsDouble(p))) ? 1 : 0;
+  }
+  const ConfusionView* view = window.scoresView();
+  ASSERT_NE(view, nullptr);
+  EXPECT_TRUE(view->summary().contains(QString("%1 labelled points").arg(labelled)))
+      << view->summary().toStdString();
+  EXPECT_TRUE(view->summary().contains("cross-validated over 2 strips"))
+      << view->summary().toStdString();
+  const std::string dir = test::makeTempDir();
+  ASSERT_TRUE(window.saveTrainedModel(QString::fromStdString(dir + "/trained.json")));
+  const core::ClassifierModel saved = core::ClassifierModel::load(dir + "/trained.json");
+  EXPECT_EQ(saved.classNames(), window.trainedModel()->classNames());
+  ASSERT_TRUE(window.useTrainedModel());
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_TRUE(window.statusText().contains("trained on this cloud") ||
+              window.logText().contains("trained on this cloud"))
+      << window.statusText().toStdString();
+  ASSERT_NE(window.analysis(), nullptr);
+  EXPECT_EQ(window.analysis()->classes().names, saved.classNames());
 }
 
 TEST(MainWindow, OaklandLabelsShowTheirClassNames) {

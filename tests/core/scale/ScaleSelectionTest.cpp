@@ -93,11 +93,10 @@ TEST(ScaleSelection, TheLargestKFollowsTheDensity) {
   EXPECT_NEAR(k, 500.0 * M_PI * 0.64, 0.15 * 1005) << "the count within 0.8 m";
   const ScaleResult chosen = selectScales(dense, p);
   EXPECT_EQ(chosen.kMax, k);
-  const auto largest = std::max_element(
-      chosen.scales.begin(), chosen.scales.end(),
-      [](const PointScale& a, const PointScale& b) { return a.k < b.k; });
-  EXPECT_GE(largest->k, k - 1)
-      << "the flat plane uses it";
+  const auto largest =
+      std::max_element(chosen.scales.begin(), chosen.scales.end(),
+                       [](const PointScale& a, const PointScale& b) { return a.k < b.k; });
+  EXPECT_GE(largest->k, k - 1) << "the flat plane uses it";
   // Sparse (30 points/m^2) and very dense (20,000) clouds stay within the floor and the ceiling.
   EXPECT_EQ(resolveKMax(PointIndex(synthetic(SyntheticShape::Plane, 480, 0.0)), p),
             ScaleParameters::kMaxFloor);
