@@ -282,7 +282,8 @@ bool MainWindow::loadModelFile(const QString& path) {
     }
     m_model = std::move(model);
     m_modelError.clear();
-    m_parameters->setModelName(QFileInfo(path).fileName());
+    m_parameters->setModel(m_model->kind(), QFileInfo(path).fileName());
+    adoptForestSettings();
     say(tr("Classifier model %1 loaded (%2)")
             .arg(QFileInfo(path).fileName(), QString::fromStdString(m_model->describe())));
     return true;

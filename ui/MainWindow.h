@@ -206,6 +206,8 @@ class MainWindow : public QMainWindow {
   /// The loaded model when it is mixtures (what playback and frames classify with), else null
   /// after an error naming `what`.
   const core::MixtureModel* streamingMixtures(const QString& what);
+  /// A forest's voxel, first radius and minimum support into the panel (its radii are the model's).
+  void adoptForestSettings();
   /// The training dialog: the class column, the classifier, the strips; nullopt when cancelled.
   std::optional<TrainRequest> askTrainRequest();
   /// The scores window showing `evaluation`; `offerModel` shows Use and Save for m_trained.

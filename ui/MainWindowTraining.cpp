@@ -111,13 +111,18 @@ bool MainWindow::useTrainedModel() {
   }
   m_model = *m_trained;
   m_modelError.clear();
-  m_parameters->setModelName(tr("trained in the window"));
-  // A forest sees its first radius: the panel follows so that the model fits.
-  if (m_model->forest() != nullptr) {
-    m_parameters->setAnalysisSettings(m_model->trainedSettings(m_parameters->analysisSettings()));
-  }
+  m_parameters->setModel(m_model->kind(), tr("trained here"));
+  adoptForestSettings();
   say(tr("Classifier: %1 trained on this cloud").arg(QString::fromStdString(m_model->describe())));
   return !m_loaded || compute();  // the classes of the model just chosen
+}
+
+void MainWindow::adoptForestSettings() {
+  // A forest's radii are part of the model (its first is the support radius): the panel follows
+  // so that it fits, where a mixture model leaves the radius to tune.
+  if (m_model && m_model->forest() != nullptr) {
+    m_parameters->setAnalysisSettings(m_model->trainedSettings(m_parameters->analysisSettings()));
+  }
 }
 
 bool MainWindow::saveTrainedModel(const QString& path) {
@@ -144,7 +149,10 @@ void MainWindow::showScores(const core::Evaluation& evaluation, const QString& s
     auto* buttons = new QDialogButtonBox(m_scoresDialog);
     m_useTrained = buttons->addButton(tr("Use this model"), QDialogButtonBox::AcceptRole);
     m_saveTrained = buttons->addButton(tr("Save model..."), QDialogButtonBox::ActionRole);
-    connect(m_useTrained, &QPushButton::clicked, this, [this]() { useTrainedModel(); });
+    connect(m_useTrained, &QPushButton::clicked, this, [this]() {
+      m_scoresDialog->hide();  // the view shows the new classes
+      useTrainedModel();
+    });
     connect(m_saveTrained, &QPushButton::clicked, this, [this]() {
       const QString path = QFileDialog::getSaveFileName(this, tr("Save the trained model"),
                                                         QString(), tr("Models (*.json)"));

@@ -155,7 +155,7 @@ void ParametersPanel::updateLabels() {
   const bool thresholds = m_useThresholds->isChecked();
   m_linear->setEnabled(thresholds);
   m_surface->setEnabled(thresholds);
-  m_priors->setEnabled(!thresholds);
+  m_priors->setEnabled(!thresholds && m_mixtures);
 }
 
 void ParametersPanel::resetToDefaults() {
@@ -210,8 +210,13 @@ void ParametersPanel::setClassifierSettings(const ClassifierSettings& c) {
 
 void ParametersPanel::setBusy(bool busy) { m_compute->setEnabled(!busy); }
 
-void ParametersPanel::setModelName(const QString& name) {
-  m_useModel->setText(tr("Gaussian mixtures (%1)").arg(name));
+void ParametersPanel::setModel(core::ModelKind kind, const QString& name) {
+  const QString shown = name.size() > 24 ? name.left(21) + QStringLiteral("...") : name;
+  m_useModel->setText(kind == core::ModelKind::Forest ? tr("Random forest (%1)").arg(shown)
+                                                      : tr("Gaussian mixtures (%1)").arg(shown));
+  m_useModel->setToolTip(name);
+  m_mixtures = kind == core::ModelKind::Mixtures;
+  updateLabels();
 }
 
 }  // namespace lidarscope::ui

@@ -5,6 +5,7 @@
 
 #include <QWidget>
 
+#include "core/classify/ClassifierModel.h"
 #include "core/settings/AnalysisSettings.h"
 #include "ui/Analysis.h"
 
@@ -38,8 +39,9 @@ class ParametersPanel : public QWidget {
   void setAnalysisSettings(const core::AnalysisSettings& settings);
   void setClassifierSettings(const ClassifierSettings& settings);
   void setBusy(bool busy);
-  /// Names the mixture model the radio button stands for ("bundled model", a file name).
-  void setModelName(const QString& name);
+  /// Names the model the radio button stands for: its kind and where it comes from ("bundled
+  /// model", a file name, elided to keep the panel's width). The priors apply to mixtures only.
+  void setModel(core::ModelKind kind, const QString& name);
   /// For tests and the threshold shortcut: slider values 0..100.
   QSlider* linearSlider() const { return m_linear; }
   QSlider* surfaceSlider() const { return m_surface; }
@@ -70,6 +72,7 @@ class ParametersPanel : public QWidget {
   QRadioButton* m_useModel;
   QRadioButton* m_useThresholds;
   QCheckBox* m_priors;
+  bool m_mixtures = true;  ///< the model is mixtures (priors apply)
   QSlider* m_linear;
   QSlider* m_surface;
   QLabel* m_linearValue;
