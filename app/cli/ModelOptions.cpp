@@ -55,7 +55,7 @@ core::TrainingOptions trainingOptionsFrom(const FitFlags& flags) {
   core::TrainingOptions options = flags.training;
   if (flags.bic) {
     options.fit.chooseByBic = true;
-    // Up to eight unless told: Oakland's classes chose 2 to 6 (docs/benchmarks.md).
+    // Up to eight unless told: each count is one more EM fit per class.
     const bool given = flags.componentsFlag != nullptr && flags.componentsFlag->count() > 0;
     options.fit.components = given ? options.fit.components : 8;
   }

@@ -109,14 +109,7 @@ MixtureModel MixtureModel::load(const std::string& path) {
 MixtureModel MixtureModel::parse(const std::string& text, const std::string& path) {
   const nlohmann::json json = parseModelJson(text, path);
   try {
-    if (modelFormatOf(json) != kFormat) {
-      throw std::runtime_error(std::string("not a ") + kFormat + " model (\"format\" key)");
-    }
-    const int version = json.at("version").get<int>();
-    if (version != kFormatVersion) {
-      throw std::runtime_error("model format version " + std::to_string(version) +
-                               ", this build reads version " + std::to_string(kFormatVersion));
-    }
+    checkModelFormat(json, kFormat, kFormatVersion);
     MixtureModel model;
     model.features = json.at("features").get<std::vector<std::string>>();
     checkFeatureList(model.features);

@@ -39,6 +39,17 @@ std::string modelFormatOf(const nlohmann::json& json) {
   return format != json.end() && format->is_string() ? format->get<std::string>() : std::string();
 }
 
+void checkModelFormat(const nlohmann::json& json, const std::string& format, int version) {
+  if (modelFormatOf(json) != format) {
+    throw std::runtime_error("not a " + format + " model (\"format\" key)");
+  }
+  const int found = json.at("version").get<int>();
+  if (found != version) {
+    throw std::runtime_error("model format version " + std::to_string(found) +
+                             ", this build reads version " + std::to_string(version));
+  }
+}
+
 std::vector<std::string> trainingMismatches(const AnalysisSettings& settings, double voxelSize,
                                             double supportRadius, int minSupportPoints) {
   std::vector<std::string> differences;

@@ -19,6 +19,8 @@ std::string readModelFile(const std::string& path);
 
 /// The "format" key of a model file's JSON ("" when there is none).
 std::string modelFormatOf(const nlohmann::json& json);
+/// Throws std::runtime_error unless `json` is a model of `format` at `version`.
+void checkModelFormat(const nlohmann::json& json, const std::string& format, int version);
 
 /// Ways in which `settings` differ from those a model was trained at ("voxel 0.2 m, model trained
 /// at 0.1 m"); empty when they match.

@@ -62,8 +62,8 @@ struct ScaleParameters {
   int kMin = 10;  ///< also the eigenentropy range
   /// The largest k (also the eigenentropy range's), or kMaxFromDensity: the count a flat surface of
   /// the cloud's median density holds within flatRadius, clamped to [kMaxFloor, kMaxCeiling]. A
-  /// fixed 200 was right for Oakland (100 points/m^2: 0.8 m) and too small for a dense cloud (a
-  /// 1 m sphere of 33,000 points: Mitra 1.11 degrees against 0.85 for the best fixed radius).
+  /// fixed count suits one density only: it caps a dense cloud's flat parts far below the radius
+  /// they deserve (docs/benchmarks.md, the dense synthetic sets).
   int kMax = kMaxFromDensity;
   static constexpr int kMaxFromDensity = 0;
   static constexpr int kMaxFloor = 200;
