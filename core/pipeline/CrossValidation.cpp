@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/classify/ForestTraining.h"
-#include "core/cloud/CloudSubset.h"
 #include "core/classify/VoxelClasses.h"
+#include "core/cloud/CloudSubset.h"
 #include "core/common/Error.h"
 
 namespace lidarscope::core {
@@ -139,8 +139,8 @@ struct BlockFeatures {
   std::vector<FeatureRun> further;
   VoxelContext context;
 
-  void compute(const PointCloud& cloud, const CvOptions& options,
-               const AnalysisSettings& settings, TaskContext& task) {
+  void compute(const PointCloud& cloud, const CvOptions& options, const AnalysisSettings& settings,
+               TaskContext& task) {
     primary.run(cloud, settings, task);
     if (options.classifier == ModelKind::Forest) {
       further = runFurtherRadii(primary, {options.radii.begin() + 1, options.radii.end()}, task);

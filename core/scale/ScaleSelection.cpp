@@ -339,10 +339,10 @@ int resolveKMax(const PointIndex& index, const ScaleParameters& parameters) {
   std::nth_element(densities.begin(), densities.begin() + densities.size() / 2, densities.end());
   const double median = densities[densities.size() / 2];
   const double flat = median * M_PI * parameters.flatRadius * parameters.flatRadius;
-  return std::max(parameters.kMin,
-                  static_cast<int>(std::clamp(std::lround(flat),
-                                              static_cast<long>(ScaleParameters::kMaxFloor),
-                                              static_cast<long>(ScaleParameters::kMaxCeiling))));
+  return std::max(
+      parameters.kMin,
+      static_cast<int>(std::clamp(std::lround(flat), static_cast<long>(ScaleParameters::kMaxFloor),
+                                  static_cast<long>(ScaleParameters::kMaxCeiling))));
 }
 
 namespace {
