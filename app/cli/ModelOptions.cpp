@@ -94,7 +94,7 @@ core::ForestOptions forestOptionsFrom(const FitFlags& flags, int threads) {
   core::ForestOptions options = flags.forest;
   options.threads = threads;
   options.maxSamplesPerClass = flags.training.maxSamplesPerClass;
-  options.seed = flags.training.fit.seed;
+  options.seed = static_cast<int>(flags.training.fit.seed);
   return options;
 }
 
