@@ -87,6 +87,12 @@ int crossValidate(const EvalArguments& arguments) {
   }
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> trainOn = splitList(arguments.trainText);
+  if (trainOn.empty() && arguments.inputs.size() < 2) {
+    // Said before any block is read or its features computed.
+    throw core::ParameterError("cross-validation needs at least two labelled blocks, got " +
+                               std::to_string(arguments.inputs.size()) +
+                               " (or --train BLOCKS to score this one)");
+  }
   core::AnalysisSettings settings = settingsFrom(arguments.analysis, arguments.common);
   const std::vector<double> radii = fitRadii(arguments.fit, arguments.analysis, settings);
   const core::LabelMap map = readMap(arguments.map);

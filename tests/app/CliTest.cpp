@@ -127,6 +127,10 @@ TEST(Cli, EvalCrossValidatesOverTheBlocksGiven) {
             std::string::npos);
   EXPECT_NE(runCli("eval " + aj + " --map " + map + " --components 2").err.find("give --cv"),
             std::string::npos);
+  const CliRun one = runCli("eval --cv --json " + aj + " --map " + map);
+  EXPECT_EQ(one.exitCode, 1);
+  EXPECT_NE(one.err.find("at least two labelled blocks, got 1"), std::string::npos) << one.err;
+  EXPECT_EQ(one.out, "") << "no scores for one block";
   // A fixed protocol: trained on aj once, ap scored; the same points as aj's fold above.
   const CliRun fixed =
       runCli("eval --cv --json --components 2 --train " + aj + " " + ap + " --map " + map);
