@@ -104,27 +104,16 @@ int crossValidate(const EvalArguments& arguments) {
   options.classifier = arguments.fit.kind();
   auto task = makeTask(arguments.common);
   std::vector<std::unique_ptr<core::PointCloud>> clouds;
-  struct BlockRuns {
-    core::FeatureRun primary;
-    std::vector<core::FeatureRun> further;
-    core::VoxelContext context;
-  };
-  std::vector<std::unique_ptr<BlockRuns>> runs;
+  std::vector<std::unique_ptr<core::BlockFeatures>> runs;
   std::vector<core::LabelledBlock> blocks;
   std::vector<core::LabelledBlock> trainingBlocks;
   const auto load = [&](const std::string& input) {
     clouds.push_back(
         std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
     requireLabels(*clouds.back(), input);
-    runs.push_back(std::make_unique<BlockRuns>());
-    BlockRuns& block = *runs.back();
-    block.primary.run(*clouds.back(), settings, task);
-    // Further radii on the same grid: only the support sums and features again.
-    block.further = core::runFurtherRadii(block.primary, {radii.begin() + 1, radii.end()}, task);
-    block.context.compute(block.primary.grid(), options.context);
-    const core::FeaturesByRadius all = core::featuresByRadius(block.primary, block.further);
-    return core::LabelledBlock{
-        clouds.back().get(), &block.primary, {all.begin() + 1, all.end()}, &block.context};
+    runs.push_back(std::make_unique<core::BlockFeatures>());
+    runs.back()->compute(*clouds.back(), options, settings, task);
+    return runs.back()->block(*clouds.back());
   };
   for (const std::string& input : arguments.inputs) {
     blocks.push_back(load(input));

@@ -11,6 +11,7 @@
 #include "core/classify/ForestTraining.h"
 #include "core/classify/Training.h"
 #include "core/common/Error.h"
+#include "core/pipeline/CrossValidation.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::app {
@@ -62,28 +63,23 @@ int trainForest(const TrainArguments& arguments, std::chrono::steady_clock::time
   auto task = makeTask(arguments.common);
   const core::TrainingOptions options = trainingOptionsFrom(arguments.fit);
   core::ForestTrainingSet training(map, options.features);
-  struct Block {
-    core::PointCloud cloud;
-    core::FeatureRun primary;
-    std::vector<core::FeatureRun> further;
-    core::VoxelContext context;
-  };
-  const core::ColumnContextOptions context;
-  std::vector<std::unique_ptr<Block>> blocks;
+  core::CvOptions features;  // what each cloud's features are: the forest's radii and context
+  features.classifier = core::ModelKind::Forest;
+  features.radii = radii;
+  std::vector<std::unique_ptr<core::PointCloud>> clouds;
+  std::vector<std::unique_ptr<core::BlockFeatures>> blocks;
   for (const std::string& input : arguments.inputs) {
-    blocks.push_back(std::make_unique<Block>());
-    Block& block = *blocks.back();
-    block.cloud = readInputCloud(input, arguments.common, task).cloud;
-    requireLabels(block.cloud, input);
-    block.primary.run(block.cloud, settings, task);
-    block.further = core::runFurtherRadii(block.primary, {radii.begin() + 1, radii.end()}, task);
-    block.context.compute(block.primary.grid(), context);
-    training.add(block.cloud,
-                 {core::featuresByRadius(block.primary, block.further), &block.context},
-                 block.primary.grid().pointVoxel());
+    clouds.push_back(
+        std::make_unique<core::PointCloud>(readInputCloud(input, arguments.common, task).cloud));
+    requireLabels(*clouds.back(), input);
+    blocks.push_back(std::make_unique<core::BlockFeatures>());
+    blocks.back()->compute(*clouds.back(), features, settings, task);
+    training.add(*clouds.back(), blocks.back()->inputs.forestInputs(blocks.back()->run),
+                 blocks.back()->run.grid().pointVoxel());
   }
-  const core::ClassifierModel model = training.fit(
-      settings, radii, forestOptionsFrom(arguments.fit, arguments.common.threads), context);
+  const core::ClassifierModel model =
+      training.fit(settings, radii, forestOptionsFrom(arguments.fit, arguments.common.threads),
+                   features.context);
   model.save(arguments.output);
   report(arguments, model, training.counts(), secondsSince(start));
   return 0;

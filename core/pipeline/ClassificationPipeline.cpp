@@ -8,20 +8,30 @@
 
 namespace lidarscope::core {
 
-ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
-                               TaskContext& task) {
+ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>& furtherRadii,
+                               const ColumnContextOptions* context, TaskContext& task) {
   ModelInputs inputs;
-  if (forest == nullptr) {
-    return inputs;
-  }
-  inputs.radii.assign(forest->radii.begin() + 1, forest->radii.end());
+  inputs.radii = furtherRadii;
   inputs.furtherRadii = runFurtherRadii(run, inputs.radii, task);
-  if (!forest->contextFeatures.empty()) {
+  if (context != nullptr) {
     inputs.context.emplace();
-    inputs.context->compute(run.grid(), forest->context);
-    inputs.contextOptions = forest->context;
+    inputs.context->compute(run.grid(), *context);
+    inputs.contextOptions = *context;
   }
   return inputs;
+}
+
+ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
+                               TaskContext& task) {
+  if (forest == nullptr) {
+    return {};
+  }
+  return prepareModelInputs(run, {forest->radii.begin() + 1, forest->radii.end()},
+                            forest->contextFeatures.empty() ? nullptr : &forest->context, task);
+}
+
+ForestInputs ModelInputs::forestInputs(const FeatureRun& run) const {
+  return {featuresByRadius(run, furtherRadii), context ? &*context : nullptr};
 }
 
 bool ModelInputs::fit(const ForestModel& forest) const {
@@ -38,9 +48,7 @@ void classifyVoxels(const FeatureRun& run, const VoxelClassifier& classifier, in
     if (classifier.inputs == nullptr) {
       throw ParameterError("the forest needs its inputs (further radii, column context)");
     }
-    const ForestInputs inputs{featuresByRadius(run, classifier.inputs->furtherRadii),
-                              classifier.inputs->context ? &*classifier.inputs->context : nullptr};
-    classifyByForest(*classifier.forest, inputs, threads, out, task);
+    classifyByForest(*classifier.forest, classifier.inputs->forestInputs(run), threads, out, task);
     return;
   }
   if (classifier.mixtures == nullptr) {

@@ -27,10 +27,16 @@ struct ModelInputs {
 
   /// Whether these are the inputs `forest` reads (its further radii and context).
   bool fit(const ForestModel& forest) const;
+  /// What a forest reads of `run`'s voxels with these inputs.
+  ForestInputs forestInputs(const FeatureRun& run) const;
 };
 
-/// The inputs `forest` needs on `run` (nothing for a null forest). Throws ParameterError for a run
-/// computed in tiles when the forest has further radii.
+/// The features of `run`'s grid at `furtherRadii` and, when `context` is given, the column context
+/// so computed. Throws ParameterError for a run computed in tiles when there are further radii.
+ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>& furtherRadii,
+                               const ColumnContextOptions* context,
+                               TaskContext& task = TaskContext::none());
+/// The inputs `forest` needs on `run` (nothing for a null forest).
 ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
                                TaskContext& task = TaskContext::none());
 

@@ -132,27 +132,21 @@ CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const La
   return result;
 }
 
-namespace {
-/// A cloud's features at every radius the options need, and its context: a LabelledBlock's data.
-struct BlockFeatures {
-  FeatureRun primary;
-  std::vector<FeatureRun> further;
-  VoxelContext context;
+void BlockFeatures::compute(const PointCloud& cloud, const CvOptions& options,
+                            const AnalysisSettings& settings, TaskContext& task) {
+  run.run(cloud, settings, task);
+  if (options.classifier == ModelKind::Forest) {
+    const std::vector<double> further =
+        options.radii.empty() ? std::vector<double>{}
+                              : std::vector<double>(options.radii.begin() + 1, options.radii.end());
+    inputs = prepareModelInputs(run, further, &options.context, task);
+  }
+}
 
-  void compute(const PointCloud& cloud, const CvOptions& options, const AnalysisSettings& settings,
-               TaskContext& task) {
-    primary.run(cloud, settings, task);
-    if (options.classifier == ModelKind::Forest) {
-      further = runFurtherRadii(primary, {options.radii.begin() + 1, options.radii.end()}, task);
-      context.compute(primary.grid(), options.context);
-    }
-  }
-  LabelledBlock block(const PointCloud& cloud) const {
-    const FeaturesByRadius all = featuresByRadius(primary, further);
-    return {&cloud, &primary, {all.begin() + 1, all.end()}, &context};
-  }
-};
-}  // namespace
+LabelledBlock BlockFeatures::block(const PointCloud& cloud) const {
+  const FeaturesByRadius all = featuresByRadius(run, inputs.furtherRadii);
+  return {&cloud, &run, {all.begin() + 1, all.end()}, inputs.context ? &*inputs.context : nullptr};
+}
 
 CloudTraining trainOnCloud(const PointCloud& cloud, const LabelMap& map, const CvOptions& given,
                            const AnalysisSettings& settings, std::size_t strips,
@@ -179,7 +173,7 @@ CloudTraining trainOnCloud(const PointCloud& cloud, const LabelMap& map, const C
     result.model = trainForest(all, map, options, settings);
   } else {
     TrainingSet set(map, options.training);
-    set.add(cloud, whole.primary.features(), whole.primary.grid().pointVoxel());
+    set.add(cloud, whole.run.features(), whole.run.grid().pointVoxel());
     MixtureModel model = set.fit(settings, task);
     model.usePriors = options.usePriors;
     result.model = std::move(model);

@@ -14,6 +14,7 @@
 #include "core/classify/LabelMap.h"
 #include "core/classify/RandomForest.h"
 #include "core/classify/Training.h"
+#include "core/pipeline/ClassificationPipeline.h"
 #include "core/pipeline/FeaturePipeline.h"
 
 namespace lidarscope::core {
@@ -61,6 +62,19 @@ CrossValidation trainAndScore(const std::vector<LabelledBlock>& training,
 CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const LabelMap& map,
                               const CvOptions& options, const AnalysisSettings& settings,
                               TaskContext& task = TaskContext::none());
+
+/// A labelled cloud's features as `options` train on them: the run at the settings and, for the
+/// forest, its further radii and column context. What each block of `eval --cv`, `train` and the
+/// window's training holds while the folds run.
+struct BlockFeatures {
+  FeatureRun run;
+  ModelInputs inputs;
+
+  void compute(const PointCloud& cloud, const CvOptions& options, const AnalysisSettings& settings,
+               TaskContext& task = TaskContext::none());
+  /// `cloud` (the one computed, which must outlive the block) with these features.
+  LabelledBlock block(const PointCloud& cloud) const;
+};
 
 /// A model trained on one labelled cloud, and the leave-one-strip-out scores of the same training
 /// on the cloud cut into strips (stripsOf): what the window's Train shows before the model is
