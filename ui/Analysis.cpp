@@ -15,19 +15,21 @@ LoadedCloud loadCloud(const std::string& path, core::TaskContext& task) {
   LoadedCloud loaded;
   loaded.path = path;
   loaded.droppedNonFinite = read.report.droppedNonFinite;
-  if (const core::PointField* labels = read.cloud.findField("label")) {
+  if (read.cloud.findField("label") != nullptr) {
     loaded.labelNames = labelTableBeside(path);
     loaded.labelColors = labelColorsBeside(path);
     loaded.labelGroupings = labelGroupingsBeside(path);
+    // Every field first: adding one may move the others, the label among them.
+    for (const auto& entry : loaded.labelGroupings) {
+      read.cloud.addField("label_" + entry.first, core::ScalarType::UInt8);
+    }
+    const core::PointField& labels = read.cloud.field("label");
     for (const auto& [column, map] : loaded.labelGroupings) {
-      std::vector<std::uint8_t> classes(read.cloud.size());
-      for (std::size_t p = 0; p < classes.size(); ++p) {
-        const auto index = map.classOf(std::llround(labels->valueAsDouble(p)));
+      std::uint8_t* classes = read.cloud.field("label_" + column).data<std::uint8_t>();
+      for (std::size_t p = 0; p < read.cloud.size(); ++p) {
+        const auto index = map.classOf(std::llround(labels.valueAsDouble(p)));
         classes[p] = index ? static_cast<std::uint8_t>(*index) : core::kUnknownClass;
       }
-      core::PointField& field = read.cloud.addField("label_" + column, core::ScalarType::UInt8);
-      std::copy(classes.begin(), classes.end(), field.data<std::uint8_t>());
-      labels = read.cloud.findField("label");  // adding a field may move the others
     }
   }
   loaded.cloud = std::make_shared<const core::PointCloud>(std::move(read.cloud));
