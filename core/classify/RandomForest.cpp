@@ -23,10 +23,10 @@ RandomForest& RandomForest::operator=(RandomForest&&) noexcept = default;
 RandomForest::RandomForest(const RandomForest& other)
     : m_nodes(other.m_nodes),
       m_roots(other.m_roots),
-      m_walk(other.m_walk),
-      m_depth(other.m_depth),
       m_dimension(other.m_dimension),
-      m_classes(other.m_classes) {}
+      m_classes(other.m_classes) {
+  prepareWalk();
+}
 
 RandomForest& RandomForest::operator=(const RandomForest& other) {
   if (this != &other) {
@@ -203,20 +203,24 @@ RandomForest RandomForest::fromNodes(std::vector<ForestNode> nodes,
 }
 
 void RandomForest::prepareWalk() {
-  m_walk.resize(m_nodes.size());
-  for (std::size_t n = 0; n < m_nodes.size(); ++n) {
+  const std::size_t count = m_nodes.size();
+  m_threshold.resize(count);
+  m_right.resize(count);
+  m_feature.resize(count);
+  m_label.resize(count);
+  for (std::size_t n = 0; n < count; ++n) {
     const ForestNode& node = m_nodes[n];
-    const auto self = static_cast<std::uint32_t>(n);
-    m_walk[n] =
-        node.feature == ForestNode::kLeaf
-            ? WalkNode{-std::numeric_limits<float>::infinity(), self, 0U}
-            : WalkNode{node.threshold, node.right, static_cast<std::uint32_t>(node.feature)};
+    const bool leaf = node.feature == ForestNode::kLeaf;
+    m_threshold[n] = leaf ? std::numeric_limits<float>::quiet_NaN() : node.threshold;
+    m_right[n] = leaf ? static_cast<std::uint32_t>(n) : node.right;
+    m_feature[n] = leaf ? 0U : static_cast<std::uint32_t>(node.feature);
+    m_label[n] = node.label;
   }
   // Depth by a pass in node order: children come after their parent.
   m_depth.assign(m_roots.size(), 0U);
-  std::vector<std::uint32_t> depth(m_nodes.size(), 0U);
+  std::vector<std::uint32_t> depth(count, 0U);
   for (std::size_t t = 0; t < m_roots.size(); ++t) {
-    const std::size_t end = t + 1 < m_roots.size() ? m_roots[t + 1] : m_nodes.size();
+    const std::size_t end = t + 1 < m_roots.size() ? m_roots[t + 1] : count;
     for (std::size_t n = m_roots[t]; n < end; ++n) {
       if (m_nodes[n].feature != ForestNode::kLeaf) {
         depth[n + 1] = depth[n] + 1;
@@ -227,63 +231,146 @@ void RandomForest::prepareWalk() {
   }
 }
 
+namespace {
+/// The flattened forest as the walk reads it: one array per node field.
+struct ForestWalk {
+  const float* threshold;
+  const std::uint32_t* right;
+  const std::uint32_t* feature;
+  const std::uint16_t* label;  ///< a leaf's class
+  const std::uint32_t* roots;
+  const std::uint32_t* depth;
+  std::size_t classes;
+};
+
+/// Adds the votes of trees [firstTree, endTree) for `count` rows (a multiple of kLanes, `width`
+/// values each) to votes[row * classes + class]. Rows walk a tree kLanes at a time, each lane
+/// the tree's depth in steps (a leaf holds a lane in place): no branch to mispredict, and the
+/// lanes' independent loads overlap.
+constexpr std::size_t kLanes = 8;
+void addVotes(const ForestWalk& walk, std::size_t firstTree, std::size_t endTree, const float* rows,
+              std::size_t count, std::size_t width, std::uint32_t* votes) {
+  for (std::size_t t = firstTree; t < endTree; ++t) {
+    const std::uint32_t depth = walk.depth[t];
+    for (std::size_t group = 0; group < count; group += kLanes) {
+      const float* base = rows + group * width;
+      std::uint32_t at[kLanes];
+      std::fill_n(at, kLanes, walk.roots[t]);
+      for (std::uint32_t step = 0; step < depth;) {
+        // Four steps between looks at whether every lane has reached its leaf.
+        for (const std::uint32_t stop = std::min(step + 4, depth); step < stop; ++step) {
+          for (std::size_t lane = 0; lane < kLanes; ++lane) {
+            // A select by mask, not a branch: which way a row goes is a coin flip to the CPU.
+            const std::uint32_t node = at[lane];
+            const std::uint32_t left =
+                0U - static_cast<std::uint32_t>(base[lane * width + walk.feature[node]] <=
+                                                walk.threshold[node]);
+            at[lane] = ((node + 1) & left) | (walk.right[node] & ~left);
+          }
+        }
+        bool leaves = true;
+        for (std::size_t lane = 0; lane < kLanes; ++lane) {
+          leaves = leaves && walk.right[at[lane]] == at[lane];
+        }
+        if (leaves) {
+          break;
+        }
+      }
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        ++votes[(group + lane) * walk.classes + walk.label[at[lane]]];
+      }
+    }
+  }
+}
+
+/// The class with the most votes (a tie goes to the lower class, as OpenCV's does) and its lead
+/// over the runner-up.
+std::pair<std::size_t, std::uint32_t> leader(const std::uint32_t* votes, std::size_t classes) {
+  std::size_t best = 0;
+  std::uint32_t second = 0;
+  for (std::size_t c = 1; c < classes; ++c) {
+    if (votes[c] > votes[best]) {
+      second = votes[best];
+      best = c;
+    } else {
+      second = std::max(second, votes[c]);
+    }
+  }
+  return {best, votes[best] - second};
+}
+}  // namespace
+
 void RandomForest::predict(const float* rows, std::size_t count, std::uint8_t* labels,
-                           float* confidence, int threads) const {
+                           float* confidence, int threads, ForestVoting voting) const {
   if (!trained()) {
     throw ParameterError("the forest is not trained");
   }
   const auto width = static_cast<std::size_t>(m_dimension);
   const auto classes = static_cast<std::size_t>(m_classes);
-  const float trees = static_cast<float>(m_roots.size());
-  // Rows walk a tree kLanes at a time, each lane the tree's depth in steps (a leaf holds a lane
-  // in place): no branch to mispredict, and the lanes' independent loads overlap.
-  constexpr std::size_t kLanes = 8;
+  const std::size_t trees = m_roots.size();
+  const ForestWalk walk{m_threshold.data(), m_right.data(), m_feature.data(), m_label.data(),
+                        m_roots.data(),     m_depth.data(), classes};
+  // A block of rows walks a few trees at a time, one tree after another, so that a tree's nodes
+  // stay in the first-level cache while the block passes through it. Between rounds the rows
+  // whose class no remaining tree can change leave the block (UntilDecided): none can before
+  // more than half the trees have voted.
+  constexpr std::size_t kBlockRows = 256;
+  constexpr std::size_t kTreesPerRound = 4;
+  const std::size_t firstRound = voting == ForestVoting::UntilDecided ? trees / 2 + 1 : trees;
   parallelChunks(count, 4096, threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::uint32_t> votes(kLanes * classes);
-    std::vector<float> padded(kLanes * width, 0.0F);
-    for (std::size_t first = begin; first < end; first += kLanes) {
-      const std::size_t lanes = std::min(kLanes, end - first);
-      // A short last block walks copies of zeros in its empty lanes.
-      const float* block = rows + first * width;
-      if (lanes < kLanes) {
-        std::copy_n(block, lanes * width, padded.begin());
-        block = padded.data();
+    std::vector<float> block(kBlockRows * width);
+    std::vector<std::uint32_t> votes(kBlockRows * classes);
+    std::vector<std::size_t> rowOf(kBlockRows);  // the block's live rows, as indices into `rows`
+    const auto finish = [&](std::size_t live, std::size_t row, std::size_t walked) {
+      const std::size_t best = leader(votes.data() + live * classes, classes).first;
+      labels[row] = static_cast<std::uint8_t>(best);
+      confidence[row] =
+          static_cast<float>(votes[live * classes + best]) / static_cast<float>(walked);
+    };
+    for (std::size_t first = begin; first < end; first += kBlockRows) {
+      std::size_t live = std::min(kBlockRows, end - first);
+      std::copy_n(rows + first * width, live * width, block.begin());
+      for (std::size_t i = 0; i < live; ++i) {
+        rowOf[i] = first + i;
       }
       std::fill(votes.begin(), votes.end(), 0U);
-      for (std::size_t t = 0; t < m_roots.size(); ++t) {
-        std::uint32_t at[kLanes];
-        std::fill_n(at, kLanes, m_roots[t]);
-        for (std::uint32_t step = 0; step < m_depth[t];) {
-          // Four steps between looks at whether every lane has reached its leaf.
-          for (const std::uint32_t stop = std::min(step + 4, m_depth[t]); step < stop; ++step) {
-            for (std::size_t lane = 0; lane < kLanes; ++lane) {
-              // A select by mask, not a branch: which way a row goes is a coin flip to the CPU.
-              const WalkNode& node = m_walk[at[lane]];
-              const std::uint32_t left =
-                  0U -
-                  static_cast<std::uint32_t>(block[lane * width + node.feature] <= node.threshold);
-              at[lane] = ((at[lane] + 1) & left) | (node.right & ~left);
-            }
+      std::size_t walked = 0;
+      while (live > 0) {
+        const std::size_t nextWalked =
+            walked == 0 ? firstRound : std::min(trees, walked + kTreesPerRound);
+        // A short group walks zeros in its empty lanes; their votes are cleared after.
+        const std::size_t padded = (live + kLanes - 1) / kLanes * kLanes;
+        std::fill(block.begin() + static_cast<std::ptrdiff_t>(live * width),
+                  block.begin() + static_cast<std::ptrdiff_t>(padded * width), 0.0F);
+        addVotes(walk, walked, nextWalked, block.data(), padded, width, votes.data());
+        std::fill(votes.begin() + static_cast<std::ptrdiff_t>(live * classes),
+                  votes.begin() + static_cast<std::ptrdiff_t>(padded * classes), 0U);
+        walked = nextWalked;
+        if (walked == trees) {
+          for (std::size_t i = 0; i < live; ++i) {
+            finish(i, rowOf[i], walked);
           }
-          bool leaves = true;
-          for (std::size_t lane = 0; lane < kLanes; ++lane) {
-            leaves = leaves && m_walk[at[lane]].right == at[lane];
-          }
-          if (leaves) {
-            break;
-          }
+          break;
         }
-        for (std::size_t lane = 0; lane < lanes; ++lane) {
-          ++votes[lane * classes + m_nodes[at[lane]].label];
+        // The decided rows leave; the others move up, their votes with them.
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < live; ++i) {
+          if (leader(votes.data() + i * classes, classes).second > trees - walked) {
+            finish(i, rowOf[i], walked);
+            continue;
+          }
+          if (kept != i) {
+            std::copy_n(block.begin() + static_cast<std::ptrdiff_t>(i * width), width,
+                        block.begin() + static_cast<std::ptrdiff_t>(kept * width));
+            std::copy_n(votes.begin() + static_cast<std::ptrdiff_t>(i * classes), classes,
+                        votes.begin() + static_cast<std::ptrdiff_t>(kept * classes));
+            rowOf[kept] = rowOf[i];
+          }
+          ++kept;
         }
-      }
-      for (std::size_t lane = 0; lane < lanes; ++lane) {
-        const auto laneVotes = votes.begin() + static_cast<std::ptrdiff_t>(lane * classes);
-        // The first of the most votes: a tie goes to the lower class, as OpenCV's does.
-        const auto best =
-            std::max_element(laneVotes, laneVotes + static_cast<std::ptrdiff_t>(classes));
-        labels[first + lane] = static_cast<std::uint8_t>(best - laneVotes);
-        confidence[first + lane] = static_cast<float>(*best) / trees;
+        std::fill(votes.begin() + static_cast<std::ptrdiff_t>(kept * classes),
+                  votes.begin() + static_cast<std::ptrdiff_t>(live * classes), 0U);
+        live = kept;
       }
     }
   });

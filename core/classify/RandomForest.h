@@ -18,7 +18,7 @@ namespace lidarscope::core {
 struct ForestOptions {
   int trees = 100;
   int maxDepth = 25;
-  int minSamplesLeaf = 3;
+  int minSamplesLeaf = 3;  ///< fewest samples a node splits (OpenCV's min sample count)
   /// Samples kept per class (strided over acquisition order): the forest sees each class about
   /// equally often, as a balanced class weighting does.
   std::size_t maxSamplesPerClass = 20000;
@@ -34,6 +34,15 @@ struct ForestNode {
   std::uint32_t right = 0;
   std::int16_t feature = kLeaf;
   std::uint16_t label = 0;
+};
+
+/// How many trees a row's prediction walks.
+enum class ForestVoting {
+  /// Every tree: the confidence is the share of all the trees that voted for the class.
+  Complete,
+  /// Until no remaining tree can change the class (the lead over the runner-up exceeds the trees
+  /// left): the same class as Complete, the confidence the share of the trees walked.
+  UntilDecided,
 };
 
 class RandomForest {
@@ -64,30 +73,28 @@ class RandomForest {
   const std::vector<std::uint32_t>& roots() const { return m_roots; }
 
   /// The class of each of `count` rows (the most votes; a tie goes to the lower class), and the
-  /// share of the trees that voted for it; rows split over `threads` workers (0: all cores).
+  /// share of the trees walked that voted for it; rows split over `threads` workers (0: all
+  /// cores).
   void predict(const float* rows, std::size_t count, std::uint8_t* labels, float* confidence,
-               int threads = 1) const;
+               int threads = 1, ForestVoting voting = ForestVoting::UntilDecided) const;
   /// The same from OpenCV's own trees (only right after train(), not for a loaded forest): what
   /// the flattened trees must reproduce vote for vote.
   void predictByOpenCv(const float* rows, std::size_t count, std::uint8_t* labels,
                        float* confidence) const;
 
  private:
-  /// A node as predict() walks it: a leaf is a split that sends every row back to itself
-  /// (threshold -infinity, right = the leaf), so a walk of a tree's depth needs no branch.
-  struct WalkNode {
-    float threshold;
-    std::uint32_t right;
-    std::uint32_t feature;
-  };
-  /// Builds m_walk and m_depth from m_nodes and m_roots.
+  /// Builds the walk's arrays and m_depth from m_nodes and m_roots.
   void prepareWalk();
 
   struct Trees;
   std::unique_ptr<Trees> m_openCv;  ///< the trees as grown (null for a loaded forest)
   std::vector<ForestNode> m_nodes;
   std::vector<std::uint32_t> m_roots;
-  std::vector<WalkNode> m_walk;
+  // The nodes as predict() walks them: a field per array, a leaf a split onto itself.
+  std::vector<float> m_threshold;
+  std::vector<std::uint32_t> m_right;
+  std::vector<std::uint32_t> m_feature;
+  std::vector<std::uint16_t> m_label;
   std::vector<std::uint32_t> m_depth;  ///< per tree: splits on its longest path
   int m_dimension = 0;
   int m_classes = 0;

@@ -1,10 +1,12 @@
 // The random forest (OpenCV's RTrees grows it, flat nodes walk it): it learns classes a threshold
-// on one feature cannot separate, its flat trees vote exactly as OpenCV's own, it repeats itself
-// with a seed whatever the worker count, and it refuses bad training data and bad trees.
+// on one feature cannot separate, its flat trees vote exactly as OpenCV's own, a walk that stops
+// once a row's class is decided gives the class of all the trees, it repeats itself with a seed
+// whatever the worker count, and it refuses bad training data and bad trees.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -79,7 +81,7 @@ TEST(RandomForest, FlatTreesVoteAsOpenCvsOwnAndRebuildFromTheirNodes) {
   std::vector<std::uint8_t> openCv(count);
   std::vector<float> flatShare(count);
   std::vector<float> openCvShare(count);
-  forest.predict(test.data(), count, flat.data(), flatShare.data(), 2);
+  forest.predict(test.data(), count, flat.data(), flatShare.data(), 2, ForestVoting::Complete);
   forest.predictByOpenCv(test.data(), count, openCv.data(), openCvShare.data());
   EXPECT_EQ(flat, openCv);
   EXPECT_EQ(flatShare, openCvShare);
@@ -88,11 +90,45 @@ TEST(RandomForest, FlatTreesVoteAsOpenCvsOwnAndRebuildFromTheirNodes) {
       RandomForest::fromNodes(forest.nodes(), forest.roots(), forest.dimension(), 3);
   std::vector<std::uint8_t> again(count);
   std::vector<float> againShare(count);
-  rebuilt.predict(test.data(), count, again.data(), againShare.data(), 1);
+  rebuilt.predict(test.data(), count, again.data(), againShare.data(), 1, ForestVoting::Complete);
   EXPECT_EQ(again, flat);
   EXPECT_EQ(againShare, flatShare);
   EXPECT_THROW(rebuilt.predictByOpenCv(test.data(), 1, again.data(), againShare.data()),
                ParameterError);
+}
+
+TEST(RandomForest, StoppingOnceDecidedGivesEveryRowTheClassOfAllTheTrees) {
+  std::vector<float> rows;
+  std::vector<int> labels;
+  rings(4000, 21, rows, labels);
+  ForestOptions options;
+  options.trees = 31;
+  RandomForest forest;
+  forest.train(rows, 2, labels, 3, options);
+  std::vector<float> test;
+  std::vector<int> truth;
+  rings(5000, 22, test, truth);  // not a multiple of the blocks or lanes
+  const std::size_t count = truth.size();
+  std::vector<std::uint8_t> complete(count);
+  std::vector<std::uint8_t> decided(count);
+  std::vector<float> completeShare(count);
+  std::vector<float> decidedShare(count);
+  forest.predict(test.data(), count, complete.data(), completeShare.data(), 2,
+                 ForestVoting::Complete);
+  forest.predict(test.data(), count, decided.data(), decidedShare.data(), 2,
+                 ForestVoting::UntilDecided);
+  EXPECT_EQ(decided, complete);
+  std::size_t stoppedEarly = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    ASSERT_GE(decidedShare[i], 1.0F / 3.0F) << i;  // the most votes of three classes
+    ASSERT_LE(decidedShare[i], 1.0F) << i;
+    if (completeShare[i] == 1.0F) {
+      ASSERT_EQ(decidedShare[i], 1.0F) << i;  // unanimous among all, so among the walked
+    }
+    stoppedEarly += decidedShare[i] != completeShare[i] ? 1 : 0;
+  }
+  // Rows with a split vote that left before the last tree: their share is of fewer trees.
+  EXPECT_GT(stoppedEarly, 0U);
 }
 
 TEST(RandomForest, TheSameForestWithOneWorkerOrTwo) {
@@ -129,11 +165,14 @@ TEST(RandomForest, RefusesTreesThatDoNotEndAtALeaf) {
   split.right = 2;
   const std::vector<ForestNode> good = {split, leaf(0), leaf(1)};
   const RandomForest forest = RandomForest::fromNodes(good, {0}, 1, 2);
-  const std::vector<float> values = {0.2F, 0.5F, 0.7F};
-  std::vector<std::uint8_t> predicted(3);
-  std::vector<float> share(3);
-  forest.predict(values.data(), 3, predicted.data(), share.data());
-  EXPECT_EQ(predicted, (std::vector<std::uint8_t>{0, 0, 1}));  // <= goes left
+  const float infinity = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.2F, 0.5F, 0.7F, -infinity,
+                                     std::numeric_limits<float>::quiet_NaN()};
+  std::vector<std::uint8_t> predicted(values.size());
+  std::vector<float> share(values.size());
+  forest.predict(values.data(), values.size(), predicted.data(), share.data());
+  // <= goes left; a leaf holds every value (-infinity too); NaN compares false, so goes right.
+  EXPECT_EQ(predicted, (std::vector<std::uint8_t>{0, 0, 1, 0, 1}));
   auto loop = good;
   loop[0].right = 0;  // back to itself: a walk that never ends
   EXPECT_THROW(RandomForest::fromNodes(loop, {0}, 1, 2), ParameterError);
