@@ -229,17 +229,13 @@ ForestRows::ForestRows(const ForestModel& model, const ForestInputs& inputs)
 
 void ForestRows::row(std::size_t voxel, float* out) const {
   const auto dimension = static_cast<std::size_t>(m_features.dimension());
-  thread_local Eigen::VectorXd scratch;
   for (std::size_t r = 0; r < m_inputs.radii.size(); ++r) {
     const EigenFeature& feature = (*m_inputs.radii[r])[voxel];
     float* at = out + r * dimension;
-    if (!feature.valid) {
+    if (feature.valid) {
+      m_features.evaluate(feature, at);
+    } else {
       std::fill_n(at, dimension, 0.0F);
-      continue;
-    }
-    m_features.evaluate(feature, scratch);
-    for (std::size_t i = 0; i < dimension; ++i) {
-      at[i] = static_cast<float>(scratch[static_cast<Eigen::Index>(i)]);
     }
   }
   float* context = out + m_inputs.radii.size() * dimension;

@@ -46,14 +46,31 @@ std::vector<std::string> ModelFeatures::defaultNames() {
   return {"log_saliency_scatter", "log_saliency_linear", "log_saliency_surface", "verticality"};
 }
 
+template <typename Store>
+void ModelFeatures::evaluateInto(const EigenFeature& feature, Store&& store) const {
+  // Every feature at once when the model reads several: their shared terms computed once.
+  float all[kFeatureCount];
+  const bool together = m_features.size() > 2;
+  if (together) {
+    featureValues(feature, all);
+  }
+  for (std::size_t i = 0; i < m_features.size(); ++i) {
+    const auto f = m_features[i];
+    const double value = m_supportPoints[i] ? static_cast<double>(feature.supportPoints)
+                         : together         ? all[static_cast<int>(f)]
+                                            : featureValue(feature, f);
+    store(i, m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value);
+  }
+}
+
 void ModelFeatures::evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const {
   out.resize(dimension());
-  for (std::size_t i = 0; i < m_features.size(); ++i) {
-    const double value = m_supportPoints[i] ? static_cast<double>(feature.supportPoints)
-                                            : featureValue(feature, m_features[i]);
-    out[static_cast<Eigen::Index>(i)] =
-        m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value;
-  }
+  evaluateInto(feature,
+               [&](std::size_t i, double value) { out[static_cast<Eigen::Index>(i)] = value; });
+}
+
+void ModelFeatures::evaluate(const EigenFeature& feature, float* out) const {
+  evaluateInto(feature, [&](std::size_t i, double value) { out[i] = static_cast<float>(value); });
 }
 
 }  // namespace lidarscope::core

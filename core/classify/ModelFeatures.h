@@ -23,8 +23,13 @@ class ModelFeatures {
   int dimension() const { return static_cast<int>(m_names.size()); }
   /// Fills `out` (resized to dimension()).
   void evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const;
+  /// The same, rounded to float, at out[0 .. dimension()).
+  void evaluate(const EigenFeature& feature, float* out) const;
 
  private:
+  template <typename Store>
+  void evaluateInto(const EigenFeature& feature, Store&& store) const;
+
   std::vector<std::string> m_names;
   std::vector<Feature> m_features;
   std::vector<bool> m_log;
