@@ -23,5 +23,5 @@ cli="$root/usr/bin/lidarscope-cli"
 sample="$root/usr/share/lidarscope/samples/oakland_part3_am_excerpt.xyz_label_conf"
 env -u LIDARSCOPE_RESOURCES "$cli" info "$sample" | grep -q "points"
 env -u LIDARSCOPE_RESOURCES "$cli" classify "$sample" "$root/classes.las" --json \
-  | grep -q "$root/usr/share/lidarscope/resources/models/oakland_geometric.json"
+  | grep -q "$root/usr/share/lidarscope/resources/models/oakland_geometric_forest.json"
 echo "$deb: unpacked, info and classify ran with the packaged model"

@@ -102,7 +102,7 @@ std::string ClassifierChoice::describe() const {
   if (m_useThresholds) {
     return "thresholds " + thresholds;
   }
-  return m_model->describe() + " " + (model.model.empty() ? defaultModelPath() : model.model);
+  return m_model->describe() + " " + model.path();
 }
 
 }  // namespace lidarscope::app

@@ -198,8 +198,9 @@ CommandRunner addEvalCommand(CLI::App& cli) {
     if (arguments->crossValidate) {
       return crossValidate(*arguments);
     }
-    for (const char* fitting : {"--components", "--features", "--max-samples", "--seed",
-                                "--classifier", "--radii", "--trees", "--train"}) {
+    for (const char* fitting :
+         {"--components", "--features", "--max-samples", "--seed", "--classifier", "--radii",
+          "--trees", "--max-depth", "--min-leaf", "--train"}) {
       if (command->count(fitting) > 0) {
         throw core::ParameterError(std::string(fitting) +
                                    " shapes the model --cv trains per fold: give --cv, or "

@@ -8,7 +8,10 @@
 namespace lidarscope::app {
 
 void addModelFlags(CLI::App& command, ModelOptions& options) {
-  command.add_option("--model", options.model, "Model JSON (default: the bundled Oakland model)");
+  command.add_option(
+      "--model", options.model,
+      "Model JSON (default: the bundled Oakland " +
+          std::string(options.bundled == core::defaultModelPath() ? "forest" : "mixtures") + ")");
   command
       .add_option("--decision", options.decision,
                   "ml: argmax likelihood; map: with the training class frequencies as priors "
@@ -33,10 +36,12 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
   command.add_flag("--bic", flags.bic,
                    "Mixtures: choose each class's components by the Bayesian information "
                    "criterion (1 to --components)");
-  command
-      .add_option("--max-samples", flags.training.maxSamplesPerClass,
-                  "Samples per class kept for fitting (strided; default 20000)")
-      ->check(kPositive);
+  flags.maxSamplesFlag =
+      command
+          .add_option("--max-samples", flags.training.maxSamplesPerClass,
+                      "Samples per class kept for fitting (strided; default 20000 for the "
+                      "mixtures, 40000 for the forest)")
+          ->check(kPositive);
   command.add_option(
       "--features", flags.features,
       "Comma-separated model features (mixtures default log_saliency_scatter,log_saliency_linear,"
@@ -46,9 +51,19 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
                      "EM initialisation (mixtures) or bagging (forest) seed (default 1)");
   command.add_option("--radii", flags.radiiText,
                      "Forest: the features at each of these radii side by side (comma-separated; "
-                     "default 0.2,0.4,0.8,1.6, or --radius alone when given)");
-  command.add_option("--trees", flags.forest.trees, "Forest: trees (default 100)")
+                     "default 0.4,0.2,0.8,1.6, the first the analysis radius; or --radius alone "
+                     "when given)");
+  command.add_option("--trees", flags.forest.trees, "Forest: trees (default 60)")
       ->check(CLI::Range(1, 2000));
+  command
+      .add_option("--max-depth", flags.forest.maxDepth,
+                  "Forest: splits on a tree's longest path (default 14; shallower classifies "
+                  "faster)")
+      ->check(CLI::Range(1, 64));
+  command
+      .add_option("--min-leaf", flags.forest.minSamplesLeaf,
+                  "Forest: fewest training samples a node splits (default 3)")
+      ->check(CLI::Range(1, 100000));
 }
 
 core::TrainingOptions trainingOptionsFrom(const FitFlags& flags) {
@@ -93,15 +108,16 @@ std::vector<double> fitRadii(const FitFlags& flags, const AnalysisOptions& analy
 core::ForestOptions forestOptionsFrom(const FitFlags& flags, int threads) {
   core::ForestOptions options = flags.forest;
   options.threads = threads;
-  options.maxSamplesPerClass = flags.training.maxSamplesPerClass;
+  if (flags.maxSamplesFlag != nullptr && flags.maxSamplesFlag->count() > 0) {
+    options.maxSamplesPerClass = flags.training.maxSamplesPerClass;
+  }
   options.seed = static_cast<int>(flags.training.fit.seed);
   return options;
 }
 
 core::ClassifierModel loadModel(const ModelOptions& options, const AnalysisOptions& analysis,
                                 core::AnalysisSettings& settings) {
-  core::ClassifierModel model =
-      core::ClassifierModel::load(options.model.empty() ? defaultModelPath() : options.model);
+  core::ClassifierModel model = core::ClassifierModel::load(options.path());
   if (!options.decision.empty()) {
     if (model.mixtures() == nullptr) {
       throw core::ParameterError("--decision chooses the mixtures' rule; a " +

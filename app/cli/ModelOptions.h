@@ -14,14 +14,15 @@
 namespace lidarscope::app {
 
 struct ModelOptions {
-  std::string model;     ///< empty: the bundled default
+  std::string model;     ///< empty: `bundled`
   std::string decision;  ///< "ml", "map" or empty: the model's own
   bool allowMismatch = false;
+  std::string bundled = core::defaultModelPath();  ///< the model when --model is not given
+
+  const std::string& path() const { return model.empty() ? bundled : model; }
 };
 
 void addModelFlags(CLI::App& command, ModelOptions& options);
-
-using core::defaultModelPath;
 
 /// Loads the model and settles the analysis settings: the model's own unless --voxel / --radius /
 /// --min-support were given; given and different, it refuses (ParameterError naming each
@@ -37,6 +38,7 @@ struct FitFlags {
   std::string classifier = "mixtures";
   bool bic = false;
   CLI::Option* componentsFlag = nullptr;
+  CLI::Option* maxSamplesFlag = nullptr;
   std::string radiiText;  ///< the forest's radii; empty: its default radii, or --radius if given
   core::ForestOptions forest;
 

@@ -184,6 +184,7 @@ CommandRunner addPlaybackCommand(CLI::App& cli) {
       ->check(supportMethodValidator(true));
   command->add_option("--out", arguments->output,
                       "CSV per voxel: creation, first and last classification times");
+  arguments->model.bundled = core::mixturesModelPath();  // playback streams with mixtures
   addModelFlags(*command, arguments->model);
   addCommonFlags(*command, arguments->common);
   addReadFlags(*command, arguments->common);

@@ -129,6 +129,12 @@ CommandRunner addTrainCommand(CLI::App& cli) {
       }
       return trainForest(*arguments, start);
     }
+    for (const char* forestOnly : {"--trees", "--max-depth", "--min-leaf"}) {
+      if (command->count(forestOnly) > 0) {
+        throw core::ParameterError(std::string(forestOnly) +
+                                   " shapes the forest: add --classifier forest");
+      }
+    }
     const core::AnalysisSettings settings = [&] {
       core::AnalysisSettings s = settingsFrom(arguments->analysis, arguments->common);
       fitRadii(arguments->fit, arguments->analysis, s);  // refuses --radii for the mixtures

@@ -50,7 +50,7 @@ std::vector<std::string> ForestModel::defaultFeatures() {
           "below_column_top"};
 }
 
-std::vector<double> ForestModel::defaultRadii() { return {0.2, 0.4, 0.8, 1.6}; }
+std::vector<double> ForestModel::defaultRadii() { return {0.4, 0.2, 0.8, 1.6}; }
 
 void ForestModel::save(const std::string& path) const {
   // Tree nodes as parallel arrays: a split's feature, threshold and right child (its left child

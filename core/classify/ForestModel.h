@@ -38,7 +38,8 @@ struct ForestModel {
   /// features.
   static std::vector<std::string> defaultFeatures();
   /// 0.2, 0.4, 0.8 and 1.6 m: from a pole's width to a tree crown's (leave-one-block-out on
-  /// Oakland, docs/benchmarks.md).
+  /// Oakland, docs/benchmarks.md). 0.4 m first: the analysis's own radius stays the mixtures'
+  /// and the paper's.
   static std::vector<double> defaultRadii();
 
   /// Features per row: features.size() at each radius, then the context features.

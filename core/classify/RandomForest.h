@@ -15,13 +15,15 @@
 
 namespace lidarscope::core {
 
+/// The defaults: as accurate on Oakland as 100 trees of depth 25 (leave-one-block-out, macro-F1
+/// 0.841 against 0.844) and a third of the walk (docs/benchmarks.md).
 struct ForestOptions {
-  int trees = 100;
-  int maxDepth = 25;
+  int trees = 60;
+  int maxDepth = 14;
   int minSamplesLeaf = 3;  ///< fewest samples a node splits (OpenCV's min sample count)
   /// Samples kept per class (strided over acquisition order): the forest sees each class about
   /// equally often, as a balanced class weighting does.
-  std::size_t maxSamplesPerClass = 20000;
+  std::size_t maxSamplesPerClass = 40000;
   int seed = 1;
   int threads = 0;  ///< training workers (0: all cores); the forest is the same with any count
 };

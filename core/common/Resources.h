@@ -14,7 +14,13 @@ std::string resourceDir();
 std::string resourcePath(const std::string& relative);
 /// samples/<relative>, the folder beside the resources.
 std::string samplePath(const std::string& relative);
-/// The bundled Oakland-trained scatter / linear / surface model.
-inline std::string defaultModelPath() { return resourcePath("models/oakland_geometric.json"); }
+/// The bundled default scatter / linear / surface model: the random forest trained on Oakland
+/// part3_an, which wins leave-one-block-out cross-validation (docs/benchmarks.md).
+inline std::string defaultModelPath() {
+  return resourcePath("models/oakland_geometric_forest.json");
+}
+/// The bundled Gaussian mixtures (the same training block, one radius): what playback streams
+/// with, since arriving points update one radius's features.
+inline std::string mixturesModelPath() { return resourcePath("models/oakland_geometric.json"); }
 
 }  // namespace lidarscope::core

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/classify/ForestModel.h"
 #include "core/io/CloudIo.h"
 #include "tests/support/SyntheticClouds.h"
 #include "tests/support/TestData.h"
@@ -187,6 +188,36 @@ TEST(Cli, AForestTrainedToAFileScoresAsTheForestTrainedInEval) {
   EXPECT_NE(runCli("train " + an + " --out " + dir + "/m.json --components 2" + fit)
                 .err.find("--components shapes the mixtures"),
             std::string::npos);
+  EXPECT_NE(runCli("train " + an + " --out " + dir + "/m.json --max-depth 4 --map " + map)
+                .err.find("--max-depth shapes the forest"),
+            std::string::npos);
+  // The growing options: the forest's defaults unless given, and given, what the trees obey.
+  const auto defaults = lidarscope::core::ForestModel::load(dir + "/forest.json");
+  EXPECT_EQ(defaults.options.maxDepth, lidarscope::core::ForestOptions{}.maxDepth);
+  EXPECT_EQ(defaults.options.maxSamplesPerClass,
+            lidarscope::core::ForestOptions{}.maxSamplesPerClass);
+  const CliRun shallow =
+      runCli("train " + an + " --out " + dir +
+             "/shallow.json --max-depth 4 --min-leaf 20 --max-samples 3000" + fit);
+  ASSERT_EQ(shallow.exitCode, 0) << shallow.err;
+  const auto grown = lidarscope::core::ForestModel::load(dir + "/shallow.json");
+  EXPECT_EQ(grown.options.maxDepth, 4);
+  EXPECT_EQ(grown.options.minSamplesLeaf, 20);
+  EXPECT_EQ(grown.options.maxSamplesPerClass, 3000U);
+  const auto& nodes = grown.forest.nodes();
+  const auto& roots = grown.forest.roots();
+  std::vector<int> depth(nodes.size(), 0);
+  int deepest = 0;
+  for (std::size_t t = 0; t < roots.size(); ++t) {
+    const std::size_t end = t + 1 < roots.size() ? roots[t + 1] : nodes.size();
+    for (std::size_t n = roots[t]; n < end; ++n) {
+      if (nodes[n].feature != lidarscope::core::ForestNode::kLeaf) {
+        depth[n + 1] = depth[nodes[n].right] = depth[n] + 1;
+      }
+      deepest = std::max(deepest, depth[n]);
+    }
+  }
+  EXPECT_EQ(deepest, 4) << "no path longer than --max-depth, and 3000 samples fill it";
 }
 
 TEST(Cli, ConvertKeepsEveryField) {
@@ -533,7 +564,7 @@ TEST(Cli, ClassifyWorksOutOfTheBoxWithTheBundledModel) {
   const CliRun run = runCli("classify --json " + dir + "/square.ply " + dir + "/o.ply");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
-  EXPECT_NE(json["classifier"].get<std::string>().find("oakland_geometric.json"),
+  EXPECT_NE(json["classifier"].get<std::string>().find("oakland_geometric_forest.json"),
             std::string::npos);
   EXPECT_GT(json["classes"]["surface"].get<int>(), 15000) << "a flat square is surface";
   const CliRun thresholds =

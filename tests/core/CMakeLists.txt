@@ -3,6 +3,7 @@ add_executable(core_tests
   CoreIsolationTest.cpp
   analysis/SyntheticSurfacesTest.cpp
   classify/EvaluationTest.cpp
+  classify/BundledForestTest.cpp
   classify/ForestModelTest.cpp
   classify/GaussianMixtureTest.cpp
   classify/GroupingTest.cpp

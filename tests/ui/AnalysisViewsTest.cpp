@@ -221,7 +221,7 @@ TEST(AnalysisViews, PlaybackStreamsSeeksAndEndsWithTheBatchClasses) {
   EXPECT_FALSE(playback->playing()) << "stops at the end";
   // The colours are the classes of a streaming classifier fed the same chunks.
   const core::PointCloud& cloud = *window.loaded()->cloud;
-  core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
+  core::MixtureModel model = core::MixtureModel::load(core::mixturesModelPath());
   core::StreamingClassifier engine(window.parameters().analysisSettings(),
                                    core::SupportMethod::Incremental, model);
   for (std::size_t begin = 0; begin < total; begin += 1000) {

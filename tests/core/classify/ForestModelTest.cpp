@@ -94,7 +94,8 @@ TEST(ForestModel, SavedAndLoadedClassifiesTheSame) {
   EXPECT_EQ(any.radii(), model.radii);
   EXPECT_EQ(any.trainedSettings().supportRadius, 0.4);
   EXPECT_TRUE(any.mismatches(any.trainedSettings()).empty());
-  EXPECT_EQ(ClassifierModel::load(defaultModelPath()).kind(), ModelKind::Mixtures);
+  EXPECT_EQ(ClassifierModel::load(defaultModelPath()).kind(), ModelKind::Forest);
+  EXPECT_EQ(ClassifierModel::load(mixturesModelPath()).kind(), ModelKind::Mixtures);
 }
 
 TEST(ForestModel, ABadFileIsRefusedWithItsNameAndWhy) {

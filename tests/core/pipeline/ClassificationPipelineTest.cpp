@@ -38,7 +38,7 @@ bool sameColumn(const PointCloud& a, const PointCloud& b, const std::string& nam
 }
 
 TEST(ClassificationPipeline, GivesTheFieldsOfTheStepsItStandsFor) {
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   const PointCloud cloud = scene();
   FeatureRun run;
   run.run(cloud, model.trainedSettings());

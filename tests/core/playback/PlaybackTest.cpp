@@ -57,7 +57,7 @@ std::size_t expectSameAsBatch(const PointCloud& cloud, SupportMethod method, std
   settings.voxelSize = 0.1;
   settings.supportRadius = 0.3;
   settings.threads = threads;
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   StreamingClassifier stream(settings, method, model);
   std::size_t slabs = 0;
   for (std::size_t begin = 0; begin < cloud.size(); begin += chunk) {
@@ -159,7 +159,7 @@ TEST(Streaming, ABadPointLateInABigChunkChangesNothing) {
   AnalysisSettings settings;
   settings.supportRadius = 0.3;
   settings.threads = 2;
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   StreamingClassifier stream(settings, SupportMethod::Incremental, model);
   const std::size_t half = 2000;  // then a chunk of several parts
   stream.ingest(cloud.x().data(), cloud.y().data(), cloud.z().data(), half);
@@ -206,7 +206,7 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
   const PointCloud ground = test::flatGround(20000, 4, 4, 0.005, 71);
   AnalysisSettings settings;
   settings.supportRadius = 0.3;
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   StreamingClassifier scan(settings, SupportMethod::DefaultScan, model);
   const ChunkUpdate& update =
       scan.ingest(ground.x().data(), ground.y().data(), ground.z().data(), ground.size());
@@ -238,7 +238,7 @@ TEST(Streaming, TheDefaultScanReusesItsNeighbourAlongTheAxis) {
 
 TEST(Playback, LatenciesAreOrderedAndBounded) {
   const PointCloud cloud = scene();
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   PlaybackOptions options = sceneOptions(20000.0, 500);
   const PlaybackReport report = playBack(cloud, options, model);
   EXPECT_EQ(report.points, cloud.size());
@@ -267,7 +267,7 @@ TEST(Playback, LatenciesAreOrderedAndBounded) {
 // first chunk has arrived when it is done, and the second chunk holds it all.
 TEST(Playback, AdaptiveChunksTakeTheBacklog) {
   const PointCloud cloud = scene();
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   PlaybackOptions options = sceneOptions(1e12, 500, true);
   const PlaybackReport adaptive = playBack(cloud, options, model);
   EXPECT_EQ(adaptive.chunks, 2U);
@@ -284,7 +284,7 @@ TEST(Playback, AdaptiveChunksTakeTheBacklog) {
 // The window steps a session, seeks by replaying: its state at a point count is the batch's.
 TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
   const PointCloud cloud = scene();
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   const PlaybackOptions options = sceneOptions(100000.0, 700);
   PlaybackSession session(cloud, options, model);
   session.advanceTo(2000);
@@ -319,7 +319,7 @@ TEST(Playback, ASteppedSessionEndsAsTheOneShotPlayback) {
 // playback at the new rate, in the memory of the first run.
 TEST(Playback, ARestartedSessionReplaysAsANewOneInItsOldMemory) {
   const PointCloud cloud = scene();
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   PlaybackSession session(cloud, sceneOptions(100000.0, 700),
                           model);  // fixed chunks: the same reads
   session.advanceTo(cloud.size());
@@ -355,7 +355,7 @@ TEST(Playback, ARestartedSessionReplaysAsANewOneInItsOldMemory) {
 
 // Frame by frame: the reused buffers carry nothing from one frame into the next.
 TEST(Playback, AFramePlayerGivesEachFrameItsOwnClasses) {
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   AnalysisSettings settings;
   const PointCloud first = scene();
   const PointCloud second = test::flatGround(5000, 5, 5, 0.01, 64);
@@ -437,7 +437,7 @@ TEST(SustainableRate, DoublingThenBisectionBracketsTheLimit) {
 // The real search on a small scene: it ends on a bounded probe, and a faster one it tried was not.
 TEST(SustainableRate, APlaybackSearchEndsOnABoundedRate) {
   const PointCloud cloud = scene();
-  const MixtureModel model = MixtureModel::load(defaultModelPath());
+  const MixtureModel model = MixtureModel::load(mixturesModelPath());
   const PlaybackOptions options = sceneOptions(100000.0, 200);
   for (const ProbeEngine engine : {ProbeEngine::Warm, ProbeEngine::Cold}) {
     SCOPED_TRACE(engine == ProbeEngine::Warm ? "warm" : "cold");
