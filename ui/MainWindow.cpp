@@ -131,6 +131,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   try {
     m_model = core::ClassifierModel::load(core::defaultModelPath());
+    m_parameters->setModel(m_model->kind(), tr("bundled"));
   } catch (const std::exception& error) {
     m_modelError = QString::fromUtf8(error.what());
   }
@@ -294,18 +295,28 @@ bool MainWindow::loadModelFile(const QString& path) {
 }
 
 const core::MixtureModel* MainWindow::streamingMixtures(const QString& what) {
-  if (!m_model) {
-    showError(what, tr("The classifier model could not be loaded (%1).").arg(m_modelError));
-    return nullptr;
+  if (m_model && m_model->mixtures() != nullptr) {
+    return m_model->mixtures();
   }
-  if (m_model->mixtures() == nullptr) {
-    showError(what, tr("Playing classifies with mixtures, which follow arriving points at one "
-                       "radius; the loaded model is a %1. Load a mixture model (File > Load "
-                       "classifier model) to play.")
-                        .arg(QString::fromStdString(m_model->describe())));
-    return nullptr;
+  if (!m_bundledMixtures) {
+    try {
+      m_bundledMixtures = core::MixtureModel::load(core::mixturesModelPath());
+    } catch (const std::exception& error) {
+      showError(what, tr("Playing classifies with mixtures, and the bundled ones could not be "
+                         "loaded (%1).")
+                          .arg(QString::fromUtf8(error.what())));
+      return nullptr;
+    }
   }
-  return m_model->mixtures();
+  return &*m_bundledMixtures;
+}
+
+QString MainWindow::streamingNote() const {
+  if (m_model && m_model->mixtures() != nullptr) {
+    return {};
+  }
+  return tr(", with the bundled mixtures (the %1 needs the whole cloud at each of its radii)")
+      .arg(m_model ? QString::fromStdString(m_model->describe()) : tr("model"));
 }
 
 bool MainWindow::compute() {

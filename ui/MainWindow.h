@@ -203,9 +203,12 @@ class MainWindow : public QMainWindow {
   enum class MismatchChoice { Thresholds, ModelAnyway, LoadModel, Cancel };
   /// Asks (a dialog; the thresholds under LIDARSCOPE_NO_DIALOGS); `why` names the difference.
   MismatchChoice chooseForMismatchedModel(const QString& why);
-  /// The loaded model when it is mixtures (what playback and frames classify with), else null
-  /// after an error naming `what`.
+  /// What playback and frames classify with: the loaded model when it is mixtures, else the
+  /// bundled mixtures (a forest reads the whole grid at several radii); null after an error
+  /// naming `what`.
   const core::MixtureModel* streamingMixtures(const QString& what);
+  /// What the status says after starting to play: which mixtures, when not the loaded model.
+  QString streamingNote() const;
   /// A forest's voxel, first radius and minimum support into the panel (its radii are the model's).
   void adoptForestSettings();
   /// The training dialog: the class column, the classifier, the strips; nullopt when cancelled.
@@ -325,6 +328,7 @@ class MainWindow : public QMainWindow {
   QPushButton* m_saveTrained = nullptr;
   std::optional<core::ClassifierModel> m_trained;
   std::optional<core::ClassifierModel> m_model;
+  std::optional<core::MixtureModel> m_bundledMixtures;  ///< loaded when first played with
   QString m_modelError;
   int m_featureRuns = 0;
   QString m_restoreColorBy;    ///< colouring of the last session, applied once its cloud is loaded

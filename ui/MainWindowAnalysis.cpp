@@ -277,10 +277,12 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
-  say(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are classified")
+  say(tr("Playback at %1 points/s (%2 update%3): class colours appear as voxels are "
+         "classified%4")
           .arg(rate)
           .arg(QString::fromStdString(std::string(core::methodName(method))))
-          .arg(adaptiveChunks ? tr(", adaptive chunks") : QString()));
+          .arg(adaptiveChunks ? tr(", adaptive chunks") : QString())
+          .arg(streamingNote()));
   return true;
 }
 

@@ -252,6 +252,15 @@ void MainWindow::buildMenus() {
       QKeySequence(Qt::Key_PageUp));
   previous->setObjectName("previousFile");
   file->addAction(tr("Load classifier &model..."), this, [this]() { loadModelFromDialog(); });
+  QMenu* bundled = file->addMenu(tr("&Bundled classifier"));
+  bundled
+      ->addAction(tr("&Random forest (the default: the more accurate)"), this,
+                  [this]() { loadModelFile(QString::fromStdString(core::defaultModelPath())); })
+      ->setObjectName("bundledForest");
+  bundled
+      ->addAction(tr("&Gaussian mixtures (one radius: the faster)"), this,
+                  [this]() { loadModelFile(QString::fromStdString(core::mixturesModelPath())); })
+      ->setObjectName("bundledMixtures");
   file->addSeparator();
   file->addAction(
       tr("&Export cloud..."), this, [this]() { exportFromDialog(suggestedExportPath()); },

@@ -76,7 +76,10 @@ bool MainWindow::startFramePlayback(double frameRate) {
   m_framesPanel->attach(m_framePlayback.get());
   m_framePlayback->play();
   m_framesPanel->showFrame();
-  say(tr("Frames: playing %1 frames at %2 Hz").arg(files.paths.size()).arg(frameRate));
+  say(tr("Frames: playing %1 frames at %2 Hz%3")
+          .arg(files.paths.size())
+          .arg(frameRate)
+          .arg(streamingNote()));
   return true;
 }
 

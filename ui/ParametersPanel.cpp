@@ -57,7 +57,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   supportForm->addRow(tr("Scan axis"), m_axis);
   supportForm->addRow(tr("Min. support points"), m_minSupport);
 
-  m_useModel = new QRadioButton(tr("Gaussian mixtures (bundled model)"));
+  m_useModel = new QRadioButton(tr("Classifier model"));  // setModel names it
   m_useThresholds = new QRadioButton(tr("Thresholds"));
   m_priors = new QCheckBox(tr("Class priors (MAP)"));
   m_linear = slider();

@@ -47,6 +47,7 @@ class ParametersPanel : public QWidget {
   QSlider* surfaceSlider() const { return m_surface; }
   QPushButton* computeButton() const { return m_compute; }
   QRadioButton* thresholdsChoice() const { return m_useThresholds; }
+  QRadioButton* modelChoice() const { return m_useModel; }
 
  signals:
   void computeRequested();

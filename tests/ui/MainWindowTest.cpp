@@ -120,7 +120,7 @@ TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
   EXPECT_TRUE(window.statusText().contains("bad.json")) << window.statusText().toStdString();
   // A copy of the bundled model with other training settings: it is the one Compute checks (and
   // finds unfit for the panel's 0.4 m, so the thresholds classify).
-  core::MixtureModel model = core::MixtureModel::load(core::defaultModelPath());
+  core::MixtureModel model = core::MixtureModel::load(core::mixturesModelPath());
   model.supportRadius = 0.6;
   model.save(dir + "/r06.json");
   ASSERT_TRUE(window.loadModelFile(QString::fromStdString(dir + "/r06.json")));
@@ -135,7 +135,51 @@ TEST(MainWindow, AModelFileReplacesTheBundledOneAndBadFilesAreRefused) {
   EXPECT_FALSE(window.loadModelFile(QString::fromStdString(dir + "/mitra.json")));
 }
 
-TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndRefusesToPlay) {
+TEST(MainWindow, TheBundledForestIsTheDefaultAndTheMenuSwitchesToTheMixtures) {
+  const std::string sample =
+      std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+  const core::PointCloud cloud = core::io::readCloud(sample).cloud;
+  // What the core gives with each bundled model at its own settings (the panel's defaults).
+  const core::ClassifierModel forest = core::ClassifierModel::load(core::defaultModelPath());
+  const core::MixtureModel mixtures = core::MixtureModel::load(core::mixturesModelPath());
+  core::FeatureRun run;
+  run.run(cloud, forest.trainedSettings());
+  const core::ModelInputs inputs = core::prepareModelInputs(run, forest.forest());
+  core::VoxelClasses byForest;
+  core::VoxelClassifier classifier;
+  classifier.forest = forest.forest();
+  classifier.inputs = &inputs;
+  core::classifyVoxels(run, classifier, 1, byForest);
+  core::VoxelClasses byMixtures;
+  core::VoxelClassifier mixtureClassifier;
+  mixtureClassifier.mixtures = &mixtures;
+  mixtureClassifier.usePriors = mixtures.usePriors;
+  core::classifyVoxels(run, mixtureClassifier, 1, byMixtures);
+  ASSERT_NE(byForest.label, byMixtures.label) << "the two models must be told apart";
+
+  MainWindow window;
+  window.show();
+  EXPECT_TRUE(window.parameters().modelChoice()->text().startsWith("Random forest"))
+      << window.parameters().modelChoice()->text().toStdString();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(sample)));
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
+  EXPECT_EQ(window.analysis()->classes().label, byForest.label);
+  EXPECT_EQ(window.analysis()->classes().confidence, byForest.confidence);
+  auto* toMixtures = window.findChild<QAction*>(QStringLiteral("bundledMixtures"));
+  ASSERT_NE(toMixtures, nullptr);
+  toMixtures->trigger();
+  EXPECT_TRUE(window.parameters().modelChoice()->text().startsWith("Gaussian mixtures"));
+  ASSERT_TRUE(window.compute());
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(window.analysis()->classes().label, byMixtures.label);
+  window.findChild<QAction*>(QStringLiteral("bundledForest"))->trigger();
+  EXPECT_TRUE(window.parameters().modelChoice()->text().startsWith("Random forest"));
+}
+
+TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndPlaysWithTheBundledMixtures) {
   // A small forest grown on the bundled Oakland excerpt, at two radii with the column context.
   const std::string sample =
       std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
@@ -178,10 +222,13 @@ TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndRefusesToPlay) {
   ASSERT_NE(window.analysis(), nullptr) << window.statusText().toStdString();
   EXPECT_EQ(window.analysis()->classes().label, expected.label);
   EXPECT_EQ(window.analysis()->classes().confidence, expected.confidence);
-  // Playing follows arriving points with mixtures: the window says so instead of playing.
-  EXPECT_FALSE(window.startPlayback(100000.0, core::SupportMethod::Fast, false));
-  EXPECT_TRUE(window.statusText().contains("Load a mixture model"))
+  // Playing follows arriving points with mixtures: the bundled ones, and the window says so.
+  ASSERT_TRUE(window.startPlayback(100000.0, core::SupportMethod::Fast, false))
       << window.statusText().toStdString();
+  EXPECT_TRUE(window.statusText().contains("bundled mixtures"))
+      << window.statusText().toStdString();
+  window.stopPlayback();
+  ASSERT_TRUE(waitIdle(window));
 }
 
 TEST(MainWindow, ScoresAgainstLabelsAreEvalsConfusionMatrix) {
