@@ -60,8 +60,12 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
     analysis.run->rerunSupport(settings, task);
   } else {
     analysis.run = std::make_shared<core::FeatureRun>();
-    const bool severalRadii = classifier.useModel && model != nullptr && model->radii().size() > 1;
-    if (loaded.cloud->size() > kTiledComputePoints && !severalRadii) {
+    const std::vector<double> radii =
+        classifier.useModel && model != nullptr ? model->radii() : std::vector<double>{};
+    if (radii.size() > 1) {
+      analysis.run->setFurtherRadii({radii.begin() + 1, radii.end()});
+    }
+    if (loaded.cloud->size() > kTiledComputePoints) {
       // One tile's grid and sums at a time, as the one-shot commands do: the same features, a
       // fraction of the memory; a new radius then recomputes from the points.
       analysis.run->setTiling(core::kOneShotPointsPerTile);

@@ -48,8 +48,10 @@ core::ModelInputs ClassifierChoice::modelInputs(const core::FeatureRun& run,
   return core::prepareModelInputs(run, m_useThresholds ? nullptr : m_model->forest(), task);
 }
 
-bool ClassifierChoice::needsFurtherRadii() const {
-  return !m_useThresholds && m_model->radii().size() > 1;
+std::vector<double> ClassifierChoice::furtherRadii() const {
+  const std::vector<double> radii = m_useThresholds ? std::vector<double>{} : m_model->radii();
+  return radii.size() < 2 ? std::vector<double>{}
+                          : std::vector<double>(radii.begin() + 1, radii.end());
 }
 
 const std::string& ClassifierChoice::scaleSelection() const {
@@ -84,6 +86,7 @@ void ClassifierChoice::classifyPoints(const core::PointCloud& cloud,
     classifyScales(scales, settings.threads, out, task);
     return;
   }
+  run.setFurtherRadii(furtherRadii());
   run.run(cloud, settings, task);
   const core::ModelInputs inputs = modelInputs(run, task);
   core::VoxelClasses voxels;

@@ -30,8 +30,9 @@ struct ClassifierChoice {
 
   /// The model (null for the thresholds).
   const core::ClassifierModel* classifierModel() const { return m_model ? &*m_model : nullptr; }
-  /// Whether the model's features need more than one radius (a run in tiles will not do).
-  bool needsFurtherRadii() const;
+  /// The radii the model's features need beyond the analysis radius (a forest's further radii;
+  /// empty for the mixtures and thresholds): FeatureRun::setFurtherRadii.
+  std::vector<double> furtherRadii() const;
   /// The per-point scale selection the model was trained on ("" for voxel-support models).
   const std::string& scaleSelection() const;
   /// Scale parameters that reproduce the model's training features (mixtures only).

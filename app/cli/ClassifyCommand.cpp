@@ -117,11 +117,10 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       perClass = pointsPerClass(perPoint->classes, nullptr, read.cloud.size());
       classified = std::move(perPoint);
     } else {
-      const bool severalRadii = arguments->classifier.needsFurtherRadii();
       core::FeatureRun run;
-      // Further radii reuse the grid's moments, which a run in tiles does not keep.
-      run.setBufferPolicy(severalRadii ? core::BufferPolicy::Reuse : core::BufferPolicy::Release);
-      run.setTiling(severalRadii ? 0 : arguments->pointsPerTile);
+      run.setBufferPolicy(core::BufferPolicy::Release);
+      run.setTiling(arguments->pointsPerTile);
+      run.setFurtherRadii(arguments->classifier.furtherRadii());  // in each tile too
       const auto featuresStart = std::chrono::steady_clock::now();
       run.run(read.cloud, settings, task);
       const core::ModelInputs inputs = arguments->classifier.modelInputs(run, task);

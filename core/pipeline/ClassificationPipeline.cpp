@@ -12,7 +12,13 @@ ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>&
                                const ColumnContextOptions* context, TaskContext& task) {
   ModelInputs inputs;
   inputs.radii = furtherRadii;
-  inputs.furtherRadii = runFurtherRadii(run, inputs.radii, task);
+  if (run.furtherRadii() == furtherRadii && run.furtherFeatures(0) != nullptr) {
+    for (std::size_t k = 0; k < furtherRadii.size(); ++k) {
+      inputs.further.push_back(run.furtherFeatures(k));
+    }
+  } else if (!furtherRadii.empty()) {
+    inputs.further = featuresAtRadii(run, furtherRadii, task);
+  }
   if (context != nullptr) {
     inputs.context.emplace();
     inputs.context->compute(run.grid(), *context);
@@ -31,7 +37,11 @@ ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
 }
 
 ForestInputs ModelInputs::forestInputs(const FeatureRun& run) const {
-  return {featuresByRadius(run, furtherRadii), context ? &*context : nullptr};
+  FeaturesByRadius radii = {&run.features()};
+  for (const auto& features : further) {
+    radii.push_back(features.get());
+  }
+  return {radii, context ? &*context : nullptr};
 }
 
 bool ModelInputs::fit(const ForestModel& forest) const {

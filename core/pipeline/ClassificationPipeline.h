@@ -20,8 +20,8 @@ namespace lidarscope::core {
 /// What a model reads about a run's voxels beyond the run's own features: a forest's features at
 /// its further radii (on the run's grid) and the voxels' column context.
 struct ModelInputs {
-  std::vector<double> radii;  ///< the lengths of furtherRadii
-  std::vector<FeatureRun> furtherRadii;
+  std::vector<double> radii;  ///< the lengths of `further`
+  std::vector<std::shared_ptr<const std::vector<EigenFeature>>> further;  ///< per radius
   std::optional<VoxelContext> context;
   ColumnContextOptions contextOptions;  ///< how `context` was computed
 
@@ -31,8 +31,9 @@ struct ModelInputs {
   ForestInputs forestInputs(const FeatureRun& run) const;
 };
 
-/// The features of `run`'s grid at `furtherRadii` and, when `context` is given, the column context
-/// so computed. Throws ParameterError for a run computed in tiles when there are further radii.
+/// The features of `run`'s grid at `furtherRadii` (those the run computed when they are its
+/// furtherRadii(), else computed now) and, when `context` is given, the column context so
+/// computed. Throws ParameterError for a run computed in tiles without these further radii.
 ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>& furtherRadii,
                                const ColumnContextOptions* context,
                                TaskContext& task = TaskContext::none());

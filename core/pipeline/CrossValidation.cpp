@@ -134,17 +134,20 @@ CrossValidation crossValidate(const std::vector<LabelledBlock>& blocks, const La
 
 void BlockFeatures::compute(const PointCloud& cloud, const CvOptions& options,
                             const AnalysisSettings& settings, TaskContext& task) {
+  const bool forest = options.classifier == ModelKind::Forest;
+  const std::vector<double> further =
+      !forest || options.radii.empty()
+          ? std::vector<double>{}
+          : std::vector<double>(options.radii.begin() + 1, options.radii.end());
+  run.setFurtherRadii(further);  // each radius's sums freed before the next
   run.run(cloud, settings, task);
-  if (options.classifier == ModelKind::Forest) {
-    const std::vector<double> further =
-        options.radii.empty() ? std::vector<double>{}
-                              : std::vector<double>(options.radii.begin() + 1, options.radii.end());
+  if (forest) {
     inputs = prepareModelInputs(run, further, &options.context, task);
   }
 }
 
 LabelledBlock BlockFeatures::block(const PointCloud& cloud) const {
-  const FeaturesByRadius all = featuresByRadius(run, inputs.furtherRadii);
+  const FeaturesByRadius all = inputs.forestInputs(run).radii;
   return {&cloud, &run, {all.begin() + 1, all.end()}, inputs.context ? &*inputs.context : nullptr};
 }
 

@@ -53,8 +53,13 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
       m_features = std::make_shared<std::vector<EigenFeature>>();
     }
     std::vector<FixedMoments>().swap(m_support.sums);
-    detail::runInTiles(cloud, settings, m_pointsPerTile, *m_grid, *m_features, m_support.stats,
-                       m_timings, task);
+    std::vector<std::shared_ptr<std::vector<EigenFeature>>> further;
+    for (std::size_t k = 0; k < m_furtherRadii.size(); ++k) {
+      further.push_back(std::make_shared<std::vector<EigenFeature>>());
+    }
+    detail::runInTiles(cloud, settings, m_furtherRadii, m_pointsPerTile, *m_grid, *m_features,
+                       further, m_support.stats, m_timings, task);
+    m_further.assign(further.begin(), further.end());
     m_settings = settings;
     return;
   }
@@ -65,6 +70,9 @@ void FeatureRun::run(const PointCloud& cloud, const AnalysisSettings& settings, 
   }
   m_timings.voxelizeSeconds = secondsSince(start);
   rerunSupport(settings, task);
+  const auto furtherStart = std::chrono::steady_clock::now();
+  m_further = featuresAtRadii(*this, m_furtherRadii, task);
+  m_timings.supportSeconds += secondsSince(furtherStart);
 }
 
 void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& task) {
@@ -138,25 +146,19 @@ void FeatureRun::attachToPoints(PointCloud& cloud, FieldStorage storage,
   }
 }
 
-std::vector<FeatureRun> runFurtherRadii(const FeatureRun& run, const std::vector<double>& radii,
-                                        TaskContext& task) {
-  std::vector<FeatureRun> further;
-  further.reserve(radii.size());
+std::vector<std::shared_ptr<const std::vector<EigenFeature>>> featuresAtRadii(
+    const FeatureRun& run, const std::vector<double>& radii, TaskContext& task) {
+  std::vector<std::shared_ptr<const std::vector<EigenFeature>>> features;
+  features.reserve(radii.size());
   for (const double radius : radii) {
-    further.push_back(run.sharingGrid());
-    AnalysisSettings at = run.settings();
-    at.supportRadius = radius;
-    further.back().rerunSupport(at, task);
+    FeatureRun at = run.sharingGrid();
+    at.setBufferPolicy(BufferPolicy::Release);
+    AnalysisSettings settings = run.settings();
+    settings.supportRadius = radius;
+    at.rerunSupport(settings, task);
+    features.push_back(at.sharedFeatures());
   }
-  return further;
-}
-
-FeaturesByRadius featuresByRadius(const FeatureRun& run, const std::vector<FeatureRun>& further) {
-  FeaturesByRadius radii = {&run.features()};
-  for (const FeatureRun& at : further) {
-    radii.push_back(&at.features());
-  }
-  return radii;
+  return features;
 }
 
 }  // namespace lidarscope::core

@@ -63,6 +63,15 @@ class FeatureRun {
   /// support().sums stays empty and rerunSupport() refuses (it needs the moments). 0 (the
   /// default): never.
   void setTiling(std::size_t pointsPerTile) noexcept { m_pointsPerTile = pointsPerTile; }
+  /// run() also computes the features at each of `radii` on the same grid (the support sums
+  /// again at each, then freed): a forest's further radii. In tiles, every tile gives them too,
+  /// its halo that of the largest radius, so they equal the whole grid's as the first radius's
+  /// do. rerunSupport() leaves them as they were. Empty (the default): the one radius.
+  void setFurtherRadii(std::vector<double> radii) {
+    m_furtherRadii = std::move(radii);
+    m_further.clear();  // until the next run()
+  }
+  const std::vector<double>& furtherRadii() const { return m_furtherRadii; }
 
   const VoxelGrid& grid() const { return *m_grid; }
   /// The grid's voxel of every point, shared with the grid (for computed per-point fields).
@@ -71,6 +80,12 @@ class FeatureRun {
   }
   const SupportResult& support() const { return m_support; }
   const std::vector<EigenFeature>& features() const { return *m_features; }
+  /// features(), shared: a later run() builds new ones and leaves these as they are.
+  std::shared_ptr<const std::vector<EigenFeature>> sharedFeatures() const { return m_features; }
+  /// The features at furtherRadii()[k] of the last run() (null before one).
+  std::shared_ptr<const std::vector<EigenFeature>> furtherFeatures(std::size_t k) const {
+    return k < m_further.size() ? m_further[k] : nullptr;
+  }
   const FeatureTimings& timings() const { return m_timings; }
   const AnalysisSettings& settings() const { return m_settings; }
 
@@ -87,6 +102,8 @@ class FeatureRun {
   AnalysisSettings m_settings;
   BufferPolicy m_bufferPolicy = BufferPolicy::Reuse;
   std::size_t m_pointsPerTile = 0;
+  std::vector<double> m_furtherRadii;
+  std::vector<std::shared_ptr<const std::vector<EigenFeature>>> m_further;  ///< per further radius
   std::shared_ptr<VoxelGrid> m_grid = std::make_shared<VoxelGrid>(0.1);
   SupportResult m_support;
   /// Shared with the computed fields attachToPoints made (a run then starts a new vector).
@@ -96,11 +113,11 @@ class FeatureRun {
 };
 
 /// The features of `run`'s grid at each of `radii` (support sums and features again on the shared
-/// grid, the grid untouched): the further radii of a model that sees several. Throws
+/// grid, the grid untouched, each radius's sums freed before the next): the further radii of a
+/// model that sees several, when the run did not compute them (setFurtherRadii). Throws
 /// ParameterError for a run computed in tiles (its grid keeps no moments).
-std::vector<FeatureRun> runFurtherRadii(const FeatureRun& run, const std::vector<double>& radii,
-                                        TaskContext& task = TaskContext::none());
-/// `run`'s features, then each of `further`'s: one grid's voxels at every radius.
-FeaturesByRadius featuresByRadius(const FeatureRun& run, const std::vector<FeatureRun>& further);
+std::vector<std::shared_ptr<const std::vector<EigenFeature>>> featuresAtRadii(
+    const FeatureRun& run, const std::vector<double>& radii,
+    TaskContext& task = TaskContext::none());
 
 }  // namespace lidarscope::core

@@ -1,8 +1,9 @@
 // FeatureRun's tiled mode. Why it is exact: a voxel's support sums are the integer moments of the
 // occupied voxels within h of it along each axis; a tile's grid holds every point whose voxel
-// column lies within h of the tile, so each voxel of the tile itself finds its whole cube, with
-// the same points quantised the same way (same floats, same origin), and gets the same sums and
-// features as in a grid of the whole cloud. Points outside the tile's reach never enter it.
+// column lies within h (of the largest radius) of the tile, so each voxel of the tile itself finds
+// its whole cube, with the same points quantised the same way (same floats, same origin), and gets
+// the same sums and features as in a grid of the whole cloud. Points outside the tile's reach never
+// enter it.
 
 #include "core/pipeline/detail/TiledRun.h"
 
@@ -31,13 +32,18 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
-                std::size_t pointsPerTile, VoxelGrid& numbering,
-                std::vector<EigenFeature>& features, SupportStats& stats, FeatureTimings& timings,
-                TaskContext& task) {
+                const std::vector<double>& furtherRadii, std::size_t pointsPerTile,
+                VoxelGrid& numbering, std::vector<EigenFeature>& features,
+                const std::vector<std::shared_ptr<std::vector<EigenFeature>>>& further,
+                SupportStats& stats, FeatureTimings& timings, TaskContext& task) {
   const auto started = std::chrono::steady_clock::now();
   numbering.build(cloud, task, settings.threads, VoxelGrid::Contents::Numbering);
   numbering.releaseBuildScratch();  // the tiles build grids of their own
-  const int h = supportHalfWidth(settings.supportRadius, settings.voxelSize);
+  // The halo reaches as far as the largest radius's cube.
+  int h = supportHalfWidth(settings.supportRadius, settings.voxelSize);
+  for (const double radius : furtherRadii) {
+    h = std::max(h, supportHalfWidth(radius, settings.voxelSize));
+  }
   const std::vector<VoxelKey>& keys = numbering.keys();
   const std::vector<std::uint32_t>& pointVoxel = numbering.pointVoxel();
 
@@ -104,15 +110,20 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
   std::vector<std::uint8_t>().swap(bordersOfPoint);
 
   features.assign(keys.size(), EigenFeature{});
+  for (const auto& atRadius : further) {
+    atRadius->assign(keys.size(), EigenFeature{});
+  }
   stats = SupportStats{};
-  stats.k = 2 * h + 1;
+  stats.k = 2 * supportHalfWidth(settings.supportRadius, settings.voxelSize) + 1;
   stats.voxels = keys.size();
   timings = FeatureTimings{};
   FeatureRun tile;  // its buffers are reused from tile to tile
   PointCloud points;
   points.setOrigin(cloud.origin());
   std::vector<std::uint32_t> gathered;  // the tile's points (its own first), by cloud index
-  std::vector<std::uint8_t> stored;     // per tile voxel: its features stored
+  std::vector<std::uint8_t> stored;     // per tile voxel: already among `own`
+  // The tile's own voxels: (index in the tile's grid, index in the whole cloud's).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ownVoxels;
   const float* x = cloud.x().data();
   const float* y = cloud.y().data();
   const float* z = cloud.z().data();
@@ -170,18 +181,34 @@ void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
       // point's voxel has in the whole cloud.
       const std::vector<std::uint32_t>& tileVoxel = tile.grid().pointVoxel();
       stored.assign(tile.grid().voxelCount(), 0);
+      ownVoxels.clear();
       for (std::size_t q = 0; q < own; ++q) {
         const std::uint32_t v = tileVoxel[q];
         if (stored[v] == 0) {
           stored[v] = 1;
-          features[pointVoxel[gathered[q]]] = tile.features()[v];
+          ownVoxels.emplace_back(v, pointVoxel[gathered[q]]);
         }
+      }
+      for (const auto& [inTile, inCloud] : ownVoxels) {
+        features[inCloud] = tile.features()[inTile];
       }
       stats.reads += tile.support().stats.reads;
       stats.reused += tile.support().stats.reused;
       stats.seconds += tile.support().stats.seconds;
       timings.supportSeconds += tile.timings().supportSeconds;
       timings.featuresSeconds += tile.timings().featuresSeconds;
+      // The further radii on the same tile grid, its support buffers reused.
+      for (std::size_t k = 0; k < furtherRadii.size(); ++k) {
+        AnalysisSettings atRadius = settings;
+        atRadius.supportRadius = furtherRadii[k];
+        tile.rerunSupport(atRadius, tileTask);
+        std::vector<EigenFeature>& out = *further[k];
+        for (const auto& [inTile, inCloud] : ownVoxels) {
+          out[inCloud] = tile.features()[inTile];
+        }
+        timings.supportSeconds += tile.timings().supportSeconds;
+        timings.featuresSeconds += tile.timings().featuresSeconds;
+      }
       task.reportProgress(static_cast<double>(tilesDone) / static_cast<double>(tiles), "tiles");
     }
   }

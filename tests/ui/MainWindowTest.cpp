@@ -196,8 +196,7 @@ TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndPlaysWithTheBundledMixtur
   const core::ModelInputs inputs = core::prepareModelInputs(run, &probe);
   core::ForestTrainingSet training(
       map, {"linearity", "planarity", "scattering", "verticality", "height_above_ground"});
-  training.add(cloud, {core::featuresByRadius(run, inputs.furtherRadii), &*inputs.context},
-               run.grid().pointVoxel());
+  training.add(cloud, inputs.forestInputs(run), run.grid().pointVoxel());
   core::ForestOptions options;
   options.trees = 8;
   const core::ForestModel forest = training.fit(settings, probe.radii, options);

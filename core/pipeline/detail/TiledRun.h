@@ -3,6 +3,7 @@
 // moments, then the grid, support sums and features built one tile of voxel columns at a time.
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "core/cloud/PointCloud.h"
@@ -19,14 +20,17 @@ struct FeatureTimings;
 namespace lidarscope::core::detail {
 
 /// Numbers the cloud's voxels into `numbering` (VoxelGrid::Contents::Numbering: the voxel indices
-/// a whole-grid build gives) and computes every voxel's features into `features`, a tile of about
-/// `pointsPerTile` points at a time. Tiles are squares of T x T voxel columns aligned to the voxel
-/// grid's origin; a tile's grid holds its points and those within the support's half-width h of
-/// it, so each of its own voxels has its whole cube and exactly the whole-grid sums (integer
-/// moments), hence exactly the whole-grid features. `stats` sums the tiles' support work.
+/// a whole-grid build gives) and computes every voxel's features into `features`, and at each of
+/// `furtherRadii` into `further` (one vector each), a tile of about `pointsPerTile` points at a
+/// time. Tiles are squares of T x T voxel columns aligned to the voxel grid's origin; a tile's
+/// grid holds its points and those within the largest radius's support half-width h of it, so
+/// each of its own voxels has its whole cube at every radius and exactly the whole-grid sums
+/// (integer moments), hence exactly the whole-grid features. `stats` sums the tiles' support
+/// work at the first radius.
 void runInTiles(const PointCloud& cloud, const AnalysisSettings& settings,
-                std::size_t pointsPerTile, VoxelGrid& numbering,
-                std::vector<EigenFeature>& features, SupportStats& stats, FeatureTimings& timings,
-                TaskContext& task);
+                const std::vector<double>& furtherRadii, std::size_t pointsPerTile,
+                VoxelGrid& numbering, std::vector<EigenFeature>& features,
+                const std::vector<std::shared_ptr<std::vector<EigenFeature>>>& further,
+                SupportStats& stats, FeatureTimings& timings, TaskContext& task);
 
 }  // namespace lidarscope::core::detail

@@ -56,6 +56,50 @@ TEST(TiledRun, OaklandFeaturesEqualTheWholeGridsAtEveryTileSize) {
   expectTiledEqualsWhole(cloud, settings, 30000);
 }
 
+TEST(TiledRun, FurtherRadiiEqualTheWholeGridsAtEachRadius) {
+  // A forest's radii around the first (smaller and larger: the halo is the largest's).
+  const std::string block = test::sharedFile("oakland/oakland_part3_am.xyz_label_conf");
+  LIDARSCOPE_REQUIRE_SHARED(block);
+  const PointCloud cloud = io::readCloud(block).cloud;
+  AnalysisSettings settings;
+  const std::vector<double> further = {0.2, 1.6, 0.8};
+  FeatureRun whole;
+  whole.setFurtherRadii(further);
+  whole.run(cloud, settings);
+  for (const std::size_t perTile : {std::size_t{9000}, std::size_t{40000}}) {
+    FeatureRun tiled;
+    tiled.setTiling(perTile);
+    tiled.setBufferPolicy(BufferPolicy::Release);
+    tiled.setFurtherRadii(further);
+    tiled.run(cloud, settings);
+    ASSERT_FALSE(tiled.grid().hasMoments()) << "the cloud must be big enough to be tiled";
+    for (std::size_t v = 0; v < whole.features().size(); ++v) {
+      ASSERT_TRUE(sameFeature(tiled.features()[v], whole.features()[v])) << "voxel " << v;
+    }
+    for (std::size_t k = 0; k < further.size(); ++k) {
+      // The whole grid's further radius is the run at that radius alone.
+      AnalysisSettings alone = settings;
+      alone.supportRadius = further[k];
+      FeatureRun single;
+      single.run(cloud, alone);
+      const std::vector<EigenFeature>& atRadius = *tiled.furtherFeatures(k);
+      ASSERT_EQ(atRadius.size(), single.features().size());
+      std::size_t valid = 0;
+      for (std::size_t v = 0; v < atRadius.size(); ++v) {
+        ASSERT_TRUE(sameFeature((*whole.furtherFeatures(k))[v], single.features()[v]))
+            << "voxel " << v << ", radius " << further[k];
+        ASSERT_TRUE(sameFeature(atRadius[v], single.features()[v]))
+            << "voxel " << v << ", radius " << further[k] << ", " << perTile << " points a tile";
+        valid += atRadius[v].valid ? 1 : 0;
+      }
+      EXPECT_GT(valid, atRadius.size() / 2) << further[k];
+    }
+  }
+  // Setting other radii forgets the computed ones until the next run.
+  whole.setFurtherRadii({0.4});
+  EXPECT_EQ(whole.furtherFeatures(0), nullptr);
+}
+
 TEST(TiledRun, NegativeCoordinatesTileAsThePositiveOnes) {
   // A ball around the origin: voxel columns on both sides of zero.
   PointCloud cloud = test::uniformBall(60000, 3.0, 7);
