@@ -283,10 +283,15 @@ bool MainWindow::loadModelFile(const QString& path) {
     }
     m_model = std::move(model);
     m_modelError.clear();
-    m_parameters->setModel(m_model->kind(), QFileInfo(path).fileName());
+    const bool bundled = path.toStdString() == core::defaultModelPath() ||
+                         path.toStdString() == core::mixturesModelPath();
+    m_parameters->setModel(m_model->kind(), bundled ? tr("bundled") : QFileInfo(path).fileName());
     adoptForestSettings();
     say(tr("Classifier model %1 loaded (%2)")
             .arg(QFileInfo(path).fileName(), QString::fromStdString(m_model->describe())));
+    if (m_analysis && m_loaded) {
+      compute();  // the shown classes are the new model's
+    }
     return true;
   } catch (const std::exception& error) {
     showError(tr("Model"), QString::fromUtf8(error.what()));

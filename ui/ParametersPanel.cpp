@@ -211,7 +211,8 @@ void ParametersPanel::setClassifierSettings(const ClassifierSettings& c) {
 void ParametersPanel::setBusy(bool busy) { m_compute->setEnabled(!busy); }
 
 void ParametersPanel::setModel(core::ModelKind kind, const QString& name) {
-  const QString shown = name.size() > 24 ? name.left(21) + QStringLiteral("...") : name;
+  // Short enough that the panel keeps its width (the whole name is the tooltip).
+  const QString shown = name.size() > 16 ? name.left(13) + QStringLiteral("...") : name;
   m_useModel->setText(kind == core::ModelKind::Forest ? tr("Random forest (%1)").arg(shown)
                                                       : tr("Gaussian mixtures (%1)").arg(shown));
   m_useModel->setToolTip(name);

@@ -170,13 +170,14 @@ TEST(MainWindow, TheBundledForestIsTheDefaultAndTheMenuSwitchesToTheMixtures) {
   EXPECT_EQ(window.analysis()->classes().confidence, byForest.confidence);
   auto* toMixtures = window.findChild<QAction*>(QStringLiteral("bundledMixtures"));
   ASSERT_NE(toMixtures, nullptr);
-  toMixtures->trigger();
-  EXPECT_TRUE(window.parameters().modelChoice()->text().startsWith("Gaussian mixtures"));
-  ASSERT_TRUE(window.compute());
+  toMixtures->trigger();  // computes again: the shown classes are the mixtures'
+  EXPECT_EQ(window.parameters().modelChoice()->text(), "Gaussian mixtures (bundled)");
   ASSERT_TRUE(waitIdle(window));
   EXPECT_EQ(window.analysis()->classes().label, byMixtures.label);
   window.findChild<QAction*>(QStringLiteral("bundledForest"))->trigger();
-  EXPECT_TRUE(window.parameters().modelChoice()->text().startsWith("Random forest"));
+  EXPECT_EQ(window.parameters().modelChoice()->text(), "Random forest (bundled)");
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(window.analysis()->classes().label, byForest.label);
 }
 
 TEST(MainWindow, AForestModelClassifiesAsTheCoreDoesAndPlaysWithTheBundledMixtures) {
