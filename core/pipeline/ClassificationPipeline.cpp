@@ -37,11 +37,11 @@ ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
 }
 
 ForestInputs ModelInputs::forestInputs(const FeatureRun& run) const {
-  FeaturesByRadius radii = {&run.features()};
+  FeaturesByRadius byRadius = {&run.features()};
   for (const auto& features : further) {
-    radii.push_back(features.get());
+    byRadius.push_back(features.get());
   }
-  return {radii, context ? &*context : nullptr};
+  return {byRadius, context ? &*context : nullptr};
 }
 
 bool ModelInputs::fit(const ForestModel& forest) const {
