@@ -83,6 +83,7 @@ void FeatureRun::rerunSupport(const AnalysisSettings& settings, TaskContext& tas
   if (!m_grid->hasMoments()) {
     throw ParameterError("this run was computed in tiles: a new radius needs a full run");
   }
+  m_further.clear();  // of the settings before
   SupportParameters parameters;
   parameters.radius = settings.supportRadius;
   parameters.method = settings.method;

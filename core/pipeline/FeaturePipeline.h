@@ -66,7 +66,8 @@ class FeatureRun {
   /// run() also computes the features at each of `radii` on the same grid (the support sums
   /// again at each, then freed): a forest's further radii. In tiles, every tile gives them too,
   /// its halo that of the largest radius, so they equal the whole grid's as the first radius's
-  /// do. rerunSupport() leaves them as they were. Empty (the default): the one radius.
+  /// do. rerunSupport() drops them (they are of the settings of the run() that made them).
+  /// Empty (the default): the one radius.
   void setFurtherRadii(std::vector<double> radii) {
     m_furtherRadii = std::move(radii);
     m_further.clear();  // until the next run()

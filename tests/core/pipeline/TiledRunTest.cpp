@@ -95,7 +95,15 @@ TEST(TiledRun, FurtherRadiiEqualTheWholeGridsAtEachRadius) {
       EXPECT_GT(valid, atRadius.size() / 2) << further[k];
     }
   }
-  // Setting other radii forgets the computed ones until the next run.
+  // A new support on the same grid drops them (they are of the old settings), and so does
+  // setting other radii, until the next run.
+  ASSERT_NE(whole.furtherFeatures(0), nullptr);
+  AnalysisSettings fewer = settings;
+  fewer.minSupportPoints = 8;
+  whole.rerunSupport(fewer);
+  EXPECT_EQ(whole.furtherFeatures(0), nullptr);
+  whole.run(cloud, settings);
+  ASSERT_NE(whole.furtherFeatures(0), nullptr);
   whole.setFurtherRadii({0.4});
   EXPECT_EQ(whole.furtherFeatures(0), nullptr);
 }
