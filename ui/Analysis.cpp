@@ -60,10 +60,8 @@ Analysis analyse(const LoadedCloud& loaded, const core::AnalysisSettings& settin
     analysis.run->rerunSupport(settings, task);
   } else {
     analysis.run = std::make_shared<core::FeatureRun>();
-    const std::vector<double> radii =
-        classifier.useModel && model != nullptr ? model->radii() : std::vector<double>{};
-    if (radii.size() > 1) {
-      analysis.run->setFurtherRadii({radii.begin() + 1, radii.end()});
+    if (classifier.useModel && model != nullptr) {
+      analysis.run->setFurtherRadii(model->furtherRadii());
     }
     if (loaded.cloud->size() > kTiledComputePoints) {
       // One tile's grid and sums at a time, as the one-shot commands do: the same features, a

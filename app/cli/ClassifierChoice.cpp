@@ -49,9 +49,7 @@ core::ModelInputs ClassifierChoice::modelInputs(const core::FeatureRun& run,
 }
 
 std::vector<double> ClassifierChoice::furtherRadii() const {
-  const std::vector<double> radii = m_useThresholds ? std::vector<double>{} : m_model->radii();
-  return radii.size() < 2 ? std::vector<double>{}
-                          : std::vector<double>(radii.begin() + 1, radii.end());
+  return m_useThresholds ? std::vector<double>{} : m_model->furtherRadii();
 }
 
 const std::string& ClassifierChoice::scaleSelection() const {

@@ -55,6 +55,11 @@ std::vector<double> ClassifierModel::radii() const {
   return {mixtures()->supportRadius};
 }
 
+std::vector<double> ClassifierModel::furtherRadii() const {
+  const ForestModel* f = forest();
+  return f != nullptr ? f->furtherRadii() : std::vector<double>{};
+}
+
 const std::string& ClassifierModel::scaleSelection() const {
   static const std::string kNone;
   const MixtureModel* m = mixtures();

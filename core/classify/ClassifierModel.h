@@ -41,6 +41,8 @@ class ClassifierModel {
   std::vector<std::string> features() const;
   /// The support radii its features are taken at; the first is the analysis's radius.
   std::vector<double> radii() const;
+  /// radii() after the first: what FeatureRun::setFurtherRadii takes (empty for mixtures).
+  std::vector<double> furtherRadii() const;
   /// Per-point scale selection the features come from ("" for voxel supports; mixtures only).
   const std::string& scaleSelection() const;
   std::vector<std::string> mismatches(const AnalysisSettings& settings) const;

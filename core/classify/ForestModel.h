@@ -42,6 +42,11 @@ struct ForestModel {
   /// and the paper's.
   static std::vector<double> defaultRadii();
 
+  /// radii after the first (the analysis's own): the radii a run adds for the forest.
+  std::vector<double> furtherRadii() const {
+    return radii.empty() ? radii : std::vector<double>(radii.begin() + 1, radii.end());
+  }
+
   /// Features per row: features.size() at each radius, then the context features.
   int rowWidth() const {
     return static_cast<int>(features.size() * radii.size() + contextFeatures.size());

@@ -32,7 +32,7 @@ ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
   if (forest == nullptr) {
     return {};
   }
-  return prepareModelInputs(run, {forest->radii.begin() + 1, forest->radii.end()},
+  return prepareModelInputs(run, forest->furtherRadii(),
                             forest->contextFeatures.empty() ? nullptr : &forest->context, task);
 }
 

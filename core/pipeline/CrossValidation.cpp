@@ -139,7 +139,7 @@ void BlockFeatures::compute(const PointCloud& cloud, const CvOptions& options,
       !forest || options.radii.empty()
           ? std::vector<double>{}
           : std::vector<double>(options.radii.begin() + 1, options.radii.end());
-  run.setFurtherRadii(further);  // each radius's sums freed before the next
+  run.setFurtherRadii(further);
   run.run(cloud, settings, task);
   if (forest) {
     inputs = prepareModelInputs(run, further, &options.context, task);

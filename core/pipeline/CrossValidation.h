@@ -20,8 +20,7 @@
 namespace lidarscope::core {
 
 /// A labelled cloud with its features (a FeatureRun on it, kept for the folds) and, for the
-/// forest, the same voxels' features at further radii (runs sharing its grid) and their column
-/// context.
+/// forest, the same voxels' features at further radii (on its grid) and their column context.
 struct LabelledBlock {
   const PointCloud* cloud = nullptr;
   const FeatureRun* run = nullptr;

@@ -92,10 +92,12 @@ TEST(ForestModel, SavedAndLoadedClassifiesTheSame) {
   const ClassifierModel any = ClassifierModel::load(path);
   EXPECT_EQ(any.kind(), ModelKind::Forest);
   EXPECT_EQ(any.radii(), model.radii);
+  EXPECT_EQ(any.furtherRadii(), std::vector<double>(model.radii.begin() + 1, model.radii.end()));
   EXPECT_EQ(any.trainedSettings().supportRadius, 0.4);
   EXPECT_TRUE(any.mismatches(any.trainedSettings()).empty());
   EXPECT_EQ(ClassifierModel::load(defaultModelPath()).kind(), ModelKind::Forest);
   EXPECT_EQ(ClassifierModel::load(mixturesModelPath()).kind(), ModelKind::Mixtures);
+  EXPECT_TRUE(ClassifierModel::load(mixturesModelPath()).furtherRadii().empty());
 }
 
 TEST(ForestModel, ABadFileIsRefusedWithItsNameAndWhy) {
