@@ -122,6 +122,7 @@ lidarscope_core_part(features
     features/SymmetricEigen3.cpp
     features/SymmetricEigen3Avx2.cpp
     features/ColumnContext.cpp
+    features/ComponentContext.cpp
     features/FeatureFields.cpp
   DEPENDS support
 )

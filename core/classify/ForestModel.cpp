@@ -1,5 +1,6 @@
 #include "core/classify/ForestModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,7 +85,8 @@ void ForestModel::save(const std::string& path) const {
                          {"context",
                           {{"features", contextFeatures},
                            {"cell", context.cellSize},
-                           {"ground_reach", context.groundReach}}},
+                           {"ground_reach", context.groundReach},
+                           {"object_height", context.objectHeight}}},
                          {"voxel", voxelSize},
                          {"min_support", minSupportPoints},
                          {"training_samples", trainingSamples},
@@ -127,6 +129,7 @@ ForestModel ForestModel::parse(const std::string& text, const std::string& path)
       }
       model.context.cellSize = context.at("cell").get<double>();
       model.context.groundReach = context.at("ground_reach").get<int>();
+      model.context.objectHeight = context.value("object_height", model.context.objectHeight);
       model.context.validate();
     }
     const nlohmann::json& trees = json.at("forest");
@@ -214,6 +217,8 @@ ForestRows::ForestRows(const ForestModel& model, const ForestInputs& inputs)
       throw ParameterError("the forest's features at its radii are of different grids");
     }
   }
+  m_referenceRadius = static_cast<std::size_t>(
+      std::max_element(model.radii.begin(), model.radii.end()) - model.radii.begin());
   for (const std::string& name : model.contextFeatures) {
     const std::optional<ContextFeature> feature = parseContextFeature(name);
     if (!feature) {
@@ -229,11 +234,12 @@ ForestRows::ForestRows(const ForestModel& model, const ForestInputs& inputs)
 
 void ForestRows::row(std::size_t voxel, float* out) const {
   const auto dimension = static_cast<std::size_t>(m_features.dimension());
+  const EigenFeature& reference = (*m_inputs.radii[m_referenceRadius])[voxel];
   for (std::size_t r = 0; r < m_inputs.radii.size(); ++r) {
     const EigenFeature& feature = (*m_inputs.radii[r])[voxel];
     float* at = out + r * dimension;
     if (feature.valid) {
-      m_features.evaluate(feature, at);
+      m_features.evaluate(feature, at, &reference);
     } else {
       std::fill_n(at, dimension, 0.0F);
     }

@@ -95,6 +95,7 @@ class ForestRows {
   ForestInputs m_inputs;
   ModelFeatures m_features;
   std::vector<ContextFeature> m_context;
+  std::size_t m_referenceRadius = 0;  ///< the largest radius: support_ratio's reference
   int m_width;
 };
 

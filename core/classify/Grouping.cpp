@@ -2,39 +2,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <numeric>
 
 #include "core/common/Error.h"
-#include "core/grid/NeighbourSweep.h"
+#include "core/grid/ConnectedVoxels.h"
 
 namespace lidarscope::core {
 
 namespace {
-// Union-find with path halving; the smaller index becomes the root, so roots are deterministic.
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t count) : m_parent(count) {
-    std::iota(m_parent.begin(), m_parent.end(), 0U);
-  }
-  std::uint32_t find(std::uint32_t v) {
-    while (m_parent[v] != v) {
-      m_parent[v] = m_parent[m_parent[v]];
-      v = m_parent[v];
-    }
-    return v;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) {
-      m_parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
- private:
-  std::vector<std::uint32_t> m_parent;
-};
-
 enum class DirectionTest { None, Tangent, Normal };
 }  // namespace
 
@@ -68,43 +42,19 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
     return t == DirectionTest::Tangent ? features[v].e0 : features[v].e2;
   };
 
-  // Half the neighbourhood (the offsets after (0, 0, 0) in grid order): each pair is seen once.
-  const std::vector<VoxelKey> offsets = NeighbourSweep::forwardHalf(options.maxGapVoxels);
   DisjointSets sets(count);
-  const auto joinNeighbours = [&](auto&& neighbour) {
-    for (std::size_t v = 0; v < count; ++v) {
-      if ((v & 0xFFFF) == 0) {
-        task.checkCancelled();
-        task.reportProgress(static_cast<double>(v) / static_cast<double>(count), "grouping");
-      }
-      const std::uint8_t label = classes.label[v];
-      if (label == kUnknownClass) {
-        continue;
-      }
-      for (std::size_t o = 0; o < offsets.size(); ++o) {
-        const std::optional<std::uint32_t> other = neighbour(v, o);
-        if (!other || classes.label[*other] != label) {
-          continue;
+  joinNeighbourVoxels(
+      grid, options.maxGapVoxels, [&](std::size_t v) { return classes.label[v] != kUnknownClass; },
+      [&](std::size_t v, std::size_t w) {
+        const std::uint8_t label = classes.label[v];
+        if (classes.label[w] != label) {
+          return false;
         }
         const DirectionTest t = test[label];
-        if (t != DirectionTest::None &&
-            std::fabs(direction(v, t).dot(direction(*other, t))) < cosine) {
-          continue;
-        }
-        sets.join(static_cast<std::uint32_t>(v), *other);
-      }
-    }
-  };
-  if (grid.keysSorted()) {
-    NeighbourSweep sweep(grid, offsets);
-    joinNeighbours([&](std::size_t v, std::size_t o) { return sweep.find(v, o); });
-  } else {
-    joinNeighbours([&](std::size_t v, std::size_t o) {
-      const VoxelKey& key = grid.key(v);
-      const VoxelKey& d = offsets[o];
-      return grid.find({key.i + d.i, key.j + d.j, key.k + d.k});
-    });
-  }
+        return t == DirectionTest::None ||
+               std::fabs(direction(v, t).dot(direction(w, t))) >= cosine;
+      },
+      sets, task, "grouping");
 
   // A set's root is its first voxel (the smaller index becomes the root), so one pass in voxel
   // order meets every root before its other voxels: voxelComponent first counts each root's

@@ -10,6 +10,7 @@ namespace {
 constexpr std::string_view kLogPrefix = "log_";
 constexpr double kLogOffset = 1e-9;
 constexpr std::string_view kSupportPoints = "support_points";
+constexpr std::string_view kSupportRatio = "support_ratio";
 }  // namespace
 
 ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move(names)) {
@@ -22,17 +23,18 @@ ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move
     if (log) {
       base.remove_prefix(kLogPrefix.size());
     }
-    bool found = base == kSupportPoints;
-    if (found) {  // the support's point count: the density around the voxel
+    bool found = base == kSupportPoints || base == kSupportRatio;
+    if (found) {
       m_features.push_back(Feature::Lambda0);
       m_log.push_back(log);
-      m_supportPoints.push_back(true);
+      m_sources.push_back(base == kSupportPoints ? Source::SupportPoints : Source::SupportRatio);
+      m_needsReference = m_needsReference || base == kSupportRatio;
     }
     for (int f = 0; f < kFeatureCount && !found; ++f) {
       if (featureName(static_cast<Feature>(f)) == base) {
         m_features.push_back(static_cast<Feature>(f));
         m_log.push_back(log);
-        m_supportPoints.push_back(false);
+        m_sources.push_back(Source::Eigen);
         found = true;
       }
     }
@@ -47,7 +49,8 @@ std::vector<std::string> ModelFeatures::defaultNames() {
 }
 
 template <typename Store>
-void ModelFeatures::evaluateInto(const EigenFeature& feature, Store&& store) const {
+void ModelFeatures::evaluateInto(const EigenFeature& feature, const EigenFeature* reference,
+                                 Store&& store) const {
   // Every feature at once when the model reads several: their shared terms computed once.
   float all[kFeatureCount];
   const bool together = m_features.size() > 2;
@@ -56,21 +59,35 @@ void ModelFeatures::evaluateInto(const EigenFeature& feature, Store&& store) con
   }
   for (std::size_t i = 0; i < m_features.size(); ++i) {
     const auto f = m_features[i];
-    const double value = m_supportPoints[i] ? static_cast<double>(feature.supportPoints)
-                         : together         ? all[static_cast<int>(f)]
-                                            : featureValue(feature, f);
+    double value = 0.0;
+    switch (m_sources[i]) {
+      case Source::Eigen:
+        value = together ? all[static_cast<int>(f)] : featureValue(feature, f);
+        break;
+      case Source::SupportPoints:
+        value = static_cast<double>(feature.supportPoints);
+        break;
+      case Source::SupportRatio:
+        if (reference == nullptr) {
+          throw ParameterError("support_ratio needs the support at a reference radius");
+        }
+        value = (feature.supportPoints + 1.0) / (reference->supportPoints + 1.0);
+        break;
+    }
     store(i, m_log[i] ? std::log(std::max(value, 0.0) + kLogOffset) : value);
   }
 }
 
 void ModelFeatures::evaluate(const EigenFeature& feature, Eigen::VectorXd& out) const {
   out.resize(dimension());
-  evaluateInto(feature,
+  evaluateInto(feature, nullptr,
                [&](std::size_t i, double value) { out[static_cast<Eigen::Index>(i)] = value; });
 }
 
-void ModelFeatures::evaluate(const EigenFeature& feature, float* out) const {
-  evaluateInto(feature, [&](std::size_t i, double value) { out[i] = static_cast<float>(value); });
+void ModelFeatures::evaluate(const EigenFeature& feature, float* out,
+                             const EigenFeature* reference) const {
+  evaluateInto(feature, reference,
+               [&](std::size_t i, double value) { out[i] = static_cast<float>(value); });
 }
 
 }  // namespace lidarscope::core

@@ -13,7 +13,13 @@ TrainingSet::TrainingSet(const LabelMap& map, const TrainingOptions& options)
       m_options(options),
       m_features(options.features),
       m_samples(map.classes().size()),
-      m_counts(map.classes().size(), 0) {}
+      m_counts(map.classes().size(), 0) {
+  if (m_features.needsReference()) {
+    throw ParameterError(
+        "support_ratio compares two radii: a feature of the forest (--classifier forest), not "
+        "of the mixtures");
+  }
+}
 
 void TrainingSet::add(const PointCloud& cloud, const std::vector<EigenFeature>& voxelFeatures,
                       const std::vector<std::uint32_t>& pointVoxel) {

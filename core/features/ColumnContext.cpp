@@ -5,12 +5,17 @@
 #include <unordered_map>
 
 #include "core/common/Error.h"
+#include "core/features/ComponentContext.h"
 
 namespace lidarscope::core {
 
 namespace {
-constexpr std::string_view kNames[kContextFeatureCount] = {"height_above_ground", "column_extent",
-                                                           "below_column_top"};
+constexpr std::string_view kNames[kContextFeatureCount] = {"height_above_ground",
+                                                           "column_extent",
+                                                           "below_column_top",
+                                                           "component_vertical_extent",
+                                                           "component_horizontal_extent",
+                                                           "component_verticality"};
 
 struct Column {
   std::int32_t bottom = 0;  ///< lowest occupied voxel layer (k)
@@ -40,6 +45,10 @@ void ColumnContextOptions::validate() const {
   if (!(cellSize > 0.0) || !std::isfinite(cellSize) || groundReach < 0) {
     throw ParameterError("column context: cell " + std::to_string(cellSize) + " m and reach " +
                          std::to_string(groundReach) + " cells must be positive");
+  }
+  if (!std::isfinite(objectHeight)) {
+    throw ParameterError("column context: the object height must be finite, got " +
+                         std::to_string(objectHeight));
   }
 }
 
@@ -81,6 +90,7 @@ void VoxelContext::compute(const VoxelGrid& grid, const ColumnContextOptions& op
     ground.emplace(key, lowest);
   }
   m_values.resize(voxels * kContextFeatureCount);
+  std::vector<std::uint8_t> standing(voxels);
   for (std::size_t v = 0; v < voxels; ++v) {
     const std::int32_t k = grid.key(v).k;
     const Column& column = columns.at(cellOfVoxel[v]);
@@ -91,7 +101,11 @@ void VoxelContext::compute(const VoxelGrid& grid, const ColumnContextOptions& op
         static_cast<float>((column.top - column.bottom) * voxel);
     out[static_cast<int>(ContextFeature::BelowColumnTop)] =
         static_cast<float>((column.top - k) * voxel);
+    standing[v] = out[static_cast<int>(ContextFeature::HeightAboveGround)] > options.objectHeight;
   }
+  describeComponents(grid, standing,
+                     m_values.data() + static_cast<int>(ContextFeature::ComponentVerticalExtent),
+                     kContextFeatureCount);
 }
 
 }  // namespace lidarscope::core

@@ -22,8 +22,12 @@ enum class ContextFeature {
   HeightAboveGround,  ///< voxel centre minus the local ground (m)
   ColumnExtent,       ///< the cell's top minus its bottom (m)
   BelowColumnTop,     ///< the cell's top minus the voxel centre (m)
+  /// The shape of the voxel's component above the ground (ComponentContext.h); 0 on the ground.
+  ComponentVerticalExtent,    ///< its top minus its bottom (m)
+  ComponentHorizontalExtent,  ///< the diagonal of its horizontal bounding box (m)
+  ComponentVerticality,       ///< |z| of its principal axis
 };
-inline constexpr int kContextFeatureCount = 3;
+inline constexpr int kContextFeatureCount = 6;
 
 std::string_view contextFeatureName(ContextFeature feature);
 /// The feature of `name` ("height_above_ground", ...), none for another name.
@@ -32,9 +36,17 @@ std::optional<ContextFeature> parseContextFeature(std::string_view name);
 struct ColumnContextOptions {
   double cellSize = 1.0;
   int groundReach = 2;
+  /// Voxels standing more than this above the local ground form the components (m): above a
+  /// curb, below a car's roof.
+  double objectHeight = 0.5;
 
   /// Throws ParameterError for a cell that is not a positive length, or a negative reach.
   void validate() const;
+  bool operator==(const ColumnContextOptions& other) const {
+    return cellSize == other.cellSize && groundReach == other.groundReach &&
+           objectHeight == other.objectHeight;
+  }
+  bool operator!=(const ColumnContextOptions& other) const { return !(*this == other); }
 };
 
 /// Every context feature of every voxel of one grid.

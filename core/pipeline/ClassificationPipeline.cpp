@@ -45,9 +45,8 @@ ForestInputs ModelInputs::forestInputs(const FeatureRun& run) const {
 }
 
 bool ModelInputs::fit(const ForestModel& forest) const {
-  const bool contextFits = forest.contextFeatures.empty() ||
-                           (context && contextOptions.cellSize == forest.context.cellSize &&
-                            contextOptions.groundReach == forest.context.groundReach);
+  const bool contextFits =
+      forest.contextFeatures.empty() || (context && contextOptions == forest.context);
   return contextFits && radii.size() + 1 == forest.radii.size() &&
          std::equal(radii.begin(), radii.end(), forest.radii.begin() + 1);
 }

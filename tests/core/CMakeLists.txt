@@ -21,6 +21,7 @@ add_executable(core_tests
   common/ParallelTest.cpp
   common/TaskContextTest.cpp
   features/ColumnContextTest.cpp
+  features/ComponentContextTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp

@@ -114,6 +114,31 @@ TEST(ModelFeatures, TheSupportsPointCountIsAFeatureToo) {
   EXPECT_THROW(ModelFeatures({"log_support_point"}), ParameterError);
 }
 
+TEST(ModelFeatures, TheSupportRatioComparesTheCountWithTheReferenceRadiusOnes) {
+  const ModelFeatures features({"verticality", "support_ratio", "log_support_ratio"});
+  EXPECT_TRUE(features.needsReference());
+  EXPECT_FALSE(ModelFeatures({"log_support_points"}).needsReference());
+  EigenFeature small;
+  small.valid = true;
+  small.supportPoints = 19;
+  small.lambda[0] = 1.0F;
+  small.lambda[1] = 0.5F;
+  small.lambda[2] = 0.1F;
+  EigenFeature large = small;
+  large.supportPoints = 79;
+  float out[3];
+  features.evaluate(small, out, &large);
+  EXPECT_FLOAT_EQ(out[1], 0.25F);  // (19 + 1) / (79 + 1)
+  EXPECT_FLOAT_EQ(out[2], std::log(0.25F));
+  // A one-radius model has no reference: refused, not a constant column.
+  Eigen::VectorXd vector;
+  EXPECT_THROW(features.evaluate(small, vector), ParameterError);
+  TrainingOptions options;
+  options.features = {"log_support_ratio"};
+  const LabelMap map = LabelMap::fromPairs({{1, "linear"}, {2, "surface"}});
+  EXPECT_THROW(TrainingSet(map, options), ParameterError);
+}
+
 TEST(MixtureModel, BadModelFilesNameTheProblem) {
   const std::string dir = test::makeTempDir();
   const auto write = [&dir](const std::string& name, const std::string& text) {
