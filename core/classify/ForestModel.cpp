@@ -46,9 +46,13 @@ std::vector<std::string> ForestModel::defaultFeatures() {
           "lambda1",
           "lambda2",
           "log_support_points",
+          "log_support_ratio",
           "height_above_ground",
           "column_extent",
-          "below_column_top"};
+          "below_column_top",
+          "component_vertical_extent",
+          "component_horizontal_extent",
+          "component_verticality"};
 }
 
 std::vector<double> ForestModel::defaultRadii() { return {0.4, 0.2, 0.8, 1.6}; }

@@ -34,8 +34,9 @@ struct ForestModel {
   RandomForest forest;
 
   /// The features the forest peer uses (../shared/peers/classify_sklearn_forest.py: the eleven
-  /// eigen features and the log of the support's point count) and the three column context
-  /// features.
+  /// eigen features and the log of the support's point count), the log support ratio, and the
+  /// three column and three component context features (leave-one-block-out on Oakland,
+  /// docs/benchmarks.md).
   static std::vector<std::string> defaultFeatures();
   /// 0.2, 0.4, 0.8 and 1.6 m: from a pole's width to a tree crown's (leave-one-block-out on
   /// Oakland, docs/benchmarks.md). 0.4 m first: the analysis's own radius stays the mixtures'
