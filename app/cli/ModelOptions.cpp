@@ -30,7 +30,7 @@ void addFitFlags(CLI::App& command, FitFlags& flags) {
   flags.componentsFlag =
       command
           .add_option("--components", flags.training.fit.components,
-                      "Mixtures: components per class (default 3; with --bic the most tried, "
+                      "Mixtures: components per class (default 5; with --bic the most tried, "
                       "default 8)")
           ->check(CLI::Range(1, 64));
   command.add_flag("--bic", flags.bic,

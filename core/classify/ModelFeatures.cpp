@@ -45,7 +45,8 @@ ModelFeatures::ModelFeatures(std::vector<std::string> names) : m_names(std::move
 }
 
 std::vector<std::string> ModelFeatures::defaultNames() {
-  return {"log_saliency_scatter", "log_saliency_linear", "log_saliency_surface", "verticality"};
+  return {"log_saliency_scatter", "log_saliency_linear", "log_saliency_surface", "verticality",
+          "log_support_points"};
 }
 
 template <typename Store>

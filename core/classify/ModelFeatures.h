@@ -20,7 +20,9 @@ class ModelFeatures {
   /// Throws ParameterError naming an unknown feature.
   explicit ModelFeatures(std::vector<std::string> names);
   /// Lalonde et al.'s three saliencies (in log) plus verticality, which separates poles from wires
-  /// and facades from ground: on Oakland (train an, validate am) macro-F1 0.617 -> 0.646.
+  /// and facades from ground (Oakland, train an, validate am: macro-F1 0.617 -> 0.646), plus the
+  /// log of the support's point count, which tells a thin line from a sparse surface
+  /// (leave-one-block-out with 5 components: 0.729 -> 0.761, docs/benchmarks.md).
   static std::vector<std::string> defaultNames();
 
   const std::vector<std::string>& names() const { return m_names; }

@@ -78,18 +78,15 @@ MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& tas
     for (std::size_t c = begin; c < end; ++c) {
       task.checkCancelled();
       const std::size_t count = m_counts[c];
-      // Ten samples per component at least; BIC tries only the counts the samples allow.
+      // Ten samples per component at least: a small class (a few labelled poles) gets fewer
+      // components rather than no model; BIC tries only the counts the samples allow.
       MixtureFitOptions fit = m_options.fit;
-      if (fit.chooseByBic) {
-        fit.components = static_cast<int>(
-            std::clamp<std::size_t>(count / 10, 1, static_cast<std::size_t>(fit.components)));
-      }
-      if (count < static_cast<std::size_t>(fit.components) * 10) {
+      if (count < 10) {
         throw ParameterError("class '" + model.classNames[c] + "' has " + std::to_string(count) +
-                             " labelled samples; a " + std::to_string(fit.components) +
-                             "-component mixture needs at least " +
-                             std::to_string(fit.components * 10));
+                             " labelled samples; a mixture needs at least 10");
       }
+      fit.components = static_cast<int>(
+          std::clamp<std::size_t>(count / 10, 1, static_cast<std::size_t>(fit.components)));
       // A strided subsample: deterministic and spread over the whole acquisition.
       const std::size_t kept = std::min(count, m_options.maxSamplesPerClass);
       Eigen::MatrixXd x(dimension, static_cast<Eigen::Index>(kept));

@@ -16,8 +16,16 @@
 
 namespace lidarscope::core {
 
+/// Five components a class: with the density among the features, Oakland's train-on-part3_an
+/// protocol gives 0.746 with 3 and 0.756 with 5 (docs/benchmarks.md).
+inline constexpr int kTrainedComponents = 5;
+
 struct TrainingOptions {
-  MixtureFitOptions fit;
+  MixtureFitOptions fit = [] {
+    MixtureFitOptions options;
+    options.components = kTrainedComponents;
+    return options;
+  }();
   std::size_t maxSamplesPerClass = 20000;
   std::vector<std::string> features = ModelFeatures::defaultNames();
   std::string labelField = "label";

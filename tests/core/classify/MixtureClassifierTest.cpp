@@ -98,6 +98,38 @@ TEST(MixtureModel, ClassifiesAndSurvivesAFileRoundTrip) {
   }
 }
 
+TEST(MixtureModel, ASmallClassGetsTenSamplesAComponentAndTooSmallAClassIsNamed) {
+  const LabelMap map = LabelMap::fromPairs({{1, "linear"}, {2, "surface"}});
+  const auto labelled = [](PointCloud cloud, std::int32_t code) {
+    auto* label = cloud.fieldOrAdd("label", ScalarType::Int32).data<std::int32_t>();
+    std::fill(label, label + cloud.size(), code);
+    return cloud;
+  };
+  AnalysisSettings settings;
+  settings.supportRadius = 0.3;
+  const auto train = [&](std::size_t linearPoints) {
+    TrainingSet training(map, TrainingOptions{});
+    FeatureRun run;
+    for (const PointCloud& cloud : {labelled(test::noisySegment(linearPoints, 0.5, 0.01, 88), 1),
+                                    labelled(test::noisySquare(5000, 0.005, 89), 2)}) {
+      run.run(cloud, settings);
+      training.add(cloud, run.features(), run.grid().pointVoxel());
+    }
+    EXPECT_EQ(training.counts()[0], linearPoints) << "every point of the short segment counts";
+    return training.fit(settings);
+  };
+  const MixtureModel model = train(33);
+  EXPECT_EQ(model.mixtures[0].components().size(), 3U) << "33 samples: 3 components, not 5";
+  EXPECT_EQ(model.mixtures[1].components().size(), static_cast<std::size_t>(kTrainedComponents));
+  try {
+    train(9);
+    ADD_FAILURE() << "nine samples trained a mixture";
+  } catch (const ParameterError& error) {
+    EXPECT_NE(std::string(error.what()).find("class 'linear' has 9"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(ModelFeatures, TheSupportsPointCountIsAFeatureToo) {
   const ModelFeatures features({"support_points", "log_support_points", "verticality"});
   EigenFeature feature;
