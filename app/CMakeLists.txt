@@ -28,6 +28,8 @@ add_executable(lidarscope-cli
   cli/NdtCommand.cpp
   cli/NdtEvalCommand.cpp
   cli/PlaybackCommand.cpp
+  cli/TileCommand.cpp
+  cli/MergeCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_cli_common)
 lidarscope_warnings(lidarscope-cli)

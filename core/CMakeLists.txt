@@ -2,7 +2,7 @@
 # layers are the build's (tests/core/CheckLayers.cmake checks every include against them):
 #
 #   common < cloud < grid, io < index, support < settings, features < classify, scale, ndt
-#          < pipeline < analysis, playback < report
+#          < pipeline < analysis, playback, batch < report
 #
 # lidarscope_core (LidarScope::core) is all of them. Never links Qt or VTK (CoreIsolationTest).
 set(LIDARSCOPE_CORE_PARTS "" CACHE INTERNAL "")
@@ -173,6 +173,13 @@ lidarscope_core_part(pipeline
     pipeline/FeaturePipeline.cpp
     pipeline/TiledRun.cpp
   DEPENDS classify
+)
+lidarscope_core_part(batch
+  SOURCES
+    batch/TileGrid.cpp
+    batch/TileManifest.cpp
+  DEPENDS pipeline
+  PRIVATE_LIBS nlohmann_json::nlohmann_json
 )
 lidarscope_core_part(analysis
   SOURCES

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/cli/Commands.h"
+#include "core/batch/TileGrid.h"
 #include "core/common/Error.h"
 #include "core/io/CloudExport.h"
 #include "core/io/CoordinateSystem.h"
@@ -210,6 +211,22 @@ void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
   }
   exportOptions.fieldsChosenBy = "--fields";
   core::io::exportCloud(path, cloud, exportOptions, task);
+}
+
+void keepTileCore(core::PointCloud& cloud) {
+  const core::PointField* halo = cloud.findField(core::kTileHaloField);
+  if (halo == nullptr) {
+    return;
+  }
+  std::vector<unsigned char> keep(cloud.size());
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    keep[p] = halo->valueAsDouble(p) == 0.0 ? 1 : 0;
+  }
+  cloud.removeField(core::kTileHaloField);
+  for (core::PointField& field : cloud.fields()) {
+    field.materialize();  // per-voxel results are computed fields: columns before compacting
+  }
+  cloud.compact(keep);
 }
 
 core::CancelToken& cancelToken() {

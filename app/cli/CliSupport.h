@@ -100,6 +100,10 @@ void installSignalHandlers();
 /// A TaskContext that prints a progress line on stderr when --progress is given.
 core::TaskContext makeTask(const CommonOptions& options);
 
+/// A tile of a batch (`tile`; its points carry the halo flag) keeps only its core points, without
+/// the flag: what classify and features write of a tile. Other clouds stay as they are.
+void keepTileCore(core::PointCloud& cloud);
+
 /// Median (the upper one of an even count; 0 when empty), for --repeat and summaries.
 double median(std::vector<double> values);
 /// The items of a comma-separated list ("a,b,c"), empty items left out.

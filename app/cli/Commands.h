@@ -24,6 +24,8 @@ CommandRunner addSyntheticCommand(CLI::App& cli);
 CommandRunner addNdtCommand(CLI::App& cli);
 CommandRunner addNdtEvalCommand(CLI::App& cli);
 CommandRunner addPlaybackCommand(CLI::App& cli);
+CommandRunner addTileCommand(CLI::App& cli);
+CommandRunner addMergeCommand(CLI::App& cli);
 CommandRunner addRenderCommand(CLI::App& cli);  ///< in lidarscope-render only
 
 /// lidarscope-cli's `render`: listed among its commands, run by lidarscope-render.

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   runners["ndt"] = app::addNdtCommand(cli);
   runners["ndt-eval"] = app::addNdtEvalCommand(cli);
   runners["playback"] = app::addPlaybackCommand(cli);
+  runners["tile"] = app::addTileCommand(cli);
+  runners["merge"] = app::addMergeCommand(cli);
   app::listRenderCommand(cli);
   return app::runCommandLine(cli, runners, argc, argv);
 }

@@ -1,6 +1,7 @@
 #include "core/cloud/CloudSubset.h"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 
 #include "core/common/Error.h"
@@ -31,6 +32,32 @@ PointCloud subsetOf(const PointCloud& cloud, const std::vector<std::uint32_t>& i
   }
   subset.sensorOrigin = cloud.sensorOrigin;
   return subset;
+}
+
+PointCloud gatherPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& indices) {
+  PointCloud out;
+  out.setOrigin(cloud.origin());
+  out.resize(indices.size());
+  for (std::size_t s = 0; s < indices.size(); ++s) {
+    out.x()[s] = cloud.x()[indices[s]];
+    out.y()[s] = cloud.y()[indices[s]];
+    out.z()[s] = cloud.z()[indices[s]];
+  }
+  std::vector<std::byte> scratch;
+  for (const PointField& from : cloud.fields()) {
+    PointField& to = out.addField(from.name(), from.type());
+    const std::size_t size = from.elementSize();
+    const std::byte* values = from.range(0, from.size(), scratch);
+    std::byte* target = to.bytes();
+    for (std::size_t s = 0; s < indices.size(); ++s) {
+      std::memcpy(target + s * size, values + static_cast<std::size_t>(indices[s]) * size, size);
+    }
+  }
+  out.markFieldsAsInput();
+  out.sensorOrigin = cloud.sensorOrigin;
+  out.quantization = cloud.quantization;
+  out.las = cloud.las;
+  return out;
 }
 
 std::vector<PointCloud> stripsOf(const PointCloud& cloud, std::size_t count,

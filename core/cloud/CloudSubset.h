@@ -16,6 +16,11 @@ namespace lidarscope::core {
 PointCloud subsetOf(const PointCloud& cloud, const std::vector<std::uint32_t>& indices,
                     const std::vector<std::string>& fields = {});
 
+/// The points of `cloud` listed in `indices`, in that order, with every field in its own type
+/// (computed fields become columns), the origin, sensor origin, quantisation and LAS records:
+/// a tile of a batch, or tiles put back in their input's order.
+PointCloud gatherPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& indices);
+
 /// `cloud` cut into `count` strips of about equal point counts across its longer horizontal
 /// extent (x or y), each strip's points in the cloud's order, with `fields`: neighbouring
 /// blocks of one survey, for leave-one-block-out cross-validation on a single cloud. Throws

@@ -22,6 +22,7 @@ add_executable(core_tests
   common/TaskContextTest.cpp
   features/ColumnContextTest.cpp
   features/ComponentContextTest.cpp
+  batch/TileGridTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp

@@ -1,0 +1,46 @@
+#pragma once
+// The manifest of a tiled batch (manifest.json beside the tiles): what was cut, how, and each
+// tile's file with its point counts and checksum, so that a merge can tell a missing, foreign or
+// damaged tile from a good one and name it.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/batch/TileGrid.h"
+
+namespace lidarscope::core {
+
+struct TileEntry {
+  TileKey key;
+  std::string file;  ///< relative to the manifest's folder
+  std::size_t points = 0;
+  std::size_t corePoints = 0;
+  std::uint64_t checksum = 0;  ///< FNV-1a 64 of the file's bytes
+};
+
+struct TileInput {
+  std::string path;
+  std::size_t points = 0;
+};
+
+struct TileManifest {
+  static constexpr int kFormatVersion = 1;
+  std::vector<TileInput> inputs;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< the inputs' local frame origin
+  double tileSize = 0.0;
+  double halo = 0.0;
+  std::size_t points = 0;  ///< core points of all tiles: every input point once
+  std::vector<TileEntry> tiles;
+
+  /// Writes atomically. Throws IoError.
+  void save(const std::string& path) const;
+  /// Throws IoError naming the file and what is wrong.
+  static TileManifest load(const std::string& path);
+};
+
+/// FNV-1a 64 of a file's bytes. Throws IoError naming a file it cannot read.
+std::uint64_t fileChecksum(const std::string& path);
+
+}  // namespace lidarscope::core

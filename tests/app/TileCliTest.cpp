@@ -1,0 +1,169 @@
+// Tiled batches as a user runs them: tile, classify or features on every tile, merge. Every
+// point gets exactly what it gets in one whole-cloud run (but its voxel's index, a numbering of
+// the grid it was computed in), at several tile sizes, for the models whose inputs have a
+// bounded reach (features at any radius, the column context, the mixtures); the component
+// context reaches as far as a component does, which a halo does not bound (docs/algorithms.md,
+// "Tiles"). A missing, foreign or halo-keeping tile output is refused, naming the tile.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/batch/TileManifest.h"
+#include "core/io/CloudIo.h"
+#include "tests/app/CliRun.h"
+#include "tests/support/SyntheticClouds.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope {
+namespace {
+
+/// A street of 60 x 40 m: noisy ground, a facade along y = 30 m, poles every 12 m with a wire
+/// between them 6 m up, and shrubs; about 200,000 points, written as LAS.
+std::string writeStreet(const std::string& dir) {
+  test::Rng rng(7);
+  core::PointCloud cloud;
+  const auto add = [&](double x, double y, double z) {
+    cloud.resize(cloud.size() + 1);
+    cloud.setWorldPoint(cloud.size() - 1, {x, y, z});
+  };
+  for (int p = 0; p < 120000; ++p) {
+    add(rng.uniform(0.0, 60.0), rng.uniform(0.0, 40.0), 0.02 * rng.normal());
+  }
+  for (int p = 0; p < 40000; ++p) {
+    add(rng.uniform(0.0, 60.0), 30.0 + 0.02 * rng.normal(), rng.uniform(0.0, 8.0));
+  }
+  for (int pole = 0; pole < 5; ++pole) {
+    const double x = 6.0 + 12.0 * pole;
+    for (int p = 0; p < 3000; ++p) {
+      const double angle = rng.uniform(0.0, 2.0 * M_PI);
+      add(x + 0.15 * std::cos(angle), 10.0 + 0.15 * std::sin(angle), rng.uniform(0.0, 6.5));
+    }
+  }
+  for (int p = 0; p < 8000; ++p) {
+    add(rng.uniform(6.0, 54.0), 10.0 + 0.01 * rng.normal(), 6.0 + 0.01 * rng.normal());
+  }
+  for (int shrub = 0; shrub < 12; ++shrub) {
+    const double x = rng.uniform(2.0, 58.0);
+    const double y = rng.uniform(15.0, 28.0);
+    for (int p = 0; p < 1500; ++p) {
+      add(x + rng.uniform(-1.0, 1.0), y + rng.uniform(-1.0, 1.0), rng.uniform(0.0, 1.8));
+    }
+  }
+  const std::string path = dir + "/street.las";
+  core::io::writeCloud(path, cloud);
+  return path;
+}
+
+std::string mixturesModel() {
+  return std::string(LIDARSCOPE_SOURCE_DIR) + "/resources/models/oakland_geometric.json";
+}
+
+/// The cloud at `path` without its voxel index (a numbering of the grid, not a result).
+core::PointCloud resultsOf(const std::string& path) {
+  core::PointCloud cloud = core::io::readCloud(path).cloud;
+  cloud.removeField("voxel");
+  return cloud;
+}
+
+/// tile -> COMMAND on every tile -> merge, returning the merged cloud's path.
+std::string runTiled(const std::string& input, const std::string& dir, int tileSize,
+                     const std::string& command) {
+  const std::string tiles = dir + "/tiles" + std::to_string(tileSize);
+  const std::string outputs = dir + "/outputs" + std::to_string(tileSize);
+  const CliRun tile =
+      runCli("tile " + input + " --out " + tiles + " --tile-size " + std::to_string(tileSize));
+  EXPECT_EQ(tile.exitCode, 0) << tile.err;
+  std::filesystem::create_directories(outputs);
+  const core::TileManifest manifest = core::TileManifest::load(tiles + "/manifest.json");
+  EXPECT_GT(manifest.tiles.size(), 3U);
+  for (const core::TileEntry& entry : manifest.tiles) {
+    EXPECT_EQ(core::fileChecksum(tiles + "/" + entry.file), entry.checksum);
+    const CliRun run = runCli(command + " " + tiles + "/" + entry.file + " " + outputs + "/" +
+                              entry.key.name() + ".las");
+    EXPECT_EQ(run.exitCode, 0) << entry.file << ": " << run.err;
+  }
+  const std::string merged = dir + "/merged" + std::to_string(tileSize) + ".las";
+  const CliRun merge =
+      runCli("merge " + tiles + "/manifest.json --outputs " + outputs + " --out " + merged);
+  EXPECT_EQ(merge.exitCode, 0) << merge.err;
+  return merged;
+}
+
+void expectTiledEqualsWhole(const std::string& input, const std::string& dir,
+                            const std::vector<int>& tileSizes, const std::string& command) {
+  const std::string whole = dir + "/whole.las";
+  const CliRun run = runCli(command + " " + input + " " + whole);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const core::PointCloud expected = resultsOf(whole);
+  for (const int size : tileSizes) {
+    const core::PointCloud tiled = resultsOf(runTiled(input, dir, size, command));
+    ASSERT_EQ(tiled.size(), expected.size()) << size << " m tiles";
+    EXPECT_TRUE(tiled.sameContent(expected)) << command << ", " << size << " m tiles";
+  }
+}
+
+TEST(TiledBatch, ClassesAndFeaturesOfEveryPointEqualTheWholeCloudRunsOnAStreet) {
+  const std::string dir = test::makeTempDir();
+  const std::string street = writeStreet(dir);
+  expectTiledEqualsWhole(street, dir, {13, 25}, "classify --model " + mixturesModel());
+  expectTiledEqualsWhole(street, dir, {17}, "features --radius 0.8");
+  expectTiledEqualsWhole(street, dir, {13}, "features --radius 1.6 --voxel 0.2");
+}
+
+TEST(TiledBatch, ClassesOfEveryPointEqualTheWholeCloudRunOnOaklandAn) {
+  const std::string block = test::sharedFile("oakland/oakland_part3_an.xyz_label_conf");
+  LIDARSCOPE_REQUIRE_SHARED(block);
+  const std::string dir = test::makeTempDir();
+  ASSERT_EQ(runCli("convert " + block + " " + dir + "/an.las").exitCode, 0);
+  expectTiledEqualsWhole(dir + "/an.las", dir, {8, 20}, "classify --model " + mixturesModel());
+}
+
+TEST(TiledBatch, MergeNamesAMissingForeignOrHaloKeepingTile) {
+  const std::string dir = test::makeTempDir();
+  const std::string street = writeStreet(dir);
+  ASSERT_EQ(runCli("tile " + street + " --out " + dir + "/tiles --tile-size 20").exitCode, 0);
+  const core::TileManifest manifest = core::TileManifest::load(dir + "/tiles/manifest.json");
+  std::filesystem::create_directories(dir + "/out");
+  for (const core::TileEntry& entry : manifest.tiles) {
+    ASSERT_EQ(runCli("classify --model " + mixturesModel() + " " + dir + "/tiles/" + entry.file +
+                     " " + dir + "/out/" + entry.key.name() + ".las")
+                  .exitCode,
+              0);
+  }
+  const std::string merge = "merge " + dir + "/tiles/manifest.json --outputs " + dir + "/out";
+  EXPECT_EQ(runCli(merge).exitCode, 0) << "checked, kept as tiles";
+  const core::TileEntry& first = manifest.tiles.front();
+  const std::string output = dir + "/out/" + first.key.name() + ".las";
+  // A tile's own input (core and halo) in place of its output.
+  std::filesystem::copy_file(dir + "/tiles/" + first.file, output,
+                             std::filesystem::copy_options::overwrite_existing);
+  CliRun run = runCli(merge + " --out " + dir + "/m.las");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find(first.key.name()), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("core has"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.las"));
+  std::filesystem::remove(output);
+  run = runCli(merge + " --out " + dir + "/m.las");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find("no output of this tile"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(first.key.name()), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.las"));
+  // A cloud that is not a tile's output at all.
+  ASSERT_EQ(runCli("convert " + street + " " + output).exitCode, 0);
+  run = runCli(merge);
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find(first.key.name()), std::string::npos) << run.err;
+  // Tiling refuses a size that cuts through voxels and cells, and a tile as input.
+  EXPECT_NE(runCli("tile " + street + " --out " + dir + "/t2 --tile-size 12.5").err.find("whole"),
+            std::string::npos);
+  EXPECT_NE(runCli("tile " + dir + "/tiles/" + first.file + " --out " + dir + "/t3")
+                .err.find("a tile already"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace lidarscope
