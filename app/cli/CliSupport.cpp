@@ -76,6 +76,9 @@ void addReadFlags(CLI::App& command, CommonOptions& options) {
       .add_option("--non-finite", options.nonFinite,
                   "Points with NaN/Inf coordinates: drop (and report) or reject")
       ->check(CLI::IsMember({"drop", "reject"}));
+  command.add_option("--frame-origin", options.frameOrigin,
+                     "The local frame's origin X,Y,Z in metres (default: from the first point); "
+                     "a batch's tiles take their manifest's origin");
 }
 
 void addAnalysisFlags(CLI::App& command, AnalysisOptions& options) {
@@ -136,6 +139,9 @@ core::io::ReadOptions readOptionsFrom(const CommonOptions& options) {
   }
   read.nonFinite = options.nonFinite == "reject" ? core::io::NonFinitePolicy::Reject
                                                  : core::io::NonFinitePolicy::Drop;
+  if (!options.frameOrigin.empty()) {
+    read.origin = parsePoint(options.frameOrigin, "--frame-origin");
+  }
   return read;
 }
 

@@ -23,6 +23,8 @@ struct CommonOptions {
   int threads = 0;  ///< 0: all cores
   std::string columns;
   std::string nonFinite = "drop";
+  /// "X,Y,Z": the local frame's origin (a batch's tiles: their manifest's).
+  std::string frameOrigin;
 };
 
 /// The analysis flags (cli.md's common options) as strings until validated.

@@ -138,6 +138,11 @@ CommandRunner addTileCommand(CLI::App& cli) {
               ? 0.0
               : 100.0 * static_cast<double>(written - all.size()) / static_cast<double>(all.size()),
           arguments->outputDir.c_str());
+      if (!manifest.origin.isZero()) {
+        // The frame the whole cloud was read in: a tile read in another rounds differently.
+        std::printf("run each tile with --frame-origin %.17g,%.17g,%.17g\n", manifest.origin.x(),
+                    manifest.origin.y(), manifest.origin.z());
+      }
     }
     return 0;
   };

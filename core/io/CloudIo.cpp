@@ -13,14 +13,14 @@ ReadResult readCloud(const std::string& path, const ReadOptions& options, TaskCo
   task.reportProgress(0.0, "read");
   switch (format) {
     case CloudFormat::Pcd:
-      result.cloud = detail::readPcd(file, result.report, task);
+      result.cloud = detail::readPcd(file, options, result.report, task);
       break;
     case CloudFormat::Ply:
-      result.cloud = detail::readPly(file, result.report, task);
+      result.cloud = detail::readPly(file, options, result.report, task);
       break;
     case CloudFormat::Las:
     case CloudFormat::Laz:  // the header says which; a .las that is LAZ inside reads too
-      result.cloud = detail::readLas(file, result.report, task);
+      result.cloud = detail::readLas(file, options, result.report, task);
       break;
     case CloudFormat::Text:
       result.cloud = detail::readText(file, options, result.report, task);

@@ -1,7 +1,9 @@
 #pragma once
 // Reading and writing point clouds: the one entry point the CLI and the UI use.
 
+#include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,10 @@ struct ReadOptions {
   /// column. Empty: taken from the file (our header, a names line) or the extension's default.
   std::vector<std::string> columns;
   NonFinitePolicy nonFinite = NonFinitePolicy::Drop;
+  /// The local frame's origin (world = origin + local); by default PointCloud::chooseOrigin of
+  /// the first point. The tiles of a batch take their manifest's, so that every tile rounds
+  /// its coordinates as the whole cloud does. Raw float formats (KITTI, nuScenes) keep 0.
+  std::optional<Eigen::Vector3d> origin;
 };
 
 struct ReadReport {

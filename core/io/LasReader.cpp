@@ -133,7 +133,8 @@ void readExtendedRecords(const std::string& path, const unsigned char* data, std
 
 }  // namespace
 
-PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task) {
+PointCloud readLas(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                   TaskContext& task) {
   const std::string& path = file.path();
   const unsigned char* data = file.data();
   const std::size_t size = file.size();
@@ -480,7 +481,7 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
   if (!compressed) {
     const unsigned char* records = data + pointOffset;
     if (count > 0) {
-      cloud.setOrigin(PointCloud::chooseOrigin(worldOf(records, scale, offset)));
+      cloud.setOrigin(originFor(options, worldOf(records, scale, offset)));
     }
     constexpr std::size_t kGrain = 1 << 16;
     std::atomic<std::size_t> done{0};
@@ -501,7 +502,7 @@ PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task
           throw laz::CorruptChunk("the first chunk starts past the file's end",
                                   "byte " + std::to_string(first));
         }
-        cloud.setOrigin(PointCloud::chooseOrigin(worldOf(data + first, scale, offset)));
+        cloud.setOrigin(originFor(options, worldOf(data + first, scale, offset)));
       }
       laz::decodeChunks(data, size, layout, *laszip, 0, task, convert);
     } catch (const laz::CorruptChunk& error) {

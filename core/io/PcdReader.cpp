@@ -273,7 +273,8 @@ void bindElements(const std::string& path, PcdHeader& header, PointCloud& cloud)
 /// Copies element values from binary records; offsetOf(i) gives element's byte for point i.
 template <typename OffsetOf>
 void copyBinary(const unsigned char* base, const PcdHeader& header, PointCloud& cloud,
-                std::size_t count, OffsetOf offsetOf, TaskContext& task) {
+                std::size_t count, OffsetOf offsetOf, const ReadOptions& options,
+                TaskContext& task) {
   std::vector<double> world;
   resizeHuge(world, 3 * count);
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
@@ -298,7 +299,7 @@ void copyBinary(const unsigned char* base, const PcdHeader& header, PointCloud& 
     task.checkCancelled();
   }
   if (count > 0) {
-    cloud.setOrigin(PointCloud::chooseOrigin({world[0], world[1], world[2]}));
+    cloud.setOrigin(originFor(options, {world[0], world[1], world[2]}));
   }
   for (std::size_t i = 0; i < count; ++i) {
     cloud.setWorldPoint(i, {world[3 * i], world[3 * i + 1], world[3 * i + 2]});
@@ -306,7 +307,7 @@ void copyBinary(const unsigned char* base, const PcdHeader& header, PointCloud& 
 }
 
 void readAscii(const MappedFile& file, const PcdHeader& header, PointCloud& cloud,
-               std::size_t count, TaskContext& task) {
+               std::size_t count, const ReadOptions& options, TaskContext& task) {
   const std::string& path = file.path();
   const auto* text = reinterpret_cast<const char*>(file.data());
   std::size_t pos = header.dataOffset;
@@ -357,7 +358,7 @@ void readAscii(const MappedFile& file, const PcdHeader& header, PointCloud& clou
       }
     }
     if (point == 0) {
-      cloud.setOrigin(PointCloud::chooseOrigin(world));
+      cloud.setOrigin(originFor(options, world));
     }
     cloud.setWorldPoint(point, world);
     ++point;
@@ -372,7 +373,8 @@ void readAscii(const MappedFile& file, const PcdHeader& header, PointCloud& clou
 
 }  // namespace
 
-PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& task) {
+PointCloud readPcd(const MappedFile& file, const ReadOptions& options, ReadReport& /*report*/,
+                   TaskContext& task) {
   const std::string& path = file.path();
   if (file.size() == 0) {
     throw IoError(path, "", "empty file");
@@ -388,7 +390,7 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
     const std::uint64_t possible = available / (2 * header.elements.size()) + 1;
     requireMemoryForPoints(path, cloud, std::min(points, possible));
     cloud.resize(std::min(points, possible));
-    readAscii(file, header, cloud, points, task);
+    readAscii(file, header, cloud, points, options, task);
   } else if (header.data == "binary") {
     requireRecordsFit(path, points, header.rowBytes, available, header.dataOffset, "the header");
     requireMemoryForPoints(path, cloud, points);
@@ -399,7 +401,7 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
         [rowBytes](const PcdElement& element, std::size_t i) {
           return i * rowBytes + element.rowOffset;
         },
-        task);
+        options, task);
   } else {
     const auto at = "byte " + std::to_string(header.dataOffset);
     if (available < 8) {
@@ -438,7 +440,7 @@ PointCloud readPcd(const MappedFile& file, ReadReport& /*report*/, TaskContext& 
           return points * element.columnOffset +
                  (i * element.columnCount + element.indexInColumn) * element.size;
         },
-        task);
+        options, task);
   }
   if (header.viewpoint) {
     cloud.sensorOrigin = header.viewpoint;

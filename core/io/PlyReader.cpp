@@ -131,7 +131,8 @@ void skipBinaryElement(Cursor& cursor, const PlyElement& element, bool bigEndian
 
 }  // namespace
 
-PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task) {
+PointCloud readPly(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                   TaskContext& task) {
   const std::string& path = file.path();
   if (file.size() == 0) {
     throw IoError(path, "", "empty file");
@@ -408,7 +409,7 @@ PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task
       }
     }
     if (i == 0) {
-      cloud.setOrigin(PointCloud::chooseOrigin(world));
+      cloud.setOrigin(originFor(options, world));
     }
     cloud.setWorldPoint(i, world);
     if (hasColour) {

@@ -112,6 +112,10 @@ std::string sanitizeFieldName(std::string_view name) {
   return clean.empty() ? std::string("field") : clean;
 }
 
+Eigen::Vector3d originFor(const ReadOptions& options, const Eigen::Vector3d& firstWorldPoint) {
+  return options.origin ? *options.origin : PointCloud::chooseOrigin(firstWorldPoint);
+}
+
 void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& options,
                  ReadReport& report) {
   report.recordsInFile = cloud.size();

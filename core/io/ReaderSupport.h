@@ -46,6 +46,10 @@ std::vector<std::string_view> splitWords(std::string_view line, bool commaToo = 
 /// Field names we write must survive every format's header: letters, digits and '_' only.
 std::string sanitizeFieldName(std::string_view name);
 
+/// The local frame's origin for a cloud whose first point is `firstWorldPoint`: the one asked
+/// for (ReadOptions::origin), or PointCloud::chooseOrigin's.
+Eigen::Vector3d originFor(const ReadOptions& options, const Eigen::Vector3d& firstWorldPoint);
+
 /// Applies the non-finite policy after a reader filled the cloud.
 void finishCloud(const std::string& path, PointCloud& cloud, const ReadOptions& options,
                  ReadReport& report);
@@ -69,11 +73,14 @@ std::string describeBytes(std::uint64_t bytes);
 void requireMemoryForPoints(const std::string& path, const PointCloud& cloud, std::uint64_t points);
 
 // Format readers: each parses a whole mapped file or throws IoError.
-PointCloud readPcd(const MappedFile& file, ReadReport& report, TaskContext& task);
-PointCloud readPly(const MappedFile& file, ReadReport& report, TaskContext& task);
+PointCloud readPcd(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                   TaskContext& task);
+PointCloud readPly(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                   TaskContext& task);
 PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadReport& report,
                     TaskContext& task);
-PointCloud readLas(const MappedFile& file, ReadReport& report, TaskContext& task);
+PointCloud readLas(const MappedFile& file, const ReadOptions& options, ReadReport& report,
+                   TaskContext& task);
 PointCloud readRawFloats(const MappedFile& file, CloudFormat format, ReadReport& report,
                          TaskContext& task);
 

@@ -308,7 +308,7 @@ PointCloud readText(const MappedFile& file, const ReadOptions& options, ReadRepo
       }
     }
     if (point == 0) {
-      cloud.setOrigin(PointCloud::chooseOrigin(world));
+      cloud.setOrigin(originFor(options, world));
     }
     cloud.setWorldPoint(point, world);
     ++point;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,13 +23,15 @@ namespace lidarscope {
 namespace {
 
 /// A street of 60 x 40 m: noisy ground, a facade along y = 30 m, poles every 12 m with a wire
-/// between them 6 m up, and shrubs; about 200,000 points, written as LAS.
-std::string writeStreet(const std::string& dir) {
+/// between them 6 m up, and shrubs; about 200,000 points, written as LAS, `shift` metres from
+/// (0, 0) on x and y (UTM-sized coordinates for a shift of 500 km).
+std::string writeStreet(const std::string& dir, double shift = 0.0) {
   test::Rng rng(7);
   core::PointCloud cloud;
+  cloud.setOrigin({shift, shift, 0.0});
   const auto add = [&](double x, double y, double z) {
     cloud.resize(cloud.size() + 1);
-    cloud.setWorldPoint(cloud.size() - 1, {x, y, z});
+    cloud.setWorldPoint(cloud.size() - 1, {x + shift, y + shift, z});
   };
   for (int p = 0; p < 120000; ++p) {
     add(rng.uniform(0.0, 60.0), rng.uniform(0.0, 40.0), 0.02 * rng.normal());
@@ -53,7 +56,7 @@ std::string writeStreet(const std::string& dir) {
       add(x + rng.uniform(-1.0, 1.0), y + rng.uniform(-1.0, 1.0), rng.uniform(0.0, 1.8));
     }
   }
-  const std::string path = dir + "/street.las";
+  const std::string path = dir + "/street" + std::to_string(static_cast<long>(shift)) + ".las";
   core::io::writeCloud(path, cloud);
   return path;
 }
@@ -80,10 +83,14 @@ std::string runTiled(const std::string& input, const std::string& dir, int tileS
   std::filesystem::create_directories(outputs);
   const core::TileManifest manifest = core::TileManifest::load(tiles + "/manifest.json");
   EXPECT_GT(manifest.tiles.size(), 3U);
+  // Every tile in the whole cloud's local frame: the same float coordinates.
+  char origin[128];
+  std::snprintf(origin, sizeof(origin), " --frame-origin %.17g,%.17g,%.17g", manifest.origin.x(),
+                manifest.origin.y(), manifest.origin.z());
   for (const core::TileEntry& entry : manifest.tiles) {
     EXPECT_EQ(core::fileChecksum(tiles + "/" + entry.file), entry.checksum);
-    const CliRun run = runCli(command + " " + tiles + "/" + entry.file + " " + outputs + "/" +
-                              entry.key.name() + ".las");
+    const CliRun run = runCli(command + origin + " " + tiles + "/" + entry.file + " " + outputs +
+                              "/" + entry.key.name() + ".las");
     EXPECT_EQ(run.exitCode, 0) << entry.file << ": " << run.err;
   }
   const std::string merged = dir + "/merged" + std::to_string(tileSize) + ".las";
@@ -112,6 +119,13 @@ TEST(TiledBatch, ClassesAndFeaturesOfEveryPointEqualTheWholeCloudRunsOnAStreet) 
   expectTiledEqualsWhole(street, dir, {13, 25}, "classify --model " + mixturesModel());
   expectTiledEqualsWhole(street, dir, {17}, "features --radius 0.8");
   expectTiledEqualsWhole(street, dir, {13}, "features --radius 1.6 --voxel 0.2");
+}
+
+TEST(TiledBatch, UtmCoordinatesTileExactlyInTheManifestsFrame) {
+  const std::string dir = test::makeTempDir();
+  const std::string street = writeStreet(dir, 500000.0);
+  ASSERT_GT(core::io::readCloud(street).cloud.origin().x(), 499000.0);
+  expectTiledEqualsWhole(street, dir, {13}, "classify --model " + mixturesModel());
 }
 
 TEST(TiledBatch, ClassesOfEveryPointEqualTheWholeCloudRunOnOaklandAn) {

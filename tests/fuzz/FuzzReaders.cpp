@@ -42,13 +42,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     switch (data[0] % 8) {
       case 0:
-        io::detail::readPcd(file, report, TaskContext::none());
+        io::detail::readPcd(file, {}, report, TaskContext::none());
         break;
       case 1:
-        io::detail::readPly(file, report, TaskContext::none());
+        io::detail::readPly(file, {}, report, TaskContext::none());
         break;
       case 2:
-        io::detail::readLas(file, report, TaskContext::none());
+        io::detail::readLas(file, {}, report, TaskContext::none());
         break;
       case 3:
         io::detail::readText(file, options, report, TaskContext::none());

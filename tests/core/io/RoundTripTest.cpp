@@ -169,3 +169,35 @@ TEST(TextWriter, UtmCoordinatesComeBackAsTheUserWroteThemAndReadBackTheSame) {
 
 }  // namespace
 }  // namespace lidarscope::core::io
+
+namespace lidarscope::core {
+namespace {
+
+// Every reader takes an asked-for local frame (a batch's tiles read in their manifest's), and
+// the world coordinates stay those of the file.
+TEST(ReadOrigin, EveryFormatReadsInTheFrameAskedFor) {
+  const std::string dir = test::makeTempDir();
+  PointCloud cloud;
+  cloud.setOrigin({500000.0, 4100000.0, 0.0});
+  cloud.resize(3);
+  cloud.setWorldPoint(0, {500010.25, 4100020.5, 3.0});
+  cloud.setWorldPoint(1, {500011.5, 4100021.75, 4.5});
+  cloud.setWorldPoint(2, {500012.0, 4100022.0, 5.25});
+  const Eigen::Vector3d asked(499000.0, 4099000.0, -10.0);
+  for (const char* extension : {"pcd", "ply", "las", "xyz"}) {
+    const std::string path = dir + "/far." + extension;
+    io::writeCloud(path, cloud);
+    const PointCloud natural = io::readCloud(path).cloud;
+    EXPECT_EQ(natural.origin(), Eigen::Vector3d(500010.0, 4100020.0, 3.0)) << extension;
+    io::ReadOptions options;
+    options.origin = asked;
+    const PointCloud framed = io::readCloud(path, options).cloud;
+    EXPECT_EQ(framed.origin(), asked) << extension;
+    for (std::size_t p = 0; p < cloud.size(); ++p) {
+      EXPECT_LT((framed.worldPoint(p) - cloud.worldPoint(p)).norm(), 2e-3) << extension;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lidarscope::core
