@@ -10,6 +10,7 @@ add_subdirectory(support)
 if(LIDARSCOPE_BUILD_TESTS)
   add_subdirectory(core)
   add_subdirectory(app)
+  add_subdirectory(batch)
   if(LIDARSCOPE_BUILD_UI)
     # One CTest entry per test case, each run (and listed, when CTest starts) under a private X
     # server (tests/support/with-xvfb.sh: Xvfb with -displayfd, no race for the display number or

@@ -208,6 +208,12 @@ void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
   while (std::getline(list, name, ',')) {
     exportOptions.fields.push_back(name);
   }
+  // A tile's output keeps its points' input indices whatever --fields says: merge needs them.
+  if (!exportOptions.fields.empty() && cloud.findField(core::kTileSourceField) != nullptr &&
+      std::find(exportOptions.fields.begin(), exportOptions.fields.end(),
+                core::kTileSourceField) == exportOptions.fields.end()) {
+    exportOptions.fields.push_back(core::kTileSourceField);
+  }
   exportOptions.classNames = classNames;
   if (!options.lasClasses.empty()) {
     exportOptions.classMap = core::io::LasClassMap::parse(options.lasClasses);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "app/cli/CliSupport.h"
@@ -43,6 +44,27 @@ std::string outputOf(const std::string& dir, const core::TileKey& tile) {
   }
   return found.front();
 }
+
+/// The settings in a tile output's summary (the command's --json beside it, as the batch driver
+/// writes it), null when there is none.
+nlohmann::json settingsOf(const std::string& output) {
+  const std::filesystem::path summary = std::filesystem::path(output).replace_extension(".json");
+  if (!std::filesystem::exists(summary)) {
+    return nullptr;
+  }
+  std::ifstream in(summary);
+  nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  if (json.is_discarded() || !json.is_object()) {
+    throw core::IoError(summary.string(), "", "not a command's JSON summary");
+  }
+  nlohmann::json settings = nlohmann::json::object();
+  for (const char* key : {"classifier", "voxel", "radius", "radii", "method", "min_support"}) {
+    if (json.contains(key)) {
+      settings[key] = json[key];
+    }
+  }
+  return settings;
+}
 }  // namespace
 
 CommandRunner addMergeCommand(CLI::App& cli) {
@@ -64,9 +86,25 @@ CommandRunner addMergeCommand(CLI::App& cli) {
     validateOutputOptions(arguments->writing);
     const core::TileManifest manifest = core::TileManifest::load(arguments->manifest);
     core::PointCloud joined;
+    nlohmann::json firstSettings;
+    std::string firstTile;
     for (const core::TileEntry& tile : manifest.tiles) {
       task.checkCancelled();
       const std::string path = outputOf(arguments->outputsDir, tile.key);
+      // Every tile computed with the same settings, when their summaries say.
+      const nlohmann::json settings = settingsOf(path);
+      if (firstTile.empty()) {
+        firstSettings = settings;
+        firstTile = tile.key.name();
+      } else if (settings != firstSettings) {
+        throw core::IoError(path, tile.key.name(),
+                            "computed with other settings than " + firstTile + " (" +
+                                (settings.is_null() ? std::string("no summary") : settings.dump()) +
+                                " against " +
+                                (firstSettings.is_null() ? std::string("no summary")
+                                                         : firstSettings.dump()) +
+                                ")");
+      }
       auto read = readInputCloud(path, arguments->common, task);
       if (read.cloud.size() != tile.corePoints) {
         throw core::IoError(path, tile.key.name(),
