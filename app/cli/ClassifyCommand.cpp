@@ -138,7 +138,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       perClass = pointsPerClass(classified->classes, &run.grid().pointVoxel(), read.cloud.size());
     }
     const core::VoxelClasses& classes = classified->classes;
-    keepTileCore(read.cloud);
+    keepTileCore(read.cloud, arguments->writing);
     writeOutputCloud(arguments->output, read.cloud, arguments->writing, classes.names, task);
     if (arguments->common.json) {
       nlohmann::json counts = nlohmann::json::object();

@@ -210,8 +210,8 @@ void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
   }
   // A tile's output keeps its points' input indices whatever --fields says: merge needs them.
   if (!exportOptions.fields.empty() && cloud.findField(core::kTileSourceField) != nullptr &&
-      std::find(exportOptions.fields.begin(), exportOptions.fields.end(),
-                core::kTileSourceField) == exportOptions.fields.end()) {
+      std::find(exportOptions.fields.begin(), exportOptions.fields.end(), core::kTileSourceField) ==
+          exportOptions.fields.end()) {
     exportOptions.fields.push_back(core::kTileSourceField);
   }
   exportOptions.classNames = classNames;
@@ -225,10 +225,27 @@ void writeOutputCloud(const std::string& path, core::PointCloud& cloud,
   core::io::exportCloud(path, cloud, exportOptions, task);
 }
 
-void keepTileCore(core::PointCloud& cloud) {
+void keepTileCore(core::PointCloud& cloud, const OutputOptions& writing) {
   const core::PointField* halo = cloud.findField(core::kTileHaloField);
   if (halo == nullptr) {
     return;
+  }
+  // Only the fields to be written are made columns (a tile's every feature field was most of
+  // its run); an unknown name is left for the export to name.
+  if (!writing.fields.empty()) {
+    std::vector<std::string> wanted = splitList(writing.fields);
+    wanted.push_back(core::kTileHaloField);
+    wanted.push_back(core::kTileSourceField);
+    std::vector<std::string> unwanted;
+    for (const core::PointField& field : cloud.fields()) {
+      if (std::find(wanted.begin(), wanted.end(), field.name()) == wanted.end()) {
+        unwanted.push_back(field.name());
+      }
+    }
+    for (const std::string& name : unwanted) {
+      cloud.removeField(name);
+    }
+    halo = cloud.findField(core::kTileHaloField);
   }
   std::vector<unsigned char> keep(cloud.size());
   for (std::size_t p = 0; p < cloud.size(); ++p) {

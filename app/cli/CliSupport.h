@@ -104,7 +104,7 @@ core::TaskContext makeTask(const CommonOptions& options);
 
 /// A tile of a batch (`tile`; its points carry the halo flag) keeps only its core points, without
 /// the flag: what classify and features write of a tile. Other clouds stay as they are.
-void keepTileCore(core::PointCloud& cloud);
+void keepTileCore(core::PointCloud& cloud, const OutputOptions& writing);
 
 /// Median (the upper one of an even count; 0 when empty), for --repeat and summaries.
 double median(std::vector<double> values);

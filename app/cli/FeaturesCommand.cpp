@@ -147,7 +147,7 @@ CommandRunner addFeaturesCommand(CLI::App& cli) {
     }
     const double attachSeconds = secondsSince(attachStart);
     const auto writeStart = std::chrono::steady_clock::now();
-    keepTileCore(read.cloud);
+    keepTileCore(read.cloud, arguments->writing);
     writeOutputCloud(arguments->output, read.cloud, arguments->writing, {}, task);
     const double writeSeconds = secondsSince(writeStart);
     std::size_t withFeatures = 0;

@@ -97,13 +97,11 @@ CommandRunner addMergeCommand(CLI::App& cli) {
         firstSettings = settings;
         firstTile = tile.key.name();
       } else if (settings != firstSettings) {
-        throw core::IoError(path, tile.key.name(),
-                            "computed with other settings than " + firstTile + " (" +
-                                (settings.is_null() ? std::string("no summary") : settings.dump()) +
-                                " against " +
-                                (firstSettings.is_null() ? std::string("no summary")
-                                                         : firstSettings.dump()) +
-                                ")");
+        throw core::IoError(
+            path, tile.key.name(),
+            "computed with other settings than " + firstTile + " (" +
+                (settings.is_null() ? std::string("no summary") : settings.dump()) + " against " +
+                (firstSettings.is_null() ? std::string("no summary") : firstSettings.dump()) + ")");
       }
       auto read = readInputCloud(path, arguments->common, task);
       if (read.cloud.size() != tile.corePoints) {

@@ -27,15 +27,23 @@ struct TileArguments {
   CommonOptions common;
 };
 
-/// The bundled default forest's reach: its largest radius, its voxel and its column context.
-double defaultHalo() {
+/// What the bundled default forest reads: its largest radius, its voxel and its column context.
+core::TileHaloBasis defaultHaloBasis() {
   const core::ForestModel model;
   const core::ColumnContextOptions context;
-  double largest = 0.0;
+  core::TileHaloBasis basis;
   for (const double radius : core::ForestModel::defaultRadii()) {
-    largest = std::max(largest, radius);
+    basis.largestRadius = std::max(basis.largestRadius, radius);
   }
-  return core::tileHaloFor(largest, model.voxelSize, context.cellSize, context.groundReach);
+  basis.voxelSize = model.voxelSize;
+  basis.contextCell = context.cellSize;
+  basis.groundReach = context.groundReach;
+  return basis;
+}
+
+double haloFor(const core::TileHaloBasis& basis) {
+  return core::tileHaloFor(basis.largestRadius, basis.voxelSize, basis.contextCell,
+                           basis.groundReach);
 }
 }  // namespace
 
@@ -53,7 +61,7 @@ CommandRunner addTileCommand(CLI::App& cli) {
                       "About this many points a tile when no --tile-size (default 2000000)");
   command->add_option("--halo", arguments->halo,
                       "Halo in metres (default: the reach of the bundled forest, " +
-                          std::to_string(defaultHalo()).substr(0, 4) + " m)");
+                          std::to_string(haloFor(defaultHaloBasis())).substr(0, 4) + " m)");
   command->add_option("--format", arguments->format, "las or laz (default las)")
       ->check(CLI::IsMember({"las", "laz"}));
   addCommonFlags(*command, arguments->common);
@@ -65,7 +73,7 @@ CommandRunner addTileCommand(CLI::App& cli) {
     core::TileManifest manifest;
     for (const std::string& path : arguments->inputs) {
       auto read = readInputCloud(path, arguments->common, task);
-      manifest.inputs.push_back({path, read.cloud.size()});
+      manifest.inputs.push_back({path, read.cloud.size(), core::fileChecksum(path)});
       if (all.empty()) {
         all = std::move(read.cloud);
       } else {
@@ -96,7 +104,9 @@ CommandRunner addTileCommand(CLI::App& cli) {
                                  ": a whole number of metres (tiles cut along voxel and column "
                                  "cell borders)");
     }
-    const double halo = arguments->halo >= 0.0 ? arguments->halo : defaultHalo();
+    manifest.haloBasis = defaultHaloBasis();
+    manifest.haloBasis.given = arguments->halo >= 0.0;
+    const double halo = manifest.haloBasis.given ? arguments->halo : haloFor(manifest.haloBasis);
     const core::TileGrid grid(size, halo);
     const std::vector<core::TileMembers> tiles = core::assignToTiles(all, grid);
     std::filesystem::create_directories(arguments->outputDir);

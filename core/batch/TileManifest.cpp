@@ -1,5 +1,6 @@
 #include "core/batch/TileManifest.h"
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/classify/ModelFile.h"
@@ -11,27 +12,34 @@ namespace lidarscope::core {
 
 namespace {
 constexpr const char* kFormat = "lidarscope-tiles";
+
+// Checksums as hex text: not every JSON reader keeps 64-bit integers.
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
 }  // namespace
 
 void TileManifest::save(const std::string& path) const {
   nlohmann::json inputList = nlohmann::json::array();
   for (const TileInput& input : inputs) {
-    inputList.push_back({{"path", input.path}, {"points", input.points}});
+    inputList.push_back(
+        {{"path", input.path}, {"points", input.points}, {"fnv1a64", hex(input.checksum)}});
   }
   nlohmann::json tileList = nlohmann::json::array();
   for (const TileEntry& tile : tiles) {
-    // The checksum as hex text: JSON readers elsewhere (Python's, jq) keep 64-bit integers, but
-    // not every one does.
-    char checksum[17];
-    std::snprintf(checksum, sizeof(checksum), "%016llx",
-                  static_cast<unsigned long long>(tile.checksum));
+    const TileGrid grid(tileSize, halo);
+    double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+    grid.coreOf(tile.key, minX, minY, maxX, maxY);
     tileList.push_back({{"name", tile.key.name()},
                         {"ix", tile.key.ix},
                         {"iy", tile.key.iy},
+                        {"core", {minX, minY, maxX, maxY}},
                         {"file", tile.file},
                         {"points", tile.points},
                         {"core_points", tile.corePoints},
-                        {"fnv1a64", checksum}});
+                        {"fnv1a64", hex(tile.checksum)}});
   }
   const nlohmann::json json = {
       {"format", kFormat},     {"version", kFormatVersion},
@@ -50,7 +58,8 @@ TileManifest TileManifest::load(const std::string& path) {
     TileManifest manifest;
     for (const nlohmann::json& input : json.at("inputs")) {
       manifest.inputs.push_back(
-          {input.at("path").get<std::string>(), input.at("points").get<std::size_t>()});
+          {input.at("path").get<std::string>(), input.at("points").get<std::size_t>(),
+           std::stoull(input.value("fnv1a64", std::string("0")), nullptr, 16)});
     }
     const auto origin = json.at("origin").get<std::vector<double>>();
     if (origin.size() != 3) {

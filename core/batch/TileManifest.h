@@ -23,6 +23,16 @@ struct TileEntry {
 struct TileInput {
   std::string path;
   std::size_t points = 0;
+  std::uint64_t checksum = 0;  ///< FNV-1a 64 of the file's bytes when cut
+};
+
+/// What the halo was sized for (tileHaloFor): the run whose every core point it makes exact.
+struct TileHaloBasis {
+  double largestRadius = 0.0;
+  double voxelSize = 0.0;
+  double contextCell = 0.0;  ///< 0: no column context
+  int groundReach = 0;
+  bool given = false;  ///< --halo given instead
 };
 
 struct TileManifest {
@@ -31,6 +41,7 @@ struct TileManifest {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< the inputs' local frame origin
   double tileSize = 0.0;
   double halo = 0.0;
+  TileHaloBasis haloBasis;
   std::size_t points = 0;  ///< core points of all tiles: every input point once
   std::vector<TileEntry> tiles;
 

@@ -89,7 +89,7 @@ TEST(TileGrid, AssignmentCountsEachPointOnceInACore) {
 TEST(TileManifest, RoundTripAndBadFilesNameTheProblem) {
   const std::string dir = test::makeTempDir();
   TileManifest manifest;
-  manifest.inputs = {{"a.las", 30}};
+  manifest.inputs = {{"a.las", 30, 0x0123456789abcdefULL}};
   manifest.origin = {500000.0, 4000000.0, 0.0};
   manifest.tileSize = 20.0;
   manifest.halo = 3.1;
@@ -98,6 +98,7 @@ TEST(TileManifest, RoundTripAndBadFilesNameTheProblem) {
   manifest.save(dir + "/manifest.json");
   const TileManifest loaded = TileManifest::load(dir + "/manifest.json");
   EXPECT_EQ(loaded.origin, manifest.origin);
+  EXPECT_EQ(loaded.inputs.at(0).checksum, 0x0123456789abcdefULL);
   EXPECT_EQ(loaded.tiles.at(0).checksum, 0xfedcba9876543210ULL);
   EXPECT_EQ(loaded.tiles.at(0).key, (TileKey{-1, 2}));
   EXPECT_EQ(loaded.tiles.at(0).corePoints, 30U);

@@ -130,14 +130,20 @@ TEST(MixtureModel, ASmallClassGetsTenSamplesAComponentAndTooSmallAClassIsNamed) 
   }
 }
 
-TEST(ModelFeatures, TheSupportsPointCountIsAFeatureToo) {
-  const ModelFeatures features({"support_points", "log_support_points", "verticality"});
+/// A valid feature of a planar-ish support of `points` points.
+EigenFeature supportOf(std::uint32_t points) {
   EigenFeature feature;
   feature.valid = true;
-  feature.supportPoints = 100;
+  feature.supportPoints = points;
   feature.lambda[0] = 1.0F;
   feature.lambda[1] = 0.5F;
   feature.lambda[2] = 0.1F;
+  return feature;
+}
+
+TEST(ModelFeatures, TheSupportsPointCountIsAFeatureToo) {
+  const ModelFeatures features({"support_points", "log_support_points", "verticality"});
+  const EigenFeature feature = supportOf(100);
   Eigen::VectorXd out;
   features.evaluate(feature, out);
   ASSERT_EQ(out.size(), 3);
@@ -150,14 +156,8 @@ TEST(ModelFeatures, TheSupportRatioComparesTheCountWithTheReferenceRadiusOnes) {
   const ModelFeatures features({"verticality", "support_ratio", "log_support_ratio"});
   EXPECT_TRUE(features.needsReference());
   EXPECT_FALSE(ModelFeatures({"log_support_points"}).needsReference());
-  EigenFeature small;
-  small.valid = true;
-  small.supportPoints = 19;
-  small.lambda[0] = 1.0F;
-  small.lambda[1] = 0.5F;
-  small.lambda[2] = 0.1F;
-  EigenFeature large = small;
-  large.supportPoints = 79;
+  const EigenFeature small = supportOf(19);
+  const EigenFeature large = supportOf(79);
   float out[3];
   features.evaluate(small, out, &large);
   EXPECT_FLOAT_EQ(out[1], 0.25F);  // (19 + 1) / (79 + 1)
