@@ -244,11 +244,11 @@ PointCloud readLas(const MappedFile& file, const ReadOptions& options, ReadRepor
            d += las::kExtraBytesDescriptorSize) {
         const unsigned char* descriptor = data + body + d;
         const unsigned code = descriptor[2];
-        const unsigned options = descriptor[3];
+        const unsigned descriptorOptions = descriptor[3];
         const std::string name = fixedString(descriptor + 4, 32);
         if (code == 0) {
           // Undocumented bytes: kept as u8 columns so nothing is lost.
-          for (unsigned b = 0; b < options; ++b) {
+          for (unsigned b = 0; b < descriptorOptions; ++b) {
             extras.push_back({name + "_" + std::to_string(b), ScalarType::UInt8, recordOffset});
             ++recordOffset;
           }
@@ -261,7 +261,7 @@ PointCloud readLas(const MappedFile& file, const ReadOptions& options, ReadRepor
         const unsigned scalarCode = (code - 1) % 10 + 1;
         const unsigned elements = (code - 1) / 10 + 1;
         const ScalarType type = *extraBytesType(scalarCode);
-        const bool scaled = (options & 0x18U) != 0;
+        const bool scaled = (descriptorOptions & 0x18U) != 0;
         for (unsigned e = 0; e < elements; ++e) {
           ExtraBytesField extra;
           extra.name = elements == 1 ? name : name + "_" + std::to_string(e);
@@ -269,10 +269,12 @@ PointCloud readLas(const MappedFile& file, const ReadOptions& options, ReadRepor
           extra.offset = recordOffset;
           extra.scaled = scaled;
           if (scaled) {
-            extra.scale =
-                (options & 0x08U) != 0 ? loadLittle<double>(descriptor + 112 + 8 * e) : 1.0;
-            extra.offsetValue =
-                (options & 0x10U) != 0 ? loadLittle<double>(descriptor + 136 + 8 * e) : 0.0;
+            extra.scale = (descriptorOptions & 0x08U) != 0
+                              ? loadLittle<double>(descriptor + 112 + 8 * e)
+                              : 1.0;
+            extra.offsetValue = (descriptorOptions & 0x10U) != 0
+                                    ? loadLittle<double>(descriptor + 136 + 8 * e)
+                                    : 0.0;
           }
           extras.push_back(extra);
           recordOffset += scalarSize(type);
