@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "app/cli/CliSupport.h"
@@ -25,24 +26,32 @@ struct MergeArguments {
   OutputOptions writing;
 };
 
-/// The one file in `dir` named after `tile` (any extension). Throws IoError naming the tile.
-std::string outputOf(const std::string& dir, const core::TileKey& tile) {
-  std::vector<std::string> found;
+/// The clouds in `dir` by stem (tile_3_-2 -> its files), listed once: a batch has thousands of
+/// tiles.
+std::map<std::string, std::vector<std::string>> outputsByStem(const std::string& dir) {
+  std::map<std::string, std::vector<std::string>> outputs;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().stem() == tile.name() &&
-        entry.path().extension() != ".json") {
-      found.push_back(entry.path().string());
+    if (entry.is_regular_file() && entry.path().extension() != ".json") {
+      outputs[entry.path().stem().string()].push_back(entry.path().string());
     }
   }
-  if (found.empty()) {
+  return outputs;
+}
+
+/// The one output of `tile`. Throws IoError naming the tile.
+std::string outputOf(const std::map<std::string, std::vector<std::string>>& outputs,
+                     const std::string& dir, const core::TileKey& tile) {
+  const auto found = outputs.find(tile.name());
+  if (found == outputs.end()) {
     throw core::IoError(dir, tile.name(),
                         "no output of this tile (a cloud named " + tile.name() + ".*)");
   }
-  if (found.size() > 1) {
-    throw core::IoError(dir, tile.name(),
-                        "two outputs of this tile: " + found[0] + " and " + found[1]);
+  if (found->second.size() > 1) {
+    throw core::IoError(
+        dir, tile.name(),
+        "two outputs of this tile: " + found->second[0] + " and " + found->second[1]);
   }
-  return found.front();
+  return found->second.front();
 }
 
 /// The settings in a tile output's summary (the command's --json beside it, as the batch driver
@@ -88,9 +97,10 @@ CommandRunner addMergeCommand(CLI::App& cli) {
     core::PointCloud joined;
     nlohmann::json firstSettings;
     std::string firstTile;
+    const auto outputs = outputsByStem(arguments->outputsDir);
     for (const core::TileEntry& tile : manifest.tiles) {
       task.checkCancelled();
-      const std::string path = outputOf(arguments->outputsDir, tile.key);
+      const std::string path = outputOf(outputs, arguments->outputsDir, tile.key);
       // Every tile computed with the same settings, when their summaries say.
       const nlohmann::json settings = settingsOf(path);
       if (firstTile.empty()) {

@@ -28,8 +28,8 @@ void TileManifest::save(const std::string& path) const {
         {{"path", input.path}, {"points", input.points}, {"fnv1a64", hex(input.checksum)}});
   }
   nlohmann::json tileList = nlohmann::json::array();
+  const TileGrid grid(tileSize, halo);
   for (const TileEntry& tile : tiles) {
-    const TileGrid grid(tileSize, halo);
     double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
     grid.coreOf(tile.key, minX, minY, maxX, maxY);
     tileList.push_back({{"name", tile.key.name()},
