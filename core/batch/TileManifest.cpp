@@ -52,7 +52,10 @@ void TileManifest::save(const std::string& path) const {
 }
 
 TileManifest TileManifest::load(const std::string& path) {
-  const nlohmann::json json = parseModelJson(readModelFile(path), path);
+  const nlohmann::json json = nlohmann::json::parse(readModelFile(path), nullptr, false);
+  if (json.is_discarded()) {
+    throw IoError(path, "", "not a tile manifest: its text is not JSON");
+  }
   try {
     checkModelFormat(json, kFormat, kFormatVersion);
     TileManifest manifest;

@@ -112,6 +112,14 @@ TEST(TileManifest, RoundTripAndBadFilesNameTheProblem) {
   }
   std::ofstream(dir + "/other.json") << "{\"format\": \"lidarscope-forest\", \"version\": 1}";
   EXPECT_THROW(TileManifest::load(dir + "/other.json"), IoError);
+  std::ofstream(dir + "/garbage.json") << "garbage";
+  try {
+    TileManifest::load(dir + "/garbage.json");
+    ADD_FAILURE() << "loaded garbage";
+  } catch (const IoError& error) {
+    EXPECT_NE(std::string(error.what()).find("not a tile manifest"), std::string::npos)
+        << error.what();
+  }
   std::ofstream(dir + "/data.bin") << "abc";
   EXPECT_EQ(fileChecksum(dir + "/data.bin"), 0xe71fa2190541574bULL);  // FNV-1a 64 of "abc"
 }
