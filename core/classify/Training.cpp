@@ -78,12 +78,16 @@ MixtureModel TrainingSet::fit(const AnalysisSettings& settings, TaskContext& tas
     for (std::size_t c = begin; c < end; ++c) {
       task.checkCancelled();
       const std::size_t count = m_counts[c];
-      // Ten samples per component at least: a small class (a few labelled poles) gets fewer
-      // components rather than no model; BIC tries only the counts the samples allow.
+      // Ten samples per component: a small class (a few labelled poles, a cross-validation
+      // fold of the bundled excerpt) gets fewer components rather than no model, down to one
+      // Gaussian, whose full covariance needs dimension + 1 samples; BIC tries only the counts
+      // the samples allow.
       MixtureFitOptions fit = m_options.fit;
-      if (count < 10) {
+      const auto needed = static_cast<std::size_t>(dimension) + 1;
+      if (count < needed) {
         throw ParameterError("class '" + model.classNames[c] + "' has " + std::to_string(count) +
-                             " labelled samples; a mixture needs at least 10");
+                             " labelled samples; a mixture of " + std::to_string(dimension) +
+                             " features needs at least " + std::to_string(needed));
       }
       fit.components = static_cast<int>(
           std::clamp<std::size_t>(count / 10, 1, static_cast<std::size_t>(fit.components)));

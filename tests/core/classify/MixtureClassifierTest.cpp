@@ -115,17 +115,20 @@ TEST(MixtureModel, ASmallClassGetsTenSamplesAComponentAndTooSmallAClassIsNamed) 
       run.run(cloud, settings);
       training.add(cloud, run.features(), run.grid().pointVoxel());
     }
-    EXPECT_EQ(training.counts()[0], linearPoints) << "every point of the short segment counts";
+    if (linearPoints >= 9) {  // fewer points than the minimum support leave some without one
+      EXPECT_EQ(training.counts()[0], linearPoints) << "every point of the short segment counts";
+    }
     return training.fit(settings);
   };
+  EXPECT_EQ(train(9).mixtures[0].components().size(), 1U) << "nine samples: one Gaussian";
   const MixtureModel model = train(33);
   EXPECT_EQ(model.mixtures[0].components().size(), 3U) << "33 samples: 3 components, not 5";
   EXPECT_EQ(model.mixtures[1].components().size(), static_cast<std::size_t>(kTrainedComponents));
   try {
-    train(9);
-    ADD_FAILURE() << "nine samples trained a mixture";
+    train(5);  // five features: a Gaussian needs six samples
+    ADD_FAILURE() << "five samples trained a mixture";
   } catch (const ParameterError& error) {
-    EXPECT_NE(std::string(error.what()).find("class 'linear' has 9"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("needs at least 6"), std::string::npos)
         << error.what();
   }
 }
