@@ -30,6 +30,7 @@ add_executable(lidarscope-cli
   cli/PlaybackCommand.cpp
   cli/TileCommand.cpp
   cli/MergeCommand.cpp
+  cli/JoinComponentsCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_cli_common)
 lidarscope_warnings(lidarscope-cli)

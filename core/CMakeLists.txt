@@ -178,6 +178,8 @@ lidarscope_core_part(batch
   SOURCES
     batch/TileGrid.cpp
     batch/TileManifest.cpp
+    batch/ComponentJoin.cpp
+    batch/TileSpool.cpp
   DEPENDS pipeline
   PRIVATE_LIBS nlohmann_json::nlohmann_json
 )

@@ -44,8 +44,14 @@ core::VoxelClassifier ClassifierChoice::voxelClassifier(const core::ModelInputs*
 }
 
 core::ModelInputs ClassifierChoice::modelInputs(const core::FeatureRun& run,
-                                                core::TaskContext& task) const {
-  return core::prepareModelInputs(run, m_useThresholds ? nullptr : m_model->forest(), task);
+                                                core::TaskContext& task,
+                                                const core::TileComponents* tile) const {
+  return core::prepareModelInputs(run, m_useThresholds ? nullptr : m_model->forest(), task, tile);
+}
+
+const core::ForestModel* ClassifierChoice::forestReadingComponents() const {
+  const core::ForestModel* forest = m_useThresholds ? nullptr : m_model->forest();
+  return forest != nullptr && forest->readsComponentContext() ? forest : nullptr;
 }
 
 std::vector<double> ClassifierChoice::furtherRadii() const {

@@ -24,10 +24,14 @@ struct ClassifierChoice {
   /// The chosen classifier for the voxel use case (core/pipeline/ClassificationPipeline); a
   /// forest reads `inputs` (modelInputs() of the run).
   core::VoxelClassifier voxelClassifier(const core::ModelInputs* inputs = nullptr) const;
-  /// What the model needs on `run` beyond its features (a forest's further radii and context).
-  core::ModelInputs modelInputs(const core::FeatureRun& run, core::TaskContext& task) const;
+  /// What the model needs on `run` beyond its features (a forest's further radii and context;
+  /// `tile`: the run is a batch tile's, core::prepareModelInputs).
+  core::ModelInputs modelInputs(const core::FeatureRun& run, core::TaskContext& task,
+                                const core::TileComponents* tile = nullptr) const;
   std::string describe() const;
 
+  /// The model's forest when it reads the component context (a batch's tiles join it), else null.
+  const core::ForestModel* forestReadingComponents() const;
   /// The model (null for the thresholds).
   const core::ClassifierModel* classifierModel() const { return m_model ? &*m_model : nullptr; }
   /// The radii the model's features need beyond the analysis radius (a forest's further radii;

@@ -150,6 +150,12 @@ namespace {
 std::string g_lastInput;
 }  // namespace
 
+std::string frameOriginText(const Eigen::Vector3d& origin) {
+  char text[128];
+  std::snprintf(text, sizeof(text), "%.17g,%.17g,%.17g", origin.x(), origin.y(), origin.z());
+  return text;
+}
+
 core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
                                     core::TaskContext& task) {
   g_lastInput = path;

@@ -72,6 +72,9 @@ core::io::ReadOptions readOptionsFrom(const CommonOptions& options);
 /// Reads an input cloud with the --columns / --non-finite options and prints the reader's
 /// warnings (points dropped for NaN/Inf coordinates, ignored properties) on stderr, so no command
 /// works on a silently shortened cloud.
+/// "X,Y,Z" as --frame-origin reads it back exactly.
+std::string frameOriginText(const Eigen::Vector3d& origin);
+
 core::io::ReadResult readInputCloud(const std::string& path, const CommonOptions& options,
                                     core::TaskContext& task);
 

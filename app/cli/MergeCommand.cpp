@@ -67,7 +67,8 @@ nlohmann::json settingsOf(const std::string& output) {
     throw core::IoError(summary.string(), "", "not a command's JSON summary");
   }
   nlohmann::json settings = nlohmann::json::object();
-  for (const char* key : {"classifier", "voxel", "radius", "radii", "method", "min_support"}) {
+  for (const char* key :
+       {"classifier", "voxel", "radius", "radii", "method", "min_support", "component_join"}) {
     if (json.contains(key)) {
       settings[key] = json[key];
     }

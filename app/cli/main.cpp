@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   runners["ndt-eval"] = app::addNdtEvalCommand(cli);
   runners["playback"] = app::addPlaybackCommand(cli);
   runners["tile"] = app::addTileCommand(cli);
+  runners["join-components"] = app::addJoinComponentsCommand(cli);
   runners["merge"] = app::addMergeCommand(cli);
   app::listRenderCommand(cli);
   return app::runCommandLine(cli, runners, argc, argv);

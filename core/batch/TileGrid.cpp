@@ -53,10 +53,11 @@ double tileHaloFor(double largestRadius, double voxelSize, double contextCell, i
   return std::max(support, context);
 }
 
-std::vector<TileMembers> assignToTiles(const PointCloud& cloud, const TileGrid& grid) {
+std::vector<TileMembers> assignToTiles(const PointCloud& cloud, const TileGrid& grid,
+                                       bool haloOnlyTiles) {
   std::map<TileKey, TileMembers> tiles;
   std::vector<TileKey> cores;
-  for (std::size_t p = 0; p < cloud.size(); ++p) {
+  for (std::size_t p = 0; p < cloud.size() && !haloOnlyTiles; ++p) {
     const Eigen::Vector3d world = cloud.worldPoint(p);
     const TileKey core = grid.tileOf(world.x(), world.y());
     if (cores.empty() || !(cores.back() == core)) {
@@ -70,9 +71,12 @@ std::vector<TileMembers> assignToTiles(const PointCloud& cloud, const TileGrid& 
   for (std::size_t p = 0; p < cloud.size(); ++p) {
     const Eigen::Vector3d world = cloud.worldPoint(p);
     grid.forEachTileHolding(world.x(), world.y(), [&](const TileKey& key, bool inCore) {
-      const auto at = tiles.find(key);
+      auto at = tiles.find(key);
       if (at == tiles.end()) {
-        return;
+        if (!haloOnlyTiles) {
+          return;
+        }
+        at = tiles.emplace(key, TileMembers{key, {}, {}, 0}).first;
       }
       at->second.points.push_back(static_cast<std::uint32_t>(p));
       at->second.halo.push_back(inCore ? 0 : 1);

@@ -79,7 +79,10 @@ struct TileMembers {
   std::size_t corePoints = 0;
 };
 
-/// Every tile holding at least one core point, in TileKey order (rows of y, then x).
-std::vector<TileMembers> assignToTiles(const PointCloud& cloud, const TileGrid& grid);
+/// Every tile holding at least one core point, in TileKey order (rows of y, then x);
+/// `haloOnlyTiles`: every tile holding a point, core or halo (one input of several, whose halo
+/// points may belong to a tile whose core points are in another input).
+std::vector<TileMembers> assignToTiles(const PointCloud& cloud, const TileGrid& grid,
+                                       bool haloOnlyTiles = false);
 
 }  // namespace lidarscope::core

@@ -12,20 +12,20 @@ namespace lidarscope::core {
 
 namespace {
 constexpr const char* kFormat = "lidarscope-tiles";
+}  // namespace
 
-// Checksums as hex text: not every JSON reader keeps 64-bit integers.
-std::string hex(std::uint64_t value) {
+std::string checksumText(std::uint64_t checksum) {
   char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(value));
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(checksum));
   return text;
 }
-}  // namespace
 
 void TileManifest::save(const std::string& path) const {
   nlohmann::json inputList = nlohmann::json::array();
   for (const TileInput& input : inputs) {
-    inputList.push_back(
-        {{"path", input.path}, {"points", input.points}, {"fnv1a64", hex(input.checksum)}});
+    inputList.push_back({{"path", input.path},
+                         {"points", input.points},
+                         {"fnv1a64", checksumText(input.checksum)}});
   }
   nlohmann::json tileList = nlohmann::json::array();
   const TileGrid grid(tileSize, halo);
@@ -39,7 +39,7 @@ void TileManifest::save(const std::string& path) const {
                         {"file", tile.file},
                         {"points", tile.points},
                         {"core_points", tile.corePoints},
-                        {"fnv1a64", hex(tile.checksum)}});
+                        {"fnv1a64", checksumText(tile.checksum)}});
   }
   const nlohmann::json json = {
       {"format", kFormat},     {"version", kFormatVersion},

@@ -51,6 +51,9 @@ struct TileManifest {
   static TileManifest load(const std::string& path);
 };
 
+/// A checksum as 16 hex digits: JSON keeps it whole (not every reader keeps 64-bit integers).
+std::string checksumText(std::uint64_t checksum);
+
 /// FNV-1a 64 of a file's bytes. Throws IoError naming a file it cannot read.
 std::uint64_t fileChecksum(const std::string& path);
 

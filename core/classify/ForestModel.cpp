@@ -181,6 +181,13 @@ ForestModel ForestModel::parse(const std::string& text, const std::string& path)
   }
 }
 
+bool ForestModel::readsComponentContext() const {
+  return std::any_of(contextFeatures.begin(), contextFeatures.end(), [](const std::string& name) {
+    const std::optional<ContextFeature> feature = parseContextFeature(name);
+    return feature && isComponentFeature(*feature);
+  });
+}
+
 std::vector<std::string> ForestModel::mismatches(const AnalysisSettings& settings) const {
   return trainingMismatches(settings, voxelSize, radii.front(), minSupportPoints);
 }

@@ -48,6 +48,9 @@ struct ForestModel {
     return radii.empty() ? radii : std::vector<double>(radii.begin() + 1, radii.end());
   }
 
+  /// Whether a context feature it reads is the component's (tiles join them: ComponentJoin.h).
+  bool readsComponentContext() const;
+
   /// Features per row: features.size() at each radius, then the context features.
   int rowWidth() const {
     return static_cast<int>(features.size() * radii.size() + contextFeatures.size());

@@ -5,7 +5,6 @@
 #include <unordered_map>
 
 #include "core/common/Error.h"
-#include "core/features/ComponentContext.h"
 
 namespace lidarscope::core {
 
@@ -52,7 +51,8 @@ void ColumnContextOptions::validate() const {
   }
 }
 
-void VoxelContext::compute(const VoxelGrid& grid, const ColumnContextOptions& options) {
+void VoxelContext::compute(const VoxelGrid& grid, const ColumnContextOptions& options,
+                           const TileComponents* tile) {
   options.validate();
   const double voxel = grid.voxelSize();
   const std::size_t voxels = grid.voxelCount();
@@ -105,7 +105,7 @@ void VoxelContext::compute(const VoxelGrid& grid, const ColumnContextOptions& op
   }
   describeComponents(grid, standing,
                      m_values.data() + static_cast<int>(ContextFeature::ComponentVerticalExtent),
-                     kContextFeatureCount);
+                     kContextFeatureCount, tile);
 }
 
 }  // namespace lidarscope::core

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/features/ComponentContext.h"
 #include "core/grid/VoxelGrid.h"
 
 namespace lidarscope::core {
@@ -28,6 +29,10 @@ enum class ContextFeature {
   ComponentVerticality,       ///< |z| of its principal axis
 };
 inline constexpr int kContextFeatureCount = 6;
+/// Whether `feature` reads the voxel's component, which a tiled run joins across tiles.
+inline bool isComponentFeature(ContextFeature feature) {
+  return feature >= ContextFeature::ComponentVerticalExtent;
+}
 
 std::string_view contextFeatureName(ContextFeature feature);
 /// The feature of `name` ("height_above_ground", ...), none for another name.
@@ -52,8 +57,10 @@ struct ColumnContextOptions {
 /// Every context feature of every voxel of one grid.
 class VoxelContext {
  public:
-  /// Fills the features of `grid`'s voxels (keys only: a tiled run's grid will do).
-  void compute(const VoxelGrid& grid, const ColumnContextOptions& options = {});
+  /// Fills the features of `grid`'s voxels (keys only: a tiled run's grid will do). `tile`: the
+  /// grid is one tile's of a batch, whose components join across tiles (describeComponents).
+  void compute(const VoxelGrid& grid, const ColumnContextOptions& options = {},
+               const TileComponents* tile = nullptr);
   std::size_t voxelCount() const { return m_values.size() / kContextFeatureCount; }
   float value(std::size_t voxel, ContextFeature feature) const {
     return m_values[voxel * kContextFeatureCount + static_cast<std::size_t>(feature)];

@@ -9,7 +9,8 @@
 namespace lidarscope::core {
 
 ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>& furtherRadii,
-                               const ColumnContextOptions* context, TaskContext& task) {
+                               const ColumnContextOptions* context, TaskContext& task,
+                               const TileComponents* tile) {
   ModelInputs inputs;
   inputs.radii = furtherRadii;
   if (run.furtherRadii() == furtherRadii && run.furtherFeatures(0) != nullptr) {
@@ -21,19 +22,20 @@ ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>&
   }
   if (context != nullptr) {
     inputs.context.emplace();
-    inputs.context->compute(run.grid(), *context);
+    inputs.context->compute(run.grid(), *context, tile);
     inputs.contextOptions = *context;
   }
   return inputs;
 }
 
-ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
-                               TaskContext& task) {
+ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest, TaskContext& task,
+                               const TileComponents* tile) {
   if (forest == nullptr) {
     return {};
   }
   return prepareModelInputs(run, forest->furtherRadii(),
-                            forest->contextFeatures.empty() ? nullptr : &forest->context, task);
+                            forest->contextFeatures.empty() ? nullptr : &forest->context, task,
+                            tile);
 }
 
 ForestInputs ModelInputs::forestInputs(const FeatureRun& run) const {

@@ -33,13 +33,16 @@ struct ModelInputs {
 
 /// The features of `run`'s grid at `furtherRadii` (those the run computed when they are its
 /// furtherRadii(), else computed now) and, when `context` is given, the column context so
-/// computed. Throws ParameterError for a run computed in tiles without these further radii.
+/// computed (with `tile`: a batch tile's, VoxelContext::compute). Throws ParameterError for a run
+/// computed in tiles without these further radii.
 ModelInputs prepareModelInputs(const FeatureRun& run, const std::vector<double>& furtherRadii,
                                const ColumnContextOptions* context,
-                               TaskContext& task = TaskContext::none());
+                               TaskContext& task = TaskContext::none(),
+                               const TileComponents* tile = nullptr);
 /// The inputs `forest` needs on `run` (nothing for a null forest).
 ModelInputs prepareModelInputs(const FeatureRun& run, const ForestModel* forest,
-                               TaskContext& task = TaskContext::none());
+                               TaskContext& task = TaskContext::none(),
+                               const TileComponents* tile = nullptr);
 
 /// Which classifier labels voxels: a mixture model (with or without its priors), a random forest
 /// (with its inputs), or Lalonde et al.'s saliency thresholds when there is no model.

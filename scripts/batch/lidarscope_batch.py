@@ -7,9 +7,12 @@ lidarscope-cli on its worker, retried when it fails, with progress; then lidarsc
                       [--cli lidarscope-cli] [-- classify --model forest.json]
 
 The command after `--` (default: classify) runs on every tile as
-  lidarscope-cli COMMAND... --json --frame-origin X,Y,Z TILE OUT/TILE_NAME.las
+  lidarscope-cli COMMAND... --frame-origin X,Y,Z TILE OUT/TILE_NAME.las --json
 with the manifest's frame origin; its JSON summary goes beside the output (OUT/TILE_NAME.json),
-which merge checks (every tile computed with the same settings). A tile whose output and summary
+which merge checks (every tile computed with the same settings). A classifier that reads the
+component context (the bundled forest) first gets its components joined across tiles: every
+tile's classify --component-parts (OUT/component-parts/), then join-components
+(OUT/joined-components/), then classify --joined-components. A tile whose output and summary
 are already there is not run again, so a task that Dask runs twice (a worker lost after the
 work) does the work once, and an interrupted batch resumes where it stopped.
 
@@ -27,22 +30,17 @@ import sys
 import time
 
 
-def tile_command(cli, command, manifest, tile, tiles_dir, outputs_dir):
-    origin = ",".join(repr(float(c)) for c in manifest["origin"])
-    output = os.path.join(outputs_dir, tile["name"] + ".las")
-    return [cli] + command + ["--json", "--frame-origin", origin,
-                              os.path.join(tiles_dir, tile["file"]), output]
+def frame_origin(manifest):
+    return ",".join(repr(float(c)) for c in manifest["origin"])
 
 
-def run_tile(cli, command, manifest, tile, tiles_dir, outputs_dir):
-    """One tile on a worker: lidarscope-cli, its summary written last and atomically."""
-    summary = os.path.join(outputs_dir, tile["name"] + ".json")
-    output = os.path.join(outputs_dir, tile["name"] + ".las")
-    if os.path.exists(summary) and os.path.exists(output):
+def run_step(cli, arguments, tile, summary, outputs):
+    """One step of one tile on a worker: lidarscope-cli ARGUMENTS --json, its summary written
+    last and atomically; skipped when the summary and the OUTPUTS are there (done before)."""
+    if os.path.exists(summary) and all(os.path.exists(output) for output in outputs):
         return {"tile": tile["name"], "ran": False, "host": os.uname().nodename}
     started = time.time()
-    run = subprocess.run(tile_command(cli, command, manifest, tile, tiles_dir, outputs_dir),
-                         capture_output=True, text=True)
+    run = subprocess.run([cli] + arguments + ["--json"], capture_output=True, text=True)
     if run.returncode != 0:
         raise RuntimeError("%s: lidarscope-cli failed (%d): %s"
                            % (tile["name"], run.returncode, run.stderr.strip()))
@@ -51,7 +49,32 @@ def run_tile(cli, command, manifest, tile, tiles_dir, outputs_dir):
         out.write(run.stdout)
     os.replace(partial, summary)
     return {"tile": tile["name"], "ran": True, "seconds": time.time() - started,
-            "host": os.uname().nodename}
+            "host": os.uname().nodename, "summary": json.loads(run.stdout)}
+
+
+def run_tiles(client, step, tiles, make_step, retries, quiet):
+    """Submits one task a tile to Dask and reports each as it ends; exits naming the failures."""
+    from dask.distributed import as_completed
+    futures = [client.submit(run_step, *make_step(tile), key="%s-%s" % (step, tile["name"]),
+                             retries=retries, pure=False)
+               for tile in tiles]
+    done = 0
+    failed = []
+    for future in as_completed(futures):
+        done += 1
+        try:
+            result = future.result()
+            if not quiet:
+                print("%s %d/%d %s %s on %s" % (step, done, len(futures), result["tile"],
+                                                "done" if result["ran"] else "already done",
+                                                result["host"]), flush=True)
+        except Exception as error:  # the tile failed after its retries
+            failed.append(str(error))
+            print("%s %d/%d failed: %s" % (step, done, len(futures), error), file=sys.stderr,
+                  flush=True)
+    if failed:
+        sys.exit("lidarscope_batch: %d of %d tiles failed to %s (the others are done; run "
+                 "again to retry only those)" % (len(failed), len(futures), step))
 
 
 def main(argv):
@@ -69,7 +92,7 @@ def main(argv):
     args = parser.parse_args(argv[:split])
     command = argv[split + 1:] or ["classify"]
     try:
-        from dask.distributed import Client, LocalCluster, as_completed
+        from dask.distributed import Client, LocalCluster
     except ImportError:
         sys.exit("lidarscope_batch: needs Dask (Debian 12: apt-get install python3-dask "
                  "python3-distributed)")
@@ -90,26 +113,47 @@ def main(argv):
                                host="127.0.0.1", dashboard_address=None)
         client = Client(cluster)
     try:
-        futures = [client.submit(run_tile, cli, command, manifest, tile, tiles_dir, outputs_dir,
-                                 key="tile-" + tile["name"], retries=args.retries, pure=False)
-                   for tile in manifest["tiles"]]
-        done = 0
-        failed = []
-        for future in as_completed(futures):
-            done += 1
-            try:
-                result = future.result()
-                if not args.quiet:
-                    print("%d/%d %s %s on %s" % (done, len(futures), result["tile"],
-                                                 "done" if result["ran"] else "already done",
-                                                 result["host"]), flush=True)
-            except Exception as error:  # the tile failed after its retries
-                failed.append(str(error))
-                print("%d/%d failed: %s" % (done, len(futures), error), file=sys.stderr,
-                      flush=True)
-        if failed:
-            sys.exit("lidarscope_batch: %d of %d tiles failed (the others are done; run again "
-                     "to retry only those)" % (len(failed), len(futures)))
+        tiles = manifest["tiles"]
+        origin = ["--frame-origin", frame_origin(manifest)]
+        tile_path = lambda tile: os.path.join(tiles_dir, tile["file"])
+        joined_dir = None
+        if command[0] == "classify":
+            # A classifier that reads the component context needs its components joined
+            # across tiles first (docs/algorithms.md, "Tiles"); the first tile says whether.
+            parts_dir = os.path.join(outputs_dir, "component-parts")
+            joined_dir = os.path.join(outputs_dir, "joined-components")
+            os.makedirs(parts_dir, exist_ok=True)
+
+            def parts_step(tile):
+                parts = os.path.join(parts_dir, tile["name"] + ".parts")
+                arguments = command + origin + ["--manifest", os.path.abspath(args.manifest),
+                                                "--component-parts", parts, tile_path(tile)]
+                return (cli, arguments, tile, os.path.join(parts_dir, tile["name"] + ".json"),
+                        [parts])
+
+            first = parts_step(tiles[0])
+            client.submit(run_step, *first, key="probe", retries=args.retries,
+                          pure=False).result()
+            with open(first[3]) as f:
+                needs_join = json.load(f)["component_context"]
+            if needs_join:
+                run_tiles(client, "parts", tiles, parts_step, args.retries, args.quiet)
+                join = subprocess.run([cli, "join-components", args.manifest, "--parts",
+                                       parts_dir, "--out", joined_dir])
+                if join.returncode != 0:
+                    sys.exit("lidarscope_batch: join-components failed")
+            else:
+                joined_dir = None
+
+        def classify_step(tile):
+            output = os.path.join(outputs_dir, tile["name"] + ".las")
+            joined = ([] if joined_dir is None else
+                      ["--joined-components",
+                       os.path.join(joined_dir, tile["name"] + ".components")])
+            return (cli, command + origin + joined + [tile_path(tile), output], tile,
+                    os.path.join(outputs_dir, tile["name"] + ".json"), [output])
+
+        run_tiles(client, command[0], tiles, classify_step, args.retries, args.quiet)
     finally:
         client.close()
         if cluster is not None:

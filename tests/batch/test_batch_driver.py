@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The Dask batch driver (scripts/batch/lidarscope_batch.py) for real: a dask.distributed
 LocalCluster of two worker processes on loopback runs the tiles of the bundled Oakland excerpt;
-the merged cloud equals one whole-cloud classify byte for byte. A worker killed mid-run loses
+the merged cloud equals one whole-cloud classify byte for byte, with the mixtures and with the
+bundled forest, whose components are joined across tiles first. A worker killed mid-run loses
 nothing: every tile is reported once, its output is there once, and the merge (every point once)
 matches the whole run. Skipped (exit 77) where Dask is missing.
 
@@ -37,24 +38,30 @@ def run(args, **kwargs):
     return done.stdout
 
 
-def prepare(work):
+def prepare(work, model=("--model", MODEL), tile_size="25"):
     cloud = os.path.join(work, "am.las")
     run([CLI, "convert", SAMPLE, cloud])
-    run([CLI, "tile", cloud, "--out", os.path.join(work, "tiles"), "--tile-size", "25"])
+    run([CLI, "tile", cloud, "--out", os.path.join(work, "tiles"), "--tile-size", tile_size])
     whole = os.path.join(work, "whole.las")
-    run([CLI, "classify", "--model", MODEL, "--fields", FIELDS, cloud, whole])
+    run([CLI, "classify"] + list(model) + ["--fields", FIELDS, cloud, whole])
     with open(whole, "rb") as f:
         return f.read()
 
 
-def driver(work, extra, cli=CLI):
+def driver(work, extra, cli=CLI, model=("--model", MODEL)):
     return [sys.executable, DRIVER, os.path.join(work, "tiles", "manifest.json"),
             "--outputs", os.path.join(work, "out"), "--out", os.path.join(work, "merged.las"),
-            "--cli", cli] + extra + ["--", "classify", "--model", MODEL, "--fields", FIELDS]
+            "--cli", cli] + extra + ["--", "classify"] + list(model) + ["--fields", FIELDS]
 
 
-def tiles_reported(stdout):
-    return [line.split()[1] for line in stdout.splitlines() if "/" in line.split()[0]]
+def progress_lines(stdout, step="classify"):
+    """The driver's progress lines of one step: STEP DONE/ALL TILE ..."""
+    return [line for line in stdout.splitlines()
+            if line.startswith(step + " ") and "/" in line.split()[1]]
+
+
+def tiles_reported(stdout, step="classify"):
+    return [line.split()[2] for line in progress_lines(stdout, step)]
 
 
 def check_merged(work, whole, stdout):
@@ -74,7 +81,18 @@ def test_local_cluster_matches_the_whole_run():
         check_merged(work, whole, stdout)
         # Run again: every tile is already done, nothing runs twice.
         again = run(driver(work, ["--workers", "2"]))
-        assert all("already done" in line for line in again.splitlines() if "/" in line[:6]), again
+        assert progress_lines(again), again
+        assert all("already done" in line for line in progress_lines(again)), again
+
+
+def test_the_bundled_forest_joins_components_across_tiles():
+    with tempfile.TemporaryDirectory() as work:
+        # The bundled forest reads the component context: parts, join, then classify; 12 m
+        # tiles cut the excerpt's facade and trees.
+        whole = prepare(work, model=(), tile_size="12")
+        stdout = run(driver(work, ["--workers", "2"], model=()))
+        check_merged(work, whole, stdout)
+        assert sorted(tiles_reported(stdout, "parts")) == sorted(tiles_reported(stdout)), stdout
 
 
 def test_a_worker_killed_mid_run_loses_no_tile():

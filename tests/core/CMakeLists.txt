@@ -23,6 +23,7 @@ add_executable(core_tests
   features/ColumnContextTest.cpp
   features/ComponentContextTest.cpp
   batch/TileGridTest.cpp
+  batch/ComponentJoinTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp
