@@ -124,11 +124,19 @@ void writeComponentsCsv(const std::string& path, const core::VoxelGrouping& grou
   file.commit();
 }
 /// Points per class (last entry: unknown); classes indexed by pointToClass[p], or by p when null.
+/// A batch tile's halo points are not its results: only its core points count.
 std::vector<std::size_t> pointsPerClass(const core::VoxelClasses& classes,
                                         const std::vector<std::uint32_t>* pointToClass,
-                                        std::size_t points) {
+                                        const core::PointCloud& cloud) {
+  const core::PointField* halo = cloud.findField(core::kTileHaloField);
+  const std::uint8_t* isHalo = halo != nullptr && halo->type() == core::ScalarType::UInt8
+                                   ? halo->data<std::uint8_t>()
+                                   : nullptr;
   std::vector<std::size_t> counts(classes.names.size() + 1, 0);
-  for (std::size_t p = 0; p < points; ++p) {
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    if (isHalo != nullptr && isHalo[p] != 0) {
+      continue;
+    }
     const std::uint8_t label = classes.label[pointToClass != nullptr ? (*pointToClass)[p] : p];
     ++counts[label == core::kUnknownClass ? classes.names.size() : label];
   }
@@ -218,7 +226,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
       classifySeconds = secondsSince(classifyStart);
       core::attachScales(read.cloud, scales, settings.threads);
       core::attachClassesToPoints(nullptr, perPoint->classes, read.cloud);
-      perClass = pointsPerClass(perPoint->classes, nullptr, read.cloud.size());
+      perClass = pointsPerClass(perPoint->classes, nullptr, read.cloud);
       classified = std::move(perPoint);
     } else {
       core::FeatureRun run;
@@ -243,7 +251,7 @@ CommandRunner addClassifyCommand(CLI::App& cli) {
         writeComponentsCsv(arguments->componentsCsv, classified->grouping, classified->classes,
                            read.cloud.origin());
       }
-      perClass = pointsPerClass(classified->classes, &run.grid().pointVoxel(), read.cloud.size());
+      perClass = pointsPerClass(classified->classes, &run.grid().pointVoxel(), read.cloud);
     }
     const core::VoxelClasses& classes = classified->classes;
     keepTileCore(read.cloud, arguments->writing);

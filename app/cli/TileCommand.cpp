@@ -104,9 +104,22 @@ CommandRunner addTileCommand(CLI::App& cli) {
     const double halo = manifest.haloBasis.given ? arguments->halo : haloFor(manifest.haloBasis);
     const core::TileGrid grid(size, halo);
     std::filesystem::create_directories(arguments->outputDir);
-    // Input by input: each one's share of every tile it touches goes to the tile's spool, so
-    // memory holds one input, not the survey.
-    core::TileSpool spool((std::filesystem::path(arguments->outputDir) / ".tile-spool").string());
+    std::size_t written = 0;
+    const auto writeTile = [&](const core::TileKey& key, const core::PointCloud& tile,
+                               std::size_t cores) {
+      const std::string file = key.name() + "." + arguments->format;
+      const std::string path = (std::filesystem::path(arguments->outputDir) / file).string();
+      core::io::writeCloud(path, tile, task);
+      manifest.tiles.push_back({key, file, tile.size(), cores, core::fileChecksum(path)});
+      written += tile.size();
+    };
+    // Input by input: with several, each one's share of every tile it touches goes to the
+    // tile's spool, so memory holds one input, not the survey; one input is cut directly.
+    const bool oneInput = arguments->inputs.size() == 1;
+    std::optional<core::TileSpool> spool;
+    if (!oneInput) {
+      spool.emplace((std::filesystem::path(arguments->outputDir) / ".tile-spool").string());
+    }
     std::map<core::TileKey, std::size_t> corePoints;
     std::size_t offset = 0;
     CommonOptions reading = arguments->common;
@@ -133,13 +146,18 @@ CommandRunner addTileCommand(CLI::App& cli) {
         source[p] = offset + p;
       }
       offset += cloud.size();
-      for (const core::TileMembers& members : core::assignToTiles(cloud, grid, true)) {
+      for (const core::TileMembers& members : core::assignToTiles(cloud, grid, !oneInput)) {
+        task.checkCancelled();
         core::PointCloud share = core::gatherPoints(cloud, members.points);
         std::copy(
             members.halo.begin(), members.halo.end(),
             share.addField(core::kTileHaloField, core::ScalarType::UInt8).data<std::uint8_t>());
+        if (oneInput) {
+          writeTile(members.tile, share, members.corePoints);
+          continue;
+        }
         try {
-          spool.append(members.tile, share);
+          spool->append(members.tile, share);
         } catch (const core::ParameterError&) {
           throw core::IoError(path, "",
                               "its fields differ from " + arguments->inputs.front() +
@@ -151,21 +169,14 @@ CommandRunner addTileCommand(CLI::App& cli) {
     manifest.tileSize = size;
     manifest.halo = halo;
     manifest.points = offset;
-    std::size_t written = 0;
     std::size_t done = 0;
     for (const auto& [key, cores] : corePoints) {
       task.checkCancelled();
       task.reportProgress(static_cast<double>(done++) / static_cast<double>(corePoints.size()),
                           "writing tiles");
-      if (cores == 0) {
-        continue;  // a halo alone is nobody's work (its spool goes with the folder)
+      if (cores > 0) {  // a halo alone is nobody's work (its spool goes with the folder)
+        writeTile(key, spool->take(key), cores);
       }
-      core::PointCloud tile = spool.take(key);
-      const std::string file = key.name() + "." + arguments->format;
-      const std::string path = (std::filesystem::path(arguments->outputDir) / file).string();
-      core::io::writeCloud(path, tile, task);
-      manifest.tiles.push_back({key, file, tile.size(), cores, core::fileChecksum(path)});
-      written += tile.size();
     }
     manifest.save((std::filesystem::path(arguments->outputDir) / "manifest.json").string());
     if (arguments->common.json) {
