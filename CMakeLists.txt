@@ -35,6 +35,12 @@ find_package(Threads REQUIRED)
 find_path(OPENCV_ML_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
 find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
+# PCL's model fitting (core/objects): its sample consensus and segmentation libraries only, found
+# by hand: PCLConfig.cmake would look for all of PCL's dependencies (Boost, FLANN, OpenNI, VTK).
+find_path(PCL_INCLUDE_DIR pcl/segmentation/sac_segmentation.h PATH_SUFFIXES pcl-1.13 REQUIRED)
+find_library(PCL_COMMON_LIBRARY pcl_common REQUIRED)
+find_library(PCL_SAMPLE_CONSENSUS_LIBRARY pcl_sample_consensus REQUIRED)
+find_library(PCL_SEGMENTATION_LIBRARY pcl_segmentation REQUIRED)
 
 add_subdirectory(core)
 if(LIDARSCOPE_BUILD_FUZZERS)

@@ -31,6 +31,7 @@ add_executable(lidarscope-cli
   cli/TileCommand.cpp
   cli/MergeCommand.cpp
   cli/JoinComponentsCommand.cpp
+  cli/ObjectsCommand.cpp
 )
 target_link_libraries(lidarscope-cli PRIVATE lidarscope_cli_common)
 lidarscope_warnings(lidarscope-cli)

@@ -2,7 +2,7 @@
 # layers are the build's (tests/core/CheckLayers.cmake checks every include against them):
 #
 #   common < cloud < grid, io < index, support < settings, features < classify, scale, ndt
-#          < pipeline < analysis, playback, batch < report
+#          < pipeline < analysis, playback, batch, objects < report
 #
 # lidarscope_core (LidarScope::core) is all of them. Never links Qt or VTK (CoreIsolationTest).
 set(LIDARSCOPE_CORE_PARTS "" CACHE INTERNAL "")
@@ -197,6 +197,16 @@ lidarscope_core_part(playback
     playback/StreamingClassifier.cpp
   DEPENDS pipeline
 )
+lidarscope_core_part(objects
+  SOURCES
+    objects/ModelFitting.cpp
+    objects/ObjectExport.cpp
+    objects/Objects.cpp
+    objects/WireCurve.cpp
+  DEPENDS pipeline index
+  PRIVATE_LIBS nlohmann_json::nlohmann_json ${PCL_SEGMENTATION_LIBRARY}
+               ${PCL_SAMPLE_CONSENSUS_LIBRARY} ${PCL_COMMON_LIBRARY}
+)
 lidarscope_core_part(report
   SOURCES
     report/ReportTables.cpp
@@ -204,6 +214,7 @@ lidarscope_core_part(report
 )
 target_include_directories(lidarscope_core_ndt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(lidarscope_core_classify SYSTEM PRIVATE ${OPENCV_ML_INCLUDE_DIR})
+target_include_directories(lidarscope_core_objects SYSTEM PRIVATE ${PCL_INCLUDE_DIR})
 
 add_library(lidarscope_core INTERFACE)
 target_link_libraries(lidarscope_core INTERFACE ${LIDARSCOPE_CORE_PARTS})

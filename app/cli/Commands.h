@@ -27,6 +27,7 @@ CommandRunner addPlaybackCommand(CLI::App& cli);
 CommandRunner addTileCommand(CLI::App& cli);
 CommandRunner addMergeCommand(CLI::App& cli);
 CommandRunner addJoinComponentsCommand(CLI::App& cli);
+CommandRunner addObjectsCommand(CLI::App& cli);
 CommandRunner addRenderCommand(CLI::App& cli);  ///< in lidarscope-render only
 
 /// lidarscope-cli's `render`: listed among its commands, run by lidarscope-render.

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   runners["ndt"] = app::addNdtCommand(cli);
   runners["ndt-eval"] = app::addNdtEvalCommand(cli);
   runners["playback"] = app::addPlaybackCommand(cli);
+  runners["objects"] = app::addObjectsCommand(cli);
   runners["tile"] = app::addTileCommand(cli);
   runners["join-components"] = app::addJoinComponentsCommand(cli);
   runners["merge"] = app::addMergeCommand(cli);

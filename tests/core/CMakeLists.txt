@@ -24,6 +24,7 @@ add_executable(core_tests
   features/ComponentContextTest.cpp
   batch/TileGridTest.cpp
   batch/ComponentJoinTest.cpp
+  objects/ObjectsTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp

@@ -1,0 +1,129 @@
+// lidarscope-cli objects IN --out objects.csv: poles, trunks, branches, wires and facades from the
+// grouping components, measured by fitted models (core/objects), as CSV, GeoJSON and per-point
+// fields.
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "app/cli/ClassifierChoice.h"
+#include "app/cli/CliSupport.h"
+#include "app/cli/Commands.h"
+#include "core/common/Error.h"
+#include "core/io/CoordinateSystem.h"
+#include "core/objects/ObjectExport.h"
+#include "core/objects/Objects.h"
+#include "core/pipeline/ClassificationPipeline.h"
+
+namespace lidarscope::app {
+
+namespace {
+struct ObjectsArguments {
+  std::string input;
+  std::string csv;
+  std::string geojson;
+  std::string cloud;
+  ClassifierChoice classifier;
+  CommonOptions common;
+  OutputOptions writing;
+  AnalysisOptions analysis;
+  core::GroupingOptions grouping = core::objectGroupingOptions();
+  core::ObjectRules rules;
+};
+}  // namespace
+
+CommandRunner addObjectsCommand(CLI::App& cli) {
+  auto arguments = std::make_shared<ObjectsArguments>();
+  CLI::App* command = cli.add_subcommand(
+      "objects", "Poles, trunks, branches, wires and facades, measured by fitted models");
+  command->add_option("input", arguments->input, "Input cloud")->required();
+  command->add_option("--out", arguments->csv, "The objects as CSV (one row an object)")
+      ->required();
+  command->add_option("--geojson", arguments->geojson,
+                      "The objects as GeoJSON too (bases, wire curves, facade footprints)");
+  command->add_option("--cloud", arguments->cloud,
+                      "The cloud with per-point 'object' and 'object_kind' (and class) fields");
+  command->add_option("--min-points", arguments->rules.minPoints,
+                      "Fewest points an object has (default 20)");
+  command->add_option("--wire-height", arguments->rules.minWireHeight,
+                      "A wire's lowest point is at least this high above the ground (m, "
+                      "default 2.5)");
+  command->add_option("--group-gap", arguments->grouping.maxGapVoxels,
+                      "Grouping: largest gap in voxels (default 3: a sparse scan's wire)");
+  command->add_option("--group-angle", arguments->grouping.angleDegrees,
+                      "Grouping: largest direction difference in degrees (default 20)");
+  addClassifierFlags(*command, arguments->classifier);
+  addCommonFlags(*command, arguments->common);
+  addWriteFlags(*command, arguments->writing);
+  addReadFlags(*command, arguments->common);
+  addAnalysisFlags(*command, arguments->analysis);
+  return [arguments]() {
+    const auto start = std::chrono::steady_clock::now();
+    core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
+    arguments->classifier.prepare(arguments->analysis, settings);
+    arguments->grouping.validate();
+    arguments->rules.maxGapVoxels = arguments->grouping.maxGapVoxels;
+    validateOutputOptions(arguments->writing);
+    if (!arguments->classifier.scaleSelection().empty()) {
+      throw core::ParameterError("objects need voxel features; this model classifies points at " +
+                                 arguments->classifier.scaleSelection() + " scales");
+    }
+    auto task = makeTask(arguments->common);
+    auto read = readInputCloud(arguments->input, arguments->common, task);
+    core::PointCloud& cloud = read.cloud;
+    core::FeatureRun run;
+    run.setFurtherRadii(arguments->classifier.furtherRadii());
+    run.run(cloud, settings, task);
+    const core::ModelInputs inputs = arguments->classifier.modelInputs(run, task);
+    const auto classified =
+        core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(&inputs),
+                                     &arguments->grouping, settings.threads, cloud, task);
+    // The ground below each object: the forest's column context, else computed for the objects.
+    std::optional<core::VoxelContext> ownContext;
+    if (!inputs.context) {
+      ownContext.emplace();
+      ownContext->compute(run.grid());
+    }
+    const core::VoxelContext& context = inputs.context ? *inputs.context : *ownContext;
+    const core::ObjectExtraction objects =
+        core::extractObjects({&cloud, &run.grid(), &run.features(), &classified->classes,
+                              &classified->grouping, &context},
+                             arguments->rules, task);
+    core::writeObjectsCsv(arguments->csv, objects, cloud.origin());
+    if (!arguments->geojson.empty()) {
+      core::writeObjectsGeoJson(
+          arguments->geojson, objects, cloud.origin(),
+          cloud.las ? core::io::describeCrs(cloud.las->records) : std::nullopt);
+    }
+    if (!arguments->cloud.empty()) {
+      core::attachObjectsToPoints(objects, cloud);
+      writeOutputCloud(arguments->cloud, cloud, arguments->writing, classified->classes.names,
+                       task);
+    }
+    std::map<std::string, std::size_t> kinds;
+    for (const core::MeasuredObject& object : objects.objects) {
+      ++kinds[std::string(core::objectKindName(object.kind))];
+    }
+    if (arguments->common.json) {
+      const nlohmann::json summary = {{"input", arguments->input},
+                                      {"output", arguments->csv},
+                                      {"points", cloud.size()},
+                                      {"classifier", arguments->classifier.describe()},
+                                      {"components", classified->grouping.components.size()},
+                                      {"objects", objects.objects.size()},
+                                      {"kinds", kinds},
+                                      {"total_s", secondsSince(start)}};
+      std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+      std::printf("%zu objects from %zu components:", objects.objects.size(),
+                  classified->grouping.components.size());
+      for (const auto& [kind, count] : kinds) {
+        std::printf(" %s %zu,", kind.c_str(), count);
+      }
+      std::printf(" wrote %s\n", arguments->csv.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace lidarscope::app

@@ -1,0 +1,134 @@
+#include "core/objects/ObjectExport.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "core/io/AtomicFile.h"
+
+namespace lidarscope::core {
+
+namespace {
+/// A measurement, or empty where it does not apply (NaN).
+std::string number(double value, int decimals = 3) {
+  if (!std::isfinite(value)) {
+    return "";
+  }
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
+  return text;
+}
+
+bool isPillar(ObjectKind kind) {
+  return kind == ObjectKind::Pole || kind == ObjectKind::Trunk || kind == ObjectKind::Branch;
+}
+
+/// Where an object is: a pillar's base, a wire's lowest point, else its bounds' centre.
+Eigen::Vector3d anchorOf(const MeasuredObject& object) {
+  if (isPillar(object.kind)) {
+    return object.base;
+  }
+  return 0.5 * (object.min + object.max);
+}
+
+nlohmann::json position(const Eigen::Vector3d& local, const Eigen::Vector3d& origin) {
+  const Eigen::Vector3d world = local + origin;
+  const auto round = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  return {round(world.x()), round(world.y()), round(world.z())};
+}
+}  // namespace
+
+void writeObjectsCsv(const std::string& path, const ObjectExtraction& objects,
+                     const Eigen::Vector3d& origin) {
+  io::AtomicFile file(path);
+  file.write(
+      "id,kind,points,x,y,z,ground_z,height,diameter,lean_deg,span,sag,clearance,width,"
+      "normal_x,normal_y,normal_z,fit_rms,min_x,min_y,min_z,max_x,max_y,max_z\n");
+  for (const MeasuredObject& o : objects.objects) {
+    const Eigen::Vector3d at = anchorOf(o) + origin;
+    const Eigen::Vector3d low = o.min + origin;
+    const Eigen::Vector3d high = o.max + origin;
+    const bool pillar = isPillar(o.kind);
+    const bool wire = o.kind == ObjectKind::Wire;
+    const bool facade = o.kind == ObjectKind::Facade;
+    const double none = std::nan("");
+    std::string line = std::to_string(o.id) + "," + std::string(objectKindName(o.kind)) + "," +
+                       std::to_string(o.points);
+    for (const double value : {at.x(),
+                               at.y(),
+                               at.z(),
+                               o.groundZ + origin.z(),
+                               pillar || facade ? o.height : none,
+                               pillar ? o.diameter : none,
+                               pillar ? o.leanDegrees : none,
+                               wire ? o.span : none,
+                               wire ? o.sag : none,
+                               wire ? o.clearance : none,
+                               facade ? o.width : none,
+                               facade ? o.normal.x() : none,
+                               facade ? o.normal.y() : none,
+                               facade ? o.normal.z() : none,
+                               o.fitResidual,
+                               low.x(),
+                               low.y(),
+                               low.z(),
+                               high.x(),
+                               high.y(),
+                               high.z()}) {
+      line += "," + number(value);
+    }
+    file.write(line + "\n");
+  }
+  file.commit();
+}
+
+void writeObjectsGeoJson(const std::string& path, const ObjectExtraction& objects,
+                         const Eigen::Vector3d& origin, const std::optional<std::string>& crs) {
+  nlohmann::json features = nlohmann::json::array();
+  for (const MeasuredObject& o : objects.objects) {
+    nlohmann::json properties = {{"id", o.id},
+                                 {"kind", std::string(objectKindName(o.kind))},
+                                 {"points", o.points},
+                                 {"fit_rms", o.fitResidual}};
+    nlohmann::json geometry;
+    if (o.kind == ObjectKind::Wire) {
+      nlohmann::json line = nlohmann::json::array();
+      for (const Eigen::Vector3d& p : o.curve) {
+        line.push_back(position(p, origin));
+      }
+      geometry = {{"type", "LineString"}, {"coordinates", line}};
+      properties["span"] = o.span;
+      properties["sag"] = o.sag;
+      properties["clearance"] = o.clearance;
+    } else if (o.kind == ObjectKind::Facade) {
+      // The footprint: the plane's horizontal line across the facade's extent.
+      const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(o.normal).normalized();
+      const Eigen::Vector3d centre = 0.5 * (o.min + o.max);
+      const Eigen::Vector3d a = centre - 0.5 * o.width * along;
+      const Eigen::Vector3d b = centre + 0.5 * o.width * along;
+      geometry = {{"type", "LineString"},
+                  {"coordinates", {position(a, origin), position(b, origin)}}};
+      properties["height"] = o.height;
+      properties["width"] = o.width;
+    } else {
+      geometry = {{"type", "Point"}, {"coordinates", position(o.base, origin)}};
+      properties["height"] = o.height;
+      if (std::isfinite(o.diameter)) {
+        properties["diameter"] = o.diameter;
+      }
+      properties["lean_deg"] = o.leanDegrees;
+    }
+    features.push_back({{"type", "Feature"}, {"geometry", geometry}, {"properties", properties}});
+  }
+  nlohmann::json json = {{"type", "FeatureCollection"}, {"features", features}};
+  if (crs && crs->rfind("EPSG:", 0) == 0) {
+    json["crs"] = {{"type", "name"},
+                   {"properties", {{"name", "urn:ogc:def:crs:EPSG::" + crs->substr(5)}}}};
+  }
+  io::AtomicFile file(path);
+  file.write(json.dump(1) + "\n");
+  file.commit();
+}
+
+}  // namespace lidarscope::core

@@ -1,0 +1,358 @@
+#include "core/objects/Objects.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/common/Error.h"
+#include "core/grid/ConnectedVoxels.h"
+#include "core/objects/ModelFitting.h"
+#include "core/objects/WireCurve.h"
+
+namespace lidarscope::core {
+
+namespace {
+constexpr std::string_view kKindNames[] = {"none", "pole", "trunk", "branch", "wire", "facade"};
+constexpr double kDegrees = 180.0 / M_PI;
+
+int classIndex(const VoxelClasses& classes, std::string_view name) {
+  const auto at = std::find(classes.names.begin(), classes.names.end(), name);
+  return at == classes.names.end() ? -1 : static_cast<int>(at - classes.names.begin());
+}
+
+/// Voxels of class `label` with keys in [low, high].
+std::size_t countInBox(const VoxelGrid& grid, const VoxelClasses& classes, int label,
+                       const VoxelKey& low, const VoxelKey& high) {
+  std::size_t count = 0;
+  for (std::int32_t k = low.k; k <= high.k; ++k) {
+    for (std::int32_t j = low.j; j <= high.j; ++j) {
+      for (std::int32_t i = low.i; i <= high.i; ++i) {
+        const std::optional<std::uint32_t> v = grid.find({i, j, k});
+        count += v && classes.label[*v] == label ? 1 : 0;
+      }
+    }
+  }
+  return count;
+}
+
+VoxelKey keyOf(const Eigen::Vector3d& local, double voxel) {
+  return {static_cast<std::int32_t>(std::floor(local.x() / voxel)),
+          static_cast<std::int32_t>(std::floor(local.y() / voxel)),
+          static_cast<std::int32_t>(std::floor(local.z() / voxel))};
+}
+
+/// The principal axis of the voxels of v's component within `window` voxels of it: the line the
+/// component runs along there, from its own voxels only (a sparse pole's voxel supports see
+/// scan lines across it, and its neighbours' points). None below three voxels.
+std::optional<Eigen::Vector3d> localAxis(const VoxelGrid& grid,
+                                         const std::vector<std::uint32_t>& component, std::size_t v,
+                                         int window) {
+  const VoxelKey& centre = grid.key(v);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d squares = Eigen::Matrix3d::Zero();
+  double count = 0.0;
+  for (int dk = -window; dk <= window; ++dk) {
+    for (int dj = -window; dj <= window; ++dj) {
+      for (int di = -window; di <= window; ++di) {
+        const std::optional<std::uint32_t> w =
+            grid.find({centre.i + di, centre.j + dj, centre.k + dk});
+        if (w && component[*w] == component[v]) {
+          const Eigen::Vector3d d(di, dj, dk);
+          sum += d;
+          squares += d * d.transpose();
+          count += 1.0;
+        }
+      }
+    }
+  }
+  if (count < 3.0) {
+    return std::nullopt;
+  }
+  const Eigen::Matrix3d scatter = squares / count - (sum / count) * (sum / count).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  return solver.eigenvectors().col(2);
+}
+
+/// The cylinder of a linear component's points and what it says of the object.
+void measureCylinder(const std::vector<Eigen::Vector3f>& points, const ObjectRules& rules,
+                     MeasuredObject& object) {
+  ModelFitOptions options;
+  options.inlierDistance = rules.fitDistance;
+  options.maxRadius = rules.maxPoleDiameter;
+  const std::optional<CylinderModel> cylinder =
+      fitCylinder(points, estimateNormals(points), options);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis = cylinder ? cylinder->axis : up;
+  const Eigen::Vector3d through =
+      cylinder ? cylinder->point : Eigen::Vector3d(0.5 * (object.min + object.max));
+  const auto atHeight = [&](double z) {
+    return std::fabs(axis.z()) > 1e-6
+               ? Eigen::Vector3d(through + (z - through.z()) / axis.z() * axis)
+               : through;
+  };
+  object.diameter = cylinder ? 2.0 * cylinder->radius : std::nan("");
+  object.leanDegrees = std::acos(std::clamp(std::fabs(axis.z()), 0.0, 1.0)) * kDegrees;
+  object.base = atHeight(object.groundZ);
+  object.axisTop = atHeight(object.max.z());
+  object.height = object.max.z() - object.groundZ;
+  if (cylinder) {
+    double squares = 0.0;
+    for (const Eigen::Vector3f& p : points) {
+      const Eigen::Vector3d d = p.cast<double>() - through;
+      const double off = (d - d.dot(axis) * axis).norm() - cylinder->radius;
+      squares += off * off;
+    }
+    object.fitResidual = std::sqrt(squares / static_cast<double>(points.size()));
+  }
+}
+/// A class's index by name, -1 when the classifier has none.
+struct ClassIndices {
+  int linear = -1;
+  int scatter = -1;
+};
+
+enum Orientation : std::uint8_t { Vertical, Horizontal, Oblique, Wall, Flat };
+
+/// A run of one component's voxels of one orientation: one object candidate.
+struct Segment {
+  std::uint32_t component = 0;
+  std::uint8_t orientation = Oblique;
+  std::uint32_t lowest = 0;  ///< its lowest voxel: the ground below it
+  std::vector<std::uint32_t> voxels;
+  std::vector<std::uint32_t> points;
+};
+
+/// Cuts every component where its voxels' own axes turn (a pole's vertical voxels from the
+/// wire's horizontal ones, a facade's from the street's, that grouping joined through the
+/// voxels between them): one segment per connected run of voxels of one orientation.
+std::vector<Segment> cutIntoSegments(const ObjectInputs& inputs, const ObjectRules& rules,
+                                     const ClassIndices& classes, TaskContext& task) {
+  const VoxelGrid& grid = *inputs.grid;
+  const VoxelGrouping& grouping = *inputs.grouping;
+  const double verticalCos = std::cos(rules.verticalWithinDegrees / kDegrees);
+  const double horizontalSin = std::sin(rules.horizontalWithinDegrees / kDegrees);
+  const double wallSin = std::sin(rules.maxFacadeTiltDegrees / kDegrees);
+  const std::size_t voxelCount = grid.voxelCount();
+  std::vector<std::uint8_t> orientation(voxelCount, Oblique);
+  for (std::size_t v = 0; v < voxelCount; ++v) {
+    if (grouping.voxelComponent[v] == 0) {
+      continue;
+    }
+    if (inputs.classes->label[v] != classes.linear) {
+      const EigenFeature& f = (*inputs.features)[v];
+      orientation[v] = f.valid && std::fabs(f.e2.normalized().z()) <= wallSin ? Wall : Flat;
+      continue;
+    }
+    const std::optional<Eigen::Vector3d> axis =
+        localAxis(grid, grouping.voxelComponent, v, rules.axisWindowVoxels);
+    const double rise = axis ? std::fabs(axis->z()) : 0.5;
+    orientation[v] = rise >= verticalCos ? Vertical : rise <= horizontalSin ? Horizontal : Oblique;
+  }
+  DisjointSets sets(voxelCount);
+  joinNeighbourVoxels(
+      grid, rules.maxGapVoxels, [&](std::size_t v) { return grouping.voxelComponent[v] != 0; },
+      [&](std::size_t v, std::size_t w) {
+        return grouping.voxelComponent[v] == grouping.voxelComponent[w] &&
+               orientation[v] == orientation[w];
+      },
+      sets, task, "object segments");
+  std::vector<Segment> segments;
+  std::vector<std::uint32_t> segmentOf(voxelCount, 0);  // 0 none, else index + 1
+  for (std::size_t v = 0; v < voxelCount; ++v) {
+    if (grouping.voxelComponent[v] == 0) {
+      continue;
+    }
+    const std::uint32_t root = sets.find(static_cast<std::uint32_t>(v));
+    if (segmentOf[root] == 0) {
+      segments.push_back({grouping.voxelComponent[v], orientation[v], root, {}, {}});
+      segmentOf[root] = static_cast<std::uint32_t>(segments.size());
+    }
+    segmentOf[v] = segmentOf[root];
+    Segment& segment = segments[segmentOf[v] - 1];
+    segment.voxels.push_back(static_cast<std::uint32_t>(v));
+    if (grid.key(v).k < grid.key(segment.lowest).k) {
+      segment.lowest = static_cast<std::uint32_t>(v);
+    }
+  }
+  const auto& pointVoxel = grid.pointVoxel();
+  for (std::size_t p = 0; p < inputs.cloud->size(); ++p) {
+    const std::uint32_t segment = segmentOf[pointVoxel[p]];
+    if (segment != 0) {
+      segments[segment - 1].points.push_back(static_cast<std::uint32_t>(p));
+    }
+  }
+  return segments;
+}
+
+/// A vertical segment: a pole or trunk when it stands on the ground, a trunk when a canopy
+/// surrounds its top, else a branch.
+void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
+                    const ClassIndices& classes, const std::vector<Eigen::Vector3f>& points,
+                    MeasuredObject& object) {
+  measureCylinder(points, rules, object);
+  const bool reachesGround = object.min.z() - object.groundZ <= rules.reachesGroundWithin;
+  const bool pillar = reachesGround && object.height >= rules.minPoleHeight &&
+                      !(object.diameter > rules.maxPoleDiameter);
+  object.kind = ObjectKind::Branch;
+  if (!pillar) {
+    return;
+  }
+  // A canopy around the top: the scatter voxels of a tree's crown.
+  const double voxel = inputs.grid->voxelSize();
+  const Eigen::Vector3d top = object.axisTop;
+  const Eigen::Vector3d reach(rules.canopyRadius, rules.canopyRadius, 0.0);
+  const VoxelKey low = keyOf(top - reach - Eigen::Vector3d(0, 0, 1.0), voxel);
+  const VoxelKey high = keyOf(top + reach + Eigen::Vector3d(0, 0, 4.0), voxel);
+  const std::size_t canopy =
+      classes.scatter < 0 ? 0
+                          : countInBox(*inputs.grid, *inputs.classes, classes.scatter, low, high);
+  object.kind = canopy >= rules.canopyVoxels ? ObjectKind::Trunk : ObjectKind::Pole;
+}
+
+/// A horizontal segment: a wire when high, long, on a hanging curve and isolated, else a branch.
+void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const ClassIndices& classes,
+                  const Segment& segment, const std::vector<Eigen::Vector3f>& points,
+                  MeasuredObject& object) {
+  object.kind = ObjectKind::Branch;
+  object.base = {0.5 * (object.min.x() + object.max.x()), 0.5 * (object.min.y() + object.max.y()),
+                 object.groundZ};
+  object.height = object.max.z() - object.groundZ;
+  object.diameter = std::nan("");
+  const std::optional<WireCurve> curve = fitWireCurve(points);
+  if (!curve) {
+    return;
+  }
+  object.span = curve->span();
+  object.sag = curve->sag();
+  object.fitResidual = curve->rmsResidual;
+  object.clearance = curve->lowestPoint().z() - object.groundZ;
+  for (int s = 0; s <= 16; ++s) {
+    object.curve.push_back(curve->pointAt(curve->sMin + curve->span() * s / 16.0));
+  }
+  // Isolation: a branch among leaves touches scatter voxels all along.
+  std::size_t touching = 0;
+  for (const std::uint32_t v : segment.voxels) {
+    const VoxelKey& key = inputs.grid->key(v);
+    touching += classes.scatter < 0 ? 0
+                                    : countInBox(*inputs.grid, *inputs.classes, classes.scatter,
+                                                 {key.i - 1, key.j - 1, key.k - 1},
+                                                 {key.i + 1, key.j + 1, key.k + 1});
+  }
+  const double ratio = static_cast<double>(touching) / static_cast<double>(segment.voxels.size());
+  if (object.clearance >= rules.minWireHeight && object.span >= rules.minWireSpan &&
+      object.fitResidual <= rules.maxWireResidual && ratio <= rules.maxWireNeighbourRatio) {
+    object.kind = ObjectKind::Wire;
+  }
+}
+
+/// A wall segment: a facade when its fitted plane is vertical, smooth, tall and wide.
+bool classifyWall(const ObjectRules& rules, const std::vector<Eigen::Vector3f>& points,
+                  MeasuredObject& object) {
+  ModelFitOptions options;
+  options.inlierDistance = rules.fitDistance;
+  const std::optional<PlaneModel> plane = fitPlane(points, options);
+  if (!plane || std::fabs(plane->normal.z()) > std::sin(rules.maxFacadeTiltDegrees / kDegrees)) {
+    return false;
+  }
+  const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(plane->normal).normalized();
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  double squares = 0.0;
+  for (const Eigen::Vector3f& p : points) {
+    const double s = p.cast<double>().dot(along);
+    low = std::min(low, s);
+    high = std::max(high, s);
+    const double off = plane->normal.dot(p.cast<double>()) + plane->offset;
+    squares += off * off;
+  }
+  object.normal = plane->normal;
+  object.width = high - low;
+  object.height = object.max.z() - object.min.z();
+  object.fitResidual = std::sqrt(squares / static_cast<double>(points.size()));
+  object.kind = ObjectKind::Facade;
+  return object.height >= rules.minFacadeHeight && object.width >= rules.minFacadeWidth &&
+         object.fitResidual <= rules.maxFacadeResidual;
+}
+}  // namespace
+
+GroupingOptions objectGroupingOptions() {
+  GroupingOptions options;
+  options.maxGapVoxels = 3;
+  return options;
+}
+
+std::string_view objectKindName(ObjectKind kind) { return kKindNames[static_cast<int>(kind)]; }
+
+ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules,
+                                TaskContext& task) {
+  const PointCloud& cloud = *inputs.cloud;
+  const VoxelGrid& grid = *inputs.grid;
+  const ClassIndices classes{classIndex(*inputs.classes, "linear"),
+                             classIndex(*inputs.classes, "scatter")};
+  if (classes.linear < 0) {
+    throw ParameterError("objects need a classifier with a 'linear' class");
+  }
+  if (inputs.context->voxelCount() != grid.voxelCount() ||
+      inputs.grouping->voxelComponent.size() != grid.voxelCount() ||
+      inputs.features->size() != grid.voxelCount()) {
+    throw ParameterError("objects: the features, column context or grouping are of another grid");
+  }
+  const std::vector<Segment> segments = cutIntoSegments(inputs, rules, classes, task);
+  ObjectExtraction out;
+  out.pointObject.assign(cloud.size(), 0);
+  for (std::size_t c = 0; c < segments.size(); ++c) {
+    if ((c & 63) == 0) {
+      task.checkCancelled();
+      task.reportProgress(static_cast<double>(c) / static_cast<double>(segments.size()), "objects");
+    }
+    const Segment& segment = segments[c];
+    if (segment.points.size() < rules.minPoints || segment.orientation == Flat) {
+      continue;
+    }
+    std::vector<Eigen::Vector3f> points;
+    points.reserve(segment.points.size());
+    MeasuredObject object;
+    object.component = segment.component;
+    object.points = segment.points.size();
+    object.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    object.max = -object.min;
+    for (const std::uint32_t p : segment.points) {
+      const Eigen::Vector3f local = cloud.localPoint(p);
+      points.push_back(local);
+      object.min = object.min.cwiseMin(local.cast<double>());
+      object.max = object.max.cwiseMax(local.cast<double>());
+    }
+    object.groundZ = grid.centre(grid.key(segment.lowest)).z() -
+                     inputs.context->value(segment.lowest, ContextFeature::HeightAboveGround);
+    if (segment.orientation == Vertical) {
+      classifyPillar(inputs, rules, classes, points, object);
+    } else if (segment.orientation == Horizontal) {
+      classifySpan(inputs, rules, classes, segment, points, object);
+    } else if (segment.orientation == Oblique) {
+      measureCylinder(points, rules, object);
+      object.kind = ObjectKind::Branch;
+    } else if (!classifyWall(rules, points, object)) {
+      continue;  // the ground, a roof, a car's side, foliage: not an object here
+    }
+    object.id = static_cast<std::uint32_t>(out.objects.size() + 1);
+    for (const std::uint32_t p : segment.points) {
+      out.pointObject[p] = object.id;
+    }
+    out.objects.push_back(std::move(object));
+  }
+  return out;
+}
+
+void attachObjectsToPoints(const ObjectExtraction& objects, PointCloud& cloud) {
+  auto* id = cloud.fieldOrAdd("object", ScalarType::UInt32).data<std::uint32_t>();
+  auto* kind = cloud.fieldOrAdd("object_kind", ScalarType::UInt8).data<std::uint8_t>();
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    const std::uint32_t object = objects.pointObject[p];
+    id[p] = object;
+    kind[p] = object == 0 ? 0 : static_cast<std::uint8_t>(objects.objects[object - 1].kind);
+  }
+}
+
+}  // namespace lidarscope::core

@@ -1,0 +1,109 @@
+#pragma once
+// From components to objects, the last stages of Lalonde et al.'s pipeline: each grouping
+// component (voxels of one class and direction, core/classify/Grouping), a linear one cut where
+// its voxels' axes turn from vertical to horizontal, becomes an object of a kind, measured from a
+// model fitted to its points (ModelFitting, WireCurve). The kinds and their rules
+// (docs/algorithms.md, "Objects"):
+//   pole:   a vertical linear component that reaches the ground, with no canopy around its top
+//   trunk:  the same with a canopy (scatter voxels) around its top
+//   branch: a linear component that is neither (floating, oblique, or a wire's shape failing)
+//   wire:   a horizontal linear component high above the ground, straight along a hanging
+//           curve, and isolated (few scatter voxels touch it)
+//   facade: a surface component whose plane is vertical, tall and wide
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/classify/Grouping.h"
+#include "core/classify/VoxelClasses.h"
+#include "core/common/TaskContext.h"
+#include "core/features/ColumnContext.h"
+#include "core/grid/VoxelGrid.h"
+
+namespace lidarscope::core {
+
+enum class ObjectKind : std::uint8_t { None = 0, Pole, Trunk, Branch, Wire, Facade };
+std::string_view objectKindName(ObjectKind kind);
+
+/// The rules' thresholds (metres, degrees).
+struct ObjectRules {
+  std::size_t minPoints = 20;
+  int maxGapVoxels = 3;  ///< segments join across gaps as the grouping did (objectGroupingOptions)
+  int axisWindowVoxels = 4;             ///< a linear voxel's axis: its component's voxels this near
+  double verticalWithinDegrees = 25.0;  ///< pole, trunk: axis within this of vertical
+  double reachesGroundWithin =
+      2.5;  ///< pole, trunk: bottom this close to the ground (a car hides a foot)
+  double minPoleHeight = 1.5;
+  double maxPoleDiameter = 1.5;
+  double canopyRadius = 2.0;              ///< trunk: scatter voxels within this of the axis
+  std::size_t canopyVoxels = 400;         ///< ... around the top, at least this many
+  double horizontalWithinDegrees = 30.0;  ///< wire: direction within this of horizontal
+  double minWireHeight = 2.5;             ///< wire: lowest point above the ground
+  double minWireSpan = 2.0;
+  double maxWireResidual = 0.25;       ///< wire: rms about its curve (a bundle's wires)
+  double maxWireNeighbourRatio = 0.5;  ///< wire: scatter voxels touching it per wire voxel
+  double minFacadeHeight = 2.5;
+  double minFacadeWidth = 2.0;
+  double maxFacadeTiltDegrees = 20.0;  ///< facade: plane within this of vertical
+  double maxFacadeResidual = 0.15;     ///< facade: rms about its plane (foliage is rougher)
+  double fitDistance = 0.05;           ///< sample consensus inlier distance
+};
+
+/// One object and what was measured of it (local frame of the cloud, metres; NaN where the
+/// measurement does not apply to its kind).
+struct MeasuredObject {
+  std::uint32_t id = 0;  ///< 1.., the per-point `object` field
+  ObjectKind kind = ObjectKind::None;
+  std::uint32_t component = 0;  ///< its grouping component id
+  std::size_t points = 0;
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< its points' bounds
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  double groundZ = 0.0;  ///< the local ground below it (column context)
+  // Pole, trunk, branch: the fitted cylinder.
+  double diameter = 0.0;
+  double height = 0.0;                             ///< top above the ground
+  double leanDegrees = 0.0;                        ///< the axis from vertical
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  ///< the axis at the ground
+  Eigen::Vector3d axisTop = Eigen::Vector3d::Zero();
+  // Wire: the fitted curve.
+  double span = 0.0;
+  double sag = 0.0;
+  double clearance = 0.0;              ///< the curve's lowest point above the ground below it
+  std::vector<Eigen::Vector3d> curve;  ///< 17 points along the fitted curve, for drawing
+  // Facade: the fitted plane.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double width = 0.0;
+  double fitResidual = 0.0;  ///< rms distance to the model (m)
+};
+
+struct ObjectExtraction {
+  std::vector<MeasuredObject> objects;
+  std::vector<std::uint32_t> pointObject;  ///< per point: 0 none, else an object id
+};
+
+/// What extractObjects reads of a classified run.
+struct ObjectInputs {
+  const PointCloud* cloud = nullptr;
+  const VoxelGrid* grid = nullptr;                      ///< the cloud's (pointVoxel)
+  const std::vector<EigenFeature>* features = nullptr;  ///< the grid's (each voxel's axis)
+  const VoxelClasses* classes = nullptr;  ///< per voxel, named scatter / linear / surface
+  const VoxelGrouping* grouping = nullptr;
+  const VoxelContext* context = nullptr;  ///< the grid's (height above the ground)
+};
+
+/// The grouping objects are cut from: gaps of up to 3 voxels, so that a wire sampled by scan
+/// lines a few voxels apart, or a facade far from the scanner, stays one component.
+GroupingOptions objectGroupingOptions();
+
+/// Objects of every grouping component of at least rules.minPoints points. Throws
+/// ParameterError for classes without "linear" or a context of another grid.
+ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules = {},
+                                TaskContext& task = TaskContext::none());
+
+/// Adds the per-point fields "object" (u32, 0 none) and "object_kind" (u8, ObjectKind).
+void attachObjectsToPoints(const ObjectExtraction& objects, PointCloud& cloud);
+
+}  // namespace lidarscope::core

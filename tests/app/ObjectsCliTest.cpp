@@ -1,0 +1,83 @@
+// lidarscope-cli objects as a user runs it on the bundled Oakland excerpt: a CSV row, a GeoJSON
+// feature and per-point fields for every object, the three in agreement; and a bad input named,
+// with nothing written.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "core/io/CloudIo.h"
+#include "tests/app/CliRun.h"
+#include "tests/support/TestData.h"
+
+namespace lidarscope {
+namespace {
+
+std::string sample() {
+  return std::string(LIDARSCOPE_SOURCE_DIR) + "/samples/oakland_part3_am_excerpt.xyz_label_conf";
+}
+
+TEST(ObjectsCli, CsvGeoJsonAndPointFieldsAgreeOnTheBundledExcerpt) {
+  const std::string dir = test::makeTempDir();
+  const CliRun run = runCli("objects " + sample() + " --out " + dir + "/objects.csv --geojson " +
+                            dir + "/objects.geojson --cloud " + dir + "/objects.las --json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(run.out);
+  const std::size_t count = summary.at("objects").get<std::size_t>();
+  ASSERT_GT(count, 0U);
+
+  std::ifstream csv(dir + "/objects.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("id,kind,points,x,y,z,ground_z,height,diameter", 0), 0U) << line;
+  std::set<std::string> kinds;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    kinds.insert(
+        line.substr(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1));
+  }
+  EXPECT_EQ(rows, count);
+  for (const std::string& kind : kinds) {
+    EXPECT_TRUE(kind == "pole" || kind == "trunk" || kind == "branch" || kind == "wire" ||
+                kind == "facade")
+        << kind;
+  }
+
+  std::ifstream geo(dir + "/objects.geojson");
+  const nlohmann::json features = nlohmann::json::parse(geo).at("features");
+  EXPECT_EQ(features.size(), count);
+  for (const auto& feature : features) {
+    const std::string type = feature.at("geometry").at("type");
+    const std::string kind = feature.at("properties").at("kind");
+    EXPECT_EQ(type, kind == "wire" || kind == "facade" ? "LineString" : "Point") << kind;
+  }
+
+  const core::PointCloud cloud = core::io::readCloud(dir + "/objects.las").cloud;
+  const auto* object = cloud.field("object").data<std::uint32_t>();
+  const auto* kind = cloud.field("object_kind").data<std::uint8_t>();
+  std::set<std::uint32_t> ids;
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    EXPECT_LE(object[p], count);
+    EXPECT_EQ(object[p] == 0, kind[p] == 0);
+    if (object[p] != 0) {
+      ids.insert(object[p]);
+    }
+  }
+  EXPECT_EQ(ids.size(), count) << "every object has its points";
+}
+
+TEST(ObjectsCli, AMissingInputIsNamedAndNothingIsWritten) {
+  const std::string dir = test::makeTempDir();
+  const CliRun run = runCli("objects " + dir + "/none.las --out " + dir + "/objects.csv");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.err.find("none.las"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/objects.csv"));
+}
+
+}  // namespace
+}  // namespace lidarscope

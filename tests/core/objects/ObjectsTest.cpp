@@ -1,0 +1,204 @@
+// Objects from components: PCL's cylinder fit measures a pole's diameter within 10 % at 1 cm of
+// noise, the least-squares curve a hanging wire's sag within 10 %, and the rules tell, on a street
+// where a wire runs beside a tree's branches, the wire from the branches, the poles from the
+// trunk, and the facade (docs/algorithms.md, "Objects").
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/objects/ModelFitting.h"
+#include "core/objects/Objects.h"
+#include "core/objects/WireCurve.h"
+#include "core/pipeline/FeaturePipeline.h"
+#include "tests/support/SyntheticClouds.h"
+
+namespace lidarscope::core {
+namespace {
+
+std::vector<Eigen::Vector3f> cylinderPoints(double radius, double height, double noise,
+                                            test::Rng& rng, const Eigen::Vector3d& lean) {
+  std::vector<Eigen::Vector3f> points;
+  for (int p = 0; p < 3000; ++p) {
+    const double angle = rng.uniform(0.0, 2.0 * M_PI);
+    const double z = rng.uniform(0.0, height);
+    const double r = radius + noise * rng.normal();
+    points.push_back(
+        (Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), z) + z * lean).cast<float>());
+  }
+  return points;
+}
+
+TEST(ObjectModels, CylinderDiameterWithinTenPercentAtOneCentimetreOfNoise) {
+  test::Rng rng(1);
+  for (const double radius : {0.1, 0.15, 0.3}) {
+    const auto points = cylinderPoints(radius, 5.0, 0.01, rng, {0.05, 0.0, 0.0});
+    const std::optional<CylinderModel> fit = fitCylinder(points, estimateNormals(points));
+    ASSERT_TRUE(fit) << radius;
+    EXPECT_NEAR(2.0 * fit->radius, 2.0 * radius, 0.1 * 2.0 * radius) << radius;
+    // Leaning 0.05 m per metre: 2.9 degrees from vertical.
+    EXPECT_NEAR(std::acos(fit->axis.z()) * 180.0 / M_PI, 2.86, 1.0) << radius;
+    EXPECT_GT(fit->inliers.size(), points.size() * 8 / 10);
+  }
+}
+
+TEST(ObjectModels, CatenarySagWithinTenPercent) {
+  test::Rng rng(2);
+  for (const double c : {80.0, 150.0, 400.0}) {  // catenary parameter: the larger, the tauter
+    const double span = 40.0;
+    const double sag = c * (std::cosh(span / 2.0 / c) - 1.0);
+    std::vector<Eigen::Vector3f> points;
+    const Eigen::Vector2d direction = Eigen::Vector2d(3.0, 1.0).normalized();
+    for (int p = 0; p < 2000; ++p) {
+      const double s = rng.uniform(-span / 2.0, span / 2.0);
+      const double z = 9.0 + c * (std::cosh(s / c) - 1.0) + 0.01 * rng.normal();
+      const Eigen::Vector2d xy = Eigen::Vector2d(5.0, 7.0) + s * direction;
+      points.push_back(Eigen::Vector3f(static_cast<float>(xy.x()), static_cast<float>(xy.y()),
+                                       static_cast<float>(z)));
+    }
+    const std::optional<WireCurve> curve = fitWireCurve(points);
+    ASSERT_TRUE(curve);
+    EXPECT_NEAR(curve->sag(), sag, 0.1 * sag) << c;
+    EXPECT_NEAR(curve->span(), span, 0.2);
+    EXPECT_NEAR(curve->lowestPoint().z(), 9.0, 0.05);
+    EXPECT_LT(curve->rmsResidual, 0.02);
+  }
+  EXPECT_FALSE(fitWireCurve({Eigen::Vector3f(1, 1, 1), Eigen::Vector3f(1, 1, 2)}));
+}
+
+/// Street truth: what each point is.
+enum Truth : std::uint8_t { Ground, Pole, Wire, Trunk, Branch, Leaves, FacadeWall };
+
+struct Scene {
+  PointCloud cloud;
+  std::vector<std::uint8_t> truth;
+};
+
+/// Ground 40 x 24 m; two poles (0.15 m radius, 7 m) 24 m apart with a wire between them sagging
+/// 0.5 m at 6.5 m; a tree beside the wire's middle: a trunk (0.2 m radius, 4 m), a crown of
+/// leaves from 3.5 to 8 m, and branches through the crown; a facade 20 m long at y = 20 m.
+Scene streetWithTree() {
+  test::Rng rng(9);
+  Scene scene;
+  const auto add = [&](double x, double y, double z, Truth truth) {
+    scene.cloud.resize(scene.cloud.size() + 1);
+    scene.cloud.setWorldPoint(scene.cloud.size() - 1, {x, y, z});
+    scene.truth.push_back(truth);
+  };
+  for (int p = 0; p < 60000; ++p) {
+    add(rng.uniform(0.0, 40.0), rng.uniform(0.0, 24.0), 0.01 * rng.normal(), Ground);
+  }
+  for (const double x : {8.0, 32.0}) {
+    for (int p = 0; p < 2500; ++p) {
+      const double angle = rng.uniform(0.0, 2.0 * M_PI);
+      add(x + 0.15 * std::cos(angle), 6.0 + 0.15 * std::sin(angle), rng.uniform(0.0, 7.0), Pole);
+    }
+  }
+  for (int p = 0; p < 3000; ++p) {
+    const double s = rng.uniform(-12.0, 12.0);
+    add(20.0 + s, 6.0 + 0.005 * rng.normal(), 6.5 + 0.5 * (s / 12.0) * (s / 12.0), Wire);
+  }
+  const double tx = 20.0;
+  const double ty = 10.0;
+  for (int p = 0; p < 2500; ++p) {
+    const double angle = rng.uniform(0.0, 2.0 * M_PI);
+    add(tx + 0.2 * std::cos(angle), ty + 0.2 * std::sin(angle), rng.uniform(0.0, 4.0), Trunk);
+  }
+  for (int p = 0; p < 12000; ++p) {
+    const Eigen::Vector3d d(rng.normal(), rng.normal(), rng.normal());
+    const double r = 2.5 * std::cbrt(rng.uniform());
+    const Eigen::Vector3d at = Eigen::Vector3d(tx, ty, 6.0) + r * d.normalized();
+    add(at.x(), at.y(), at.z(), Leaves);
+  }
+  for (int branch = 0; branch < 4; ++branch) {
+    const double angle = branch * M_PI / 2.0 + 0.3;
+    for (int p = 0; p < 600; ++p) {
+      const double t = rng.uniform(0.3, 3.0);
+      add(tx + t * std::cos(angle), ty + t * std::sin(angle), 4.0 + 0.25 * t + 0.01 * rng.normal(),
+          Branch);
+    }
+  }
+  for (int p = 0; p < 20000; ++p) {
+    add(rng.uniform(10.0, 30.0), 20.0 + 0.01 * rng.normal(), rng.uniform(0.0, 6.0), FacadeWall);
+  }
+  return scene;
+}
+
+TEST(Objects, RulesTellWiresFromBranchesAndPolesFromTrunksOnAStreet) {
+  const Scene scene = streetWithTree();
+  FeatureRun run;
+  AnalysisSettings settings;
+  run.run(scene.cloud, settings);
+  const VoxelGrid& grid = run.grid();
+  // Classes from the truth (the majority per voxel), so the test is of the objects, not of a
+  // classifier: poles, wire, trunk and branches linear, leaves scatter, ground and facade surface.
+  VoxelClasses classes;
+  classes.names = {"scatter", "linear", "surface"};
+  std::vector<std::array<int, 3>> votes(grid.voxelCount(), {0, 0, 0});
+  for (std::size_t p = 0; p < scene.cloud.size(); ++p) {
+    const int label = scene.truth[p] == Leaves                                   ? 0
+                      : scene.truth[p] == Ground || scene.truth[p] == FacadeWall ? 2
+                                                                                 : 1;
+    ++votes[grid.pointVoxel()[p]][label];
+  }
+  classes.label.resize(grid.voxelCount());
+  classes.confidence.assign(grid.voxelCount(), 1.0F);
+  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
+    classes.label[v] = static_cast<std::uint8_t>(
+        std::max_element(votes[v].begin(), votes[v].end()) - votes[v].begin());
+  }
+  VoxelGrouping grouping;
+  groupVoxels(grid, run.features(), classes, GroupingOptions{}, grouping);
+  VoxelContext context;
+  context.compute(grid);
+  const ObjectExtraction objects =
+      extractObjects({&scene.cloud, &grid, &run.features(), &classes, &grouping, &context});
+
+  // Per kind, the objects and the truth of their points.
+  std::map<ObjectKind, std::vector<const MeasuredObject*>> byKind;
+  for (const MeasuredObject& object : objects.objects) {
+    byKind[object.kind].push_back(&object);
+  }
+  std::map<std::uint32_t, std::array<std::size_t, 7>> truthOf;
+  for (std::size_t p = 0; p < scene.cloud.size(); ++p) {
+    if (objects.pointObject[p] != 0) {
+      ++truthOf[objects.pointObject[p]][scene.truth[p]];
+    }
+  }
+  ASSERT_EQ(byKind[ObjectKind::Wire].size(), 1U) << "one wire";
+  const MeasuredObject& wire = *byKind[ObjectKind::Wire][0];
+  EXPECT_GT(truthOf[wire.id][Wire], 9 * wire.points / 10) << "the wire is the wire's points";
+  EXPECT_NEAR(wire.span, 24.0, 2.0);
+  EXPECT_NEAR(wire.sag, 0.5, 0.1);
+  EXPECT_NEAR(wire.clearance, 6.5, 0.2);
+  ASSERT_EQ(byKind[ObjectKind::Pole].size(), 2U) << "two poles";
+  for (const MeasuredObject* pole : byKind[ObjectKind::Pole]) {
+    EXPECT_GT(truthOf[pole->id][Pole], 9 * pole->points / 10);
+    EXPECT_NEAR(pole->diameter, 0.3, 0.03);
+    EXPECT_NEAR(pole->height, 7.0, 0.3);
+    EXPECT_LT(pole->leanDegrees, 3.0);
+    EXPECT_NEAR(pole->base.y(), 6.0, 0.1);
+  }
+  ASSERT_EQ(byKind[ObjectKind::Trunk].size(), 1U) << "one trunk";
+  const MeasuredObject& trunk = *byKind[ObjectKind::Trunk][0];
+  EXPECT_GT(truthOf[trunk.id][Trunk], 8 * trunk.points / 10);
+  EXPECT_NEAR(trunk.diameter, 0.4, 0.04);
+  for (const MeasuredObject* branch : byKind[ObjectKind::Branch]) {
+    EXPECT_LT(truthOf[branch->id][Wire], branch->points / 2) << "no wire taken for a branch";
+  }
+  ASSERT_EQ(byKind[ObjectKind::Facade].size(), 1U);
+  EXPECT_NEAR(byKind[ObjectKind::Facade][0]->width, 20.0, 0.5);
+  EXPECT_NEAR(std::fabs(byKind[ObjectKind::Facade][0]->normal.y()), 1.0, 0.01);
+  // Per-point fields.
+  PointCloud labelled = scene.cloud;
+  attachObjectsToPoints(objects, labelled);
+  const auto* kind = labelled.field("object_kind").data<std::uint8_t>();
+  std::size_t wirePoints = 0;
+  for (std::size_t p = 0; p < labelled.size(); ++p) {
+    wirePoints += kind[p] == static_cast<std::uint8_t>(ObjectKind::Wire) ? 1 : 0;
+  }
+  EXPECT_EQ(wirePoints, wire.points);
+}
+
+}  // namespace
+}  // namespace lidarscope::core
