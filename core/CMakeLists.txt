@@ -201,6 +201,7 @@ lidarscope_core_part(objects
   SOURCES
     objects/ModelFitting.cpp
     objects/ObjectExport.cpp
+    objects/ObjectScoring.cpp
     objects/Objects.cpp
     objects/WireCurve.cpp
   DEPENDS pipeline index

@@ -2,6 +2,8 @@
 // grouping components, measured by fitted models (core/objects), as CSV, GeoJSON and per-point
 // fields.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -9,9 +11,11 @@
 #include "app/cli/ClassifierChoice.h"
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
+#include "core/classify/LabelMap.h"
 #include "core/common/Error.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/objects/ObjectExport.h"
+#include "core/objects/ObjectScoring.h"
 #include "core/objects/Objects.h"
 #include "core/pipeline/ClassificationPipeline.h"
 
@@ -29,7 +33,53 @@ struct ObjectsArguments {
   AnalysisOptions analysis;
   core::GroupingOptions grouping = core::objectGroupingOptions();
   core::ObjectRules rules;
+  std::string scoreMap;
+  std::string labelField = "label";
 };
+
+double medianAbsolute(std::vector<double> errors) {
+  if (errors.empty()) {
+    return std::nan("");
+  }
+  for (double& e : errors) {
+    e = std::fabs(e);
+  }
+  std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2),
+                   errors.end());
+  return errors[errors.size() / 2];
+}
+
+nlohmann::json scoreJson(const core::KindScore& score) {
+  return {{"references", score.references},
+          {"detections", score.detections},
+          {"precision", score.precision()},
+          {"recall", score.recall()},
+          {"height_median_abs_error", medianAbsolute(score.heightErrors)},
+          {"diameter_median_abs_error", medianAbsolute(score.diameterErrors)}};
+}
+
+/// The objects scored against the cloud's labels named by `mapPath` (code -> name).
+core::ObjectScores scoreAgainstLabels(const ObjectsArguments& arguments,
+                                      const core::PointCloud& cloud,
+                                      const core::ObjectExtraction& objects) {
+  const core::LabelMap map = core::LabelMap::read(arguments.scoreMap, "name");
+  const core::PointField* field = cloud.findField(arguments.labelField);
+  if (field == nullptr) {
+    throw core::ParameterError("--score-labels: the cloud has no '" + arguments.labelField +
+                               "' field (--label-field names it)");
+  }
+  std::vector<std::int64_t> labels(cloud.size(), -1);
+  std::vector<core::ObjectKind> kinds(cloud.size(), core::ObjectKind::None);
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    const auto code = static_cast<std::int64_t>(field->valueAsDouble(p));
+    const std::optional<int> name = map.classOf(code);
+    if (name) {
+      labels[p] = code;
+      kinds[p] = core::referenceKindOf(map.classes()[static_cast<std::size_t>(*name)]);
+    }
+  }
+  return core::scoreObjects(cloud, objects, labels, kinds);
+}
 }  // namespace
 
 CommandRunner addObjectsCommand(CLI::App& cli) {
@@ -52,6 +102,11 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
                       "Grouping: largest gap in voxels (default 3: a sparse scan's wire)");
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
                       "Grouping: largest direction difference in degrees (default 20)");
+  command->add_option("--score-labels", arguments->scoreMap,
+                      "Score the poles, trunks and wires against the labels' reference objects: "
+                      "the label map (code,name,...: Oakland's classes.csv)");
+  command->add_option("--label-field", arguments->labelField,
+                      "With --score-labels: the field of label codes (default label)");
   addClassifierFlags(*command, arguments->classifier);
   addCommonFlags(*command, arguments->common);
   addWriteFlags(*command, arguments->writing);
@@ -100,19 +155,27 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
       writeOutputCloud(arguments->cloud, cloud, arguments->writing, classified->classes.names,
                        task);
     }
+    std::optional<core::ObjectScores> scores;
+    if (!arguments->scoreMap.empty()) {
+      scores = scoreAgainstLabels(*arguments, cloud, objects);
+    }
     std::map<std::string, std::size_t> kinds;
     for (const core::MeasuredObject& object : objects.objects) {
       ++kinds[std::string(core::objectKindName(object.kind))];
     }
     if (arguments->common.json) {
-      const nlohmann::json summary = {{"input", arguments->input},
-                                      {"output", arguments->csv},
-                                      {"points", cloud.size()},
-                                      {"classifier", arguments->classifier.describe()},
-                                      {"components", classified->grouping.components.size()},
-                                      {"objects", objects.objects.size()},
-                                      {"kinds", kinds},
-                                      {"total_s", secondsSince(start)}};
+      nlohmann::json summary = {{"input", arguments->input},
+                                {"output", arguments->csv},
+                                {"points", cloud.size()},
+                                {"classifier", arguments->classifier.describe()},
+                                {"components", classified->grouping.components.size()},
+                                {"objects", objects.objects.size()},
+                                {"kinds", kinds},
+                                {"total_s", secondsSince(start)}};
+      if (scores) {
+        summary["scores"] = {{"pillars", scoreJson(scores->pillars)},
+                             {"wires", scoreJson(scores->wires)}};
+      }
       std::printf("%s\n", summary.dump(2).c_str());
     } else {
       std::printf("%zu objects from %zu components:", objects.objects.size(),
@@ -121,6 +184,14 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
         std::printf(" %s %zu,", kind.c_str(), count);
       }
       std::printf(" wrote %s\n", arguments->csv.c_str());
+      if (scores) {
+        for (const auto& [name, score] :
+             {std::pair<const char*, const core::KindScore*>{"poles and trunks", &scores->pillars},
+              {"wires", &scores->wires}}) {
+          std::printf("%s: precision %.3f, recall %.3f (%zu detected, %zu references)\n", name,
+                      score->precision(), score->recall(), score->detections, score->references);
+        }
+      }
     }
     return 0;
   };

@@ -1,13 +1,14 @@
 // Objects from components: PCL's cylinder fit measures a pole's diameter within 10 % at 1 cm of
 // noise, the least-squares curve a hanging wire's sag within 10 %, and the rules tell, on a street
 // where a wire runs beside a tree's branches, the wire from the branches, the poles from the
-// trunk, and the facade (docs/algorithms.md, "Objects").
+// trunk, and the facade, each scored against the scene's truth (docs/algorithms.md, "Objects").
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/objects/ModelFitting.h"
+#include "core/objects/ObjectScoring.h"
 #include "core/objects/Objects.h"
 #include "core/objects/WireCurve.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -189,6 +190,32 @@ TEST(Objects, RulesTellWiresFromBranchesAndPolesFromTrunksOnAStreet) {
   ASSERT_EQ(byKind[ObjectKind::Facade].size(), 1U);
   EXPECT_NEAR(byKind[ObjectKind::Facade][0]->width, 20.0, 0.5);
   EXPECT_NEAR(std::fabs(byKind[ObjectKind::Facade][0]->normal.y()), 1.0, 0.01);
+  // Scored against the scene's own truth: every pole, trunk and wire found, nothing else.
+  std::vector<std::int64_t> labels(scene.cloud.size(), -1);
+  std::vector<ObjectKind> kinds(scene.cloud.size(), ObjectKind::None);
+  for (std::size_t p = 0; p < scene.cloud.size(); ++p) {
+    const Truth truth = static_cast<Truth>(scene.truth[p]);
+    kinds[p] = truth == Pole    ? ObjectKind::Pole
+               : truth == Trunk ? ObjectKind::Trunk
+               : truth == Wire  ? ObjectKind::Wire
+                                : ObjectKind::None;
+    labels[p] = kinds[p] == ObjectKind::None ? -1 : truth;
+  }
+  const ObjectScores scores = scoreObjects(scene.cloud, objects, labels, kinds);
+  EXPECT_EQ(scores.pillars.references, 3U);
+  EXPECT_EQ(scores.pillars.detections, 3U);
+  EXPECT_DOUBLE_EQ(scores.pillars.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(scores.pillars.recall(), 1.0);
+  EXPECT_EQ(scores.wires.references, 1U);
+  EXPECT_DOUBLE_EQ(scores.wires.recall(), 1.0);
+  for (const double error : scores.pillars.heightErrors) {
+    EXPECT_LT(std::fabs(error), 0.2);
+  }
+  EXPECT_EQ(referenceKindOf("utility_pole"), ObjectKind::Pole);
+  EXPECT_EQ(referenceKindOf("traffic_lights_support"), ObjectKind::Pole);
+  EXPECT_EQ(referenceKindOf("small_trunk"), ObjectKind::Trunk);
+  EXPECT_EQ(referenceKindOf("wire_bundle"), ObjectKind::Wire);
+  EXPECT_EQ(referenceKindOf("crossarm"), ObjectKind::None);
   // Per-point fields.
   PointCloud labelled = scene.cloud;
   attachObjectsToPoints(objects, labelled);
