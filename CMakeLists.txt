@@ -26,6 +26,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(absl REQUIRED)
 find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
+# The obstacle map's image (core/objects/ObstacleMap): the core cannot use Qt's or VTK's writers.
+find_package(PNG REQUIRED)
 find_package(nanoflann REQUIRED)
 # Coordinate reference systems (EPSG codes to WKT) for LAS/LAZ output.
 find_package(PROJ REQUIRED CONFIG)

@@ -203,9 +203,10 @@ lidarscope_core_part(objects
     objects/ObjectExport.cpp
     objects/ObjectScoring.cpp
     objects/Objects.cpp
+    objects/ObstacleMap.cpp
     objects/WireCurve.cpp
   DEPENDS pipeline index
-  PRIVATE_LIBS nlohmann_json::nlohmann_json ${PCL_SEGMENTATION_LIBRARY}
+  PRIVATE_LIBS nlohmann_json::nlohmann_json PNG::PNG ${OCTOMAP_LIBRARIES} ${PCL_SEGMENTATION_LIBRARY}
                ${PCL_SAMPLE_CONSENSUS_LIBRARY} ${PCL_COMMON_LIBRARY}
 )
 lidarscope_core_part(report
@@ -215,7 +216,8 @@ lidarscope_core_part(report
 )
 target_include_directories(lidarscope_core_ndt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(lidarscope_core_classify SYSTEM PRIVATE ${OPENCV_ML_INCLUDE_DIR})
-target_include_directories(lidarscope_core_objects SYSTEM PRIVATE ${PCL_INCLUDE_DIR})
+target_include_directories(lidarscope_core_objects SYSTEM PRIVATE ${PCL_INCLUDE_DIR}
+                                                                   ${OCTOMAP_INCLUDE_DIRS})
 
 add_library(lidarscope_core INTERFACE)
 target_link_libraries(lidarscope_core INTERFACE ${LIDARSCOPE_CORE_PARTS})

@@ -1,10 +1,11 @@
 // lidarscope-cli objects IN --out objects.csv: poles, trunks, branches, wires and facades from the
 // grouping components, measured by fitted models (core/objects), as CSV, GeoJSON and per-point
-// fields.
+// fields; and the obstacle map for a vehicle (PNG, ASCII grids, OctoMap).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -17,6 +18,7 @@
 #include "core/objects/ObjectExport.h"
 #include "core/objects/ObjectScoring.h"
 #include "core/objects/Objects.h"
+#include "core/objects/ObstacleMap.h"
 #include "core/pipeline/ClassificationPipeline.h"
 
 namespace lidarscope::app {
@@ -35,7 +37,17 @@ struct ObjectsArguments {
   core::ObjectRules rules;
   std::string scoreMap;
   std::string labelField = "label";
+  std::string obstaclePng;
+  std::string obstacleGrid;
+  std::string octomap;
+  core::VehicleOptions vehicle;
 };
+
+/// "map.asc" -> "map_states.asc": the states grid beside the ground heights.
+std::string statesGridPath(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_states" + p.extension().string())).string();
+}
 
 double medianAbsolute(std::vector<double> errors) {
   if (errors.empty()) {
@@ -85,10 +97,10 @@ core::ObjectScores scoreAgainstLabels(const ObjectsArguments& arguments,
 CommandRunner addObjectsCommand(CLI::App& cli) {
   auto arguments = std::make_shared<ObjectsArguments>();
   CLI::App* command = cli.add_subcommand(
-      "objects", "Poles, trunks, branches, wires and facades, measured by fitted models");
+      "objects",
+      "Poles, trunks, branches, wires and facades, measured by fitted models; an obstacle map");
   command->add_option("input", arguments->input, "Input cloud")->required();
-  command->add_option("--out", arguments->csv, "The objects as CSV (one row an object)")
-      ->required();
+  command->add_option("--out", arguments->csv, "The objects as CSV (one row an object)");
   command->add_option("--geojson", arguments->geojson,
                       "The objects as GeoJSON too (bases, wire curves, facade footprints)");
   command->add_option("--cloud", arguments->cloud,
@@ -102,6 +114,21 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
                       "Grouping: largest gap in voxels (default 3: a sparse scan's wire)");
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
                       "Grouping: largest direction difference in degrees (default 20)");
+  command->add_option("--obstacles", arguments->obstaclePng,
+                      "The obstacle map as PNG (a pixel a cell: free grey by height, vegetation "
+                      "green, obstacles red, unknown black)");
+  command->add_option("--obstacle-grid", arguments->obstacleGrid,
+                      "The obstacle map as ESRI ASCII grids: the ground (this file) and the "
+                      "states (the same name with _states)");
+  command->add_option("--octomap", arguments->octomap,
+                      "The occupied voxels within the vehicle's height as OctoMap .bt (local "
+                      "frame)");
+  command->add_option("--vehicle-height", arguments->vehicle.height,
+                      "Obstacle map: the height the vehicle needs free (m, default 2)");
+  command->add_option("--clearance", arguments->vehicle.clearance,
+                      "Obstacle map: what the vehicle drives over (m, default 0.3)");
+  command->add_option("--cell", arguments->vehicle.cellSize,
+                      "Obstacle map: cell size (m, default 0.5)");
   command->add_option("--score-labels", arguments->scoreMap,
                       "Score the poles, trunks and wires against the labels' reference objects: "
                       "the label map (code,name,...: Oakland's classes.csv)");
@@ -117,6 +144,14 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
     core::AnalysisSettings settings = settingsFrom(arguments->analysis, arguments->common);
     arguments->classifier.prepare(arguments->analysis, settings);
     arguments->grouping.validate();
+    const bool mapWanted = !arguments->obstaclePng.empty() || !arguments->obstacleGrid.empty() ||
+                           !arguments->octomap.empty();
+    if (arguments->csv.empty() && !mapWanted) {
+      throw core::ParameterError(
+          "nothing to write: give --out (objects) or an obstacle map "
+          "(--obstacles, --obstacle-grid, --octomap)");
+    }
+    arguments->vehicle.validate();
     arguments->rules.maxGapVoxels = arguments->grouping.maxGapVoxels;
     validateOutputOptions(arguments->writing);
     if (!arguments->classifier.scaleSelection().empty()) {
@@ -144,7 +179,23 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
         core::extractObjects({&cloud, &run.grid(), &run.features(), &classified->classes,
                               &classified->grouping, &context},
                              arguments->rules, task);
-    core::writeObjectsCsv(arguments->csv, objects, cloud.origin());
+    if (!arguments->csv.empty()) {
+      core::writeObjectsCsv(arguments->csv, objects, cloud.origin());
+    }
+    std::optional<core::ObstacleMap> map;
+    if (mapWanted) {
+      map = core::buildObstacleMap(run.grid(), classified->classes, arguments->vehicle);
+      if (!arguments->obstaclePng.empty()) {
+        core::writeObstaclePng(arguments->obstaclePng, *map);
+      }
+      if (!arguments->obstacleGrid.empty()) {
+        core::writeObstacleAsciiGrids(
+            arguments->obstacleGrid, statesGridPath(arguments->obstacleGrid), *map, cloud.origin());
+      }
+      if (!arguments->octomap.empty()) {
+        core::writeObstacleOctomap(arguments->octomap, *map, run.grid().voxelSize());
+      }
+    }
     if (!arguments->geojson.empty()) {
       core::writeObjectsGeoJson(
           arguments->geojson, objects, cloud.origin(),
@@ -172,6 +223,14 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
                                 {"objects", objects.objects.size()},
                                 {"kinds", kinds},
                                 {"total_s", secondsSince(start)}};
+      if (map) {
+        summary["obstacle_map"] = {{"cells", map->state.size()},
+                                   {"free", map->count(core::CellState::Free)},
+                                   {"vegetation", map->count(core::CellState::Vegetation)},
+                                   {"obstacle", map->count(core::CellState::Obstacle)},
+                                   {"unknown", map->count(core::CellState::Unknown)},
+                                   {"occupied_voxels", map->occupied.size()}};
+      }
       if (scores) {
         summary["scores"] = {{"pillars", scoreJson(scores->pillars)},
                              {"wires", scoreJson(scores->wires)}};
@@ -183,7 +242,15 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
       for (const auto& [kind, count] : kinds) {
         std::printf(" %s %zu,", kind.c_str(), count);
       }
-      std::printf(" wrote %s\n", arguments->csv.c_str());
+      std::printf(" wrote %s\n", arguments->csv.empty() ? "no table" : arguments->csv.c_str());
+      if (map) {
+        std::printf(
+            "obstacle map: %d x %d cells of %.2f m: free %zu, vegetation %zu, obstacle "
+            "%zu, unknown %zu\n",
+            map->columns, map->rows, map->cellSize, map->count(core::CellState::Free),
+            map->count(core::CellState::Vegetation), map->count(core::CellState::Obstacle),
+            map->count(core::CellState::Unknown));
+      }
       if (scores) {
         for (const auto& [name, score] :
              {std::pair<const char*, const core::KindScore*>{"poles and trunks", &scores->pillars},

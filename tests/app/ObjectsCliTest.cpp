@@ -1,6 +1,6 @@
 // lidarscope-cli objects as a user runs it on the bundled Oakland excerpt: a CSV row, a GeoJSON
-// feature and per-point fields for every object, the three in agreement; and a bad input named,
-// with nothing written.
+// feature and per-point fields for every object, the three in agreement; the obstacle map's
+// files; and a bad input or a bad vehicle named, with nothing written.
 
 #include <gtest/gtest.h>
 
@@ -69,6 +69,28 @@ TEST(ObjectsCli, CsvGeoJsonAndPointFieldsAgreeOnTheBundledExcerpt) {
     }
   }
   EXPECT_EQ(ids.size(), count) << "every object has its points";
+}
+
+TEST(ObjectsCli, TheObstacleMapComesOutAsImageGridsAndOctomap) {
+  const std::string dir = test::makeTempDir();
+  const CliRun run =
+      runCli("objects " + sample() + " --obstacles " + dir + "/map.png --obstacle-grid " + dir +
+             "/map.asc --octomap " + dir + "/map.bt --vehicle-height 1.8 --json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json map = nlohmann::json::parse(run.out).at("obstacle_map");
+  EXPECT_GT(map.at("free").get<std::size_t>(), 0U);
+  EXPECT_GT(map.at("obstacle").get<std::size_t>(), 0U);
+  for (const char* file : {"/map.png", "/map.asc", "/map_states.asc", "/map.bt"}) {
+    EXPECT_GT(std::filesystem::file_size(dir + file), 0U) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/objects.csv"));
+  // Nothing asked for, or a vehicle that cannot be: refused before any work.
+  EXPECT_NE(runCli("objects " + sample()).err.find("nothing to write"), std::string::npos);
+  const CliRun bad = runCli("objects " + sample() + " --obstacles " + dir +
+                            "/b.png --clearance 3 --vehicle-height 2");
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("clearance"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/b.png"));
 }
 
 TEST(ObjectsCli, AMissingInputIsNamedAndNothingIsWritten) {

@@ -25,6 +25,7 @@ add_executable(core_tests
   batch/TileGridTest.cpp
   batch/ComponentJoinTest.cpp
   objects/ObjectsTest.cpp
+  objects/ObstacleMapTest.cpp
   features/EigenFeaturesTest.cpp
   features/SymmetricEigen3Test.cpp
   grid/MomentsTest.cpp

@@ -1,0 +1,241 @@
+#include "core/objects/ObstacleMap.h"
+
+#include <octomap/OcTree.h>
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "core/common/Error.h"
+#include "core/io/AtomicFile.h"
+
+namespace lidarscope::core {
+
+void VehicleOptions::validate() const {
+  if (!(height > 0.0) || !(cellSize > 0.0) || !(clearance >= 0.0) || !(clearance < height) ||
+      !(pushableOccupancy >= 0.0 && pushableOccupancy <= 1.0)) {
+    throw ParameterError("vehicle: height " + std::to_string(height) + " m, clearance " +
+                         std::to_string(clearance) + " m, cell " + std::to_string(cellSize) +
+                         " m: sizes positive, the clearance below the height, the pushable "
+                         "share in [0, 1]");
+  }
+}
+
+std::size_t ObstacleMap::count(CellState s) const {
+  return static_cast<std::size_t>(std::count(state.begin(), state.end(), s));
+}
+
+ObstacleMap buildObstacleMap(const VoxelGrid& grid, const VoxelClasses& classes,
+                             const VehicleOptions& vehicle) {
+  vehicle.validate();
+  if (classes.label.size() != grid.voxelCount()) {
+    throw ParameterError("obstacle map: the classes are of another grid");
+  }
+  const auto scatterAt = std::find(classes.names.begin(), classes.names.end(), "scatter");
+  const int scatter =
+      scatterAt == classes.names.end() ? -1 : static_cast<int>(scatterAt - classes.names.begin());
+  ObstacleMap map;
+  map.cellSize = vehicle.cellSize;
+  if (grid.voxelCount() == 0) {
+    return map;
+  }
+  const double voxel = grid.voxelSize();
+  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d high = -low;
+  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
+    const Eigen::Vector3d c = grid.centre(grid.key(v));
+    low = low.cwiseMin(c.head<2>());
+    high = high.cwiseMax(c.head<2>());
+  }
+  map.origin = (low / vehicle.cellSize).array().floor().matrix() * vehicle.cellSize;
+  map.columns = static_cast<int>(std::floor((high.x() - map.origin.x()) / vehicle.cellSize)) + 1;
+  map.rows = static_cast<int>(std::floor((high.y() - map.origin.y()) / vehicle.cellSize)) + 1;
+  const std::size_t cells = static_cast<std::size_t>(map.columns) * map.rows;
+  const auto cellOf = [&](const Eigen::Vector3d& c) {
+    const auto column = static_cast<int>(std::floor((c.x() - map.origin.x()) / vehicle.cellSize));
+    const auto row = static_cast<int>(std::floor((c.y() - map.origin.y()) / vehicle.cellSize));
+    return map.cell(column, row);
+  };
+  // The ground: the lowest voxel centre of the cell and its eight neighbours, which follows a
+  // sloped street (the column context's 5 m reach reads a 15 % slope as 0.4 m of obstacle).
+  std::vector<float> lowest(cells, std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
+    const Eigen::Vector3d c = grid.centre(grid.key(v));
+    float& cellLow = lowest[cellOf(c)];
+    if (std::isnan(cellLow) || c.z() < cellLow) {
+      cellLow = static_cast<float>(c.z());
+    }
+  }
+  map.ground.assign(cells, std::numeric_limits<float>::quiet_NaN());
+  for (int row = 0; row < map.rows; ++row) {
+    for (int column = 0; column < map.columns; ++column) {
+      if (std::isnan(lowest[map.cell(column, row)])) {
+        continue;
+      }
+      float ground = lowest[map.cell(column, row)];
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int r = row + dr;
+          const int c = column + dc;
+          if (r >= 0 && r < map.rows && c >= 0 && c < map.columns &&
+              !std::isnan(lowest[map.cell(c, r)])) {
+            ground = std::min(ground, lowest[map.cell(c, r)]);
+          }
+        }
+      }
+      map.ground[map.cell(column, row)] = ground;
+    }
+  }
+  std::vector<std::uint32_t> solid(cells, 0);
+  std::vector<std::uint32_t> leaves(cells, 0);
+  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
+    const Eigen::Vector3d c = grid.centre(grid.key(v));
+    const std::size_t cell = cellOf(c);
+    const double above = c.z() - map.ground[cell];
+    // The band the vehicle sweeps: above what it drives over, below its roof.
+    if (above <= vehicle.clearance || above > vehicle.height) {
+      continue;
+    }
+    map.occupied.push_back(c.cast<float>());
+    map.occupiedClass.push_back(classes.label[v]);
+    ++(classes.label[v] == scatter ? leaves : solid)[cell];
+  }
+  const double bandVoxels = std::pow(vehicle.cellSize / voxel, 2.0) *
+                            std::max(1.0, (vehicle.height - vehicle.clearance) / voxel);
+  map.state.assign(cells, CellState::Unknown);
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    if (std::isnan(map.ground[cell])) {
+      continue;
+    }
+    if (solid[cell] > 0 || leaves[cell] > vehicle.pushableOccupancy * bandVoxels) {
+      map.state[cell] = CellState::Obstacle;
+    } else {
+      map.state[cell] = leaves[cell] > 0 ? CellState::Vegetation : CellState::Free;
+    }
+  }
+  return map;
+}
+
+namespace {
+void writeBytes(const std::string& path, const std::string& bytes) {
+  io::AtomicFile file(path);
+  file.write(bytes);
+  file.commit();
+}
+}  // namespace
+
+void writeObstaclePng(const std::string& path, const ObstacleMap& map) {
+  if (map.columns == 0 || map.rows == 0) {
+    throw ParameterError("the obstacle map is empty: no image to write");
+  }
+  float lowest = std::numeric_limits<float>::infinity();
+  float highest = -lowest;
+  for (const float g : map.ground) {
+    if (!std::isnan(g)) {
+      lowest = std::min(lowest, g);
+      highest = std::max(highest, g);
+    }
+  }
+  const float range = std::max(highest - lowest, 1e-3F);
+  std::vector<png_byte> pixels(static_cast<std::size_t>(map.columns) * map.rows * 3, 0);
+  for (int row = 0; row < map.rows; ++row) {
+    for (int column = 0; column < map.columns; ++column) {
+      const std::size_t cell = map.cell(column, row);
+      png_byte* rgb = &pixels[(static_cast<std::size_t>(map.rows - 1 - row) * map.columns +
+                               static_cast<std::size_t>(column)) *
+                              3];
+      const auto shade = static_cast<png_byte>(
+          std::isnan(map.ground[cell]) ? 0 : 90 + 140 * (map.ground[cell] - lowest) / range);
+      switch (map.state[cell]) {
+        case CellState::Unknown:
+          break;
+        case CellState::Free:
+          rgb[0] = rgb[1] = rgb[2] = shade;
+          break;
+        case CellState::Vegetation:
+          rgb[0] = 60;
+          rgb[1] = 170;
+          rgb[2] = 60;
+          break;
+        case CellState::Obstacle:
+          rgb[0] = 215;
+          rgb[1] = 40;
+          rgb[2] = 40;
+          break;
+      }
+    }
+  }
+  // Encode to memory, then write all at once: no half-written image.
+  std::string encoded;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw IoError(path, "", "cannot encode the PNG");
+  }
+  png_set_write_fn(
+      png, &encoded,
+      [](png_structp p, png_bytep data, png_size_t size) {
+        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<char*>(data), size);
+      },
+      nullptr);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(map.columns), static_cast<png_uint_32>(map.rows),
+               8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int row = 0; row < map.rows; ++row) {
+    png_write_row(png, &pixels[static_cast<std::size_t>(row) * map.columns * 3]);
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  writeBytes(path, encoded);
+}
+
+void writeObstacleAsciiGrids(const std::string& path, const std::string& statesPath,
+                             const ObstacleMap& map, const Eigen::Vector3d& origin) {
+  const auto header = [&]() {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "ncols %d\nnrows %d\nxllcorner %.3f\nyllcorner %.3f\ncellsize %.6g\n"
+                  "NODATA_value -9999\n",
+                  map.columns, map.rows, map.origin.x() + origin.x(), map.origin.y() + origin.y(),
+                  map.cellSize);
+    return std::string(text);
+  };
+  std::string heights = header();
+  std::string states = header();
+  char value[32];
+  for (int row = map.rows - 1; row >= 0; --row) {  // north first
+    for (int column = 0; column < map.columns; ++column) {
+      const std::size_t cell = map.cell(column, row);
+      const char* gap = column + 1 < map.columns ? " " : "\n";
+      if (std::isnan(map.ground[cell])) {
+        heights += std::string("-9999") + gap;
+      } else {
+        std::snprintf(value, sizeof(value), "%.3f%s", map.ground[cell] + origin.z(), gap);
+        heights += value;
+      }
+      states += std::to_string(static_cast<int>(map.state[cell])) + gap;
+    }
+  }
+  writeBytes(path, heights);
+  writeBytes(statesPath, states);
+}
+
+void writeObstacleOctomap(const std::string& path, const ObstacleMap& map, double voxelSize) {
+  octomap::OcTree tree(voxelSize);
+  for (const Eigen::Vector3f& c : map.occupied) {
+    tree.updateNode(octomap::point3d(c.x(), c.y(), c.z()), true);
+  }
+  tree.updateInnerOccupancy();
+  std::ostringstream out;
+  if (!tree.writeBinary(out)) {
+    throw IoError(path, "", "OctoMap could not encode the tree");
+  }
+  writeBytes(path, out.str());
+}
+
+}  // namespace lidarscope::core
