@@ -192,6 +192,14 @@ TEST(TiledBatch, UtmCoordinatesTileExactlyInTheManifestsFrame) {
   expectTiledEqualsWhole(street, dir, {13}, "classify --model " + mixturesModel());
 }
 
+TEST(TiledBatch, TheBundledForestsClassesEqualTheWholeRunOnOaklandAl) {
+  const std::string block = test::sharedFile("oakland/oakland_part3_al.xyz_label_conf");
+  LIDARSCOPE_REQUIRE_SHARED(block);
+  const std::string dir = test::makeTempDir();
+  ASSERT_EQ(runCli("convert " + block + " " + dir + "/al.las").exitCode, 0);
+  expectTiledEqualsWhole(dir + "/al.las", dir, {13}, "classify", true);
+}
+
 TEST(TiledBatch, ClassesOfEveryPointEqualTheWholeCloudRunOnOaklandAn) {
   const std::string block = test::sharedFile("oakland/oakland_part3_an.xyz_label_conf");
   LIDARSCOPE_REQUIRE_SHARED(block);
