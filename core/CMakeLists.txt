@@ -199,6 +199,7 @@ lidarscope_core_part(playback
 )
 lidarscope_core_part(objects
   SOURCES
+    objects/GroundRaster.cpp
     objects/ModelFitting.cpp
     objects/ObjectExport.cpp
     objects/ObjectScoring.cpp

@@ -168,17 +168,9 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
     const auto classified =
         core::classifyGroupAndAttach(run, arguments->classifier.voxelClassifier(&inputs),
                                      &arguments->grouping, settings.threads, cloud, task);
-    // The ground below each object: the forest's column context, else computed for the objects.
-    std::optional<core::VoxelContext> ownContext;
-    if (!inputs.context) {
-      ownContext.emplace();
-      ownContext->compute(run.grid());
-    }
-    const core::VoxelContext& context = inputs.context ? *inputs.context : *ownContext;
-    const core::ObjectExtraction objects =
-        core::extractObjects({&cloud, &run.grid(), &run.features(), &classified->classes,
-                              &classified->grouping, &context},
-                             arguments->rules, task);
+    const core::ObjectExtraction objects = core::extractObjects(
+        {&cloud, &run.grid(), &run.features(), &classified->classes, &classified->grouping},
+        arguments->rules, task);
     if (!arguments->csv.empty()) {
       core::writeObjectsCsv(arguments->csv, objects, cloud.origin());
     }

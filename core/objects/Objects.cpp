@@ -8,6 +8,7 @@
 
 #include "core/common/Error.h"
 #include "core/grid/ConnectedVoxels.h"
+#include "core/objects/GroundRaster.h"
 #include "core/objects/ModelFitting.h"
 #include "core/objects/WireCurve.h"
 
@@ -212,9 +213,10 @@ void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
 }
 
 /// A horizontal segment: a wire when high, long, on a hanging curve and isolated, else a branch.
+template <typename GroundBelow>
 void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const ClassIndices& classes,
                   const Segment& segment, const std::vector<Eigen::Vector3f>& points,
-                  MeasuredObject& object) {
+                  GroundBelow&& groundBelow, MeasuredObject& object) {
   object.kind = ObjectKind::Branch;
   object.base = {0.5 * (object.min.x() + object.max.x()), 0.5 * (object.min.y() + object.max.y()),
                  object.groundZ};
@@ -227,6 +229,7 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
   object.span = curve->span();
   object.sag = curve->sag();
   object.fitResidual = curve->rmsResidual;
+  object.groundZ = groundBelow(curve->lowestPoint());
   object.clearance = curve->lowestPoint().z() - object.groundZ;
   for (int s = 0; s <= 16; ++s) {
     object.curve.push_back(curve->pointAt(curve->sMin + curve->span() * s / 16.0));
@@ -294,12 +297,16 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
   if (classes.linear < 0) {
     throw ParameterError("objects need a classifier with a 'linear' class");
   }
-  if (inputs.context->voxelCount() != grid.voxelCount() ||
-      inputs.grouping->voxelComponent.size() != grid.voxelCount() ||
+  if (inputs.grouping->voxelComponent.size() != grid.voxelCount() ||
       inputs.features->size() != grid.voxelCount()) {
-    throw ParameterError("objects: the features, column context or grouping are of another grid");
+    throw ParameterError("objects: the features or grouping are of another grid");
   }
   const std::vector<Segment> segments = cutIntoSegments(inputs, rules, classes, task);
+  const GroundRaster ground(grid, rules.groundCell);
+  const auto groundAt = [&](const Eigen::Vector3d& at) {
+    const float z = ground.ground(ground.cellOf(at.x(), at.y()));
+    return std::isnan(z) ? at.z() : static_cast<double>(z);
+  };
   ObjectExtraction out;
   out.pointObject.assign(cloud.size(), 0);
   for (std::size_t c = 0; c < segments.size(); ++c) {
@@ -324,12 +331,11 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
       object.min = object.min.cwiseMin(local.cast<double>());
       object.max = object.max.cwiseMax(local.cast<double>());
     }
-    object.groundZ = grid.centre(grid.key(segment.lowest)).z() -
-                     inputs.context->value(segment.lowest, ContextFeature::HeightAboveGround);
+    object.groundZ = groundAt(grid.centre(grid.key(segment.lowest)));
     if (segment.orientation == Vertical) {
       classifyPillar(inputs, rules, classes, points, object);
     } else if (segment.orientation == Horizontal) {
-      classifySpan(inputs, rules, classes, segment, points, object);
+      classifySpan(inputs, rules, classes, segment, points, groundAt, object);
     } else if (segment.orientation == Oblique) {
       measureCylinder(points, rules, object);
       object.kind = ObjectKind::Branch;

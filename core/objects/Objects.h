@@ -20,7 +20,7 @@
 #include "core/classify/Grouping.h"
 #include "core/classify/VoxelClasses.h"
 #include "core/common/TaskContext.h"
-#include "core/features/ColumnContext.h"
+#include "core/features/EigenFeatures.h"
 #include "core/grid/VoxelGrid.h"
 
 namespace lidarscope::core {
@@ -50,6 +50,7 @@ struct ObjectRules {
   double maxFacadeTiltDegrees = 20.0;  ///< facade: plane within this of vertical
   double maxFacadeResidual = 0.15;     ///< facade: rms about its plane (foliage is rougher)
   double fitDistance = 0.05;           ///< sample consensus inlier distance
+  double groundCell = 0.5;             ///< the ground raster's cells (GroundRaster)
 };
 
 /// One object and what was measured of it (local frame of the cloud, metres; NaN where the
@@ -61,7 +62,7 @@ struct MeasuredObject {
   std::size_t points = 0;
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< its points' bounds
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
-  double groundZ = 0.0;  ///< the local ground below it (column context)
+  double groundZ = 0.0;  ///< the ground below it (GroundRaster: below its foot, a wire's low point)
   // Pole, trunk, branch: the fitted cylinder.
   double diameter = 0.0;
   double height = 0.0;                             ///< top above the ground
@@ -91,7 +92,6 @@ struct ObjectInputs {
   const std::vector<EigenFeature>* features = nullptr;  ///< the grid's (each voxel's axis)
   const VoxelClasses* classes = nullptr;  ///< per voxel, named scatter / linear / surface
   const VoxelGrouping* grouping = nullptr;
-  const VoxelContext* context = nullptr;  ///< the grid's (height above the ground)
 };
 
 /// The grouping objects are cut from: gaps of up to 3 voxels, so that a wire sampled by scan
@@ -99,7 +99,7 @@ struct ObjectInputs {
 GroupingOptions objectGroupingOptions();
 
 /// Objects of every grouping component of at least rules.minPoints points. Throws
-/// ParameterError for classes without "linear" or a context of another grid.
+/// ParameterError for classes without "linear" or inputs of another grid.
 ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules = {},
                                 TaskContext& task = TaskContext::none());
 

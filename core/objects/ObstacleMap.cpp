@@ -11,6 +11,7 @@
 
 #include "core/common/Error.h"
 #include "core/io/AtomicFile.h"
+#include "core/objects/GroundRaster.h"
 
 namespace lidarscope::core {
 
@@ -43,60 +44,20 @@ ObstacleMap buildObstacleMap(const VoxelGrid& grid, const VoxelClasses& classes,
     return map;
   }
   const double voxel = grid.voxelSize();
-  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d high = -low;
-  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
-    const Eigen::Vector3d c = grid.centre(grid.key(v));
-    low = low.cwiseMin(c.head<2>());
-    high = high.cwiseMax(c.head<2>());
-  }
-  map.origin = (low / vehicle.cellSize).array().floor().matrix() * vehicle.cellSize;
-  map.columns = static_cast<int>(std::floor((high.x() - map.origin.x()) / vehicle.cellSize)) + 1;
-  map.rows = static_cast<int>(std::floor((high.y() - map.origin.y()) / vehicle.cellSize)) + 1;
-  const std::size_t cells = static_cast<std::size_t>(map.columns) * map.rows;
-  const auto cellOf = [&](const Eigen::Vector3d& c) {
-    const auto column = static_cast<int>(std::floor((c.x() - map.origin.x()) / vehicle.cellSize));
-    const auto row = static_cast<int>(std::floor((c.y() - map.origin.y()) / vehicle.cellSize));
-    return map.cell(column, row);
-  };
-  // The ground: the lowest voxel centre of the cell and its eight neighbours, which follows a
-  // sloped street (the column context's 5 m reach reads a 15 % slope as 0.4 m of obstacle).
-  std::vector<float> lowest(cells, std::numeric_limits<float>::quiet_NaN());
-  for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
-    const Eigen::Vector3d c = grid.centre(grid.key(v));
-    float& cellLow = lowest[cellOf(c)];
-    if (std::isnan(cellLow) || c.z() < cellLow) {
-      cellLow = static_cast<float>(c.z());
-    }
-  }
-  map.ground.assign(cells, std::numeric_limits<float>::quiet_NaN());
-  for (int row = 0; row < map.rows; ++row) {
-    for (int column = 0; column < map.columns; ++column) {
-      if (std::isnan(lowest[map.cell(column, row)])) {
-        continue;
-      }
-      float ground = lowest[map.cell(column, row)];
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int r = row + dr;
-          const int c = column + dc;
-          if (r >= 0 && r < map.rows && c >= 0 && c < map.columns &&
-              !std::isnan(lowest[map.cell(c, r)])) {
-            ground = std::min(ground, lowest[map.cell(c, r)]);
-          }
-        }
-      }
-      map.ground[map.cell(column, row)] = ground;
-    }
-  }
+  const GroundRaster raster(grid, vehicle.cellSize);
+  map.origin = raster.origin();
+  map.columns = raster.columns();
+  map.rows = raster.rows();
+  map.ground = raster.grounds();
+  const std::size_t cells = map.ground.size();
   std::vector<std::uint32_t> solid(cells, 0);
   std::vector<std::uint32_t> leaves(cells, 0);
   for (std::size_t v = 0; v < grid.voxelCount(); ++v) {
     const Eigen::Vector3d c = grid.centre(grid.key(v));
-    const std::size_t cell = cellOf(c);
+    const std::size_t cell = raster.cellOf(c.x(), c.y());
     const double above = c.z() - map.ground[cell];
     // The band the vehicle sweeps: above what it drives over, below its roof.
-    if (above <= vehicle.clearance || above > vehicle.height) {
+    if (!(above > vehicle.clearance && above <= vehicle.height)) {
       continue;
     }
     map.occupied.push_back(c.cast<float>());
@@ -108,7 +69,7 @@ ObstacleMap buildObstacleMap(const VoxelGrid& grid, const VoxelClasses& classes,
   map.state.assign(cells, CellState::Unknown);
   for (std::size_t cell = 0; cell < cells; ++cell) {
     if (std::isnan(map.ground[cell])) {
-      continue;
+      continue;  // no supported voxel near: lone returns only
     }
     if (solid[cell] > 0 || leaves[cell] > vehicle.pushableOccupancy * bandVoxels) {
       map.state[cell] = CellState::Obstacle;

@@ -48,9 +48,9 @@ struct ObstacleMap {
   std::size_t count(CellState s) const;
 };
 
-/// The map of `grid`'s voxels (classes named scatter / linear / surface). A cell's ground is
-/// the lowest voxel centre among it and its eight neighbours. Throws ParameterError for classes
-/// of another grid or bad vehicle options.
+/// The map of `grid`'s voxels (classes named scatter / linear / surface), on the ground of a
+/// GroundRaster of the map's cells. Throws ParameterError for classes of another grid or bad
+/// vehicle options.
 ObstacleMap buildObstacleMap(const VoxelGrid& grid, const VoxelClasses& classes,
                              const VehicleOptions& vehicle);
 

@@ -150,10 +150,8 @@ TEST(Objects, RulesTellWiresFromBranchesAndPolesFromTrunksOnAStreet) {
   }
   VoxelGrouping grouping;
   groupVoxels(grid, run.features(), classes, GroupingOptions{}, grouping);
-  VoxelContext context;
-  context.compute(grid);
   const ObjectExtraction objects =
-      extractObjects({&scene.cloud, &grid, &run.features(), &classes, &grouping, &context});
+      extractObjects({&scene.cloud, &grid, &run.features(), &classes, &grouping});
 
   // Per kind, the objects and the truth of their points.
   std::map<ObjectKind, std::vector<const MeasuredObject*>> byKind;
