@@ -12,7 +12,7 @@ namespace lidarscope::core {
 
 namespace {
 constexpr double kReferenceVoxel = 0.1;
-constexpr int kReferenceGapVoxels = 3;
+constexpr int kReferenceGapVoxels = 10;
 constexpr std::size_t kReferenceMinPoints = 20;
 
 struct ReferenceObject {

@@ -1,7 +1,8 @@
 #pragma once
 // Objects scored against labelled reference objects (Oakland's labels name poles, trunks and
 // wires): a reference object is a connected group of points of one label (voxels of 0.1 m
-// within 3 voxels of each other, at least 20 points); a detected object matches the reference
+// within 10 voxels of each other: a pole hidden in its middle by a sign is one; at least 20
+// points); a detected object matches the reference
 // holding most of its points, when that is at least half of them and of its kind group (a pole
 // or trunk for the pillars, a wire for the wires). Precision: matched detections over
 // detections; recall: references with a match over references. The measurements' errors: a

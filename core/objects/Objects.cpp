@@ -187,6 +187,61 @@ std::vector<Segment> cutIntoSegments(const ObjectInputs& inputs, const ObjectRul
   return segments;
 }
 
+/// Joins the vertical segments that stand on one axis (their centres within `radius` on x, y,
+/// their heights at most `gap` apart): a pole scanned in pieces, its foot hidden by a parked car
+/// or its middle by a sign, is one pole.
+void joinPillarPieces(const PointCloud& cloud, const VoxelGrid& grid, const ObjectRules& rules,
+                      std::vector<Segment>& segments) {
+  struct Piece {
+    std::size_t segment;
+    Eigen::Vector2d centre;
+    double low;
+    double high;
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    if (segments[s].orientation != Vertical || segments[s].points.empty()) {
+      continue;
+    }
+    Piece piece{s, Eigen::Vector2d::Zero(), std::numeric_limits<double>::infinity(),
+                -std::numeric_limits<double>::infinity()};
+    for (const std::uint32_t p : segments[s].points) {
+      const Eigen::Vector3f at = cloud.localPoint(p);
+      piece.centre += at.head<2>().cast<double>();
+      piece.low = std::min(piece.low, static_cast<double>(at.z()));
+      piece.high = std::max(piece.high, static_cast<double>(at.z()));
+    }
+    piece.centre /= static_cast<double>(segments[s].points.size());
+    pieces.push_back(piece);
+  }
+  DisjointSets sets(pieces.size());
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    for (std::size_t b = a + 1; b < pieces.size(); ++b) {
+      const double gap =
+          std::max(pieces[a].low, pieces[b].low) - std::min(pieces[a].high, pieces[b].high);
+      if ((pieces[a].centre - pieces[b].centre).norm() <= rules.pillarJoinRadius &&
+          gap <= rules.pillarJoinGap) {
+        sets.join(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+      }
+    }
+  }
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    const std::uint32_t root = sets.find(static_cast<std::uint32_t>(a));
+    if (root == a) {
+      continue;
+    }
+    Segment& into = segments[pieces[root].segment];
+    Segment& from = segments[pieces[a].segment];
+    into.voxels.insert(into.voxels.end(), from.voxels.begin(), from.voxels.end());
+    into.points.insert(into.points.end(), from.points.begin(), from.points.end());
+    if (grid.key(from.lowest).k < grid.key(into.lowest).k) {
+      into.lowest = from.lowest;
+    }
+    from.voxels.clear();
+    from.points.clear();
+  }
+}
+
 /// A vertical segment: a pole or trunk when it stands on the ground, a trunk when a canopy
 /// surrounds its top, else a branch.
 void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
@@ -301,7 +356,8 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
       inputs.features->size() != grid.voxelCount()) {
     throw ParameterError("objects: the features or grouping are of another grid");
   }
-  const std::vector<Segment> segments = cutIntoSegments(inputs, rules, classes, task);
+  std::vector<Segment> segments = cutIntoSegments(inputs, rules, classes, task);
+  joinPillarPieces(cloud, grid, rules, segments);
   const GroundRaster ground(grid, rules.groundCell);
   const auto groundAt = [&](const Eigen::Vector3d& at) {
     const float z = ground.ground(ground.cellOf(at.x(), at.y()));

@@ -34,8 +34,10 @@ struct ObjectRules {
   int maxGapVoxels = 3;  ///< segments join across gaps as the grouping did (objectGroupingOptions)
   int axisWindowVoxels = 4;             ///< a linear voxel's axis: its component's voxels this near
   double verticalWithinDegrees = 25.0;  ///< pole, trunk: axis within this of vertical
-  double reachesGroundWithin =
-      2.5;  ///< pole, trunk: bottom this close to the ground (a car hides a foot)
+  double pillarJoinRadius = 0.5;        ///< vertical pieces on one axis: centres this near on x, y
+  double pillarJoinGap = 3.0;           ///< ... and at most this far apart in height
+  /// Pole, trunk: bottom this close to the ground (a parked car hides a foot).
+  double reachesGroundWithin = 2.5;
   double minPoleHeight = 1.5;
   double maxPoleDiameter = 1.5;
   double canopyRadius = 2.0;              ///< trunk: scatter voxels within this of the axis

@@ -75,7 +75,8 @@ struct Scene {
   std::vector<std::uint8_t> truth;
 };
 
-/// Ground 40 x 24 m; two poles (0.15 m radius, 7 m) 24 m apart with a wire between them sagging
+/// Ground 40 x 24 m; two poles (0.15 m radius, 7 m, the second's middle hidden) 24 m apart with a
+/// wire between them sagging
 /// 0.5 m at 6.5 m; a tree beside the wire's middle: a trunk (0.2 m radius, 4 m), a crown of
 /// leaves from 3.5 to 8 m, and branches through the crown; a facade 20 m long at y = 20 m.
 Scene streetWithTree() {
@@ -92,7 +93,11 @@ Scene streetWithTree() {
   for (const double x : {8.0, 32.0}) {
     for (int p = 0; p < 2500; ++p) {
       const double angle = rng.uniform(0.0, 2.0 * M_PI);
-      add(x + 0.15 * std::cos(angle), 6.0 + 0.15 * std::sin(angle), rng.uniform(0.0, 7.0), Pole);
+      const double z = rng.uniform(0.0, 7.0);
+      if (x > 30.0 && z > 2.0 && z < 2.8) {
+        continue;  // a sign hides the second pole's middle: two pieces, one pole
+      }
+      add(x + 0.15 * std::cos(angle), 6.0 + 0.15 * std::sin(angle), z, Pole);
     }
   }
   for (int p = 0; p < 3000; ++p) {
