@@ -57,5 +57,5 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "proj-data")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME lidarscope-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "libeigen3-dev, libabsl-dev, libtbb-dev, nlohmann-json3-dev, libnanoflann-dev, libproj-dev, liboctomap-dev, libopencv-ml-dev, libpcl-dev")
+    "libeigen3-dev, libabsl-dev, libtbb-dev, nlohmann-json3-dev, libnanoflann-dev, libproj-dev, liboctomap-dev, libopencv-ml-dev, libpcl-dev, libpng-dev")
 include(CPack)
