@@ -14,6 +14,7 @@
 #include "app/cli/Commands.h"
 #include "core/classify/LabelMap.h"
 #include "core/common/Error.h"
+#include "core/common/Quantiles.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/objects/ObjectExport.h"
 #include "core/objects/ObjectScoring.h"
@@ -50,15 +51,10 @@ std::string statesGridPath(const std::string& path) {
 }
 
 double medianAbsolute(std::vector<double> errors) {
-  if (errors.empty()) {
-    return std::nan("");
-  }
   for (double& e : errors) {
     e = std::fabs(e);
   }
-  std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2),
-                   errors.end());
-  return errors[errors.size() / 2];
+  return errors.empty() ? std::nan("") : core::quantiles(errors).median;
 }
 
 nlohmann::json scoreJson(const core::KindScore& score) {

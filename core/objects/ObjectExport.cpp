@@ -20,13 +20,14 @@ std::string number(double value, int decimals = 3) {
   return text;
 }
 
-bool isPillar(ObjectKind kind) {
+/// The kinds measured by a cylinder: pillars and branches.
+bool hasCylinder(ObjectKind kind) {
   return kind == ObjectKind::Pole || kind == ObjectKind::Trunk || kind == ObjectKind::Branch;
 }
 
 /// Where an object is: a pillar's base, a wire's lowest point, else its bounds' centre.
 Eigen::Vector3d anchorOf(const MeasuredObject& object) {
-  if (isPillar(object.kind)) {
+  if (hasCylinder(object.kind)) {
     return object.base;
   }
   return 0.5 * (object.min + object.max);
@@ -49,7 +50,7 @@ void writeObjectsCsv(const std::string& path, const ObjectExtraction& objects,
     const Eigen::Vector3d at = anchorOf(o) + origin;
     const Eigen::Vector3d low = o.min + origin;
     const Eigen::Vector3d high = o.max + origin;
-    const bool pillar = isPillar(o.kind);
+    const bool pillar = hasCylinder(o.kind);
     const bool wire = o.kind == ObjectKind::Wire;
     const bool facade = o.kind == ObjectKind::Facade;
     const double none = std::nan("");

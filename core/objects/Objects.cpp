@@ -267,11 +267,16 @@ void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
   object.kind = canopy >= rules.canopyVoxels ? ObjectKind::Trunk : ObjectKind::Pole;
 }
 
+/// The ground below `at`; `at` itself where no supported voxel is near.
+double groundAt(const GroundRaster& ground, const Eigen::Vector3d& at) {
+  const float z = ground.ground(ground.cellOf(at.x(), at.y()));
+  return std::isnan(z) ? at.z() : static_cast<double>(z);
+}
+
 /// A horizontal segment: a wire when high, long, on a hanging curve and isolated, else a branch.
-template <typename GroundBelow>
 void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const ClassIndices& classes,
                   const Segment& segment, const std::vector<Eigen::Vector3f>& points,
-                  GroundBelow&& groundBelow, MeasuredObject& object) {
+                  const GroundRaster& ground, MeasuredObject& object) {
   object.kind = ObjectKind::Branch;
   object.base = {0.5 * (object.min.x() + object.max.x()), 0.5 * (object.min.y() + object.max.y()),
                  object.groundZ};
@@ -284,7 +289,7 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
   object.span = curve->span();
   object.sag = curve->sag();
   object.fitResidual = curve->rmsResidual;
-  object.groundZ = groundBelow(curve->lowestPoint());
+  object.groundZ = groundAt(ground, curve->lowestPoint());
   object.clearance = curve->lowestPoint().z() - object.groundZ;
   for (int s = 0; s <= 16; ++s) {
     object.curve.push_back(curve->pointAt(curve->sMin + curve->span() * s / 16.0));
@@ -359,10 +364,6 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
   std::vector<Segment> segments = cutIntoSegments(inputs, rules, classes, task);
   joinPillarPieces(cloud, grid, rules, segments);
   const GroundRaster ground(grid, rules.groundCell);
-  const auto groundAt = [&](const Eigen::Vector3d& at) {
-    const float z = ground.ground(ground.cellOf(at.x(), at.y()));
-    return std::isnan(z) ? at.z() : static_cast<double>(z);
-  };
   ObjectExtraction out;
   out.pointObject.assign(cloud.size(), 0);
   for (std::size_t c = 0; c < segments.size(); ++c) {
@@ -387,11 +388,11 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
       object.min = object.min.cwiseMin(local.cast<double>());
       object.max = object.max.cwiseMax(local.cast<double>());
     }
-    object.groundZ = groundAt(grid.centre(grid.key(segment.lowest)));
+    object.groundZ = groundAt(ground, grid.centre(grid.key(segment.lowest)));
     if (segment.orientation == Vertical) {
       classifyPillar(inputs, rules, classes, points, object);
     } else if (segment.orientation == Horizontal) {
-      classifySpan(inputs, rules, classes, segment, points, groundAt, object);
+      classifySpan(inputs, rules, classes, segment, points, ground, object);
     } else if (segment.orientation == Oblique) {
       measureCylinder(points, rules, object);
       object.kind = ObjectKind::Branch;
