@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -43,12 +42,6 @@ struct ObjectsArguments {
   std::string octomap;
   core::VehicleOptions vehicle;
 };
-
-/// "map.asc" -> "map_states.asc": the states grid beside the ground heights.
-std::string statesGridPath(const std::string& path) {
-  const std::filesystem::path p(path);
-  return (p.parent_path() / (p.stem().string() + "_states" + p.extension().string())).string();
-}
 
 double medianAbsolute(std::vector<double> errors) {
   for (double& e : errors) {
@@ -177,8 +170,9 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
         core::writeObstaclePng(arguments->obstaclePng, *map);
       }
       if (!arguments->obstacleGrid.empty()) {
-        core::writeObstacleAsciiGrids(
-            arguments->obstacleGrid, statesGridPath(arguments->obstacleGrid), *map, cloud.origin());
+        core::writeObstacleAsciiGrids(arguments->obstacleGrid,
+                                      core::obstacleStatesPath(arguments->obstacleGrid), *map,
+                                      cloud.origin());
       }
       if (!arguments->octomap.empty()) {
         core::writeObstacleOctomap(arguments->octomap, *map, run.grid().voxelSize());

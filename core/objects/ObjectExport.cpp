@@ -1,6 +1,5 @@
 #include "core/objects/ObjectExport.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -20,19 +19,6 @@ std::string number(double value, int decimals = 3) {
   return text;
 }
 
-/// The kinds measured by a cylinder: pillars and branches.
-bool hasCylinder(ObjectKind kind) {
-  return kind == ObjectKind::Pole || kind == ObjectKind::Trunk || kind == ObjectKind::Branch;
-}
-
-/// Where an object is: a pillar's base, a wire's lowest point, else its bounds' centre.
-Eigen::Vector3d anchorOf(const MeasuredObject& object) {
-  if (hasCylinder(object.kind)) {
-    return object.base;
-  }
-  return 0.5 * (object.min + object.max);
-}
-
 nlohmann::json position(const Eigen::Vector3d& local, const Eigen::Vector3d& origin) {
   const Eigen::Vector3d world = local + origin;
   const auto round = [](double v) { return std::round(v * 1000.0) / 1000.0; };
@@ -47,11 +33,10 @@ void writeObjectsCsv(const std::string& path, const ObjectExtraction& objects,
       "id,kind,points,x,y,z,ground_z,height,diameter,lean_deg,span,sag,clearance,width,"
       "normal_x,normal_y,normal_z,fit_rms,min_x,min_y,min_z,max_x,max_y,max_z\n");
   for (const MeasuredObject& o : objects.objects) {
-    const Eigen::Vector3d at = anchorOf(o) + origin;
+    const Eigen::Vector3d at = objectAnchor(o) + origin;
     const Eigen::Vector3d low = o.min + origin;
     const Eigen::Vector3d high = o.max + origin;
-    const bool pillar = hasCylinder(o.kind);
-    const bool wire = o.kind == ObjectKind::Wire;
+    const ObjectMeasurements m = measurementsOf(o);
     const bool facade = o.kind == ObjectKind::Facade;
     const double none = std::nan("");
     std::string line = std::to_string(o.id) + "," + std::string(objectKindName(o.kind)) + "," +
@@ -60,13 +45,13 @@ void writeObjectsCsv(const std::string& path, const ObjectExtraction& objects,
                                at.y(),
                                at.z(),
                                o.groundZ + origin.z(),
-                               pillar || facade ? o.height : none,
-                               pillar ? o.diameter : none,
-                               pillar ? o.leanDegrees : none,
-                               wire ? o.span : none,
-                               wire ? o.sag : none,
-                               wire ? o.clearance : none,
-                               facade ? o.width : none,
+                               m.height,
+                               m.diameter,
+                               m.leanDegrees,
+                               m.span,
+                               m.sag,
+                               m.clearance,
+                               m.width,
                                facade ? o.normal.x() : none,
                                facade ? o.normal.y() : none,
                                facade ? o.normal.z() : none,
@@ -103,11 +88,7 @@ void writeObjectsGeoJson(const std::string& path, const ObjectExtraction& object
       properties["sag"] = o.sag;
       properties["clearance"] = o.clearance;
     } else if (o.kind == ObjectKind::Facade) {
-      // The footprint: the plane's horizontal line across the facade's extent.
-      const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(o.normal).normalized();
-      const Eigen::Vector3d centre = 0.5 * (o.min + o.max);
-      const Eigen::Vector3d a = centre - 0.5 * o.width * along;
-      const Eigen::Vector3d b = centre + 0.5 * o.width * along;
+      const auto [a, b] = facadeFootprint(o);
       geometry = {{"type", "LineString"},
                   {"coordinates", {position(a, origin), position(b, origin)}}};
       properties["height"] = o.height;
@@ -118,7 +99,9 @@ void writeObjectsGeoJson(const std::string& path, const ObjectExtraction& object
       if (std::isfinite(o.diameter)) {
         properties["diameter"] = o.diameter;
       }
-      properties["lean_deg"] = o.leanDegrees;
+      if (std::isfinite(o.leanDegrees)) {
+        properties["lean_deg"] = o.leanDegrees;
+      }
     }
     features.push_back({{"type", "Feature"}, {"geometry", geometry}, {"properties", properties}});
   }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "core/common/Error.h"
@@ -112,6 +113,7 @@ void measureCylinder(const std::vector<Eigen::Vector3f>& points, const ObjectRul
 struct ClassIndices {
   int linear = -1;
   int scatter = -1;
+  int surface = -1;
 };
 
 enum Orientation : std::uint8_t { Vertical, Horizontal, Oblique, Wall, Flat };
@@ -242,6 +244,20 @@ void joinPillarPieces(const PointCloud& cloud, const VoxelGrid& grid, const Obje
   }
 }
 
+/// Voxels of class `label` among the 26 neighbours of the segment's voxels, per segment voxel.
+double touchingPerVoxel(const ObjectInputs& inputs, int label, const Segment& segment) {
+  if (label < 0 || segment.voxels.empty()) {
+    return 0.0;
+  }
+  std::size_t touching = 0;
+  for (const std::uint32_t v : segment.voxels) {
+    const VoxelKey& key = inputs.grid->key(v);
+    touching += countInBox(*inputs.grid, *inputs.classes, label, {key.i - 1, key.j - 1, key.k - 1},
+                           {key.i + 1, key.j + 1, key.k + 1});
+  }
+  return static_cast<double>(touching) / static_cast<double>(segment.voxels.size());
+}
+
 /// A vertical segment: a pole or trunk when it stands on the ground, a trunk when a canopy
 /// surrounds its top, else a branch.
 void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
@@ -280,8 +296,11 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
   object.kind = ObjectKind::Branch;
   object.base = {0.5 * (object.min.x() + object.max.x()), 0.5 * (object.min.y() + object.max.y()),
                  object.groundZ};
+
   object.height = object.max.z() - object.groundZ;
   object.diameter = std::nan("");
+  object.leanDegrees = std::nan("");  // no axis: a span's shape is its curve
+  object.axisTop = object.base;
   const std::optional<WireCurve> curve = fitWireCurve(points);
   if (!curve) {
     return;
@@ -295,15 +314,7 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
     object.curve.push_back(curve->pointAt(curve->sMin + curve->span() * s / 16.0));
   }
   // Isolation: a branch among leaves touches scatter voxels all along.
-  std::size_t touching = 0;
-  for (const std::uint32_t v : segment.voxels) {
-    const VoxelKey& key = inputs.grid->key(v);
-    touching += classes.scatter < 0 ? 0
-                                    : countInBox(*inputs.grid, *inputs.classes, classes.scatter,
-                                                 {key.i - 1, key.j - 1, key.k - 1},
-                                                 {key.i + 1, key.j + 1, key.k + 1});
-  }
-  const double ratio = static_cast<double>(touching) / static_cast<double>(segment.voxels.size());
+  const double ratio = touchingPerVoxel(inputs, classes.scatter, segment);
   if (object.clearance >= rules.minWireHeight && object.span >= rules.minWireSpan &&
       object.fitResidual <= rules.maxWireResidual && ratio <= rules.maxWireNeighbourRatio) {
     object.kind = ObjectKind::Wire;
@@ -346,14 +357,18 @@ GroupingOptions objectGroupingOptions() {
   return options;
 }
 
-std::string_view objectKindName(ObjectKind kind) { return kKindNames[static_cast<int>(kind)]; }
+std::string_view objectKindName(ObjectKind kind) {
+  const auto index = static_cast<std::size_t>(kind);
+  return index < std::size(kKindNames) ? kKindNames[index] : std::string_view("unknown");
+}
 
 ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules,
                                 TaskContext& task) {
   const PointCloud& cloud = *inputs.cloud;
   const VoxelGrid& grid = *inputs.grid;
   const ClassIndices classes{classIndex(*inputs.classes, "linear"),
-                             classIndex(*inputs.classes, "scatter")};
+                             classIndex(*inputs.classes, "scatter"),
+                             classIndex(*inputs.classes, "surface")};
   if (classes.linear < 0) {
     throw ParameterError("objects need a classifier with a 'linear' class");
   }
@@ -375,6 +390,12 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
     if (segment.points.size() < rules.minPoints || segment.orientation == Flat) {
       continue;
     }
+    // Linear voxels along a surface's edge (a facade's roofline or corner, a ground patch's
+    // border) are the surface's: they touch its voxels all along, a pole only at its foot.
+    if (segment.orientation != Wall &&
+        touchingPerVoxel(inputs, classes.surface, segment) > rules.maxSurfaceNeighbourRatio) {
+      continue;
+    }
     std::vector<Eigen::Vector3f> points;
     points.reserve(segment.points.size());
     MeasuredObject object;
@@ -388,7 +409,13 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
       object.min = object.min.cwiseMin(local.cast<double>());
       object.max = object.max.cwiseMax(local.cast<double>());
     }
-    object.groundZ = groundAt(ground, grid.centre(grid.key(segment.lowest)));
+    const Eigen::Vector3d foot = grid.centre(grid.key(segment.lowest));
+    object.groundZ = groundAt(ground, foot);
+    const bool groundKnown = !std::isnan(ground.ground(ground.cellOf(foot.x(), foot.y())));
+    if (segment.orientation != Wall && groundKnown &&
+        object.max.z() - object.groundZ < rules.minLinearHeight) {
+      continue;  // a curb's edge, a scan ring on the road, a ground patch's border
+    }
     if (segment.orientation == Vertical) {
       classifyPillar(inputs, rules, classes, points, object);
     } else if (segment.orientation == Horizontal) {
@@ -406,6 +433,45 @@ ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& r
     out.objects.push_back(std::move(object));
   }
   return out;
+}
+
+bool measuredByCylinder(ObjectKind kind) {
+  return kind == ObjectKind::Pole || kind == ObjectKind::Trunk || kind == ObjectKind::Branch;
+}
+
+ObjectMeasurements measurementsOf(const MeasuredObject& object) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const bool cylinder = measuredByCylinder(object.kind);
+  const bool wire = object.kind == ObjectKind::Wire;
+  const bool facade = object.kind == ObjectKind::Facade;
+  return {cylinder || facade ? object.height : none,
+          cylinder ? object.diameter : none,
+          cylinder ? object.leanDegrees : none,
+          wire ? object.span : none,
+          wire ? object.sag : none,
+          wire ? object.clearance : none,
+          facade ? object.width : none};
+}
+
+Eigen::Vector3d objectAnchor(const MeasuredObject& object) {
+  return measuredByCylinder(object.kind) ? object.base
+                                         : Eigen::Vector3d(0.5 * (object.min + object.max));
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> facadeFootprint(const MeasuredObject& facade) {
+  const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(facade.normal).normalized();
+  const Eigen::Vector3d centre = 0.5 * (facade.min + facade.max);
+  return {centre - 0.5 * facade.width * along, centre + 0.5 * facade.width * along};
+}
+
+ObjectExtraction findObjects(const PointCloud& cloud, const VoxelGrid& grid,
+                             const std::vector<EigenFeature>& features, const VoxelClasses& classes,
+                             const ObjectRules& rules, TaskContext& task) {
+  GroupingOptions options = objectGroupingOptions();
+  options.maxGapVoxels = rules.maxGapVoxels;
+  VoxelGrouping grouping;
+  groupVoxels(grid, features, classes, options, grouping, task);
+  return extractObjects({&cloud, &grid, &features, &classes, &grouping}, rules, task);
 }
 
 void attachObjectsToPoints(const ObjectExtraction& objects, PointCloud& cloud) {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/classify/Grouping.h"
@@ -43,10 +44,15 @@ struct ObjectRules {
   double canopyRadius = 2.0;              ///< trunk: scatter voxels within this of the axis
   std::size_t canopyVoxels = 400;         ///< ... around the top, at least this many
   double horizontalWithinDegrees = 30.0;  ///< wire: direction within this of horizontal
-  double minWireHeight = 2.5;             ///< wire: lowest point above the ground
+  /// Linear segments: top at least this far above the ground (lower: a curb's edge, a scan
+  /// ring on the road).
+  double minLinearHeight = 0.5;
+  double minWireHeight = 2.5;  ///< wire: lowest point above the ground
   double minWireSpan = 2.0;
   double maxWireResidual = 0.25;       ///< wire: rms about its curve (a bundle's wires)
   double maxWireNeighbourRatio = 0.5;  ///< wire: scatter voxels touching it per wire voxel
+  /// Linear segments: surface voxels touching them per voxel above this are a surface's edge.
+  double maxSurfaceNeighbourRatio = 1.5;
   double minFacadeHeight = 2.5;
   double minFacadeWidth = 2.0;
   double maxFacadeTiltDegrees = 20.0;  ///< facade: plane within this of vertical
@@ -82,6 +88,28 @@ struct MeasuredObject {
   double fitResidual = 0.0;  ///< rms distance to the model (m)
 };
 
+/// The kinds measured by a cylinder (diameter, lean, base): pillars and branches.
+bool measuredByCylinder(ObjectKind kind);
+/// Where an object is: a pillar's or branch's base, else its bounds' centre.
+Eigen::Vector3d objectAnchor(const MeasuredObject& object);
+/// A facade's footprint: the ends of its plane's horizontal line across its extent, at the
+/// middle of its bounds' height.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> facadeFootprint(const MeasuredObject& facade);
+
+/// What was measured of an object, NaN where a measurement does not apply to its kind: height
+/// (pillars, branches, facades), diameter and lean (pillars, branches), span, sag and clearance
+/// (wires), width (facades). What the CSV and the window's table show.
+struct ObjectMeasurements {
+  double height = 0.0;
+  double diameter = 0.0;
+  double leanDegrees = 0.0;
+  double span = 0.0;
+  double sag = 0.0;
+  double clearance = 0.0;
+  double width = 0.0;
+};
+ObjectMeasurements measurementsOf(const MeasuredObject& object);
+
 struct ObjectExtraction {
   std::vector<MeasuredObject> objects;
   std::vector<std::uint32_t> pointObject;  ///< per point: 0 none, else an object id
@@ -104,6 +132,13 @@ GroupingOptions objectGroupingOptions();
 /// ParameterError for classes without "linear" or inputs of another grid.
 ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules = {},
                                 TaskContext& task = TaskContext::none());
+
+/// Objects of classes grouped for them (objectGroupingOptions, gaps of rules.maxGapVoxels) rather
+/// than by the run's own grouping: the window's, whose grouping follows its panel.
+ObjectExtraction findObjects(const PointCloud& cloud, const VoxelGrid& grid,
+                             const std::vector<EigenFeature>& features, const VoxelClasses& classes,
+                             const ObjectRules& rules = {},
+                             TaskContext& task = TaskContext::none());
 
 /// Adds the per-point fields "object" (u32, 0 none) and "object_kind" (u8, ObjectKind).
 void attachObjectsToPoints(const ObjectExtraction& objects, PointCloud& cloud);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -25,8 +26,62 @@ void VehicleOptions::validate() const {
   }
 }
 
+std::string_view cellStateName(CellState state) {
+  switch (state) {
+    case CellState::Free:
+      return "free";
+    case CellState::Vegetation:
+      return "vegetation";
+    case CellState::Obstacle:
+      return "obstacle";
+    case CellState::Unknown:
+      break;
+  }
+  return "unknown";
+}
+
+std::array<std::uint8_t, 3> cellStateColour(CellState state, double height01) {
+  switch (state) {
+    case CellState::Free: {
+      const auto shade = static_cast<std::uint8_t>(90.0 + 140.0 * std::clamp(height01, 0.0, 1.0));
+      return {shade, shade, shade};
+    }
+    case CellState::Vegetation:
+      return {60, 170, 60};
+    case CellState::Obstacle:
+      return {215, 40, 40};
+    case CellState::Unknown:
+      break;
+  }
+  return {0, 0, 0};
+}
+
+std::string obstacleStatesPath(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_states" + p.extension().string())).string();
+}
+
 std::size_t ObstacleMap::count(CellState s) const {
   return static_cast<std::size_t>(std::count(state.begin(), state.end(), s));
+}
+
+std::vector<std::array<std::uint8_t, 3>> obstacleCellColours(const ObstacleMap& map) {
+  float lowest = std::numeric_limits<float>::infinity();
+  float highest = -lowest;
+  for (const float g : map.ground) {
+    if (!std::isnan(g)) {
+      lowest = std::min(lowest, g);
+      highest = std::max(highest, g);
+    }
+  }
+  const float range = std::max(highest - lowest, 1e-3F);
+  std::vector<std::array<std::uint8_t, 3>> colours(map.state.size());
+  for (std::size_t cell = 0; cell < colours.size(); ++cell) {
+    const float ground = map.ground[cell];
+    colours[cell] =
+        cellStateColour(map.state[cell], std::isnan(ground) ? 0.0 : (ground - lowest) / range);
+  }
+  return colours;
 }
 
 ObstacleMap buildObstacleMap(const VoxelGrid& grid, const VoxelClasses& classes,
@@ -92,41 +147,15 @@ void writeObstaclePng(const std::string& path, const ObstacleMap& map) {
   if (map.columns == 0 || map.rows == 0) {
     throw ParameterError("the obstacle map is empty: no image to write");
   }
-  float lowest = std::numeric_limits<float>::infinity();
-  float highest = -lowest;
-  for (const float g : map.ground) {
-    if (!std::isnan(g)) {
-      lowest = std::min(lowest, g);
-      highest = std::max(highest, g);
-    }
-  }
-  const float range = std::max(highest - lowest, 1e-3F);
+  const std::vector<std::array<std::uint8_t, 3>> colours = obstacleCellColours(map);
   std::vector<png_byte> pixels(static_cast<std::size_t>(map.columns) * map.rows * 3, 0);
   for (int row = 0; row < map.rows; ++row) {
     for (int column = 0; column < map.columns; ++column) {
-      const std::size_t cell = map.cell(column, row);
-      png_byte* rgb = &pixels[(static_cast<std::size_t>(map.rows - 1 - row) * map.columns +
-                               static_cast<std::size_t>(column)) *
-                              3];
-      const auto shade = static_cast<png_byte>(
-          std::isnan(map.ground[cell]) ? 0 : 90 + 140 * (map.ground[cell] - lowest) / range);
-      switch (map.state[cell]) {
-        case CellState::Unknown:
-          break;
-        case CellState::Free:
-          rgb[0] = rgb[1] = rgb[2] = shade;
-          break;
-        case CellState::Vegetation:
-          rgb[0] = 60;
-          rgb[1] = 170;
-          rgb[2] = 60;
-          break;
-        case CellState::Obstacle:
-          rgb[0] = 215;
-          rgb[1] = 40;
-          rgb[2] = 40;
-          break;
-      }
+      const std::array<std::uint8_t, 3>& colour = colours[map.cell(column, row)];
+      std::copy(colour.begin(), colour.end(),
+                &pixels[(static_cast<std::size_t>(map.rows - 1 - row) * map.columns +
+                         static_cast<std::size_t>(column)) *
+                        3]);
     }
   }
   // Encode to memory, then write all at once: no half-written image.

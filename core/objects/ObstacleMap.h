@@ -8,8 +8,10 @@
 // docs/algorithms.md, "Obstacle map".
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/classify/VoxelClasses.h"
@@ -29,6 +31,12 @@ struct VehicleOptions {
 };
 
 enum class CellState : std::uint8_t { Unknown = 0, Free, Vegetation, Obstacle };
+/// "unknown", "free", "vegetation", "obstacle".
+std::string_view cellStateName(CellState state);
+/// The map's colours, one home for the PNG and the window's layer: free grey, lighter the higher
+/// the ground (`height01`: 0 the lowest cell, 1 the highest), vegetation green, obstacles red,
+/// unknown black.
+std::array<std::uint8_t, 3> cellStateColour(CellState state, double height01 = 0.5);
 
 struct ObstacleMap {
   double cellSize = 0.5;
@@ -48,6 +56,10 @@ struct ObstacleMap {
   std::size_t count(CellState s) const;
 };
 
+/// Every cell's colour (cellStateColour, the free cells' grey by the ground's height between the
+/// map's lowest and highest), in the map's cell order.
+std::vector<std::array<std::uint8_t, 3>> obstacleCellColours(const ObstacleMap& map);
+
 /// The map of `grid`'s voxels (classes named scatter / linear / surface), on the ground of a
 /// GroundRaster of the map's cells. Throws ParameterError for classes of another grid or bad
 /// vehicle options.
@@ -62,6 +74,9 @@ void writeObstaclePng(const std::string& path, const ObstacleMap& map);
 /// the cloud's).
 void writeObstacleAsciiGrids(const std::string& path, const std::string& statesPath,
                              const ObstacleMap& map, const Eigen::Vector3d& origin);
+/// Where writeObstacleAsciiGrids puts the states beside ground heights at `path`:
+/// "map.asc" -> "map_states.asc".
+std::string obstacleStatesPath(const std::string& path);
 /// The occupied voxels as an OctoMap binary tree (.bt; octovis opens it) at the grid's voxel
 /// size, in the cloud's local frame (OctoMap's keys reach 3.2 km at 0.1 m: not UTM's range).
 void writeObstacleOctomap(const std::string& path, const ObstacleMap& map, double voxelSize);

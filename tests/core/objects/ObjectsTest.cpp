@@ -67,71 +67,10 @@ TEST(ObjectModels, CatenarySagWithinTenPercent) {
   EXPECT_FALSE(fitWireCurve({Eigen::Vector3f(1, 1, 1), Eigen::Vector3f(1, 1, 2)}));
 }
 
-/// Street truth: what each point is.
-enum Truth : std::uint8_t { Ground, Pole, Wire, Trunk, Branch, Leaves, FacadeWall };
-
-struct Scene {
-  PointCloud cloud;
-  std::vector<std::uint8_t> truth;
-};
-
-/// Ground 40 x 24 m; two poles (0.15 m radius, 7 m, the second's middle hidden) 24 m apart with a
-/// wire between them sagging
-/// 0.5 m at 6.5 m; a tree beside the wire's middle: a trunk (0.2 m radius, 4 m), a crown of
-/// leaves from 3.5 to 8 m, and branches through the crown; a facade 20 m long at y = 20 m.
-Scene streetWithTree() {
-  test::Rng rng(9);
-  Scene scene;
-  const auto add = [&](double x, double y, double z, Truth truth) {
-    scene.cloud.resize(scene.cloud.size() + 1);
-    scene.cloud.setWorldPoint(scene.cloud.size() - 1, {x, y, z});
-    scene.truth.push_back(truth);
-  };
-  for (int p = 0; p < 60000; ++p) {
-    add(rng.uniform(0.0, 40.0), rng.uniform(0.0, 24.0), 0.01 * rng.normal(), Ground);
-  }
-  for (const double x : {8.0, 32.0}) {
-    for (int p = 0; p < 2500; ++p) {
-      const double angle = rng.uniform(0.0, 2.0 * M_PI);
-      const double z = rng.uniform(0.0, 7.0);
-      if (x > 30.0 && z > 2.0 && z < 2.8) {
-        continue;  // a sign hides the second pole's middle: two pieces, one pole
-      }
-      add(x + 0.15 * std::cos(angle), 6.0 + 0.15 * std::sin(angle), z, Pole);
-    }
-  }
-  for (int p = 0; p < 3000; ++p) {
-    const double s = rng.uniform(-12.0, 12.0);
-    add(20.0 + s, 6.0 + 0.005 * rng.normal(), 6.5 + 0.5 * (s / 12.0) * (s / 12.0), Wire);
-  }
-  const double tx = 20.0;
-  const double ty = 10.0;
-  for (int p = 0; p < 2500; ++p) {
-    const double angle = rng.uniform(0.0, 2.0 * M_PI);
-    add(tx + 0.2 * std::cos(angle), ty + 0.2 * std::sin(angle), rng.uniform(0.0, 4.0), Trunk);
-  }
-  for (int p = 0; p < 12000; ++p) {
-    const Eigen::Vector3d d(rng.normal(), rng.normal(), rng.normal());
-    const double r = 2.5 * std::cbrt(rng.uniform());
-    const Eigen::Vector3d at = Eigen::Vector3d(tx, ty, 6.0) + r * d.normalized();
-    add(at.x(), at.y(), at.z(), Leaves);
-  }
-  for (int branch = 0; branch < 4; ++branch) {
-    const double angle = branch * M_PI / 2.0 + 0.3;
-    for (int p = 0; p < 600; ++p) {
-      const double t = rng.uniform(0.3, 3.0);
-      add(tx + t * std::cos(angle), ty + t * std::sin(angle), 4.0 + 0.25 * t + 0.01 * rng.normal(),
-          Branch);
-    }
-  }
-  for (int p = 0; p < 20000; ++p) {
-    add(rng.uniform(10.0, 30.0), 20.0 + 0.01 * rng.normal(), rng.uniform(0.0, 6.0), FacadeWall);
-  }
-  return scene;
-}
+using namespace test::street;
 
 TEST(Objects, RulesTellWiresFromBranchesAndPolesFromTrunksOnAStreet) {
-  const Scene scene = streetWithTree();
+  const Scene scene = withTree();
   FeatureRun run;
   AnalysisSettings settings;
   run.run(scene.cloud, settings);
