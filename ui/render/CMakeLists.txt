@@ -3,6 +3,8 @@ add_library(lidarscope_render STATIC
   CloudScene.cpp
   LegendBar.cpp
   EllipsoidGlyphs.cpp
+  ObjectLayer.cpp
+  ObstacleLayer.cpp
   OffscreenRender.cpp
   FilesBeside.cpp
   LabelColors.cpp

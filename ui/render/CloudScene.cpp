@@ -104,6 +104,8 @@ CloudScene::CloudScene() {
   m_boxActor->SetVisibility(false);
   m_renderer->AddActor(m_boxActor);
   m_renderer->AddActor(m_ellipsoids.actor());
+  m_objects.addTo(m_renderer);
+  m_obstacles.addTo(m_renderer);
 
   m_sphereSource->SetThetaResolution(24);
   m_sphereSource->SetPhiResolution(12);

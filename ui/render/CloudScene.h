@@ -20,6 +20,8 @@
 #include "core/cloud/PointCloud.h"
 #include "core/index/PointHierarchy.h"
 #include "ui/render/EllipsoidGlyphs.h"
+#include "ui/render/ObjectLayer.h"
+#include "ui/render/ObstacleLayer.h"
 #include "ui/render/PointColoring.h"
 
 class vtkActor;
@@ -142,6 +144,12 @@ class CloudScene {
   std::size_t drawnEllipsoidCount() const { return m_ellipsoids.drawnCount(); }
   const EllipsoidLayer& ellipsoids() const { return m_ellipsoids; }
   EllipsoidLayer& ellipsoids() { return m_ellipsoids; }
+  /// The objects' fitted models (cylinders, wire curves, facade outlines) and the selected one.
+  ObjectLayer& objects() { return m_objects; }
+  const ObjectLayer& objects() const { return m_objects; }
+  /// The obstacle map's cells at the ground's height.
+  ObstacleLayer& obstacles() { return m_obstacles; }
+  const ObstacleLayer& obstacles() const { return m_obstacles; }
   /// A wire box (local frame) such as a picked voxel's support cube; nullopt hides it.
   void setBox(const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& box);
   /// Draws only the first `points` points of the cloud (playback: the points that have arrived);
@@ -190,6 +198,8 @@ class CloudScene {
   vtkSmartPointer<vtkIdTypeArray> m_connectivity;
   std::size_t m_visible = 0;
   EllipsoidLayer m_ellipsoids;
+  ObjectLayer m_objects;
+  ObstacleLayer m_obstacles;
   const core::PointCloud* m_cloud = nullptr;
   std::shared_ptr<const core::PointCloud> m_cloudOwner;  // when the caller shares ownership
   std::size_t m_points = 0;
