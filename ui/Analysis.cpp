@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "core/common/Error.h"
+#include "core/objects/Objects.h"
 #include "core/pipeline/ClassificationPipeline.h"
 #include "ui/render/FilesBeside.h"
+#include "ui/render/ObjectLayer.h"
 
 namespace lidarscope::ui {
 
@@ -161,6 +163,11 @@ std::map<std::string, core::LabelMap> labelGroupingsBeside(const std::string& cl
 /// The names of `by`'s category codes in the legend: the dataset's own label table for `label`,
 /// a class column's classes for its `label_` field.
 CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
+  if (by == "object_kind") {
+    return [](std::int64_t kind) {
+      return std::string(core::objectKindName(static_cast<core::ObjectKind>(kind)));
+    };
+  }
   if (loaded != nullptr && by.rfind("label_", 0) == 0) {
     const auto grouping = loaded->labelGroupings.find(by.substr(6));
     if (grouping != loaded->labelGroupings.end()) {
@@ -184,6 +191,11 @@ CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by) {
 
 /// The colours of `by`'s category codes: the dataset's own colour table for `label`.
 CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by) {
+  if (by == "object_kind") {
+    return [](std::int64_t kind) -> std::optional<Rgb> {
+      return objectKindColour(static_cast<core::ObjectKind>(kind));
+    };
+  }
   if (by != "label" || loaded == nullptr || !loaded->labelColors) {
     return {};
   }

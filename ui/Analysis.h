@@ -61,10 +61,11 @@ struct Analysis {
   std::shared_ptr<core::PointCloud> cloud;
 };
 
-/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`
-/// (none otherwise, or without a loaded cloud).
+/// The names of `by`'s category codes in the legend: the dataset's own label table for `label`,
+/// the kinds' names for `object_kind` (none otherwise, or without a loaded cloud).
 CategoryNamer categoryNamer(const LoadedCloud* loaded, const std::string& by);
-/// The colours of `by`'s category codes: the dataset's own colour table for `label`.
+/// The colours of `by`'s category codes: the dataset's own colour table for `label`, the
+/// objects' models' colours for `object_kind`.
 CategoryColorer categoryColorer(const LoadedCloud* loaded, const std::string& by);
 
 /// Reads the cloud, and the label table beside it if there is one.

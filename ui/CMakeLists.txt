@@ -26,6 +26,8 @@ add_library(lidarscope_ui STATIC
   MainWindowDetail.cpp
   MainWindowDocks.cpp
   MainWindowExport.cpp
+  MainWindowObjects.cpp
+  ObjectsPanel.cpp
   MainWindowSession.cpp
   MainWindowTraining.cpp
   ParametersPanel.cpp

@@ -48,6 +48,7 @@
 #include "ui/FramePlayback.h"
 #include "ui/FramesPanel.h"
 #include "ui/HierarchyBuilder.h"
+#include "ui/ObjectsPanel.h"
 #include "ui/ParameterChange.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
@@ -250,6 +251,14 @@ void MainWindow::showLoaded(LoadedCloud loaded, bool keepCamera) {
   m_view->scene().setSupportSphere(std::nullopt);
   m_ellipsoidBase.reset();
   m_ellipsoidSource = EllipsoidSource::None;
+  // The objects and map were the last cloud's; the map follows the next Compute if shown.
+  m_objects.reset();
+  m_obstacleMap.reset();
+  m_objectsShown = false;
+  m_view->scene().objects().set({});
+  m_view->scene().obstacles().clear();
+  m_objectsPanel->clearObjects(tr("Compute the classes, then Find objects."));
+  m_objectsPanel->showMapCounts(nullptr);
   m_plots->clear();
   m_plotsDock->hide();
   showInFileTree(QString::fromStdString(m_loaded->path));
@@ -385,6 +394,7 @@ bool MainWindow::compute() {
       }
       m_analysis = std::move(*result);
       ++m_featureRuns;
+      objectsOutdated();
       const QString classes = QString::fromStdString(m_analysis->cloud->resultName("class"));
       recolor(m_colorBy->currentText() == "elevation" ? classes : QString());
     });
@@ -397,6 +407,7 @@ void MainWindow::reclassifyNow() {
   }
   try {
     reclassify(*m_analysis, m_parameters->classifierSettings(), m_model ? &*m_model : nullptr);
+    objectsOutdated();
     recolor();
   } catch (const std::exception& error) {
     showError(tr("Classifier"), QString::fromUtf8(error.what()));
@@ -437,6 +448,11 @@ void MainWindow::inspectPoint(std::optional<std::size_t> point) {
   if (m_scaleProbe && m_scaledCloud.get() == shownCloud()) {
     inspectScale(*point);
   }
+  // A point of an object selects it in the Objects dock (the camera stays).
+  const std::uint32_t object =
+      m_objects && *point < m_objects->pointObject.size() ? m_objects->pointObject[*point] : 0;
+  m_view->scene().objects().highlight(object != 0 ? std::optional(object) : std::nullopt);
+  m_objectsPanel->selectObject(object != 0 ? std::optional(object) : std::nullopt);
   m_view->refresh();
 }
 

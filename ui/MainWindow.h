@@ -13,6 +13,8 @@
 #include "core/classify/Evaluation.h"
 #include "core/classify/LabelMap.h"
 #include "core/index/PointHierarchy.h"
+#include "core/objects/Objects.h"
+#include "core/objects/ObstacleMap.h"
 #include "core/playback/StreamingClassifier.h"
 #include "core/scale/ScaleSelection.h"
 #include "ui/Analysis.h"
@@ -32,6 +34,7 @@ class QLabel;
 class QListWidget;
 class QMenu;
 class QProgressBar;
+class QTimer;
 class QPushButton;
 class QTreeView;
 
@@ -44,6 +47,7 @@ class FramePlayback;
 class FramesPanel;
 class EllipsoidControls;
 class HierarchyBuilder;
+class ObjectsPanel;
 class PlaybackController;
 class PlaybackPanel;
 class PlotsPanel;
@@ -110,6 +114,26 @@ class MainWindow : public QMainWindow {
   /// per model and cell size.
   bool evaluateNdt(std::vector<double> cells = {0.5, 1.0, 2.0}, int folds = 10,
                    std::optional<Eigen::Vector3d> origin = std::nullopt);
+  /// Analysis > Find objects: poles, trunks, branches, wires and facades from the computed classes
+  /// with the Objects dock's rules (a worker job; the obstacle map too when shown). Their models
+  /// are drawn over the points, listed in the dock, and the shown cloud gains the object and
+  /// object_kind fields. Found again whenever the classes change. False, with the reason shown,
+  /// before Compute.
+  bool findObjects();
+  /// Shows (a worker job) or hides the obstacle map for the Objects dock's vehicle.
+  bool showObstacleMap(bool shown);
+  /// Frames and highlights object `id` (its model, its bounds), selects its row and describes it
+  /// in the inspector; nullopt clears the highlight.
+  void selectObject(std::optional<std::uint32_t> id);
+  /// The objects found last (null before, or once the classes they came from changed).
+  const core::ObjectExtraction* objects() const { return m_objects.get(); }
+  const core::ObstacleMap* obstacleMap() const { return m_obstacleMap.get(); }
+  ObjectsPanel& objectsPanel() { return *m_objectsPanel; }
+  /// The objects as CSV, or GeoJSON by a .geojson/.json extension (world coordinates, the cloud's
+  /// CRS named). False, with the reason shown.
+  bool exportObjects(const QString& path);
+  /// The obstacle map as PNG, ESRI ASCII grids (.asc, and the states beside) or OctoMap (.bt).
+  bool exportObstacleMap(const QString& path);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.
   bool startPlayback(double rate = 100000.0,
@@ -196,7 +220,7 @@ class MainWindow : public QMainWindow {
 
  private:
   /// The docks' version in a saved layout: raised whenever a dock is added or removed.
-  static constexpr int kLayoutVersion = 2;
+  static constexpr int kLayoutVersion = 3;
   void buildMenus();
   void buildDocks();
   /// What classifies when the model was trained at other settings than the parameters'.
@@ -224,6 +248,16 @@ class MainWindow : public QMainWindow {
   /// The parameters' dock as tall and wide as its panel asks (Compute in view on 1280 x 800),
   /// the inspector's tabs the rest: the first start's and Reset layout's split.
   void applyDefaultDockSizes();
+  /// The Objects dock's requests (find, select, the map, exports) and the refresh after a change
+  /// of the classes.
+  void connectObjectsPanel();
+  /// Shows the Objects dock below the view at a third of the window's height.
+  void showObjectsDock();
+  /// The classes changed (Compute, a threshold): the objects and map they made are dropped, and
+  /// found again shortly (a threshold dragged on restarts the wait) if they were shown.
+  void objectsOutdated();
+  /// Finds the objects or builds the map again, as the dock shows them, when no task runs.
+  void refreshObjects();
   /// Re-colours the view; `preferred` becomes the colour field when the cloud has it.
   void recolor(const QString& preferred = QString());
   void reclassifyNow();
@@ -339,6 +373,13 @@ class MainWindow : public QMainWindow {
   /// The loaded cloud's first colouring, made by the loading worker: recolor() takes it once.
   std::shared_ptr<std::pair<std::string, PointColors>> m_precomputedColors;
   std::vector<std::string> m_legendEntries;
+  ObjectsPanel* m_objectsPanel;
+  QDockWidget* m_objectsDock;
+  std::shared_ptr<const core::ObjectExtraction> m_objects;
+  std::shared_ptr<const core::ObstacleMap> m_obstacleMap;
+  bool m_objectsShown = false;         ///< found by the user: found again when the classes change
+  bool m_objectsRefreshDue = false;    ///< the wait ended while a task ran: refresh when idle
+  QTimer* m_objectsRefresh = nullptr;  ///< the wait after a change of the classes
 };
 
 }  // namespace lidarscope::ui

@@ -40,6 +40,7 @@
 #include "ui/ExportDialog.h"
 #include "ui/FramesPanel.h"
 #include "ui/MainWindow.h"
+#include "ui/ObjectsPanel.h"
 #include "ui/ParametersPanel.h"
 #include "ui/PlaybackController.h"
 #include "ui/PlaybackPanel.h"
@@ -178,6 +179,12 @@ void MainWindow::buildDocks() {
   // A tab beside the inspector: showing it leaves the parameters their room.
   tabifyDockWidget(inspectorDock, m_playbackDock);
   m_playbackDock->hide();
+  // The objects' table below the view, where its columns have the width; shown once used.
+  m_objectsPanel = new ObjectsPanel;
+  m_objectsDock = scrollingDock(tr("Objects"), "objects", m_objectsPanel, this);
+  addDockWidget(Qt::BottomDockWidgetArea, m_objectsDock);
+  m_objectsDock->hide();
+  connectObjectsPanel();
   inspectorDock->raise();
   connect(m_playbackPanel, &PlaybackPanel::stopRequested, this, &MainWindow::stopPlayback);
   connect(m_playbackPanel, &PlaybackPanel::startRequested, this, [this]() {
@@ -342,6 +349,16 @@ void MainWindow::buildMenus() {
       tr("Show &NDT cells (octree, 0.5 m)"), this, [this]() { showNdtCells(0.5, true); },
       QKeySequence(Qt::Key_F7));
   analysis->addAction(tr("&Hide NDT cells"), this, [this]() { showNdtCells(0.0); });
+  analysis->addSeparator();
+  analysis
+      ->addAction(
+          tr("Find &objects (poles, trunks, wires, facades)"), this, [this]() { findObjects(); },
+          QKeySequence(Qt::Key_F9))
+      ->setObjectName("findObjectsAction");
+  analysis->addAction(tr("Show the obstacle &map"), this, [this]() {
+    showObjectsDock();
+    m_objectsPanel->setMapShown(true);
+  });
   analysis->addSeparator();
   analysis->addAction(
       tr("&Play back in acquisition order"), this,

@@ -5,7 +5,9 @@
 //       of the whole window, quit (how docs/ screenshots are made; exit code 1 on failure).
 //       VIEW: timing (support-method timing plots), ndt-eval (ROC curves), scales (scale selection
 //       and a picked point's support sphere and trace: --pick N), ellipsoids (the voxels' support
-//       covariances, after --compute), playback (mid-stream after --playback-ms).
+//       covariances, after --compute), playback (mid-stream after --playback-ms), objects (the
+//       objects and the obstacle map, after --compute; --pick N selects object N, by default
+//       the first wire, else the first object).
 //   lidarscope CLOUD [--compute] [--point-budget N] --orbit-frames N
 //       open (and compute), wait for the view's octree, orbit N frames in the window, print the
 //       window's timings as JSON (seconds from opening to the first frame and to the first frame
@@ -25,6 +27,7 @@
 
 #include "ui/CloudView.h"
 #include "ui/MainWindow.h"
+#include "ui/ObjectsPanel.h"
 #include "ui/TaskRunner.h"
 #include "ui/render/XDisplay.h"
 
@@ -45,8 +48,11 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("cloud", "Point cloud to open");
   const QCommandLineOption compute("compute", "Compute features and classes after opening");
   const QCommandLineOption view(
-      "view", "Open an analysis view: timing, ndt-eval, scales, ellipsoids or playback", "VIEW");
-  const QCommandLineOption pick("pick", "Scales view: the point to inspect (default 0)", "N", "0");
+      "view", "Open an analysis view: timing, ndt-eval, scales, ellipsoids, playback or objects",
+      "VIEW");
+  const QCommandLineOption pick(
+      "pick", "Scales view: the point to inspect (default 0); objects view: the object to select",
+      "N", "0");
   const QCommandLineOption playbackMs(
       "playback-ms", "Playback view: screenshot after this long (default 1500)", "MS", "1500");
   const QCommandLineOption color("color", "Colour the view by FIELD", "FIELD");
@@ -62,8 +68,10 @@ int main(int argc, char** argv) {
   parser.process(app);
   const QString viewName = parser.value(view);
   if (!viewName.isEmpty() &&
-      !QStringList{"timing", "ndt-eval", "scales", "ellipsoids", "playback"}.contains(viewName)) {
-    std::fprintf(stderr, "unknown --view '%s' (timing, ndt-eval, scales, ellipsoids, playback)\n",
+      !QStringList{"timing", "ndt-eval", "scales", "ellipsoids", "playback", "objects"}.contains(
+          viewName)) {
+    std::fprintf(stderr,
+                 "unknown --view '%s' (timing, ndt-eval, scales, ellipsoids, playback, objects)\n",
                  qPrintable(viewName));
     return 2;
   }
@@ -119,6 +127,28 @@ int main(int argc, char** argv) {
       request.source = lidarscope::ui::EllipsoidSource::VoxelCovariances;
       window.ellipsoidControls().setRequest(request);
       failed = !window.showEllipsoids(request);
+      return false;
+    });
+  } else if (viewName == "objects") {
+    steps.emplace_back([&]() { return window.findObjects(); });
+    steps.emplace_back([&]() {
+      window.objectsPanel().setMapShown(true);  // starts the map
+      return window.tasks().busy();
+    });
+    steps.emplace_back([&]() {
+      const lidarscope::core::ObjectExtraction* objects = window.objects();
+      failed = objects == nullptr || objects->objects.empty();
+      if (failed) {
+        std::fprintf(stderr, "no objects found\n");
+        return false;
+      }
+      std::uint32_t chosen = parser.value(pick).toUInt();
+      for (const auto& object : objects->objects) {
+        if (chosen == 0 && object.kind == lidarscope::core::ObjectKind::Wire) {
+          chosen = object.id;
+        }
+      }
+      window.selectObject(chosen != 0 ? chosen : objects->objects.front().id);
       return false;
     });
   } else if (viewName == "playback") {

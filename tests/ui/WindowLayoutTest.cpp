@@ -26,6 +26,7 @@ inline void PrintTo(const QSize& size, std::ostream* out) {
 namespace lidarscope::ui {
 namespace {
 
+using windowtest::computeWithThresholds;
 using windowtest::waitIdle;
 using windowtest::waitUntil;
 
@@ -101,6 +102,13 @@ TEST(WindowLayout, DocksNeverOverlapNorResizeTheWindow) {
     settle(100);
     expectNoOverlap(window, "the support timing plots");
     EXPECT_EQ(window.size(), given);
+    // Find objects shows its dock below the view beside the plots.
+    ASSERT_TRUE(computeWithThresholds(window));
+    ASSERT_TRUE(window.findObjects());
+    ASSERT_TRUE(waitIdle(window));
+    settle(100);
+    expectNoOverlap(window, "Find objects");
+    EXPECT_EQ(window.size(), given) << "the window grew when the objects' dock opened";
 
     // A user drags the window smaller than the docks' contents: they scroll, nothing overlaps.
     window.resize(900, 600);
@@ -108,14 +116,15 @@ TEST(WindowLayout, DocksNeverOverlapNorResizeTheWindow) {
     expectNoOverlap(window, "shrinking to 900 x 600");
     EXPECT_EQ(window.size(), QSize(900, 600));
 
-    // View > Reset layout: the docks as on a first start, the plots and playback hidden.
+    // View > Reset layout: the docks as on a first start, the plots, playback and objects hidden.
     QAction* reset = viewMenuAction(window, QStringLiteral("&Reset layout"));
     ASSERT_NE(reset, nullptr);
     reset->trigger();
     settle(100);
     expectNoOverlap(window, "Reset layout");
     for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
-      const bool shownAtFirst = dock->objectName() != "plots" && dock->objectName() != "playback";
+      const bool shownAtFirst = dock->objectName() != "plots" && dock->objectName() != "playback" &&
+                                dock->objectName() != "objects";
       EXPECT_EQ(dock->isVisible(), shownAtFirst) << dock->objectName().toStdString();
     }
   }
