@@ -24,6 +24,14 @@ if [ -f "$shared/oakland/oakland_part3_am.xyz_label_conf" ]; then
   window "$shared/oakland/oakland_part3_am.xyz_label_conf" --view playback --playback-ms 600 \
     --screenshot "$out/app_playback.png"
 fi
+if [ -f "$shared/oakland/oakland_part3_an.xyz_label_conf" ]; then
+  window "$shared/oakland/oakland_part3_an.xyz_label_conf" --compute --view objects --pick 21 \
+    --color object_kind --screenshot "$out/app_objects.png"
+fi
+if [ -f "$shared/kitti_seq/0000000000.pcd" ]; then
+  window "$shared/kitti_seq/0000000000.pcd" --compute --view objects --pick 5 \
+    --screenshot "$out/app_objects_kitti.png"
+fi
 "$cli" render samples/room_scan1.pcd --color elevation --width 960 --height 600 \
   --out "$out/render_room_elevation.png"
 "$cli" render samples/room_scan1.pcd --color planarity --camera top --edl --width 960 --height 600 \
