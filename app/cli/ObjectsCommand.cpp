@@ -100,9 +100,10 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
                       "A wire's lowest point is at least this high above the ground (m, "
                       "default 2.5)");
   command->add_option("--group-gap", arguments->grouping.maxGapVoxels,
-                      "Grouping: largest gap in voxels (default 3: a sparse scan's wire)");
+                      "Grouping: largest gap in voxels (default 4: a sparse scan's wire)");
   command->add_option("--group-angle", arguments->grouping.angleDegrees,
-                      "Grouping: largest direction difference in degrees (default 20)");
+                      "Grouping: largest direction difference of surfaces in degrees (default 20; "
+                      "linear voxels join whatever their direction)");
   command->add_option("--obstacles", arguments->obstaclePng,
                       "The obstacle map as PNG (a pixel a cell: free grey by height, vegetation "
                       "green, obstacles red, unknown black)");

@@ -33,7 +33,8 @@ void groupVoxels(const VoxelGrid& grid, const std::vector<EigenFeature>& feature
   std::vector<DirectionTest> test(classes.names.size(), DirectionTest::None);
   const bool directions = options.angleDegrees < 90.0;
   for (std::size_t c = 0; c < classes.names.size() && directions; ++c) {
-    test[c] = classes.names[c] == "linear"    ? DirectionTest::Tangent
+    test[c] = classes.names[c] == "linear"
+                  ? (options.linearDirections ? DirectionTest::Tangent : DirectionTest::None)
               : classes.names[c] == "surface" ? DirectionTest::Normal
                                               : DirectionTest::None;
   }

@@ -19,6 +19,9 @@ struct GroupingOptions {
   double angleDegrees = 20.0;  ///< 90 disables the direction test
   int maxGapVoxels = 1;        ///< 1..4
   std::size_t minVoxels = 5;
+  /// False: linear voxels join whatever their e0 (the objects' grouping: a sparse wire's e0
+  /// follow the scan lines across it); surfaces keep the test.
+  bool linearDirections = true;
   void validate() const;
 };
 

@@ -264,7 +264,13 @@ void classifyPillar(const ObjectInputs& inputs, const ObjectRules& rules,
                     const ClassIndices& classes, const std::vector<Eigen::Vector3f>& points,
                     MeasuredObject& object) {
   measureCylinder(points, rules, object);
-  const bool reachesGround = object.min.z() - object.groundZ <= rules.reachesGroundWithin;
+  // A long, straight pillar stands on the ground even when its foot is hidden (behind a parked
+  // car, a hedge, a sign's board): a branch is neither that long nor that straight.
+  const double footGap = object.min.z() - object.groundZ;
+  const bool longAndStraight = object.max.z() - object.min.z() >= rules.hiddenFootMinLength &&
+                               object.leanDegrees <= rules.hiddenFootMaxLeanDegrees;
+  const bool reachesGround = footGap <= rules.reachesGroundWithin ||
+                             (longAndStraight && footGap <= rules.hiddenFootWithin);
   const bool pillar = reachesGround && object.height >= rules.minPoleHeight &&
                       !(object.diameter > rules.maxPoleDiameter);
   object.kind = ObjectKind::Branch;
@@ -353,7 +359,8 @@ bool classifyWall(const ObjectRules& rules, const std::vector<Eigen::Vector3f>& 
 
 GroupingOptions objectGroupingOptions() {
   GroupingOptions options;
-  options.maxGapVoxels = 3;
+  options.maxGapVoxels = 4;
+  options.linearDirections = false;  // the segments' own axes part the linear components
   return options;
 }
 

@@ -32,13 +32,18 @@ std::string_view objectKindName(ObjectKind kind);
 /// The rules' thresholds (metres, degrees).
 struct ObjectRules {
   std::size_t minPoints = 20;
-  int maxGapVoxels = 3;  ///< segments join across gaps as the grouping did (objectGroupingOptions)
+  int maxGapVoxels = 4;  ///< segments join across gaps as the grouping did (objectGroupingOptions)
   int axisWindowVoxels = 4;             ///< a linear voxel's axis: its component's voxels this near
   double verticalWithinDegrees = 25.0;  ///< pole, trunk: axis within this of vertical
   double pillarJoinRadius = 0.5;        ///< vertical pieces on one axis: centres this near on x, y
   double pillarJoinGap = 3.0;           ///< ... and at most this far apart in height
   /// Pole, trunk: bottom this close to the ground (a parked car hides a foot).
   double reachesGroundWithin = 2.5;
+  /// ... or this close when it is at least hiddenFootMinLength long and within
+  /// hiddenFootMaxLeanDegrees of vertical (its foot hidden by a hedge or a sign).
+  double hiddenFootWithin = 6.0;
+  double hiddenFootMinLength = 3.0;
+  double hiddenFootMaxLeanDegrees = 10.0;
   double minPoleHeight = 1.5;
   double maxPoleDiameter = 1.5;
   double canopyRadius = 2.0;              ///< trunk: scatter voxels within this of the axis
@@ -124,8 +129,11 @@ struct ObjectInputs {
   const VoxelGrouping* grouping = nullptr;
 };
 
-/// The grouping objects are cut from: gaps of up to 3 voxels, so that a wire sampled by scan
-/// lines a few voxels apart, or a facade far from the scanner, stays one component.
+/// The grouping objects are cut from: gaps of up to 4 voxels, so that a wire sampled by scan
+/// lines a few voxels apart, or a facade far from the scanner, stays one component; no direction
+/// test for linear voxels, since a sparse wire's voxels' e0 follow the scan lines across it (the
+/// segments' axes, from the voxels' positions, cut the components where they turn); surfaces
+/// keep it (a building's corner parts its two walls).
 GroupingOptions objectGroupingOptions();
 
 /// Objects of every grouping component of at least rules.minPoints points. Throws

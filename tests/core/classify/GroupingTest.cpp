@@ -65,6 +65,10 @@ TEST(Grouping, CrossingWiresSplitOnlyWithTheDirectionTest) {
   const VoxelComponent& alongX = grouping.components[componentAt(1.5F, 0.0F) - 1];
   EXPECT_GT(std::fabs(alongX.direction.x()), 0.99F);
   EXPECT_NEAR(alongX.max.x() - alongX.min.x(), 4.0, 0.25);
+  // The objects' grouping: linear voxels join whatever their direction, at the same angle.
+  options.linearDirections = false;
+  groupVoxels(run.grid(), run.features(), classes, options, grouping);
+  EXPECT_EQ(grouping.components.size(), 1U) << "no direction test for linear voxels";
   EXPECT_THROW(
       groupVoxels(run.grid(), run.features(), classes, GroupingOptions{120.0, 1, 5}, grouping),
       ParameterError);
