@@ -251,7 +251,7 @@ class MainWindow : public QMainWindow {
   /// The Objects dock's requests (find, select, the map, exports) and the refresh after a change
   /// of the classes.
   void connectObjectsPanel();
-  /// Shows the Objects dock below the view at a third of the window's height.
+  /// Shows the Objects dock below the view at two fifths of the window's height.
   void showObjectsDock();
   /// The classes changed (Compute, a threshold): the objects and map they made are dropped, and
   /// found again shortly (a threshold dragged on restarts the wait) if they were shown.

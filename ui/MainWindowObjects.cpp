@@ -93,7 +93,7 @@ void MainWindow::showObjectsDock() {
   m_objectsDock->show();
   // After the dock's first layout, or the main window keeps its old split.
   QTimer::singleShot(0, this,
-                     [this]() { resizeDocks({m_objectsDock}, {height() / 3}, Qt::Vertical); });
+                     [this]() { resizeDocks({m_objectsDock}, {height() * 2 / 5}, Qt::Vertical); });
 }
 
 bool MainWindow::findObjects() {

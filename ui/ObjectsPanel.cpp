@@ -72,7 +72,8 @@ QString swatch(const std::array<std::uint8_t, 3>& rgb) {
 }  // namespace
 
 ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
-  // The table on the left, as wide as the dock below the view; its controls on the right.
+  // The table on the left, as wide as the dock below the view; its controls and the map's in
+  // two columns on the right, short enough for the dock's height.
   auto* columns = new QHBoxLayout(this);
   auto* listing = new QVBoxLayout;
   auto* layout = new QVBoxLayout;
@@ -124,6 +125,7 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
   m_exportObjects->setToolTip(tr("The table as CSV, or GeoJSON (.geojson) for GIS tools"));
   m_exportObjects->setEnabled(false);
   layout->addWidget(m_exportObjects);
+  layout->addStretch(1);
 
   auto* mapBox = new QGroupBox(tr("Obstacle map"));
   auto* map = new QFormLayout(mapBox);
@@ -147,8 +149,10 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
          "OctoMap (.bt: the occupied voxels)"));
   m_exportMap->setEnabled(false);
   map->addRow(m_exportMap);
-  layout->addWidget(mapBox);
-  layout->addStretch(1);
+  auto* mapColumn = new QVBoxLayout;
+  mapColumn->addWidget(mapBox);
+  mapColumn->addStretch(1);
+  columns->addLayout(mapColumn);
   showMapCounts(nullptr);
   clearObjects(tr("Compute the classes, then Find objects."));
 
@@ -263,10 +267,10 @@ void ObjectsPanel::showMapCounts(const core::ObstacleMap* map) {
                      text(core::cellStateName(state)),
                      locale.toString(static_cast<qulonglong>(map->count(state))));
   }
-  m_mapCounts->setText(tr("%1 x %2 cells:<br>%3")
+  m_mapCounts->setText(tr("%1 x %2 cells:<br>%3, %4<br>%5, %6")
                            .arg(map->columns)
                            .arg(map->rows)
-                           .arg(parts.join(QStringLiteral("<br>"))));
+                           .arg(parts[0], parts[1], parts[2], parts[3]));
 }
 
 void ObjectsPanel::selectObject(std::optional<std::uint32_t> id) {
@@ -275,7 +279,7 @@ void ObjectsPanel::selectObject(std::optional<std::uint32_t> id) {
   for (int row = 0; id && row < m_table->rowCount(); ++row) {
     if (m_table->item(row, kId)->data(Qt::DisplayRole).toULongLong() == *id) {
       m_table->selectRow(row);
-      m_table->scrollToItem(m_table->item(row, kId));
+      m_table->scrollToItem(m_table->item(row, kId), QAbstractItemView::PositionAtCenter);
       break;
     }
   }

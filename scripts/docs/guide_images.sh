@@ -25,11 +25,11 @@ if [ -f "$shared/oakland/oakland_part3_am.xyz_label_conf" ]; then
     --screenshot "$out/app_playback.png"
 fi
 if [ -f "$shared/oakland/oakland_part3_an.xyz_label_conf" ]; then
-  window "$shared/oakland/oakland_part3_an.xyz_label_conf" --compute --view objects --pick 21 \
+  window "$shared/oakland/oakland_part3_an.xyz_label_conf" --compute --view objects --pick 10 \
     --color object_kind --screenshot "$out/app_objects.png"
 fi
 if [ -f "$shared/kitti_seq/0000000000.pcd" ]; then
-  window "$shared/kitti_seq/0000000000.pcd" --compute --view objects --pick 5 \
+  window "$shared/kitti_seq/0000000000.pcd" --compute --view objects --pick 6 \
     --screenshot "$out/app_objects_kitti.png"
 fi
 "$cli" render samples/room_scan1.pcd --color elevation --width 960 --height 600 \
