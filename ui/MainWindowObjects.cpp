@@ -59,9 +59,17 @@ void MainWindow::connectObjectsPanel() {
       refreshObjects();
     }
   });
+  // A cancelled or failed search is not repeated by itself when the classes change next.
   connect(m_tasks, &TaskRunner::cancelled, this, [this](const QString& label) {
     if (label == objectsJobLabel()) {
+      m_objectsShown = false;
       m_objectsPanel->clearObjects(tr("Cancelled: Find objects to start again."));
+    }
+  });
+  connect(m_tasks, &TaskRunner::failed, this, [this](const QString& label, const QString& why) {
+    if (label == objectsJobLabel()) {
+      m_objectsShown = false;
+      m_objectsPanel->clearObjects(tr("No objects: %1").arg(why));
     }
   });
   connect(m_objectsPanel, &ObjectsPanel::findRequested, this, [this]() { findObjects(); });

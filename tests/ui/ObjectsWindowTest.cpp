@@ -2,7 +2,7 @@
 // a wire, a tree, a facade): Find objects lists what core::findObjects finds on the window's own
 // classes, draws each model, frames and highlights a selected row, colours by object_kind; the
 // map is drawn in its own colours and follows the vehicle's height; a threshold moved finds them
-// again; a new cloud drops them.
+// again; a cancelled search finds nothing; a new cloud drops them.
 
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
@@ -198,6 +198,12 @@ TEST(ObjectsWindow, ObjectsExportAndGoWithTheirCloud) {
   window.show();
   ASSERT_TRUE(openStreet(window));
   ASSERT_TRUE(computeWithThresholds(window));
+  // Cancelled: nothing found, the dock says so.
+  ASSERT_TRUE(window.findObjects());
+  window.tasks().cancel();
+  ASSERT_TRUE(waitIdle(window));
+  EXPECT_EQ(window.objects(), nullptr);
+  EXPECT_TRUE(window.objectsPanel().summaryText().startsWith(QStringLiteral("Cancelled")));
   ASSERT_TRUE(window.findObjects());
   ASSERT_TRUE(waitIdle(window));
   ASSERT_NE(window.objects(), nullptr);
