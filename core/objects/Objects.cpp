@@ -307,7 +307,24 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
   object.diameter = std::nan("");
   object.leanDegrees = std::nan("");  // no axis: a span's shape is its curve
   object.axisTop = object.base;
-  const std::optional<WireCurve> curve = fitWireCurve(points);
+  // The wire's vertical plane: PCL's line through its points' footprint (x, y; a hanging
+  // cable's is straight whatever its sag), robust to a branch's or a bundle's stray points; the
+  // curve is fitted to the line's inliers when they are most of the points.
+  std::vector<Eigen::Vector3f> footprint(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    footprint[p] = {points[p].x(), points[p].y(), 0.0F};
+  }
+  ModelFitOptions lineOptions;
+  lineOptions.inlierDistance = rules.wirePlaneDistance;
+  const std::optional<LineModel> line = fitLine(footprint, lineOptions);
+  std::vector<Eigen::Vector3f> inPlane;
+  if (line && 2 * line->inliers.size() >= points.size()) {
+    inPlane.reserve(line->inliers.size());
+    for (const std::uint32_t p : line->inliers) {
+      inPlane.push_back(points[p]);
+    }
+  }
+  const std::optional<WireCurve> curve = fitWireCurve(inPlane.empty() ? points : inPlane);
   if (!curve) {
     return;
   }

@@ -55,6 +55,7 @@ struct ObjectRules {
   double minWireHeight = 2.5;  ///< wire: lowest point above the ground
   double minWireSpan = 2.0;
   double maxWireResidual = 0.25;       ///< wire: rms about its curve (a bundle's wires)
+  double wirePlaneDistance = 0.2;      ///< wire: its vertical plane's inliers, horizontally
   double maxWireNeighbourRatio = 0.5;  ///< wire: scatter voxels touching it per wire voxel
   /// Linear segments: surface voxels touching them per voxel above this are a surface's edge.
   double maxSurfaceNeighbourRatio = 1.5;

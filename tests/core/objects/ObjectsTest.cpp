@@ -43,6 +43,39 @@ TEST(ObjectModels, CylinderDiameterWithinTenPercentAtOneCentimetreOfNoise) {
   }
 }
 
+TEST(ObjectModels, LinesAndPlanesKeepTheirInliersAmongStrayPoints) {
+  test::Rng rng(3);
+  const Eigen::Vector3d along = Eigen::Vector3d(2.0, 1.0, 0.0).normalized();
+  std::vector<Eigen::Vector3f> line;
+  std::vector<Eigen::Vector3f> plane;
+  for (int p = 0; p < 600; ++p) {
+    const double s = rng.uniform(-10.0, 10.0);
+    line.push_back((Eigen::Vector3d(3.0, 4.0, 0.0) + s * along +
+                    Eigen::Vector3d(0.01 * rng.normal(), 0.01 * rng.normal(), 0.0))
+                       .cast<float>());
+    plane.push_back(
+        Eigen::Vector3d(rng.uniform(0.0, 8.0), 5.0 + 0.01 * rng.normal(), rng.uniform(0.0, 4.0))
+            .cast<float>());
+  }
+  for (int p = 0; p < 200; ++p) {  // leaves, a branch: a quarter of stray points
+    const Eigen::Vector3f stray(static_cast<float>(rng.uniform(-5.0, 15.0)),
+                                static_cast<float>(rng.uniform(-5.0, 15.0)),
+                                static_cast<float>(rng.uniform(-1.0, 1.0)));
+    line.push_back({stray.x(), stray.y(), 0.0F});
+    plane.push_back(stray);
+  }
+  const std::optional<LineModel> fittedLine = fitLine(line);
+  ASSERT_TRUE(fittedLine);
+  EXPECT_GT(std::fabs(fittedLine->direction.dot(along)), std::cos(1.0 * M_PI / 180.0));
+  EXPECT_GE(fittedLine->inliers.size(), 590U);
+  EXPECT_LT(fittedLine->inliers.size(), 640U) << "few strays within 5 cm of the line";
+  const std::optional<PlaneModel> fittedPlane = fitPlane(plane);
+  ASSERT_TRUE(fittedPlane);
+  EXPECT_GT(std::fabs(fittedPlane->normal.y()), std::cos(1.0 * M_PI / 180.0));
+  EXPECT_GE(fittedPlane->inliers.size(), 590U);
+  EXPECT_FALSE(fitLine({Eigen::Vector3f(1, 1, 1)}));
+}
+
 TEST(ObjectModels, CatenarySagWithinTenPercent) {
   test::Rng rng(2);
   for (const double c : {80.0, 150.0, 400.0}) {  // catenary parameter: the larger, the tauter
