@@ -132,7 +132,8 @@ class MainWindow : public QMainWindow {
   /// The objects as CSV, or GeoJSON by a .geojson/.json extension (world coordinates, the cloud's
   /// CRS named). False, with the reason shown.
   bool exportObjects(const QString& path);
-  /// The obstacle map as PNG, ESRI ASCII grids (.asc, and the states beside) or OctoMap (.bt).
+  /// The obstacle map as PNG, ESRI ASCII grids (.asc, and the states beside) or OctoMap (.bt), or
+  /// its occupied voxels with their classes as a cloud (.las, .laz, .ply, .pcd).
   bool exportObstacleMap(const QString& path);
   /// Streams the loaded cloud in acquisition order at `rate` points/s through incremental
   /// features and classes; the view shows the points as they arrive, the plots the latency.

@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <cmath>
 
+#include "core/io/CloudExport.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/objects/ObjectExport.h"
 #include "ui/CloudView.h"
@@ -87,7 +88,8 @@ void MainWindow::connectObjectsPanel() {
   connect(m_objectsPanel, &ObjectsPanel::exportMapRequested, this, [this]() {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export the obstacle map"), QStringLiteral("obstacles.png"),
-        tr("PNG (*.png);;ESRI ASCII grid (*.asc);;OctoMap (*.bt)"));
+        tr("PNG (*.png);;ESRI ASCII grid (*.asc);;OctoMap (*.bt);;"
+           "Occupied voxels with their class (*.las *.laz *.ply *.pcd)"));
     if (!path.isEmpty()) {
       exportObstacleMap(path);
     }
@@ -292,8 +294,17 @@ bool MainWindow::exportObstacleMap(const QString& path) {
       core::writeObstacleOctomap(file, *m_obstacleMap, m_analysis->run->grid().voxelSize());
     } else if (suffix == "png") {
       core::writeObstaclePng(file, *m_obstacleMap);
+    } else if (QStringList{"las", "laz", "ply", "pcd"}.contains(suffix)) {
+      // The 3-D map: the band's voxels with their classes (LAS: the classification, the CRS).
+      core::PointCloud voxels = core::obstacleVoxelCloud(*m_obstacleMap, m_loaded->cloud->origin());
+      voxels.las = m_loaded->cloud->las;
+      core::io::ExportOptions options;
+      options.classNames = m_analysis->classes().names;
+      core::io::exportCloud(file, voxels, options);
     } else {
-      throw std::runtime_error("'" + file + "': the map is written as .png, .asc or .bt");
+      throw std::runtime_error("'" + file +
+                               "': the map is written as .png, .asc, .bt, or its voxels as .las, "
+                               ".laz, .ply or .pcd");
     }
   } catch (const std::exception& error) {
     showError(tr("Export the obstacle map"), QString::fromUtf8(error.what()));

@@ -145,8 +145,8 @@ ObjectsPanel::ObjectsPanel(QWidget* parent) : QWidget(parent) {
   map->addRow(m_mapCounts);
   m_exportMap = new QPushButton(tr("Export map..."));
   m_exportMap->setToolTip(
-      tr("PNG (a pixel a cell), ESRI ASCII grids (.asc: the ground and the states) or "
-         "OctoMap (.bt: the occupied voxels)"));
+      tr("PNG (a pixel a cell), ESRI ASCII grids (.asc: the ground and the states), OctoMap "
+         "(.bt: the occupied voxels) or the occupied voxels with their classes (.las, .ply)"));
   m_exportMap->setEnabled(false);
   map->addRow(m_exportMap);
   auto* mapColumn = new QVBoxLayout;

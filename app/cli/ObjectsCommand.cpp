@@ -40,6 +40,7 @@ struct ObjectsArguments {
   std::string obstaclePng;
   std::string obstacleGrid;
   std::string octomap;
+  std::string occupiedVoxels;
   core::VehicleOptions vehicle;
 };
 
@@ -113,6 +114,9 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
   command->add_option("--octomap", arguments->octomap,
                       "The occupied voxels within the vehicle's height as OctoMap .bt (local "
                       "frame)");
+  command->add_option("--occupied-voxels", arguments->occupiedVoxels,
+                      "The occupied voxels within the vehicle's height as a cloud with their "
+                      "class (LAS/LAZ: as the classification; the input's CRS kept)");
   command->add_option("--vehicle-height", arguments->vehicle.height,
                       "Obstacle map: the height the vehicle needs free (m, default 2)");
   command->add_option("--clearance", arguments->vehicle.clearance,
@@ -135,11 +139,11 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
     arguments->classifier.prepare(arguments->analysis, settings);
     arguments->grouping.validate();
     const bool mapWanted = !arguments->obstaclePng.empty() || !arguments->obstacleGrid.empty() ||
-                           !arguments->octomap.empty();
+                           !arguments->octomap.empty() || !arguments->occupiedVoxels.empty();
     if (arguments->csv.empty() && !mapWanted) {
       throw core::ParameterError(
           "nothing to write: give --out (objects) or an obstacle map "
-          "(--obstacles, --obstacle-grid, --octomap)");
+          "(--obstacles, --obstacle-grid, --octomap, --occupied-voxels)");
     }
     arguments->vehicle.validate();
     arguments->rules.maxGapVoxels = arguments->grouping.maxGapVoxels;
@@ -177,6 +181,12 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
       }
       if (!arguments->octomap.empty()) {
         core::writeObstacleOctomap(arguments->octomap, *map, run.grid().voxelSize());
+      }
+      if (!arguments->occupiedVoxels.empty()) {
+        core::PointCloud voxels = core::obstacleVoxelCloud(*map, cloud.origin());
+        voxels.las = cloud.las;  // its CRS
+        writeOutputCloud(arguments->occupiedVoxels, voxels, arguments->writing,
+                         classified->classes.names, task);
       }
     }
     if (!arguments->geojson.empty()) {

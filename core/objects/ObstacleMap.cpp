@@ -56,6 +56,20 @@ std::array<std::uint8_t, 3> cellStateColour(CellState state, double height01) {
   return {0, 0, 0};
 }
 
+PointCloud obstacleVoxelCloud(const ObstacleMap& map, const Eigen::Vector3d& origin) {
+  PointCloud cloud;
+  cloud.setOrigin(origin);
+  cloud.resize(map.occupied.size());
+  auto* label = cloud.fieldOrAdd("class", ScalarType::UInt8).data<std::uint8_t>();
+  for (std::size_t v = 0; v < map.occupied.size(); ++v) {
+    cloud.x()[v] = map.occupied[v].x();
+    cloud.y()[v] = map.occupied[v].y();
+    cloud.z()[v] = map.occupied[v].z();
+    label[v] = map.occupiedClass[v];
+  }
+  return cloud;
+}
+
 std::string obstacleStatesPath(const std::string& path) {
   const std::filesystem::path p(path);
   return (p.parent_path() / (p.stem().string() + "_states" + p.extension().string())).string();

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/classify/VoxelClasses.h"
+#include "core/cloud/PointCloud.h"
 #include "core/grid/VoxelGrid.h"
 
 namespace lidarscope::core {
@@ -74,6 +75,9 @@ void writeObstaclePng(const std::string& path, const ObstacleMap& map);
 /// the cloud's).
 void writeObstacleAsciiGrids(const std::string& path, const std::string& statesPath,
                              const ObstacleMap& map, const Eigen::Vector3d& origin);
+/// The 3-D map as a cloud other tools open (CloudCompare, QGIS, PDAL): the band's voxel centres
+/// with their `class` field (u8, indices into the classes' names), `origin` the cloud's.
+PointCloud obstacleVoxelCloud(const ObstacleMap& map, const Eigen::Vector3d& origin);
 /// Where writeObstacleAsciiGrids puts the states beside ground heights at `path`:
 /// "map.asc" -> "map_states.asc".
 std::string obstacleStatesPath(const std::string& path);

@@ -75,9 +75,21 @@ TEST(ObjectsCli, TheObstacleMapComesOutAsImageGridsAndOctomap) {
   const std::string dir = test::makeTempDir();
   const CliRun run =
       runCli("objects " + sample() + " --obstacles " + dir + "/map.png --obstacle-grid " + dir +
-             "/map.asc --octomap " + dir + "/map.bt --vehicle-height 1.8 --json");
+             "/map.asc --octomap " + dir + "/map.bt --occupied-voxels " + dir +
+             "/voxels.ply --vehicle-height 1.8 --json");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const nlohmann::json map = nlohmann::json::parse(run.out).at("obstacle_map");
+  // The 3-D map: every occupied voxel of the band, with a class of the classifier's.
+  const core::PointCloud voxels = core::io::readCloud(dir + "/voxels.ply").cloud;
+  EXPECT_EQ(voxels.size(), map.at("occupied_voxels").get<std::size_t>());
+  const core::PointField* label = voxels.findField("class");
+  ASSERT_NE(label, nullptr);
+  std::set<int> classes;
+  for (std::size_t v = 0; v < voxels.size(); ++v) {
+    classes.insert(static_cast<int>(label->valueAsDouble(v)));
+  }
+  EXPECT_GE(classes.size(), 2U);
+  EXPECT_LE(*classes.rbegin(), 2) << "scatter, linear, surface";
   EXPECT_GT(map.at("free").get<std::size_t>(), 0U);
   EXPECT_GT(map.at("obstacle").get<std::size_t>(), 0U);
   for (const char* file : {"/map.png", "/map.asc", "/map_states.asc", "/map.bt"}) {

@@ -185,6 +185,10 @@ TEST(ObjectsWindow, TheObstacleMapIsDrawnInItsColoursAndFollowsTheVehicle) {
   EXPECT_TRUE(window.exportObstacleMap(QString::fromStdString(dir + "/map.png")));
   EXPECT_TRUE(window.exportObstacleMap(QString::fromStdString(dir + "/map.asc")));
   EXPECT_TRUE(std::filesystem::exists(dir + "/map_states.asc"));
+  ASSERT_TRUE(window.exportObstacleMap(QString::fromStdString(dir + "/voxels.las")));
+  const core::PointCloud voxels = core::io::readCloud(dir + "/voxels.las").cloud;
+  EXPECT_EQ(voxels.size(), tall.occupied.size()) << "the 3-D map's voxels";
+  EXPECT_NE(voxels.findField("classification"), nullptr);
   EXPECT_FALSE(window.exportObstacleMap(QString::fromStdString(dir + "/map.tif")));
   EXPECT_FALSE(std::filesystem::exists(dir + "/map.tif"));
 
