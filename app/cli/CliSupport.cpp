@@ -12,6 +12,7 @@
 #include "core/batch/TileGrid.h"
 #include "core/common/Error.h"
 #include "core/io/CloudExport.h"
+#include "core/io/CloudFormat.h"
 #include "core/io/CoordinateSystem.h"
 #include "core/io/LasClasses.h"
 #include "core/pipeline/FeaturePipeline.h"
@@ -202,6 +203,15 @@ void validateOutputOptions(const OutputOptions& options) {
   if (!options.crs.empty()) {
     core::PointCloud probe;
     core::io::setCrs(probe, crsSpec(options.crs));
+  }
+}
+
+void checkWritableCloudPath(const std::string& path) {
+  const auto format = core::io::formatFromPath(path);
+  if (!core::io::canWrite(format)) {
+    throw core::IoError(path, "",
+                        "writing " + std::string(core::io::formatName(format)) +
+                            " is not supported (write .pcd, .ply, .las, .laz or text)");
   }
 }
 

@@ -91,6 +91,8 @@ void addWriteFlags(CLI::App& command, OutputOptions& options);
 void addTilingFlag(CLI::App& command, std::size_t& pointsPerTile);
 /// Checks the output flags before any work (a bad --crs fails in a second, not after the run).
 void validateOutputOptions(const OutputOptions& options);
+/// Refuses, before any work, a cloud output whose name is of no format LidarScope writes.
+void checkWritableCloudPath(const std::string& path);
 /// Writes `cloud` to `path` as the flags say: the CRS set, classes (the "class" field, indices into
 /// classNames) into the LAS classification field when the output is LAS or LAZ, only the fields
 /// asked for (the others are removed from `cloud`). Throws ParameterError for an unknown field.

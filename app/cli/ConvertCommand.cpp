@@ -32,13 +32,7 @@ CommandRunner addConvertCommand(CLI::App& cli) {
   return [arguments]() {
     auto task = makeTask(arguments->common);
     validateOutputOptions(arguments->writing);
-    // Refuse an unwritable format before spending time on reading.
-    const auto outputFormat = core::io::formatFromPath(arguments->output);
-    if (!core::io::canWrite(outputFormat)) {
-      throw core::IoError(arguments->output, "",
-                          "writing " + std::string(core::io::formatName(outputFormat)) +
-                              " is not supported (write .pcd, .ply, .las, .laz or text)");
-    }
+    checkWritableCloudPath(arguments->output);  // before spending time on reading
     const auto start = std::chrono::steady_clock::now();
     auto result = readInputCloud(arguments->input, arguments->common, task);
     const double readSeconds = secondsSince(start);

@@ -148,6 +148,11 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
     arguments->vehicle.validate();
     arguments->rules.maxGapVoxels = arguments->grouping.maxGapVoxels;
     validateOutputOptions(arguments->writing);
+    for (const std::string& path : {arguments->cloud, arguments->occupiedVoxels}) {
+      if (!path.empty()) {
+        checkWritableCloudPath(path);
+      }
+    }
     if (!arguments->classifier.scaleSelection().empty()) {
       throw core::ParameterError("objects need voxel features; this model classifies points at " +
                                  arguments->classifier.scaleSelection() + " scales");

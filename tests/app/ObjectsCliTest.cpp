@@ -103,6 +103,12 @@ TEST(ObjectsCli, TheObstacleMapComesOutAsImageGridsAndOctomap) {
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("clearance"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/b.png"));
+  // A voxels' file of no cloud format: refused before the compute, the map not written either.
+  const CliRun unknown = runCli("objects " + sample() + " --obstacles " + dir +
+                                "/c.png --occupied-voxels " + dir + "/v.shp");
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_NE(unknown.err.find("v.shp"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/c.png"));
 }
 
 TEST(ObjectsCli, AMissingInputIsNamedAndNothingIsWritten) {
