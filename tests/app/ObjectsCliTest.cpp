@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/io/CloudIo.h"
 #include "tests/app/CliRun.h"
@@ -109,6 +110,38 @@ TEST(ObjectsCli, TheObstacleMapComesOutAsImageGridsAndOctomap) {
   EXPECT_NE(unknown.exitCode, 0);
   EXPECT_NE(unknown.err.find("v.shp"), std::string::npos) << unknown.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/c.png"));
+}
+
+TEST(ObjectsCli, OaklandsPolesTrunksAndWiresAreFoundAgainstItsLabels) {
+  const std::vector<std::string> blocks = test::oaklandBlocks();
+  const std::string labels = test::sharedFile("oakland/classes.csv");
+  LIDARSCOPE_REQUIRE_SHARED(labels);
+  ASSERT_EQ(blocks.size(), 7U);
+  // Pooled over the seven part3 blocks (docs/benchmarks.md: pillars 0.77 / 0.55, wires 0.89 /
+  // 0.58): floors just under what the rules reach, so that a rule that breaks shows here.
+  double pillarRefs = 0.0, pillarFound = 0.0, pillarDetected = 0.0, pillarMatched = 0.0;
+  double wireRefs = 0.0, wireFound = 0.0, wireDetected = 0.0, wireMatched = 0.0;
+  for (const std::string& block : blocks) {
+    const CliRun run = runCli("objects " + block + " --out " + test::makeTempDir() +
+                              "/o.csv --score-labels " + labels + " --json");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::json scores = nlohmann::json::parse(run.out).at("scores");
+    const auto pool = [](const nlohmann::json& score, double& refs, double& found, double& detected,
+                         double& matched) {
+      const auto r = score.at("references").get<double>();
+      const auto d = score.at("detections").get<double>();
+      refs += r;
+      detected += d;
+      found += r > 0 ? score.at("recall").get<double>() * r : 0.0;
+      matched += d > 0 ? score.at("precision").get<double>() * d : 0.0;
+    };
+    pool(scores.at("pillars"), pillarRefs, pillarFound, pillarDetected, pillarMatched);
+    pool(scores.at("wires"), wireRefs, wireFound, wireDetected, wireMatched);
+  }
+  EXPECT_GE(pillarFound / pillarRefs, 0.5);
+  EXPECT_GE(pillarMatched / pillarDetected, 0.7);
+  EXPECT_GE(wireFound / wireRefs, 0.55);
+  EXPECT_GE(wireMatched / wireDetected, 0.85);
 }
 
 TEST(ObjectsCli, AMissingInputIsNamedAndNothingIsWritten) {
