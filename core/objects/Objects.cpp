@@ -77,6 +77,30 @@ std::optional<Eigen::Vector3d> localAxis(const VoxelGrid& grid,
   return solver.eigenvectors().col(2);
 }
 
+/// The points' mean and principal axis (pointing up; vertical for fewer than two points).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> principalAxisOf(
+    const std::vector<Eigen::Vector3f>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3f& p : points) {
+    mean += p.cast<double>();
+  }
+  mean /= static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - mean;
+    scatter += d * d.transpose();
+  }
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  if (points.size() >= 2) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+    axis = solver.eigenvectors().col(2);
+    if (axis.z() < 0.0) {
+      axis = -axis;
+    }
+  }
+  return {mean, axis};
+}
+
 /// The cylinder of a linear component's points and what it says of the object.
 void measureCylinder(const std::vector<Eigen::Vector3f>& points, const ObjectRules& rules,
                      MeasuredObject& object) {
@@ -85,10 +109,11 @@ void measureCylinder(const std::vector<Eigen::Vector3f>& points, const ObjectRul
   options.maxRadius = rules.maxPoleDiameter;
   const std::optional<CylinderModel> cylinder =
       fitCylinder(points, estimateNormals(points), options);
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d axis = cylinder ? cylinder->axis : up;
-  const Eigen::Vector3d through =
-      cylinder ? cylinder->point : Eigen::Vector3d(0.5 * (object.min + object.max));
+  // Without a cylinder (a few points a scan line), the points' own principal axis: the lean is
+  // measured either way.
+  const auto [mean, principal] = principalAxisOf(points);
+  const Eigen::Vector3d axis = cylinder ? cylinder->axis : principal;
+  const Eigen::Vector3d through = cylinder ? cylinder->point : mean;
   const auto atHeight = [&](double z) {
     return std::fabs(axis.z()) > 1e-6
                ? Eigen::Vector3d(through + (z - through.z()) / axis.z() * axis)
@@ -302,7 +327,6 @@ void classifySpan(const ObjectInputs& inputs, const ObjectRules& rules, const Cl
   object.kind = ObjectKind::Branch;
   object.base = {0.5 * (object.min.x() + object.max.x()), 0.5 * (object.min.y() + object.max.y()),
                  object.groundZ};
-
   object.height = object.max.z() - object.groundZ;
   object.diameter = std::nan("");
   object.leanDegrees = std::nan("");  // no axis: a span's shape is its curve
