@@ -67,7 +67,7 @@ CloudScene::CloudScene() {
   m_legend->SetPosition(kLegendHome[0], kLegendHome[1]);
   m_legend->SetPosition2(0.11, 0.8);
   m_legend->SetVisibility(false);
-  m_overlay->SetLayer(1);
+  m_overlay->SetLayer(2);
   m_overlay->InteractiveOff();
   // Eye-dome lighting's last step leaves blending off; the legends' text and its shadow are
   // blended, or their edges come out as solid dark outlines.
@@ -105,7 +105,13 @@ CloudScene::CloudScene() {
   m_renderer->AddActor(m_boxActor);
   m_renderer->AddActor(m_ellipsoids.actor());
   m_objects.addTo(m_renderer);
-  m_obstacles.addTo(m_renderer);
+  // The obstacle map on a layer of its own above the points, seen through the same camera: the
+  // cells it marks are those with something standing in them, which would hide a square drawn
+  // at the ground. The legends stay above it.
+  m_mapLayer->SetLayer(1);
+  m_mapLayer->InteractiveOff();
+  m_mapLayer->SetActiveCamera(m_renderer->GetActiveCamera());
+  m_obstacles.addTo(m_mapLayer);
 
   m_sphereSource->SetThetaResolution(24);
   m_sphereSource->SetPhiResolution(12);
@@ -541,13 +547,15 @@ void CloudScene::setEyeDomeLighting(bool enabled) {
 }
 
 void CloudScene::addTo(vtkRenderWindow* window) {
-  window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 2));
+  window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 3));
   window->AddRenderer(m_renderer);
+  window->AddRenderer(m_mapLayer);
   window->AddRenderer(m_overlay);
 }
 
 void CloudScene::removeFrom(vtkRenderWindow* window) {
   window->RemoveRenderer(m_overlay);
+  window->RemoveRenderer(m_mapLayer);
   window->RemoveRenderer(m_renderer);
 }
 

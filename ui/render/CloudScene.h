@@ -63,8 +63,9 @@ class CloudScene {
   CloudScene& operator=(const CloudScene&) = delete;
 
   vtkRenderer* renderer() const;
-  /// Puts the scene in `window`: the 3-D renderer, and in the layer above it the legends, which
-  /// eye-dome lighting (a pass of the 3-D renderer) leaves as they are. removeFrom takes both out.
+  /// Puts the scene in `window`: the 3-D renderer, the obstacle map's above it, and in the layer
+  /// above those the legends, which eye-dome lighting (a pass of the 3-D renderer) leaves as they
+  /// are. removeFrom takes them out.
   void addTo(vtkRenderWindow* window);
   void removeFrom(vtkRenderWindow* window);
 
@@ -173,7 +174,8 @@ class CloudScene {
 
  private:
   vtkNew<vtkRenderer> m_renderer;
-  vtkNew<vtkRenderer> m_overlay;  // layer 1: the legends
+  vtkNew<vtkRenderer> m_mapLayer;  // layer 1: the obstacle map, over the points
+  vtkNew<vtkRenderer> m_overlay;   // layer 2: the legends
   bool m_legendShown = true;
   vtkNew<vtkPolyData> m_polyData;
   vtkNew<vtkActor> m_actor;

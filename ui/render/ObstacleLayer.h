@@ -2,7 +2,7 @@
 // The obstacle map (core/objects/ObstacleMap) as a layer over the cloud: one translucent square a
 // known cell, at the ground's height, in the map's own colours (the PNG's: free grey by height,
 // vegetation green, obstacles red; the free cells the fainter); unknown cells are not drawn.
-// VTK only, no Qt.
+// The scene draws it over everything (CloudScene's upper layer). VTK only, no Qt.
 
 #include <vtkNew.h>
 
