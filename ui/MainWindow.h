@@ -252,8 +252,6 @@ class MainWindow : public QMainWindow {
   /// The Objects dock's requests (find, select, the map, exports) and the refresh after a change
   /// of the classes.
   void connectObjectsPanel();
-  /// Shows the Objects dock below the view at two fifths of the window's height.
-  void showObjectsDock();
   /// The classes changed (Compute, a threshold): the objects and map they made are dropped, and
   /// found again shortly (a threshold dragged on restarts the wait) if they were shown.
   void objectsOutdated();
@@ -279,8 +277,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const core::PointCloud> sharedShownCloud() const;
   /// Scales and colours the built ellipsoids as the toolbar says.
   void restyleEllipsoids();
-  /// Shows the plots below the view at two fifths of the window's height.
-  void showPlotsDock();
+  /// Shows a dock of the bottom area (the plots, the objects) at two fifths of the window's height.
+  void showBelowView(QDockWidget* dock);
   /// Draws a playback frame: the arrived points in their classes, the latency curve.
   void showPlaybackFrame();
   /// Shows the frame sequence's latest frame as the loaded cloud, in its classes.

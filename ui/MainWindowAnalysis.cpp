@@ -7,7 +7,6 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QSettings>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -78,7 +77,7 @@ bool MainWindow::selectScales(double noise) {
       m_scaledCloud = scaled;
       m_scaleProbe = probe;
       m_plots->showPlots({*histogram});
-      showPlotsDock();
+      showBelowView(m_plotsDock);
       recolor(QStringLiteral("scale_radius"));
     });
   });
@@ -134,7 +133,7 @@ bool MainWindow::benchmarkSupport(std::vector<double> radii) {
     }
     return TaskRunner::Apply([this, plots]() {
       m_plots->showPlots(*plots);
-      showPlotsDock();
+      showBelowView(m_plotsDock);
     });
   });
 }
@@ -177,7 +176,7 @@ bool MainWindow::evaluateNdt(std::vector<double> cells, int folds,
         thresholdPlot(CsvTable::parse(core::precisionCsv(report), "precision"), "precision"));
     return TaskRunner::Apply([this, plots]() {
       m_plots->showPlots(*plots);
-      showPlotsDock();
+      showBelowView(m_plotsDock);
     });
   });
 }
@@ -273,7 +272,7 @@ bool MainWindow::startPlayback(double rate, core::SupportMethod method, bool ada
   m_colorBy->setEnabled(false);  // the stream shows its classes until Stop
   m_playbackDock->show();
   m_playbackDock->raise();  // the front tab beside the inspector
-  showPlotsDock();
+  showBelowView(m_plotsDock);
   showPlaybackFrame();
   m_plots->selectPlot(m_playback->frame().latency.id);
   m_playback->play();
@@ -406,16 +405,6 @@ void MainWindow::restyleEllipsoids() {
   m_view->refresh();
 }
 
-void MainWindow::showPlotsDock() {
-  if (m_plotsDock->isVisible()) {
-    return;
-  }
-  m_plotsDock->show();
-  // After the dock's first layout, or the main window keeps its old split.
-  QTimer::singleShot(0, this,
-                     [this]() { resizeDocks({m_plotsDock}, {height() * 2 / 5}, Qt::Vertical); });
-}
-
 void MainWindow::inspectScale(std::size_t point) {
   // One point's selection against the kept index: well under a millisecond, on the GUI thread.
   const core::ScaleProbe::Result probe = m_scaleProbe->probe(static_cast<std::uint32_t>(point));
@@ -436,7 +425,7 @@ void MainWindow::inspectScale(std::size_t point) {
   if (!probe.trace.empty()) {
     m_plots->showPlots(
         {scaleTracePlot(static_cast<std::uint32_t>(point), probe.trace, probe.scale.k)});
-    showPlotsDock();
+    showBelowView(m_plotsDock);
   }
 }
 

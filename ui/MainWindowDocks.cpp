@@ -236,6 +236,16 @@ void MainWindow::buildDocks() {
   });
 }
 
+void MainWindow::showBelowView(QDockWidget* dock) {
+  if (dock->isVisible()) {
+    return;
+  }
+  dock->show();
+  // After the dock's first layout, or the main window keeps its old split.
+  QTimer::singleShot(0, this,
+                     [this, dock]() { resizeDocks({dock}, {height() * 2 / 5}, Qt::Vertical); });
+}
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(
@@ -356,7 +366,7 @@ void MainWindow::buildMenus() {
           QKeySequence(Qt::Key_F9))
       ->setObjectName("findObjectsAction");
   analysis->addAction(tr("Show the obstacle &map"), this, [this]() {
-    showObjectsDock();
+    showBelowView(m_objectsDock);
     m_objectsPanel->setMapShown(true);
   });
   analysis->addSeparator();
@@ -399,7 +409,7 @@ void MainWindow::buildMenus() {
     }
     try {
       m_plots->openTable(path);
-      showPlotsDock();
+      showBelowView(m_plotsDock);
     } catch (const std::exception& error) {
       showError(tr("Plot"), QString::fromUtf8(error.what()));
     }

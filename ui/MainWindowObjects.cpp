@@ -96,16 +96,6 @@ void MainWindow::connectObjectsPanel() {
   });
 }
 
-void MainWindow::showObjectsDock() {
-  if (m_objectsDock->isVisible()) {
-    return;
-  }
-  m_objectsDock->show();
-  // After the dock's first layout, or the main window keeps its old split.
-  QTimer::singleShot(0, this,
-                     [this]() { resizeDocks({m_objectsDock}, {height() * 2 / 5}, Qt::Vertical); });
-}
-
 bool MainWindow::findObjects() {
   if (!m_analysis || !m_analysis->classified || m_analysis->classes().label.empty()) {
     showError(tr("Objects"), tr("Compute the classes first (F5): objects are cut from them."));
@@ -143,7 +133,7 @@ bool MainWindow::findObjects() {
             m_objectsPanel->showMapCounts(map.get());
           }
           recolor();  // object_kind is a colouring now
-          showObjectsDock();
+          showBelowView(m_objectsDock);
         });
       });
   if (!started) {

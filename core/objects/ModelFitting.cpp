@@ -10,6 +10,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Eigenvalues>
+#include <utility>
 
 #include "core/cloud/PointCloud.h"
 #include "core/index/PointIndex.h"
@@ -47,6 +48,23 @@ void configure(Segmentation& segmentation, int model, const ModelFitOptions& opt
   segmentation.setMethodType(pcl::SAC_RANSAC);
   segmentation.setMaxIterations(options.iterations);
   segmentation.setDistanceThreshold(options.inlierDistance);
+}
+
+/// One RANSAC segmentation of `points` for `model`: its coefficients (`count` of them) and
+/// inliers, or none when no model was found.
+std::optional<std::pair<std::vector<float>, std::vector<std::uint32_t>>> segment(
+    const std::vector<Eigen::Vector3f>& points, int model, std::size_t count,
+    const ModelFitOptions& options) {
+  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
+  configure(segmentation, model, options);
+  segmentation.setInputCloud(toPcl(points));
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  segmentation.segment(inliers, coefficients);
+  if (inliers.indices.empty() || coefficients.values.size() != count) {
+    return std::nullopt;
+  }
+  return std::make_pair(coefficients.values, inliersOf(inliers));
 }
 }  // namespace
 
@@ -90,20 +108,15 @@ std::optional<LineModel> fitLine(const std::vector<Eigen::Vector3f>& points,
   if (points.size() < 2) {
     return std::nullopt;
   }
-  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
-  configure(segmentation, pcl::SACMODEL_LINE, options);
-  segmentation.setInputCloud(toPcl(points));
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  segmentation.segment(inliers, coefficients);
-  if (inliers.indices.empty() || coefficients.values.size() != 6) {
+  auto found = segment(points, pcl::SACMODEL_LINE, 6, options);
+  if (!found) {
     return std::nullopt;
   }
-  const auto& c = coefficients.values;
+  const std::vector<float>& c = found->first;
   LineModel out;
   out.point = {c[0], c[1], c[2]};
   out.direction = Eigen::Vector3d(c[3], c[4], c[5]).normalized();
-  out.inliers = inliersOf(inliers);
+  out.inliers = std::move(found->second);
   return out;
 }
 
@@ -112,21 +125,16 @@ std::optional<PlaneModel> fitPlane(const std::vector<Eigen::Vector3f>& points,
   if (points.size() < 3) {
     return std::nullopt;
   }
-  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
-  configure(segmentation, pcl::SACMODEL_PLANE, options);
-  segmentation.setInputCloud(toPcl(points));
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  segmentation.segment(inliers, coefficients);
-  if (inliers.indices.empty() || coefficients.values.size() != 4) {
+  auto found = segment(points, pcl::SACMODEL_PLANE, 4, options);
+  if (!found) {
     return std::nullopt;
   }
-  const auto& c = coefficients.values;
+  const std::vector<float>& c = found->first;
   const Eigen::Vector3d normal(c[0], c[1], c[2]);
   PlaneModel out;
   out.normal = normal.normalized();
   out.offset = c[3] / normal.norm();
-  out.inliers = inliersOf(inliers);
+  out.inliers = std::move(found->second);
   return out;
 }
 
