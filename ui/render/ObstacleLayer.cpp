@@ -15,8 +15,6 @@
 namespace lidarscope::ui {
 
 namespace {
-/// The squares float this far above the ground: the ground's points do not hide them.
-constexpr double kLift = 0.05;
 /// Translucent, the free cells the most: the points show through, the obstacles stand out.
 std::uint8_t alphaOf(core::CellState state) { return state == core::CellState::Free ? 70 : 160; }
 }  // namespace
@@ -52,7 +50,7 @@ void ObstacleLayer::set(const core::ObstacleMap& map) {
       }
       const double x = map.origin.x() + column * size;
       const double y = map.origin.y() + row * size;
-      const double z = map.ground[cell] + kLift;
+      const double z = map.ground[cell];
       const vtkIdType first = points->GetNumberOfPoints();
       points->InsertNextPoint(x, y, z);
       points->InsertNextPoint(x + size, y, z);
