@@ -146,6 +146,7 @@ CommandRunner addObjectsCommand(CLI::App& cli) {
           "(--obstacles, --obstacle-grid, --octomap, --occupied-voxels)");
     }
     arguments->vehicle.validate();
+    arguments->rules.validate();
     arguments->rules.maxGapVoxels = arguments->grouping.maxGapVoxels;
     validateOutputOptions(arguments->writing);
     for (const std::string& path : {arguments->cloud, arguments->occupiedVoxels}) {

@@ -398,6 +398,21 @@ bool classifyWall(const ObjectRules& rules, const std::vector<Eigen::Vector3f>& 
 }
 }  // namespace
 
+void ObjectRules::validate() const {
+  if (minPoints < 3) {
+    throw ParameterError("objects: fewest points " + std::to_string(minPoints) +
+                         ": at least 3 (a model needs them)");
+  }
+  if (!(minWireHeight >= 0.0) || !std::isfinite(minWireHeight)) {
+    throw ParameterError("objects: wire height " + std::to_string(minWireHeight) +
+                         " m: a height above the ground, 0 or more");
+  }
+  if (!(groundCell > 0.0) || !std::isfinite(groundCell)) {
+    throw ParameterError("objects: ground cell " + std::to_string(groundCell) +
+                         " m: must be positive");
+  }
+}
+
 GroupingOptions objectGroupingOptions() {
   GroupingOptions options;
   options.maxGapVoxels = 4;
@@ -412,6 +427,7 @@ std::string_view objectKindName(ObjectKind kind) {
 
 ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules,
                                 TaskContext& task) {
+  rules.validate();
   const PointCloud& cloud = *inputs.cloud;
   const VoxelGrid& grid = *inputs.grid;
   const ClassIndices classes{classIndex(*inputs.classes, "linear"),

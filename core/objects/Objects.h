@@ -65,6 +65,9 @@ struct ObjectRules {
   double maxFacadeResidual = 0.15;     ///< facade: rms about its plane (foliage is rougher)
   double fitDistance = 0.05;           ///< sample consensus inlier distance
   double groundCell = 0.5;             ///< the ground raster's cells (GroundRaster)
+  /// Throws ParameterError naming the rule for fewer than 3 points (a model's least), a negative
+  /// or non-finite wire height, or a ground cell that is not positive.
+  void validate() const;
 };
 
 /// One object and what was measured of it (local frame of the cloud, metres; NaN where the
@@ -138,7 +141,7 @@ struct ObjectInputs {
 GroupingOptions objectGroupingOptions();
 
 /// Objects of every grouping component of at least rules.minPoints points. Throws
-/// ParameterError for classes without "linear" or inputs of another grid.
+/// ParameterError for classes without "linear", inputs of another grid or rules that cannot be.
 ObjectExtraction extractObjects(const ObjectInputs& inputs, const ObjectRules& rules = {},
                                 TaskContext& task = TaskContext::none());
 

@@ -104,6 +104,11 @@ TEST(ObjectsCli, TheObstacleMapComesOutAsImageGridsAndOctomap) {
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("clearance"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/b.png"));
+  // A rule that cannot be: named, before any work.
+  const CliRun few = runCli("objects " + sample() + " --out " + dir + "/few.csv --min-points 1");
+  EXPECT_NE(few.exitCode, 0);
+  EXPECT_NE(few.err.find("fewest points"), std::string::npos) << few.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/few.csv"));
   // A voxels' file of no cloud format: refused before the compute, the map not written either.
   const CliRun unknown = runCli("objects " + sample() + " --obstacles " + dir +
                                 "/c.png --occupied-voxels " + dir + "/v.shp");
